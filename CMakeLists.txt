@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(msa VERSION 0.1.0 DESCRIPTION "Matrix structural analysis stiffness models of parallel manipulators"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MSA_BUILD_APPS "Build the msa-stiffness command-line program" ON)
+option(MSA_BUILD_TESTS "Build the tests" ON)
+option(MSA_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings as errors on our own code only (never exported to consumers).
+add_library(msa_warnings INTERFACE)
+target_compile_options(msa_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror -Wshadow
+                                              -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+
+add_subdirectory(src)
+if(MSA_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(MSA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MSA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Install and export so that find_package(msa) works for consumers.
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/msa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS msa_engine msa_spm msa EXPORT msaTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT msaTargets NAMESPACE msa:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msa)
+configure_package_config_file(cmake/msaConfig.cmake.in ${PROJECT_BINARY_DIR}/msaConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msa)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/msaConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/msaConfig.cmake ${PROJECT_BINARY_DIR}/msaConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msa)

@@ -1,0 +1,9 @@
+find_package(CLI11 REQUIRED)
+add_executable(msa-stiffness
+  main.cpp
+  cli_common.cpp
+  link_command.cpp
+)
+target_link_libraries(msa-stiffness PRIVATE msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json
+                                            msa_warnings)
+install(TARGETS msa-stiffness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,52 @@
+#pragma once
+// Shared pieces of the subcommands: errors with exit statuses, parsing of flag values, and
+// printing of tables and JSON. No mechanics here: the subcommands call the library.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "msa/types.hpp"
+
+namespace msa::cli {
+
+/// What a subcommand runs once the command line is parsed; returns the exit status.
+using Runner = std::function<int()>;
+
+/// Bad command-line value (exit status 2); the message names the flag.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The pose is out of reach or singular (exit status 3).
+class PoseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Options every subcommand shares.
+struct CommonOptions {
+  std::string design_path;
+  bool json = false;
+};
+/// Adds the positional DESIGN and --json to a subcommand.
+void add_common_options(CLI::App& command, CommonOptions& options);
+
+/// Parses "a,b,c" into exactly `count` finite numbers; UsageError naming `flag` otherwise.
+std::vector<double> parse_number_list(const std::string& text, std::size_t count,
+                                      const std::string& flag, const std::string& what);
+
+nlohmann::json to_json(const Matrix6d& M);
+nlohmann::json to_json(const Vector3d& v);
+
+/// Prints a 6x6 matrix with row and column labels, `unit_note` underneath.
+void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::string>& row_labels,
+                  const std::vector<std::string>& column_labels);
+
+/// Writes JSON to stdout (indented, with a final newline).
+void print_json(const nlohmann::json& document);
+
+}  // namespace msa::cli

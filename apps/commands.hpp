@@ -1,0 +1,10 @@
+#pragma once
+// The subcommand table: each subcommand lives in its own file and registers itself here.
+
+#include "cli_common.hpp"
+
+namespace msa::cli {
+
+void add_link_command(CLI::App& app, Runner& runner);
+
+}  // namespace msa::cli

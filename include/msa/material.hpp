@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// Isotropic linear-elastic materials (docs/model.md, section 2).
+
+#include <string>
+#include <vector>
+
+namespace msa {
+
+/// An isotropic material: Young's modulus E (Pa) and Poisson's ratio nu (-).
+/// Build it with make_material() or material_preset(), which validate.
+struct Material {
+  double youngs_modulus = 0.0;  ///< E, Pa
+  double poisson_ratio = 0.0;   ///< nu, dimensionless, in (-1, 0.5)
+
+  /// Shear modulus G = E / (2 (1 + nu)), Pa (eq. M5).
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+/// Validated material. Throws InvalidInput showing the value unless E is finite and > 0 and
+/// nu is finite and in the open interval (-1, 0.5).
+Material make_material(double youngs_modulus, double poisson_ratio);
+
+/// Named presets, values and sources in docs/model.md:
+///  - "aluminium-6061": E = 68.9 GPa, nu = 0.33 (6061-T6, ASM Handbook vol. 2, 1990);
+///  - "steel": E = 210 GPa, nu = 0.30 (structural steel, EN 1993-1-1:2005, 3.2.6);
+///  - "pla": E = 3.5 GPa, nu = 0.36 (polylactide, Farah, Anderson and Langer, Adv. Drug Deliv.
+///    Rev. 107 (2016) 367-392, Table 3; printed parts are often softer: measure yours).
+/// Throws InvalidInput naming the known presets for an unknown name.
+Material material_preset(const std::string& name);
+
+/// The names accepted by material_preset().
+std::vector<std::string> material_preset_names();
+
+}  // namespace msa

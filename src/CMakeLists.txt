@@ -1,0 +1,37 @@
+# Layer 1: the general MSA engine (spatial algebra, sections, elements, assembly, solvers).
+# It knows nothing about spherical manipulators.
+add_library(msa_engine
+  errors.cpp
+  spatial.cpp
+  section.cpp
+  material.cpp
+  elements/curved_beam.cpp
+  elements/straight_beam.cpp
+  elements/flexible_link.cpp
+  elements/joint.cpp
+  engine/model.cpp
+  engine/dense_solver.cpp
+  engine/chain_solver.cpp
+  engine/stiffness.cpp
+)
+target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(msa_engine PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
+add_library(msa::engine ALIAS msa_engine)
+
+# Layer 2: the 3-RRR spherical manipulator, built only on the engine, and design-file input.
+add_library(msa_spm
+  spm/design.cpp
+  spm/kinematics.cpp
+  io/design_yaml.cpp
+)
+target_link_libraries(msa_spm PUBLIC msa_engine PRIVATE yaml-cpp $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
+add_library(msa::spm ALIAS msa_spm)
+
+# The whole library.
+add_library(msa INTERFACE)
+target_link_libraries(msa INTERFACE msa_engine msa_spm)
+set_target_properties(msa PROPERTIES EXPORT_NAME msa)
+add_library(msa::msa ALIAS msa)

@@ -1,0 +1,28 @@
+#include "msa/errors.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace msa {
+
+InvalidInput::InvalidInput(std::string quantity, std::string expected, std::string got)
+    : std::invalid_argument(quantity + ": expected " + expected + ", got " + got),
+      quantity_(std::move(quantity)),
+      expected_(std::move(expected)),
+      got_(std::move(got)) {}
+
+std::string format_value(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+void require_positive(const std::string& quantity, double value, const std::string& unit) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw InvalidInput(quantity, "a finite value > 0" + (unit.empty() ? "" : " (" + unit + ")"),
+                       format_value(value));
+  }
+}
+
+}  // namespace msa

@@ -1,0 +1,368 @@
+#include "msa/io/design_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "msa/errors.hpp"
+
+namespace msa::io {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// Reads one YAML document with locations; every error is one line with file:line:column and key.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key,
+                         const std::string& message) const {
+    std::ostringstream out;
+    out << source_;
+    if (!mark.is_null()) {
+      out << ':' << mark.line + 1 << ':' << mark.column + 1;
+    }
+    out << ": ";
+    if (!key.empty()) {
+      out << "key '" << key << "': ";
+    }
+    out << message;
+    throw DesignFileError(out.str());
+  }
+
+  // The mapping at `key`, after checking that its keys are among `allowed` (and unique).
+  YAML::Node mapping(const YAML::Node& node, const std::string& key,
+                     const std::vector<std::string>& allowed) const {
+    if (!node.IsMap()) {
+      fail(node.Mark(), key, "expected a mapping of keys (" + join(allowed) + "), got " +
+                                 describe(node));
+    }
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string name = entry.first.Scalar();
+      const std::string path = key.empty() ? name : key + "." + name;
+      if (!seen.insert(name).second) {
+        fail(entry.first.Mark(), path, "duplicated key");
+      }
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+        std::string hint;
+        for (const std::string& candidate : allowed) {
+          if (edit_distance(name, candidate) <= 2) {
+            hint = " (did you mean '" + candidate + "'?)";
+            break;
+          }
+        }
+        fail(entry.first.Mark(), path, "unknown key" + hint + "; expected one of " + join(allowed));
+      }
+    }
+    return node;
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& parent, const std::string& name) const {
+    const YAML::Node child = map[name];
+    if (!child) {
+      fail(map.Mark(), join_key(parent, name), "missing required key");
+    }
+    return child;
+  }
+
+  double number(const YAML::Node& node, const std::string& key, const std::string& unit) const {
+    if (!node.IsScalar()) {
+      fail(node.Mark(), key, "expected a number (" + unit + "), got " + describe(node));
+    }
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value) || node.Tag() == "!" ||
+        looks_boolean(node.Scalar())) {
+      fail(node.Mark(), key, "expected a number (" + unit + "), got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) {
+      fail(node.Mark(), key, "expected a finite number (" + unit + "), got '" + node.Scalar() + "'");
+    }
+    return value;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& key, const std::string& what) const {
+    if (!node.IsScalar()) {
+      fail(node.Mark(), key, "expected " + what + ", got " + describe(node));
+    }
+    return node.Scalar();
+  }
+
+  // Runs a library constructor; its InvalidInput is reported at the node of the quantity it names
+  // (a child of `node` when there is one).
+  template <class Function>
+  auto located(const YAML::Node& node, const std::string& key, Function&& build) const {
+    try {
+      return build();
+    } catch (const InvalidInput& error) {
+      const YAML::Node child = node.IsMap() ? node[error.quantity()] : YAML::Node();
+      if (child) {
+        fail(child.Mark(), join_key(key, error.quantity()),
+             "expected " + error.expected() + ", got " + error.got());
+      }
+      fail(node.Mark(), key, error.what());
+    }
+  }
+
+  static std::string join_key(const std::string& parent, const std::string& name) {
+    return parent.empty() ? name : parent + "." + name;
+  }
+
+ private:
+  static bool looks_boolean(const std::string& s) {
+    return s == "true" || s == "false" || s == "True" || s == "False" || s == "yes" || s == "no";
+  }
+  static std::string describe(const YAML::Node& node) {
+    switch (node.Type()) {
+      case YAML::NodeType::Null:
+        return "nothing";
+      case YAML::NodeType::Scalar:
+        return "'" + node.Scalar() + "'";
+      case YAML::NodeType::Sequence:
+        return "a list";
+      case YAML::NodeType::Map:
+        return "a mapping";
+      default:
+        return "an undefined value";
+    }
+  }
+  static std::string join(const std::vector<std::string>& names) {
+    std::string joined;
+    for (const std::string& name : names) {
+      joined += (joined.empty() ? "" : ", ") + name;
+    }
+    return joined;
+  }
+
+  std::string source_;
+};
+
+std::optional<double> optional_shear_factor(const Reader& reader, const YAML::Node& section,
+                                            const std::string& key) {
+  if (!section["shear_factor"]) {
+    return std::nullopt;
+  }
+  return reader.number(section["shear_factor"], key + ".shear_factor", "-");
+}
+
+Section read_section(const Reader& reader, const YAML::Node& node, const std::string& key) {
+  if (!node.IsMap()) {
+    reader.mapping(node, key, {"shape"});
+  }
+  const YAML::Node shape_node = reader.required(node, key, "shape");
+  const std::string shape = reader.text(shape_node, key + ".shape", "a section shape");
+  const auto field = [&](const char* name, const char* unit) {
+    return reader.number(reader.required(node, key, name), key + "." + name, unit);
+  };
+  if (shape == "rectangle") {
+    reader.mapping(node, key, {"shape", "radial", "normal", "shear_factor"});
+    const double radial = field("radial", "m");
+    const double normal = field("normal", "m");
+    const auto k = optional_shear_factor(reader, node, key);
+    return reader.located(node, key, [&] { return rectangle_section(radial, normal, k); });
+  }
+  if (shape == "circle") {
+    reader.mapping(node, key, {"shape", "diameter", "shear_factor"});
+    const double diameter = field("diameter", "m");
+    const auto k = optional_shear_factor(reader, node, key);
+    return reader.located(node, key, [&] { return circle_section(diameter, k); });
+  }
+  if (shape == "tube") {
+    reader.mapping(node, key, {"shape", "outer_diameter", "wall", "shear_factor"});
+    const double outer = field("outer_diameter", "m");
+    const double wall = field("wall", "m");
+    const auto k = optional_shear_factor(reader, node, key);
+    return reader.located(node, key, [&] { return tube_section(outer, wall, k); });
+  }
+  if (shape == "custom") {
+    reader.mapping(node, key, {"shape", "A", "I_radial", "I_normal", "J", "shear_factor"});
+    const double area = field("A", "m^2");
+    const double i_radial = field("I_radial", "m^4");
+    const double i_normal = field("I_normal", "m^4");
+    const double torsion = field("J", "m^4");
+    const auto k = optional_shear_factor(reader, node, key);
+    return reader.located(
+        node, key, [&] { return custom_section(area, i_radial, i_normal, torsion, k); });
+  }
+  reader.fail(shape_node.Mark(), key + ".shape",
+              "expected one of rectangle, circle, tube, custom, got '" + shape + "'");
+}
+
+Material read_material(const Reader& reader, const YAML::Node& node, const std::string& key) {
+  if (node.IsScalar()) {
+    const std::string name = node.Scalar();
+    return reader.located(node, key, [&] { return material_preset(name); });
+  }
+  reader.mapping(node, key, {"E", "nu"});
+  const double E = reader.number(reader.required(node, key, "E"), key + ".E", "Pa");
+  const double nu = reader.number(reader.required(node, key, "nu"), key + ".nu", "-");
+  return reader.located(node, key, [&] { return make_material(E, nu); });
+}
+
+spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const std::string& key) {
+  reader.mapping(node, key, {"radius", "section", "material"});
+  spm::LinkDesign link;
+  link.radius = reader.number(reader.required(node, key, "radius"), key + ".radius", "m");
+  reader.located(node, key, [&] {
+    require_positive("radius", link.radius, "m");
+    return 0;
+  });
+  link.section = read_section(reader, reader.required(node, key, "section"), key + ".section");
+  link.material = read_material(reader, reader.required(node, key, "material"), key + ".material");
+  return link;
+}
+
+spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node, const std::string& key) {
+  const std::string value = reader.text(node, key, "base or middle");
+  if (value == "base") {
+    return spm::Actuation::base;
+  }
+  if (value == "middle") {
+    return spm::Actuation::middle;
+  }
+  reader.fail(node.Mark(), key, "expected base or middle, got '" + value + "'");
+}
+
+spm::Design read_design(const Reader& reader, const YAML::Node& root, const std::string& source) {
+  if (!root || root.IsNull()) {
+    reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
+  }
+  reader.mapping(root, "",
+                 {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation",
+                  "beam_theory"});
+  spm::Design design;
+  design.name = root["name"] ? reader.text(root["name"], "name", "a name") : source;
+  if (root["legs"]) {
+    const double legs = reader.number(root["legs"], "legs", "-");
+    if (legs != std::floor(legs) || legs < 1 || legs > 64) {
+      reader.fail(root["legs"].Mark(), "legs", "expected an integer in [1, 64], got '" +
+                                                   root["legs"].Scalar() + "'");
+    }
+    design.legs = static_cast<int>(legs);
+  }
+  const YAML::Node angles =
+      reader.mapping(reader.required(root, "", "angles"), "angles",
+                     {"alpha1", "alpha2", "beta1", "beta2"});
+  const auto angle = [&](const char* name) {
+    return reader.number(reader.required(angles, "angles", name), std::string("angles.") + name,
+                         "deg") *
+           kDegree;
+  };
+  design.alpha1 = angle("alpha1");
+  design.alpha2 = angle("alpha2");
+  design.beta1 = angle("beta1");
+  design.beta2 = angle("beta2");
+  design.proximal = read_link(reader, reader.required(root, "", "proximal"), "proximal");
+  design.distal = read_link(reader, reader.required(root, "", "distal"), "distal");
+  const YAML::Node actuator =
+      reader.mapping(reader.required(root, "", "actuator"), "actuator", {"stiffness"});
+  design.actuator_stiffness = reader.number(reader.required(actuator, "actuator", "stiffness"),
+                                            "actuator.stiffness", "N m/rad");
+
+  design.actuation.assign(design.legs, spm::Actuation::base);
+  if (const YAML::Node actuation = root["actuation"]) {
+    if (actuation.IsSequence()) {
+      if (static_cast<int>(actuation.size()) != design.legs) {
+        reader.fail(actuation.Mark(), "actuation",
+                    "expected base, middle or a list of " + std::to_string(design.legs) +
+                        " of them (one per leg), got a list of " +
+                        std::to_string(actuation.size()));
+      }
+      for (int leg = 0; leg < design.legs; ++leg) {
+        design.actuation[leg] = read_actuation(reader, actuation[leg],
+                                               "actuation[" + std::to_string(leg + 1) + "]");
+      }
+    } else {
+      design.actuation.assign(design.legs, read_actuation(reader, actuation, "actuation"));
+    }
+  }
+  if (const YAML::Node theory = root["beam_theory"]) {
+    const std::string value = reader.text(theory, "beam_theory", "euler-bernoulli or timoshenko");
+    if (value == "timoshenko") {
+      design.beam_theory = BeamTheory::timoshenko;
+    } else if (value == "euler-bernoulli") {
+      design.beam_theory = BeamTheory::euler_bernoulli;
+    } else {
+      reader.fail(theory.Mark(), "beam_theory",
+                  "expected euler-bernoulli or timoshenko, got '" + value + "'");
+    }
+  }
+  // Whole-design checks; the quantity named by the library is a key path ("angles.alpha1",
+  // "proximal.shear_factor", ...): report it at that key when the file has it.
+  try {
+    spm::validate_design(design);
+  } catch (const InvalidInput& error) {
+    YAML::Node at = root;
+    std::string path = error.quantity();
+    std::string remaining = path;
+    while (!remaining.empty()) {
+      const std::size_t dot = remaining.find('.');
+      const std::string head = remaining.substr(0, dot);
+      YAML::Node next = at.IsMap() ? at[head] : YAML::Node();
+      if (!next) {
+        break;
+      }
+      at = next;
+      remaining = dot == std::string::npos ? "" : remaining.substr(dot + 1);
+    }
+    reader.fail(at.Mark(), path, "expected " + error.expected() + ", got " + error.got());
+  }
+  return design;
+}
+
+}  // namespace
+
+spm::Design parse_design(const std::string& text, const std::string& source) {
+  const Reader reader(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    reader.fail(error.mark, "", "malformed YAML: " + error.msg);
+  }
+  try {
+    return read_design(reader, root, source);
+  } catch (const YAML::Exception& error) {
+    reader.fail(error.mark, "", "malformed design: " + error.msg);
+  }
+}
+
+spm::Design load_design(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw DesignFileError(path + ": cannot open the design file (expected a readable YAML file)");
+  }
+  std::ostringstream content;
+  content << file.rdbuf();
+  if (file.bad()) {
+    throw DesignFileError(path + ": cannot read the design file");
+  }
+  return parse_design(content.str(), path);
+}
+
+}  // namespace msa::io
