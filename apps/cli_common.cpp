@@ -62,7 +62,9 @@ nlohmann::json to_json(const Matrix6d& M) {
   return rows;
 }
 
-nlohmann::json to_json(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json to_json(const Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::string>& row_labels,
                   const std::vector<std::string>& column_labels) {

@@ -24,8 +24,9 @@ int run_link(const LinkOptions& options) {
   const std::optional<double> theta =
       spm::leg_inverse_kinematics(design, 0, Matrix3d::Identity(), +1);
   if (!theta) {
-    throw PoseError("leg 1 cannot reach the home orientation in working mode '+', so the link's "
-                    "frame is undefined");
+    throw PoseError(
+        "leg 1 cannot reach the home orientation in working mode '+', so the link's "
+        "frame is undefined");
   }
   const spm::LegAxes axes = spm::leg_axes(design, 0);
   const Vector3d w = spm::intermediate_axis(design, 0, *theta);
@@ -52,10 +53,10 @@ int run_link(const LinkOptions& options) {
     return 0;
   }
   std::cout << "Compliance of the " << options.link << " link of '" << design.name << "' ("
-            << to_string(design.beam_theory) << "), clamped at R "
-            << (proximal ? "u_1" : "w_1") << ", loaded at R " << (proximal ? "w_1" : "v_1")
-            << "\nleg 1 at home, mode +; radius " << beam.radius << " m, arc "
-            << beam.arc_angle * 180.0 / 3.14159265358979323846 << " deg\n\n";
+            << to_string(design.beam_theory) << "), clamped at R " << (proximal ? "u_1" : "w_1")
+            << ", loaded at R " << (proximal ? "w_1" : "v_1") << "\nleg 1 at home, mode +; radius "
+            << beam.radius << " m, arc " << beam.arc_angle * 180.0 / 3.14159265358979323846
+            << " deg\n\n";
   std::cout << "Tip frame in B:  e1 (tangent, into the link) = " << frame.col(0).transpose()
             << "\n                 e2 (outward radial)         = " << frame.col(1).transpose()
             << "\n                 e3 = e1 x e2 (arc normal)   = " << frame.col(2).transpose()

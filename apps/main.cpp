@@ -1,7 +1,9 @@
 // msa-stiffness: one binary, one subcommand per task (../shared/docs/interface.md).
 // Exit status: 0 success, 2 bad input, 3 unreachable or singular pose, other: a defect.
+#include <algorithm>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "msa/errors.hpp"
@@ -26,6 +28,48 @@ int report(const std::string& message, int status) {
   return status;
 }
 
+// A design-file message already starts with FILE:LINE:COLUMN (the form editors and compilers use),
+// so it is printed as it is, the same text as the library's DesignFileError.
+int report_design_error(const std::string& message) {
+  std::cerr << one_line(message) << '\n';
+  return 2;
+}
+
+// CLI11 reports a missing required option or subcommand before arguments it did not expect, so a
+// misspelt flag (--lnk) or subcommand would be reported as a missing one: name them first, in the
+// order given.
+std::string parse_error_message(const CLI::App& app, const CLI::ParseError& error, int argc,
+                                char** argv) {
+  const bool required = dynamic_cast<const CLI::RequiredError*>(&error) != nullptr;
+  const bool extras = dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr;
+  std::vector<std::string> unexpected = app.remaining(true);
+  if ((!required && !extras) || unexpected.empty()) {
+    return error.what();
+  }
+  std::vector<std::string> ordered;
+  for (int i = 1; i < argc; ++i) {
+    const auto found = std::find(unexpected.begin(), unexpected.end(), argv[i]);
+    if (found != unexpected.end()) {
+      ordered.push_back(*found);
+      unexpected.erase(found);
+    }
+  }
+  ordered.insert(ordered.end(), unexpected.begin(), unexpected.end());
+  if (app.get_subcommands().empty() && ordered.front().rfind('-', 0) != 0) {
+    std::string known;
+    for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known += (known.empty() ? "" : ", ") + command->get_name();
+    }
+    return "unknown subcommand '" + ordered.front() + "', expected one of: " + known;
+  }
+  std::string list;
+  for (const std::string& argument : ordered) {
+    list += (list.empty() ? "" : " ") + argument;
+  }
+  return std::string(ordered.size() == 1 ? "unexpected argument: " : "unexpected arguments: ") +
+         list;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,13 +91,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    return report(std::string(error.what()) + " (see msa-stiffness --help)", 2);
+    return report(parse_error_message(app, error, argc, argv) + " (see msa-stiffness --help)", 2);
   }
 
   try {
     return runner();
   } catch (const msa::io::DesignFileError& error) {
-    return report(error.what(), 2);
+    return report_design_error(error.what());
   } catch (const msa::cli::UsageError& error) {
     return report(error.what(), 2);
   } catch (const msa::InvalidInput& error) {

@@ -1,6 +1,5 @@
 #include "msa/section.hpp"
 
-#include <array>
 #include <cmath>
 
 #include "msa/errors.hpp"
@@ -20,49 +19,6 @@ double validated_shear_factor(std::optional<double> given, double shape_default)
     throw InvalidInput("shear_factor", "a finite value >= 1", format_value(*given));
   }
   return *given;
-}
-
-// 32-point Gauss-Legendre rule on [-1, 1] (nodes for positive half; symmetric).
-// Generated once by Newton iteration on the Legendre polynomial below.
-struct GaussLegendre {
-  static constexpr int kPoints = 32;
-  std::array<double, kPoints> nodes{};
-  std::array<double, kPoints> weights{};
-  GaussLegendre() {
-    for (int i = 0; i < kPoints; ++i) {
-      double x = std::cos(kPi * (i + 0.75) / (kPoints + 0.5));
-      double derivative = 0.0;
-      for (int iteration = 0; iteration < 100; ++iteration) {
-        double p0 = 1.0;
-        double p1 = x;
-        for (int k = 2; k <= kPoints; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        derivative = kPoints * (x * p1 - p0) / (x * x - 1.0);
-        const double step = p1 / derivative;
-        x -= step;
-        if (std::abs(step) < 1e-16) {
-          break;
-        }
-      }
-      nodes[i] = x;
-      weights[i] = 2.0 / ((1.0 - x * x) * derivative * derivative);
-    }
-  }
-};
-
-template <class Function>
-double integrate(const Function& f, double from, double to) {
-  static const GaussLegendre rule;
-  const double half = 0.5 * (to - from);
-  const double middle = 0.5 * (to + from);
-  double sum = 0.0;
-  for (int i = 0; i < GaussLegendre::kPoints; ++i) {
-    sum += rule.weights[i] * f(middle + half * rule.nodes[i]);
-  }
-  return sum * half;
 }
 
 }  // namespace
@@ -113,36 +69,22 @@ double tube_shear_form_factor(double m) {
   if (!std::isfinite(m) || m < 0.0 || m >= 1.0) {
     throw InvalidInput("inner/outer radius ratio", "a value in [0, 1)", format_value(m));
   }
-  // Unit outer radius; the factor is dimensionless. Cut at height y: width b(y), first moment Q(y).
-  const double ri = m;
-  const double area = kPi * (1.0 - ri * ri);
-  const double inertia = kPi * (1.0 - std::pow(ri, 4)) / 4.0;
-  const auto chord = [](double r, double y) { return y < r ? std::sqrt(r * r - y * y) : 0.0; };
-  const auto q_squared_over_b = [&](double y) {
-    const double b = 2.0 * (chord(1.0, y) - chord(ri, y));
-    const double q = 2.0 / 3.0 * (std::pow(chord(1.0, y), 3) - std::pow(chord(ri, y), 3));
-    return b > 0.0 ? q * q / b : 0.0;
-  };
-  // int over the section of (Q/b)^2 dA = int (Q^2 / b) dy over y in (-1, 1), even in y.
-  // y = ri sin(t) on [0, ri] and y = sin(t) on [ri, 1] remove the square-root kinks.
-  double integral = 0.0;
-  if (ri > 0.0) {
-    integral += integrate(
-        [&](double t) { return q_squared_over_b(ri * std::sin(t)) * ri * std::cos(t); }, 0.0,
-        kPi / 2.0);
-  }
-  integral += integrate([&](double t) { return q_squared_over_b(std::sin(t)) * std::cos(t); },
-                        std::asin(ri), kPi / 2.0);
-  return area / (inertia * inertia) * 2.0 * integral;
+  // Cowper, "The shear coefficient in Timoshenko's beam theory", J. Appl. Mech. 33 (1966) 335,
+  // Table 1, hollow circle, k = 6 (1 + nu) (1 + m^2)^2 / ((7 + 6 nu)(1 + m^2)^2 + (20 + 12 nu)
+  // m^2), form factor 1/k, at nu = 0.3 (eq. M7). It tends to Cowper's thin tube (4 + 3 nu)/(2 + 2
+  // nu) and is within 1.6 % of 10/9 for a solid circle.
+  const double nu = 0.3;
+  const double p = (1.0 + m * m) * (1.0 + m * m);
+  return ((7.0 + 6.0 * nu) * p + (20.0 + 12.0 * nu) * m * m) / (6.0 * (1.0 + nu) * p);
 }
 
 Section tube_section(double outer_diameter, double wall, std::optional<double> shear_factor) {
   require_positive("outer_diameter", outer_diameter, "m");
   require_positive("wall", wall, "m");
   if (wall >= outer_diameter / 2.0) {
-    throw InvalidInput("wall", "a thickness < outer_diameter / 2 = " +
-                                   format_value(outer_diameter / 2.0) + " m",
-                       format_value(wall));
+    throw InvalidInput(
+        "wall", "a thickness < outer_diameter / 2 = " + format_value(outer_diameter / 2.0) + " m",
+        format_value(wall));
   }
   const double inner_diameter = outer_diameter - 2.0 * wall;
   Section s;

@@ -1,7 +1,32 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Test-only support: matchers and an independent straight-element frame FEM.
+add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp support/matchers.cpp)
+target_include_directories(msa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
+
 add_executable(msa_tests
   spatial_test.cpp
+  section_test.cpp
+  material_test.cpp
+  elements/curved_beam_test.cpp
+  elements/straight_beam_test.cpp
+  elements/joint_test.cpp
+  engine/stiffness_test.cpp
+  io/design_yaml_test.cpp
+  apps/cli_test.cpp
 )
-target_link_libraries(msa_tests PRIVATE msa::msa GTest::gtest GTest::gtest_main msa_warnings)
+target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
+target_compile_definitions(msa_tests PRIVATE
+  MSA_CLI_PATH="$<TARGET_FILE:msa-stiffness>"
+  MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(msa_tests msa-stiffness)
 gtest_discover_tests(msa_tests DISCOVERY_TIMEOUT 60)
+
+# find_package(msa) from a separate consumer project against an installed copy.
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

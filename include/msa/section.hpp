@@ -38,13 +38,13 @@ Section rectangle_section(double radial, double normal, std::optional<double> sh
 Section circle_section(double diameter, std::optional<double> shear_factor = {});
 
 /// Circular tube (m); wall < outer_diameter / 2. J = pi (D^4 - d^4) / 32. Default form factor:
-/// the energy form factor of the elementary shear-stress distribution (10/9 for a solid circle,
-/// tending to 2 for a thin tube), computed by tube_shear_form_factor().
+/// tube_shear_form_factor() (Cowper's hollow circle at nu = 0.3).
 Section tube_section(double outer_diameter, double wall, std::optional<double> shear_factor = {});
 
-/// Energy shear form factor f = (A / I^2) int (Q(y) / b(y))^2 dA of a circular tube with inner to
-/// outer radius ratio m in [0, 1) (eq. M7), by Gauss-Legendre quadrature on substitutions that make
-/// the integrand smooth. f(0) = 10/9.
+/// Shear form factor of a circular tube with inner to outer radius ratio m in [0, 1) (eq. M7):
+/// Cowper's (1966) hollow-circle coefficient at nu = 0.3, f = 1/k, from 1.128 (solid) to 1.885
+/// (thin wall). The elementary horizontal-cut formula (which gives 10/9 for the solid circle) is
+/// not used for tubes: it tends to 1.5 for a thin wall instead of the shear-flow value near 2.
 double tube_shear_form_factor(double inner_to_outer_ratio);
 
 /// Any section given by its constants (m^2, m^4). shear_factor is needed for Timoshenko beams;

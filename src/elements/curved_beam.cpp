@@ -43,9 +43,9 @@ SectionFlexibility section_flexibility(const Section& section, const Material& m
   f.axial = 1.0 / (E * section.area);
   if (theory == BeamTheory::timoshenko) {
     if (!(section.shear_factor >= 1.0)) {
-      throw InvalidInput("shear_factor", "a value >= 1 for a timoshenko beam",
-                         section.shear_factor == 0.0 ? std::string("none")
-                                                     : format_value(section.shear_factor));
+      throw InvalidInput(
+          "shear_factor", "a value >= 1 for a timoshenko beam",
+          section.shear_factor == 0.0 ? std::string("none") : format_value(section.shear_factor));
     }
     f.shear = section.shear_factor / (G * section.area);
   }
@@ -74,15 +74,15 @@ Matrix6d curved_beam_tip_compliance(const CurvedBeam& beam) {
   const double R = beam.radius;
   const double a = beam.arc_angle;
   const double sa = std::sin(a);
-  const double half_versine = std::sin(a / 2.0);                  // 1 - cos = 2 sin^2(a/2)
-  const double s1 = sine_combination(a, 1.0, 0.0, 1.0);           // alpha + sin cos
-  const double s2 = sine_combination(a, 1.0, 0.0, -1.0);          // alpha - sin cos
-  const double s3 = sine_combination(a, 3.0, -4.0, 1.0);          // 3 alpha + sin cos - 4 sin
-                                                                  // (the paper prints sin cos / 2)
+  const double half_versine = std::sin(a / 2.0);          // 1 - cos = 2 sin^2(a/2)
+  const double s1 = sine_combination(a, 1.0, 0.0, 1.0);   // alpha + sin cos
+  const double s2 = sine_combination(a, 1.0, 0.0, -1.0);  // alpha - sin cos
+  const double s3 = sine_combination(a, 3.0, -4.0, 1.0);  // 3 alpha + sin cos - 4 sin
+                                                          // (the paper prints sin cos / 2)
   const double one_minus_cos_sq = 4.0 * std::pow(half_versine, 4);  // (1 - cos)^2
-  const double s5 = sine_combination(a, -1.0, 1.0, 0.0);          // sin - alpha
-  const double s6 = -2.0 * half_versine * half_versine;           // cos - 1
-  const double s7 = sine_combination(a, -1.0, 2.0, -1.0);         // 2 sin - alpha - sin cos
+  const double s5 = sine_combination(a, -1.0, 1.0, 0.0);            // sin - alpha
+  const double s6 = -2.0 * half_versine * half_versine;             // cos - 1
+  const double s7 = sine_combination(a, -1.0, 2.0, -1.0);           // 2 sin - alpha - sin cos
   const double sin_sq = sa * sa;
 
   // Paper ordering (theta1, theta2, theta3, u1, u2, u3), eq. (1) corrected.
@@ -109,8 +109,8 @@ Vector3d arc_start_point(const CurvedBeam& beam, const ArcPlacement& placement) 
 }
 
 Vector3d arc_tip_point(const CurvedBeam& beam, const ArcPlacement& placement) {
-  return placement.centre +
-         beam.radius * (rotation_about(placement.normal, beam.arc_angle) * placement.start_direction);
+  return placement.centre + beam.radius * (rotation_about(placement.normal, beam.arc_angle) *
+                                           placement.start_direction);
 }
 
 Matrix3d arc_tip_frame(const CurvedBeam& beam, const ArcPlacement& placement) {

@@ -47,7 +47,9 @@ std::string to_string(JointKind kind) {
   return "unknown";
 }
 
-Joint rigid_joint() { return make_joint(JointKind::rigid, Matrix6Xd(6, 0), 0.0); }
+Joint rigid_joint() {
+  return make_joint(JointKind::rigid, Matrix6Xd(6, 0), 0.0);
+}
 
 Joint revolute_joint(const Vector3d& axis, double stiffness) {
   Matrix6Xd S = Matrix6Xd::Zero(6, 1);

@@ -21,9 +21,9 @@ namespace {
 Eigen::Matrix4d bending_block(double EI, double L, double phi, double sign) {
   const double c = EI / ((1.0 + phi) * L * L * L);
   Eigen::Matrix4d k;
-  k << 12.0, sign * 6.0 * L, -12.0, sign * 6.0 * L,                                  //
-      sign * 6.0 * L, (4.0 + phi) * L * L, -sign * 6.0 * L, (2.0 - phi) * L * L,     //
-      -12.0, -sign * 6.0 * L, 12.0, -sign * 6.0 * L,                                 //
+  k << 12.0, sign * 6.0 * L, -12.0, sign * 6.0 * L,                               //
+      sign * 6.0 * L, (4.0 + phi) * L * L, -sign * 6.0 * L, (2.0 - phi) * L * L,  //
+      -12.0, -sign * 6.0 * L, 12.0, -sign * 6.0 * L,                              //
       sign * 6.0 * L, (2.0 - phi) * L * L, -sign * 6.0 * L, (4.0 + phi) * L * L;
   return c * k;
 }

@@ -3,8 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "msa/errors.hpp"
 #include "msa/engine/stiffness.hpp"
+#include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 
 namespace msa::engine {

@@ -2,8 +2,8 @@
 #include <cmath>
 
 #include "msa/elements/flexible_link.hpp"
-#include "msa/errors.hpp"
 #include "msa/engine/stiffness.hpp"
+#include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 
 namespace msa::engine {
@@ -68,14 +68,20 @@ struct ElementRows {
 
 }  // namespace
 
-int wrench_column(const Model& /*model*/, int node) { return 6 * node; }
+int wrench_column(const Model& /*model*/, int node) {
+  return 6 * node;
+}
 
-int deflection_column(const Model& model, int node) { return 6 * model.node_count() + 6 * node; }
+int deflection_column(const Model& model, int node) {
+  return 6 * model.node_count() + 6 * node;
+}
 
 Data::Data(const Model& model)
     : system(MatrixXd::Zero(model.unknown_count(), model.unknown_count())),
       lu(model.unknown_count() - 6),
-      a_inverse_b(model.unknown_count() - 6, 6) {}
+      a_inverse_b(model.unknown_count() - 6, 6),
+      row_scale(model.unknown_count() - 6),
+      column_scale(model.unknown_count() - 6) {}
 
 void assemble_system(const Model& model, Data& data) {
   MatrixXd& M = data.system;
@@ -96,15 +102,31 @@ Matrix6d cartesian_stiffness_dense(const Model& model, Data& data) {
   const auto B = data.system.topRightCorner(n, 6);
   const auto C = data.system.bottomLeftCorner(6, n);
   const Matrix6d D = data.system.bottomRightCorner<6, 6>();
-  data.lu.compute(A);
-  // A mixes identities with stiffnesses of 1e2..1e9; 1e-15 flags an exactly singular A (an
-  // internal mobility) while accepting every well-posed structure tested (docs/model.md, 5.4).
+  // Row and column equilibration (Higham, Accuracy and Stability of Numerical Algorithms, 2002,
+  // 9.8): A mixes identities with stiffnesses of 1e2..1e9 in mixed units, so its condition number
+  // says more about units than about the structure. R A S has unit-sized rows and columns, and
+  // A^-1 B = S (R A S)^-1 R B is the same solution; its rcond then measures the structure.
+  data.row_scale = A.cwiseAbs().rowwise().maxCoeff();
+  if ((data.row_scale.array() == 0.0).any()) {
+    throw SingularConfiguration("the MSA system of the chain has an empty equation");
+  }
+  data.row_scale = data.row_scale.cwiseInverse();
+  data.column_scale = (data.row_scale.asDiagonal() * A).cwiseAbs().colwise().maxCoeff().transpose();
+  if ((data.column_scale.array() == 0.0).any()) {
+    throw SingularConfiguration("the MSA system of the chain has an unconstrained unknown");
+  }
+  data.column_scale = data.column_scale.cwiseInverse();
+  data.lu.compute(data.row_scale.asDiagonal() * A * data.column_scale.asDiagonal());
+  // An exactly singular A (an internal mobility) gives a zero pivot, hence NaN or ~1e-17; 1e-15
+  // accepts every well-posed structure tested (the actuator-to-link stiffness ratio alone can
+  // bring rcond to 1e-9) (docs/model.md, 5.4).
   if (!(data.lu.rcond() > 1e-15)) {
     throw SingularConfiguration(
         "the MSA system of the chain is singular (an internal mobility, dependent passive joints "
         "or a direction without compliance)");
   }
-  data.a_inverse_b = data.lu.solve(B);
+  data.a_inverse_b =
+      data.column_scale.asDiagonal() * data.lu.solve(data.row_scale.asDiagonal() * B);
   const Matrix6d K = D - C * data.a_inverse_b;
   if (!K.allFinite()) {
     throw SingularConfiguration("the MSA system of the chain is singular");
@@ -118,9 +140,8 @@ ChainState chain_state_for_output_deflection(const Model& model, const Data& dat
   ChainState state;
   for (int k = 0; k < model.node_count(); ++k) {
     state.wrenches.push_back(x.segment<6>(wrench_column(model, k)));
-    state.deflections.push_back(k == model.output_node()
-                                    ? dt_out
-                                    : Vector6d(x.segment<6>(deflection_column(model, k))));
+    state.deflections.push_back(
+        k == model.output_node() ? dt_out : Vector6d(x.segment<6>(deflection_column(model, k))));
   }
   return state;
 }

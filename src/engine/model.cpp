@@ -17,7 +17,9 @@ bool ChainBuilder::last_is_joint() const {
          std::holds_alternative<JointElement>(model_.elements_.back().kind);
 }
 
-bool ChainBuilder::last_is_link() const { return !model_.elements_.empty() && !last_is_joint(); }
+bool ChainBuilder::last_is_link() const {
+  return !model_.elements_.empty() && !last_is_joint();
+}
 
 ChainBuilder& ChainBuilder::add_rigid_link(const Vector3d& to, std::string label) {
   if (!to.allFinite()) {
@@ -49,11 +51,11 @@ ChainBuilder& ChainBuilder::add_joint(const Joint& joint, std::string label) {
   if (last_is_joint()) {
     add_rigid_link(model_.positions_.back(), "zero-length link");
   }
-  if (joint.stiffness.rows() != joint.free_count() || joint.stiffness.cols() != joint.free_count() ||
-      !joint.stiffness.allFinite()) {
-    throw InvalidInput(label + " stiffness", "a finite p x p matrix, p = number of free directions",
-                       std::to_string(joint.stiffness.rows()) + " x " +
-                           std::to_string(joint.stiffness.cols()));
+  if (joint.stiffness.rows() != joint.free_count() ||
+      joint.stiffness.cols() != joint.free_count() || !joint.stiffness.allFinite()) {
+    throw InvalidInput(
+        label + " stiffness", "a finite p x p matrix, p = number of free directions",
+        std::to_string(joint.stiffness.rows()) + " x " + std::to_string(joint.stiffness.cols()));
   }
   model_.elements_.push_back(Element{joint, std::move(label)});
   model_.positions_.push_back(model_.positions_.back());

@@ -4,7 +4,9 @@
 
 namespace msa::engine {
 
-std::string to_string(Solver solver) { return solver == Solver::dense ? "dense" : "fast"; }
+std::string to_string(Solver solver) {
+  return solver == Solver::dense ? "dense" : "fast";
+}
 
 Matrix6d cartesian_stiffness(const Model& model, Data& data, Solver solver) {
   return solver == Solver::dense ? cartesian_stiffness_dense(model, data)
@@ -14,9 +16,9 @@ Matrix6d cartesian_stiffness(const Model& model, Data& data, Solver solver) {
 Matrix6d parallel_stiffness(const std::vector<Model>& chains, std::vector<Data>& data,
                             Solver solver) {
   if (chains.empty() || data.size() != chains.size()) {
-    throw InvalidInput("parallel chains", "at least one chain and one Data per chain",
-                       std::to_string(chains.size()) + " chains, " + std::to_string(data.size()) +
-                           " Data");
+    throw InvalidInput(
+        "parallel chains", "at least one chain and one Data per chain",
+        std::to_string(chains.size()) + " chains, " + std::to_string(data.size()) + " Data");
   }
   const Vector3d& platform_point = chains.front().position(chains.front().output_node());
   Matrix6d K = Matrix6d::Zero();

@@ -55,16 +55,32 @@ class Reader {
     throw DesignFileError(out.str());
   }
 
+  // Where `node` is in the file. yaml-cpp marks an empty (null) value at the token after it,
+  // often on a later line; such a value is reported at its key instead.
+  YAML::Mark where(const YAML::Node& node) const {
+    if (node.IsNull()) {
+      for (const auto& [value, key_mark] : empty_values_) {
+        if (value.is(node)) {
+          return key_mark;
+        }
+      }
+    }
+    return node.Mark();
+  }
+
   // The mapping at `key`, after checking that its keys are among `allowed` (and unique).
   YAML::Node mapping(const YAML::Node& node, const std::string& key,
                      const std::vector<std::string>& allowed) const {
     if (!node.IsMap()) {
-      fail(node.Mark(), key, "expected a mapping of keys (" + join(allowed) + "), got " +
-                                 describe(node));
+      fail(where(node), key,
+           "expected a mapping of keys (" + join(allowed) + "), got " + describe(node));
     }
     std::set<std::string> seen;
     for (const auto& entry : node) {
       const std::string name = entry.first.Scalar();
+      if (entry.second.IsNull()) {
+        empty_values_.emplace_back(entry.second, entry.first.Mark());
+      }
       const std::string path = key.empty() ? name : key + "." + name;
       if (!seen.insert(name).second) {
         fail(entry.first.Mark(), path, "duplicated key");
@@ -83,7 +99,8 @@ class Reader {
     return node;
   }
 
-  YAML::Node required(const YAML::Node& map, const std::string& parent, const std::string& name) const {
+  YAML::Node required(const YAML::Node& map, const std::string& parent,
+                      const std::string& name) const {
     const YAML::Node child = map[name];
     if (!child) {
       fail(map.Mark(), join_key(parent, name), "missing required key");
@@ -93,7 +110,7 @@ class Reader {
 
   double number(const YAML::Node& node, const std::string& key, const std::string& unit) const {
     if (!node.IsScalar()) {
-      fail(node.Mark(), key, "expected a number (" + unit + "), got " + describe(node));
+      fail(where(node), key, "expected a number (" + unit + "), got " + describe(node));
     }
     double value = 0.0;
     if (!YAML::convert<double>::decode(node, value) || node.Tag() == "!" ||
@@ -101,32 +118,47 @@ class Reader {
       fail(node.Mark(), key, "expected a number (" + unit + "), got '" + node.Scalar() + "'");
     }
     if (!std::isfinite(value)) {
-      fail(node.Mark(), key, "expected a finite number (" + unit + "), got '" + node.Scalar() + "'");
+      fail(node.Mark(), key,
+           "expected a finite number (" + unit + "), got '" + node.Scalar() + "'");
     }
     return value;
   }
 
   std::string text(const YAML::Node& node, const std::string& key, const std::string& what) const {
     if (!node.IsScalar()) {
-      fail(node.Mark(), key, "expected " + what + ", got " + describe(node));
+      fail(where(node), key, "expected " + what + ", got " + describe(node));
     }
     return node.Scalar();
   }
 
   // Runs a library constructor; its InvalidInput is reported at the node of the quantity it names
-  // (a child of `node` when there is one).
+  // (a child of `node` when there is one, else `node` itself).
   template <class Function>
   auto located(const YAML::Node& node, const std::string& key, Function&& build) const {
     try {
       return build();
     } catch (const InvalidInput& error) {
-      const YAML::Node child = node.IsMap() ? node[error.quantity()] : YAML::Node();
-      if (child) {
-        fail(child.Mark(), join_key(key, error.quantity()),
-             "expected " + error.expected() + ", got " + error.got());
+      // (A default YAML::Node() is a valid null node without a mark: test the child itself.)
+      if (node.IsMap()) {
+        if (const YAML::Node child = node[error.quantity()]) {
+          fail(child.Mark(), join_key(key, error.quantity()),
+               "expected " + error.expected() + ", got " + as_written(child, error.got()));
+        }
       }
-      fail(node.Mark(), key, error.what());
+      const std::string& quantity = error.quantity();
+      const bool names_key =
+          key == quantity ||
+          (key.size() > quantity.size() &&
+           key.compare(key.size() - quantity.size() - 1, std::string::npos, "." + quantity) == 0);
+      fail(where(node), key,
+           names_key ? "expected " + error.expected() + ", got " + error.got()
+                     : std::string(error.what()));
     }
+  }
+
+  // A value as the file writes it ("0.6", not the 17 digits of the double 0.59999999999999998).
+  static std::string as_written(const YAML::Node& node, const std::string& got) {
+    return node.IsScalar() && node.Tag() != "!" ? node.Scalar() : got;
   }
 
   static std::string join_key(const std::string& parent, const std::string& name) {
@@ -160,6 +192,7 @@ class Reader {
   }
 
   std::string source_;
+  mutable std::vector<std::pair<YAML::Node, YAML::Mark>> empty_values_;
 };
 
 std::optional<double> optional_shear_factor(const Reader& reader, const YAML::Node& section,
@@ -206,8 +239,8 @@ Section read_section(const Reader& reader, const YAML::Node& node, const std::st
     const double i_normal = field("I_normal", "m^4");
     const double torsion = field("J", "m^4");
     const auto k = optional_shear_factor(reader, node, key);
-    return reader.located(
-        node, key, [&] { return custom_section(area, i_radial, i_normal, torsion, k); });
+    return reader.located(node, key,
+                          [&] { return custom_section(area, i_radial, i_normal, torsion, k); });
   }
   reader.fail(shape_node.Mark(), key + ".shape",
               "expected one of rectangle, circle, tube, custom, got '" + shape + "'");
@@ -237,7 +270,8 @@ spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const st
   return link;
 }
 
-spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node, const std::string& key) {
+spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node,
+                              const std::string& key) {
   const std::string value = reader.text(node, key, "base or middle");
   if (value == "base") {
     return spm::Actuation::base;
@@ -252,22 +286,21 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   if (!root || root.IsNull()) {
     reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
   }
-  reader.mapping(root, "",
-                 {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation",
-                  "beam_theory"});
+  reader.mapping(
+      root, "",
+      {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation", "beam_theory"});
   spm::Design design;
   design.name = root["name"] ? reader.text(root["name"], "name", "a name") : source;
   if (root["legs"]) {
     const double legs = reader.number(root["legs"], "legs", "-");
     if (legs != std::floor(legs) || legs < 1 || legs > 64) {
-      reader.fail(root["legs"].Mark(), "legs", "expected an integer in [1, 64], got '" +
-                                                   root["legs"].Scalar() + "'");
+      reader.fail(root["legs"].Mark(), "legs",
+                  "expected an integer in [1, 64], got '" + root["legs"].Scalar() + "'");
     }
     design.legs = static_cast<int>(legs);
   }
-  const YAML::Node angles =
-      reader.mapping(reader.required(root, "", "angles"), "angles",
-                     {"alpha1", "alpha2", "beta1", "beta2"});
+  const YAML::Node angles = reader.mapping(reader.required(root, "", "angles"), "angles",
+                                           {"alpha1", "alpha2", "beta1", "beta2"});
   const auto angle = [&](const char* name) {
     return reader.number(reader.required(angles, "angles", name), std::string("angles.") + name,
                          "deg") *
@@ -294,8 +327,8 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
                         std::to_string(actuation.size()));
       }
       for (int leg = 0; leg < design.legs; ++leg) {
-        design.actuation[leg] = read_actuation(reader, actuation[leg],
-                                               "actuation[" + std::to_string(leg + 1) + "]");
+        design.actuation[leg] =
+            read_actuation(reader, actuation[leg], "actuation[" + std::to_string(leg + 1) + "]");
       }
     } else {
       design.actuation.assign(design.legs, read_actuation(reader, actuation, "actuation"));
@@ -330,7 +363,9 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
       at = next;
       remaining = dot == std::string::npos ? "" : remaining.substr(dot + 1);
     }
-    reader.fail(at.Mark(), path, "expected " + error.expected() + ", got " + error.got());
+    reader.fail(reader.where(at), path,
+                "expected " + error.expected() + ", got " +
+                    (remaining.empty() ? Reader::as_written(at, error.got()) : error.got()));
   }
   return design;
 }

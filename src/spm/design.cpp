@@ -13,7 +13,8 @@ constexpr double kDegree = kPi / 180.0;
 void require_angle_in(const std::string& key, double angle, double low_deg, double high_deg,
                       bool open) {
   const double deg = angle / kDegree;
-  const bool inside = open ? (deg > low_deg && deg < high_deg) : (deg >= low_deg && deg <= high_deg);
+  const bool inside =
+      open ? (deg > low_deg && deg < high_deg) : (deg >= low_deg && deg <= high_deg);
   if (!std::isfinite(angle) || !inside) {
     const std::string interval = (open ? "(" : "[") + format_value(low_deg) + ", " +
                                  format_value(high_deg) + (open ? ")" : "]");

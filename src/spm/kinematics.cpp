@@ -53,7 +53,9 @@ Vector3d intermediate_axis(const Design& design, int leg, double theta) {
          std::sin(design.alpha1) * (std::cos(theta) * axes.a + std::sin(theta) * axes.b);
 }
 
-WorkingMode default_mode(const Design& design) { return WorkingMode(design.legs, +1); }
+WorkingMode default_mode(const Design& design) {
+  return WorkingMode(design.legs, +1);
+}
 
 std::string to_string(const WorkingMode& mode) {
   std::string text;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "msa/errors.hpp"
 #include "msa/material.hpp"
 #include "msa/section.hpp"
 

@@ -8,6 +8,7 @@
 /// arc's plane. Section principal axes: radial and e3, at every point of the arc.
 
 #include "msa/elements/beam_theory.hpp"
+#include "msa/errors.hpp"
 #include "msa/types.hpp"
 
 namespace msa {

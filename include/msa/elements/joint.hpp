@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Joints through their selection matrices (docs/model.md, eqs. M13-M14; the paper's eqs. (5), (6)).
+/// Joints through their selection matrices (docs/model.md, eqs. M13-M14; the paper's eqs. (5),
+/// (6)).
 ///
 /// A joint between nodes i and j at the same point allows the relative twists in the span of its
 /// free twists S (6 x p, unit columns, global axes). The paper's lambda^p (lambda^e for an actuated
@@ -20,7 +21,7 @@ std::string to_string(JointKind kind);
 
 struct Joint {
   JointKind kind = JointKind::rigid;
-  Matrix6Xd free_twists;  ///< S, 6 x p, global axes
+  Matrix6Xd free_twists;   ///< S, 6 x p, global axes
   MatrixUpTo6d stiffness;  ///< K_e, p x p, zero for a passive joint
 
   int free_count() const { return static_cast<int>(free_twists.cols()); }

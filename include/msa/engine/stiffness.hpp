@@ -5,7 +5,8 @@
 ///
 ///  - Solver::dense: the paper's method exactly. Assembles the full square system of eq. (8),
 ///    [A B; C D] [x; dt_out] = [0; W_ext], 12 n unknowns (84 for the paper's leg), and returns
-///    K = D - C A^-1 B (eq. 9) through a dense LU of A. The reference.
+///    K = D - C A^-1 B (eq. 9) through a dense LU of the (row and column equilibrated) A.
+///    The reference.
 ///  - Solver::fast: element by element with 6x6 arithmetic (eq. M17). Sums the compliances of the
 ///    flexible links and elastic joints transported to the output node, inverts once, and removes
 ///    the free twists of the passive joints by a rank-p update,
@@ -35,6 +36,8 @@ struct Data {
   MatrixXd system;                   ///< the square matrix of eq. (8), 12 n x 12 n
   Eigen::PartialPivLU<MatrixXd> lu;  ///< dense LU of A
   MatrixXd a_inverse_b;              ///< A^-1 B, (12 n - 6) x 6
+  VectorXd row_scale;                ///< equilibration of A: rows
+  VectorXd column_scale;             ///< equilibration of A: columns
 };
 
 /// Column of W_k in the unknown vector of eq. (8): all wrenches first (nodes in order), then the

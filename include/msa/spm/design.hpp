@@ -32,7 +32,7 @@ struct Design {
   double beta2 = 0.0;   ///< v_i from +z_P, rad
   LinkDesign proximal;
   LinkDesign distal;
-  double actuator_stiffness = 0.0;  ///< torsional stiffness of each actuated joint, N m/rad
+  double actuator_stiffness = 0.0;   ///< torsional stiffness of each actuated joint, N m/rad
   std::vector<Actuation> actuation;  ///< one per leg
   BeamTheory beam_theory = BeamTheory::timoshenko;
 };

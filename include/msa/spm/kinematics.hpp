@@ -47,8 +47,8 @@ std::optional<double> leg_inverse_kinematics(const Design& design, int leg, cons
                                              int sigma);
 
 struct InverseKinematics {
-  std::vector<double> theta;       ///< rad, one per leg (NaN where unreachable)
-  std::vector<bool> reachable;     ///< per leg
+  std::vector<double> theta;    ///< rad, one per leg (NaN where unreachable)
+  std::vector<bool> reachable;  ///< per leg
   bool all_reachable() const;
 };
 InverseKinematics inverse_kinematics(const Design& design, const Matrix3d& Q,
