@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <sstream>
 
 #include "msa/elements/straight_beam.hpp"
 #include "msa/spatial.hpp"
@@ -72,8 +73,12 @@ TEST_P(CurvedBeamAngles, MatchesCastiglianoQuadrature) {
           make_curved_beam(0.15, GetParam() * kDeg, section, make_material(70e9, 0.33), theory);
       // Both sides are exact to rounding (~1e-15 relative); 1e-10 is the bar and leaves
       // room for cancellation in the small coupling terms.
-      EXPECT_TRUE(test::near_diagonal_scaled(curved_beam_tip_compliance(beam),
-                                             castigliano_compliance(beam), 1e-10))
+      const Matrix6d closed_form = curved_beam_tip_compliance(beam);
+      const Matrix6d quadrature = castigliano_compliance(beam);
+      std::ostringstream text;
+      text << test::diagonal_scaled_error(closed_form, quadrature);
+      RecordProperty(to_string(theory) + "_" + to_string(section.shape), text.str());
+      EXPECT_TRUE(test::near_diagonal_scaled(closed_form, quadrature, 1e-10))
           << GetParam() << " deg, " << to_string(theory) << ", " << to_string(section.shape);
     }
   }

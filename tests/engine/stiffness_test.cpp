@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <random>
+#include <sstream>
 
 #include "msa/elements/straight_beam.hpp"
 #include "msa/errors.hpp"
@@ -148,7 +149,9 @@ TEST(Engine, DenseAndFastAgreeOnRandomChains) {
     Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(K_fast);
     EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * eigen.eigenvalues().maxCoeff());
   }
-  RecordProperty("worst_relative_difference", std::to_string(worst));
+  std::ostringstream text;
+  text << worst;
+  RecordProperty("worst_relative_difference", text.str());
 }
 
 TEST(Engine, SerialFlexibleLinksGiveInverseOfSummedCompliance) {
