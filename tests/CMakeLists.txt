@@ -14,6 +14,7 @@ add_executable(msa_tests
   elements/straight_beam_test.cpp
   elements/joint_test.cpp
   engine/stiffness_test.cpp
+  spm/stiffness_test.cpp
   io/design_yaml_test.cpp
   apps/cli_test.cpp
 )

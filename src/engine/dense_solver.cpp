@@ -105,7 +105,7 @@ Matrix6d cartesian_stiffness_dense(const Model& model, Data& data) {
   // Row and column equilibration (Higham, Accuracy and Stability of Numerical Algorithms, 2002,
   // 9.8): A mixes identities with stiffnesses of 1e2..1e9 in mixed units, so its condition number
   // says more about units than about the structure. R A S has unit-sized rows and columns, and
-  // A^-1 B = S (R A S)^-1 R B is the same solution; its rcond then measures the structure.
+  // A^-1 B = S (R A S)^-1 R B is the same solution, with pivots that reflect the structure.
   data.row_scale = A.cwiseAbs().rowwise().maxCoeff();
   if ((data.row_scale.array() == 0.0).any()) {
     throw SingularConfiguration("the MSA system of the chain has an empty equation");
@@ -117,10 +117,14 @@ Matrix6d cartesian_stiffness_dense(const Model& model, Data& data) {
   }
   data.column_scale = data.column_scale.cwiseInverse();
   data.lu.compute(data.row_scale.asDiagonal() * A * data.column_scale.asDiagonal());
-  // An exactly singular A (an internal mobility) gives a zero pivot, hence NaN or ~1e-17; 1e-15
-  // accepts every well-posed structure tested (the actuator-to-link stiffness ratio alone can
-  // bring rcond to 1e-9) (docs/model.md, 5.4).
-  if (!(data.lu.rcond() > 1e-15)) {
+  // An exactly singular A (an internal mobility, dependent joints) gives an exactly zero pivot of
+  // the equilibrated LU (measured: 0 in every such case tested). A well-posed but very stiff
+  // structure gives small pivots that are not zero (1.7e-15 of the largest with the links 1e8
+  // times stiffer than the actuators) and an accurate K (within 3e-8 of the fast solver there), so
+  // rcond is not the test: it falls to 1e-16 on such structures. 1e-20 separates the two
+  // (docs/model.md, 5.4). Near-singular poses of a robot are for its kinematics to report.
+  const auto pivots = data.lu.matrixLU().diagonal().cwiseAbs();
+  if (!(pivots.minCoeff() > 1e-20 * pivots.maxCoeff())) {
     throw SingularConfiguration(
         "the MSA system of the chain is singular (an internal mobility, dependent passive joints "
         "or a direction without compliance)");

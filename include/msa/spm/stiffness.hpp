@@ -1,0 +1,59 @@
+#pragma once
+/// @file
+/// The elastostatic model of the spherical manipulator (docs/model.md, section 6): one MSA chain
+/// per leg on the engine, condensed at the centre O, summed (eq. 10).
+///
+/// Leg i (spm-convention.md): node 1 = 2 at R1 u_i (base), joint 1-2 about u_i, proximal link 2-3
+/// from R1 u_i to R1 w_i, joint 3-4 about w_i at R1 w_i, distal link 4-5 to R2 v_i (the rigid
+/// segment R1 w_i -> R2 w_i folded into it, exact since it is rigid), joint 5-6 about v_i, rigid
+/// platform 6-e to O. The actuated joint (1-2 for base actuation, 3-4 for middle) is elastic with
+/// the actuator stiffness; the others are passive. 7 nodes, 84 unknowns.
+
+#include <vector>
+
+#include "msa/engine/stiffness.hpp"
+#include "msa/spm/kinematics.hpp"
+
+namespace msa::spm {
+
+/// The engine model of one leg (index from 0) at platform orientation Q with actuated angle theta
+/// (rad, from inverse_kinematics).
+engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta);
+
+struct LegStiffness {
+  Matrix6d K;  ///< at O, base axes, (dp; dphi) x (F; M)
+  int rank = 0;
+};
+
+struct RobotStiffness {
+  std::vector<double> theta;  ///< actuated angles, rad
+  WorkingMode mode;
+  Matrix6d K;  ///< K_C = sum of the legs' K, at O in B, SI
+  std::vector<LegStiffness> legs;
+};
+
+/// K_C at orientation Q in working mode `mode`. Throws Unreachable when a leg cannot reach Q and
+/// SingularConfiguration when a leg's MSA system is singular.
+RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
+                               engine::Solver solver);
+
+/// Numerical rank of a stiffness matrix, judged on its unit-diagonal scaling
+/// K_ij / sqrt(K_ii K_jj) with singular values below 1e-9 of the largest taken as zero.
+int stiffness_rank(const Matrix6d& K);
+
+/// Platform deflection at O under wrench W (F; M) at O: dt = K_C^-1 W (m, rad). Throws
+/// SingularConfiguration if K_C is not positive definite.
+Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench);
+
+/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI).
+class Unreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Velocity Jacobian: theta_dot = J omega, row i = (w_i x v_i)^T / det[u_i, w_i, v_i] (1/1).
+/// Throws SingularConfiguration at a serial singularity (|det| < 1e-12).
+MatrixXd velocity_jacobian(const Design& design, const Matrix3d& Q,
+                           const std::vector<double>& theta);
+
+}  // namespace msa::spm

@@ -1,0 +1,104 @@
+#include "msa/spm/stiffness.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <cmath>
+
+#include "msa/elements/curved_beam.hpp"
+#include "msa/errors.hpp"
+
+namespace msa::spm {
+
+engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta) {
+  const LegAxes axes = leg_axes(design, leg);
+  const Vector3d u = axes.u;
+  const Vector3d w = intermediate_axis(design, leg, theta);
+  const Vector3d v = Q * axes.v_platform;
+  const CurvedBeam proximal = proximal_beam(design);
+  const CurvedBeam distal = distal_beam(design);
+  // Arc planes: normals u x w and w x v (spm-convention.md, section principal axes).
+  const ArcPlacement proximal_arc{Vector3d::Zero(), u, u.cross(w).normalized()};
+  const ArcPlacement distal_arc{Vector3d::Zero(), w, w.cross(v).normalized()};
+  const bool base_actuated = design.actuation[leg] == Actuation::base;
+  const double k = design.actuator_stiffness;
+  const double R1 = design.proximal.radius;
+  const double R2 = design.distal.radius;
+  return engine::ChainBuilder(R1 * u)
+      .add_joint(revolute_joint(u, base_actuated ? k : 0.0), "joint 1-2")
+      .add_flexible_link(R1 * w, curved_beam_global_tip_compliance(proximal, proximal_arc),
+                         "proximal link 2-3")
+      .add_joint(revolute_joint(w, base_actuated ? 0.0 : k), "joint 3-4")
+      .add_flexible_link(R2 * v, curved_beam_global_tip_compliance(distal, distal_arc),
+                         "distal link 4-5")
+      .add_joint(revolute_joint(v), "joint 5-6")
+      .add_rigid_link(Vector3d::Zero(), "platform 6-e")
+      .build();
+}
+
+int stiffness_rank(const Matrix6d& K) {
+  Vector6d scale;
+  for (int i = 0; i < 6; ++i) {
+    scale(i) = K(i, i) > 0.0 ? 1.0 / std::sqrt(K(i, i)) : 1.0;
+  }
+  Eigen::JacobiSVD<Matrix6d> svd(scale.asDiagonal() * K * scale.asDiagonal());
+  int rank = 0;
+  for (int i = 0; i < 6; ++i) {
+    rank += svd.singularValues()(i) > 1e-9 * svd.singularValues()(0) ? 1 : 0;
+  }
+  return rank;
+}
+
+RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
+                               engine::Solver solver) {
+  const InverseKinematics ik = inverse_kinematics(design, Q, mode);
+  if (!ik.all_reachable()) {
+    std::string legs;
+    for (int i = 0; i < design.legs; ++i) {
+      if (!ik.reachable[i]) {
+        legs += (legs.empty() ? "" : ", ") + std::to_string(i + 1);
+      }
+    }
+    throw Unreachable("the orientation is out of reach of leg(s) " + legs + " in working mode " +
+                      to_string(mode));
+  }
+  RobotStiffness result;
+  result.theta = ik.theta;
+  result.mode = mode;
+  result.K.setZero();
+  for (int i = 0; i < design.legs; ++i) {
+    const engine::Model model = leg_model(design, i, Q, ik.theta[i]);
+    engine::Data data(model);
+    LegStiffness leg;
+    leg.K = engine::cartesian_stiffness(model, data, solver);
+    leg.rank = stiffness_rank(leg.K);
+    result.K += leg.K;  // eq. (10)
+    result.legs.push_back(leg);
+  }
+  return result;
+}
+
+Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench) {
+  Eigen::LLT<Matrix6d> llt(K);
+  if (llt.info() != Eigen::Success) {
+    throw SingularConfiguration("K_C is not positive definite: the pose is singular");
+  }
+  return llt.solve(wrench);
+}
+
+MatrixXd velocity_jacobian(const Design& design, const Matrix3d& Q,
+                           const std::vector<double>& theta) {
+  MatrixXd J(design.legs, 3);
+  for (int i = 0; i < design.legs; ++i) {
+    const LegAxes axes = leg_axes(design, i);
+    const Vector3d w = intermediate_axis(design, i, theta[i]);
+    const Vector3d v = Q * axes.v_platform;
+    const double det = axes.u.cross(w).dot(v);
+    if (std::abs(det) < 1e-12) {
+      throw SingularConfiguration("leg " + std::to_string(i + 1) + " is at a serial singularity");
+    }
+    J.row(i) = w.cross(v).transpose() / det;
+  }
+  return J;
+}
+
+}  // namespace msa::spm

@@ -1,0 +1,230 @@
+// The spherical manipulator's stiffness model against an independent whole-mechanism frame model,
+// limits and identities.
+#include "msa/spm/stiffness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+#include <sstream>
+
+#include "msa/spatial.hpp"
+#include "support/frame_fem.hpp"
+#include "support/matchers.hpp"
+
+namespace msa::spm {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+Design make_design(double alpha1, double alpha2, double beta1, double beta2) {
+  Design d;
+  d.name = "test";
+  d.alpha1 = alpha1 * kDeg;
+  d.alpha2 = alpha2 * kDeg;
+  d.beta1 = beta1 * kDeg;
+  d.beta2 = beta2 * kDeg;
+  d.proximal = {0.12, rectangle_section(0.008, 0.020), make_material(70e9, 0.33)};
+  d.distal = {0.10, rectangle_section(0.010, 0.016), make_material(70e9, 0.33)};
+  d.actuator_stiffness = 1e4;
+  d.actuation.assign(3, Actuation::base);
+  validate_design(d);
+  return d;
+}
+
+Design agile_eye() {
+  Design d = make_design(90, 90, 54.7356103, 54.7356103);
+  d.name = "agile-eye";
+  d.distal = d.proximal;
+  return d;
+}
+
+// The non-symmetric design of issue 3, with R1 != R2 and middle actuation on leg 2.
+Design non_symmetric() {
+  Design d = make_design(50, 75, 40, 30);
+  d.name = "non-symmetric";
+  d.actuation[1] = Actuation::middle;
+  return d;
+}
+
+// An independent model of the whole mechanism: every arc a chain of straight frame elements,
+// joints and the rigid platform by constraint elimination (tests/support/frame_fem), condensed
+// onto the platform node at O. Shares only the kinematics (axes, IK) with the code under test.
+Matrix6d frame_model_stiffness(const Design& design, const Matrix3d& Q, int elements_per_link) {
+  test::FrameModel model;
+  const int platform = model.add_node(Vector3d::Zero());
+  const InverseKinematics ik = inverse_kinematics(design, Q, default_mode(design));
+  const auto add_arc = [&](int first_node, double radius, const Vector3d& from, const Vector3d& to,
+                           const LinkDesign& link, double angle) {
+    const Vector3d normal = from.cross(to).normalized();
+    const StraightBeam beam =
+        make_straight_beam(2.0 * radius * std::sin(angle / elements_per_link / 2.0), link.section,
+                           link.material, design.beam_theory);
+    int previous = first_node;
+    for (int k = 1; k <= elements_per_link; ++k) {
+      const int node =
+          model.add_node(radius * (rotation_about(normal, angle * k / elements_per_link) * from));
+      model.add_beam(previous, node, beam,
+                     rotation_about(normal, angle * (k - 0.5) / elements_per_link) * from);
+      previous = node;
+    }
+    return previous;
+  };
+  for (int i = 0; i < design.legs; ++i) {
+    const LegAxes axes = leg_axes(design, i);
+    const Vector3d u = axes.u;
+    const Vector3d w = intermediate_axis(design, i, ik.theta[i]);
+    const Vector3d v = Q * axes.v_platform;
+    const double R1 = design.proximal.radius;
+    const double R2 = design.distal.radius;
+    const bool base = design.actuation[i] == Actuation::base;
+    const auto hinge = [&](int leader, int follower, const Vector3d& axis, double stiffness) {
+      Matrix6Xd S = Matrix6Xd::Zero(6, 1);
+      S.block<3, 1>(3, 0) = axis;
+      model.add_hinge(leader, follower, S, MatrixUpTo6d::Constant(1, 1, stiffness));
+    };
+    const int ground = model.add_node(R1 * u);
+    model.clamp(ground);
+    const int proximal_start = model.add_node(R1 * u);
+    hinge(ground, proximal_start, u, base ? design.actuator_stiffness : 0.0);
+    const int proximal_end = add_arc(proximal_start, R1, u, w, design.proximal, design.alpha1);
+    const int distal_start = model.add_node(R1 * w);
+    hinge(proximal_end, distal_start, w, base ? 0.0 : design.actuator_stiffness);
+    int distal_root = distal_start;
+    if (R1 != R2) {  // the rigid segment along w
+      distal_root = model.add_node(R2 * w);
+      model.add_rigid_tie(distal_start, distal_root);
+    }
+    const int distal_end = add_arc(distal_root, R2, w, v, design.distal, design.alpha2);
+    // The platform is rigid: its point at R2 v_i moves with the platform node at O, and the
+    // distal link's end turns about v_i relative to it.
+    const int platform_point = model.add_node(R2 * v);
+    model.add_rigid_tie(platform, platform_point);
+    hinge(platform_point, distal_end, v, 0.0);
+  }
+  return model.condensed_stiffness(platform);
+}
+
+TEST(SpmKinematics, ConventionCheckValue) {
+  const Design design = agile_eye();
+  const InverseKinematics ik = inverse_kinematics(design, Matrix3d::Identity(), {+1, +1, +1});
+  ASSERT_TRUE(ik.all_reachable());
+  for (double theta : ik.theta) {
+    EXPECT_NEAR(theta / kDeg, -90.0, 1e-6);
+  }
+}
+
+TEST(SpmStiffness, LegsHaveRankFourWithPassiveNullSpace) {
+  for (const Design& design : {agile_eye(), non_symmetric()}) {
+    const Matrix3d Q = orientation_from_zyx(10 * kDeg, -5 * kDeg, 8 * kDeg);
+    const RobotStiffness result =
+        robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
+    for (int i = 0; i < design.legs; ++i) {
+      EXPECT_EQ(result.legs[i].rank, 4) << design.name << " leg " << i + 1;
+      const Vector3d w = intermediate_axis(design, i, result.theta[i]);
+      const Vector3d v = Q * leg_axes(design, i).v_platform;
+      const Matrix6d& K = result.legs[i].K;
+      Vector6d about_w = Vector6d::Zero(), about_v = Vector6d::Zero();
+      about_w.tail<3>() = w;
+      about_v.tail<3>() = v;
+      // Rotations about w_i and v_i through O cost no energy (passive joints 3-4 and 5-6, the
+      // actuated joint being 1-2) — for middle actuation the null space is about u_i and v_i.
+      const Vector3d first_free =
+          design.actuation[i] == Actuation::base ? w : leg_axes(design, i).u;
+      about_w.tail<3>() = first_free;
+      EXPECT_LT((K * about_w).norm(), 1e-9 * K.norm()) << "leg " << i + 1;
+      EXPECT_LT((K * about_v).norm(), 1e-9 * K.norm()) << "leg " << i + 1;
+    }
+    EXPECT_EQ(stiffness_rank(result.K), 6);
+    EXPECT_LT((result.K - result.K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * result.K.norm());
+    Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(result.K);
+    EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+TEST(SpmStiffness, WholeMechanismFrameModelAgreesAndConverges) {
+  // Same beam theory on both sides. The chord polygon converges at second order: the error (max
+  // abs entry difference over max abs entry) must fall by 4 from 32 to 64 elements per link.
+  // Measured at 64: 1.7e-4 for the Agile Eye (its 90 deg arcs), 6.4e-5 for the non-symmetric
+  // design; the issue's 1e-4 at 64 holds for the latter only, so the bound here is 2e-4 and the
+  // tight check is on the Richardson extrapolation (4 K_64 - K_32) / 3, whose O(N^-4) error must
+  // be below 1e-6.
+  for (const Design& design : {agile_eye(), non_symmetric()}) {
+    const Matrix3d Q = orientation_from_zyx(15 * kDeg, 10 * kDeg, -5 * kDeg);
+    const Matrix6d msa = robot_stiffness(design, Q, default_mode(design), engine::Solver::dense).K;
+    const Matrix6d K32 = frame_model_stiffness(design, Q, 32);
+    const Matrix6d K64 = frame_model_stiffness(design, Q, 64);
+    const auto error = [&](const Matrix6d& K) {
+      return (K - msa).cwiseAbs().maxCoeff() / msa.cwiseAbs().maxCoeff();
+    };
+    const double e32 = error(K32);
+    const double e64 = error(K64);
+    const double extrapolated = error((4.0 * K64 - K32) / 3.0);
+    std::ostringstream text;
+    text << e64 << " (Richardson " << extrapolated << ")";
+    RecordProperty(design.name + "_error_64", text.str());
+    EXPECT_LT(e64, 2e-4) << design.name;
+    EXPECT_GT(e32 / e64, 3.6) << design.name;
+    EXPECT_LT(e32 / e64, 4.4) << design.name;
+    EXPECT_LT(extrapolated, 1e-6) << design.name;
+  }
+}
+
+TEST(SpmStiffness, DenseAndFastAgreeOnRandomPoses) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-20 * kDeg, 20 * kDeg);
+  int evaluated = 0;
+  for (const Design& design : {agile_eye(), non_symmetric()}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      if (!inverse_kinematics(design, Q, default_mode(design)).all_reachable()) {
+        continue;
+      }
+      ++evaluated;
+      const Matrix6d dense =
+          robot_stiffness(design, Q, default_mode(design), engine::Solver::dense).K;
+      const Matrix6d fast =
+          robot_stiffness(design, Q, default_mode(design), engine::Solver::fast).K;
+      EXPECT_TRUE(test::near_max_relative(fast, dense, 1e-10)) << trial;
+    }
+  }
+  EXPECT_GT(evaluated, 60);
+}
+
+TEST(SpmStiffness, RigidLinkLimitIsTheActuatorStiffness) {
+  // E (and so G) scaled by 1e6: the rotational block tends to J^T diag(K_act) J, the stiffness the
+  // actuators give a mechanism of rigid links, with a relative error of order 1e-6 (the link
+  // compliance left); the translational block grows with E.
+  for (Design design : {agile_eye(), make_design(50, 75, 40, 30)}) {
+    const Matrix3d Q = orientation_from_zyx(5 * kDeg, -10 * kDeg, 12 * kDeg);
+    const RobotStiffness flexible =
+        robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
+    for (LinkDesign* link : {&design.proximal, &design.distal}) {
+      link->material =
+          make_material(link->material.youngs_modulus * 1e6, link->material.poisson_ratio);
+    }
+    const RobotStiffness stiff =
+        robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
+    const MatrixXd J = velocity_jacobian(design, Q, stiff.theta);
+    const Matrix3d expected = design.actuator_stiffness * J.transpose() * J;
+    EXPECT_TRUE(test::near_max_relative(stiff.K.bottomRightCorner<3, 3>(), expected, 1e-4));
+    Eigen::SelfAdjointEigenSolver<Matrix3d> before(flexible.K.topLeftCorner<3, 3>());
+    Eigen::SelfAdjointEigenSolver<Matrix3d> after(stiff.K.topLeftCorner<3, 3>());
+    EXPECT_GT(after.eigenvalues().minCoeff(), 1e5 * before.eigenvalues().minCoeff());
+  }
+}
+
+TEST(SpmStiffness, ThreeFoldSymmetry) {
+  // For a symmetric design, the pose Rz(120) Q Rz(120)^T is the pose Q seen after relabelling the
+  // legs, so K_C maps as diag(Rz, Rz) K_C diag(Rz, Rz)^T.
+  const Design design = agile_eye();
+  const Matrix3d Q = orientation_from_zyx(12 * kDeg, 7 * kDeg, -9 * kDeg);
+  const Matrix3d Rz = rotation_z(120 * kDeg);
+  const Matrix6d K = robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::fast).K;
+  const Matrix6d K_rotated =
+      robot_stiffness(design, Rz * Q * Rz.transpose(), {1, 1, 1}, engine::Solver::fast).K;
+  EXPECT_TRUE(test::near_max_relative(K_rotated, rotate_6x6(K, Rz), 1e-12));
+}
+
+}  // namespace
+}  // namespace msa::spm
