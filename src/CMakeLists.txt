@@ -24,6 +24,7 @@ add_library(msa::engine ALIAS msa_engine)
 add_library(msa_spm
   spm/design.cpp
   spm/kinematics.cpp
+  spm/forward_kinematics.cpp
   spm/stiffness.cpp
   io/design_yaml.cpp
 )

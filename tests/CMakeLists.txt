@@ -15,6 +15,7 @@ add_executable(msa_tests
   elements/joint_test.cpp
   engine/stiffness_test.cpp
   spm/stiffness_test.cpp
+  spm/kinematics_test.cpp
   io/design_yaml_test.cpp
   apps/cli_test.cpp
 )

@@ -105,15 +105,6 @@ Matrix6d frame_model_stiffness(const Design& design, const Matrix3d& Q, int elem
   return model.condensed_stiffness(platform);
 }
 
-TEST(SpmKinematics, ConventionCheckValue) {
-  const Design design = agile_eye();
-  const InverseKinematics ik = inverse_kinematics(design, Matrix3d::Identity(), {+1, +1, +1});
-  ASSERT_TRUE(ik.all_reachable());
-  for (double theta : ik.theta) {
-    EXPECT_NEAR(theta / kDeg, -90.0, 1e-6);
-  }
-}
-
 TEST(SpmStiffness, LegsHaveRankFourWithPassiveNullSpace) {
   for (const Design& design : {agile_eye(), non_symmetric()}) {
     const Matrix3d Q = orientation_from_zyx(10 * kDeg, -5 * kDeg, 8 * kDeg);

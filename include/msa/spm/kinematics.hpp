@@ -55,3 +55,42 @@ InverseKinematics inverse_kinematics(const Design& design, const Matrix3d& Q,
                                      const WorkingMode& mode);
 
 }  // namespace msa::spm
+
+namespace msa::spm {
+
+/// One assembly mode: the platform orientation and the working mode it puts each leg in.
+struct AssemblyMode {
+  Matrix3d Q;
+  WorkingMode mode;
+};
+
+/// Forward kinematics of a 3-leg design: every real platform orientation Q with
+/// w_i . (Q v_i^P) = cos alpha2 for the given actuated angles (rad) (docs/model.md, M20).
+/// Method: the passive angle psi_1 of v_1 on its cone about w_1 is the one unknown; v_2 and v_3 on
+/// their cones follow from the platform angles v_1 . v_j (two roots each), and the last loop
+/// closure v_2 . v_3 = c_23, with both square roots eliminated, is a trigonometric polynomial of
+/// degree <= 16 in psi_1. It is sampled exactly by 64 values, its Fourier coefficients found by a
+/// DFT, and all its 32 complex roots by the eigenvalues of the companion matrix; the roots on the
+/// unit circle give candidate psi_1. Where the eliminant has multiple roots (the Agile Eye's are
+/// 4-fold) their computed values scatter, so a scan of the four square-root branches of the last
+/// closure (2048 steps, sign changes bisected, near-zero minima kept) adds candidates. Each is
+/// checked on the original equations (all sign choices), turned into Q by orthogonal Procrustes,
+/// polished by Newton's method and de-duplicated. At most 8.
+/// Throws InvalidInput unless design.legs == 3.
+std::vector<AssemblyMode> forward_kinematics(const Design& design,
+                                             const std::vector<double>& theta);
+
+/// Working mode of each leg at (Q, theta): sign((u_i x w_i) . v_i) (+1 when 0).
+WorkingMode working_mode(const Design& design, const Matrix3d& Q, const std::vector<double>& theta);
+
+/// Distances to singularity in [0, 1]: serial = min_i |det[u_i, w_i, v_i]|; parallel = |det of
+/// the normalised w_i x v_i| (3 legs; for other leg counts the smallest singular value of the
+/// stacked normalised rows). Both 0 at a singularity.
+struct SingularityMeasures {
+  double serial = 0.0;
+  double parallel = 0.0;
+};
+SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
+                                         const std::vector<double>& theta);
+
+}  // namespace msa::spm

@@ -1,0 +1,211 @@
+// Kinematics of the spherical manipulator: IK/FK consistency over all modes, the Jacobian against
+// finite differences, the convention's check value, the Agile Eye's assembly-mode structure.
+#include "msa/spm/kinematics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "msa/spatial.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "support/matchers.hpp"
+
+namespace msa::spm {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+Design angles_only(double alpha1, double alpha2, double beta1, double beta2) {
+  Design d;
+  d.name = "kinematics";
+  d.alpha1 = alpha1 * kDeg;
+  d.alpha2 = alpha2 * kDeg;
+  d.beta1 = beta1 * kDeg;
+  d.beta2 = beta2 * kDeg;
+  return d;
+}
+
+std::vector<Design> designs() {
+  return {angles_only(90, 90, 54.7356103, 54.7356103), angles_only(50, 75, 40, 30),
+          angles_only(50, 90, 0, 90), angles_only(70, 60, 20, 45)};
+}
+
+std::vector<WorkingMode> all_modes() {
+  std::vector<WorkingMode> modes;
+  for (int bits = 0; bits < 8; ++bits) {
+    modes.push_back({bits & 1 ? -1 : 1, bits & 2 ? -1 : 1, bits & 4 ? -1 : 1});
+  }
+  return modes;
+}
+
+TEST(SpmKinematics, ConventionCheckValue) {
+  const Design design = angles_only(90, 90, 54.7356103, 54.7356103);
+  const InverseKinematics ik = inverse_kinematics(design, Matrix3d::Identity(), {+1, +1, +1});
+  ASSERT_TRUE(ik.all_reachable());
+  for (double theta : ik.theta) {
+    EXPECT_NEAR(theta / kDeg, -90.0, 1e-6);
+  }
+}
+
+TEST(SpmKinematics, InverseAndForwardAreConsistentInEveryMode) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
+  int checked = 0;
+  for (const Design& design : designs()) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      for (const WorkingMode& mode : all_modes()) {
+        const InverseKinematics ik = inverse_kinematics(design, Q, mode);
+        if (!ik.all_reachable()) {
+          continue;
+        }
+        ++checked;
+        // The leg equations hold and the mode is the one asked for.
+        EXPECT_EQ(working_mode(design, Q, ik.theta), mode);
+        const std::vector<AssemblyMode> solutions = forward_kinematics(design, ik.theta);
+        ASSERT_LE(solutions.size(), 8u);
+        bool found = false;
+        for (const AssemblyMode& s : solutions) {
+          found = found || (s.Q - Q).cwiseAbs().maxCoeff() < 1e-9;
+          // IK(FK(theta)) = theta in each solution's own working mode.
+          // The sensitivity of theta to Q is |J| ~ 1 / det[u, w, v]: a solution near a serial
+          // singularity (det 1e-8 occurs among the eight) is exact to rounding in Q, not in theta.
+          // At a serial singularity theta is not a function of Q: the Agile Eye has, for every
+          // theta, the four assembly modes with v_i = +-u_i (w_i is perpendicular to both), where
+          // any theta closes the loops; IK cannot return theta there, so they are skipped.
+          const double serial = singularity_measures(design, s.Q, ik.theta).serial;
+          if (serial < 1e-9) {
+            continue;
+          }
+          const InverseKinematics back = inverse_kinematics(design, s.Q, s.mode);
+          ASSERT_TRUE(back.all_reachable());
+          for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(wrap_angle(back.theta[i] - ik.theta[i]), 0.0,
+                        1e-12 / std::min(serial, 1e-3))
+                << "serial measure " << serial;
+          }
+          EXPECT_NEAR(s.Q.determinant(), 1.0, 1e-12);
+        }
+        EXPECT_TRUE(found) << "FK(IK(Q)) misses Q";
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(SpmKinematics, AgileEyeHasEightAssemblyModesClosedUnderHalfTurns) {
+  // With alpha2 = 90 deg and mutually orthogonal platform axes, w_i . v_i = 0 and v_i . v_j = 0
+  // survive flipping the signs of any two v's: the half turn about the third v_k, Q -> R_k(pi) Q.
+  // So the assembly modes come in fours; the Agile Eye has eight real ones for every input
+  // (Bonev, Chablat and Wenger, "Working and assembly modes of the Agile Eye", ICRA 2006).
+  // The exact angle atan(sqrt 2) here: the design file's 54.7356103 deg leaves v_i . v_j ~ 1e-9.
+  const double beta = std::atan(std::sqrt(2.0)) / kDeg;
+  const Design design = angles_only(90, 90, beta, beta);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> angle(-180 * kDeg, 180 * kDeg);
+  for (int trial = 0; trial < 100; ++trial) {
+    const std::vector<double> theta{angle(rng), angle(rng), angle(rng)};
+    const std::vector<AssemblyMode> solutions = forward_kinematics(design, theta);
+    ASSERT_EQ(solutions.size(), 8u) << trial;
+    // Four of them, whatever theta, are the self-motion configurations v_i = +-u_i (w_i is
+    // perpendicular to both, so every leg closes for any theta_i): serial-singular.
+    int self_motion = 0;
+    for (const AssemblyMode& s : solutions) {
+      bool aligned = true;
+      for (int i = 0; i < 3; ++i) {
+        aligned =
+            aligned &&
+            std::abs(std::abs((s.Q * leg_axes(design, i).v_platform).dot(leg_axes(design, i).u)) -
+                     1.0) < 1e-9;
+      }
+      self_motion += aligned ? 1 : 0;
+    }
+    EXPECT_EQ(self_motion, 4) << trial;
+    for (const AssemblyMode& s : solutions) {
+      for (int k = 0; k < 3; ++k) {
+        const Vector3d v = s.Q * leg_axes(design, k).v_platform;
+        const Matrix3d turned = rotation_about(v, 3.14159265358979323846) * s.Q;
+        bool found = false;
+        for (const AssemblyMode& other : solutions) {
+          found = found || (other.Q - turned).cwiseAbs().maxCoeff() < 1e-8;
+        }
+        EXPECT_TRUE(found);
+      }
+    }
+  }
+}
+
+TEST(SpmKinematics, JacobianMatchesFiniteDifferencesOfInverseKinematics) {
+  // Central differences with step 1e-6 rad: truncation ~1e-12, rounding ~1e-10; tolerance 1e-7.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  int checked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Design design = designs()[trial % designs().size()];
+    const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+    const WorkingMode mode = default_mode(design);
+    const InverseKinematics ik = inverse_kinematics(design, Q, mode);
+    if (!ik.all_reachable()) {
+      continue;
+    }
+    ++checked;
+    const MatrixXd J = velocity_jacobian(design, Q, ik.theta);
+    const double h = 1e-6;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Vector3d omega = Vector3d::Unit(axis);
+      const auto plus = inverse_kinematics(design, rotation_about(omega, h) * Q, mode);
+      const auto minus = inverse_kinematics(design, rotation_about(omega, -h) * Q, mode);
+      for (int i = 0; i < 3; ++i) {
+        const double numeric = wrap_angle(plus.theta[i] - minus.theta[i]) / (2.0 * h);
+        EXPECT_NEAR(J(i, axis), numeric, 1e-7 * std::max(1.0, std::abs(numeric)));
+      }
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(SpmKinematics, UnreachablePosesAreReportedPerLeg) {
+  const Design design = angles_only(30, 30, 20, 20);
+  // A 60 deg tilt is beyond the reach alpha1 + alpha2 of every leg's cone here.
+  const InverseKinematics ik =
+      inverse_kinematics(design, orientation_from_zyx(0, 80 * kDeg, 0), default_mode(design));
+  EXPECT_FALSE(ik.all_reachable());
+  int unreachable = 0;
+  for (bool reachable : ik.reachable) {
+    unreachable += reachable ? 0 : 1;
+  }
+  EXPECT_GE(unreachable, 1);
+  EXPECT_THROW(inverse_kinematics(design, Matrix3d::Identity(), {1, 1}), InvalidInput);
+}
+
+TEST(SpmKinematics, SingularityMeasures) {
+  // The Agile Eye at home, by hand: u_1 = (s, 0, -c), w_1 = (0, 1, 0), v_1 = (s, 0, c) with
+  // s = sqrt(2/3), c = sqrt(1/3): det[u, w, v] = 2 s c = 2 sqrt(2) / 3; w_1 x v_1 = (c, 0, -s) and
+  // its copies at 120 deg have det = (3 sqrt(3) / 2) c^2 s = sqrt(2) / 2.
+  const Design agile = angles_only(90, 90, 54.7356103, 54.7356103);
+  const auto ik = inverse_kinematics(agile, Matrix3d::Identity(), default_mode(agile));
+  const SingularityMeasures home = singularity_measures(agile, Matrix3d::Identity(), ik.theta);
+  EXPECT_NEAR(home.serial, 2.0 * std::sqrt(2.0) / 3.0, 1e-9);
+  EXPECT_NEAR(home.parallel, std::sqrt(2.0) / 2.0, 1e-9);
+  // alpha1 = alpha2 = beta2 = 90, beta1 = 0 is parallel-singular at home (issue 3).
+  const Design flat = angles_only(90, 90, 0, 90);
+  const auto ik_flat = inverse_kinematics(flat, Matrix3d::Identity(), default_mode(flat));
+  ASSERT_TRUE(ik_flat.all_reachable());
+  EXPECT_LT(singularity_measures(flat, Matrix3d::Identity(), ik_flat.theta).parallel, 1e-12);
+  // The default design's angles are well conditioned there.
+  const Design wrist = angles_only(50, 90, 0, 90);
+  const auto ik_wrist = inverse_kinematics(wrist, Matrix3d::Identity(), default_mode(wrist));
+  EXPECT_GT(singularity_measures(wrist, Matrix3d::Identity(), ik_wrist.theta).parallel, 0.1);
+}
+
+TEST(SpmKinematics, EulerAnglesRoundTripAndWrapping) {
+  const Vector3d zyx(0.3, -0.7, 2.1);
+  EXPECT_TRUE(test::near_max_relative(
+      zyx_from_orientation(orientation_from_zyx(zyx(0), zyx(1), zyx(2))), zyx, 1e-14));
+  EXPECT_DOUBLE_EQ(wrap_angle(3.14159265358979323846), 3.14159265358979323846);
+  EXPECT_DOUBLE_EQ(wrap_angle(-3.14159265358979323846), 3.14159265358979323846);
+  EXPECT_NEAR(wrap_angle(7.0), 7.0 - 2 * 3.14159265358979323846, 1e-15);
+}
+
+}  // namespace
+}  // namespace msa::spm
