@@ -29,9 +29,7 @@ test:
 demo:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory build
-	@$(MSA) link $(DEMO_DESIGN) --link proximal
-	@echo
-	@$(MSA) link $(DEMO_DESIGN) --link distal
+	@$(MSA) stiffness $(DEMO_DESIGN) --orientation 0,0,0
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')

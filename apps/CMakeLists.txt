@@ -2,6 +2,10 @@ find_package(CLI11 REQUIRED)
 add_executable(msa-stiffness
   main.cpp
   cli_common.cpp
+  stiffness_command.cpp
+  deflection_command.cpp
+  ik_command.cpp
+  fk_command.cpp
   link_command.cpp
 )
 target_link_libraries(msa-stiffness PRIVATE msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -73,12 +73,15 @@ void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::s
     out << std::setw(13) << label;
   }
   out << '\n';
+  // Entries below 1e-12 of the largest are rounding residue of exact zeros: shown as 0 (the JSON
+  // output keeps every digit).
+  const double negligible = 1e-12 * M.cwiseAbs().maxCoeff();
   for (int r = 0; r < 6; ++r) {
     out << std::setw(10) << row_labels[r];
     for (int c = 0; c < 6; ++c) {
       std::ostringstream cell;
       cell << std::setprecision(5) << std::scientific << M(r, c);
-      out << std::setw(13) << (M(r, c) == 0.0 ? std::string("0") : cell.str());
+      out << std::setw(13) << (std::abs(M(r, c)) <= negligible ? std::string("0") : cell.str());
     }
     out << '\n';
   }
@@ -87,6 +90,80 @@ void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::s
 void print_json(const nlohmann::json& document) {
   // Numbers keep 17 significant digits, so the JSON round-trips the doubles exactly.
   std::cout << document.dump(2) << '\n';
+}
+
+}  // namespace msa::cli
+
+namespace msa::cli {
+
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+}
+
+void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation) {
+  if (with_orientation) {
+    command
+        .add_option("--orientation", options.orientation,
+                    "platform orientation Z,Y,X: intrinsic Z-Y-X Euler angles in deg, "
+                    "Q = Rz(Z) Ry(Y) Rx(X)")
+        ->required();
+    command.add_option("--mode", options.mode, "working mode, one + or - per leg (default all +)");
+  }
+  command
+      .add_option("--singularity-threshold", options.singularity_threshold,
+                  "refuse poses whose serial or parallel singularity measure (0..1) is below "
+                  "this (default 1e-6)")
+      ->check(CLI::Range(0.0, 1.0));
+}
+
+Matrix3d parse_orientation(const std::string& text) {
+  const std::vector<double> zyx =
+      parse_number_list(text, 3, "--orientation", "three angles Z,Y,X in degrees");
+  return spm::orientation_from_zyx(zyx[0] * kDegree, zyx[1] * kDegree, zyx[2] * kDegree);
+}
+
+spm::WorkingMode parse_mode(const std::string& text, int legs) {
+  if (text.empty()) {
+    return spm::WorkingMode(legs, +1);
+  }
+  spm::WorkingMode mode;
+  for (char c : text) {
+    if (c != '+' && c != '-') {
+      mode.clear();
+      break;
+    }
+    mode.push_back(c == '+' ? +1 : -1);
+  }
+  if (static_cast<int>(mode.size()) != legs) {
+    throw UsageError("--mode: expected one + or - per leg (" + std::to_string(legs) +
+                     " characters, e.g. " + std::string(legs, '+') + "), got '" + text + "'");
+  }
+  return mode;
+}
+
+void add_solver_option(CLI::App& command, std::string& solver) {
+  command
+      .add_option("--solver", solver,
+                  "dense: the paper's full 84-unknown system per leg (default); fast: the "
+                  "structured solver (agrees to 1e-10)")
+      ->check(CLI::IsMember({"dense", "fast"}));
+}
+
+engine::Solver parse_solver(const std::string& text) {
+  return text == "fast" ? engine::Solver::fast : engine::Solver::dense;
+}
+
+nlohmann::json degrees_json(const std::vector<double>& radians) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double angle : radians) {
+    out.push_back(spm::wrap_angle(angle) / kDegree + 0.0);  // + 0.0: no "-0"
+  }
+  return out;
+}
+
+nlohmann::json orientation_json(const Matrix3d& Q) {
+  const Vector3d zyx = spm::zyx_from_orientation(Q);
+  return degrees_json({zyx(0), zyx(1), zyx(2)});
 }
 
 }  // namespace msa::cli

@@ -50,3 +50,31 @@ void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::s
 void print_json(const nlohmann::json& document);
 
 }  // namespace msa::cli
+
+#include "msa/engine/stiffness.hpp"
+#include "msa/spm/kinematics.hpp"
+
+namespace msa::cli {
+
+/// --orientation Z,Y,X (deg), --mode (+/- per leg), --singularity-threshold.
+struct PoseOptions {
+  std::string orientation;
+  std::string mode;
+  double singularity_threshold = 1e-6;
+};
+/// Adds the pose flags to a subcommand; `orientation_required` for all but fk.
+void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation);
+/// Q from "Z,Y,X" in degrees (UsageError naming --orientation otherwise).
+Matrix3d parse_orientation(const std::string& text);
+/// The working mode from "+-+" (one sign per leg; empty text gives all '+').
+spm::WorkingMode parse_mode(const std::string& text, int legs);
+/// --solver fast|dense.
+void add_solver_option(CLI::App& command, std::string& solver);
+engine::Solver parse_solver(const std::string& text);
+
+/// Angles in degrees wrapped to (-180, 180], as JSON.
+nlohmann::json degrees_json(const std::vector<double>& radians);
+/// Z, Y, X Euler angles of Q in degrees.
+nlohmann::json orientation_json(const Matrix3d& Q);
+
+}  // namespace msa::cli

@@ -57,9 +57,11 @@ int run_link(const LinkOptions& options) {
             << ", loaded at R " << (proximal ? "w_1" : "v_1") << "\nleg 1 at home, mode +; radius "
             << beam.radius << " m, arc " << beam.arc_angle * 180.0 / 3.14159265358979323846
             << " deg\n\n";
-  std::cout << "Tip frame in B:  e1 (tangent, into the link) = " << frame.col(0).transpose()
-            << "\n                 e2 (outward radial)         = " << frame.col(1).transpose()
-            << "\n                 e3 = e1 x e2 (arc normal)   = " << frame.col(2).transpose()
+  // Components below 1e-15 are rounding residue of exact zeros.
+  const Matrix3d shown = frame.unaryExpr([](double x) { return std::abs(x) < 1e-15 ? 0.0 : x; });
+  std::cout << "Tip frame in B:  e1 (tangent, into the link) = " << shown.col(0).transpose()
+            << "\n                 e2 (outward radial)         = " << shown.col(1).transpose()
+            << "\n                 e3 = e1 x e2 (arc normal)   = " << shown.col(2).transpose()
             << "\n\n";
   std::cout << "C (translation first; m/N, 1/N, rad/(N m)):\n";
   print_matrix(std::cout, C, {"u1", "u2", "u3", "theta1", "theta2", "theta3"},

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/spm/stiffness.hpp"
 
 namespace {
 
@@ -80,6 +81,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "msa-stiffness 0.1.0");
   msa::cli::Runner runner;
+  msa::cli::add_stiffness_command(app, runner);
+  msa::cli::add_deflection_command(app, runner);
+  msa::cli::add_ik_command(app, runner);
+  msa::cli::add_fk_command(app, runner);
   msa::cli::add_link_command(app, runner);
 
   try {
@@ -103,6 +108,8 @@ int main(int argc, char** argv) {
   } catch (const msa::InvalidInput& error) {
     return report(error.what(), 2);
   } catch (const msa::cli::PoseError& error) {
+    return report(error.what(), 3);
+  } catch (const msa::spm::Unreachable& error) {
     return report(error.what(), 3);
   } catch (const msa::SingularConfiguration& error) {
     return report(error.what(), 3);

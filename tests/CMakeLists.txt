@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test-only support: matchers and an independent straight-element frame FEM.
-add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp support/matchers.cpp)
+add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp support/matchers.cpp
+  support/cli_runner.cpp)
 target_include_directories(msa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
 
@@ -18,6 +19,7 @@ add_executable(msa_tests
   spm/kinematics_test.cpp
   io/design_yaml_test.cpp
   apps/cli_test.cpp
+  apps/robot_commands_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
 target_compile_definitions(msa_tests PRIVATE

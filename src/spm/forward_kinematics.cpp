@@ -297,6 +297,12 @@ std::vector<AssemblyMode> forward_kinematics(const Design& design,
       }
     }
   }
+  // More than the eliminant's bound of 8 means the loop closures hold on a curve (e.g. coaxial
+  // motors with all w_i equal): the platform has a self-motion, no finite set of assembly modes.
+  if (solutions.size() > 8) {
+    throw SingularConfiguration(
+        "the actuated angles leave the platform a continuum of orientations (a self-motion)");
+  }
   return solutions;
 }
 

@@ -1,6 +1,7 @@
 #include "msa/spm/stiffness.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 
@@ -48,8 +49,9 @@ int stiffness_rank(const Matrix6d& K) {
   return rank;
 }
 
-RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
-                               engine::Solver solver) {
+InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3d& Q,
+                                             const WorkingMode& mode, double singularity_threshold,
+                                             bool check_parallel) {
   const InverseKinematics ik = inverse_kinematics(design, Q, mode);
   if (!ik.all_reachable()) {
     std::string legs;
@@ -58,9 +60,28 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
         legs += (legs.empty() ? "" : ", ") + std::to_string(i + 1);
       }
     }
-    throw Unreachable("the orientation is out of reach of leg(s) " + legs + " in working mode " +
+    throw Unreachable("the orientation is out of reach of leg " + legs + " in working mode " +
                       to_string(mode));
   }
+  const SingularityMeasures measures = singularity_measures(design, Q, ik.theta);
+  if (!(measures.serial >= singularity_threshold) || measures.serial == 0.0) {
+    throw SingularConfiguration(
+        "the pose is serial-singular (min |det[u_i, w_i, v_i]| = " + format_value(measures.serial) +
+        ", threshold " + format_value(singularity_threshold) + ")");
+  }
+  if (check_parallel &&
+      (!(measures.parallel >= singularity_threshold) || measures.parallel == 0.0)) {
+    throw SingularConfiguration(
+        "the pose is parallel-singular (|det[w_i x v_i]| = " + format_value(measures.parallel) +
+        ", threshold " + format_value(singularity_threshold) + ")");
+  }
+  return ik;
+}
+
+RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
+                               engine::Solver solver, double singularity_threshold) {
+  const InverseKinematics ik =
+      checked_inverse_kinematics(design, Q, mode, singularity_threshold, true);
   RobotStiffness result;
   result.theta = ik.theta;
   result.mode = mode;
@@ -75,6 +96,29 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
     result.legs.push_back(leg);
   }
   return result;
+}
+
+StiffnessIndices stiffness_indices(const Matrix6d& K) {
+  Eigen::LLT<Matrix6d> llt(K);
+  if (llt.info() != Eigen::Success) {
+    throw SingularConfiguration("K_C is not positive definite: the pose is singular");
+  }
+  StiffnessIndices indices;
+  Eigen::SelfAdjointEigenSolver<Matrix3d> translational(K.topLeftCorner<3, 3>());
+  Eigen::SelfAdjointEigenSolver<Matrix3d> rotational(K.bottomRightCorner<3, 3>());
+  indices.translational_eigenvalues = translational.eigenvalues();
+  indices.translational_directions = translational.eigenvectors();
+  indices.rotational_eigenvalues = rotational.eigenvalues();
+  indices.rotational_directions = rotational.eigenvectors();
+  // Under a unit force alone the translation is C_tt F (C = K^-1): its largest norm is the
+  // largest singular value of the symmetric C_tt, i.e. its largest eigenvalue (M19).
+  const Matrix6d C = llt.solve(Matrix6d::Identity());
+  Eigen::SelfAdjointEigenSolver<Matrix3d> force(C.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly);
+  Eigen::SelfAdjointEigenSolver<Matrix3d> moment(C.bottomRightCorner<3, 3>(),
+                                                 Eigen::EigenvaluesOnly);
+  indices.worst_force_deflection = force.eigenvalues().maxCoeff();
+  indices.worst_moment_deflection = moment.eigenvalues().maxCoeff();
+  return indices;
 }
 
 Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench) {

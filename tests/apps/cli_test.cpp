@@ -20,6 +20,7 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/design.hpp"
 #include "msa/spm/kinematics.hpp"
+#include "support/cli_runner.hpp"
 
 namespace {
 
@@ -27,37 +28,13 @@ constexpr double kPi = 3.14159265358979323846;
 const std::string kCli = MSA_CLI_PATH;
 const std::string kAgileEye = std::string(MSA_SOURCE_DIR) + "/examples/agile-eye.yaml";
 
-struct RunResult {
-  int status = -1;  // the exit status, or -1 when the program did not exit normally
-  std::string out;
-  std::string err;
-};
-
-std::string quoted(const std::string& text) {
-  std::string result = "'";
-  for (char c : text) {
-    if (c == '\'') {
-      result += "'\\''";
-    } else {
-      result += c;
-    }
-  }
-  return result + "'";
-}
+using msa::test::expect_one_line_error;
+using msa::test::lines_of;
+using msa::test::quoted;
+using msa::test::RunResult;
 
 std::string read_file(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream stream(text);
-  std::string line;
-  while (std::getline(stream, line)) {
-    lines.push_back(line);
-  }
-  return lines;
+  return msa::test::read_text(path);
 }
 
 bool starts_with(const std::string& text, const std::string& prefix) {
@@ -70,27 +47,12 @@ bool contains(const std::string& text, const std::string& part) {
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("msa_cli_test_" + std::to_string(::getpid()) + "_" + info->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = msa::test::scratch_directory(); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // Runs msa-stiffness with `arguments` (already quoted where needed) through the shell.
   RunResult run(const std::string& arguments) const {
-    const std::filesystem::path out = dir_ / "stdout.txt";
-    const std::filesystem::path err = dir_ / "stderr.txt";
-    const std::string command = quoted(kCli) + " " + arguments + " >" + quoted(out.string()) +
-                                " 2>" + quoted(err.string()) + " </dev/null";
-    const int raw = std::system(command.c_str());
-    RunResult result;
-    result.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    result.out = read_file(out);
-    result.err = read_file(err);
-    return result;
+    return msa::test::run_program(kCli, arguments, dir_);
   }
 
   // Writes `text` to a file of the test's directory and returns its path.
@@ -98,16 +60,6 @@ class CliTest : public ::testing::Test {
     const std::filesystem::path path = dir_ / name;
     std::ofstream(path, std::ios::binary) << text;
     return path.string();
-  }
-
-  // A failed run: `status`, nothing on stdout, exactly one line on stderr, which is returned.
-  static std::string expect_one_line_error(const RunResult& r, int status) {
-    EXPECT_EQ(r.status, status) << "stderr: " << r.err;
-    EXPECT_EQ(r.out, "") << "stdout must stay empty on error";
-    const std::vector<std::string> lines = lines_of(r.err);
-    EXPECT_EQ(lines.size(), 1u) << "stderr: " << r.err;
-    EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << "stderr: " << r.err;
-    return lines.empty() ? std::string() : lines.front();
   }
 
   std::filesystem::path dir_;

@@ -76,7 +76,8 @@ struct AssemblyMode {
 /// closure (2048 steps, sign changes bisected, near-zero minima kept) adds candidates. Each is
 /// checked on the original equations (all sign choices), turned into Q by orthogonal Procrustes,
 /// polished by Newton's method and de-duplicated. At most 8.
-/// Throws InvalidInput unless design.legs == 3.
+/// Throws InvalidInput unless design.legs == 3, and SingularConfiguration when the platform has a
+/// continuum of orientations for these angles (a self-motion: more than 8 isolated solutions).
 std::vector<AssemblyMode> forward_kinematics(const Design& design,
                                              const std::vector<double>& theta);
 

@@ -32,10 +32,37 @@ struct RobotStiffness {
   std::vector<LegStiffness> legs;
 };
 
-/// K_C at orientation Q in working mode `mode`. Throws Unreachable when a leg cannot reach Q and
-/// SingularConfiguration when a leg's MSA system is singular.
+/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI).
+class Unreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Inverse kinematics that refuses what it cannot evaluate: throws Unreachable naming the legs
+/// that cannot reach Q, and SingularConfiguration when a singularity measure
+/// (singularity_measures()) is below `singularity_threshold` (serial always; parallel too when
+/// `check_parallel`).
+InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3d& Q,
+                                             const WorkingMode& mode, double singularity_threshold,
+                                             bool check_parallel);
+
+/// K_C at orientation Q in working mode `mode`: checked_inverse_kinematics() (serial and parallel
+/// singularities below `singularity_threshold` are refused), one chain per leg, eq. (10).
+/// Throws Unreachable or SingularConfiguration.
 RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
-                               engine::Solver solver);
+                               engine::Solver solver, double singularity_threshold = 0.0);
+
+/// Stiffness indices of K_C (docs/model.md, M19).
+struct StiffnessIndices {
+  Vector3d translational_eigenvalues;  ///< of the 3x3 block K_tt, ascending, N/m
+  Matrix3d translational_directions;   ///< matching unit eigenvectors (columns), in B
+  Vector3d rotational_eigenvalues;     ///< of the block K_rr, ascending, N m/rad
+  Matrix3d rotational_directions;
+  double worst_force_deflection = 0.0;   ///< max |dp| under a unit force at O (no moment), m/N
+  double worst_moment_deflection = 0.0;  ///< max |dphi| under a unit moment (no force), rad/(N m)
+};
+/// Throws SingularConfiguration unless K is positive definite.
+StiffnessIndices stiffness_indices(const Matrix6d& K);
 
 /// Numerical rank of a stiffness matrix, judged on its unit-diagonal scaling
 /// K_ij / sqrt(K_ii K_jj) with singular values below 1e-9 of the largest taken as zero.
@@ -44,12 +71,6 @@ int stiffness_rank(const Matrix6d& K);
 /// Platform deflection at O under wrench W (F; M) at O: dt = K_C^-1 W (m, rad). Throws
 /// SingularConfiguration if K_C is not positive definite.
 Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench);
-
-/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI).
-class Unreachable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Velocity Jacobian: theta_dot = J omega, row i = (w_i x v_i)^T / det[u_i, w_i, v_i] (1/1).
 /// Throws SingularConfiguration at a serial singularity (|det| < 1e-12).

@@ -1,0 +1,62 @@
+// msa-stiffness ik DESIGN --orientation Z,Y,X [--mode +++] [--json]
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/spm/stiffness.hpp"
+
+namespace msa::cli {
+
+namespace {
+
+struct IkOptions {
+  CommonOptions common;
+  PoseOptions pose;
+};
+
+int run_ik(const IkOptions& options) {
+  const spm::Design design = io::load_design(options.common.design_path);
+  const Matrix3d Q = parse_orientation(options.pose.orientation);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  // IK is defined at a parallel singularity; a serial one leaves theta undetermined.
+  const spm::InverseKinematics ik =
+      spm::checked_inverse_kinematics(design, Q, mode, options.pose.singularity_threshold, false);
+  const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, ik.theta);
+  const nlohmann::json theta = degrees_json(ik.theta);
+  if (options.common.json) {
+    nlohmann::json out;
+    out["design"] = design.name;
+    out["orientation_zyx_deg"] = orientation_json(Q);
+    out["theta_deg"] = theta;
+    out["mode"] = spm::to_string(mode);
+    out["singularity"] = {{"serial", measures.serial}, {"parallel", measures.parallel}};
+    print_json(out);
+    return 0;
+  }
+  std::cout << "Inverse kinematics of '" << design.name << "', working mode "
+            << spm::to_string(mode) << "\n";
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    std::cout << "  theta_" << i + 1 << " = " << std::setprecision(8) << theta[i].get<double>()
+              << " deg\n";
+  }
+  std::cout << std::setprecision(3) << "singularity measures (1 best, 0 singular): serial "
+            << measures.serial << ", parallel " << measures.parallel << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_ik_command(CLI::App& app, Runner& runner) {
+  auto options = std::make_shared<IkOptions>();
+  CLI::App* command = app.add_subcommand(
+      "ik",
+      "inverse kinematics: the actuated angles theta_i (deg, wrapped to (-180, 180]) that "
+      "place the platform at the orientation in the working mode");
+  add_common_options(*command, options->common);
+  add_pose_options(*command, options->pose, true);
+  command->callback([options, &runner] { runner = [options] { return run_ik(*options); }; });
+}
+
+}  // namespace msa::cli

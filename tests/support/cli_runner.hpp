@@ -1,0 +1,35 @@
+#pragma once
+// Runs the msa-stiffness binary for end-to-end tests: stdout, stderr and the exit status.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace msa::test {
+
+struct RunResult {
+  int status = -1;  ///< the exit status, or -1 when the program did not exit normally
+  std::string out;
+  std::string err;
+};
+
+/// Quotes text for the shell.
+std::string quoted(const std::string& text);
+/// The whole content of a file ("" when missing).
+std::string read_text(const std::filesystem::path& path);
+std::vector<std::string> lines_of(const std::string& text);
+
+/// Runs `program arguments` (arguments already quoted where needed) with no standard input,
+/// capturing both streams in files under `scratch`.
+RunResult run_program(const std::string& program, const std::string& arguments,
+                      const std::filesystem::path& scratch);
+
+/// A failed run: `status`, nothing on stdout, exactly one line on stderr, which is returned.
+std::string expect_one_line_error(const RunResult& r, int status);
+
+/// A fresh scratch directory named after the running test.
+std::filesystem::path scratch_directory();
+
+}  // namespace msa::test
