@@ -53,7 +53,12 @@ int run_stiffness(const StiffnessOptions& options) {
     out["K"] = to_json(result.K);
     nlohmann::json legs = nlohmann::json::array();
     for (const spm::LegStiffness& leg : result.legs) {
-      legs.push_back({{"K", to_json(leg.K)}, {"rank", leg.rank}});
+      nlohmann::json null_space = nlohmann::json::array();
+      for (Eigen::Index k = 0; k < leg.null_space.cols(); ++k) {
+        null_space.push_back(
+            std::vector<double>(leg.null_space.col(k).data(), leg.null_space.col(k).data() + 6));
+      }
+      legs.push_back({{"K", to_json(leg.K)}, {"rank", leg.rank}, {"null_space", null_space}});
     }
     out["legs"] = legs;
     out["translational_eigenvalues"] = vector_json(indices.translational_eigenvalues);

@@ -36,17 +36,41 @@ engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double
       .build();
 }
 
-int stiffness_rank(const Matrix6d& K) {
+namespace {
+
+struct ScaledSvd {
   Vector6d scale;
-  for (int i = 0; i < 6; ++i) {
-    scale(i) = K(i, i) > 0.0 ? 1.0 / std::sqrt(K(i, i)) : 1.0;
-  }
-  Eigen::JacobiSVD<Matrix6d> svd(scale.asDiagonal() * K * scale.asDiagonal());
+  Eigen::JacobiSVD<Matrix6d> svd;
   int rank = 0;
+};
+
+ScaledSvd scaled_svd(const Matrix6d& K) {
+  ScaledSvd result;
   for (int i = 0; i < 6; ++i) {
-    rank += svd.singularValues()(i) > 1e-9 * svd.singularValues()(0) ? 1 : 0;
+    result.scale(i) = K(i, i) > 0.0 ? 1.0 / std::sqrt(K(i, i)) : 1.0;
   }
-  return rank;
+  result.svd.compute(result.scale.asDiagonal() * K * result.scale.asDiagonal(),
+                     Eigen::ComputeFullV);
+  for (int i = 0; i < 6; ++i) {
+    result.rank += result.svd.singularValues()(i) > 1e-9 * result.svd.singularValues()(0) ? 1 : 0;
+  }
+  return result;
+}
+
+}  // namespace
+
+int stiffness_rank(const Matrix6d& K) {
+  return scaled_svd(K).rank;
+}
+
+Matrix6Xd stiffness_null_space(const Matrix6d& K) {
+  const ScaledSvd s = scaled_svd(K);
+  Matrix6Xd basis(6, 6 - s.rank);
+  for (int k = 0; k < 6 - s.rank; ++k) {
+    // (S K S) y = 0  <=>  K (S y) = 0.
+    basis.col(k) = (s.scale.asDiagonal() * s.svd.matrixV().col(s.rank + k)).normalized();
+  }
+  return basis;
 }
 
 InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3d& Q,
@@ -92,6 +116,7 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
     LegStiffness leg;
     leg.K = engine::cartesian_stiffness(model, data, solver);
     leg.rank = stiffness_rank(leg.K);
+    leg.null_space = stiffness_null_space(leg.K);
     result.K += leg.K;  // eq. (10)
     result.legs.push_back(leg);
   }

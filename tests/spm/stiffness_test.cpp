@@ -125,6 +125,14 @@ TEST(SpmStiffness, LegsHaveRankFourWithPassiveNullSpace) {
       about_w.tail<3>() = first_free;
       EXPECT_LT((K * about_w).norm(), 1e-9 * K.norm()) << "leg " << i + 1;
       EXPECT_LT((K * about_v).norm(), 1e-9 * K.norm()) << "leg " << i + 1;
+      // The reported null space spans exactly these two pure rotations.
+      const Matrix6Xd& N = result.legs[i].null_space;
+      ASSERT_EQ(N.cols(), 2);
+      EXPECT_LT(N.topRows<3>().cwiseAbs().maxCoeff(), 1e-9);
+      for (const Vector6d& twist : {about_w, about_v}) {
+        const Vector6d projected = N * (N.transpose() * N).inverse() * N.transpose() * twist;
+        EXPECT_LT((projected - twist).norm(), 1e-8);
+      }
     }
     EXPECT_EQ(stiffness_rank(result.K), 6);
     EXPECT_LT((result.K - result.K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * result.K.norm());
@@ -136,10 +144,11 @@ TEST(SpmStiffness, LegsHaveRankFourWithPassiveNullSpace) {
 TEST(SpmStiffness, WholeMechanismFrameModelAgreesAndConverges) {
   // Same beam theory on both sides. The chord polygon converges at second order: the error (max
   // abs entry difference over max abs entry) must fall by 4 from 32 to 64 elements per link.
-  // Measured at 64: 1.7e-4 for the Agile Eye (its 90 deg arcs), 6.4e-5 for the non-symmetric
-  // design; the 1e-4 at 64 holds for the latter only, so the bound here is 2e-4 and the
-  // tight check is on the Richardson extrapolation (4 K_64 - K_32) / 3, whose O(N^-4) error must
-  // be below 1e-6.
+  // Measured at 64: 1.7e-4 for the Agile Eye (its slender 90 deg arcs carry translations partly
+  // in membrane action, which chords approximate worst), 6.4e-5 for the non-symmetric design:
+  // the 1e-4 at 64 holds for the latter only, so the bound at 64 is 2e-4, 1e-4 is
+  // required at 128, and the tight check is on the Richardson extrapolation
+  // (4 K_64 - K_32) / 3, whose O(N^-4) error must be below 1e-6.
   for (const Design& design : {agile_eye(), non_symmetric()}) {
     const Matrix3d Q = orientation_from_zyx(15 * kDeg, 10 * kDeg, -5 * kDeg);
     const Matrix6d msa = robot_stiffness(design, Q, default_mode(design), engine::Solver::dense).K;
@@ -150,11 +159,13 @@ TEST(SpmStiffness, WholeMechanismFrameModelAgreesAndConverges) {
     };
     const double e32 = error(K32);
     const double e64 = error(K64);
+    const double e128 = error(frame_model_stiffness(design, Q, 128));
     const double extrapolated = error((4.0 * K64 - K32) / 3.0);
     std::ostringstream text;
-    text << e64 << " (Richardson " << extrapolated << ")";
+    text << e64 << " (128: " << e128 << ", Richardson " << extrapolated << ")";
     RecordProperty(design.name + "_error_64", text.str());
     EXPECT_LT(e64, 2e-4) << design.name;
+    EXPECT_LT(e128, 1e-4) << design.name;
     EXPECT_GT(e32 / e64, 3.6) << design.name;
     EXPECT_LT(e32 / e64, 4.4) << design.name;
     EXPECT_LT(extrapolated, 1e-6) << design.name;
@@ -203,6 +214,35 @@ TEST(SpmStiffness, RigidLinkLimitIsTheActuatorStiffness) {
     Eigen::SelfAdjointEigenSolver<Matrix3d> after(stiff.K.topLeftCorner<3, 3>());
     EXPECT_GT(after.eigenvalues().minCoeff(), 1e5 * before.eigenvalues().minCoeff());
   }
+}
+
+TEST(SpmStiffness, IndicesMatchTheirDefinitions) {
+  // Worst-case deflections against a brute-force search over unit loads; block eigenvalues.
+  const Design design = non_symmetric();
+  const Matrix6d K = robot_stiffness(design, orientation_from_zyx(0.1, 0.2, -0.1),
+                                     default_mode(design), engine::Solver::fast)
+                         .K;
+  const StiffnessIndices indices = stiffness_indices(K);
+  const Matrix6d C = K.inverse();
+  double worst_force = 0.0, worst_moment = 0.0;
+  std::mt19937 rng(1);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const Vector3d d = Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    worst_force = std::max(worst_force, (C.topLeftCorner<3, 3>() * d).norm());
+    worst_moment = std::max(worst_moment, (C.bottomRightCorner<3, 3>() * d).norm());
+  }
+  // Random search approaches the maximum from below, quadratically: within 1e-3 with 2e4 samples.
+  EXPECT_GE(indices.worst_force_deflection, worst_force * (1 - 1e-12));
+  EXPECT_NEAR(indices.worst_force_deflection / worst_force, 1.0, 1e-3);
+  EXPECT_GE(indices.worst_moment_deflection, worst_moment * (1 - 1e-12));
+  EXPECT_NEAR(indices.worst_moment_deflection / worst_moment, 1.0, 1e-3);
+  for (int k = 0; k < 3; ++k) {
+    const Vector3d d = indices.translational_directions.col(k);
+    EXPECT_NEAR(d.dot(K.topLeftCorner<3, 3>() * d), indices.translational_eigenvalues(k),
+                1e-9 * indices.translational_eigenvalues(2));
+  }
+  EXPECT_THROW(stiffness_indices(Matrix6d::Zero()), SingularConfiguration);
 }
 
 TEST(SpmStiffness, ThreeFoldSymmetry) {

@@ -23,6 +23,7 @@ engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double
 struct LegStiffness {
   Matrix6d K;  ///< at O, base axes, (dp; dphi) x (F; M)
   int rank = 0;
+  Matrix6Xd null_space;  ///< unit twists at O (columns) that K maps to zero: 6 - rank of them
 };
 
 struct RobotStiffness {
@@ -67,6 +68,10 @@ StiffnessIndices stiffness_indices(const Matrix6d& K);
 /// Numerical rank of a stiffness matrix, judged on its unit-diagonal scaling
 /// K_ij / sqrt(K_ii K_jj) with singular values below 1e-9 of the largest taken as zero.
 int stiffness_rank(const Matrix6d& K);
+
+/// Basis of the null space of K (unit columns), from the same scaled SVD mapped back to twists
+/// (the null space, unlike eigenvectors, does not depend on the units).
+Matrix6Xd stiffness_null_space(const Matrix6d& K);
 
 /// Platform deflection at O under wrench W (F; M) at O: dt = K_C^-1 W (m, rad). Throws
 /// SingularConfiguration if K_C is not positive definite.
