@@ -136,7 +136,7 @@ StiffnessIndices stiffness_indices(const Matrix6d& K) {
   indices.rotational_eigenvalues = rotational.eigenvalues();
   indices.rotational_directions = rotational.eigenvectors();
   // Under a unit force alone the translation is C_tt F (C = K^-1): its largest norm is the
-  // largest singular value of the symmetric C_tt, i.e. its largest eigenvalue (M19).
+  // largest singular value of the symmetric C_tt, i.e. its largest eigenvalue (M22).
   const Matrix6d C = llt.solve(Matrix6d::Identity());
   Eigen::SelfAdjointEigenSolver<Matrix3d> force(C.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly);
   Eigen::SelfAdjointEigenSolver<Matrix3d> moment(C.bottomRightCorner<3, 3>(),

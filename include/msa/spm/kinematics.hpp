@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Kinematics of the spherical manipulator (../shared/docs/spm-convention.md; docs/model.md,
-/// section 6). Legs are numbered from 0 here (leg i of the convention is index i - 1). Angles rad.
+/// M18-M20, section 6). Legs are numbered from 0 here (leg i of the convention is index i - 1).
+/// Angles rad.
 
 #include <optional>
 #include <string>

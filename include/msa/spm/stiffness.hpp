@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The elastostatic model of the spherical manipulator (docs/model.md, section 6): one MSA chain
+/// The elastostatic model of the spherical manipulator (docs/model.md, M21): one MSA chain
 /// per leg on the engine, condensed at the centre O, summed (eq. 10).
 ///
 /// Leg i (spm-convention.md): node 1 = 2 at R1 u_i (base), joint 1-2 about u_i, proximal link 2-3
@@ -53,7 +53,7 @@ InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3
 RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
                                engine::Solver solver, double singularity_threshold = 0.0);
 
-/// Stiffness indices of K_C (docs/model.md, M19).
+/// Stiffness indices of K_C (docs/model.md, M22).
 struct StiffnessIndices {
   Vector3d translational_eigenvalues;  ///< of the 3x3 block K_tt, ascending, N/m
   Matrix3d translational_directions;   ///< matching unit eigenvectors (columns), in B
