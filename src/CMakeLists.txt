@@ -26,9 +26,12 @@ add_library(msa_spm
   spm/kinematics.cpp
   spm/forward_kinematics.cpp
   spm/stiffness.cpp
+  spm/batch.cpp
   io/design_yaml.cpp
 )
-target_link_libraries(msa_spm PUBLIC msa_engine PRIVATE yaml-cpp $<BUILD_INTERFACE:msa_warnings>)
+find_package(Threads REQUIRED)
+target_link_libraries(msa_spm PUBLIC msa_engine Threads::Threads PRIVATE yaml-cpp
+                                                                    $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
 add_library(msa::spm ALIAS msa_spm)
 

@@ -17,6 +17,7 @@ add_executable(msa_tests
   engine/stiffness_test.cpp
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
+  spm/batch_test.cpp
   io/design_yaml_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp

@@ -1,0 +1,117 @@
+// The batch kernel (M23) against the engine's dense solver, its statuses, and thread invariance.
+#include "msa/spm/batch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "msa/io/design_yaml.hpp"
+#include "support/matchers.hpp"
+
+namespace msa::spm {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::vector<Design> example_designs() {
+  std::vector<Design> designs;
+  for (const char* name : {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml"}) {
+    designs.push_back(io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name));
+  }
+  // The non-symmetric angles, with one leg middle-actuated.
+  Design d = designs[1];
+  d.name = "non-symmetric";
+  d.alpha1 = 50 * kDeg;
+  d.alpha2 = 75 * kDeg;
+  d.beta1 = 40 * kDeg;
+  d.beta2 = 30 * kDeg;
+  d.actuation[2] = Actuation::middle;
+  designs.push_back(d);
+  return designs;
+}
+
+TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  for (const Design& design : example_designs()) {
+    const BatchPlan plan = make_batch_plan(design);
+    BatchRequest request;
+    request.indices = true;
+    int checked = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      for (const WorkingMode& mode : {WorkingMode{1, 1, 1}, WorkingMode{1, -1, 1}}) {
+        PoseResult fast;
+        evaluate_pose(plan, Q, mode, request, fast);
+        if (!inverse_kinematics(design, Q, mode).all_reachable()) {
+          EXPECT_EQ(fast.status, PoseStatus::unreachable);
+          continue;
+        }
+        if (fast.status != PoseStatus::ok) {
+          continue;  // a singular pose: covered below
+        }
+        ++checked;
+        const RobotStiffness dense = robot_stiffness(design, Q, mode, engine::Solver::dense);
+        // The bar: 1e-10 relative; measured ~1e-14.
+        EXPECT_TRUE(test::near_max_relative(fast.K, dense.K, 1e-10)) << design.name;
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(fast.theta[i], dense.theta[i], 1e-12);
+        }
+        // The indices of the batch path against stiffness_indices() of the same K: the
+        // compliance-based ones amplify a 1e-11 difference of K by its condition number, so they
+        // are compared on one K, to rounding.
+        const StiffnessIndices indices = stiffness_indices(fast.K);
+        EXPECT_NEAR(fast.worst_force_deflection / indices.worst_force_deflection, 1.0, 1e-12);
+        EXPECT_NEAR(fast.worst_moment_deflection / indices.worst_moment_deflection, 1.0, 1e-12);
+        EXPECT_TRUE(test::near_max_relative(fast.rotational_eigenvalues,
+                                            indices.rotational_eigenvalues, 1e-12));
+        EXPECT_TRUE(test::near_max_relative(fast.translational_eigenvalues,
+                                            indices.translational_eigenvalues, 1e-12));
+      }
+    }
+    EXPECT_GT(checked, 40) << design.name;
+  }
+}
+
+TEST(Batch, StatusesForUnreachableAndSingularPoses) {
+  Design flat = example_designs()[0];
+  flat.alpha1 = 90 * kDeg;  // 90/90/0/90: parallel-singular at home
+  const BatchPlan plan = make_batch_plan(flat);
+  PoseResult result;
+  evaluate_pose(plan, Matrix3d::Identity(), {1, 1, 1}, BatchRequest{}, result);
+  EXPECT_EQ(result.status, PoseStatus::singular);
+  Design short_arcs = example_designs()[1];
+  short_arcs.alpha1 = short_arcs.alpha2 = 30 * kDeg;
+  evaluate_pose(make_batch_plan(short_arcs), orientation_from_zyx(0, 80 * kDeg, 0), {1, 1, 1},
+                BatchRequest{}, result);
+  EXPECT_EQ(result.status, PoseStatus::unreachable);
+}
+
+TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
+  const BatchPlan plan = make_batch_plan(example_designs()[0]);
+  std::vector<Vector3d> poses;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
+  for (int k = 0; k < 5000; ++k) {
+    poses.emplace_back(angle(rng), angle(rng), angle(rng));
+  }
+  BatchRequest request;
+  request.indices = true;
+  std::vector<PoseResult> one, two, five;
+  evaluate_batch(plan, poses, {1, 1, 1}, request, 1, one);
+  evaluate_batch(plan, poses, {1, 1, 1}, request, 2, two);
+  evaluate_batch(plan, poses, {1, 1, 1}, request, 5, five);
+  ASSERT_EQ(one.size(), poses.size());
+  int ok = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_EQ(std::memcmp(one[k].K.data(), two[k].K.data(), sizeof(double) * 36), 0);
+    EXPECT_EQ(std::memcmp(one[k].K.data(), five[k].K.data(), sizeof(double) * 36), 0);
+    EXPECT_EQ(one[k].status, five[k].status);
+    ok += one[k].status == PoseStatus::ok ? 1 : 0;
+  }
+  EXPECT_GT(ok, 1000);
+}
+
+}  // namespace
+}  // namespace msa::spm
