@@ -4,7 +4,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO_DESIGN ?= examples/wrist-rehab.yaml
 MSA := $(BUILD_DIR)/bin/msa-stiffness
 
-.PHONY: all deps configure build test demo format clean
+.PHONY: all deps configure build test demo bench format clean
 
 all: build
 
@@ -31,8 +31,17 @@ demo:
 	@$(MAKE) --no-print-directory build
 	@$(MSA) stiffness $(DEMO_DESIGN) --orientation 0,0,0
 
+# Benchmarks (Google Benchmark), in a separate optimised build for this machine's processor.
+bench:
+	@$(MAKE) --no-print-directory deps
+	@cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSA_BUILD_TESTS=OFF \
+	  -DMSA_BUILD_BENCHMARKS=ON \
+	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized" > /dev/null
+	@cmake --build build-bench --target msa_bench
+	@build-bench/bin/msa_bench --benchmark_min_time=0.2
+
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	@rm -rf $(BUILD_DIR)
+	@rm -rf $(BUILD_DIR) build-bench

@@ -144,8 +144,9 @@ spm::WorkingMode parse_mode(const std::string& text, int legs) {
 void add_solver_option(CLI::App& command, std::string& solver) {
   command
       .add_option("--solver", solver,
-                  "dense: the paper's full 84-unknown system per leg (default); fast: the "
-                  "structured solver (agrees to 1e-10)")
+                  "dense: the paper's full 84-unknown system per leg; fast: the structured "
+                  "solver (agrees to 1e-10); default " +
+                      solver)
       ->check(CLI::IsMember({"dense", "fast"}));
 }
 

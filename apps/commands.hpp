@@ -10,5 +10,6 @@ void add_deflection_command(CLI::App& app, Runner& runner);
 void add_ik_command(CLI::App& app, Runner& runner);
 void add_fk_command(CLI::App& app, Runner& runner);
 void add_link_command(CLI::App& app, Runner& runner);
+void add_batch_command(CLI::App& app, Runner& runner);
 
 }  // namespace msa::cli

@@ -21,6 +21,7 @@ add_executable(msa_tests
   io/design_yaml_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
+  apps/batch_command_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
 target_compile_definitions(msa_tests PRIVATE

@@ -2,9 +2,11 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <thread>
 
 #include "msa/errors.hpp"
@@ -20,13 +22,53 @@ Matrix6d compliance_at_centre(const CurvedBeam& beam) {
   return transport_compliance(curved_beam_tip_compliance(beam), Vector3d(0.0, -beam.radius, 0.0));
 }
 
-// Contribution of one link to the reduced compliance blocks (eq. M23): R is its tip frame in B.
-inline void add_link(const Matrix3d& R, const Matrix3d& ff, const Matrix3d& fm, const Matrix3d& mm,
-                     const Vector3d& m, Matrix3d& C_ff, Vector3d& c_fm, double& c_mm) {
-  const Vector3d m_local = R.transpose() * m;
-  C_ff.noalias() += R * ff * R.transpose();
-  c_fm.noalias() += R * (fm * m_local);
-  c_mm += m_local.dot(mm * m_local);
+// Upper triangle of a symmetric 3x3: (00, 01, 02, 11, 12, 22).
+using Symmetric3 = std::array<double, 6>;
+
+// Adds the link's contribution to the reduced compliance (eq. M23): C_ff += R ff R^T,
+// c_fm += R fm R^T m, c_mm += m^T R mm R^T m, with (e1, e2, e3) the columns of R and the link's
+// 12 non-zero entries.
+inline void add_link(const BatchPlan::LinkAtCentre& k, const Vector3d& e1, const Vector3d& e2,
+                     const Vector3d& e3, const Vector3d& m, Symmetric3& C_ff, Vector3d& c_fm,
+                     double& c_mm) {
+  const double m1 = e1.dot(m), m2 = e2.dot(m), m3 = e3.dot(m);
+  // a e1 e1^T + b (e1 e2^T + e2 e1^T) + c e2 e2^T + e e3 e3^T, entry by entry.
+  const auto entry = [&](int i, int j) {
+    return k.a * e1(i) * e1(j) + k.b * (e1(i) * e2(j) + e2(i) * e1(j)) + k.c * e2(i) * e2(j) +
+           k.e * e3(i) * e3(j);
+  };
+  C_ff[0] += entry(0, 0);
+  C_ff[1] += entry(0, 1);
+  C_ff[2] += entry(0, 2);
+  C_ff[3] += entry(1, 1);
+  C_ff[4] += entry(1, 2);
+  C_ff[5] += entry(2, 2);
+  c_fm += (k.p * m3) * e1 + (k.q * m3) * e2 + (k.r * m1 + k.s * m2) * e3;
+  c_mm += k.t * m1 * m1 + 2.0 * k.u * m1 * m2 + k.v * m2 * m2 + k.w * m3 * m3;
+}
+
+BatchPlan::LinkAtCentre link_at_centre(const CurvedBeam& beam) {
+  const Matrix6d C = compliance_at_centre(beam);
+  BatchPlan::LinkAtCentre k{C(0, 0), C(0, 1), C(1, 1), C(2, 2), C(0, 5), C(1, 5),
+                            C(2, 3), C(2, 4), C(3, 3), C(3, 4), C(4, 4), C(5, 5)};
+  // The decoupling is exact (products with exact zeros), so the rebuilt matrix must match.
+  Matrix6d rebuilt = Matrix6d::Zero();
+  rebuilt(0, 0) = k.a;
+  rebuilt(0, 1) = rebuilt(1, 0) = k.b;
+  rebuilt(1, 1) = k.c;
+  rebuilt(2, 2) = k.e;
+  rebuilt(0, 5) = rebuilt(5, 0) = k.p;
+  rebuilt(1, 5) = rebuilt(5, 1) = k.q;
+  rebuilt(2, 3) = rebuilt(3, 2) = k.r;
+  rebuilt(2, 4) = rebuilt(4, 2) = k.s;
+  rebuilt(3, 3) = k.t;
+  rebuilt(3, 4) = rebuilt(4, 3) = k.u;
+  rebuilt(4, 4) = k.v;
+  rebuilt(5, 5) = k.w;
+  if (!(rebuilt == C)) {
+    throw std::logic_error("curved link compliance at O lost its in-plane/out-of-plane structure");
+  }
+  return k;
 }
 
 inline Matrix3d frame_from(const Vector3d& e2, const Vector3d& e3) {
@@ -91,19 +133,15 @@ BatchPlan make_batch_plan(const Design& design) {
   plan.sin_alpha1 = std::sin(design.alpha1);
   plan.cos_alpha2 = std::cos(design.alpha2);
   plan.sin_alpha2 = std::sin(design.alpha2);
+  plan.inverse_sin_alpha1 = 1.0 / plan.sin_alpha1;
+  plan.inverse_sin_alpha2 = 1.0 / plan.sin_alpha2;
   for (int i = 0; i < design.legs; ++i) {
     plan.axes[i] = leg_axes(design, i);
     plan.base_actuated[i] = design.actuation[i] == Actuation::base;
   }
   plan.actuator_compliance = 1.0 / design.actuator_stiffness;
-  const Matrix6d proximal = compliance_at_centre(proximal_beam(design));
-  const Matrix6d distal = compliance_at_centre(distal_beam(design));
-  plan.proximal_ff = proximal.topLeftCorner<3, 3>();
-  plan.proximal_fm = proximal.topRightCorner<3, 3>();
-  plan.proximal_mm = proximal.bottomRightCorner<3, 3>();
-  plan.distal_ff = distal.topLeftCorner<3, 3>();
-  plan.distal_fm = distal.topRightCorner<3, 3>();
-  plan.distal_mm = distal.bottomRightCorner<3, 3>();
+  plan.proximal = link_at_centre(proximal_beam(design));
+  plan.distal = link_at_centre(distal_beam(design));
   return plan;
 }
 
@@ -133,8 +171,10 @@ void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& 
     const double sign = mode[i] > 0 ? 1.0 : -1.0;  // theta = phi - sign * gamma
     const double cos_theta = cos_phi * cos_gamma + sign * sin_phi * sin_gamma;
     const double sin_theta = sin_phi * cos_gamma - sign * cos_phi * sin_gamma;
-    const double theta = std::atan2(sin_theta, cos_theta);
-    result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
+    if (request.theta) {
+      const double theta = std::atan2(sin_theta, cos_theta);
+      result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
+    }
     const Vector3d w =
         plan.cos_alpha1 * axes.u + plan.sin_alpha1 * (cos_theta * axes.a + sin_theta * axes.b);
     w_axis[i] = w;
@@ -161,6 +201,11 @@ void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& 
   }
 
   if (request.solver != engine::Solver::fast) {
+    if (!request.theta) {
+      for (int i = 0; i < plan.legs; ++i) {
+        result.theta[i] = leg_inverse_kinematics(plan.design, i, Q, mode[i]).value_or(0.0);
+      }
+    }
     // The paper's method per leg, through the engine (the reference; allocates).
     for (int i = 0; i < plan.legs; ++i) {
       const engine::Model model = leg_model(plan.design, i, Q, result.theta[i]);
@@ -178,35 +223,41 @@ void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& 
       const Vector3d& w = w_axis[i];
       const Vector3d& v = v_axis[i];
       // Tip frames (e1, e2, e3): proximal e2 = w, e3 = u x w / sin alpha1; distal e2 = v,
-      // e3 = w x v / sin alpha2 (M21).
-      const Matrix3d R_proximal = frame_from(w, axes.u.cross(w) / plan.sin_alpha1);
-      const Vector3d distal_normal = w.cross(v) / plan.sin_alpha2;
-      const Matrix3d R_distal = frame_from(v, distal_normal);
+      // e3 = w x v / sin alpha2; e1 = e2 x e3 (M21).
+      const Vector3d proximal_e3 = axes.u.cross(w) * plan.inverse_sin_alpha1;
+      const Vector3d distal_e3 = w.cross(v) * plan.inverse_sin_alpha2;
       // m spans the moments the two passive joints let through: their axes' cross product.
-      Vector3d m = plan.base_actuated[i] ? distal_normal : Vector3d(axes.u.cross(v));
-      const double m_norm = m.norm();
-      if (!(m_norm > 1e-12)) {
+      Vector3d m = plan.base_actuated[i] ? distal_e3 : Vector3d(axes.u.cross(v));
+      const double m_norm2 = m.squaredNorm();
+      if (!(m_norm2 > 1e-24)) {
         result.status = PoseStatus::singular;
         return;
       }
-      m /= m_norm;
-      Matrix3d C_ff = Matrix3d::Zero();
+      m *= 1.0 / std::sqrt(m_norm2);
+      Symmetric3 C_ff{};
       Vector3d c_fm = Vector3d::Zero();
       double c_mm = 0.0;
-      add_link(R_proximal, plan.proximal_ff, plan.proximal_fm, plan.proximal_mm, m, C_ff, c_fm,
-               c_mm);
-      add_link(R_distal, plan.distal_ff, plan.distal_fm, plan.distal_mm, m, C_ff, c_fm, c_mm);
+      add_link(plan.proximal, w.cross(proximal_e3), w, proximal_e3, m, C_ff, c_fm, c_mm);
+      add_link(plan.distal, v.cross(distal_e3), v, distal_e3, m, C_ff, c_fm, c_mm);
       // The actuated joint: a pure rotation about its axis through O, compliance 1/K_act.
       const double m_dot_axis = m.dot(plan.base_actuated[i] ? axes.u : w);
       c_mm += m_dot_axis * m_dot_axis * plan.actuator_compliance;
       // (P C0 P^T)^-1 by blocks: G_ff = C_ff^-1 + g g^T / s, G_fm = -g / s, G_mm = 1 / s,
-      // g = C_ff^-1 c_fm, s = c_mm - c_fm . g.
-      const Eigen::LLT<Matrix3d> llt(C_ff);
-      if (llt.info() != Eigen::Success) {
+      // g = C_ff^-1 c_fm, s = c_mm - c_fm . g; C_ff^-1 by cofactors (symmetric 3x3).
+      const double i00 = C_ff[3] * C_ff[5] - C_ff[4] * C_ff[4];
+      const double i01 = C_ff[2] * C_ff[4] - C_ff[1] * C_ff[5];
+      const double i02 = C_ff[1] * C_ff[4] - C_ff[2] * C_ff[3];
+      const double det = C_ff[0] * i00 + C_ff[1] * i01 + C_ff[2] * i02;
+      if (!(det > 0.0) || !(C_ff[0] > 0.0)) {
         result.status = PoseStatus::singular;
         return;
       }
-      const Matrix3d C_ff_inverse = llt.solve(Matrix3d::Identity());
+      const double inverse_det = 1.0 / det;
+      Matrix3d C_ff_inverse;
+      C_ff_inverse << i00, i01, i02,                                                          //
+          i01, C_ff[0] * C_ff[5] - C_ff[2] * C_ff[2], C_ff[1] * C_ff[2] - C_ff[0] * C_ff[4],  //
+          i02, C_ff[1] * C_ff[2] - C_ff[0] * C_ff[4], C_ff[0] * C_ff[3] - C_ff[1] * C_ff[1];
+      C_ff_inverse *= inverse_det;
       const Vector3d g = C_ff_inverse * c_fm;
       const double s = c_mm - c_fm.dot(g);
       if (!(s > 0.0)) {

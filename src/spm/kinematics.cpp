@@ -14,7 +14,22 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 Matrix3d orientation_from_zyx(double z, double y, double x) {
-  return rotation_z(z) * rotation_y(y) * rotation_x(x);
+  // Rz(z) Ry(y) Rx(x) written out (three sine-cosine pairs, no matrix products); glibc's sincos
+  // computes each pair at about the cost of one of them (batch evaluation calls this per pose).
+  double cz, sz, cy, sy, cx, sx;
+#ifdef __GLIBC__
+  ::sincos(z, &sz, &cz);
+  ::sincos(y, &sy, &cy);
+  ::sincos(x, &sx, &cx);
+#else
+  cz = std::cos(z), sz = std::sin(z), cy = std::cos(y), sy = std::sin(y);
+  cx = std::cos(x), sx = std::sin(x);
+#endif
+  Matrix3d Q;
+  Q << cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,  //
+      sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,   //
+      -sy, cy * sx, cy * cx;
+  return Q;
 }
 
 Vector3d zyx_from_orientation(const Matrix3d& Q) {

@@ -200,6 +200,10 @@ TEST(SpmKinematics, SingularityMeasures) {
 
 TEST(SpmKinematics, EulerAnglesRoundTripAndWrapping) {
   const Vector3d zyx(0.3, -0.7, 2.1);
+  // The written-out Z-Y-X product against the elementary rotations of spatial.hpp.
+  EXPECT_TRUE(test::near_max_relative(orientation_from_zyx(zyx(0), zyx(1), zyx(2)),
+                                      rotation_z(zyx(0)) * rotation_y(zyx(1)) * rotation_x(zyx(2)),
+                                      1e-15));
   EXPECT_TRUE(test::near_max_relative(
       zyx_from_orientation(orientation_from_zyx(zyx(0), zyx(1), zyx(2))), zyx, 1e-14));
   EXPECT_DOUBLE_EQ(wrap_angle(3.14159265358979323846), 3.14159265358979323846);

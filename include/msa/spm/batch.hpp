@@ -28,13 +28,20 @@ struct BatchPlan {
   Design design;
   int legs = 0;
   double cos_alpha1 = 0.0, sin_alpha1 = 0.0, cos_alpha2 = 0.0, sin_alpha2 = 0.0;
+  double inverse_sin_alpha1 = 0.0, inverse_sin_alpha2 = 0.0;
   std::array<LegAxes, kMaxBatchLegs> axes;
   std::array<bool, kMaxBatchLegs> base_actuated{};
   double actuator_compliance = 0.0;  ///< 1 / K_act, rad/(N m)
-  // Each link's compliance at O (clamped at its base-side end) in its tip frame, by blocks:
-  // force-force (m/N), force-moment (1/N), moment-moment (rad/(N m)).
-  Matrix3d proximal_ff, proximal_fm, proximal_mm;
-  Matrix3d distal_ff, distal_fm, distal_mm;
+  /// A link's compliance at O (clamped at its base-side end) in its tip frame. Transport along
+  /// the in-plane radius keeps the arc's in-plane / out-of-plane decoupling, so only 12 entries
+  /// are non-zero (checked when the plan is made): force-force a = C(u1,u1), b = C(u1,u2),
+  /// c = C(u2,u2), e = C(u3,u3) (m/N); force-moment p = C(u1,th3), q = C(u2,th3), r = C(u3,th1),
+  /// s = C(u3,th2) (1/N); moment-moment t = C(th1,th1), u = C(th1,th2), v = C(th2,th2),
+  /// w = C(th3,th3) (rad/(N m)).
+  struct LinkAtCentre {
+    double a, b, c, e, p, q, r, s, t, u, v, w;
+  };
+  LinkAtCentre proximal{}, distal{};
 };
 
 /// Throws InvalidInput for more than kMaxBatchLegs legs.
@@ -45,6 +52,7 @@ std::string to_string(PoseStatus status);
 
 /// What to compute beyond K_C.
 struct BatchRequest {
+  bool theta = true;     ///< the actuated angles (one atan2 per leg); w_i needs none
   bool indices = false;  ///< stiffness indices (eigenvalues, worst deflections)
   bool deflection = false;
   Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at O

@@ -1,0 +1,288 @@
+// Benchmarks of K_C per pose (issue 5): the paper's dense method, a sparse LU of the same system,
+// the engine's structured solver, the batch kernel on one and on all cores, IK alone, and a bare
+// 78 x 78 LU as the fair baseline for the dense method. All in one run; a summary table with the
+// ratios to dense follows Google Benchmark's own output.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <random>
+#include <thread>
+
+#include "msa/io/design_yaml.hpp"
+#include "msa/spm/batch.hpp"
+
+namespace {
+
+using namespace msa;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+const spm::Design& design_named(const std::string& name) {
+  static std::map<std::string, spm::Design> designs;
+  auto found = designs.find(name);
+  if (found == designs.end()) {
+    found = designs
+                .emplace(name, io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name +
+                                               ".yaml"))
+                .first;
+  }
+  return found->second;
+}
+
+// Reachable, non-singular poses of the wrist's range of motion, the same for every benchmark.
+const std::vector<Vector3d>& poses_for(const std::string& name) {
+  static std::map<std::string, std::vector<Vector3d>> cache;
+  auto found = cache.find(name);
+  if (found != cache.end()) {
+    return found->second;
+  }
+  const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  std::vector<Vector3d> poses;
+  while (poses.size() < 4096) {
+    const Vector3d zyx(angle(rng), angle(rng), angle(rng));
+    spm::PoseResult result;
+    spm::evaluate_pose(plan, spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2)), {1, 1, 1},
+                       spm::BatchRequest{}, result);
+    if (result.status == spm::PoseStatus::ok) {
+      poses.push_back(zyx);
+    }
+  }
+  return cache.emplace(name, poses).first->second;
+}
+
+Matrix3d orientation(const Vector3d& zyx) {
+  return spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
+}
+
+void per_pose_counters(benchmark::State& state) {
+  state.SetItemsProcessed(state.iterations());
+  state.counters["us_per_pose"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The paper's method: IK, then per leg the 84-unknown system and K = D - C A^-1 B by dense LU.
+void BM_Dense(benchmark::State& state, const std::string& name) {
+  const spm::Design& design = design_named(name);
+  const spm::BatchPlan plan = spm::make_batch_plan(design);
+  const auto& poses = poses_for(name);
+  spm::BatchRequest request;
+  request.solver = engine::Solver::dense;
+  spm::PoseResult result;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    spm::evaluate_pose(plan, orientation(poses[k++ % poses.size()]), {1, 1, 1}, request, result);
+    benchmark::DoNotOptimize(result.K.data());
+  }
+  per_pose_counters(state);
+}
+
+// The same 84-unknown systems solved by Eigen's SparseLU (COLAMD ordering) of A.
+void BM_SparseLU(benchmark::State& state, const std::string& name) {
+  const spm::Design& design = design_named(name);
+  const auto& poses = poses_for(name);
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Matrix3d Q = orientation(poses[k++ % poses.size()]);
+    const spm::InverseKinematics ik = spm::inverse_kinematics(design, Q, {1, 1, 1});
+    Matrix6d K = Matrix6d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      const engine::Model model = spm::leg_model(design, i, Q, ik.theta[i]);
+      engine::Data data(model);
+      engine::assemble_system(model, data);
+      const int n = model.unknown_count() - 6;
+      const Eigen::SparseMatrix<double> A = data.system.topLeftCorner(n, n).sparseView();
+      lu.compute(A);
+      const MatrixXd X = lu.solve(MatrixXd(data.system.topRightCorner(n, 6)));
+      K -= data.system.bottomLeftCorner(6, n) * X;
+    }
+    benchmark::DoNotOptimize(K.data());
+  }
+  per_pose_counters(state);
+}
+
+// The engine's structured solver (eq. M17), models built per pose.
+void BM_EngineFast(benchmark::State& state, const std::string& name) {
+  const spm::Design& design = design_named(name);
+  const spm::BatchPlan plan = spm::make_batch_plan(design);
+  const auto& poses = poses_for(name);
+  spm::BatchRequest request;
+  request.solver = engine::Solver::fast;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Matrix3d Q = orientation(poses[k++ % poses.size()]);
+    const spm::InverseKinematics ik = spm::inverse_kinematics(design, Q, {1, 1, 1});
+    Matrix6d K = Matrix6d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      K += engine::cartesian_stiffness_fast(spm::leg_model(design, i, Q, ik.theta[i]));
+    }
+    benchmark::DoNotOptimize(K.data());
+  }
+  per_pose_counters(state);
+}
+
+// The batch kernel (M23), one pose at a time, K_C including IK.
+void BM_Kernel(benchmark::State& state, const std::string& name) {
+  const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
+  const auto& poses = poses_for(name);
+  spm::PoseResult result;
+  const spm::BatchRequest request;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    spm::evaluate_pose(plan, orientation(poses[k++ % poses.size()]), {1, 1, 1}, request, result);
+    benchmark::DoNotOptimize(result.K.data());
+  }
+  per_pose_counters(state);
+}
+
+// The batch on `threads` threads over 2^20 poses per iteration.
+void BM_Batch(benchmark::State& state, const std::string& name) {
+  const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
+  const auto& base = poses_for(name);
+  std::vector<Vector3d> poses;
+  for (std::size_t k = 0; k < (1u << 20); ++k) {
+    poses.push_back(base[k % base.size()]);
+  }
+  std::vector<spm::PoseResult> results(poses.size());
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    spm::evaluate_batch(plan, poses, {1, 1, 1}, spm::BatchRequest{}, threads, results);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(poses.size()));
+  state.counters["us_per_pose"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * poses.size()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["threads"] = threads;
+}
+
+// Inverse kinematics alone (the library's, with its trigonometric calls).
+void BM_InverseKinematics(benchmark::State& state, const std::string& name) {
+  const spm::Design& design = design_named(name);
+  const auto& poses = poses_for(name);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const spm::InverseKinematics ik =
+        spm::inverse_kinematics(design, orientation(poses[k++ % poses.size()]), {1, 1, 1});
+    benchmark::DoNotOptimize(ik.theta.data());
+  }
+  per_pose_counters(state);
+}
+
+// The fair baseline: Eigen's PartialPivLU of a 78 x 78 matrix and a 6-column solve, three times
+// (one per leg), per pose.
+void BM_BareLU78(benchmark::State& state) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  MatrixXd A(78, 78), B(78, 6);
+  for (int r = 0; r < 78; ++r) {
+    for (int c = 0; c < 78; ++c) {
+      A(r, c) = normal(rng) + (r == c ? 20.0 : 0.0);
+    }
+    for (int c = 0; c < 6; ++c) {
+      B(r, c) = normal(rng);
+    }
+  }
+  Eigen::PartialPivLU<MatrixXd> lu(78);
+  MatrixXd X(78, 6);
+  for (auto _ : state) {
+    for (int leg = 0; leg < 3; ++leg) {
+      lu.compute(A);
+      X = lu.solve(B);
+      benchmark::DoNotOptimize(X.data());
+    }
+  }
+  per_pose_counters(state);
+}
+
+// Largest relative difference of K_C between the kernel and the dense method on the benchmark's
+// poses (reported, and required below 1e-10).
+double agreement(const std::string& name) {
+  const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
+  spm::BatchRequest dense;
+  dense.solver = engine::Solver::dense;
+  double worst = 0.0;
+  for (const Vector3d& zyx : poses_for(name)) {
+    spm::PoseResult a, b;
+    spm::evaluate_pose(plan, orientation(zyx), {1, 1, 1}, spm::BatchRequest{}, a);
+    spm::evaluate_pose(plan, orientation(zyx), {1, 1, 1}, dense, b);
+    worst = std::max(worst, (a.K - b.K).cwiseAbs().maxCoeff() / b.K.cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+// Collects every run to print the summary table after Google Benchmark's own.
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const auto found = run.counters.find("us_per_pose");
+      if (found != run.counters.end() && run.run_type == Run::RT_Iteration) {
+        seconds_per_pose[run.benchmark_name()] = found->second.value * 1e-6;
+      }
+    }
+  }
+  std::map<std::string, double> seconds_per_pose;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  for (const std::string name : {"wrist-rehab", "agile-eye"}) {
+    benchmark::RegisterBenchmark(("dense/" + name).c_str(), BM_Dense, name);
+    benchmark::RegisterBenchmark(("sparse-lu/" + name).c_str(), BM_SparseLU, name);
+    benchmark::RegisterBenchmark(("engine-fast/" + name).c_str(), BM_EngineFast, name);
+    benchmark::RegisterBenchmark(("kernel/" + name).c_str(), BM_Kernel, name);
+    benchmark::RegisterBenchmark(("batch/" + name).c_str(), BM_Batch, name)
+        ->Arg(1)
+        ->Arg(static_cast<int>(cores))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("ik/" + name).c_str(), BM_InverseKinematics, name);
+  }
+  benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
+  benchmark::Initialize(&argc, argv);
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  // The summary: per-pose time, poses per second, ratio to dense, agreement, FLOPs.
+  // Floating-point operations of the kernel per pose, counted by hand from src/spm/batch.cpp
+  // (adds and multiplies; sqrt, division and atan2 count one each), per leg:
+  //   v = Q v^P 15, IK dots 15, A B C rho^2 8, cos/sin phi gamma theta 14, atan2 1, w 15,
+  //   serial det 14, normal for the parallel measure 14, frames (2 crosses, 2 scalings, e1s) 39,
+  //   m 4, per link: R^T m 15, R ff R^T 2 x 45 = 90, R (fm m) 30, m.(mm m) 20 -> 155 x 2 = 310,
+  //   actuator 4, 3x3 Cholesky and inverse ~60, g and s 20, K updates 36 + 9 + 18 = 63
+  //   -> about 596 per leg; 3 legs and the parallel determinant (14): about 1800 per pose.
+  const double flops_per_pose = 1800.0;
+  std::printf("\nSummary (same run)\n%-28s %14s %14s %12s\n", "method", "us per pose",
+              "poses per s", "dense / this");
+  for (const std::string name : {"wrist-rehab", "agile-eye"}) {
+    const double dense = reporter.seconds_per_pose["dense/" + name];
+    for (const auto& [label, seconds] : reporter.seconds_per_pose) {
+      if (label.find(name) == std::string::npos) {
+        continue;
+      }
+      std::printf("%-28s %14.4f %14.0f %12.1f\n", label.c_str(), seconds * 1e6, 1.0 / seconds,
+                  dense / seconds);
+    }
+    std::printf("%-28s %14.3g   (kernel vs dense, max relative entry of K_C)\n",
+                ("agreement/" + name).c_str(), agreement(name));
+    const double kernel = reporter.seconds_per_pose["kernel/" + name];
+    std::printf("%-28s %14.0f   flops per pose; %.2f GFLOP/s on one core\n",
+                ("flops/" + name).c_str(), flops_per_pose, flops_per_pose / kernel * 1e-9);
+  }
+  const double bare = reporter.seconds_per_pose["bare-lu-78x78-x3"];
+  std::printf("%-28s %14.4f   (dense wrist-rehab / bare = %.2f)\n", "bare-lu-78x78-x3", bare * 1e6,
+              reporter.seconds_per_pose["dense/wrist-rehab"] / bare);
+  return 0;
+}
