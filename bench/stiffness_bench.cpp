@@ -142,12 +142,13 @@ void BM_Kernel(benchmark::State& state, const std::string& name) {
   per_pose_counters(state);
 }
 
-// The batch on `threads` threads over 2^20 poses per iteration.
+// The batch (vectorised lanes) on `threads` threads over 2^16 poses per iteration (13 ms of work,
+// so starting the threads, ~0.1 ms, does not hide the scaling).
 void BM_Batch(benchmark::State& state, const std::string& name) {
   const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
   const auto& base = poses_for(name);
   std::vector<Vector3d> poses;
-  for (std::size_t k = 0; k < (1u << 20); ++k) {
+  for (std::size_t k = 0; k < (1u << 16); ++k) {
     poses.push_back(base[k % base.size()]);
   }
   std::vector<spm::PoseResult> results(poses.size());
@@ -245,7 +246,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("batch/" + name).c_str(), BM_Batch, name)
         ->Arg(1)
         ->Arg(static_cast<int>(cores))
-        ->Unit(benchmark::kMillisecond)
+        ->Unit(benchmark::kMicrosecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("ik/" + name).c_str(), BM_InverseKinematics, name);
   }
@@ -256,14 +257,26 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
 
   // The summary: per-pose time, poses per second, ratio to dense, agreement, FLOPs.
-  // Floating-point operations of the kernel per pose, counted by hand from src/spm/batch.cpp
-  // (adds and multiplies; sqrt, division and atan2 count one each), per leg:
-  //   v = Q v^P 15, IK dots 15, A B C rho^2 8, cos/sin phi gamma theta 14, atan2 1, w 15,
-  //   serial det 14, normal for the parallel measure 14, frames (2 crosses, 2 scalings, e1s) 39,
-  //   m 4, per link: R^T m 15, R ff R^T 2 x 45 = 90, R (fm m) 30, m.(mm m) 20 -> 155 x 2 = 310,
-  //   actuator 4, 3x3 Cholesky and inverse ~60, g and s 20, K updates 36 + 9 + 18 = 63
-  //   -> about 596 per leg; 3 legs and the parallel determinant (14): about 1800 per pose.
-  const double flops_per_pose = 1800.0;
+  // Floating-point operations of the fast kernel per pose, counted by hand from
+  // src/spm/batch.cpp (adds and multiplies; sqrt, division and atan2 one each), per leg:
+  //   v = Q v^P 15, A B C 19, rho^2 and checks 5, phi gamma theta 18, w 18, two arc normals 24,
+  //   serial measure 6, m 10, two links 2 x 120 (projections 15, f1 f2 f3 21, C_ff 36, c_fm 26,
+  //   c_mm 13, e1 9), actuator 8, cofactor inverse 30, g and s 22, K updates 69 -> 484;
+  //   three legs 1452, parallel measure 14, atan2 3, Q from Euler angles 19: about 1500.
+  // Peak: 16 double-precision flops per cycle per core (two 256-bit FMA pipes; AVX-512 on this
+  // processor is double-pumped on the same pipes) at the nominal clock of /proc/cpuinfo.
+  const double flops_per_pose = 1500.0;
+  double megahertz = 0.0;
+  {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line;
+    while (megahertz == 0.0 && std::getline(cpuinfo, line)) {
+      if (line.rfind("cpu MHz", 0) == 0) {
+        megahertz = std::stod(line.substr(line.find(':') + 1));
+      }
+    }
+  }
+  const double peak_per_core = 16.0 * megahertz * 1e6;
   std::printf("\nSummary (same run)\n%-28s %14s %14s %12s\n", "method", "us per pose",
               "poses per s", "dense / this");
   for (const std::string name : {"wrist-rehab", "agile-eye"}) {
@@ -277,9 +290,16 @@ int main(int argc, char** argv) {
     }
     std::printf("%-28s %14.3g   (kernel vs dense, max relative entry of K_C)\n",
                 ("agreement/" + name).c_str(), agreement(name));
-    const double kernel = reporter.seconds_per_pose["kernel/" + name];
-    std::printf("%-28s %14.0f   flops per pose; %.2f GFLOP/s on one core\n",
-                ("flops/" + name).c_str(), flops_per_pose, flops_per_pose / kernel * 1e-9);
+    const double one = reporter.seconds_per_pose["batch/" + name + "/1/real_time"];
+    const double all =
+        reporter.seconds_per_pose["batch/" + name + "/" + std::to_string(cores) + "/real_time"];
+    std::printf(
+        "%-28s %14.0f   flops per pose: %.2f GFLOP/s on 1 core (%.0f %% of its peak "
+        "%.1f), %.2f on %u (%.0f %%); scaling 1 -> %u threads: %.2f\n",
+        ("flops/" + name).c_str(), flops_per_pose, flops_per_pose / one * 1e-9,
+        100.0 * flops_per_pose / one / peak_per_core, peak_per_core * 1e-9,
+        flops_per_pose / all * 1e-9, cores, 100.0 * flops_per_pose / all / (peak_per_core * cores),
+        cores, one / all);
   }
   const double bare = reporter.seconds_per_pose["bare-lu-78x78-x3"];
   std::printf("%-28s %14.4f   (dense wrist-rehab / bare = %.2f)\n", "bare-lu-78x78-x3", bare * 1e6,

@@ -22,31 +22,6 @@ Matrix6d compliance_at_centre(const CurvedBeam& beam) {
   return transport_compliance(curved_beam_tip_compliance(beam), Vector3d(0.0, -beam.radius, 0.0));
 }
 
-// Upper triangle of a symmetric 3x3: (00, 01, 02, 11, 12, 22).
-using Symmetric3 = std::array<double, 6>;
-
-// Adds the link's contribution to the reduced compliance (eq. M23): C_ff += R ff R^T,
-// c_fm += R fm R^T m, c_mm += m^T R mm R^T m, with (e1, e2, e3) the columns of R and the link's
-// 12 non-zero entries.
-inline void add_link(const BatchPlan::LinkAtCentre& k, const Vector3d& e1, const Vector3d& e2,
-                     const Vector3d& e3, const Vector3d& m, Symmetric3& C_ff, Vector3d& c_fm,
-                     double& c_mm) {
-  const double m1 = e1.dot(m), m2 = e2.dot(m), m3 = e3.dot(m);
-  // a e1 e1^T + b (e1 e2^T + e2 e1^T) + c e2 e2^T + e e3 e3^T, entry by entry.
-  const auto entry = [&](int i, int j) {
-    return k.a * e1(i) * e1(j) + k.b * (e1(i) * e2(j) + e2(i) * e1(j)) + k.c * e2(i) * e2(j) +
-           k.e * e3(i) * e3(j);
-  };
-  C_ff[0] += entry(0, 0);
-  C_ff[1] += entry(0, 1);
-  C_ff[2] += entry(0, 2);
-  C_ff[3] += entry(1, 1);
-  C_ff[4] += entry(1, 2);
-  C_ff[5] += entry(2, 2);
-  c_fm += (k.p * m3) * e1 + (k.q * m3) * e2 + (k.r * m1 + k.s * m2) * e3;
-  c_mm += k.t * m1 * m1 + 2.0 * k.u * m1 * m2 + k.v * m2 * m2 + k.w * m3 * m3;
-}
-
 BatchPlan::LinkAtCentre link_at_centre(const CurvedBeam& beam) {
   const Matrix6d C = compliance_at_centre(beam);
   BatchPlan::LinkAtCentre k{C(0, 0), C(0, 1), C(1, 1), C(2, 2), C(0, 5), C(1, 5),
@@ -69,14 +44,6 @@ BatchPlan::LinkAtCentre link_at_centre(const CurvedBeam& beam) {
     throw std::logic_error("curved link compliance at O lost its in-plane/out-of-plane structure");
   }
   return k;
-}
-
-inline Matrix3d frame_from(const Vector3d& e2, const Vector3d& e3) {
-  Matrix3d R;
-  R.col(0) = e2.cross(e3);
-  R.col(1) = e2;
-  R.col(2) = e3;
-  return R;
 }
 
 void fill_indices(const BatchRequest& request, PoseResult& result) {
@@ -145,135 +112,381 @@ BatchPlan make_batch_plan(const Design& design) {
   return plan;
 }
 
-void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
-                   const BatchRequest& request, PoseResult& result) {
-  result = PoseResult{};
-  Matrix3d normals;  // rows w_i x v_i normalised, for the parallel measure (3 legs)
-  result.singularity.serial = 1.0;
-  std::array<Vector3d, kMaxBatchLegs> w_axis, v_axis;
+namespace {
+
+// The fast kernel (M23), written once for a scalar `double` and for Eigen arrays of poses
+// (lanes), so that one code path serves single poses and vectorised batches.
+constexpr int kLanes = 8;
+using Lane = Eigen::Array<double, kLanes, 1>;
+using LaneMask = Eigen::Array<bool, kLanes, 1>;
+
+template <class T>
+struct MaskOf;
+template <>
+struct MaskOf<double> {
+  using type = bool;
+};
+template <>
+struct MaskOf<Lane> {
+  using type = LaneMask;
+};
+template <class T>
+using Mask = typename MaskOf<T>::type;
+
+inline double lane_sqrt(double x) {
+  return std::sqrt(x);
+}
+inline Lane lane_sqrt(const Lane& x) {
+  return x.sqrt();
+}
+inline double lane_abs(double x) {
+  return std::abs(x);
+}
+inline Lane lane_abs(const Lane& x) {
+  return x.abs();
+}
+inline double lane_min(double a, double b) {
+  return std::min(a, b);
+}
+inline Lane lane_min(const Lane& a, const Lane& b) {
+  return a.min(b);
+}
+inline double lane_clamp(double x) {
+  return std::min(1.0, std::max(-1.0, x));
+}
+inline Lane lane_clamp(const Lane& x) {
+  return x.max(-1.0).min(1.0);
+}
+inline double lane_positive(double x) {
+  return std::max(0.0, x);
+}
+inline Lane lane_positive(const Lane& x) {
+  return x.max(0.0);
+}
+// a > b that is false for NaN.
+inline bool greater(double a, double b) {
+  return a > b;
+}
+inline LaneMask greater(const Lane& a, const Lane& b) {
+  return a > b;
+}
+inline LaneMask greater(const Lane& a, double b) {
+  return a > b;
+}
+inline bool either(bool a, bool b) {
+  return a || b;
+}
+inline LaneMask either(const LaneMask& a, const LaneMask& b) {
+  return a || b;
+}
+inline bool negate(bool a) {
+  return !a;
+}
+inline LaneMask negate(const LaneMask& a) {
+  return a == false;
+}
+
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+template <class T>
+V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T, class S>
+V3<T> scaled(const S& k, const V3<T>& a) {
+  return {k * a.x, k * a.y, k * a.z};
+}
+template <class T>
+V3<T> cross(const V3<T>& a, const V3<T>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <class T>
+T dot(const V3<T>& a, const V3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+// Dot with a constant (design) vector.
+template <class T>
+T dot(const Vector3d& a, const V3<T>& b) {
+  return a.x() * b.x + a.y() * b.y + a.z() * b.z;
+}
+template <class T>
+V3<T> constant(const Vector3d& a) {
+  return {T(a.x()), T(a.y()), T(a.z())};
+}
+template <class T>
+const T& component(const V3<T>& a, int i) {
+  return i == 0 ? a.x : (i == 1 ? a.y : a.z);
+}
+
+template <class T>
+struct KernelOutput {
+  std::array<T, 21> K;  // upper triangle of K_C, row by row
+  std::array<T, kMaxBatchLegs> cos_theta, sin_theta;
+  T serial, parallel;
+  Mask<T> unreachable, singular;
+};
+
+// Upper-triangle index of (r, c), r <= c, in a 6x6.
+constexpr int upper(int r, int c) {
+  return r * 6 - r * (r - 1) / 2 + (c - r);
+}
+
+// Adds one link to the reduced compliance: C_ff += R ff R^T (as f1 e1^T + f2 e2^T + e e3 e3^T
+// with f1 = a e1 + b e2, f2 = b e1 + c e2), c_fm += R fm R^T m, c_mm += m^T R mm R^T m.
+template <class T>
+void add_link_lanes(const BatchPlan::LinkAtCentre& k, const V3<T>& e1, const V3<T>& e2,
+                    const V3<T>& e3, const V3<T>& m, std::array<T, 6>& C_ff, V3<T>& c_fm, T& c_mm) {
+  const T m1 = dot(e1, m), m2 = dot(e2, m), m3 = dot(e3, m);
+  const V3<T> f1 = scaled(k.a, e1) + scaled(k.b, e2);
+  const V3<T> f2 = scaled(k.b, e1) + scaled(k.c, e2);
+  const V3<T> f3 = scaled(k.e, e3);
+  const auto entry = [&](int i, int j) {
+    return component(f1, i) * component(e1, j) + component(f2, i) * component(e2, j) +
+           component(f3, i) * component(e3, j);
+  };
+  C_ff[0] += entry(0, 0);
+  C_ff[1] += entry(0, 1);
+  C_ff[2] += entry(0, 2);
+  C_ff[3] += entry(1, 1);
+  C_ff[4] += entry(1, 2);
+  C_ff[5] += entry(2, 2);
+  c_fm =
+      c_fm + scaled(T(k.p * m3), e1) + scaled(T(k.q * m3), e2) + scaled(T(k.r * m1 + k.s * m2), e3);
+  c_mm += k.t * m1 * m1 + 2.0 * k.u * m1 * m2 + k.v * m2 * m2 + k.w * m3 * m3;
+}
+
+template <class T>
+void fast_kernel(const BatchPlan& plan, const std::array<T, 9>& Q, const WorkingMode& mode,
+                 double threshold, KernelOutput<T>& out) {
+  out.K.fill(T(0.0));
+  out.unreachable = Mask<T>(false);
+  out.singular = Mask<T>(false);
+  out.serial = T(1.0);
+  std::array<V3<T>, 3> normals;
   for (int i = 0; i < plan.legs; ++i) {
     const LegAxes& axes = plan.axes[i];
-    const Vector3d v = Q * axes.v_platform;
+    const Vector3d& p = axes.v_platform;
+    const V3<T> v{Q[0] * p.x() + Q[1] * p.y() + Q[2] * p.z(),
+                  Q[3] * p.x() + Q[4] * p.y() + Q[5] * p.z(),
+                  Q[6] * p.x() + Q[7] * p.y() + Q[8] * p.z()};
     // Inverse kinematics without trigonometric calls (M18): theta = phi -+ gamma from the
     // cosines and sines of phi = atan2(B, A) and gamma = acos(C / rho).
-    const double A = plan.sin_alpha1 * axes.a.dot(v);
-    const double B = plan.sin_alpha1 * axes.b.dot(v);
-    const double C = plan.cos_alpha2 - plan.cos_alpha1 * axes.u.dot(v);
-    const double rho2 = A * A + B * B;
-    if (!(C * C <= rho2 * (1.0 + 2e-12)) || rho2 == 0.0) {
-      result.status = PoseStatus::unreachable;
-      return;
-    }
-    const double inverse_rho = 1.0 / std::sqrt(rho2);
-    const double cos_phi = A * inverse_rho, sin_phi = B * inverse_rho;
-    const double cos_gamma = std::min(1.0, std::max(-1.0, C * inverse_rho));
-    const double sin_gamma = std::sqrt(std::max(0.0, 1.0 - cos_gamma * cos_gamma));
+    const T A = plan.sin_alpha1 * dot(axes.a, v);
+    const T B = plan.sin_alpha1 * dot(axes.b, v);
+    const T C = plan.cos_alpha2 - plan.cos_alpha1 * dot(axes.u, v);
+    const T rho2 = A * A + B * B;
+    out.unreachable = either(out.unreachable, negate(greater(rho2 * (1.0 + 2e-12), C * C)));
+    out.unreachable = either(out.unreachable, negate(greater(rho2, T(0.0))));
+    const T inverse_rho = 1.0 / lane_sqrt(rho2);
+    const T cos_phi = A * inverse_rho, sin_phi = B * inverse_rho;
+    const T cos_gamma = lane_clamp(C * inverse_rho);
+    const T sin_gamma = lane_sqrt(lane_positive(1.0 - cos_gamma * cos_gamma));
     const double sign = mode[i] > 0 ? 1.0 : -1.0;  // theta = phi - sign * gamma
-    const double cos_theta = cos_phi * cos_gamma + sign * sin_phi * sin_gamma;
-    const double sin_theta = sin_phi * cos_gamma - sign * cos_phi * sin_gamma;
-    if (request.theta) {
-      const double theta = std::atan2(sin_theta, cos_theta);
-      result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
-    }
-    const Vector3d w =
-        plan.cos_alpha1 * axes.u + plan.sin_alpha1 * (cos_theta * axes.a + sin_theta * axes.b);
-    w_axis[i] = w;
-    v_axis[i] = v;
-    result.singularity.serial =
-        std::min(result.singularity.serial, std::abs(axes.u.cross(w).dot(v)));
+    const T cos_theta = cos_phi * cos_gamma + sign * (sin_phi * sin_gamma);
+    const T sin_theta = sin_phi * cos_gamma - sign * (cos_phi * sin_gamma);
+    out.cos_theta[i] = cos_theta;
+    out.sin_theta[i] = sin_theta;
+    const V3<T> u = constant<T>(axes.u);
+    const V3<T> w = scaled(T(plan.cos_alpha1), u) +
+                    scaled(T(plan.sin_alpha1), scaled(cos_theta, constant<T>(axes.a)) +
+                                                   scaled(sin_theta, constant<T>(axes.b)));
+    // Arc normals (unit: |u x w| = sin alpha1, |w x v| = sin alpha2): the tip frames' e3, and
+    // the singularity measures, det[u, w, v] = sin alpha1 (n_proximal . v), rows n_distal.
+    const V3<T> proximal_e3 = scaled(T(plan.inverse_sin_alpha1), cross(u, w));
+    const V3<T> distal_e3 = scaled(T(plan.inverse_sin_alpha2), cross(w, v));
+    out.serial = lane_min(out.serial, lane_abs(plan.sin_alpha1 * dot(proximal_e3, v)));
     if (i < 3) {
-      normals.row(i) = w.cross(v).normalized().transpose();
+      normals[i] = distal_e3;
+    }
+    // m spans the moments the two passive joints let through: their axes' cross product.
+    V3<T> m = plan.base_actuated[i] ? distal_e3 : cross(u, v);
+    const T m_norm2 = dot(m, m);
+    out.singular = either(out.singular, negate(greater(m_norm2, T(1e-24))));
+    m = scaled(T(1.0 / lane_sqrt(m_norm2)), m);
+    std::array<T, 6> C_ff;
+    C_ff.fill(T(0.0));
+    V3<T> c_fm{T(0.0), T(0.0), T(0.0)};
+    T c_mm = T(0.0);
+    add_link_lanes(plan.proximal, cross(w, proximal_e3), w, proximal_e3, m, C_ff, c_fm, c_mm);
+    add_link_lanes(plan.distal, cross(v, distal_e3), v, distal_e3, m, C_ff, c_fm, c_mm);
+    // The actuated joint: a pure rotation about its axis through O, compliance 1/K_act.
+    const T m_dot_axis = plan.base_actuated[i] ? dot(axes.u, m) : dot(w, m);
+    c_mm += m_dot_axis * m_dot_axis * plan.actuator_compliance;
+    // (P C0 P^T)^-1 by blocks: G_ff = C_ff^-1 + g g^T / s, G_fm = -g / s, G_mm = 1 / s,
+    // g = C_ff^-1 c_fm, s = c_mm - c_fm . g; C_ff^-1 by cofactors (symmetric 3x3).
+    const T i00 = C_ff[3] * C_ff[5] - C_ff[4] * C_ff[4];
+    const T i01 = C_ff[2] * C_ff[4] - C_ff[1] * C_ff[5];
+    const T i02 = C_ff[1] * C_ff[4] - C_ff[2] * C_ff[3];
+    const T i11 = C_ff[0] * C_ff[5] - C_ff[2] * C_ff[2];
+    const T i12 = C_ff[1] * C_ff[2] - C_ff[0] * C_ff[4];
+    const T i22 = C_ff[0] * C_ff[3] - C_ff[1] * C_ff[1];
+    const T det = C_ff[0] * i00 + C_ff[1] * i01 + C_ff[2] * i02;
+    out.singular = either(out.singular, negate(greater(det, T(0.0))));
+    out.singular = either(out.singular, negate(greater(C_ff[0], T(0.0))));
+    const T inverse_det = 1.0 / det;
+    const std::array<T, 6> Ci{i00 * inverse_det, i01 * inverse_det, i02 * inverse_det,
+                              i11 * inverse_det, i12 * inverse_det, i22 * inverse_det};
+    const V3<T> g{Ci[0] * c_fm.x + Ci[1] * c_fm.y + Ci[2] * c_fm.z,
+                  Ci[1] * c_fm.x + Ci[3] * c_fm.y + Ci[4] * c_fm.z,
+                  Ci[2] * c_fm.x + Ci[4] * c_fm.y + Ci[5] * c_fm.z};
+    const T s = c_mm - dot(c_fm, g);
+    out.singular = either(out.singular, negate(greater(s, T(0.0))));
+    const T inverse_s = 1.0 / s;
+    const int sym[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = r; c < 3; ++c) {
+        out.K[upper(r, c)] += Ci[sym[r][c]] + inverse_s * component(g, r) * component(g, c);
+        out.K[upper(3 + r, 3 + c)] += inverse_s * component(m, r) * component(m, c);
+      }
+      for (int c = 0; c < 3; ++c) {
+        out.K[upper(r, 3 + c)] -= inverse_s * component(g, r) * component(m, c);
+      }
     }
   }
-  result.singularity.parallel = plan.legs == 3 ? std::abs(normals.determinant()) : 1.0;
+  if (plan.legs == 3) {
+    const V3<T>& a = normals[0];
+    out.parallel = lane_abs(dot(a, cross(normals[1], normals[2])));
+  } else {
+    out.parallel = T(1.0);  // set by the caller from singularity_measures()
+  }
+  out.singular = either(out.singular, negate(greater(out.serial, T(threshold))));
+  out.singular = either(out.singular, negate(greater(out.serial, T(0.0))));
+  if (plan.legs == 3) {
+    out.singular = either(out.singular, negate(greater(out.parallel, T(threshold))));
+    out.singular = either(out.singular, negate(greater(out.parallel, T(0.0))));
+  }
+}
+
+// Unpacks one lane (or the scalar) of the kernel's output into a PoseResult.
+template <class Get>
+void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
+                 const BatchRequest& request, bool unreachable, bool singular, Get&& get,
+                 PoseResult& result) {
+  result.status = PoseStatus::ok;
+  if (unreachable) {
+    result.status = PoseStatus::unreachable;
+    return;
+  }
+  for (int i = 0; i < plan.legs; ++i) {
+    if (request.theta || plan.legs != 3) {
+      const double theta = std::atan2(get.sin_theta(i), get.cos_theta(i));
+      result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
+    }
+  }
+  result.singularity.serial = get.serial();
+  result.singularity.parallel = get.parallel();
   if (plan.legs != 3) {
     result.singularity.parallel =
         singularity_measures(
             plan.design, Q,
             std::vector<double>(result.theta.begin(), result.theta.begin() + plan.legs))
             .parallel;
+    const double threshold = request.singularity_threshold;
+    singular = singular || !(result.singularity.parallel >= threshold) ||
+               result.singularity.parallel == 0.0;
   }
-  const double threshold = request.singularity_threshold;
-  if (!(result.singularity.serial >= threshold) || result.singularity.serial == 0.0 ||
-      !(result.singularity.parallel >= threshold) || result.singularity.parallel == 0.0) {
+  if (singular) {
     result.status = PoseStatus::singular;
     return;
   }
-
-  if (request.solver != engine::Solver::fast) {
-    if (!request.theta) {
-      for (int i = 0; i < plan.legs; ++i) {
-        result.theta[i] = leg_inverse_kinematics(plan.design, i, Q, mode[i]).value_or(0.0);
-      }
-    }
-    // The paper's method per leg, through the engine (the reference; allocates).
-    for (int i = 0; i < plan.legs; ++i) {
-      const engine::Model model = leg_model(plan.design, i, Q, result.theta[i]);
-      engine::Data data(model);
-      try {
-        result.K += engine::cartesian_stiffness(model, data, request.solver);
-      } catch (const SingularConfiguration&) {
-        result.status = PoseStatus::singular;
-        return;
-      }
-    }
-  } else {
-    for (int i = 0; i < plan.legs; ++i) {
-      const LegAxes& axes = plan.axes[i];
-      const Vector3d& w = w_axis[i];
-      const Vector3d& v = v_axis[i];
-      // Tip frames (e1, e2, e3): proximal e2 = w, e3 = u x w / sin alpha1; distal e2 = v,
-      // e3 = w x v / sin alpha2; e1 = e2 x e3 (M21).
-      const Vector3d proximal_e3 = axes.u.cross(w) * plan.inverse_sin_alpha1;
-      const Vector3d distal_e3 = w.cross(v) * plan.inverse_sin_alpha2;
-      // m spans the moments the two passive joints let through: their axes' cross product.
-      Vector3d m = plan.base_actuated[i] ? distal_e3 : Vector3d(axes.u.cross(v));
-      const double m_norm2 = m.squaredNorm();
-      if (!(m_norm2 > 1e-24)) {
-        result.status = PoseStatus::singular;
-        return;
-      }
-      m *= 1.0 / std::sqrt(m_norm2);
-      Symmetric3 C_ff{};
-      Vector3d c_fm = Vector3d::Zero();
-      double c_mm = 0.0;
-      add_link(plan.proximal, w.cross(proximal_e3), w, proximal_e3, m, C_ff, c_fm, c_mm);
-      add_link(plan.distal, v.cross(distal_e3), v, distal_e3, m, C_ff, c_fm, c_mm);
-      // The actuated joint: a pure rotation about its axis through O, compliance 1/K_act.
-      const double m_dot_axis = m.dot(plan.base_actuated[i] ? axes.u : w);
-      c_mm += m_dot_axis * m_dot_axis * plan.actuator_compliance;
-      // (P C0 P^T)^-1 by blocks: G_ff = C_ff^-1 + g g^T / s, G_fm = -g / s, G_mm = 1 / s,
-      // g = C_ff^-1 c_fm, s = c_mm - c_fm . g; C_ff^-1 by cofactors (symmetric 3x3).
-      const double i00 = C_ff[3] * C_ff[5] - C_ff[4] * C_ff[4];
-      const double i01 = C_ff[2] * C_ff[4] - C_ff[1] * C_ff[5];
-      const double i02 = C_ff[1] * C_ff[4] - C_ff[2] * C_ff[3];
-      const double det = C_ff[0] * i00 + C_ff[1] * i01 + C_ff[2] * i02;
-      if (!(det > 0.0) || !(C_ff[0] > 0.0)) {
-        result.status = PoseStatus::singular;
-        return;
-      }
-      const double inverse_det = 1.0 / det;
-      Matrix3d C_ff_inverse;
-      C_ff_inverse << i00, i01, i02,                                                          //
-          i01, C_ff[0] * C_ff[5] - C_ff[2] * C_ff[2], C_ff[1] * C_ff[2] - C_ff[0] * C_ff[4],  //
-          i02, C_ff[1] * C_ff[2] - C_ff[0] * C_ff[4], C_ff[0] * C_ff[3] - C_ff[1] * C_ff[1];
-      C_ff_inverse *= inverse_det;
-      const Vector3d g = C_ff_inverse * c_fm;
-      const double s = c_mm - c_fm.dot(g);
-      if (!(s > 0.0)) {
-        result.status = PoseStatus::singular;
-        return;
-      }
-      const double inverse_s = 1.0 / s;
-      result.K.topLeftCorner<3, 3>().noalias() += C_ff_inverse + inverse_s * g * g.transpose();
-      const Matrix3d K_tr = -inverse_s * g * m.transpose();
-      result.K.topRightCorner<3, 3>() += K_tr;
-      result.K.bottomLeftCorner<3, 3>() += K_tr.transpose();
-      result.K.bottomRightCorner<3, 3>().noalias() += inverse_s * m * m.transpose();
+  (void)mode;
+  for (int r = 0; r < 6; ++r) {
+    for (int c = r; c < 6; ++c) {
+      result.K(r, c) = result.K(c, r) = get.K(upper(r, c));
     }
   }
   if (request.indices || request.deflection) {
     fill_indices(request, result);
+  }
+}
+
+struct ScalarView {
+  const KernelOutput<double>& out;
+  double sin_theta(int i) const { return out.sin_theta[i]; }
+  double cos_theta(int i) const { return out.cos_theta[i]; }
+  double serial() const { return out.serial; }
+  double parallel() const { return out.parallel; }
+  double K(int k) const { return out.K[k]; }
+};
+
+struct LaneView {
+  const KernelOutput<Lane>& out;
+  int lane;
+  double sin_theta(int i) const { return out.sin_theta[i](lane); }
+  double cos_theta(int i) const { return out.cos_theta[i](lane); }
+  double serial() const { return out.serial(lane); }
+  double parallel() const { return out.parallel(lane); }
+  double K(int k) const { return out.K[k](lane); }
+};
+
+std::array<double, 9> row_major(const Matrix3d& Q) {
+  return {Q(0, 0), Q(0, 1), Q(0, 2), Q(1, 0), Q(1, 1), Q(1, 2), Q(2, 0), Q(2, 1), Q(2, 2)};
+}
+
+// The reference path: IK and the engine's solver per leg (allocates).
+void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
+                 const BatchRequest& request, PoseResult& result) {
+  result = PoseResult{};
+  try {
+    const InverseKinematics ik =
+        checked_inverse_kinematics(plan.design, Q, mode, request.singularity_threshold, true);
+    for (int i = 0; i < plan.legs; ++i) {
+      result.theta[i] = ik.theta[i];
+      const engine::Model model = leg_model(plan.design, i, Q, ik.theta[i]);
+      engine::Data data(model);
+      result.K += engine::cartesian_stiffness(model, data, request.solver);
+    }
+    result.singularity = singularity_measures(plan.design, Q, ik.theta);
+  } catch (const Unreachable&) {
+    result.status = PoseStatus::unreachable;
+    return;
+  } catch (const SingularConfiguration&) {
+    result.status = PoseStatus::singular;
+    return;
+  }
+  if (request.indices || request.deflection) {
+    fill_indices(request, result);
+  }
+}
+
+}  // namespace
+
+void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
+                   const BatchRequest& request, PoseResult& result) {
+  if (request.solver != engine::Solver::fast) {
+    engine_pose(plan, Q, mode, request, result);
+    return;
+  }
+  result = PoseResult{};
+  KernelOutput<double> out;
+  fast_kernel<double>(plan, row_major(Q), mode, request.singularity_threshold, out);
+  finish_pose(plan, Q, mode, request, out.unreachable, out.singular, ScalarView{out}, result);
+}
+
+// kLanes consecutive poses through the vectorised kernel (the last block padded by repeating its
+// last pose), so that every pose takes the same path whatever the split between threads.
+void evaluate_lanes(const BatchPlan& plan, const std::vector<Vector3d>& zyx, std::size_t first,
+                    std::size_t count, const WorkingMode& mode, const BatchRequest& request,
+                    std::vector<PoseResult>& results) {
+  std::array<Lane, 9> Q;
+  std::array<Matrix3d, kLanes> orientations;
+  for (int l = 0; l < kLanes; ++l) {
+    const Vector3d& angles = zyx[first + std::min<std::size_t>(l, count - 1)];
+    orientations[l] = orientation_from_zyx(angles(0), angles(1), angles(2));
+    const std::array<double, 9> q = row_major(orientations[l]);
+    for (int k = 0; k < 9; ++k) {
+      Q[k](l) = q[k];
+    }
+  }
+  KernelOutput<Lane> out;
+  fast_kernel<Lane>(plan, Q, mode, request.singularity_threshold, out);
+  for (std::size_t l = 0; l < count; ++l) {
+    PoseResult& result = results[first + l];
+    result = PoseResult{};
+    finish_pose(plan, orientations[l], mode, request, out.unreachable(static_cast<int>(l)),
+                out.singular(static_cast<int>(l)), LaneView{out, static_cast<int>(l)}, result);
   }
 }
 
@@ -290,21 +503,32 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
   int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   workers = std::max(1, std::min<int>(workers, static_cast<int>(std::max<std::size_t>(count, 1))));
   std::atomic<std::size_t> done{0};
+  const bool fast = request.solver == engine::Solver::fast;
   const auto work = [&](std::size_t begin, std::size_t end) {
     constexpr std::size_t kReport = 4096;
-    for (std::size_t k = begin; k < end; ++k) {
-      evaluate_pose(plan, orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2)), mode, request,
-                    results[k]);
-      if ((k - begin + 1) % kReport == 0) {
-        done += kReport;
+    std::size_t reported = 0;
+    for (std::size_t k = begin; k < end;) {
+      if (fast) {
+        const std::size_t n = std::min<std::size_t>(kLanes, end - k);
+        evaluate_lanes(plan, zyx, k, n, mode, request, results);
+        k += n;
+      } else {
+        evaluate_pose(plan, orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2)), mode, request,
+                      results[k]);
+        ++k;
+      }
+      if (k - begin - reported >= kReport) {
+        done += k - begin - reported;
+        reported = k - begin;
       }
     }
-    done += (end - begin) % kReport;
+    done += end - begin - reported;
   };
-  // Contiguous blocks: each pose is computed by the same code whatever the split, so the results
-  // are identical for any thread count.
+  // Contiguous blocks whose starts are multiples of the lane count: each pose is computed by the
+  // same code, in the same lane, whatever the split, so the results are identical for any thread
+  // count.
   std::vector<std::thread> pool;
-  const std::size_t block = (count + workers - 1) / workers;
+  const std::size_t block = (count + workers - 1) / workers / kLanes * kLanes + kLanes;
   for (int t = 1; t < workers; ++t) {
     const std::size_t begin = std::min(count, t * block);
     const std::size_t end = std::min(count, begin + block);

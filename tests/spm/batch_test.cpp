@@ -105,6 +105,17 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   ASSERT_EQ(one.size(), poses.size());
   int ok = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
+    // The vectorised lanes of the batch against the scalar kernel of evaluate_pose(): the same
+    // formulas, so equal to rounding (1e-13 relative; fused multiply-adds may differ).
+    PoseResult single;
+    evaluate_pose(plan, orientation_from_zyx(poses[k](0), poses[k](1), poses[k](2)), {1, 1, 1},
+                  request, single);
+    ASSERT_EQ(single.status, one[k].status) << k;
+    if (single.status == PoseStatus::ok) {
+      EXPECT_LT((single.K - one[k].K).cwiseAbs().maxCoeff(),
+                1e-13 * single.K.cwiseAbs().maxCoeff());
+      EXPECT_NEAR(single.theta[1], one[k].theta[1], 1e-13);
+    }
     EXPECT_EQ(std::memcmp(one[k].K.data(), two[k].K.data(), sizeof(double) * 36), 0);
     EXPECT_EQ(std::memcmp(one[k].K.data(), five[k].K.data(), sizeof(double) * 36), 0);
     EXPECT_EQ(one[k].status, five[k].status);

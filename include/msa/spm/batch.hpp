@@ -21,7 +21,7 @@
 
 namespace msa::spm {
 
-constexpr int kMaxBatchLegs = 16;
+constexpr int kMaxBatchLegs = 8;
 
 /// Pose-independent data of a design, built once.
 struct BatchPlan {
