@@ -115,7 +115,8 @@ BatchPlan make_batch_plan(const Design& design) {
 namespace {
 
 // The fast kernel (M23), written once for a scalar `double` and for Eigen arrays of poses
-// (lanes), so that one code path serves single poses and vectorised batches.
+// (lanes), so that one code path serves single poses and vectorised batches. The small vector
+// helpers are forced inline: left as calls they cost a tenth of the kernel (callgrind).
 constexpr int kLanes = 8;
 using Lane = Eigen::Array<double, kLanes, 1>;
 using LaneMask = Eigen::Array<bool, kLanes, 1>;
@@ -191,32 +192,32 @@ struct V3 {
   T x, y, z;
 };
 template <class T>
-V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+EIGEN_STRONG_INLINE V3<T> operator+(const V3<T>& a, const V3<T>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class T, class S>
-V3<T> scaled(const S& k, const V3<T>& a) {
+EIGEN_STRONG_INLINE V3<T> scaled(const S& k, const V3<T>& a) {
   return {k * a.x, k * a.y, k * a.z};
 }
 template <class T>
-V3<T> cross(const V3<T>& a, const V3<T>& b) {
+EIGEN_STRONG_INLINE V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class T>
-T dot(const V3<T>& a, const V3<T>& b) {
+EIGEN_STRONG_INLINE T dot(const V3<T>& a, const V3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 // Dot with a constant (design) vector.
 template <class T>
-T dot(const Vector3d& a, const V3<T>& b) {
+EIGEN_STRONG_INLINE T dot(const Vector3d& a, const V3<T>& b) {
   return a.x() * b.x + a.y() * b.y + a.z() * b.z;
 }
 template <class T>
-V3<T> constant(const Vector3d& a) {
+EIGEN_STRONG_INLINE V3<T> constant(const Vector3d& a) {
   return {T(a.x()), T(a.y()), T(a.z())};
 }
 template <class T>
-const T& component(const V3<T>& a, int i) {
+EIGEN_STRONG_INLINE const T& component(const V3<T>& a, int i) {
   return i == 0 ? a.x : (i == 1 ? a.y : a.z);
 }
 
@@ -236,8 +237,9 @@ constexpr int upper(int r, int c) {
 // Adds one link to the reduced compliance: C_ff += R ff R^T (as f1 e1^T + f2 e2^T + e e3 e3^T
 // with f1 = a e1 + b e2, f2 = b e1 + c e2), c_fm += R fm R^T m, c_mm += m^T R mm R^T m.
 template <class T>
-void add_link_lanes(const BatchPlan::LinkAtCentre& k, const V3<T>& e1, const V3<T>& e2,
-                    const V3<T>& e3, const V3<T>& m, std::array<T, 6>& C_ff, V3<T>& c_fm, T& c_mm) {
+EIGEN_STRONG_INLINE void add_link_lanes(const BatchPlan::LinkAtCentre& k, const V3<T>& e1,
+                                        const V3<T>& e2, const V3<T>& e3, const V3<T>& m,
+                                        std::array<T, 6>& C_ff, V3<T>& c_fm, T& c_mm) {
   const T m1 = dot(e1, m), m2 = dot(e2, m), m3 = dot(e3, m);
   const V3<T> f1 = scaled(k.a, e1) + scaled(k.b, e2);
   const V3<T> f2 = scaled(k.b, e1) + scaled(k.c, e2);
