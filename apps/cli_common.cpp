@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include "msa/spm/vjm.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <iomanip>

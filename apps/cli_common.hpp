@@ -53,6 +53,7 @@ void print_json(const nlohmann::json& document);
 
 #include "msa/engine/stiffness.hpp"
 #include "msa/spm/kinematics.hpp"
+#include "msa/spm/stiffness.hpp"
 
 namespace msa::cli {
 
@@ -68,9 +69,14 @@ void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orienta
 Matrix3d parse_orientation(const std::string& text);
 /// The working mode from "+-+" (one sign per leg; empty text gives all '+').
 spm::WorkingMode parse_mode(const std::string& text, int legs);
-/// --solver fast|dense.
-void add_solver_option(CLI::App& command, std::string& solver);
+/// --solver fast|dense (and vjm where `with_vjm`).
+void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm = false);
 engine::Solver parse_solver(const std::string& text);
+
+/// K_C by the chosen solver: the MSA engine's dense or fast solver, or the VJM model.
+spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& design,
+                                 const Matrix3d& Q, const spm::WorkingMode& mode,
+                                 double singularity_threshold);
 
 /// Angles in degrees wrapped to (-180, 180], as JSON.
 nlohmann::json degrees_json(const std::vector<double>& radians);

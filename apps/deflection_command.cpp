@@ -25,8 +25,8 @@ int run_deflection(const DeflectionOptions& options) {
   const std::vector<double> values =
       parse_number_list(options.wrench, 6, "--wrench", "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m)");
   const Vector6d wrench = Eigen::Map<const Vector6d>(values.data());
-  const spm::RobotStiffness result = spm::robot_stiffness(
-      design, Q, mode, parse_solver(options.solver), options.pose.singularity_threshold);
+  const spm::RobotStiffness result =
+      stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   const Vector6d deflection = spm::platform_deflection(result.K, wrench);
   if (options.common.json) {
     nlohmann::json out;
@@ -67,7 +67,7 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
       ->add_option("--wrench", options->wrench,
                    "Fx,Fy,Fz,Mx,My,Mz applied at O, base frame (N, N m)")
       ->required();
-  add_solver_option(*command, options->solver);
+  add_solver_option(*command, options->solver, true);
   command->callback(
       [options, &runner] { runner = [options] { return run_deflection(*options); }; });
 }

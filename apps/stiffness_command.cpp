@@ -37,9 +37,8 @@ int run_stiffness(const StiffnessOptions& options) {
   const spm::Design design = io::load_design(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
-  const engine::Solver solver = parse_solver(options.solver);
   const spm::RobotStiffness result =
-      spm::robot_stiffness(design, Q, mode, solver, options.pose.singularity_threshold);
+      stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   const spm::StiffnessIndices indices = spm::stiffness_indices(result.K);
   const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, result.theta);
 
@@ -49,7 +48,7 @@ int run_stiffness(const StiffnessOptions& options) {
     out["orientation_zyx_deg"] = orientation_json(Q);
     out["theta_deg"] = degrees_json(result.theta);
     out["mode"] = spm::to_string(mode);
-    out["solver"] = to_string(solver);
+    out["solver"] = options.solver;
     out["K"] = to_json(result.K);
     nlohmann::json legs = nlohmann::json::array();
     for (const spm::LegStiffness& leg : result.legs) {
@@ -79,7 +78,7 @@ int run_stiffness(const StiffnessOptions& options) {
   out << "Cartesian stiffness K_C of '" << design.name << "' at O, base frame\n"
       << "orientation (Z, Y, X) = (" << zyx[0].get<double>() << ", " << zyx[1].get<double>() << ", "
       << zyx[2].get<double>() << ") deg, working mode " << spm::to_string(mode) << ", solver "
-      << to_string(solver) << ", " << to_string(design.beam_theory) << "\n"
+      << options.solver << ", " << to_string(design.beam_theory) << "\n"
       << "actuated angles theta = (";
   for (std::size_t i = 0; i < theta.size(); ++i) {
     out << (i ? ", " : "") << std::setprecision(6) << theta[i].get<double>();
@@ -124,7 +123,7 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
       "worst-case deflections under a unit force and a unit moment");
   add_common_options(*command, options->common);
   add_pose_options(*command, options->pose, true);
-  add_solver_option(*command, options->solver);
+  add_solver_option(*command, options->solver, true);
   command->callback([options, &runner] { runner = [options] { return run_stiffness(*options); }; });
 }
 

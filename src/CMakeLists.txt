@@ -27,6 +27,7 @@ add_library(msa_spm
   spm/forward_kinematics.cpp
   spm/stiffness.cpp
   spm/batch.cpp
+  spm/vjm.cpp
   io/design_yaml.cpp
 )
 find_package(Threads REQUIRED)

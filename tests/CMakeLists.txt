@@ -18,6 +18,7 @@ add_executable(msa_tests
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp
+  spm/vjm_test.cpp
   io/design_yaml_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp

@@ -71,6 +71,10 @@ TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
         run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5 --solver fast");
     EXPECT_EQ(fast.at("solver"), "fast");
     EXPECT_LT(relative(matrix_of(fast.at("K")), expected.K), 1e-10);
+    const nlohmann::json vjm =
+        run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5 --solver vjm");
+    EXPECT_EQ(vjm.at("solver"), "vjm");
+    EXPECT_LT(relative(matrix_of(vjm.at("K")), expected.K), 1e-9);
   }
 }
 

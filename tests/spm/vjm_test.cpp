@@ -1,0 +1,59 @@
+// The virtual joint method model (M24) against the MSA model.
+#include "msa/spm/vjm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+#include "msa/io/design_yaml.hpp"
+#include "support/matchers.hpp"
+
+namespace msa::spm {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+TEST(Vjm, AgreesWithMsaOnRandomPosesOfEveryExampleDesign) {
+  std::vector<Design> designs;
+  for (const char* name : {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml"}) {
+    designs.push_back(io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name));
+  }
+  Design mixed = designs[1];
+  mixed.alpha1 = 50 * kDeg;
+  mixed.alpha2 = 75 * kDeg;
+  mixed.beta1 = 40 * kDeg;
+  mixed.beta2 = 30 * kDeg;
+  mixed.actuation[1] = Actuation::middle;
+  designs.push_back(mixed);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> angle(-35 * kDeg, 35 * kDeg);
+  double worst = 0.0;
+  for (const Design& design : designs) {
+    int checked = 0;
+    for (int trial = 0; trial < 80 && checked < 30; ++trial) {
+      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      const WorkingMode mode{1, trial % 2 ? -1 : 1, 1};
+      if (!inverse_kinematics(design, Q, mode).all_reachable()) {
+        continue;
+      }
+      const RobotStiffness msa = robot_stiffness(design, Q, mode, engine::Solver::dense, 1e-6);
+      const RobotStiffness vjm = robot_stiffness_vjm(design, Q, mode, 1e-6);
+      const double error = (vjm.K - msa.K).cwiseAbs().maxCoeff() / msa.K.cwiseAbs().maxCoeff();
+      worst = std::max(worst, error);
+      // The bar 1e-9; both are exact, so this is rounding in systems of condition ~1e7.
+      EXPECT_LT(error, 1e-9) << design.name;
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(vjm.legs[i].rank, 4);
+      }
+      ++checked;
+    }
+    EXPECT_GE(checked, 20) << design.name;
+  }
+  std::ostringstream text;
+  text << worst;
+  RecordProperty("worst_relative_difference", text.str());
+}
+
+}  // namespace
+}  // namespace msa::spm
