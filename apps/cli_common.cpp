@@ -143,13 +143,24 @@ spm::WorkingMode parse_mode(const std::string& text, int legs) {
   return mode;
 }
 
-void add_solver_option(CLI::App& command, std::string& solver) {
+void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm) {
   command
       .add_option("--solver", solver,
-                  "dense: the paper's full 84-unknown system per leg; fast: the structured "
-                  "solver (agrees to 1e-10); default " +
-                      solver)
-      ->check(CLI::IsMember({"dense", "fast"}));
+                  std::string("dense: the paper's full 84-unknown system per leg; fast: the "
+                              "structured solver (agrees to 1e-10)") +
+                      (with_vjm ? "; vjm: the independent virtual joint method model" : "") +
+                      "; default " + solver)
+      ->check(with_vjm ? CLI::IsMember({"dense", "fast", "vjm"})
+                       : CLI::IsMember({"dense", "fast"}));
+}
+
+spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& design,
+                                 const Matrix3d& Q, const spm::WorkingMode& mode,
+                                 double singularity_threshold) {
+  if (solver == "vjm") {
+    return spm::robot_stiffness_vjm(design, Q, mode, singularity_threshold);
+  }
+  return spm::robot_stiffness(design, Q, mode, parse_solver(solver), singularity_threshold);
 }
 
 engine::Solver parse_solver(const std::string& text) {
