@@ -8,6 +8,7 @@ add_executable(msa-stiffness
   fk_command.cpp
   link_command.cpp
   batch_command.cpp
+  fea_command.cpp
 )
 target_link_libraries(msa-stiffness PRIVATE msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json
                                             msa_warnings)

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   msa::cli::add_fk_command(app, runner);
   msa::cli::add_link_command(app, runner);
   msa::cli::add_batch_command(app, runner);
+  msa::cli::add_fea_command(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -36,8 +36,14 @@ target_link_libraries(msa_spm PUBLIC msa_engine Threads::Threads PRIVATE yaml-cp
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
 add_library(msa::spm ALIAS msa_spm)
 
+# Layer 3: validation models (CalculiX decks), built on the robot layer.
+add_library(msa_fea fea/calculix.cpp)
+target_link_libraries(msa_fea PUBLIC msa_spm PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_fea PROPERTIES EXPORT_NAME fea POSITION_INDEPENDENT_CODE ON)
+add_library(msa::fea ALIAS msa_fea)
+
 # The whole library.
 add_library(msa INTERFACE)
-target_link_libraries(msa INTERFACE msa_engine msa_spm)
+target_link_libraries(msa INTERFACE msa_engine msa_spm msa_fea)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
 add_library(msa::msa ALIAS msa)

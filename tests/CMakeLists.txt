@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Test-only support: matchers and an independent straight-element frame FEM.
 add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp support/matchers.cpp
-  support/cli_runner.cpp)
+  support/cli_runner.cpp
+  support/mechanism_frame_model.cpp)
 target_include_directories(msa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
 
@@ -19,6 +20,7 @@ add_executable(msa_tests
   spm/kinematics_test.cpp
   spm/batch_test.cpp
   spm/vjm_test.cpp
+  fea/calculix_test.cpp
   io/design_yaml_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp

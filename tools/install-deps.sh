@@ -6,6 +6,7 @@ packages=(
   cmake ninja-build g++ make pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  calculix-ccx
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// A CalculiX model of the whole manipulator at one pose, for validation (docs/model.md, M25).
+///
+/// Curved links as 3-D solids (C3D20R, quadratic hexahedra on the arc), each link end face tied to
+/// a *RIGID BODY whose reference and rotation nodes carry the joints. Every joint axis passes
+/// through O, so all reference nodes sit at O and a revolute joint is: equal translations of the
+/// two reference nodes and a relative rotation parallel to the axis (*EQUATION). The actuator is a
+/// SPRING1 on a node whose degree of freedom is the rotation about its axis. The platform is a
+/// pair of nodes at O (translation, rotation) loaded by six unit load cases; their deflections
+/// are the compliance columns, K_fea = C^-1.
+
+#include <filesystem>
+#include <string>
+
+#include "msa/spm/kinematics.hpp"
+
+namespace msa::fea {
+
+struct MeshOptions {
+  int elements_along = 0;   ///< per link along the arc; 0: one per 3 deg (at least 8)
+  int elements_radial = 2;  ///< across the radial side
+  int elements_normal = 2;  ///< across the normal side
+};
+
+struct Deck {
+  std::string text;                ///< the CalculiX input (.inp)
+  int platform_node = 0;           ///< its translations are the platform's at O
+  int platform_rotation_node = 0;  ///< its three degrees of freedom are the platform rotation
+  int nodes = 0;
+  int elements = 0;
+};
+
+/// The deck for `design` at orientation Q (mode for the actuated angles). Throws InvalidInput for
+/// sections other than rectangles, Unreachable for an unreachable pose.
+Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
+                   const MeshOptions& mesh);
+
+struct FeaResult {
+  Matrix6d K;  ///< at O, base axes, SI
+  Matrix6d compliance;
+  double seconds = 0.0;  ///< wall time of ccx
+  std::filesystem::path deck;
+  int nodes = 0;
+  int elements = 0;
+};
+
+/// Writes the deck into `directory` as `job`.inp, runs ccx there, reads `job`.dat. Throws
+/// std::runtime_error (with ccx's last output line) when ccx is missing or fails.
+FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
+                       const std::string& job = "spm");
+
+/// The 6x6 compliance from a .dat file of six steps printing the two platform nodes.
+Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rotation_node);
+
+}  // namespace msa::fea

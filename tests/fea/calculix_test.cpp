@@ -1,0 +1,118 @@
+// The CalculiX model (M25): deck structure, the .dat reader, and a real ccx run against MSA.
+#include "msa/fea/calculix.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "msa/io/design_yaml.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "support/cli_runner.hpp"
+
+namespace msa::fea {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+spm::Design example(const std::string& name) {
+  return io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name + ".yaml");
+}
+
+TEST(Calculix, DeckHasTheExpectedStructure) {
+  const spm::Design design = example("agile-eye");
+  MeshOptions mesh;
+  mesh.elements_along = 10;
+  const Deck deck = calculix_deck(design, Matrix3d::Identity(), {1, 1, 1}, mesh);
+  // 6 links x 10 x 2 x 2 solids + 3 springs.
+  EXPECT_EQ(deck.elements, 6 * 40 + 3);
+  // Per link: corner and mid-edge nodes of a 20 x 4 x 4 grid with at most one odd index.
+  int per_link = 0;
+  for (int i = 0; i <= 20; ++i) {
+    for (int j = 0; j <= 4; ++j) {
+      for (int k = 0; k <= 4; ++k) {
+        per_link += (i % 2) + (j % 2) + (k % 2) <= 1 ? 1 : 0;
+      }
+    }
+  }
+  // + platform 2, per leg 4 rigid bodies x 2 and 2 spring nodes.
+  EXPECT_EQ(deck.nodes, 6 * per_link + 2 + 3 * (8 + 2));
+  for (const char* keyword : {"*RIGID BODY", "*EQUATION", "TYPE=C3D20R", "TYPE=SPRINGA", "*STEP"}) {
+    EXPECT_NE(deck.text.find(keyword), std::string::npos) << keyword;
+  }
+  std::size_t steps = 0;
+  for (std::size_t at = deck.text.find("*STEP"); at != std::string::npos;
+       at = deck.text.find("*STEP", at + 1)) {
+    ++steps;
+  }
+  EXPECT_EQ(steps, 6u);
+  spm::Design tube = example("middle-actuated");
+  EXPECT_THROW(calculix_deck(tube, Matrix3d::Identity(), {1, 1, 1}, mesh), InvalidInput);
+}
+
+TEST(Calculix, ReadsTheSixLoadCases) {
+  std::string dat;
+  for (int step = 0; step < 6; ++step) {
+    dat += " displacements (vx,vy,vz) for set NPLATFORM and time  0.1000000E+01\n\n";
+    dat += "         1  " + std::to_string(step + 1) + ".0E-03  2.0E-03  3.0E-03\n";
+    dat += "         2  4.0E-03  5.0E-03  " + std::to_string(step + 6) + ".0E-03\n";
+  }
+  const Matrix6d C = compliance_from_dat(dat, 1, 2);
+  EXPECT_DOUBLE_EQ(C(0, 3), 4.0e-3);
+  EXPECT_DOUBLE_EQ(C(5, 5), 11.0e-3);
+  EXPECT_DOUBLE_EQ(C(4, 0), 5.0e-3);
+  EXPECT_THROW(compliance_from_dat(dat.substr(0, dat.size() / 2), 1, 2), std::runtime_error);
+}
+
+TEST(Calculix, SolidModelAgreesWithMsaWithinFivePercent) {
+  // The bar: block eigenvalues within 5 % of MSA (timoshenko). Measured at the default
+  // mesh: Agile Eye +3.2 to +4.7 %, the non-symmetric design +2.7 to +3.6 %; the solid model is
+  // stiffer, as expected: its link end faces are rigid (no warping, no section deformation at the
+  // joints) where the beam theory has free warping along the whole arc.
+  for (const char* name : {"agile-eye", "non-symmetric"}) {
+    const spm::Design design = example(name);
+    const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+    const Matrix6d msa = spm::robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::dense).K;
+    const FeaResult fea =
+        run_calculix(calculix_deck(design, Q, {1, 1, 1}, MeshOptions{}), test::scratch_directory());
+    for (bool rotational : {false, true}) {
+      const auto block = [&](const Matrix6d& K) {
+        return Eigen::SelfAdjointEigenSolver<Matrix3d>(rotational
+                                                           ? Matrix3d(K.bottomRightCorner<3, 3>())
+                                                           : Matrix3d(K.topLeftCorner<3, 3>()),
+                                                       Eigen::EigenvaluesOnly)
+            .eigenvalues();
+      };
+      const Vector3d difference = (block(fea.K) - block(msa)).array() / block(msa).array();
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_LT(std::abs(difference(k)), 0.05) << name << (rotational ? " rot " : " trans ") << k;
+        EXPECT_GT(difference(k), 0.0) << name;
+      }
+    }
+  }
+}
+
+TEST(Calculix, CommandLine) {
+  const auto dir = test::scratch_directory();
+  const test::RunResult r = test::run_program(
+      MSA_CLI_PATH,
+      "fea " + test::quoted(std::string(MSA_SOURCE_DIR) + "/examples/agile-eye.yaml") +
+          " --orientation 0,0,0 --elements-along 8 --elements-across 1 --json --out " +
+          test::quoted((dir / "run").string()),
+      dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* key : {"\"K_fea\"", "\"K_msa\"", "\"difference\"", "\"deck\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "spm.inp"));
+  const std::string line = test::expect_one_line_error(
+      test::run_program(
+          MSA_CLI_PATH,
+          "fea " + test::quoted(std::string(MSA_SOURCE_DIR) + "/examples/middle-actuated.yaml") +
+              " --orientation 0,0,0 --out " + test::quoted((dir / "x").string()),
+          dir),
+      2);
+  EXPECT_NE(line.find("rectangle"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace msa::fea
