@@ -4,7 +4,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO_DESIGN ?= examples/wrist-rehab.yaml
 MSA := $(BUILD_DIR)/bin/msa-stiffness
 
-.PHONY: all deps configure build test demo bench format clean
+.PHONY: all deps configure build test demo bench validate format clean
 
 all: build
 
@@ -39,6 +39,13 @@ bench:
 	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized" > /dev/null
 	@cmake --build build-bench --target msa_bench
 	@build-bench/bin/msa_bench --benchmark_min_time=0.2
+
+# The validation report: MSA vs VJM vs the frame model vs CalculiX, into docs/validation.md.
+validate:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory build
+	@$(BUILD_DIR)/bin/msa_validate > docs/validation.md.tmp && mv docs/validation.md.tmp docs/validation.md
+	@cat docs/validation.md
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')

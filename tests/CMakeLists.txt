@@ -39,3 +39,9 @@ add_test(NAME consumer_find_package
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+
+# The validation report generator (make validate); a quick run is part of the tests.
+add_executable(msa_validate validate_main.cpp)
+target_link_libraries(msa_validate PRIVATE msa_test_support msa::fea msa_warnings)
+target_compile_definitions(msa_validate PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME validate_quick COMMAND msa_validate --quick)
