@@ -20,6 +20,7 @@ struct FeaOptions {
   std::string out = "fea-out";
   int elements_along = 0;
   int elements_across = 2;
+  std::string wrench;
 };
 
 Vector3d block_eigenvalues(const Matrix6d& K, bool rotational) {
@@ -37,7 +38,13 @@ int run_fea(const FeaOptions& options) {
   fea::MeshOptions mesh;
   mesh.elements_along = options.elements_along;
   mesh.elements_radial = mesh.elements_normal = options.elements_across;
-  const fea::Deck deck = fea::calculix_deck(design, Q, mode, mesh);
+  std::optional<Vector6d> shape_wrench;
+  if (!options.wrench.empty()) {
+    const std::vector<double> w =
+        parse_number_list(options.wrench, 6, "--wrench", "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m)");
+    shape_wrench = Vector6d(Eigen::Map<const Vector6d>(w.data()));
+  }
+  const fea::Deck deck = fea::calculix_deck(design, Q, mode, mesh, shape_wrench);
   const fea::FeaResult fea = fea::run_calculix(deck, options.out);
   const double max_difference = (fea.K - msa.K).cwiseAbs().maxCoeff() / msa.K.cwiseAbs().maxCoeff();
   Vector3d eig[2][2];  // [block][fea, msa]
@@ -64,6 +71,7 @@ int run_fea(const FeaOptions& options) {
                           {"rotational_fea", to_json(eig[1][0])},
                           {"rotational_msa", to_json(eig[1][1])}};
     out["deck"] = fea.deck.string();
+    out["deformed_shape"] = (fea.deck.parent_path() / "spm.frd").string();
     out["mesh"] = {{"nodes", fea.nodes}, {"elements", fea.elements}, {"type", "C3D20R"}};
     out["ccx_seconds"] = fea.seconds;
     out["msa_beam_theory"] = to_string(design.beam_theory);
@@ -72,7 +80,10 @@ int run_fea(const FeaOptions& options) {
   }
   std::cout << "CalculiX model of '" << design.name << "': " << fea.elements << " C3D20R elements, "
             << fea.nodes << " nodes, ccx " << std::setprecision(3) << fea.seconds << " s\n"
-            << "deck: " << fea.deck.string() << "\n\nK_fea (N/m, N/rad, N m/rad):\n";
+            << "deck: " << fea.deck.string() << "\ndeformed shape ("
+            << (options.wrench.empty() ? "unit F_x" : "--wrench")
+            << "), CalculiX .frd: " << (fea.deck.parent_path() / "spm.frd").string()
+            << "\n\nK_fea (N/m, N/rad, N m/rad):\n";
   const std::vector<std::string> rows{"dp_x", "dp_y", "dp_z", "dphi_x", "dphi_y", "dphi_z"};
   const std::vector<std::string> cols{"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"};
   print_matrix(std::cout, fea.K, rows, cols);
@@ -105,6 +116,9 @@ void add_fea_command(CLI::App& app, Runner& runner) {
   add_pose_options(*command, options->pose, true);
   command->add_option("--out", options->out,
                       "directory for the deck and ccx's files (default fea-out)");
+  command->add_option("--wrench", options->wrench,
+                      "Fx,Fy,Fz,Mx,My,Mz at O (N, N m): the load of the deformed shape written to "
+                      "the .frd (default: a unit F_x)");
   command
       ->add_option("--elements-along", options->elements_along,
                    "elements along each link (default: one per 3 deg of arc, at least 8)")

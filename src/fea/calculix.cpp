@@ -179,7 +179,7 @@ void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const V
 }  // namespace
 
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
-                   const MeshOptions& mesh) {
+                   const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench) {
   for (const spm::LinkDesign* link : {&design.proximal, &design.distal}) {
     if (link->section.shape != SectionShape::rectangle) {
       throw InvalidInput("section.shape", "rectangle for the CalculiX model",
@@ -249,7 +249,15 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
     deck << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n"
          << (load < 3 ? platform.ref : platform.rot) << ", " << load % 3 + 1 << ", 1.0\n"
          << "*NODE PRINT, NSET=NPLATFORM\nU\n"
-         << (load == 0 ? "*NODE FILE\nU\n" : "") << "*END STEP\n";
+         << (load == 0 && !shape_wrench ? "*NODE FILE\nU\n" : "") << "*END STEP\n";
+  }
+  if (shape_wrench) {
+    deck << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";
+    for (int k = 0; k < 6; ++k) {
+      deck << (k < 3 ? platform.ref : platform.rot) << ", " << k % 3 + 1 << ", "
+           << number((*shape_wrench)(k)) << "\n";
+    }
+    deck << "*NODE FILE\nU\n*END STEP\n";
   }
   Deck result;
   result.text = deck.str();

@@ -104,6 +104,18 @@ TEST(Calculix, CommandLine) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "run" / "spm.inp"));
+  // The deformed shape under a user wrench: a seventh step writing the .frd.
+  const test::RunResult shaped = test::run_program(
+      MSA_CLI_PATH,
+      "fea " + test::quoted(std::string(MSA_SOURCE_DIR) + "/examples/wrist-rehab.yaml") +
+          " --orientation 0,0,0 --elements-along 8 --elements-across 1 --wrench 0,0,-10,0,0,0 "
+          "--out " +
+          test::quoted((dir / "shape").string()),
+      dir);
+  ASSERT_EQ(shaped.status, 0) << shaped.err;
+  const std::string inp = test::read_text(dir / "shape" / "spm.inp");
+  EXPECT_NE(inp.find("-1.00000000000e+01"), std::string::npos);
+  EXPECT_GT(std::filesystem::file_size(dir / "shape" / "spm.frd"), 10000u);
   const std::string line = test::expect_one_line_error(
       test::run_program(
           MSA_CLI_PATH,

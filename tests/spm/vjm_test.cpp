@@ -16,7 +16,8 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 TEST(Vjm, AgreesWithMsaOnRandomPosesOfEveryExampleDesign) {
   std::vector<Design> designs;
-  for (const char* name : {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml"}) {
+  for (const char* name :
+       {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml", "non-symmetric.yaml"}) {
     designs.push_back(io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name));
   }
   Design mixed = designs[1];

@@ -11,6 +11,7 @@
 /// are the compliance columns, K_fea = C^-1.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "msa/spm/kinematics.hpp"
@@ -31,10 +32,12 @@ struct Deck {
   int elements = 0;
 };
 
-/// The deck for `design` at orientation Q (mode for the actuated angles). Throws InvalidInput for
-/// sections other than rectangles, Unreachable for an unreachable pose.
+/// The deck for `design` at orientation Q (mode for the actuated angles). Six unit load cases print
+/// the platform's deflection (.dat); a seventh, under `shape_wrench` (N, N m at O) when given,
+/// writes the deformed shape of the whole mesh to the .frd for viewing (else the first case's).
+/// Throws InvalidInput for sections other than rectangles, Unreachable for an unreachable pose.
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
-                   const MeshOptions& mesh);
+                   const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench = {});
 
 struct FeaResult {
   Matrix6d K;  ///< at O, base axes, SI
