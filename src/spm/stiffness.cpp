@@ -102,8 +102,9 @@ InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3
   return ik;
 }
 
-RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
-                               engine::Solver solver, double singularity_threshold) {
+RobotStiffness robot_stiffness_from_legs(
+    const Design& design, const Matrix3d& Q, const WorkingMode& mode, double singularity_threshold,
+    const std::function<Matrix6d(int leg, double theta)>& leg_stiffness) {
   const InverseKinematics ik =
       checked_inverse_kinematics(design, Q, mode, singularity_threshold, true);
   RobotStiffness result;
@@ -111,16 +112,24 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
   result.mode = mode;
   result.K.setZero();
   for (int i = 0; i < design.legs; ++i) {
-    const engine::Model model = leg_model(design, i, Q, ik.theta[i]);
-    engine::Data data(model);
     LegStiffness leg;
-    leg.K = engine::cartesian_stiffness(model, data, solver);
+    leg.K = leg_stiffness(i, ik.theta[i]);
     leg.rank = stiffness_rank(leg.K);
     leg.null_space = stiffness_null_space(leg.K);
     result.K += leg.K;  // eq. (10)
     result.legs.push_back(leg);
   }
   return result;
+}
+
+RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
+                               engine::Solver solver, double singularity_threshold) {
+  return robot_stiffness_from_legs(design, Q, mode, singularity_threshold,
+                                   [&](int leg, double theta) {
+                                     const engine::Model model = leg_model(design, leg, Q, theta);
+                                     engine::Data data(model);
+                                     return engine::cartesian_stiffness(model, data, solver);
+                                   });
 }
 
 StiffnessIndices stiffness_indices(const Matrix6d& K) {

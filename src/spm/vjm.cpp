@@ -52,21 +52,9 @@ Matrix6d vjm_leg_stiffness(const Design& design, int leg, const Matrix3d& Q, dou
 
 RobotStiffness robot_stiffness_vjm(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
                                    double singularity_threshold) {
-  const InverseKinematics ik =
-      checked_inverse_kinematics(design, Q, mode, singularity_threshold, true);
-  RobotStiffness result;
-  result.theta = ik.theta;
-  result.mode = mode;
-  result.K.setZero();
-  for (int i = 0; i < design.legs; ++i) {
-    LegStiffness leg;
-    leg.K = vjm_leg_stiffness(design, i, Q, ik.theta[i]);
-    leg.rank = stiffness_rank(leg.K);
-    leg.null_space = stiffness_null_space(leg.K);
-    result.K += leg.K;
-    result.legs.push_back(leg);
-  }
-  return result;
+  return robot_stiffness_from_legs(
+      design, Q, mode, singularity_threshold,
+      [&](int leg, double theta) { return vjm_leg_stiffness(design, leg, Q, theta); });
 }
 
 }  // namespace msa::spm

@@ -9,6 +9,7 @@
 /// platform 6-e to O. The actuated joint (1-2 for base actuation, 3-4 for middle) is elastic with
 /// the actuator stiffness; the others are passive. 7 nodes, 84 unknowns.
 
+#include <functional>
 #include <vector>
 
 #include "msa/engine/stiffness.hpp"
@@ -52,6 +53,12 @@ InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3
 /// Throws Unreachable or SingularConfiguration.
 RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
                                engine::Solver solver, double singularity_threshold = 0.0);
+
+/// K_C from any per-leg model: checked_inverse_kinematics(), then `leg_stiffness(leg, theta)` for
+/// each leg (6x6 at O, base axes), with ranks and null spaces, summed (eq. 10).
+RobotStiffness robot_stiffness_from_legs(
+    const Design& design, const Matrix3d& Q, const WorkingMode& mode, double singularity_threshold,
+    const std::function<Matrix6d(int leg, double theta)>& leg_stiffness);
 
 /// Stiffness indices of K_C (docs/model.md, M22).
 struct StiffnessIndices {
