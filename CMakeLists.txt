@@ -13,6 +13,7 @@ endif()
 option(MSA_BUILD_APPS "Build the msa-stiffness command-line program" ON)
 option(MSA_BUILD_TESTS "Build the tests" ON)
 option(MSA_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(MSA_BUILD_PYTHON "Build the Python package (pybind11)" ON)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -27,6 +28,9 @@ target_compile_options(msa_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror -
                                               -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
 
 add_subdirectory(src)
+if(MSA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MSA_BUILD_APPS)
   add_subdirectory(apps)
 endif()

@@ -12,5 +12,6 @@ void add_fk_command(CLI::App& app, Runner& runner);
 void add_link_command(CLI::App& app, Runner& runner);
 void add_batch_command(CLI::App& app, Runner& runner);
 void add_fea_command(CLI::App& app, Runner& runner);
+void add_map_command(CLI::App& app, Runner& runner);
 
 }  // namespace msa::cli

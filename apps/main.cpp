@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   msa::cli::add_link_command(app, runner);
   msa::cli::add_batch_command(app, runner);
   msa::cli::add_fea_command(app, runner);
+  msa::cli::add_map_command(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -28,6 +28,7 @@ add_library(msa_spm
   spm/stiffness.cpp
   spm/batch.cpp
   spm/vjm.cpp
+  spm/map.cpp
   io/design_yaml.cpp
 )
 find_package(Threads REQUIRED)

@@ -25,6 +25,7 @@ add_executable(msa_tests
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
   apps/batch_command_test.cpp
+  apps/map_command_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
 target_compile_definitions(msa_tests PRIVATE
@@ -45,3 +46,11 @@ add_executable(msa_validate validate_main.cpp)
 target_link_libraries(msa_validate PRIVATE msa_test_support msa::fea msa_warnings)
 target_compile_definitions(msa_validate PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME validate_quick COMMAND msa_validate --quick)
+
+# The Python package's tests (pytest with Debian's Python), on the package in build/python.
+if(MSA_BUILD_PYTHON)
+  add_test(NAME python_tests
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MSA_CLI=$<TARGET_FILE:msa-stiffness>")
+endif()

@@ -1,0 +1,13 @@
+# The Python package msa_stiffness: a pybind11 extension (_core) and a thin Python layer, laid out
+# in build/python so that PYTHONPATH=build/python /usr/bin/python3 -c "import msa_stiffness" works.
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian's Python for the bindings")
+endif()
+find_package(pybind11 REQUIRED)
+set(MSA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/msa_stiffness)
+pybind11_add_module(_core bindings.cpp)
+target_link_libraries(_core PRIVATE msa::msa)
+set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MSA_PYTHON_DIR})
+foreach(file __init__.py plot.py)
+  configure_file(msa_stiffness/${file} ${MSA_PYTHON_DIR}/${file} COPYONLY)
+endforeach()

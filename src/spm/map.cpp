@@ -1,0 +1,71 @@
+#include "msa/spm/map.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "msa/errors.hpp"
+
+namespace msa::spm {
+
+const std::vector<std::pair<std::string, std::string>>& wrist_presets() {
+  static const std::vector<std::pair<std::string, std::string>> presets{
+      {"flexion-extension", "y:-70:80:151"},
+      {"radial-ulnar", "x:-20:30:51"},
+      {"pronation-supination", "z:-80:80:161"},
+      {"wrist", "y:-70:80:151,x:-20:30:51"},
+  };
+  return presets;
+}
+
+std::vector<GridAxis> parse_grid(const std::string& spec) {
+  std::string text = spec;
+  std::string names;
+  for (const auto& [name, grid] : wrist_presets()) {
+    names += (names.empty() ? "" : ", ") + name;
+    if (spec == name) {
+      text = grid;
+    }
+  }
+  const std::string expected =
+      "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT] with AXIS z, y or x, angles in deg and COUNT in "
+      "[1, 4000], or a preset (" +
+      names + ")";
+  std::vector<GridAxis> axes;
+  std::stringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, ',')) {
+    std::stringstream fields(part);
+    std::string axis, from, to, count;
+    if (!std::getline(fields, axis, ':') || !std::getline(fields, from, ':') ||
+        !std::getline(fields, to, ':') || !std::getline(fields, count) || axis.size() != 1 ||
+        (axis[0] != 'z' && axis[0] != 'y' && axis[0] != 'x')) {
+      throw InvalidInput("--grid", expected, "'" + spec + "'");
+    }
+    GridAxis g;
+    g.axis = axis[0];
+    try {
+      std::size_t used = 0;
+      g.from = std::stod(from, &used);
+      if (used != from.size())
+        throw std::invalid_argument(from);
+      g.to = std::stod(to, &used);
+      if (used != to.size())
+        throw std::invalid_argument(to);
+      g.count = std::stoi(count, &used);
+      if (used != count.size())
+        throw std::invalid_argument(count);
+    } catch (const std::exception&) {
+      throw InvalidInput("--grid", expected, "'" + spec + "'");
+    }
+    if (!std::isfinite(g.from) || !std::isfinite(g.to) || g.count < 1 || g.count > 4000) {
+      throw InvalidInput("--grid", expected, "'" + spec + "'");
+    }
+    axes.push_back(g);
+  }
+  if (axes.empty() || axes.size() > 2 || (axes.size() == 2 && axes[0].axis == axes[1].axis)) {
+    throw InvalidInput("--grid", expected + " (one or two different axes)", "'" + spec + "'");
+  }
+  return axes;
+}
+
+}  // namespace msa::spm

@@ -1,0 +1,117 @@
+"""Python tests of msa_stiffness, mirroring the C++ ones on the same numbers (run by `make test`)."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import msa_stiffness as msa
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EXAMPLES = os.path.join(ROOT, "examples")
+CLI = os.environ.get("MSA_CLI", os.path.join(ROOT, "build", "bin", "msa-stiffness"))
+
+
+def example(name):
+    return msa.Design.from_yaml(os.path.join(EXAMPLES, name + ".yaml"))
+
+
+def test_convention_check_value():
+    # spm-convention.md: Agile Eye at home, mode +++ -> theta = (-90, -90, -90) deg.
+    assert np.allclose(msa.ik(example("agile-eye"), (0, 0, 0), "+++"), [-90, -90, -90], atol=1e-6)
+
+
+def test_stiffness_matches_the_command_line_json():
+    design = example("middle-actuated")
+    K = msa.stiffness(design, (10, 5, -5))
+    out = subprocess.run([CLI, "stiffness", os.path.join(EXAMPLES, "middle-actuated.yaml"),
+                          "--orientation", "10,5,-5", "--json"], capture_output=True, text=True,
+                         check=True)
+    # Same library, same numbers (JSON keeps 17 digits).
+    assert np.array_equal(K, np.array(json.loads(out.stdout)["K"]))
+
+
+def test_stiffness_identities():
+    design = example("wrist-rehab")
+    K = msa.stiffness(design, (5, -10, 8))
+    assert np.allclose(K, K.T, rtol=0, atol=1e-9 * abs(K).max())
+    assert np.linalg.eigvalsh(K).min() > 0
+    for K_leg, rank in msa.leg_stiffness(design, (5, -10, 8)):
+        assert rank == 4
+    # fast and vjm agree with dense (1e-10 and 1e-9 relative, as in the C++ tests).
+    for solver, tolerance in (("fast", 1e-10), ("vjm", 1e-9)):
+        other = msa.stiffness(design, (5, -10, 8), solver=solver)
+        assert abs(other - K).max() <= tolerance * abs(K).max()
+
+
+def test_deflection_is_the_inverse_stiffness_times_the_wrench():
+    design = example("agile-eye")
+    wrench = np.array([10, -5, 20, 0.5, -1, 2.0])
+    K = msa.stiffness(design, (-20, 10, 15))
+    assert np.allclose(msa.deflection(design, (-20, 10, 15), wrench), np.linalg.solve(K, wrench),
+                       rtol=1e-10, atol=0)
+
+
+def test_forward_kinematics_contains_the_pose():
+    design = example("non-symmetric")
+    theta = msa.ik(design, (12, -7, 4), "+-+")
+    solutions = msa.fk(design, theta)
+    assert 1 <= len(solutions) <= 8
+    assert any(np.allclose(zyx, (12, -7, 4), atol=1e-7) and mode == "+-+"
+               for zyx, mode in solutions)
+
+
+def test_batch_rows_equal_single_poses():
+    design = example("wrist-rehab")
+    poses = np.array([[0, 0, 0], [10, 5, -5], [0, 80, 0], [-15, 20, 10]], dtype=float)
+    result = msa.batch(design, poses, threads=2)
+    assert result["status"] == ["ok", "ok", "unreachable", "ok"]
+    assert np.isnan(result["K"][2]).all()
+    for k in (0, 1, 3):
+        K = msa.stiffness(design, tuple(poses[k]))
+        assert abs(result["K"][k] - K).max() <= 1e-10 * abs(K).max()
+        assert np.isclose(result["min-rot-stiffness"][k],
+                          np.linalg.eigvalsh(K[3:, 3:]).min(), rtol=1e-10)
+
+
+def test_map_shape_and_mask():
+    design = example("wrist-rehab")
+    data = msa.map(design, "y:-60:60:13,x:-20:30:6", index=("min-rot-stiffness",))
+    values = data["min-rot-stiffness"]
+    assert values.shape == (13, 6)
+    assert np.isnan(values[data["status"] != "ok"]).all()
+    assert np.isfinite(values[data["status"] == "ok"]).all()
+    assert (data["status"] == "unreachable").any()  # |Y| > 50 deg is out of reach
+    assert "wrist" in msa.WRIST_PRESETS
+
+
+def test_bad_input_raises_value_error_with_the_cli_message(tmp_path):
+    path = tmp_path / "bad.yaml"
+    text = open(os.path.join(EXAMPLES, "agile-eye.yaml")).read().replace("alpha1: 90", "alpha1: 0")
+    path.write_text(text)
+    with pytest.raises(ValueError) as error:
+        msa.Design.from_yaml(str(path))
+    cli = subprocess.run([CLI, "ik", str(path), "--orientation", "0,0,0"], capture_output=True,
+                         text=True)
+    assert cli.returncode == 2
+    assert cli.stderr.strip() == str(error.value)
+    assert ":" in str(error.value) and "angles.alpha1" in str(error.value)
+    with pytest.raises(ValueError):
+        msa.ik(example("agile-eye"), (0, 0, 0), "++")
+    with pytest.raises(msa.UnreachableError):
+        msa.ik(example("wrist-rehab"), (0, 80, 0))
+
+
+def test_design_from_keywords_equals_the_file():
+    keywords = dict(
+        name="kw", legs=3, angles=dict(alpha1=50, alpha2=90, beta1=0, beta2=90),
+        proximal=dict(radius=0.15, section=dict(shape="rectangle", radial=0.01, normal=0.01),
+                      material=dict(E=2.0e9, nu=0.37)),
+        distal=dict(radius=0.15, section=dict(shape="rectangle", radial=0.01, normal=0.01),
+                    material=dict(E=2.0e9, nu=0.37)),
+        actuator=dict(stiffness=50.0), actuation="base", beam_theory="timoshenko")
+    assert np.array_equal(msa.stiffness(msa.design(**keywords), (3, 4, 5)),
+                          msa.stiffness(example("wrist-rehab"), (3, 4, 5)))
+    with pytest.raises(ValueError, match="<keywords>"):
+        msa.design(**{**keywords, "angels": {}})
