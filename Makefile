@@ -30,6 +30,12 @@ demo:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory build
 	@$(MSA) stiffness $(DEMO_DESIGN) --orientation 0,0,0
+	@mkdir -p out
+	@$(MSA) map $(DEMO_DESIGN) --grid wrist --index min-rot-stiffness,min-trans-stiffness,worst-force-deflection --out out/wrist-map
+	@$(MSA) map $(DEMO_DESIGN) --grid pronation-supination --index min-rot-stiffness,worst-moment-deflection --out out/pronation-supination
+	@$(MSA) draw $(DEMO_DESIGN) --orientation 0,20,10 --out out/wrist-rehab.png
+	@PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 examples/compare_designs.py out/design-comparison.png
+	@echo; echo "wrote:"; ls -1 out/*.png out/*.csv out/*.json
 
 # Benchmarks (Google Benchmark), in a separate optimised build for this machine's processor.
 bench:

@@ -10,6 +10,7 @@ add_executable(msa-stiffness
   batch_command.cpp
   fea_command.cpp
   map_command.cpp
+  draw_command.cpp
 )
 target_link_libraries(msa-stiffness PRIVATE msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json
                                             msa_warnings)

@@ -13,5 +13,6 @@ void add_link_command(CLI::App& app, Runner& runner);
 void add_batch_command(CLI::App& app, Runner& runner);
 void add_fea_command(CLI::App& app, Runner& runner);
 void add_map_command(CLI::App& app, Runner& runner);
+void add_draw_command(CLI::App& app, Runner& runner);
 
 }  // namespace msa::cli

@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
   msa::cli::add_batch_command(app, runner);
   msa::cli::add_fea_command(app, runner);
   msa::cli::add_map_command(app, runner);
+  msa::cli::add_draw_command(app, runner);
 
   try {
     app.parse(argc, argv);

@@ -166,6 +166,30 @@ PYBIND11_MODULE(_core, m) {
       py::arg("design"), py::arg("orientation"), py::arg("mode") = "",
       "Each leg's K_Ci at O (6x6) with its rank.");
   m.def(
+      "leg_geometry",
+      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode) {
+        const Matrix3d Q = orientation(zyx);
+        const spm::InverseKinematics ik =
+            spm::checked_inverse_kinematics(d, Q, mode_of(d, mode), 0.0, false);
+        py::list legs;
+        for (int i = 0; i < d.legs; ++i) {
+          const spm::LegAxes axes = spm::leg_axes(d, i);
+          const Vector3d w = spm::intermediate_axis(d, i, ik.theta[i]);
+          const Vector3d v = Q * axes.v_platform;
+          const auto vec = [](const Vector3d& x) { return std::vector<double>{x(0), x(1), x(2)}; };
+          py::dict leg;
+          leg["u"] = vec(axes.u);
+          leg["w"] = vec(w);
+          leg["v"] = vec(v);
+          leg["actuation"] = spm::to_string(d.actuation[i]);
+          legs.append(leg);
+        }
+        return legs;
+      },
+      py::arg("design"), py::arg("orientation"), py::arg("mode") = "",
+      "Per leg the unit axes u (motor), w (intermediate), v (platform) in the base frame at the "
+      "pose, and its actuation.");
+  m.def(
       "deflection",
       [](const spm::Design& d, const std::array<double, 3>& zyx, const std::array<double, 6>& w,
          const std::string& mode) {

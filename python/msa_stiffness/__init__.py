@@ -17,10 +17,10 @@ import numpy as _np
 
 from . import _core
 from ._core import (Design, DesignError, InvalidInputError, SingularError, UnreachableError,
-                    batch, deflection, fk, ik, leg_stiffness, stiffness)
+                    batch, deflection, fk, ik, leg_geometry, leg_stiffness, stiffness)
 
 __all__ = ["Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
-           "batch", "deflection", "design", "fk", "ik", "leg_stiffness", "map", "parse_grid",
+           "batch", "deflection", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
            "stiffness", "WRIST_PRESETS"]
 
 

@@ -68,5 +68,23 @@ TEST(MapCommand, BadInput) {
   }
 }
 
+TEST(DrawCommand, WritesAPictureAndRefusesBadPoses) {
+  const auto dir = test::scratch_directory();
+  const std::string out = (dir / "robot.png").string();
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  const test::RunResult r = test::run_program(
+      MSA_CLI_PATH, "draw " + design + " --orientation 0,20,10 --out " + test::quoted(out), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string png = test::read_text(out);
+  ASSERT_GT(png.size(), 20000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const std::string bad = (dir / "bad.png").string();
+  test::expect_one_line_error(
+      test::run_program(MSA_CLI_PATH,
+                        "draw " + design + " --orientation 0,80,0 --out " + test::quoted(bad), dir),
+      3);
+  EXPECT_FALSE(std::filesystem::exists(bad));
+}
+
 }  // namespace
 }  // namespace msa

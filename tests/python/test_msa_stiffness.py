@@ -115,3 +115,22 @@ def test_design_from_keywords_equals_the_file():
                           msa.stiffness(example("wrist-rehab"), (3, 4, 5)))
     with pytest.raises(ValueError, match="<keywords>"):
         msa.design(**{**keywords, "angels": {}})
+
+
+def test_pictures(tmp_path):
+    from msa_stiffness.draw import compare, draw
+    design = example("wrist-rehab")
+    draw(design, (0, 20, 10), str(tmp_path / "robot.png"))
+    compare([design, example("agile-eye")], ["wrist-rehab", "agile-eye"], "y:-30:30:7,x:-10:10:5",
+            "min-rot-stiffness", str(tmp_path / "compare.png"))
+    for name in ("robot.png", "compare.png"):
+        data = (tmp_path / name).read_bytes()
+        assert data[1:4] == b"PNG" and len(data) > 10000
+
+
+def test_leg_geometry_matches_the_convention():
+    legs = msa.leg_geometry(example("agile-eye"), (0, 0, 0))
+    for leg in legs:
+        u, w, v = (np.array(leg[k]) for k in ("u", "w", "v"))
+        # Agile Eye: alpha1 = alpha2 = 90 deg, so w is perpendicular to u and to v.
+        assert abs(u @ w) < 1e-12 and abs(w @ v) < 1e-12
