@@ -17,7 +17,20 @@ import numpy as _np
 
 from . import _core
 from ._core import (Design, DesignError, InvalidInputError, SingularError, UnreachableError,
-                    batch, deflection, fk, ik, leg_geometry, leg_stiffness, stiffness)
+                    batch, fk, leg_geometry, leg_stiffness, stiffness)
+
+
+def ik(design, orientation, mode=""):
+    """Actuated angles (numpy array, deg, wrapped to (-180, 180]) placing the platform at the
+    orientation Z, Y, X (deg) in the working mode ('+' per leg by default). Raises
+    UnreachableError (or SingularError at a serial singularity)."""
+    return _np.array(_core.ik(design, tuple(orientation), mode))
+
+
+def deflection(design, orientation, wrench, mode=""):
+    """Platform deflection at O (numpy array: dp in m, dphi in rad, base frame) under the wrench
+    (F in N, M in N m) at O."""
+    return _np.array(_core.deflection(design, tuple(orientation), tuple(wrench), mode))
 
 __all__ = ["Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
            "batch", "deflection", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
