@@ -35,36 +35,10 @@ struct BatchOptions {
   double singularity_threshold = 1e-6;
 };
 
-enum class Field {
-  theta,
-  K,
-  min_trans,
-  max_trans,
-  min_rot,
-  max_rot,
-  deflection,
-  worst_force,
-  worst_moment,
-  serial,
-  parallel
-};
-
-struct FieldName {
-  const char* name;
-  Field field;
-};
-constexpr FieldName kFields[] = {
-    {"theta", Field::theta},
-    {"K", Field::K},
-    {"min-trans-stiffness", Field::min_trans},
-    {"max-trans-stiffness", Field::max_trans},
-    {"min-rot-stiffness", Field::min_rot},
-    {"max-rot-stiffness", Field::max_rot},
-    {"deflection", Field::deflection},
-    {"worst-force-deflection", Field::worst_force},
-    {"worst-moment-deflection", Field::worst_moment},
-    {"serial-singularity", Field::serial},
-    {"parallel-singularity", Field::parallel},
+// An output column group: the actuated angles, K, or one stiffness index.
+struct Field {
+  enum class Kind { theta, K, index } kind;
+  const IndexField* index = nullptr;
 };
 
 std::vector<Field> parse_fields(const std::string& text) {
@@ -72,19 +46,15 @@ std::vector<Field> parse_fields(const std::string& text) {
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
-    bool found = false;
-    for (const FieldName& f : kFields) {
-      if (item == f.name) {
-        fields.push_back(f.field);
-        found = true;
-      }
-    }
-    if (!found) {
-      std::string known;
-      for (const FieldName& f : kFields) {
-        known += (known.empty() ? "" : ", ") + std::string(f.name);
-      }
-      throw UsageError("--fields: unknown field '" + item + "', expected some of " + known);
+    if (item == "theta") {
+      fields.push_back({Field::Kind::theta});
+    } else if (item == "K") {
+      fields.push_back({Field::Kind::K});
+    } else if (const IndexField* index = find_index_field(item)) {
+      fields.push_back({Field::Kind::index, index});
+    } else {
+      throw UsageError("--fields: unknown field '" + item + "', expected some of theta, K, " +
+                       index_field_names());
     }
   }
   if (fields.empty()) {
@@ -158,23 +128,19 @@ void append_number(std::string& out, double value) {
 
 std::string header(const std::vector<Field>& fields, int legs) {
   std::string h = "z,y,x,status";
-  for (Field field : fields) {
-    if (field == Field::theta) {
+  for (const Field& field : fields) {
+    if (field.kind == Field::Kind::theta) {
       for (int i = 1; i <= legs; ++i) {
         h += ",theta" + std::to_string(i);
       }
-    } else if (field == Field::K) {
+    } else if (field.kind == Field::Kind::K) {
       for (int r = 1; r <= 6; ++r) {
         for (int c = 1; c <= 6; ++c) {
           h += ",K" + std::to_string(r) + std::to_string(c);
         }
       }
     } else {
-      for (const FieldName& f : kFields) {
-        if (f.field == field) {
-          h += std::string(",") + f.name;
-        }
-      }
+      h += std::string(",") + field.index->name;
     }
   }
   return h + "\n";
@@ -194,47 +160,19 @@ void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseRe
       append_number(out, x);
     }
   };
-  for (Field field : fields) {
-    switch (field) {
-      case Field::theta:
-        for (int i = 0; i < legs; ++i) {
-          value(spm::wrap_angle(r.theta[i]) / kDegree + 0.0);
+  for (const Field& field : fields) {
+    if (field.kind == Field::Kind::theta) {
+      for (int i = 0; i < legs; ++i) {
+        value(spm::wrap_angle(r.theta[i]) / kDegree + 0.0);
+      }
+    } else if (field.kind == Field::Kind::K) {
+      for (int row = 0; row < 6; ++row) {
+        for (int col = 0; col < 6; ++col) {
+          value(r.K(row, col));
         }
-        break;
-      case Field::K:
-        for (int row = 0; row < 6; ++row) {
-          for (int col = 0; col < 6; ++col) {
-            value(r.K(row, col));
-          }
-        }
-        break;
-      case Field::min_trans:
-        value(r.translational_eigenvalues(0));
-        break;
-      case Field::max_trans:
-        value(r.translational_eigenvalues(2));
-        break;
-      case Field::min_rot:
-        value(r.rotational_eigenvalues(0));
-        break;
-      case Field::max_rot:
-        value(r.rotational_eigenvalues(2));
-        break;
-      case Field::deflection:
-        value(r.deflection_magnitude);
-        break;
-      case Field::worst_force:
-        value(r.worst_force_deflection);
-        break;
-      case Field::worst_moment:
-        value(r.worst_moment_deflection);
-        break;
-      case Field::serial:
-        value(r.singularity.serial);
-        break;
-      case Field::parallel:
-        value(r.singularity.parallel);
-        break;
+      }
+    } else {
+      value(field.index->value(r));
     }
   }
   out += '\n';
@@ -246,11 +184,11 @@ int run_batch(const BatchOptions& options) {
   spm::BatchRequest request;
   request.solver = parse_solver(options.solver);
   request.singularity_threshold = options.singularity_threshold;
-  for (Field field : fields) {
-    request.indices =
-        request.indices || (field != Field::theta && field != Field::K && field != Field::serial &&
-                            field != Field::parallel && field != Field::deflection);
-    request.deflection = request.deflection || field == Field::deflection;
+  for (const Field& field : fields) {
+    if (field.kind == Field::Kind::index) {
+      request.indices = request.indices || field.index->needs_indices;
+      request.deflection = request.deflection || std::string(field.index->name) == "deflection";
+    }
   }
   if (request.deflection) {
     if (options.wrench.empty()) {

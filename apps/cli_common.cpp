@@ -180,4 +180,62 @@ nlohmann::json orientation_json(const Matrix3d& Q) {
   return degrees_json({zyx(0), zyx(1), zyx(2)});
 }
 
+const std::vector<IndexField>& index_fields() {
+  using R = spm::PoseResult;
+  static const std::vector<IndexField> fields{
+      {"min-trans-stiffness", "N/m", true,
+       [](const R& r) { return r.translational_eigenvalues(0); }},
+      {"max-trans-stiffness", "N/m", true,
+       [](const R& r) { return r.translational_eigenvalues(2); }},
+      {"min-rot-stiffness", "N m/rad", true,
+       [](const R& r) { return r.rotational_eigenvalues(0); }},
+      {"max-rot-stiffness", "N m/rad", true,
+       [](const R& r) { return r.rotational_eigenvalues(2); }},
+      {"deflection", "m", false, [](const R& r) { return r.deflection_magnitude; }},
+      {"worst-force-deflection", "m/N", true, [](const R& r) { return r.worst_force_deflection; }},
+      {"worst-moment-deflection", "rad/(N m)", true,
+       [](const R& r) { return r.worst_moment_deflection; }},
+      {"serial-singularity", "-", false, [](const R& r) { return r.singularity.serial; }},
+      {"parallel-singularity", "-", false, [](const R& r) { return r.singularity.parallel; }},
+  };
+  return fields;
+}
+
+const IndexField* find_index_field(const std::string& name) {
+  for (const IndexField& field : index_fields()) {
+    if (name == field.name) {
+      return &field;
+    }
+  }
+  return nullptr;
+}
+
+std::string index_field_names() {
+  std::string names;
+  for (const IndexField& field : index_fields()) {
+    names += (names.empty() ? "" : ", ") + std::string(field.name);
+  }
+  return names;
+}
+
+std::string shell_quoted(const std::string& text) {
+  std::string result = "'";
+  for (char c : text) {
+    result += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return result + "'";
+}
+
+bool run_python_module(const std::string& module, const std::string& arguments,
+                       const std::string& log) {
+  const std::string command = "PYTHONPATH=" + shell_quoted(MSA_PYTHON_DIR) +
+                              " /usr/bin/python3 -m " + module + " " + arguments + " > " +
+                              shell_quoted(log) + " 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    return false;
+  }
+  std::remove(log.c_str());
+  return true;
+}
+
 }  // namespace msa::cli

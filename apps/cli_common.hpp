@@ -52,6 +52,7 @@ void print_json(const nlohmann::json& document);
 }  // namespace msa::cli
 
 #include "msa/engine/stiffness.hpp"
+#include "msa/spm/batch.hpp"
 #include "msa/spm/kinematics.hpp"
 #include "msa/spm/stiffness.hpp"
 
@@ -82,5 +83,26 @@ spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& d
 nlohmann::json degrees_json(const std::vector<double>& radians);
 /// Z, Y, X Euler angles of Q in degrees.
 nlohmann::json orientation_json(const Matrix3d& Q);
+
+/// The stiffness indices of `map --index` and `batch --fields` (names are public API,
+/// interface.md), with their units and how to read them from a batch result.
+struct IndexField {
+  const char* name;
+  const char* unit;
+  bool needs_indices;  ///< computed only with BatchRequest::indices
+  double (*value)(const spm::PoseResult&);
+};
+const std::vector<IndexField>& index_fields();
+/// nullptr when unknown.
+const IndexField* find_index_field(const std::string& name);
+/// "a, b, c" for messages.
+std::string index_field_names();
+
+/// Quotes text for /bin/sh.
+std::string shell_quoted(const std::string& text);
+/// Runs `/usr/bin/python3 -m module arguments` with this build's Python package on PYTHONPATH,
+/// output to `log` (removed on success). Returns whether it succeeded.
+bool run_python_module(const std::string& module, const std::string& arguments,
+                       const std::string& log);
 
 }  // namespace msa::cli

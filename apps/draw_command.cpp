@@ -1,6 +1,5 @@
 // msa-stiffness draw DESIGN --orientation Z,Y,X [--mode] --out FILE.png
 // The manipulator at a pose with its compliance ellipsoids (drawn by the Python package).
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,14 +18,6 @@ struct DrawOptions {
   std::string out;
 };
 
-std::string shell_quoted(const std::string& text) {
-  std::string result = "'";
-  for (char c : text) {
-    result += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  return result + "'";
-}
-
 int run_draw(const DrawOptions& options) {
   // Validate here, with the command line's messages and exit statuses, before drawing.
   const spm::Design design = io::load_design(options.common.design_path);
@@ -34,19 +25,19 @@ int run_draw(const DrawOptions& options) {
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
   spm::robot_stiffness(design, Q, mode, engine::Solver::fast, options.pose.singularity_threshold);
   const std::string temporary = options.out + ".tmp.png";
-  const std::string command =
-      "PYTHONPATH=" + shell_quoted(MSA_PYTHON_DIR) + " /usr/bin/python3 -m msa_stiffness.draw " +
+  const bool drawn = run_python_module(
+      "msa_stiffness.draw",
       shell_quoted(options.common.design_path) + " " + shell_quoted(options.pose.orientation) +
-      " " + shell_quoted(options.pose.mode.empty() ? "default" : options.pose.mode) + " " +
-      shell_quoted(temporary) + " > " + shell_quoted(options.out + ".log") + " 2>&1";
-  if (std::system(command.c_str()) != 0 || !std::filesystem::exists(temporary)) {
+          " " + shell_quoted(options.pose.mode.empty() ? "default" : options.pose.mode) + " " +
+          shell_quoted(temporary),
+      options.out + ".log");
+  if (!drawn || !std::filesystem::exists(temporary)) {
     std::filesystem::remove(temporary);
     throw std::runtime_error(
         "drawing failed (Debian's python3-matplotlib and the msa_stiffness "
         "package are needed; see " +
         options.out + ".log)");
   }
-  std::filesystem::remove(options.out + ".log");
   std::filesystem::rename(temporary, options.out);
   std::cerr << "draw: wrote " << options.out << "\n";
   return 0;

@@ -31,42 +31,6 @@ struct MapOptions {
   std::string command_line;
 };
 
-struct IndexInfo {
-  const char* name;
-  const char* unit;
-};
-constexpr IndexInfo kIndices[] = {
-    {"min-trans-stiffness", "N/m"},
-    {"max-trans-stiffness", "N/m"},
-    {"min-rot-stiffness", "N m/rad"},
-    {"max-rot-stiffness", "N m/rad"},
-    {"deflection", "m"},
-    {"worst-force-deflection", "m/N"},
-    {"worst-moment-deflection", "rad/(N m)"},
-    {"serial-singularity", "-"},
-    {"parallel-singularity", "-"},
-};
-
-double index_value(const std::string& name, const spm::PoseResult& r) {
-  if (name == "min-trans-stiffness")
-    return r.translational_eigenvalues(0);
-  if (name == "max-trans-stiffness")
-    return r.translational_eigenvalues(2);
-  if (name == "min-rot-stiffness")
-    return r.rotational_eigenvalues(0);
-  if (name == "max-rot-stiffness")
-    return r.rotational_eigenvalues(2);
-  if (name == "deflection")
-    return r.deflection_magnitude;
-  if (name == "worst-force-deflection")
-    return r.worst_force_deflection;
-  if (name == "worst-moment-deflection")
-    return r.worst_moment_deflection;
-  if (name == "serial-singularity")
-    return r.singularity.serial;
-  return r.singularity.parallel;
-}
-
 std::string number(double value) {
   char buffer[32];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), value);
@@ -84,31 +48,25 @@ int run_map(const MapOptions& options) {
   }
   const std::vector<double> at =
       parse_number_list(options.at, 3, "--at", "three angles Z,Y,X in degrees");
-  std::vector<std::string> indices;
+  std::vector<const IndexField*> indices;
   {
     std::stringstream stream(options.index);
     std::string item;
     while (std::getline(stream, item, ',')) {
-      bool known = false;
-      for (const IndexInfo& info : kIndices) {
-        known = known || item == info.name;
+      const IndexField* field = find_index_field(item);
+      if (field == nullptr) {
+        throw UsageError("--index: unknown index '" + item + "', expected some of " +
+                         index_field_names());
       }
-      if (!known) {
-        std::string names;
-        for (const IndexInfo& info : kIndices) {
-          names += (names.empty() ? "" : ", ") + std::string(info.name);
-        }
-        throw UsageError("--index: unknown index '" + item + "', expected some of " + names);
-      }
-      indices.push_back(item);
+      indices.push_back(field);
     }
   }
   spm::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
-  for (const std::string& name : indices) {
-    if (name == "deflection") {
+  for (const IndexField* index : indices) {
+    if (std::string(index->name) == "deflection") {
       if (options.wrench.empty()) {
         throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
       }
@@ -162,20 +120,16 @@ int run_map(const MapOptions& options) {
       throw UsageError("--out: cannot write '" + csv + "'");
     }
     file << "z (deg),y (deg),x (deg),status";
-    for (const std::string& name : indices) {
-      for (const IndexInfo& info : kIndices) {
-        if (name == info.name) {
-          file << "," << name << " (" << info.unit << ")";
-        }
-      }
+    for (const IndexField* index : indices) {
+      file << "," << index->name << " (" << index->unit << ")";
     }
     file << "\n";
     for (std::size_t k = 0; k < cells.size(); ++k) {
       const spm::PoseResult& r = results[k];
       file << number(cells[k](0)) << "," << number(cells[k](1)) << "," << number(cells[k](2)) << ","
            << spm::to_string(r.status);
-      for (const std::string& name : indices) {
-        file << "," << (r.status == spm::PoseStatus::ok ? number(index_value(name, r)) : "");
+      for (const IndexField* index : indices) {
+        file << "," << (r.status == spm::PoseStatus::ok ? number(index->value(r)) : "");
       }
       file << "\n";
     }
@@ -197,10 +151,14 @@ int run_map(const MapOptions& options) {
     }
     meta["grid"] = axes;
     meta["grid_spec"] = options.grid;
-    meta["indices"] = indices;
+    nlohmann::json names = nlohmann::json::array();
+    for (const IndexField* index : indices) {
+      names.push_back(index->name);
+    }
+    meta["indices"] = names;
     nlohmann::json units;
-    for (const IndexInfo& info : kIndices) {
-      units[info.name] = info.unit;
+    for (const IndexField& field : index_fields()) {
+      units[field.name] = field.unit;
     }
     meta["units"] = units;
     meta["cells"] = cells.size();
@@ -229,7 +187,6 @@ int run_map(const MapOptions& options) {
         "msa_stiffness package are needed; see " +
         options.out + ".plot.log)");
   }
-  std::filesystem::remove(options.out + ".plot.log");
   std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", cells.size(), ok,
                seconds, csv.c_str(), json.c_str(), png.c_str());
   return 0;
