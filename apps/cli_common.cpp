@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -234,7 +235,8 @@ bool run_python_module(const std::string& module, const std::string& arguments,
   if (std::system(command.c_str()) != 0) {
     return false;
   }
-  std::remove(log.c_str());
+  std::error_code ignored;
+  std::filesystem::remove(log, ignored);
   return true;
 }
 

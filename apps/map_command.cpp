@@ -176,10 +176,8 @@ int run_map(const MapOptions& options) {
   // The picture: the Python package's plotting (matplotlib), on the files just written.
   std::filesystem::rename(csv + tag, csv);
   std::filesystem::rename(json + tag, json);
-  const std::string command = "PYTHONPATH='" + std::string(MSA_PYTHON_DIR) +
-                              "' /usr/bin/python3 -m msa_stiffness.plot '" + json + "' > '" +
-                              options.out + ".plot.log' 2>&1";
-  if (std::system(command.c_str()) != 0 || !std::filesystem::exists(png)) {
+  if (!run_python_module("msa_stiffness.plot", shell_quoted(json), options.out + ".plot.log") ||
+      !std::filesystem::exists(png)) {
     std::filesystem::remove(csv);
     std::filesystem::remove(json);
     throw std::runtime_error(

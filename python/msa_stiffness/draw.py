@@ -84,7 +84,7 @@ def draw(design, orientation, out, mode=""):
 
 def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0)):
     """One index of several designs over the same grid, side by side with one colour scale."""
-    from .plot import UNITS
+    from .plot import UNITS, heat_map
     maps = [msa.map(d, grid, at=at, index=(index,)) for d in designs]
     finite = np.concatenate([m[index][np.isfinite(m[index])] for m in maps])
     low, high = finite.min(), finite.max()
@@ -98,15 +98,7 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0)):
             panel.set_xlabel(axes[0][0].upper() + " (deg)")
             panel.set_ylabel(f"{label} ({unit})")
         else:
-            (a0, g0), (a1, g1) = axes
-            panel.set_facecolor("0.85")
-            image = panel.imshow(np.ma.masked_invalid(m[index]), origin="lower", aspect="auto",
-                                 extent=[g1.min(), g1.max(), g0.min(), g0.max()], vmin=low,
-                                 vmax=high, cmap="viridis", interpolation="nearest")
-            panel.plot([0], [0], marker="+", color="red", ms=12, mew=2)
-            panel.set_xlabel(a1.upper() + " (deg)")
-            panel.set_ylabel(a0.upper() + " (deg)")
-            figure.colorbar(image, ax=panel).set_label(f"{label} ({unit})")
+            heat_map(figure, panel, axes, m[index], label, unit, vmin=low, vmax=high)
         panel.set_title(name, fontsize=10)
     figure.suptitle(f"{label} over {grid} (grey: unreachable or singular; +: home)", fontsize=10)
     figure.tight_layout()

@@ -27,6 +27,27 @@ UNITS = {
 AXIS_NAMES = {"z": "Z (deg)", "y": "Y (deg)", "x": "X (deg)"}
 
 
+def heat_map(figure, panel, axes, data, label, unit, vmin=None, vmax=None, hatch=False):
+    """One 2-D index map on `panel`: masked (non-finite) cells show the grey background (hatched
+    when `hatch`), a colour bar with the unit, the home pose marked when inside the grid."""
+    (a0, g0), (a1, g1) = axes
+    panel.set_facecolor("0.85")
+    extent = [g1.min(), g1.max(), g0.min(), g0.max()]
+    image = panel.imshow(np.ma.masked_invalid(np.asarray(data, dtype=float)), origin="lower",
+                         extent=extent, aspect="auto", cmap="viridis", interpolation="nearest",
+                         vmin=vmin, vmax=vmax, zorder=1)
+    if hatch:
+        panel.add_patch(plt.Rectangle((extent[0], extent[2]), extent[1] - extent[0],
+                                      extent[3] - extent[2], fill=False, hatch="//", color="0.6",
+                                      zorder=0.5))
+    figure.colorbar(image, ax=panel).set_label(f"{label} ({unit})")
+    panel.set_xlabel(AXIS_NAMES[a1])
+    panel.set_ylabel(AXIS_NAMES[a0])
+    if g0.min() <= 0 <= g0.max() and g1.min() <= 0 <= g1.max():
+        panel.plot([0], [0], marker="+", color="red", ms=12, mew=2, label="home", zorder=2)
+        panel.legend(loc="upper right", fontsize=8)
+
+
 def plot_map(axes, values, status, title, png):
     """axes: [(name, 1-D values)]; values: {index: array shaped like the grid}; status likewise."""
     names = list(values)
@@ -49,22 +70,7 @@ def plot_map(axes, values, status, title, png):
             if grid.min() <= 0 <= grid.max():
                 panel.axvline(0, color="k", lw=0.8, ls=":")
         else:
-            (a0, g0), (a1, g1) = axes
-            panel.set_facecolor("0.85")
-            extent = [g1.min(), g1.max(), g0.min(), g0.max()]
-            image = panel.imshow(masked, origin="lower", extent=extent, aspect="auto",
-                                 cmap="viridis", interpolation="nearest", zorder=1)
-            # Masked cells (unreachable or singular) show the hatched grey background.
-            panel.add_patch(plt.Rectangle((extent[0], extent[2]), extent[1] - extent[0],
-                                          extent[3] - extent[2], fill=False, hatch="//",
-                                          color="0.6", zorder=0.5))
-            bar = figure.colorbar(image, ax=panel)
-            bar.set_label(f"{label} ({unit})")
-            panel.set_xlabel(AXIS_NAMES[a1])
-            panel.set_ylabel(AXIS_NAMES[a0])
-            if g0.min() <= 0 <= g0.max() and g1.min() <= 0 <= g1.max():
-                panel.plot([0], [0], marker="+", color="red", ms=12, mew=2, label="home", zorder=2)
-                panel.legend(loc="upper right", fontsize=8)
+            heat_map(figure, panel, axes, data, label, unit, hatch=True)
         panel.set_title(label, fontsize=10)
     figure.suptitle(title + "   (grey hatched: unreachable or singular)", fontsize=10)
     figure.tight_layout()

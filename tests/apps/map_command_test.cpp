@@ -44,6 +44,7 @@ TEST(MapCommand, WritesCsvJsonAndPng) {
   const std::string png = test::read_text(prefix + ".png");
   ASSERT_GT(png.size(), 10000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_FALSE(std::filesystem::exists(prefix + ".plot.log"));  // nothing else left behind
 }
 
 TEST(MapCommand, BadInput) {
