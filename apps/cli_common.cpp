@@ -240,4 +240,14 @@ bool run_python_module(const std::string& module, const std::string& arguments,
   return true;
 }
 
+nlohmann::json pose_json(const spm::Design& design, const Matrix3d& Q,
+                         const std::vector<double>& theta, const spm::WorkingMode& mode) {
+  nlohmann::json out;
+  out["design"] = design.name;
+  out["orientation_zyx_deg"] = orientation_json(Q);
+  out["theta_deg"] = degrees_json(theta);
+  out["mode"] = spm::to_string(mode);
+  return out;
+}
+
 }  // namespace msa::cli

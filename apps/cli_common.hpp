@@ -105,4 +105,8 @@ std::string shell_quoted(const std::string& text);
 bool run_python_module(const std::string& module, const std::string& arguments,
                        const std::string& log);
 
+/// The JSON keys every pose command shares: design, orientation_zyx_deg, theta_deg, mode.
+nlohmann::json pose_json(const spm::Design& design, const Matrix3d& Q,
+                         const std::vector<double>& theta, const spm::WorkingMode& mode);
+
 }  // namespace msa::cli

@@ -29,11 +29,7 @@ int run_deflection(const DeflectionOptions& options) {
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   const Vector6d deflection = spm::platform_deflection(result.K, wrench);
   if (options.common.json) {
-    nlohmann::json out;
-    out["design"] = design.name;
-    out["orientation_zyx_deg"] = orientation_json(Q);
-    out["theta_deg"] = degrees_json(result.theta);
-    out["mode"] = spm::to_string(mode);
+    nlohmann::json out = pose_json(design, Q, result.theta, mode);
     out["wrench"] = std::vector<double>(values.begin(), values.end());
     out["deflection"] = std::vector<double>(deflection.data(), deflection.data() + 6);
     out["units"] = "deflection (dp_x, dp_y, dp_z) m, (dphi_x, dphi_y, dphi_z) rad; wrench N, N m";

@@ -56,11 +56,7 @@ int run_fea(const FeaOptions& options) {
     return Vector3d((eig[b][0] - eig[b][1]).array() / eig[b][1].array());
   };
   if (options.common.json) {
-    nlohmann::json out;
-    out["design"] = design.name;
-    out["orientation_zyx_deg"] = orientation_json(Q);
-    out["theta_deg"] = degrees_json(msa.theta);
-    out["mode"] = spm::to_string(mode);
+    nlohmann::json out = pose_json(design, Q, msa.theta, mode);
     out["K_fea"] = to_json(fea.K);
     out["K_msa"] = to_json(msa.K);
     out["difference"] = {{"max_abs_entry_over_max_abs_entry", max_difference},

@@ -26,11 +26,7 @@ int run_ik(const IkOptions& options) {
   const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, ik.theta);
   const nlohmann::json theta = degrees_json(ik.theta);
   if (options.common.json) {
-    nlohmann::json out;
-    out["design"] = design.name;
-    out["orientation_zyx_deg"] = orientation_json(Q);
-    out["theta_deg"] = theta;
-    out["mode"] = spm::to_string(mode);
+    nlohmann::json out = pose_json(design, Q, ik.theta, mode);
     out["singularity"] = {{"serial", measures.serial}, {"parallel", measures.parallel}};
     print_json(out);
     return 0;

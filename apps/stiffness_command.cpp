@@ -43,11 +43,7 @@ int run_stiffness(const StiffnessOptions& options) {
   const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, result.theta);
 
   if (options.common.json) {
-    nlohmann::json out;
-    out["design"] = design.name;
-    out["orientation_zyx_deg"] = orientation_json(Q);
-    out["theta_deg"] = degrees_json(result.theta);
-    out["mode"] = spm::to_string(mode);
+    nlohmann::json out = pose_json(design, Q, result.theta, mode);
     out["solver"] = options.solver;
     out["K"] = to_json(result.K);
     nlohmann::json legs = nlohmann::json::array();

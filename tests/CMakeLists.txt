@@ -4,8 +4,10 @@ include(GoogleTest)
 # Test-only support: matchers and an independent straight-element frame FEM.
 add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp support/matchers.cpp
   support/cli_runner.cpp
-  support/mechanism_frame_model.cpp)
+  support/mechanism_frame_model.cpp
+  support/examples.cpp)
 target_include_directories(msa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(msa_test_support PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
 
 add_executable(msa_tests

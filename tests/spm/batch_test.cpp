@@ -7,6 +7,7 @@
 #include <random>
 
 #include "msa/io/design_yaml.hpp"
+#include "support/examples.hpp"
 #include "support/matchers.hpp"
 
 namespace msa::spm {
@@ -14,22 +15,8 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-std::vector<Design> example_designs() {
-  std::vector<Design> designs;
-  for (const char* name : {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml"}) {
-    designs.push_back(io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name));
-  }
-  // The non-symmetric angles, with one leg middle-actuated.
-  Design d = designs[1];
-  d.name = "non-symmetric";
-  d.alpha1 = 50 * kDeg;
-  d.alpha2 = 75 * kDeg;
-  d.beta1 = 40 * kDeg;
-  d.beta2 = 30 * kDeg;
-  d.actuation[2] = Actuation::middle;
-  designs.push_back(d);
-  return designs;
-}
+// The four example designs, the non-symmetric one with R1 != R2 and a middle-actuated leg.
+using test::example_designs;
 
 TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
   std::mt19937 rng(17);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "msa/io/design_yaml.hpp"
+#include "support/examples.hpp"
 #include "support/matchers.hpp"
 
 namespace msa::spm {
@@ -15,18 +16,8 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 TEST(Vjm, AgreesWithMsaOnRandomPosesOfEveryExampleDesign) {
-  std::vector<Design> designs;
-  for (const char* name :
-       {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml", "non-symmetric.yaml"}) {
-    designs.push_back(io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name));
-  }
-  Design mixed = designs[1];
-  mixed.alpha1 = 50 * kDeg;
-  mixed.alpha2 = 75 * kDeg;
-  mixed.beta1 = 40 * kDeg;
-  mixed.beta2 = 30 * kDeg;
-  mixed.actuation[1] = Actuation::middle;
-  designs.push_back(mixed);
+  // Every example design, including non-symmetric (R1 != R2, a middle-actuated leg).
+  const std::vector<Design> designs = test::example_designs();
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> angle(-35 * kDeg, 35 * kDeg);
   double worst = 0.0;

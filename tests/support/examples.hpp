@@ -1,0 +1,13 @@
+#pragma once
+// The example designs of examples/ (the default first), loaded for the tests.
+
+#include <vector>
+
+#include "msa/spm/design.hpp"
+
+namespace msa::test {
+
+/// wrist-rehab, agile-eye, middle-actuated, non-symmetric (R1 != R2, a middle-actuated leg).
+std::vector<spm::Design> example_designs();
+
+}  // namespace msa::test
