@@ -3,9 +3,13 @@
 // K_C (and indices) for every pose of a CSV; one output row per input row (interface.md).
 #include <unistd.h>
 
+#include <cerrno>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,8 +18,12 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
+#include "msa/sys/output_files.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::cli {
 
@@ -33,6 +41,7 @@ struct BatchOptions {
   std::string wrench;
   int threads = 0;
   double singularity_threshold = 1e-6;
+  bool quiet = false;
 };
 
 // An output column group: the actuated angles, K, or one stiffness index.
@@ -53,71 +62,14 @@ std::vector<Field> parse_fields(const std::string& text) {
     } else if (const IndexField* index = find_index_field(item)) {
       fields.push_back({Field::Kind::index, index});
     } else {
-      throw UsageError("--fields: unknown field '" + item + "', expected some of theta, K, " +
-                       index_field_names());
+      throw UsageError("--fields: unknown field " + sys::quoted(item) +
+                       ", expected some of theta, K, " + index_field_names());
     }
   }
   if (fields.empty()) {
-    throw UsageError("--fields: expected at least one field name, got '" + text + "'");
+    throw UsageError("--fields: expected at least one field name, got " + sys::quoted(text));
   }
   return fields;
-}
-
-// Reads "z,y,x" rows in degrees (kept as given, for the output) and in rad; a located one-line
-// error otherwise.
-struct Poses {
-  std::vector<Vector3d> degrees;
-  std::vector<Vector3d> radians;
-};
-Poses read_poses(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) {
-    throw UsageError("--poses: cannot open '" + path + "' (expected a readable CSV file)");
-  }
-  std::string line;
-  int number = 0;
-  const auto fail = [&](const std::string& what) {
-    throw UsageError(path + ":" + std::to_string(number) + ": " + what);
-  };
-  Poses poses;
-  while (std::getline(file, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') {
-      line.pop_back();
-    }
-    std::string compact;
-    for (char c : line) {
-      if (c != ' ' && c != '\t') {
-        compact += c;
-      }
-    }
-    if (number == 1) {
-      if (compact != "z,y,x") {
-        fail("expected the header 'z,y,x' (Euler angles in degrees), got '" + line + "'");
-      }
-      continue;
-    }
-    if (compact.empty()) {
-      continue;
-    }
-    double values[3];
-    const char* p = compact.data();
-    const char* end = compact.data() + compact.size();
-    for (int k = 0; k < 3; ++k) {
-      const auto [next, error] = std::from_chars(p, end, values[k]);
-      if (error != std::errc() || !std::isfinite(values[k]) ||
-          (k < 2 ? (next == end || *next != ',') : next != end)) {
-        fail("expected three finite numbers z,y,x in degrees, got '" + line + "'");
-      }
-      p = next + 1;
-    }
-    poses.degrees.emplace_back(values[0], values[1], values[2]);
-    poses.radians.emplace_back(values[0] * kDegree, values[1] * kDegree, values[2] * kDegree);
-  }
-  if (file.bad()) {
-    throw UsageError("--poses: cannot read '" + path + "'");
-  }
-  return poses;
 }
 
 void append_number(std::string& out, double value) {
@@ -178,8 +130,28 @@ void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseRe
   out += '\n';
 }
 
+// The values of one row, as they are written; a non-finite number in an `ok` row is a defect
+// (the pose would have been classified singular), never printed.
+void check_row_finite(const spm::PoseResult& r, const std::vector<Field>& fields, int legs) {
+  bool finite = true;
+  for (const Field& field : fields) {
+    if (field.kind == Field::Kind::theta) {
+      for (int i = 0; i < legs; ++i) {
+        finite = finite && std::isfinite(r.theta[i]);
+      }
+    } else if (field.kind == Field::Kind::K) {
+      finite = finite && r.K.allFinite();
+    } else {
+      finite = finite && std::isfinite(field.index->value(r));
+    }
+  }
+  if (!finite) {
+    throw std::logic_error("a result of an ok pose is not finite");
+  }
+}
+
 int run_batch(const BatchOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const std::vector<Field> fields = parse_fields(options.fields);
   spm::BatchRequest request;
   request.solver = parse_solver(options.solver);
@@ -190,96 +162,123 @@ int run_batch(const BatchOptions& options) {
       request.deflection = request.deflection || std::string(field.index->name) == "deflection";
     }
   }
-  if (request.deflection) {
-    if (options.wrench.empty()) {
-      throw UsageError("--wrench: the field 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
-    }
-    const std::vector<double> w =
-        parse_number_list(options.wrench, 6, "--wrench", "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m)");
-    request.wrench = Eigen::Map<const Vector6d>(w.data());
+  // A given --wrench is always checked, whether or not a field uses it.
+  if (!options.wrench.empty()) {
+    request.wrench = parse_wrench(options.wrench);
+  } else if (request.deflection) {
+    throw UsageError("--wrench: the field 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
   }
   const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
   const spm::BatchPlan plan = spm::make_batch_plan(design);
-  const Poses poses = read_poses(options.poses);
-  const std::size_t total = poses.radians.size();
 
-  // Chunks of 2^16 poses: evaluated on all threads, formatted in parallel, appended in order to a
-  // temporary file that is renamed at the end (no half-written output on any error). The
-  // buffers are reused, so memory stays bounded whatever the number of poses.
-  const std::string temporary = options.out + ".tmp" + std::to_string(::getpid());
-  std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-  if (!file) {
-    throw UsageError("--out: cannot write '" + options.out + "'");
+  // The input: a file or standard input ("-"), read in chunks.
+  std::ifstream file;
+  std::istream* input = &std::cin;
+  if (options.poses != "-") {
+    file.open(options.poses, std::ios::binary);
+    if (!file) {
+      throw UsageError("--poses: cannot open " + sys::quoted(options.poses, 200) + " (" +
+                       std::strerror(errno) + "); expected a readable CSV file");
+    }
+    input = &file;
   }
-  file << header(fields, design.legs);
-  const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000;
+  io::PoseCsvReader reader(*input, options.poses == "-" ? "<stdin>" : options.poses);
+
+  // The output: written to a temporary file renamed at the end (sys::OutputFiles), so an error or
+  // a signal leaves the previous file as it was. Chunks of 2^16 poses are read, evaluated on all
+  // threads, formatted in parallel and appended in order: memory stays bounded whatever the
+  // number of poses (docs/reliability.md).
+  sys::OutputFiles outputs;
+  outputs.add_input(options.common.design_path, "DESIGN");
+  if (options.poses != "-") {
+    outputs.add_input(options.poses, "--poses");
+  }
+  std::ostream& out = options.out == "-" ? std::cout : outputs.open(options.out, "--out");
+  out << header(fields, design.legs);
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const unsigned workers = options.threads > 0 ? static_cast<unsigned>(options.threads)
                                                : std::max(1u, std::thread::hardware_concurrency());
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<spm::PoseResult> results;
-  std::vector<Vector3d> chunk;
+  std::vector<Vector3d> degrees, radians;
   std::vector<std::string> blocks(workers);
   std::size_t counts[3] = {0, 0, 0};
+  std::size_t total = 0;
   double compute_seconds = 0.0;
   const auto start = std::chrono::steady_clock::now();
-  for (std::size_t first = 0; first < total; first += kChunk) {
-    const std::size_t last = std::min(total, first + kChunk);
-    chunk.assign(poses.radians.begin() + static_cast<std::ptrdiff_t>(first),
-                 poses.radians.begin() + static_cast<std::ptrdiff_t>(last));
+  for (;;) {
+    degrees.clear();
+    if (reader.read(kChunk, degrees) == 0) {
+      break;
+    }
+    radians.resize(degrees.size());
+    for (std::size_t k = 0; k < degrees.size(); ++k) {
+      radians[k] = degrees[k] * kDegree;
+    }
     const auto compute_start = std::chrono::steady_clock::now();
-    spm::evaluate_batch(plan, chunk, mode, request, static_cast<int>(workers), results);
+    spm::evaluate_batch(plan, radians, mode, request, static_cast<int>(workers), results);
     compute_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - compute_start).count();
     std::vector<std::thread> pool;
-    const std::size_t per = (chunk.size() + workers - 1) / workers;
+    std::vector<std::exception_ptr> errors(workers);
+    const std::size_t per = (degrees.size() + workers - 1) / workers;
     for (unsigned t = 0; t < workers; ++t) {
       pool.emplace_back([&, t] {
-        blocks[t].clear();
-        const std::size_t begin = std::min(chunk.size(), t * per);
-        const std::size_t end = std::min(chunk.size(), begin + per);
-        for (std::size_t k = begin; k < end; ++k) {
-          format_row(blocks[t], poses.degrees[first + k], results[k], fields, design.legs);
+        try {
+          blocks[t].clear();
+          const std::size_t begin = std::min(degrees.size(), t * per);
+          const std::size_t end = std::min(degrees.size(), begin + per);
+          for (std::size_t k = begin; k < end; ++k) {
+            if (results[k].status == spm::PoseStatus::ok) {
+              check_row_finite(results[k], fields, design.legs);
+            }
+            format_row(blocks[t], degrees[k], results[k], fields, design.legs);
+          }
+        } catch (...) {
+          errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
         }
       });
     }
     for (std::thread& thread : pool) {
       thread.join();
     }
-    for (const std::string& block : blocks) {
-      file.write(block.data(), static_cast<std::streamsize>(block.size()));
+    for (const std::exception_ptr& error : errors) {
+      if (error) {
+        std::rethrow_exception(error);
+      }
     }
-    for (std::size_t k = 0; k < chunk.size(); ++k) {
+    for (const std::string& block : blocks) {
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+    }
+    for (std::size_t k = 0; k < degrees.size(); ++k) {
       ++counts[static_cast<int>(results[k].status)];
     }
-    if (terminal) {
-      const int width = 40;
-      const int filled = static_cast<int>(width * last / total);
-      std::fprintf(stderr, "\r[%s%s] %zu / %zu", std::string(filled, '#').c_str(),
-                   std::string(width - filled, ' ').c_str(), last, total);
+    total += degrees.size();
+    if (terminal && !options.quiet) {
+      std::fprintf(stderr, "\rbatch: %zu poses done", total);
     }
   }
-  if (terminal) {
-    std::fprintf(stderr, "\r%*s\r", 70, "");
+  if (terminal && !options.quiet) {
+    std::fprintf(stderr, "\r%*s\r", 40, "");
   }
-  file.close();
-  if (!file) {
-    std::filesystem::remove(temporary);
-    throw UsageError("--out: cannot write '" + options.out + "'");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, options.out, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw UsageError("--out: cannot write '" + options.out + "' (" + error.message() + ")");
+  if (options.out == "-") {
+    out.flush();
+    if (!out) {
+      throw EnvironmentFailure("--out: cannot write to standard output");
+    }
+  } else {
+    outputs.commit();
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr,
-               "batch: %zu poses (%zu ok, %zu unreachable, %zu singular) in %.3f s (%.3f s "
-               "computing), %.0f poses/s, solver %s, %u threads\n",
-               total, counts[0], counts[1], counts[2], seconds, compute_seconds,
-               seconds > 0 ? static_cast<double>(total) / seconds : 0.0, options.solver.c_str(),
-               workers);
+  if (!options.quiet) {
+    std::fprintf(stderr,
+                 "batch: %zu poses (%zu ok, %zu unreachable, %zu singular) in %.3f s (%.3f s "
+                 "computing), %.0f poses/s, solver %s, %u threads\n",
+                 total, counts[0], counts[1], counts[2], seconds, compute_seconds,
+                 seconds > 0 ? static_cast<double>(total) / seconds : 0.0, options.solver.c_str(),
+                 workers);
+  }
   return 0;
 }
 
@@ -293,8 +292,9 @@ void add_batch_command(CLI::App& app, Runner& runner) {
       "input row, z,y,x,status (ok, unreachable, singular) then the fields (default theta,K: "
       "theta1..thetaN in deg, K11..K66 row-major in N/m, N/rad, N m/rad); a summary on stderr");
   add_common_options(*command, options->common);
-  command->add_option("--poses", options->poses, "input CSV with header z,y,x (deg)")->required();
-  command->add_option("--out", options->out, "output CSV")->required();
+  command->add_option("--poses", options->poses, "input CSV with header z,y,x (deg); - for stdin")
+      ->required();
+  command->add_option("--out", options->out, "output CSV; - for stdout")->required();
   command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")
@@ -307,11 +307,10 @@ void add_batch_command(CLI::App& app, Runner& runner) {
       "serial-singularity, parallel-singularity (0..1)");
   command->add_option("--wrench", options->wrench,
                       "Fx,Fy,Fz,Mx,My,Mz at O (N, N m) for deflection");
-  command
-      ->add_option("--singularity-threshold", options->singularity_threshold,
-                   "rows whose singularity measure (0..1) is below this are 'singular' "
-                   "(default 1e-6)")
-      ->check(CLI::Range(0.0, 1.0));
+  add_singularity_threshold_option(*command, options->singularity_threshold,
+                                   "rows whose singularity measure (0..1) is below this are "
+                                   "'singular'");
+  command->add_flag("--quiet", options->quiet, "no progress and no summary on stderr");
   command->callback([options, &runner] { runner = [options] { return run_batch(*options); }; });
 }
 

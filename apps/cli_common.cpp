@@ -1,6 +1,19 @@
 #include "cli_common.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+#include "msa/errors.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/io/poses_csv.hpp"
 #include "msa/spm/vjm.hpp"
+#include "msa/sys/cleanup.hpp"
+#include "msa/sys/process.hpp"
+#include "msa/sys/text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -18,12 +31,13 @@ void add_common_options(CLI::App& command, CommonOptions& options) {
 }
 
 std::vector<double> parse_number_list(const std::string& text, std::size_t count,
-                                      const std::string& flag, const std::string& what) {
+                                      const std::string& flag, const std::string& what,
+                                      double limit) {
   std::vector<double> values;
   std::stringstream stream(text);
   std::string item;
   const auto fail = [&](const std::string& detail) {
-    throw UsageError(flag + ": expected " + what + ", got '" + text + "'" + detail);
+    throw UsageError(flag + ": expected " + what + ", got " + sys::quoted(text) + detail);
   };
   while (std::getline(stream, item, ',')) {
     std::size_t used = 0;
@@ -31,16 +45,19 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t count
     try {
       value = std::stod(item, &used);
     } catch (const std::exception&) {
-      fail(" ('" + item + "' is not a number)");
+      fail(" (" + sys::quoted(item) + " is not a number)");
     }
     while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) {
       ++used;
     }
     if (used != item.size()) {
-      fail(" ('" + item + "' is not a number)");
+      fail(" (" + sys::quoted(item) + " is not a number)");
     }
     if (!std::isfinite(value)) {
       fail(" (not finite)");
+    }
+    if (std::abs(value) > limit) {
+      fail(" (" + sys::quoted(item) + " is beyond +-" + format_value(limit) + ")");
     }
     values.push_back(value);
   }
@@ -71,6 +88,9 @@ nlohmann::json to_json(const Vector3d& v) {
 
 void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::string>& row_labels,
                   const std::vector<std::string>& column_labels) {
+  if (!M.allFinite()) {
+    throw std::logic_error("a result is not finite");  // never printed (docs/reliability.md)
+  }
   out << std::setw(10) << "";
   for (const std::string& label : column_labels) {
     out << std::setw(13) << label;
@@ -91,6 +111,7 @@ void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::s
 }
 
 void print_json(const nlohmann::json& document) {
+  require_finite(document);
   // Numbers keep 17 significant digits, so the JSON round-trips the doubles exactly.
   std::cout << document.dump(2) << '\n';
 }
@@ -112,16 +133,37 @@ void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orienta
         ->required();
     command.add_option("--mode", options.mode, "working mode, one + or - per leg (default all +)");
   }
+  add_singularity_threshold_option(
+      command, options.singularity_threshold,
+      "refuse poses whose serial or parallel singularity measure (0..1) is below this");
+}
+
+void add_singularity_threshold_option(CLI::App& command, double& threshold,
+                                      const std::string& what) {
   command
-      .add_option("--singularity-threshold", options.singularity_threshold,
-                  "refuse poses whose serial or parallel singularity measure (0..1) is below "
-                  "this (default 1e-6)")
-      ->check(CLI::Range(0.0, 1.0));
+      .add_option("--singularity-threshold", threshold,
+                  what + " (default " + format_value(threshold) + ")")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            // CLI::Range lets NaN through (every comparison with NaN is false).
+            double value = 0.0;
+            std::size_t used = 0;
+            try {
+              value = std::stod(text, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            if (used != text.size() || !(value >= 0.0 && value <= 1.0)) {
+              return "expected a number in [0, 1], got " + sys::quoted(text);
+            }
+            return std::string();
+          },
+          "in [0, 1]"));
 }
 
 Matrix3d parse_orientation(const std::string& text) {
-  const std::vector<double> zyx =
-      parse_number_list(text, 3, "--orientation", "three angles Z,Y,X in degrees");
+  const std::vector<double> zyx = parse_number_list(
+      text, 3, "--orientation", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
   return spm::orientation_from_zyx(zyx[0] * kDegree, zyx[1] * kDegree, zyx[2] * kDegree);
 }
 
@@ -139,7 +181,7 @@ spm::WorkingMode parse_mode(const std::string& text, int legs) {
   }
   if (static_cast<int>(mode.size()) != legs) {
     throw UsageError("--mode: expected one + or - per leg (" + std::to_string(legs) +
-                     " characters, e.g. " + std::string(legs, '+') + "), got '" + text + "'");
+                     " characters, e.g. " + std::string(legs, '+') + "), got " + sys::quoted(text));
   }
   return mode;
 }
@@ -219,25 +261,81 @@ std::string index_field_names() {
   return names;
 }
 
-std::string shell_quoted(const std::string& text) {
-  std::string result = "'";
-  for (char c : text) {
-    result += c == '\'' ? std::string("'\\''") : std::string(1, c);
+void run_python_module(const std::string& module, const std::vector<std::string>& arguments) {
+  // The log goes to a private temporary file, removed whatever happens: nothing is left behind.
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string log_template =
+      std::string(tmpdir != nullptr && *tmpdir ? tmpdir : "/tmp") + "/msa-stiffness-python-XXXXXX";
+  const int fd = ::mkstemp(log_template.data());
+  if (fd < 0) {
+    throw EnvironmentFailure(std::string("cannot create a temporary file for Python's log (") +
+                             std::strerror(errno) + ")");
   }
-  return result + "'";
+  ::close(fd);
+  const int slot = sys::register_temporary(log_template);
+  struct RemoveLog {
+    std::string path;
+    int slot;
+    ~RemoveLog() {
+      ::unlink(path.c_str());
+      sys::unregister_temporary(slot);
+    }
+  } remove_log{log_template, slot};
+  sys::ProcessRequest request;
+  // Debian's Python by default (the one with python3-matplotlib); MSA_STIFFNESS_PYTHON names
+  // another interpreter (a virtual environment's).
+  const char* python = std::getenv("MSA_STIFFNESS_PYTHON");
+  request.arguments = {python != nullptr && *python ? python : "/usr/bin/python3", "-m", module};
+  request.arguments.insert(request.arguments.end(), arguments.begin(), arguments.end());
+  request.log_path = log_template;
+  request.environment = {{"PYTHONPATH", MSA_PYTHON_DIR}, {"MPLBACKEND", "Agg"}};
+  request.timeout_seconds = 600.0;
+  const sys::ProcessResult result =
+      sys::run_process(request, "install Debian's python3, python3-numpy and python3-matplotlib");
+  if (result.succeeded()) {
+    return;
+  }
+  const std::string last = sys::last_line_of(log_template);
+  const std::string what =
+      module + " failed" +
+      (result.signal_number != 0 ? " (signal " + std::to_string(result.signal_number) + ")"
+                                 : " (exit " + std::to_string(result.exit_status) + ")") +
+      (last.empty() ? "" : ": " + last);
+  // A missing module, a full disk, an unwritable file: the environment, not this program.
+  for (const char* environmental :
+       {"ModuleNotFoundError", "ImportError", "OSError", "PermissionError", "No space left"}) {
+    if (last.find(environmental) != std::string::npos) {
+      throw EnvironmentFailure(what);
+    }
+  }
+  throw std::runtime_error(what);
 }
 
-bool run_python_module(const std::string& module, const std::string& arguments,
-                       const std::string& log) {
-  const std::string command = "PYTHONPATH=" + shell_quoted(MSA_PYTHON_DIR) +
-                              " /usr/bin/python3 -m " + module + " " + arguments + " > " +
-                              shell_quoted(log) + " 2>&1";
-  if (std::system(command.c_str()) != 0) {
-    return false;
+spm::Design load_design_file(const std::string& path) {
+  std::vector<std::string> warnings;
+  spm::Design design = io::load_design(path, &warnings);
+  for (const std::string& warning : warnings) {
+    std::cerr << warning << '\n';
   }
-  std::error_code ignored;
-  std::filesystem::remove(log, ignored);
-  return true;
+  return design;
+}
+
+Vector6d parse_wrench(const std::string& text) {
+  const std::vector<double> w =
+      parse_number_list(text, 6, "--wrench",
+                        "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m), each within +-1e9", kMaxWrench);
+  return Eigen::Map<const Vector6d>(w.data());
+}
+
+void require_finite(const nlohmann::json& document) {
+  if (document.is_number_float() && !std::isfinite(document.get<double>())) {
+    throw std::logic_error("a result is not finite");
+  }
+  if (document.is_structured()) {
+    for (const nlohmann::json& item : document) {
+      require_finite(item);
+    }
+  }
 }
 
 nlohmann::json pose_json(const spm::Design& design, const Matrix3d& Q,

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "msa/spm/design.hpp"
 #include "msa/types.hpp"
 
 namespace msa::cli {
@@ -35,9 +36,24 @@ struct CommonOptions {
 /// Adds the positional DESIGN and --json to a subcommand.
 void add_common_options(CLI::App& command, CommonOptions& options);
 
-/// Parses "a,b,c" into exactly `count` finite numbers; UsageError naming `flag` otherwise.
+/// Parses "a,b,c" into exactly `count` finite numbers, each within +-`limit`; UsageError naming
+/// `flag` otherwise.
 std::vector<double> parse_number_list(const std::string& text, std::size_t count,
-                                      const std::string& flag, const std::string& what);
+                                      const std::string& flag, const std::string& what,
+                                      double limit = 1e300);
+
+/// The design file, its warnings (suspicious values) printed on stderr, one line each.
+spm::Design load_design_file(const std::string& path);
+
+/// --wrench Fx,Fy,Fz,Mx,My,Mz (N, N m), each within +-kMaxWrench.
+Vector6d parse_wrench(const std::string& text);
+/// Wrench components beyond 1e9 N (N m) are refused: a hundred thousand tonnes-force, far past
+/// any load a manipulator model is asked about, and small enough that no deflection overflows.
+constexpr double kMaxWrench = 1e9;
+
+/// A result that is about to be reported: throws std::logic_error (a defect, exit 70) if any
+/// number in it is not finite, so that no non-finite number is ever printed as a result.
+void require_finite(const nlohmann::json& document);
 
 nlohmann::json to_json(const Matrix6d& M);
 nlohmann::json to_json(const Vector3d& v);
@@ -66,6 +82,9 @@ struct PoseOptions {
 };
 /// Adds the pose flags to a subcommand; `orientation_required` for all but fk.
 void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation);
+/// --singularity-threshold: a finite number in [0, 1] (NaN refused), `what` for --help.
+void add_singularity_threshold_option(CLI::App& command, double& threshold,
+                                      const std::string& what);
 /// Q from "Z,Y,X" in degrees (UsageError naming --orientation otherwise).
 Matrix3d parse_orientation(const std::string& text);
 /// The working mode from "+-+" (one sign per leg; empty text gives all '+').
@@ -98,12 +117,11 @@ const IndexField* find_index_field(const std::string& name);
 /// "a, b, c" for messages.
 std::string index_field_names();
 
-/// Quotes text for /bin/sh.
-std::string shell_quoted(const std::string& text);
-/// Runs `/usr/bin/python3 -m module arguments` with this build's Python package on PYTHONPATH,
-/// output to `log` (removed on success). Returns whether it succeeded.
-bool run_python_module(const std::string& module, const std::string& arguments,
-                       const std::string& log);
+/// Runs Debian's `/usr/bin/python3 -m module arguments...` (no shell) with this build's Python
+/// package on PYTHONPATH. Throws EnvironmentFailure when Python or a module it imports (numpy,
+/// matplotlib) is missing or an output cannot be written, std::runtime_error for any other
+/// failure of the script, with the last line it printed.
+void run_python_module(const std::string& module, const std::vector<std::string>& arguments);
 
 /// The JSON keys every pose command shares: design, orientation_zyx_deg, theta_deg, mode.
 nlohmann::json pose_json(const spm::Design& design, const Matrix3d& Q,

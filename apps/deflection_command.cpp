@@ -19,15 +19,17 @@ struct DeflectionOptions {
 };
 
 int run_deflection(const DeflectionOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
-  const std::vector<double> values =
-      parse_number_list(options.wrench, 6, "--wrench", "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m)");
-  const Vector6d wrench = Eigen::Map<const Vector6d>(values.data());
+  const Vector6d wrench = parse_wrench(options.wrench);
+  const std::vector<double> values(wrench.data(), wrench.data() + 6);
   const spm::RobotStiffness result =
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   const Vector6d deflection = spm::platform_deflection(result.K, wrench);
+  if (!deflection.allFinite()) {
+    throw std::logic_error("the deflection is not finite");  // bounded inputs: a defect
+  }
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, result.theta, mode);
     out["wrench"] = std::vector<double>(values.begin(), values.end());

@@ -1,12 +1,12 @@
 // msa-stiffness draw DESIGN --orientation Z,Y,X [--mode] --out FILE.png
 // The manipulator at a pose with its compliance ellipsoids (drawn by the Python package).
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/sys/output_files.hpp"
 
 namespace msa::cli {
 
@@ -20,25 +20,18 @@ struct DrawOptions {
 
 int run_draw(const DrawOptions& options) {
   // Validate here, with the command line's messages and exit statuses, before drawing.
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
   spm::robot_stiffness(design, Q, mode, engine::Solver::fast, options.pose.singularity_threshold);
-  const std::string temporary = options.out + ".tmp.png";
-  const bool drawn = run_python_module(
-      "msa_stiffness.draw",
-      shell_quoted(options.common.design_path) + " " + shell_quoted(options.pose.orientation) +
-          " " + shell_quoted(options.pose.mode.empty() ? "default" : options.pose.mode) + " " +
-          shell_quoted(temporary),
-      options.out + ".log");
-  if (!drawn || !std::filesystem::exists(temporary)) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error(
-        "drawing failed (Debian's python3-matplotlib and the msa_stiffness "
-        "package are needed; see " +
-        options.out + ".log)");
-  }
-  std::filesystem::rename(temporary, options.out);
+  // Drawn into a temporary file beside the target, renamed when complete (sys::OutputFiles).
+  sys::OutputFiles outputs;
+  outputs.add_input(options.common.design_path, "DESIGN");
+  const std::string temporary = outputs.reserve(options.out, "--out");
+  run_python_module("msa_stiffness.draw",
+                    {options.common.design_path, options.pose.orientation,
+                     options.pose.mode.empty() ? "default" : options.pose.mode, temporary});
+  outputs.commit();
   std::cerr << "draw: wrote " << options.out << "\n";
   return 0;
 }

@@ -30,21 +30,21 @@ Vector3d block_eigenvalues(const Matrix6d& K, bool rotational) {
 }
 
 int run_fea(const FeaOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
-  const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
-                                                       options.pose.singularity_threshold);
   fea::MeshOptions mesh;
   mesh.elements_along = options.elements_along;
   mesh.elements_radial = mesh.elements_normal = options.elements_across;
   std::optional<Vector6d> shape_wrench;
   if (!options.wrench.empty()) {
-    const std::vector<double> w =
-        parse_number_list(options.wrench, 6, "--wrench", "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m)");
-    shape_wrench = Vector6d(Eigen::Map<const Vector6d>(w.data()));
+    shape_wrench = parse_wrench(options.wrench);
   }
+  // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
+  // before the pose's verdict (exit 3).
   const fea::Deck deck = fea::calculix_deck(design, Q, mode, mesh, shape_wrench);
+  const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
+                                                       options.pose.singularity_threshold);
   const fea::FeaResult fea = fea::run_calculix(deck, options.out);
   const double max_difference = (fea.K - msa.K).cwiseAbs().maxCoeff() / msa.K.cwiseAbs().maxCoeff();
   Vector3d eig[2][2];  // [block][fea, msa]

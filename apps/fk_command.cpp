@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/poses_csv.hpp"
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::cli {
@@ -19,13 +20,14 @@ struct FkOptions {
 };
 
 int run_fk(const FkOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   if (design.legs != 3) {
     throw UsageError("fk: forward kinematics needs a 3-leg design, '" + design.name + "' has " +
                      std::to_string(design.legs));
   }
   const std::vector<double> degrees =
-      parse_number_list(options.theta, 3, "--theta", "three actuated angles T1,T2,T3 in degrees");
+      parse_number_list(options.theta, 3, "--theta", "three actuated angles T1,T2,T3 in degrees",
+                        io::kMaxAngleDegrees);
   std::vector<double> theta;
   for (double d : degrees) {
     theta.push_back(d * kDegree);

@@ -17,7 +17,7 @@ struct IkOptions {
 };
 
 int run_ik(const IkOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
   // IK is defined at a parallel singularity; a serial one leaves theta undetermined.

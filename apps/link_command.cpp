@@ -18,7 +18,7 @@ struct LinkOptions {
 };
 
 int run_link(const LinkOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const bool proximal = options.link == "proximal";
   // Leg 1 at the home orientation, working mode '+', places the link (spm-convention.md).
   const std::optional<double> theta =
@@ -36,6 +36,9 @@ int run_link(const LinkOptions& options) {
   const ArcPlacement placement{Vector3d::Zero(), start, start.cross(end).normalized()};
   const Matrix6d C = curved_beam_tip_compliance(beam);
   const Matrix3d frame = arc_tip_frame(beam, placement);
+  if (!C.allFinite()) {
+    throw std::logic_error("the link compliance is not finite");  // validated design: a defect
+  }
 
   if (options.common.json) {
     nlohmann::json out;

@@ -1,7 +1,10 @@
 // msa-stiffness: one binary, one subcommand per task (../shared/docs/interface.md).
-// Exit status: 0 success, 2 bad input, 3 unreachable or singular pose, other: a defect.
+// Exit status: 0 success, 2 bad input, 3 unreachable or singular pose, 4 the environment failed
+// (a missing tool, an unwritable output, a full disk), other: a defect (docs/reliability.md).
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -9,19 +12,20 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/sys/cleanup.hpp"
+#include "msa/sys/text.hpp"
 
 namespace {
 
-std::string one_line(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') {
-      c = ' ';
-    }
+// Every message is one line of printable text, bounded: the values it echoes were already cut
+// and escaped where they were quoted (sys::quoted); this is the last guard for anything else
+// (a library's message, an argument CLI11 echoes).
+std::string one_line(const std::string& text) {
+  std::string line = msa::sys::escaped(text, 2000);
+  while (!line.empty() && line.back() == ' ') {
+    line.pop_back();
   }
-  while (!text.empty() && text.back() == ' ') {
-    text.pop_back();
-  }
-  return text;
+  return line;
 }
 
 int report(const std::string& message, int status) {
@@ -71,9 +75,58 @@ std::string parse_error_message(const CLI::App& app, const CLI::ParseError& erro
          list;
 }
 
+// CLI11 lets an option take the next flag as its value (`--orientation --mode +-+` reads
+// "--mode" as the orientation) and takes `--mode=` as an empty value, then blames what follows:
+// a value-taking option given nothing, or followed by another flag, is named here instead.
+void check_option_values(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) {
+    return;
+  }
+  const CLI::App* command = nullptr;
+  for (const CLI::App* candidate : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (candidate->get_name() == argv[1]) {
+      command = candidate;
+    }
+  }
+  if (command == nullptr) {
+    return;
+  }
+  for (int k = 2; k < argc; ++k) {
+    const std::string argument = argv[k];
+    if (argument == "--") {
+      return;
+    }
+    if (argument.rfind("--", 0) != 0) {
+      continue;
+    }
+    const std::size_t equals = argument.find('=');
+    const std::string name = argument.substr(0, equals);
+    const CLI::Option* option = command->get_option_no_throw(name);
+    if (option == nullptr || option->get_expected_min() == 0) {
+      continue;  // a flag, or unknown (CLI11 names it)
+    }
+    if (equals != std::string::npos) {
+      if (equals + 1 == argument.size()) {
+        throw msa::cli::UsageError(name + ": expected a value after '=', got nothing");
+      }
+      continue;
+    }
+    if (k + 1 >= argc) {
+      throw msa::cli::UsageError(name + ": expected a value, got nothing");
+    }
+    const std::string next = argv[k + 1];
+    if (next.rfind("--", 0) == 0 && next.size() > 2) {
+      throw msa::cli::UsageError(name + ": expected a value, got the flag " +
+                                 msa::sys::quoted(next));
+    }
+    ++k;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  msa::sys::install_cleanup_on_signals();
   CLI::App app{
       "msa-stiffness: elastostatic (stiffness) models of parallel manipulators by matrix "
       "structural analysis. SI units; angles in degrees at the command line and in design files.",
@@ -92,6 +145,7 @@ int main(int argc, char** argv) {
   msa::cli::add_draw_command(app, runner);
 
   try {
+    check_option_values(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
     return app.exit(help);
@@ -101,12 +155,20 @@ int main(int argc, char** argv) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
     return report(parse_error_message(app, error, argc, argv) + " (see msa-stiffness --help)", 2);
+  } catch (const msa::cli::UsageError& error) {
+    return report(error.what(), 2);
   }
 
   try {
     return runner();
-  } catch (const msa::io::DesignFileError& error) {
+  } catch (const msa::io::InputFileError& error) {
     return report_design_error(error.what());
+  } catch (const msa::EnvironmentFailure& error) {
+    return report(error.what(), 4);
+  } catch (const std::filesystem::filesystem_error& error) {
+    return report(error.what(), 4);
+  } catch (const std::bad_alloc&) {
+    return report("out of memory", 4);
   } catch (const msa::cli::UsageError& error) {
     return report(error.what(), 2);
   } catch (const msa::InvalidInput& error) {

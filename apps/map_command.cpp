@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +15,11 @@
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
+#include "msa/sys/output_files.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::cli {
 
@@ -38,7 +42,7 @@ std::string number(double value) {
 }
 
 int run_map(const MapOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
   std::vector<spm::GridAxis> grid;
   try {
@@ -46,8 +50,8 @@ int run_map(const MapOptions& options) {
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
   }
-  const std::vector<double> at =
-      parse_number_list(options.at, 3, "--at", "three angles Z,Y,X in degrees");
+  const std::vector<double> at = parse_number_list(
+      options.at, 3, "--at", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
   std::vector<const IndexField*> indices;
   {
     std::stringstream stream(options.index);
@@ -55,138 +59,145 @@ int run_map(const MapOptions& options) {
     while (std::getline(stream, item, ',')) {
       const IndexField* field = find_index_field(item);
       if (field == nullptr) {
-        throw UsageError("--index: unknown index '" + item + "', expected some of " +
+        throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
                          index_field_names());
       }
       indices.push_back(field);
+    }
+    if (indices.empty()) {
+      throw UsageError("--index: expected at least one index name, got " +
+                       sys::quoted(options.index));
     }
   }
   spm::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
+  // A given --wrench is always checked, whether or not an index uses it.
+  if (!options.wrench.empty()) {
+    request.wrench = parse_wrench(options.wrench);
+  }
   for (const IndexField* index : indices) {
     if (std::string(index->name) == "deflection") {
       if (options.wrench.empty()) {
         throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
       }
-      const std::vector<double> w = parse_number_list(options.wrench, 6, "--wrench",
-                                                      "six numbers Fx,Fy,Fz (N),Mx,My,Mz (N m)");
       request.deflection = true;
-      request.wrench = Eigen::Map<const Vector6d>(w.data());
     }
   }
-  // Cells in row-major order over the grid axes (the first axis slowest).
-  std::vector<Vector3d> cells;
-  const int n0 = grid[0].count;
-  const int n1 = grid.size() > 1 ? grid[1].count : 1;
+  // All three outputs appear together or not at all, and the previous ones stay if anything
+  // fails (sys::OutputFiles; the picture is drawn into a temporary file beside PREFIX.png).
+  sys::OutputFiles outputs;
+  outputs.add_input(options.common.design_path, "DESIGN");
+  const std::string csv = options.out + ".csv", json = options.out + ".json",
+                    png = options.out + ".png";
+  std::ostream& csv_file = outputs.open(csv, "--out");
+  std::ostream& json_file = outputs.open(json, "--out");
+  const std::string png_temporary = outputs.reserve(png, "--out");
+
+  csv_file << "z (deg),y (deg),x (deg),status";
+  for (const IndexField* index : indices) {
+    csv_file << "," << index->name << " (" << index->unit << ")";
+  }
+  csv_file << "\n";
+  // Cells in row-major order over the grid axes (the first axis slowest), evaluated and written
+  // in chunks: memory stays bounded whatever the grid's size.
+  const std::size_t n0 = static_cast<std::size_t>(grid[0].count);
+  const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
+  const std::size_t total = n0 * n1;
   const auto slot = [](char axis) { return axis == 'z' ? 0 : (axis == 'y' ? 1 : 2); };
-  for (int a = 0; a < n0; ++a) {
-    for (int b = 0; b < n1; ++b) {
-      Vector3d zyx(at[0], at[1], at[2]);
-      zyx(slot(grid[0].axis)) = grid[0].value(a);
-      if (grid.size() > 1) {
-        zyx(slot(grid[1].axis)) = grid[1].value(b);
+  const auto cell = [&](std::size_t k) {
+    Vector3d zyx(at[0], at[1], at[2]);
+    zyx(slot(grid[0].axis)) = grid[0].value(static_cast<int>(k / n1));
+    if (grid.size() > 1) {
+      zyx(slot(grid[1].axis)) = grid[1].value(static_cast<int>(k % n1));
+    }
+    return zyx;
+  };
+  const spm::BatchPlan plan = spm::make_batch_plan(design);
+  const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000;
+  constexpr std::size_t kChunk = 1 << 16;
+  std::vector<Vector3d> degrees, radians;
+  std::vector<spm::PoseResult> results;
+  std::size_t ok = 0;
+  std::string text;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t first = 0; first < total; first += kChunk) {
+    const std::size_t last = std::min(total, first + kChunk);
+    degrees.clear();
+    radians.clear();
+    for (std::size_t k = first; k < last; ++k) {
+      degrees.push_back(cell(k));
+      radians.push_back(degrees.back() * kDegree);
+    }
+    spm::evaluate_batch(plan, radians, mode, request, options.threads, results);
+    text.clear();
+    for (std::size_t k = 0; k < degrees.size(); ++k) {
+      const spm::PoseResult& r = results[k];
+      text += number(degrees[k](0)) + "," + number(degrees[k](1)) + "," + number(degrees[k](2)) +
+              "," + spm::to_string(r.status);
+      const bool cell_ok = r.status == spm::PoseStatus::ok;
+      ok += cell_ok ? 1 : 0;
+      for (const IndexField* index : indices) {
+        const double value = index->value(r);
+        if (cell_ok && !std::isfinite(value)) {
+          throw std::logic_error("a result of an ok cell is not finite");
+        }
+        text += "," + (cell_ok ? number(value) : std::string());
       }
-      cells.push_back(zyx);
+      text += "\n";
+    }
+    csv_file << text;
+    if (terminal) {
+      std::fprintf(stderr, "\r%zu / %zu cells", last, total);
     }
   }
-  std::vector<Vector3d> radians;
-  for (const Vector3d& c : cells) {
-    radians.push_back(c * kDegree);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<spm::PoseResult> results;
-  const bool terminal = ::isatty(STDERR_FILENO) == 1 && cells.size() >= 100000;
-  spm::evaluate_batch(spm::make_batch_plan(design), radians, mode, request, options.threads,
-                      results,
-                      terminal ? std::function<void(std::size_t)>([&](std::size_t done) {
-                        std::fprintf(stderr, "\r%zu / %zu cells", done, cells.size());
-                      })
-                               : std::function<void(std::size_t)>());
   if (terminal) {
     std::fprintf(stderr, "\r%40s\r", "");
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  // Write to temporary names, rename at the end: no half-written output.
-  const std::string tag = ".tmp" + std::to_string(::getpid());
-  const std::string csv = options.out + ".csv", json = options.out + ".json",
-                    png = options.out + ".png";
-  {
-    std::ofstream file(csv + tag);
-    if (!file) {
-      throw UsageError("--out: cannot write '" + csv + "'");
-    }
-    file << "z (deg),y (deg),x (deg),status";
-    for (const IndexField* index : indices) {
-      file << "," << index->name << " (" << index->unit << ")";
-    }
-    file << "\n";
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      const spm::PoseResult& r = results[k];
-      file << number(cells[k](0)) << "," << number(cells[k](1)) << "," << number(cells[k](2)) << ","
-           << spm::to_string(r.status);
-      for (const IndexField* index : indices) {
-        file << "," << (r.status == spm::PoseStatus::ok ? number(index->value(r)) : "");
-      }
-      file << "\n";
-    }
+  nlohmann::json meta;
+  meta["design"] = design.name;
+  meta["design_file"] = options.common.design_path;
+  meta["mode"] = spm::to_string(mode);
+  meta["at_deg"] = at;
+  nlohmann::json axes = nlohmann::json::array();
+  for (const spm::GridAxis& g : grid) {
+    axes.push_back(
+        {{"axis", std::string(1, g.axis)}, {"from", g.from}, {"to", g.to}, {"count", g.count}});
   }
-  std::size_t ok = 0;
-  for (const spm::PoseResult& r : results) {
-    ok += r.status == spm::PoseStatus::ok ? 1 : 0;
+  meta["grid"] = axes;
+  meta["grid_spec"] = options.grid;
+  nlohmann::json names = nlohmann::json::array();
+  for (const IndexField* index : indices) {
+    names.push_back(index->name);
   }
-  {
-    nlohmann::json meta;
-    meta["design"] = design.name;
-    meta["design_file"] = options.common.design_path;
-    meta["mode"] = spm::to_string(mode);
-    meta["at_deg"] = at;
-    nlohmann::json axes = nlohmann::json::array();
-    for (const spm::GridAxis& g : grid) {
-      axes.push_back(
-          {{"axis", std::string(1, g.axis)}, {"from", g.from}, {"to", g.to}, {"count", g.count}});
-    }
-    meta["grid"] = axes;
-    meta["grid_spec"] = options.grid;
-    nlohmann::json names = nlohmann::json::array();
-    for (const IndexField* index : indices) {
-      names.push_back(index->name);
-    }
-    meta["indices"] = names;
-    nlohmann::json units;
-    for (const IndexField& field : index_fields()) {
-      units[field.name] = field.unit;
-    }
-    meta["units"] = units;
-    meta["cells"] = cells.size();
-    meta["ok_cells"] = ok;
-    meta["solver"] = options.solver;
-    meta["seconds"] = seconds;
-    meta["command_line"] = options.command_line;
-    meta["version"] = "msa-stiffness 0.1.0";
-    if (request.deflection) {
-      meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
-    }
-    std::ofstream file(json + tag);
-    file << meta.dump(2) << "\n";
+  meta["indices"] = names;
+  nlohmann::json units;
+  for (const IndexField& field : index_fields()) {
+    units[field.name] = field.unit;
   }
-  // The picture: the Python package's plotting (matplotlib), on the files just written.
-  std::filesystem::rename(csv + tag, csv);
-  std::filesystem::rename(json + tag, json);
-  if (!run_python_module("msa_stiffness.plot", shell_quoted(json), options.out + ".plot.log") ||
-      !std::filesystem::exists(png)) {
-    std::filesystem::remove(csv);
-    std::filesystem::remove(json);
-    throw std::runtime_error(
-        "plotting the map failed (Debian's python3-matplotlib and the "
-        "msa_stiffness package are needed; see " +
-        options.out + ".plot.log)");
+  meta["units"] = units;
+  meta["cells"] = total;
+  meta["ok_cells"] = ok;
+  meta["solver"] = options.solver;
+  meta["seconds"] = seconds;
+  meta["command_line"] = options.command_line;
+  meta["version"] = "msa-stiffness 0.1.0";
+  if (request.deflection) {
+    meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
   }
-  std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", cells.size(), ok,
-               seconds, csv.c_str(), json.c_str(), png.c_str());
+  require_finite(meta);
+  json_file << meta.dump(2) << "\n";
+  // The picture: the Python package's plotting (matplotlib) reads the CSV and JSON just written
+  // (still under their temporary names) and draws into the reserved temporary PNG.
+  outputs.flush();
+  run_python_module("msa_stiffness.plot",
+                    {outputs.written_path(1), outputs.written_path(0), png_temporary});
+  outputs.commit();
+  std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", total, ok, seconds,
+               csv.c_str(), json.c_str(), png.c_str());
   return 0;
 }
 
@@ -220,10 +231,9 @@ void add_map_command(CLI::App& app, Runner& runner) {
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  command
-      ->add_option("--singularity-threshold", options->singularity_threshold,
-                   "cells whose singularity measure (0..1) is below this are masked (default 1e-6)")
-      ->check(CLI::Range(0.0, 1.0));
+  add_singularity_threshold_option(*command, options->singularity_threshold,
+                                   "cells whose singularity measure (0..1) is below this are "
+                                   "masked");
   command->callback([options, &runner, command] {
     options->command_line = "msa-stiffness map " + options->common.design_path + " --grid " +
                             options->grid + " --index " + options->index + " --at " + options->at +

@@ -34,7 +34,7 @@ std::string direction_text(const Vector3d& d) {
 }
 
 int run_stiffness(const StiffnessOptions& options) {
-  const spm::Design design = io::load_design(options.common.design_path);
+  const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
   const spm::RobotStiffness result =

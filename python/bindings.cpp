@@ -1,15 +1,19 @@
 // Python bindings (pybind11): the library's names in snake_case; degrees at this boundary like the
 // command line; C++ validation errors become ValueError with the same message, unreachable and
 // singular poses RuntimeError subclasses.
+#include <cmath>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
 #include "msa/spm/vjm.hpp"
+#include "msa/sys/text.hpp"
 
 namespace py = pybind11;
 using namespace msa;
@@ -18,8 +22,41 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
+// Every number that enters from Python is checked as the command line checks it (ValueError):
+// finite, and angles within io::kMaxAngleDegrees, wrenches within 1e9 N (N m).
+void require_finite_within(const char* quantity, const double* values, std::size_t count,
+                           double limit, const char* what) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!std::isfinite(values[k]) || std::abs(values[k]) > limit) {
+      throw InvalidInput(quantity, what, format_value(values[k]));
+    }
+  }
+}
+
 Matrix3d orientation(const std::array<double, 3>& zyx_deg) {
+  require_finite_within("orientation", zyx_deg.data(), 3, io::kMaxAngleDegrees,
+                        "three finite angles Z, Y, X in deg, each within +-1e5");
   return spm::orientation_from_zyx(zyx_deg[0] * kDeg, zyx_deg[1] * kDeg, zyx_deg[2] * kDeg);
+}
+
+Vector6d wrench_of(const std::array<double, 6>& w) {
+  require_finite_within("wrench", w.data(), 6, 1e9,
+                        "six finite numbers Fx, Fy, Fz (N), Mx, My, Mz (N m), each within +-1e9");
+  return Eigen::Map<const Vector6d>(w.data());
+}
+
+double threshold_of(double threshold) {
+  if (!(threshold >= 0.0 && threshold <= 1.0)) {
+    throw InvalidInput("singularity_threshold", "a number in [0, 1]", format_value(threshold));
+  }
+  return threshold;
+}
+
+engine::Solver batch_solver(const std::string& solver) {
+  if (solver != "dense" && solver != "fast") {
+    throw InvalidInput("solver", "dense or fast", sys::quoted(solver));
+  }
+  return solver == "fast" ? engine::Solver::fast : engine::Solver::dense;
 }
 
 spm::WorkingMode mode_of(const spm::Design& design, const std::string& text) {
@@ -29,13 +66,13 @@ spm::WorkingMode mode_of(const spm::Design& design, const std::string& text) {
   spm::WorkingMode mode;
   for (char c : text) {
     if (c != '+' && c != '-') {
-      throw InvalidInput("mode", "one + or - per leg", "'" + text + "'");
+      throw InvalidInput("mode", "one + or - per leg", sys::quoted(text));
     }
     mode.push_back(c == '+' ? 1 : -1);
   }
   if (static_cast<int>(mode.size()) != design.legs) {
     throw InvalidInput("mode", "one + or - per leg (" + std::to_string(design.legs) + ")",
-                       "'" + text + "'");
+                       sys::quoted(text));
   }
   return mode;
 }
@@ -62,14 +99,13 @@ std::vector<double> degrees(const std::vector<double>& radians) {
 spm::RobotStiffness robot(const spm::Design& d, const std::array<double, 3>& zyx,
                           const std::string& mode, const std::string& solver, double threshold) {
   if (solver == "vjm") {
-    return spm::robot_stiffness_vjm(d, orientation(zyx), mode_of(d, mode), threshold);
+    return spm::robot_stiffness_vjm(d, orientation(zyx), mode_of(d, mode), threshold_of(threshold));
   }
   if (solver != "dense" && solver != "fast") {
-    throw InvalidInput("solver", "dense, fast or vjm", "'" + solver + "'");
+    throw InvalidInput("solver", "dense, fast or vjm", sys::quoted(solver));
   }
-  return spm::robot_stiffness(d, orientation(zyx), mode_of(d, mode),
-                              solver == "fast" ? engine::Solver::fast : engine::Solver::dense,
-                              threshold);
+  return spm::robot_stiffness(d, orientation(zyx), mode_of(d, mode), batch_solver(solver),
+                              threshold_of(threshold));
 }
 
 }  // namespace
@@ -130,6 +166,8 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "fk",
       [](const spm::Design& d, const std::vector<double>& theta_deg) {
+        require_finite_within("theta", theta_deg.data(), theta_deg.size(), io::kMaxAngleDegrees,
+                              "finite angles in deg, each within +-1e5");
         std::vector<double> theta;
         for (double t : theta_deg) {
           theta.push_back(t * kDeg);
@@ -193,8 +231,8 @@ PYBIND11_MODULE(_core, m) {
       "deflection",
       [](const spm::Design& d, const std::array<double, 3>& zyx, const std::array<double, 6>& w,
          const std::string& mode) {
-        const Vector6d dt = spm::platform_deflection(robot(d, zyx, mode, "dense", 1e-6).K,
-                                                     Eigen::Map<const Vector6d>(w.data()));
+        const Vector6d wrench = wrench_of(w);
+        const Vector6d dt = spm::platform_deflection(robot(d, zyx, mode, "dense", 1e-6).K, wrench);
         return std::vector<double>(dt.data(), dt.data() + 6);
       },
       py::arg("design"), py::arg("orientation"), py::arg("wrench"), py::arg("mode") = "",
@@ -210,15 +248,26 @@ PYBIND11_MODULE(_core, m) {
         const auto p = poses.unchecked<2>();
         std::vector<Vector3d> zyx;
         for (py::ssize_t k = 0; k < p.shape(0); ++k) {
-          zyx.emplace_back(p(k, 0) * kDeg, p(k, 1) * kDeg, p(k, 2) * kDeg);
+          const double row[3] = {p(k, 0), p(k, 1), p(k, 2)};
+          for (double angle : row) {
+            if (!std::isfinite(angle) || std::abs(angle) > io::kMaxAngleDegrees) {
+              throw InvalidInput("poses[" + std::to_string(k) + "]",
+                                 "three finite angles Z, Y, X in deg, each within +-1e5",
+                                 format_value(angle));
+            }
+          }
+          zyx.emplace_back(row[0] * kDeg, row[1] * kDeg, row[2] * kDeg);
         }
         spm::BatchRequest request;
-        request.solver = solver == "dense" ? engine::Solver::dense : engine::Solver::fast;
+        request.solver = batch_solver(solver);
         request.indices = indices;
-        request.singularity_threshold = threshold;
+        request.singularity_threshold = threshold_of(threshold);
         if (wrench) {
           request.deflection = true;
-          request.wrench = Eigen::Map<const Vector6d>(wrench->data());
+          request.wrench = wrench_of(*wrench);
+        }
+        if (threads < 0 || threads > 1024) {
+          throw InvalidInput("threads", "0 (all cores) to 1024", std::to_string(threads));
         }
         std::vector<spm::PoseResult> results;
         {

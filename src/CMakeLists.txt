@@ -2,6 +2,7 @@
 # It knows nothing about spherical manipulators.
 add_library(msa_engine
   errors.cpp
+  sys/text.cpp
   spatial.cpp
   section.cpp
   material.cpp
@@ -20,6 +21,15 @@ target_link_libraries(msa_engine PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:
 set_target_properties(msa_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
 add_library(msa::engine ALIAS msa_engine)
 
+# The operating-system boundary: output files that appear atomically, child processes without a
+# shell, cleanup on signals, escaping of echoed input (docs/reliability.md). No mechanics.
+add_library(msa_sys sys/cleanup.cpp sys/output_files.cpp sys/process.cpp)
+target_include_directories(msa_sys PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(msa_sys PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_sys PROPERTIES EXPORT_NAME sys POSITION_INDEPENDENT_CODE ON)
+add_library(msa::sys ALIAS msa_sys)
+
 # Layer 2: the 3-RRR spherical manipulator, built only on the engine, and design-file input.
 add_library(msa_spm
   spm/design.cpp
@@ -29,22 +39,24 @@ add_library(msa_spm
   spm/batch.cpp
   spm/vjm.cpp
   spm/map.cpp
+  io/input_file.cpp
   io/design_yaml.cpp
+  io/poses_csv.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(msa_spm PUBLIC msa_engine Threads::Threads PRIVATE yaml-cpp
+target_link_libraries(msa_spm PUBLIC msa_engine msa_sys Threads::Threads PRIVATE yaml-cpp
                                                                     $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
 add_library(msa::spm ALIAS msa_spm)
 
 # Layer 3: validation models (CalculiX decks), built on the robot layer.
 add_library(msa_fea fea/calculix.cpp)
-target_link_libraries(msa_fea PUBLIC msa_spm PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+target_link_libraries(msa_fea PUBLIC msa_spm msa_sys PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_fea PROPERTIES EXPORT_NAME fea POSITION_INDEPENDENT_CODE ON)
 add_library(msa::fea ALIAS msa_fea)
 
 # The whole library.
 add_library(msa INTERFACE)
-target_link_libraries(msa INTERFACE msa_engine msa_spm msa_fea)
+target_link_libraries(msa INTERFACE msa_engine msa_sys msa_spm msa_fea)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
 add_library(msa::msa ALIAS msa)

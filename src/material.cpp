@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "msa/errors.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa {
 
@@ -39,7 +40,7 @@ Material material_preset(const std::string& name) {
   for (const Preset& preset : kPresets) {
     known += (known.empty() ? "" : ", ") + std::string(preset.name);
   }
-  throw InvalidInput("material", "one of " + known + " or {E, nu}", "'" + name + "'");
+  throw InvalidInput("material", "one of " + known + " or {E, nu}", sys::quoted(name));
 }
 
 std::vector<std::string> material_preset_names() {

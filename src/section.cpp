@@ -15,8 +15,9 @@ double validated_shear_factor(std::optional<double> given, double shape_default)
     return shape_default;
   }
   // The energy form factor of any section is >= 1 (equality for a uniform shear stress).
-  if (!std::isfinite(*given) || *given < 1.0) {
-    throw InvalidInput("shear_factor", "a finite value >= 1", format_value(*given));
+  if (!std::isfinite(*given) || *given < 1.0 || *given > kMaxShearFactor) {
+    throw InvalidInput("shear_factor", "a value in [1, " + format_value(kMaxShearFactor) + "]",
+                       format_value(*given));
   }
   return *given;
 }
@@ -41,8 +42,8 @@ double rectangle_torsion_constant(double side_a, double side_b) {
 }
 
 Section rectangle_section(double radial, double normal, std::optional<double> shear_factor) {
-  require_positive("radial", radial, "m");
-  require_positive("normal", normal, "m");
+  require_in_range("radial", radial, kMinSectionLength, kMaxSectionLength, "m");
+  require_in_range("normal", normal, kMinSectionLength, kMaxSectionLength, "m");
   Section s;
   s.shape = SectionShape::rectangle;
   s.area = radial * normal;
@@ -54,7 +55,7 @@ Section rectangle_section(double radial, double normal, std::optional<double> sh
 }
 
 Section circle_section(double diameter, std::optional<double> shear_factor) {
-  require_positive("diameter", diameter, "m");
+  require_in_range("diameter", diameter, kMinSectionLength, kMaxSectionLength, "m");
   Section s;
   s.shape = SectionShape::circle;
   s.area = kPi * diameter * diameter / 4.0;
@@ -79,8 +80,8 @@ double tube_shear_form_factor(double m) {
 }
 
 Section tube_section(double outer_diameter, double wall, std::optional<double> shear_factor) {
-  require_positive("outer_diameter", outer_diameter, "m");
-  require_positive("wall", wall, "m");
+  require_in_range("outer_diameter", outer_diameter, kMinSectionLength, kMaxSectionLength, "m");
+  require_in_range("wall", wall, kMinSectionLength, kMaxSectionLength, "m");
   if (wall >= outer_diameter / 2.0) {
     throw InvalidInput(
         "wall", "a thickness < outer_diameter / 2 = " + format_value(outer_diameter / 2.0) + " m",
@@ -100,10 +101,11 @@ Section tube_section(double outer_diameter, double wall, std::optional<double> s
 
 Section custom_section(double area, double inertia_radial, double inertia_normal,
                        double torsion_constant, std::optional<double> shear_factor) {
-  require_positive("A", area, "m^2");
-  require_positive("I_radial", inertia_radial, "m^4");
-  require_positive("I_normal", inertia_normal, "m^4");
-  require_positive("J", torsion_constant, "m^4");
+  require_in_range("A", area, kMinSectionLength * kMinSectionLength,
+                   kMaxSectionLength * kMaxSectionLength, "m^2");
+  require_in_range("I_radial", inertia_radial, kMinSecondMoment, kMaxSecondMoment, "m^4");
+  require_in_range("I_normal", inertia_normal, kMinSecondMoment, kMaxSecondMoment, "m^4");
+  require_in_range("J", torsion_constant, kMinSecondMoment, kMaxSecondMoment, "m^4");
   Section s;
   s.shape = SectionShape::custom;
   s.area = area;

@@ -11,6 +11,7 @@ target_compile_definitions(msa_test_support PRIVATE MSA_SOURCE_DIR="${PROJECT_SO
 target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
 
 add_executable(msa_tests
+  support/matchers_test.cpp
   spatial_test.cpp
   section_test.cpp
   material_test.cpp
@@ -28,6 +29,7 @@ add_executable(msa_tests
   apps/robot_commands_test.cpp
   apps/batch_command_test.cpp
   apps/map_command_test.cpp
+  apps/reliability_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
 target_compile_definitions(msa_tests PRIVATE

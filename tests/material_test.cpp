@@ -38,6 +38,7 @@ TEST(Material, RejectsNonPhysicalValues) {
   EXPECT_NO_THROW(make_material(1e9, -0.99));
   try {
     make_material(1e9, 0.7);
+    FAIL() << "nu = 0.7 was accepted";
   } catch (const InvalidInput& e) {
     EXPECT_EQ(e.got(), "0.69999999999999996");
   }

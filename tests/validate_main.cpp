@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "msa/fea/calculix.hpp"
@@ -20,12 +21,16 @@ namespace {
 using namespace msa;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
+// Infinite when either holds a non-finite entry (maxCoeff may drop a NaN).
 double max_relative(const Matrix6d& a, const Matrix6d& b) {
+  if (!a.allFinite() || !b.allFinite()) {
+    return std::numeric_limits<double>::infinity();
+  }
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
 }
 
-// Smallest and largest relative difference (%) of the block eigenvalues of `a` against `b`.
-std::string eigen_range(const Matrix6d& a, const Matrix6d& b, bool rotational) {
+// Relative differences (%) of the block eigenvalues of `a` against `b`.
+Vector3d eigen_differences(const Matrix6d& a, const Matrix6d& b, bool rotational) {
   const auto eig = [&](const Matrix6d& K) {
     return Eigen::SelfAdjointEigenSolver<Matrix3d>(rotational
                                                        ? Matrix3d(K.bottomRightCorner<3, 3>())
@@ -33,10 +38,31 @@ std::string eigen_range(const Matrix6d& a, const Matrix6d& b, bool rotational) {
                                                    Eigen::EigenvaluesOnly)
         .eigenvalues();
   };
-  const Vector3d d = 100.0 * (eig(a) - eig(b)).array() / eig(b).array();
+  return 100.0 * (eig(a) - eig(b)).array() / eig(b).array();
+}
+
+std::string range_text(const Vector3d& d) {
   char text[64];
   std::snprintf(text, sizeof(text), "%+.2f .. %+.2f", d.minCoeff(), d.maxCoeff());
   return text;
+}
+
+// The report is also a test: each comparison has a bound, and a run that breaks one exits 1
+// naming it (ctest runs --quick). Bounds, with their reasons:
+//  - VJM: the same beam model by other algebra, so rounding only: 1e-12.
+//  - frame model, 64 chords per link: its discretisation error, N^-2, measured 6.5e-5..1.9e-4
+//    on the examples (docs/validation.md); 5e-4 leaves a margin of 2.5 and still catches a wrong
+//    compliance entry (which moves K by percents).
+//  - CalculiX: solid links are 1..5 % stiffer than beams (rigid joint faces, no warping;
+//    docs/validation.md "Why they differ"); any eigenvalue outside [-1, +6] % on the default mesh,
+//    or outside [-3, +15] % on the quick coarse mesh (8 along, 1 x 1 across: its under-integrated
+//    elements are softer, measured +0.5..+7 %), means the models disagree.
+int failures = 0;
+void check(bool ok, const std::string& what) {
+  if (!ok) {
+    std::fprintf(stderr, "msa_validate: FAILED: %s\n", what.c_str());
+    ++failures;
+  }
 }
 
 }  // namespace
@@ -81,10 +107,21 @@ int main(int argc, char** argv) {
       const Matrix6d frame = test::frame_model_stiffness(design, Q, 64);
       const fea::FeaResult fea =
           fea::run_calculix(fea::calculix_deck(design, Q, mode, mesh), scratch);
+      const Vector3d translational = eigen_differences(fea.K, msa, false);
+      const Vector3d rotational = eigen_differences(fea.K, msa, true);
       std::printf("| %s | %g, %g, %g | %.1e | %.1e | %s | %s | %.1f |\n", name.c_str(), zyx(0),
                   zyx(1), zyx(2), max_relative(vjm, msa), max_relative(frame, msa),
-                  eigen_range(fea.K, msa, false).c_str(), eigen_range(fea.K, msa, true).c_str(),
-                  fea.seconds);
+                  range_text(translational).c_str(), range_text(rotational).c_str(), fea.seconds);
+      const std::string where = name + " at " + std::to_string(zyx(0)) + "," +
+                                std::to_string(zyx(1)) + "," + std::to_string(zyx(2));
+      check(max_relative(vjm, msa) <= 1e-12, "VJM vs MSA beyond 1e-12, " + where);
+      check(max_relative(frame, msa) <= 5e-4, "frame model vs MSA beyond 5e-4, " + where);
+      const double low = quick ? -3.0 : -1.0, high = quick ? 15.0 : 6.0;
+      for (const Vector3d& d : {translational, rotational}) {
+        check(d.allFinite() && d.minCoeff() >= low && d.maxCoeff() <= high,
+              "CalculiX eigenvalues outside [" + std::to_string(low) + ", " + std::to_string(high) +
+                  "] %, " + where);
+      }
     }
   }
   if (!quick) {
@@ -105,8 +142,8 @@ int main(int argc, char** argv) {
             fea::run_calculix(fea::calculix_deck(design, Q, spm::default_mode(design), m), scratch);
         std::printf("| %s | %s x %d x %d | %d | %s | %s | %.1f |\n", name.c_str(),
                     along == 0 ? "default" : std::to_string(along).c_str(), across, across,
-                    fea.elements, eigen_range(fea.K, msa, false).c_str(),
-                    eigen_range(fea.K, msa, true).c_str(), fea.seconds);
+                    fea.elements, range_text(eigen_differences(fea.K, msa, false)).c_str(),
+                    range_text(eigen_differences(fea.K, msa, true)).c_str(), fea.seconds);
       }
     }
     std::printf(
@@ -126,5 +163,5 @@ int main(int argc, char** argv) {
         "moves the result by less than 1 %%, toward MSA.\n");
   }
   std::filesystem::remove_all(scratch);
-  return 0;
+  return failures == 0 ? 0 : 1;
 }

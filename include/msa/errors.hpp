@@ -32,6 +32,11 @@ std::string format_value(double value);
 /// Throws InvalidInput unless value is finite and > 0.
 void require_positive(const std::string& quantity, double value, const std::string& unit);
 
+/// Throws InvalidInput unless low <= value <= high (finite): the physically meaningful range of a
+/// quantity, so that no later product or quotient overflows (docs/reliability.md lists them).
+void require_in_range(const std::string& quantity, double value, double low, double high,
+                      const std::string& unit);
+
 }  // namespace msa
 
 namespace msa {
@@ -40,6 +45,18 @@ namespace msa {
 /// with an internal mobility, dependent passive joints) or a pose is singular. The command line
 /// reports it with exit status 3.
 class SingularConfiguration : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace msa
+
+namespace msa {
+
+/// The environment failed, not the input nor the program: a missing external tool (ccx,
+/// matplotlib), an output that cannot be written, a full disk, a child process that timed out.
+/// The message gives the reason (strerror); the command line reports it with exit status 4.
+class EnvironmentFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

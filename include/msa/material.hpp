@@ -17,6 +17,12 @@ struct Material {
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
 
+/// The meaningful range of Young's modulus in a design, Pa: 1 Pa (softer than any gel) to 1e13 Pa
+/// (ten times diamond's); spm::validate_design enforces it (make_material accepts any E > 0, for
+/// limit studies). Values below 1e5 Pa are accepted but suspicious (GPa typed as Pa).
+constexpr double kMinYoungsModulus = 1.0;
+constexpr double kMaxYoungsModulus = 1e13;
+
 /// Validated material. Throws InvalidInput showing the value unless E is finite and > 0 and
 /// nu is finite and in the open interval (-1, 0.5).
 Material make_material(double youngs_modulus, double poisson_ratio);

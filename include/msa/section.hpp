@@ -11,6 +11,15 @@
 
 namespace msa {
 
+/// The meaningful range of section dimensions, m: 1 um (below, no beam model applies) to 10 m
+/// (beyond any link); areas and second moments between the corresponding powers. Values outside
+/// are refused: they can only be typing errors, and they would overflow the compliances later.
+constexpr double kMinSectionLength = 1e-6;
+constexpr double kMaxSectionLength = 10.0;
+constexpr double kMinSecondMoment = 1e-24;  ///< (1 um)^4, m^4
+constexpr double kMaxSecondMoment = 1e4;    ///< (10 m)^4, m^4
+constexpr double kMaxShearFactor = 100.0;
+
 enum class SectionShape { rectangle, circle, tube, custom };
 
 /// Section constants. Build with the *_section() functions, which validate and fill all fields.

@@ -79,26 +79,32 @@ def plot_map(axes, values, status, title, png):
 
 
 def main(argv):
-    if len(argv) != 2:
-        print("usage: python3 -m msa_stiffness.plot PREFIX.json", file=sys.stderr)
+    """python3 -m msa_stiffness.plot PREFIX.json [CSV PNG]: the map's files (by default
+    PREFIX.csv and PREFIX.png beside the JSON; `msa-stiffness map` passes its temporary files)."""
+    if len(argv) not in (2, 4):
+        print("usage: python3 -m msa_stiffness.plot PREFIX.json [CSV PNG]", file=sys.stderr)
         return 2
     meta_path = argv[1]
     prefix = meta_path[:-5] if meta_path.endswith(".json") else meta_path
-    with open(meta_path) as f:
+    csv_path, png_path = (argv[2], argv[3]) if len(argv) == 4 else (prefix + ".csv", prefix + ".png")
+    with open(meta_path, encoding="utf-8") as f:
         meta = json.load(f)
     axes = [(g["axis"], np.linspace(g["from"], g["to"], g["count"])) for g in meta["grid"]]
     shape = tuple(len(values) for _, values in axes)
     indices = meta["indices"]
     values = {name: np.full(shape, np.nan) for name in indices}
-    with open(prefix + ".csv") as f:
-        rows = list(csv.DictReader(f))
-    for k, row in enumerate(rows):
-        cell = np.unravel_index(k, shape)
-        for name in indices:
-            column = next(c for c in row if c.startswith(name + " ("))
-            values[name][cell] = float(row[column]) if row[column] else np.nan
+    with open(csv_path, encoding="utf-8") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        columns = {name: next(k for k, c in enumerate(header) if c.startswith(name + " ("))
+                   for name in indices}
+        for k, row in enumerate(reader):
+            cell = np.unravel_index(k, shape)
+            for name in indices:
+                text = row[columns[name]]
+                values[name][cell] = float(text) if text else np.nan
     plot_map(axes, values, None, f"{meta['design']}: mode {meta['mode']}, at {meta['at_deg']}",
-             prefix + ".png")
+             png_path)
     return 0
 
 

@@ -1,5 +1,6 @@
 // The paper's dense method: the square system of eq. (8) and K = D - C A^-1 B (eq. 9).
 #include <cmath>
+#include <stdexcept>
 
 #include "msa/elements/flexible_link.hpp"
 #include "msa/engine/stiffness.hpp"
@@ -79,11 +80,12 @@ int deflection_column(const Model& model, int node) {
 Data::Data(const Model& model)
     : system(MatrixXd::Zero(model.unknown_count(), model.unknown_count())),
       lu(model.unknown_count() - 6),
-      a_inverse_b(model.unknown_count() - 6, 6),
+      a_inverse_b(MatrixXd::Zero(model.unknown_count() - 6, 6)),
       row_scale(model.unknown_count() - 6),
       column_scale(model.unknown_count() - 6) {}
 
 void assemble_system(const Model& model, Data& data) {
+  data.factorised_model = nullptr;
   MatrixXd& M = data.system;
   M.setZero(model.unknown_count(), model.unknown_count());
   // Eq. (2): the base node does not move.
@@ -135,11 +137,17 @@ Matrix6d cartesian_stiffness_dense(const Model& model, Data& data) {
   if (!K.allFinite()) {
     throw SingularConfiguration("the MSA system of the chain is singular");
   }
+  data.factorised_model = &model;
   return K;
 }
 
 ChainState chain_state_for_output_deflection(const Model& model, const Data& data,
                                              const Vector6d& dt_out) {
+  if (data.factorised_model != &model) {
+    throw std::logic_error(
+        "chain_state_for_output_deflection: data holds no dense factorisation of this model "
+        "(call cartesian_stiffness_dense(model, data) first)");
+  }
   const VectorXd x = -data.a_inverse_b * dt_out;
   ChainState state;
   for (int k = 0; k < model.node_count(); ++k) {

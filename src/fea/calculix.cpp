@@ -13,6 +13,8 @@
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/sys/output_files.hpp"
+#include "msa/sys/process.hpp"
 
 namespace msa::fea {
 
@@ -298,34 +300,34 @@ Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rota
 
 FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
                        const std::string& job) {
-  std::filesystem::create_directories(directory);
+  sys::create_output_directory(directory.string(), "--out");
   const std::filesystem::path inp = directory / (job + ".inp");
   {
-    std::ofstream file(inp);
-    file << deck.text;
-    if (!file) {
-      throw std::runtime_error("cannot write " + inp.string());
-    }
+    sys::OutputFiles outputs;
+    outputs.open(inp.string(), "--out") << deck.text;
+    outputs.commit();
   }
-  const std::string command = "cd '" + directory.string() + "' && OMP_NUM_THREADS=2 ccx -i " + job +
-                              " > " + job + ".log 2>&1";
+  // ccx without a shell: an argument vector, the directory as its working directory, a timeout,
+  // and killed with this process (sys::run_process).
+  sys::ProcessRequest request;
+  request.arguments = {"ccx", "-i", job};
+  request.working_directory = directory.string();
+  request.log_path = (directory / (job + ".log")).string();
+  request.environment = {{"OMP_NUM_THREADS", "2"}};
+  request.timeout_seconds = 3600.0;
+  // Stale results of an earlier run must not be read as this run's.
+  std::error_code ignored;
+  std::filesystem::remove(directory / (job + ".dat"), ignored);
   const auto start = std::chrono::steady_clock::now();
-  const int status = std::system(command.c_str());
+  const sys::ProcessResult status = sys::run_process(request, "install Debian's calculix-ccx");
   FeaResult result;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ifstream dat_file(directory / (job + ".dat"));
   std::stringstream dat;
   dat << dat_file.rdbuf();
-  if (status != 0 || dat.str().empty()) {
-    std::ifstream log(directory / (job + ".log"));
-    std::string line, last;
-    while (std::getline(log, line)) {
-      if (line.find_first_not_of(' ') != std::string::npos) {
-        last = line;
-      }
-    }
-    throw std::runtime_error("ccx failed (see " + (directory / (job + ".log")).string() +
-                             "): " + last);
+  if (!status.succeeded() || dat.str().empty()) {
+    throw EnvironmentFailure("ccx failed (see " + (directory / (job + ".log")).string() +
+                             "): " + sys::last_line_of(request.log_path));
   }
   result.compliance =
       compliance_from_dat(dat.str(), deck.platform_node, deck.platform_rotation_node);

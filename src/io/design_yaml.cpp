@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "msa/errors.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::io {
 
@@ -40,16 +41,22 @@ class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
-  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key,
-                         const std::string& message) const {
+  // "FILE:LINE:COLUMN" (FILE alone when the mark is unknown).
+  std::string location(const YAML::Mark& mark) const {
     std::ostringstream out;
-    out << source_;
+    out << sys::escaped(source_, 200);
     if (!mark.is_null()) {
       out << ':' << mark.line + 1 << ':' << mark.column + 1;
     }
-    out << ": ";
+    return out.str();
+  }
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key,
+                         const std::string& message) const {
+    std::ostringstream out;
+    out << location(mark) << ": ";
     if (!key.empty()) {
-      out << "key '" << key << "': ";
+      out << "key '" << sys::escaped(key, 100) << "': ";
     }
     out << message;
     throw DesignFileError(out.str());
@@ -115,11 +122,11 @@ class Reader {
     double value = 0.0;
     if (!YAML::convert<double>::decode(node, value) || node.Tag() == "!" ||
         looks_boolean(node.Scalar())) {
-      fail(node.Mark(), key, "expected a number (" + unit + "), got '" + node.Scalar() + "'");
+      fail(node.Mark(), key, "expected a number (" + unit + "), got " + sys::quoted(node.Scalar()));
     }
     if (!std::isfinite(value)) {
       fail(node.Mark(), key,
-           "expected a finite number (" + unit + "), got '" + node.Scalar() + "'");
+           "expected a finite number (" + unit + "), got " + sys::quoted(node.Scalar()));
     }
     return value;
   }
@@ -158,7 +165,7 @@ class Reader {
 
   // A value as the file writes it ("0.6", not the 17 digits of the double 0.59999999999999998).
   static std::string as_written(const YAML::Node& node, const std::string& got) {
-    return node.IsScalar() && node.Tag() != "!" ? node.Scalar() : got;
+    return node.IsScalar() && node.Tag() != "!" ? sys::escaped(node.Scalar()) : got;
   }
 
   static std::string join_key(const std::string& parent, const std::string& name) {
@@ -174,7 +181,7 @@ class Reader {
       case YAML::NodeType::Null:
         return "nothing";
       case YAML::NodeType::Scalar:
-        return "'" + node.Scalar() + "'";
+        return sys::quoted(node.Scalar());
       case YAML::NodeType::Sequence:
         return "a list";
       case YAML::NodeType::Map:
@@ -243,7 +250,7 @@ Section read_section(const Reader& reader, const YAML::Node& node, const std::st
                           [&] { return custom_section(area, i_radial, i_normal, torsion, k); });
   }
   reader.fail(shape_node.Mark(), key + ".shape",
-              "expected one of rectangle, circle, tube, custom, got '" + shape + "'");
+              "expected one of rectangle, circle, tube, custom, got " + sys::quoted(shape));
 }
 
 Material read_material(const Reader& reader, const YAML::Node& node, const std::string& key) {
@@ -254,7 +261,10 @@ Material read_material(const Reader& reader, const YAML::Node& node, const std::
   reader.mapping(node, key, {"E", "nu"});
   const double E = reader.number(reader.required(node, key, "E"), key + ".E", "Pa");
   const double nu = reader.number(reader.required(node, key, "nu"), key + ".nu", "-");
-  return reader.located(node, key, [&] { return make_material(E, nu); });
+  return reader.located(node, key, [&] {
+    require_in_range("E", E, kMinYoungsModulus, kMaxYoungsModulus, "Pa");
+    return make_material(E, nu);
+  });
 }
 
 spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const std::string& key) {
@@ -262,7 +272,7 @@ spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const st
   spm::LinkDesign link;
   link.radius = reader.number(reader.required(node, key, "radius"), key + ".radius", "m");
   reader.located(node, key, [&] {
-    require_positive("radius", link.radius, "m");
+    require_in_range("radius", link.radius, spm::kMinLinkRadius, spm::kMaxLinkRadius, "m");
     return 0;
   });
   link.section = read_section(reader, reader.required(node, key, "section"), key + ".section");
@@ -279,10 +289,28 @@ spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node,
   if (value == "middle") {
     return spm::Actuation::middle;
   }
-  reader.fail(node.Mark(), key, "expected base or middle, got '" + value + "'");
+  reader.fail(node.Mark(), key, "expected base or middle, got " + sys::quoted(value));
 }
 
-spm::Design read_design(const Reader& reader, const YAML::Node& root, const std::string& source) {
+// The node at a dotted key path, as deep as the file has it; whether the whole path was found.
+std::pair<YAML::Node, bool> locate(const YAML::Node& root, const std::string& path) {
+  YAML::Node at = root;
+  std::string remaining = path;
+  while (!remaining.empty()) {
+    const std::size_t dot = remaining.find('.');
+    const std::string head = remaining.substr(0, dot);
+    YAML::Node next = at.IsMap() ? at[head] : YAML::Node();
+    if (!next) {
+      break;
+    }
+    at = next;
+    remaining = dot == std::string::npos ? "" : remaining.substr(dot + 1);
+  }
+  return {at, remaining.empty()};
+}
+
+spm::Design read_design(const Reader& reader, const YAML::Node& root, const std::string& source,
+                        std::vector<std::string>* warnings) {
   if (!root || root.IsNull()) {
     reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
   }
@@ -290,12 +318,26 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
       root, "",
       {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation", "beam_theory"});
   spm::Design design;
-  design.name = root["name"] ? reader.text(root["name"], "name", "a name") : source;
+  // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
+  if (root["name"]) {
+    design.name = reader.text(root["name"], "name", "a name");
+    bool printable = sys::is_valid_utf8(design.name) && design.name.size() <= 200;
+    for (const char c : design.name) {
+      printable = printable && !(static_cast<unsigned char>(c) < 0x20 || c == 0x7F);
+    }
+    if (!printable) {
+      reader.fail(root["name"].Mark(), "name",
+                  "expected printable UTF-8 text of at most 200 bytes on one line, got " +
+                      sys::quoted(design.name));
+    }
+  } else {
+    design.name = sys::escaped(source, 200);
+  }
   if (root["legs"]) {
     const double legs = reader.number(root["legs"], "legs", "-");
     if (legs != std::floor(legs) || legs < 1 || legs > 64) {
       reader.fail(root["legs"].Mark(), "legs",
-                  "expected an integer in [1, 64], got '" + root["legs"].Scalar() + "'");
+                  "expected an integer in [1, 64], got " + sys::quoted(root["legs"].Scalar()));
     }
     design.legs = static_cast<int>(legs);
   }
@@ -342,37 +384,34 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
       design.beam_theory = BeamTheory::euler_bernoulli;
     } else {
       reader.fail(theory.Mark(), "beam_theory",
-                  "expected euler-bernoulli or timoshenko, got '" + value + "'");
+                  "expected euler-bernoulli or timoshenko, got " + sys::quoted(value));
     }
   }
   // Whole-design checks; the quantity named by the library is a key path ("angles.alpha1",
   // "proximal.shear_factor", ...): report it at that key when the file has it.
   try {
+    spm::check_design_ranges(design);
     spm::validate_design(design);
   } catch (const InvalidInput& error) {
-    YAML::Node at = root;
-    std::string path = error.quantity();
-    std::string remaining = path;
-    while (!remaining.empty()) {
-      const std::size_t dot = remaining.find('.');
-      const std::string head = remaining.substr(0, dot);
-      YAML::Node next = at.IsMap() ? at[head] : YAML::Node();
-      if (!next) {
-        break;
-      }
-      at = next;
-      remaining = dot == std::string::npos ? "" : remaining.substr(dot + 1);
-    }
-    reader.fail(reader.where(at), path,
+    const auto [at, found] = locate(root, error.quantity());
+    reader.fail(reader.where(at), error.quantity(),
                 "expected " + error.expected() + ", got " +
-                    (remaining.empty() ? Reader::as_written(at, error.got()) : error.got()));
+                    (found ? Reader::as_written(at, error.got()) : error.got()));
+  }
+  if (warnings != nullptr) {
+    for (const spm::DesignWarning& warning : spm::design_warnings(design)) {
+      const YAML::Node at = locate(root, warning.key).first;
+      warnings->push_back(reader.location(reader.where(at)) + ": warning: key '" + warning.key +
+                          "': " + warning.message);
+    }
   }
   return design;
 }
 
 }  // namespace
 
-spm::Design parse_design(const std::string& text, const std::string& source) {
+spm::Design parse_design(const std::string& text, const std::string& source,
+                         std::vector<std::string>* warnings) {
   const Reader reader(source);
   YAML::Node root;
   try {
@@ -381,23 +420,20 @@ spm::Design parse_design(const std::string& text, const std::string& source) {
     reader.fail(error.mark, "", "malformed YAML: " + error.msg);
   }
   try {
-    return read_design(reader, root, source);
+    return read_design(reader, root, source, warnings);
   } catch (const YAML::Exception& error) {
     reader.fail(error.mark, "", "malformed design: " + error.msg);
   }
 }
 
-spm::Design load_design(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw DesignFileError(path + ": cannot open the design file (expected a readable YAML file)");
+spm::Design load_design(const std::string& path, std::vector<std::string>* warnings) {
+  std::string text;
+  try {
+    text = read_text_file(path, "the design file");
+  } catch (const InputFileError& error) {
+    throw DesignFileError(error.what());
   }
-  std::ostringstream content;
-  content << file.rdbuf();
-  if (file.bad()) {
-    throw DesignFileError(path + ": cannot read the design file");
-  }
-  return parse_design(content.str(), path);
+  return parse_design(text, path, warnings);
 }
 
 }  // namespace msa::io

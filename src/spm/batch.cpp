@@ -6,6 +6,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -280,7 +282,8 @@ void fast_kernel(const BatchPlan& plan, const std::array<T, 9>& Q, const Working
     const T C = plan.cos_alpha2 - plan.cos_alpha1 * dot(axes.u, v);
     const T rho2 = A * A + B * B;
     out.unreachable = either(out.unreachable, negate(greater(rho2 * (1.0 + 2e-12), C * C)));
-    out.unreachable = either(out.unreachable, negate(greater(rho2, T(0.0))));
+    out.unreachable =
+        either(out.unreachable, negate(greater(rho2, T(kDegenerateIk * kDegenerateIk))));
     const T inverse_rho = 1.0 / lane_sqrt(rho2);
     const T cos_phi = A * inverse_rho, sin_phi = B * inverse_rho;
     const T cos_gamma = lane_clamp(C * inverse_rho);
@@ -399,6 +402,11 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
       result.K(r, c) = result.K(c, r) = get.K(upper(r, c));
     }
   }
+  // The verdict every solver and every choice of fields share (M27).
+  if (engine::is_singular_stiffness(result.K)) {
+    result.status = PoseStatus::singular;
+    return;
+  }
   if (request.indices || request.deflection) {
     fill_indices(request, result);
   }
@@ -441,6 +449,10 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
       result.K += engine::cartesian_stiffness(model, data, request.solver);
     }
     result.singularity = singularity_measures(plan.design, Q, ik.theta);
+    if (engine::is_singular_stiffness(result.K)) {
+      result.status = PoseStatus::singular;
+      return;
+    }
   } catch (const Unreachable&) {
     result.status = PoseStatus::unreachable;
     return;
@@ -506,10 +518,15 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
   workers = std::max(1, std::min<int>(workers, static_cast<int>(std::max<std::size_t>(count, 1))));
   std::atomic<std::size_t> done{0};
   const bool fast = request.solver == engine::Solver::fast;
-  const auto work = [&](std::size_t begin, std::size_t end) {
+  // An exception must never leave a worker thread (std::terminate): the first one is kept and
+  // rethrown here, on the caller's thread, after every worker has stopped.
+  std::mutex error_mutex;
+  std::exception_ptr first_error;
+  std::atomic<bool> failed{false};
+  const auto evaluate = [&](std::size_t begin, std::size_t end) {
     constexpr std::size_t kReport = 4096;
     std::size_t reported = 0;
-    for (std::size_t k = begin; k < end;) {
+    for (std::size_t k = begin; k < end && !failed.load(std::memory_order_relaxed);) {
       if (fast) {
         const std::size_t n = std::min<std::size_t>(kLanes, end - k);
         evaluate_lanes(plan, zyx, k, n, mode, request, results);
@@ -525,6 +542,18 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
       }
     }
     done += end - begin - reported;
+  };
+  const auto work = [&](std::size_t begin, std::size_t end) {
+    try {
+      evaluate(begin, end);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!first_error) {
+        first_error = std::current_exception();
+      }
+      failed.store(true);
+      done = count;  // lets a progress loop end
+    }
   };
   // Contiguous blocks whose starts are multiples of the lane count: each pose is computed by the
   // same code, in the same lane, whatever the split, so the results are identical for any thread
@@ -546,6 +575,9 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
   first.join();
   for (std::thread& thread : pool) {
     thread.join();
+  }
+  if (first_error) {
+    std::rethrow_exception(first_error);
   }
   if (progress) {
     progress(count);

@@ -1,6 +1,7 @@
 #include "msa/spm/design.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "msa/errors.hpp"
 
@@ -34,6 +35,68 @@ CurvedBeam link_beam(const std::string& key, const LinkDesign& link, double arc_
   }
 }
 }  // namespace
+
+void check_design_ranges(const Design& design) {
+  for (const auto& [key, link] :
+       {std::pair<std::string, const LinkDesign&>{"proximal", design.proximal},
+        {"distal", design.distal}}) {
+    require_in_range(key + ".radius", link.radius, kMinLinkRadius, kMaxLinkRadius, "m");
+    require_in_range(key + ".material.E", link.material.youngs_modulus, kMinYoungsModulus,
+                     kMaxYoungsModulus, "Pa");
+    // A radial depth of 2 R would put the inner fibre at the arc's centre: no beam at all.
+    const double depth = radial_depth(link.section);
+    if (!(depth < 2.0 * link.radius)) {
+      throw InvalidInput(
+          key + ".section",
+          "a radial depth below twice the radius (2 R = " + format_value(2.0 * link.radius) + " m)",
+          format_value(depth) + " m");
+    }
+  }
+  require_in_range("actuator.stiffness", design.actuator_stiffness, kMinActuatorStiffness,
+                   kMaxActuatorStiffness, "N m/rad");
+}
+
+double radial_depth(const Section& section) {
+  // The depth of the rectangle with the same area and in-plane second moment: I = A h^2 / 12.
+  return std::sqrt(12.0 * section.inertia_normal / section.area);
+}
+
+std::vector<DesignWarning> design_warnings(const Design& design) {
+  std::vector<DesignWarning> warnings;
+  if (design.legs < 3) {
+    warnings.push_back({"legs", "a design with " + std::to_string(design.legs) +
+                                    " leg(s) is singular at every pose: the platform's three "
+                                    "rotations need at least 3 legs"});
+  }
+  for (const auto& [key, link] :
+       {std::pair<std::string, const LinkDesign&>{"proximal", design.proximal},
+        {"distal", design.distal}}) {
+    if (link.radius > kSuspiciousLinkRadius) {
+      warnings.push_back({key + ".radius", "a radius of " + format_value(link.radius) +
+                                               " m is unusually large for a link (a bare number "
+                                               "is in m: did you mean mm?)"});
+    }
+    if (link.material.youngs_modulus < kSuspiciousYoungsModulus) {
+      warnings.push_back({key + ".material.E",
+                          "E = " + format_value(link.material.youngs_modulus) +
+                              " Pa is softer than any structural material (a bare number is in "
+                              "Pa: did you mean GPa?)"});
+    }
+    const double depth = radial_depth(link.section);
+    if (depth > link.radius / 5.0) {
+      warnings.push_back(
+          {key + ".section", "the section's radial depth (" + format_value(depth) +
+                                 " m) exceeds R/5 = " + format_value(link.radius / 5.0) +
+                                 " m: the thin curved-beam model (eq. 1) loses accuracy"});
+    }
+  }
+  if (design.actuator_stiffness < 1e-2) {
+    warnings.push_back({"actuator.stiffness",
+                        "an actuator stiffness of " + format_value(design.actuator_stiffness) +
+                            " N m/rad is nearly free (a bare number is in N m/rad)"});
+  }
+  return warnings;
+}
 
 std::string to_string(Actuation actuation) {
   return actuation == Actuation::base ? "base" : "middle";

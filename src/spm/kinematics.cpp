@@ -90,8 +90,10 @@ std::optional<double> leg_inverse_kinematics(const Design& design, int leg, cons
   const double C = std::cos(design.alpha2) - std::cos(design.alpha1) * axes.u.dot(v);
   const double rho = std::hypot(A, B);
   // Rounding of unit vectors is ~1e-16; a pose within 1e-12 of the workspace boundary is taken as
-  // on it (gamma = 0), anything beyond is out of reach.
-  if (!(std::abs(C) <= rho * (1.0 + 1e-12)) || rho == 0.0) {
+  // on it (gamma = 0), anything beyond is out of reach. rho below kDegenerateIk (v on the axis u:
+  // theta undefined) is out of reach too; a threshold far above rounding, not rho == 0, so that
+  // the batch kernel's arithmetic (M23) gives the same verdict.
+  if (!(std::abs(C) <= rho * (1.0 + 1e-12)) || !(rho > kDegenerateIk)) {
     return std::nullopt;
   }
   const double phi = std::atan2(B, A);

@@ -119,6 +119,13 @@ RobotStiffness robot_stiffness_from_legs(
     result.K += leg.K;  // eq. (10)
     result.legs.push_back(leg);
   }
+  // The same verdict as batch evaluation, whichever solver (M27).
+  if (engine::is_singular_stiffness(result.K)) {
+    throw SingularConfiguration(
+        "K_C is singular: the pose has a motion that no leg resists (a pivot of the equilibrated "
+        "K_C is below " +
+        format_value(engine::kSingularPivot) + ")");
+  }
   return result;
 }
 

@@ -117,13 +117,20 @@ TEST_F(BatchCommand, FieldsThreadsAndSolvers) {
           .status,
       0);
   const std::vector<std::string> dense_lines = test::lines_of(test::read_text(dense));
+  ASSERT_EQ(dense_lines.size(), lines.size());
+  int ok_rows = 0;
   for (std::size_t row = 1; row < lines.size(); ++row) {
     const auto x = split(lines[row]), y = split(dense_lines[row]);
     ASSERT_EQ(x[3], y[3]);
+    ASSERT_EQ(x.size(), y.size());
     if (x[3] == "ok") {
-      EXPECT_NEAR(std::stod(x[4]) / std::stod(y[4]), 1.0, 1e-9);
+      for (std::size_t column = 4; column < x.size(); ++column) {
+        EXPECT_NEAR(std::stod(x[column]) / std::stod(y[column]), 1.0, 1e-9) << column;
+      }
+      ++ok_rows;
     }
   }
+  EXPECT_GT(ok_rows, 0);
 }
 
 TEST_F(BatchCommand, BadInputIsReportedWithItsLocation) {

@@ -129,9 +129,8 @@ void check_link_json(const nlohmann::json& doc, const msa::Matrix6d& expected,
   const msa::Vector3d toward_clamped =
       (clamped_direction - clamped_direction.dot(tip_direction) * tip_direction).normalized();
   expect_vector_near(e1, toward_clamped, 1e-12);
-  if (doc.contains("tip_point")) {
-    expect_vector_near(vector_of(doc["tip_point"]), radius * tip_direction, 1e-14);
-  }
+  ASSERT_TRUE(doc.contains("tip_point"));
+  expect_vector_near(vector_of(doc["tip_point"]), radius * tip_direction, 1e-14);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -299,7 +298,7 @@ TEST_F(CliTest, DesignWithBadValue) {
   const std::string prefix = path + ":" + std::to_string(line_number) + ":" +
                              std::to_string(column) + ": key 'proximal.radius': ";
   EXPECT_TRUE(starts_with(line, prefix)) << line << "\nexpected prefix: " << prefix;
-  EXPECT_TRUE(contains(line, "> 0")) << line;
+  EXPECT_TRUE(contains(line, "expected a value in [0.0001, 1000] m")) << line;
 
   const std::string bad_nu =
       write("bad-nu.yaml", replaced(agile_eye_text(), "nu: 0.33}", "nu: 0.6}"));

@@ -87,6 +87,7 @@ TEST_P(CurvedBeamAngles, MatchesCastiglianoQuadrature) {
 TEST_P(CurvedBeamAngles, SymmetricPositiveDefinite) {
   for (BeamTheory theory : {BeamTheory::euler_bernoulli, BeamTheory::timoshenko}) {
     const Matrix6d C = curved_beam_tip_compliance(aluminium_link(GetParam() * kDeg, theory));
+    ASSERT_TRUE(C.allFinite());  // LLT takes a NaN pivot for a success
     EXPECT_EQ((C - C.transpose()).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ(Eigen::LLT<Matrix6d>(C).info(), Eigen::Success);
   }

@@ -6,8 +6,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <limits>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "msa/elements/straight_beam.hpp"
 #include "msa/errors.hpp"
@@ -142,7 +144,8 @@ TEST(Engine, DenseAndFastAgreeOnRandomChains) {
     const double error = (K_fast - K_dense).cwiseAbs().maxCoeff() / K_dense.cwiseAbs().maxCoeff();
     worst = std::max(worst, error);
     // The issue's bar; observed ~1e-13 (the dense LU of a system mixing 1 and 1e7 entries).
-    ASSERT_LT(error, 1e-10) << "trial " << trial;
+    // (The matcher also fails on any non-finite entry, which a maxCoeff ratio may drop.)
+    ASSERT_TRUE(test::near_max_relative(K_fast, K_dense, 1e-10)) << "trial " << trial;
     // Symmetric positive semi-definite.
     EXPECT_LT((K_dense - K_dense.transpose()).cwiseAbs().maxCoeff(),
               1e-9 * K_dense.cwiseAbs().maxCoeff());
@@ -412,6 +415,82 @@ TEST(Engine, BuilderInsertsWeldsAndValidates) {
   EXPECT_THROW(
       ChainBuilder(Vector3d::Zero()).add_flexible_link(Vector3d::UnitX(), -Matrix6d::Identity()),
       InvalidInput);
+}
+
+}  // namespace
+}  // namespace msa::engine
+
+namespace msa::engine {
+namespace {
+
+// The chain state can only be read from a dense factorisation of the same model (issue 9, 14).
+TEST(Engine, ChainStateRefusesDataThatWasNotSolved) {
+  const Model model = ChainBuilder(Vector3d::Zero())
+                          .add_joint(revolute_joint(Vector3d::UnitZ(), 3e3))
+                          .add_flexible_link(Vector3d(0.3, 0, 0), Matrix6d::Identity() * 1e-6)
+                          .build();
+  const Model other = ChainBuilder(Vector3d::Zero())
+                          .add_joint(revolute_joint(Vector3d::UnitZ(), 3e3))
+                          .add_flexible_link(Vector3d(0.3, 0, 0), Matrix6d::Identity() * 1e-6)
+                          .build();
+  Data data(model);
+  const Vector6d dt = Vector6d::Constant(1e-4);
+  EXPECT_THROW(chain_state_for_output_deflection(model, data, dt), std::logic_error);
+  cartesian_stiffness_fast(model);  // needs no buffers: still nothing to read
+  EXPECT_THROW(chain_state_for_output_deflection(model, data, dt), std::logic_error);
+  cartesian_stiffness_dense(model, data);
+  EXPECT_NO_THROW(chain_state_for_output_deflection(model, data, dt));
+  EXPECT_THROW(chain_state_for_output_deflection(other, data, dt), std::logic_error);
+  assemble_system(model, data);  // overwrites the factorisation's input
+  EXPECT_THROW(chain_state_for_output_deflection(model, data, dt), std::logic_error);
+}
+
+// The singularity verdict (M27): exact rank deficiencies of any dimension are found whatever the
+// units, the frame and the scale; a well-conditioned K is not; non-finite entries are singular.
+TEST(Engine, SingularStiffnessTestIsUnitAndFrameInvariant) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  int singular_found = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int rank = 1 + trial % 6;            // 1..6
+    const int columns = rank < 6 ? rank : 12;  // full rank: 12 columns keep it well conditioned
+    Eigen::Matrix<double, 6, Eigen::Dynamic> G(6, columns);
+    for (int k = 0; k < 6 * columns; ++k) {
+      G.data()[k] = normal(rng);
+    }
+    // Mixed units: translations in N/m ~ 1e5, rotations in N m/rad ~ 10.
+    const Vector6d units = (Vector6d() << 300, 300, 300, 3, 3, 3).finished();
+    Matrix6d K = units.asDiagonal() * (G * G.transpose()) * units.asDiagonal();
+    K = 0.5 * (K + K.transpose());
+    const bool expected_singular = rank < 6;
+    ASSERT_EQ(is_singular_stiffness(K), expected_singular) << "rank " << rank;
+    // Another length unit: T K T with T = diag(1e-3 I, I) scales K_tt, K_tr, not K_rr.
+    Vector6d mm;
+    mm << 1e-3, 1e-3, 1e-3, 1, 1, 1;
+    EXPECT_EQ(is_singular_stiffness(mm.asDiagonal() * K * mm.asDiagonal()), expected_singular);
+    // A rotated frame: K' = Ad K Ad^T with the block rotation.
+    const Matrix3d R =
+        Eigen::AngleAxisd(normal(rng), Vector3d(normal(rng), normal(rng), normal(rng)).normalized())
+            .toRotationMatrix();
+    Matrix6d T = Matrix6d::Zero();
+    T.topLeftCorner<3, 3>() = R;
+    T.bottomRightCorner<3, 3>() = R;
+    EXPECT_EQ(is_singular_stiffness(T * K * T.transpose()), expected_singular);
+    EXPECT_EQ(is_singular_stiffness(1e-200 * K), expected_singular);
+    singular_found += expected_singular ? 1 : 0;
+  }
+  EXPECT_EQ(singular_found, 250);
+  Matrix6d K = Matrix6d::Identity();
+  K(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(is_singular_stiffness(K));
+  K(3, 3) = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(is_singular_stiffness(K));
+  // The case that fooled an equilibration by the diagonal: a stiffness of rounding size (1e-31
+  // beside 1e3) in one direction (examples/middle-actuated.yaml at home).
+  K = Matrix6d::Identity() * 1e5;
+  K.bottomRightCorner<3, 3>() = Matrix3d::Identity() * 1.5e3;
+  K(5, 5) = 8.6e-31;
+  EXPECT_TRUE(is_singular_stiffness(K));
 }
 
 }  // namespace

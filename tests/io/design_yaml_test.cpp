@@ -523,46 +523,46 @@ TEST(DesignYamlErrorTest, AnglesOutOfRange) {
 
 TEST(DesignYamlErrorTest, LinkValuesOutOfRange) {
   expect_error_at(valid_with("  radius: 0.12", "  radius: -0.12"), "-0.12", "proximal.radius",
-                  "expected a finite value > 0 (m), got -0.12");
+                  "expected a value in [0.0001, 1000] m, got -0.12");
   expect_error_at(valid_with("  radius: 0.10", "  radius: 0"), "radius: |0\n", "distal.radius",
-                  "expected a finite value > 0 (m), got 0");
+                  "expected a value in [0.0001, 1000] m, got 0");
   expect_error_at(valid_with("nu: 0.33", "nu: 0.5"), "nu: |0.5", "proximal.material.nu",
                   "expected a finite value in the open interval (-1, 0.5), got 0.5");
   expect_error_at(valid_with("nu: 0.32}", "nu: -1}"), "-1}", "distal.material.nu",
                   "(-1, 0.5), got -1");
   expect_error_at(valid_with("E: 70.0e9", "E: 0"), "E: |0\n", "proximal.material.E",
-                  "expected a finite value > 0 (Pa), got 0");
+                  "expected a value in [1, 1e+13] Pa, got 0");
   expect_error_at(valid_with("{E: 69.0e9,", "{E: -69.0e9,"), "-69.0e9", "distal.material.E",
-                  "> 0 (Pa), got -69.0e9");
+                  "[1, 1e+13] Pa, got -69.0e9");
   expect_error_at(valid_with("  stiffness: 1.0e4", "  stiffness: 0"), "stiffness: |0",
-                  "actuator.stiffness", "expected a finite value > 0 (N m/rad), got 0");
+                  "actuator.stiffness", "expected a value in [1e-06, 1e+12] N m/rad, got 0");
 }
 
 TEST(DesignYamlErrorTest, SectionValuesOutOfRange) {
   expect_error_at(valid_with("    radial: 0.008", "    radial: -0.008"), "-0.008",
-                  "proximal.section.radial", "expected a finite value > 0 (m), got -0.008");
+                  "proximal.section.radial", "expected a value in [1e-06, 10] m, got -0.008");
   expect_error_at(valid_with("normal: 0.018}", "normal: 0}"), "normal: |0}",
-                  "distal.section.normal", "expected a finite value > 0 (m), got 0");
+                  "distal.section.normal", "expected a value in [1e-06, 10] m, got 0");
   const std::string circle = "{shape: rectangle, radial: 0.006, normal: 0.018}";
   expect_error_at(valid_with(circle, "{shape: circle, diameter: -0.01}"), "-0.01",
-                  "distal.section.diameter", "> 0 (m), got -0.01");
+                  "distal.section.diameter", "[1e-06, 10] m, got -0.01");
   expect_error_at(valid_with(circle, "{shape: tube, outer_diameter: 0.02, wall: 0.01}"),
                   "wall: |0.01", "distal.section.wall",
                   "expected a thickness < outer_diameter / 2 = 0.01 m, got 0.01");
   expect_error_at(valid_with(circle, "{shape: tube, outer_diameter: 0.02, wall: 0.015}"), "0.015",
                   "distal.section.wall", "outer_diameter / 2");
   expect_error_at(valid_with(circle, "{shape: tube, outer_diameter: 0.02, wall: 0}"), "wall: |0}",
-                  "distal.section.wall", "> 0 (m), got 0");
+                  "distal.section.wall", "[1e-06, 10] m, got 0");
   expect_error_at(valid_with(circle, "{shape: tube, outer_diameter: -0.02, wall: 0.001}"), "-0.02",
-                  "distal.section.outer_diameter", "> 0 (m), got -0.02");
+                  "distal.section.outer_diameter", "[1e-06, 10] m, got -0.02");
   expect_error_at(valid_with(circle,
                              "{shape: custom, A: 1e-4, I_radial: 1e-9, I_normal: -1e-9, "
                              "J: 1e-9, shear_factor: 1.2}"),
-                  "-1e-9", "distal.section.I_normal", "> 0 (m^4), got -1");
+                  "-1e-9", "distal.section.I_normal", "[1e-24, 10000] m^4, got -1");
   expect_error_at(valid_with("    normal: 0.020\n", "    normal: 0.020\n    shear_factor: 0.9\n"),
-                  "0.9", "proximal.section.shear_factor", "expected a finite value >= 1, got 0.9");
+                  "0.9", "proximal.section.shear_factor", "expected a value in [1, 100], got 0.9");
   expect_error_at(valid_with(circle, "{shape: circle, diameter: 0.01, shear_factor: 0.5}"),
-                  "shear_factor: |0.5", "distal.section.shear_factor", ">= 1, got 0.5");
+                  "shear_factor: |0.5", "distal.section.shear_factor", "[1, 100], got 0.5");
 }
 
 TEST(DesignYamlErrorTest, CustomSectionNeedsShearFactorUnderTimoshenko) {

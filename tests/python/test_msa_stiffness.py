@@ -37,7 +37,9 @@ def test_stiffness_identities():
     K = msa.stiffness(design, (5, -10, 8))
     assert np.allclose(K, K.T, rtol=0, atol=1e-9 * abs(K).max())
     assert np.linalg.eigvalsh(K).min() > 0
-    for K_leg, rank in msa.leg_stiffness(design, (5, -10, 8)):
+    legs = msa.leg_stiffness(design, (5, -10, 8))
+    assert len(legs) == 3
+    for K_leg, rank in legs:
         assert rank == 4
     # fast and vjm agree with dense (1e-10 and 1e-9 relative, as in the C++ tests).
     for solver, tolerance in (("fast", 1e-10), ("vjm", 1e-9)):
@@ -81,6 +83,7 @@ def test_map_shape_and_mask():
     values = data["min-rot-stiffness"]
     assert values.shape == (13, 6)
     assert np.isnan(values[data["status"] != "ok"]).all()
+    assert (data["status"] == "ok").sum() > 20  # an empty selection would pass the next line
     assert np.isfinite(values[data["status"] == "ok"]).all()
     assert (data["status"] == "unreachable").any()  # |Y| > 50 deg is out of reach
     assert "wrist" in msa.WRIST_PRESETS
@@ -130,6 +133,7 @@ def test_pictures(tmp_path):
 
 def test_leg_geometry_matches_the_convention():
     legs = msa.leg_geometry(example("agile-eye"), (0, 0, 0))
+    assert len(legs) == 3
     for leg in legs:
         u, w, v = (np.array(leg[k]) for k in ("u", "w", "v"))
         # Agile Eye: alpha1 = alpha2 = 90 deg, so w is perpendicular to u and to v.

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <random>
 
+#include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "support/examples.hpp"
 #include "support/matchers.hpp"
@@ -90,6 +91,8 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   evaluate_batch(plan, poses, {1, 1, 1}, request, 2, two);
   evaluate_batch(plan, poses, {1, 1, 1}, request, 5, five);
   ASSERT_EQ(one.size(), poses.size());
+  ASSERT_EQ(two.size(), poses.size());
+  ASSERT_EQ(five.size(), poses.size());
   int ok = 0;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     // The vectorised lanes of the batch against the scalar kernel of evaluate_pose(): the same
@@ -99,16 +102,95 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
                   request, single);
     ASSERT_EQ(single.status, one[k].status) << k;
     if (single.status == PoseStatus::ok) {
-      EXPECT_LT((single.K - one[k].K).cwiseAbs().maxCoeff(),
-                1e-13 * single.K.cwiseAbs().maxCoeff());
+      EXPECT_TRUE(test::near_max_relative(one[k].K, single.K, 1e-13));
       EXPECT_NEAR(single.theta[1], one[k].theta[1], 1e-13);
     }
     EXPECT_EQ(std::memcmp(one[k].K.data(), two[k].K.data(), sizeof(double) * 36), 0);
     EXPECT_EQ(std::memcmp(one[k].K.data(), five[k].K.data(), sizeof(double) * 36), 0);
+    EXPECT_EQ(one[k].status, two[k].status);
     EXPECT_EQ(one[k].status, five[k].status);
     ok += one[k].status == PoseStatus::ok ? 1 : 0;
   }
   EXPECT_GT(ok, 1000);
+}
+
+}  // namespace
+}  // namespace msa::spm
+
+namespace msa::spm {
+namespace {
+
+// The status of a pose must not depend on the solver nor on the fields asked for (issue 9, 5):
+// special angles (0, +-90, +-180, a hair below 90, 45) put legs on workspace boundaries, on serial
+// and parallel singularities and on exactly rank-deficient stiffnesses, where the solvers' rounding
+// differs most. Every example design, every working mode, fields theta/K alone and with indices.
+TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
+  const double special[] = {0.0,  90.0,  -90.0, 180.0, -180.0, 89.999999, -89.999999,
+                            45.0, -45.0, 30.0,  120.0, 1e-9,   135.0};
+  std::vector<Vector3d> poses;
+  for (double z : special) {
+    for (double y : special) {
+      for (double x : special) {
+        poses.emplace_back(z * kDeg, y * kDeg, x * kDeg);
+      }
+    }
+  }
+  ASSERT_EQ(poses.size(), 2197u);
+  int compared = 0, singular = 0, unreachable = 0, ok = 0;
+  for (const Design& design : example_designs()) {
+    const BatchPlan plan = make_batch_plan(design);
+    for (int bits = 0; bits < 8; ++bits) {
+      const WorkingMode mode{bits & 1 ? -1 : 1, bits & 2 ? -1 : 1, bits & 4 ? -1 : 1};
+      std::vector<PoseResult> reference;
+      BatchRequest request;
+      request.solver = engine::Solver::dense;
+      request.indices = true;
+      evaluate_batch(plan, poses, mode, request, 2, reference);
+      for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
+        for (const bool indices : {false, true}) {
+          BatchRequest other;
+          other.solver = solver;
+          other.indices = indices;
+          std::vector<PoseResult> results;
+          evaluate_batch(plan, poses, mode, other, 2, results);
+          ASSERT_EQ(results.size(), poses.size());
+          for (std::size_t k = 0; k < poses.size(); ++k) {
+            ASSERT_EQ(results[k].status, reference[k].status)
+                << design.name << " mode " << to_string(mode) << " pose "
+                << (poses[k] / kDeg).transpose() << " solver " << engine::to_string(solver)
+                << " indices " << indices;
+            ++compared;
+          }
+        }
+      }
+      for (const PoseResult& r : reference) {
+        singular += r.status == PoseStatus::singular ? 1 : 0;
+        unreachable += r.status == PoseStatus::unreachable ? 1 : 0;
+        ok += r.status == PoseStatus::ok ? 1 : 0;
+      }
+    }
+  }
+  RecordProperty("poses_compared", compared);
+  RecordProperty("singular", singular);
+  RecordProperty("unreachable", unreachable);
+  // The grid must exercise all three statuses, or it proves nothing.
+  EXPECT_GT(singular, 100);
+  EXPECT_GT(unreachable, 100);
+  EXPECT_GT(ok, 100);
+}
+
+// The single-pose commands (robot_stiffness) give the batch's verdict.
+TEST(Batch, RobotStiffnessAgreesWithBatchStatus) {
+  const Design middle = example_designs()[2];
+  const BatchPlan plan = make_batch_plan(middle);
+  PoseResult result;
+  BatchRequest request;
+  evaluate_pose(plan, Matrix3d::Identity(), default_mode(middle), request, result);
+  EXPECT_EQ(result.status, PoseStatus::singular);
+  for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
+    EXPECT_THROW(robot_stiffness(middle, Matrix3d::Identity(), default_mode(middle), solver),
+                 SingularConfiguration);
+  }
 }
 
 }  // namespace

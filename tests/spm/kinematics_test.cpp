@@ -50,7 +50,7 @@ TEST(SpmKinematics, ConventionCheckValue) {
 TEST(SpmKinematics, InverseAndForwardAreConsistentInEveryMode) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
-  int checked = 0;
+  int checked = 0, round_trips = 0;
   for (const Design& design : designs()) {
     for (int trial = 0; trial < 40; ++trial) {
       const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
@@ -79,6 +79,7 @@ TEST(SpmKinematics, InverseAndForwardAreConsistentInEveryMode) {
           }
           const InverseKinematics back = inverse_kinematics(design, s.Q, s.mode);
           ASSERT_TRUE(back.all_reachable());
+          ++round_trips;
           for (int i = 0; i < 3; ++i) {
             EXPECT_NEAR(wrap_angle(back.theta[i] - ik.theta[i]), 0.0,
                         1e-12 / std::min(serial, 1e-3))
@@ -91,6 +92,7 @@ TEST(SpmKinematics, InverseAndForwardAreConsistentInEveryMode) {
     }
   }
   EXPECT_GT(checked, 500);
+  EXPECT_GT(round_trips, checked);  // the singular skips must not swallow the round trips
 }
 
 TEST(SpmKinematics, AgileEyeHasEightAssemblyModesClosedUnderHalfTurns) {

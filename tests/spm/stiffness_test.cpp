@@ -98,6 +98,7 @@ TEST(SpmStiffness, WholeMechanismFrameModelAgreesAndConverges) {
     const Matrix6d msa = robot_stiffness(design, Q, default_mode(design), engine::Solver::dense).K;
     const Matrix6d K32 = frame_model_stiffness(design, Q, 32);
     const Matrix6d K64 = frame_model_stiffness(design, Q, 64);
+    ASSERT_TRUE(msa.allFinite() && K32.allFinite() && K64.allFinite());
     const auto error = [&](const Matrix6d& K) {
       return (K - msa).cwiseAbs().maxCoeff() / msa.cwiseAbs().maxCoeff();
     };

@@ -34,7 +34,7 @@ TEST(Vjm, AgreesWithMsaOnRandomPosesOfEveryExampleDesign) {
       const double error = (vjm.K - msa.K).cwiseAbs().maxCoeff() / msa.K.cwiseAbs().maxCoeff();
       worst = std::max(worst, error);
       // The bar 1e-9; both are exact, so this is rounding in systems of condition ~1e7.
-      EXPECT_LT(error, 1e-9) << design.name;
+      EXPECT_TRUE(test::near_max_relative(vjm.K, msa.K, 1e-9)) << design.name;
       for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(vjm.legs[i].rank, 4);
       }

@@ -38,6 +38,10 @@ struct Data {
   MatrixXd a_inverse_b;              ///< A^-1 B, (12 n - 6) x 6
   VectorXd row_scale;                ///< equilibration of A: rows
   VectorXd column_scale;             ///< equilibration of A: columns
+  /// The model whose dense factorisation the buffers hold (set by cartesian_stiffness_dense,
+  /// cleared by assemble_system): chain_state_for_output_deflection refuses any other state, so
+  /// the buffers are never read before they are written.
+  const Model* factorised_model = nullptr;
 };
 
 /// Column of W_k in the unknown vector of eq. (8): all wrenches first (nodes in order), then the
@@ -49,6 +53,20 @@ int deflection_column(const Model& model, int node);
 /// Writes the square matrix of eq. (8) into data.system. Rows: the base (eq. 2), the elements in
 /// order (12 rows each: eqs. 3-6), the external load last (eq. 7).
 void assemble_system(const Model& model, Data& data);
+
+/// Below this fraction of the largest diagonal entry, a pivot of the unit-balanced stiffness is
+/// taken as zero: far above the rounding of an exactly singular K (1e-16..1e-13 relative,
+/// whichever solver) and below the stiffness of the poses the singularity measures let through
+/// (docs/model.md, M27).
+constexpr double kSingularPivot = 1e-10;
+
+/// Whether a symmetric 6x6 stiffness fails to resist some motion: an entry that is not finite, or
+/// a Cholesky pivot of A = T K T below kSingularPivot times A's largest diagonal entry, where
+/// T = diag(1, 1, 1, 1/L, 1/L, 1/L) and L^2 = tr K_rr / tr K_tt balances translations and
+/// rotations (so the verdict does not depend on units or on the frame's orientation). The one
+/// test of every solver and caller, so that the verdict on a pose never depends on how its K was
+/// computed (M27).
+bool is_singular_stiffness(const Matrix6d& K);
 
 /// Stiffness at the output node by the chosen solver.
 Matrix6d cartesian_stiffness(const Model& model, Data& data, Solver solver);

@@ -6,20 +6,25 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "msa/io/input_file.hpp"
 #include "msa/spm/design.hpp"
 
 namespace msa::io {
 
-class DesignFileError : public std::runtime_error {
+class DesignFileError : public InputFileError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputFileError::InputFileError;
 };
 
-/// Reads and validates a design file. Angles in the file are degrees; the Design is SI (rad).
-spm::Design load_design(const std::string& path);
+/// Reads and validates a design file (at most kMaxTextFileBytes). Angles in the file are degrees;
+/// the Design is SI (rad). Plausible but suspicious values (spm::design_warnings) are appended to
+/// `warnings` as located one-line messages "FILE:LINE:COLUMN: warning: key 'a.b': ...".
+spm::Design load_design(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 /// Same, from text; `source` names it in messages (a file path or e.g. "<string>").
-spm::Design parse_design(const std::string& text, const std::string& source);
+spm::Design parse_design(const std::string& text, const std::string& source,
+                         std::vector<std::string>* warnings = nullptr);
 
 }  // namespace msa::io

@@ -37,10 +37,40 @@ struct Design {
   BeamTheory beam_theory = BeamTheory::timoshenko;
 };
 
+/// The meaningful ranges of a design file's values (check_design_ranges): link radii 0.1 mm to
+/// 1 km, actuator stiffness 1e-6 to 1e12 N m/rad, E in material.hpp's range, a radial depth below
+/// 2 R; section dimensions in section.hpp. Within them no compliance or stiffness overflows a
+/// double. validate_design() asks only for positive values, so that limit studies (links 1e6
+/// times stiffer) stay possible in code.
+constexpr double kMinLinkRadius = 1e-4;
+constexpr double kMaxLinkRadius = 1e3;
+constexpr double kMinActuatorStiffness = 1e-6;
+constexpr double kMaxActuatorStiffness = 1e12;
+/// Accepted but warned about: likely a unit typed wrong.
+constexpr double kSuspiciousLinkRadius = 2.0;     ///< m (a radius in mm typed as m)
+constexpr double kSuspiciousYoungsModulus = 1e5;  ///< Pa (a modulus in GPa typed as Pa)
+
 /// Throws InvalidInput (naming the key, e.g. "angles.alpha1") unless every value is physical:
-/// legs >= 1, arc angles in (0, 180) deg, beta angles in [0, 180] deg, positive radii and actuator
-/// stiffness, one actuation per leg, sections with a shear factor under timoshenko.
+/// legs in [1, 64], arc angles in (0, 180) deg, beta angles in [0, 180] deg, positive radii and
+/// actuator stiffness, one actuation per leg, sections with a shear factor under timoshenko.
 void validate_design(const Design& design);
+
+/// Throws InvalidInput (naming the key) for a value outside its meaningful range (above): what
+/// the design-file reader (and so the command line and Python) applies before validate_design.
+void check_design_ranges(const Design& design);
+
+/// A plausible but suspicious value: the key (e.g. "proximal.radius") and why.
+struct DesignWarning {
+  std::string key;
+  std::string message;
+};
+/// The warnings of a valid design: fewer than 3 legs (always singular), a radius above 2 m,
+/// E below 1e5 Pa, a radial depth above R/5 (thin curved-beam theory), a nearly free actuator.
+std::vector<DesignWarning> design_warnings(const Design& design);
+
+/// The radial depth h of a section: the depth of the rectangle with the same area and in-plane
+/// second moment (I_normal = A h^2 / 12), m.
+double radial_depth(const Section& section);
 
 /// The curved beams of the design's proximal and distal links.
 CurvedBeam proximal_beam(const Design& design);

@@ -42,6 +42,10 @@ WorkingMode default_mode(const Design& design);
 /// "+-+" from a mode.
 std::string to_string(const WorkingMode& mode);
 
+/// Below this, rho = |(A, B)| of the inverse kinematics (M18) is taken as zero: the platform axis
+/// v_i lies on the base axis u_i and theta_i is undefined; the pose is out of reach for that leg.
+constexpr double kDegenerateIk = 1e-9;
+
 /// Actuated angle of one leg for platform orientation Q in working mode sigma (+1 or -1), rad in
 /// (-pi, pi]; empty when the leg cannot reach (|C| > sqrt(A^2 + B^2)).
 std::optional<double> leg_inverse_kinematics(const Design& design, int leg, const Matrix3d& Q,

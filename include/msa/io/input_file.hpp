@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// Errors in input files (design files, pose CSVs, study files): one line that starts with
+/// FILE:LINE[:COLUMN]: and says what was expected; the command line prints it as it is, exit 2.
+/// And bounded reading: no input is read past a size limit (/dev/zero as a design file ends in an
+/// error, not in exhausted memory).
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace msa::io {
+
+class InputFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Design and study files are small: more than this is refused.
+constexpr std::size_t kMaxTextFileBytes = std::size_t{1} << 20;
+
+/// The whole file (at most `max_bytes`; InputFileError beyond, or when it cannot be opened or
+/// read, naming `what`, e.g. "the design file").
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::size_t max_bytes = kMaxTextFileBytes);
+
+}  // namespace msa::io

@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Streaming reader of pose files: CSV with the header z,y,x (intrinsic Z-Y-X Euler angles in
+/// degrees; case, spaces and a UTF-8 byte-order mark are accepted) and one pose per row. Rows are
+/// read in chunks, so memory stays bounded whatever the file's size. Every malformed row, a blank
+/// line, a line longer than kMaxPoseLineBytes, an angle beyond kMaxAngleDegrees or a file without
+/// poses raises InputFileError "FILE:LINE: ...".
+
+#include <cstddef>
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "msa/io/input_file.hpp"
+#include "msa/types.hpp"
+
+namespace msa::io {
+
+constexpr std::size_t kMaxPoseLineBytes = 4096;
+/// Angles beyond +-1e5 deg (278 turns) are refused: far past any meaningful input, and their
+/// sines would keep fewer than 13 significant digits.
+constexpr double kMaxAngleDegrees = 1e5;
+
+class PoseCsvReader {
+ public:
+  /// Reads and checks the header. `source` names the input in messages.
+  PoseCsvReader(std::istream& in, std::string source);
+
+  /// Appends up to `count` poses (Z, Y, X in degrees, as written) to `degrees`; returns how many
+  /// were read, 0 at the end of the input (InputFileError if the file held no pose at all).
+  std::size_t read(std::size_t count, std::vector<Vector3d>& degrees);
+
+  /// Rows read so far.
+  std::size_t rows() const { return rows_; }
+
+ private:
+  bool next_line(std::string& line);
+  [[noreturn]] void fail(const std::string& what) const;
+
+  std::istream& in_;
+  std::string source_;
+  std::size_t line_number_ = 0;
+  std::size_t rows_ = 0;
+  std::string buffer_;
+  std::size_t position_ = 0;
+  bool end_ = false;
+};
+
+/// Parses one angle list "a,b,c" of exactly three finite numbers within kMaxAngleDegrees; returns
+/// false otherwise (no exception: the callers name the flag or the row).
+bool parse_three_angles(const char* begin, const char* end, Vector3d& degrees);
+
+}  // namespace msa::io

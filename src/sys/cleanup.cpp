@@ -1,0 +1,100 @@
+#include "msa/sys/cleanup.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+#include <mutex>
+
+#include "msa/errors.hpp"
+
+namespace msa::sys {
+
+namespace {
+
+constexpr int kSlots = 64;
+constexpr std::size_t kPathBytes = 4096;
+
+struct TemporarySlot {
+  std::atomic<bool> used{false};
+  char path[kPathBytes];
+};
+struct ChildSlot {
+  std::atomic<pid_t> pid{0};
+};
+
+TemporarySlot temporaries[kSlots];
+ChildSlot children[kSlots];
+std::mutex claim_mutex;  // claiming a slot; the handler only reads the atomics
+
+extern "C" void on_signal(int signal_number) {
+  for (ChildSlot& child : children) {
+    const pid_t pid = child.pid.load();
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+    }
+  }
+  for (TemporarySlot& slot : temporaries) {
+    if (slot.used.load()) {
+      ::unlink(slot.path);
+    }
+  }
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);
+}
+
+}  // namespace
+
+void install_cleanup_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+    sigaddset(&action.sa_mask, signal_number);
+  }
+  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+    ::sigaction(signal_number, &action, nullptr);
+  }
+}
+
+int register_temporary(const std::string& path) {
+  if (path.size() + 1 > kPathBytes) {
+    throw EnvironmentFailure("the output path is too long (" + std::to_string(path.size()) +
+                             " bytes)");
+  }
+  const std::lock_guard<std::mutex> lock(claim_mutex);
+  for (int k = 0; k < kSlots; ++k) {
+    if (!temporaries[k].used.load()) {
+      std::memcpy(temporaries[k].path, path.c_str(), path.size() + 1);
+      temporaries[k].used.store(true);
+      return k;
+    }
+  }
+  throw EnvironmentFailure("too many temporary files open at once");
+}
+
+void unregister_temporary(int slot) {
+  if (slot >= 0 && slot < kSlots) {
+    temporaries[slot].used.store(false);
+  }
+}
+
+int register_child(pid_t pid) {
+  const std::lock_guard<std::mutex> lock(claim_mutex);
+  for (int k = 0; k < kSlots; ++k) {
+    if (children[k].pid.load() == 0) {
+      children[k].pid.store(pid);
+      return k;
+    }
+  }
+  return -1;  // the child still dies with its parent (PR_SET_PDEATHSIG)
+}
+
+void unregister_child(int slot) {
+  if (slot >= 0 && slot < kSlots) {
+    children[slot].pid.store(0);
+  }
+}
+
+}  // namespace msa::sys
