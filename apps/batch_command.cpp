@@ -170,6 +170,9 @@ int run_batch(const BatchOptions& options) {
   }
   const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
   const spm::BatchPlan plan = spm::make_batch_plan(design);
+  if (options.common.json && options.out == "-") {
+    throw UsageError("--json: cannot share standard output with --out -; give --out a file");
+  }
 
   // The input: a file or standard input ("-"), read in chunks.
   std::ifstream file;
@@ -271,6 +274,22 @@ int run_batch(const BatchOptions& options) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.common.json) {
+    nlohmann::json summary;
+    summary["design"] = design.name;
+    summary["out"] = options.out;
+    summary["fields"] = options.fields;
+    summary["mode"] = spm::to_string(mode);
+    summary["solver"] = options.solver;
+    summary["threads"] = workers;
+    summary["poses"] = total;
+    summary["ok"] = counts[0];
+    summary["unreachable"] = counts[1];
+    summary["singular"] = counts[2];
+    summary["seconds"] = seconds;
+    summary["compute_seconds"] = compute_seconds;
+    print_json(summary);
+  }
   if (!options.quiet) {
     std::fprintf(stderr,
                  "batch: %zu poses (%zu ok, %zu unreachable, %zu singular) in %.3f s (%.3f s "

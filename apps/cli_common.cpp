@@ -113,7 +113,9 @@ void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::s
 void print_json(const nlohmann::json& document) {
   require_finite(document);
   // Numbers keep 17 significant digits, so the JSON round-trips the doubles exactly.
-  std::cout << document.dump(2) << '\n';
+  // Text from input files was validated at the boundary; an invalid byte that slipped through is
+  // replaced (U+FFFD), never an exception.
+  std::cout << document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
 }  // namespace msa::cli

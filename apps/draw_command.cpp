@@ -32,6 +32,9 @@ int run_draw(const DrawOptions& options) {
                     {options.common.design_path, options.pose.orientation,
                      options.pose.mode.empty() ? "default" : options.pose.mode, temporary});
   outputs.commit();
+  if (options.common.json) {
+    print_json({{"design", design.name}, {"file", options.out}});
+  }
   std::cerr << "draw: wrote " << options.out << "\n";
   return 0;
 }

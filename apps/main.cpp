@@ -2,6 +2,7 @@
 // Exit status: 0 success, 2 bad input, 3 unreachable or singular pose, 4 the environment failed
 // (a missing tool, an unwritable output, a full disk), other: a defect (docs/reliability.md).
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -115,7 +116,9 @@ void check_option_values(const CLI::App& app, int argc, char** argv) {
       throw msa::cli::UsageError(name + ": expected a value, got nothing");
     }
     const std::string next = argv[k + 1];
-    if (next.rfind("--", 0) == 0 && next.size() > 2) {
+    // "--" and a letter is a flag; "---" (a working mode) or "--5" is a value.
+    if (next.rfind("--", 0) == 0 && next.size() > 2 &&
+        std::isalpha(static_cast<unsigned char>(next[2]))) {
       throw msa::cli::UsageError(name + ": expected a value, got the flag " +
                                  msa::sys::quoted(next));
     }

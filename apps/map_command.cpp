@@ -189,13 +189,20 @@ int run_map(const MapOptions& options) {
     meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
   }
   require_finite(meta);
-  json_file << meta.dump(2) << "\n";
+  json_file << meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   // The picture: the Python package's plotting (matplotlib) reads the CSV and JSON just written
   // (still under their temporary names) and draws into the reserved temporary PNG.
   outputs.flush();
   run_python_module("msa_stiffness.plot",
                     {outputs.written_path(1), outputs.written_path(0), png_temporary});
   outputs.commit();
+  if (options.common.json) {
+    print_json({{"design", design.name},
+                {"files", {csv, json, png}},
+                {"cells", total},
+                {"ok_cells", ok},
+                {"seconds", seconds}});
+  }
   std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", total, ok, seconds,
                csv.c_str(), json.c_str(), png.c_str());
   return 0;

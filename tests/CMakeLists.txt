@@ -30,6 +30,7 @@ add_executable(msa_tests
   apps/batch_command_test.cpp
   apps/map_command_test.cpp
   apps/reliability_test.cpp
+  apps/cli_property_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
 target_compile_definitions(msa_tests PRIVATE

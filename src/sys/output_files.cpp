@@ -207,9 +207,14 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
       mode = 0666 & ~mask;
     }
     for (int attempt = 0; attempt < 100 && output->fd < 0; ++attempt) {
+      // The temporary keeps the target's extension: it tells other programs (matplotlib) the
+      // format. ".png" alone is an extension too.
+      const std::string name = final_path.filename().string();
+      const std::size_t dot = name.rfind('.');
+      const std::string stem = dot == std::string::npos ? name : name.substr(0, dot);
+      const std::string extension = dot == std::string::npos ? "" : name.substr(dot);
       const std::filesystem::path temporary =
-          directory / ("." + final_path.stem().string() + ".tmp-" + random_suffix() +
-                       final_path.extension().string());  // the extension tells the format
+          directory / ("." + stem + ".tmp-" + random_suffix() + extension);
       // O_EXCL | O_NOFOLLOW: never an existing file, never through a planted symlink.
       output->fd =
           ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);

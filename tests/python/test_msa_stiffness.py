@@ -138,3 +138,46 @@ def test_leg_geometry_matches_the_convention():
         u, w, v = (np.array(leg[k]) for k in ("u", "w", "v"))
         # Agile Eye: alpha1 = alpha2 = 90 deg, so w is perpendicular to u and to v.
         assert abs(u @ w) < 1e-12 and abs(w @ v) < 1e-12
+
+
+# Issue 9 (12): bad numbers are ValueError with the command line's message, never a result.
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf"), 1e300])
+def test_non_finite_or_huge_inputs_raise_value_error(bad):
+    design = example("wrist-rehab")
+    with pytest.raises(ValueError, match="orientation"):
+        msa.stiffness(design, (bad, 0, 0))
+    with pytest.raises(ValueError, match="orientation"):
+        msa.ik(design, (0, bad, 0))
+    with pytest.raises(ValueError, match="wrench"):
+        msa.deflection(design, (0, 0, 0), (bad, 0, 0, 0, 0, 0))
+    with pytest.raises(ValueError, match=r"poses\[1\]"):
+        msa.batch(design, np.array([[0.0, 0.0, 0.0], [0.0, bad, 0.0]]))
+    with pytest.raises(ValueError, match="wrench"):
+        msa.batch(design, np.zeros((2, 3)), wrench=(0, 0, bad, 0, 0, 0))
+    with pytest.raises(ValueError, match="theta"):
+        msa.fk(design, [bad, 0, 0])
+    with pytest.raises(ValueError, match="singularity_threshold"):
+        msa.stiffness(design, (0, 0, 0), singularity_threshold=bad)
+
+
+def test_solver_names_are_checked():
+    design = example("wrist-rehab")
+    for call in (lambda: msa.batch(design, np.zeros((1, 3)), solver="dnse"),
+                 lambda: msa.map(design, "y:-10:10:3", solver="vjm"),
+                 lambda: msa.stiffness(design, (0, 0, 0), solver="fastest")):
+        with pytest.raises(ValueError, match="solver"):
+            call()
+    # Both batch solvers give the same statuses and the same K.
+    poses = np.array([[0.0, 0.0, 0.0], [10.0, 5.0, -5.0], [0.0, 80.0, 0.0]])
+    fast = msa.batch(design, poses, solver="fast")
+    dense = msa.batch(design, poses, solver="dense")
+    assert list(fast["status"]) == list(dense["status"]) == ["ok", "ok", "unreachable"]
+    assert np.allclose(fast["K"][:2], dense["K"][:2], rtol=0, atol=1e-9 * abs(dense["K"][0]).max())
+
+
+def test_statuses_agree_with_the_command_line_at_a_singular_home():
+    design = example("middle-actuated")
+    result = msa.batch(design, np.zeros((1, 3)))
+    assert list(result["status"]) == ["singular"]
+    with pytest.raises(RuntimeError):
+        msa.stiffness(design, (0, 0, 0))
