@@ -14,6 +14,21 @@ option(MSA_BUILD_APPS "Build the msa-stiffness command-line program" ON)
 option(MSA_BUILD_TESTS "Build the tests" ON)
 option(MSA_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MSA_BUILD_PYTHON "Build the Python package (pybind11)" ON)
+option(MSA_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+set(MSA_SANITIZE "" CACHE STRING
+    "Sanitizers for the whole build, e.g. address,undefined or thread (make sanitize)")
+
+# Sanitized builds (make sanitize, make fuzz): every target, tests and the program alike; any
+# report is fatal (-fno-sanitize-recover), so a test that triggers one fails.
+if(MSA_SANITIZE)
+  add_compile_options(-fsanitize=${MSA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MSA_SANITIZE})
+endif()
+if(MSA_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -40,6 +55,9 @@ if(MSA_BUILD_TESTS)
 endif()
 if(MSA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(MSA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Install and export so that find_package(msa) works for consumers.

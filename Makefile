@@ -4,7 +4,10 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO_DESIGN ?= examples/wrist-rehab.yaml
 MSA := $(BUILD_DIR)/bin/msa-stiffness
 
-.PHONY: all deps configure build test demo bench validate format clean
+.PHONY: all deps configure build test demo bench validate format clean sanitize fuzz check
+
+# Seconds each fuzzer runs in `make fuzz` (CI: the default).
+FUZZ_SECONDS ?= 40
 
 all: build
 
@@ -53,8 +56,48 @@ validate:
 	@$(BUILD_DIR)/bin/msa_validate > docs/validation.md.tmp && mv docs/validation.md.tmp docs/validation.md
 	@cat docs/validation.md
 
+# The test suite under AddressSanitizer + UBSan (every test, the program included), then the
+# threaded tests under ThreadSanitizer. Any report fails (docs/reliability.md).
+sanitize:
+	@$(MAKE) --no-print-directory deps
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
+	  -DMSA_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" > /dev/null
+	@cmake --build build-asan --target msa_tests msa_validate
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir build-asan --output-on-failure -j 2 -E "consumer_find_package"
+	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
+	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" > /dev/null
+	@cmake --build build-tsan --target msa_tests
+	@TSAN_OPTIONS=halt_on_error=1 build-tsan/bin/msa_tests \
+	  --gtest_filter='Batch*:BatchCommand*:Reliability.Outputs*:Reliability.Signals*:MapCommand*'
+
+# The libFuzzer harnesses (clang from Debian), each for FUZZ_SECONDS on a copy of its seed
+# corpus in fuzz/corpus; a crash, a sanitizer report or an undocumented outcome fails.
+fuzz:
+	@bash tools/install-deps.sh clang libclang-rt-14-dev
+	@$(MAKE) --no-print-directory deps
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMSA_BUILD_TESTS=OFF -DMSA_BUILD_PYTHON=OFF -DMSA_BUILD_FUZZERS=ON > /dev/null
+	@cmake --build build-fuzz --target fuzz_design fuzz_poses fuzz_command_line
+	@for name in design poses command_line; do \
+	  rm -rf build-fuzz/corpus-$$name && mkdir -p build-fuzz/corpus-$$name build-fuzz/findings && \
+	  cp fuzz/corpus/$$name/* build-fuzz/corpus-$$name/ && \
+	  echo "fuzz_$$name: $(FUZZ_SECONDS) s" && \
+	  (cd build-fuzz && bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	    -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
+	    -artifact_prefix=findings/ corpus-$$name > fuzz-$$name.log 2>&1; \
+	    status=$$?; grep -E "^(Done|stat::|SUMMARY|==[0-9]+==)" fuzz-$$name.log; \
+	    if [ $$status -ne 0 ]; then tail -60 fuzz-$$name.log; exit 1; fi) || exit 1; \
+	done
+
+# Everything CI runs: the README's test command, then the sanitizers and the fuzzers.
+check:
+	@$(MAKE) --no-print-directory test
+	@$(MAKE) --no-print-directory sanitize
+	@$(MAKE) --no-print-directory fuzz
+
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	@rm -rf $(BUILD_DIR) build-bench
+	@rm -rf $(BUILD_DIR) build-bench build-asan build-tsan build-fuzz

@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
-add_executable(msa-stiffness
-  main.cpp
+# The subcommands as a library: the program and the command-line fuzzer (fuzz/) share it.
+add_library(msa_cli STATIC
+  command_line.cpp
   cli_common.cpp
   stiffness_command.cpp
   deflection_command.cpp
@@ -12,8 +13,13 @@ add_executable(msa-stiffness
   map_command.cpp
   draw_command.cpp
 )
-target_link_libraries(msa-stiffness PRIVATE msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json
-                                            msa_warnings)
+target_include_directories(msa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msa_cli PUBLIC msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PRIVATE msa_warnings)
+target_compile_definitions(msa_cli PRIVATE MSA_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+
+add_executable(msa-stiffness main.cpp)
+target_link_libraries(msa-stiffness PRIVATE msa_cli msa_warnings)
 install(TARGETS msa-stiffness RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-target_compile_definitions(msa-stiffness PRIVATE MSA_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+

@@ -5,6 +5,10 @@
 
 namespace msa::cli {
 
+/// Parses the arguments and runs the subcommand; returns the exit status (every exception is
+/// mapped to one, command_line.cpp). `execute` false stops after parsing (the fuzzer's mode).
+int run_command_line(int argc, char** argv, bool execute = true);
+
 void add_stiffness_command(CLI::App& app, Runner& runner);
 void add_deflection_command(CLI::App& app, Runner& runner);
 void add_ik_command(CLI::App& app, Runner& runner);

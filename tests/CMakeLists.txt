@@ -25,6 +25,7 @@ add_executable(msa_tests
   spm/vjm_test.cpp
   fea/calculix_test.cpp
   io/design_yaml_test.cpp
+  io/fuzz_corpus_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
   apps/batch_command_test.cpp

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build and the tests need, only those that are missing.
 # Needs root for apt-get (no sudo is assumed); does nothing when everything is there.
+# With arguments: those packages instead (make fuzz: clang and its libFuzzer runtime).
 set -euo pipefail
 packages=(
   cmake ninja-build g++ make pkg-config
@@ -9,6 +10,9 @@ packages=(
   calculix-ccx
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-matplotlib python3-pytest
 )
+if [ $# -gt 0 ]; then
+  packages=("$@")
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

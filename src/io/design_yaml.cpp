@@ -58,7 +58,7 @@ class Reader {
     if (!key.empty()) {
       out << "key '" << sys::escaped(key, 100) << "': ";
     }
-    out << message;
+    out << sys::escaped(message, 1000);  // one line whatever the YAML library says
     throw DesignFileError(out.str());
   }
 

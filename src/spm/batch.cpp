@@ -173,9 +173,6 @@ inline bool greater(double a, double b) {
 inline LaneMask greater(const Lane& a, const Lane& b) {
   return a > b;
 }
-inline LaneMask greater(const Lane& a, double b) {
-  return a > b;
-}
 inline bool either(bool a, bool b) {
   return a || b;
 }

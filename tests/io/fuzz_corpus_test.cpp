@@ -1,0 +1,62 @@
+// The fuzzers' seed corpora (fuzz/corpus), findings included, replayed in the ordinary test suite:
+// each input ends in a documented outcome (a valid design or pose list, or one located one-line
+// InputFileError), so a fixed finding stays fixed without running libFuzzer.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "msa/io/design_yaml.hpp"
+#include "msa/io/poses_csv.hpp"
+
+namespace msa::io {
+namespace {
+
+const std::filesystem::path kCorpus = std::filesystem::path(MSA_SOURCE_DIR) / "fuzz" / "corpus";
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+void expect_one_located_line(const std::string& message, const std::string& source) {
+  EXPECT_EQ(message.rfind(source, 0), 0u) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_LT(message.size(), 2000u);
+}
+
+TEST(FuzzCorpus, DesignInputsEndInADocumentedOutcome) {
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "design")) {
+    ++inputs;
+    try {
+      parse_design(read(entry.path()), "<corpus>");
+    } catch (const DesignFileError& error) {
+      expect_one_located_line(error.what(), "<corpus>");
+    }
+  }
+  EXPECT_GE(inputs, 5);
+}
+
+TEST(FuzzCorpus, PoseInputsEndInADocumentedOutcome) {
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "poses")) {
+    ++inputs;
+    std::istringstream in(read(entry.path()));
+    try {
+      PoseCsvReader reader(in, "<corpus>");
+      std::vector<Vector3d> poses;
+      while (reader.read(100, poses) > 0) {
+      }
+    } catch (const InputFileError& error) {
+      expect_one_located_line(error.what(), "<corpus>:");
+    }
+  }
+  EXPECT_GE(inputs, 4);
+}
+
+}  // namespace
+}  // namespace msa::io
