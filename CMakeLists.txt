@@ -15,13 +15,19 @@ option(MSA_BUILD_TESTS "Build the tests" ON)
 option(MSA_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MSA_BUILD_PYTHON "Build the Python package (pybind11)" ON)
 option(MSA_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+set(MSA_PYTHON_DIR "${PROJECT_BINARY_DIR}/python" CACHE PATH
+    "The Python package the program runs for pictures (make sanitize: the ordinary build's)")
 set(MSA_SANITIZE "" CACHE STRING
     "Sanitizers for the whole build, e.g. address,undefined or thread (make sanitize)")
 
 # Sanitized builds (make sanitize, make fuzz): every target, tests and the program alike; any
 # report is fatal (-fno-sanitize-recover), so a test that triggers one fails.
 if(MSA_SANITIZE)
-  add_compile_options(-fsanitize=${MSA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC's flow analysis sees the sanitizers' instrumentation and reports -Wmaybe-uninitialized
+  # inside libstdc++ (std::regex, std::function): false positives there, so that warning only is
+  # off in sanitized builds; the ordinary build keeps it as an error.
+  add_compile_options(-fsanitize=${MSA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${MSA_SANITIZE})
 endif()
 if(MSA_BUILD_FUZZERS)

@@ -60,16 +60,19 @@ validate:
 # threaded tests under ThreadSanitizer. Any report fails (docs/reliability.md).
 sanitize:
 	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory build
 	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
-	  -DMSA_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" > /dev/null
+	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
+	  -DMSA_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" > /dev/null
 	@cmake --build build-asan --target msa_tests msa_validate
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  MSA_PROPERTY_RUNS=200 \
 	  ctest --test-dir build-asan --output-on-failure -j 2 -E "consumer_find_package"
 	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
-	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" > /dev/null
-	@cmake --build build-tsan --target msa_tests
-	@TSAN_OPTIONS=halt_on_error=1 build-tsan/bin/msa_tests \
-	  --gtest_filter='Batch*:BatchCommand*:Reliability.Outputs*:Reliability.Signals*:MapCommand*'
+	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
+	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" > /dev/null
+	@cmake --build build-tsan --target msa_threaded_tests
+	@TSAN_OPTIONS=halt_on_error=1 build-tsan/bin/msa_threaded_tests
 
 # The libFuzzer harnesses (clang from Debian), each for FUZZ_SECONDS on a copy of its seed
 # corpus in fuzz/corpus; a crash, a sanitizer report or an undocumented outcome fails.

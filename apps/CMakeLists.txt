@@ -16,7 +16,9 @@ add_library(msa_cli STATIC
 target_include_directories(msa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msa_cli PUBLIC msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE msa_warnings)
-target_compile_definitions(msa_cli PRIVATE MSA_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+target_compile_definitions(msa_cli PRIVATE MSA_PYTHON_DIR="${MSA_PYTHON_DIR}")
+# Every subcommand parses CLI11, nlohmann-json and Eigen: parsed once (a quarter of the build).
+target_precompile_headers(msa_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense>)
 
 add_executable(msa-stiffness main.cpp)
 target_link_libraries(msa-stiffness PRIVATE msa_cli msa_warnings)

@@ -33,7 +33,20 @@ add_executable(msa_tests
   apps/reliability_test.cpp
   apps/cli_property_test.cpp
 )
-target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings)
+target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
+                                        nlohmann_json::nlohmann_json)
+target_precompile_headers(msa_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
+
+# The threaded tests alone (ThreadSanitizer, make sanitize): the batch kernel's thread pool and
+# the commands that run it.
+add_executable(msa_threaded_tests spm/batch_test.cpp apps/batch_command_test.cpp
+                                  apps/map_command_test.cpp)
+target_link_libraries(msa_threaded_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
+                                                 nlohmann_json::nlohmann_json)
+target_compile_definitions(msa_threaded_tests PRIVATE
+  MSA_CLI_PATH="$<TARGET_FILE:msa-stiffness>"
+  MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(msa_threaded_tests msa-stiffness)
 target_compile_definitions(msa_tests PRIVATE
   MSA_CLI_PATH="$<TARGET_FILE:msa-stiffness>"
   MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "msa/errors.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::spm {
 
@@ -39,7 +40,7 @@ std::vector<GridAxis> parse_grid(const std::string& spec) {
     if (!std::getline(fields, axis, ':') || !std::getline(fields, from, ':') ||
         !std::getline(fields, to, ':') || !std::getline(fields, count) || axis.size() != 1 ||
         (axis[0] != 'z' && axis[0] != 'y' && axis[0] != 'x')) {
-      throw InvalidInput("--grid", expected, "'" + spec + "'");
+      throw InvalidInput("--grid", expected, sys::quoted(spec));
     }
     GridAxis g;
     g.axis = axis[0];
@@ -55,15 +56,17 @@ std::vector<GridAxis> parse_grid(const std::string& spec) {
       if (used != count.size())
         throw std::invalid_argument(count);
     } catch (const std::exception&) {
-      throw InvalidInput("--grid", expected, "'" + spec + "'");
+      throw InvalidInput("--grid", expected, sys::quoted(spec));
     }
-    if (!std::isfinite(g.from) || !std::isfinite(g.to) || g.count < 1 || g.count > 4000) {
-      throw InvalidInput("--grid", expected, "'" + spec + "'");
+    // Angles within +-1e5 deg, as everywhere (io::kMaxAngleDegrees).
+    if (!std::isfinite(g.from) || !std::isfinite(g.to) || std::abs(g.from) > 1e5 ||
+        std::abs(g.to) > 1e5 || g.count < 1 || g.count > 4000) {
+      throw InvalidInput("--grid", expected, sys::quoted(spec));
     }
     axes.push_back(g);
   }
   if (axes.empty() || axes.size() > 2 || (axes.size() == 2 && axes[0].axis == axes[1].axis)) {
-    throw InvalidInput("--grid", expected + " (one or two different axes)", "'" + spec + "'");
+    throw InvalidInput("--grid", expected + " (one or two different axes)", sys::quoted(spec));
   }
   return axes;
 }

@@ -273,7 +273,10 @@ TEST(CliProperty, RandomRunsKeepTheContract) {
   const std::filesystem::path root = test::scratch_directory();
   const std::filesystem::path work = root / "work";
   Rng rng(20261215);
-  const int runs = 600;
+  // 600 runs (15 s); MSA_PROPERTY_RUNS sets another count (make sanitize: fewer, each run of the
+  // sanitized program being slower).
+  const char* runs_text = std::getenv("MSA_PROPERTY_RUNS");
+  const int runs = runs_text != nullptr ? std::max(50, std::atoi(runs_text)) : 600;
   std::map<int, int> statuses;
   for (int run = 0; run < runs; ++run) {
     noise = pick(rng, std::vector<double>{0.0, 0.0, 0.1, 0.3, 1.0});

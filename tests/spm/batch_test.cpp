@@ -146,8 +146,11 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
       request.solver = engine::Solver::dense;
       request.indices = true;
       evaluate_batch(plan, poses, mode, request, 2, reference);
-      for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
-        for (const bool indices : {false, true}) {
+      // The reference is dense with indices; against it: fast with and without, dense without.
+      for (const auto& [solver, indices] :
+           {std::pair{engine::Solver::fast, false}, std::pair{engine::Solver::fast, true},
+            std::pair{engine::Solver::dense, false}}) {
+        {
           BatchRequest other;
           other.solver = solver;
           other.indices = indices;
@@ -190,6 +193,42 @@ TEST(Batch, RobotStiffnessAgreesWithBatchStatus) {
   for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
     EXPECT_THROW(robot_stiffness(middle, Matrix3d::Identity(), default_mode(middle), solver),
                  SingularConfiguration);
+  }
+}
+
+}  // namespace
+}  // namespace msa::spm
+
+namespace msa::spm {
+namespace {
+
+// An exception in a worker thread (here: E I overflows, so the link compliance is exactly zero
+// and the dense solver refuses it: a design the library accepts but a design file would refuse)
+// reaches the caller as that exception, after every worker stopped; it never ends the process
+// (issue 9, 1).
+TEST(Batch, WorkerExceptionsReachTheCaller) {
+  Design design = example_designs()[0];
+  for (LinkDesign* link : {&design.proximal, &design.distal}) {
+    link->material = make_material(1.7e308, 0.3);
+    link->section = circle_section(10.0);
+  }
+  const BatchPlan plan = make_batch_plan(design);
+  std::vector<Vector3d> poses(5000, Vector3d(0.1, 0.05, -0.02));
+  BatchRequest request;
+  request.solver = engine::Solver::dense;
+  PoseResult one;
+  ASSERT_THROW(evaluate_pose(plan, orientation_from_zyx(0.1, 0.05, -0.02), default_mode(design),
+                             request, one),
+               InvalidInput);  // the premise: one pose throws
+  std::vector<PoseResult> results;
+  for (const int threads : {1, 2, 7}) {
+    bool thrown = false;
+    try {
+      evaluate_batch(plan, poses, default_mode(design), request, threads, results);
+    } catch (const std::exception&) {
+      thrown = true;
+    }
+    EXPECT_TRUE(thrown) << threads << " threads";
   }
 }
 
