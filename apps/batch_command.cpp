@@ -1,6 +1,7 @@
 // msa-stiffness batch DESIGN --poses FILE.csv [--mode] [--solver fast|dense] [--threads N]
 //                    [--fields NAME[,NAME...]] [--wrench ...] --out FILE.csv
 // K_C (and indices) for every pose of a CSV; one output row per input row (interface.md).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -170,8 +171,16 @@ int run_batch(const BatchOptions& options) {
   }
   const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
   const spm::BatchPlan plan = spm::make_batch_plan(design);
-  if (options.common.json && options.out == "-") {
-    throw UsageError("--json: cannot share standard output with --out -; give --out a file");
+  if (options.common.json) {
+    struct stat out_info {
+    }, stdout_info{};
+    const bool same =
+        options.out == "-" ||
+        (::stat(options.out.c_str(), &out_info) == 0 && ::fstat(STDOUT_FILENO, &stdout_info) == 0 &&
+         out_info.st_dev == stdout_info.st_dev && out_info.st_ino == stdout_info.st_ino);
+    if (same) {
+      throw UsageError("--json: cannot share standard output with --out; give --out a file");
+    }
   }
 
   // The input: a file or standard input ("-"), read in chunks.
@@ -197,7 +206,10 @@ int run_batch(const BatchOptions& options) {
     outputs.add_input(options.poses, "--poses");
   }
   std::ostream& out = options.out == "-" ? std::cout : outputs.open(options.out, "--out");
-  out << header(fields, design.legs);
+  // The header goes out with the first chunk, once that chunk has been read and evaluated: a
+  // stream (--out -, a pipe) cannot be taken back, so an error in the first 65,536 rows leaves
+  // it empty (a later one ends it early; docs/reliability.md).
+  bool header_written = false;
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const unsigned workers = options.threads > 0 ? static_cast<unsigned>(options.threads)
                                                : std::max(1u, std::thread::hardware_concurrency());
@@ -225,30 +237,42 @@ int run_batch(const BatchOptions& options) {
     std::vector<std::thread> pool;
     std::vector<std::exception_ptr> errors(workers);
     const std::size_t per = (degrees.size() + workers - 1) / workers;
-    for (unsigned t = 0; t < workers; ++t) {
-      pool.emplace_back([&, t] {
-        try {
-          blocks[t].clear();
-          const std::size_t begin = std::min(degrees.size(), t * per);
-          const std::size_t end = std::min(degrees.size(), begin + per);
-          for (std::size_t k = begin; k < end; ++k) {
-            if (results[k].status == spm::PoseStatus::ok) {
-              check_row_finite(results[k], fields, design.legs);
+    const auto join_all = [&] {
+      for (std::thread& thread : pool) {
+        thread.join();
+      }
+    };
+    try {
+      for (unsigned t = 0; t < workers; ++t) {
+        pool.emplace_back([&, t] {
+          try {
+            blocks[t].clear();
+            const std::size_t begin = std::min(degrees.size(), t * per);
+            const std::size_t end = std::min(degrees.size(), begin + per);
+            for (std::size_t k = begin; k < end; ++k) {
+              if (results[k].status == spm::PoseStatus::ok) {
+                check_row_finite(results[k], fields, design.legs);
+              }
+              format_row(blocks[t], degrees[k], results[k], fields, design.legs);
             }
-            format_row(blocks[t], degrees[k], results[k], fields, design.legs);
+          } catch (...) {
+            errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
           }
-        } catch (...) {
-          errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
-        }
-      });
+        });
+      }
+    } catch (...) {
+      join_all();  // a thread the system refused: the started ones joined, then exit 4
+      throw;
     }
-    for (std::thread& thread : pool) {
-      thread.join();
-    }
+    join_all();
     for (const std::exception_ptr& error : errors) {
       if (error) {
         std::rethrow_exception(error);
       }
+    }
+    if (!header_written) {
+      out << header(fields, design.legs);
+      header_written = true;
     }
     for (const std::string& block : blocks) {
       out.write(block.data(), static_cast<std::streamsize>(block.size()));

@@ -304,8 +304,11 @@ void run_python_module(const std::string& module, const std::vector<std::string>
                                  : " (exit " + std::to_string(result.exit_status) + ")") +
       (last.empty() ? "" : ": " + last);
   // A missing module, a full disk, an unwritable file: the environment, not this program.
-  for (const char* environmental :
-       {"ModuleNotFoundError", "ImportError", "OSError", "PermissionError", "No space left"}) {
+  if (result.signal_number != 0) {
+    throw EnvironmentFailure(what);  // killed (out of memory, a limit): not this program
+  }
+  for (const char* environmental : {"ModuleNotFoundError", "ImportError", "OSError",
+                                    "PermissionError", "No space left", "MemoryError"}) {
     if (last.find(environmental) != std::string::npos) {
       throw EnvironmentFailure(what);
     }

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "commands.hpp"
@@ -66,7 +67,8 @@ std::string parse_error_message(const CLI::App& app, const CLI::ParseError& erro
     for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
       known += (known.empty() ? "" : ", ") + command->get_name();
     }
-    return "unknown subcommand '" + ordered.front() + "', expected one of: " + known;
+    return "unknown subcommand " + msa::sys::quoted(ordered.front()) +
+           ", expected one of: " + known;
   }
   std::string list;
   for (const std::string& argument : ordered) {
@@ -165,7 +167,13 @@ int msa::cli::run_command_line(int argc, char** argv, bool execute) {
   }
 
   try {
-    return runner();
+    const int status = runner();
+    // A write error on standard output (a full disk, a closed pipe) is the environment's.
+    std::cout.flush();
+    if (!std::cout) {
+      return report("cannot write to standard output", 4);
+    }
+    return status;
   } catch (const msa::io::InputFileError& error) {
     return report_design_error(error.what());
   } catch (const msa::EnvironmentFailure& error) {
@@ -174,6 +182,8 @@ int msa::cli::run_command_line(int argc, char** argv, bool execute) {
     return report(error.what(), 4);
   } catch (const std::bad_alloc&) {
     return report("out of memory", 4);
+  } catch (const std::system_error& error) {
+    return report(std::string("the system refused: ") + error.what(), 4);
   } catch (const msa::cli::UsageError& error) {
     return report(error.what(), 2);
   } catch (const msa::InvalidInput& error) {

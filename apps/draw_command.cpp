@@ -7,6 +7,7 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "msa/sys/output_files.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::cli {
 
@@ -35,7 +36,7 @@ int run_draw(const DrawOptions& options) {
   if (options.common.json) {
     print_json({{"design", design.name}, {"file", options.out}});
   }
-  std::cerr << "draw: wrote " << options.out << "\n";
+  std::cerr << "draw: wrote " << sys::escaped(options.out, 200) << "\n";
   return 0;
 }
 

@@ -204,7 +204,8 @@ int run_map(const MapOptions& options) {
                 {"seconds", seconds}});
   }
   std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", total, ok, seconds,
-               csv.c_str(), json.c_str(), png.c_str());
+               sys::escaped(csv, 200).c_str(), sys::escaped(json, 200).c_str(),
+               sys::escaped(png, 200).c_str());
   return 0;
 }
 

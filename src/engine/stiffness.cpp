@@ -12,9 +12,10 @@ bool is_singular_stiffness(const Matrix6d& K) {
     return true;
   }
   // Units: translations and rotations are made comparable by the length L with
-  // L^2 = tr K_rr / tr K_tt (m^2), T = diag(1, 1, 1, 1/L, 1/L, 1/L), A = T K T. A is invariant
-  // under a change of length unit or of frame orientation, and unlike an equilibration by the
-  // diagonal it keeps a direction whose stiffness is rounding residue (1e-31 beside 1e3) small.
+  // L^2 = tr K_rr / tr K_tt (m^2), T = diag(1, 1, 1, 1/L, 1/L, 1/L), A = T K T. A does not change
+  // with the length unit (L follows it); a rotation of the frame rotates A, keeping its
+  // eigenvalues, which the pivoted factorisation below follows. Unlike an equilibration by the
+  // diagonal, T keeps a direction whose stiffness is rounding residue (1e-31 beside 1e3) small.
   const double translational = K.topLeftCorner<3, 3>().trace();
   const double rotational = K.bottomRightCorner<3, 3>().trace();
   if (!(translational > 0.0) || !(rotational > 0.0)) {
@@ -25,27 +26,38 @@ bool is_singular_stiffness(const Matrix6d& K) {
   for (int i = 0; i < 6; ++i) {
     scale[i] = i < 3 ? 1.0 : inverse_length;
   }
+  // A = T K T; Cholesky with diagonal pivoting (the largest remaining Schur-complement diagonal
+  // first), in place. Pivoted, the smallest pivot tracks the smallest eigenvalue of A (without
+  // pivoting a null vector whose last entry is small, 1e-4, would inflate the last pivot by
+  // 1e8). A pivot below kSingularPivot times the largest diagonal entry: singular.
+  double A[6][6];
   double largest = 0.0;
   for (int i = 0; i < 6; ++i) {
-    largest = std::max(largest, K(i, i) * scale[i] * scale[i]);
+    for (int j = 0; j < 6; ++j) {
+      A[i][j] = K(i, j) * scale[i] * scale[j];
+    }
+    largest = std::max(largest, A[i][i]);
   }
-  // Cholesky of A in place on the lower triangle; the pivots d_j (Schur complements' diagonals)
-  // are all >= the smallest eigenvalue of A, and one of them is exactly zero when A is singular
-  // (the leading block ending at the last non-zero entry of a null vector is singular).
-  double L[6][6];
-  for (int j = 0; j < 6; ++j) {
-    for (int i = j; i < 6; ++i) {
-      double sum = K(i, j) * scale[i] * scale[j];
-      for (int k = 0; k < j; ++k) {
-        sum -= L[i][k] * L[j][k];
-      }
-      if (i == j) {
-        if (!(sum > kSingularPivot * largest)) {
-          return true;
-        }
-        L[j][j] = std::sqrt(sum);
-      } else {
-        L[i][j] = sum / L[j][j];
+  if (!(largest > 0.0)) {
+    return true;
+  }
+  int order[6] = {0, 1, 2, 3, 4, 5};
+  for (int k = 0; k < 6; ++k) {
+    int best = k;
+    for (int i = k + 1; i < 6; ++i) {
+      best = A[order[i]][order[i]] > A[order[best]][order[best]] ? i : best;
+    }
+    std::swap(order[k], order[best]);
+    const int p = order[k];
+    const double pivot = A[p][p];
+    if (!(pivot > kSingularPivot * largest)) {
+      return true;
+    }
+    // Schur complement of the pivot on the remaining rows and columns.
+    for (int i = k + 1; i < 6; ++i) {
+      const double factor = A[order[i]][p] / pivot;
+      for (int j = k + 1; j < 6; ++j) {
+        A[order[i]][order[j]] -= factor * A[p][order[j]];
       }
     }
   }

@@ -321,11 +321,7 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
   if (root["name"]) {
     design.name = reader.text(root["name"], "name", "a name");
-    bool printable = sys::is_valid_utf8(design.name) && design.name.size() <= 200;
-    for (const char c : design.name) {
-      printable = printable && !(static_cast<unsigned char>(c) < 0x20 || c == 0x7F);
-    }
-    if (!printable) {
+    if (!sys::is_printable_text(design.name) || design.name.size() > 200) {
       reader.fail(root["name"].Mark(), "name",
                   "expected printable UTF-8 text of at most 200 bytes on one line, got " +
                       sys::quoted(design.name));

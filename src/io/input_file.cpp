@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "msa/errors.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::io {
@@ -12,8 +13,9 @@ std::string read_text_file(const std::string& path, const std::string& what,
                            std::size_t max_bytes) {
   std::ifstream file(path, std::ios::binary);
   if (!file) {
+    const int error = errno;
     throw InputFileError(sys::escaped(path, 200) + ": cannot open " + what + " (" +
-                         std::strerror(errno) + ")");
+                         std::strerror(error) + ")");
   }
   std::string content;
   char buffer[65536];
@@ -26,8 +28,9 @@ std::string read_text_file(const std::string& path, const std::string& what,
     }
   }
   if (file.bad()) {
-    throw InputFileError(sys::escaped(path, 200) + ": cannot read " + what + " (" +
-                         std::strerror(errno) + ")");
+    const int error = errno;  // a read error: the disk, not the input
+    throw EnvironmentFailure(sys::escaped(path, 200) + ": cannot read " + what + " (" +
+                             std::strerror(error) + ")");
   }
   return content;
 }

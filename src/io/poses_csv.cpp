@@ -31,20 +31,35 @@ std::string compact(const std::string& line) {
 
 bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
   for (int k = 0; k < 3; ++k) {
-    double value = 0.0;
-    // from_chars accepts no leading '+'; a user may write one.
-    if (p != end && *p == '+') {
+    // Blanks around a value are allowed, never inside one ("10 5" is not 105).
+    while (p != end && is_blank(*p)) {
       ++p;
     }
-    const auto [next, error] = std::from_chars(p, end, value);
+    double value = 0.0;
+    // from_chars accepts no leading '+'; a user may write one (but not "+-5").
+    if (p != end && *p == '+') {
+      ++p;
+      if (p != end && (*p == '-' || *p == '+')) {
+        return false;
+      }
+    }
+    const auto [parsed, error] = std::from_chars(p, end, value);
     if (error != std::errc() || !std::isfinite(value) || std::abs(value) > kMaxAngleDegrees) {
       return false;
     }
-    if (k < 2 ? (next == end || *next != ',') : next != end) {
+    const char* next = parsed;
+    while (next != end && is_blank(*next)) {
+      ++next;
+    }
+    if (k < 2) {
+      if (next == end || *next != ',') {
+        return false;
+      }
+      p = next + 1;
+    } else if (next != end) {
       return false;
     }
     degrees(k) = value;
-    p = next + 1;
   }
   return true;
 }
@@ -53,6 +68,7 @@ PoseCsvReader::PoseCsvReader(std::istream& in, std::string source)
     : in_(in), source_(std::move(source)) {
   std::string line;
   if (!next_line(line)) {
+    line_number_ = 1;
     fail("the file is empty; expected the header 'z,y,x' (Euler angles in degrees)");
   }
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) {
@@ -99,7 +115,8 @@ bool PoseCsvReader::next_line(std::string& line) {
     const char* newline = std::find(begin, stop, '\n');
     line.append(begin, newline);
     position_ += static_cast<std::size_t>(newline - begin);
-    if (line.size() > kMaxPoseLineBytes) {
+    // (+1: the carriage return of a CRLF line, removed below, does not count.)
+    if (line.size() > kMaxPoseLineBytes + 1) {
       ++line_number_;
       fail("line longer than " + std::to_string(kMaxPoseLineBytes) +
            " bytes; expected z,y,x in degrees");
@@ -120,12 +137,15 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
   std::size_t read = 0;
   std::string line;
   while (read < count && next_line(line)) {
-    const std::string values = compact(line);
-    if (values.empty()) {
+    if (line.size() > kMaxPoseLineBytes) {
+      fail("line longer than " + std::to_string(kMaxPoseLineBytes) +
+           " bytes; expected z,y,x in degrees");
+    }
+    if (compact(line).empty()) {
       fail("blank line; expected three numbers z,y,x in degrees (one row per pose)");
     }
     Vector3d pose;
-    if (!parse_three_angles(values.data(), values.data() + values.size(), pose)) {
+    if (!parse_three_angles(line.data(), line.data() + line.size(), pose)) {
       fail("expected three finite numbers z,y,x in degrees (each within +-" +
            std::to_string(static_cast<long>(kMaxAngleDegrees)) + "), got " + sys::quoted(line));
     }

@@ -557,12 +557,23 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
   // count.
   std::vector<std::thread> pool;
   const std::size_t block = (count + workers - 1) / workers / kLanes * kLanes + kLanes;
-  for (int t = 1; t < workers; ++t) {
-    const std::size_t begin = std::min(count, t * block);
-    const std::size_t end = std::min(count, begin + block);
-    pool.emplace_back(work, begin, end);
+  std::thread first;
+  try {
+    for (int t = 1; t < workers; ++t) {
+      const std::size_t begin = std::min(count, t * block);
+      const std::size_t end = std::min(count, begin + block);
+      pool.emplace_back(work, begin, end);
+    }
+    first = std::thread(work, 0, std::min(count, block));
+  } catch (...) {
+    // The system refused a thread (a process limit): the started ones are stopped and joined,
+    // never left joinable (std::terminate); the caller gets the std::system_error.
+    failed.store(true);
+    for (std::thread& thread : pool) {
+      thread.join();
+    }
+    throw;
   }
-  std::thread first(work, 0, std::min(count, block));
   if (progress) {
     while (done.load() < count) {
       progress(done.load());

@@ -1,5 +1,6 @@
 #include "msa/sys/cleanup.hpp"
 
+#include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -46,16 +47,66 @@ extern "C" void on_signal(int signal_number) {
 
 }  // namespace
 
+namespace {
+constexpr int kHandled[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGQUIT};
+struct sigaction original[sizeof(kHandled) / sizeof(kHandled[0])];
+bool installed[sizeof(kHandled) / sizeof(kHandled[0])] = {};
+
+sigset_t handled_set() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int signal_number : kHandled) {
+    sigaddset(&set, signal_number);
+  }
+  return set;
+}
+}  // namespace
+
 void install_cleanup_on_signals() {
   struct sigaction action {};
   action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
-    sigaddset(&action.sa_mask, signal_number);
+  action.sa_mask = handled_set();
+  for (std::size_t k = 0; k < sizeof(kHandled) / sizeof(kHandled[0]); ++k) {
+    ::sigaction(kHandled[k], nullptr, &original[k]);
+    // A signal ignored by whoever started us (nohup, a background job) stays ignored.
+    if (original[k].sa_handler != SIG_IGN) {
+      ::sigaction(kHandled[k], &action, nullptr);
+      installed[k] = true;
+    }
   }
-  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
-    ::sigaction(signal_number, &action, nullptr);
+  // Past a file-size limit (ulimit -f) write() then fails with EFBIG, reported as exit 4, instead
+  // of the process dying with its temporary file in place.
+  ::signal(SIGXFSZ, SIG_IGN);
+}
+
+void restore_signal_dispositions() {
+  for (std::size_t k = 0; k < sizeof(kHandled) / sizeof(kHandled[0]); ++k) {
+    if (installed[k]) {
+      ::sigaction(kHandled[k], &original[k], nullptr);
+    }
   }
+  ::signal(SIGXFSZ, SIG_DFL);
+}
+
+BlockedSignals::BlockedSignals() {
+  const sigset_t set = handled_set();
+  ::pthread_sigmask(SIG_BLOCK, &set, &previous_);
+}
+
+void BlockedSignals::release() const {
+  if (!released_) {
+    released_ = true;
+    ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+  }
+}
+
+BlockedSignals::~BlockedSignals() {
+  release();
+}
+
+void unblock_signals_in_child() {
+  const sigset_t set = handled_set();
+  ::pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
 }
 
 int register_temporary(const std::string& path) {

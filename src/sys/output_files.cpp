@@ -176,11 +176,16 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
                            sys::quoted(path));
       }
     }
+  }
+  // Two outputs of one command may not name one file (also as 'a' and './a', or two links).
+  {
+    std::error_code ignored;
+    const std::filesystem::path canonical =
+        std::filesystem::weakly_canonical(resolve_links(path, flag), ignored);
     for (const auto& other : outputs_) {
-      struct stat other_info {};
-      if (::stat(other->target.c_str(), &other_info) == 0 && other_info.st_dev == info.st_dev &&
-          other_info.st_ino == info.st_ino) {
-        throw InvalidInput(flag, "a different file from " + other->flag, sys::quoted(path));
+      if (std::filesystem::weakly_canonical(other->final_path, ignored) == canonical) {
+        throw InvalidInput(flag, "a different file from the other " + other->flag,
+                           sys::quoted(path));
       }
     }
   }
@@ -189,7 +194,8 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
     output->final_path = path;
     output->fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
     if (output->fd < 0) {
-      throw EnvironmentFailure(flag + ": cannot write " + sys::quoted(path) + " (" + reason(errno) +
+      const int error = errno;
+      throw EnvironmentFailure(flag + ": cannot write " + sys::quoted(path) + " (" + reason(error) +
                                ")");
     }
   } else {
@@ -197,37 +203,34 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
     output->final_path = final_path.string();
     const std::filesystem::path directory =
         final_path.has_parent_path() ? final_path.parent_path() : std::filesystem::path(".");
-    // Mode of the file it replaces, or what a new file gets (0666 less the umask).
-    mode_t mode = 0;
-    if (exists) {
-      mode = info.st_mode & 07777;
-    } else {
-      const mode_t mask = ::umask(0);
-      ::umask(mask);
-      mode = 0666 & ~mask;
-    }
+    // A new file gets 0666 less the umask (applied by open); a replaced one keeps its mode.
+    const BlockedSignals blocked;  // until the temporary is registered for removal
     for (int attempt = 0; attempt < 100 && output->fd < 0; ++attempt) {
       // The temporary keeps the target's extension: it tells other programs (matplotlib) the
       // format. ".png" alone is an extension too.
       const std::string name = final_path.filename().string();
       const std::size_t dot = name.rfind('.');
-      const std::string stem = dot == std::string::npos ? name : name.substr(0, dot);
+      // The stem is cut so that the temporary's name stays within NAME_MAX (255).
+      const std::string stem =
+          (dot == std::string::npos ? name : name.substr(0, dot)).substr(0, 180);
       const std::string extension = dot == std::string::npos ? "" : name.substr(dot);
       const std::filesystem::path temporary =
           directory / ("." + stem + ".tmp-" + random_suffix() + extension);
       // O_EXCL | O_NOFOLLOW: never an existing file, never through a planted symlink.
       output->fd =
-          ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+          ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+      const int error = errno;
       if (output->fd >= 0) {
         output->temporary = temporary.string();
         output->cleanup_slot = register_temporary(output->temporary);
-        if (::fchmod(output->fd, mode) != 0) {
+        if (exists && ::fchmod(output->fd, info.st_mode & 07777) != 0) {
+          const int chmod_error = errno;
           throw EnvironmentFailure(flag + ": cannot write " + sys::quoted(path) + " (" +
-                                   reason(errno) + ")");
+                                   reason(chmod_error) + ")");
         }
-      } else if (errno != EEXIST) {
+      } else if (error != EEXIST) {
         throw EnvironmentFailure(flag + ": cannot write " + sys::quoted(path) + " (" +
-                                 reason(errno) + ")");
+                                 reason(error) + ")");
       }
     }
     if (output->fd < 0) {
@@ -247,11 +250,15 @@ std::ostream& OutputFiles::open(const std::string& path, const std::string& flag
 }
 
 std::string OutputFiles::reserve(const std::string& path, const std::string& flag) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode)) {
+    // Another program writes this output, with its own standard streams: a device or a pipe
+    // would be theirs, not ours.
+    throw InvalidInput(flag, "a file (a picture is written by another program), not a device",
+                       sys::quoted(path));
+  }
   Output& output = prepare(path, flag);
   output.external = true;
-  if (output.temporary.empty()) {
-    return output.final_path;
-  }
   return output.temporary;
 }
 
@@ -296,23 +303,28 @@ void OutputFiles::commit() {
                                  sys::quoted(output->target) + " wrote nothing");
       }
       if (::fsync(output->fd) != 0) {
-        fail(errno);
+        const int error = errno;
+        fail(error);
       }
     }
     const int closed = ::close(output->fd);
     output->fd = -1;
-    if (closed != 0 && errno != EINTR) {
-      fail(errno);
+    const int error = errno;
+    if (closed != 0 && error != EINTR) {
+      fail(error);
     }
   }
-  // Every output is complete: now they replace the previous ones, one rename each.
+  // Every output is complete: now they replace the previous ones, one rename each. (A rename in
+  // the same directory fails only if the directory changed under us; then the outputs renamed
+  // before it stay: the one case where "together" is best effort, docs/reliability.md.)
   for (const auto& output : outputs_) {
     if (output->temporary.empty()) {
       continue;
     }
     if (::rename(output->temporary.c_str(), output->final_path.c_str()) != 0) {
+      const int error = errno;
       throw EnvironmentFailure(output->flag + ": cannot write " + sys::quoted(output->target) +
-                               " (" + reason(errno) + ")");
+                               " (" + reason(error) + ")");
     }
     unregister_temporary(output->cleanup_slot);
     output->temporary.clear();

@@ -27,8 +27,9 @@ namespace {
 
 // The executable for `program`: as given when it has a '/', else the first executable in PATH.
 std::string find_executable(const std::string& program) {
+  // Absolute: the child changes to its working directory before execve.
   if (program.find('/') != std::string::npos) {
-    return program;
+    return std::filesystem::absolute(program).string();
   }
   const char* path = std::getenv("PATH");
   std::string directories = path != nullptr ? path : "/usr/local/bin:/usr/bin:/bin";
@@ -40,7 +41,7 @@ std::string find_executable(const std::string& program) {
     struct stat info {};
     if (::stat(candidate.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
         ::access(candidate.c_str(), X_OK) == 0) {
-      return candidate;
+      return std::filesystem::absolute(candidate).string();
     }
     start = end + 1;
   }
@@ -89,9 +90,11 @@ ProcessResult run_process(const ProcessRequest& request, const std::string& hint
 
   int report[2];  // the child writes errno here if it cannot exec; closed on exec (O_CLOEXEC)
   if (::pipe2(report, O_CLOEXEC) != 0) {
-    throw EnvironmentFailure(std::string("cannot start a process (") + std::strerror(errno) + ")");
+    const int error = errno;
+    throw EnvironmentFailure(std::string("cannot start a process (") + std::strerror(error) + ")");
   }
   const pid_t parent = ::getpid();
+  const BlockedSignals blocked;  // until the child is registered: a signal then kills it too
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int error = errno;
@@ -101,6 +104,7 @@ ProcessResult run_process(const ProcessRequest& request, const std::string& hint
   }
   if (pid == 0) {
     ::close(report[0]);
+    unblock_signals_in_child();
     const auto die = [&](int error) {
       const ssize_t ignored = ::write(report[1], &error, sizeof(error));
       (void)ignored;
@@ -110,10 +114,9 @@ ProcessResult run_process(const ProcessRequest& request, const std::string& hint
     if (::getppid() != parent) {
       ::_exit(127);  // the parent died before the line above
     }
-    // Default dispositions: the parent's cleanup handlers are not the child's.
-    for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
-      ::signal(signal_number, SIG_DFL);
-    }
+    // The dispositions this process had before its cleanup handlers (an inherited SIG_IGN, as
+    // under nohup, stays ignored in the child).
+    restore_signal_dispositions();
     if (!request.working_directory.empty() && ::chdir(request.working_directory.c_str()) != 0) {
       die(errno);
     }
@@ -127,6 +130,7 @@ ProcessResult run_process(const ProcessRequest& request, const std::string& hint
   }
   ::close(report[1]);
   const int slot = register_child(pid);
+  blocked.release();
   int exec_error = 0;
   ssize_t got = 0;
   do {
@@ -148,8 +152,9 @@ ProcessResult run_process(const ProcessRequest& request, const std::string& hint
       break;
     }
     if (done < 0 && errno != EINTR) {
+      const int error = errno;
       unregister_child(slot);
-      throw EnvironmentFailure(std::string("lost the child process (") + std::strerror(errno) +
+      throw EnvironmentFailure(std::string("lost the child process (") + std::strerror(error) +
                                ")");
     }
     if (std::chrono::steady_clock::now() > deadline) {
@@ -179,6 +184,9 @@ std::string last_line_of(const std::string& path) {
   }
   file.seekg(0, std::ios::end);
   const std::streamoff size = file.tellg();
+  if (size < 0) {
+    return "";  // not a regular file
+  }
   const std::streamoff start = size > 65536 ? size - 65536 : 0;
   file.seekg(start);
   std::string text(static_cast<std::size_t>(size - start), '\0');

@@ -43,7 +43,23 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   return length;
 }
 
+// U+2028, U+2029 (line and paragraph separators), U+202A..U+202E and U+2066..U+2069 (bidirectional
+// embeddings, overrides and isolates): they can make a terminal show text other than what it is.
+bool is_format_control(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  if (byte(i) != 0xE2 || (byte(i + 1) != 0x80 && byte(i + 1) != 0x81)) {
+    return false;
+  }
+  // 0xE2 0x80..0x81 0x80..0xBF encodes U+2000..U+207F: code is the offset from U+2000.
+  const unsigned code = (static_cast<unsigned>(byte(i + 1) & 0x3F) << 6) | (byte(i + 2) & 0x3F);
+  return (code >= 0x28 && code <= 0x2E) || (code >= 0x66 && code <= 0x69);
+}
+
 }  // namespace
+
+bool is_printable_text(std::string_view text) {
+  return escaped(text, text.size() + 1) == text;
+}
 
 bool is_valid_utf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
@@ -65,9 +81,10 @@ std::string escaped(std::string_view text, std::size_t max_characters) {
     const unsigned char b = static_cast<unsigned char>(text[i]);
     // C0 controls, DEL and the C1 controls (U+0080..U+009F, 0xC2 0x80..0x9F) could drive a
     // terminal: escaped like invalid bytes.
-    const bool control =
-        length == 1 ? (b < 0x20 || b == 0x7F)
-                    : (length == 2 && b == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0);
+    const bool control = length == 1 ? (b < 0x20 || b == 0x7F)
+                                     : (length == 2 && b == 0xC2 &&
+                                        static_cast<unsigned char>(text[i + 1]) < 0xA0) ||
+                                           (length == 3 && is_format_control(text, i));
     if (length == 0 || control) {
       char buffer[8];
       if (b == '\n') {

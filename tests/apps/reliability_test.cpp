@@ -288,15 +288,23 @@ TEST_F(Reliability, DesignMagnitudesAreValidatedAtTheirLine) {
 // 7. Interrupted: no temporary file is left, and a killed fea takes its ccx with it.
 TEST_F(Reliability, SignalsLeaveNoTemporaryFiles) {
   const std::string p = poses(200000);
-  for (const char* signal_name : {"INT", "TERM"}) {
-    const test::RunResult r = test::run_program(
-        "/bin/sh",
-        "-c " + test::quoted("cd " + test::quoted(dir_.string()) + " && " + kCli + " batch " +
-                             kExamples + "wrist-rehab.yaml --poses " + p +
-                             " --solver dense --threads 1 --out k.csv & pid=$!; sleep 1; kill -" +
-                             signal_name + " $pid; wait $pid; echo status $?"),
-        dir_);
-    EXPECT_NE(r.out.find("status 1"), std::string::npos) << r.out << r.err;  // 128 + signal
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    // Started directly (a shell would start a background job with SIGINT ignored).
+    const pid_t child = ::fork();
+    if (child == 0) {
+      if (::chdir(dir_.c_str()) != 0) {
+        ::_exit(126);
+      }
+      const std::string design = kExamples + "wrist-rehab.yaml";
+      ::execl(kCli.c_str(), kCli.c_str(), "batch", design.c_str(), "--poses", p.c_str(), "--solver",
+              "dense", "--threads", "1", "--quiet", "--out", "k.csv", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    ::kill(child, signal_number);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
     EXPECT_EQ(leftovers({"p.csv"}), std::vector<std::string>{});
   }
   // A ccx that never ends: killing fea kills it.
@@ -433,6 +441,36 @@ TEST_F(Reliability, MissingOptionValuesAreNamed) {
   EXPECT_NE(test::expect_one_line_error(run("stiffness " + design + " --orientation"), 2)
                 .find("--orientation"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace msa
+
+namespace msa {
+namespace {
+
+// Found in review: blanks inside a number, "+-", a picture to a device, standard output full.
+TEST_F(Reliability, ReviewFindingsStayFixed) {
+  const std::string design = kExamples + "wrist-rehab.yaml";
+  for (const char* row : {"10 5,0,0", "+-5,0,0", "1,,2", "1,2,3,"}) {
+    const std::string p = write("r.csv", "z,y,x\n" + std::string(row) + "\n");
+    EXPECT_NE(test::expect_one_line_error(run("batch " + design + " --poses " + p + " --out -"), 2)
+                  .find("r.csv:2:"),
+              std::string::npos)
+        << row;
+  }
+  const std::string spaced = write("s.csv", "z , y , x\n 10 , 5 ,0 \n");
+  const test::RunResult ok = run("batch " + design + " --poses " + spaced + " --out -");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(test::lines_of(ok.out).at(1).substr(0, 9), "10,5,0,ok");
+  test::expect_one_line_error(run("draw " + design + " --orientation 0,0,0 --out /dev/null"), 2);
+  const test::RunResult full = test::run_program(
+      "/bin/sh",
+      "-c " +
+          test::quoted(kCli + " stiffness " + design + " --orientation 0,0,0 --json > /dev/full"),
+      dir_);
+  EXPECT_EQ(full.status, 4) << full.err;
+  EXPECT_NE(full.err.find("standard output"), std::string::npos) << full.err;
 }
 
 }  // namespace

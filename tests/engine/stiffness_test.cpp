@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <limits>
 #include <random>
@@ -491,6 +492,24 @@ TEST(Engine, SingularStiffnessTestIsUnitAndFrameInvariant) {
   K.bottomRightCorner<3, 3>() = Matrix3d::Identity() * 1.5e3;
   K(5, 5) = 8.6e-31;
   EXPECT_TRUE(is_singular_stiffness(K));
+  // A null vector whose last entry is small (1e-4): an unpivoted factorisation inflates its last
+  // pivot by 1 / 1e-8 and would miss the singularity (found in review).
+  for (int trial = 0; trial < 50; ++trial) {
+    Vector6d null;
+    null << normal(rng), normal(rng), normal(rng), normal(rng), 1.0, 1e-4;
+    null.normalize();
+    // K = Q diag(0, 1..) Q^T with the first column of Q along `null`.
+    Eigen::HouseholderQR<Matrix6d> qr(
+        (Matrix6d() << null, Matrix6d::Random().rightCols<5>()).finished());
+    const Matrix6d Q = qr.householderQ();
+    Vector6d eigenvalues;
+    eigenvalues << 1e-16, 1, 2, 3, 4, 5;
+    const Matrix6d S = Q * eigenvalues.asDiagonal() * Q.transpose();
+    EXPECT_TRUE(is_singular_stiffness(0.5 * (S + S.transpose()))) << trial;
+    eigenvalues(0) = 1e-3;  // well inside: not singular
+    const Matrix6d W = Q * eigenvalues.asDiagonal() * Q.transpose();
+    EXPECT_FALSE(is_singular_stiffness(0.5 * (W + W.transpose()))) << trial;
+  }
 }
 
 }  // namespace

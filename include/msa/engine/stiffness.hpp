@@ -61,11 +61,12 @@ void assemble_system(const Model& model, Data& data);
 constexpr double kSingularPivot = 1e-10;
 
 /// Whether a symmetric 6x6 stiffness fails to resist some motion: an entry that is not finite, or
-/// a Cholesky pivot of A = T K T below kSingularPivot times A's largest diagonal entry, where
-/// T = diag(1, 1, 1, 1/L, 1/L, 1/L) and L^2 = tr K_rr / tr K_tt balances translations and
-/// rotations (so the verdict does not depend on units or on the frame's orientation). The one
-/// test of every solver and caller, so that the verdict on a pose never depends on how its K was
-/// computed (M27).
+/// a pivot of the diagonally pivoted Cholesky factorisation of A = T K T below kSingularPivot
+/// times A's largest diagonal entry, where T = diag(1, 1, 1, 1/L, 1/L, 1/L) and
+/// L^2 = tr K_rr / tr K_tt balances translations and rotations (the verdict does not depend on
+/// the length unit; the pivots follow A's eigenvalues, which a rotation of the frame keeps). The
+/// one test of every solver and caller, so that the verdict on a pose never depends on how its K
+/// was computed (M27).
 bool is_singular_stiffness(const Matrix6d& K);
 
 /// Stiffness at the output node by the chosen solver.

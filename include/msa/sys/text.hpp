@@ -13,6 +13,10 @@ namespace msa::sys {
 /// Whether `text` is well-formed UTF-8 (no overlong forms, no surrogates, at most U+10FFFF).
 bool is_valid_utf8(std::string_view text);
 
+/// Valid UTF-8 without control characters (C0, DEL, C1, bidirectional and line-separator
+/// controls): what escaped() leaves as it is. Names from input files must be this.
+bool is_printable_text(std::string_view text);
+
 /// `text` for a message: control characters and bytes that are not valid UTF-8 escaped as \xNN
 /// (\n, \t, \r as themselves escaped), and cut after `max_characters` characters with
 /// "...(N bytes)". Printable UTF-8 is kept as it is.
