@@ -43,12 +43,14 @@ struct BatchOptions {
   int threads = 0;
   double singularity_threshold = 1e-6;
   bool quiet = false;
+  bool header_units = false;
+  std::string point = "centre";
 };
 
 // An output column group: the actuated angles, K, or one stiffness index.
 struct Field {
   enum class Kind { theta, K, index } kind;
-  const IndexField* index = nullptr;
+  const spm::PoseIndex* index = nullptr;
 };
 
 std::vector<Field> parse_fields(const std::string& text) {
@@ -60,11 +62,11 @@ std::vector<Field> parse_fields(const std::string& text) {
       fields.push_back({Field::Kind::theta});
     } else if (item == "K") {
       fields.push_back({Field::Kind::K});
-    } else if (const IndexField* index = find_index_field(item)) {
+    } else if (const spm::PoseIndex* index = spm::find_pose_index(item)) {
       fields.push_back({Field::Kind::index, index});
     } else {
       throw UsageError("--fields: unknown field " + sys::quoted(item) +
-                       ", expected some of theta, K, " + index_field_names());
+                       ", expected some of theta, K, " + spm::pose_index_names());
     }
   }
   if (fields.empty()) {
@@ -79,28 +81,48 @@ void append_number(std::string& out, double value) {
   out.append(buffer, error == std::errc() ? end : buffer);
 }
 
-std::string header(const std::vector<Field>& fields, int legs) {
-  std::string h = "z,y,x,status";
+// The output's columns, names (public: interface.md) and units, in order; then the input's
+// other columns, passed through.
+std::vector<std::pair<std::string, std::string>> columns(const std::vector<Field>& fields,
+                                                         int legs) {
+  std::vector<std::pair<std::string, std::string>> out{
+      {"z", "deg"}, {"y", "deg"}, {"x", "deg"}, {"status", "-"}};
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 1; i <= legs; ++i) {
-        h += ",theta" + std::to_string(i);
+        out.emplace_back("theta" + std::to_string(i), "deg");
       }
     } else if (field.kind == Field::Kind::K) {
       for (int r = 1; r <= 6; ++r) {
         for (int c = 1; c <= 6; ++c) {
-          h += ",K" + std::to_string(r) + std::to_string(c);
+          // K's blocks: force per translation, force per rotation (= moment per translation),
+          // moment per rotation.
+          const int rotations = (r > 3 ? 1 : 0) + (c > 3 ? 1 : 0);
+          out.emplace_back("K" + std::to_string(r) + std::to_string(c),
+                           rotations == 0 ? "N/m" : (rotations == 1 ? "N/rad" : "N m/rad"));
         }
       }
     } else {
-      h += std::string(",") + field.index->name;
+      out.emplace_back(field.index->name, field.index->unit);
     }
+  }
+  return out;
+}
+
+std::string header(const std::vector<std::pair<std::string, std::string>>& columns,
+                   const std::vector<std::string>& extra, bool units) {
+  std::string h;
+  for (const auto& [name, unit] : columns) {
+    h += (h.empty() ? "" : ",") + name + (units ? " (" + unit + ")" : "");
+  }
+  for (const std::string& name : extra) {
+    h += "," + name;
   }
   return h + "\n";
 }
 
 void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
-                const std::vector<Field>& fields, int legs) {
+                const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < 3; ++k) {
     append_number(out, zyx_degrees(k));
     out += ',';
@@ -127,6 +149,10 @@ void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseRe
     } else {
       value(field.index->value(r));
     }
+  }
+  if (extra != nullptr) {
+    out += ',';
+    out += *extra;
   }
   out += '\n';
 }
@@ -169,6 +195,7 @@ int run_batch(const BatchOptions& options) {
   } else if (request.deflection) {
     throw UsageError("--wrench: the field 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
   }
+  request.point = point_in_platform(design, options.point);
   const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
   const spm::BatchPlan plan = spm::make_batch_plan(design);
   if (options.common.json) {
@@ -216,6 +243,9 @@ int run_batch(const BatchOptions& options) {
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<spm::PoseResult> results;
   std::vector<Vector3d> degrees, radians;
+  std::vector<std::string> extras;
+  const bool pass_through = !reader.extra_columns().empty();
+  const auto output_columns = columns(fields, design.legs);
   std::vector<std::string> blocks(workers);
   std::size_t counts[3] = {0, 0, 0};
   std::size_t total = 0;
@@ -223,7 +253,8 @@ int run_batch(const BatchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
     degrees.clear();
-    if (reader.read(kChunk, degrees) == 0) {
+    extras.clear();
+    if (reader.read(kChunk, degrees, &extras) == 0) {
       break;
     }
     radians.resize(degrees.size());
@@ -253,7 +284,8 @@ int run_batch(const BatchOptions& options) {
               if (results[k].status == spm::PoseStatus::ok) {
                 check_row_finite(results[k], fields, design.legs);
               }
-              format_row(blocks[t], degrees[k], results[k], fields, design.legs);
+              format_row(blocks[t], degrees[k], results[k], fields, design.legs,
+                         pass_through ? &extras[k] : nullptr);
             }
           } catch (...) {
             errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
@@ -271,7 +303,7 @@ int run_batch(const BatchOptions& options) {
       }
     }
     if (!header_written) {
-      out << header(fields, design.legs);
+      out << header(output_columns, reader.extra_columns(), options.header_units);
       header_written = true;
     }
     for (const std::string& block : blocks) {
@@ -312,6 +344,13 @@ int run_batch(const BatchOptions& options) {
     summary["singular"] = counts[2];
     summary["seconds"] = seconds;
     summary["compute_seconds"] = compute_seconds;
+    summary["point"] = options.point == "tool" ? "tool" : "centre";
+    nlohmann::json units;
+    for (const auto& [name, unit] : output_columns) {
+      units[name] = unit;
+    }
+    summary["units"] = units;
+    summary["passed_through"] = reader.extra_columns();
     print_json(summary);
   }
   if (!options.quiet) {
@@ -331,9 +370,10 @@ void add_batch_command(CLI::App& app, Runner& runner) {
   auto options = std::make_shared<BatchOptions>();
   CLI::App* command = app.add_subcommand(
       "batch",
-      "K_C for every pose of a CSV (header z,y,x: Z-Y-X Euler angles in deg): one output row per "
-      "input row, z,y,x,status (ok, unreachable, singular) then the fields (default theta,K: "
-      "theta1..thetaN in deg, K11..K66 row-major in N/m, N/rad, N m/rad); a summary on stderr");
+      "K_C for every pose of a CSV (header z,y,x: Z-Y-X Euler angles in deg; other columns are "
+      "passed through): one output row per input row, z,y,x,status (ok, unreachable, singular) "
+      "then the fields (default theta,K: theta1..thetaN in deg, K11..K66 row-major in N/m, "
+      "N/rad, N m/rad), then the input's other columns; a summary on stderr");
   add_common_options(*command, options->common);
   command->add_option("--poses", options->poses, "input CSV with header z,y,x (deg); - for stdin")
       ->required();
@@ -342,14 +382,15 @@ void add_batch_command(CLI::App& app, Runner& runner) {
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
-  command->add_option(
-      "--fields", options->fields,
-      "theta, K, min-trans-stiffness, max-trans-stiffness (N/m), min-rot-stiffness, "
-      "max-rot-stiffness (N m/rad), deflection (m, needs --wrench), "
-      "worst-force-deflection (m/N), worst-moment-deflection (rad/(N m)), "
-      "serial-singularity, parallel-singularity (0..1)");
+  command->add_option("--fields", options->fields,
+                      "theta (deg), K, or indices: " + index_help() + "; default theta,K");
   command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz at O (N, N m) for deflection");
+                      "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m) for deflection");
+  add_point_option(*command, options->point,
+                   "the point of the wrench, deflection and indices (K stays at O)");
+  command->add_flag("--header-units", options->header_units,
+                    "header names with units, 'K11 (N/m)', as in map's CSV (default: the bare "
+                    "names; the units are in --json's summary)");
   add_singularity_threshold_option(*command, options->singularity_threshold,
                                    "rows whose singularity measure (0..1) is below this are "
                                    "'singular'");

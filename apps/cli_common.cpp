@@ -199,6 +199,41 @@ void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm) {
                        : CLI::IsMember({"dense", "fast"}));
 }
 
+void add_point_option(CLI::App& command, std::string& point, const std::string& what) {
+  command
+      .add_option("--point", point,
+                  "centre (O, default) or tool (the design's tool.point, platform frame): " + what)
+      ->check(CLI::IsMember({"centre", "center", "tool"}));
+}
+
+Vector3d point_in_platform(const spm::Design& design, const std::string& point) {
+  return point == "tool" ? design.tool_point : Vector3d::Zero();
+}
+
+std::string index_help() {
+  std::string help;
+  for (const spm::PoseIndex& index : spm::pose_indices()) {
+    help += (help.empty() ? "" : ", ") + std::string(index.name) + " (" + index.unit + ")";
+  }
+  return help;
+}
+
+nlohmann::json indices_json(const Matrix6d& K) {
+  const spm::StiffnessIndices indices = spm::stiffness_indices(K);
+  spm::PoseResult pose;
+  pose.translational_eigenvalues = indices.translational_eigenvalues;
+  pose.rotational_eigenvalues = indices.rotational_eigenvalues;
+  pose.worst_force_deflection = indices.worst_force_deflection;
+  pose.worst_moment_deflection = indices.worst_moment_deflection;
+  nlohmann::json out;
+  for (const spm::PoseIndex& index : spm::pose_indices()) {
+    if (index.needs_indices) {
+      out[index.name] = index.value(pose);
+    }
+  }
+  return out;
+}
+
 spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& design,
                                  const Matrix3d& Q, const spm::WorkingMode& mode,
                                  double singularity_threshold) {
@@ -223,44 +258,6 @@ nlohmann::json degrees_json(const std::vector<double>& radians) {
 nlohmann::json orientation_json(const Matrix3d& Q) {
   const Vector3d zyx = spm::zyx_from_orientation(Q);
   return degrees_json({zyx(0), zyx(1), zyx(2)});
-}
-
-const std::vector<IndexField>& index_fields() {
-  using R = spm::PoseResult;
-  static const std::vector<IndexField> fields{
-      {"min-trans-stiffness", "N/m", true,
-       [](const R& r) { return r.translational_eigenvalues(0); }},
-      {"max-trans-stiffness", "N/m", true,
-       [](const R& r) { return r.translational_eigenvalues(2); }},
-      {"min-rot-stiffness", "N m/rad", true,
-       [](const R& r) { return r.rotational_eigenvalues(0); }},
-      {"max-rot-stiffness", "N m/rad", true,
-       [](const R& r) { return r.rotational_eigenvalues(2); }},
-      {"deflection", "m", false, [](const R& r) { return r.deflection_magnitude; }},
-      {"worst-force-deflection", "m/N", true, [](const R& r) { return r.worst_force_deflection; }},
-      {"worst-moment-deflection", "rad/(N m)", true,
-       [](const R& r) { return r.worst_moment_deflection; }},
-      {"serial-singularity", "-", false, [](const R& r) { return r.singularity.serial; }},
-      {"parallel-singularity", "-", false, [](const R& r) { return r.singularity.parallel; }},
-  };
-  return fields;
-}
-
-const IndexField* find_index_field(const std::string& name) {
-  for (const IndexField& field : index_fields()) {
-    if (name == field.name) {
-      return &field;
-    }
-  }
-  return nullptr;
-}
-
-std::string index_field_names() {
-  std::string names;
-  for (const IndexField& field : index_fields()) {
-    names += (names.empty() ? "" : ", ") + std::string(field.name);
-  }
-  return names;
 }
 
 void run_python_module(const std::string& module, const std::vector<std::string>& arguments) {

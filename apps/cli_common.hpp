@@ -91,6 +91,15 @@ Matrix3d parse_orientation(const std::string& text);
 spm::WorkingMode parse_mode(const std::string& text, int legs);
 /// --solver fast|dense (and vjm where `with_vjm`).
 void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm = false);
+
+/// --point centre|tool (default centre): where loads act and deflections and indices refer to.
+void add_point_option(CLI::App& command, std::string& point, const std::string& what);
+/// The chosen point in the platform frame (m): O for centre, the design's tool.point for tool.
+Vector3d point_in_platform(const spm::Design& design, const std::string& point);
+/// "name (unit), ..." of every index, for --help.
+std::string index_help();
+/// The stiffness indices of `K` (at whatever point it is), by their public index names.
+nlohmann::json indices_json(const Matrix6d& K);
 engine::Solver parse_solver(const std::string& text);
 
 /// K_C by the chosen solver: the MSA engine's dense or fast solver, or the VJM model.
@@ -102,20 +111,6 @@ spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& d
 nlohmann::json degrees_json(const std::vector<double>& radians);
 /// Z, Y, X Euler angles of Q in degrees.
 nlohmann::json orientation_json(const Matrix3d& Q);
-
-/// The stiffness indices of `map --index` and `batch --fields` (names are public API,
-/// interface.md), with their units and how to read them from a batch result.
-struct IndexField {
-  const char* name;
-  const char* unit;
-  bool needs_indices;  ///< computed only with BatchRequest::indices
-  double (*value)(const spm::PoseResult&);
-};
-const std::vector<IndexField>& index_fields();
-/// nullptr when unknown.
-const IndexField* find_index_field(const std::string& name);
-/// "a, b, c" for messages.
-std::string index_field_names();
 
 /// Runs Debian's `/usr/bin/python3 -m module arguments...` (no shell) with this build's Python
 /// package on PYTHONPATH. Throws EnvironmentFailure when Python or a module it imports (numpy,

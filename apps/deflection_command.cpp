@@ -5,17 +5,29 @@
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/quantity.hpp"
+#include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::cli {
 
 namespace {
 
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// "(a, b, c)" in engineering form; entries below 1e-12 of the largest are rounding noise: 0.
+std::string triple(const Vector3d& v) {
+  const double scale = v.cwiseAbs().maxCoeff();
+  return "(" + io::engineering(v.x(), 6, scale) + ", " + io::engineering(v.y(), 6, scale) + ", " +
+         io::engineering(v.z(), 6, scale) + ")";
+}
+
 struct DeflectionOptions {
   CommonOptions common;
   PoseOptions pose;
   std::string wrench;
-  std::string solver = "dense";
+  std::string solver = "fast";
+  std::string point = "centre";
 };
 
 int run_deflection(const DeflectionOptions& options) {
@@ -26,7 +38,11 @@ int run_deflection(const DeflectionOptions& options) {
   const std::vector<double> values(wrench.data(), wrench.data() + 6);
   const spm::RobotStiffness result =
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
-  const Vector6d deflection = spm::platform_deflection(result.K, wrench);
+  // The wrench acts at the chosen point and that point's displacement is reported: K
+  // transported there (M3); the rotation is the platform's, the same everywhere.
+  const Vector3d point = Q * point_in_platform(design, options.point);
+  const Vector6d deflection =
+      spm::platform_deflection(transport_stiffness(result.K, point), wrench);
   if (!deflection.allFinite()) {
     throw std::logic_error("the deflection is not finite");  // bounded inputs: a defect
   }
@@ -34,19 +50,21 @@ int run_deflection(const DeflectionOptions& options) {
     nlohmann::json out = pose_json(design, Q, result.theta, mode);
     out["wrench"] = std::vector<double>(values.begin(), values.end());
     out["deflection"] = std::vector<double>(deflection.data(), deflection.data() + 6);
-    out["units"] = "deflection (dp_x, dp_y, dp_z) m, (dphi_x, dphi_y, dphi_z) rad; wrench N, N m";
+    out["point"] = options.point == "tool" ? "tool" : "centre";
+    out["point_base_m"] = to_json(point);
+    out["units"] =
+        "deflection (dp_x, dp_y, dp_z) m of the point, (dphi_x, dphi_y, dphi_z) rad; wrench N, "
+        "N m at the point; point_base_m m (base frame)";
     print_json(out);
     return 0;
   }
-  std::cout << "Platform deflection of '" << design.name << "' at O (base frame), mode "
-            << spm::to_string(mode) << "\n"
-            << std::setprecision(6) << "translation (dp_x, dp_y, dp_z) = (" << deflection(0) * 1e3
-            << ", " << deflection(1) * 1e3 << ", " << deflection(2) * 1e3
-            << ") mm, |dp| = " << deflection.head<3>().norm() * 1e3 << " mm\n"
-            << "rotation (dphi_x, dphi_y, dphi_z) = (" << deflection(3) * 180 / 3.14159265358979
-            << ", " << deflection(4) * 180 / 3.14159265358979 << ", "
-            << deflection(5) * 180 / 3.14159265358979
-            << ") deg, |dphi| = " << deflection.tail<3>().norm() * 180 / 3.14159265358979
+  std::cout << "Deflection of '" << design.name << "' at "
+            << (options.point == "tool" ? "the tool point" : "O") << " (base frame), mode "
+            << spm::to_string(mode) << ", wrench applied there\n"
+            << "translation (dp_x, dp_y, dp_z) = " << triple(deflection.head<3>() * 1e3)
+            << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
+            << "rotation (dphi_x, dphi_y, dphi_z) = " << triple(deflection.tail<3>() / kDegree)
+            << " deg, |dphi| = " << io::engineering(deflection.tail<3>().norm() / kDegree)
             << " deg\n";
   return 0;
 }
@@ -57,15 +75,19 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
   auto options = std::make_shared<DeflectionOptions>();
   CLI::App* command = app.add_subcommand(
       "deflection",
-      "platform deflection at O under a wrench at O, dt = K_C^-1 W: (dp_x, dp_y, dp_z) in m and "
-      "(dphi_x, dphi_y, dphi_z) in rad, base frame");
+      "platform deflection under a wrench applied at O (or at the tool point, --point tool): "
+      "the point's translation (dp_x, dp_y, dp_z) and the platform's rotation (dphi_x, dphi_y, "
+      "dphi_z), base frame; the table prints mm and deg, --json m and rad");
   add_common_options(*command, options->common);
   add_pose_options(*command, options->pose, true);
   command
       ->add_option("--wrench", options->wrench,
-                   "Fx,Fy,Fz,Mx,My,Mz applied at O, base frame (N, N m)")
+                   "Fx,Fy,Fz,Mx,My,Mz applied at the point, base frame (N, N m)")
       ->required();
   add_solver_option(*command, options->solver, true);
+  add_point_option(*command, options->point,
+                   "where the wrench acts and whose displacement is "
+                   "reported");
   command->callback(
       [options, &runner] { runner = [options] { return run_deflection(*options); }; });
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -33,7 +34,46 @@ struct MapOptions {
   int threads = 0;
   double singularity_threshold = 1e-6;
   std::string command_line;
+  std::string point = "centre";
+  std::string cut;  ///< NAME:MIN
+  std::optional<double> vmin, vmax;
+  bool log = false;
+  int contours = 0;
+  std::string cmap = "viridis";
+  std::string format = "png";
+  bool quiet = false;
 };
+
+// Colour maps offered (matplotlib's names): checked here so that a typo is a usage error (exit
+// 2), not a failure of the plotting child.
+const std::vector<std::string> kColourMaps{"viridis", "plasma",   "inferno",  "magma",
+                                           "cividis", "turbo",    "coolwarm", "RdYlGn",
+                                           "RdYlBu",  "Spectral", "Greys",    "Blues"};
+
+struct Cut {
+  const spm::PoseIndex* index = nullptr;
+  double min = 0.0;
+};
+
+// --cut NAME:MIN: cells whose index is below MIN (the index's unit) are `below-cut`.
+Cut parse_cut(const std::string& text) {
+  Cut cut;
+  if (text.empty()) {
+    return cut;
+  }
+  const std::size_t colon = text.rfind(':');
+  const std::string name = text.substr(0, colon == std::string::npos ? text.size() : colon);
+  cut.index = spm::find_pose_index(name);
+  const std::string value = colon == std::string::npos ? "" : text.substr(colon + 1);
+  const char* end = value.data() + value.size();
+  const auto [stop, error] = std::from_chars(value.data(), end, cut.min);
+  if (cut.index == nullptr || value.empty() || error != std::errc() || stop != end ||
+      !std::isfinite(cut.min)) {
+    throw UsageError("--cut: expected NAME:MIN with NAME one of " + spm::pose_index_names() +
+                     " and MIN a finite number in its unit, got " + sys::quoted(text));
+  }
+  return cut;
+}
 
 std::string number(double value) {
   char buffer[32];
@@ -52,15 +92,15 @@ int run_map(const MapOptions& options) {
   }
   const std::vector<double> at = parse_number_list(
       options.at, 3, "--at", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
-  std::vector<const IndexField*> indices;
+  std::vector<const spm::PoseIndex*> indices;
   {
     std::stringstream stream(options.index);
     std::string item;
     while (std::getline(stream, item, ',')) {
-      const IndexField* field = find_index_field(item);
+      const spm::PoseIndex* field = spm::find_pose_index(item);
       if (field == nullptr) {
         throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
-                         index_field_names());
+                         spm::pose_index_names());
       }
       indices.push_back(field);
     }
@@ -69,15 +109,29 @@ int run_map(const MapOptions& options) {
                        sys::quoted(options.index));
     }
   }
+  const Cut cut = parse_cut(options.cut);
+  for (const auto& [flag, value] : {std::pair{"--vmin", options.vmin}, {"--vmax", options.vmax}}) {
+    if (value && !std::isfinite(*value)) {
+      throw UsageError(std::string(flag) + ": expected a finite number, got " + number(*value));
+    }
+  }
+  if (options.vmin && options.vmax && !(*options.vmin < *options.vmax)) {
+    throw UsageError("--vmax: expected a value above --vmin, got " + number(*options.vmax));
+  }
+  if (options.log &&
+      ((options.vmin && !(*options.vmin > 0)) || (options.vmax && !(*options.vmax > 0)))) {
+    throw UsageError("--log: expected a positive --vmin and --vmax for a log colour scale");
+  }
   spm::BatchRequest request;
   request.indices = true;
+  request.point = point_in_platform(design, options.point);
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
   // A given --wrench is always checked, whether or not an index uses it.
   if (!options.wrench.empty()) {
     request.wrench = parse_wrench(options.wrench);
   }
-  for (const IndexField* index : indices) {
+  for (const spm::PoseIndex* index : indices) {
     if (std::string(index->name) == "deflection") {
       if (options.wrench.empty()) {
         throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
@@ -90,13 +144,13 @@ int run_map(const MapOptions& options) {
   sys::OutputFiles outputs;
   outputs.add_input(options.common.design_path, "DESIGN");
   const std::string csv = options.out + ".csv", json = options.out + ".json",
-                    png = options.out + ".png";
+                    png = options.out + "." + options.format;
   std::ostream& csv_file = outputs.open(csv, "--out");
   std::ostream& json_file = outputs.open(json, "--out");
   const std::string png_temporary = outputs.reserve(png, "--out");
 
   csv_file << "z (deg),y (deg),x (deg),status";
-  for (const IndexField* index : indices) {
+  for (const spm::PoseIndex* index : indices) {
     csv_file << "," << index->name << " (" << index->unit << ")";
   }
   csv_file << "\n";
@@ -115,11 +169,11 @@ int run_map(const MapOptions& options) {
     return zyx;
   };
   const spm::BatchPlan plan = spm::make_batch_plan(design);
-  const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000;
+  const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000 && !options.quiet;
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<Vector3d> degrees, radians;
   std::vector<spm::PoseResult> results;
-  std::size_t ok = 0;
+  std::size_t ok = 0, below_cut = 0;
   std::string text;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < total; first += kChunk) {
@@ -134,11 +188,14 @@ int run_map(const MapOptions& options) {
     text.clear();
     for (std::size_t k = 0; k < degrees.size(); ++k) {
       const spm::PoseResult& r = results[k];
+      bool cell_ok = r.status == spm::PoseStatus::ok;
+      const bool cell_cut = cell_ok && cut.index != nullptr && !(cut.index->value(r) >= cut.min);
+      cell_ok = cell_ok && !cell_cut;
       text += number(degrees[k](0)) + "," + number(degrees[k](1)) + "," + number(degrees[k](2)) +
-              "," + spm::to_string(r.status);
-      const bool cell_ok = r.status == spm::PoseStatus::ok;
+              "," + (cell_cut ? std::string("below-cut") : spm::to_string(r.status));
       ok += cell_ok ? 1 : 0;
-      for (const IndexField* index : indices) {
+      below_cut += cell_cut ? 1 : 0;
+      for (const spm::PoseIndex* index : indices) {
         const double value = index->value(r);
         if (cell_ok && !std::isfinite(value)) {
           throw std::logic_error("a result of an ok cell is not finite");
@@ -169,13 +226,36 @@ int run_map(const MapOptions& options) {
   }
   meta["grid"] = axes;
   meta["grid_spec"] = options.grid;
+  meta["preset"] = nullptr;
+  for (const auto& [name, spec] : spm::wrist_presets()) {
+    if (options.grid == name) {
+      meta["preset"] = name;
+    }
+  }
+  meta["point"] = options.point == "tool" ? "tool" : "centre";
+  meta["tool_point"] = to_json(Vector3d(design.tool_point));
+  meta["cut"] = nullptr;
+  if (cut.index != nullptr) {
+    meta["cut"] = {{"index", cut.index->name}, {"min", cut.min}, {"unit", cut.index->unit}};
+  }
+  meta["below_cut_cells"] = below_cut;
+  nlohmann::json ranges;
+  for (const spm::PoseIndex* index : indices) {
+    ranges[index->name] = {options.vmin ? nlohmann::json(*options.vmin) : nlohmann::json(),
+                           options.vmax ? nlohmann::json(*options.vmax) : nlohmann::json()};
+  }
+  meta["plot"] = {{"ranges", ranges},
+                  {"log", options.log},
+                  {"contours", options.contours},
+                  {"cmap", options.cmap}};
+  meta["singularity_threshold"] = options.singularity_threshold;
   nlohmann::json names = nlohmann::json::array();
-  for (const IndexField* index : indices) {
+  for (const spm::PoseIndex* index : indices) {
     names.push_back(index->name);
   }
   meta["indices"] = names;
   nlohmann::json units;
-  for (const IndexField& field : index_fields()) {
+  for (const spm::PoseIndex& field : spm::pose_indices()) {
     units[field.name] = field.unit;
   }
   meta["units"] = units;
@@ -203,9 +283,11 @@ int run_map(const MapOptions& options) {
                 {"ok_cells", ok},
                 {"seconds", seconds}});
   }
-  std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", total, ok, seconds,
-               sys::escaped(csv, 200).c_str(), sys::escaped(json, 200).c_str(),
-               sys::escaped(png, 200).c_str());
+  if (!options.quiet) {
+    std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", total, ok,
+                 seconds, sys::escaped(csv, 200).c_str(), sys::escaped(json, 200).c_str(),
+                 sys::escaped(png, 200).c_str());
+  }
   return 0;
 }
 
@@ -217,7 +299,8 @@ void add_map_command(CLI::App& app, Runner& runner) {
       "map",
       "stiffness indices over a grid of orientations (one or two Euler angles, the others fixed "
       "by --at; deg), written as PREFIX.csv (one row per cell, units in the header), PREFIX.json "
-      "(metadata) and PREFIX.png (heat map, unreachable/singular cells masked, home marked)");
+      "(metadata) and PREFIX.png (or .svg, .pdf: --format; heat map or curve, unreachable, "
+      "singular and below-cut cells masked, home marked)");
   add_common_options(*command, options->common);
   command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
   command
@@ -227,14 +310,22 @@ void add_map_command(CLI::App& app, Runner& runner) {
                    "wrist (y and x)")
       ->required();
   command->add_option("--at", options->at, "the fixed Euler angles Z,Y,X (deg, default 0,0,0)");
-  command
-      ->add_option("--index", options->index,
-                   "min-trans-stiffness, max-trans-stiffness (N/m), min-rot-stiffness, "
-                   "max-rot-stiffness (N m/rad), deflection (m, needs --wrench), "
-                   "worst-force-deflection (m/N), worst-moment-deflection (rad/(N m)), "
-                   "serial-singularity, parallel-singularity (0..1)")
-      ->required();
-  command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz at O (N, N m)");
+  command->add_option("--index", options->index, "one or more of " + index_help())->required();
+  command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m)");
+  add_point_option(*command, options->point, "the point of the wrench, deflection and indices");
+  command->add_option("--cut", options->cut,
+                      "NAME:MIN: mask cells whose index NAME is below MIN (its unit), e.g. "
+                      "effective-rot-stiffness:5 (status below-cut)");
+  command->add_option("--vmin", options->vmin, "lower end of the colour range (the CSV's unit)");
+  command->add_option("--vmax", options->vmax, "upper end of the colour range (the CSV's unit)");
+  command->add_flag("--log", options->log, "logarithmic colour scale (or y axis of a curve)");
+  command->add_option("--contours", options->contours, "contour lines over heat maps (0: none)")
+      ->check(CLI::Range(0, 50));
+  command->add_option("--cmap", options->cmap, "colour map (default viridis)")
+      ->check(CLI::IsMember(kColourMaps));
+  command->add_option("--format", options->format, "picture format: png (default), svg, pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  command->add_flag("--quiet", options->quiet, "no progress and no summary on stderr");
   command->add_option("--out", options->out, "output prefix")->required();
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")

@@ -1,5 +1,6 @@
-// msa-stiffness stiffness DESIGN --orientation Z,Y,X [--mode +++] [--solver dense|fast] [--json]
-// K_C at O in the base frame, with its eigen-structure and worst-case deflections.
+// msa-stiffness stiffness DESIGN --orientation Z,Y,X [--mode +++] [--solver fast|dense|vjm]
+// [--json] K_C at O in the base frame (and at the tool point), headlined by the effective
+// stiffnesses a user feels, with the block eigen-structure.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -7,6 +8,8 @@
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/quantity.hpp"
+#include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::cli {
@@ -18,7 +21,7 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 struct StiffnessOptions {
   CommonOptions common;
   PoseOptions pose;
-  std::string solver = "dense";
+  std::string solver = "fast";
 };
 
 nlohmann::json vector_json(const Vector3d& v) {
@@ -41,6 +44,10 @@ int run_stiffness(const StiffnessOptions& options) {
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   const spm::StiffnessIndices indices = spm::stiffness_indices(result.K);
   const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, result.theta);
+  // The tool point in the base frame, and K transported there (M3).
+  const Vector3d tool = Q * design.tool_point;
+  const Matrix6d K_tool = transport_stiffness(result.K, tool);
+  const spm::StiffnessIndices tool_indices = spm::stiffness_indices(K_tool);
 
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, result.theta, mode);
@@ -61,10 +68,16 @@ int run_stiffness(const StiffnessOptions& options) {
     out["worst_force_deflection"] = indices.worst_force_deflection;
     out["worst_moment_deflection"] = indices.worst_moment_deflection;
     out["singularity"] = {{"serial", measures.serial}, {"parallel", measures.parallel}};
+    out["indices"] = indices_json(result.K);
+    out["tool_point"] = to_json(Vector3d(design.tool_point));
+    out["tool_point_base"] = to_json(tool);
+    out["K_tool"] = to_json(K_tool);
+    out["indices_tool"] = indices_json(K_tool);
     out["units"] =
-        "K: N/m, N/rad, N m/rad; rows (dp_x, dp_y, dp_z, dphi_x, dphi_y, dphi_z), "
+        "K, K_tool: N/m, N/rad, N m/rad; rows (dp_x, dp_y, dp_z, dphi_x, dphi_y, dphi_z), "
         "columns (F_x, F_y, F_z, M_x, M_y, M_z); eigenvalues N/m and N m/rad; worst "
-        "deflections m/N and rad/(N m)";
+        "deflections m/N and rad/(N m); indices in the units of map --index; tool_point m "
+        "(platform frame), tool_point_base m (base frame)";
     print_json(out);
     return 0;
   }
@@ -81,24 +94,48 @@ int run_stiffness(const StiffnessOptions& options) {
   }
   out << ") deg\nsingularity measures (1 best, 0 singular): serial " << std::setprecision(3)
       << measures.serial << ", parallel " << measures.parallel << "\n\n";
-  out << "K_C (N/m, N/rad, N m/rad):\n";
+  // The headline: what a user feels under a pure moment or a pure force (M22); the block
+  // eigenvalues below hold the other motions fixed and are only upper bounds of these.
+  const auto felt = [&](const char* where, const spm::StiffnessIndices& at) {
+    out << "Felt at " << where << " (weakest direction):\n"
+        << "  effective rotational stiffness    " << std::setw(10)
+        << io::engineering(1.0 / at.worst_moment_deflection, 4) << " N m/rad  (under a pure "
+        << "moment: " << io::engineering(at.worst_moment_deflection / kDegree, 4)
+        << " deg per N m)\n"
+        << "  effective translational stiffness " << std::setw(10)
+        << io::engineering(1.0 / at.worst_force_deflection, 4) << " N/m      (under a pure force "
+        << "there: " << io::engineering(at.worst_force_deflection * 1e3, 4) << " mm per N)\n";
+  };
+  felt("O", indices);
+  if (!design.tool_point.isZero()) {
+    const Vector3d& p = design.tool_point;
+    felt(("the tool point (" + io::engineering(p.x() * 1e3, 4) + ", " +
+          io::engineering(p.y() * 1e3, 4) + ", " + io::engineering(p.z() * 1e3, 4) +
+          ") mm, platform frame")
+             .c_str(),
+         tool_indices);
+  }
+  out << "\nK_C at O (N/m, N/rad, N m/rad):\n";
   print_matrix(out, result.K, {"dp_x", "dp_y", "dp_z", "dphi_x", "dphi_y", "dphi_z"},
                {"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"});
-  out << "\nTranslational block, eigenvalues and directions in B:\n";
+  if (!design.tool_point.isZero()) {
+    out << "\nK at the tool point (N/m, N/rad, N m/rad):\n";
+    print_matrix(out, K_tool, {"dp_x", "dp_y", "dp_z", "dphi_x", "dphi_y", "dphi_z"},
+                 {"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"});
+  }
+  out << "\nTranslational block at O (rotations blocked), eigenvalues and directions in B:\n";
   for (int k = 0; k < 3; ++k) {
     out << "  " << std::setw(12) << std::setprecision(5) << std::scientific
         << indices.translational_eigenvalues(k) << " N/m      along "
         << direction_text(indices.translational_directions.col(k)) << "\n";
   }
-  out << "Rotational block, eigenvalues and axes in B:\n";
+  out << "Rotational block (translations blocked), eigenvalues and axes in B:\n";
   for (int k = 0; k < 3; ++k) {
     out << "  " << std::setw(12) << std::setprecision(5) << std::scientific
         << indices.rotational_eigenvalues(k) << " N m/rad  about "
         << direction_text(indices.rotational_directions.col(k)) << "\n";
   }
-  out << std::defaultfloat << std::setprecision(4)
-      << "Worst-case deflection: " << indices.worst_force_deflection * 1e6 << " um per N of force, "
-      << indices.worst_moment_deflection / kDegree << " deg per N m of moment\n";
+  out << std::defaultfloat;
   out << "Legs (rank of K_Ci, 4 expected):";
   for (const spm::LegStiffness& leg : result.legs) {
     out << " " << leg.rank;
@@ -115,8 +152,9 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
       "stiffness",
       "Cartesian stiffness K_C (6x6) of the platform at the centre O in the base frame, rows "
       "(dp_x, dp_y, dp_z, dphi_x, dphi_y, dphi_z), columns (F_x, F_y, F_z, M_x, M_y, M_z), "
-      "units N/m, N/rad, N m/rad; with the legs' K_Ci and ranks, block eigenvalues and the "
-      "worst-case deflections under a unit force and a unit moment");
+      "units N/m, N/rad, N m/rad, and K at the design's tool point; headlined by the effective "
+      "stiffnesses felt under a pure moment and a pure force, then the block eigenvalues (the "
+      "other motions blocked) and the legs' ranks");
   add_common_options(*command, options->common);
   add_pose_options(*command, options->pose, true);
   add_solver_option(*command, options->solver, true);

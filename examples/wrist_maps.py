@@ -1,7 +1,9 @@
-"""The demo's maps from Python, in a few lines: stiffness over the wrist's range of motion.
-    PYTHONPATH=build/python /usr/bin/python3 examples/wrist_maps.py
+"""The demo's maps from Python, in a few lines: stiffness over the wrist's range of motion, with
+the cells below a stiffness one would accept masked, contour lines and anatomical axis labels.
+    PYTHONPATH=build/python /usr/bin/python3 examples/wrist_maps.py [OUT.png|.svg|.pdf]
 """
 import os
+import sys
 
 import numpy as np
 
@@ -17,7 +19,11 @@ data = msa.map(design, "wrist", index=indices)
 weakest = np.nanargmin(data["min-rot-stiffness"])
 print("weakest rotational stiffness %.3g N m/rad at Z,Y,X =" % np.nanmin(data["min-rot-stiffness"]),
       data["zyx"][weakest], "deg")
-os.makedirs("out", exist_ok=True)
+out = sys.argv[1] if len(sys.argv) > 1 else os.path.join("out", "wrist-map-python.png")
+os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
+# An assumed requirement: at least 12 N m/rad against the patient's moments (SI, as the map).
 plot_map(data["axes"], {name: data[name] for name in indices}, data["status"],
-         design.name + " (from Python)", "out/wrist-map-python.png")
-print("wrote out/wrist-map-python.png")
+         design.name + ": working mode +++ (from Python)", out, preset="wrist",
+         options={"contours": 5}, cut={"index": "min-rot-stiffness", "min": 12.0,
+                                       "unit": "N m/rad"}, mode="+++")
+print("wrote", out)

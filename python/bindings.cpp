@@ -2,6 +2,8 @@
 // command line; C++ validation errors become ValueError with the same message, unreachable and
 // singular poses RuntimeError subclasses.
 #include <cmath>
+#include <cstdint>
+#include <string_view>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -10,6 +12,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/spatial.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
 #include "msa/spm/vjm.hpp"
@@ -57,6 +60,13 @@ engine::Solver batch_solver(const std::string& solver) {
     throw InvalidInput("solver", "dense or fast", sys::quoted(solver));
   }
   return solver == "fast" ? engine::Solver::fast : engine::Solver::dense;
+}
+
+Vector3d point_of(const spm::Design& design, const std::string& point) {
+  if (point != "centre" && point != "center" && point != "tool") {
+    throw InvalidInput("point", "centre or tool", sys::quoted(point));
+  }
+  return point == "tool" ? design.tool_point : Vector3d::Zero();
 }
 
 spm::WorkingMode mode_of(const spm::Design& design, const std::string& text) {
@@ -137,9 +147,16 @@ PYBIND11_MODULE(_core, m) {
                                                                     {"beta1", d.beta1 / kDeg},
                                                                     {"beta2", d.beta2 / kDeg}};
                              })
-      .def_property_readonly("radii", [](const spm::Design& d) {
-        return std::pair<double, double>(d.proximal.radius, d.distal.radius);
-      });
+      .def_property_readonly("radii",
+                             [](const spm::Design& d) {
+                               return std::pair<double, double>(d.proximal.radius, d.distal.radius);
+                             })
+      .def_property_readonly(
+          "tool_point",
+          [](const spm::Design& d) {
+            return std::array<double, 3>{d.tool_point(0), d.tool_point(1), d.tool_point(2)};
+          },
+          "The tool point in the platform frame, m (design key tool.point; O by default).");
 
   m.def(
       "parse_grid",
@@ -185,18 +202,20 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "stiffness",
       [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode,
-         const std::string& solver,
-         double threshold) { return matrix(robot(d, zyx, mode, solver, threshold).K); },
-      py::arg("design"), py::arg("orientation"), py::arg("mode") = "", py::arg("solver") = "dense",
-      py::arg("singularity_threshold") = 1e-6,
-      "K_C (6x6 numpy array) at O in the base frame: rows (dp_x, dp_y, dp_z, dphi_x, dphi_y, "
-      "dphi_z), columns (F_x, F_y, F_z, M_x, M_y, M_z), N/m, N/rad, N m/rad. solver: dense, fast "
-      "or vjm.");
+         const std::string& solver, double threshold, const std::string& point) {
+        const Matrix6d K = robot(d, zyx, mode, solver, threshold).K;
+        return matrix(transport_stiffness(K, orientation(zyx) * point_of(d, point)));
+      },
+      py::arg("design"), py::arg("orientation"), py::arg("mode") = "", py::arg("solver") = "fast",
+      py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
+      "K_C (6x6 numpy array) at O in the base frame (point='tool': at the design's tool point): "
+      "rows (dp_x, dp_y, dp_z, dphi_x, dphi_y, dphi_z), columns (F_x, F_y, F_z, M_x, M_y, M_z), "
+      "N/m, N/rad, N m/rad. solver: fast (default), dense (the paper's system) or vjm.");
   m.def(
       "leg_stiffness",
       [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode) {
         py::list out;
-        for (const spm::LegStiffness& leg : robot(d, zyx, mode, "dense", 1e-6).legs) {
+        for (const spm::LegStiffness& leg : robot(d, zyx, mode, "fast", 1e-6).legs) {
           out.append(py::make_tuple(matrix(leg.K), leg.rank));
         }
         return out;
@@ -230,38 +249,30 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "deflection",
       [](const spm::Design& d, const std::array<double, 3>& zyx, const std::array<double, 6>& w,
-         const std::string& mode) {
+         const std::string& mode, const std::string& point) {
         const Vector6d wrench = wrench_of(w);
-        const Vector6d dt = spm::platform_deflection(robot(d, zyx, mode, "dense", 1e-6).K, wrench);
+        const Matrix6d K = robot(d, zyx, mode, "fast", 1e-6).K;
+        const Vector6d dt = spm::platform_deflection(
+            transport_stiffness(K, orientation(zyx) * point_of(d, point)), wrench);
         return std::vector<double>(dt.data(), dt.data() + 6);
       },
       py::arg("design"), py::arg("orientation"), py::arg("wrench"), py::arg("mode") = "",
-      "Platform deflection at O (dp in m, dphi in rad) under the wrench (F in N, M in N m).");
+      py::arg("point") = "centre",
+      "Deflection (dp in m of the point, dphi in rad) under the wrench (F in N, M in N m) applied "
+      "at O, or at the tool point with point='tool'.");
   m.def(
       "batch",
       [](const spm::Design& d, py::array_t<double, py::array::c_style | py::array::forcecast> poses,
          const std::string& mode, const std::string& solver, int threads, bool indices,
-         std::optional<std::array<double, 6>> wrench, double threshold) {
+         std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point) {
         if (poses.ndim() != 2 || poses.shape(1) != 3) {
           throw InvalidInput("poses", "an (N, 3) array of Z, Y, X in deg", "another shape");
-        }
-        const auto p = poses.unchecked<2>();
-        std::vector<Vector3d> zyx;
-        for (py::ssize_t k = 0; k < p.shape(0); ++k) {
-          const double row[3] = {p(k, 0), p(k, 1), p(k, 2)};
-          for (double angle : row) {
-            if (!std::isfinite(angle) || std::abs(angle) > io::kMaxAngleDegrees) {
-              throw InvalidInput("poses[" + std::to_string(k) + "]",
-                                 "three finite angles Z, Y, X in deg, each within +-1e5",
-                                 format_value(angle));
-            }
-          }
-          zyx.emplace_back(row[0] * kDeg, row[1] * kDeg, row[2] * kDeg);
         }
         spm::BatchRequest request;
         request.solver = batch_solver(solver);
         request.indices = indices;
         request.singularity_threshold = threshold_of(threshold);
+        request.point = point_of(d, point);
         if (wrench) {
           request.deflection = true;
           request.wrench = wrench_of(*wrench);
@@ -269,64 +280,94 @@ PYBIND11_MODULE(_core, m) {
         if (threads < 0 || threads > 1024) {
           throw InvalidInput("threads", "0 (all cores) to 1024", std::to_string(threads));
         }
-        std::vector<spm::PoseResult> results;
-        {
-          py::gil_scoped_release release;
-          spm::evaluate_batch(spm::make_batch_plan(d), zyx, mode_of(d, mode), request, threads,
-                              results);
-        }
-        const py::ssize_t n = static_cast<py::ssize_t>(results.size());
+        const spm::BatchPlan plan = spm::make_batch_plan(d);
+        const spm::WorkingMode working_mode = mode_of(d, mode);
+        const py::ssize_t n = poses.shape(0);
+        // The outputs are numpy arrays filled without the GIL: K (n, 6, 6), theta (n, legs),
+        // status codes (n,) int8 (PoseStatus: 0 ok, 1 unreachable, 2 singular), one column per
+        // index of spm::pose_indices() (the names of map and batch).
         py::array_t<double> K({n, py::ssize_t(6), py::ssize_t(6)});
         py::array_t<double> theta({n, py::ssize_t(d.legs)});
-        py::list status;
-        auto k = K.mutable_unchecked<3>();
-        auto t = theta.mutable_unchecked<2>();
-        std::map<std::string, py::array_t<double>> columns;
-        const char* names[] = {
-            "min-trans-stiffness", "max-trans-stiffness",    "min-rot-stiffness",
-            "max-rot-stiffness",   "worst-force-deflection", "worst-moment-deflection",
-            "serial-singularity",  "parallel-singularity",   "deflection"};
-        for (const char* name : names) {
-          columns[name] = py::array_t<double>(n);
+        py::array_t<std::int8_t> status(n);
+        const std::vector<spm::PoseIndex>& table = spm::pose_indices();
+        std::vector<py::array_t<double>> columns;
+        std::vector<double*> column_data;
+        for (std::size_t c = 0; c < table.size(); ++c) {
+          columns.emplace_back(n);
+          column_data.push_back(columns.back().mutable_data());
         }
-        const double nan = std::nan("");
-        for (py::ssize_t i = 0; i < n; ++i) {
-          const spm::PoseResult& r = results[i];
-          const bool ok = r.status == spm::PoseStatus::ok;
-          status.append(spm::to_string(r.status));
-          for (int a = 0; a < 6; ++a) {
-            for (int b = 0; b < 6; ++b) {
-              k(i, a, b) = ok ? r.K(a, b) : nan;
+        double* k_data = K.mutable_data();
+        double* theta_data = theta.mutable_data();
+        std::int8_t* status_data = status.mutable_data();
+        const double* in = poses.data();
+        {
+          py::gil_scoped_release release;
+          // Chunks bound the memory of the PoseResults whatever n is.
+          constexpr py::ssize_t kChunk = 1 << 16;
+          std::vector<Vector3d> zyx;
+          std::vector<spm::PoseResult> results;
+          const double nan = std::nan("");
+          for (py::ssize_t first = 0; first < n; first += kChunk) {
+            const py::ssize_t last = std::min(n, first + kChunk);
+            zyx.clear();
+            for (py::ssize_t k = first; k < last; ++k) {
+              const double* row = in + 3 * k;
+              for (int a = 0; a < 3; ++a) {
+                if (!std::isfinite(row[a]) || std::abs(row[a]) > io::kMaxAngleDegrees) {
+                  throw InvalidInput("poses[" + std::to_string(k) + "]",
+                                     "three finite angles Z, Y, X in deg, each within +-1e5",
+                                     format_value(row[a]));
+                }
+              }
+              zyx.emplace_back(row[0] * kDeg, row[1] * kDeg, row[2] * kDeg);
             }
-          }
-          for (int leg = 0; leg < d.legs; ++leg) {
-            t(i, leg) = ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
-          }
-          const double values[] = {r.translational_eigenvalues(0), r.translational_eigenvalues(2),
-                                   r.rotational_eigenvalues(0),    r.rotational_eigenvalues(2),
-                                   r.worst_force_deflection,       r.worst_moment_deflection,
-                                   r.singularity.serial,           r.singularity.parallel,
-                                   r.deflection_magnitude};
-          for (int c = 0; c < 9; ++c) {
-            const bool needs_indices = c < 6;
-            const bool available =
-                ok && (c == 6 || c == 7 || (needs_indices && indices) || (c == 8 && wrench));
-            columns[names[c]].mutable_at(i) = available ? values[c] : nan;
+            spm::evaluate_batch(plan, zyx, working_mode, request, threads, results);
+            for (py::ssize_t k = first; k < last; ++k) {
+              const spm::PoseResult& r = results[static_cast<std::size_t>(k - first)];
+              const bool ok = r.status == spm::PoseStatus::ok;
+              status_data[k] = static_cast<std::int8_t>(r.status);
+              for (int e = 0; e < 36; ++e) {
+                k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
+              }
+              for (int leg = 0; leg < d.legs; ++leg) {
+                theta_data[d.legs * k + leg] =
+                    ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
+              }
+              for (std::size_t c = 0; c < table.size(); ++c) {
+                const bool is_deflection = std::string_view(table[c].name) == "deflection";
+                const bool available =
+                    ok && (is_deflection ? request.deflection
+                                         : (!table[c].needs_indices || request.indices));
+                column_data[c][k] = available ? table[c].value(r) : nan;
+              }
+            }
           }
         }
         py::dict out;
-        out["status"] = status;
+        out["status_code"] = status;
         out["K"] = K;
         out["theta"] = theta;
-        for (auto& [name, column] : columns) {
-          out[py::str(name)] = column;
+        for (std::size_t c = 0; c < table.size(); ++c) {
+          out[py::str(table[c].name)] = columns[c];
         }
         return out;
       },
       py::arg("design"), py::arg("poses"), py::arg("mode") = "", py::arg("solver") = "fast",
       py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),
-      py::arg("singularity_threshold") = 1e-6,
-      "K_C and indices for many poses (an (N, 3) array of Z, Y, X in deg): a dict with 'status' "
-      "(ok, unreachable, singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and the index columns "
-      "of `map` (N,), NaN where not ok. SI units.");
+      py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
+      "K_C and indices for many poses (an (N, 3) array of Z, Y, X in deg), computed without the "
+      "GIL on all threads: a dict of numpy arrays, 'status_code' (int8: 0 ok, 1 unreachable, 2 "
+      "singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and the index columns of `map` (N,), "
+      "NaN where not ok. SI units; indices at the tool point with point='tool'.");
+  m.attr("STATUS_NAMES") = py::make_tuple("ok", "unreachable", "singular");
+  m.def(
+      "pose_indices",
+      [] {
+        py::list out;
+        for (const spm::PoseIndex& index : spm::pose_indices()) {
+          out.append(py::make_tuple(index.name, index.unit, index.meaning));
+        }
+        return out;
+      },
+      "[(name, unit, meaning)] of every index of map, batch and studies.");
 }

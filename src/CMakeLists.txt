@@ -37,11 +37,13 @@ add_library(msa_spm
   spm/forward_kinematics.cpp
   spm/stiffness.cpp
   spm/batch.cpp
+  spm/pose_indices.cpp
   spm/vjm.cpp
   spm/map.cpp
   io/input_file.cpp
   io/design_yaml.cpp
   io/poses_csv.cpp
+  io/quantity.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(msa_spm PUBLIC msa_engine msa_sys Threads::Threads PRIVATE yaml-cpp

@@ -1,5 +1,6 @@
 #include "msa/errors.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -13,10 +14,11 @@ InvalidInput::InvalidInput(std::string quantity, std::string expected, std::stri
       got_(std::move(got)) {}
 
 std::string format_value(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  // The shortest text that reads back as the same double: exact, and "0.6" rather than the 17
+  // digits of 0.59999999999999998.
+  char buffer[64];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return error == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
 void require_positive(const std::string& quantity, double value, const std::string& unit) {

@@ -32,6 +32,7 @@ add_executable(msa_tests
   apps/map_command_test.cpp
   apps/reliability_test.cpp
   apps/cli_property_test.cpp
+  apps/designer_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)

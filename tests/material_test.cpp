@@ -40,7 +40,7 @@ TEST(Material, RejectsNonPhysicalValues) {
     make_material(1e9, 0.7);
     FAIL() << "nu = 0.7 was accepted";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(e.got(), "0.69999999999999996");
+    EXPECT_EQ(e.got(), "0.7");
   }
 }
 

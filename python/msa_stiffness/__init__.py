@@ -16,8 +16,8 @@ import json as _json
 import numpy as _np
 
 from . import _core
-from ._core import (Design, DesignError, InvalidInputError, SingularError, UnreachableError,
-                    batch, fk, leg_geometry, leg_stiffness, stiffness)
+from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, SingularError,
+                    UnreachableError, fk, leg_geometry, leg_stiffness, stiffness)
 
 
 def ik(design, orientation, mode=""):
@@ -27,13 +27,33 @@ def ik(design, orientation, mode=""):
     return _np.array(_core.ik(design, tuple(orientation), mode))
 
 
-def deflection(design, orientation, wrench, mode=""):
-    """Platform deflection at O (numpy array: dp in m, dphi in rad, base frame) under the wrench
-    (F in N, M in N m) at O."""
-    return _np.array(_core.deflection(design, tuple(orientation), tuple(wrench), mode))
+def deflection(design, orientation, wrench, mode="", point="centre"):
+    """Deflection (numpy array: dp in m of the point, dphi in rad, base frame) under the wrench
+    (F in N, M in N m) applied at O, or at the design's tool point with point='tool'."""
+    return _np.array(_core.deflection(design, tuple(orientation), tuple(wrench), mode, point))
+
+
+def status_categorical(codes):
+    """The status codes of `batch` (int8: 0 ok, 1 unreachable, 2 singular) as a pandas
+    Categorical: compares with strings (status == "ok") at the cost of one byte per pose."""
+    import pandas as pd
+    return pd.Categorical.from_codes(_np.asarray(codes), categories=list(STATUS_NAMES))
+
+
+def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench=None,
+          singularity_threshold=1e-6, point="centre"):
+    """K_C and indices for many poses: `poses` an (N, 3) array of Z, Y, X (deg). Runs in C++ on
+    all threads (`threads`=0) without the GIL. Returns a dict of numpy arrays: 'status' (a pandas
+    Categorical of ok, unreachable, singular), 'status_code' (int8, 0 1 2), 'K' (N, 6, 6), 'theta'
+    (N, legs, deg) and every index of `map` (N,), NaN where the pose is not ok; indices at the
+    tool point with point='tool'."""
+    result = _core.batch(design, _np.asarray(poses, dtype=float), mode, solver, threads, indices,
+                         None if wrench is None else tuple(wrench), singularity_threshold, point)
+    result["status"] = status_categorical(result["status_code"])
+    return result
 
 __all__ = ["Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
-           "batch", "deflection", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
+           "batch", "deflection", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
            "stiffness", "WRIST_PRESETS"]
 
 
@@ -54,8 +74,8 @@ def parse_grid(spec):
             _core.parse_grid(spec)]
 
 
-def map(design, grid, at=(0.0, 0.0, 0.0), index=("min-rot-stiffness",), wrench=None, mode="",
-        threads=0, solver="fast"):
+def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wrench=None,
+        mode="", threads=0, solver="fast", point="centre"):
     """Indices over a grid of orientations. Returns a dict: 'axes' [(name, values deg)], 'zyx'
     (cells, 3), 'status' (cells,), and each index as an array shaped like the grid (first axis
     along the first grid axis), NaN where unreachable or singular."""
@@ -66,9 +86,10 @@ def map(design, grid, at=(0.0, 0.0, 0.0), index=("min-rot-stiffness",), wrench=N
     for (name, _), values in zip(axes, mesh):
         cells[:, order[name]] = values.ravel()
     result = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
-                   wrench=wrench)
+                   wrench=wrench, point=point)
     shape = mesh[0].shape
-    out = {"axes": axes, "zyx": cells, "status": _np.array(result["status"]).reshape(shape)}
+    out = {"axes": axes, "zyx": cells,
+           "status": _np.asarray(result["status"]).reshape(shape)}
     for name in index:
         if name not in result:
             raise ValueError("--index: unknown index '" + name + "'")

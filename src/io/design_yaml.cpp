@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "msa/errors.hpp"
+#include "msa/io/quantity.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::io {
@@ -131,6 +132,39 @@ class Reader {
     return value;
   }
 
+  // A quantity: a bare YAML number in the key's SI unit (degrees for angles), or a string
+  // "NUMBER UNIT" with a unit of the kind's table (quantity.hpp); returned in SI (rad).
+  double quantity(const YAML::Node& node, const std::string& key, QuantityKind kind) const {
+    const std::string bare = bare_unit(kind);
+    const std::string expected =
+        kind == QuantityKind::dimensionless
+            ? "a number (-)"
+            : "a number (" + bare + ") or a number with a unit (" + unit_names(kind) + ")";
+    if (!node.IsScalar()) {
+      fail(where(node), key, "expected " + expected + ", got " + describe(node));
+    }
+    double value = 0.0;
+    if (node.Tag() != "!" && !looks_boolean(node.Scalar()) &&
+        YAML::convert<double>::decode(node, value)) {
+      if (!std::isfinite(value)) {
+        fail(node.Mark(), key,
+             "expected a finite number (" + bare + "), got " + sys::quoted(node.Scalar()));
+      }
+      return kind == QuantityKind::angle ? value * kDegree : value;
+    }
+    std::string unit;
+    if (kind == QuantityKind::dimensionless || !split_quantity(node.Scalar(), value, unit) ||
+        unit.empty()) {
+      fail(node.Mark(), key, "expected " + expected + ", got " + sys::quoted(node.Scalar()));
+    }
+    const double factor = unit_factor(kind, unit);
+    if (factor == 0.0) {
+      fail(node.Mark(), key,
+           "unknown unit " + sys::quoted(unit) + ", expected one of " + unit_names(kind));
+    }
+    return value * factor;
+  }
+
   std::string text(const YAML::Node& node, const std::string& key, const std::string& what) const {
     if (!node.IsScalar()) {
       fail(where(node), key, "expected " + what + ", got " + describe(node));
@@ -207,7 +241,8 @@ std::optional<double> optional_shear_factor(const Reader& reader, const YAML::No
   if (!section["shear_factor"]) {
     return std::nullopt;
   }
-  return reader.number(section["shear_factor"], key + ".shear_factor", "-");
+  return reader.quantity(section["shear_factor"], key + ".shear_factor",
+                         QuantityKind::dimensionless);
 }
 
 Section read_section(const Reader& reader, const YAML::Node& node, const std::string& key) {
@@ -216,35 +251,35 @@ Section read_section(const Reader& reader, const YAML::Node& node, const std::st
   }
   const YAML::Node shape_node = reader.required(node, key, "shape");
   const std::string shape = reader.text(shape_node, key + ".shape", "a section shape");
-  const auto field = [&](const char* name, const char* unit) {
-    return reader.number(reader.required(node, key, name), key + "." + name, unit);
+  const auto field = [&](const char* name, QuantityKind kind) {
+    return reader.quantity(reader.required(node, key, name), key + "." + name, kind);
   };
   if (shape == "rectangle") {
     reader.mapping(node, key, {"shape", "radial", "normal", "shear_factor"});
-    const double radial = field("radial", "m");
-    const double normal = field("normal", "m");
+    const double radial = field("radial", QuantityKind::length);
+    const double normal = field("normal", QuantityKind::length);
     const auto k = optional_shear_factor(reader, node, key);
     return reader.located(node, key, [&] { return rectangle_section(radial, normal, k); });
   }
   if (shape == "circle") {
     reader.mapping(node, key, {"shape", "diameter", "shear_factor"});
-    const double diameter = field("diameter", "m");
+    const double diameter = field("diameter", QuantityKind::length);
     const auto k = optional_shear_factor(reader, node, key);
     return reader.located(node, key, [&] { return circle_section(diameter, k); });
   }
   if (shape == "tube") {
     reader.mapping(node, key, {"shape", "outer_diameter", "wall", "shear_factor"});
-    const double outer = field("outer_diameter", "m");
-    const double wall = field("wall", "m");
+    const double outer = field("outer_diameter", QuantityKind::length);
+    const double wall = field("wall", QuantityKind::length);
     const auto k = optional_shear_factor(reader, node, key);
     return reader.located(node, key, [&] { return tube_section(outer, wall, k); });
   }
   if (shape == "custom") {
     reader.mapping(node, key, {"shape", "A", "I_radial", "I_normal", "J", "shear_factor"});
-    const double area = field("A", "m^2");
-    const double i_radial = field("I_radial", "m^4");
-    const double i_normal = field("I_normal", "m^4");
-    const double torsion = field("J", "m^4");
+    const double area = field("A", QuantityKind::area);
+    const double i_radial = field("I_radial", QuantityKind::second_moment);
+    const double i_normal = field("I_normal", QuantityKind::second_moment);
+    const double torsion = field("J", QuantityKind::second_moment);
     const auto k = optional_shear_factor(reader, node, key);
     return reader.located(node, key,
                           [&] { return custom_section(area, i_radial, i_normal, torsion, k); });
@@ -258,19 +293,28 @@ Material read_material(const Reader& reader, const YAML::Node& node, const std::
     const std::string name = node.Scalar();
     return reader.located(node, key, [&] { return material_preset(name); });
   }
-  reader.mapping(node, key, {"E", "nu"});
-  const double E = reader.number(reader.required(node, key, "E"), key + ".E", "Pa");
-  const double nu = reader.number(reader.required(node, key, "nu"), key + ".nu", "-");
+  reader.mapping(node, key, {"E", "nu", "density"});
+  const double E =
+      reader.quantity(reader.required(node, key, "E"), key + ".E", QuantityKind::modulus);
+  const double nu =
+      reader.quantity(reader.required(node, key, "nu"), key + ".nu", QuantityKind::dimensionless);
+  const double density =
+      node["density"] ? reader.quantity(node["density"], key + ".density", QuantityKind::density)
+                      : 0.0;
   return reader.located(node, key, [&] {
     require_in_range("E", E, kMinYoungsModulus, kMaxYoungsModulus, "Pa");
-    return make_material(E, nu);
+    if (node["density"]) {
+      require_in_range("density", density, kMinDensity, kMaxDensity, "kg/m^3");
+    }
+    return make_material(E, nu, density);
   });
 }
 
 spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const std::string& key) {
   reader.mapping(node, key, {"radius", "section", "material"});
   spm::LinkDesign link;
-  link.radius = reader.number(reader.required(node, key, "radius"), key + ".radius", "m");
+  link.radius =
+      reader.quantity(reader.required(node, key, "radius"), key + ".radius", QuantityKind::length);
   reader.located(node, key, [&] {
     require_in_range("radius", link.radius, spm::kMinLinkRadius, spm::kMaxLinkRadius, "m");
     return 0;
@@ -303,7 +347,8 @@ std::pair<YAML::Node, bool> locate(const YAML::Node& root, const std::string& pa
     if (!next) {
       break;
     }
-    at = next;
+    // reset(), not operator=: assigning a yaml-cpp node writes into the tree it refers to.
+    at.reset(next);
     remaining = dot == std::string::npos ? "" : remaining.substr(dot + 1);
   }
   return {at, remaining.empty()};
@@ -314,9 +359,9 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   if (!root || root.IsNull()) {
     reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
   }
-  reader.mapping(
-      root, "",
-      {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation", "beam_theory"});
+  reader.mapping(root, "",
+                 {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation",
+                  "beam_theory", "tool"});
   spm::Design design;
   // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
   if (root["name"]) {
@@ -340,9 +385,8 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   const YAML::Node angles = reader.mapping(reader.required(root, "", "angles"), "angles",
                                            {"alpha1", "alpha2", "beta1", "beta2"});
   const auto angle = [&](const char* name) {
-    return reader.number(reader.required(angles, "angles", name), std::string("angles.") + name,
-                         "deg") *
-           kDegree;
+    return reader.quantity(reader.required(angles, "angles", name), std::string("angles.") + name,
+                           QuantityKind::angle);
   };
   design.alpha1 = angle("alpha1");
   design.alpha2 = angle("alpha2");
@@ -352,8 +396,29 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   design.distal = read_link(reader, reader.required(root, "", "distal"), "distal");
   const YAML::Node actuator =
       reader.mapping(reader.required(root, "", "actuator"), "actuator", {"stiffness"});
-  design.actuator_stiffness = reader.number(reader.required(actuator, "actuator", "stiffness"),
-                                            "actuator.stiffness", "N m/rad");
+  design.actuator_stiffness =
+      reader.quantity(reader.required(actuator, "actuator", "stiffness"), "actuator.stiffness",
+                      QuantityKind::torsional_stiffness);
+  if (const YAML::Node tool = root["tool"]) {
+    reader.mapping(tool, "tool", {"point"});
+    const YAML::Node point = reader.required(tool, "tool", "point");
+    if (!point.IsSequence() || point.size() != 3) {
+      reader.fail(reader.where(point), "tool.point",
+                  "expected a list [x, y, z] of three lengths in the platform frame (m, or with a "
+                  "unit: " +
+                      unit_names(QuantityKind::length) + ")");
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::string key = "tool.point[" + std::to_string(k + 1) + "]";
+      const double value = reader.quantity(point[k], key, QuantityKind::length);
+      if (!(std::abs(value) <= spm::kMaxToolDistance)) {
+        reader.fail(point[k].Mark(), key,
+                    "expected a length within +-" + engineering(spm::kMaxToolDistance) +
+                        " m, got " + sys::escaped(point[k].Scalar()));
+      }
+      design.tool_point(k) = value;
+    }
+  }
 
   design.actuation.assign(design.legs, spm::Actuation::base);
   if (const YAML::Node actuation = root["actuation"]) {

@@ -27,6 +27,55 @@ std::string compact(const std::string& line) {
   return out;
 }
 
+// Splits a CSV line into its fields' raw text: commas end a field except inside double quotes
+// ("" is an escaped quote). False for an unterminated quote.
+bool split_fields(const std::string& line, std::vector<std::pair<std::size_t, std::size_t>>& out) {
+  out.clear();
+  std::size_t start = 0;
+  bool quoted = false;
+  for (std::size_t k = 0; k <= line.size(); ++k) {
+    if (k == line.size() || (line[k] == ',' && !quoted)) {
+      if (quoted) {
+        return false;
+      }
+      out.emplace_back(start, k);
+      start = k + 1;
+    } else if (line[k] == '"') {
+      quoted = !quoted;
+    }
+  }
+  return true;
+}
+
+std::string trimmed(const std::string& text) {
+  std::size_t a = 0, b = text.size();
+  while (a < b && is_blank(text[a])) {
+    ++a;
+  }
+  while (b > a && is_blank(text[b - 1])) {
+    --b;
+  }
+  return text.substr(a, b - a);
+}
+
+bool parse_angle(const char* p, const char* end, double& value) {
+  while (p != end && is_blank(*p)) {
+    ++p;
+  }
+  while (end != p && is_blank(end[-1])) {
+    --end;
+  }
+  if (p != end && *p == '+') {
+    ++p;
+    if (p != end && (*p == '-' || *p == '+')) {
+      return false;
+    }
+  }
+  const auto [parsed, error] = std::from_chars(p, end, value);
+  return error == std::errc() && parsed == end && std::isfinite(value) &&
+         std::abs(value) <= kMaxAngleDegrees;
+}
+
 }  // namespace
 
 bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
@@ -74,12 +123,64 @@ PoseCsvReader::PoseCsvReader(std::istream& in, std::string source)
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) {
     line.erase(0, 3);  // a UTF-8 byte-order mark, as spreadsheet programs write
   }
-  std::string header = compact(line);
-  std::transform(header.begin(), header.end(), header.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (header != "z,y,x") {
-    fail("expected the header 'z,y,x' (Euler angles in degrees), got " + sys::quoted(line));
+  std::vector<std::pair<std::size_t, std::size_t>> fields;
+  const bool split = split_fields(line, fields);
+  int found[3] = {-1, -1, -1};
+  for (std::size_t k = 0; split && k < fields.size(); ++k) {
+    const std::string name =
+        trimmed(line.substr(fields[k].first, fields[k].second - fields[k].first));
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const int axis = lower == "z" ? 0 : lower == "y" ? 1 : lower == "x" ? 2 : -1;
+    if (axis >= 0 && found[axis] < 0) {
+      found[axis] = static_cast<int>(k);
+    } else if (axis >= 0 || name.empty()) {
+      fail(std::string(name.empty() ? "an empty column name" : "the column '" + name + "' twice") +
+           " in the header; expected z,y,x (Euler angles in degrees) and other named columns");
+    } else {
+      extra_columns_.push_back(name);
+    }
   }
+  if (!split || found[0] < 0 || found[1] < 0 || found[2] < 0) {
+    fail(
+        "expected the header 'z,y,x' (Euler angles in degrees, other columns passed through), "
+        "got " +
+        sys::quoted(line));
+  }
+  columns_ = fields.size();
+  for (int axis = 0; axis < 3; ++axis) {
+    slot_[axis] = found[axis];
+  }
+}
+
+bool PoseCsvReader::parse_row(const std::string& line, Vector3d& pose, std::string* extra) {
+  if (extra_columns_.empty() && slot_[0] == 0 && slot_[1] == 1) {
+    return parse_three_angles(line.data(), line.data() + line.size(), pose);  // the fast path
+  }
+  thread_local std::vector<std::pair<std::size_t, std::size_t>> fields;
+  if (!split_fields(line, fields) || fields.size() != columns_) {
+    fail("expected " + std::to_string(columns_) + " fields as in the header, got " +
+         (fields.empty() ? std::string("an unterminated quote") : std::to_string(fields.size())) +
+         " in " + sys::quoted(line));
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto [a, b] = fields[static_cast<std::size_t>(slot_[axis])];
+    if (!parse_angle(line.data() + a, line.data() + b, pose(axis))) {
+      return false;
+    }
+  }
+  extra->clear();
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    if (static_cast<int>(k) != slot_[0] && static_cast<int>(k) != slot_[1] &&
+        static_cast<int>(k) != slot_[2]) {
+      if (!extra->empty()) {
+        *extra += ',';
+      }
+      extra->append(line, fields[k].first, fields[k].second - fields[k].first);
+    }
+  }
+  return true;
 }
 
 void PoseCsvReader::fail(const std::string& what) const {
@@ -133,8 +234,14 @@ bool PoseCsvReader::next_line(std::string& line) {
   return true;
 }
 
-std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degrees) {
+std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degrees,
+                                std::vector<std::string>* extras) {
+  if (!extra_columns_.empty() && extras == nullptr) {
+    line_number_ = 1;
+    fail("unexpected column '" + extra_columns_.front() + "' in the header; expected z,y,x");
+  }
   std::size_t read = 0;
+  std::string extra;
   std::string line;
   while (read < count && next_line(line)) {
     if (line.size() > kMaxPoseLineBytes) {
@@ -145,11 +252,14 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
       fail("blank line; expected three numbers z,y,x in degrees (one row per pose)");
     }
     Vector3d pose;
-    if (!parse_three_angles(line.data(), line.data() + line.size(), pose)) {
+    if (!parse_row(line, pose, &extra)) {
       fail("expected three finite numbers z,y,x in degrees (each within +-" +
            std::to_string(static_cast<long>(kMaxAngleDegrees)) + "), got " + sys::quoted(line));
     }
     degrees.push_back(pose);
+    if (!extra_columns_.empty()) {
+      extras->push_back(extra);
+    }
     ++read;
     ++rows_;
   }

@@ -48,8 +48,12 @@ BatchPlan::LinkAtCentre link_at_centre(const CurvedBeam& beam) {
   return k;
 }
 
-void fill_indices(const BatchRequest& request, PoseResult& result) {
-  const Matrix6d& K = result.K;
+void fill_indices(const BatchRequest& request, const Matrix3d& Q, PoseResult& result) {
+  // At a tool point p (platform frame), K is transported there (M3): its block eigenvalues and
+  // worst deflections are those of the point; K_C at O is transported congruently, so it is
+  // positive definite exactly when K_C is.
+  const Matrix6d K =
+      request.point.isZero() ? result.K : transport_stiffness(result.K, Q * request.point);
   Eigen::LLT<Matrix6d> llt(K);
   if (llt.info() != Eigen::Success) {
     result.status = PoseStatus::singular;
@@ -405,7 +409,7 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    fill_indices(request, result);
+    fill_indices(request, Q, result);
   }
 }
 
@@ -458,7 +462,7 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    fill_indices(request, result);
+    fill_indices(request, Q, result);
   }
 }
 

@@ -140,7 +140,8 @@ TEST_F(BatchCommand, BadInputIsReportedWithItsLocation) {
     std::string csv;
     std::string expected;
   } cases[] = {
-      {"x,y,z\n1,2,3\n", ":1: expected the header 'z,y,x'"},
+      {"a,b,c\n1,2,3\n", ":1: expected the header 'z,y,x'"},
+      {"z,y,x,z\n1,2,3,4\n", ":1: the column 'z' twice in the header"},
       {"z,y,x\n1,2,3\n1,2\n", ":3: expected three finite numbers"},
       {"z,y,x\n1,2,abc\n", ":2: expected three finite numbers"},
       {"z,y,x\n1,2,3,4\n", ":2: expected three finite numbers"},
@@ -153,6 +154,13 @@ TEST_F(BatchCommand, BadInputIsReportedWithItsLocation) {
     EXPECT_NE(line.find(c.expected), std::string::npos) << line;
     EXPECT_FALSE(std::filesystem::exists(out)) << "no output file on error";
   }
+  // Columns are found by name, in any order and case.
+  const std::string swapped = write("swapped.csv", "X,y,Z\n1,2,3\n");
+  const test::RunResult r = run("batch " + design + " --poses " + swapped +
+                                " --out - --fields min-rot-stiffness --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(split(test::lines_of(r.out).at(1)).at(0), "3");
+  EXPECT_EQ(split(test::lines_of(r.out).at(1)).at(2), "1");
   const std::string poses = write("ok.csv", "z,y,x\n0,0,0\n");
   EXPECT_NE(test::expect_one_line_error(
                 run("batch " + design + " --poses " + poses + " --out " + out + " --fields Kx"), 2)

@@ -56,7 +56,7 @@ TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
     const spm::RobotStiffness expected =
         spm::robot_stiffness(design, Q, spm::default_mode(design), engine::Solver::dense);
     const nlohmann::json out =
-        run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5");
+        run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5 --solver dense");
     // JSON keeps 17 digits: the numbers are the library's to rounding.
     EXPECT_LT(relative(matrix_of(out.at("K")), expected.K), 1e-15) << name;
     EXPECT_EQ(out.at("mode"), "+++");
@@ -67,8 +67,9 @@ TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
       EXPECT_LT(relative(matrix_of(out.at("legs").at(i).at("K")), expected.legs[i].K), 1e-15);
       EXPECT_NEAR(out.at("theta_deg").at(i).get<double>(), expected.theta[i] / kDeg, 1e-12);
     }
+    // fast is the default solver (the dense system is the documented check).
     const nlohmann::json fast =
-        run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5 --solver fast");
+        run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5");
     EXPECT_EQ(fast.at("solver"), "fast");
     EXPECT_LT(relative(matrix_of(fast.at("K")), expected.K), 1e-10);
     const nlohmann::json vjm =
@@ -84,7 +85,8 @@ TEST_F(RobotCommands, StiffnessTableIsReadable) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Translational block"), std::string::npos);
   EXPECT_NE(r.out.find("N m/rad"), std::string::npos);
-  EXPECT_NE(r.out.find("Worst-case deflection"), std::string::npos);
+  EXPECT_NE(r.out.find("effective rotational stiffness"), std::string::npos);
+  EXPECT_NE(r.out.find("deg per N m"), std::string::npos);
   EXPECT_NE(r.out.find("theta = (-90, -90, -90) deg"), std::string::npos) << r.out;
 }
 

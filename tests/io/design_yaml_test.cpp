@@ -1,5 +1,5 @@
 // Tests of the design-file reader (msa::io::parse_design, load_design) against the contract of
-// ../shared/docs/interface.md: SI values, defaults, presets, every section shape, and one-line
+// docs/design-file.md: SI values, defaults, presets, every section shape, and one-line
 // error messages "SOURCE:LINE:COLUMN: key 'a.b': ..." for every kind of bad input.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,6 +11,8 @@
 #include <string>
 
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/quantity.hpp"
+#include "msa/material.hpp"
 #include "msa/section.hpp"
 
 namespace {
@@ -449,16 +451,17 @@ TEST(DesignYamlErrorTest, MissingRequiredKeys) {
 }
 
 TEST(DesignYamlErrorTest, WrongTypes) {
-  expect_error_at(valid_with("  radius: 0.12", "  radius: abc"), "abc", "proximal.radius",
-                  "expected a number (m), got 'abc'");
+  expect_error_at(
+      valid_with("  radius: 0.12", "  radius: abc"), "abc", "proximal.radius",
+      "expected a number (m) or a number with a unit (m, cm, mm, um, µm, in), got 'abc'");
   expect_error_at(valid_with("alpha2: 80", "alpha2: eighty"), "eighty", "angles.alpha2",
-                  "expected a number (deg), got 'eighty'");
+                  "expected a number (deg) or a number with a unit (deg, °, rad), got 'eighty'");
   expect_error_at(valid_with("alpha2: 80", "alpha2: [80]"), "[80]", "angles.alpha2",
-                  "expected a number (deg), got a list");
+                  "expected a number (deg) or a number with a unit (deg, °, rad), got a list");
   expect_error_at(valid_with("alpha2: 80", "alpha2: {value: 80}"), "{value", "angles.alpha2",
-                  "expected a number (deg), got a mapping");
+                  "expected a number (deg) or a number with a unit (deg, °, rad), got a mapping");
   expect_error_at(valid_with("alpha2: 80", "alpha2:"), "alpha2:", "angles.alpha2",
-                  "expected a number (deg), got nothing");
+                  "expected a number (deg) or a number with a unit (deg, °, rad), got nothing");
   // An empty value is reported at its key (yaml-cpp marks it at the next token), also at the end.
   expect_error_at(valid_with("beam_theory: timoshenko", "beam_theory:"),
                   "beam_theory:", "beam_theory",
@@ -577,8 +580,9 @@ TEST(DesignYamlErrorTest, UnknownShapeAndPresetAndWords) {
   expect_error_at(valid_with("    shape: rectangle", "    shape: square"), "square",
                   "proximal.section.shape",
                   "expected one of rectangle, circle, tube, custom, got 'square'");
-  expect_error_at(valid_with("{E: 69.0e9, nu: 0.32}", "titanium"), "titanium", "distal.material",
-                  "expected one of aluminium-6061, steel, pla or {E, nu}, got 'titanium'");
+  expect_error_at(
+      valid_with("{E: 69.0e9, nu: 0.32}", "titanium"), "titanium", "distal.material",
+      "expected one of aluminium-6061, steel, pla or {E, nu[, density]}, got 'titanium'");
   expect_error_at(valid_with("actuation: base", "actuation: top"), "top", "actuation",
                   "expected base or middle, got 'top'");
   expect_error_at(valid_with("beam_theory: timoshenko", "beam_theory: timoshenk"), "timoshenk",
@@ -664,3 +668,121 @@ TEST(DesignYamlErrorTest, SourceNameIsUsed) {
 }
 
 }  // namespace
+
+// ------------------------------------------------------------------------------------------------
+// Quantities with units (include/msa/io/quantity.hpp) and the tool point
+
+// The same design written with units gives the SI values of the bare-number design. Conversions
+// are one multiplication by a factor that is itself rounded (1e-3 is not a double), so the
+// values agree to a few ulp: 4e-16 relative.
+TEST(DesignYamlUnitsTest, UnitsGiveTheSiValuesOfBareNumbers) {
+  std::string text = valid_with("radius: 0.12", "radius: 120 mm");
+  text = with(text, "radial: 0.008", "radial: 8mm");
+  text = with(text, "normal: 0.020", "normal: 2 cm");
+  text = with(text, "E: 70.0e9", "E: 70 GPa");
+  text = with(text, "stiffness: 1.0e4", "stiffness: 10 kN m/rad");
+  text = with(text, "alpha2: 80", "alpha2: 1.3962634015954636 rad");
+  text = with(text, "beta2: 50", "beta2: 50 deg");
+  const msa::spm::Design a = parse(kValid);
+  const msa::spm::Design b = parse(text);
+  expect_relative(b.proximal.radius, a.proximal.radius, 4e-16);
+  expect_relative(b.proximal.section.area, a.proximal.section.area, 1e-15);
+  expect_relative(b.proximal.material.youngs_modulus, a.proximal.material.youngs_modulus, 4e-16);
+  expect_relative(b.actuator_stiffness, a.actuator_stiffness, 4e-16);
+  expect_relative(b.alpha2, a.alpha2, 4e-16);
+  expect_relative(b.beta2, a.beta2, 4e-16);
+}
+
+TEST(DesignYamlUnitsTest, EveryKindConvertsAndSpellingsOfProductsAgree) {
+  using msa::io::QuantityKind;
+  using msa::io::unit_factor;
+  EXPECT_EQ(unit_factor(QuantityKind::length, "mm"), 1e-3);
+  EXPECT_EQ(unit_factor(QuantityKind::length, "in"), 0.0254);
+  EXPECT_EQ(unit_factor(QuantityKind::length, "µm"), 1e-6);
+  EXPECT_EQ(unit_factor(QuantityKind::area, "mm^2"), 1e-6);
+  EXPECT_EQ(unit_factor(QuantityKind::second_moment, "mm^4"), 1e-12);
+  EXPECT_EQ(unit_factor(QuantityKind::modulus, "N/mm^2"), 1e6);
+  EXPECT_EQ(unit_factor(QuantityKind::density, "g/cm^3"), 1e3);
+  EXPECT_EQ(unit_factor(QuantityKind::angle, "rad"), 1.0);
+  EXPECT_EQ(unit_factor(QuantityKind::angle, "deg"), kDeg);
+  // One N m/deg is 180/pi N m/rad.
+  expect_relative(unit_factor(QuantityKind::torsional_stiffness, "N m/deg"), 180.0 / kPi);
+  for (const char* spelling : {"N m/rad", "N*m/rad", "Nm/rad", "N\xc2\xb7m/rad", " N  m / rad "}) {
+    EXPECT_EQ(unit_factor(QuantityKind::torsional_stiffness, spelling), 1.0) << spelling;
+  }
+  // A unit of another kind, or any unit for a dimensionless key, is unknown.
+  EXPECT_EQ(unit_factor(QuantityKind::length, "GPa"), 0.0);
+  EXPECT_EQ(unit_factor(QuantityKind::torsional_stiffness, "N m"), 0.0);
+  EXPECT_EQ(unit_factor(QuantityKind::dimensionless, "m"), 0.0);
+}
+
+TEST(DesignYamlUnitsTest, BadUnitsAreOneLineErrorsAtTheValue) {
+  expect_error_at(valid_with("radius: 0.12", "radius: 12 furlong"), "12 furlong", "proximal.radius",
+                  "unknown unit 'furlong', expected one of m, cm, mm, um, µm, in");
+  expect_error_at(valid_with("stiffness: 1.0e4", "stiffness: 50 N m"), "50 N m",
+                  "actuator.stiffness", "expected one of N m/rad");
+  expect_error_at(valid_with("nu: 0.33", "nu: 0.33 m"), "0.33 m", "proximal.material.nu",
+                  "expected a number (-)");
+  expect_error_at(valid_with("alpha1: 90", "alpha1: rad"), "alpha1: |rad", "angles.alpha1",
+                  "or a number with a unit (deg, °, rad)");
+  // A converted value out of range is reported as written.
+  expect_error_at(valid_with("radius: 0.12", "radius: 0.01 mm"), "0.01 mm", "proximal.radius",
+                  "got 0.01 mm");
+}
+
+TEST(DesignYamlUnitsTest, DensityAndPresetDensities) {
+  const msa::spm::Design d =
+      parse(valid_with("E: 69.0e9, nu: 0.32}", "E: 69.0e9, nu: 0.32, density: 2.7 g/cm^3}"));
+  expect_relative(d.distal.material.density, 2700.0);
+  EXPECT_EQ(d.proximal.material.density, 0.0);  // not given
+  EXPECT_EQ(msa::material_preset("steel").density, 7850.0);
+  expect_error_at(valid_with("nu: 0.32}", "nu: 0.32, density: -5}"), "-5",
+                  "distal.material.density", "[1, 100000] kg/m^3");
+}
+
+TEST(DesignYamlUnitsTest, ToolPointInThePlatformFrame) {
+  const msa::spm::Design d = parse(std::string(kValid) + "tool: {point: [0, 10 mm, 0.08]}\n");
+  EXPECT_EQ(d.tool_point.x(), 0.0);
+  expect_relative(d.tool_point.y(), 0.01, 4e-16);
+  EXPECT_EQ(d.tool_point.z(), 0.08);
+  EXPECT_TRUE(parse(kValid).tool_point.isZero());
+  const std::string two = std::string(kValid) + "tool: {point: [0, 1]}\n";
+  expect_error_at(two, "[0, 1]", "tool.point", "expected a list [x, y, z] of three lengths");
+  const std::string far = std::string(kValid) + "tool: {point: [0, 0, 2 km]}\n";
+  expect_error_at(far, "2 km", "tool.point[3]", "unknown unit 'km'");
+  const std::string huge = std::string(kValid) + "tool: {point: [0, 0, 1e4]}\n";
+  expect_error_at(huge, "1e4", "tool.point[3]", "expected a length within +-1000 m");
+  const std::string key = std::string(kValid) + "tool: {pont: [0, 0, 0]}\n";
+  expect_error_at(key, "pont", "tool.pont", "did you mean 'point'?");
+}
+
+// Warnings are located at their own key even after an earlier warning looked a key up (the
+// lookup must not rebind yaml-cpp nodes, which would rewrite the tree).
+TEST(DesignYamlUnitsTest, EveryWarningIsAtItsOwnKey) {
+  std::string text = valid_with("radius: 0.12", "radius: 3.0");
+  text = with(text, "E: 69.0e9", "E: 5.0e4");
+  std::vector<std::string> warnings;
+  msa::io::parse_design(text, "<string>", &warnings);
+  ASSERT_GE(warnings.size(), 2u);
+  bool radius = false, modulus = false;
+  for (const std::string& w : warnings) {
+    if (w.find("key 'proximal.radius'") != std::string::npos) {
+      radius = true;
+      EXPECT_TRUE(starts_with(w, "<string>:" + position_of(text, "radius: |3.0"))) << w;
+    }
+    if (w.find("key 'distal.material.E'") != std::string::npos) {
+      modulus = true;
+      EXPECT_TRUE(starts_with(w, "<string>:" + position_of(text, "E: |5.0e4"))) << w;
+    }
+  }
+  EXPECT_TRUE(radius && modulus) << warnings.size();
+}
+
+TEST(DesignYamlUnitsTest, EngineeringFormIsShortAndRoundingNoiseIsZero) {
+  using msa::io::engineering;
+  EXPECT_EQ(engineering(0.15000000000000002), "0.15");
+  EXPECT_EQ(engineering(16.107574534418060, 4), "16.11");
+  EXPECT_EQ(engineering(2.7e-14, 6, 1.0), "0");
+  EXPECT_EQ(engineering(2.7e-14), "2.7e-14");  // no scale: a real small value
+  EXPECT_EQ(engineering(-0.0), "0");
+}

@@ -68,13 +68,53 @@ def test_batch_rows_equal_single_poses():
     design = example("wrist-rehab")
     poses = np.array([[0, 0, 0], [10, 5, -5], [0, 80, 0], [-15, 20, 10]], dtype=float)
     result = msa.batch(design, poses, threads=2)
-    assert result["status"] == ["ok", "ok", "unreachable", "ok"]
+    assert list(result["status"]) == ["ok", "ok", "unreachable", "ok"]
+    # Status as codes (int8, named by STATUS_NAMES) and a Categorical comparing with strings.
+    assert result["status_code"].dtype == np.int8
+    assert list(result["status_code"]) == [0, 0, 1, 0]
+    assert list(result["status"] == "ok") == [True, True, False, True]
+    assert msa.STATUS_NAMES == ("ok", "unreachable", "singular")
     assert np.isnan(result["K"][2]).all()
     for k in (0, 1, 3):
         K = msa.stiffness(design, tuple(poses[k]))
         assert abs(result["K"][k] - K).max() <= 1e-10 * abs(K).max()
         assert np.isclose(result["min-rot-stiffness"][k],
                           np.linalg.eigvalsh(K[3:, 3:]).min(), rtol=1e-10)
+        # The effective rotational stiffness: under a pure moment, the inverse of the largest
+        # eigenvalue of the compliance's rotational block (computed here from K by numpy).
+        C = np.linalg.inv(K)
+        assert np.isclose(result["effective-rot-stiffness"][k],
+                          1 / np.linalg.eigvalsh(C[3:, 3:]).max(), rtol=1e-9)
+
+
+def test_tool_point_in_python_matches_transport_by_hand():
+    design = msa.design(name="tool", angles=dict(alpha1=50, alpha2=90, beta1=0, beta2=90),
+                        proximal=dict(radius="150 mm", section=dict(shape="rectangle",
+                                      radial="8 mm", normal="20 mm"), material="aluminium-6061"),
+                        distal=dict(radius=0.15, section=dict(shape="rectangle", radial=0.008,
+                                    normal=0.02), material="aluminium-6061"),
+                        actuator=dict(stiffness="50 N m/rad"), tool=dict(point=[0, 0, "80 mm"]))
+    assert np.allclose(design.tool_point, (0, 0, 0.08), rtol=1e-15)
+    zyx = (10, 20, 5)
+    K = msa.stiffness(design, zyx)
+    K_tool = msa.stiffness(design, zyx, point="tool")
+    # Transport by hand: the point p = Q p_P moves by dp + dphi x p; K_tool = A^-T K A^-1.
+    z, y, x = np.radians(zyx)
+    rz = np.array([[np.cos(z), -np.sin(z), 0], [np.sin(z), np.cos(z), 0], [0, 0, 1]])
+    ry = np.array([[np.cos(y), 0, np.sin(y)], [0, 1, 0], [-np.sin(y), 0, np.cos(y)]])
+    rx = np.array([[1, 0, 0], [0, np.cos(x), -np.sin(x)], [0, np.sin(x), np.cos(x)]])
+    p = rz @ ry @ rx @ np.array(design.tool_point)
+    skew = np.array([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
+    A = np.block([[np.eye(3), -skew], [np.zeros((3, 3)), np.eye(3)]])
+    Ai = np.linalg.inv(A)
+    assert np.allclose(K_tool, Ai.T @ K @ Ai, rtol=1e-10, atol=1e-10 * abs(K).max())
+    w = np.array([1.0, -2.0, 0.5, 0.1, 0.0, -0.2])
+    assert np.allclose(msa.deflection(design, zyx, w, point="tool"), np.linalg.solve(K_tool, w),
+                       rtol=1e-9, atol=1e-15)
+    batch = msa.batch(design, np.array([zyx], dtype=float), point="tool")
+    C = np.linalg.inv(K_tool)
+    assert np.isclose(batch["effective-trans-stiffness"][0],
+                      1 / np.linalg.eigvalsh(C[:3, :3]).max(), rtol=1e-9)
 
 
 def test_map_shape_and_mask():

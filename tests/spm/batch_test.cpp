@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <random>
+#include <set>
 
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -230,6 +231,76 @@ TEST(Batch, WorkerExceptionsReachTheCaller) {
     }
     EXPECT_TRUE(thrown) << threads << " threads";
   }
+}
+
+// Indices at a tool point, against a computation that never transports K: unit forces f applied
+// at p are the wrench (f; p x f) at O, the platform's deflection is C_O of that, and the point
+// moves by dp + dphi x p (rigid platform). The worst such motion is the largest singular value of
+// the 3x3 map f -> dp_p. Tolerance 1e-9 relative: two solves of a matrix with condition number
+// up to ~1e5 (the wrist design's K spans N/m to N m/rad).
+TEST(Batch, IndicesAtAToolPointAgreeWithRigidBodyMotionUnderForcesThere) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-25 * kDeg, 25 * kDeg), coordinate(-0.1, 0.1);
+  for (const Design& design : example_designs()) {
+    const BatchPlan plan = make_batch_plan(design);
+    int checked = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      const Vector3d point(coordinate(rng), coordinate(rng), coordinate(rng));
+      BatchRequest at_o, at_point;
+      at_o.indices = at_point.indices = true;
+      at_point.point = point;
+      PoseResult o, tool;
+      evaluate_pose(plan, Q, default_mode(design), at_o, o);
+      evaluate_pose(plan, Q, default_mode(design), at_point, tool);
+      if (o.status != PoseStatus::ok) {
+        continue;
+      }
+      ASSERT_EQ(tool.status, PoseStatus::ok);
+      EXPECT_EQ(tool.K, o.K);  // K itself stays at O
+      const Matrix6d C = o.K.inverse();
+      const Vector3d p = Q * point;
+      Matrix3d motion;
+      for (int k = 0; k < 3; ++k) {
+        const Vector3d f = Vector3d::Unit(k);
+        Vector6d wrench;
+        wrench << f, p.cross(f);
+        const Vector6d t = C * wrench;
+        motion.col(k) = t.head<3>() + t.tail<3>().cross(p);
+      }
+      const double worst = Eigen::JacobiSVD<Matrix3d>(motion).singularValues()(0);
+      EXPECT_NEAR(tool.worst_force_deflection, worst, 1e-9 * worst);
+      // A pure moment turns the platform the same wherever it acts.
+      EXPECT_NEAR(tool.worst_moment_deflection, o.worst_moment_deflection,
+                  1e-9 * o.worst_moment_deflection);
+      // The effective stiffnesses are bounded by the block eigenvalues (Schur complement:
+      // C_rr^-1 = K_rr - K_rt K_tt^-1 K_tr <= K_rr), at O and at the point.
+      for (const PoseResult* r : {&o, &tool}) {
+        EXPECT_LE(find_pose_index("effective-rot-stiffness")->value(*r),
+                  r->rotational_eigenvalues(0) * (1 + 1e-12));
+        EXPECT_LE(find_pose_index("effective-trans-stiffness")->value(*r),
+                  r->translational_eigenvalues(0) * (1 + 1e-12));
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 5) << design.name;
+  }
+}
+
+TEST(Batch, EveryPoseIndexHasAUnitAMeaningAndAUniqueName) {
+  std::set<std::string> names;
+  for (const PoseIndex& index : pose_indices()) {
+    EXPECT_TRUE(names.insert(index.name).second) << index.name;
+    EXPECT_GT(std::strlen(index.unit), 0u);
+    EXPECT_GT(std::strlen(index.meaning), 10u);
+    EXPECT_EQ(find_pose_index(index.name), &index);
+  }
+  EXPECT_EQ(find_pose_index("min-rot-stiffnes"), nullptr);
+  PoseResult r;
+  r.worst_moment_deflection = 0.25;
+  r.worst_force_deflection = 0.002;
+  EXPECT_EQ(find_pose_index("effective-rot-stiffness")->value(r), 4.0);
+  EXPECT_EQ(find_pose_index("effective-trans-stiffness")->value(r), 500.0);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Streaming reader of pose files: CSV with the header z,y,x (intrinsic Z-Y-X Euler angles in
-/// degrees; case, spaces and a UTF-8 byte-order mark are accepted) and one pose per row. Rows are
+/// degrees; case, spaces and a UTF-8 byte-order mark are accepted) and one pose per row; other
+/// columns (an id, a time stamp), in any order around z, y, x, are kept as written and passed
+/// through (a field in double quotes may hold commas, "" a quote). Rows are
 /// read in chunks, so memory stays bounded whatever the file's size. Every malformed row, a blank
 /// line, a line longer than kMaxPoseLineBytes, an angle beyond kMaxAngleDegrees or a file without
 /// poses raises InputFileError "FILE:LINE: ...".
@@ -26,9 +28,15 @@ class PoseCsvReader {
   /// Reads and checks the header. `source` names the input in messages.
   PoseCsvReader(std::istream& in, std::string source);
 
-  /// Appends up to `count` poses (Z, Y, X in degrees, as written) to `degrees`; returns how many
-  /// were read, 0 at the end of the input (InputFileError if the file held no pose at all).
-  std::size_t read(std::size_t count, std::vector<Vector3d>& degrees);
+  /// Appends up to `count` poses (Z, Y, X in degrees, as written) to `degrees`, and, when the
+  /// header has other columns, each row's other fields as written, joined by commas, to
+  /// `extras`; returns how many were read, 0 at the end of the input (InputFileError if the file
+  /// held no pose at all, or if it has other columns and `extras` is null).
+  std::size_t read(std::size_t count, std::vector<Vector3d>& degrees,
+                   std::vector<std::string>* extras = nullptr);
+
+  /// The header's columns other than z, y, x, in order, as written (trimmed).
+  const std::vector<std::string>& extra_columns() const { return extra_columns_; }
 
   /// Rows read so far.
   std::size_t rows() const { return rows_; }
@@ -37,7 +45,12 @@ class PoseCsvReader {
   bool next_line(std::string& line);
   [[noreturn]] void fail(const std::string& what) const;
 
+  bool parse_row(const std::string& line, Vector3d& pose, std::string* extra);
+
   std::istream& in_;
+  std::vector<std::string> extra_columns_;
+  std::size_t columns_ = 3;
+  int slot_[3] = {0, 1, 2};  ///< the column of z, y and x
   std::string source_;
   std::size_t line_number_ = 0;
   std::size_t rows_ = 0;

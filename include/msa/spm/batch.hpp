@@ -55,7 +55,11 @@ struct BatchRequest {
   bool theta = true;     ///< the actuated angles (one atan2 per leg); w_i needs none
   bool indices = false;  ///< stiffness indices (eigenvalues, worst deflections)
   bool deflection = false;
-  Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at O
+  Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at the point below
+  /// The point the indices and the deflection refer to, in the platform frame (m): O by default,
+  /// the design's tool point for `--point tool`. K is transported there (docs/model.md, M3); the
+  /// PoseResult's K stays K_C at O.
+  Vector3d point = Vector3d::Zero();
   double singularity_threshold = 1e-6;
   engine::Solver solver = engine::Solver::fast;
 };
@@ -73,6 +77,22 @@ struct PoseResult {
   double deflection_magnitude = 0.0;                      ///< |dp| (m) under the wrench
   double rotation_magnitude = 0.0;                        ///< |dphi| (rad) under the wrench
 };
+
+/// A stiffness index of a pose, as `map --index`, `batch --fields` and Python name it (public
+/// names), with its unit and how to read it from a PoseResult (docs/model.md, M22).
+struct PoseIndex {
+  const char* name;
+  const char* unit;
+  bool needs_indices;  ///< computed only with BatchRequest::indices
+  double (*value)(const PoseResult&);
+  const char* meaning;  ///< one line for --help and the docs
+};
+/// Every index, in the documented order.
+const std::vector<PoseIndex>& pose_indices();
+/// nullptr when unknown.
+const PoseIndex* find_pose_index(const std::string& name);
+/// "a, b, c" for messages.
+std::string pose_index_names();
 
 /// One pose: orientation Q, working mode (one sign per leg). No heap allocation for Solver::fast.
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,

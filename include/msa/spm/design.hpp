@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A 3-RRR (N-RRR) spherical parallel manipulator design (../shared/docs/spm-convention.md).
+/// A 3-RRR (N-RRR) spherical parallel manipulator design (docs/conventions.md).
 /// SI units inside: angles in rad, lengths in m, moduli in Pa, stiffness in N m/rad.
 
 #include <string>
@@ -35,7 +35,13 @@ struct Design {
   double actuator_stiffness = 0.0;   ///< torsional stiffness of each actuated joint, N m/rad
   std::vector<Actuation> actuation;  ///< one per leg
   BeamTheory beam_theory = BeamTheory::timoshenko;
+  /// The tool (handle) point in the platform frame, m: where a patient's hand or a camera
+  /// loads the platform (design key tool.point; O by default).
+  Vector3d tool_point = Vector3d::Zero();
 };
+
+/// The largest tool-point distance from O a design file accepts, m (kMaxLinkRadius's scale).
+constexpr double kMaxToolDistance = 1e3;
 
 /// The meaningful ranges of a design file's values (check_design_ranges): link radii 0.1 mm to
 /// 1 km, actuator stiffness 1e-6 to 1e12 N m/rad, E in material.hpp's range, a radial depth below

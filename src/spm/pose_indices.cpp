@@ -1,0 +1,63 @@
+#include <string>
+#include <vector>
+
+#include "msa/spm/batch.hpp"
+
+namespace msa::spm {
+
+const std::vector<PoseIndex>& pose_indices() {
+  using R = PoseResult;
+  // The effective stiffnesses come first: they are what a user feels (M22). The block
+  // eigenvalues hold the other motions fixed, which nothing in the mechanism does, so they are
+  // only upper bounds of the effective ones.
+  static const std::vector<PoseIndex> indices{
+      {"effective-rot-stiffness", "N m/rad", true,
+       [](const R& r) { return 1.0 / r.worst_moment_deflection; },
+       "the rotational stiffness felt under a pure moment, weakest direction (1 / "
+       "worst-moment-deflection)"},
+      {"effective-trans-stiffness", "N/m", true,
+       [](const R& r) { return 1.0 / r.worst_force_deflection; },
+       "the translational stiffness felt under a pure force at the point, weakest direction (1 / "
+       "worst-force-deflection)"},
+      {"min-trans-stiffness", "N/m", true,
+       [](const R& r) { return r.translational_eigenvalues(0); },
+       "smallest eigenvalue of K's translational block: the stiffness with rotations blocked"},
+      {"max-trans-stiffness", "N/m", true,
+       [](const R& r) { return r.translational_eigenvalues(2); },
+       "largest eigenvalue of K's translational block (rotations blocked)"},
+      {"min-rot-stiffness", "N m/rad", true, [](const R& r) { return r.rotational_eigenvalues(0); },
+       "smallest eigenvalue of K's rotational block: the stiffness with translations blocked"},
+      {"max-rot-stiffness", "N m/rad", true, [](const R& r) { return r.rotational_eigenvalues(2); },
+       "largest eigenvalue of K's rotational block (translations blocked)"},
+      {"deflection", "m", false, [](const R& r) { return r.deflection_magnitude; },
+       "|dp| of the point under --wrench applied there"},
+      {"worst-force-deflection", "m/N", true, [](const R& r) { return r.worst_force_deflection; },
+       "largest |dp| of the point per unit force applied there (no moment)"},
+      {"worst-moment-deflection", "rad/(N m)", true,
+       [](const R& r) { return r.worst_moment_deflection; }, "largest |dphi| per unit pure moment"},
+      {"serial-singularity", "-", false, [](const R& r) { return r.singularity.serial; },
+       "serial (leg) singularity measure, 0 singular .. 1"},
+      {"parallel-singularity", "-", false, [](const R& r) { return r.singularity.parallel; },
+       "parallel (platform) singularity measure, 0 singular .. 1"},
+  };
+  return indices;
+}
+
+const PoseIndex* find_pose_index(const std::string& name) {
+  for (const PoseIndex& index : pose_indices()) {
+    if (name == index.name) {
+      return &index;
+    }
+  }
+  return nullptr;
+}
+
+std::string pose_index_names() {
+  std::string names;
+  for (const PoseIndex& index : pose_indices()) {
+    names += (names.empty() ? "" : ", ") + std::string(index.name);
+  }
+  return names;
+}
+
+}  // namespace msa::spm
