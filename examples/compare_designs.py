@@ -1,6 +1,7 @@
 """Two designs over the wrist's range of motion: the default (alpha1 = 50 deg) against a variant
-with longer proximal arcs (alpha1 = 60 deg), smallest rotational stiffness side by side on one
-colour scale (logarithmic by itself when the designs differ by orders of magnitude), masked cells
+with longer proximal arcs (alpha1 = 60 deg), side by side on one
+colour scale: the effective rotational stiffness felt under a pure moment
+(logarithmic by itself when the designs differ by orders of magnitude), masked cells
 hatched by kind. Then both drawn at one pose with one fixed ellipsoid scale, so that the softer
 design's ellipsoids are visibly larger. (Middle actuation is no alternative for this design: with
 coaxial motors its three passive base joints share the z axis and the platform turns freely about
@@ -23,7 +24,7 @@ longer = msa.Design.from_text(text.replace("alpha1: 50", "alpha1: 60").replace(
     "name: wrist-rehab", "name: wrist-rehab-alpha1-60"), "alpha1-60")
 out = sys.argv[1] if len(sys.argv) > 1 else "design-comparison.png"
 scale = compare([default, longer], ["wrist-rehab (alpha1 = 50 deg)", "variant (alpha1 = 60 deg)"],
-                "wrist", "min-rot-stiffness", out)
+                "wrist", "effective-rot-stiffness", out)
 # One scale for both drawings: the automatic one of the softer design at this pose.
 pose = (0, 20, 10)
 softer = max((default, longer),

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
       "differences of the eigenvalues of the translational and rotational 3x3 blocks.\n\n"
       "%s"
       "| design | pose Z,Y,X (deg) | VJM | frame, 64/link | CalculiX trans. eig. (%%) | "
-      "CalculiX rot. eig. (%%) | ccx (s) |\n|---|---|---|---|---|---|---|\n",
+      "CalculiX rot. eig. (%%) |\n|---|---|---|---|---|---|\n",
       quick ? "(--quick: one case on a coarse mesh, 8 along and 1 x 1 across, as a smoke "
               "test; not the report.)\n\n"
             : "");
@@ -109,9 +109,12 @@ int main(int argc, char** argv) {
           fea::run_calculix(fea::calculix_deck(design, Q, mode, mesh), scratch);
       const Vector3d translational = eigen_differences(fea.K, msa, false);
       const Vector3d rotational = eigen_differences(fea.K, msa, true);
-      std::printf("| %s | %g, %g, %g | %.1e | %.1e | %s | %s | %.1f |\n", name.c_str(), zyx(0),
-                  zyx(1), zyx(2), max_relative(vjm, msa), max_relative(frame, msa),
-                  range_text(translational).c_str(), range_text(rotational).c_str(), fea.seconds);
+      std::printf("| %s | %g, %g, %g | %.1e | %.1e | %s | %s |\n", name.c_str(), zyx(0), zyx(1),
+                  zyx(2), max_relative(vjm, msa), max_relative(frame, msa),
+                  range_text(translational).c_str(), range_text(rotational).c_str());
+      // Timings depend on the machine: on stderr, so that the report is reproducible.
+      std::fprintf(stderr, "ccx: %s at %g, %g, %g in %.1f s\n", name.c_str(), zyx(0), zyx(1),
+                   zyx(2), fea.seconds);
       const std::string where = name + " at " + std::to_string(zyx(0)) + "," +
                                 std::to_string(zyx(1)) + "," + std::to_string(zyx(2));
       check(max_relative(vjm, msa) <= 1e-12, "VJM vs MSA beyond 1e-12, " + where);
@@ -128,7 +131,7 @@ int main(int argc, char** argv) {
     std::printf(
         "\n## Mesh convergence (CalculiX, pose 10, 5, -5)\n\n"
         "| design | elements along x across | elements | trans. eig. (%%) | rot. eig. "
-        "(%%) | ccx (s) |\n|---|---|---|---|---|---|\n");
+        "(%%) |\n|---|---|---|---|---|\n");
     for (const std::string& name : {std::string("agile-eye"), std::string("non-symmetric")}) {
       const spm::Design design = io::load_design(examples + name + ".yaml");
       const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
@@ -140,10 +143,12 @@ int main(int argc, char** argv) {
         m.elements_radial = m.elements_normal = across;
         const fea::FeaResult fea =
             fea::run_calculix(fea::calculix_deck(design, Q, spm::default_mode(design), m), scratch);
-        std::printf("| %s | %s x %d x %d | %d | %s | %s | %.1f |\n", name.c_str(),
+        std::printf("| %s | %s x %d x %d | %d | %s | %s |\n", name.c_str(),
                     along == 0 ? "default" : std::to_string(along).c_str(), across, across,
                     fea.elements, range_text(eigen_differences(fea.K, msa, false)).c_str(),
-                    range_text(eigen_differences(fea.K, msa, true)).c_str(), fea.seconds);
+                    range_text(eigen_differences(fea.K, msa, true)).c_str());
+        std::fprintf(stderr, "ccx: %s, %d elements in %.1f s\n", name.c_str(), fea.elements,
+                     fea.seconds);
       }
     }
     std::printf(

@@ -15,6 +15,7 @@ namespace {
 
 const std::string kCli = MSA_CLI_PATH;
 const std::string kWrist = std::string(MSA_SOURCE_DIR) + "/examples/wrist-rehab.yaml";
+const std::string kAgileEye = std::string(MSA_SOURCE_DIR) + "/examples/agile-eye.yaml";
 
 class Designer : public ::testing::Test {
  protected:
@@ -33,10 +34,8 @@ class Designer : public ::testing::Test {
     std::ofstream(path) << text;
     return path.string();
   }
-  // The default design with a tool point 80 mm along the platform's z axis (the handle).
-  std::string wrist_with_tool() const {
-    return write("tool.yaml", test::read_text(kWrist) + "tool: {point: [0, 0, 80 mm]}\n");
-  }
+  // The default design has its handle 80 mm along the platform's z axis (tool.point).
+  std::string wrist_with_tool() const { return kWrist; }
   std::filesystem::path dir_;
 };
 
@@ -88,7 +87,7 @@ TEST_F(Designer, StiffnessAtTheToolPointMatchesDeflectionThere) {
   EXPECT_LT(s["indices_tool"]["effective-trans-stiffness"].get<double>(),
             s["indices"]["effective-trans-stiffness"].get<double>());
   const nlohmann::json plain =
-      json_of("stiffness " + test::quoted(kWrist) + " --orientation 10,20,5");
+      json_of("stiffness " + test::quoted(kAgileEye) + " --orientation 10,20,5");  // no tool
   EXPECT_EQ(plain["K_tool"], plain["K"]);
   EXPECT_EQ(plain["solver"], "fast");  // the default everywhere
 }
@@ -120,14 +119,17 @@ TEST_F(Designer, UnitsInTheDesignFileGiveTheSameStiffness) {
     text.replace(at, from.size(), to);
   };
   replace("alpha1: 50", "alpha1: 0.8726646259971648 rad");
+  replace("radius: 150 mm", "radius: 0.15");
+  replace("stiffness: 50 N m/rad", "stiffness: 0.8726646259971648 N m/deg");
   const std::string with_units = write("units.yaml", text);
   const nlohmann::json a = json_of("stiffness " + test::quoted(kWrist) + " --orientation 0,10,5");
   const nlohmann::json b =
       json_of("stiffness " + test::quoted(with_units) + " --orientation 0,10,5");
   const Eigen::Matrix<double, 6, 6> Ka = matrix_of(a["K"]), Kb = matrix_of(b["K"]);
   EXPECT_LT((Ka - Kb).cwiseAbs().maxCoeff(), 1e-12 * Ka.cwiseAbs().maxCoeff());
-  const std::string bad =
-      write("bad.yaml", test::read_text(kWrist) + "tool: {point: [0, 0, 8 furlong]}\n");
+  std::string bad_text = test::read_text(kWrist);
+  bad_text.replace(bad_text.find("point: [0, 0, 80 mm]"), 20, "point: [0, 0, 8 furlong]");
+  const std::string bad = write("bad.yaml", bad_text);
   const std::string message = test::expect_one_line_error(
       run("stiffness " + test::quoted(bad) + " --orientation 0,0,0"), 2);
   EXPECT_NE(message.find("tool.point[3]': unknown unit 'furlong'"), std::string::npos) << message;

@@ -207,8 +207,9 @@ def stiffer(factor):
         text = f.read()
     design = msa.Design.from_yaml(os.path.join(EXAMPLES, "wrist-rehab.yaml"))
     K = msa.stiffness(design, (0, 20, 10))
-    replaced = text.replace("E: 2.0e9", f"E: {2.0e9 * factor!r}").replace(
-        "stiffness: 50.0", f"stiffness: {50.0 * factor!r}")
+    assert text.count("E: 2 GPa") == 2 and text.count("stiffness: 50 N m/rad") == 1
+    replaced = text.replace("E: 2 GPa", f"E: {2.0 * factor!r} GPa").replace(
+        "stiffness: 50 N m/rad", f"stiffness: {50.0 * factor!r} N m/rad")
     other = msa.Design.from_text(replaced, "stiffer")
     assert np.allclose(msa.stiffness(other, (0, 20, 10)), factor * K, rtol=1e-9, atol=1e-6)
     return design, other
@@ -252,12 +253,9 @@ def test_the_ellipsoids_are_true_to_a_stated_scale(tmp_path):
 def test_the_tool_point_is_drawn_when_the_design_has_one(tmp_path):
     with open(os.path.join(EXAMPLES, "wrist-rehab.yaml"), encoding="utf-8") as f:
         text = f.read()
-    try:
-        design = msa.Design.from_text(text + "\ntool:\n  point: [0, 0, 0.06]\n", "with-tool")
-    except ValueError:
-        pytest.skip("this build's design files have no tool point yet")
-    if getattr(design, "tool_point", None) is None:
-        pytest.skip("this build's Design has no tool_point yet")
+    assert text.count("point: [0, 0, 80 mm]") == 1
+    design = msa.Design.from_text(text.replace("point: [0, 0, 80 mm]", "point: [0, 0, 0.06]"),
+                                  "with-tool")
     draw.draw(design, (0, 20, 10), str(tmp_path / "tool.svg"))
     assert "tool point (0, 0, 60) mm" in svg_text(tmp_path / "tool.svg")
 
