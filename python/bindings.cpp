@@ -156,7 +156,13 @@ PYBIND11_MODULE(_core, m) {
           [](const spm::Design& d) {
             return std::array<double, 3>{d.tool_point(0), d.tool_point(1), d.tool_point(2)};
           },
-          "The tool point in the platform frame, m (design key tool.point; O by default).");
+          "The tool point in the platform frame, m (design key tool.point; O by default).")
+      .def(
+          "to_yaml", [](const spm::Design& d) { return io::design_to_yaml(d); },
+          "The design as a design file (YAML) that reads back to the same design, exactly.")
+      .def(
+          "_to_json", [](const spm::Design& d) { return io::design_to_json(d); },
+          "The design's keys as JSON text (Design.to_dict parses it).");
 
   m.def(
       "parse_grid",

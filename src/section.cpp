@@ -46,6 +46,9 @@ Section rectangle_section(double radial, double normal, std::optional<double> sh
   require_in_range("normal", normal, kMinSectionLength, kMaxSectionLength, "m");
   Section s;
   s.shape = SectionShape::rectangle;
+  s.dimensions[0] = radial;
+  s.dimensions[1] = normal;
+  s.shear_factor_given = shear_factor.has_value();
   s.area = radial * normal;
   s.inertia_normal = normal * radial * radial * radial / 12.0;
   s.inertia_radial = radial * normal * normal * normal / 12.0;
@@ -58,6 +61,8 @@ Section circle_section(double diameter, std::optional<double> shear_factor) {
   require_in_range("diameter", diameter, kMinSectionLength, kMaxSectionLength, "m");
   Section s;
   s.shape = SectionShape::circle;
+  s.dimensions[0] = diameter;
+  s.shear_factor_given = shear_factor.has_value();
   s.area = kPi * diameter * diameter / 4.0;
   s.inertia_radial = kPi * std::pow(diameter, 4) / 64.0;
   s.inertia_normal = s.inertia_radial;
@@ -90,6 +95,9 @@ Section tube_section(double outer_diameter, double wall, std::optional<double> s
   const double inner_diameter = outer_diameter - 2.0 * wall;
   Section s;
   s.shape = SectionShape::tube;
+  s.dimensions[0] = outer_diameter;
+  s.dimensions[1] = wall;
+  s.shear_factor_given = shear_factor.has_value();
   s.area = kPi * (outer_diameter * outer_diameter - inner_diameter * inner_diameter) / 4.0;
   s.inertia_radial = kPi * (std::pow(outer_diameter, 4) - std::pow(inner_diameter, 4)) / 64.0;
   s.inertia_normal = s.inertia_radial;
@@ -108,6 +116,7 @@ Section custom_section(double area, double inertia_radial, double inertia_normal
   require_in_range("J", torsion_constant, kMinSecondMoment, kMaxSecondMoment, "m^4");
   Section s;
   s.shape = SectionShape::custom;
+  s.shear_factor_given = shear_factor.has_value();
   s.area = area;
   s.inertia_radial = inertia_radial;
   s.inertia_normal = inertia_normal;

@@ -32,6 +32,10 @@ struct Section {
                                   ///< (resists in-plane bending)
   double torsion_constant = 0.0;  ///< J, Saint-Venant torsion constant, m^4 (not the polar moment)
   double shear_factor = 0.0;      ///< form factor k >= 1: shear flexibility is k / (G A)
+  /// The shape's defining dimensions as given, m (rectangle: radial, normal; circle: diameter;
+  /// tube: outer diameter, wall; custom: unused), so that a design can be written back.
+  double dimensions[2] = {0.0, 0.0};
+  bool shear_factor_given = false;  ///< k was given, not the shape's default
 };
 
 /// Saint-Venant torsion constant of a solid a x b rectangle (any order of the sides), m^4 (eq. M6):

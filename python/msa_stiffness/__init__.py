@@ -65,6 +65,41 @@ def design(**keys):
     return Design.from_text(_json.dumps(keys, indent=1), "<keywords>")
 
 
+def _to_dict(self):
+    """The design's keys as a nested dict (design-file names; SI numbers, angles in deg, or a
+    string "X rad" where degrees would not read back exactly): Design.from_dict(d.to_dict())
+    is the same design, value for value."""
+    return _json.loads(self._to_json())
+
+
+def _from_dict(keys, source="<dict>"):
+    """A Design from a nested dict of design-file keys (values may carry units, "150 mm"),
+    validated like a file; errors name `source` and the key."""
+    return Design.from_text(_json.dumps(keys, indent=1), source)
+
+
+def _replace(self, changes=None, **keys):
+    """A new, validated Design with some keys changed, by dotted name:
+    d.replace({"angles.alpha1": 60, "proximal.radius": "160 mm"}) (or keyword arguments for
+    top-level keys, d.replace(name="variant")). No text replacement, and a key the design file
+    does not have is an error (ValueError naming it)."""
+    tree = self.to_dict()
+    for dotted, value in dict(changes or {}, **keys).items():
+        parts = dotted.split(".")
+        node = tree
+        for part in parts[:-1]:
+            if not isinstance(node.get(part), dict):
+                node[part] = {} if part not in node else node[part]
+            node = node[part]
+        node[parts[-1]] = value
+    return _from_dict(tree, "<replace>")
+
+
+Design.to_dict = _to_dict
+Design.from_dict = staticmethod(_from_dict)
+Design.replace = _replace
+
+
 WRIST_PRESETS = dict(_core.WRIST_PRESETS)  # name -> grid (docs/model.md, M26)
 
 

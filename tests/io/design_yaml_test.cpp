@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include "msa/io/design_yaml.hpp"
@@ -785,4 +787,87 @@ TEST(DesignYamlUnitsTest, EngineeringFormIsShortAndRoundingNoiseIsZero) {
   EXPECT_EQ(engineering(2.7e-14, 6, 1.0), "0");
   EXPECT_EQ(engineering(2.7e-14), "2.7e-14");  // no scale: a real small value
   EXPECT_EQ(engineering(-0.0), "0");
+}
+
+// ------------------------------------------------------------------------------------------------
+// Writing a design back (design_to_yaml): the reader gives back the same values, bit for bit.
+
+void expect_same_design(const msa::spm::Design& a, const msa::spm::Design& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.legs, b.legs);
+  EXPECT_EQ(a.alpha1, b.alpha1);
+  EXPECT_EQ(a.alpha2, b.alpha2);
+  EXPECT_EQ(a.beta1, b.beta1);
+  EXPECT_EQ(a.beta2, b.beta2);
+  for (const auto* pair : {&a.proximal, &a.distal}) {
+    const msa::spm::LinkDesign& x = *pair;
+    const msa::spm::LinkDesign& y = pair == &a.proximal ? b.proximal : b.distal;
+    EXPECT_EQ(x.radius, y.radius);
+    EXPECT_EQ(x.section.shape, y.section.shape);
+    EXPECT_EQ(x.section.area, y.section.area);
+    EXPECT_EQ(x.section.inertia_radial, y.section.inertia_radial);
+    EXPECT_EQ(x.section.inertia_normal, y.section.inertia_normal);
+    EXPECT_EQ(x.section.torsion_constant, y.section.torsion_constant);
+    EXPECT_EQ(x.section.shear_factor, y.section.shear_factor);
+    EXPECT_EQ(x.material.youngs_modulus, y.material.youngs_modulus);
+    EXPECT_EQ(x.material.poisson_ratio, y.material.poisson_ratio);
+    EXPECT_EQ(x.material.density, y.material.density);
+  }
+  EXPECT_EQ(a.actuator_stiffness, b.actuator_stiffness);
+  EXPECT_EQ(a.actuation, b.actuation);
+  EXPECT_EQ(a.beam_theory, b.beam_theory);
+  EXPECT_EQ(a.tool_point, b.tool_point);
+}
+
+TEST(DesignWriterTest, EveryExampleReadsBackExactly) {
+  const std::string examples = std::string(MSA_SOURCE_DIR) + "/examples/";
+  for (const char* name :
+       {"wrist-rehab.yaml", "agile-eye.yaml", "middle-actuated.yaml", "non-symmetric.yaml"}) {
+    const msa::spm::Design design = msa::io::load_design(examples + name);
+    const std::string yaml = msa::io::design_to_yaml(design);
+    expect_same_design(design, parse(yaml));
+  }
+}
+
+// Random values of every kind (angles that are not whole degrees, units, every section shape,
+// explicit shear factors, mixed actuation, a tool point): the written file reads back exactly.
+TEST(DesignWriterTest, RandomDesignsReadBackExactly) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto number = [&](double low, double high) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.17g", low + (high - low) * unit(rng));
+    return std::string(buffer);
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const char* shapes[] = {"{shape: rectangle, radial: R mm, normal: N mm}",
+                            "{shape: circle, diameter: R mm, shear_factor: 1.15}",
+                            "{shape: tube, outer_diameter: N mm, wall: 1 mm}",
+                            "{shape: custom, A: 1e-4, I_radial: 2e-9, I_normal: 1e-9, J: 3e-9, "
+                            "shear_factor: 1.3}"};
+    std::string section = shapes[trial % 4];
+    if (section.find("R mm") != std::string::npos) {
+      section = with(section, "R mm", number(4, 9) + " mm");
+    }
+    if (section.find("N mm") != std::string::npos) {
+      section = with(section, "N mm", number(10, 20) + " mm");
+    }
+    const std::string text =
+        "name: random\nangles: {alpha1: " + number(30, 80) + ", alpha2: " + number(60, 100) +
+        " deg, beta1: " + number(0.1, 1.0) + " rad, beta2: " + number(40, 90) +
+        "}\nproximal:\n  radius: " + number(100, 200) + " mm\n  section: " + section +
+        "\n  material: {E: " + number(1, 200) + " GPa, nu: 0.3, density: " + number(1, 8) +
+        " g/cm^3}\ndistal:\n  radius: 0.12\n  section: {shape: rectangle, radial: 0.008, "
+        "normal: 0.02}\n  material: steel\nactuator: {stiffness: " +
+        number(10, 1000) + " N m/deg}\nactuation: [base, middle, base]\nbeam_theory: " +
+        (trial % 2 ? "timoshenko" : "euler-bernoulli") + "\ntool: {point: [" + number(-0.1, 0.1) +
+        ", 0, " + number(0, 100) + " mm]}\n";
+    const msa::spm::Design design = parse(text);
+    const std::string yaml = msa::io::design_to_yaml(design);
+    SCOPED_TRACE(text + "\n---\n" + yaml);
+    expect_same_design(design, parse(yaml));
+    if (HasFailure()) {
+      return;
+    }
+  }
 }

@@ -221,3 +221,26 @@ def test_statuses_agree_with_the_command_line_at_a_singular_home():
     assert list(result["status"]) == ["singular"]
     with pytest.raises(RuntimeError):
         msa.stiffness(design, (0, 0, 0))
+
+
+def test_design_editing_without_text_replacement_round_trips_exactly(tmp_path):
+    design = example("non-symmetric")
+    tree = design.to_dict()
+    again = msa.Design.from_dict(tree)
+    assert again.to_dict() == tree
+    assert np.array_equal(msa.stiffness(again, (5, 10, -5)), msa.stiffness(design, (5, 10, -5)))
+    path = tmp_path / "written.yaml"
+    path.write_text(design.to_yaml())
+    from_file = msa.Design.from_yaml(str(path))
+    assert from_file.to_dict() == tree
+    assert np.array_equal(msa.stiffness(from_file, (5, 10, -5)),
+                          msa.stiffness(design, (5, 10, -5)))
+    # Dotted keys, values with units; the original is unchanged; unknown keys are errors.
+    variant = design.replace({"angles.alpha1": 60, "proximal.radius": "160 mm"}, name="variant")
+    assert variant.name == "variant" and variant.radii[0] == 0.16
+    assert np.isclose(variant.angles_deg["alpha1"], 60, rtol=1e-15)
+    assert design.to_dict() == tree
+    with pytest.raises(ValueError, match="angles.alpha9"):
+        design.replace({"angles.alpha9": 3})
+    with pytest.raises(ValueError, match="proximal.radius"):
+        design.replace({"proximal.radius": "1 furlong"})

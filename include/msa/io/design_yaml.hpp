@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reading design files (YAML, ../shared/docs/interface.md). Every key is validated; unknown,
+/// Reading and writing design files (YAML, docs/design-file.md). Every key is validated; unknown,
 /// duplicated or missing keys and bad values raise DesignFileError with a one-line message
 /// "FILE:LINE:COLUMN: key 'a.b': expected ..., got ...".
 
@@ -26,5 +26,14 @@ spm::Design load_design(const std::string& path, std::vector<std::string>* warni
 /// Same, from text; `source` names it in messages (a file path or e.g. "<string>").
 spm::Design parse_design(const std::string& text, const std::string& source,
                          std::vector<std::string>* warnings = nullptr);
+
+/// The design as a design file (YAML) that parse_design reads back to the same Design, value for
+/// value: numbers in SI as their shortest exact decimal, angles in degrees when that reads back
+/// exactly and in rad otherwise, materials and sections by their defining values (a preset is
+/// written out as {E, nu, density}).
+std::string design_to_yaml(const spm::Design& design);
+
+/// The same content as JSON text (keys in the file's order), for Python's Design.to_dict().
+std::string design_to_json(const spm::Design& design);
 
 }  // namespace msa::io
