@@ -81,7 +81,7 @@ std::string design_message_pattern(const std::string& key) {
 // 1. An exception in a worker thread (a link compliance that is not positive definite) must not
 //    abort; the offending design value is refused at its line, before any output is opened.
 TEST_F(Reliability, HugeSectionIsALocatedErrorNotACrash) {
-  const std::string design = design_with("radial: 0.010", "radial: 1.0e100");
+  const std::string design = design_with("radial: 10 mm", "radial: 1.0e100");
   const std::string p = poses(5);
   for (const char* solver : {"dense", "fast"}) {
     const test::RunResult r =
@@ -182,7 +182,7 @@ TEST_F(Reliability, FeaRunsCcxWithoutAShell) {
 TEST_F(Reliability, NoSilentNonsense) {
   const std::string design = kExamples + "wrist-rehab.yaml";
   const std::string p = poses(2);
-  const std::string tiny = design_with("radial: 0.010", "radial: 1.0e-100");
+  const std::string tiny = design_with("radial: 10 mm", "radial: 1.0e-100");
   EXPECT_TRUE(
       std::regex_match(test::expect_one_line_error(run("link " + tiny + " --link proximal"), 2),
                        std::regex(design_message_pattern("proximal.section.radial"))));
@@ -245,12 +245,12 @@ TEST_F(Reliability, DesignMagnitudesAreValidatedAtTheirLine) {
     const char* to;
     const char* key;
   } cases[] = {
-      {"E: 2.0e9", "E: 1.0e-300", "proximal.material.E"},
-      {"E: 2.0e9", "E: 1.0e300", "proximal.material.E"},
-      {"radius: 0.150", "radius: 1.0e100", "proximal.radius"},
-      {"normal: 0.010", "normal: 1.0e-100", "proximal.section.normal"},
-      {"stiffness: 50.0", "stiffness: 1.0e300", "actuator.stiffness"},
-      {"radial: 0.010", "radial: 0.4", "proximal.section"},
+      {"E: 2 GPa", "E: 1.0e-300", "proximal.material.E"},
+      {"E: 2 GPa", "E: 1.0e300", "proximal.material.E"},
+      {"radius: 150 mm", "radius: 1.0e100", "proximal.radius"},
+      {"normal: 10 mm", "normal: 1.0e-100", "proximal.section.normal"},
+      {"stiffness: 50 N m/rad", "stiffness: 1.0e300", "actuator.stiffness"},
+      {"radial: 10 mm", "radial: 0.4", "proximal.section"},
   };
   for (const auto& c : cases) {
     const std::string design = design_with(c.from, c.to);
@@ -265,9 +265,9 @@ TEST_F(Reliability, DesignMagnitudesAreValidatedAtTheirLine) {
     const char* to;
     const char* key;
   } warnings[] = {
-      {"radius: 0.150", "radius: 120", "proximal.radius"},
-      {"E: 2.0e9", "E: 70", "proximal.material.E"},
-      {"radial: 0.010", "radial: 0.05", "proximal.section"},
+      {"radius: 150 mm", "radius: 120", "proximal.radius"},
+      {"E: 2 GPa", "E: 70", "proximal.material.E"},
+      {"radial: 10 mm", "radial: 0.05", "proximal.section"},
   };
   for (const auto& w : warnings) {
     const std::string design = design_with(w.from, w.to);
