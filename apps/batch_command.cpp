@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -121,6 +123,119 @@ std::string header(const std::vector<std::pair<std::string, std::string>>& colum
   return h + "\n";
 }
 
+// NumPy's .npy format (version 1.0, or 3.0 for non-ASCII names): a magic string, the header
+// (a Python dict literal: the record's fields, 'shape'), padded so that the data start on a
+// 64-byte boundary, then packed little-endian records. The row count is not known while
+// streaming: the header reserves kShapeDigits for it, rewritten when the rows are done.
+constexpr int kShapeDigits = 20;
+
+std::string python_string(const std::string& name) {
+  std::string out = "'";
+  for (char c : name) {
+    if (c == '\\' || c == '\'') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "'";
+}
+
+std::string npy_header(const std::vector<std::pair<std::string, std::string>>& columns,
+                       const std::vector<std::string>& extra, std::size_t rows) {
+  std::string descr = "[";
+  bool ascii = true;
+  const auto field = [&](const std::string& name, const char* type) {
+    for (unsigned char c : name) {
+      ascii = ascii && c < 0x80;
+    }
+    descr += (descr.size() > 1 ? ", " : "") + std::string("(") + python_string(name) + ", '" +
+             type + "')";
+  };
+  for (const auto& [name, unit] : columns) {
+    field(name, name == "status" ? "|i1" : "<f8");
+  }
+  for (const std::string& name : extra) {
+    field(name, "<f8");
+  }
+  descr += "]";
+  char shape[64];
+  std::snprintf(shape, sizeof(shape), "(%*zu,)", kShapeDigits, rows);
+  std::string dict = "{'descr': " + descr + ", 'fortran_order': False, 'shape': " + shape + ", }";
+  const bool version1 = ascii && dict.size() < 65000;
+  const std::size_t prefix = version1 ? 10 : 12;  // magic, version, header length
+  dict.append((64 - (prefix + dict.size() + 1) % 64) % 64, ' ');
+  dict += '\n';
+  std::string out = "\x93NUMPY";
+  out += static_cast<char>(version1 ? 1 : 3);
+  out += '\0';
+  const std::size_t length = dict.size();
+  for (std::size_t k = 0; k < (version1 ? 2u : 4u); ++k) {
+    out += static_cast<char>((length >> (8 * k)) & 0xff);
+  }
+  return out + dict;
+}
+
+void append_double(std::string& out, double value) {
+  static_assert(sizeof(double) == 8, "IEEE doubles");
+  char bytes[8];
+  std::memcpy(bytes, &value, 8);  // x86-64 and arm64 are little-endian, as '<f8' says
+  out.append(bytes, 8);
+}
+
+// One record of the .npy output: the CSV row's values, status as its code (0 ok, 1 unreachable,
+// 2 singular), NaN where the CSV is empty; passed-through columns as numbers (false if one is
+// not, the caller names the row).
+bool format_record(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
+                   const std::vector<Field>& fields, int legs, const std::string* extra) {
+  for (int k = 0; k < 3; ++k) {
+    append_double(out, zyx_degrees(k));
+  }
+  out += static_cast<char>(static_cast<int>(r.status));
+  const bool ok = r.status == spm::PoseStatus::ok;
+  const double nan = std::nan("");
+  for (const Field& field : fields) {
+    if (field.kind == Field::Kind::theta) {
+      for (int i = 0; i < legs; ++i) {
+        append_double(out, ok ? spm::wrap_angle(r.theta[i]) / kDegree + 0.0 : nan);
+      }
+    } else if (field.kind == Field::Kind::K) {
+      for (int row = 0; row < 6; ++row) {
+        for (int col = 0; col < 6; ++col) {
+          append_double(out, ok ? r.K(row, col) : nan);
+        }
+      }
+    } else {
+      append_double(out, ok ? field.index->value(r) : nan);
+    }
+  }
+  if (extra != nullptr) {
+    const char* p = extra->data();
+    const char* end = p + extra->size();
+    while (true) {
+      const char* comma = std::find(p, end, ',');
+      const char* a = p;
+      const char* b = comma;
+      while (a < b && (*a == ' ' || *a == '\t')) {
+        ++a;
+      }
+      while (b > a && (b[-1] == ' ' || b[-1] == '\t')) {
+        --b;
+      }
+      double value = 0.0;
+      const auto [stop, error] = std::from_chars(a, b, value);
+      if (a == b || error != std::errc() || stop != b) {
+        return false;
+      }
+      append_double(out, value);
+      if (comma == end) {
+        break;
+      }
+      p = comma + 1;
+    }
+  }
+  return true;
+}
+
 void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
                 const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < 3; ++k) {
@@ -222,6 +337,12 @@ int run_batch(const BatchOptions& options) {
     input = &file;
   }
   io::PoseCsvReader reader(*input, options.poses == "-" ? "<stdin>" : options.poses);
+  if (options.header_units && options.out.size() > 4 &&
+      options.out.compare(options.out.size() - 4, 4, ".npy") == 0) {
+    throw UsageError(
+        "--header-units: only for CSV output; a .npy file's field names are the "
+        "bare column names");
+  }
 
   // The output: written to a temporary file renamed at the end (sys::OutputFiles), so an error or
   // a signal leaves the previous file as it was. Chunks of 2^16 poses are read, evaluated on all
@@ -245,6 +366,15 @@ int run_batch(const BatchOptions& options) {
   std::vector<Vector3d> degrees, radians;
   std::vector<std::string> extras;
   const bool pass_through = !reader.extra_columns().empty();
+  // Binary output by the extension: NumPy's .npy, a structured array with the CSV's columns.
+  const bool npy = options.out.size() > 4 && [&] {
+    std::string extension = options.out.substr(options.out.size() - 4);
+    for (char& c : extension) {
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return extension == ".npy";
+  }();
+  const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
   const auto output_columns = columns(fields, design.legs);
   std::vector<std::string> blocks(workers);
   std::size_t counts[3] = {0, 0, 0};
@@ -284,8 +414,16 @@ int run_batch(const BatchOptions& options) {
               if (results[k].status == spm::PoseStatus::ok) {
                 check_row_finite(results[k], fields, design.legs);
               }
-              format_row(blocks[t], degrees[k], results[k], fields, design.legs,
-                         pass_through ? &extras[k] : nullptr);
+              const std::string* extra = pass_through ? &extras[k] : nullptr;
+              if (!npy) {
+                format_row(blocks[t], degrees[k], results[k], fields, design.legs, extra);
+              } else if (!format_record(blocks[t], degrees[k], results[k], fields, design.legs,
+                                        extra)) {
+                throw io::InputFileError(
+                    sys::escaped(source, 200) + ":" + std::to_string(total + k + 2) +
+                    ": a passed-through column is not a number, got " + sys::quoted(*extra) +
+                    "; .npy output holds numbers only (write CSV to pass text through)");
+              }
             }
           } catch (...) {
             errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
@@ -303,7 +441,8 @@ int run_batch(const BatchOptions& options) {
       }
     }
     if (!header_written) {
-      out << header(output_columns, reader.extra_columns(), options.header_units);
+      out << (npy ? npy_header(output_columns, reader.extra_columns(), 0)
+                  : header(output_columns, reader.extra_columns(), options.header_units));
       header_written = true;
     }
     for (const std::string& block : blocks) {
@@ -319,6 +458,15 @@ int run_batch(const BatchOptions& options) {
   }
   if (terminal && !options.quiet) {
     std::fprintf(stderr, "\r%*s\r", 40, "");
+  }
+  if (npy) {
+    // The row count, now known, into the space the header reserved (the same length).
+    const std::string final_header = npy_header(output_columns, reader.extra_columns(), total);
+    if (!out.seekp(0)) {
+      throw EnvironmentFailure("--out: cannot seek in " + sys::quoted(options.out, 200) +
+                               " to write the .npy row count; expected a regular file");
+    }
+    out.write(final_header.data(), static_cast<std::streamsize>(final_header.size()));
   }
   if (options.out == "-") {
     out.flush();
@@ -377,7 +525,12 @@ void add_batch_command(CLI::App& app, Runner& runner) {
   add_common_options(*command, options->common);
   command->add_option("--poses", options->poses, "input CSV with header z,y,x (deg); - for stdin")
       ->required();
-  command->add_option("--out", options->out, "output CSV; - for stdout")->required();
+  command
+      ->add_option("--out", options->out,
+                   "output CSV (- for stdout), or FILE.npy: a NumPy structured array with the "
+                   "CSV's columns as fields (float64; status int8: 0 ok, 1 unreachable, 2 "
+                   "singular; NaN where the CSV is empty)")
+      ->required();
   command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")

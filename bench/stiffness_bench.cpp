@@ -3,11 +3,16 @@
 // 78 x 78 LU as the fair baseline for the dense method. All in one run; a summary table with the
 // ratios to dense follows Google Benchmark's own output.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
@@ -15,6 +20,7 @@
 
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/batch.hpp"
+#include "msa/sys/process.hpp"
 
 namespace {
 
@@ -58,6 +64,13 @@ const std::vector<Vector3d>& poses_for(const std::string& name) {
 
 Matrix3d orientation(const Vector3d& zyx) {
   return spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
+}
+
+void per_pose_counters_for(benchmark::State& state, std::size_t poses) {
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(poses));
+  state.counters["us_per_pose"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(poses) * 1e-6,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void per_pose_counters(benchmark::State& state) {
@@ -219,6 +232,121 @@ double agreement(const std::string& name) {
   return worst;
 }
 
+// ---- End to end, as a user runs it: files, the program, Python (issue 10, points 5 and 6) ----
+// N poses (MSA_BENCH_POSES, default 1e7) uniform in +-30 deg, written once as a CSV; each case
+// runs once (a run is seconds long) and is compared with the kernel on the same poses and the
+// same request, in the same run.
+std::size_t end_to_end_poses() {
+  const char* text = std::getenv("MSA_BENCH_POSES");
+  return text != nullptr ? static_cast<std::size_t>(std::stod(text)) : 10000000u;
+}
+
+const std::filesystem::path& end_to_end_directory() {
+  static const std::filesystem::path directory = [] {
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("msa-bench-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return directory;
+}
+
+// The poses in degrees (as the CSV writes them, so the kernel sees the very same numbers).
+const std::vector<Vector3d>& end_to_end_degrees() {
+  static const std::vector<Vector3d> degrees = [] {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> angle(-30.0, 30.0);
+    std::vector<Vector3d> out(end_to_end_poses());
+    std::ofstream csv(end_to_end_directory() / "poses.csv");
+    csv << "z,y,x\n";
+    char line[96];
+    for (Vector3d& pose : out) {
+      for (int k = 0; k < 3; ++k) {
+        pose(k) = std::round(angle(rng) * 1e6) / 1e6;
+      }
+      std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f\n", pose(0), pose(1), pose(2));
+      csv << line;
+    }
+    return out;
+  }();
+  return degrees;
+}
+
+// The kernel for `batch --fields effective-rot-stiffness` (indices on), or Python's batch (every
+// index, K and theta: the same request).
+void BM_EndToEndKernel(benchmark::State& state) {
+  const spm::BatchPlan plan = spm::make_batch_plan(design_named("wrist-rehab"));
+  std::vector<Vector3d> radians;
+  for (const Vector3d& d : end_to_end_degrees()) {
+    radians.push_back(d * (3.14159265358979323846 / 180.0));
+  }
+  spm::BatchRequest request;
+  request.indices = true;
+  std::vector<spm::PoseResult> results;
+  for (auto _ : state) {
+    // In chunks as the program evaluates them (its memory stays bounded).
+    const std::size_t chunk = 1 << 16;
+    std::vector<Vector3d> part;
+    for (std::size_t first = 0; first < radians.size(); first += chunk) {
+      part.assign(
+          radians.begin() + static_cast<std::ptrdiff_t>(first),
+          radians.begin() + static_cast<std::ptrdiff_t>(std::min(radians.size(), first + chunk)));
+      spm::evaluate_batch(plan, part, {1, 1, 1}, request, 0, results);
+      benchmark::DoNotOptimize(results.data());
+    }
+  }
+  per_pose_counters_for(state, radians.size());
+}
+
+// `msa-stiffness batch DESIGN --poses poses.csv --fields effective-rot-stiffness --out FILE`.
+void BM_EndToEndProgram(benchmark::State& state, const std::string& extension) {
+  end_to_end_degrees();
+  const std::filesystem::path out = end_to_end_directory() / ("k" + extension);
+  for (auto _ : state) {
+    sys::ProcessRequest request;
+    request.arguments = {MSA_PROGRAM, std::string(MSA_SOURCE_DIR) + "/examples/wrist-rehab.yaml",
+                         "--poses",   (end_to_end_directory() / "poses.csv").string(),
+                         "--fields",  "effective-rot-stiffness",
+                         "--quiet",   "--out",
+                         out.string()};
+    request.arguments.insert(request.arguments.begin() + 1, "batch");
+    if (!sys::run_process(request).succeeded()) {
+      state.SkipWithError("the program failed");
+    }
+  }
+  per_pose_counters_for(state, end_to_end_degrees().size());
+}
+
+// Python: msa.batch on an (N, 3) numpy array, timed inside Python (the import and the array's
+// making excluded), reported as manual time.
+void BM_EndToEndPython(benchmark::State& state) {
+  const std::size_t n = end_to_end_degrees().size();
+  const std::filesystem::path log = end_to_end_directory() / "python.log";
+  for (auto _ : state) {
+    sys::ProcessRequest request;
+    request.arguments = {
+        "/usr/bin/python3", "-c",
+        "import time, numpy as np, msa_stiffness as msa\n"
+        "d = msa.Design.from_yaml('" +
+            std::string(MSA_SOURCE_DIR) +
+            "/examples/wrist-rehab.yaml')\n"
+            "p = np.loadtxt('" +
+            (end_to_end_directory() / "poses.csv").string() +
+            "', delimiter=',', skiprows=1, ndmin=2) if " + std::to_string(n) +
+            " <= 2000000 else np.random.default_rng(7).uniform(-30, 30, (" + std::to_string(n) +
+            ", 3))\n"
+            "t = time.perf_counter(); r = msa.batch(d, p); print(time.perf_counter() - t)\n"};
+    request.environment = {{"PYTHONPATH", MSA_PYTHON_PATH}};
+    request.log_path = log.string();
+    if (!sys::run_process(request).succeeded()) {
+      state.SkipWithError(("python failed: " + sys::last_line_of(log.string())).c_str());
+      break;
+    }
+    state.SetIterationTime(std::stod(sys::last_line_of(log.string())));
+  }
+  per_pose_counters_for(state, n);
+}
+
 // Collects every run to print the summary table after Google Benchmark's own.
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
@@ -251,6 +379,22 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("ik/" + name).c_str(), BM_InverseKinematics, name);
   }
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
+  benchmark::RegisterBenchmark("end-to-end/kernel-indices", BM_EndToEndKernel)
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("end-to-end/program-csv", BM_EndToEndProgram, ".csv")
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("end-to-end/program-npy", BM_EndToEndProgram, ".npy")
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("end-to-end/python-batch", BM_EndToEndPython)
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond)
+      ->UseManualTime();
   benchmark::Initialize(&argc, argv);
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -281,6 +425,9 @@ int main(int argc, char** argv) {
               "poses per s", "dense / this");
   for (const std::string name : {"wrist-rehab", "agile-eye"}) {
     const double dense = reporter.seconds_per_pose["dense/" + name];
+    if (dense == 0.0) {
+      continue;  // filtered out (--benchmark_filter)
+    }
     for (const auto& [label, seconds] : reporter.seconds_per_pose) {
       if (label.find(name) == std::string::npos) {
         continue;
@@ -301,6 +448,22 @@ int main(int argc, char** argv) {
         flops_per_pose / all * 1e-9, cores, 100.0 * flops_per_pose / all / (peak_per_core * cores),
         cores, one / all);
   }
+  const double kernel =
+      reporter.seconds_per_pose["end-to-end/kernel-indices/iterations:1/real_time"];
+  std::printf(
+      "\nEnd to end, %zu poses of wrist-rehab, one field (effective-rot-stiffness), "
+      "against the kernel with indices on the same poses (targets: .npy <= 3, CSV <= "
+      "10, Python <= 1.3)\n",
+      end_to_end_poses());
+  for (const char* label : {"end-to-end/program-csv/iterations:1/real_time",
+                            "end-to-end/program-npy/iterations:1/real_time",
+                            "end-to-end/python-batch/iterations:1/manual_time"}) {
+    const double seconds = reporter.seconds_per_pose[label];
+    std::printf("%-50s %8.3f s  %6.2f x kernel (%.3f s)\n", label,
+                seconds * static_cast<double>(end_to_end_poses()), seconds / kernel,
+                kernel * static_cast<double>(end_to_end_poses()));
+  }
+  std::filesystem::remove_all(end_to_end_directory());
   const double bare = reporter.seconds_per_pose["bare-lu-78x78-x3"];
   std::printf("%-28s %14.4f   (dense wrist-rehab / bare = %.2f)\n", "bare-lu-78x78-x3", bare * 1e6,
               reporter.seconds_per_pose["dense/wrist-rehab"] / bare);

@@ -57,6 +57,21 @@ class DescriptorBuffer : public std::streambuf {
     return count;
   }
   int sync() override { return drain() ? 0 : -1; }
+  // Seeking (a header patched at the end, e.g. the row count of a .npy file): pending bytes go
+  // out first; a stream that cannot seek (a pipe, a terminal) reports failure.
+  pos_type seekoff(off_type offset, std::ios_base::seekdir direction,
+                   std::ios_base::openmode) override {
+    if (!drain()) {
+      return pos_type(off_type(-1));
+    }
+    const int whence = direction == std::ios_base::beg   ? SEEK_SET
+                       : direction == std::ios_base::cur ? SEEK_CUR
+                                                         : SEEK_END;
+    return pos_type(::lseek(fd_, offset, whence));
+  }
+  pos_type seekpos(pos_type position, std::ios_base::openmode which) override {
+    return seekoff(off_type(position), std::ios_base::beg, which);
+  }
 
  private:
   bool drain() {

@@ -244,3 +244,34 @@ def test_design_editing_without_text_replacement_round_trips_exactly(tmp_path):
         design.replace({"angles.alpha9": 3})
     with pytest.raises(ValueError, match="proximal.radius"):
         design.replace({"proximal.radius": "1 furlong"})
+
+
+def test_batch_npy_output_is_numpys_structured_array_with_the_csv_columns(tmp_path):
+    poses = tmp_path / "poses.csv"
+    poses.write_text("id,z,y,x\n7,0,0,0\n8,10,5,-5\n9,0,80,0\n10,-15,20,10\n")
+    common = [CLI, "batch", os.path.join(EXAMPLES, "wrist-rehab.yaml"), "--poses", str(poses),
+              "--fields", "theta,K,effective-rot-stiffness", "--quiet"]
+    subprocess.run(common + ["--out", str(tmp_path / "k.npy")], check=True)
+    subprocess.run(common + ["--out", str(tmp_path / "k.csv")], check=True)
+    array = np.load(tmp_path / "k.npy")  # numpy alone reads it
+    with open(tmp_path / "k.csv") as f:
+        header = f.readline().strip().split(",")
+        rows = [line.strip().split(",") for line in f]
+    assert list(array.dtype.names) == header
+    assert array.shape == (4,)
+    assert array["status"].dtype == np.int8
+    assert list(array["status"]) == [0, 0, 1, 0]
+    assert [msa.STATUS_NAMES[c] for c in array["status"]] == [row[3] for row in rows]
+    for record, row in zip(array, rows):
+        for name, text in zip(header, row):
+            if name == "status":
+                continue
+            # The CSV holds the shortest exact decimal of each double: equal bit for bit.
+            assert (np.isnan(record[name]) and text == "") or record[name] == float(text), name
+    bad = tmp_path / "bad.csv"
+    bad.write_text("id,z,y,x\nabc,0,0,0\n")
+    result = subprocess.run([CLI, "batch", os.path.join(EXAMPLES, "wrist-rehab.yaml"), "--poses",
+                             str(bad), "--out", str(tmp_path / "bad.npy")],
+                            capture_output=True, text=True)
+    assert result.returncode == 2 and "bad.csv:2:" in result.stderr
+    assert not (tmp_path / "bad.npy").exists()
