@@ -23,6 +23,7 @@
 #include "commands.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/npy.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/sys/output_files.hpp"
@@ -123,56 +124,21 @@ std::string header(const std::vector<std::pair<std::string, std::string>>& colum
   return h + "\n";
 }
 
-// NumPy's .npy format (version 1.0, or 3.0 for non-ASCII names): a magic string, the header
-// (a Python dict literal: the record's fields, 'shape'), padded so that the data start on a
-// 64-byte boundary, then packed little-endian records. The row count is not known while
-// streaming: the header reserves kShapeDigits for it, rewritten when the rows are done.
+// The .npy header of the output (io::npy_header): one record per pose with the CSV's columns.
+// The row count is not known while streaming: kShapeDigits are reserved for it and rewritten
+// when the rows are done.
 constexpr int kShapeDigits = 20;
-
-std::string python_string(const std::string& name) {
-  std::string out = "'";
-  for (char c : name) {
-    if (c == '\\' || c == '\'') {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out + "'";
-}
 
 std::string npy_header(const std::vector<std::pair<std::string, std::string>>& columns,
                        const std::vector<std::string>& extra, std::size_t rows) {
-  std::string descr = "[";
-  bool ascii = true;
-  const auto field = [&](const std::string& name, const char* type) {
-    for (unsigned char c : name) {
-      ascii = ascii && c < 0x80;
-    }
-    descr += (descr.size() > 1 ? ", " : "") + std::string("(") + python_string(name) + ", '" +
-             type + "')";
-  };
+  std::vector<std::pair<std::string, std::string>> fields;
   for (const auto& [name, unit] : columns) {
-    field(name, name == "status" ? "|i1" : "<f8");
+    fields.emplace_back(name, name == "status" ? "|i1" : "<f8");
   }
   for (const std::string& name : extra) {
-    field(name, "<f8");
+    fields.emplace_back(name, "<f8");
   }
-  descr += "]";
-  char shape[64];
-  std::snprintf(shape, sizeof(shape), "(%*zu,)", kShapeDigits, rows);
-  std::string dict = "{'descr': " + descr + ", 'fortran_order': False, 'shape': " + shape + ", }";
-  const bool version1 = ascii && dict.size() < 65000;
-  const std::size_t prefix = version1 ? 10 : 12;  // magic, version, header length
-  dict.append((64 - (prefix + dict.size() + 1) % 64) % 64, ' ');
-  dict += '\n';
-  std::string out = "\x93NUMPY";
-  out += static_cast<char>(version1 ? 1 : 3);
-  out += '\0';
-  const std::size_t length = dict.size();
-  for (std::size_t k = 0; k < (version1 ? 2u : 4u); ++k) {
-    out += static_cast<char>((length >> (8 * k)) & 0xff);
-  }
-  return out + dict;
+  return io::npy_header(fields, {rows}, kShapeDigits);
 }
 
 void append_double(std::string& out, double value) {

@@ -16,6 +16,7 @@
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/npy.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
@@ -42,6 +43,7 @@ struct MapOptions {
   std::string cmap = "viridis";
   std::string format = "png";
   bool quiet = false;
+  bool npz = false;
 };
 
 // Colour maps offered (matplotlib's names): checked here so that a typo is a usage error (exit
@@ -148,6 +150,11 @@ int run_map(const MapOptions& options) {
   std::ostream& csv_file = outputs.open(csv, "--out");
   std::ostream& json_file = outputs.open(json, "--out");
   const std::string png_temporary = outputs.reserve(png, "--out");
+  const std::string npz = options.out + ".npz";
+  std::ostream* npz_file = options.npz ? &outputs.open(npz, "--out") : nullptr;
+  // For --npz the whole grid is kept (8 bytes per cell and index, 1 for the status).
+  std::vector<std::vector<double>> grid_values(options.npz ? indices.size() : 0);
+  std::vector<signed char> grid_status;
 
   csv_file << "z (deg),y (deg),x (deg),status";
   for (const spm::PoseIndex* index : indices) {
@@ -195,12 +202,18 @@ int run_map(const MapOptions& options) {
               "," + (cell_cut ? std::string("below-cut") : spm::to_string(r.status));
       ok += cell_ok ? 1 : 0;
       below_cut += cell_cut ? 1 : 0;
-      for (const spm::PoseIndex* index : indices) {
-        const double value = index->value(r);
+      for (std::size_t i = 0; i < indices.size(); ++i) {
+        const double value = indices[i]->value(r);
         if (cell_ok && !std::isfinite(value)) {
           throw std::logic_error("a result of an ok cell is not finite");
         }
         text += "," + (cell_ok ? number(value) : std::string());
+        if (options.npz) {
+          grid_values[i].push_back(cell_ok ? value : std::nan(""));
+        }
+      }
+      if (options.npz) {
+        grid_status.push_back(static_cast<signed char>(cell_cut ? 3 : static_cast<int>(r.status)));
       }
       text += "\n";
     }
@@ -268,8 +281,34 @@ int run_map(const MapOptions& options) {
   if (request.deflection) {
     meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
   }
+  if (options.npz) {
+    meta["npz"] = npz;
+  }
   require_finite(meta);
   json_file << meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  if (npz_file != nullptr) {
+    // NumPy's .npz: the grid's axes (deg), the fixed angles, the status codes and each index,
+    // shaped like the grid (first axis slowest), readable by numpy.load alone.
+    std::vector<std::size_t> shape{n0};
+    if (grid.size() > 1) {
+      shape.push_back(n1);
+    }
+    std::vector<std::pair<std::string, std::string>> members;
+    for (const spm::GridAxis& g : grid) {
+      std::vector<double> values;
+      for (int k = 0; k < g.count; ++k) {
+        values.push_back(g.value(k));
+      }
+      members.emplace_back(std::string(1, g.axis), io::npy_doubles(values, {values.size()}));
+    }
+    members.emplace_back("at_deg", io::npy_doubles(at, {3}));
+    members.emplace_back("status", io::npy_int8(grid_status, shape));
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      members.emplace_back(indices[i]->name, io::npy_doubles(grid_values[i], shape));
+    }
+    const std::string archive = io::npz_archive(members);
+    npz_file->write(archive.data(), static_cast<std::streamsize>(archive.size()));
+  }
   // The picture: the Python package's plotting (matplotlib) reads the CSV and JSON just written
   // (still under their temporary names) and draws into the reserved temporary PNG.
   outputs.flush();
@@ -278,15 +317,17 @@ int run_map(const MapOptions& options) {
   outputs.commit();
   if (options.common.json) {
     print_json({{"design", design.name},
-                {"files", {csv, json, png}},
+                {"files", options.npz ? nlohmann::json{csv, json, png, npz}
+                                      : nlohmann::json{csv, json, png}},
                 {"cells", total},
                 {"ok_cells", ok},
                 {"seconds", seconds}});
   }
   if (!options.quiet) {
-    std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s\n", total, ok,
+    std::fprintf(stderr, "map: %zu cells (%zu ok) in %.3f s; wrote %s, %s, %s%s\n", total, ok,
                  seconds, sys::escaped(csv, 200).c_str(), sys::escaped(json, 200).c_str(),
-                 sys::escaped(png, 200).c_str());
+                 sys::escaped(png, 200).c_str(),
+                 options.npz ? (", " + sys::escaped(npz, 200)).c_str() : "");
   }
   return 0;
 }
@@ -326,6 +367,9 @@ void add_map_command(CLI::App& app, Runner& runner) {
   command->add_option("--format", options->format, "picture format: png (default), svg, pdf")
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   command->add_flag("--quiet", options->quiet, "no progress and no summary on stderr");
+  command->add_flag("--npz", options->npz,
+                    "also PREFIX.npz (NumPy): the axes' angles (deg), at_deg, status (int8: 0 ok, "
+                    "1 unreachable, 2 singular, 3 below-cut) and each index shaped like the grid");
   command->add_option("--out", options->out, "output prefix")->required();
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")

@@ -45,10 +45,12 @@ add_library(msa_spm
   io/poses_csv.cpp
   io/quantity.cpp
   io/design_writer.cpp
+  io/npy.cpp
 )
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 target_link_libraries(msa_spm PUBLIC msa_engine msa_sys Threads::Threads PRIVATE yaml-cpp
-                                      nlohmann_json::nlohmann_json
+                                      nlohmann_json::nlohmann_json ZLIB::ZLIB
                                                                     $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
 add_library(msa::spm ALIAS msa_spm)

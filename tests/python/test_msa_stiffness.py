@@ -275,3 +275,23 @@ def test_batch_npy_output_is_numpys_structured_array_with_the_csv_columns(tmp_pa
                             capture_output=True, text=True)
     assert result.returncode == 2 and "bad.csv:2:" in result.stderr
     assert not (tmp_path / "bad.npy").exists()
+
+
+def test_map_npz_is_read_by_numpy_alone_and_matches_the_csv(tmp_path):
+    prefix = str(tmp_path / "m")
+    subprocess.run([CLI, "map", os.path.join(EXAMPLES, "wrist-rehab.yaml"), "--grid",
+                    "y:-60:60:13,x:-20:30:6", "--index", "effective-rot-stiffness",
+                    "--cut", "effective-rot-stiffness:3", "--npz", "--quiet", "--out", prefix],
+                   check=True)
+    archive = np.load(prefix + ".npz")
+    assert sorted(archive.files) == ["at_deg", "effective-rot-stiffness", "status", "x", "y"]
+    assert archive["status"].shape == archive["effective-rot-stiffness"].shape == (13, 6)
+    assert np.array_equal(archive["y"], np.linspace(-60, 60, 13))
+    names = ("ok", "unreachable", "singular", "below-cut")
+    with open(prefix + ".csv") as f:
+        rows = [line.strip().split(",") for line in f][1:]
+    values = archive["effective-rot-stiffness"].ravel()
+    for k, row in enumerate(rows):
+        assert names[archive["status"].ravel()[k]] == row[3]
+        assert (row[4] == "" and np.isnan(values[k])) or values[k] == float(row[4])
+    assert {names[c] for c in archive["status"].ravel()} >= {"ok", "unreachable", "below-cut"}
