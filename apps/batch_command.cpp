@@ -116,7 +116,8 @@ std::string header(const std::vector<std::pair<std::string, std::string>>& colum
                    const std::vector<std::string>& extra, bool units) {
   std::string h;
   for (const auto& [name, unit] : columns) {
-    h += (h.empty() ? "" : ",") + name + (units ? " (" + unit + ")" : "");
+    // (status has no unit: "status", as in map's CSV)
+    h += (h.empty() ? "" : ",") + name + (units && name != "status" ? " (" + unit + ")" : "");
   }
   for (const std::string& name : extra) {
     h += "," + name;
@@ -149,10 +150,10 @@ void append_double(std::string& out, double value) {
 }
 
 // One record of the .npy output: the CSV row's values, status as its code (0 ok, 1 unreachable,
-// 2 singular), NaN where the CSV is empty; passed-through columns as numbers (false if one is
-// not, the caller names the row).
-bool format_record(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
-                   const std::vector<Field>& fields, int legs, const std::string* extra) {
+// 2 singular), NaN where the CSV is empty; passed-through columns as numbers, NaN when empty.
+// Returns the index of a passed-through column that is not a number, or -1.
+int format_record(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
+                  const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < 3; ++k) {
     append_double(out, zyx_degrees(k));
   }
@@ -177,7 +178,7 @@ bool format_record(std::string& out, const Vector3d& zyx_degrees, const spm::Pos
   if (extra != nullptr) {
     const char* p = extra->data();
     const char* end = p + extra->size();
-    while (true) {
+    for (int column = 0;; ++column) {
       const char* comma = std::find(p, end, ',');
       const char* a = p;
       const char* b = comma;
@@ -187,10 +188,13 @@ bool format_record(std::string& out, const Vector3d& zyx_degrees, const spm::Pos
       while (b > a && (b[-1] == ' ' || b[-1] == '\t')) {
         --b;
       }
-      double value = 0.0;
-      const auto [stop, error] = std::from_chars(a, b, value);
-      if (a == b || error != std::errc() || stop != b) {
-        return false;
+      double value = nan;
+      if (a != b) {
+        const bool plus = *a == '+' && b - a > 1 && a[1] != '-' && a[1] != '+';
+        const auto [stop, error] = std::from_chars(a + (plus ? 1 : 0), b, value);
+        if (error != std::errc() || stop != b) {
+          return column;
+        }
       }
       append_double(out, value);
       if (comma == end) {
@@ -199,7 +203,7 @@ bool format_record(std::string& out, const Vector3d& zyx_degrees, const spm::Pos
       p = comma + 1;
     }
   }
-  return true;
+  return -1;
 }
 
 void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
@@ -383,12 +387,20 @@ int run_batch(const BatchOptions& options) {
               const std::string* extra = pass_through ? &extras[k] : nullptr;
               if (!npy) {
                 format_row(blocks[t], degrees[k], results[k], fields, design.legs, extra);
-              } else if (!format_record(blocks[t], degrees[k], results[k], fields, design.legs,
-                                        extra)) {
+              } else if (const int bad = format_record(blocks[t], degrees[k], results[k], fields,
+                                                       design.legs, extra);
+                         bad >= 0) {
+                std::string value = *extra;
+                for (int c = 0; c < bad; ++c) {
+                  value.erase(0, value.find(',') + 1);
+                }
+                value = value.substr(0, value.find(','));
                 throw io::InputFileError(
-                    sys::escaped(source, 200) + ":" + std::to_string(total + k + 2) +
-                    ": a passed-through column is not a number, got " + sys::quoted(*extra) +
-                    "; .npy output holds numbers only (write CSV to pass text through)");
+                    sys::escaped(source, 200) + ":" + std::to_string(total + k + 2) + ": column '" +
+                    sys::escaped(reader.extra_columns()[bad], 100) +
+                    "': expected a number for .npy output (it holds numbers only; write CSV to "
+                    "pass text through), got " +
+                    sys::quoted(value));
               }
             }
           } catch (...) {

@@ -210,6 +210,34 @@ Vector3d point_in_platform(const spm::Design& design, const std::string& point) 
   return point == "tool" ? design.tool_point : Vector3d::Zero();
 }
 
+namespace {
+std::string& invocation_text() {
+  static std::string text;
+  return text;
+}
+}  // namespace
+
+const std::string& invocation() {
+  return invocation_text();
+}
+
+void set_invocation(int argc, char** argv) {
+  std::string text = "msa-stiffness";
+  for (int k = 1; k < argc; ++k) {
+    const std::string argument = argv[k];
+    const bool plain =
+        !argument.empty() && argument.find_first_not_of(
+                                 "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMN"
+                                 "OPQRSTUVWXYZ0123456789_-+=.,:/@%") == std::string::npos;
+    std::string quoted = "'";
+    for (char c : argument) {
+      quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    }
+    text += " " + (plain ? argument : quoted + "'");
+  }
+  invocation_text() = text;
+}
+
 std::string index_help() {
   std::string help;
   for (const spm::PoseIndex& index : spm::pose_indices()) {

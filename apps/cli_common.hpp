@@ -96,6 +96,11 @@ void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm = f
 void add_point_option(CLI::App& command, std::string& point, const std::string& what);
 /// The chosen point in the platform frame (m): O for centre, the design's tool.point for tool.
 Vector3d point_in_platform(const spm::Design& design, const std::string& point);
+/// The command line of this run, as typed (arguments shell-quoted where needed), for reports
+/// (map's JSON `command_line`); set by run_command_line.
+const std::string& invocation();
+void set_invocation(int argc, char** argv);
+
 /// "name (unit), ..." of every index, for --help.
 std::string index_help();
 /// The stiffness indices of `K` (at whatever point it is), by their public index names.

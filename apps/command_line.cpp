@@ -148,6 +148,7 @@ int msa::cli::run_command_line(int argc, char** argv, bool execute) {
   msa::cli::add_map_command(app, runner);
   msa::cli::add_draw_command(app, runner);
 
+  msa::cli::set_invocation(argc, argv);
   try {
     check_option_values(app, argc, argv);
     app.parse(argc, argv);

@@ -34,7 +34,6 @@ struct MapOptions {
   std::string mode, grid, at = "0,0,0", index, wrench, out, solver = "fast";
   int threads = 0;
   double singularity_threshold = 1e-6;
-  std::string command_line;
   std::string point = "centre";
   std::string cut;  ///< NAME:MIN
   std::optional<double> vmin, vmax;
@@ -276,7 +275,7 @@ int run_map(const MapOptions& options) {
   meta["ok_cells"] = ok;
   meta["solver"] = options.solver;
   meta["seconds"] = seconds;
-  meta["command_line"] = options.command_line;
+  meta["command_line"] = invocation();
   meta["version"] = "msa-stiffness 0.1.0";
   if (request.deflection) {
     meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
@@ -378,11 +377,6 @@ void add_map_command(CLI::App& app, Runner& runner) {
                                    "cells whose singularity measure (0..1) is below this are "
                                    "masked");
   command->callback([options, &runner, command] {
-    options->command_line = "msa-stiffness map " + options->common.design_path + " --grid " +
-                            options->grid + " --index " + options->index + " --at " + options->at +
-                            (options->mode.empty() ? "" : " --mode " + options->mode) +
-                            (options->wrench.empty() ? "" : " --wrench " + options->wrench) +
-                            " --out " + options->out;
     (void)command;
     runner = [options] { return run_map(*options); };
   });

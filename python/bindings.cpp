@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string_view>
+#include <thread>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -288,6 +289,10 @@ PYBIND11_MODULE(_core, m) {
         }
         const spm::BatchPlan plan = spm::make_batch_plan(d);
         const spm::WorkingMode working_mode = mode_of(d, mode);
+        const py::ssize_t workers =
+            threads > 0
+                ? threads
+                : static_cast<py::ssize_t>(std::max(1u, std::thread::hardware_concurrency()));
         const py::ssize_t n = poses.shape(0);
         // The outputs are numpy arrays filled without the GIL: K (n, 6, 6), theta (n, legs),
         // status codes (n,) int8 (PoseStatus: 0 ok, 1 unreachable, 2 singular), one column per
@@ -328,24 +333,38 @@ PYBIND11_MODULE(_core, m) {
               zyx.emplace_back(row[0] * kDeg, row[1] * kDeg, row[2] * kDeg);
             }
             spm::evaluate_batch(plan, zyx, working_mode, request, threads, results);
-            for (py::ssize_t k = first; k < last; ++k) {
-              const spm::PoseResult& r = results[static_cast<std::size_t>(k - first)];
-              const bool ok = r.status == spm::PoseStatus::ok;
-              status_data[k] = static_cast<std::int8_t>(r.status);
-              for (int e = 0; e < 36; ++e) {
-                k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
+            // The chunk's results into the numpy arrays, on all threads too (memory-bound
+            // copying, as long as a fifth of the kernel on one thread).
+            const auto fill = [&](py::ssize_t begin, py::ssize_t end) {
+              for (py::ssize_t k = begin; k < end; ++k) {
+                const spm::PoseResult& r = results[static_cast<std::size_t>(k - first)];
+                const bool ok = r.status == spm::PoseStatus::ok;
+                status_data[k] = static_cast<std::int8_t>(r.status);
+                for (int e = 0; e < 36; ++e) {
+                  k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
+                }
+                for (int leg = 0; leg < d.legs; ++leg) {
+                  theta_data[d.legs * k + leg] =
+                      ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
+                }
+                for (std::size_t c = 0; c < table.size(); ++c) {
+                  const bool is_deflection = std::string_view(table[c].name) == "deflection";
+                  const bool available =
+                      ok && (is_deflection ? request.deflection
+                                           : (!table[c].needs_indices || request.indices));
+                  column_data[c][k] = available ? table[c].value(r) : nan;
+                }
               }
-              for (int leg = 0; leg < d.legs; ++leg) {
-                theta_data[d.legs * k + leg] =
-                    ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
-              }
-              for (std::size_t c = 0; c < table.size(); ++c) {
-                const bool is_deflection = std::string_view(table[c].name) == "deflection";
-                const bool available =
-                    ok && (is_deflection ? request.deflection
-                                         : (!table[c].needs_indices || request.indices));
-                column_data[c][k] = available ? table[c].value(r) : nan;
-              }
+            };
+            const py::ssize_t per = (last - first + workers - 1) / workers;
+            std::vector<std::thread> pool;
+            for (py::ssize_t t = 1; t < workers; ++t) {
+              const py::ssize_t begin = std::min(last, first + t * per);
+              pool.emplace_back(fill, begin, std::min(last, begin + per));
+            }
+            fill(first, std::min(last, first + per));
+            for (std::thread& thread : pool) {
+              thread.join();
             }
           }
         }

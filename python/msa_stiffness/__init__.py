@@ -17,7 +17,7 @@ import numpy as _np
 
 from . import _core
 from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, SingularError,
-                    UnreachableError, fk, leg_geometry, leg_stiffness, stiffness)
+                    UnreachableError, fk, leg_geometry, leg_stiffness, pose_indices, stiffness)
 
 
 def ik(design, orientation, mode=""):
@@ -53,12 +53,12 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     return result
 
 __all__ = ["Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
-           "batch", "deflection", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
+           "batch", "deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
            "stiffness", "WRIST_PRESETS"]
 
 
 def design(**keys):
-    """A Design from keyword arguments with the design file's keys (interface.md), e.g.
+    """A Design from keyword arguments with the design file's keys (docs/design-file.md), e.g.
     design(name="x", angles=dict(alpha1=50, alpha2=90, beta1=0, beta2=90), proximal=dict(...),
     distal=dict(...), actuator=dict(stiffness=50.0)). Validated like a file; errors name
     '<keywords>' and the key."""

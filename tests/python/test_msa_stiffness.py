@@ -273,7 +273,7 @@ def test_batch_npy_output_is_numpys_structured_array_with_the_csv_columns(tmp_pa
     result = subprocess.run([CLI, "batch", os.path.join(EXAMPLES, "wrist-rehab.yaml"), "--poses",
                              str(bad), "--out", str(tmp_path / "bad.npy")],
                             capture_output=True, text=True)
-    assert result.returncode == 2 and "bad.csv:2:" in result.stderr
+    assert result.returncode == 2 and "bad.csv:2: column 'id'" in result.stderr, result.stderr
     assert not (tmp_path / "bad.npy").exists()
 
 
