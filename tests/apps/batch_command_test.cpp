@@ -14,19 +14,6 @@ namespace {
 const std::string kCli = MSA_CLI_PATH;
 const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) {
-    cells.push_back(cell);
-  }
-  if (!line.empty() && line.back() == ',') {
-    cells.push_back("");
-  }
-  return cells;
-}
-
 class BatchCommand : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = test::scratch_directory(); }
@@ -54,13 +41,13 @@ TEST_F(BatchCommand, RowsMatchTheStiffnessCommand) {
   EXPECT_NE(r.err.find("batch: 4 poses"), std::string::npos) << r.err;
   const std::vector<std::string> lines = test::lines_of(test::read_text(out));
   ASSERT_EQ(lines.size(), 5u);
-  const std::vector<std::string> header = split(lines[0]);
+  const std::vector<std::string> header = test::csv_cells(lines[0]);
   ASSERT_EQ(header.size(), 4u + 3u + 36u);
   EXPECT_EQ(header[4], "theta1");
   EXPECT_EQ(header[7], "K11");
   EXPECT_EQ(header[42], "K66");
   for (std::size_t row = 1; row < lines.size(); ++row) {
-    const std::vector<std::string> cells = split(lines[row]);
+    const std::vector<std::string> cells = test::csv_cells(lines[row]);
     ASSERT_EQ(cells.size(), header.size()) << lines[row];
     const std::string orientation = cells[0] + "," + cells[1] + "," + cells[2];
     const test::RunResult single =
@@ -85,7 +72,7 @@ TEST_F(BatchCommand, RowsMatchTheStiffnessCommand) {
       EXPECT_NEAR(std::stod(cells[4 + i]), json["theta_deg"][i].get<double>(), 1e-10);
     }
   }
-  EXPECT_EQ(split(lines[3])[3], "unreachable");
+  EXPECT_EQ(test::csv_cells(lines[3])[3], "unreachable");
 }
 
 TEST_F(BatchCommand, FieldsThreadsAndSolvers) {
@@ -120,7 +107,7 @@ TEST_F(BatchCommand, FieldsThreadsAndSolvers) {
   ASSERT_EQ(dense_lines.size(), lines.size());
   int ok_rows = 0;
   for (std::size_t row = 1; row < lines.size(); ++row) {
-    const auto x = split(lines[row]), y = split(dense_lines[row]);
+    const auto x = test::csv_cells(lines[row]), y = test::csv_cells(dense_lines[row]);
     ASSERT_EQ(x[3], y[3]);
     ASSERT_EQ(x.size(), y.size());
     if (x[3] == "ok") {
@@ -159,8 +146,8 @@ TEST_F(BatchCommand, BadInputIsReportedWithItsLocation) {
   const test::RunResult r = run("batch " + design + " --poses " + swapped +
                                 " --out - --fields min-rot-stiffness --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(split(test::lines_of(r.out).at(1)).at(0), "3");
-  EXPECT_EQ(split(test::lines_of(r.out).at(1)).at(2), "1");
+  EXPECT_EQ(test::csv_cells(test::lines_of(r.out).at(1)).at(0), "3");
+  EXPECT_EQ(test::csv_cells(test::lines_of(r.out).at(1)).at(2), "1");
   const std::string poses = write("ok.csv", "z,y,x\n0,0,0\n");
   EXPECT_NE(test::expect_one_line_error(
                 run("batch " + design + " --poses " + poses + " --out " + out + " --fields Kx"), 2)

@@ -39,19 +39,6 @@ class Designer : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) {
-    out.push_back(cell);
-  }
-  if (!line.empty() && line.back() == ',') {
-    out.push_back("");
-  }
-  return out;
-}
-
 Eigen::Matrix<double, 6, 6> matrix_of(const nlohmann::json& rows) {
   Eigen::Matrix<double, 6, 6> M;
   for (int r = 0; r < 6; ++r) {
@@ -148,10 +135,10 @@ TEST_F(Designer, BatchPassesOtherColumnsThrough) {
   const std::vector<std::string> lines = test::lines_of(r.out);
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0], "z,y,x,status,effective-rot-stiffness,id,note");
-  EXPECT_EQ(cells(lines[1])[5], "7");
+  EXPECT_EQ(test::csv_cells(lines[1])[5], "7");
   EXPECT_EQ(lines[1].substr(lines[1].size() - 6), ",\"a,b\"");
-  EXPECT_EQ(cells(lines[3])[3], "unreachable");
-  EXPECT_EQ(cells(lines[3])[5], "9");
+  EXPECT_EQ(test::csv_cells(lines[3])[3], "unreachable");
+  EXPECT_EQ(test::csv_cells(lines[3])[5], "9");
   const std::string bad = write("bad.csv", "id,z,y,x\n1,0,0,0\n2,0,0\n");
   const std::string message = test::expect_one_line_error(
       run("batch " + test::quoted(kWrist) + " --poses " + test::quoted(bad) + " --out " +
@@ -164,7 +151,7 @@ TEST_F(Designer, BatchPassesOtherColumnsThrough) {
       run("batch " + test::quoted(kWrist) + " --poses " + test::quoted(poses) +
           " --out - --fields theta,K --header-units --quiet");
   ASSERT_EQ(units.status, 0) << units.err;
-  const std::vector<std::string> header = cells(test::lines_of(units.out)[0]);
+  const std::vector<std::string> header = test::csv_cells(test::lines_of(units.out)[0]);
   EXPECT_EQ(header[0], "z (deg)");
   EXPECT_EQ(header[4], "theta1 (deg)");
   EXPECT_EQ(header[7], "K11 (N/m)");
@@ -179,7 +166,7 @@ TEST_F(Designer, BatchAndMapAtTheToolPoint) {
   const test::RunResult r = run("batch " + tool + " --poses " + test::quoted(poses) +
                                 " --out - --point tool --fields effective-trans-stiffness --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
-  const double batch_value = std::stod(cells(test::lines_of(r.out)[1])[4]);
+  const double batch_value = std::stod(test::csv_cells(test::lines_of(r.out)[1])[4]);
   const nlohmann::json s = json_of("stiffness " + tool + " --orientation 10,20,5");
   const double expected = s["indices_tool"]["effective-trans-stiffness"].get<double>();
   EXPECT_NEAR(batch_value, expected, 1e-9 * expected);
@@ -191,7 +178,7 @@ TEST_F(Designer, BatchAndMapAtTheToolPoint) {
   const nlohmann::json meta = nlohmann::json::parse(test::read_text(dir_ / "tool-map.json"));
   EXPECT_EQ(meta["point"], "tool");
   const std::vector<std::string> row =
-      cells(test::lines_of(test::read_text(dir_ / "tool-map.csv"))[1]);
+      test::csv_cells(test::lines_of(test::read_text(dir_ / "tool-map.csv"))[1]);
   EXPECT_NEAR(std::stod(row[4]), expected, 1e-9 * expected);
 }
 
@@ -207,7 +194,7 @@ TEST_F(Designer, MapCutMasksTheCellsBelowTheLimit) {
   std::size_t below = 0, ok = 0;
   const std::vector<std::string> plain = test::lines_of(test::read_text(dir_ / "plain.csv"));
   for (std::size_t k = 1; k < plain.size(); ++k) {
-    const std::vector<std::string> c = cells(plain[k]);
+    const std::vector<std::string> c = test::csv_cells(plain[k]);
     if (c[3] == "ok") {
       ++ok;
       below += std::stod(c[4]) < 4.0 ? 1 : 0;
@@ -230,7 +217,7 @@ TEST_F(Designer, MapCutMasksTheCellsBelowTheLimit) {
   std::size_t marked = 0;
   const std::vector<std::string> cut = test::lines_of(test::read_text(dir_ / "cut.csv"));
   for (std::size_t k = 1; k < cut.size(); ++k) {
-    marked += cells(cut[k])[3] == "below-cut" ? 1 : 0;
+    marked += test::csv_cells(cut[k])[3] == "below-cut" ? 1 : 0;
   }
   EXPECT_EQ(marked, below);
   for (const char* bad :

@@ -37,6 +37,19 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) {
+    cells.push_back(cell);
+  }
+  if (!line.empty() && line.back() == ',') {
+    cells.push_back("");
+  }
+  return cells;
+}
+
 RunResult run_program(const std::string& program, const std::string& arguments,
                       const std::filesystem::path& scratch) {
   const std::filesystem::path out = scratch / "stdout.txt";

@@ -20,6 +20,8 @@ std::string quoted(const std::string& text);
 /// The whole content of a file ("" when missing).
 std::string read_text(const std::filesystem::path& path);
 std::vector<std::string> lines_of(const std::string& text);
+/// The comma-separated cells of a CSV line (no quoting; a trailing comma gives an empty cell).
+std::vector<std::string> csv_cells(const std::string& line);
 
 /// Runs `program arguments` (arguments already quoted where needed) with no standard input,
 /// capturing both streams in files under `scratch`.
