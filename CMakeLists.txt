@@ -25,9 +25,9 @@ set(MSA_SANITIZE "" CACHE STRING
 if(MSA_SANITIZE)
   # GCC's flow analysis sees the sanitizers' instrumentation and reports -Wmaybe-uninitialized
   # inside libstdc++ (std::regex, std::function): false positives there, so that warning only is
-  # off in sanitized builds; the ordinary build keeps it as an error.
+  # off in GCC's sanitized builds (clang has no such warning); the ordinary build keeps it.
   add_compile_options(-fsanitize=${MSA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
-                      -Wno-maybe-uninitialized)
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=${MSA_SANITIZE})
 endif()
 if(MSA_BUILD_FUZZERS)

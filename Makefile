@@ -29,23 +29,28 @@ test:
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j 2
 
 # Set-up, then the main job on the bundled default design.
+# Builds only what it runs (the program and the Python package), not the test suite.
 demo:
 	@$(MAKE) --no-print-directory deps
-	@$(MAKE) --no-print-directory build
+	@$(MAKE) --no-print-directory configure
+	@cmake --build $(BUILD_DIR) --target msa-stiffness _core
 	@$(MSA) stiffness $(DEMO_DESIGN) --orientation 0,0,0
 	@mkdir -p out
-	@$(MSA) map $(DEMO_DESIGN) --grid wrist --index min-rot-stiffness,min-trans-stiffness,worst-force-deflection --out out/wrist-map
-	@$(MSA) map $(DEMO_DESIGN) --grid pronation-supination --index min-rot-stiffness,worst-moment-deflection --out out/pronation-supination
+	@$(MSA) map $(DEMO_DESIGN) --grid wrist --point tool --index effective-rot-stiffness,effective-trans-stiffness --cut effective-rot-stiffness:3 --out out/wrist-map
+	@$(MSA) map $(DEMO_DESIGN) --grid pronation-supination --index effective-rot-stiffness,min-rot-stiffness --out out/pronation-supination
 	@$(MSA) draw $(DEMO_DESIGN) --orientation 0,20,10 --out out/wrist-rehab.png
 	@PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 examples/compare_designs.py out/design-comparison.png
 	@echo; echo "wrote:"; ls -1 out/*.png out/*.csv out/*.json
 
-# Benchmarks (Google Benchmark), in a separate optimised build for this machine's processor.
+# Benchmarks (Google Benchmark), in a separate optimised build for this machine's processor, then
+# end to end (the program on CSV and .npy files, Python's batch: MSA_BENCH_POSES, default 1e7).
+# -march=native lets GCC 12 inline AVX-512 intrinsics whose own headers warn
+# (-Wuninitialized in avx512fintrin.h on AVX-512 machines): warnings, never errors, here.
 bench:
 	@$(MAKE) --no-print-directory deps
 	@cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSA_BUILD_TESTS=OFF \
 	  -DMSA_BUILD_BENCHMARKS=ON \
-	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized" > /dev/null
+	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized -Wno-error=uninitialized -Wno-error=maybe-uninitialized" > /dev/null
 	@cmake --build build-bench --target msa_bench
 	@build-bench/bin/msa_bench --benchmark_min_time=0.2
 
@@ -56,42 +61,49 @@ validate:
 	@$(BUILD_DIR)/bin/msa_validate > docs/validation.md.tmp && mv docs/validation.md.tmp docs/validation.md
 	@cat docs/validation.md
 
+FUZZERS = design poses command_line
+
 # The test suite under AddressSanitizer + UBSan (every test, the program included), then the
-# threaded tests under ThreadSanitizer. Any report fails (docs/reliability.md).
+# threaded tests under ThreadSanitizer, both at -O1 (ASan's advice; quicker to build). Any report
+# fails (docs/reliability.md). MSA_SANITIZED trims the heaviest numerical sweep. Pictures use the
+# ordinary build's Python package (only its extension is built for that).
 sanitize:
 	@$(MAKE) --no-print-directory deps
-	@$(MAKE) --no-print-directory build
+	@$(MAKE) --no-print-directory configure
+	@cmake --build $(BUILD_DIR) --target _core
 	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
 	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
-	  -DMSA_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" > /dev/null
+	  -DMSA_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" > /dev/null
 	@cmake --build build-asan --target msa_tests msa_validate
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  MSA_PROPERTY_RUNS=200 \
+	  MSA_PROPERTY_RUNS=200 MSA_SANITIZED=1 \
 	  ctest --test-dir build-asan --output-on-failure -j 2 -E "consumer_find_package"
 	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
 	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
-	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" > /dev/null
+	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" > /dev/null
 	@cmake --build build-tsan --target msa_threaded_tests
-	@TSAN_OPTIONS=halt_on_error=1 build-tsan/bin/msa_threaded_tests
+	@TSAN_OPTIONS=halt_on_error=1 MSA_SANITIZED=1 build-tsan/bin/msa_threaded_tests
 
 # The libFuzzer harnesses (clang from Debian), each for FUZZ_SECONDS on a copy of its seed
-# corpus in fuzz/corpus; a crash, a sanitizer report or an undocumented outcome fails.
+# corpus in fuzz/corpus, two at a time (one core each); a crash, a sanitizer report or an
+# undocumented outcome fails.
 fuzz:
-	@bash tools/install-deps.sh clang libclang-rt-14-dev
 	@$(MAKE) --no-print-directory deps
+	@bash tools/install-deps.sh clang libclang-rt-14-dev
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DMSA_BUILD_TESTS=OFF -DMSA_BUILD_PYTHON=OFF -DMSA_BUILD_FUZZERS=ON > /dev/null
-	@cmake --build build-fuzz --target fuzz_design fuzz_poses fuzz_command_line
-	@for name in design poses command_line; do \
-	  rm -rf build-fuzz/corpus-$$name && mkdir -p build-fuzz/corpus-$$name build-fuzz/findings && \
-	  cp fuzz/corpus/$$name/* build-fuzz/corpus-$$name/ && \
-	  echo "fuzz_$$name: $(FUZZ_SECONDS) s" && \
-	  (cd build-fuzz && bin/fuzz_$$name -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	@cmake --build build-fuzz --target $(addprefix fuzz_,$(FUZZERS))
+	@$(MAKE) --no-print-directory -j 2 --output-sync=target $(addprefix fuzz-run-,$(FUZZERS))
+
+fuzz-run-%:
+	@rm -rf build-fuzz/corpus-$* && mkdir -p build-fuzz/corpus-$* build-fuzz/findings && \
+	  cp fuzz/corpus/$*/* build-fuzz/corpus-$*/ && \
+	  cd build-fuzz && bin/fuzz_$* -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
 	    -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
-	    -artifact_prefix=findings/ corpus-$$name > fuzz-$$name.log 2>&1; \
-	    status=$$?; grep -E "^(Done|stat::|SUMMARY|==[0-9]+==)" fuzz-$$name.log; \
-	    if [ $$status -ne 0 ]; then tail -60 fuzz-$$name.log; exit 1; fi) || exit 1; \
-	done
+	    -artifact_prefix=findings/ corpus-$* > fuzz-$*.log 2>&1; \
+	  status=$$?; echo "fuzz_$*: $(FUZZ_SECONDS) s"; \
+	  grep -E "^(Done|stat::|SUMMARY|==[0-9]+==)" fuzz-$*.log; \
+	  if [ $$status -ne 0 ]; then tail -60 fuzz-$*.log; exit 1; fi
 
 # Everything CI runs: the README's test command, then the sanitizers and the fuzzers.
 check:

@@ -16,6 +16,7 @@
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace msa::engine {
 namespace {
@@ -33,7 +34,7 @@ StraightBeam beam_of_length(double length, BeamTheory theory = BeamTheory::timos
 
 Vector3d random_unit(std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
-  return Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+  return test::draw_three(normal, rng).normalized();
 }
 
 // Random chains: flexible links (random straight beams), rigid links, and joints of every kind,
@@ -470,9 +471,10 @@ TEST(Engine, SingularStiffnessTestIsUnitAndFrameInvariant) {
     mm << 1e-3, 1e-3, 1e-3, 1, 1, 1;
     EXPECT_EQ(is_singular_stiffness(mm.asDiagonal() * K * mm.asDiagonal()), expected_singular);
     // A rotated frame: K' = Ad K Ad^T with the block rotation.
-    const Matrix3d R =
-        Eigen::AngleAxisd(normal(rng), Vector3d(normal(rng), normal(rng), normal(rng)).normalized())
-            .toRotationMatrix();
+    // (The axis drawn before the angle, in sequence: the order GCC evaluated them in.)
+    const Vector3d axis = test::draw_three(normal, rng).normalized();
+    const double turn = normal(rng);
+    const Matrix3d R = Eigen::AngleAxisd(turn, axis).toRotationMatrix();
     Matrix6d T = Matrix6d::Zero();
     T.topLeftCorner<3, 3>() = R;
     T.bottomRightCorner<3, 3>() = R;

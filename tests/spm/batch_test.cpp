@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <set>
@@ -11,6 +12,7 @@
 #include "msa/io/design_yaml.hpp"
 #include "support/examples.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace msa::spm {
 namespace {
@@ -29,7 +31,7 @@ TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
     request.indices = true;
     int checked = 0;
     for (int trial = 0; trial < 60; ++trial) {
-      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      const Matrix3d Q = test::random_orientation(angle, rng);
       for (const WorkingMode& mode : {WorkingMode{1, 1, 1}, WorkingMode{1, -1, 1}}) {
         PoseResult fast;
         evaluate_pose(plan, Q, mode, request, fast);
@@ -83,7 +85,7 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
   for (int k = 0; k < 5000; ++k) {
-    poses.emplace_back(angle(rng), angle(rng), angle(rng));
+    poses.push_back(test::draw_three(angle, rng));
   }
   BatchRequest request;
   request.indices = true;
@@ -138,9 +140,12 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
   }
   ASSERT_EQ(poses.size(), 2197u);
   int compared = 0, singular = 0, unreachable = 0, ok = 0;
+  // Every working mode; under the sanitizers (make sanitize sets MSA_SANITIZED, where the dense
+  // solver is ~10 times slower) the all-+ and all-- modes only: the same code paths.
+  const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
   for (const Design& design : example_designs()) {
     const BatchPlan plan = make_batch_plan(design);
-    for (int bits = 0; bits < 8; ++bits) {
+    for (int bits = 0; bits < 8; bits += sanitized ? 7 : 1) {
       const WorkingMode mode{bits & 1 ? -1 : 1, bits & 2 ? -1 : 1, bits & 4 ? -1 : 1};
       std::vector<PoseResult> reference;
       BatchRequest request;
@@ -245,8 +250,8 @@ TEST(Batch, IndicesAtAToolPointAgreeWithRigidBodyMotionUnderForcesThere) {
     const BatchPlan plan = make_batch_plan(design);
     int checked = 0;
     for (int trial = 0; trial < 20; ++trial) {
-      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
-      const Vector3d point(coordinate(rng), coordinate(rng), coordinate(rng));
+      const Matrix3d Q = test::random_orientation(angle, rng);
+      const Vector3d point = test::draw_three(coordinate, rng);
       BatchRequest at_o, at_point;
       at_o.indices = at_point.indices = true;
       at_point.point = point;

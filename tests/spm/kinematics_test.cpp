@@ -9,6 +9,7 @@
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace msa::spm {
 namespace {
@@ -53,7 +54,7 @@ TEST(SpmKinematics, InverseAndForwardAreConsistentInEveryMode) {
   int checked = 0, round_trips = 0;
   for (const Design& design : designs()) {
     for (int trial = 0; trial < 40; ++trial) {
-      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      const Matrix3d Q = test::random_orientation(angle, rng);
       for (const WorkingMode& mode : all_modes()) {
         const InverseKinematics ik = inverse_kinematics(design, Q, mode);
         if (!ik.all_reachable()) {
@@ -144,7 +145,7 @@ TEST(SpmKinematics, JacobianMatchesFiniteDifferencesOfInverseKinematics) {
   int checked = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Design design = designs()[trial % designs().size()];
-    const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+    const Matrix3d Q = test::random_orientation(angle, rng);
     const WorkingMode mode = default_mode(design);
     const InverseKinematics ik = inverse_kinematics(design, Q, mode);
     if (!ik.all_reachable()) {

@@ -11,6 +11,7 @@
 #include "msa/spatial.hpp"
 #include "support/matchers.hpp"
 #include "support/mechanism_frame_model.hpp"
+#include "support/random.hpp"
 
 namespace msa::spm {
 namespace {
@@ -123,7 +124,7 @@ TEST(SpmStiffness, DenseAndFastAgreeOnRandomPoses) {
   int evaluated = 0;
   for (const Design& design : {agile_eye(), non_symmetric()}) {
     for (int trial = 0; trial < 50; ++trial) {
-      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      const Matrix3d Q = test::random_orientation(angle, rng);
       if (!inverse_kinematics(design, Q, default_mode(design)).all_reachable()) {
         continue;
       }
@@ -173,7 +174,7 @@ TEST(SpmStiffness, IndicesMatchTheirDefinitions) {
   std::mt19937 rng(1);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int k = 0; k < 20000; ++k) {
-    const Vector3d d = Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const Vector3d d = test::draw_three(normal, rng).normalized();
     worst_force = std::max(worst_force, (C.topLeftCorner<3, 3>() * d).norm());
     worst_moment = std::max(worst_moment, (C.bottomRightCorner<3, 3>() * d).norm());
   }

@@ -9,6 +9,7 @@
 #include "msa/io/design_yaml.hpp"
 #include "support/examples.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace msa::spm {
 namespace {
@@ -24,7 +25,7 @@ TEST(Vjm, AgreesWithMsaOnRandomPosesOfEveryExampleDesign) {
   for (const Design& design : designs) {
     int checked = 0;
     for (int trial = 0; trial < 80 && checked < 30; ++trial) {
-      const Matrix3d Q = orientation_from_zyx(angle(rng), angle(rng), angle(rng));
+      const Matrix3d Q = test::random_orientation(angle, rng);
       const WorkingMode mode{1, trial % 2 ? -1 : 1, 1};
       if (!inverse_kinematics(design, Q, mode).all_reachable()) {
         continue;
