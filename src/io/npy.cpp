@@ -86,8 +86,10 @@ std::string npz_archive(const std::vector<std::pair<std::string, std::string>>& 
   // ZIP (APPNOTE 6.3): a local header and the data per member, then the central directory.
   // ZIP64 is not written: a member or the archive beyond 4 GiB is refused.
   std::string out, directory;
-  for (const auto& [stem, data] : members) {
-    const std::string name = stem + ".npy";
+  for (const auto& member : members) {
+    // (Named references, not a structured binding: C++17 lambdas cannot capture bindings.)
+    const std::string& data = member.second;
+    const std::string name = member.first + ".npy";
     if (data.size() >= 0xffffffffu || out.size() >= 0xffffffffu) {
       throw std::length_error("a .npz member beyond 4 GiB");
     }
