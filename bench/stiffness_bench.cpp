@@ -272,8 +272,8 @@ const std::vector<Vector3d>& end_to_end_degrees() {
   return degrees;
 }
 
-// The kernel for `batch --fields effective-rot-stiffness` (indices on), or Python's batch (every
-// index, K and theta: the same request).
+// The kernel for `batch --fields effective-rot-stiffness` (indices on), the request of every
+// end-to-end case.
 void BM_EndToEndKernel(benchmark::State& state) {
   const spm::BatchPlan plan = spm::make_batch_plan(design_named("wrist-rehab"));
   std::vector<Vector3d> radians;
@@ -317,8 +317,8 @@ void BM_EndToEndProgram(benchmark::State& state, const std::string& extension) {
   per_pose_counters_for(state, end_to_end_degrees().size());
 }
 
-// Python: msa.batch on an (N, 3) numpy array, timed inside Python (the import and the array's
-// making excluded), reported as manual time.
+// Python: msa.batch on an (N, 3) numpy array with the one field of the program's cases, timed
+// inside Python (the import and the array's making excluded), reported as manual time.
 void BM_EndToEndPython(benchmark::State& state) {
   const std::size_t n = end_to_end_degrees().size();
   const std::filesystem::path log = end_to_end_directory() / "python.log";
@@ -335,7 +335,8 @@ void BM_EndToEndPython(benchmark::State& state) {
             "', delimiter=',', skiprows=1, ndmin=2) if " + std::to_string(n) +
             " <= 2000000 else np.random.default_rng(7).uniform(-30, 30, (" + std::to_string(n) +
             ", 3))\n"
-            "t = time.perf_counter(); r = msa.batch(d, p); print(time.perf_counter() - t)\n"};
+            "t = time.perf_counter(); r = msa.batch(d, p, fields=('effective-rot-stiffness',)); "
+            "print(time.perf_counter() - t)\n"};
     request.environment = {{"PYTHONPATH", MSA_PYTHON_PATH}};
     request.log_path = log.string();
     if (!sys::run_process(request).succeeded()) {

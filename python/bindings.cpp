@@ -1,6 +1,7 @@
 // Python bindings (pybind11): the library's names in snake_case; degrees at this boundary like the
 // command line; C++ validation errors become ValueError with the same message, unreachable and
 // singular poses RuntimeError subclasses.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string_view>
@@ -271,7 +272,8 @@ PYBIND11_MODULE(_core, m) {
       "batch",
       [](const spm::Design& d, py::array_t<double, py::array::c_style | py::array::forcecast> poses,
          const std::string& mode, const std::string& solver, int threads, bool indices,
-         std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point) {
+         std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point,
+         std::optional<std::vector<std::string>> fields) {
         if (poses.ndim() != 2 || poses.shape(1) != 3) {
           throw InvalidInput("poses", "an (N, 3) array of Z, Y, X in deg", "another shape");
         }
@@ -297,18 +299,35 @@ PYBIND11_MODULE(_core, m) {
         // The outputs are numpy arrays filled without the GIL: K (n, 6, 6), theta (n, legs),
         // status codes (n,) int8 (PoseStatus: 0 ok, 1 unreachable, 2 singular), one column per
         // index of spm::pose_indices() (the names of map and batch).
-        py::array_t<double> K({n, py::ssize_t(6), py::ssize_t(6)});
-        py::array_t<double> theta({n, py::ssize_t(d.legs)});
-        py::array_t<std::int8_t> status(n);
+        // `fields` (K, theta, index names) limits the outputs to those: less memory to fill.
         const std::vector<spm::PoseIndex>& table = spm::pose_indices();
+        const auto wanted = [&](const std::string& name) {
+          return !fields || std::find(fields->begin(), fields->end(), name) != fields->end();
+        };
+        if (fields) {
+          for (const std::string& name : *fields) {
+            if (name != "K" && name != "theta" && spm::find_pose_index(name) == nullptr) {
+              throw InvalidInput("fields", "some of K, theta, " + spm::pose_index_names(),
+                                 sys::quoted(name));
+            }
+          }
+        }
+        const py::ssize_t k_rows = wanted("K") ? n : 0, theta_rows = wanted("theta") ? n : 0;
+        py::array_t<double> K({k_rows, py::ssize_t(6), py::ssize_t(6)});
+        py::array_t<double> theta({theta_rows, py::ssize_t(d.legs)});
+        py::array_t<std::int8_t> status(n);
         std::vector<py::array_t<double>> columns;
         std::vector<double*> column_data;
+        std::vector<char> computed;  // the index is computed by this request (else NaN)
         for (std::size_t c = 0; c < table.size(); ++c) {
-          columns.emplace_back(n);
-          column_data.push_back(columns.back().mutable_data());
+          const bool is_deflection = std::string_view(table[c].name) == "deflection";
+          computed.push_back(is_deflection ? request.deflection
+                                           : (!table[c].needs_indices || request.indices));
+          columns.emplace_back(wanted(table[c].name) ? n : 0);
+          column_data.push_back(wanted(table[c].name) ? columns.back().mutable_data() : nullptr);
         }
-        double* k_data = K.mutable_data();
-        double* theta_data = theta.mutable_data();
+        double* k_data = k_rows > 0 ? K.mutable_data() : nullptr;
+        double* theta_data = theta_rows > 0 ? theta.mutable_data() : nullptr;
         std::int8_t* status_data = status.mutable_data();
         const double* in = poses.data();
         {
@@ -340,19 +359,21 @@ PYBIND11_MODULE(_core, m) {
                 const spm::PoseResult& r = results[static_cast<std::size_t>(k - first)];
                 const bool ok = r.status == spm::PoseStatus::ok;
                 status_data[k] = static_cast<std::int8_t>(r.status);
-                for (int e = 0; e < 36; ++e) {
-                  k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
+                if (k_data != nullptr) {
+                  for (int e = 0; e < 36; ++e) {
+                    k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
+                  }
                 }
-                for (int leg = 0; leg < d.legs; ++leg) {
-                  theta_data[d.legs * k + leg] =
-                      ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
+                if (theta_data != nullptr) {
+                  for (int leg = 0; leg < d.legs; ++leg) {
+                    theta_data[d.legs * k + leg] =
+                        ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
+                  }
                 }
                 for (std::size_t c = 0; c < table.size(); ++c) {
-                  const bool is_deflection = std::string_view(table[c].name) == "deflection";
-                  const bool available =
-                      ok && (is_deflection ? request.deflection
-                                           : (!table[c].needs_indices || request.indices));
-                  column_data[c][k] = available ? table[c].value(r) : nan;
+                  if (column_data[c] != nullptr) {
+                    column_data[c][k] = ok && computed[c] ? table[c].value(r) : nan;
+                  }
                 }
               }
             };
@@ -370,16 +391,23 @@ PYBIND11_MODULE(_core, m) {
         }
         py::dict out;
         out["status_code"] = status;
-        out["K"] = K;
-        out["theta"] = theta;
+        if (wanted("K")) {
+          out["K"] = K;
+        }
+        if (wanted("theta")) {
+          out["theta"] = theta;
+        }
         for (std::size_t c = 0; c < table.size(); ++c) {
-          out[py::str(table[c].name)] = columns[c];
+          if (column_data[c] != nullptr) {
+            out[py::str(table[c].name)] = columns[c];
+          }
         }
         return out;
       },
       py::arg("design"), py::arg("poses"), py::arg("mode") = "", py::arg("solver") = "fast",
       py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),
       py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
+      py::arg("fields") = py::none(),
       "K_C and indices for many poses (an (N, 3) array of Z, Y, X in deg), computed without the "
       "GIL on all threads: a dict of numpy arrays, 'status_code' (int8: 0 ok, 1 unreachable, 2 "
       "singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and the index columns of `map` (N,), "

@@ -41,14 +41,16 @@ def status_categorical(codes):
 
 
 def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench=None,
-          singularity_threshold=1e-6, point="centre"):
+          singularity_threshold=1e-6, point="centre", fields=None):
     """K_C and indices for many poses: `poses` an (N, 3) array of Z, Y, X (deg). Runs in C++ on
     all threads (`threads`=0) without the GIL. Returns a dict of numpy arrays: 'status' (a pandas
     Categorical of ok, unreachable, singular), 'status_code' (int8, 0 1 2), 'K' (N, 6, 6), 'theta'
     (N, legs, deg) and every index of `map` (N,), NaN where the pose is not ok; indices at the
-    tool point with point='tool'."""
+    tool point with point='tool'. `fields` (e.g. ("effective-rot-stiffness",), or "K", "theta")
+    returns only those (and the status): less memory for big batches."""
     result = _core.batch(design, _np.asarray(poses, dtype=float), mode, solver, threads, indices,
-                         None if wrench is None else tuple(wrench), singularity_threshold, point)
+                         None if wrench is None else tuple(wrench), singularity_threshold, point,
+                         None if fields is None else list(fields))
     result["status"] = status_categorical(result["status_code"])
     return result
 
@@ -120,8 +122,12 @@ def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wr
     cells = _np.tile(_np.asarray(at, dtype=float), (mesh[0].size, 1))
     for (name, _), values in zip(axes, mesh):
         cells[:, order[name]] = values.ravel()
+    known = [name for name, _, _ in pose_indices()]
+    for name in index:
+        if name not in known:
+            raise ValueError("--index: unknown index '" + name + "'")
     result = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
-                   wrench=wrench, point=point)
+                   wrench=wrench, point=point, fields=list(index))
     shape = mesh[0].shape
     out = {"axes": axes, "zyx": cells,
            "status": _np.asarray(result["status"]).reshape(shape)}

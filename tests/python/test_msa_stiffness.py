@@ -295,3 +295,16 @@ def test_map_npz_is_read_by_numpy_alone_and_matches_the_csv(tmp_path):
         assert names[archive["status"].ravel()[k]] == row[3]
         assert (row[4] == "" and np.isnan(values[k])) or values[k] == float(row[4])
     assert {names[c] for c in archive["status"].ravel()} >= {"ok", "unreachable", "below-cut"}
+
+
+def test_batch_fields_return_only_those_with_the_same_values():
+    design = example("wrist-rehab")
+    poses = np.array([[0, 0, 0], [10, 5, -5], [0, 80, 0]], dtype=float)
+    full = msa.batch(design, poses)
+    one = msa.batch(design, poses, fields=("effective-rot-stiffness",))
+    assert set(one) == {"effective-rot-stiffness", "status", "status_code"}
+    assert np.array_equal(one["effective-rot-stiffness"], full["effective-rot-stiffness"],
+                          equal_nan=True)
+    assert list(one["status"]) == list(full["status"])
+    with pytest.raises(ValueError, match="fields"):
+        msa.batch(design, poses, fields=("stiffnes",))
