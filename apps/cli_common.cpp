@@ -238,6 +238,10 @@ void set_invocation(int argc, char** argv) {
   invocation_text() = text;
 }
 
+void set_invocation_text(const std::string& text) {
+  invocation_text() = text;
+}
+
 std::string index_help() {
   std::string help;
   for (const spm::PoseIndex& index : spm::pose_indices()) {

@@ -100,6 +100,8 @@ Vector3d point_in_platform(const spm::Design& design, const std::string& point);
 /// (map's JSON `command_line`); set by run_command_line.
 const std::string& invocation();
 void set_invocation(int argc, char** argv);
+/// Restores a saved invocation() (after a command ran another one, e.g. optimize's map).
+void set_invocation_text(const std::string& text);
 
 /// "name (unit), ..." of every index, for --help.
 std::string index_help();

@@ -18,5 +18,8 @@ void add_batch_command(CLI::App& app, Runner& runner);
 void add_fea_command(CLI::App& app, Runner& runner);
 void add_map_command(CLI::App& app, Runner& runner);
 void add_draw_command(CLI::App& app, Runner& runner);
+void add_sweep_command(CLI::App& app, Runner& runner);
+void add_optimize_command(CLI::App& app, Runner& runner);
+void add_compare_command(CLI::App& app, Runner& runner);
 
 }  // namespace msa::cli

@@ -164,16 +164,9 @@ int run_map(const MapOptions& options) {
   // in chunks: memory stays bounded whatever the grid's size.
   const std::size_t n0 = static_cast<std::size_t>(grid[0].count);
   const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
-  const std::size_t total = n0 * n1;
-  const auto slot = [](char axis) { return axis == 'z' ? 0 : (axis == 'y' ? 1 : 2); };
-  const auto cell = [&](std::size_t k) {
-    Vector3d zyx(at[0], at[1], at[2]);
-    zyx(slot(grid[0].axis)) = grid[0].value(static_cast<int>(k / n1));
-    if (grid.size() > 1) {
-      zyx(slot(grid[1].axis)) = grid[1].value(static_cast<int>(k % n1));
-    }
-    return zyx;
-  };
+  const std::size_t total = spm::grid_cells(grid);
+  const Vector3d at_deg(at[0], at[1], at[2]);
+  const auto cell = [&](std::size_t k) { return spm::grid_cell(grid, at_deg, k); };
   const spm::BatchPlan plan = spm::make_batch_plan(design);
   const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000 && !options.quiet;
   constexpr std::size_t kChunk = 1 << 16;

@@ -12,11 +12,11 @@ angles:                       # degrees (docs/conventions.md)
 proximal:
   radius: 150 mm              # the prototype's
   section: {shape: rectangle, radial: 10 mm, normal: 10 mm}   # 10 mm square links
-  material: {E: 2 GPa, nu: 0.37}    # the prototype's polymer (printed PLA/ABS class)
+  material: {E: 2 GPa, nu: 0.37, density: 1240 kg/m^3}   # the prototype's polymer (printed PLA/ABS class)
 distal:
   radius: 150 mm
   section: {shape: rectangle, radial: 10 mm, normal: 10 mm}
-  material: {E: 2 GPa, nu: 0.37}
+  material: {E: 2 GPa, nu: 0.37, density: 1240 kg/m^3}
 actuator:
   # Assumption: neither the paper nor the code gives one. 50 N m/rad is the order of a small
   # geared servo under position control (a few N m of stall torque over a few degrees of

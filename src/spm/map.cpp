@@ -71,4 +71,23 @@ std::vector<GridAxis> parse_grid(const std::string& spec) {
   return axes;
 }
 
+Vector3d grid_cell(const std::vector<GridAxis>& grid, const Vector3d& at_deg, std::size_t k) {
+  const auto slot = [](char axis) { return axis == 'z' ? 0 : (axis == 'y' ? 1 : 2); };
+  const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
+  Vector3d zyx = at_deg;
+  zyx(slot(grid[0].axis)) = grid[0].value(static_cast<int>(k / n1));
+  if (grid.size() > 1) {
+    zyx(slot(grid[1].axis)) = grid[1].value(static_cast<int>(k % n1));
+  }
+  return zyx;
+}
+
+std::size_t grid_cells(const std::vector<GridAxis>& grid) {
+  std::size_t cells = 1;
+  for (const GridAxis& g : grid) {
+    cells *= static_cast<std::size_t>(g.count);
+  }
+  return cells;
+}
+
 }  // namespace msa::spm

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "msa/types.hpp"
+
 namespace msa::spm {
 
 /// One axis of a grid: Euler angle 'z', 'y' or 'x', `count` values from `from` to `to` (deg).
@@ -28,5 +30,11 @@ const std::vector<std::pair<std::string, std::string>>& wrist_presets();
 /// "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" (deg) or a preset name; one or two different axes,
 /// COUNT in [1, 4000]. Throws InvalidInput naming --grid.
 std::vector<GridAxis> parse_grid(const std::string& spec);
+
+/// Cell k of a grid in row-major order (the first axis slowest): Z, Y, X in degrees, the angles
+/// not on the grid from `at_deg`. Maps and design studies use this one expansion.
+Vector3d grid_cell(const std::vector<GridAxis>& grid, const Vector3d& at_deg, std::size_t k);
+/// The number of cells of a grid.
+std::size_t grid_cells(const std::vector<GridAxis>& grid);
 
 }  // namespace msa::spm

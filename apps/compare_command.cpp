@@ -1,0 +1,374 @@
+// msa-stiffness compare DESIGN... --workspace SPEC --index NAME[,NAME...] [--modes]
+//                       [--actuations] [--out PREFIX]
+// The table of Popov and Klimchik (2018)'s kind: each design, working mode and actuation over a
+// workspace: reach, min / mean / a quantile / max of each index and where its worst pose is.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "msa/errors.hpp"
+#include "msa/io/poses_csv.hpp"
+#include "msa/io/quantity.hpp"
+#include "msa/spm/batch.hpp"
+#include "msa/spm/map.hpp"
+#include "msa/study/study.hpp"
+#include "msa/sys/output_files.hpp"
+#include "msa/sys/text.hpp"
+
+namespace msa::cli {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+struct CompareOptions {
+  std::vector<std::string> designs;
+  std::string workspace, at = "0,0,0", index = "effective-rot-stiffness", mode, point = "centre",
+                         wrench, out;
+  bool modes = false, actuations = false, json = false;
+  double quantile = 5.0;
+  int threads = 0;
+  double singularity_threshold = 1e-6;
+};
+
+// Whether a larger value of the index is better (stiffness, distance to singularity) or worse
+// (a deflection).
+bool larger_is_better(const std::string& index) {
+  return index.find("deflection") == std::string::npos;
+}
+
+std::vector<Vector3d> workspace_poses(const CompareOptions& options, std::string& kind) {
+  std::vector<Vector3d> degrees;
+  const std::vector<double> at = parse_number_list(
+      options.at, 3, "--at", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
+  if (options.workspace.size() > 4 &&
+      options.workspace.compare(options.workspace.size() - 4, 4, ".csv") == 0) {
+    kind = "poses";
+    std::ifstream in(options.workspace, std::ios::binary);
+    if (!in) {
+      throw UsageError("--workspace: cannot open the poses file " + sys::quoted(options.workspace));
+    }
+    io::PoseCsvReader reader(in, options.workspace);
+    std::vector<std::string> extras;
+    while (reader.read(4096, degrees, &extras) > 0) {
+      if (degrees.size() > 1000000) {
+        throw UsageError("--workspace: expected at most 1000000 poses");
+      }
+    }
+    return degrees;
+  }
+  kind = "grid";
+  std::vector<spm::GridAxis> grid;
+  try {
+    grid = spm::parse_grid(options.workspace);
+  } catch (const InvalidInput& error) {
+    throw UsageError(std::string("--workspace: expected a poses file (.csv) or ") +
+                     error.expected() + ", got " + error.got());
+  }
+  const Vector3d at_deg(at[0], at[1], at[2]);
+  for (std::size_t k = 0; k < spm::grid_cells(grid); ++k) {
+    degrees.push_back(spm::grid_cell(grid, at_deg, k));
+  }
+  return degrees;
+}
+
+struct IndexSummary {
+  double min = 0, mean = 0, quantile = 0, max = 0;
+  Vector3d worst_deg = Vector3d::Zero();
+};
+
+struct Row {
+  std::string design, mode, actuation;
+  double reachable = 0;
+  std::vector<IndexSummary> indices;  // empty when no pose is reachable
+};
+
+double quantile_of(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double position = q * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(values.size() - 1, below + 1);
+  return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+}
+
+int run_compare(const CompareOptions& options) {
+  std::vector<const spm::PoseIndex*> indices;
+  {
+    std::stringstream stream(options.index);
+    std::string item;
+    while (std::getline(stream, item, ',')) {
+      const spm::PoseIndex* field = spm::find_pose_index(item);
+      if (field == nullptr) {
+        throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
+                         spm::pose_index_names());
+      }
+      indices.push_back(field);
+    }
+    if (indices.empty()) {
+      throw UsageError("--index: expected at least one index name");
+    }
+  }
+  std::string kind;
+  const std::vector<Vector3d> degrees = workspace_poses(options, kind);
+  std::vector<Vector3d> radians;
+  for (const Vector3d& d : degrees) {
+    radians.push_back(d * kDegree);
+  }
+  spm::BatchRequest request;
+  request.indices = true;
+  request.singularity_threshold = options.singularity_threshold;
+  if (!options.wrench.empty()) {
+    request.wrench = parse_wrench(options.wrench);
+  }
+  for (const spm::PoseIndex* index : indices) {
+    if (std::string(index->name) == "deflection") {
+      if (options.wrench.empty()) {
+        throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
+      }
+      request.deflection = true;
+    }
+  }
+  std::vector<Row> rows;
+  std::vector<spm::PoseResult> results;
+  for (const std::string& path : options.designs) {
+    const spm::Design base = load_design_file(path);
+    request.point = point_in_platform(base, options.point);
+    std::vector<std::vector<spm::Actuation>> schemes{base.actuation};
+    if (options.actuations) {
+      schemes = {std::vector<spm::Actuation>(base.legs, spm::Actuation::base),
+                 std::vector<spm::Actuation>(base.legs, spm::Actuation::middle)};
+    }
+    std::vector<spm::WorkingMode> modes{parse_mode(options.mode, base.legs)};
+    if (options.modes) {
+      if (base.legs > 8) {
+        throw UsageError("--modes: tries every working mode, at most 8 legs");
+      }
+      modes = study::all_working_modes(base.legs);
+    }
+    for (const std::vector<spm::Actuation>& scheme : schemes) {
+      spm::Design design = base;
+      design.actuation = scheme;
+      std::string actuation;
+      const bool uniform = std::all_of(scheme.begin(), scheme.end(),
+                                       [&](spm::Actuation a) { return a == scheme.front(); });
+      for (std::size_t leg = 0; leg < (uniform ? 1 : scheme.size()); ++leg) {
+        actuation += (leg ? "," : "") + spm::to_string(scheme[leg]);
+      }
+      const spm::BatchPlan plan = spm::make_batch_plan(design);
+      for (const spm::WorkingMode& mode : modes) {
+        spm::evaluate_batch(plan, radians, mode, request, options.threads, results);
+        Row row{design.name, spm::to_string(mode), actuation, 0.0, {}};
+        std::size_t ok = 0;
+        for (const spm::PoseResult& r : results) {
+          ok += r.status == spm::PoseStatus::ok ? 1 : 0;
+        }
+        row.reachable =
+            radians.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(radians.size());
+        if (ok > 0) {
+          for (const spm::PoseIndex* index : indices) {
+            std::vector<double> values;
+            IndexSummary summary;
+            const bool better_large = larger_is_better(index->name);
+            double worst = 0.0;
+            bool first = true;
+            for (std::size_t k = 0; k < results.size(); ++k) {
+              if (results[k].status != spm::PoseStatus::ok) {
+                continue;
+              }
+              const double v = index->value(results[k]);
+              values.push_back(v);
+              if (first || (better_large ? v < worst : v > worst)) {
+                worst = v;
+                summary.worst_deg = degrees[k];
+                first = false;
+              }
+            }
+            double sum = 0.0;
+            for (const double v : values) {
+              sum += v;
+            }
+            summary.min = *std::min_element(values.begin(), values.end());
+            summary.max = *std::max_element(values.begin(), values.end());
+            summary.mean = sum / static_cast<double>(values.size());
+            summary.quantile = quantile_of(values, options.quantile / 100.0);
+            row.indices.push_back(summary);
+          }
+        }
+        rows.push_back(row);
+      }
+    }
+  }
+  const std::string q = "q" + format_value(options.quantile);
+  nlohmann::json json_rows = nlohmann::json::array();
+  for (const Row& row : rows) {
+    nlohmann::json j{{"design", row.design},
+                     {"mode", row.mode},
+                     {"actuation", row.actuation},
+                     {"reachable", row.reachable}};
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      if (row.indices.empty()) {
+        j[indices[i]->name] = nullptr;
+        continue;
+      }
+      const IndexSummary& s = row.indices[i];
+      j[indices[i]->name] = {
+          {"min", s.min}, {"mean", s.mean},           {q, s.quantile},
+          {"max", s.max}, {"unit", indices[i]->unit}, {"worst_pose_zyx_deg", to_json(s.worst_deg)}};
+    }
+    json_rows.push_back(j);
+  }
+  nlohmann::json document{{"rows", json_rows},
+                          {"workspace", options.workspace},
+                          {"workspace_kind", kind},
+                          {"poses", degrees.size()},
+                          {"point", options.point},
+                          {"quantile", options.quantile},
+                          {"indices", nlohmann::json::array()},
+                          {"command_line", invocation()},
+                          {"version", "msa-stiffness 0.1.0"}};
+  for (const spm::PoseIndex* index : indices) {
+    document["indices"].push_back({{"name", index->name},
+                                   {"unit", index->unit},
+                                   {"larger_is_better", larger_is_better(index->name)}});
+  }
+  require_finite(document);
+  std::vector<std::string> files;
+  if (!options.out.empty()) {
+    sys::OutputFiles outputs;
+    for (const std::string& path : options.designs) {
+      outputs.add_input(path, "DESIGN");
+    }
+    const std::string csv = options.out + ".csv", json = options.out + ".json",
+                      png = options.out + ".png";
+    std::ostream& csv_file = outputs.open(csv, "--out");
+    std::ostream& json_file = outputs.open(json, "--out");
+    const std::string png_temporary = outputs.reserve(png, "--out");
+    csv_file << "design,mode,actuation,reachable";
+    for (const spm::PoseIndex* index : indices) {
+      for (const std::string& what :
+           {std::string("min"), std::string("mean"), q, std::string("max")}) {
+        csv_file << "," << index->name << ":" << what << " (" << index->unit << ")";
+      }
+      csv_file << "," << index->name << ":worst_z (deg)," << index->name << ":worst_y (deg),"
+               << index->name << ":worst_x (deg)";
+    }
+    csv_file << "\n";
+    for (const Row& row : rows) {
+      const auto field = [](const std::string& text) {
+        return text.find_first_of(",\"") == std::string::npos ? text : "\"" + text + "\"";
+      };
+      csv_file << field(row.design) << "," << row.mode << "," << field(row.actuation) << ","
+               << format_value(row.reachable);
+      for (std::size_t i = 0; i < indices.size(); ++i) {
+        if (row.indices.empty()) {
+          csv_file << ",,,,,,,";
+          continue;
+        }
+        const IndexSummary& s = row.indices[i];
+        for (const double v :
+             {s.min, s.mean, s.quantile, s.max, s.worst_deg(0), s.worst_deg(1), s.worst_deg(2)}) {
+          csv_file << "," << format_value(v);
+        }
+      }
+      csv_file << "\n";
+    }
+    json_file << document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    outputs.flush();
+    run_python_module("msa_stiffness.study_plot",
+                      {"compare", outputs.written_path(1), png_temporary});
+    outputs.commit();
+    files = {csv, json, png};
+    document["files"] = files;
+  }
+  if (options.json) {
+    print_json(document);
+    return 0;
+  }
+  // The table: one line per design x mode x actuation, each index's min / mean / q / max.
+  std::cout << "workspace " << sys::escaped(options.workspace, 200) << " (" << degrees.size()
+            << " poses), indices at the " << options.point << " point\n";
+  std::vector<std::string> header{"design", "mode", "actuation", "reach"};
+  for (const spm::PoseIndex* index : indices) {
+    header.push_back(std::string(index->name) + " (" + index->unit + ") min / mean / " + q +
+                     " / max @ worst Z,Y,X");
+  }
+  std::vector<std::vector<std::string>> table{header};
+  for (const Row& row : rows) {
+    std::vector<std::string> line{sys::escaped(row.design, 60), row.mode, row.actuation,
+                                  io::engineering(100.0 * row.reachable, 4) + " %"};
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      if (row.indices.empty()) {
+        line.push_back("unreachable");
+        continue;
+      }
+      const IndexSummary& s = row.indices[i];
+      line.push_back(io::engineering(s.min, 4) + " / " + io::engineering(s.mean, 4) + " / " +
+                     io::engineering(s.quantile, 4) + " / " + io::engineering(s.max, 4) + " @ " +
+                     io::engineering(s.worst_deg(0), 4) + "," + io::engineering(s.worst_deg(1), 4) +
+                     "," + io::engineering(s.worst_deg(2), 4));
+    }
+    table.push_back(line);
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& line : table) {
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      width[k] = std::max(width[k], line[k].size());
+    }
+  }
+  for (const auto& line : table) {
+    std::string text;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      text += (k ? "  " : "") + line[k] + std::string(width[k] - line[k].size(), ' ');
+    }
+    while (!text.empty() && text.back() == ' ') {
+      text.pop_back();
+    }
+    std::cout << text << "\n";
+  }
+  if (!files.empty()) {
+    std::cerr << "compare: wrote " << files[0] << ", " << files[1] << ", " << files[2] << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, Runner& runner) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* command = app.add_subcommand(
+      "compare",
+      "each design x working mode x actuation over a workspace: reach, min / mean / quantile / "
+      "max of each index and its worst pose (a table; --out PREFIX: PREFIX.csv, .json and a "
+      "picture on one scale)");
+  command->add_option("DESIGN", options->designs, "design files (YAML)")->required();
+  command
+      ->add_option("--workspace", options->workspace,
+                   "a wrist preset, a grid AXIS:FROM:TO:COUNT[,...] (deg) or a poses file (.csv, "
+                   "header z,y,x)")
+      ->required();
+  command->add_option("--at", options->at, "the fixed Euler angles Z,Y,X of a grid (deg)");
+  command->add_option("--index", options->index, "one or more of " + index_help());
+  command->add_option("--mode", options->mode, "working mode (default all +)");
+  command->add_flag("--modes", options->modes, "every working mode");
+  command->add_flag("--actuations", options->actuations,
+                    "both actuation schemes (all legs base, all legs middle)");
+  command
+      ->add_option("--quantile", options->quantile,
+                   "the percentile reported beside min, mean, max (default 5)")
+      ->check(CLI::Range(0.0, 100.0));
+  command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz for the index deflection");
+  add_point_option(*command, options->point, "the point of the indices");
+  command->add_option("--out", options->out, "output prefix: PREFIX.csv, PREFIX.json, PREFIX.png");
+  command->add_flag("--json", options->json, "the rows as JSON on stdout");
+  command->add_option("--threads", options->threads, "threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  add_singularity_threshold_option(*command, options->singularity_threshold,
+                                   "poses whose singularity measure is below this are excluded");
+  command->callback([options, &runner] { runner = [options] { return run_compare(*options); }; });
+}
+
+}  // namespace msa::cli

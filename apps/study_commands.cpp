@@ -1,0 +1,649 @@
+// msa-stiffness sweep STUDY --out DIR   and   msa-stiffness optimize STUDY --out DIR
+// Design studies (docs/design-studies.md): DIR/designs.csv, DIR/sweep.json and a picture for a
+// sweep; DIR/best.yaml, DIR/report.json, DIR/evaluations.csv, DIR/pareto.csv (several
+// objectives), pictures and the optimum's map for an optimisation.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <sstream>
+
+#include "commands.hpp"
+#include "msa/errors.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/io/quantity.hpp"
+#include "msa/study/study.hpp"
+#include "msa/study/study_yaml.hpp"
+#include "msa/sys/output_files.hpp"
+#include "msa/sys/text.hpp"
+
+namespace msa::cli {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+struct StudyOptions {
+  std::string study_path, out;
+  int threads = 0;
+  bool json = false, quiet = false;
+  int top = 5;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::size_t> evaluations;
+};
+
+study::Study load_study_file(const std::string& path) {
+  std::vector<std::string> warnings;
+  study::Study s = study::load_study(path, &warnings);
+  for (const std::string& warning : warnings) {
+    std::cerr << warning << '\n';
+  }
+  return s;
+}
+
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) {
+    return text;
+  }
+  std::string quoted = "\"";
+  for (const char c : text) {
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return quoted + "\"";
+}
+
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    line += (k ? "," : "") + csv_field(cells[k]);
+  }
+  return line + "\n";
+}
+
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// One design as a JSON object with the columns of designs.csv (numbers as numbers).
+nlohmann::json record_json(const study::Study& s, const study::DesignRecord& r) {
+  nlohmann::json row;
+  nlohmann::json variables, choices;
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    variables[s.variables[i].key->key] = study::to_file_units(*s.variables[i].key, r.x[i]);
+  }
+  for (std::size_t i = 0; i < s.choices.size(); ++i) {
+    choices[s.choices[i].key] = s.choices[i].labels[s.combinations[r.combination][i]];
+  }
+  row["variables"] = variables.is_null() ? nlohmann::json::object() : variables;
+  row["choices"] = choices.is_null() ? nlohmann::json::object() : choices;
+  const study::Evaluation& e = r.evaluation;
+  row["mode"] = e.valid ? nlohmann::json(spm::to_string(e.mode)) : nlohmann::json(nullptr);
+  nlohmann::json objectives = nlohmann::json::array();
+  for (std::size_t k = 0; k < s.objectives.size(); ++k) {
+    objectives.push_back({{"name", s.objectives[k].measure.name()},
+                          {"sense", s.objectives[k].maximize ? "maximize" : "minimize"},
+                          {"over", s.objectives[k].measure.over == study::Aggregate::none
+                                       ? nlohmann::json(nullptr)
+                                       : nlohmann::json(s.objectives[k].measure.name().substr(
+                                             s.objectives[k].measure.index.size() + 1))},
+                          {"unit", s.objectives[k].measure.unit()},
+                          {"value", e.valid ? number_or_null(e.objectives[k]) : nullptr}});
+  }
+  row["objectives"] = objectives;
+  nlohmann::json constraints = nlohmann::json::array();
+  for (std::size_t k = 0; k < s.constraints.size(); ++k) {
+    const study::Constraint& c = s.constraints[k];
+    nlohmann::json entry{
+        {"index", c.measure.index},
+        {"name", c.measure.name()},
+        {"over", c.measure.over == study::Aggregate::none
+                     ? nlohmann::json(nullptr)
+                     : nlohmann::json(c.measure.name().substr(c.measure.index.size() + 1))},
+        {"unit", c.measure.unit()},
+        {"value", e.valid ? number_or_null(e.constraints[k]) : nullptr},
+        {"margin", e.valid ? number_or_null(e.margins[k]) : nullptr},
+        {"ok", e.valid && std::isfinite(e.margins[k]) && e.margins[k] >= 0.0}};
+    if (c.min) {
+      entry["min"] = *c.min;
+    }
+    if (c.max) {
+      entry["max"] = *c.max;
+    }
+    constraints.push_back(entry);
+  }
+  row["constraints"] = constraints;
+  row["feasible"] = e.feasible;
+  row["violated"] = e.valid && e.violated >= 0
+                        ? nlohmann::json(s.constraints[e.violated].measure.name())
+                        : nlohmann::json(nullptr);
+  row["reachable"] = e.reachable;
+  nlohmann::json worst = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) {
+    worst.push_back(number_or_null(e.worst_pose(k) / kDegree));
+  }
+  row["worst_pose_zyx_deg"] = e.valid && std::isfinite(e.worst_pose(0)) ? worst : nullptr;
+  if (!e.error.empty()) {
+    row["error"] = e.error;
+  }
+  return row;
+}
+
+// What every study output's metadata holds about the study.
+nlohmann::json study_json(const study::Study& s) {
+  nlohmann::json j;
+  j["study"] = s.name;
+  j["study_file"] = s.source;
+  j["design"] = s.bases.front().name;
+  j["workspace"] = {{"kind", s.workspace.kind},
+                    {"spec", s.workspace.spec},
+                    {"poses", s.workspace.zyx.size()},
+                    {"at_deg", to_json(s.workspace.at_deg)}};
+  j["mode"] = s.mode ? spm::to_string(*s.mode) : "any";
+  nlohmann::json variables = nlohmann::json::array();
+  for (const study::Variable& v : s.variables) {
+    variables.push_back(
+        {{"key", v.key->key},
+         {"unit", v.key->kind == io::QuantityKind::angle ? "deg" : io::bare_unit(v.key->kind)},
+         {"lower", study::to_file_units(*v.key, v.lower)},
+         {"upper", study::to_file_units(*v.key, v.upper)}});
+  }
+  j["variables"] = variables;
+  nlohmann::json choices = nlohmann::json::array();
+  for (const study::Choice& c : s.choices) {
+    choices.push_back({{"key", c.key}, {"values", c.labels}});
+  }
+  j["choices"] = choices;
+  nlohmann::json objectives = nlohmann::json::array();
+  for (const study::Objective& o : s.objectives) {
+    objectives.push_back({{"name", o.measure.name()},
+                          {"sense", o.maximize ? "maximize" : "minimize"},
+                          {"unit", o.measure.unit()}});
+  }
+  j["objectives_spec"] = objectives;
+  nlohmann::json constraints = nlohmann::json::array();
+  for (const study::Constraint& c : s.constraints) {
+    nlohmann::json entry{{"name", c.measure.name()}, {"unit", c.measure.unit()}};
+    if (c.min) {
+      entry["min"] = *c.min;
+    }
+    if (c.max) {
+      entry["max"] = *c.max;
+    }
+    constraints.push_back(entry);
+  }
+  j["constraints_spec"] = constraints;
+  j["point"] = s.at_tool_point ? "tool" : "centre";
+  j["command_line"] = invocation();
+  j["version"] = "msa-stiffness 0.1.0";
+  return j;
+}
+
+void write_records(std::ostream& out, const study::Study& s,
+                   const std::vector<study::DesignRecord>& records) {
+  std::string text = csv_line(study::record_columns(s));
+  for (const study::DesignRecord& r : records) {
+    text += csv_line(study::record_cells(s, r));
+    if (text.size() > (1u << 20)) {
+      out << text;
+      text.clear();
+    }
+  }
+  out << text;
+}
+
+// The designs in order of merit (feasible first, then by the first objective).
+std::vector<std::size_t> ranking(const study::Study& s,
+                                 const std::vector<study::DesignRecord>& records) {
+  std::vector<std::size_t> order(records.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return study::better(s, records[a].evaluation, records[b].evaluation);
+  });
+  return order;
+}
+
+// Columns of a table line up by code points (names may be UTF-8).
+std::size_t display_width(const std::string& text) {
+  std::size_t width = 0;
+  for (const char c : text) {
+    width += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+  }
+  return width;
+}
+
+std::string shown(double value) {
+  return std::isfinite(value) ? io::engineering(value, 5) : "-";
+}
+
+// The summary table of the best designs on stdout.
+void print_summary(const study::Study& s, const std::vector<study::DesignRecord>& records,
+                   const std::vector<std::size_t>& order, int top) {
+  std::vector<std::string> header{"rank"};
+  for (const study::Variable& v : s.variables) {
+    header.push_back(v.key->key + (v.key->kind == io::QuantityKind::angle
+                                       ? " (deg)"
+                                       : std::string(" (") + io::bare_unit(v.key->kind) + ")"));
+  }
+  for (const study::Choice& c : s.choices) {
+    header.push_back(c.key);
+  }
+  header.push_back("mode");
+  for (const study::Objective& o : s.objectives) {
+    header.push_back(o.measure.name() + " (" + o.measure.unit() + ")");
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t n = 0; n < order.size() && static_cast<int>(rows.size()) < top; ++n) {
+    const study::DesignRecord& r = records[order[n]];
+    if (!r.evaluation.feasible) {
+      break;
+    }
+    std::vector<std::string> row{std::to_string(rows.size() + 1)};
+    for (std::size_t i = 0; i < s.variables.size(); ++i) {
+      row.push_back(shown(study::to_file_units(*s.variables[i].key, r.x[i])));
+    }
+    for (std::size_t i = 0; i < s.choices.size(); ++i) {
+      row.push_back(s.choices[i].labels[s.combinations[r.combination][i]]);
+    }
+    row.push_back(spm::to_string(r.evaluation.mode));
+    for (const double value : r.evaluation.objectives) {
+      row.push_back(shown(value));
+    }
+    rows.push_back(row);
+  }
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    width[k] = header[k].size();
+    for (const auto& row : rows) {
+      width[k] = std::max(width[k], display_width(row[k]));
+    }
+  }
+  const auto print_row = [&](const std::vector<std::string>& row) {
+    std::string line;
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      line += (k ? "  " : "") + sys::escaped(row[k], 200) +
+              std::string(width[k] - std::min(width[k], display_width(row[k])), ' ');
+    }
+    while (!line.empty() && line.back() == ' ') {
+      line.pop_back();
+    }
+    std::cout << line << '\n';
+  };
+  print_row(header);
+  for (const auto& row : rows) {
+    print_row(row);
+  }
+}
+
+std::string prepare_directory(const std::string& out) {
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error || !std::filesystem::is_directory(out)) {
+    throw EnvironmentFailure("--out: cannot create the directory " + sys::quoted(out) + " (" +
+                             (error ? error.message() : "not a directory") + ")");
+  }
+  return out;
+}
+
+std::function<void(std::size_t)> progress_bar(bool enabled, std::size_t total, const char* what) {
+  if (!enabled) {
+    return {};
+  }
+  return [total, what](std::size_t done) {
+    std::fprintf(stderr, "\r%s: %zu / %zu designs", what, done, total);
+  };
+}
+
+int run_sweep(const StudyOptions& options) {
+  const study::Study s = load_study_file(options.study_path);
+  const std::string dir = prepare_directory(options.out);
+  sys::OutputFiles outputs;
+  outputs.add_input(options.study_path, "STUDY");
+  const std::string csv = dir + "/designs.csv", json = dir + "/sweep.json",
+                    png = dir + "/sweep.png";
+  std::ostream& csv_file = outputs.open(csv, "--out");
+  std::ostream& json_file = outputs.open(json, "--out");
+  const std::string png_temporary = outputs.reserve(png, "--out");
+  const std::size_t total = study::sweep_size(s);
+  const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<study::DesignRecord> records =
+      study::sweep(s, 0, total, options.threads, progress_bar(terminal, total, "sweep"));
+  if (terminal) {
+    std::fprintf(stderr, "\r%60s\r", "");
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_records(csv_file, s, records);
+  const std::vector<std::size_t> order = ranking(s, records);
+  std::size_t feasible = 0;
+  for (const study::DesignRecord& r : records) {
+    feasible += r.evaluation.feasible ? 1 : 0;
+  }
+  nlohmann::json meta = study_json(s);
+  meta["method"] = s.sweep.method == study::SweepSettings::Method::grid ? "grid" : "lhs";
+  meta["points"] = s.sweep.points;
+  meta["samples"] = s.sweep.samples;
+  meta["seed"] = s.sweep.seed;
+  meta["designs"] = total;
+  meta["feasible"] = feasible;
+  meta["seconds"] = seconds;
+  nlohmann::json best = nlohmann::json::array();
+  for (std::size_t n = 0; n < order.size() && static_cast<int>(best.size()) < options.top; ++n) {
+    if (records[order[n]].evaluation.feasible) {
+      best.push_back(record_json(s, records[order[n]]));
+    }
+  }
+  meta["best"] = best;
+  require_finite(meta);
+  json_file << meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  outputs.flush();
+  run_python_module("msa_stiffness.study_plot",
+                    {"sweep", outputs.written_path(0), outputs.written_path(1), png_temporary});
+  outputs.commit();
+  if (options.json) {
+    print_json({{"study", s.name},
+                {"designs", total},
+                {"feasible", feasible},
+                {"best", best},
+                {"files", {csv, json, png}},
+                {"seconds", seconds}});
+  } else {
+    std::cout << "sweep " << sys::escaped(s.name, 200) << ": " << total << " designs, " << feasible
+              << " feasible";
+    if (feasible > 0 && !s.objectives.empty()) {
+      std::cout << "; the best " << std::min<std::size_t>(feasible, options.top) << ":\n";
+      print_summary(s, records, order, options.top);
+    } else {
+      std::cout << "\n";
+      if (!records.empty() && !s.constraints.empty() && feasible == 0) {
+        const study::DesignRecord& r = records[order.front()];
+        if (r.evaluation.valid && r.evaluation.violated >= 0) {
+          std::cout << "no design meets " << s.constraints[r.evaluation.violated].measure.name()
+                    << "\n";
+        }
+      }
+    }
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr, "sweep: %zu designs in %.3f s; wrote %s, %s, %s\n", total, seconds,
+                 sys::escaped(csv, 200).c_str(), sys::escaped(json, 200).c_str(),
+                 sys::escaped(png, 200).c_str());
+  }
+  return 0;
+}
+
+// The indices of a study that a map can draw: its pose measures except clearance.
+std::string map_indices(const study::Study& s) {
+  std::vector<std::string> names;
+  const auto add = [&](const study::Measure& m) {
+    if (spm::find_pose_index(m.index) != nullptr &&
+        std::find(names.begin(), names.end(), m.index) == names.end()) {
+      names.push_back(m.index);
+    }
+  };
+  for (const study::Objective& o : s.objectives) {
+    add(o.measure);
+  }
+  for (const study::Constraint& c : s.constraints) {
+    add(c.measure);
+  }
+  std::string list;
+  for (const std::string& name : names) {
+    list += (list.empty() ? "" : ",") + name;
+  }
+  return list.empty() ? "effective-rot-stiffness" : list;
+}
+
+int run_optimize(const StudyOptions& options) {
+  study::Study s = load_study_file(options.study_path);
+  if (s.objectives.empty()) {
+    throw UsageError(options.study_path +
+                     ": key 'objectives': optimize needs at least one objective");
+  }
+  if (options.seed) {
+    s.optimize.seed = *options.seed;
+  }
+  if (options.evaluations) {
+    s.optimize.evaluations = *options.evaluations;
+  }
+  const std::string dir = prepare_directory(options.out);
+  const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
+  const auto start = std::chrono::steady_clock::now();
+  const study::OptimizeResult result = study::optimize(
+      s, options.threads, progress_bar(terminal, s.optimize.evaluations, "optimize"));
+  if (terminal) {
+    std::fprintf(stderr, "\r%60s\r", "");
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The base design as written, for comparison ("how much better than the default").
+  study::EvaluationBuffers buffers;
+  study::DesignRecord baseline;
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    baseline.x.push_back(s.variables[i].key->get(s.bases.front()));
+  }
+  baseline.evaluation = study::evaluate_design(s, s.bases.front(), options.threads, buffers);
+
+  sys::OutputFiles outputs;
+  outputs.add_input(options.study_path, "STUDY");
+  const std::string report = dir + "/report.json", evaluations = dir + "/evaluations.csv",
+                    best_yaml = dir + "/best.yaml", pareto_csv = dir + "/pareto.csv",
+                    convergence_png = dir + "/convergence.png", pareto_png = dir + "/pareto.png";
+  std::ostream& report_file = outputs.open(report, "--out");
+  std::ostream& evaluations_file = outputs.open(evaluations, "--out");
+  std::vector<std::string> files{report, evaluations};
+  write_records(evaluations_file, s, result.all);
+  if (result.feasible) {
+    outputs.open(best_yaml, "--out") << io::design_to_yaml(result.best_design);
+    files.push_back(best_yaml);
+  }
+  const bool several = s.objectives.size() > 1;
+  if (several) {
+    write_records(outputs.open(pareto_csv, "--out"), s, result.pareto);
+    files.push_back(pareto_csv);
+  }
+  nlohmann::json j = study_json(s);
+  const nlohmann::json best = record_json(s, result.best);
+  j["variables"] = best["variables"];
+  j["choices"] = best["choices"];
+  j["mode"] = best["mode"];
+  j["objectives"] = best["objectives"];
+  j["constraints"] = best["constraints"];
+  j["feasible"] = result.feasible;
+  j["reachable"] = best["reachable"];
+  j["worst_pose_zyx_deg"] = best["worst_pose_zyx_deg"];
+  j["baseline"] = record_json(s, baseline);
+  j["evaluations"] = result.evaluations;
+  j["method"] = result.method;
+  j["seconds"] = seconds;
+  j["seed"] = s.optimize.seed;
+  j["threads"] = options.threads;
+  nlohmann::json history = nlohmann::json::array();
+  for (const study::ConvergencePoint& p : result.history) {
+    history.push_back({p.evaluations, p.best});
+  }
+  j["history"] = history;
+  j["history_meaning"] = several ? "[evaluations, designs on the Pareto front]"
+                                 : "[evaluations, best feasible objective]";
+  if (several) {
+    j["pareto"] = result.pareto.size();
+  }
+  std::string unmet;
+  if (!result.feasible) {
+    // The constraint the least infeasible design missed, and the best value any design reached.
+    const study::Evaluation& e = result.best.evaluation;
+    if (e.valid && e.violated >= 0) {
+      const study::Constraint& c = s.constraints[e.violated];
+      double reached = std::numeric_limits<double>::quiet_NaN();
+      for (const study::DesignRecord& r : result.all) {
+        if (!r.evaluation.valid) {
+          continue;
+        }
+        const double v = r.evaluation.constraints[e.violated];
+        if (std::isfinite(v) && (std::isnan(reached) || (c.min ? v > reached : v < reached))) {
+          reached = v;
+        }
+      }
+      std::ostringstream message;
+      message << "no feasible design in " << result.evaluations << " evaluations: constraint '"
+              << c.measure.name() << "' (" << (c.min ? "min " + io::engineering(*c.min) : "")
+              << (c.min && c.max ? ", " : "") << (c.max ? "max " + io::engineering(*c.max) : "")
+              << " " << c.measure.unit() << ") could not be met; the best value reached is "
+              << (std::isfinite(reached) ? io::engineering(reached) : std::string("undefined"));
+      unmet = message.str();
+      j["unmet_constraint"] = c.measure.name();
+      j["best_value_reached"] = number_or_null(reached);
+    } else {
+      unmet = "no feasible design in " + std::to_string(result.evaluations) + " evaluations: " +
+              (e.error.empty() ? std::string("no pose of the workspace is reachable") : e.error);
+    }
+    j["message"] = unmet;
+  }
+  j["files"] = files;
+  require_finite(j);
+  report_file << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  const std::string convergence_temporary = outputs.reserve(convergence_png, "--out");
+  const std::string pareto_temporary = several ? outputs.reserve(pareto_png, "--out") : "";
+  outputs.flush();
+  run_python_module("msa_stiffness.study_plot",
+                    {"convergence", outputs.written_path(0), convergence_temporary});
+  files.push_back(convergence_png);
+  if (several) {
+    run_python_module("msa_stiffness.study_plot",
+                      {"pareto", outputs.written_path(0), outputs.written_path(1),
+                       outputs.written_path(result.feasible ? 3 : 2), pareto_temporary});
+    files.push_back(pareto_png);
+  }
+  outputs.commit();
+  // The optimum's map over the workspace (a grid or preset), by the map command itself.
+  if (result.feasible && s.workspace.kind != "poses") {
+    const std::string saved = invocation();
+    std::ostringstream at;
+    at << s.workspace.at_deg(0) << "," << s.workspace.at_deg(1) << "," << s.workspace.at_deg(2);
+    std::vector<std::string> arguments{"msa-stiffness",
+                                       "map",
+                                       best_yaml,
+                                       "--grid",
+                                       s.workspace.spec,
+                                       "--at",
+                                       at.str(),
+                                       "--mode",
+                                       spm::to_string(result.best.evaluation.mode),
+                                       "--index",
+                                       map_indices(s),
+                                       "--point",
+                                       s.at_tool_point ? "tool" : "centre",
+                                       "--out",
+                                       dir + "/best-map",
+                                       "--quiet"};
+    if (s.wrench != Vector6d::Zero()) {
+      std::ostringstream wrench;
+      for (int k = 0; k < 6; ++k) {
+        wrench << (k ? "," : "") << s.wrench(k);
+      }
+      arguments.push_back("--wrench");
+      arguments.push_back(wrench.str());
+    }
+    std::vector<char*> argv;
+    for (std::string& argument : arguments) {
+      argv.push_back(argument.data());
+    }
+    const int status = run_command_line(static_cast<int>(argv.size()), argv.data());
+    set_invocation_text(saved);
+    if (status != 0) {
+      return status;
+    }
+    for (const char* extension : {".csv", ".json", ".png"}) {
+      files.push_back(dir + "/best-map" + extension);
+    }
+  }
+  if (options.json) {
+    nlohmann::json summary{{"study", s.name},
+                           {"feasible", result.feasible},
+                           {"variables", j["variables"]},
+                           {"choices", j["choices"]},
+                           {"mode", j["mode"]},
+                           {"objectives", j["objectives"]},
+                           {"evaluations", result.evaluations},
+                           {"seconds", seconds},
+                           {"files", files}};
+    print_json(summary);
+  } else if (result.feasible) {
+    std::cout << "optimize " << sys::escaped(s.name, 200) << ": " << result.method << ", "
+              << result.evaluations << " evaluations, " << io::engineering(seconds, 3) << " s\n";
+    std::vector<study::DesignRecord> shown_records{result.best};
+    print_summary(s, shown_records, {0}, 1);
+    if (several) {
+      std::cout << result.pareto.size() << " designs on the Pareto front (" << pareto_csv
+                << "); best.yaml is the compromise nearest the ideal point\n";
+    }
+    for (std::size_t k = 0; k < s.objectives.size(); ++k) {
+      const double base = baseline.evaluation.valid ? baseline.evaluation.objectives[k]
+                                                    : std::numeric_limits<double>::quiet_NaN();
+      std::cout << s.objectives[k].measure.name() << ": "
+                << shown(result.best.evaluation.objectives[k]) << " "
+                << s.objectives[k].measure.unit() << " (the base design: " << shown(base) << ")\n";
+    }
+  }
+  if (!options.quiet) {
+    std::string list;
+    for (const std::string& f : files) {
+      list += (list.empty() ? "" : ", ") + sys::escaped(f, 200);
+    }
+    std::fprintf(stderr, "optimize: %zu evaluations in %.3f s; wrote %s\n", result.evaluations,
+                 seconds, list.c_str());
+  }
+  if (!result.feasible) {
+    throw PoseError(unmet);
+  }
+  return 0;
+}
+
+void add_study_options(CLI::App& command, StudyOptions& options) {
+  command.add_option("STUDY", options.study_path, "study file (YAML, docs/design-studies.md)")
+      ->required();
+  command.add_option("--out", options.out, "output directory (created if missing)")->required();
+  command.add_option("--threads", options.threads, "threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  command.add_flag("--json", options.json, "machine-readable summary on stdout");
+  command.add_flag("--quiet", options.quiet, "no progress and no file list on stderr");
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, Runner& runner) {
+  auto options = std::make_shared<StudyOptions>();
+  CLI::App* command = app.add_subcommand(
+      "sweep",
+      "evaluates a grid or Latin hypercube of designs (times every choice and, for mode any, "
+      "every working mode) over the study's workspace: DIR/designs.csv (one row per design), "
+      "DIR/sweep.json, DIR/sweep.png; the best feasible designs on stdout");
+  add_study_options(*command, *options);
+  command->add_option("--top", options->top, "how many of the best designs to list (default 5)")
+      ->check(CLI::Range(1, 1000));
+  command->callback([options, &runner] { runner = [options] { return run_sweep(*options); }; });
+}
+
+void add_optimize_command(CLI::App& app, Runner& runner) {
+  auto options = std::make_shared<StudyOptions>();
+  CLI::App* command = app.add_subcommand(
+      "optimize",
+      "the constrained optimum of one objective (NLopt DIRECT-L then COBYLA) or the Pareto front "
+      "of several (pagmo2 NSGA-II): DIR/best.yaml, DIR/report.json, DIR/evaluations.csv, "
+      "DIR/pareto.csv, pictures and the optimum's map; exit 3 when no design is feasible");
+  add_study_options(*command, *options);
+  command->add_option("--seed", options->seed, "random seed (default: the study's, else 1)");
+  command
+      ->add_option("--evaluations", options->evaluations,
+                   "evaluation budget (default: the study's, else 2000)")
+      ->check(CLI::Range(std::size_t{10}, std::size_t{10000000}));
+  command->callback([options, &runner] { runner = [options] { return run_optimize(*options); }; });
+}
+
+}  // namespace msa::cli

@@ -1,0 +1,235 @@
+#pragma once
+/// @file
+/// Design studies (docs/design-studies.md): which geometry, working mode and actuation to build.
+/// A Study is an immutable description (base designs, workspace, variables, objectives,
+/// constraints); evaluate_design() measures one design over the workspace with the batch kernel
+/// (docs/model.md, M23), sweep() and optimize() explore the variables. Results never depend on
+/// the thread count: designs are independent and each is evaluated in a fixed order.
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "msa/io/quantity.hpp"
+#include "msa/spm/batch.hpp"
+#include "msa/spm/design.hpp"
+#include "msa/spm/kinematics.hpp"
+#include "msa/spm/map.hpp"
+
+namespace msa::study {
+
+/// How a pose index is reduced over the workspace's reachable, non-singular poses.
+enum class Aggregate { none, min, mean, max, quantile };
+
+/// A quantity of a design: a pose index (spm::pose_indices(), or `clearance`) reduced over the
+/// workspace, or a design property (`mass`, `proximal-mass`, `distal-mass`: kg; `reachable`: the
+/// fraction of the workspace's poses that are reachable and not singular), which has no
+/// aggregate.
+struct Measure {
+  std::string index;
+  Aggregate over = Aggregate::none;
+  double quantile = 0.0;  ///< in [0, 1] for Aggregate::quantile ("q10" is 0.10)
+  /// "INDEX:OVER" (e.g. "effective-rot-stiffness:min", "deflection:q95") or "INDEX".
+  std::string name() const;
+  /// The unit of the value ("N m/rad", "kg", "-").
+  std::string unit() const;
+};
+
+/// The names a Measure's index may take, in the documented order, for messages.
+std::vector<std::string> measure_names();
+/// Whether `index` is a pose index (needs an aggregate) rather than a design property.
+bool is_pose_measure(const std::string& index);
+/// Whether `index` is known.
+bool is_known_measure(const std::string& index);
+
+struct Objective {
+  Measure measure;
+  bool maximize = true;
+};
+
+/// value >= min and/or value <= max (the measure's unit).
+struct Constraint {
+  Measure measure;
+  std::optional<double> min, max;
+};
+
+/// A numeric design-file key (docs/design-file.md), e.g. "angles.alpha1" or
+/// "distal.section.radial", with its kind of quantity and how to read and change it in a
+/// Design. Angles are rad inside, degrees in files and tables (io::QuantityKind::angle).
+struct DesignKey {
+  std::string key;
+  io::QuantityKind kind = io::QuantityKind::length;
+  /// NaN when the key does not apply to this design (a circle has no `radial`).
+  std::function<double(const spm::Design&)> get;
+  /// Sets the value (SI, rad) and rebuilds what depends on it (a section's constants, a
+  /// material's shear modulus). Throws InvalidInput naming the key for an invalid value.
+  std::function<void(spm::Design&, double)> set;
+};
+/// Every numeric design-file key a study may vary.
+const std::vector<DesignKey>& design_keys();
+/// nullptr when unknown.
+const DesignKey* find_design_key(const std::string& key);
+
+/// A continuous variable: a design key between bounds (SI; angles rad).
+struct Variable {
+  const DesignKey* key = nullptr;
+  double lower = 0.0, upper = 0.0;
+};
+
+/// A discrete choice: a design-file key and its alternatives as written (YAML flow text).
+struct Choice {
+  std::string key;
+  std::vector<std::string> labels;
+};
+
+struct Workspace {
+  std::string kind;                    ///< "preset", "grid" or "poses"
+  std::string spec;                    ///< the preset name, grid spec or poses file as written
+  std::vector<spm::GridAxis> grid;     ///< preset and grid
+  Vector3d at_deg = Vector3d::Zero();  ///< the fixed angles of a grid, deg
+  std::vector<Vector3d> zyx;           ///< every pose, rad (a grid in row-major order)
+  std::vector<Vector3d> degrees;       ///< `poses`: as read, deg
+};
+
+struct SweepSettings {
+  enum class Method { grid, lhs };
+  Method method = Method::grid;
+  int points = 5;             ///< grid: values per variable
+  std::size_t samples = 100;  ///< lhs
+  std::uint64_t seed = 1;     ///< lhs
+};
+
+struct OptimizeSettings {
+  std::uint64_t seed = 1;
+  std::size_t evaluations = 2000;  ///< the whole budget, split over the combinations
+  int population = 48;             ///< several objectives (NSGA-II): a multiple of 4
+};
+
+/// The largest number of designs a sweep may ask for.
+constexpr std::size_t kMaxSweepDesigns = 10000000;
+
+struct Study {
+  std::string name;    ///< from the study file's name
+  std::string source;  ///< the study file, for messages
+  std::vector<Choice> choices;
+  /// One base design per combination of the choices' alternatives, in odometer order (the last
+  /// choice varies fastest); a single one without choices.
+  std::vector<spm::Design> bases;
+  std::vector<std::vector<int>> combinations;  ///< the alternative of each choice, per base
+  std::vector<Variable> variables;
+  Workspace workspace;
+  std::optional<spm::WorkingMode> mode;  ///< empty: `any`, the best single mode of each design
+  std::vector<Objective> objectives;
+  std::vector<Constraint> constraints;
+  Vector6d wrench = Vector6d::Zero();  ///< for the `deflection` index: N, N m at the point
+  bool at_tool_point = false;          ///< indices, wrench and deflection at the tool point
+  double singularity_threshold = 1e-6;
+  SweepSettings sweep;
+  OptimizeSettings optimize;
+  /// The study as one self-contained study file (io: study_to_yaml).
+  std::string document;
+};
+
+/// The design of combination `combination` with the variables at `x` (SI). Throws InvalidInput
+/// naming the key when the values make an invalid design (spm::validate_design and the design
+/// file's ranges).
+spm::Design make_design(const Study& study, std::size_t combination, const std::vector<double>& x);
+
+/// One design measured over the workspace.
+struct Evaluation {
+  bool valid = false;  ///< false: the variables made an invalid design (`error` says why)
+  std::string error;
+  spm::WorkingMode mode;
+  /// In the measures' units; NaN when undefined (no pose reachable for a pose measure).
+  std::vector<double> objectives, constraints;
+  /// constraint value - min, or max - value (the smaller of both): >= 0 when met; NaN undefined.
+  std::vector<double> margins;
+  bool feasible = false;
+  int violated = -1;       ///< the first constraint not met, -1 none
+  double violation = 0.0;  ///< sum of the relative violations (ranks infeasible designs)
+  double reachable = 0.0;  ///< fraction of the poses reachable and not singular
+  /// The pose (Z, Y, X, rad) where the first objective's index is worst (NaN without one).
+  Vector3d worst_pose = Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
+/// Work buffers of evaluate_design, one per thread.
+struct EvaluationBuffers {
+  std::vector<spm::PoseResult> results;
+  std::vector<double> values;
+  std::vector<double> clearance;
+};
+
+/// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping
+/// the best: feasible first, then the smallest violation, then the first objective). `threads`
+/// for the poses (results are the same for any count).
+Evaluation evaluate_design(const Study& study, const spm::Design& design, int threads,
+                           EvaluationBuffers& buffers);
+
+/// The same in the given mode, or in every mode when empty.
+Evaluation evaluate_design(const Study& study, const spm::Design& design,
+                           const std::optional<spm::WorkingMode>& mode, int threads,
+                           EvaluationBuffers& buffers);
+
+/// Every working mode of `legs` legs (at most 8), "+++" first, the last leg's sign fastest.
+std::vector<spm::WorkingMode> all_working_modes(int legs);
+
+/// Whether evaluation a is better than b for the study (feasible first, then the smaller
+/// violation, then the first objective).
+bool better(const Study& study, const Evaluation& a, const Evaluation& b);
+
+/// A design of a sweep or an optimisation and its evaluation.
+struct DesignRecord {
+  std::size_t combination = 0;
+  std::vector<double> x;  ///< SI
+  Evaluation evaluation;
+};
+
+/// The number of designs of the study's sweep (points times combinations).
+std::size_t sweep_size(const Study& study);
+/// The variables of sweep design k (the combination varies slowest): a full-factorial grid or a
+/// Latin hypercube drawn from the seed.
+DesignRecord sweep_design(const Study& study, std::size_t k);
+/// Evaluates sweep designs [first, last) on `threads` threads (designs split in fixed blocks).
+/// `progress` (if set) is called from the calling thread with the number done.
+std::vector<DesignRecord> sweep(const Study& study, std::size_t first, std::size_t last,
+                                int threads, const std::function<void(std::size_t)>& progress = {});
+
+struct ConvergencePoint {
+  std::size_t evaluations = 0;
+  double best = 0.0;  ///< the best feasible objective so far (one objective), or the front size
+};
+
+struct OptimizeResult {
+  bool feasible = false;
+  DesignRecord best;  ///< the optimum (one objective) or the front's compromise (several)
+  spm::Design best_design;
+  std::vector<DesignRecord> pareto;  ///< several objectives: the feasible non-dominated designs
+  std::vector<DesignRecord> all;     ///< every design evaluated, in order
+  std::vector<ConvergencePoint> history;
+  std::size_t evaluations = 0;
+  std::string method;  ///< e.g. "DIRECT-L + COBYLA (NLopt)"
+};
+
+/// One objective: per combination (and per mode for `any`), NLopt's DIRECT-L on the penalised
+/// objective, then COBYLA from its best point with the constraints; the best feasible design
+/// evaluated wins. Several: pagmo2's NSGA-II over the variables and the combination; the
+/// feasible non-dominated designs of every generation form the front. Deterministic for a seed
+/// and any thread count.
+OptimizeResult optimize(const Study& study, int threads,
+                        const std::function<void(std::size_t)>& progress = {});
+
+/// The columns of designs.csv: each variable and choice by its key, `mode`, each objective and
+/// constraint by its measure's name, then `margin:NAME` per constraint, `feasible`, `violated`,
+/// `worst_z`, `worst_y`, `worst_x` (deg), `error`.
+std::vector<std::string> record_columns(const Study& study);
+/// One row of designs.csv (variables in the design file's units: deg for angles, SI otherwise;
+/// an undefined value is an empty field, never NaN).
+std::vector<std::string> record_cells(const Study& study, const DesignRecord& record);
+
+/// A value in the design file's units (deg for angles, SI otherwise).
+double to_file_units(const DesignKey& key, double si);
+
+}  // namespace msa::study

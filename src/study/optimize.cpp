@@ -1,0 +1,514 @@
+// Optimisation (docs/design-studies.md, "Optimise"). One objective: per combination of the
+// choices (and per working mode for `any`), a deterministic global search (NLopt's DIRECT-L,
+// Gablonsky and Kelley 2001) on the penalised objective, then a local polish with the
+// constraints (COBYLA, Powell 1994) from its best point. Several objectives: NSGA-II (pagmo2,
+// Deb et al. 2002) over the variables and the combination as an integer, infeasible designs
+// dominated by every feasible one. In both, every evaluation is kept, and the answer is the best
+// feasible design evaluated (the front of the feasible ones): never worse than anything seen.
+#include <nlopt.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "msa/errors.hpp"
+#include "msa/study/study.hpp"
+
+namespace msa::study {
+
+namespace {
+
+// Objective values of infeasible designs: above every feasible one (whose normalised values
+// stay within a few units of 1 in magnitude), ordered by their violation.
+constexpr double kInfeasible = 1e3;
+
+struct Subproblem {
+  std::size_t combination = 0;
+  std::optional<spm::WorkingMode> mode;  // set for `any`: one mode per subproblem
+};
+
+std::vector<Subproblem> subproblems(const Study& study, bool split_modes) {
+  std::vector<Subproblem> list;
+  for (std::size_t c = 0; c < study.bases.size(); ++c) {
+    if (!split_modes || study.mode) {
+      list.push_back({c, study.mode});
+      continue;
+    }
+    for (const spm::WorkingMode& mode : all_working_modes(study.bases[c].legs)) {
+      list.push_back({c, mode});
+    }
+  }
+  return list;
+}
+
+// Every evaluation of a run, and the best so far.
+class Archive {
+ public:
+  explicit Archive(const Study& study) : study_(study) {}
+
+  void add(const DesignRecord& record) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    records_.push_back(record);
+    if (!has_best_ || better(study_, record.evaluation, best_.evaluation)) {
+      best_ = record;
+      has_best_ = true;
+    }
+    if (study_.objectives.size() == 1 && best_.evaluation.feasible) {
+      history_.push_back({records_.size(), best_.evaluation.objectives[0]});
+    }
+  }
+  std::size_t size() const { return records_.size(); }
+  const std::vector<DesignRecord>& records() const { return records_; }
+  const DesignRecord& best() const { return best_; }
+  bool has_best() const { return has_best_; }
+  std::vector<ConvergencePoint>& history() { return history_; }
+
+ private:
+  const Study& study_;
+  std::mutex mutex_;
+  std::vector<DesignRecord> records_;
+  DesignRecord best_;
+  bool has_best_ = false;
+  std::vector<ConvergencePoint> history_;
+};
+
+// Evaluates the variables in the unit cube `u` for one subproblem.
+DesignRecord evaluate_unit(const Study& study, const Subproblem& sub, const double* u, int threads,
+                           EvaluationBuffers& buffers) {
+  DesignRecord record;
+  record.combination = sub.combination;
+  record.x.resize(study.variables.size());
+  for (std::size_t i = 0; i < study.variables.size(); ++i) {
+    const Variable& v = study.variables[i];
+    const double t = std::clamp(u[i], 0.0, 1.0);
+    record.x[i] = v.lower + (v.upper - v.lower) * t;
+  }
+  try {
+    const spm::Design design = make_design(study, record.combination, record.x);
+    record.evaluation = evaluate_design(study, design, sub.mode, threads, buffers);
+  } catch (const InvalidInput& error) {
+    record.evaluation = Evaluation{};
+    record.evaluation.error = error.what();
+  }
+  return record;
+}
+
+// The objective k of a record, to be minimised, divided by a reference magnitude.
+double scaled_objective(const Study& study, const DesignRecord& r, std::size_t k, double scale) {
+  const double value = r.evaluation.objectives[k];
+  return (study.objectives[k].maximize ? -value : value) / scale;
+}
+
+double penalised(const Study& study, const DesignRecord& r, std::size_t k, double scale) {
+  if (!r.evaluation.valid) {
+    return 2.0 * kInfeasible;
+  }
+  if (!r.evaluation.feasible) {
+    return kInfeasible + std::min(r.evaluation.violation, kInfeasible / 2);
+  }
+  return scaled_objective(study, r, k, scale);
+}
+
+// Per constraint, the relative amount by which it is not met (<= 0 when met), for COBYLA.
+double constraint_excess(const Study& study, const DesignRecord& r, std::size_t c) {
+  if (!r.evaluation.valid || std::isnan(r.evaluation.constraints[c])) {
+    return 1.0;
+  }
+  const Constraint& constraint = study.constraints[c];
+  const double value = r.evaluation.constraints[c];
+  double excess = -std::numeric_limits<double>::infinity();
+  const auto scale = [](double limit) { return std::abs(limit) > 0.0 ? std::abs(limit) : 1.0; };
+  if (constraint.min) {
+    excess = std::max(excess, (*constraint.min - value) / scale(*constraint.min));
+  }
+  if (constraint.max) {
+    excess = std::max(excess, (value - *constraint.max) / scale(*constraint.max));
+  }
+  return excess;
+}
+
+// The objectives' reference magnitudes: their absolute values at the middle of the box of the
+// first combination (1 where zero or undefined), so that penalties dominate any feasible value.
+std::vector<double> reference_scales(const Study& study, int threads) {
+  EvaluationBuffers buffers;
+  const std::vector<double> middle(study.variables.size(), 0.5);
+  const DesignRecord r =
+      evaluate_unit(study, Subproblem{0, study.mode}, middle.data(), threads, buffers);
+  std::vector<double> scales(study.objectives.size(), 1.0);
+  for (std::size_t k = 0; k < scales.size() && r.evaluation.valid; ++k) {
+    const double value = std::abs(r.evaluation.objectives[k]);
+    if (std::isfinite(value) && value > 0.0) {
+      scales[k] = value;
+    }
+  }
+  return scales;
+}
+
+struct Progress {
+  const std::function<void(std::size_t)>& callback;
+  std::size_t last = 0;
+  void operator()(std::size_t done) {
+    if (callback && (done - last >= 50 || done < last)) {
+      last = done;
+      callback(done);
+    }
+  }
+};
+
+struct NloptContext {
+  const Study* study;
+  const Subproblem* sub;
+  Archive* archive;
+  EvaluationBuffers* buffers;
+  int threads;
+  double scale;
+  Progress* progress;
+  bool penalise;
+  // The last evaluation, shared by the objective and the constraints of the same point.
+  std::vector<double> last_u;
+  DesignRecord last;
+};
+
+const DesignRecord& evaluate_cached(NloptContext& c, const double* u) {
+  const std::size_t n = c.study->variables.size();
+  if (c.last_u.size() == n && std::equal(c.last_u.begin(), c.last_u.end(), u)) {
+    return c.last;
+  }
+  c.last = evaluate_unit(*c.study, *c.sub, u, c.threads, *c.buffers);
+  c.last_u.assign(u, u + n);
+  c.archive->add(c.last);
+  (*c.progress)(c.archive->size());
+  return c.last;
+}
+
+double nlopt_objective(unsigned n, const double* u, double* gradient, void* data) {
+  (void)n;
+  (void)gradient;  // derivative-free algorithms only
+  NloptContext& c = *static_cast<NloptContext*>(data);
+  const DesignRecord& r = evaluate_cached(c, u);
+  if (c.penalise) {
+    return penalised(*c.study, r, 0, c.scale);
+  }
+  if (!r.evaluation.valid || std::isnan(r.evaluation.objectives[0])) {
+    return 2.0 * kInfeasible;
+  }
+  return scaled_objective(*c.study, r, 0, c.scale);
+}
+
+void nlopt_constraints(unsigned m, double* result, unsigned n, const double* u, double* gradient,
+                       void* data) {
+  (void)n;
+  (void)gradient;
+  NloptContext& c = *static_cast<NloptContext*>(data);
+  const DesignRecord& r = evaluate_cached(c, u);
+  for (unsigned j = 0; j < m; ++j) {
+    result[j] = constraint_excess(*c.study, r, j);
+  }
+}
+
+void run_nlopt(nlopt::opt& opt, std::vector<double>& u) {
+  double value = 0.0;
+  try {
+    opt.optimize(u, value);
+  } catch (const nlopt::roundoff_limited&) {
+    // The best point so far is kept in the archive: a roundoff stop is an answer, not a failure.
+  }
+}
+
+OptimizeResult optimize_one(const Study& study, int threads,
+                            const std::function<void(std::size_t)>& callback) {
+  const std::vector<Subproblem> subs = subproblems(study, true);
+  const std::vector<double> scales = reference_scales(study, threads);
+  Archive archive(study);
+  Progress progress{callback};
+  EvaluationBuffers buffers;
+  const std::size_t n = study.variables.size();
+  const std::size_t per = std::max<std::size_t>(20, study.optimize.evaluations / subs.size());
+  nlopt::srand(study.optimize.seed);
+  for (const Subproblem& sub : subs) {
+    NloptContext context{&study,    &sub,      &archive, &buffers, threads,
+                         scales[0], &progress, true,     {},       {}};
+    if (n == 0) {
+      const double none = 0.0;
+      evaluate_cached(context, &none);
+      continue;
+    }
+    const std::size_t before = archive.size();
+    // Global: DIRECT-L on the penalised objective (box constraints only).
+    std::vector<double> u(n, 0.5);
+    {
+      nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(n));
+      global.set_lower_bounds(std::vector<double>(n, 0.0));
+      global.set_upper_bounds(std::vector<double>(n, 1.0));
+      global.set_min_objective(nlopt_objective, &context);
+      global.set_maxeval(static_cast<int>(per * 6 / 10));
+      run_nlopt(global, u);
+    }
+    // Local: COBYLA from the best point of this subproblem, the constraints as such.
+    const DesignRecord* start = nullptr;
+    for (std::size_t k = before; k < archive.size(); ++k) {
+      const DesignRecord& r = archive.records()[k];
+      if (start == nullptr || better(study, r.evaluation, start->evaluation)) {
+        start = &r;
+      }
+    }
+    for (std::size_t i = 0; i < n && start != nullptr; ++i) {
+      const Variable& v = study.variables[i];
+      u[i] = v.upper > v.lower ? (start->x[i] - v.lower) / (v.upper - v.lower) : 0.5;
+    }
+    const std::size_t used = archive.size() - before;
+    if (used < per) {
+      context.penalise = false;
+      nlopt::opt local(nlopt::LN_COBYLA, static_cast<unsigned>(n));
+      local.set_lower_bounds(std::vector<double>(n, 0.0));
+      local.set_upper_bounds(std::vector<double>(n, 1.0));
+      local.set_min_objective(nlopt_objective, &context);
+      if (!study.constraints.empty()) {
+        local.add_inequality_mconstraint(nlopt_constraints, &context,
+                                         std::vector<double>(study.constraints.size(), 1e-9));
+      }
+      local.set_maxeval(static_cast<int>(per - used));
+      local.set_xtol_rel(1e-7);
+      local.set_initial_step(std::vector<double>(n, 0.05));
+      run_nlopt(local, u);
+    }
+  }
+  OptimizeResult result;
+  result.method = "DIRECT-L + COBYLA (NLopt " + std::to_string(nlopt::version_major()) + "." +
+                  std::to_string(nlopt::version_minor()) + ")";
+  result.evaluations = archive.size();
+  result.all = archive.records();
+  result.best = archive.best();
+  result.feasible = result.best.evaluation.feasible;
+  result.history = archive.history();
+  return result;
+}
+
+// NSGA-II's problem: the unit cube of the variables and, with several subproblems, an integer
+// selecting one; objectives minimised, infeasible designs pushed above every feasible one.
+struct ParetoProblem {
+  const Study* study = nullptr;
+  std::shared_ptr<std::vector<Subproblem>> subs;
+  std::shared_ptr<Archive> archive;
+  std::vector<double> scales;
+  int threads = 1;
+  std::shared_ptr<Progress> progress;
+
+  std::size_t dimension() const { return study->variables.size() + (subs->size() > 1 ? 1 : 0); }
+
+  DesignRecord evaluate(const double* z, EvaluationBuffers& buffers) const {
+    const std::size_t n = study->variables.size();
+    const std::size_t s =
+        subs->size() > 1 ? std::min(subs->size() - 1,
+                                    static_cast<std::size_t>(std::llround(std::max(0.0, z[n]))))
+                         : 0;
+    const double none = 0.0;
+    return evaluate_unit(*study, (*subs)[s], n == 0 ? &none : z, 1, buffers);
+  }
+
+  pagmo::vector_double objectives_of(const DesignRecord& r) const {
+    pagmo::vector_double f(study->objectives.size());
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      f[k] = penalised(*study, r, k, scales[k]);
+    }
+    return f;
+  }
+
+  pagmo::vector_double fitness(const pagmo::vector_double& z) const {
+    EvaluationBuffers buffers;
+    const DesignRecord r = evaluate(z.data(), buffers);
+    archive->add(r);
+    return objectives_of(r);
+  }
+
+  // The population on every thread; results are kept in the population's order, so the archive
+  // and the search do not depend on the thread count.
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& zs) const {
+    const std::size_t d = dimension();
+    const std::size_t count = zs.size() / d;
+    std::vector<DesignRecord> records(count);
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    const auto work = [&] {
+      EvaluationBuffers buffers;
+      try {
+        for (std::size_t k = next++; k < count; k = next++) {
+          records[k] = evaluate(zs.data() + k * d, buffers);
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        failure = failure ? failure : std::current_exception();
+        next = count;
+      }
+    };
+    std::vector<std::thread> pool;
+    const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(threads, count));
+    for (std::size_t t = 1; t < workers; ++t) {
+      pool.emplace_back(work);
+    }
+    work();
+    for (std::thread& thread : pool) {
+      thread.join();
+    }
+    if (failure) {
+      std::rethrow_exception(failure);
+    }
+    pagmo::vector_double f;
+    for (const DesignRecord& r : records) {
+      archive->add(r);
+      const pagmo::vector_double fr = objectives_of(r);
+      f.insert(f.end(), fr.begin(), fr.end());
+    }
+    (*progress)(archive->size());
+    return f;
+  }
+
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    pagmo::vector_double lower(dimension(), 0.0), upper(dimension(), 1.0);
+    if (subs->size() > 1) {
+      upper.back() = static_cast<double>(subs->size() - 1);
+    }
+    return {lower, upper};
+  }
+  pagmo::vector_double::size_type get_nobj() const { return study->objectives.size(); }
+  pagmo::vector_double::size_type get_nix() const { return subs->size() > 1 ? 1 : 0; }
+  std::string get_name() const { return "msa-stiffness design study"; }
+};
+
+bool dominates(const Study& study, const DesignRecord& a, const DesignRecord& b) {
+  bool strictly = false;
+  for (std::size_t k = 0; k < study.objectives.size(); ++k) {
+    const double fa = scaled_objective(study, a, k, 1.0), fb = scaled_objective(study, b, k, 1.0);
+    if (fa > fb) {
+      return false;
+    }
+    strictly = strictly || fa < fb;
+  }
+  return strictly;
+}
+
+// The feasible non-dominated records, without repeats, sorted by the first objective.
+std::vector<DesignRecord> pareto_front(const Study& study, const std::vector<DesignRecord>& all) {
+  std::vector<const DesignRecord*> feasible;
+  for (const DesignRecord& r : all) {
+    if (r.evaluation.feasible) {
+      feasible.push_back(&r);
+    }
+  }
+  std::vector<DesignRecord> front;
+  for (const DesignRecord* r : feasible) {
+    bool dominated = false;
+    for (const DesignRecord* other : feasible) {
+      if (dominates(study, *other, *r)) {
+        dominated = true;
+        break;
+      }
+    }
+    const bool repeat = std::any_of(front.begin(), front.end(), [&](const DesignRecord& f) {
+      return f.combination == r->combination && f.x == r->x &&
+             f.evaluation.mode == r->evaluation.mode;
+    });
+    if (!dominated && !repeat) {
+      front.push_back(*r);
+    }
+  }
+  std::sort(front.begin(), front.end(), [&](const DesignRecord& a, const DesignRecord& b) {
+    return scaled_objective(study, a, 0, 1.0) < scaled_objective(study, b, 0, 1.0);
+  });
+  return front;
+}
+
+// The front's compromise: the design nearest the ideal point in the Chebyshev sense, each
+// objective normalised by its range over the front.
+std::size_t compromise(const Study& study, const std::vector<DesignRecord>& front) {
+  const std::size_t m = study.objectives.size();
+  std::vector<double> low(m, std::numeric_limits<double>::infinity()), high(m, -low[0]);
+  for (const DesignRecord& r : front) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const double f = scaled_objective(study, r, k, 1.0);
+      low[k] = std::min(low[k], f);
+      high[k] = std::max(high[k], f);
+    }
+  }
+  std::size_t best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    double distance = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double range = high[k] - low[k];
+      const double f = scaled_objective(study, front[i], k, 1.0);
+      distance = std::max(distance, range > 0.0 ? (f - low[k]) / range : 0.0);
+    }
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = i;
+    }
+  }
+  return best;
+}
+
+OptimizeResult optimize_many(const Study& study, int threads,
+                             const std::function<void(std::size_t)>& callback) {
+  ParetoProblem udp;
+  udp.study = &study;
+  udp.subs = std::make_shared<std::vector<Subproblem>>(subproblems(study, true));
+  udp.archive = std::make_shared<Archive>(study);
+  udp.scales = reference_scales(study, threads);
+  udp.threads =
+      threads <= 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
+  udp.progress = std::make_shared<Progress>(Progress{callback});
+  const std::size_t population = static_cast<std::size_t>(study.optimize.population);
+  const unsigned generations =
+      static_cast<unsigned>(std::max<std::size_t>(1, study.optimize.evaluations / population - 1));
+  pagmo::problem problem{udp};
+  // NSGA-II's defaults (crossover 0.95, distribution indices 10 and 50, mutation 1/n).
+  const double mutation = 1.0 / static_cast<double>(std::max<std::size_t>(1, udp.dimension()));
+  const pagmo::bfe evaluator{pagmo::member_bfe{}};
+  pagmo::population pop(problem, evaluator, population, static_cast<unsigned>(study.optimize.seed));
+  OptimizeResult result;
+  for (unsigned g = 0; g < generations; ++g) {
+    pagmo::nsga2 algorithm(1, 0.95, 10.0, mutation, 50.0,
+                           static_cast<unsigned>(study.optimize.seed + g));
+    algorithm.set_bfe(evaluator);
+    pop = algorithm.evolve(pop);
+    const Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
+    result.history.push_back(
+        {archive.size(), static_cast<double>(pareto_front(study, archive.records()).size())});
+  }
+  const Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
+  result.method = "NSGA-II (pagmo2)";
+  result.evaluations = archive.size();
+  result.all = archive.records();
+  result.pareto = pareto_front(study, archive.records());
+  result.feasible = !result.pareto.empty();
+  result.best = result.feasible ? result.pareto[compromise(study, result.pareto)] : archive.best();
+  return result;
+}
+
+}  // namespace
+
+OptimizeResult optimize(const Study& study, int threads,
+                        const std::function<void(std::size_t)>& progress) {
+  if (study.objectives.empty()) {
+    throw InvalidInput("objectives", "at least one objective", "none");
+  }
+  OptimizeResult result = study.objectives.size() == 1 ? optimize_one(study, threads, progress)
+                                                       : optimize_many(study, threads, progress);
+  if (result.best.evaluation.valid) {
+    result.best_design = make_design(study, result.best.combination, result.best.x);
+  }
+  return result;
+}
+
+}  // namespace msa::study

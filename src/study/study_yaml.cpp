@@ -1,0 +1,676 @@
+// The study-file schema (docs/design-studies.md, "Study file"), on the validating YAML reader of
+// the design files.
+#include "msa/study/study_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../io/yaml_reader.hpp"
+#include "msa/errors.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
+#include "msa/io/poses_csv.hpp"
+#include "msa/sys/text.hpp"
+
+namespace msa::study {
+
+namespace {
+
+using io::DesignFileError;
+using io::QuantityKind;
+using io::detail::Reader;
+
+constexpr std::size_t kMaxWorkspacePoses = 1000000;
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+std::string flow_text(const YAML::Node& node) {
+  if (node.IsScalar()) {
+    return node.Scalar();
+  }
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+// Sets a dotted key in a YAML tree, creating the mappings on the way.
+void set_path(YAML::Node root, const std::string& path, const YAML::Node& value) {
+  YAML::Node at = root;
+  std::string remaining = path;
+  while (true) {
+    const std::size_t dot = remaining.find('.');
+    const std::string head = remaining.substr(0, dot);
+    if (dot == std::string::npos) {
+      at[head] = YAML::Clone(value);
+      return;
+    }
+    if (!at[head] || !at[head].IsMap()) {
+      at[head] = YAML::Node(YAML::NodeType::Map);
+    }
+    YAML::Node next = at[head];
+    at.reset(next);
+    remaining = remaining.substr(dot + 1);
+  }
+}
+
+struct BaseDocument {
+  YAML::Node root;
+  std::string source;  // the design file, or the study file for an inline design
+};
+
+Measure read_measure(const Reader& reader, const YAML::Node& entry, const std::string& key,
+                     const std::string& name_key, const YAML::Node& name_node) {
+  Measure m;
+  m.index = reader.text(name_node, key + "." + name_key, "an index name");
+  if (!is_known_measure(m.index)) {
+    std::string names;
+    for (const std::string& n : measure_names()) {
+      names += (names.empty() ? "" : ", ") + n;
+    }
+    reader.fail(name_node.Mark(), key + "." + name_key,
+                "expected one of " + names + ", got " + sys::quoted(m.index));
+  }
+  const YAML::Node over = entry["over"];
+  if (!is_pose_measure(m.index)) {
+    if (over) {
+      reader.fail(over.Mark(), key + ".over",
+                  "'" + m.index + "' is a property of the design, not of a pose: no 'over'");
+    }
+    return m;
+  }
+  if (!over) {
+    reader.fail(entry.Mark(), key + ".over",
+                "missing required key: how '" + m.index +
+                    "' is reduced over the workspace (min, mean, max or qNN)");
+  }
+  const std::string text = reader.text(over, key + ".over", "min, mean, max or qNN");
+  if (text == "min") {
+    m.over = Aggregate::min;
+  } else if (text == "mean") {
+    m.over = Aggregate::mean;
+  } else if (text == "max") {
+    m.over = Aggregate::max;
+  } else {
+    double percent = -1.0;
+    const char* end = text.data() + text.size();
+    const bool parsed = text.size() > 1 && text[0] == 'q' &&
+                        std::from_chars(text.data() + 1, end, percent).ptr == end;
+    if (!parsed || !(percent >= 0.0 && percent <= 100.0)) {
+      reader.fail(
+          over.Mark(), key + ".over",
+          "expected min, mean, max or qNN (NN a percentile in [0, 100]), got " + sys::quoted(text));
+    }
+    m.over = Aggregate::quantile;
+    m.quantile = percent / 100.0;
+  }
+  return m;
+}
+
+// A limit in the measure's unit; lengths and masses may carry a unit ("5 mm", "0.4 kg").
+double read_limit(const Reader& reader, const YAML::Node& node, const std::string& key,
+                  const Measure& m) {
+  const std::string unit = m.unit();
+  if (unit == "m") {
+    return reader.quantity(node, key, QuantityKind::length);
+  }
+  if (unit == "kg") {
+    return reader.quantity(node, key, QuantityKind::mass);
+  }
+  return reader.number(node, key, unit);
+}
+
+std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& node,
+                                     const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    reader.fail(node.Mark(), "workspace.poses",
+                "cannot open the poses file " + sys::quoted(path) + ": " + std::strerror(errno));
+  }
+  std::vector<Vector3d> degrees;
+  std::vector<std::string> extras;
+  try {
+    io::PoseCsvReader poses(in, path);
+    while (poses.read(4096, degrees, &extras) > 0) {
+      if (degrees.size() > kMaxWorkspacePoses) {
+        reader.fail(node.Mark(), "workspace.poses",
+                    "expected at most " + std::to_string(kMaxWorkspacePoses) + " poses");
+      }
+    }
+  } catch (const io::InputFileError& error) {
+    throw DesignFileError(error.what());
+  }
+  return degrees;
+}
+
+Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std::string& folder) {
+  reader.mapping(node, "workspace", {"preset", "grid", "poses", "at"});
+  Workspace w;
+  int given = 0;
+  for (const char* kind : {"preset", "grid", "poses"}) {
+    if (node[kind]) {
+      ++given;
+      w.kind = kind;
+    }
+  }
+  if (given != 1) {
+    reader.fail(node.Mark(), "workspace",
+                "expected exactly one of preset, grid, poses, got " + std::to_string(given));
+  }
+  const YAML::Node value = node[w.kind];
+  const std::string key = "workspace." + w.kind;
+  if (node["at"] && w.kind == "poses") {
+    reader.fail(node["at"].Mark(), "workspace.at", "'at' fixes the angles of a grid, not of poses");
+  }
+  if (w.kind == "poses") {
+    std::vector<Vector3d> degrees;
+    if (value.IsSequence()) {  // inline [[Z, Y, X], ...], deg (what study_to_yaml writes)
+      w.spec = "inline";
+      for (std::size_t k = 0; k < value.size(); ++k) {
+        const YAML::Node row = value[k];
+        const std::string row_key = key + "[" + std::to_string(k + 1) + "]";
+        if (!row.IsSequence() || row.size() != 3) {
+          reader.fail(reader.where(row), row_key, "expected [Z, Y, X] in degrees");
+        }
+        Vector3d zyx;
+        for (int j = 0; j < 3; ++j) {
+          zyx(j) = reader.number(row[j], row_key, "deg");
+          if (std::abs(zyx(j)) > io::kMaxAngleDegrees) {
+            reader.fail(row[j].Mark(), row_key, "expected an angle within +-1e5 deg");
+          }
+        }
+        degrees.push_back(zyx);
+      }
+      if (degrees.empty() || degrees.size() > kMaxWorkspacePoses) {
+        reader.fail(value.Mark(), key, "expected 1 to 1000000 poses");
+      }
+    } else {
+      w.spec = reader.text(value, key, "a poses file (CSV with z,y,x in degrees)");
+      const std::filesystem::path path = std::filesystem::path(w.spec).is_absolute()
+                                             ? std::filesystem::path(w.spec)
+                                             : std::filesystem::path(folder) / w.spec;
+      degrees = read_pose_file(reader, value, path.string());
+    }
+    for (const Vector3d& d : degrees) {
+      w.zyx.push_back(d * kDegree);
+    }
+    w.degrees = degrees;
+    return w;
+  }
+  w.spec = reader.text(value, key, w.kind == "preset" ? "a preset name" : "a grid spec");
+  if (w.kind == "preset") {
+    bool known = false;
+    std::string names;
+    for (const auto& [name, spec] : spm::wrist_presets()) {
+      known = known || name == w.spec;
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    if (!known) {
+      reader.fail(value.Mark(), key, "expected one of " + names + ", got " + sys::quoted(w.spec));
+    }
+  }
+  try {
+    w.grid = spm::parse_grid(w.spec);
+  } catch (const InvalidInput& error) {
+    reader.fail(value.Mark(), key, "expected " + error.expected() + ", got " + error.got());
+  }
+  if (const YAML::Node at = node["at"]) {
+    if (!at.IsSequence() || at.size() != 3) {
+      reader.fail(reader.where(at), "workspace.at", "expected [Z, Y, X] in degrees");
+    }
+    for (int j = 0; j < 3; ++j) {
+      w.at_deg(j) = reader.quantity(at[j], "workspace.at", QuantityKind::angle) / kDegree;
+    }
+  }
+  const std::size_t cells = spm::grid_cells(w.grid);
+  for (std::size_t k = 0; k < cells; ++k) {
+    w.zyx.push_back(spm::grid_cell(w.grid, w.at_deg, k) * kDegree);
+  }
+  return w;
+}
+
+BaseDocument read_base(const Reader& reader, const YAML::Node& node, const std::string& source,
+                       const std::string& folder) {
+  if (node.IsMap()) {
+    return {node, source};
+  }
+  const std::string written = reader.text(node, "design", "a design file or an inline design");
+  const std::filesystem::path path = std::filesystem::path(written).is_absolute()
+                                         ? std::filesystem::path(written)
+                                         : std::filesystem::path(folder) / written;
+  std::string text;
+  try {
+    text = io::read_text_file(path.string(), "the design file");
+  } catch (const io::InputFileError& error) {
+    reader.fail(node.Mark(), "design", error.what());
+  }
+  const Reader design_reader(path.string());
+  try {
+    return {YAML::Load(text), path.string()};
+  } catch (const YAML::ParserException& error) {
+    design_reader.fail(error.mark, "", "malformed YAML: " + error.msg);
+  }
+}
+
+}  // namespace
+
+Study parse_study(const std::string& text, const std::string& source, const std::string& folder,
+                  std::vector<std::string>* warnings) {
+  const Reader reader(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    reader.fail(error.mark, "", "malformed YAML: " + error.msg);
+  }
+  try {
+    if (!root || root.IsNull()) {
+      reader.fail(YAML::Mark(), "", "the study file is empty; expected a mapping of study keys");
+    }
+    reader.mapping(
+        root, "",
+        {"name", "design", "workspace", "mode", "variables", "choices", "objectives", "constraints",
+         "wrench", "point", "singularity_threshold", "sweep", "optimize"});
+    Study study;
+    study.source = source;
+    study.name = root["name"] ? reader.text(root["name"], "name", "a name")
+                              : std::filesystem::path(source).stem().string();
+    if (!sys::is_printable_text(study.name) || study.name.size() > 200) {
+      reader.fail(root["name"] ? root["name"].Mark() : YAML::Mark(), "name",
+                  "expected printable UTF-8 text of at most 200 bytes on one line");
+    }
+    const BaseDocument base =
+        read_base(reader, reader.required(root, "", "design"), source, folder);
+    const Reader base_reader(base.source);
+
+    // Choices: every combination of alternatives is a base design, read and validated now.
+    std::vector<std::vector<YAML::Node>> alternatives;
+    std::vector<YAML::Node> choice_nodes;
+    if (const YAML::Node choices = root["choices"]) {
+      if (!choices.IsMap()) {
+        reader.fail(reader.where(choices), "choices",
+                    "expected a mapping of design keys to lists of alternatives");
+      }
+      for (const auto& entry : choices) {
+        const std::string key = entry.first.Scalar();
+        const YAML::Node list = entry.second;
+        if (!list.IsSequence() || list.size() == 0) {
+          reader.fail(reader.where(list), "choices." + key,
+                      "expected a non-empty list of alternatives");
+        }
+        Choice choice;
+        choice.key = key;
+        std::vector<YAML::Node> values;
+        for (const auto& value : list) {
+          choice.labels.push_back(flow_text(value));
+          values.push_back(value);
+        }
+        study.choices.push_back(choice);
+        alternatives.push_back(values);
+        choice_nodes.push_back(entry.first);
+      }
+    }
+    std::vector<int> odometer(study.choices.size(), 0);
+    std::size_t combinations = 1;
+    for (const auto& values : alternatives) {
+      combinations *= values.size();
+      if (combinations > 4096) {
+        reader.fail(root["choices"].Mark(), "choices", "expected at most 4096 combinations");
+      }
+    }
+    for (std::size_t c = 0; c < combinations; ++c) {
+      YAML::Node document = YAML::Clone(base.root);
+      for (std::size_t i = 0; i < study.choices.size(); ++i) {
+        set_path(document, study.choices[i].key, alternatives[i][odometer[i]]);
+      }
+      try {
+        study.bases.push_back(io::detail::read_design_document(base_reader, document, base.source,
+                                                               c == 0 ? warnings : nullptr));
+      } catch (const DesignFileError& error) {
+        if (study.choices.empty()) {
+          throw;
+        }
+        std::string which;
+        for (std::size_t i = 0; i < study.choices.size(); ++i) {
+          which += (which.empty() ? "" : ", ") + study.choices[i].key + ": " +
+                   study.choices[i].labels[odometer[i]];
+        }
+        reader.fail(choice_nodes.front().Mark(), "choices",
+                    "the design with " + which + " is invalid: " + error.what());
+      }
+      study.combinations.push_back(odometer);
+      for (std::size_t i = study.choices.size(); i-- > 0;) {
+        if (++odometer[i] < static_cast<int>(alternatives[i].size())) {
+          break;
+        }
+        odometer[i] = 0;
+      }
+    }
+
+    study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder);
+
+    if (const YAML::Node mode = root["mode"]) {
+      const std::string written = reader.text(mode, "mode", "a working mode or any");
+      if (written != "any") {
+        spm::WorkingMode parsed;
+        for (const char c : written) {
+          if (c != '+' && c != '-') {
+            parsed.clear();
+            break;
+          }
+          parsed.push_back(c == '+' ? 1 : -1);
+        }
+        for (const spm::Design& design : study.bases) {
+          if (static_cast<int>(parsed.size()) != design.legs || parsed.empty()) {
+            reader.fail(mode.Mark(), "mode",
+                        "expected any or one + or - per leg (" + std::to_string(design.legs) +
+                            "), got " + sys::quoted(written));
+          }
+        }
+        study.mode = parsed;
+      } else {
+        for (const spm::Design& design : study.bases) {
+          if (design.legs > 8) {
+            reader.fail(mode.Mark(), "mode", "'any' tries every mode: at most 8 legs");
+          }
+        }
+      }
+    } else {
+      study.mode = spm::default_mode(study.bases.front());
+    }
+
+    if (const YAML::Node variables = root["variables"]) {
+      if (!variables.IsMap()) {
+        reader.fail(reader.where(variables), "variables",
+                    "expected a mapping of design keys to [lower, upper]");
+      }
+      for (const auto& entry : variables) {
+        const std::string name = entry.first.Scalar();
+        const std::string key = "variables." + name;
+        Variable v;
+        v.key = find_design_key(name);
+        if (v.key == nullptr) {
+          std::string names;
+          for (const DesignKey& k : design_keys()) {
+            names += (names.empty() ? "" : ", ") + k.key;
+          }
+          reader.fail(entry.first.Mark(), key,
+                      "expected a numeric design key (" + names + "), got " + sys::quoted(name));
+        }
+        for (const Choice& choice : study.choices) {
+          if (name == choice.key || name.rfind(choice.key + ".", 0) == 0) {
+            reader.fail(entry.first.Mark(), key, "also a choice: a key is a variable or a choice");
+          }
+        }
+        const YAML::Node bounds = entry.second;
+        if (!bounds.IsSequence() || bounds.size() != 2) {
+          reader.fail(reader.where(bounds), key, "expected [lower, upper]");
+        }
+        v.lower = reader.quantity(bounds[0], key + "[1]", v.key->kind);
+        v.upper = reader.quantity(bounds[1], key + "[2]", v.key->kind);
+        if (!(v.lower < v.upper)) {
+          reader.fail(bounds.Mark(), key, "expected lower < upper");
+        }
+        for (std::size_t c = 0; c < study.bases.size(); ++c) {
+          if (std::isnan(v.key->get(study.bases[c]))) {
+            reader.fail(entry.first.Mark(), key,
+                        "the design's section has no such dimension (its shape is " +
+                            to_string(name.rfind("proximal", 0) == 0
+                                          ? study.bases[c].proximal.section.shape
+                                          : study.bases[c].distal.section.shape) +
+                            ")");
+          }
+          for (const double bound : {v.lower, v.upper}) {
+            spm::Design design = study.bases[c];
+            try {
+              v.key->set(design, bound);
+              spm::check_design_ranges(design);
+              spm::validate_design(design);
+            } catch (const InvalidInput& error) {
+              reader.fail(bounds.Mark(), key,
+                          "the bound " + io::engineering(to_file_units(*v.key, bound)) +
+                              " makes an invalid design: " + error.what());
+            }
+          }
+        }
+        study.variables.push_back(v);
+      }
+    }
+
+    bool uses_mass = false;
+    const auto check_measure = [&](const Measure& m) {
+      uses_mass = uses_mass || m.index.find("mass") != std::string::npos;
+    };
+    if (const YAML::Node objectives = root["objectives"]) {
+      if (!objectives.IsSequence()) {
+        reader.fail(reader.where(objectives), "objectives",
+                    "expected a list of {maximize: INDEX, over: ...} or {minimize: ...}");
+      }
+      for (std::size_t k = 0; k < objectives.size(); ++k) {
+        const std::string key = "objectives[" + std::to_string(k + 1) + "]";
+        const YAML::Node entry =
+            reader.mapping(objectives[k], key, {"maximize", "minimize", "over"});
+        if (static_cast<bool>(entry["maximize"]) == static_cast<bool>(entry["minimize"])) {
+          reader.fail(entry.Mark(), key, "expected exactly one of maximize, minimize");
+        }
+        Objective o;
+        o.maximize = static_cast<bool>(entry["maximize"]);
+        const char* sense = o.maximize ? "maximize" : "minimize";
+        o.measure = read_measure(reader, entry, key, sense, entry[sense]);
+        check_measure(o.measure);
+        study.objectives.push_back(o);
+      }
+    }
+    if (const YAML::Node constraints = root["constraints"]) {
+      if (!constraints.IsSequence()) {
+        reader.fail(reader.where(constraints), "constraints",
+                    "expected a list of {index: NAME, over: ..., min: X, max: Y}");
+      }
+      for (std::size_t k = 0; k < constraints.size(); ++k) {
+        const std::string key = "constraints[" + std::to_string(k + 1) + "]";
+        const YAML::Node entry =
+            reader.mapping(constraints[k], key, {"index", "over", "min", "max"});
+        Constraint c;
+        c.measure = read_measure(reader, entry, key, "index", reader.required(entry, key, "index"));
+        if (!entry["min"] && !entry["max"]) {
+          reader.fail(entry.Mark(), key, "expected min, max or both");
+        }
+        if (entry["min"]) {
+          c.min = read_limit(reader, entry["min"], key + ".min", c.measure);
+        }
+        if (entry["max"]) {
+          c.max = read_limit(reader, entry["max"], key + ".max", c.measure);
+        }
+        if (c.min && c.max && !(*c.min <= *c.max)) {
+          reader.fail(entry.Mark(), key, "expected min <= max");
+        }
+        check_measure(c.measure);
+        study.constraints.push_back(c);
+      }
+    }
+    if (uses_mass) {
+      for (const spm::Design& design : study.bases) {
+        for (const auto& [link, material] : {std::pair{"proximal", design.proximal.material},
+                                             std::pair{"distal", design.distal.material}}) {
+          if (!(material.density > 0.0)) {
+            reader.fail(root.Mark(), std::string(link) + ".material.density",
+                        "a mass needs the links' density: give material.density (kg/m^3) or "
+                        "use a preset");
+          }
+        }
+      }
+      for (const Variable& v : study.variables) {
+        if (v.key->key.find("density") != std::string::npos && !(v.lower > 0.0)) {
+          reader.fail(root["variables"].Mark(), "variables." + v.key->key,
+                      "expected a positive density");
+        }
+      }
+    }
+
+    if (const YAML::Node wrench = root["wrench"]) {
+      if (!wrench.IsSequence() || wrench.size() != 6) {
+        reader.fail(reader.where(wrench), "wrench", "expected [Fx, Fy, Fz, Mx, My, Mz] (N, N m)");
+      }
+      for (int j = 0; j < 6; ++j) {
+        const double value = reader.number(wrench[j], "wrench", j < 3 ? "N" : "N m");
+        if (std::abs(value) > 1e9) {
+          reader.fail(wrench[j].Mark(), "wrench", "expected a value within +-1e9");
+        }
+        study.wrench(j) = value;
+      }
+    }
+    const auto uses = [&](const char* name) {
+      for (const Objective& o : study.objectives) {
+        if (o.measure.index == name) {
+          return true;
+        }
+      }
+      for (const Constraint& c : study.constraints) {
+        if (c.measure.index == name) {
+          return true;
+        }
+      }
+      return false;
+    };
+    if (uses("deflection") && !root["wrench"]) {
+      reader.fail(root.Mark(), "wrench",
+                  "the index 'deflection' needs a load: wrench: [Fx, Fy, Fz, Mx, My, Mz]");
+    }
+    if (const YAML::Node point = root["point"]) {
+      const std::string written = reader.text(point, "point", "centre or tool");
+      if (written != "centre" && written != "tool") {
+        reader.fail(point.Mark(), "point", "expected centre or tool, got " + sys::quoted(written));
+      }
+      study.at_tool_point = written == "tool";
+    }
+    if (const YAML::Node threshold = root["singularity_threshold"]) {
+      study.singularity_threshold =
+          reader.number(threshold, "singularity_threshold", "- in [0, 1]");
+      if (!(study.singularity_threshold >= 0.0 && study.singularity_threshold <= 1.0)) {
+        reader.fail(threshold.Mark(), "singularity_threshold", "expected a value in [0, 1]");
+      }
+    }
+    if (const YAML::Node sweep = root["sweep"]) {
+      reader.mapping(sweep, "sweep", {"method", "points", "samples", "seed"});
+      const std::string method =
+          sweep["method"] ? reader.text(sweep["method"], "sweep.method", "grid or lhs") : "grid";
+      if (method != "grid" && method != "lhs") {
+        reader.fail(sweep["method"].Mark(), "sweep.method",
+                    "expected grid or lhs, got " + sys::quoted(method));
+      }
+      study.sweep.method =
+          method == "grid" ? SweepSettings::Method::grid : SweepSettings::Method::lhs;
+      const auto integer = [&](const char* name, double low, double high) {
+        const YAML::Node n = sweep[name];
+        const double value = reader.number(n, std::string("sweep.") + name, "-");
+        if (value != std::floor(value) || value < low || value > high) {
+          reader.fail(n.Mark(), std::string("sweep.") + name,
+                      "expected an integer in [" + io::engineering(low) + ", " +
+                          io::engineering(high) + "]");
+        }
+        return value;
+      };
+      if (sweep["points"]) {
+        if (method != "grid") {
+          reader.fail(sweep["points"].Mark(), "sweep.points", "a grid's key; lhs takes samples");
+        }
+        study.sweep.points = static_cast<int>(integer("points", 1, 1000));
+      }
+      if (sweep["samples"] || sweep["seed"]) {
+        if (method != "lhs") {
+          reader.fail((sweep["samples"] ? sweep["samples"] : sweep["seed"]).Mark(),
+                      sweep["samples"] ? "sweep.samples" : "sweep.seed",
+                      "a Latin hypercube's key (method: lhs); a grid takes points");
+        }
+      }
+      if (sweep["samples"]) {
+        study.sweep.samples =
+            static_cast<std::size_t>(integer("samples", 1, static_cast<double>(kMaxSweepDesigns)));
+      }
+      if (sweep["seed"]) {
+        study.sweep.seed = static_cast<std::uint64_t>(integer("seed", 0, 4294967295.0));
+      }
+    }
+    if (sweep_size(study) > kMaxSweepDesigns ||
+        (study.sweep.method == SweepSettings::Method::grid &&
+         std::pow(static_cast<double>(study.sweep.points),
+                  static_cast<double>(study.variables.size())) *
+                 static_cast<double>(study.bases.size()) >
+             static_cast<double>(kMaxSweepDesigns))) {
+      reader.fail(root["sweep"] ? root["sweep"].Mark() : root.Mark(), "sweep",
+                  "expected at most " + std::to_string(kMaxSweepDesigns) + " designs");
+    }
+    if (const YAML::Node optimize = root["optimize"]) {
+      reader.mapping(optimize, "optimize", {"seed", "evaluations", "population"});
+      const auto integer = [&](const char* name, double low, double high) {
+        const YAML::Node n = optimize[name];
+        const double value = reader.number(n, std::string("optimize.") + name, "-");
+        if (value != std::floor(value) || value < low || value > high) {
+          reader.fail(n.Mark(), std::string("optimize.") + name,
+                      "expected an integer in [" + io::engineering(low) + ", " +
+                          io::engineering(high) + "]");
+        }
+        return value;
+      };
+      if (optimize["seed"]) {
+        study.optimize.seed = static_cast<std::uint64_t>(integer("seed", 0, 4294967295.0));
+      }
+      if (optimize["evaluations"]) {
+        study.optimize.evaluations = static_cast<std::size_t>(integer("evaluations", 10, 10000000));
+      }
+      if (optimize["population"]) {
+        study.optimize.population = static_cast<int>(integer("population", 8, 10000));
+        if (study.optimize.population % 4 != 0) {
+          reader.fail(optimize["population"].Mark(), "optimize.population",
+                      "expected a multiple of 4 (NSGA-II)");
+        }
+      }
+    }
+    // The self-contained text: the base design and the poses inline, the rest as written.
+    YAML::Node document = YAML::Clone(root);
+    document["design"] = YAML::Clone(base.root);
+    if (study.workspace.kind == "poses") {
+      YAML::Node poses(YAML::NodeType::Sequence);
+      for (const Vector3d& d : study.workspace.degrees) {
+        YAML::Node row(YAML::NodeType::Sequence);
+        row.SetStyle(YAML::EmitterStyle::Flow);
+        for (int j = 0; j < 3; ++j) {
+          char buffer[32];
+          const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), d(j));
+          row.push_back(std::string(buffer, error == std::errc() ? end : buffer));
+        }
+        poses.push_back(row);
+      }
+      document["workspace"]["poses"] = poses;
+    }
+    if (!root["name"]) {
+      document["name"] = study.name;
+    }
+    YAML::Emitter out;
+    out << document;
+    study.document = std::string(out.c_str()) + "\n";
+    return study;
+  } catch (const YAML::Exception& error) {
+    reader.fail(error.mark, "", "malformed study: " + error.msg);
+  }
+}
+
+Study load_study(const std::string& path, std::vector<std::string>* warnings) {
+  std::string text;
+  try {
+    text = io::read_text_file(path, "the study file");
+  } catch (const io::InputFileError& error) {
+    throw DesignFileError(error.what());
+  }
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  return parse_study(text, path, folder.empty() ? "." : folder.string(), warnings);
+}
+
+std::string study_to_yaml(const Study& study) {
+  return study.document;
+}
+
+}  // namespace msa::study

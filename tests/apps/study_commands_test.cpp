@@ -1,0 +1,233 @@
+// sweep, optimize and compare from the command line (docs/design-studies.md): the files they
+// write, the optimum re-checked by `map` on a finer grid and by `fea` (CalculiX), exit statuses.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.hpp"
+
+namespace msa {
+namespace {
+
+const std::string kCli = MSA_CLI_PATH;
+const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+
+// The default design over a coarse patch of the wrist's range, alpha1 and the proximal depth free.
+std::string small_study(const std::string& constraints, const std::string& extra = "") {
+  return "design: " + kExamples + "wrist-rehab.yaml\n" +
+         "workspace: {grid: \"y:-30:30:5,x:-20:20:3\"}\n"
+         "mode: \"+++\"\n"
+         "point: tool\n"
+         "variables:\n"
+         "  angles.alpha1: [40, 80]\n"
+         "  proximal.section.radial: [6 mm, 20 mm]\n"
+         "objectives:\n"
+         "  - {maximize: effective-rot-stiffness, over: min}\n"
+         "constraints:\n" +
+         constraints + "sweep: {method: grid, points: 4}\noptimize: {evaluations: 300}\n" + extra;
+}
+
+const std::string kConstraints =
+    "  - {index: reachable, min: 1.0}\n"
+    "  - {index: parallel-singularity, over: min, min: 0.2}\n"
+    "  - {index: mass, max: 0.16 kg}\n";
+
+std::filesystem::path write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+bool is_png(const std::filesystem::path& path) {
+  const std::string text = test::read_text(path);
+  return text.size() > 1000 && text.compare(1, 3, "PNG") == 0;
+}
+
+TEST(SweepCommand, WritesTheDesignsTheirPictureAndTheBest) {
+  const auto dir = test::scratch_directory();
+  const auto study = write(dir / "s.yaml", small_study(kConstraints));
+  const test::RunResult r =
+      test::run_program(kCli, "sweep " + study.string() + " --out out --json --top 3", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["designs"], 16);
+  ASSERT_FALSE(j["best"].empty());
+  EXPECT_LE(j["best"].size(), 3u);
+  const auto lines = test::lines_of(test::read_text(dir / "out" / "designs.csv"));
+  ASSERT_EQ(lines.size(), 17u);
+  const std::vector<std::string> header = test::csv_cells(lines[0]);
+  for (const char* column :
+       {"angles.alpha1", "proximal.section.radial", "mode", "effective-rot-stiffness:min",
+        "reachable", "mass", "margin:parallel-singularity:min", "feasible", "worst_y"}) {
+    EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
+  }
+  // The best listed first is the best row of the file.
+  double best = 0.0;
+  const auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const auto cells = test::csv_cells(lines[k]);
+    if (cells[column("feasible")] == "1") {
+      best = std::max(best, std::stod(cells[column("effective-rot-stiffness:min")]));
+    }
+  }
+  EXPECT_DOUBLE_EQ(j["best"][0]["objectives"][0]["value"].get<double>(), best);
+  EXPECT_TRUE(is_png(dir / "out" / "sweep.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "sweep.json"));
+}
+
+TEST(OptimizeCommand, TheOptimumIsADesignFileWhoseConstraintsHoldOnAFinerGrid) {
+  const auto dir = test::scratch_directory();
+  const auto study = write(dir / "s.yaml", small_study(kConstraints));
+  const test::RunResult r =
+      test::run_program(kCli, "optimize " + study.string() + " --out out --seed 2", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  for (const char* key : {"variables", "choices", "mode", "objectives", "constraints", "feasible",
+                          "evaluations", "seconds", "seed", "command_line", "version"}) {
+    EXPECT_TRUE(report.contains(key)) << key;
+  }
+  EXPECT_EQ(report["seed"], 2);
+  EXPECT_TRUE(report["feasible"].get<bool>());
+  for (const auto& c : report["constraints"]) {
+    EXPECT_TRUE(c["ok"].get<bool>()) << c.dump();
+    EXPECT_GE(c["margin"].get<double>(), 0.0);
+  }
+  for (const char* file :
+       {"best.yaml", "evaluations.csv", "convergence.png", "best-map.csv", "best-map.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
+  }
+  EXPECT_TRUE(is_png(dir / "out" / "convergence.png"));
+  // Re-evaluated by `map` on a grid twice as fine: every cell reachable and not singular, the
+  // smallest parallel-singularity measure above the limit.
+  const std::string mode = report["mode"];
+  const test::RunResult map = test::run_program(
+      kCli,
+      "map out/best.yaml --grid y:-30:30:9,x:-20:20:5 --mode " + mode +
+          " --index parallel-singularity,effective-rot-stiffness --point tool --out fine --quiet",
+      dir);
+  ASSERT_EQ(map.status, 0) << map.err;
+  const auto lines = test::lines_of(test::read_text(dir / "fine.csv"));
+  ASSERT_EQ(lines.size(), 1u + 45u);
+  double smallest = 1.0;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const auto cells = test::csv_cells(lines[k]);
+    ASSERT_EQ(cells[3], "ok") << lines[k];
+    smallest = std::min(smallest, std::stod(cells[4]));
+  }
+  EXPECT_GE(smallest, 0.2);
+  // Every command accepts best.yaml.
+  const test::RunResult stiffness =
+      test::run_program(kCli, "stiffness out/best.yaml --orientation 0,10,5 --mode " + mode, dir);
+  EXPECT_EQ(stiffness.status, 0) << stiffness.err;
+}
+
+TEST(OptimizeCommand, TheOptimumAtItsWeakestPoseAgreesWithCalculix) {
+  const auto dir = test::scratch_directory();
+  const auto study = write(dir / "s.yaml", small_study(kConstraints));
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out out --json --quiet --evaluations 150", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  const auto& pose = report["worst_pose_zyx_deg"];
+  ASSERT_EQ(pose.size(), 3u);
+  const std::string orientation = std::to_string(pose[0].get<double>()) + "," +
+                                  std::to_string(pose[1].get<double>()) + "," +
+                                  std::to_string(pose[2].get<double>());
+  const test::RunResult fea =
+      test::run_program(kCli,
+                        "fea out/best.yaml --orientation " + orientation + " --mode " +
+                            report["mode"].get<std::string>() + " --json --out fea",
+                        dir);
+  ASSERT_EQ(fea.status, 0) << fea.err;
+  const nlohmann::json f = nlohmann::json::parse(fea.out);
+  // docs/validation.md: the solid model is 1 to 5 % stiffer than the beam model at the default
+  // mesh (rigid joint bodies, no warping at the link ends); the same bar here.
+  for (const char* block : {"translational_eigenvalues", "rotational_eigenvalues"}) {
+    for (const auto& d : f["difference"][block]) {
+      EXPECT_LT(std::abs(d.get<double>()), 0.05) << block;
+    }
+  }
+}
+
+TEST(OptimizeCommand, NoFeasibleDesignExitsThreeNamingTheConstraint) {
+  const auto dir = test::scratch_directory();
+  const auto study = write(dir / "s.yaml", small_study("  - {index: mass, max: 0.01 kg}\n"));
+  const test::RunResult r =
+      test::run_program(kCli, "optimize " + study.string() + " --out out --quiet", dir);
+  const std::string line = test::expect_one_line_error(r, 3);
+  EXPECT_NE(line.find("'mass'"), std::string::npos) << line;
+  EXPECT_NE(line.find("best value reached is 0.0"), std::string::npos) << line;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "best.yaml"));
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  EXPECT_FALSE(report["feasible"].get<bool>());
+  EXPECT_EQ(report["unmet_constraint"], "mass");
+}
+
+TEST(StudyCommands, BadStudiesAndOutputsAreRefused) {
+  const auto dir = test::scratch_directory();
+  const auto bad = write(dir / "bad.yaml", small_study(kConstraints, "colour: blue\n"));
+  const std::string line = test::expect_one_line_error(
+      test::run_program(kCli, "sweep " + bad.string() + " --out out", dir), 2);
+  EXPECT_NE(line.find("bad.yaml:16:1: key 'colour': unknown key"), std::string::npos) << line;
+  const auto good = write(dir / "good.yaml", small_study(kConstraints));
+  write(dir / "afile", "x");
+  test::expect_one_line_error(
+      test::run_program(kCli, "optimize " + good.string() + " --out afile/sub", dir), 4);
+  test::expect_one_line_error(
+      test::run_program(kCli, "sweep " + good.string() + " --out out --threads 0", dir), 2);
+}
+
+TEST(CompareCommand, OneRowPerDesignModeAndActuation) {
+  const auto dir = test::scratch_directory();
+  const test::RunResult r = test::run_program(
+      kCli,
+      "compare " + kExamples + "wrist-rehab.yaml " + kExamples +
+          "non-symmetric.yaml --workspace y:-30:30:7 --modes --actuations "
+          "--index effective-rot-stiffness,worst-force-deflection --json --out cmp",
+      dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 2u * 8u * 2u);
+  for (const auto& row : j["rows"]) {
+    for (const char* key : {"design", "mode", "actuation", "reachable"}) {
+      EXPECT_TRUE(row.contains(key)) << key;
+    }
+    const auto& index = row["effective-rot-stiffness"];
+    if (!index.is_null()) {
+      EXPECT_LE(index["min"].get<double>(), index["mean"].get<double>());
+      EXPECT_LE(index["mean"].get<double>(), index["max"].get<double>());
+      EXPECT_EQ(index["worst_pose_zyx_deg"].size(), 3u);
+    }
+  }
+  // The default design, all legs base-actuated, mode +++: the row agrees with `map`.
+  const test::RunResult map =
+      test::run_program(kCli,
+                        "map " + kExamples +
+                            "wrist-rehab.yaml --grid y:-30:30:7 --index effective-rot-stiffness "
+                            "--out m --quiet",
+                        dir);
+  ASSERT_EQ(map.status, 0) << map.err;
+  double smallest = 1e300;
+  const auto lines = test::lines_of(test::read_text(dir / "m.csv"));
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const auto cells = test::csv_cells(lines[k]);
+    if (cells[3] == "ok") {
+      smallest = std::min(smallest, std::stod(cells[4]));
+    }
+  }
+  const auto& first = j["rows"][0];
+  EXPECT_EQ(first["mode"], "+++");
+  EXPECT_EQ(first["actuation"], "base");
+  EXPECT_DOUBLE_EQ(first["effective-rot-stiffness"]["min"].get<double>(), smallest);
+  EXPECT_TRUE(is_png(dir / "cmp.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "cmp.csv"));
+}
+
+}  // namespace
+}  // namespace msa

@@ -1,0 +1,429 @@
+// Design studies (docs/design-studies.md): the study file, the evaluation of a design over a
+// workspace (checked against the dense MSA solver pose by pose and hand formulas), sweeps and
+// the optimisers (against a brute-force grid; determinism).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "msa/errors.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/spm/batch.hpp"
+#include "msa/spm/clearance.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "msa/study/study.hpp"
+#include "msa/study/study_yaml.hpp"
+
+namespace msa::study {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples";
+
+Study study_from(const std::string& text) {
+  return parse_study(text, "study.yaml", kExamples);
+}
+
+// `text` with its first `from` replaced by `to` (which must be there).
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) {
+    throw std::logic_error("the test's study has no " + from);
+  }
+  return text.replace(at, from.size(), to);
+}
+
+// A small study of the default design over a coarse grid.
+const char* const kSmall = R"(design: wrist-rehab.yaml
+workspace: {grid: "y:-30:30:5,x:-20:20:3"}
+mode: "+++"
+variables:
+  angles.alpha1: [40, 80]
+  proximal.section.radial: [6 mm, 20 mm]
+objectives:
+  - {maximize: effective-rot-stiffness, over: min}
+constraints:
+  - {index: mass, max: 0.16 kg}
+sweep: {method: grid, points: 5}
+optimize: {evaluations: 400}
+)";
+
+TEST(StudyFile, ReadsTheWristExample) {
+  const Study s = load_study(kExamples + "/wrist-study.yaml");
+  EXPECT_EQ(s.variables.size(), 5u);
+  EXPECT_EQ(s.bases.size(), 2u);  // actuation: base, middle
+  EXPECT_EQ(s.bases[1].actuation[0], spm::Actuation::middle);
+  EXPECT_FALSE(s.mode.has_value());  // any
+  EXPECT_EQ(s.objectives.size(), 2u);
+  EXPECT_TRUE(s.at_tool_point);
+  EXPECT_FALSE(s.workspace.zyx.empty());
+  EXPECT_EQ(s.variables[3].key->key, "proximal.section.radial");
+  EXPECT_DOUBLE_EQ(s.variables[3].lower, 0.006);  // "6 mm"
+  EXPECT_DOUBLE_EQ(s.variables[0].lower, 30 * kDeg);
+}
+
+TEST(StudyFile, ErrorsAreOneLocatedLine) {
+  struct Case {
+    std::string replace, with, expected;
+  };
+  const std::vector<Case> cases{
+      {"mode: \"+++\"", "mode: \"++\"", "study.yaml:3:7: key 'mode'"},
+      {"mode: \"+++\"", "modes: any", "study.yaml:3:1: key 'modes': unknown key (did you mean"},
+      {"over: min}", "over: q200}", "key 'objectives[1].over': expected min, mean, max or qNN"},
+      {"effective-rot-stiffness", "stiffest", "key 'objectives[1].maximize': expected one of"},
+      {"angles.alpha1: [40, 80]", "angles.alpha3: [40, 80]",
+       "study.yaml:5:3: key 'variables.angles.alpha3': expected a numeric design key"},
+      {"angles.alpha1: [40, 80]", "angles.alpha1: [80, 40]", "expected lower < upper"},
+      {"angles.alpha1: [40, 80]", "angles.alpha1: [40, 200]", "the bound 200 makes an invalid"},
+      {"proximal.section.radial", "proximal.section.diameter", "has no such dimension"},
+      {"{index: mass, max: 0.16 kg}", "{index: mass, over: min, max: 0.16 kg}",
+       "'mass' is a property of the design"},
+      {"{index: mass, max: 0.16 kg}", "{index: clearance, min: 0}",
+       "key 'constraints[1].over': missing required key"},
+      {"{index: mass, max: 0.16 kg}", "{index: deflection, over: max, max: 1 mm}",
+       "key 'wrench': the index 'deflection' needs a load"},
+      {"{index: mass, max: 0.16 kg}", "{index: mass, max: 0.16 N}", "unknown unit 'N'"},
+      {"optimize: {evaluations: 400}", "optimize: {population: 30}", "a multiple of 4"},
+      {"sweep: {method: grid, points: 5}", "sweep: {method: grid, samples: 5}",
+       "a Latin hypercube's key"},
+      {"design: wrist-rehab.yaml", "design: missing.yaml", "key 'design'"},
+      {"workspace: {grid: \"y:-30:30:5,x:-20:20:3\"}", "workspace: {grid: \"q:1:2:3\"}",
+       "key 'workspace.grid': expected AXIS:FROM:TO:COUNT"},
+      {"workspace: {grid: \"y:-30:30:5,x:-20:20:3\"}", "workspace: {preset: wrists}",
+       "key 'workspace.preset': expected one of flexion-extension"},
+      {"mode: \"+++\"", "mode: \"+++\"\nchoices: {actuation: [base, sideways]}",
+       "key 'choices': the design with actuation: sideways is invalid"},
+  };
+  for (const Case& c : cases) {
+    std::string text = kSmall;
+    const std::size_t at = text.find(c.replace);
+    ASSERT_NE(at, std::string::npos) << c.replace;
+    text.replace(at, c.replace.size(), c.with);
+    try {
+      study_from(text);
+      ADD_FAILURE() << "accepted: " << c.with;
+    } catch (const io::DesignFileError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(StudyFile, SelfContainedTextReadsBackToTheSameStudy) {
+  const Study s = load_study(kExamples + "/wrist-study.yaml");
+  const Study again = parse_study(study_to_yaml(s), "<inline>", "/nonexistent");
+  ASSERT_EQ(again.workspace.zyx.size(), s.workspace.zyx.size());
+  for (std::size_t k = 0; k < s.workspace.zyx.size(); ++k) {
+    EXPECT_EQ(again.workspace.zyx[k], s.workspace.zyx[k]);
+  }
+  ASSERT_EQ(again.bases.size(), s.bases.size());
+  for (std::size_t c = 0; c < s.bases.size(); ++c) {
+    EXPECT_EQ(io::design_to_yaml(again.bases[c]), io::design_to_yaml(s.bases[c]));
+  }
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    EXPECT_EQ(again.variables[i].lower, s.variables[i].lower);
+    EXPECT_EQ(again.variables[i].upper, s.variables[i].upper);
+  }
+  // Poses given inline (as the text carries a poses file) read back bit for bit too.
+  const Study poses = study_from(with(kSmall, "workspace: {grid: \"y:-30:30:5,x:-20:20:3\"}",
+                                      "workspace: {poses: [[1.5, -20.25, 3], [0, 0.1, 0]]}"));
+  const Study poses_again = parse_study(study_to_yaml(poses), "<inline>", "/nonexistent");
+  EXPECT_EQ(poses_again.workspace.zyx, poses.workspace.zyx);
+}
+
+// Per pose, the effective rotational stiffness from the dense MSA solver (a different code path
+// from the batch kernel: the 84-unknown system per leg) and an eigen-solve of the compliance.
+double dense_effective_rot_stiffness(const spm::Design& d, const Vector3d& zyx,
+                                     const spm::WorkingMode& mode, bool* ok) {
+  const Matrix3d Q = spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
+  try {
+    const Matrix6d K = spm::robot_stiffness(d, Q, mode, engine::Solver::dense).K;
+    const Matrix6d C = K.inverse();
+    *ok = true;
+    return 1.0 / Eigen::SelfAdjointEigenSolver<Matrix3d>(C.bottomRightCorner<3, 3>())
+                     .eigenvalues()
+                     .maxCoeff();
+  } catch (const std::exception&) {
+    *ok = false;
+    return 0.0;
+  }
+}
+
+TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
+  std::string text = kSmall;
+  text = with(text, "  - {maximize: effective-rot-stiffness, over: min}",
+              "  - {maximize: effective-rot-stiffness, over: min}\n"
+              "  - {maximize: effective-rot-stiffness, over: mean}\n"
+              "  - {maximize: effective-rot-stiffness, over: max}\n"
+              "  - {maximize: effective-rot-stiffness, over: q25}\n"
+              "  - {minimize: reachable}");
+  const Study s = study_from(text);
+  const spm::Design& d = s.bases.front();
+  EvaluationBuffers buffers;
+  const Evaluation e = evaluate_design(s, d, 1, buffers);
+  std::vector<double> values;
+  for (const Vector3d& zyx : s.workspace.zyx) {
+    bool ok = false;
+    const double v = dense_effective_rot_stiffness(d, zyx, *s.mode, &ok);
+    if (ok) {
+      values.push_back(v);
+    }
+  }
+  ASSERT_FALSE(values.empty());
+  std::sort(values.begin(), values.end());
+  double sum = 0.0;
+  for (const double v : values) {
+    sum += v;
+  }
+  // numpy's linear quantile: position q (n - 1) between order statistics.
+  const double position = 0.25 * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(position);
+  const double q25 =
+      values[below] + (position - static_cast<double>(below)) * (values[below + 1] - values[below]);
+  // The fast kernel and the dense solver agree to ~1e-12 (batch tests); 1e-9 leaves room for
+  // the eigen-solve of the inverse.
+  EXPECT_NEAR(e.objectives[0], values.front(), 1e-9 * values.front());
+  EXPECT_NEAR(e.objectives[1], sum / static_cast<double>(values.size()), 1e-9 * values.back());
+  EXPECT_NEAR(e.objectives[2], values.back(), 1e-9 * values.back());
+  EXPECT_NEAR(e.objectives[3], q25, 1e-9 * values.back());
+  EXPECT_DOUBLE_EQ(e.objectives[4], static_cast<double>(values.size()) /
+                                        static_cast<double>(s.workspace.zyx.size()));
+  EXPECT_DOUBLE_EQ(e.reachable, e.objectives[4]);
+  // The worst pose is where the minimum is.
+  bool ok = false;
+  EXPECT_NEAR(dense_effective_rot_stiffness(d, e.worst_pose, *s.mode, &ok), values.front(),
+              1e-9 * values.front());
+}
+
+TEST(Evaluation, MassIsDensityTimesSectionAreaTimesArcLength) {
+  const Study s = study_from(std::string(kSmall) + "");
+  const spm::Design& d = s.bases.front();  // 10 x 10 mm, R 150 mm, 50 and 90 deg, 1240 kg/m^3
+  EvaluationBuffers buffers;
+  const Evaluation e = evaluate_design(s, d, 1, buffers);
+  const double by_hand = 3 * 1240.0 * 1e-4 * 0.15 * (50 + 90) * kDeg;
+  EXPECT_NEAR(e.constraints[0], by_hand, 1e-15);
+  EXPECT_NEAR(e.margins[0], 0.16 - by_hand, 1e-15);
+  EXPECT_EQ(e.feasible, by_hand <= 0.16);
+}
+
+TEST(Evaluation, AnyModeIsTheBestOfEveryMode) {
+  std::string text = kSmall;
+  text = with(text, "mode: \"+++\"", "mode: any");
+  const Study s = study_from(text);
+  EvaluationBuffers buffers;
+  const Evaluation any = evaluate_design(s, s.bases.front(), 1, buffers);
+  int better_than_any = 0;
+  for (const spm::WorkingMode& mode : all_working_modes(3)) {
+    const Evaluation e = evaluate_design(s, s.bases.front(), mode, 1, buffers);
+    better_than_any += better(s, e, any) ? 1 : 0;
+    if (e.mode == any.mode) {
+      EXPECT_EQ(e.objectives, any.objectives);
+    }
+  }
+  EXPECT_EQ(better_than_any, 0);
+  EXPECT_EQ(all_working_modes(3).size(), 8u);
+}
+
+TEST(Evaluation, ClearanceIsTheWorkspaceMinimumOfTheLinkClearance) {
+  std::string text = kSmall;
+  text = with(text, "{index: mass, max: 0.16 kg}", "{index: clearance, over: min, min: 1 mm}");
+  // Motors apart (beta1 40 deg) and distal links outside the proximal ones: a real clearance.
+  text = with(text, "design: wrist-rehab.yaml", "design: non-symmetric.yaml");
+  const Study s = study_from(text);
+  const spm::Design& d = s.bases.front();
+  EvaluationBuffers buffers;
+  const Evaluation e = evaluate_design(s, d, 1, buffers);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Vector3d& zyx : s.workspace.zyx) {
+    const Matrix3d Q = spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
+    const spm::InverseKinematics ik = spm::inverse_kinematics(d, Q, *s.mode);
+    if (!ik.all_reachable()) {
+      continue;
+    }
+    const spm::SingularityMeasures m = spm::singularity_measures(d, Q, ik.theta);
+    if (m.serial < 1e-6 || m.parallel < 1e-6) {
+      continue;
+    }
+    smallest = std::min(smallest, spm::link_clearance(d, Q, ik.theta).distance);
+  }
+  ASSERT_TRUE(std::isfinite(smallest));
+  EXPECT_DOUBLE_EQ(e.constraints[0], smallest);
+  EXPECT_EQ(e.feasible, smallest >= 1e-3);
+}
+
+TEST(Sweep, GridIsTheFullFactorialWithTheCombinationSlowest) {
+  std::string text = kSmall;
+  text = with(text, "mode: \"+++\"", "mode: \"+++\"\nchoices: {actuation: [base, middle]}");
+  const Study s = study_from(text);
+  ASSERT_EQ(sweep_size(s), 2u * 5u * 5u);
+  std::set<std::pair<double, double>> points;
+  for (std::size_t k = 0; k < 25; ++k) {
+    const DesignRecord r = sweep_design(s, k);
+    EXPECT_EQ(r.combination, 0u);
+    points.insert({r.x[0], r.x[1]});
+  }
+  EXPECT_EQ(points.size(), 25u);
+  EXPECT_EQ(points.begin()->first, 40 * kDeg);
+  EXPECT_EQ(points.rbegin()->first, 80 * kDeg);
+  EXPECT_EQ(sweep_design(s, 25).combination, 1u);
+  EXPECT_DOUBLE_EQ(sweep_design(s, 1).x[1] - sweep_design(s, 0).x[1], (0.020 - 0.006) / 4);
+  EXPECT_EQ(sweep_design(s, 1).x[0], sweep_design(s, 0).x[0]);  // the last variable fastest
+}
+
+TEST(Sweep, LatinHypercubeHasOneSampleInEachStratum) {
+  std::string text = kSmall;
+  text =
+      with(text, "sweep: {method: grid, points: 5}", "sweep: {method: lhs, samples: 37, seed: 9}");
+  const Study s = study_from(text);
+  const std::vector<DesignRecord> records = sweep(s, 0, sweep_size(s), 2);
+  ASSERT_EQ(records.size(), 37u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    std::vector<int> count(37, 0);
+    for (const DesignRecord& r : records) {
+      const Variable& v = s.variables[i];
+      const double t = (r.x[i] - v.lower) / (v.upper - v.lower);
+      ASSERT_GE(t, 0.0);
+      ASSERT_LT(t, 1.0);
+      ++count[static_cast<std::size_t>(t * 37)];
+    }
+    EXPECT_EQ(*std::min_element(count.begin(), count.end()), 1) << i;
+    EXPECT_EQ(*std::max_element(count.begin(), count.end()), 1) << i;
+  }
+  // Another seed, other designs; the same seed, the same.
+  const Study other = study_from(with(text, "seed: 9", "seed: 10"));
+  EXPECT_NE(sweep_design(other, 0).x, records[0].x);
+  EXPECT_EQ(sweep_design(s, 5).x, records[5].x);
+}
+
+TEST(Sweep, ResultsDoNotDependOnTheThreadCountOrTheChunks) {
+  std::string text = kSmall;
+  text = with(text, "mode: \"+++\"", "mode: any");
+  const Study s = study_from(text);
+  const std::vector<DesignRecord> one = sweep(s, 0, sweep_size(s), 1);
+  const std::vector<DesignRecord> two = sweep(s, 0, sweep_size(s), 2);
+  std::vector<DesignRecord> chunks = sweep(s, 0, 7, 2);
+  const std::vector<DesignRecord> rest = sweep(s, 7, sweep_size(s), 1);
+  chunks.insert(chunks.end(), rest.begin(), rest.end());
+  ASSERT_EQ(one.size(), 25u);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    EXPECT_EQ(record_cells(s, one[k]), record_cells(s, two[k])) << k;
+    EXPECT_EQ(record_cells(s, one[k]), record_cells(s, chunks[k])) << k;
+  }
+  EXPECT_EQ(record_columns(s).size(), record_cells(s, one[0]).size());
+}
+
+TEST(Sweep, InvalidCombinationsOfValuesAreRecordedNotThrown) {
+  // Each bound is valid with the base's other values, but a depth of 0.25 m on a 0.1 m radius is
+  // not (radial depth below 2 R).
+  std::string text = kSmall;
+  text = with(text, "  angles.alpha1: [40, 80]\n", "  proximal.radius: [0.1, 0.2]\n");
+  text =
+      with(text, "proximal.section.radial: [6 mm, 20 mm]", "proximal.section.radial: [5 mm, 0.25]");
+  const Study s = study_from(text);
+  const std::vector<DesignRecord> records = sweep(s, 0, sweep_size(s), 2);
+  std::size_t invalid = 0;
+  for (const DesignRecord& r : records) {
+    if (!r.evaluation.valid) {
+      ++invalid;
+      EXPECT_NE(r.evaluation.error.find("proximal.section: expected a radial depth below"),
+                std::string::npos)
+          << r.evaluation.error;
+      EXPECT_FALSE(r.evaluation.feasible);
+      const std::vector<std::string> cells = record_cells(s, r);
+      EXPECT_EQ(cells.back(), r.evaluation.error);
+    }
+  }
+  EXPECT_GT(invalid, 0u);
+  EXPECT_LT(invalid, records.size());
+}
+
+// The brute-force optimum of kSmall: a fine grid of the two variables.
+DesignRecord grid_optimum(const Study& s, int points, double* resolution) {
+  Study fine = s;
+  fine.sweep.points = points;
+  const std::vector<DesignRecord> records = sweep(fine, 0, sweep_size(fine), 2);
+  const DesignRecord* best = &records.front();
+  for (const DesignRecord& r : records) {
+    if (better(s, r.evaluation, best->evaluation)) {
+      best = &r;
+    }
+  }
+  // The grid's resolution in objective: the largest change between neighbouring feasible
+  // grid points.
+  *resolution = 0.0;
+  for (std::size_t k = 0; k + 1 < records.size(); ++k) {
+    for (const std::size_t next : {k + 1, k + static_cast<std::size_t>(points)}) {
+      if (next < records.size() && records[k].evaluation.feasible &&
+          records[next].evaluation.feasible) {
+        *resolution = std::max(*resolution, std::abs(records[next].evaluation.objectives[0] -
+                                                     records[k].evaluation.objectives[0]));
+      }
+    }
+  }
+  return *best;
+}
+
+TEST(Optimize, OneObjectiveIsNotWorseThanABruteForceGridAndWithinItsResolution) {
+  const Study s = study_from(kSmall);
+  double resolution = 0.0;
+  const DesignRecord grid = grid_optimum(s, 41, &resolution);
+  ASSERT_TRUE(grid.evaluation.feasible);
+  const OptimizeResult result = optimize(s, 2);
+  ASSERT_TRUE(result.feasible);
+  EXPECT_LE(result.evaluations, s.optimize.evaluations + 1);
+  const double found = result.best.evaluation.objectives[0];
+  const double brute = grid.evaluation.objectives[0];
+  // Not worse than the grid (a relative 1e-12 for rounding), and not better by more than the
+  // grid's own resolution: the continuous optimum lies between grid points.
+  EXPECT_GE(found, brute * (1 - 1e-12));
+  EXPECT_LE(found - brute, resolution);
+  // The mass budget is the active constraint and holds.
+  EXPECT_LE(result.best.evaluation.constraints[0], 0.16);
+  EXPECT_GT(result.best.evaluation.constraints[0], 0.16 * 0.99);
+  // The optimum is the best design evaluated, and its design is the record's.
+  for (const DesignRecord& r : result.all) {
+    EXPECT_FALSE(better(s, r.evaluation, result.best.evaluation));
+  }
+  EXPECT_DOUBLE_EQ(result.best_design.alpha1, result.best.x[0]);
+}
+
+TEST(Optimize, SameSeedSameResultWhateverTheThreads) {
+  std::string text = kSmall;
+  text = with(text, "  - {maximize: effective-rot-stiffness, over: min}",
+              "  - {maximize: effective-rot-stiffness, over: min}\n  - {minimize: mass}");
+  text = with(text, "optimize: {evaluations: 400}",
+              "optimize: {evaluations: 400, population: 20, seed: 3}");
+  const Study s = study_from(text);
+  const OptimizeResult a = optimize(s, 1), b = optimize(s, 2);
+  ASSERT_EQ(a.all.size(), b.all.size());
+  for (std::size_t k = 0; k < a.all.size(); ++k) {
+    ASSERT_EQ(record_cells(s, a.all[k]), record_cells(s, b.all[k])) << k;
+  }
+  ASSERT_FALSE(a.pareto.empty());
+  EXPECT_EQ(a.pareto.size(), b.pareto.size());
+  // The front: feasible, and no feasible evaluation dominates any member.
+  for (const DesignRecord& member : a.pareto) {
+    EXPECT_TRUE(member.evaluation.feasible);
+    for (const DesignRecord& r : a.all) {
+      if (!r.evaluation.feasible) {
+        continue;
+      }
+      const bool dominates = r.evaluation.objectives[0] >= member.evaluation.objectives[0] &&
+                             r.evaluation.objectives[1] <= member.evaluation.objectives[1] &&
+                             (r.evaluation.objectives[0] > member.evaluation.objectives[0] ||
+                              r.evaluation.objectives[1] < member.evaluation.objectives[1]);
+      EXPECT_FALSE(dominates);
+    }
+  }
+  // Another seed explores differently.
+  Study other = s;
+  other.optimize.seed = 4;
+  const OptimizeResult c = optimize(other, 2);
+  EXPECT_NE(record_cells(s, c.all.back()), record_cells(s, a.all.back()));
+}
+
+}  // namespace
+}  // namespace msa::study
