@@ -17,6 +17,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/study/report.hpp"
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
 #include "msa/sys/output_files.hpp"
@@ -46,149 +47,11 @@ study::Study load_study_file(const std::string& path) {
   return s;
 }
 
-// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (const char c : text) {
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return quoted + "\"";
-}
-
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    line += (k ? "," : "") + csv_field(cells[k]);
-  }
-  return line + "\n";
-}
-
-nlohmann::json number_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-// One design as a JSON object with the columns of designs.csv (numbers as numbers).
-nlohmann::json record_json(const study::Study& s, const study::DesignRecord& r) {
-  nlohmann::json row;
-  nlohmann::json variables, choices;
-  for (std::size_t i = 0; i < s.variables.size(); ++i) {
-    variables[s.variables[i].key->key] = study::to_file_units(*s.variables[i].key, r.x[i]);
-  }
-  for (std::size_t i = 0; i < s.choices.size(); ++i) {
-    choices[s.choices[i].key] = s.choices[i].labels[s.combinations[r.combination][i]];
-  }
-  row["variables"] = variables.is_null() ? nlohmann::json::object() : variables;
-  row["choices"] = choices.is_null() ? nlohmann::json::object() : choices;
-  const study::Evaluation& e = r.evaluation;
-  row["mode"] = e.valid ? nlohmann::json(spm::to_string(e.mode)) : nlohmann::json(nullptr);
-  nlohmann::json objectives = nlohmann::json::array();
-  for (std::size_t k = 0; k < s.objectives.size(); ++k) {
-    objectives.push_back({{"name", s.objectives[k].measure.name()},
-                          {"sense", s.objectives[k].maximize ? "maximize" : "minimize"},
-                          {"over", s.objectives[k].measure.over == study::Aggregate::none
-                                       ? nlohmann::json(nullptr)
-                                       : nlohmann::json(s.objectives[k].measure.name().substr(
-                                             s.objectives[k].measure.index.size() + 1))},
-                          {"unit", s.objectives[k].measure.unit()},
-                          {"value", e.valid ? number_or_null(e.objectives[k]) : nullptr}});
-  }
-  row["objectives"] = objectives;
-  nlohmann::json constraints = nlohmann::json::array();
-  for (std::size_t k = 0; k < s.constraints.size(); ++k) {
-    const study::Constraint& c = s.constraints[k];
-    nlohmann::json entry{
-        {"index", c.measure.index},
-        {"name", c.measure.name()},
-        {"over", c.measure.over == study::Aggregate::none
-                     ? nlohmann::json(nullptr)
-                     : nlohmann::json(c.measure.name().substr(c.measure.index.size() + 1))},
-        {"unit", c.measure.unit()},
-        {"value", e.valid ? number_or_null(e.constraints[k]) : nullptr},
-        {"margin", e.valid ? number_or_null(e.margins[k]) : nullptr},
-        {"ok", e.valid && std::isfinite(e.margins[k]) && e.margins[k] >= 0.0}};
-    if (c.min) {
-      entry["min"] = *c.min;
-    }
-    if (c.max) {
-      entry["max"] = *c.max;
-    }
-    constraints.push_back(entry);
-  }
-  row["constraints"] = constraints;
-  row["feasible"] = e.feasible;
-  row["violated"] = e.valid && e.violated >= 0
-                        ? nlohmann::json(s.constraints[e.violated].measure.name())
-                        : nlohmann::json(nullptr);
-  row["reachable"] = e.reachable;
-  nlohmann::json worst = nlohmann::json::array();
-  for (int k = 0; k < 3; ++k) {
-    worst.push_back(number_or_null(e.worst_pose(k) / kDegree));
-  }
-  row["worst_pose_zyx_deg"] = e.valid && std::isfinite(e.worst_pose(0)) ? worst : nullptr;
-  if (!e.error.empty()) {
-    row["error"] = e.error;
-  }
-  return row;
-}
-
-// What every study output's metadata holds about the study.
-nlohmann::json study_json(const study::Study& s) {
-  nlohmann::json j;
-  j["study"] = s.name;
-  j["study_file"] = s.source;
-  j["design"] = s.bases.front().name;
-  j["workspace"] = {{"kind", s.workspace.kind},
-                    {"spec", s.workspace.spec},
-                    {"poses", s.workspace.zyx.size()},
-                    {"at_deg", to_json(s.workspace.at_deg)}};
-  j["mode"] = s.mode ? spm::to_string(*s.mode) : "any";
-  nlohmann::json variables = nlohmann::json::array();
-  for (const study::Variable& v : s.variables) {
-    variables.push_back(
-        {{"key", v.key->key},
-         {"unit", v.key->kind == io::QuantityKind::angle ? "deg" : io::bare_unit(v.key->kind)},
-         {"lower", study::to_file_units(*v.key, v.lower)},
-         {"upper", study::to_file_units(*v.key, v.upper)}});
-  }
-  j["variables"] = variables;
-  nlohmann::json choices = nlohmann::json::array();
-  for (const study::Choice& c : s.choices) {
-    choices.push_back({{"key", c.key}, {"values", c.labels}});
-  }
-  j["choices"] = choices;
-  nlohmann::json objectives = nlohmann::json::array();
-  for (const study::Objective& o : s.objectives) {
-    objectives.push_back({{"name", o.measure.name()},
-                          {"sense", o.maximize ? "maximize" : "minimize"},
-                          {"unit", o.measure.unit()}});
-  }
-  j["objectives_spec"] = objectives;
-  nlohmann::json constraints = nlohmann::json::array();
-  for (const study::Constraint& c : s.constraints) {
-    nlohmann::json entry{{"name", c.measure.name()}, {"unit", c.measure.unit()}};
-    if (c.min) {
-      entry["min"] = *c.min;
-    }
-    if (c.max) {
-      entry["max"] = *c.max;
-    }
-    constraints.push_back(entry);
-  }
-  j["constraints_spec"] = constraints;
-  j["point"] = s.at_tool_point ? "tool" : "centre";
-  j["command_line"] = invocation();
-  j["version"] = "msa-stiffness 0.1.0";
-  return j;
-}
-
 void write_records(std::ostream& out, const study::Study& s,
                    const std::vector<study::DesignRecord>& records) {
-  std::string text = csv_line(study::record_columns(s));
+  std::string text = study::csv_line(study::record_columns(s));
   for (const study::DesignRecord& r : records) {
-    text += csv_line(study::record_cells(s, r));
+    text += study::csv_line(study::record_cells(s, r));
     if (text.size() > (1u << 20)) {
       out << text;
       text.clear();
@@ -245,7 +108,7 @@ void print_summary(const study::Study& s, const std::vector<study::DesignRecord>
     }
     std::vector<std::string> row{std::to_string(rows.size() + 1)};
     for (std::size_t i = 0; i < s.variables.size(); ++i) {
-      row.push_back(shown(study::to_file_units(*s.variables[i].key, r.x[i])));
+      row.push_back(shown(r.x[i]));
     }
     for (std::size_t i = 0; i < s.choices.size(); ++i) {
       row.push_back(s.choices[i].labels[s.combinations[r.combination][i]]);
@@ -325,7 +188,7 @@ int run_sweep(const StudyOptions& options) {
   for (const study::DesignRecord& r : records) {
     feasible += r.evaluation.feasible ? 1 : 0;
   }
-  nlohmann::json meta = study_json(s);
+  nlohmann::json meta = study::study_json(s, invocation());
   meta["method"] = s.sweep.method == study::SweepSettings::Method::grid ? "grid" : "lhs";
   meta["points"] = s.sweep.points;
   meta["samples"] = s.sweep.samples;
@@ -336,7 +199,7 @@ int run_sweep(const StudyOptions& options) {
   nlohmann::json best = nlohmann::json::array();
   for (std::size_t n = 0; n < order.size() && static_cast<int>(best.size()) < options.top; ++n) {
     if (records[order[n]].evaluation.feasible) {
-      best.push_back(record_json(s, records[order[n]]));
+      best.push_back(study::record_json(s, records[order[n]]));
     }
   }
   meta["best"] = best;
@@ -426,7 +289,8 @@ int run_optimize(const StudyOptions& options) {
   study::EvaluationBuffers buffers;
   study::DesignRecord baseline;
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
-    baseline.x.push_back(s.variables[i].key->get(s.bases.front()));
+    baseline.x.push_back(
+        study::to_file_units(*s.variables[i].key, s.variables[i].key->get(s.bases.front())));
   }
   baseline.evaluation = study::evaluate_design(s, s.bases.front(), options.threads, buffers);
 
@@ -448,8 +312,8 @@ int run_optimize(const StudyOptions& options) {
     write_records(outputs.open(pareto_csv, "--out"), s, result.pareto);
     files.push_back(pareto_csv);
   }
-  nlohmann::json j = study_json(s);
-  const nlohmann::json best = record_json(s, result.best);
+  nlohmann::json j = study::study_json(s, invocation());
+  const nlohmann::json best = study::record_json(s, result.best);
   j["variables"] = best["variables"];
   j["choices"] = best["choices"];
   j["mode"] = best["mode"];
@@ -458,7 +322,7 @@ int run_optimize(const StudyOptions& options) {
   j["feasible"] = result.feasible;
   j["reachable"] = best["reachable"];
   j["worst_pose_zyx_deg"] = best["worst_pose_zyx_deg"];
-  j["baseline"] = record_json(s, baseline);
+  j["baseline"] = study::record_json(s, baseline);
   j["evaluations"] = result.evaluations;
   j["method"] = result.method;
   j["seconds"] = seconds;
@@ -498,7 +362,7 @@ int run_optimize(const StudyOptions& options) {
               << (std::isfinite(reached) ? io::engineering(reached) : std::string("undefined"));
       unmet = message.str();
       j["unmet_constraint"] = c.measure.name();
-      j["best_value_reached"] = number_or_null(reached);
+      j["best_value_reached"] = study::number_or_null(reached);
     } else {
       unmet = "no feasible design in " + std::to_string(result.evaluations) + " evaluations: " +
               (e.error.empty() ? std::string("no pose of the workspace is reachable") : e.error);

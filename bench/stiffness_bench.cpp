@@ -1,13 +1,15 @@
 // Benchmarks of K_C per pose (issue 5): the paper's dense method, a sparse LU of the same system,
-// the engine's structured solver, the batch kernel on one and on all cores, IK alone, and a bare
-// 78 x 78 LU as the fair baseline for the dense method. All in one run; a summary table with the
-// ratios to dense follows Google Benchmark's own output.
+// the engine's structured solver, the batch kernel on one and on all cores, IK alone, the link
+// clearance, and a bare 78 x 78 LU as the fair baseline for the dense method. All in one run; a
+// summary table with the ratios to dense follows Google Benchmark's own output.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +22,7 @@
 
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/batch.hpp"
+#include "msa/spm/clearance.hpp"
 #include "msa/sys/process.hpp"
 
 namespace {
@@ -186,6 +189,31 @@ void BM_InverseKinematics(benchmark::State& state, const std::string& name) {
     const spm::InverseKinematics ik =
         spm::inverse_kinematics(design, orientation(poses[k++ % poses.size()]), {1, 1, 1});
     benchmark::DoNotOptimize(ik.theta.data());
+  }
+  per_pose_counters(state);
+}
+
+// The clearance between the links of different legs (docs/model.md, M29) with a plan: 12 exact
+// arc-arc distances per pose for 3 legs (the actuated angles from the inverse kinematics, outside
+// the timing).
+void BM_LinkClearance(benchmark::State& state, const std::string& name) {
+  const spm::Design& design = design_named(name);
+  const auto& poses = poses_for(name);
+  const spm::ClearancePlan plan = spm::make_clearance_plan(design);
+  std::vector<Matrix3d> orientations;
+  std::vector<std::array<double, spm::kMaxBatchLegs>> angles;
+  for (const Vector3d& zyx : poses) {
+    orientations.push_back(orientation(zyx));
+    const spm::InverseKinematics ik =
+        spm::inverse_kinematics(design, orientations.back(), {1, 1, 1});
+    angles.emplace_back();
+    std::copy(ik.theta.begin(), ik.theta.end(), angles.back().begin());
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ % poses.size();
+    const spm::Clearance clearance = spm::link_clearance(plan, orientations[i], angles[i]);
+    benchmark::DoNotOptimize(clearance.distance);
   }
   per_pose_counters(state);
 }
@@ -378,6 +406,7 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMicrosecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("ik/" + name).c_str(), BM_InverseKinematics, name);
+    benchmark::RegisterBenchmark(("clearance/" + name).c_str(), BM_LinkClearance, name);
   }
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
   benchmark::RegisterBenchmark("end-to-end/kernel-indices", BM_EndToEndKernel)

@@ -18,6 +18,9 @@
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
 #include "msa/spm/vjm.hpp"
+#include "msa/study/report.hpp"
+#include "msa/study/study.hpp"
+#include "msa/study/study_yaml.hpp"
 #include "msa/sys/text.hpp"
 
 namespace py = pybind11;
@@ -423,4 +426,111 @@ PYBIND11_MODULE(_core, m) {
         return out;
       },
       "[(name, unit, meaning)] of every index of map, batch and studies.");
+
+  // Design studies (docs/design-studies.md). A Study pickles as its self-contained text, so
+  // that Dask can send it to workers that do not see the study's files.
+  py::class_<study::Study>(m, "Study", "A validated design study (docs/design-studies.md).")
+      .def_static(
+          "from_yaml", [](const std::string& path) { return study::load_study(path); },
+          py::arg("path"),
+          "Reads and validates a study file; its paths are relative to its folder.")
+      .def_static(
+          "from_text",
+          [](const std::string& text, const std::string& source, const std::string& folder) {
+            return study::parse_study(text, source, folder);
+          },
+          py::arg("text"), py::arg("source") = "<text>", py::arg("folder") = ".",
+          "Parses study text (YAML or JSON); relative paths from `folder`.")
+      .def("to_yaml", &study::study_to_yaml,
+           "The study as one self-contained study file (design and poses inline).")
+      .def_property_readonly("name", [](const study::Study& s) { return s.name; })
+      .def_property_readonly("sweep_size", &study::sweep_size,
+                             "The number of designs of the study's sweep.")
+      .def_property_readonly("columns", &study::record_columns, "The columns of designs.csv.")
+      .def_property_readonly(
+          "variables",
+          [](const study::Study& s) {
+            py::list out;
+            for (const study::Variable& v : s.variables) {
+              out.append(py::make_tuple(v.key->key, v.lower, v.upper));
+            }
+            return out;
+          },
+          "[(key, lower, upper)] in the design file's units (deg for angles, SI otherwise).")
+      .def_property_readonly(
+          "objectives",
+          [](const study::Study& s) {
+            py::list out;
+            for (const study::Objective& o : s.objectives) {
+              out.append(py::make_tuple(o.measure.name(), o.maximize ? "maximize" : "minimize",
+                                        o.measure.unit()));
+            }
+            return out;
+          })
+      .def_property_readonly(
+          "bases", [](const study::Study& s) { return s.bases; },
+          "The base design of each combination of the choices.")
+      .def(py::pickle([](const study::Study& s) { return study::study_to_yaml(s); },
+                      [](const std::string& text) {
+                        return study::parse_study(text, "<pickled study>", ".");
+                      }));
+  m.def(
+      "sweep_csv",
+      [](const study::Study& s, std::size_t first, std::size_t last, int threads, bool header) {
+        std::vector<study::DesignRecord> records;
+        {
+          py::gil_scoped_release release;
+          records = study::sweep(s, first, last, threads);
+        }
+        return study::records_csv(s, records, header);
+      },
+      py::arg("study"), py::arg("first"), py::arg("last"), py::arg("threads") = 0,
+      py::arg("header") = true,
+      "Sweep designs [first, last) as the rows of designs.csv (text), without the GIL.");
+  m.def(
+      "optimize",
+      [](study::Study s, int threads, py::object seed, py::object evaluations) {
+        if (!seed.is_none()) {
+          s.optimize.seed = seed.cast<std::uint64_t>();
+        }
+        if (!evaluations.is_none()) {
+          const auto n = evaluations.cast<std::size_t>();
+          if (n < 10 || n > 10000000) {
+            throw InvalidInput("evaluations", "an integer in [10, 1e7]", std::to_string(n));
+          }
+          s.optimize.evaluations = n;
+        }
+        if (s.objectives.empty()) {
+          throw InvalidInput("objectives", "at least one objective", "none");
+        }
+        study::OptimizeResult result;
+        {
+          py::gil_scoped_release release;
+          result = study::optimize(s, threads);
+        }
+        nlohmann::json report = study::study_json(s, "python: msa_stiffness.optimize");
+        const nlohmann::json best = study::record_json(s, result.best);
+        for (const char* key : {"variables", "choices", "mode", "objectives", "constraints",
+                                "reachable", "worst_pose_zyx_deg"}) {
+          report[key] = best[key];
+        }
+        report["feasible"] = result.feasible;
+        report["evaluations"] = result.evaluations;
+        report["method"] = result.method;
+        report["seed"] = s.optimize.seed;
+        nlohmann::json history = nlohmann::json::array();
+        for (const study::ConvergencePoint& p : result.history) {
+          history.push_back({p.evaluations, p.best});
+        }
+        report["history"] = history;
+        py::dict out;
+        out["report"] = report.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        out["best_design"] = result.feasible ? py::cast(result.best_design) : py::none();
+        out["evaluations"] = study::records_csv(s, result.all, true);
+        out["pareto"] = study::records_csv(s, result.pareto, true);
+        return out;
+      },
+      py::arg("study"), py::arg("threads") = 0, py::arg("seed") = py::none(),
+      py::arg("evaluations") = py::none(),
+      "The study's optimum (one objective) or Pareto front (several), without the GIL.");
 }

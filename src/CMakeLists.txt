@@ -40,6 +40,7 @@ add_library(msa_spm
   spm/pose_indices.cpp
   spm/vjm.cpp
   spm/map.cpp
+  spm/clearance.cpp
   io/input_file.cpp
   io/design_yaml.cpp
   io/poses_csv.cpp
@@ -61,8 +62,19 @@ target_link_libraries(msa_fea PUBLIC msa_spm msa_sys PRIVATE $<BUILD_INTERFACE:m
 set_target_properties(msa_fea PROPERTIES EXPORT_NAME fea POSITION_INDEPENDENT_CODE ON)
 add_library(msa::fea ALIAS msa_fea)
 
+# Layer 3: design studies (sweeps, optimisation), on the robot layer; NLopt and pagmo2 from
+# Debian.
+find_package(NLopt REQUIRED)
+find_package(pagmo REQUIRED)
+add_library(msa_study study/design_keys.cpp study/evaluate.cpp study/sweep.cpp study/report.cpp
+                      study/optimize.cpp study/study_yaml.cpp)
+target_link_libraries(msa_study PUBLIC msa_spm nlohmann_json::nlohmann_json PRIVATE yaml-cpp NLopt::nlopt Pagmo::pagmo
+                                                       $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_study PROPERTIES EXPORT_NAME study POSITION_INDEPENDENT_CODE ON)
+add_library(msa::study ALIAS msa_study)
+
 # The whole library.
 add_library(msa INTERFACE)
-target_link_libraries(msa INTERFACE msa_engine msa_sys msa_spm msa_fea)
+target_link_libraries(msa INTERFACE msa_engine msa_sys msa_spm msa_fea msa_study)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
 add_library(msa::msa ALIAS msa)

@@ -22,6 +22,8 @@ add_executable(msa_tests
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp
+  spm/clearance_test.cpp
+  spm/conditioning_test.cpp
   spm/vjm_test.cpp
   fea/calculix_test.cpp
   io/design_yaml_test.cpp
@@ -33,6 +35,8 @@ add_executable(msa_tests
   apps/reliability_test.cpp
   apps/cli_property_test.cpp
   apps/designer_test.cpp
+  study/study_test.cpp
+  apps/study_commands_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@ import json as _json
 import numpy as _np
 
 from . import _core
+from .study import Study, optimize, sweep
 from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, SingularError,
                     UnreachableError, fk, leg_geometry, leg_stiffness, pose_indices, stiffness)
 
@@ -54,7 +55,7 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     result["status"] = status_categorical(result["status_code"])
     return result
 
-__all__ = ["Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
+__all__ = ["Study", "sweep", "optimize", "Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
            "batch", "deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
            "stiffness", "WRIST_PRESETS"]
 

@@ -64,6 +64,7 @@ INDICES = {
                                 "rad/(N m)"),
     "serial-singularity": ("serial singularity measure (0: singular)", "measure", "-"),
     "parallel-singularity": ("parallel singularity measure (0: singular)", "measure", "-"),
+    "conditioning": ("kinematic conditioning (0: singular, 1: isotropic)", "conditioning", "-"),
 }
 # Kept for callers of the former interface: name -> (label, SI unit).
 UNITS = {name: (label, unit) for name, (label, _, unit) in INDICES.items()}

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
@@ -262,6 +264,45 @@ EIGEN_STRONG_INLINE void add_link_lanes(const BatchPlan::LinkAtCentre& k, const 
   c_mm += k.t * m1 * m1 + 2.0 * k.u * m1 * m2 + k.v * m2 * m2 + k.w * m3 * m3;
 }
 
+// v_i = Q v_i^P, Q row-major.
+template <class T>
+EIGEN_STRONG_INLINE V3<T> platform_axis(const std::array<T, 9>& Q, const Vector3d& p) {
+  return {Q[0] * p.x() + Q[1] * p.y() + Q[2] * p.z(), Q[3] * p.x() + Q[4] * p.y() + Q[5] * p.z(),
+          Q[6] * p.x() + Q[7] * p.y() + Q[8] * p.z()};
+}
+
+// Inverse kinematics of one leg without trigonometric calls (M18): theta = phi -+ gamma from the
+// cosines and sines of phi = atan2(B, A) and gamma = acos(C / rho); rho2 = A^2 + B^2 and C for
+// the reachability test |C| <= rho. sign = +1 or -1, the leg's working mode.
+template <class T>
+struct LegAngle {
+  T rho2, C, cos_theta, sin_theta;
+};
+template <class T>
+EIGEN_STRONG_INLINE LegAngle<T> leg_angle(const BatchPlan& plan, const LegAxes& axes,
+                                          const V3<T>& v, double sign) {
+  const T A = plan.sin_alpha1 * dot(axes.a, v);
+  const T B = plan.sin_alpha1 * dot(axes.b, v);
+  const T C = plan.cos_alpha2 - plan.cos_alpha1 * dot(axes.u, v);
+  const T rho2 = A * A + B * B;
+  const T inverse_rho = 1.0 / lane_sqrt(rho2);
+  const T cos_phi = A * inverse_rho, sin_phi = B * inverse_rho;
+  const T cos_gamma = lane_clamp(C * inverse_rho);
+  const T sin_gamma = lane_sqrt(lane_positive(1.0 - cos_gamma * cos_gamma));
+  // theta = phi - sign * gamma
+  return {rho2, C, cos_phi * cos_gamma + sign * (sin_phi * sin_gamma),
+          sin_phi * cos_gamma - sign * (cos_phi * sin_gamma)};
+}
+
+// w_i = cos alpha1 u_i + sin alpha1 (cos theta a_i + sin theta b_i).
+template <class T>
+EIGEN_STRONG_INLINE V3<T> middle_axis(const BatchPlan& plan, const LegAxes& axes,
+                                      const T& cos_theta, const T& sin_theta) {
+  return scaled(T(plan.cos_alpha1), constant<T>(axes.u)) +
+         scaled(T(plan.sin_alpha1),
+                scaled(cos_theta, constant<T>(axes.a)) + scaled(sin_theta, constant<T>(axes.b)));
+}
+
 template <class T>
 void fast_kernel(const BatchPlan& plan, const std::array<T, 9>& Q, const WorkingMode& mode,
                  double threshold, KernelOutput<T>& out) {
@@ -272,32 +313,19 @@ void fast_kernel(const BatchPlan& plan, const std::array<T, 9>& Q, const Working
   std::array<V3<T>, 3> normals;
   for (int i = 0; i < plan.legs; ++i) {
     const LegAxes& axes = plan.axes[i];
-    const Vector3d& p = axes.v_platform;
-    const V3<T> v{Q[0] * p.x() + Q[1] * p.y() + Q[2] * p.z(),
-                  Q[3] * p.x() + Q[4] * p.y() + Q[5] * p.z(),
-                  Q[6] * p.x() + Q[7] * p.y() + Q[8] * p.z()};
-    // Inverse kinematics without trigonometric calls (M18): theta = phi -+ gamma from the
-    // cosines and sines of phi = atan2(B, A) and gamma = acos(C / rho).
-    const T A = plan.sin_alpha1 * dot(axes.a, v);
-    const T B = plan.sin_alpha1 * dot(axes.b, v);
-    const T C = plan.cos_alpha2 - plan.cos_alpha1 * dot(axes.u, v);
-    const T rho2 = A * A + B * B;
+    const V3<T> v = platform_axis(Q, axes.v_platform);
+    const LegAngle<T> angle = leg_angle(plan, axes, v, mode[i] > 0 ? 1.0 : -1.0);
+    const T& rho2 = angle.rho2;
+    const T& C = angle.C;
     out.unreachable = either(out.unreachable, negate(greater(rho2 * (1.0 + 2e-12), C * C)));
     out.unreachable =
         either(out.unreachable, negate(greater(rho2, T(kDegenerateIk * kDegenerateIk))));
-    const T inverse_rho = 1.0 / lane_sqrt(rho2);
-    const T cos_phi = A * inverse_rho, sin_phi = B * inverse_rho;
-    const T cos_gamma = lane_clamp(C * inverse_rho);
-    const T sin_gamma = lane_sqrt(lane_positive(1.0 - cos_gamma * cos_gamma));
-    const double sign = mode[i] > 0 ? 1.0 : -1.0;  // theta = phi - sign * gamma
-    const T cos_theta = cos_phi * cos_gamma + sign * (sin_phi * sin_gamma);
-    const T sin_theta = sin_phi * cos_gamma - sign * (cos_phi * sin_gamma);
+    const T& cos_theta = angle.cos_theta;
+    const T& sin_theta = angle.sin_theta;
     out.cos_theta[i] = cos_theta;
     out.sin_theta[i] = sin_theta;
     const V3<T> u = constant<T>(axes.u);
-    const V3<T> w = scaled(T(plan.cos_alpha1), u) +
-                    scaled(T(plan.sin_alpha1), scaled(cos_theta, constant<T>(axes.a)) +
-                                                   scaled(sin_theta, constant<T>(axes.b)));
+    const V3<T> w = middle_axis(plan, axes, cos_theta, sin_theta);
     // Arc normals (unit: |u x w| = sin alpha1, |w x v| = sin alpha2): the tip frames' e3, and
     // the singularity measures, det[u, w, v] = sin alpha1 (n_proximal . v), rows n_distal.
     const V3<T> proximal_e3 = scaled(T(plan.inverse_sin_alpha1), cross(u, w));
@@ -365,6 +393,76 @@ void fast_kernel(const BatchPlan& plan, const std::array<T, 9>& Q, const Working
   }
 }
 
+std::array<double, 9> row_major(const Matrix3d& Q) {
+  return {Q(0, 0), Q(0, 1), Q(0, 2), Q(1, 0), Q(1, 1), Q(1, 2), Q(2, 0), Q(2, 1), Q(2, 2)};
+}
+
+// The kinematic conditioning (M28) from the joint axes at the pose (unit vectors in B). Row i of
+// J^-1 = B^-1 A is n_i^T / (a_i . n_i), n_i = p_i x q_i the cross product of leg i's passive axes
+// and a_i its actuated one (base actuation: a = u, passive w and v; middle: a = w, passive u and
+// v). The result is sigma_min / sigma_max of that N x 3 matrix: for 3 legs the ratio of J's
+// singular values (their reciprocals), for N > 3 that of the least-squares J = (J^-1)^+, for
+// N < 3 zero (rank < 3). J^-1 is decomposed, never inverted, so a parallel singularity (A
+// singular) gives sigma_min = 0 to rounding; a serial one (a_i . n_i = 0, J^-1 unbounded) gives
+// 0. Fixed-size storage: no heap allocation.
+double conditioning_of_axes(const BatchPlan& plan, const std::array<Vector3d, kMaxBatchLegs>& w,
+                            const std::array<Vector3d, kMaxBatchLegs>& v) {
+  if (plan.legs < 3) {
+    return 0.0;
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxBatchLegs, 3> inverse_jacobian(plan.legs, 3);
+  for (int i = 0; i < plan.legs; ++i) {
+    const Vector3d& u = plan.axes[i].u;
+    const bool base = plan.base_actuated[i];
+    const Vector3d n = base ? w[i].cross(v[i]) : u.cross(v[i]);
+    const double along = (base ? u : w[i]).dot(n);  // +-det[u_i, w_i, v_i]
+    if (!(along != 0.0)) {
+      return 0.0;
+    }
+    inverse_jacobian.row(i) = n.transpose() / along;
+  }
+  if (!inverse_jacobian.allFinite()) {
+    return 0.0;
+  }
+  const auto ratio = [](const auto& sigma) { return sigma(0) > 0.0 ? sigma(2) / sigma(0) : 0.0; };
+  if (plan.legs == 3) {
+    const Matrix3d square = inverse_jacobian;
+    const Eigen::JacobiSVD<Matrix3d> svd(square);
+    return ratio(svd.singularValues());
+  }
+  const Eigen::JacobiSVD<decltype(inverse_jacobian)> svd(inverse_jacobian);
+  return ratio(svd.singularValues());
+}
+
+// The conditioning on the fast path: w_i and v_i by the kernel's formulas (M18, no trigonometric
+// calls) in scalar arithmetic, not read from the lanes, so that a pose gets the same bits in a
+// SIMD lane of evaluate_batch() as in evaluate_pose(). For a reachable pose.
+double fast_conditioning(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode) {
+  const std::array<double, 9> q = row_major(Q);
+  std::array<Vector3d, kMaxBatchLegs> w, v;
+  for (int i = 0; i < plan.legs; ++i) {
+    const LegAxes& axes = plan.axes[i];
+    const V3<double> vi = platform_axis(q, axes.v_platform);
+    const LegAngle<double> angle = leg_angle(plan, axes, vi, mode[i] > 0 ? 1.0 : -1.0);
+    const V3<double> wi = middle_axis(plan, axes, angle.cos_theta, angle.sin_theta);
+    v[i] = Vector3d(vi.x, vi.y, vi.z);
+    w[i] = Vector3d(wi.x, wi.y, wi.z);
+  }
+  return conditioning_of_axes(plan, w, v);
+}
+
+// The reference path's conditioning: w_i from the angles of inverse_kinematics() by
+// intermediate_axis(), v_i = Q v_i^P.
+double engine_conditioning(const BatchPlan& plan, const Matrix3d& Q,
+                           const std::vector<double>& theta) {
+  std::array<Vector3d, kMaxBatchLegs> w, v;
+  for (int i = 0; i < plan.legs; ++i) {
+    w[i] = intermediate_axis(plan.design, i, theta[i]);
+    v[i] = Q * plan.axes[i].v_platform;
+  }
+  return conditioning_of_axes(plan, w, v);
+}
+
 // Unpacks one lane (or the scalar) of the kernel's output into a PoseResult.
 template <class Get>
 void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
@@ -380,6 +478,9 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
       const double theta = std::atan2(get.sin_theta(i), get.cos_theta(i));
       result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
     }
+  }
+  if (request.indices) {
+    result.conditioning = fast_conditioning(plan, Q, mode);  // singular poses too
   }
   result.singularity.serial = get.serial();
   result.singularity.parallel = get.parallel();
@@ -397,7 +498,6 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     result.status = PoseStatus::singular;
     return;
   }
-  (void)mode;
   for (int r = 0; r < 6; ++r) {
     for (int c = r; c < 6; ++c) {
       result.K(r, c) = result.K(c, r) = get.K(upper(r, c));
@@ -432,14 +532,18 @@ struct LaneView {
   double K(int k) const { return out.K[k](lane); }
 };
 
-std::array<double, 9> row_major(const Matrix3d& Q) {
-  return {Q(0, 0), Q(0, 1), Q(0, 2), Q(1, 0), Q(1, 1), Q(1, 2), Q(2, 0), Q(2, 1), Q(2, 2)};
-}
-
 // The reference path: IK and the engine's solver per leg (allocates).
 void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
                  const BatchRequest& request, PoseResult& result) {
   result = PoseResult{};
+  if (request.indices) {
+    // Before the checks below, which stop at a singular pose: filled for those too, as on the
+    // fast path (an unreachable pose throws Unreachable below).
+    const InverseKinematics ik = inverse_kinematics(plan.design, Q, mode);
+    if (ik.all_reachable()) {
+      result.conditioning = engine_conditioning(plan, Q, ik.theta);
+    }
+  }
   try {
     const InverseKinematics ik =
         checked_inverse_kinematics(plan.design, Q, mode, request.singularity_threshold, true);

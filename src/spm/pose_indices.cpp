@@ -39,6 +39,10 @@ const std::vector<PoseIndex>& pose_indices() {
        "serial (leg) singularity measure, 0 singular .. 1"},
       {"parallel-singularity", "-", false, [](const R& r) { return r.singularity.parallel; },
        "parallel (platform) singularity measure, 0 singular .. 1"},
+      // The kinematic conditioning (M28): of the actuated joints, unlike the two measures above.
+      {"conditioning", "-", true, [](const R& r) { return r.conditioning; },
+       "kinematic conditioning sigma_min(J) / sigma_max(J) of omega = J theta_dot, 0 singular .. "
+       "1 isotropic"},
   };
   return indices;
 }

@@ -169,4 +169,8 @@ double to_file_units(const DesignKey& key, double si) {
   return key.kind == io::QuantityKind::angle ? si * 180.0 / 3.14159265358979323846 : si;
 }
 
+double from_file_units(const DesignKey& key, double value) {
+  return key.kind == io::QuantityKind::angle ? value * (3.14159265358979323846 / 180.0) : value;
+}
+
 }  // namespace msa::study

@@ -325,7 +325,7 @@ Evaluation evaluate_design(const Study& study, const spm::Design& design,
 spm::Design make_design(const Study& study, std::size_t combination, const std::vector<double>& x) {
   spm::Design design = study.bases.at(combination);
   for (std::size_t i = 0; i < study.variables.size(); ++i) {
-    study.variables[i].key->set(design, x.at(i));
+    study.variables[i].key->set(design, from_file_units(*study.variables[i].key, x.at(i)));
   }
   spm::check_design_ranges(design);
   spm::validate_design(design);

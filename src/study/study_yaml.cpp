@@ -409,8 +409,17 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         if (!bounds.IsSequence() || bounds.size() != 2) {
           reader.fail(reader.where(bounds), key, "expected [lower, upper]");
         }
-        v.lower = reader.quantity(bounds[0], key + "[1]", v.key->kind);
-        v.upper = reader.quantity(bounds[1], key + "[2]", v.key->kind);
+        // Bare numbers are kept as written (the file's units); a value with a unit is converted.
+        const auto bound_of = [&](const YAML::Node& node, const std::string& bound_key) {
+          double bare = 0.0;
+          if (node.IsScalar() && node.Tag() != "!" && YAML::convert<double>::decode(node, bare) &&
+              std::isfinite(bare)) {
+            return bare;
+          }
+          return to_file_units(*v.key, reader.quantity(node, bound_key, v.key->kind));
+        };
+        v.lower = bound_of(bounds[0], key + "[1]");
+        v.upper = bound_of(bounds[1], key + "[2]");
         if (!(v.lower < v.upper)) {
           reader.fail(bounds.Mark(), key, "expected lower < upper");
         }
@@ -426,12 +435,12 @@ Study parse_study(const std::string& text, const std::string& source, const std:
           for (const double bound : {v.lower, v.upper}) {
             spm::Design design = study.bases[c];
             try {
-              v.key->set(design, bound);
+              v.key->set(design, from_file_units(*v.key, bound));
               spm::check_design_ranges(design);
               spm::validate_design(design);
             } catch (const InvalidInput& error) {
               reader.fail(bounds.Mark(), key,
-                          "the bound " + io::engineering(to_file_units(*v.key, bound)) +
+                          "the bound " + io::engineering(bound) +
                               " makes an invalid design: " + error.what());
             }
           }

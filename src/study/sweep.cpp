@@ -272,7 +272,7 @@ std::vector<std::string> record_columns(const Study& study) {
 std::vector<std::string> record_cells(const Study& study, const DesignRecord& record) {
   std::vector<std::string> cells;
   for (std::size_t i = 0; i < study.variables.size(); ++i) {
-    cells.push_back(number(to_file_units(*study.variables[i].key, record.x[i])));
+    cells.push_back(number(record.x[i]));
   }
   for (std::size_t i = 0; i < study.choices.size(); ++i) {
     cells.push_back(study.choices[i].labels[study.combinations[record.combination][i]]);

@@ -110,6 +110,11 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
     }
     EXPECT_EQ(std::memcmp(one[k].K.data(), two[k].K.data(), sizeof(double) * 36), 0);
     EXPECT_EQ(std::memcmp(one[k].K.data(), five[k].K.data(), sizeof(double) * 36), 0);
+    // The kinematic conditioning (M28) is computed in scalar arithmetic on both paths: bit for
+    // bit, lanes against evaluate_pose() too.
+    EXPECT_EQ(std::memcmp(&single.conditioning, &one[k].conditioning, sizeof(double)), 0) << k;
+    EXPECT_EQ(std::memcmp(&one[k].conditioning, &two[k].conditioning, sizeof(double)), 0) << k;
+    EXPECT_EQ(std::memcmp(&one[k].conditioning, &five[k].conditioning, sizeof(double)), 0) << k;
     EXPECT_EQ(one[k].status, two[k].status);
     EXPECT_EQ(one[k].status, five[k].status);
     ok += one[k].status == PoseStatus::ok ? 1 : 0;

@@ -61,7 +61,7 @@ TEST(StudyFile, ReadsTheWristExample) {
   EXPECT_FALSE(s.workspace.zyx.empty());
   EXPECT_EQ(s.variables[3].key->key, "proximal.section.radial");
   EXPECT_DOUBLE_EQ(s.variables[3].lower, 0.006);  // "6 mm"
-  EXPECT_DOUBLE_EQ(s.variables[0].lower, 30 * kDeg);
+  EXPECT_EQ(s.variables[0].lower, 30.0);          // deg, as written
 }
 
 TEST(StudyFile, ErrorsAreOneLocatedLine) {
@@ -266,8 +266,8 @@ TEST(Sweep, GridIsTheFullFactorialWithTheCombinationSlowest) {
     points.insert({r.x[0], r.x[1]});
   }
   EXPECT_EQ(points.size(), 25u);
-  EXPECT_EQ(points.begin()->first, 40 * kDeg);
-  EXPECT_EQ(points.rbegin()->first, 80 * kDeg);
+  EXPECT_EQ(points.begin()->first, 40.0);
+  EXPECT_EQ(points.rbegin()->first, 80.0);
   EXPECT_EQ(sweep_design(s, 25).combination, 1u);
   EXPECT_DOUBLE_EQ(sweep_design(s, 1).x[1] - sweep_design(s, 0).x[1], (0.020 - 0.006) / 4);
   EXPECT_EQ(sweep_design(s, 1).x[0], sweep_design(s, 0).x[0]);  // the last variable fastest
@@ -387,7 +387,7 @@ TEST(Optimize, OneObjectiveIsNotWorseThanABruteForceGridAndWithinItsResolution) 
   for (const DesignRecord& r : result.all) {
     EXPECT_FALSE(better(s, r.evaluation, result.best.evaluation));
   }
-  EXPECT_DOUBLE_EQ(result.best_design.alpha1, result.best.x[0]);
+  EXPECT_DOUBLE_EQ(result.best_design.alpha1, result.best.x[0] * kDeg);
 }
 
 TEST(Optimize, SameSeedSameResultWhateverTheThreads) {

@@ -76,6 +76,10 @@ struct PoseResult {
   double worst_moment_deflection = 0.0;                   ///< rad/(N m)
   double deflection_magnitude = 0.0;                      ///< |dp| (m) under the wrench
   double rotation_magnitude = 0.0;                        ///< |dphi| (rad) under the wrench
+  /// Kinematic conditioning sigma_min(J) / sigma_max(J) of omega = J theta_dot (docs/model.md,
+  /// M28), dimensionless in [0, 1], 0 at a serial or parallel singularity of the actuated joints.
+  /// Filled with `indices` for every reachable pose, singular ones included.
+  double conditioning = 0.0;
 };
 
 /// A stiffness index of a pose, as `map --index`, `batch --fields` and Python name it (public

@@ -73,7 +73,9 @@ const std::vector<DesignKey>& design_keys();
 /// nullptr when unknown.
 const DesignKey* find_design_key(const std::string& key);
 
-/// A continuous variable: a design key between bounds (SI; angles rad).
+/// A continuous variable: a design key between bounds, in the design file's units (deg for
+/// angles, SI otherwise): the values a user reads in designs.csv, exactly (a grid's 60 deg is
+/// 60, not 59.99999999999999).
 struct Variable {
   const DesignKey* key = nullptr;
   double lower = 0.0, upper = 0.0;
@@ -133,9 +135,9 @@ struct Study {
   std::string document;
 };
 
-/// The design of combination `combination` with the variables at `x` (SI). Throws InvalidInput
-/// naming the key when the values make an invalid design (spm::validate_design and the design
-/// file's ranges).
+/// The design of combination `combination` with the variables at `x` (file units). Throws
+/// InvalidInput naming the key when the values make an invalid design (spm::validate_design and the
+/// design file's ranges).
 spm::Design make_design(const Study& study, std::size_t combination, const std::vector<double>& x);
 
 /// One design measured over the workspace.
@@ -183,7 +185,7 @@ bool better(const Study& study, const Evaluation& a, const Evaluation& b);
 /// A design of a sweep or an optimisation and its evaluation.
 struct DesignRecord {
   std::size_t combination = 0;
-  std::vector<double> x;  ///< SI
+  std::vector<double> x;  ///< the variables, in the design file's units
   Evaluation evaluation;
 };
 
@@ -231,5 +233,7 @@ std::vector<std::string> record_cells(const Study& study, const DesignRecord& re
 
 /// A value in the design file's units (deg for angles, SI otherwise).
 double to_file_units(const DesignKey& key, double si);
+/// A value in the design file's units to SI (rad for angles).
+double from_file_units(const DesignKey& key, double value);
 
 }  // namespace msa::study

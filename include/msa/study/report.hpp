@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The JSON form of studies and their designs (docs/design-studies.md, "Outputs").
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "msa/study/study.hpp"
+
+namespace msa::study {
+
+/// A finite number, or null.
+nlohmann::json number_or_null(double value);
+
+/// One design: variables (key -> value in file units), choices, mode, objectives and
+/// constraints (name, value, limits, margin, ok), feasible, violated, reachable,
+/// worst_pose_zyx_deg, error.
+nlohmann::json record_json(const Study& study, const DesignRecord& record);
+
+/// What a study asks: its file, design, workspace, mode, variables, choices, objectives_spec,
+/// constraints_spec, point, command_line, version.
+nlohmann::json study_json(const Study& study, const std::string& command_line);
+
+/// One CSV line (with its newline): fields quoted when they hold a comma, a quote or a line
+/// break (RFC 4180).
+std::string csv_line(const std::vector<std::string>& cells);
+
+/// The rows of designs.csv for `records`, with the header line when `header`.
+std::string records_csv(const Study& study, const std::vector<DesignRecord>& records, bool header);
+
+}  // namespace msa::study
