@@ -270,8 +270,7 @@ int run_batch(const BatchOptions& options) {
   request.singularity_threshold = options.singularity_threshold;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::index) {
-      request.indices = request.indices || field.index->needs_indices;
-      request.deflection = request.deflection || std::string(field.index->name) == "deflection";
+      spm::request_index(request, *field.index);
     }
   }
   // A given --wrench is always checked, whether or not a field uses it.

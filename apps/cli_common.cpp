@@ -259,7 +259,8 @@ nlohmann::json indices_json(const Matrix6d& K) {
   pose.worst_moment_deflection = indices.worst_moment_deflection;
   nlohmann::json out;
   for (const spm::PoseIndex& index : spm::pose_indices()) {
-    if (index.needs_indices) {
+    // The stiffness indices of K; the conditioning is of the kinematics, not of K.
+    if (index.needs_indices && std::string(index.name) != "conditioning") {
       out[index.name] = index.value(pose);
     }
   }

@@ -125,11 +125,9 @@ int run_compare(const CompareOptions& options) {
     request.wrench = parse_wrench(options.wrench);
   }
   for (const spm::PoseIndex* index : indices) {
-    if (std::string(index->name) == "deflection") {
-      if (options.wrench.empty()) {
-        throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
-      }
-      request.deflection = true;
+    spm::request_index(request, *index);
+    if (request.deflection && options.wrench.empty()) {
+      throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
     }
   }
   std::vector<Row> rows;

@@ -133,11 +133,9 @@ int run_map(const MapOptions& options) {
     request.wrench = parse_wrench(options.wrench);
   }
   for (const spm::PoseIndex* index : indices) {
-    if (std::string(index->name) == "deflection") {
-      if (options.wrench.empty()) {
-        throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
-      }
-      request.deflection = true;
+    spm::request_index(request, *index);
+    if (request.deflection && options.wrench.empty()) {
+      throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
     }
   }
   // All three outputs appear together or not at all, and the previous ones stay if anything

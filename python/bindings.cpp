@@ -315,6 +315,7 @@ PYBIND11_MODULE(_core, m) {
             }
           }
         }
+        request.conditioning = request.indices && wanted("conditioning");
         const py::ssize_t k_rows = wanted("K") ? n : 0, theta_rows = wanted("theta") ? n : 0;
         py::array_t<double> K({k_rows, py::ssize_t(6), py::ssize_t(6)});
         py::array_t<double> theta({theta_rows, py::ssize_t(d.legs)});
@@ -323,9 +324,11 @@ PYBIND11_MODULE(_core, m) {
         std::vector<double*> column_data;
         std::vector<char> computed;  // the index is computed by this request (else NaN)
         for (std::size_t c = 0; c < table.size(); ++c) {
-          const bool is_deflection = std::string_view(table[c].name) == "deflection";
-          computed.push_back(is_deflection ? request.deflection
-                                           : (!table[c].needs_indices || request.indices));
+          const std::string_view name = table[c].name;
+          computed.push_back(name == "deflection" ? request.deflection
+                             : name == "conditioning"
+                                 ? request.conditioning
+                                 : (!table[c].needs_indices || request.indices));
           columns.emplace_back(wanted(table[c].name) ? n : 0);
           column_data.push_back(wanted(table[c].name) ? columns.back().mutable_data() : nullptr);
         }

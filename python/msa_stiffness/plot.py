@@ -16,7 +16,7 @@ a designer measures and compares, so that ticks read as plain numbers without ex
 - what resists, a stiffness, is shown per mm for translations (N/m -> N/mm) and per radian for
   rotations (N m/rad stays: the unit of actuator data sheets and of the wrist-stiffness
   literature, and the one the command line prints);
-- singularity measures are dimensionless (0 singular .. 1).
+- singularity measures and the kinematic conditioning are dimensionless (0 singular .. 1).
 
 The map's JSON (written by `msa-stiffness map`) is read for: design, mode, at_deg, grid, indices,
 units, preset (null or a wrist preset: anatomical axis labels), wrench (the load, in the title),
@@ -64,7 +64,7 @@ INDICES = {
                                 "rad/(N m)"),
     "serial-singularity": ("serial singularity measure (0: singular)", "measure", "-"),
     "parallel-singularity": ("parallel singularity measure (0: singular)", "measure", "-"),
-    "conditioning": ("kinematic conditioning (0: singular, 1: isotropic)", "conditioning", "-"),
+    "conditioning": ("kinematic conditioning (0: singular)", "conditioning", "-"),
 }
 # Kept for callers of the former interface: name -> (label, SI unit).
 UNITS = {name: (label, unit) for name, (label, _, unit) in INDICES.items()}

@@ -479,7 +479,7 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
       result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
     }
   }
-  if (request.indices) {
+  if (request.indices && request.conditioning) {
     result.conditioning = fast_conditioning(plan, Q, mode);  // singular poses too
   }
   result.singularity.serial = get.serial();
@@ -536,7 +536,7 @@ struct LaneView {
 void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
                  const BatchRequest& request, PoseResult& result) {
   result = PoseResult{};
-  if (request.indices) {
+  if (request.indices && request.conditioning) {
     // Before the checks below, which stop at a singular pose: filled for those too, as on the
     // fast path (an unreachable pose throws Unreachable below).
     const InverseKinematics ik = inverse_kinematics(plan.design, Q, mode);

@@ -164,6 +164,14 @@ LinkGeometry link_geometry(const Design& design) {
   return geometry;
 }
 
+}  // namespace
+
+bool coaxial_motors(const LegAxes& a, const LegAxes& b) {
+  return (a.u - b.u).norm() < 1e-9;
+}
+
+namespace {
+
 /// The clearance (M29) with the legs' axes and angles given, arcs[0 .. 2 legs) as scratch.
 Clearance clearance_of(const LinkGeometry& geometry, const LegAxes* axes, const Matrix3d& Q,
                        const double* theta, UnitArc* arcs) {
@@ -199,6 +207,12 @@ Clearance clearance_of(const LinkGeometry& geometry, const LegAxes* axes, const 
     for (int b = a + 1; b < geometry.legs; ++b) {
       for (int link_a = 0; link_a < 2; ++link_a) {
         for (int link_b = 0; link_b < 2; ++link_b) {
+          // Proximal links on one motor axis (coaxial motors, beta1 = 0) are stacked along it
+          // in any real build; the model puts them on one sphere, where they would meet at
+          // R1 u by construction. Such pairs are not compared (M29).
+          if (link_a == 0 && link_b == 0 && coaxial_motors(axes[a], axes[b])) {
+            continue;
+          }
           const double chord2 = arc_arc_chord2(arcs[2 * a + link_a], arcs[2 * b + link_b]);
           const double distance =
               centreline_distance(geometry.radius[link_a], geometry.radius[link_b], chord2) -

@@ -56,6 +56,13 @@ const PoseIndex* find_pose_index(const std::string& name) {
   return nullptr;
 }
 
+void request_index(BatchRequest& request, const PoseIndex& index) {
+  const std::string name = index.name;
+  request.indices = request.indices || index.needs_indices;
+  request.deflection = request.deflection || name == "deflection";
+  request.conditioning = request.conditioning || name == "conditioning";
+}
+
 std::string pose_index_names() {
   std::string names;
   for (const PoseIndex& index : pose_indices()) {

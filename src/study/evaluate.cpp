@@ -290,8 +290,7 @@ Evaluation evaluate_design(const Study& study, const spm::Design& design,
     if (m.index == "clearance") {
       with_clearance = true;
     } else if (const spm::PoseIndex* index = spm::find_pose_index(m.index)) {
-      request.indices = request.indices || index->needs_indices;
-      request.deflection = request.deflection || m.index == "deflection";
+      spm::request_index(request, *index);
     }
   };
   for (const Objective& o : study.objectives) {

@@ -50,8 +50,9 @@ bool is_png(const std::filesystem::path& path) {
 TEST(SweepCommand, WritesTheDesignsTheirPictureAndTheBest) {
   const auto dir = test::scratch_directory();
   const auto study = write(dir / "s.yaml", small_study(kConstraints));
-  const test::RunResult r =
-      test::run_program(kCli, "sweep " + study.string() + " --out out --json --top 3", dir);
+  const test::RunResult r = test::run_program(
+      kCli, "sweep " + study.string() + " --out " + (dir / "out").string() + " --json --top 3",
+      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["designs"], 16);
@@ -84,8 +85,8 @@ TEST(SweepCommand, WritesTheDesignsTheirPictureAndTheBest) {
 TEST(OptimizeCommand, TheOptimumIsADesignFileWhoseConstraintsHoldOnAFinerGrid) {
   const auto dir = test::scratch_directory();
   const auto study = write(dir / "s.yaml", small_study(kConstraints));
-  const test::RunResult r =
-      test::run_program(kCli, "optimize " + study.string() + " --out out --seed 2", dir);
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --seed 2", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
   for (const char* key : {"variables", "choices", "mode", "objectives", "constraints", "feasible",
@@ -108,8 +109,9 @@ TEST(OptimizeCommand, TheOptimumIsADesignFileWhoseConstraintsHoldOnAFinerGrid) {
   const std::string mode = report["mode"];
   const test::RunResult map = test::run_program(
       kCli,
-      "map out/best.yaml --grid y:-30:30:9,x:-20:20:5 --mode " + mode +
-          " --index parallel-singularity,effective-rot-stiffness --point tool --out fine --quiet",
+      "map " + (dir / "out" / "best.yaml").string() + " --grid y:-30:30:9,x:-20:20:5 --mode " +
+          mode + " --index parallel-singularity,effective-rot-stiffness --point tool --out " +
+          (dir / "fine").string() + " --quiet",
       dir);
   ASSERT_EQ(map.status, 0) << map.err;
   const auto lines = test::lines_of(test::read_text(dir / "fine.csv"));
@@ -122,16 +124,21 @@ TEST(OptimizeCommand, TheOptimumIsADesignFileWhoseConstraintsHoldOnAFinerGrid) {
   }
   EXPECT_GE(smallest, 0.2);
   // Every command accepts best.yaml.
-  const test::RunResult stiffness =
-      test::run_program(kCli, "stiffness out/best.yaml --orientation 0,10,5 --mode " + mode, dir);
+  const test::RunResult stiffness = test::run_program(
+      kCli,
+      "stiffness " + (dir / "out" / "best.yaml").string() + " --orientation 0,10,5 --mode " + mode,
+      dir);
   EXPECT_EQ(stiffness.status, 0) << stiffness.err;
 }
 
 TEST(OptimizeCommand, TheOptimumAtItsWeakestPoseAgreesWithCalculix) {
   const auto dir = test::scratch_directory();
   const auto study = write(dir / "s.yaml", small_study(kConstraints));
-  const test::RunResult r = test::run_program(
-      kCli, "optimize " + study.string() + " --out out --json --quiet --evaluations 150", dir);
+  const test::RunResult r =
+      test::run_program(kCli,
+                        "optimize " + study.string() + " --out " + (dir / "out").string() +
+                            " --json --quiet --evaluations 150",
+                        dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
   const auto& pose = report["worst_pose_zyx_deg"];
@@ -139,11 +146,11 @@ TEST(OptimizeCommand, TheOptimumAtItsWeakestPoseAgreesWithCalculix) {
   const std::string orientation = std::to_string(pose[0].get<double>()) + "," +
                                   std::to_string(pose[1].get<double>()) + "," +
                                   std::to_string(pose[2].get<double>());
-  const test::RunResult fea =
-      test::run_program(kCli,
-                        "fea out/best.yaml --orientation " + orientation + " --mode " +
-                            report["mode"].get<std::string>() + " --json --out fea",
-                        dir);
+  const test::RunResult fea = test::run_program(
+      kCli,
+      "fea " + (dir / "out" / "best.yaml").string() + " --orientation " + orientation + " --mode " +
+          report["mode"].get<std::string>() + " --json --out " + (dir / "fea").string(),
+      dir);
   ASSERT_EQ(fea.status, 0) << fea.err;
   const nlohmann::json f = nlohmann::json::parse(fea.out);
   // docs/validation.md: the solid model is 1 to 5 % stiffer than the beam model at the default
@@ -158,11 +165,11 @@ TEST(OptimizeCommand, TheOptimumAtItsWeakestPoseAgreesWithCalculix) {
 TEST(OptimizeCommand, NoFeasibleDesignExitsThreeNamingTheConstraint) {
   const auto dir = test::scratch_directory();
   const auto study = write(dir / "s.yaml", small_study("  - {index: mass, max: 0.01 kg}\n"));
-  const test::RunResult r =
-      test::run_program(kCli, "optimize " + study.string() + " --out out --quiet", dir);
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --quiet", dir);
   const std::string line = test::expect_one_line_error(r, 3);
   EXPECT_NE(line.find("'mass'"), std::string::npos) << line;
-  EXPECT_NE(line.find("best value reached is 0.0"), std::string::npos) << line;
+  EXPECT_NE(line.find("best value reached is 0.111"), std::string::npos) << line;  // 40 deg, 6 mm
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "best.yaml"));
   const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
   EXPECT_FALSE(report["feasible"].get<bool>());
@@ -173,24 +180,31 @@ TEST(StudyCommands, BadStudiesAndOutputsAreRefused) {
   const auto dir = test::scratch_directory();
   const auto bad = write(dir / "bad.yaml", small_study(kConstraints, "colour: blue\n"));
   const std::string line = test::expect_one_line_error(
-      test::run_program(kCli, "sweep " + bad.string() + " --out out", dir), 2);
+      test::run_program(kCli, "sweep " + bad.string() + " --out " + (dir / "out").string(), dir),
+      2);
   EXPECT_NE(line.find("bad.yaml:16:1: key 'colour': unknown key"), std::string::npos) << line;
   const auto good = write(dir / "good.yaml", small_study(kConstraints));
   write(dir / "afile", "x");
   test::expect_one_line_error(
-      test::run_program(kCli, "optimize " + good.string() + " --out afile/sub", dir), 4);
+      test::run_program(
+          kCli, "optimize " + good.string() + " --out " + (dir / "afile" / "sub").string(), dir),
+      4);
   test::expect_one_line_error(
-      test::run_program(kCli, "sweep " + good.string() + " --out out --threads 0", dir), 2);
+      test::run_program(
+          kCli, "sweep " + good.string() + " --out " + (dir / "out").string() + " --threads 0",
+          dir),
+      2);
 }
 
 TEST(CompareCommand, OneRowPerDesignModeAndActuation) {
   const auto dir = test::scratch_directory();
-  const test::RunResult r = test::run_program(
-      kCli,
-      "compare " + kExamples + "wrist-rehab.yaml " + kExamples +
-          "non-symmetric.yaml --workspace y:-30:30:7 --modes --actuations "
-          "--index effective-rot-stiffness,worst-force-deflection --json --out cmp",
-      dir);
+  const test::RunResult r =
+      test::run_program(kCli,
+                        "compare " + kExamples + "wrist-rehab.yaml " + kExamples +
+                            "non-symmetric.yaml --workspace y:-30:30:7 --modes --actuations "
+                            "--index effective-rot-stiffness,worst-force-deflection --json --out " +
+                            (dir / "cmp").string(),
+                        dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["rows"].size(), 2u * 8u * 2u);
@@ -210,7 +224,8 @@ TEST(CompareCommand, OneRowPerDesignModeAndActuation) {
       test::run_program(kCli,
                         "map " + kExamples +
                             "wrist-rehab.yaml --grid y:-30:30:7 --index effective-rot-stiffness "
-                            "--out m --quiet",
+                            "--out " +
+                            (dir / "m").string() + " --quiet",
                         dir);
   ASSERT_EQ(map.status, 0) << map.err;
   double smallest = 1e300;

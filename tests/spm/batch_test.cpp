@@ -89,6 +89,7 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   }
   BatchRequest request;
   request.indices = true;
+  request.conditioning = true;
   std::vector<PoseResult> one, two, five;
   evaluate_batch(plan, poses, {1, 1, 1}, request, 1, one);
   evaluate_batch(plan, poses, {1, 1, 1}, request, 2, two);

@@ -375,6 +375,10 @@ BruteForceClearance brute_force_clearance(const Design& design, const Matrix3d& 
     for (int b = a + 1; b < design.legs; ++b) {
       for (int la = 0; la < 2; ++la) {
         for (int lb = 0; lb < 2; ++lb) {
+          // Stacked proximal links of coaxial motors are not compared (M29).
+          if (la == 0 && lb == 0 && (leg_axes(design, a).u - leg_axes(design, b).u).norm() < 1e-9) {
+            continue;
+          }
           double d = std::numeric_limits<double>::infinity();
           for (const Vector3d& p : samples[2 * a + la]) {
             for (const Vector3d& q : samples[2 * b + lb]) {
@@ -502,13 +506,20 @@ TEST(Clearance, DefaultDesignAtHome) {
       inverse_kinematics(design, Matrix3d::Identity(), default_mode(design));
   ASSERT_TRUE(ik.all_reachable());
   const Clearance clearance = link_clearance(design, Matrix3d::Identity(), ik.theta);
-  // Coaxial motors (beta1 = 0): every proximal link starts at R1 u_i = -R1 z_B, so the model's
-  // proximal links of legs 1 and 2 meet there; the clearance is minus two enclosing radii.
-  EXPECT_NEAR(clearance.distance, -2 * 0.005 * std::sqrt(2.0), 1e-15);
-  EXPECT_EQ(clearance.leg_a, 0);
-  EXPECT_EQ(clearance.leg_b, 1);
-  EXPECT_TRUE(clearance.proximal_a);
-  EXPECT_TRUE(clearance.proximal_b);
+  // Coaxial motors (beta1 = 0): every proximal link starts at R1 u_i = -R1 z_B. Those stacked
+  // pairs are not compared (M29), so the closest pair has a distal link, and the clearance is
+  // the brute-force minimum over the other pairs: positive, a few centimetres.
+  for (int a = 0; a < 3; ++a) {
+    for (int b = a + 1; b < 3; ++b) {
+      EXPECT_TRUE(coaxial_motors(leg_axes(design, a), leg_axes(design, b)));
+    }
+  }
+  EXPECT_FALSE(clearance.proximal_a && clearance.proximal_b);
+  EXPECT_GT(clearance.distance, 0.0);
+  EXPECT_LT(clearance.distance, 0.15);
+  const BruteForceClearance brute =
+      brute_force_clearance(design, Matrix3d::Identity(), ik.theta, 1001);
+  EXPECT_LE(brute.distance - clearance.distance, brute.bound);
   // Without the proximal links' common base point (beta1 = 20 deg), a positive clearance of a
   // few centimetres: the links of 150 mm arcs are 120 deg apart in azimuth.
   Design tilted = design;
@@ -587,6 +598,9 @@ TEST(Clearance, ZeroSectionsGiveTheCentrelineDistance) {
         for (int b = a + 1; b < 3; ++b) {
           for (bool pa : {true, false}) {
             for (bool pb : {true, false}) {
+              if (pa && pb && coaxial_motors(leg_axes(design, a), leg_axes(design, b))) {
+                continue;  // stacked, not compared (M29)
+              }
               centreline = std::min(centreline, pair_clearance(bare, Q, theta, a, pa, b, pb));
             }
           }

@@ -98,6 +98,7 @@ TEST(Conditioning, AgreesWithFiniteDifferencesOfTheInverseKinematics) {
     const BatchPlan plan = make_batch_plan(design);
     BatchRequest request;
     request.indices = true;
+    request.conditioning = true;
     int checked = 0;
     for (int trial = 0; trial < 60; ++trial) {
       const Matrix3d Q = test::random_orientation(angle, rng);
@@ -174,6 +175,7 @@ TEST(Conditioning, IsZeroAtParallelSingularities) {
     for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
       BatchRequest request;
       request.indices = true;
+      request.conditioning = true;
       request.solver = solver;
       PoseResult result;
       evaluate_pose(plan, Matrix3d::Identity(), default_mode(design), request, result);
@@ -185,6 +187,7 @@ TEST(Conditioning, IsZeroAtParallelSingularities) {
     // mirror symmetry about the xz plane, and the pose stays singular.)
     BatchRequest request;
     request.indices = true;
+    request.conditioning = true;
     request.singularity_threshold = 0.0;
     PoseResult near;
     evaluate_pose(plan, orientation_from_zyx(1e-3, 2e-3, -1e-3), default_mode(design), request,
@@ -236,6 +239,7 @@ TEST(Conditioning, IsZeroAtASerialSingularity) {
   for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
     BatchRequest request;
     request.indices = true;
+    request.conditioning = true;
     request.solver = solver;
     PoseResult result;
     evaluate_pose(plan, Q, mode, request, result);
@@ -244,6 +248,7 @@ TEST(Conditioning, IsZeroAtASerialSingularity) {
   }
   BatchRequest request;
   request.indices = true;
+  request.conditioning = true;
   PoseResult fast;
   evaluate_pose(plan, Q, mode, request, fast);
   EXPECT_LT(fast.singularity.serial, 1e-9);  // the premise: a serial singularity
@@ -276,6 +281,7 @@ TEST(Conditioning, SymmetricDesignsAtHome) {
     const double expected = std::min(in_plane, axial) / std::max(in_plane, axial);
     BatchRequest request;
     request.indices = true;
+    request.conditioning = true;
     PoseResult result;
     evaluate_pose(make_batch_plan(design), Matrix3d::Identity(), default_mode(design), request,
                   result);
@@ -306,6 +312,7 @@ TEST(Conditioning, IsOneAtTheAgileEyesIsotropicPose) {
     for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
       BatchRequest request;
       request.indices = true;
+      request.conditioning = true;
       request.solver = solver;
       PoseResult result;
       evaluate_pose(plan, Q, mode, request, result);
@@ -329,6 +336,7 @@ TEST(Conditioning, BatchEqualsSinglePoseBitForBit) {
     const BatchPlan plan = make_batch_plan(design);
     BatchRequest request;
     request.indices = true;
+    request.conditioning = true;
     std::vector<PoseResult> one, three;
     evaluate_batch(plan, poses, default_mode(design), request, 1, one);
     evaluate_batch(plan, poses, default_mode(design), request, 3, three);

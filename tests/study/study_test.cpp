@@ -52,15 +52,15 @@ optimize: {evaluations: 400}
 
 TEST(StudyFile, ReadsTheWristExample) {
   const Study s = load_study(kExamples + "/wrist-study.yaml");
-  EXPECT_EQ(s.variables.size(), 5u);
+  EXPECT_EQ(s.variables.size(), 6u);
   EXPECT_EQ(s.bases.size(), 2u);  // actuation: base, middle
   EXPECT_EQ(s.bases[1].actuation[0], spm::Actuation::middle);
   EXPECT_FALSE(s.mode.has_value());  // any
   EXPECT_EQ(s.objectives.size(), 2u);
   EXPECT_TRUE(s.at_tool_point);
   EXPECT_FALSE(s.workspace.zyx.empty());
-  EXPECT_EQ(s.variables[3].key->key, "proximal.section.radial");
-  EXPECT_DOUBLE_EQ(s.variables[3].lower, 0.006);  // "6 mm"
+  EXPECT_EQ(s.variables[4].key->key, "proximal.section.radial");
+  EXPECT_DOUBLE_EQ(s.variables[4].lower, 0.006);  // "6 mm"
   EXPECT_EQ(s.variables[0].lower, 30.0);          // deg, as written
 }
 

@@ -55,6 +55,9 @@ struct BatchRequest {
   bool theta = true;     ///< the actuated angles (one atan2 per leg); w_i needs none
   bool indices = false;  ///< stiffness indices (eigenvalues, worst deflections)
   bool deflection = false;
+  /// The conditioning index (with `indices`): a 3x3 SVD, about 15 % of a pose's cost, so only
+  /// when asked.
+  bool conditioning = false;
   Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at the point below
   /// The point the indices and the deflection refer to, in the platform frame (m): O by default,
   /// the design's tool point for `--point tool`. K is transported there (docs/model.md, M3); the
@@ -97,6 +100,8 @@ const std::vector<PoseIndex>& pose_indices();
 const PoseIndex* find_pose_index(const std::string& name);
 /// "a, b, c" for messages.
 std::string pose_index_names();
+/// Asks `request` for what `index` needs (indices, deflection, conditioning).
+void request_index(BatchRequest& request, const PoseIndex& index);
 
 /// One pose: orientation Q, working mode (one sign per leg). No heap allocation for Solver::fast.
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,

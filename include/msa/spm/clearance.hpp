@@ -84,10 +84,15 @@ ClearancePlan make_clearance_plan(const Design& design);
 /// (leg_a, leg_b, proximal_a before distal, proximal_b before distal) is reported. A non-finite
 /// theta or Q gives a NaN distance (legs -1). No heap allocation. Only the curved links count
 /// (not the joints, the rigid segment R1 w_i -> R2 w_i or the platform). With coaxial motors
-/// (beta1 = 0, examples/wrist-rehab.yaml) every proximal link starts at R1 u_i = -R1 z_B, so the
-/// model's proximal links meet there and the result is -2 r1 at every pose (M29).
+/// (beta1 = 0, examples/wrist-rehab.yaml) every proximal link starts at R1 u_i = -R1 z_B: the
+/// model's proximal links would meet there by construction, while a real build stacks them
+/// along the common axis, so proximal pairs of coaxial legs are not compared (M29).
 Clearance link_clearance(const ClearancePlan& plan, const Matrix3d& Q,
                          const std::array<double, kMaxBatchLegs>& theta);
+
+/// Whether two legs' motor axes coincide (to 1e-9): their proximal links are then stacked along
+/// the common axis in a real build, and link_clearance does not compare them.
+bool coaxial_motors(const LegAxes& a, const LegAxes& b);
 
 /// The same for any number of legs, theta one angle per leg (inverse_kinematics().theta).
 /// Throws InvalidInput unless theta has design.legs finite entries (a non-finite Q gives NaN).
