@@ -39,8 +39,9 @@ demo:
 	@$(MSA) map $(DEMO_DESIGN) --grid wrist --point tool --index effective-rot-stiffness,effective-trans-stiffness --cut effective-rot-stiffness:3 --out out/wrist-map
 	@$(MSA) map $(DEMO_DESIGN) --grid pronation-supination --index effective-rot-stiffness,min-rot-stiffness --out out/pronation-supination
 	@$(MSA) draw $(DEMO_DESIGN) --orientation 0,20,10 --out out/wrist-rehab.png
-	@PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 examples/compare_designs.py out/design-comparison.png
-	@echo; echo "wrote:"; ls -1 out/*.png out/*.csv out/*.json
+	@$(MSA) compare examples/wrist-rehab.yaml examples/agile-eye.yaml examples/middle-actuated.yaml --workspace wrist --modes --index effective-rot-stiffness,effective-trans-stiffness --point tool --out out/design-comparison
+	@$(MSA) optimize examples/wrist-study.yaml --evaluations 600 --out out/wrist-study --quiet
+	@echo; echo "wrote:"; ls -1 out/*.png out/*.csv out/*.json out/wrist-study/*
 
 # Benchmarks (Google Benchmark), in a separate optimised build for this machine's processor, then
 # end to end (the program on CSV and .npy files, Python's batch: MSA_BENCH_POSES, default 1e7).
@@ -61,7 +62,7 @@ validate:
 	@$(BUILD_DIR)/bin/msa_validate > docs/validation.md.tmp && mv docs/validation.md.tmp docs/validation.md
 	@cat docs/validation.md
 
-FUZZERS = design poses command_line
+FUZZERS = design poses command_line study
 
 # The test suite under AddressSanitizer + UBSan (every test, the program included), then the
 # threaded tests under ThreadSanitizer, both at -O1 (ASan's advice; quicker to build). Any report

@@ -405,7 +405,9 @@ int run_optimize(const StudyOptions& options) {
                                        s.at_tool_point ? "tool" : "centre",
                                        "--out",
                                        dir + "/best-map",
-                                       "--quiet"};
+                                       "--quiet",
+                                       "--singularity-threshold",
+                                       format_value(s.singularity_threshold)};
     if (s.wrench != Vector6d::Zero()) {
       std::ostringstream wrench;
       for (int k = 0; k < 6; ++k) {

@@ -177,6 +177,7 @@ struct NloptContext {
   // The last evaluation, shared by the objective and the constraints of the same point.
   std::vector<double> last_u;
   DesignRecord last;
+  std::size_t objective = 0;  // the objective minimised (its scaled, signed value)
 };
 
 const DesignRecord& evaluate_cached(NloptContext& c, const double* u) {
@@ -197,12 +198,12 @@ double nlopt_objective(unsigned n, const double* u, double* gradient, void* data
   NloptContext& c = *static_cast<NloptContext*>(data);
   const DesignRecord& r = evaluate_cached(c, u);
   if (c.penalise) {
-    return penalised(*c.study, r, 0, c.scale);
+    return penalised(*c.study, r, c.objective, c.scale);
   }
-  if (!r.evaluation.valid || std::isnan(r.evaluation.objectives[0])) {
+  if (!r.evaluation.valid || std::isnan(r.evaluation.objectives[c.objective])) {
     return 2.0 * kInfeasible;
   }
-  return scaled_objective(*c.study, r, 0, c.scale);
+  return scaled_objective(*c.study, r, c.objective, c.scale);
 }
 
 void nlopt_constraints(unsigned m, double* result, unsigned n, const double* u, double* gradient,
@@ -223,6 +224,25 @@ void run_nlopt(nlopt::opt& opt, std::vector<double>& u) {
   } catch (const nlopt::roundoff_limited&) {
     // The best point so far is kept in the archive: a roundoff stop is an answer, not a failure.
   }
+}
+
+// COBYLA from u (the unit cube) on the context's objective, with the constraints as such.
+void polish(NloptContext& context, std::vector<double>& u, std::size_t evaluations) {
+  const std::size_t n = u.size();
+  const Study& study = *context.study;
+  context.penalise = false;
+  nlopt::opt local(nlopt::LN_COBYLA, static_cast<unsigned>(n));
+  local.set_lower_bounds(std::vector<double>(n, 0.0));
+  local.set_upper_bounds(std::vector<double>(n, 1.0));
+  local.set_min_objective(nlopt_objective, &context);
+  if (!study.constraints.empty()) {
+    local.add_inequality_mconstraint(nlopt_constraints, &context,
+                                     std::vector<double>(study.constraints.size(), 1e-9));
+  }
+  local.set_maxeval(static_cast<int>(evaluations));
+  local.set_xtol_rel(1e-7);
+  local.set_initial_step(std::vector<double>(n, 0.05));
+  run_nlopt(local, u);
 }
 
 OptimizeResult optimize_one(const Study& study, int threads,
@@ -268,19 +288,7 @@ OptimizeResult optimize_one(const Study& study, int threads,
     }
     const std::size_t used = archive.size() - before;
     if (used < per) {
-      context.penalise = false;
-      nlopt::opt local(nlopt::LN_COBYLA, static_cast<unsigned>(n));
-      local.set_lower_bounds(std::vector<double>(n, 0.0));
-      local.set_upper_bounds(std::vector<double>(n, 1.0));
-      local.set_min_objective(nlopt_objective, &context);
-      if (!study.constraints.empty()) {
-        local.add_inequality_mconstraint(nlopt_constraints, &context,
-                                         std::vector<double>(study.constraints.size(), 1e-9));
-      }
-      local.set_maxeval(static_cast<int>(per - used));
-      local.set_xtol_rel(1e-7);
-      local.set_initial_step(std::vector<double>(n, 0.05));
-      run_nlopt(local, u);
+      polish(context, u, per - used);
     }
   }
   OptimizeResult result;
@@ -469,8 +477,9 @@ OptimizeResult optimize_many(const Study& study, int threads,
       threads <= 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
   udp.progress = std::make_shared<Progress>(Progress{callback});
   const std::size_t population = static_cast<std::size_t>(study.optimize.population);
-  const unsigned generations =
-      static_cast<unsigned>(std::max<std::size_t>(1, study.optimize.evaluations / population - 1));
+  // 80 % of the budget for NSGA-II, the rest to polish the front's ends (below).
+  const unsigned generations = static_cast<unsigned>(
+      std::max<std::size_t>(1, study.optimize.evaluations * 8 / 10 / population - 1));
   pagmo::problem problem{udp};
   // NSGA-II's defaults (crossover 0.95, distribution indices 10 and 50, mutation 1/n).
   const double mutation = 1.0 / static_cast<double>(std::max<std::size_t>(1, udp.dimension()));
@@ -486,8 +495,43 @@ OptimizeResult optimize_many(const Study& study, int threads,
     result.history.push_back(
         {archive.size(), static_cast<double>(pareto_front(study, archive.records()).size())});
   }
-  const Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
-  result.method = "NSGA-II (pagmo2)";
+  Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
+  // The front's ends: an evolutionary front is thin near its extremes, so each objective alone
+  // is polished by COBYLA (constraints kept) from the front's best design for it (the
+  // "anchor points" of multi-objective practice). Their designs join the archive and the front.
+  const std::size_t n = study.variables.size();
+  const std::size_t remaining =
+      study.optimize.evaluations > archive.size() ? study.optimize.evaluations - archive.size() : 0;
+  for (std::size_t k = 0; k < study.objectives.size() && n > 0; ++k) {
+    const std::vector<DesignRecord> front = pareto_front(study, archive.records());
+    if (front.empty()) {
+      break;
+    }
+    const DesignRecord* anchor = &front.front();
+    for (const DesignRecord& r : front) {
+      if (scaled_objective(study, r, k, 1.0) < scaled_objective(study, *anchor, k, 1.0)) {
+        anchor = &r;
+      }
+    }
+    const Subproblem sub{anchor->combination, anchor->evaluation.mode};
+    std::vector<double> u(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Variable& v = study.variables[i];
+      u[i] = (anchor->x[i] - v.lower) / (v.upper - v.lower);
+    }
+    EvaluationBuffers buffers;
+    NloptContext context{
+        &study, &sub, &archive, &buffers, threads, udp.scales[k], udp.progress.get(),
+        false,  {},   {}};
+    context.objective = k;
+    const std::size_t budget = remaining / study.objectives.size();
+    if (budget >= 2 * n + 2) {
+      polish(context, u, budget);
+    }
+  }
+  result.history.push_back(
+      {archive.size(), static_cast<double>(pareto_front(study, archive.records()).size())});
+  result.method = "NSGA-II (pagmo2) + COBYLA at the front's ends (NLopt)";
   result.evaluations = archive.size();
   result.all = archive.records();
   result.pareto = pareto_front(study, archive.records());
@@ -507,6 +551,9 @@ OptimizeResult optimize(const Study& study, int threads,
                                                        : optimize_many(study, threads, progress);
   if (result.best.evaluation.valid) {
     result.best_design = make_design(study, result.best.combination, result.best.x);
+    // Named after the study, so that maps and tables of the optimum say what it is.
+    const std::string name = study.name + " optimum (of " + result.best_design.name + ")";
+    result.best_design.name = name.size() <= 200 ? name : result.best_design.name;
   }
   return result;
 }

@@ -125,6 +125,12 @@ double read_limit(const Reader& reader, const YAML::Node& node, const std::strin
 
 std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& node,
                                      const std::string& path) {
+  // A regular file only: a device or a FIFO could block the reader forever.
+  std::error_code status_error;
+  if (!std::filesystem::is_regular_file(path, status_error)) {
+    reader.fail(node.Mark(), "workspace.poses",
+                "expected a regular poses file (CSV), got " + sys::quoted(path));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     reader.fail(node.Mark(), "workspace.poses",

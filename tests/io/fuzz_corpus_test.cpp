@@ -9,6 +9,7 @@
 
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/study/study_yaml.hpp"
 
 namespace msa::io {
 namespace {
@@ -56,6 +57,21 @@ TEST(FuzzCorpus, PoseInputsEndInADocumentedOutcome) {
     }
   }
   EXPECT_GE(inputs, 4);
+}
+
+TEST(FuzzCorpus, StudyInputsEndInADocumentedOutcome) {
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "study")) {
+    ++inputs;
+    try {
+      const study::Study s = study::parse_study(read(entry.path()), "<corpus>",
+                                                std::string(MSA_SOURCE_DIR) + "/examples");
+      EXPECT_GT(study::sweep_size(s), 0u);
+    } catch (const DesignFileError& error) {
+      EXPECT_EQ(std::string(error.what()).find('\n'), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_GE(inputs, 2);
 }
 
 }  // namespace
