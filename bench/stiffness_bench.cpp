@@ -23,6 +23,8 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/clearance.hpp"
+#include "msa/study/study.hpp"
+#include "msa/study/study_yaml.hpp"
 #include "msa/sys/process.hpp"
 
 namespace {
@@ -218,6 +220,59 @@ void BM_LinkClearance(benchmark::State& state, const std::string& name) {
   per_pose_counters(state);
 }
 
+// One design of a study over the wrist's range on a 5 deg grid (341 poses): the effective
+// stiffness at the tool point, the singularity measures and the mass, in one working mode
+// (Arg 0) or the best of all eight (Arg 1, `mode: any`). Designs per second is what a sweep or
+// an optimiser gets per core.
+void BM_StudyDesign(benchmark::State& state) {
+  const std::string text = std::string("design: wrist-rehab.yaml\n") +
+                           "workspace: {grid: \"y:-70:80:31,x:-20:30:11\"}\n" +
+                           (state.range(0) ? "mode: any\n" : "mode: \"+++\"\n") +
+                           "point: tool\n"
+                           "objectives:\n  - {maximize: effective-rot-stiffness, over: min}\n"
+                           "constraints:\n  - {index: parallel-singularity, over: min, min: 0.05}\n"
+                           "  - {index: mass, max: 0.5 kg}\n";
+  const study::Study s =
+      study::parse_study(text, "<bench>", std::string(MSA_SOURCE_DIR) + "/examples");
+  study::EvaluationBuffers buffers;
+  for (auto _ : state) {
+    const study::Evaluation e = study::evaluate_design(s, s.bases.front(), 1, buffers);
+    benchmark::DoNotOptimize(e.objectives.data());
+  }
+  state.counters["designs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// End to end as a user runs it: `msa-stiffness sweep` of 400 designs (a Latin hypercube of four
+// angles, mode +++) over the same 341 poses, files and picture included.
+void BM_EndToEndSweep(benchmark::State& state) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "msa-bench-sweep";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream study(dir / "study.yaml");
+    study << "design: " << MSA_SOURCE_DIR << "/examples/wrist-rehab.yaml\n"
+          << "workspace: {grid: \"y:-70:80:31,x:-20:30:11\"}\nmode: \"+++\"\npoint: tool\n"
+          << "variables:\n  angles.alpha1: [30, 90]\n  angles.alpha2: [60, 120]\n"
+          << "  angles.beta1: [0, 40]\n  angles.beta2: [60, 110]\n"
+          << "objectives:\n  - {maximize: effective-rot-stiffness, over: min}\n"
+          << "sweep: {method: lhs, samples: 400, seed: 1}\n";
+  }
+  for (auto _ : state) {
+    sys::ProcessRequest request;
+    request.arguments = {
+        MSA_PROGRAM, "sweep", (dir / "study.yaml").string(), "--out", (dir / "out").string(),
+        "--quiet"};
+    request.log_path = (dir / "log.txt").string();
+    if (!sys::run_process(request).succeeded()) {
+      state.SkipWithError(("sweep failed: " + sys::last_line_of(request.log_path)).c_str());
+      break;
+    }
+  }
+  state.counters["designs_per_s"] = benchmark::Counter(
+      400.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  std::filesystem::remove_all(dir);
+}
+
 // The fair baseline: Eigen's PartialPivLU of a 78 x 78 matrix and a 6-column solve, three times
 // (one per leg), per pose.
 void BM_BareLU78(benchmark::State& state) {
@@ -409,6 +464,14 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("clearance/" + name).c_str(), BM_LinkClearance, name);
   }
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
+  benchmark::RegisterBenchmark("study/design-341-poses", BM_StudyDesign)
+      ->Arg(0)
+      ->Arg(1)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("end-to-end/sweep-400-designs", BM_EndToEndSweep)
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("end-to-end/kernel-indices", BM_EndToEndKernel)
       ->Iterations(1)
       ->Unit(benchmark::kSecond)

@@ -44,7 +44,7 @@ target_precompile_headers(msa_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohm
 
 # The threaded tests alone (ThreadSanitizer, make sanitize): the batch kernel's thread pool and
 # the commands that run it.
-add_executable(msa_threaded_tests spm/batch_test.cpp apps/batch_command_test.cpp
+add_executable(msa_threaded_tests spm/batch_test.cpp study/study_test.cpp apps/batch_command_test.cpp
                                   apps/map_command_test.cpp)
 target_link_libraries(msa_threaded_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                                  nlohmann_json::nlohmann_json)

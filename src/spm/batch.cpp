@@ -672,7 +672,12 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
       const std::size_t end = std::min(count, begin + block);
       pool.emplace_back(work, begin, end);
     }
-    first = std::thread(work, 0, std::min(count, block));
+    // The first block runs on a thread of its own only when the caller reports progress;
+    // otherwise on the caller's (no thread to start for a small batch: a design study
+    // evaluates thousands of 300-pose workspaces).
+    if (progress) {
+      first = std::thread(work, 0, std::min(count, block));
+    }
   } catch (...) {
     // The system refused a thread (a process limit): the started ones are stopped and joined,
     // never left joinable (std::terminate); the caller gets the std::system_error.
@@ -687,8 +692,10 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
       progress(done.load());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
+    first.join();
+  } else {
+    work(0, std::min(count, block));
   }
-  first.join();
   for (std::thread& thread : pool) {
     thread.join();
   }
