@@ -39,7 +39,7 @@ demo:
 	@$(MSA) map $(DEMO_DESIGN) --grid wrist --point tool --index effective-rot-stiffness,effective-trans-stiffness --cut effective-rot-stiffness:3 --out out/wrist-map
 	@$(MSA) map $(DEMO_DESIGN) --grid pronation-supination --index effective-rot-stiffness,min-rot-stiffness --out out/pronation-supination
 	@$(MSA) draw $(DEMO_DESIGN) --orientation 0,20,10 --out out/wrist-rehab.png
-	@$(MSA) compare examples/wrist-rehab.yaml examples/agile-eye.yaml examples/middle-actuated.yaml --workspace wrist --modes --index effective-rot-stiffness,effective-trans-stiffness --point tool --out out/design-comparison
+	@$(MSA) compare examples/wrist-rehab.yaml examples/agile-eye.yaml examples/middle-actuated.yaml --workspace wrist --modes --index effective-rot-stiffness,effective-trans-stiffness --point tool --out out/modes-comparison
 	@$(MSA) optimize examples/wrist-study.yaml --evaluations 600 --out out/wrist-study --quiet
 	@echo; echo "wrote:"; ls -1 out/*.png out/*.csv out/*.json out/wrist-study/*
 

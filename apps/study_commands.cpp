@@ -27,7 +27,6 @@ namespace msa::cli {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 struct StudyOptions {
   std::string study_path, out;
