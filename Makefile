@@ -4,7 +4,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO_DESIGN ?= examples/wrist-rehab.yaml
 MSA := $(BUILD_DIR)/bin/msa-stiffness
 
-.PHONY: all deps configure build test demo bench validate format clean sanitize fuzz check
+.PHONY: all deps configure configure-fuzz build test demo bench validate format clean sanitize fuzz check
 
 # Seconds each fuzzer runs in `make fuzz` (CI: the default).
 FUZZ_SECONDS ?= 40
@@ -64,35 +64,43 @@ validate:
 
 FUZZERS = design poses command_line study
 
-# The test suite under AddressSanitizer + UBSan (every test, the program included), then the
-# threaded tests under ThreadSanitizer, both at -O1 (ASan's advice; quicker to build). Any report
-# fails (docs/reliability.md). MSA_SANITIZED trims the heaviest numerical sweep. Pictures use the
-# ordinary build's Python package (only its extension is built for that).
+# One clang build tree instrumented with AddressSanitizer + UBSan and libFuzzer's coverage
+# (build-fuzz, -O1 -g1) serves both the sanitized test suite and the fuzzers: one build instead
+# of two. The program it builds runs the ordinary build's Python package for pictures.
+SANITIZED_BUILD = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
+  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python -DMSA_BUILD_FUZZERS=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
+
+configure-fuzz:
+	@bash tools/install-deps.sh clang libclang-rt-14-dev
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja $(SANITIZED_BUILD) > /dev/null
+
+# The test suite under AddressSanitizer + UBSan (every test, the program included; clang, in
+# build-fuzz), then the threaded tests under ThreadSanitizer (GCC), both at -O1 (ASan's advice;
+# quicker to build). Any report fails (docs/reliability.md). MSA_SANITIZED trims the heaviest
+# numerical sweeps. Pictures use the ordinary build's Python package (only its extension is
+# built for that).
 sanitize:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory configure
 	@cmake --build $(BUILD_DIR) --target _core
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
-	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
-	  -DMSA_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" > /dev/null
-	@cmake --build build-asan --target msa_tests msa_validate
+	@$(MAKE) --no-print-directory configure-fuzz
+	@cmake --build build-fuzz --target msa_tests msa_validate
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  MSA_PROPERTY_RUNS=200 MSA_SANITIZED=1 \
-	  ctest --test-dir build-asan --output-on-failure -j 2 -E "consumer_find_package"
+	  ctest --test-dir build-fuzz --output-on-failure -j 2 -E "consumer_find_package"
 	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
 	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
 	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" > /dev/null
 	@cmake --build build-tsan --target msa_threaded_tests
 	@TSAN_OPTIONS=halt_on_error=1 MSA_SANITIZED=1 build-tsan/bin/msa_threaded_tests
 
-# The libFuzzer harnesses (clang from Debian), each for FUZZ_SECONDS on a copy of its seed
-# corpus in fuzz/corpus, two at a time (one core each); a crash, a sanitizer report or an
-# undocumented outcome fails.
+# The libFuzzer harnesses (clang from Debian, the build tree of make sanitize), each for
+# FUZZ_SECONDS on a copy of its seed corpus in fuzz/corpus, two at a time (one core each); a
+# crash, a sanitizer report or an undocumented outcome fails.
 fuzz:
 	@$(MAKE) --no-print-directory deps
-	@bash tools/install-deps.sh clang libclang-rt-14-dev
-	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DMSA_BUILD_TESTS=OFF -DMSA_BUILD_PYTHON=OFF -DMSA_BUILD_FUZZERS=ON > /dev/null
+	@$(MAKE) --no-print-directory configure-fuzz
 	@cmake --build build-fuzz --target $(addprefix fuzz_,$(FUZZERS))
 	@$(MAKE) --no-print-directory -j 2 --output-sync=target $(addprefix fuzz-run-,$(FUZZERS))
 
@@ -116,4 +124,4 @@ format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	@rm -rf $(BUILD_DIR) build-bench build-asan build-tsan build-fuzz
+	@rm -rf $(BUILD_DIR) build-bench build-tsan build-fuzz

@@ -843,8 +843,8 @@ TEST(DesignWriterTest, RandomDesignsReadBackExactly) {
     const char* shapes[] = {"{shape: rectangle, radial: R mm, normal: N mm}",
                             "{shape: circle, diameter: R mm, shear_factor: 1.15}",
                             "{shape: tube, outer_diameter: N mm, wall: 1 mm}",
-                            "{shape: custom, A: 1e-4, I_radial: 2e-9, I_normal: 1e-9, J: 3e-9, "
-                            "shear_factor: 1.3}"};
+                            ("{shape: custom, A: 1e-4, I_radial: 2e-9, I_normal: 1e-9, J: 3e-9, "
+                             "shear_factor: 1.3}")};
     std::string section = shapes[trial % 4];
     if (section.find("R mm") != std::string::npos) {
       section = with(section, "R mm", number(4, 9) + " mm");

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <vector>
@@ -466,7 +467,10 @@ TEST(Clearance, LinkClearanceMatchesBruteForceOnTheExamples) {
       // spacing on each link; Lipschitz constant R per radian), about 2.4e-4 m here. Every
       // brute-force value is a distance of two points of the links: never below the exact one
       // but for rounding (1e-12 is far above it).
-      const BruteForceClearance brute = brute_force_clearance(design, Q, theta, 1001);
+      // Sanitized builds (MSA_SANITIZED, ten times slower) sample 301 points: the bound below
+      // grows with the spacing, the check is the same.
+      const BruteForceClearance brute =
+          brute_force_clearance(design, Q, theta, std::getenv("MSA_SANITIZED") ? 301 : 1001);
       EXPECT_LE(clearance.distance, brute.distance + 1e-12) << design.name;
       EXPECT_LE(brute.distance - clearance.distance, brute.bound) << design.name;
       worst_gap = std::max(worst_gap, (brute.distance - clearance.distance) / brute.bound);
