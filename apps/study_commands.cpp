@@ -27,7 +27,6 @@ namespace msa::cli {
 
 namespace {
 
-
 struct StudyOptions {
   std::string study_path, out;
   int threads = 0;
