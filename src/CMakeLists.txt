@@ -14,6 +14,7 @@ add_library(msa_engine
   engine/dense_solver.cpp
   engine/chain_solver.cpp
   engine/stiffness.cpp
+  engine/structure.cpp
 )
 target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

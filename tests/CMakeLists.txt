@@ -5,7 +5,8 @@ include(GoogleTest)
 add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp support/matchers.cpp
   support/cli_runner.cpp
   support/mechanism_frame_model.cpp
-  support/examples.cpp)
+  support/examples.cpp
+  support/random_chain.cpp)
 target_include_directories(msa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(msa_test_support PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
@@ -19,6 +20,7 @@ add_executable(msa_tests
   elements/straight_beam_test.cpp
   elements/joint_test.cpp
   engine/stiffness_test.cpp
+  engine/structure_test.cpp
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp
