@@ -42,6 +42,7 @@ add_library(msa_spm
   spm/vjm.cpp
   spm/map.cpp
   spm/clearance.cpp
+  spm/robot_structure.cpp
   io/input_file.cpp
   io/design_yaml.cpp
   io/poses_csv.cpp

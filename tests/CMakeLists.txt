@@ -25,6 +25,7 @@ add_executable(msa_tests
   spm/kinematics_test.cpp
   spm/batch_test.cpp
   spm/clearance_test.cpp
+  spm/robot_structure_test.cpp
   spm/conditioning_test.cpp
   spm/vjm_test.cpp
   fea/calculix_test.cpp
