@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace msa::cli {
@@ -126,18 +127,28 @@ namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 }
 
-void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation) {
+void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation,
+                      bool orientation_required) {
   if (with_orientation) {
-    command
-        .add_option("--orientation", options.orientation,
-                    "platform orientation Z,Y,X: intrinsic Z-Y-X Euler angles in deg, "
-                    "Q = Rz(Z) Ry(Y) Rx(X)")
-        ->required();
+    CLI::Option* orientation = command.add_option(
+        "--orientation", options.orientation,
+        "platform orientation Z,Y,X: intrinsic Z-Y-X Euler angles in deg, "
+        "Q = Rz(Z) Ry(Y) Rx(X)" +
+            std::string(orientation_required ? "" : " (robots; not for a mechanism file)"));
+    if (orientation_required) {
+      orientation->required();
+    }
     command.add_option("--mode", options.mode, "working mode, one + or - per leg (default all +)");
   }
   add_singularity_threshold_option(
       command, options.singularity_threshold,
       "refuse poses whose serial or parallel singularity measure (0..1) is below this");
+}
+
+void require_orientation(const PoseOptions& options) {
+  if (options.orientation.empty()) {
+    throw UsageError("--orientation is required");
+  }
 }
 
 void add_singularity_threshold_option(CLI::App& command, double& threshold,
@@ -173,19 +184,12 @@ spm::WorkingMode parse_mode(const std::string& text, int legs) {
   if (text.empty()) {
     return spm::WorkingMode(legs, +1);
   }
-  spm::WorkingMode mode;
-  for (char c : text) {
-    if (c != '+' && c != '-') {
-      mode.clear();
-      break;
-    }
-    mode.push_back(c == '+' ? +1 : -1);
-  }
-  if (static_cast<int>(mode.size()) != legs) {
+  const std::optional<spm::WorkingMode> mode = spm::parse_working_mode(text);
+  if (!mode || static_cast<int>(mode->size()) != legs) {
     throw UsageError("--mode: expected one + or - per leg (" + std::to_string(legs) +
                      " characters, e.g. " + std::string(legs, '+') + "), got " + sys::quoted(text));
   }
-  return mode;
+  return *mode;
 }
 
 void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm) {
@@ -277,7 +281,41 @@ spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& d
 }
 
 engine::Solver parse_solver(const std::string& text) {
-  return text == "fast" ? engine::Solver::fast : engine::Solver::dense;
+  // --solver is checked by CLI11 (add_solver_option); vjm is stiffness_by's.
+  return spm::parse_solver(text).value_or(engine::Solver::dense);
+}
+
+std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, bool echo_when_empty) {
+  std::vector<const spm::PoseIndex*> indices;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const spm::PoseIndex* index = spm::find_pose_index(item);
+    if (index == nullptr) {
+      throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
+                       spm::pose_index_names());
+    }
+    indices.push_back(index);
+  }
+  if (indices.empty()) {
+    throw UsageError("--index: expected at least one index name" +
+                     (echo_when_empty ? ", got " + sys::quoted(text) : std::string()));
+  }
+  return indices;
+}
+
+void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,
+                     const std::string& wrench) {
+  // A given --wrench is always checked, whether or not an index uses it.
+  if (!wrench.empty()) {
+    request.wrench = parse_wrench(wrench);
+  }
+  for (const spm::PoseIndex* index : indices) {
+    spm::request_index(request, *index);
+    if (request.deflection && wrench.empty()) {
+      throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
+    }
+  }
 }
 
 nlohmann::json degrees_json(const std::vector<double>& radians) {

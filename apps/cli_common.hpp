@@ -81,7 +81,12 @@ struct PoseOptions {
   double singularity_threshold = 1e-6;
 };
 /// Adds the pose flags to a subcommand; `orientation_required` for all but fk.
-void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation);
+/// `orientation_required` false: the command also takes mechanism files, which have no
+/// orientation, and checks it itself (require_orientation).
+void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation,
+                      bool orientation_required = true);
+/// UsageError "--orientation is required" (CLI11's wording) when it was not given.
+void require_orientation(const PoseOptions& options);
 /// --singularity-threshold: a finite number in [0, 1] (NaN refused), `what` for --help.
 void add_singularity_threshold_option(CLI::App& command, double& threshold,
                                       const std::string& what);
@@ -108,6 +113,14 @@ std::string index_help();
 /// The stiffness indices of `K` (at whatever point it is), by their public index names.
 nlohmann::json indices_json(const Matrix6d& K);
 engine::Solver parse_solver(const std::string& text);
+/// --index NAME[,NAME...]: the indices of spm::pose_indices() by name, in the order given;
+/// UsageError naming --index for an unknown name or none (`echo_when_empty`: the message quotes
+/// the empty text, as map's does).
+std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, bool echo_when_empty);
+/// Asks `request` for what `indices` need, with the wrench of --wrench (`wrench` parsed whenever
+/// given; UsageError when the index deflection has none).
+void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,
+                     const std::string& wrench);
 
 /// K_C by the chosen solver: the MSA engine's dense or fast solver, or the VJM model.
 spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& design,

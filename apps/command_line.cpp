@@ -150,6 +150,7 @@ int msa::cli::run_command_line(int argc, char** argv, bool execute) {
   msa::cli::add_sweep_command(app, runner);
   msa::cli::add_optimize_command(app, runner);
   msa::cli::add_compare_command(app, runner);
+  msa::cli::add_mechanism_command(app, runner);
 
   msa::cli::set_invocation(argc, argv);
   try {

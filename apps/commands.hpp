@@ -21,5 +21,6 @@ void add_draw_command(CLI::App& app, Runner& runner);
 void add_sweep_command(CLI::App& app, Runner& runner);
 void add_optimize_command(CLI::App& app, Runner& runner);
 void add_compare_command(CLI::App& app, Runner& runner);
+void add_mechanism_command(CLI::App& app, Runner& runner);
 
 }  // namespace msa::cli

@@ -35,12 +35,6 @@ struct CompareOptions {
   double singularity_threshold = 1e-6;
 };
 
-// Whether a larger value of the index is better (stiffness, distance to singularity) or worse
-// (a deflection).
-bool larger_is_better(const std::string& index) {
-  return index.find("deflection") == std::string::npos;
-}
-
 std::vector<Vector3d> workspace_poses(const CompareOptions& options, std::string& kind) {
   std::vector<Vector3d> degrees;
   const std::vector<double> at = parse_number_list(
@@ -96,22 +90,7 @@ double quantile_of(std::vector<double> values, double q) {
 }
 
 int run_compare(const CompareOptions& options) {
-  std::vector<const spm::PoseIndex*> indices;
-  {
-    std::stringstream stream(options.index);
-    std::string item;
-    while (std::getline(stream, item, ',')) {
-      const spm::PoseIndex* field = spm::find_pose_index(item);
-      if (field == nullptr) {
-        throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
-                         spm::pose_index_names());
-      }
-      indices.push_back(field);
-    }
-    if (indices.empty()) {
-      throw UsageError("--index: expected at least one index name");
-    }
-  }
+  const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, false);
   std::string kind;
   const std::vector<Vector3d> degrees = workspace_poses(options, kind);
   std::vector<Vector3d> radians;
@@ -121,15 +100,7 @@ int run_compare(const CompareOptions& options) {
   spm::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
-  if (!options.wrench.empty()) {
-    request.wrench = parse_wrench(options.wrench);
-  }
-  for (const spm::PoseIndex* index : indices) {
-    spm::request_index(request, *index);
-    if (request.deflection && options.wrench.empty()) {
-      throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
-    }
-  }
+  request_indices(request, indices, options.wrench);
   std::vector<Row> rows;
   std::vector<spm::PoseResult> results;
   for (const std::string& path : options.designs) {
@@ -170,7 +141,7 @@ int run_compare(const CompareOptions& options) {
           for (const spm::PoseIndex* index : indices) {
             std::vector<double> values;
             IndexSummary summary;
-            const bool better_large = larger_is_better(index->name);
+            const bool better_large = spm::larger_is_better(*index);
             double worst = 0.0;
             bool first = true;
             for (std::size_t k = 0; k < results.size(); ++k) {
@@ -231,7 +202,7 @@ int run_compare(const CompareOptions& options) {
   for (const spm::PoseIndex* index : indices) {
     document["indices"].push_back({{"name", index->name},
                                    {"unit", index->unit},
-                                   {"larger_is_better", larger_is_better(index->name)}});
+                                   {"larger_is_better", spm::larger_is_better(*index)}});
   }
   require_finite(document);
   std::vector<std::string> files;

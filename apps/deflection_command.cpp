@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mechanism_commands.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
@@ -31,6 +32,15 @@ struct DeflectionOptions {
 };
 
 int run_deflection(const DeflectionOptions& options) {
+  if (is_mechanism_file(options.common.design_path)) {
+    refuse_pose_flags(options.pose);
+    return run_mechanism_deflection(options.common.design_path, options.wrench,
+                                    options.common.json);
+  }
+  require_orientation(options.pose);
+  if (options.wrench.empty()) {
+    throw UsageError("--wrench is required");
+  }
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
@@ -79,11 +89,10 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
       "the point's translation (dp_x, dp_y, dp_z) and the platform's rotation (dphi_x, dphi_y, "
       "dphi_z), base frame; the table prints mm and deg, --json m and rad");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true);
-  command
-      ->add_option("--wrench", options->wrench,
-                   "Fx,Fy,Fz,Mx,My,Mz applied at the point, base frame (N, N m)")
-      ->required();
+  add_pose_options(*command, options->pose, true, false);
+  command->add_option("--wrench", options->wrench,
+                      "Fx,Fy,Fz,Mx,My,Mz applied at the point, base frame (N, N m); a mechanism "
+                      "file may give it as 'wrench:'");
   add_solver_option(*command, options->solver, true);
   add_point_option(*command, options->point,
                    "where the wrench acts and whose displacement is "

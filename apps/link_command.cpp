@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mechanism_commands.hpp"
 #include "msa/elements/curved_beam.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/kinematics.hpp"
@@ -18,6 +19,14 @@ struct LinkOptions {
 };
 
 int run_link(const LinkOptions& options) {
+  if (is_mechanism_file(options.common.design_path)) {
+    return run_mechanism_link(options.common.design_path, options.link, options.common.json);
+  }
+  if (options.link != "proximal" && options.link != "distal") {
+    throw UsageError(options.link.empty()
+                         ? std::string("--link is required")
+                         : "--link: " + options.link + " not in {proximal,distal}");
+  }
   const spm::Design design = load_design_file(options.common.design_path);
   const bool proximal = options.link == "proximal";
   // Leg 1 at the home orientation, working mode '+', places the link (spm-convention.md).
@@ -83,9 +92,9 @@ void add_link_command(CLI::App& app, Runner& runner) {
       "(e1 tangent into the link, e2 outward radial, e3 = e1 x e2), translation first; "
       "units m/N, 1/N, rad/(N m)");
   add_common_options(*command, options->common);
-  command->add_option("--link", options->link, "which link: proximal or distal")
-      ->required()
-      ->check(CLI::IsMember({"proximal", "distal"}));
+  command->add_option("--link", options->link,
+                      "which link: proximal or distal (a mechanism file: an element's name; "
+                      "none lists them)");
   command->callback([options, &runner] { runner = [options] { return run_link(*options); }; });
 }
 

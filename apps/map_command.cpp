@@ -12,7 +12,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -93,23 +92,7 @@ int run_map(const MapOptions& options) {
   }
   const std::vector<double> at = parse_number_list(
       options.at, 3, "--at", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
-  std::vector<const spm::PoseIndex*> indices;
-  {
-    std::stringstream stream(options.index);
-    std::string item;
-    while (std::getline(stream, item, ',')) {
-      const spm::PoseIndex* field = spm::find_pose_index(item);
-      if (field == nullptr) {
-        throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
-                         spm::pose_index_names());
-      }
-      indices.push_back(field);
-    }
-    if (indices.empty()) {
-      throw UsageError("--index: expected at least one index name, got " +
-                       sys::quoted(options.index));
-    }
-  }
+  const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, true);
   const Cut cut = parse_cut(options.cut);
   for (const auto& [flag, value] : {std::pair{"--vmin", options.vmin}, {"--vmax", options.vmax}}) {
     if (value && !std::isfinite(*value)) {
@@ -128,16 +111,7 @@ int run_map(const MapOptions& options) {
   request.point = point_in_platform(design, options.point);
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
-  // A given --wrench is always checked, whether or not an index uses it.
-  if (!options.wrench.empty()) {
-    request.wrench = parse_wrench(options.wrench);
-  }
-  for (const spm::PoseIndex* index : indices) {
-    spm::request_index(request, *index);
-    if (request.deflection && options.wrench.empty()) {
-      throw UsageError("--wrench: the index 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
-    }
-  }
+  request_indices(request, indices, options.wrench);
   // All three outputs appear together or not at all, and the previous ones stay if anything
   // fails (sys::OutputFiles; the picture is drawn into a temporary file beside PREFIX.png).
   sys::OutputFiles outputs;

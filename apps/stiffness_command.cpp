@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "mechanism_commands.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
@@ -37,6 +38,11 @@ std::string direction_text(const Vector3d& d) {
 }
 
 int run_stiffness(const StiffnessOptions& options) {
+  if (is_mechanism_file(options.common.design_path)) {
+    refuse_pose_flags(options.pose);
+    return run_mechanism_stiffness(options.common.design_path, options.common.json);
+  }
+  require_orientation(options.pose);
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
@@ -156,7 +162,7 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
       "stiffnesses felt under a pure moment and a pure force, then the block eigenvalues (the "
       "other motions blocked) and the legs' ranks");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true);
+  add_pose_options(*command, options->pose, true, false);
   add_solver_option(*command, options->solver, true);
   command->callback([options, &runner] { runner = [options] { return run_stiffness(*options); }; });
 }

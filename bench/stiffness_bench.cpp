@@ -20,9 +20,12 @@
 #include <random>
 #include <thread>
 
+#include "msa/elements/straight_beam.hpp"
+#include "msa/engine/structure.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/clearance.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
 #include "msa/sys/process.hpp"
@@ -124,6 +127,86 @@ void BM_SparseLU(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(K.data());
   }
   per_pose_counters(state);
+}
+
+// The general structure model (M30-M33) on the whole robot: IK, the structure built per pose, the
+// sparse condensation with the pattern analysed once (StructureData reused, as a map would).
+void BM_Structure(benchmark::State& state, const std::string& name) {
+  const spm::Design& design = design_named(name);
+  const auto& poses = poses_for(name);
+  engine::StructureData data;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Matrix3d Q = orientation(poses[k++ % poses.size()]);
+    const spm::InverseKinematics ik = spm::inverse_kinematics(design, Q, {1, 1, 1});
+    const Matrix6d K = engine::output_stiffness(spm::robot_structure(design, Q, ik.theta), data);
+    benchmark::DoNotOptimize(K.data());
+  }
+  per_pose_counters(state);
+}
+
+// A space-frame tower of closed loops: `levels` square levels of 4 nodes, each level joined to
+// the one below by 4 columns, 4 beams around it and 2 diagonals (10 straight beams per level),
+// the base clamped, the top tied rigidly to an output at its centre.
+engine::Structure lattice_tower(int levels) {
+  const Section section = tube_section(0.02, 0.002, std::nullopt);
+  const Material steel = make_material(210e9, 0.3);
+  engine::StructureBuilder b;
+  const double a = 0.5;
+  const double h = 0.25;
+  std::vector<int> below;
+  const auto beam = [&](int i, int j, const Vector3d& p, const Vector3d& q) {
+    const Vector3d axis = q - p;
+    const Vector3d hint =
+        std::abs(axis.z()) > 0.9 * axis.norm() ? Vector3d::UnitX() : Vector3d::UnitZ();
+    const StraightBeam element =
+        make_straight_beam(axis.norm(), section, steel, BeamTheory::timoshenko);
+    b.add_element_stiffness(
+        i, j, straight_beam_global_stiffness(element, straight_beam_frame(p, q, hint)));
+  };
+  std::vector<Vector3d> points;
+  for (int level = 0; level <= levels; ++level) {
+    std::vector<int> here;
+    for (int c = 0; c < 4; ++c) {
+      const Vector3d p(c == 1 || c == 2 ? a : 0.0, c >= 2 ? a : 0.0, h * level);
+      here.push_back(b.add_node(p));
+      points.push_back(p);
+    }
+    if (level == 0) {
+      for (const int n : here) {
+        b.ground(n);
+      }
+    } else {
+      for (int c = 0; c < 4; ++c) {
+        beam(below[c], here[c], points[below[c]], points[here[c]]);
+        beam(here[c], here[(c + 1) % 4], points[here[c]], points[here[(c + 1) % 4]]);
+      }
+      beam(below[0], here[2], points[below[0]], points[here[2]]);
+      beam(below[1], here[3], points[below[1]], points[here[3]]);
+    }
+    below = here;
+  }
+  const int top = b.add_node(Vector3d(a / 2, a / 2, h * levels));
+  for (const int n : below) {
+    b.add_rigid_link(n, top);
+  }
+  b.add_output(top);
+  return b.build();
+}
+
+// The target: 1,000 elements condensed (assembly, equilibration, sparse LU, mobility
+// test, condensation) in under 10 ms, with a fresh StructureData each time (nothing reused).
+void BM_LatticeTower(benchmark::State& state) {
+  const engine::Structure tower = lattice_tower(100);
+  for (auto _ : state) {
+    engine::StructureData data;
+    const Matrix6d K = engine::output_stiffness(tower, data);
+    benchmark::DoNotOptimize(K.data());
+  }
+  state.counters["elements"] = tower.element_count();
+  state.counters["ms"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // The engine's structured solver (eq. M17), models built per pose.
@@ -453,6 +536,7 @@ int main(int argc, char** argv) {
   for (const std::string name : {"wrist-rehab", "agile-eye"}) {
     benchmark::RegisterBenchmark(("dense/" + name).c_str(), BM_Dense, name);
     benchmark::RegisterBenchmark(("sparse-lu/" + name).c_str(), BM_SparseLU, name);
+    benchmark::RegisterBenchmark(("structure/" + name).c_str(), BM_Structure, name);
     benchmark::RegisterBenchmark(("engine-fast/" + name).c_str(), BM_EngineFast, name);
     benchmark::RegisterBenchmark(("kernel/" + name).c_str(), BM_Kernel, name);
     benchmark::RegisterBenchmark(("batch/" + name).c_str(), BM_Batch, name)
@@ -464,6 +548,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("clearance/" + name).c_str(), BM_LinkClearance, name);
   }
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
+  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("study/design-341-poses", BM_StudyDesign)
       ->Arg(0)
       ->Arg(1)
@@ -495,7 +581,7 @@ int main(int argc, char** argv) {
 
   // The summary: per-pose time, poses per second, ratio to dense, agreement, FLOPs.
   // Floating-point operations of the fast kernel per pose, counted by hand from
-  // src/spm/batch.cpp (adds and multiplies; sqrt, division and atan2 one each), per leg:
+  // src/spm/batch_kernel.cpp (adds and multiplies; sqrt, division and atan2 one each), per leg:
   //   v = Q v^P 15, A B C 19, rho^2 and checks 5, phi gamma theta 18, w 18, two arc normals 24,
   //   serial measure 6, m 10, two links 2 x 120 (projections 15, f1 f2 f3 21, C_ff 36, c_fm 26,
   //   c_mm 13, e1 9), actuator 8, cofactor inverse 30, g and s 22, K updates 69 -> 484;

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <string_view>
+#include <optional>
 #include <thread>
 
 #include <pybind11/numpy.h>
@@ -61,10 +61,10 @@ double threshold_of(double threshold) {
 }
 
 engine::Solver batch_solver(const std::string& solver) {
-  if (solver != "dense" && solver != "fast") {
-    throw InvalidInput("solver", "dense or fast", sys::quoted(solver));
+  if (const std::optional<engine::Solver> parsed = spm::parse_solver(solver)) {
+    return *parsed;
   }
-  return solver == "fast" ? engine::Solver::fast : engine::Solver::dense;
+  throw InvalidInput("solver", "dense or fast", sys::quoted(solver));
 }
 
 Vector3d point_of(const spm::Design& design, const std::string& point) {
@@ -78,18 +78,15 @@ spm::WorkingMode mode_of(const spm::Design& design, const std::string& text) {
   if (text.empty()) {
     return spm::default_mode(design);
   }
-  spm::WorkingMode mode;
-  for (char c : text) {
-    if (c != '+' && c != '-') {
-      throw InvalidInput("mode", "one + or - per leg", sys::quoted(text));
-    }
-    mode.push_back(c == '+' ? 1 : -1);
+  const std::optional<spm::WorkingMode> mode = spm::parse_working_mode(text);
+  if (!mode) {
+    throw InvalidInput("mode", "one + or - per leg", sys::quoted(text));
   }
-  if (static_cast<int>(mode.size()) != design.legs) {
+  if (static_cast<int>(mode->size()) != design.legs) {
     throw InvalidInput("mode", "one + or - per leg (" + std::to_string(design.legs) + ")",
                        sys::quoted(text));
   }
-  return mode;
+  return *mode;
 }
 
 py::array_t<double> matrix(const Matrix6d& K) {
@@ -116,10 +113,11 @@ spm::RobotStiffness robot(const spm::Design& d, const std::array<double, 3>& zyx
   if (solver == "vjm") {
     return spm::robot_stiffness_vjm(d, orientation(zyx), mode_of(d, mode), threshold_of(threshold));
   }
-  if (solver != "dense" && solver != "fast") {
+  const std::optional<engine::Solver> parsed = spm::parse_solver(solver);
+  if (!parsed) {
     throw InvalidInput("solver", "dense, fast or vjm", sys::quoted(solver));
   }
-  return spm::robot_stiffness(d, orientation(zyx), mode_of(d, mode), batch_solver(solver),
+  return spm::robot_stiffness(d, orientation(zyx), mode_of(d, mode), *parsed,
                               threshold_of(threshold));
 }
 
@@ -324,11 +322,7 @@ PYBIND11_MODULE(_core, m) {
         std::vector<double*> column_data;
         std::vector<char> computed;  // the index is computed by this request (else NaN)
         for (std::size_t c = 0; c < table.size(); ++c) {
-          const std::string_view name = table[c].name;
-          computed.push_back(name == "deflection" ? request.deflection
-                             : name == "conditioning"
-                                 ? request.conditioning
-                                 : (!table[c].needs_indices || request.indices));
+          computed.push_back(spm::computes_index(request, table[c]));
           columns.emplace_back(wanted(table[c].name) ? n : 0);
           column_data.push_back(wanted(table[c].name) ? columns.back().mutable_data() : nullptr);
         }
@@ -429,6 +423,24 @@ PYBIND11_MODULE(_core, m) {
         return out;
       },
       "[(name, unit, meaning)] of every index of map, batch and studies.");
+  m.def(
+      "pose_index_table",
+      [] {
+        py::list out;
+        for (const spm::PoseIndex& index : spm::pose_indices()) {
+          py::dict row;
+          row["name"] = index.name;
+          row["unit"] = index.unit;
+          row["meaning"] = index.meaning;
+          row["title"] = index.title;
+          row["quantity"] = index.quantity;
+          row["larger_is_better"] = spm::larger_is_better(index);
+          out.append(row);
+        }
+        return out;
+      },
+      "Every index of map, batch and studies as a dict: name, unit (SI), meaning, title and "
+      "quantity (the pictures' labels), larger_is_better (msa/spm/indices.hpp).");
 
   // Design studies (docs/design-studies.md). A Study pickles as its self-contained text, so
   // that Dask can send it to workers that do not see the study's files.

@@ -37,7 +37,11 @@ add_library(msa_spm
   spm/kinematics.cpp
   spm/forward_kinematics.cpp
   spm/stiffness.cpp
-  spm/batch.cpp
+  spm/batch_plan.cpp
+  spm/batch_kernel.cpp
+  spm/batch_measures.cpp
+  spm/batch_unpack.cpp
+  spm/batch_threads.cpp
   spm/pose_indices.cpp
   spm/vjm.cpp
   spm/map.cpp
@@ -45,6 +49,8 @@ add_library(msa_spm
   spm/robot_structure.cpp
   io/input_file.cpp
   io/design_yaml.cpp
+  io/schema_parts.cpp
+  io/mechanism_yaml.cpp
   io/poses_csv.cpp
   io/quantity.cpp
   io/design_writer.cpp
@@ -57,6 +63,20 @@ target_link_libraries(msa_spm PUBLIC msa_engine msa_sys Threads::Threads PRIVATE
                                                                     $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
 add_library(msa::spm ALIAS msa_spm)
+
+# Layer 2: the planar 3-RRR manipulator (docs/planar-3rrr.md), built only on the engine.
+add_library(msa_planar planar/design.cpp planar/kinematics.cpp planar/forward_kinematics.cpp
+                       planar/stiffness.cpp)
+target_link_libraries(msa_planar PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_planar PROPERTIES EXPORT_NAME planar POSITION_INDEPENDENT_CODE ON)
+add_library(msa::planar ALIAS msa_planar)
+# Its design-file reader: the shared YAML reader's helpers (io/quantity, io/input_file) live in
+# msa_spm, hence that link (the planar model itself does not use the spherical robot).
+add_library(msa_planar_io io/planar_design_yaml.cpp)
+target_link_libraries(msa_planar_io PUBLIC msa_planar msa_spm PRIVATE yaml-cpp
+                                    $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_planar_io PROPERTIES EXPORT_NAME planar_io POSITION_INDEPENDENT_CODE ON)
+add_library(msa::planar_io ALIAS msa_planar_io)
 
 # Layer 3: validation models (CalculiX decks), built on the robot layer.
 add_library(msa_fea fea/calculix.cpp)
@@ -77,6 +97,7 @@ add_library(msa::study ALIAS msa_study)
 
 # The whole library.
 add_library(msa INTERFACE)
-target_link_libraries(msa INTERFACE msa_engine msa_sys msa_spm msa_fea msa_study)
+target_link_libraries(msa INTERFACE msa_engine msa_sys msa_spm msa_fea msa_study msa_planar
+                                    msa_planar_io)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
 add_library(msa::msa ALIAS msa)

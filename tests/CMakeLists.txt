@@ -30,6 +30,7 @@ add_executable(msa_tests
   spm/vjm_test.cpp
   fea/calculix_test.cpp
   io/design_yaml_test.cpp
+  io/mechanism_yaml_test.cpp
   io/fuzz_corpus_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
@@ -40,6 +41,7 @@ add_executable(msa_tests
   apps/designer_test.cpp
   study/study_test.cpp
   apps/study_commands_test.cpp
+  apps/mechanism_commands_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)
@@ -60,6 +62,18 @@ target_compile_definitions(msa_tests PRIVATE
   MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(msa_tests msa-stiffness)
 gtest_discover_tests(msa_tests DISCOVERY_TIMEOUT 60)
+
+# The planar 3-RRR layer's tests. The two support sources they use are compiled in, so that they
+# build on msa_planar and its reader alone (not on the fea and study layers and the command-line
+# program, as msa_tests does).
+add_executable(msa_planar_tests planar/kinematics_test.cpp planar/stiffness_test.cpp
+                                planar/design_yaml_test.cpp support/frame_fem.cpp
+                                support/matchers.cpp)
+target_include_directories(msa_planar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(msa_planar_tests PRIVATE msa_planar msa_planar_io GTest::gtest_main
+                                               msa_warnings)
+target_compile_definitions(msa_planar_tests PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(msa_planar_tests DISCOVERY_TIMEOUT 60)
 
 # find_package(msa) from a separate consumer project against an installed copy.
 add_test(NAME consumer_find_package

@@ -43,36 +43,19 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
-# name -> (what the panel title says, what the colour bar or y axis says, SI unit of the files).
-INDICES = {
-    "min-trans-stiffness": ("smallest translational stiffness, rotations blocked",
-                            "translational stiffness", "N/m"),
-    "max-trans-stiffness": ("largest translational stiffness, rotations blocked",
-                            "translational stiffness", "N/m"),
-    "min-rot-stiffness": ("smallest rotational stiffness, translations blocked",
-                          "rotational stiffness", "N m/rad"),
-    "max-rot-stiffness": ("largest rotational stiffness, translations blocked",
-                          "rotational stiffness", "N m/rad"),
-    "effective-trans-stiffness": ("effective translational stiffness (under a pure force)",
-                                  "translational stiffness", "N/m"),
-    "effective-rot-stiffness": ("effective rotational stiffness (under a pure moment)",
-                                "rotational stiffness", "N m/rad"),
-    "deflection": ("displacement under the load", "displacement", "m"),
-    "worst-force-deflection": ("worst displacement per unit force", "displacement per force",
-                               "m/N"),
-    "worst-moment-deflection": ("worst rotation per unit moment", "rotation per moment",
-                                "rad/(N m)"),
-    "serial-singularity": ("serial singularity measure (0: singular)", "measure", "-"),
-    "parallel-singularity": ("parallel singularity measure (0: singular)", "measure", "-"),
-    "conditioning": ("kinematic conditioning (0: singular)", "conditioning", "-"),
-}
+from . import _core  # noqa: E402
+
+# name -> (what the panel title says, what the colour bar or y axis says, SI unit of the files):
+# the library's one table of indices (msa/spm/indices.hpp), not a copy.
+INDICES = {row["name"]: (row["title"], row["quantity"], row["unit"])
+           for row in _core.pose_index_table()}
 # Kept for callers of the former interface: name -> (label, SI unit).
 UNITS = {name: (label, unit) for name, (label, _, unit) in INDICES.items()}
 
 # The wrist presets' anatomy (forearm along the platform's z axis): axis -> (negative, positive).
 ANATOMY = {"y": ("extension", "flexion"), "x": ("radial", "ulnar"),
            "z": ("supination", "pronation")}
-WRIST_PRESETS = ("flexion-extension", "radial-ulnar", "pronation-supination", "wrist")
+WRIST_PRESETS = tuple(name for name, _ in _core.WRIST_PRESETS)
 
 # Masked cells by kind: distinct greys and hatches, none of them in the colour maps' range.
 MASKS = {

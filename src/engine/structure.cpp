@@ -1,5 +1,5 @@
 // The general structure model: rigid bodies by elimination, joints by Lagrange multipliers, a
-// sparse LU condensation onto the outputs (docs/model.md, section 6: M30-M32).
+// sparse LU condensation onto the outputs (docs/model.md, section 5.5: M30-M32).
 #include "msa/engine/structure.hpp"
 
 #include <Eigen/Cholesky>
@@ -199,7 +199,8 @@ Structure StructureBuilder::build() const {
   }
   for (int k = 0; k < n; ++k) {
     if (!used[k]) {
-      throw InvalidInput(s.node_labels_[k], "to be an end of at least one element", "no element");
+      throw InvalidInput(s.node_labels_[k], "a node at an end of at least one element",
+                         "no element");
     }
   }
   // Every connected part must hold the ground or an output: a floating part would be a
@@ -218,7 +219,7 @@ Structure StructureBuilder::build() const {
   }
   for (int k = 0; k < n; ++k) {
     if (!anchored[find_root(component, k)]) {
-      throw InvalidInput(s.node_labels_[k], "connected to a grounded node",
+      throw InvalidInput(s.node_labels_[k], "a node connected to a grounded node",
                          "a part of the structure without any grounded node or output");
     }
   }
@@ -529,25 +530,41 @@ std::string quoted_list(const std::vector<std::string>& names, std::size_t shown
       }
     }
   }
-  if (moving_node < 0 || !(largest > 0.0)) {
-    throw SingularConfiguration(
+  // The mode in the equilibrated unknowns, where body twists and multipliers are comparable: a
+  // mode that is all multipliers (its twist part rounding residue) is a dependence of the
+  // constraints, not a motion.
+  int body_unknowns = d.interior;
+  for (const int row : d.joint_row) {
+    body_unknowns = row >= 0 ? std::min(body_unknowns, row) : body_unknowns;
+  }
+  const bool same_size = d.scale.size() == mode.size();
+  const VectorXd equilibrated = same_size ? VectorXd(mode.cwiseQuotient(d.scale)) : mode;
+  const bool only_multipliers =
+      equilibrated.head(body_unknowns).norm() <= 1e-6 * equilibrated.norm();
+  if (moving_node < 0 || !(largest > 0.0) || only_multipliers) {
+    throw StructureSingular(
         "the structure's constraints are dependent: a closed loop of rigid bodies and joints is "
         "over-constrained, or an output is held rigidly in some direction (make a link in the "
-        "way flexible or free a joint direction)");
+        "way flexible or free a joint direction)",
+        {}, {});
   }
   std::vector<std::string> nodes;
+  std::vector<int> node_indices;
   for (int k = 0; k < s.node_count(); ++k) {
     if (size_of(twists[k]) > 1e-6 * largest) {
       nodes.push_back(s.node_label(k));
+      node_indices.push_back(k);
     }
   }
   std::vector<std::string> joints;
+  std::vector<int> joint_indices;
   Vector3d joint_centre = Vector3d::Zero();
   for (int e = 0; e < s.element_count(); ++e) {
     const StructureElement& element = s.element(e);
     if (std::holds_alternative<JointElement>(element.kind) &&
         size_of(twists[element.second_node] - twists[element.first_node]) > 1e-6 * largest) {
       joints.push_back(element.label);
+      joint_indices.push_back(e);
       joint_centre += s.position(element.first_node);
     }
   }
@@ -563,7 +580,7 @@ std::string quoted_list(const std::vector<std::string>& names, std::size_t shown
       quoted(s.node_label(moving_node));
   message += nodes.size() > 1 ? ", moving " + quoted_list(nodes, 6) : "";
   message += joints.empty() ? "" : "; joints involved: " + quoted_list(joints, 8);
-  throw SingularConfiguration(message);
+  throw StructureSingular(message, joint_indices, node_indices);
 }
 
 // Below this, the smallest singular value of the equilibrated interior matrix (entries of order
@@ -632,10 +649,11 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
           const auto* joint = std::get_if<JointElement>(&structure.element(e).kind);
           if (joint != nullptr && d.joint_row[e] >= 0 && k >= d.joint_row[e] &&
               k < d.joint_row[e] + 6 - joint->free_count()) {
-            throw SingularConfiguration(
+            throw StructureSingular(
                 "joint " + quoted(structure.element(e).label) +
-                " joins two bodies that are each grounded or an output: the outputs are rigid "
-                "in its constrained directions (put a flexible element in between)");
+                    " joins two bodies that are each grounded or an output: the outputs are rigid "
+                    "in its constrained directions (put a flexible element in between)",
+                {e}, {});
           }
         }
         VectorXd mode = VectorXd::Zero(n);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "msa/io/design_yaml.hpp"
+#include "msa/spm/kinematics.hpp"
 
 namespace msa::io {
 
@@ -132,14 +133,26 @@ void emit(const Tree& node, int indent, std::string& out) {
       emit(value, indent + 2, out);
       continue;
     }
-    if (flat) {
-      out += " {";
+    const auto flow_mapping = [](const Tree& mapping) {
+      std::string text = "{";
       bool first = true;
-      for (const auto& [k, v] : value.items()) {
-        out += (first ? "" : ", ") + k + ": " + scalar(v);
+      for (const auto& [k, v] : mapping.items()) {
+        text += (first ? "" : ", ") + k + ": " + scalar(v);
         first = false;
       }
-      out += "}\n";
+      return text + "}";
+    };
+    if (flat) {
+      out += " " + flow_mapping(value) + "\n";
+      continue;
+    }
+    if (value.is_array() && !value.empty() && value.front().is_object()) {
+      // A list of mappings (a mechanism's elements): one flow mapping per line.
+      out += "\n";
+      for (const Tree& item : value) {
+        out.append(static_cast<std::size_t>(indent) + 2, ' ');
+        out += "- " + flow_mapping(item) + "\n";
+      }
       continue;
     }
     out += " " + scalar(value) + "\n";
@@ -151,6 +164,92 @@ void emit(const Tree& node, int indent, std::string& out) {
 std::string design_to_yaml(const spm::Design& design) {
   std::string out = "# written by msa-stiffness (SI units; angles in deg unless marked rad)\n";
   emit(design_tree(design), 0, out);
+  return out;
+}
+
+std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
+                              const std::vector<double>& theta) {
+  Tree t;
+  t["kind"] = "mechanism";
+  t["name"] = design.name + " at one pose";
+  t["beam_theory"] = to_string(design.beam_theory);
+  Tree materials;
+  materials["proximal"] = link_tree(design.proximal)["material"];
+  materials["distal"] = link_tree(design.distal)["material"];
+  t["materials"] = materials;
+  t["sections"] = Tree{{"proximal", section_tree(design.proximal.section)},
+                       {"distal", section_tree(design.distal.section)}};
+  // (+ 0.0 writes a negative zero as 0.)
+  const auto point = [](const Vector3d& p) { return Tree{p(0) + 0.0, p(1) + 0.0, p(2) + 0.0}; };
+  Tree nodes;
+  Tree elements = Tree::array();
+  std::vector<std::string> ground;
+  const double R1 = design.proximal.radius;
+  const double R2 = design.distal.radius;
+  nodes["O"] = point(Vector3d::Zero());
+  for (int leg = 0; leg < design.legs; ++leg) {
+    // The chain of leg_model (docs/model.md, M21), with the rigid segment R1 w -> R2 w explicit.
+    const std::string n = std::to_string(leg + 1);
+    const spm::LegAxes axes = spm::leg_axes(design, leg);
+    const Vector3d u = axes.u;
+    const Vector3d w = spm::intermediate_axis(design, leg, theta[static_cast<std::size_t>(leg)]);
+    const Vector3d v = Q * axes.v_platform;
+    const bool base_actuated =
+        design.actuation[static_cast<std::size_t>(leg)] == spm::Actuation::base;
+    nodes["base " + n] = point(R1 * u);
+    nodes["proximal " + n + " start"] = point(R1 * u);
+    nodes["proximal " + n + " end"] = point(R1 * w);
+    nodes["distal " + n + " start"] = point(R1 * w);
+    nodes["distal " + n + " end"] = point(R2 * v);
+    nodes["platform " + n] = point(R2 * v);
+    ground.push_back("base " + n);
+    const auto revolute = [&](const std::string& name, const std::string& from,
+                              const std::string& to, const Vector3d& axis, double k) {
+      Tree joint{{"type", "joint"}, {"name", name}, {"joint", "revolute"},
+                 {"from", from},    {"to", to},     {"axis", point(axis)}};
+      if (k > 0.0) {
+        joint["stiffness"] = k;
+      }
+      elements.push_back(joint);
+    };
+    revolute("joint 1-2 leg " + n, "base " + n, "proximal " + n + " start", u,
+             base_actuated ? design.actuator_stiffness : 0.0);
+    elements.push_back(Tree{{"type", "arc"},
+                            {"name", "proximal link " + n},
+                            {"from", "proximal " + n + " start"},
+                            {"to", "proximal " + n + " end"},
+                            {"centre", point(Vector3d::Zero())},
+                            {"section", "proximal"},
+                            {"material", "proximal"}});
+    revolute("joint 3-4 leg " + n, "proximal " + n + " end", "distal " + n + " start", w,
+             base_actuated ? 0.0 : design.actuator_stiffness);
+    std::string arc_start = "distal " + n + " start";
+    if (R1 != R2) {
+      arc_start = "distal " + n + " arc start";
+      nodes[arc_start] = point(R2 * w);
+      elements.push_back(Tree{{"type", "rigid"},
+                              {"name", "segment " + n},
+                              {"from", "distal " + n + " start"},
+                              {"to", arc_start}});
+    }
+    elements.push_back(Tree{{"type", "arc"},
+                            {"name", "distal link " + n},
+                            {"from", arc_start},
+                            {"to", "distal " + n + " end"},
+                            {"centre", point(Vector3d::Zero())},
+                            {"section", "distal"},
+                            {"material", "distal"}});
+    revolute("joint 5-6 leg " + n, "distal " + n + " end", "platform " + n, v, 0.0);
+    elements.push_back(
+        Tree{{"type", "rigid"}, {"name", "platform " + n}, {"from", "platform " + n}, {"to", "O"}});
+  }
+  t["nodes"] = nodes;
+  t["ground"] = ground;
+  t["output"] = "O";
+  t["elements"] = elements;
+  std::string out =
+      "# written by msa-stiffness: the robot at one pose as a mechanism file (SI units)\n";
+  emit(t, 0, out);
   return out;
 }
 

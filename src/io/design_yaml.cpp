@@ -1,5 +1,6 @@
 #include "msa/io/design_yaml.hpp"
 
+#include "schema_parts.hpp"
 #include "yaml_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -20,81 +21,10 @@ namespace msa::io {
 
 namespace {
 
+using detail::locate;
+using detail::read_material;
+using detail::read_section;
 using detail::Reader;
-
-std::optional<double> optional_shear_factor(const Reader& reader, const YAML::Node& section,
-                                            const std::string& key) {
-  if (!section["shear_factor"]) {
-    return std::nullopt;
-  }
-  return reader.quantity(section["shear_factor"], key + ".shear_factor",
-                         QuantityKind::dimensionless);
-}
-
-Section read_section(const Reader& reader, const YAML::Node& node, const std::string& key) {
-  if (!node.IsMap()) {
-    reader.mapping(node, key, {"shape"});
-  }
-  const YAML::Node shape_node = reader.required(node, key, "shape");
-  const std::string shape = reader.text(shape_node, key + ".shape", "a section shape");
-  const auto field = [&](const char* name, QuantityKind kind) {
-    return reader.quantity(reader.required(node, key, name), key + "." + name, kind);
-  };
-  if (shape == "rectangle") {
-    reader.mapping(node, key, {"shape", "radial", "normal", "shear_factor"});
-    const double radial = field("radial", QuantityKind::length);
-    const double normal = field("normal", QuantityKind::length);
-    const auto k = optional_shear_factor(reader, node, key);
-    return reader.located(node, key, [&] { return rectangle_section(radial, normal, k); });
-  }
-  if (shape == "circle") {
-    reader.mapping(node, key, {"shape", "diameter", "shear_factor"});
-    const double diameter = field("diameter", QuantityKind::length);
-    const auto k = optional_shear_factor(reader, node, key);
-    return reader.located(node, key, [&] { return circle_section(diameter, k); });
-  }
-  if (shape == "tube") {
-    reader.mapping(node, key, {"shape", "outer_diameter", "wall", "shear_factor"});
-    const double outer = field("outer_diameter", QuantityKind::length);
-    const double wall = field("wall", QuantityKind::length);
-    const auto k = optional_shear_factor(reader, node, key);
-    return reader.located(node, key, [&] { return tube_section(outer, wall, k); });
-  }
-  if (shape == "custom") {
-    reader.mapping(node, key, {"shape", "A", "I_radial", "I_normal", "J", "shear_factor"});
-    const double area = field("A", QuantityKind::area);
-    const double i_radial = field("I_radial", QuantityKind::second_moment);
-    const double i_normal = field("I_normal", QuantityKind::second_moment);
-    const double torsion = field("J", QuantityKind::second_moment);
-    const auto k = optional_shear_factor(reader, node, key);
-    return reader.located(node, key,
-                          [&] { return custom_section(area, i_radial, i_normal, torsion, k); });
-  }
-  reader.fail(shape_node.Mark(), key + ".shape",
-              "expected one of rectangle, circle, tube, custom, got " + sys::quoted(shape));
-}
-
-Material read_material(const Reader& reader, const YAML::Node& node, const std::string& key) {
-  if (node.IsScalar()) {
-    const std::string name = node.Scalar();
-    return reader.located(node, key, [&] { return material_preset(name); });
-  }
-  reader.mapping(node, key, {"E", "nu", "density"});
-  const double E =
-      reader.quantity(reader.required(node, key, "E"), key + ".E", QuantityKind::modulus);
-  const double nu =
-      reader.quantity(reader.required(node, key, "nu"), key + ".nu", QuantityKind::dimensionless);
-  const double density =
-      node["density"] ? reader.quantity(node["density"], key + ".density", QuantityKind::density)
-                      : 0.0;
-  return reader.located(node, key, [&] {
-    require_in_range("E", E, kMinYoungsModulus, kMaxYoungsModulus, "Pa");
-    if (node["density"]) {
-      require_in_range("density", density, kMinDensity, kMaxDensity, "kg/m^3");
-    }
-    return make_material(E, nu, density);
-  });
-}
 
 spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const std::string& key) {
   reader.mapping(node, key, {"radius", "section", "material"});
@@ -120,24 +50,6 @@ spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node,
     return spm::Actuation::middle;
   }
   reader.fail(node.Mark(), key, "expected base or middle, got " + sys::quoted(value));
-}
-
-// The node at a dotted key path, as deep as the file has it; whether the whole path was found.
-std::pair<YAML::Node, bool> locate(const YAML::Node& root, const std::string& path) {
-  YAML::Node at = root;
-  std::string remaining = path;
-  while (!remaining.empty()) {
-    const std::size_t dot = remaining.find('.');
-    const std::string head = remaining.substr(0, dot);
-    YAML::Node next = at.IsMap() ? at[head] : YAML::Node();
-    if (!next) {
-      break;
-    }
-    // reset(), not operator=: assigning a yaml-cpp node writes into the tree it refers to.
-    at.reset(next);
-    remaining = dot == std::string::npos ? "" : remaining.substr(dot + 1);
-  }
-  return {at, remaining.empty()};
 }
 
 spm::Design read_design(const Reader& reader, const YAML::Node& root, const std::string& source,
@@ -224,27 +136,14 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
     }
   }
   if (const YAML::Node theory = root["beam_theory"]) {
-    const std::string value = reader.text(theory, "beam_theory", "euler-bernoulli or timoshenko");
-    if (value == "timoshenko") {
-      design.beam_theory = BeamTheory::timoshenko;
-    } else if (value == "euler-bernoulli") {
-      design.beam_theory = BeamTheory::euler_bernoulli;
-    } else {
-      reader.fail(theory.Mark(), "beam_theory",
-                  "expected euler-bernoulli or timoshenko, got " + sys::quoted(value));
-    }
+    design.beam_theory = detail::read_beam_theory(reader, theory, "beam_theory");
   }
   // Whole-design checks; the quantity named by the library is a key path ("angles.alpha1",
   // "proximal.shear_factor", ...): report it at that key when the file has it.
-  try {
+  detail::located_document_check(reader, root, [&] {
     spm::check_design_ranges(design);
     spm::validate_design(design);
-  } catch (const InvalidInput& error) {
-    const auto [at, found] = locate(root, error.quantity());
-    reader.fail(reader.where(at), error.quantity(),
-                "expected " + error.expected() + ", got " +
-                    (found ? Reader::as_written(at, error.got()) : error.got()));
-  }
+  });
   if (warnings != nullptr) {
     for (const spm::DesignWarning& warning : spm::design_warnings(design)) {
       const YAML::Node at = locate(root, warning.key).first;
@@ -265,18 +164,10 @@ spm::Design detail::read_design_document(const Reader& reader, const YAML::Node&
 
 spm::Design parse_design(const std::string& text, const std::string& source,
                          std::vector<std::string>* warnings) {
-  const Reader reader(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    reader.fail(error.mark, "", "malformed YAML: " + error.msg);
-  }
-  try {
-    return read_design(reader, root, source, warnings);
-  } catch (const YAML::Exception& error) {
-    reader.fail(error.mark, "", "malformed design: " + error.msg);
-  }
+  return detail::read_document<spm::Design>(text, source, "design",
+                                            [&](const Reader& reader, const YAML::Node& root) {
+                                              return read_design(reader, root, source, warnings);
+                                            });
 }
 
 spm::Design load_design(const std::string& path, std::vector<std::string>* warnings) {

@@ -80,6 +80,17 @@ std::string to_string(const WorkingMode& mode) {
   return text;
 }
 
+std::optional<WorkingMode> parse_working_mode(const std::string& text) {
+  WorkingMode mode;
+  for (const char c : text) {
+    if (c != '+' && c != '-') {
+      return std::nullopt;
+    }
+    mode.push_back(c == '+' ? +1 : -1);
+  }
+  return mode;
+}
+
 std::optional<double> leg_inverse_kinematics(const Design& design, int leg, const Matrix3d& Q,
                                              int sigma) {
   const LegAxes axes = leg_axes(design, leg);

@@ -1,3 +1,5 @@
+#include "msa/spm/indices.hpp"
+
 #include <string>
 #include <vector>
 
@@ -14,35 +16,47 @@ const std::vector<PoseIndex>& pose_indices() {
       {"effective-rot-stiffness", "N m/rad", true,
        [](const R& r) { return 1.0 / r.worst_moment_deflection; },
        "the rotational stiffness felt under a pure moment, weakest direction (1 / "
-       "worst-moment-deflection)"},
+       "worst-moment-deflection)",
+       "effective rotational stiffness (under a pure moment)", "rotational stiffness"},
       {"effective-trans-stiffness", "N/m", true,
        [](const R& r) { return 1.0 / r.worst_force_deflection; },
        "the translational stiffness felt under a pure force at the point, weakest direction (1 / "
-       "worst-force-deflection)"},
+       "worst-force-deflection)",
+       "effective translational stiffness (under a pure force)", "translational stiffness"},
       {"min-trans-stiffness", "N/m", true,
        [](const R& r) { return r.translational_eigenvalues(0); },
-       "smallest eigenvalue of K's translational block: the stiffness with rotations blocked"},
+       "smallest eigenvalue of K's translational block: the stiffness with rotations blocked",
+       "smallest translational stiffness, rotations blocked", "translational stiffness"},
       {"max-trans-stiffness", "N/m", true,
        [](const R& r) { return r.translational_eigenvalues(2); },
-       "largest eigenvalue of K's translational block (rotations blocked)"},
+       "largest eigenvalue of K's translational block (rotations blocked)",
+       "largest translational stiffness, rotations blocked", "translational stiffness"},
       {"min-rot-stiffness", "N m/rad", true, [](const R& r) { return r.rotational_eigenvalues(0); },
-       "smallest eigenvalue of K's rotational block: the stiffness with translations blocked"},
+       "smallest eigenvalue of K's rotational block: the stiffness with translations blocked",
+       "smallest rotational stiffness, translations blocked", "rotational stiffness"},
       {"max-rot-stiffness", "N m/rad", true, [](const R& r) { return r.rotational_eigenvalues(2); },
-       "largest eigenvalue of K's rotational block (translations blocked)"},
+       "largest eigenvalue of K's rotational block (translations blocked)",
+       "largest rotational stiffness, translations blocked", "rotational stiffness"},
       {"deflection", "m", false, [](const R& r) { return r.deflection_magnitude; },
-       "|dp| of the point under --wrench applied there"},
+       "|dp| of the point under --wrench applied there", "displacement under the load",
+       "displacement"},
       {"worst-force-deflection", "m/N", true, [](const R& r) { return r.worst_force_deflection; },
-       "largest |dp| of the point per unit force applied there (no moment)"},
+       "largest |dp| of the point per unit force applied there (no moment)",
+       "worst displacement per unit force", "displacement per force"},
       {"worst-moment-deflection", "rad/(N m)", true,
-       [](const R& r) { return r.worst_moment_deflection; }, "largest |dphi| per unit pure moment"},
+       [](const R& r) { return r.worst_moment_deflection; }, "largest |dphi| per unit pure moment",
+       "worst rotation per unit moment", "rotation per moment"},
       {"serial-singularity", "-", false, [](const R& r) { return r.singularity.serial; },
-       "serial (leg) singularity measure, 0 singular .. 1"},
+       "serial (leg) singularity measure, 0 singular .. 1",
+       "serial singularity measure (0: singular)", "measure"},
       {"parallel-singularity", "-", false, [](const R& r) { return r.singularity.parallel; },
-       "parallel (platform) singularity measure, 0 singular .. 1"},
+       "parallel (platform) singularity measure, 0 singular .. 1",
+       "parallel singularity measure (0: singular)", "measure"},
       // The kinematic conditioning (M28): of the actuated joints, unlike the two measures above.
       {"conditioning", "-", true, [](const R& r) { return r.conditioning; },
        "kinematic conditioning sigma_min(J) / sigma_max(J) of omega = J theta_dot, 0 singular .. "
-       "1 isotropic"},
+       "1 isotropic",
+       "kinematic conditioning (0: singular)", "conditioning"},
   };
   return indices;
 }
@@ -61,6 +75,21 @@ void request_index(BatchRequest& request, const PoseIndex& index) {
   request.indices = request.indices || index.needs_indices;
   request.deflection = request.deflection || name == "deflection";
   request.conditioning = request.conditioning || name == "conditioning";
+}
+
+bool computes_index(const BatchRequest& request, const PoseIndex& index) {
+  const std::string name = index.name;
+  if (name == "deflection") {
+    return request.deflection;
+  }
+  if (name == "conditioning") {
+    return request.conditioning;
+  }
+  return !index.needs_indices || request.indices;
+}
+
+bool larger_is_better(const PoseIndex& index) {
+  return std::string(index.name).find("deflection") == std::string::npos;
 }
 
 std::string pose_index_names() {

@@ -10,6 +10,16 @@
 
 namespace msa::spm {
 
+std::optional<engine::Solver> parse_solver(const std::string& name) {
+  if (name == "dense") {
+    return engine::Solver::dense;
+  }
+  if (name == "fast") {
+    return engine::Solver::fast;
+  }
+  return std::nullopt;
+}
+
 engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta) {
   const LegAxes axes = leg_axes(design, leg);
   const Vector3d u = axes.u;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../io/schema_parts.hpp"
 #include "../io/yaml_reader.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -265,14 +266,8 @@ BaseDocument read_base(const Reader& reader, const YAML::Node& node, const std::
 
 Study parse_study(const std::string& text, const std::string& source, const std::string& folder,
                   std::vector<std::string>* warnings) {
-  const Reader reader(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    reader.fail(error.mark, "", "malformed YAML: " + error.msg);
-  }
-  try {
+  return io::detail::read_document<
+      Study>(text, source, "study", [&](const Reader& reader, const YAML::Node& root) {
     if (!root || root.IsNull()) {
       reader.fail(YAML::Mark(), "", "the study file is empty; expected a mapping of study keys");
     }
@@ -361,14 +356,8 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     if (const YAML::Node mode = root["mode"]) {
       const std::string written = reader.text(mode, "mode", "a working mode or any");
       if (written != "any") {
-        spm::WorkingMode parsed;
-        for (const char c : written) {
-          if (c != '+' && c != '-') {
-            parsed.clear();
-            break;
-          }
-          parsed.push_back(c == '+' ? 1 : -1);
-        }
+        const spm::WorkingMode parsed =
+            spm::parse_working_mode(written).value_or(spm::WorkingMode{});
         for (const spm::Design& design : study.bases) {
           if (static_cast<int>(parsed.size()) != design.legs || parsed.empty()) {
             reader.fail(mode.Mark(), "mode",
@@ -668,9 +657,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     out << document;
     study.document = std::string(out.c_str()) + "\n";
     return study;
-  } catch (const YAML::Exception& error) {
-    reader.fail(error.mark, "", "malformed study: " + error.msg);
-  }
+  });
 }
 
 Study load_study(const std::string& path, std::vector<std::string>* warnings) {

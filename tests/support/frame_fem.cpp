@@ -22,6 +22,10 @@ void FrameModel::add_beam(int i, int j, const StraightBeam& beam, const Vector3d
   beams_.push_back(Beam{i, j, straight_beam_global_stiffness(beam, frame)});
 }
 
+void FrameModel::add_element(int i, int j, const Matrix12d& stiffness) {
+  beams_.push_back(Beam{i, j, stiffness});
+}
+
 void FrameModel::clamp(int node) {
   kinds_[node] = NodeKind::clamped;
 }

@@ -18,6 +18,8 @@ class FrameModel {
   int add_node(const Vector3d& position);
   /// A straight beam element between two nodes; y_hint fixes its local y ("radial") axis.
   void add_beam(int i, int j, const StraightBeam& beam, const Vector3d& y_hint);
+  /// An element given by its 12x12 global stiffness (e.g. a straight beam assembled elsewhere).
+  void add_element(int i, int j, const Matrix12d& stiffness);
   /// Node does not move.
   void clamp(int node);
   /// `follower`'s motion equals that of `leader` (same point) plus S q, q new coordinates, with a

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The general MSA structure model (docs/model.md, section 6): any number of nodes, elements
+/// The general MSA structure model (docs/model.md, section 5.5): any number of nodes, elements
 /// between any two of them, grounded nodes and one or more output nodes. Nodes may be shared by
 /// several elements, so closed loops (parallelograms, elastic platforms, whole parallel robots in
 /// one model) are allowed. The chain model (engine/model.hpp) is the fast special case.
@@ -19,10 +19,12 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "msa/engine/model.hpp"
+#include "msa/errors.hpp"
 #include "msa/types.hpp"
 
 namespace msa::engine {
@@ -41,6 +43,21 @@ struct StructureElement {
   int second_node = 0;
   StructureElementKind kind;
   std::string label;  ///< for messages, e.g. "element 'rod 1a'"
+};
+
+/// A structure that cannot be condensed: an internal mobility (the message names the free motion)
+/// or dependent constraints. `elements` and `nodes` are those involved (indices), so that a file
+/// reader can point at them.
+class StructureSingular : public SingularConfiguration {
+ public:
+  StructureSingular(const std::string& message, std::vector<int> elements, std::vector<int> nodes)
+      : SingularConfiguration(message), elements_(std::move(elements)), nodes_(std::move(nodes)) {}
+  const std::vector<int>& elements() const { return elements_; }
+  const std::vector<int>& nodes() const { return nodes_; }
+
+ private:
+  std::vector<int> elements_;
+  std::vector<int> nodes_;
 };
 
 class StructureBuilder;
@@ -136,7 +153,7 @@ class StructureData {
 
 /// The stiffness at the output nodes, (6 m) x (6 m) for m outputs, ordered by output and, within
 /// each, translation first, global axes at each output's position: W_out = K dt_out.
-/// Throws SingularConfiguration naming the free motion and the elements involved when the
+/// Throws StructureSingular naming the free motion and the elements involved when the
 /// structure has an internal mobility (a motion with the outputs held that nothing resists).
 MatrixXd condensed_stiffness(const Structure& structure, StructureData& data);
 

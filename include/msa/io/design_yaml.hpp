@@ -33,6 +33,13 @@ spm::Design parse_design(const std::string& text, const std::string& source,
 /// written out as {E, nu, density}).
 std::string design_to_yaml(const spm::Design& design);
 
+/// The robot at orientation Q with actuated angles theta (rad) as a mechanism file
+/// (docs/mechanism-file.md): every leg's joints, arcs and rigid links as named elements, the
+/// platform a rigid star to O, the output O. Its stiffness is the robot's K_C (tested to 1e-10);
+/// it is the starting point for what a robot design cannot say (an elastic platform, added parts).
+std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
+                              const std::vector<double>& theta);
+
 /// The same content as JSON text (keys in the file's order), for Python's Design.to_dict().
 std::string design_to_json(const spm::Design& design);
 

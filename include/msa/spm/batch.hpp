@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "msa/engine/stiffness.hpp"
+#include "msa/spm/indices.hpp"  // the index table of PoseResults (PoseIndex, pose_indices())
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::spm {
@@ -84,24 +85,6 @@ struct PoseResult {
   /// Filled with `indices` for every reachable pose, singular ones included.
   double conditioning = 0.0;
 };
-
-/// A stiffness index of a pose, as `map --index`, `batch --fields` and Python name it (public
-/// names), with its unit and how to read it from a PoseResult (docs/model.md, M22).
-struct PoseIndex {
-  const char* name;
-  const char* unit;
-  bool needs_indices;  ///< computed only with BatchRequest::indices
-  double (*value)(const PoseResult&);
-  const char* meaning;  ///< one line for --help and the docs
-};
-/// Every index, in the documented order.
-const std::vector<PoseIndex>& pose_indices();
-/// nullptr when unknown.
-const PoseIndex* find_pose_index(const std::string& name);
-/// "a, b, c" for messages.
-std::string pose_index_names();
-/// Asks `request` for what `index` needs (indices, deflection, conditioning).
-void request_index(BatchRequest& request, const PoseIndex& index);
 
 /// One pose: orientation Q, working mode (one sign per leg). No heap allocation for Solver::fast.
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,

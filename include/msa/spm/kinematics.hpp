@@ -41,6 +41,10 @@ using WorkingMode = std::vector<int>;
 WorkingMode default_mode(const Design& design);
 /// "+-+" from a mode.
 std::string to_string(const WorkingMode& mode);
+/// The mode written "+-+" (one sign per character), the converse of to_string; nullopt when a
+/// character is not + or -. Empty text gives an empty mode: each caller chooses the default
+/// (default_mode) and checks the number of legs with a message of its own.
+std::optional<WorkingMode> parse_working_mode(const std::string& text);
 
 /// Below this, rho = |(A, B)| of the inverse kinematics (M18) is taken as zero: the platform axis
 /// v_i lies on the base axis u_i and theta_i is undefined; the pose is out of reach for that leg.

@@ -10,12 +10,18 @@
 /// the actuator stiffness; the others are passive. 7 nodes, 84 unknowns.
 
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "msa/engine/stiffness.hpp"
 #include "msa/spm/kinematics.hpp"
 
 namespace msa::spm {
+
+/// The engine's solver by its name, dense or fast (the converse of engine::to_string(Solver));
+/// nullopt for any other text (vjm, the VJM model, is robot_stiffness_vjm, not a solver).
+std::optional<engine::Solver> parse_solver(const std::string& name);
 
 /// The engine model of one leg (index from 0) at platform orientation Q with actuated angle theta
 /// (rad, from inverse_kinematics).

@@ -1,0 +1,55 @@
+// msa-stiffness mechanism DESIGN --orientation Z,Y,X [--mode +++] [--out FILE.yaml]
+// The robot at one pose as a mechanism file (docs/mechanism-file.md): the starting point for a
+// model the robot's design file cannot hold (an elastic platform, added parts, other joints).
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "msa/sys/output_files.hpp"
+
+namespace msa::cli {
+
+namespace {
+
+struct MechanismOptions {
+  CommonOptions common;
+  PoseOptions pose;
+  std::string out = "-";
+};
+
+int run_mechanism(const MechanismOptions& options) {
+  const spm::Design design = load_design_file(options.common.design_path);
+  const Matrix3d Q = parse_orientation(options.pose.orientation);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  const spm::InverseKinematics ik =
+      spm::checked_inverse_kinematics(design, Q, mode, options.pose.singularity_threshold, false);
+  const std::string text = io::mechanism_to_yaml(design, Q, ik.theta);
+  if (options.out == "-") {
+    std::cout << text;
+    return 0;
+  }
+  sys::OutputFiles outputs;
+  outputs.add_input(options.common.design_path, "DESIGN");
+  outputs.open(options.out, "--out") << text;
+  outputs.commit();
+  return 0;
+}
+
+}  // namespace
+
+void add_mechanism_command(CLI::App& app, Runner& runner) {
+  auto options = std::make_shared<MechanismOptions>();
+  CLI::App* command = app.add_subcommand(
+      "mechanism",
+      "the robot at one pose as a mechanism file (kind: mechanism): named nodes, the legs' "
+      "joints, arcs and rigid links, the platform, ground and output O; stiffness, deflection "
+      "and link read it, and it can be edited (an elastic platform, added parts)");
+  add_common_options(*command, options->common);
+  add_pose_options(*command, options->pose, true);
+  command->add_option("--out", options->out, "the mechanism file to write (default -: stdout)");
+  command->callback([options, &runner] { runner = [options] { return run_mechanism(*options); }; });
+}
+
+}  // namespace msa::cli

@@ -1,0 +1,269 @@
+// stiffness, deflection and link on a mechanism file (kind: mechanism, docs/mechanism-file.md):
+// the general structure model condensed onto the file's output nodes.
+#include <Eigen/Cholesky>
+#include <iomanip>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "mechanism_commands.hpp"
+#include "msa/io/input_file.hpp"
+#include "msa/io/mechanism_yaml.hpp"
+#include "msa/io/quantity.hpp"
+#include "msa/spatial.hpp"
+#include "msa/spm/stiffness.hpp"
+
+namespace msa::cli {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+const std::vector<std::string> kTwistLabels = {"dp_x",   "dp_y",   "dp_z",
+                                               "dphi_x", "dphi_y", "dphi_z"};
+const std::vector<std::string> kWrenchLabels = {"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"};
+
+nlohmann::json matrix_json(const MatrixXd& M) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < M.rows(); ++r) {
+    std::vector<double> row(static_cast<std::size_t>(M.cols()));
+    for (Eigen::Index c = 0; c < M.cols(); ++c) {
+      row[static_cast<std::size_t>(c)] = M(r, c);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json six_json(const Vector6d& v) {
+  return std::vector<double>(v.data(), v.data() + 6);
+}
+
+std::vector<std::string> output_names(const io::Mechanism& mechanism) {
+  std::vector<std::string> names;
+  for (const int node : mechanism.structure.output_nodes()) {
+    names.push_back(mechanism.structure.node_label(node));
+  }
+  return names;
+}
+
+// "(a, b, c)" in engineering form, rounding residue below 1e-12 of the largest shown as 0.
+std::string triple(const Vector3d& v) {
+  const double scale = v.cwiseAbs().maxCoeff();
+  return "(" + io::engineering(v.x(), 6, scale) + ", " + io::engineering(v.y(), 6, scale) + ", " +
+         io::engineering(v.z(), 6, scale) + ")";
+}
+
+}  // namespace
+
+bool is_mechanism_file(const std::string& path) {
+  try {
+    // Any `kind:` (design files have none): the mechanism reader then says what it expects.
+    return !io::document_kind(io::read_text_file(path, "the design file")).empty();
+  } catch (const io::InputFileError&) {
+    return false;  // the design reader reports the file
+  }
+}
+
+void refuse_pose_flags(const PoseOptions& pose) {
+  for (const auto& [flag, value] :
+       {std::pair<const char*, const std::string&>{"--orientation", pose.orientation},
+        {"--mode", pose.mode}}) {
+    if (!value.empty()) {
+      throw UsageError(std::string(flag) +
+                       " does not apply to a mechanism file (it describes one configuration)");
+    }
+  }
+}
+
+int run_mechanism_stiffness(const std::string& path, bool json) {
+  const io::Mechanism mechanism = io::load_mechanism(path);
+  engine::StructureData data;
+  const MatrixXd K = engine::condensed_stiffness(mechanism.structure, data);
+  const std::vector<std::string> outputs = output_names(mechanism);
+  const bool single = outputs.size() == 1;
+  const bool definite = single && !engine::is_singular_stiffness(K);
+  if (json) {
+    nlohmann::json out;
+    out["kind"] = "mechanism";
+    out["name"] = mechanism.name;
+    out["outputs"] = outputs;
+    out["K"] = matrix_json(K);
+    out["nodes"] = mechanism.structure.node_count();
+    out["elements"] = mechanism.structure.element_count();
+    if (single) {
+      out["rank"] = spm::stiffness_rank(K);
+    }
+    if (definite) {
+      out["indices"] = indices_json(K);
+    }
+    out["units"] =
+        "K: N/m, N/rad, N m/rad, global axes at each output; rows (dp_x, dp_y, dp_z, dphi_x, "
+        "dphi_y, dphi_z) of each output in turn, columns (F_x, F_y, F_z, M_x, M_y, M_z) likewise";
+    print_json(out);
+    return 0;
+  }
+  std::ostream& out = std::cout;
+  out << "Stiffness of mechanism '" << mechanism.name << "' (" << mechanism.structure.node_count()
+      << " nodes, " << mechanism.structure.element_count() << " elements), global axes\n";
+  if (definite) {
+    const spm::StiffnessIndices indices = spm::stiffness_indices(K);
+    out << "Felt at '" << outputs.front() << "' (weakest direction):\n"
+        << "  effective rotational stiffness    " << std::setw(10)
+        << io::engineering(1.0 / indices.worst_moment_deflection, 4) << " N m/rad\n"
+        << "  effective translational stiffness " << std::setw(10)
+        << io::engineering(1.0 / indices.worst_force_deflection, 4) << " N/m\n";
+  } else if (single) {
+    out << "K is singular at '" << outputs.front() << "': rank " << spm::stiffness_rank(K)
+        << " (the output has a free motion)\n";
+  }
+  for (std::size_t a = 0; a < outputs.size(); ++a) {
+    for (std::size_t b = 0; b < outputs.size(); ++b) {
+      out << "\nK, rows: motion of '" << outputs[a] << "', columns: wrench at '" << outputs[b]
+          << "' (N/m, N/rad, N m/rad):\n";
+      print_matrix(
+          out, K.block<6, 6>(6 * static_cast<Eigen::Index>(a), 6 * static_cast<Eigen::Index>(b)),
+          kTwistLabels, kWrenchLabels);
+    }
+  }
+  return 0;
+}
+
+int run_mechanism_deflection(const std::string& path, const std::string& wrench_text, bool json) {
+  const io::Mechanism mechanism = io::load_mechanism(path);
+  if (mechanism.structure.output_nodes().size() != 1) {
+    throw UsageError("deflection: the mechanism has " +
+                     std::to_string(mechanism.structure.output_nodes().size()) +
+                     " output nodes; --wrench acts on a single one");
+  }
+  if (wrench_text.empty() && !mechanism.wrench) {
+    throw UsageError("--wrench is required (the mechanism file has no 'wrench')");
+  }
+  const Vector6d wrench = wrench_text.empty() ? *mechanism.wrench : parse_wrench(wrench_text);
+  engine::StructureData data;
+  const Matrix6d K = engine::output_stiffness(mechanism.structure, data);
+  if (engine::is_singular_stiffness(K)) {
+    throw PoseError("the output has a free motion (K is singular, rank " +
+                    std::to_string(spm::stiffness_rank(K)) + "): no static deflection exists");
+  }
+  const Vector6d deflection = K.llt().solve(wrench);
+  const engine::StructureState state =
+      engine::structure_state(mechanism.structure, data, deflection);
+  const std::string output = output_names(mechanism).front();
+  if (json) {
+    nlohmann::json out;
+    out["kind"] = "mechanism";
+    out["name"] = mechanism.name;
+    out["output"] = output;
+    out["wrench"] = six_json(wrench);
+    out["deflection"] = six_json(deflection);
+    nlohmann::json nodes = nlohmann::json::object();
+    for (int k = 0; k < mechanism.structure.node_count(); ++k) {
+      nodes[mechanism.structure.node_label(k)] = six_json(state.node_deflections[k]);
+    }
+    out["nodes"] = nodes;
+    nlohmann::json elements = nlohmann::json::object();
+    for (int e = 0; e < mechanism.structure.element_count(); ++e) {
+      elements[mechanism.structure.element(e).label] = six_json(state.element_wrenches[e]);
+    }
+    out["element_wrenches"] = elements;
+    out["units"] =
+        "deflection and nodes: (dp_x, dp_y, dp_z) m, (dphi_x, dphi_y, dphi_z) rad, global axes; "
+        "wrench and element_wrenches (F; M) N, N m: element_wrenches act on each element at its "
+        "'to' node (zero for rigid links and welds)";
+    print_json(out);
+    return 0;
+  }
+  if (!deflection.allFinite()) {
+    throw std::logic_error("the deflection is not finite");
+  }
+  std::cout << "Deflection of mechanism '" << mechanism.name << "' at '" << output
+            << "' under the wrench there (global axes)\n"
+            << "translation (dp_x, dp_y, dp_z) = " << triple(deflection.head<3>() * 1e3)
+            << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
+            << "rotation (dphi_x, dphi_y, dphi_z) = " << triple(deflection.tail<3>() / kDegree)
+            << " deg, |dphi| = " << io::engineering(deflection.tail<3>().norm() / kDegree)
+            << " deg\n\nEvery node (mm, deg):\n";
+  std::size_t width = 4;
+  for (int k = 0; k < mechanism.structure.node_count(); ++k) {
+    width = std::max(width, mechanism.structure.node_label(k).size());
+  }
+  for (int k = 0; k < mechanism.structure.node_count(); ++k) {
+    const Vector6d& dt = state.node_deflections[k];
+    std::cout << "  " << std::left << std::setw(static_cast<int>(width))
+              << mechanism.structure.node_label(k) << std::right << "  dp "
+              << triple(dt.head<3>() * 1e3) << "  dphi " << triple(dt.tail<3>() / kDegree) << "\n";
+  }
+  return 0;
+}
+
+int run_mechanism_link(const std::string& path, const std::string& element_name, bool json) {
+  const io::Mechanism mechanism = io::load_mechanism(path);
+  if (element_name.empty()) {
+    // No element named: the list, so that the user can pick one.
+    if (json) {
+      nlohmann::json elements = nlohmann::json::array();
+      for (const io::MechanismElement& element : mechanism.elements) {
+        elements.push_back(
+            {{"name", element.name}, {"type", element.type}, {"description", element.description}});
+      }
+      print_json({{"kind", "mechanism"}, {"name", mechanism.name}, {"elements", elements}});
+      return 0;
+    }
+    std::cout << "Elements of mechanism '" << mechanism.name << "' (give one with --link NAME):\n";
+    for (const io::MechanismElement& element : mechanism.elements) {
+      std::cout << "  " << element.name << ": " << element.description << "\n";
+    }
+    return 0;
+  }
+  const io::MechanismElement* found = nullptr;
+  std::string names;
+  for (const io::MechanismElement& element : mechanism.elements) {
+    if (element.name == element_name) {
+      found = &element;
+    }
+    if (element.compliance) {
+      names += (names.empty() ? "" : ", ") + element.name;
+    }
+  }
+  if (found == nullptr || !found->compliance) {
+    throw UsageError("--link: " +
+                     (found == nullptr ? "no element named '" + element_name + "'"
+                                       : "'" + element_name + "' is a " + found->description +
+                                             ", without a compliance") +
+                     "; the flexible elements are: " + names);
+  }
+  const Matrix6d& C = *found->compliance;
+  // In the element's own frame when it has one (a beam's x, y, z; an arc's tip frame).
+  const Matrix6d C_local = found->frame ? Matrix6d(rotate_6x6(C, found->frame->transpose())) : C;
+  if (json) {
+    nlohmann::json out;
+    out["kind"] = "mechanism";
+    out["name"] = mechanism.name;
+    out["link"] = found->name;
+    out["type"] = found->type;
+    out["description"] = found->description;
+    out["compliance_global"] = to_json(C);
+    if (found->frame) {
+      out["compliance"] = to_json(C_local);
+      out["frame"] = {{"e1", to_json(Vector3d(found->frame->col(0)))},
+                      {"e2", to_json(Vector3d(found->frame->col(1)))},
+                      {"e3", to_json(Vector3d(found->frame->col(2)))}};
+    }
+    out["units"] =
+        "m/N, 1/N (= rad/N), rad/(N m); clamped at 'from', loaded at 'to'; translation first";
+    print_json(out);
+    return 0;
+  }
+  std::cout << "Compliance of element '" << found->name << "' of mechanism '" << mechanism.name
+            << "': " << found->description << ", clamped at 'from', loaded at 'to'\n";
+  if (found->frame) {
+    std::cout << "\nIn the element's frame (e1, e2, e3 = columns in global axes):\n";
+    print_matrix(std::cout, C_local, {"u1", "u2", "u3", "theta1", "theta2", "theta3"},
+                 {"F1", "F2", "F3", "M1", "M2", "M3"});
+  }
+  std::cout << "\nIn global axes (m/N, 1/N, rad/(N m)):\n";
+  print_matrix(std::cout, C, kTwistLabels, kWrenchLabels);
+  return 0;
+}
+
+}  // namespace msa::cli

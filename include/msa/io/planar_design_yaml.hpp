@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Reading planar 3-RRR design files (YAML, `robot: planar-3rrr`; docs/planar-3rrr.md, section 8).
+/// Every key is validated; unknown, duplicated or missing keys and bad values raise
+/// DesignFileError with a one-line message "FILE:LINE:COLUMN: key 'a.b': expected ..., got ...",
+/// as for the spherical design files (io/design_yaml.hpp). Bare numbers are SI (angles in deg);
+/// quantities with units ("400 mm", "210 GPa", "5e5 N m/rad") are converted when read.
+
+#include <string>
+
+#include "msa/io/design_yaml.hpp"
+#include "msa/planar/design.hpp"
+
+namespace msa::io {
+
+/// The value of the `robot` key that marks a planar 3-RRR design file.
+constexpr const char* kPlanarRobotName = "planar-3rrr";
+
+/// Reads and validates a planar design file (at most kMaxTextFileBytes).
+planar::Design load_planar_design(const std::string& path);
+
+/// Same, from text; `source` names it in messages (a file path or e.g. "<string>").
+planar::Design parse_planar_design(const std::string& text, const std::string& source);
+
+}  // namespace msa::io

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Internal: the pieces of the file schemas that several schemas share (design files of every
+/// robot, mechanism files): sections, materials, and the load of one YAML document.
+
+#include <functional>
+#include <string>
+#include <utility>
+
+#include "msa/elements/beam_theory.hpp"
+#include "msa/material.hpp"
+#include "msa/section.hpp"
+#include "yaml_reader.hpp"
+
+namespace msa::io::detail {
+
+/// A `section:` mapping (shape rectangle, circle, tube or custom; docs/design-file.md). A
+/// rectangle's sides are named by the schema: radial and normal for arcs (the spherical robot,
+/// mechanism files), width (in the plane) and height for the planar robot, and so are the
+/// custom section's second moments.
+struct SectionKeys {
+  const char* radial = "radial";
+  const char* normal = "normal";
+  const char* inertia_radial = "I_radial";
+  const char* inertia_normal = "I_normal";
+};
+Section read_section(const Reader& reader, const YAML::Node& node, const std::string& key,
+                     const SectionKeys& keys = SectionKeys());
+
+/// A `material:` preset name or mapping {E, nu, density}.
+Material read_material(const Reader& reader, const YAML::Node& node, const std::string& key);
+
+/// `beam_theory: euler-bernoulli | timoshenko`.
+BeamTheory read_beam_theory(const Reader& reader, const YAML::Node& node, const std::string& key);
+
+/// Runs whole-document checks (`check` throws InvalidInput naming a dotted key path, e.g.
+/// "proximal.shear_factor"): the error is reported at that key when the file has it, or as deep
+/// as the file goes.
+void located_document_check(const Reader& reader, const YAML::Node& root,
+                            const std::function<void()>& check);
+
+/// The node at a dotted key path ("proximal.section.radial"), as deep as the file has it, and
+/// whether the whole path was found.
+std::pair<YAML::Node, bool> locate(const YAML::Node& root, const std::string& path);
+
+/// Parses `text` as one YAML document and runs `read` on its root; a YAML syntax error or a
+/// yaml-cpp error while reading becomes the one-line located DesignFileError ("malformed YAML:",
+/// "malformed WHAT:").
+template <class Result>
+Result read_document(const std::string& text, const std::string& source, const std::string& what,
+                     const std::function<Result(const Reader&, const YAML::Node&)>& read) {
+  const Reader reader(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    reader.fail(error.mark, "", "malformed YAML: " + error.msg);
+  }
+  try {
+    return read(reader, root);
+  } catch (const YAML::Exception& error) {
+    reader.fail(error.mark, "", "malformed " + what + ": " + error.msg);
+  }
+}
+
+}  // namespace msa::io::detail

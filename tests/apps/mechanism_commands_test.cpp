@@ -1,0 +1,129 @@
+// End to end: stiffness, deflection and link on mechanism files, and the mechanism command that
+// writes a robot at one pose as one (docs/mechanism-file.md).
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "msa/io/mechanism_yaml.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "support/cli_runner.hpp"
+
+namespace msa {
+namespace {
+
+const std::string kCli = MSA_CLI_PATH;
+const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+
+class MechanismCommands : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::scratch_directory(); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  test::RunResult run(const std::string& arguments) const {
+    return test::run_program(kCli, arguments, dir_);
+  }
+  nlohmann::json run_json(const std::string& arguments) const {
+    const test::RunResult r = run(arguments + " --json");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    return nlohmann::json::parse(r.out);
+  }
+  std::filesystem::path dir_;
+};
+
+Matrix6d matrix_of(const nlohmann::json& rows) {
+  Matrix6d M;
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) {
+      M(r, c) = rows.at(r).at(c).get<double>();
+    }
+  }
+  return M;
+}
+
+// The committed example is what the command writes (it cannot go stale), and its stiffness is
+// the robot's K_C (JSON keeps 17 digits; the models agree to 1e-10, M33).
+TEST_F(MechanismCommands, RobotAtHomeAsAMechanismFile) {
+  const std::string out = (dir_ / "home.yaml").string();
+  const test::RunResult written = run("mechanism " + test::quoted(kExamples + "wrist-rehab.yaml") +
+                                      " --orientation 0,0,0 --out " + test::quoted(out));
+  ASSERT_EQ(written.status, 0) << written.err;
+  EXPECT_EQ(test::read_text(out), test::read_text(kExamples + "mechanisms/wrist-rehab-home.yaml"));
+  const nlohmann::json mechanism = run_json("stiffness " + test::quoted(out));
+  const nlohmann::json robot = run_json(
+      "stiffness " + test::quoted(kExamples + "wrist-rehab.yaml") + " --orientation 0,0,0");
+  const Matrix6d K = matrix_of(mechanism.at("K"));
+  const Matrix6d K_robot = matrix_of(robot.at("K"));
+  EXPECT_LT((K - K_robot).norm(), 1e-10 * K_robot.norm());
+  EXPECT_EQ(mechanism.at("outputs"), nlohmann::json::array({"O"}));
+  EXPECT_EQ(mechanism.at("rank").get<int>(), 6);
+}
+
+// deflection: the output's deflection solves K dt = W (the file's wrench), and every node and
+// element is reported; the grounded nodes do not move.
+TEST_F(MechanismCommands, DeflectionOfTheDelta) {
+  const std::string delta = test::quoted(kExamples + "mechanisms/delta.yaml");
+  const io::Mechanism mechanism = io::load_mechanism(kExamples + "mechanisms/delta.yaml");
+  const Matrix6d K = matrix_of(run_json("stiffness " + delta).at("K"));
+  const nlohmann::json out = run_json("deflection " + delta);
+  Vector6d wrench, deflection;
+  for (int k = 0; k < 6; ++k) {
+    wrench(k) = out.at("wrench").at(k).get<double>();
+    deflection(k) = out.at("deflection").at(k).get<double>();
+  }
+  EXPECT_EQ(wrench, *mechanism.wrench);
+  EXPECT_LT((K * deflection - wrench).norm(), 1e-9 * wrench.norm());
+  EXPECT_EQ(out.at("nodes").size(), static_cast<std::size_t>(mechanism.structure.node_count()));
+  EXPECT_EQ(out.at("element_wrenches").size(),
+            static_cast<std::size_t>(mechanism.structure.element_count()));
+  for (const char* grounded : {"base 1", "base 2", "base 3"}) {
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_EQ(out.at("nodes").at(grounded).at(k).get<double>(), 0.0);
+    }
+  }
+  // --wrench overrides the file's.
+  const nlohmann::json pushed = run_json("deflection " + delta + " --wrench 0,0,-100,0,0,0");
+  EXPECT_NEAR(pushed.at("deflection").at(2).get<double>(),
+              Vector6d(K.llt().solve(Vector6d(Vector6d::Unit(2) * -100.0)))(2), 1e-15);
+}
+
+TEST_F(MechanismCommands, LinkListsAndShowsElements) {
+  const std::string delta = test::quoted(kExamples + "mechanisms/delta.yaml");
+  const test::RunResult list = run("link " + delta);
+  ASSERT_EQ(list.status, 0) << list.err;
+  EXPECT_NE(list.out.find("rod 1a: straight beam, 0.5 m"), std::string::npos) << list.out;
+  const nlohmann::json rod = run_json("link " + delta + " --link 'rod 1a'");
+  // A tube's axial compliance L/(EA) in the beam's frame: 0.5 m, E 120 GPa, 10 x 1 mm tube (the
+  // frame is rotated to global axes and back: rounding, 1e-12 relative).
+  const double area = 3.14159265358979323846 / 4.0 * (0.01 * 0.01 - 0.008 * 0.008);
+  const double axial = 0.5 / (120e9 * area);
+  EXPECT_NEAR(rod.at("compliance").at(0).at(0).get<double>(), axial, 1e-12 * axial);
+  const std::string error =
+      test::expect_one_line_error(run("link " + delta + " --link 'motor 1'"), 2);
+  EXPECT_NE(error.find("without a compliance"), std::string::npos) << error;
+}
+
+TEST_F(MechanismCommands, BadUsesExit2WithOneLine) {
+  const std::string delta = test::quoted(kExamples + "mechanisms/delta.yaml");
+  EXPECT_NE(test::expect_one_line_error(run("stiffness " + delta + " --orientation 0,0,0"), 2)
+                .find("--orientation does not apply to a mechanism file"),
+            std::string::npos);
+  const std::string bad = (dir_ / "bad.yaml").string();
+  std::ofstream(bad) << "kind: mechanism\nnodes:\n  a: [0, 0, 0]\nground: a\noutput: b\n"
+                        "elements:\n  - {type: rigid, from: a, to: a}\n";
+  const std::string message = test::expect_one_line_error(run("stiffness " + bad), 2);
+  EXPECT_NE(message.find("bad.yaml:7:"), std::string::npos) << message;
+  std::ofstream(bad) << "kind: mechanismus\n";
+  EXPECT_NE(test::expect_one_line_error(run("deflection " + test::quoted(bad)), 2)
+                .find("key 'kind': expected mechanism"),
+            std::string::npos);
+  // A robot design still needs its orientation.
+  EXPECT_NE(test::expect_one_line_error(
+                run("stiffness " + test::quoted(kExamples + "wrist-rehab.yaml")), 2)
+                .find("--orientation is required"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace msa
