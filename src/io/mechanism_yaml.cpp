@@ -319,7 +319,9 @@ class MechanismReader {
     if (type == "beam") {
       reader_.mapping(element, key,
                       {"type", "name", "from", "to", "section", "material", "y", "beam_theory"});
-      const auto [i, j] = ends();
+      const std::pair<int, int> nodes = ends();
+      const int i = nodes.first;
+      const int j = nodes.second;
       const Section section = section_of(element, key);
       const Material material = material_of(element, key);
       const Vector3d p = points_[static_cast<std::size_t>(i)];
@@ -354,7 +356,9 @@ class MechanismReader {
       reader_.mapping(
           element, key,
           {"type", "name", "from", "to", "centre", "normal", "section", "material", "beam_theory"});
-      const auto [i, j] = ends();
+      const std::pair<int, int> nodes = ends();
+      const int i = nodes.first;
+      const int j = nodes.second;
       const Vector3d centre = read_point(reader_.required(element, key, "centre"), key + ".centre");
       const Vector3d start = points_[static_cast<std::size_t>(i)] - centre;
       const Vector3d tip = points_[static_cast<std::size_t>(j)] - centre;
@@ -405,13 +409,17 @@ class MechanismReader {
       });
     } else if (type == "rigid") {
       reader_.mapping(element, key, {"type", "name", "from", "to"});
-      const auto [i, j] = ends();
+      const std::pair<int, int> nodes = ends();
+      const int i = nodes.first;
+      const int j = nodes.second;
       result.description = "rigid link";
       builder_.add_rigid_link(i, j, label);
     } else if (type == "joint") {
       reader_.mapping(element, key,
                       {"type", "name", "from", "to", "joint", "axis", "axes", "stiffness"});
-      const auto [i, j] = ends();
+      const std::pair<int, int> nodes = ends();
+      const int i = nodes.first;
+      const int j = nodes.second;
       const YAML::Node kind_node = reader_.required(element, key, "joint");
       const std::string kind = reader_.text(kind_node, key + ".joint",
                                             "revolute, prismatic, universal, spherical or weld");
@@ -473,7 +481,9 @@ class MechanismReader {
       });
     } else if (type == "compliance") {
       reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
-      const auto [i, j] = ends();
+      const std::pair<int, int> nodes = ends();
+      const int i = nodes.first;
+      const int j = nodes.second;
       const Matrix6d C = read_matrix<6>(reader_.required(element, key, "matrix"), key + ".matrix");
       result.compliance = C;
       result.description = "flexible element given by its compliance";
@@ -483,7 +493,9 @@ class MechanismReader {
       });
     } else if (type == "stiffness") {
       reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
-      const auto [i, j] = ends();
+      const std::pair<int, int> nodes = ends();
+      const int i = nodes.first;
+      const int j = nodes.second;
       const Matrix12d K =
           read_matrix<12>(reader_.required(element, key, "matrix"), key + ".matrix");
       result.description = "flexible element given by its 12x12 stiffness";
@@ -545,6 +557,22 @@ std::string document_kind(const std::string& text) {
     // Not YAML: the caller's reader says where.
   }
   return "";
+}
+
+DocumentScalar document_scalar(const std::string& text, const std::string& key) {
+  DocumentScalar scalar;
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (root.IsMap() && root[key] && root[key].IsScalar()) {
+      scalar.present = true;
+      scalar.value = root[key].Scalar();
+      scalar.line = root[key].Mark().line + 1;
+      scalar.column = root[key].Mark().column + 1;
+    }
+  } catch (const YAML::Exception&) {
+    // Not YAML: the caller's reader says where.
+  }
+  return scalar;
 }
 
 }  // namespace msa::io

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/mechanism_yaml.hpp"
+#include "msa/io/planar_design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/study/study_yaml.hpp"
 
@@ -33,13 +35,30 @@ TEST(FuzzCorpus, DesignInputsEndInADocumentedOutcome) {
   int inputs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "design")) {
     ++inputs;
+    // The fuzzer feeds every reader the same bytes (fuzz/fuzz_design.cpp).
+    const std::string text = read(entry.path());
+    int read_by = 0;
     try {
-      parse_design(read(entry.path()), "<corpus>");
+      parse_design(text, "<corpus>");
+      ++read_by;
     } catch (const DesignFileError& error) {
       expect_one_located_line(error.what(), "<corpus>");
     }
+    try {
+      parse_mechanism(text, "<corpus>");
+      ++read_by;
+    } catch (const DesignFileError& error) {
+      expect_one_located_line(error.what(), "<corpus>");
+    }
+    try {
+      parse_planar_design(text, "<corpus>");
+      ++read_by;
+    } catch (const DesignFileError& error) {
+      expect_one_located_line(error.what(), "<corpus>");
+    }
+    EXPECT_LE(read_by, 1) << entry.path();  // the kinds exclude each other
   }
-  EXPECT_GE(inputs, 5);
+  EXPECT_GE(inputs, 8);
 }
 
 TEST(FuzzCorpus, PoseInputsEndInADocumentedOutcome) {
