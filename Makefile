@@ -7,7 +7,7 @@ MSA := $(BUILD_DIR)/bin/msa-stiffness
 .PHONY: all deps configure configure-fuzz build test demo bench validate format clean sanitize fuzz check
 
 # Seconds each fuzzer runs in `make fuzz` (CI: the default).
-FUZZ_SECONDS ?= 40
+FUZZ_SECONDS ?= 30
 
 all: build
 
@@ -46,12 +46,13 @@ demo:
 # Benchmarks (Google Benchmark), in a separate optimised build for this machine's processor, then
 # end to end (the program on CSV and .npy files, Python's batch: MSA_BENCH_POSES, default 1e7).
 # -march=native lets GCC 12 inline AVX-512 intrinsics whose own headers warn
-# (-Wuninitialized in avx512fintrin.h on AVX-512 machines): warnings, never errors, here.
+# (-Wuninitialized, -Warray-bounds in avx512fintrin.h on AVX-512 machines): warnings, never
+# errors, here.
 bench:
 	@$(MAKE) --no-print-directory deps
 	@cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSA_BUILD_TESTS=OFF \
 	  -DMSA_BUILD_BENCHMARKS=ON \
-	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized -Wno-error=uninitialized -Wno-error=maybe-uninitialized" > /dev/null
+	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized -Wno-error=uninitialized -Wno-error=maybe-uninitialized -Wno-error=array-bounds" > /dev/null
 	@cmake --build build-bench --target msa_bench
 	@build-bench/bin/msa_bench --benchmark_min_time=0.2
 

@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include "robots.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -225,7 +227,19 @@ const std::string& invocation() {
   return invocation_text();
 }
 
+namespace {
+std::string& command_name_text() {
+  static std::string text;
+  return text;
+}
+}  // namespace
+
+const std::string& command_name() {
+  return command_name_text();
+}
+
 void set_invocation(int argc, char** argv) {
+  command_name_text() = argc > 1 ? sys::escaped(argv[1], 100) : "";
   std::string text = "msa-stiffness";
   for (int k = 1; k < argc; ++k) {
     const std::string argument = argv[k];
@@ -385,6 +399,7 @@ void run_python_module(const std::string& module, const std::vector<std::string>
 }
 
 spm::Design load_design_file(const std::string& path) {
+  require_spherical_design(path);
   std::vector<std::string> warnings;
   spm::Design design = io::load_design(path, &warnings);
   for (const std::string& warning : warnings) {

@@ -105,6 +105,8 @@ Vector3d point_in_platform(const spm::Design& design, const std::string& point);
 /// (map's JSON `command_line`); set by run_command_line.
 const std::string& invocation();
 void set_invocation(int argc, char** argv);
+/// The subcommand of this run (argv[1], "" when none), for messages; set by set_invocation.
+const std::string& command_name();
 /// Restores a saved invocation() (after a command ran another one, e.g. optimize's map).
 void set_invocation_text(const std::string& text);
 

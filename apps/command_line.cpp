@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/planar/stiffness.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "msa/sys/text.hpp"
 
@@ -196,6 +197,8 @@ int msa::cli::run_command_line(int argc, char** argv, bool execute) {
   } catch (const msa::cli::PoseError& error) {
     return report(error.what(), 3);
   } catch (const msa::spm::Unreachable& error) {
+    return report(error.what(), 3);
+  } catch (const msa::planar::Unreachable& error) {
     return report(error.what(), 3);
   } catch (const msa::SingularConfiguration& error) {
     return report(error.what(), 3);

@@ -9,6 +9,7 @@
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "spherical_commands.hpp"
 
 namespace msa::cli {
 
@@ -23,20 +24,10 @@ std::string triple(const Vector3d& v) {
          io::engineering(v.z(), 6, scale) + ")";
 }
 
-struct DeflectionOptions {
-  CommonOptions common;
-  PoseOptions pose;
-  std::string wrench;
-  std::string solver = "fast";
-  std::string point = "centre";
-};
+}  // namespace
 
-int run_deflection(const DeflectionOptions& options) {
-  if (is_mechanism_file(options.common.design_path)) {
-    refuse_pose_flags(options.pose);
-    return run_mechanism_deflection(options.common.design_path, options.wrench,
-                                    options.common.json);
-  }
+int spherical_deflection(const RobotRequest& options) {
+  refuse_planar_pose(options);
   require_orientation(options.pose);
   if (options.wrench.empty()) {
     throw UsageError("--wrench is required");
@@ -79,10 +70,22 @@ int run_deflection(const DeflectionOptions& options) {
   return 0;
 }
 
+namespace {
+
+int run_deflection(const RobotRequest& options) {
+  if (is_mechanism_file(options.common.design_path)) {
+    refuse_pose_flags(options.pose);
+    refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
+    return run_mechanism_deflection(options.common.design_path, options.wrench,
+                                    options.common.json);
+  }
+  return run_robot_command(RobotCommand::deflection, options);
+}
+
 }  // namespace
 
 void add_deflection_command(CLI::App& app, Runner& runner) {
-  auto options = std::make_shared<DeflectionOptions>();
+  auto options = std::make_shared<RobotRequest>();
   CLI::App* command = app.add_subcommand(
       "deflection",
       "platform deflection under a wrench applied at O (or at the tool point, --point tool): "
@@ -90,6 +93,7 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
       "dphi_z), base frame; the table prints mm and deg, --json m and rad");
   add_common_options(*command, options->common);
   add_pose_options(*command, options->pose, true, false);
+  add_planar_pose_option(*command, options->planar_pose);
   command->add_option("--wrench", options->wrench,
                       "Fx,Fy,Fz,Mx,My,Mz applied at the point, base frame (N, N m); a mechanism "
                       "file may give it as 'wrench:'");

@@ -7,6 +7,7 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "spherical_commands.hpp"
 
 namespace msa::cli {
 
@@ -14,12 +15,9 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-struct FkOptions {
-  CommonOptions common;
-  std::string theta;
-};
+}  // namespace
 
-int run_fk(const FkOptions& options) {
+int spherical_fk(const RobotRequest& options) {
   const spm::Design design = load_design_file(options.common.design_path);
   if (design.legs != 3) {
     throw UsageError("fk: forward kinematics needs a 3-leg design, '" + design.name + "' has " +
@@ -67,17 +65,17 @@ int run_fk(const FkOptions& options) {
   return 0;
 }
 
-}  // namespace
-
 void add_fk_command(CLI::App& app, Runner& runner) {
-  auto options = std::make_shared<FkOptions>();
+  auto options = std::make_shared<RobotRequest>();
   CLI::App* command = app.add_subcommand(
       "fk",
       "forward kinematics: every platform orientation (assembly mode, up to 8) for the "
       "actuated angles, as Z, Y, X Euler angles in deg with each leg's working mode");
   add_common_options(*command, options->common);
   command->add_option("--theta", options->theta, "actuated angles T1,T2,T3 in degrees")->required();
-  command->callback([options, &runner] { runner = [options] { return run_fk(*options); }; });
+  command->callback([options, &runner] {
+    runner = [options] { return run_robot_command(RobotCommand::fk, *options); };
+  });
 }
 
 }  // namespace msa::cli

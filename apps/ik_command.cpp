@@ -6,17 +6,13 @@
 #include "commands.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "spherical_commands.hpp"
 
 namespace msa::cli {
 
-namespace {
-
-struct IkOptions {
-  CommonOptions common;
-  PoseOptions pose;
-};
-
-int run_ik(const IkOptions& options) {
+int spherical_ik(const RobotRequest& options) {
+  refuse_planar_pose(options);
+  require_orientation(options.pose);
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
@@ -42,17 +38,18 @@ int run_ik(const IkOptions& options) {
   return 0;
 }
 
-}  // namespace
-
 void add_ik_command(CLI::App& app, Runner& runner) {
-  auto options = std::make_shared<IkOptions>();
+  auto options = std::make_shared<RobotRequest>();
   CLI::App* command = app.add_subcommand(
       "ik",
       "inverse kinematics: the actuated angles theta_i (deg, wrapped to (-180, 180]) that "
       "place the platform at the orientation in the working mode");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true);
-  command->callback([options, &runner] { runner = [options] { return run_ik(*options); }; });
+  add_pose_options(*command, options->pose, true, false);
+  add_planar_pose_option(*command, options->planar_pose);
+  command->callback([options, &runner] {
+    runner = [options] { return run_robot_command(RobotCommand::ik, *options); };
+  });
 }
 
 }  // namespace msa::cli

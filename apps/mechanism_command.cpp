@@ -8,18 +8,13 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "msa/sys/output_files.hpp"
+#include "spherical_commands.hpp"
 
 namespace msa::cli {
 
-namespace {
-
-struct MechanismOptions {
-  CommonOptions common;
-  PoseOptions pose;
-  std::string out = "-";
-};
-
-int run_mechanism(const MechanismOptions& options) {
+int spherical_mechanism(const RobotRequest& options) {
+  refuse_planar_pose(options);
+  require_orientation(options.pose);
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
@@ -37,19 +32,20 @@ int run_mechanism(const MechanismOptions& options) {
   return 0;
 }
 
-}  // namespace
-
 void add_mechanism_command(CLI::App& app, Runner& runner) {
-  auto options = std::make_shared<MechanismOptions>();
+  auto options = std::make_shared<RobotRequest>();
   CLI::App* command = app.add_subcommand(
       "mechanism",
       "the robot at one pose as a mechanism file (kind: mechanism): named nodes, the legs' "
       "joints, arcs and rigid links, the platform, ground and output O; stiffness, deflection "
       "and link read it, and it can be edited (an elastic platform, added parts)");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true);
+  add_pose_options(*command, options->pose, true, false);
+  add_planar_pose_option(*command, options->planar_pose);
   command->add_option("--out", options->out, "the mechanism file to write (default -: stdout)");
-  command->callback([options, &runner] { runner = [options] { return run_mechanism(*options); }; });
+  command->callback([options, &runner] {
+    runner = [options] { return run_robot_command(RobotCommand::mechanism, *options); };
+  });
 }
 
 }  // namespace msa::cli

@@ -12,18 +12,13 @@
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "spherical_commands.hpp"
 
 namespace msa::cli {
 
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-struct StiffnessOptions {
-  CommonOptions common;
-  PoseOptions pose;
-  std::string solver = "fast";
-};
 
 nlohmann::json vector_json(const Vector3d& v) {
   return to_json(v);
@@ -37,11 +32,10 @@ std::string direction_text(const Vector3d& d) {
   return out.str();
 }
 
-int run_stiffness(const StiffnessOptions& options) {
-  if (is_mechanism_file(options.common.design_path)) {
-    refuse_pose_flags(options.pose);
-    return run_mechanism_stiffness(options.common.design_path, options.common.json);
-  }
+}  // namespace
+
+int spherical_stiffness(const RobotRequest& options) {
+  refuse_planar_pose(options);
   require_orientation(options.pose);
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
@@ -150,10 +144,21 @@ int run_stiffness(const StiffnessOptions& options) {
   return 0;
 }
 
+namespace {
+
+int run_stiffness(const RobotRequest& options) {
+  if (is_mechanism_file(options.common.design_path)) {
+    refuse_pose_flags(options.pose);
+    refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
+    return run_mechanism_stiffness(options.common.design_path, options.common.json);
+  }
+  return run_robot_command(RobotCommand::stiffness, options);
+}
+
 }  // namespace
 
 void add_stiffness_command(CLI::App& app, Runner& runner) {
-  auto options = std::make_shared<StiffnessOptions>();
+  auto options = std::make_shared<RobotRequest>();
   CLI::App* command = app.add_subcommand(
       "stiffness",
       "Cartesian stiffness K_C (6x6) of the platform at the centre O in the base frame, rows "
@@ -163,6 +168,7 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
       "other motions blocked) and the legs' ranks");
   add_common_options(*command, options->common);
   add_pose_options(*command, options->pose, true, false);
+  add_planar_pose_option(*command, options->planar_pose);
   add_solver_option(*command, options->solver, true);
   command->callback([options, &runner] { runner = [options] { return run_stiffness(*options); }; });
 }

@@ -195,12 +195,14 @@ engine::Structure lattice_tower(int levels) {
 }
 
 // The target: 1,000 elements condensed (assembly, equilibration, sparse LU, mobility
-// test, condensation) in under 10 ms, with a fresh StructureData each time (nothing reused).
-void BM_LatticeTower(benchmark::State& state) {
+// test, condensation) in under 10 ms: with a fresh StructureData each time (nothing reused), and
+// with one reused (its pattern analysed once, as for many configurations of one mechanism).
+void BM_LatticeTower(benchmark::State& state, bool reuse) {
   const engine::Structure tower = lattice_tower(100);
+  engine::StructureData reused;
   for (auto _ : state) {
-    engine::StructureData data;
-    const Matrix6d K = engine::output_stiffness(tower, data);
+    engine::StructureData fresh;
+    const Matrix6d K = engine::output_stiffness(tower, reuse ? reused : fresh);
     benchmark::DoNotOptimize(K.data());
   }
   state.counters["elements"] = tower.element_count();
@@ -548,7 +550,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("clearance/" + name).c_str(), BM_LinkClearance, name);
   }
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
-  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower)
+  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower, false)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements-reused", BM_LatticeTower,
+                               true)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("study/design-341-poses", BM_StudyDesign)
       ->Arg(0)

@@ -72,7 +72,7 @@ set_target_properties(msa_planar PROPERTIES EXPORT_NAME planar POSITION_INDEPEND
 add_library(msa::planar ALIAS msa_planar)
 # Its design-file reader: the shared YAML reader's helpers (io/quantity, io/input_file) live in
 # msa_spm, hence that link (the planar model itself does not use the spherical robot).
-add_library(msa_planar_io io/planar_design_yaml.cpp)
+add_library(msa_planar_io io/planar_design_yaml.cpp io/planar_design_writer.cpp)
 target_link_libraries(msa_planar_io PUBLIC msa_planar msa_spm PRIVATE yaml-cpp
                                     $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_planar_io PROPERTIES EXPORT_NAME planar_io POSITION_INDEPENDENT_CODE ON)

@@ -8,7 +8,8 @@ add_library(msa_test_support STATIC support/frame_fem.cpp support/quadrature.cpp
   support/examples.cpp
   support/random_chain.cpp)
 target_include_directories(msa_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(msa_test_support PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(msa_test_support PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    MSA_CLI_PATH="$<TARGET_FILE:msa-stiffness>")
 target_link_libraries(msa_test_support PUBLIC msa::msa GTest::gtest PRIVATE msa_warnings)
 
 add_executable(msa_tests
@@ -26,6 +27,10 @@ add_executable(msa_tests
   spm/batch_test.cpp
   spm/clearance_test.cpp
   spm/robot_structure_test.cpp
+  planar/kinematics_test.cpp
+  planar/stiffness_test.cpp
+  planar/design_yaml_test.cpp
+  spm/elastic_platform_test.cpp
   spm/conditioning_test.cpp
   spm/vjm_test.cpp
   fea/calculix_test.cpp
@@ -42,6 +47,7 @@ add_executable(msa_tests
   study/study_test.cpp
   apps/study_commands_test.cpp
   apps/mechanism_commands_test.cpp
+  apps/planar_commands_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)
@@ -63,17 +69,6 @@ target_compile_definitions(msa_tests PRIVATE
 add_dependencies(msa_tests msa-stiffness)
 gtest_discover_tests(msa_tests DISCOVERY_TIMEOUT 60)
 
-# The planar 3-RRR layer's tests. The two support sources they use are compiled in, so that they
-# build on msa_planar and its reader alone (not on the fea and study layers and the command-line
-# program, as msa_tests does).
-add_executable(msa_planar_tests planar/kinematics_test.cpp planar/stiffness_test.cpp
-                                planar/design_yaml_test.cpp support/frame_fem.cpp
-                                support/matchers.cpp)
-target_include_directories(msa_planar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(msa_planar_tests PRIVATE msa_planar msa_planar_io GTest::gtest_main
-                                               msa_warnings)
-target_compile_definitions(msa_planar_tests PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(msa_planar_tests DISCOVERY_TIMEOUT 60)
 
 # find_package(msa) from a separate consumer project against an installed copy.
 add_test(NAME consumer_find_package

@@ -348,7 +348,9 @@ class Assembly {
   Assembly(const Structure& s, StructureData::Impl& d) : s_(s), d_(d) {
     d_.B.setZero(d_.interior, d_.outputs);
     d_.D.setZero(d_.outputs, d_.outputs);
-    triplets_.clear();
+    // Each element adds at most four 6x6 blocks (a joint also its constraint rows): one
+    // allocation, not a doubling per growth (page faults dominated the large structures).
+    triplets_.reserve(static_cast<std::size_t>(s.element_count()) * 4 * 36);
   }
 
   // Adds M to the block (row unknowns of body a) x (column unknowns of body b); grounded bodies
@@ -663,15 +665,25 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
       d.scale(k) /= std::sqrt(largest(k));
     }
   }
-  d.A = d.scale.asDiagonal() * A * d.scale.asDiagonal();
+  for (int col = 0; col < A.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it) {
+      it.valueRef() *= d.scale(it.row()) * d.scale(col);
+    }
+  }
+  d.A = std::move(A);
   // The symbolic analysis (ordering, elimination tree) depends only on the pattern, which the
   // explicit zeros keep fixed for a given topology: analyse again only when it changes.
-  const std::vector<int> outer(d.A.outerIndexPtr(), d.A.outerIndexPtr() + n + 1);
-  const std::vector<int> inner(d.A.innerIndexPtr(), d.A.innerIndexPtr() + d.A.nonZeros());
-  if (!d.pattern_analysed || outer != d.pattern_outer || inner != d.pattern_inner) {
+  const auto same = [](const std::vector<int>& stored, const int* begin, std::size_t size) {
+    return stored.size() == size && std::equal(stored.begin(), stored.end(), begin);
+  };
+  const int* outer = d.A.outerIndexPtr();
+  const int* inner = d.A.innerIndexPtr();
+  const auto nonzeros = static_cast<std::size_t>(d.A.nonZeros());
+  if (!d.pattern_analysed || !same(d.pattern_outer, outer, static_cast<std::size_t>(n) + 1) ||
+      !same(d.pattern_inner, inner, nonzeros)) {
     d.lu.analyzePattern(d.A);
-    d.pattern_outer = outer;
-    d.pattern_inner = inner;
+    d.pattern_outer.assign(outer, outer + n + 1);
+    d.pattern_inner.assign(inner, inner + nonzeros);
     d.pattern_analysed = true;
   }
   d.lu.factorize(d.A);
@@ -696,7 +708,8 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
     report_mobility(structure, d, mode);
   }
   // A^-1 B = S (S A S)^-1 S B; K = D - B^T A^-1 B (eq. M31).
-  d.a_inverse_b = d.scale.asDiagonal() * MatrixXd(d.lu.solve(d.scale.asDiagonal() * d.B));
+  const MatrixXd scaled_b = d.scale.asDiagonal() * d.B;
+  d.a_inverse_b = d.scale.asDiagonal() * MatrixXd(d.lu.solve(scaled_b));
   const MatrixXd K = d.D - d.B.transpose() * d.a_inverse_b;
   if (!K.allFinite()) {
     throw SingularConfiguration("the structure's condensed stiffness is not finite");

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -120,31 +121,23 @@ void torsion_spring(Writer& w, const Body& A, const Body& B, const Vector3d& a, 
   w.constraints << element.str();
 }
 
-// The solid mesh of one link: C3D20R hexahedra, xi along the arc, eta along the arc normal, zeta
-// radial ((tangent, normal, radial) is right-handed). Returns the nodes of the start and end faces.
-void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const Vector3d& normal,
-               double radial_side, double normal_side, const MeshOptions& mesh,
-               const std::string& elset, std::vector<int>& start_face, std::vector<int>& end_face) {
-  const int ns =
-      mesh.elements_along > 0
-          ? mesh.elements_along
-          : std::max(
-                8, static_cast<int>(std::ceil(beam.arc_angle / (3.0 * 3.14159265358979 / 180.0))));
-  const int nn = mesh.elements_normal;
-  const int nr = mesh.elements_radial;
-  const Vector3d tangent_dir = normal.cross(start);
+// A structured mesh of C3D20R hexahedra, ns x ne x nz elements: position(s, e, z) is the point at
+// the fraction s in [0, 1] along and the fractions e, z in [-1/2, 1/2] across, with (along, e, z)
+// right-handed. Returns the nodes of the start (s = 0) and end (s = 1) faces.
+void brick_mesh(Writer& w, int ns, int ne, int nz,
+                const std::function<Vector3d(double, double, double)>& position,
+                const std::string& elset, std::vector<int>& start_face,
+                std::vector<int>& end_face) {
   std::map<std::tuple<int, int, int>, int> id;
   for (int i = 0; i <= 2 * ns; ++i) {
-    const double phi = beam.arc_angle * i / (2.0 * ns);
-    const Vector3d radial = std::cos(phi) * start + std::sin(phi) * tangent_dir;
-    for (int j = 0; j <= 2 * nn; ++j) {
-      for (int k = 0; k <= 2 * nr; ++k) {
+    for (int j = 0; j <= 2 * ne; ++j) {
+      for (int k = 0; k <= 2 * nz; ++k) {
         if ((i % 2) + (j % 2) + (k % 2) > 1) {
           continue;  // no face or volume centres in a 20-node hexahedron
         }
-        const double offset_n = (static_cast<double>(j) / (2 * nn) - 0.5) * normal_side;
-        const double offset_r = (static_cast<double>(k) / (2 * nr) - 0.5) * radial_side;
-        const int n = w.node((beam.radius + offset_r) * radial + offset_n * normal);
+        const int n = w.node(position(static_cast<double>(i) / (2 * ns),
+                                      static_cast<double>(j) / (2 * ne) - 0.5,
+                                      static_cast<double>(k) / (2 * nz) - 0.5));
         id[{i, j, k}] = n;
         if (i == 0) {
           start_face.push_back(n);
@@ -162,8 +155,8 @@ void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const V
                             {0, 1, -1},   {-1, 0, -1}, {0, -1, 1}, {1, 0, 1},   {0, 1, 1},
                             {-1, 0, 1},   {-1, -1, 0}, {1, -1, 0}, {1, 1, 0},   {-1, 1, 0}};
   for (int a = 0; a < ns; ++a) {
-    for (int b = 0; b < nn; ++b) {
-      for (int c = 0; c < nr; ++c) {
+    for (int b = 0; b < ne; ++b) {
+      for (int c = 0; c < nz; ++c) {
         w.elements << w.next_element++;
         for (int q = 0; q < 20; ++q) {
           const int i = 2 * a + 1 + order[q][0];
@@ -178,6 +171,55 @@ void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const V
   }
 }
 
+// The solid mesh of one link: xi along the arc, eta along the arc normal, zeta radial
+// ((tangent, normal, radial) is right-handed).
+void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const Vector3d& normal,
+               double radial_side, double normal_side, const MeshOptions& mesh,
+               const std::string& elset, std::vector<int>& start_face, std::vector<int>& end_face) {
+  const int ns =
+      mesh.elements_along > 0
+          ? mesh.elements_along
+          : std::max(
+                8, static_cast<int>(std::ceil(beam.arc_angle / (3.0 * 3.14159265358979 / 180.0))));
+  const Vector3d tangent_dir = normal.cross(start);
+  brick_mesh(
+      w, ns, mesh.elements_normal, mesh.elements_radial,
+      [&](double s, double e, double z) {
+        const double phi = beam.arc_angle * s;
+        const Vector3d radial = std::cos(phi) * start + std::sin(phi) * tangent_dir;
+        return Vector3d((beam.radius + z * radial_side) * radial + e * normal_side * normal);
+      },
+      elset, start_face, end_face);
+}
+
+// The solid mesh of a straight spoke from p to q with local axes R (columns x, y, z; x along):
+// eta along y (the rectangle's radial side), zeta along z. About one element per largest side
+// along (at least 8).
+void spoke_mesh(Writer& w, const Vector3d& p, const Vector3d& q, const Matrix3d& R,
+                double radial_side, double normal_side, const MeshOptions& mesh,
+                std::vector<int>& start_face, std::vector<int>& end_face) {
+  const double length = (q - p).norm();
+  const int ns =
+      std::max(8, static_cast<int>(std::ceil(length / std::max(radial_side, normal_side))));
+  brick_mesh(
+      w, ns, mesh.elements_radial, mesh.elements_normal,
+      [&](double s, double e, double z) {
+        return Vector3d(p + s * (q - p) + e * radial_side * R.col(1) + z * normal_side * R.col(2));
+      },
+      "EPLATFORM", start_face, end_face);
+}
+
+// Ties the nodes of `faces` to the existing body's reference and rotation nodes.
+void tie_to_body(Writer& w, const std::string& name, const std::vector<int>& faces,
+                 const Body& body) {
+  w.sets << "*NSET, NSET=" << name << "\n";
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    w.sets << faces[k] << (k + 1 == faces.size() || k % 12 == 11 ? "\n" : ", ");
+  }
+  w.constraints << "*RIGID BODY, NSET=" << name << ", REF NODE=" << body.ref
+                << ", ROT NODE=" << body.rot << "\n";
+}
+
 }  // namespace
 
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
@@ -187,6 +229,11 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
       throw InvalidInput("section.shape", "rectangle for the CalculiX model",
                          to_string(link->section.shape));
     }
+  }
+  const bool elastic = spm::has_elastic_platform(design);
+  if (elastic && design.platform.section.shape != SectionShape::rectangle) {
+    throw InvalidInput("platform.section.shape", "rectangle for the CalculiX model",
+                       to_string(design.platform.section.shape));
   }
   const spm::InverseKinematics ik = spm::checked_inverse_kinematics(design, Q, mode, 0.0, false);
   Writer w;
@@ -200,6 +247,9 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
   const auto [distal_radial, distal_normal] = sides(design.distal.section);
   const CurvedBeam proximal = spm::proximal_beam(design);
   const CurvedBeam distal = spm::distal_beam(design);
+  const auto [platform_radial, platform_normal] =
+      elastic ? sides(design.platform.section) : std::pair<double, double>(0.0, 0.0);
+  std::vector<int> hub_face;  // the spokes' inner end faces
   for (int i = 0; i < design.legs; ++i) {
     const spm::LegAxes axes = spm::leg_axes(design, i);
     const Vector3d u = axes.u;
@@ -223,14 +273,27 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
     // segment R1 w -> R2 w part of the distal body.
     equal_translations(w, b2, b3);
     rotation_parallel(w, b2, b3, wv);
-    // Joint 5-6 about v to the platform.
-    equal_translations(w, platform, b4);
-    rotation_parallel(w, platform, b4, v);
+    // Joint 5-6 about v to the platform: its rigid body, or the outer end of the leg's spoke,
+    // whose inner end is tied to the platform body (M34: the hub, rigid to O, is that body).
+    Body platform_side = platform;
+    if (elastic) {
+      const Matrix3d R = Q * spm::platform_spoke_frame(design, i);
+      std::vector<int> outer, inner;
+      spoke_mesh(w, design.distal.radius * v, Q * spm::platform_hub(design), R, platform_radial,
+                 platform_normal, mesh, outer, inner);
+      platform_side = rigid_body(w, "NS" + leg + "A", outer);
+      hub_face.insert(hub_face.end(), inner.begin(), inner.end());
+    }
+    equal_translations(w, platform_side, b4);
+    rotation_parallel(w, platform_side, b4, v);
     if (base) {
       torsion_spring(w, Body{}, b1, u, design.actuator_stiffness, i + 1);
     } else {
       torsion_spring(w, b2, b3, wv, design.actuator_stiffness, i + 1);
     }
+  }
+  if (elastic) {
+    tie_to_body(w, "NHUB", hub_face, platform);
   }
   std::ostringstream deck;
   deck << "** msa-stiffness: CalculiX model of '" << design.name << "' (SI units)\n"
@@ -245,8 +308,14 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
   material("MPROXIMAL", design.proximal);
   material("MDISTAL", design.distal);
   deck << "*SOLID SECTION, ELSET=EPROXIMAL, MATERIAL=MPROXIMAL\n"
-       << "*SOLID SECTION, ELSET=EDISTAL, MATERIAL=MDISTAL\n"
-       << w.constraints.str();
+       << "*SOLID SECTION, ELSET=EDISTAL, MATERIAL=MDISTAL\n";
+  if (elastic) {
+    deck << "*MATERIAL, NAME=MPLATFORM\n*ELASTIC\n"
+         << number(design.platform.material.youngs_modulus) << ", "
+         << number(design.platform.material.poisson_ratio) << "\n"
+         << "*SOLID SECTION, ELSET=EPLATFORM, MATERIAL=MPLATFORM\n";
+  }
+  deck << w.constraints.str();
   for (int load = 0; load < 6; ++load) {
     deck << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n"
          << (load < 3 ? platform.ref : platform.rot) << ", " << load % 3 + 1 << ", 1.0\n"

@@ -4,7 +4,9 @@
 #include <string>
 
 #include "msa/io/design_yaml.hpp"
+#include "msa/spm/design.hpp"
 #include "msa/spm/kinematics.hpp"
+#include "yaml_writer.hpp"
 
 namespace msa::io {
 
@@ -53,15 +55,20 @@ Tree section_tree(const Section& s) {
   return t;
 }
 
-Tree link_tree(const spm::LinkDesign& link) {
+Tree material_tree(const Material& m) {
   Tree material;
-  material["E"] = link.material.youngs_modulus;
-  material["nu"] = link.material.poisson_ratio;
-  if (link.material.density != 0.0) {
-    material["density"] = link.material.density;
+  material["E"] = m.youngs_modulus;
+  material["nu"] = m.poisson_ratio;
+  if (m.density != 0.0) {
+    material["density"] = m.density;
   }
-  return Tree{
-      {"radius", link.radius}, {"section", section_tree(link.section)}, {"material", material}};
+  return material;
+}
+
+Tree link_tree(const spm::LinkDesign& link) {
+  return Tree{{"radius", link.radius},
+              {"section", section_tree(link.section)},
+              {"material", material_tree(link.material)}};
 }
 
 Tree design_tree(const spm::Design& d) {
@@ -91,6 +98,17 @@ Tree design_tree(const spm::Design& d) {
   t["beam_theory"] = to_string(d.beam_theory);
   if (!d.tool_point.isZero()) {
     t["tool"] = Tree{{"point", {d.tool_point(0), d.tool_point(1), d.tool_point(2)}}};
+  }
+  // A rigid platform is the default and is written as before, without the key.
+  if (spm::has_elastic_platform(d)) {
+    Tree platform{{"type", "elastic"},
+                  {"section", section_tree(d.platform.section)},
+                  {"material", material_tree(d.platform.material)}};
+    if (d.platform.hub) {
+      const Vector3d& hub = *d.platform.hub;
+      platform["hub"] = Tree{hub(0), hub(1), hub(2)};
+    }
+    t["platform"] = platform;
   }
   return t;
 }
@@ -161,6 +179,24 @@ void emit(const Tree& node, int indent, std::string& out) {
 
 }  // namespace
 
+namespace detail {
+
+Tree section_yaml_tree(const Section& section) {
+  return section_tree(section);
+}
+
+Tree material_yaml_tree(const Material& material) {
+  spm::LinkDesign link;
+  link.material = material;
+  return link_tree(link)["material"];
+}
+
+void emit_yaml(const Tree& tree, std::string& out) {
+  emit(tree, 0, out);
+}
+
+}  // namespace detail
+
 std::string design_to_yaml(const spm::Design& design) {
   std::string out = "# written by msa-stiffness (SI units; angles in deg unless marked rad)\n";
   emit(design_tree(design), 0, out);
@@ -176,9 +212,16 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
   Tree materials;
   materials["proximal"] = link_tree(design.proximal)["material"];
   materials["distal"] = link_tree(design.distal)["material"];
+  const bool elastic = spm::has_elastic_platform(design);
+  if (elastic) {
+    materials["platform"] = material_tree(design.platform.material);
+  }
   t["materials"] = materials;
   t["sections"] = Tree{{"proximal", section_tree(design.proximal.section)},
                        {"distal", section_tree(design.distal.section)}};
+  if (elastic) {
+    t["sections"]["platform"] = section_tree(design.platform.section);
+  }
   // (+ 0.0 writes a negative zero as 0.)
   const auto point = [](const Vector3d& p) { return Tree{p(0) + 0.0, p(1) + 0.0, p(2) + 0.0}; };
   Tree nodes;
@@ -187,6 +230,13 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
   const double R1 = design.proximal.radius;
   const double R2 = design.distal.radius;
   nodes["O"] = point(Vector3d::Zero());
+  // An elastic platform (M34): spokes from each joint 5-6 to the hub, the hub rigid to O.
+  const Vector3d hub = Q * (elastic ? spm::platform_hub(design) : Vector3d::Zero());
+  const bool hub_at_centre = hub.isZero(1e-12 * R2);
+  const std::string hub_name = hub_at_centre ? "O" : "platform hub";
+  if (elastic && !hub_at_centre) {
+    nodes[hub_name] = point(hub);
+  }
   for (int leg = 0; leg < design.legs; ++leg) {
     // The chain of leg_model (docs/model.md, M21), with the rigid segment R1 w -> R2 w explicit.
     const std::string n = std::to_string(leg + 1);
@@ -240,8 +290,24 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
                             {"section", "distal"},
                             {"material", "distal"}});
     revolute("joint 5-6 leg " + n, "distal " + n + " end", "platform " + n, v, 0.0);
+    if (elastic) {
+      // The section's y axis: the platform axis, made normal to the spoke by the reader
+      // (straight_beam_frame), as platform_spoke_frame.
+      elements.push_back(Tree{{"type", "beam"},
+                              {"name", "platform spoke " + n},
+                              {"from", "platform " + n},
+                              {"to", hub_name},
+                              {"section", "platform"},
+                              {"material", "platform"},
+                              {"y", point(Q.col(2))}});
+    } else {
+      elements.push_back(Tree{
+          {"type", "rigid"}, {"name", "platform " + n}, {"from", "platform " + n}, {"to", "O"}});
+    }
+  }
+  if (elastic && !hub_at_centre) {
     elements.push_back(
-        Tree{{"type", "rigid"}, {"name", "platform " + n}, {"from", "platform " + n}, {"to", "O"}});
+        Tree{{"type", "rigid"}, {"name", "platform hub"}, {"from", hub_name}, {"to", "O"}});
   }
   t["nodes"] = nodes;
   t["ground"] = ground;

@@ -52,6 +52,70 @@ spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node,
   reader.fail(node.Mark(), key, "expected base or middle, got " + sys::quoted(value));
 }
 
+// A point [x, y, z] of three lengths in the platform frame (tool.point, platform.hub).
+Vector3d read_platform_point(const Reader& reader, const YAML::Node& point,
+                             const std::string& key) {
+  if (!point.IsSequence() || point.size() != 3) {
+    reader.fail(reader.where(point), key,
+                "expected a list [x, y, z] of three lengths in the platform frame (m, or with a "
+                "unit: " +
+                    unit_names(QuantityKind::length) + ")");
+  }
+  Vector3d result;
+  for (int k = 0; k < 3; ++k) {
+    const std::string element = key + "[" + std::to_string(k + 1) + "]";
+    const double value = reader.quantity(point[k], element, QuantityKind::length);
+    if (!(std::abs(value) <= spm::kMaxToolDistance)) {
+      reader.fail(point[k].Mark(), element,
+                  "expected a length within +-" + engineering(spm::kMaxToolDistance) + " m, got " +
+                      sys::escaped(point[k].Scalar()));
+    }
+    result(k) = value;
+  }
+  return result;
+}
+
+// `platform: rigid` or {type: elastic, section, material, hub} (docs/design-file.md).
+spm::PlatformDesign read_platform(const Reader& reader, const YAML::Node& node) {
+  spm::PlatformDesign platform;
+  const char* expected = "expected rigid or a mapping {type: elastic, section, material, hub}";
+  if (node.IsScalar()) {
+    const std::string value = reader.text(node, "platform", "rigid");
+    if (value != "rigid") {
+      reader.fail(node.Mark(), "platform", std::string(expected) + ", got " + sys::quoted(value));
+    }
+    return platform;
+  }
+  if (!node.IsMap()) {
+    reader.fail(reader.where(node), "platform", expected);
+  }
+  reader.mapping(node, "platform", {"type", "section", "material", "hub"});
+  const YAML::Node type = reader.required(node, "platform", "type");
+  const std::string value = reader.text(type, "platform.type", "rigid or elastic");
+  if (value == "rigid") {
+    for (const char* key : {"section", "material", "hub"}) {
+      if (node[key]) {
+        reader.fail(node[key].Mark(), std::string("platform.") + key,
+                    "a rigid platform has no " + std::string(key) + " (set type: elastic)");
+      }
+    }
+    return platform;
+  }
+  if (value != "elastic") {
+    reader.fail(type.Mark(), "platform.type",
+                "expected rigid or elastic, got " + sys::quoted(value));
+  }
+  platform.type = spm::PlatformDesign::Type::elastic;
+  platform.section =
+      read_section(reader, reader.required(node, "platform", "section"), "platform.section");
+  platform.material =
+      read_material(reader, reader.required(node, "platform", "material"), "platform.material");
+  if (const YAML::Node hub = node["hub"]) {
+    platform.hub = read_platform_point(reader, hub, "platform.hub");
+  }
+  return platform;
+}
+
 spm::Design read_design(const Reader& reader, const YAML::Node& root, const std::string& source,
                         std::vector<std::string>* warnings) {
   if (!root || root.IsNull()) {
@@ -59,7 +123,13 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   }
   reader.mapping(root, "",
                  {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation",
-                  "beam_theory", "tool"});
+                  "beam_theory", "tool", "robot", "platform"});
+  // `robot:` is optional here (a design file without it is a spherical one); the command line
+  // routes other robots to their own readers (apps/robots.cpp).
+  if (root["robot"] && reader.text(root["robot"], "robot", "spherical-3rrr") != "spherical-3rrr") {
+    reader.fail(root["robot"].Mark(), "robot",
+                "expected spherical-3rrr, got " + sys::quoted(root["robot"].Scalar()));
+  }
   spm::Design design;
   // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
   if (root["name"]) {
@@ -99,23 +169,11 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
                       QuantityKind::torsional_stiffness);
   if (const YAML::Node tool = root["tool"]) {
     reader.mapping(tool, "tool", {"point"});
-    const YAML::Node point = reader.required(tool, "tool", "point");
-    if (!point.IsSequence() || point.size() != 3) {
-      reader.fail(reader.where(point), "tool.point",
-                  "expected a list [x, y, z] of three lengths in the platform frame (m, or with a "
-                  "unit: " +
-                      unit_names(QuantityKind::length) + ")");
-    }
-    for (int k = 0; k < 3; ++k) {
-      const std::string key = "tool.point[" + std::to_string(k + 1) + "]";
-      const double value = reader.quantity(point[k], key, QuantityKind::length);
-      if (!(std::abs(value) <= spm::kMaxToolDistance)) {
-        reader.fail(point[k].Mark(), key,
-                    "expected a length within +-" + engineering(spm::kMaxToolDistance) +
-                        " m, got " + sys::escaped(point[k].Scalar()));
-      }
-      design.tool_point(k) = value;
-    }
+    design.tool_point =
+        read_platform_point(reader, reader.required(tool, "tool", "point"), "tool.point");
+  }
+  if (const YAML::Node platform = root["platform"]) {
+    design.platform = read_platform(reader, platform);
   }
 
   design.actuation.assign(design.legs, spm::Actuation::base);

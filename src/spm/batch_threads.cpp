@@ -32,7 +32,9 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
   int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
   workers = std::max(1, std::min<int>(workers, static_cast<int>(std::max<std::size_t>(count, 1))));
   std::atomic<std::size_t> done{0};
-  const bool fast = request.solver == engine::Solver::fast;
+  // The vectorised kernel assumes a rigid platform (eq. 10); an elastic one is evaluated pose by
+  // pose on the structure model (evaluate_pose), slower but exact.
+  const bool fast = request.solver == engine::Solver::fast && !has_elastic_platform(plan.design);
   // An exception must never leave a worker thread (std::terminate): the first one is kept and
   // rethrown here, on the caller's thread, after every worker has stopped.
   std::mutex error_mutex;

@@ -83,7 +83,8 @@ struct LaneView {
   double K(int k) const { return out.K[k](lane); }
 };
 
-// The reference path: IK and the engine's solver per leg (allocates).
+// The reference path: IK and the engine's solver per leg, or the whole structure for an elastic
+// platform (allocates).
 void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
                  const BatchRequest& request, PoseResult& result) {
   result = PoseResult{};
@@ -100,9 +101,15 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
         checked_inverse_kinematics(plan.design, Q, mode, request.singularity_threshold, true);
     for (int i = 0; i < plan.legs; ++i) {
       result.theta[i] = ik.theta[i];
-      const engine::Model model = leg_model(plan.design, i, Q, ik.theta[i]);
-      engine::Data data(model);
-      result.K += engine::cartesian_stiffness(model, data, request.solver);
+      if (!has_elastic_platform(plan.design)) {
+        const engine::Model model = leg_model(plan.design, i, Q, ik.theta[i]);
+        engine::Data data(model);
+        result.K += engine::cartesian_stiffness(model, data, request.solver);
+      }
+    }
+    if (has_elastic_platform(plan.design)) {
+      // The legs do not sum on an elastic platform (M34): the whole structure per pose.
+      result.K = elastic_platform_stiffness(plan.design, Q, ik.theta);
     }
     result.singularity = singularity_measures(plan.design, Q, ik.theta);
     if (engine::is_singular_stiffness(result.K)) {
@@ -154,7 +161,8 @@ using namespace batch_detail;
 
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
                    const BatchRequest& request, PoseResult& result) {
-  if (request.solver != engine::Solver::fast) {
+  // The fast kernel sums rigid-platform legs (eq. 10): an elastic platform takes the engine's.
+  if (request.solver != engine::Solver::fast || has_elastic_platform(plan.design)) {
     engine_pose(plan, Q, mode, request, result);
     return;
   }

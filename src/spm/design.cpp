@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "msa/errors.hpp"
+#include "msa/spm/kinematics.hpp"
 
 namespace msa::spm {
 
@@ -34,7 +35,52 @@ CurvedBeam link_beam(const std::string& key, const LinkDesign& link, double arc_
     throw InvalidInput(key + "." + quantity, error.expected(), error.got());
   }
 }
+// Re-throws a beam builder's error at the design key that holds the value.
+template <class Make>
+auto at_key(const std::string& key, Make&& make) {
+  try {
+    return make();
+  } catch (const InvalidInput& error) {
+    const std::string quantity =
+        error.quantity() == "shear_factor" ? "section.shear_factor" : error.quantity();
+    throw InvalidInput(key + "." + quantity, error.expected(), error.got());
+  }
+}
+
+Vector3d attachment_point(const Design& design, int leg) {
+  return design.distal.radius * leg_axes(design, leg).v_platform;
+}
 }  // namespace
+
+bool has_elastic_platform(const Design& design) {
+  return design.platform.type == PlatformDesign::Type::elastic;
+}
+
+Vector3d platform_hub(const Design& design) {
+  if (design.platform.hub) {
+    return *design.platform.hub;
+  }
+  Vector3d centroid = Vector3d::Zero();
+  for (int leg = 0; leg < design.legs; ++leg) {
+    centroid += attachment_point(design, leg);
+  }
+  return centroid / design.legs;
+}
+
+StraightBeam platform_spoke(const Design& design, int leg) {
+  const double length = (platform_hub(design) - attachment_point(design, leg)).norm();
+  return at_key("platform", [&] {
+    return make_straight_beam(length, design.platform.section, design.platform.material,
+                              design.beam_theory);
+  });
+}
+
+Matrix3d platform_spoke_frame(const Design& design, int leg) {
+  // y along the platform axis made normal to the spoke: for a flat platform (beta2 = 90 deg,
+  // hub in its plane) the rectangle's radial side stands along z_P.
+  return straight_beam_frame(attachment_point(design, leg), platform_hub(design),
+                             Vector3d::UnitZ());
+}
 
 void check_design_ranges(const Design& design) {
   for (const auto& [key, link] :
@@ -54,6 +100,15 @@ void check_design_ranges(const Design& design) {
   }
   require_in_range("actuator.stiffness", design.actuator_stiffness, kMinActuatorStiffness,
                    kMaxActuatorStiffness, "N m/rad");
+  if (has_elastic_platform(design)) {
+    require_in_range("platform.material.E", design.platform.material.youngs_modulus,
+                     kMinYoungsModulus, kMaxYoungsModulus, "Pa");
+    if (design.platform.hub && !(design.platform.hub->cwiseAbs().maxCoeff() <= kMaxToolDistance)) {
+      throw InvalidInput("platform.hub",
+                         "a point within +-" + format_value(kMaxToolDistance) + " m of O",
+                         format_value(design.platform.hub->norm()) + " m away");
+    }
+  }
 }
 
 double radial_depth(const Section& section) {
@@ -117,6 +172,28 @@ void validate_design(const Design& design) {
   }
   proximal_beam(design);
   distal_beam(design);
+  if (has_elastic_platform(design)) {
+    const Vector3d hub = platform_hub(design);
+    if (!hub.allFinite()) {
+      throw InvalidInput("platform.hub", "a finite point (m)", "a non-finite value");
+    }
+    for (int leg = 0; leg < design.legs; ++leg) {
+      const Vector3d spoke = hub - attachment_point(design, leg);
+      const std::string which = "leg " + std::to_string(leg + 1) + "'s spoke";
+      // A spoke needs a length and a direction off the platform axis (its section's y axis).
+      if (!(spoke.norm() > 1e-6 * design.distal.radius)) {
+        throw InvalidInput("platform.hub",
+                           "a hub away from every attachment point R2 v_i (" + which + ")",
+                           format_value(spoke.norm()) + " m long");
+      }
+      if (!(spoke.normalized().cross(Vector3d::UnitZ()).norm() > 1e-6)) {
+        throw InvalidInput("platform.hub",
+                           "spokes off the platform axis z_P (" + which + " lies along it)",
+                           "a spoke along z_P");
+      }
+      platform_spoke(design, leg);
+    }
+  }
 }
 
 CurvedBeam proximal_beam(const Design& design) {

@@ -7,6 +7,7 @@
 
 #include "msa/elements/curved_beam.hpp"
 #include "msa/errors.hpp"
+#include "msa/spm/robot_structure.hpp"
 
 namespace msa::spm {
 
@@ -20,7 +21,9 @@ std::optional<engine::Solver> parse_solver(const std::string& name) {
   return std::nullopt;
 }
 
-engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta) {
+namespace {
+// The leg's chain from the base to the platform side of joint 5-6 (at R2 v_i), open at its end.
+engine::ChainBuilder leg_chain(const Design& design, int leg, const Matrix3d& Q, double theta) {
   const LegAxes axes = leg_axes(design, leg);
   const Vector3d u = axes.u;
   const Vector3d w = intermediate_axis(design, leg, theta);
@@ -34,16 +37,26 @@ engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double
   const double k = design.actuator_stiffness;
   const double R1 = design.proximal.radius;
   const double R2 = design.distal.radius;
-  return engine::ChainBuilder(R1 * u)
-      .add_joint(revolute_joint(u, base_actuated ? k : 0.0), "joint 1-2")
+  engine::ChainBuilder chain(R1 * u);
+  chain.add_joint(revolute_joint(u, base_actuated ? k : 0.0), "joint 1-2")
       .add_flexible_link(R1 * w, curved_beam_global_tip_compliance(proximal, proximal_arc),
                          "proximal link 2-3")
       .add_joint(revolute_joint(w, base_actuated ? 0.0 : k), "joint 3-4")
       .add_flexible_link(R2 * v, curved_beam_global_tip_compliance(distal, distal_arc),
                          "distal link 4-5")
-      .add_joint(revolute_joint(v), "joint 5-6")
-      .add_rigid_link(Vector3d::Zero(), "platform 6-e")
-      .build();
+      .add_joint(revolute_joint(v), "joint 5-6");
+  return chain;
+}
+}  // namespace
+
+engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta) {
+  engine::ChainBuilder chain = leg_chain(design, leg, Q, theta);
+  return chain.add_rigid_link(Vector3d::Zero(), "platform 6-e").build();
+}
+
+engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3d& Q,
+                                    double theta) {
+  return leg_chain(design, leg, Q, theta).build();
 }
 
 namespace {
@@ -141,12 +154,45 @@ RobotStiffness robot_stiffness_from_legs(
 
 RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
                                engine::Solver solver, double singularity_threshold) {
-  return robot_stiffness_from_legs(design, Q, mode, singularity_threshold,
-                                   [&](int leg, double theta) {
-                                     const engine::Model model = leg_model(design, leg, Q, theta);
-                                     engine::Data data(model);
-                                     return engine::cartesian_stiffness(model, data, solver);
-                                   });
+  const auto leg_stiffness = [&](int leg, double theta) {
+    const engine::Model model = leg_model(design, leg, Q, theta);
+    engine::Data data(model);
+    return engine::cartesian_stiffness(model, data, solver);
+  };
+  if (!has_elastic_platform(design)) {
+    return robot_stiffness_from_legs(design, Q, mode, singularity_threshold, leg_stiffness);
+  }
+  // An elastic platform (M34): the legs no longer act in parallel on one body, so eq. (10) does
+  // not hold; K_C is the whole structure's, condensed at O. The legs' K (on a rigid platform) are
+  // kept for information.
+  const InverseKinematics ik =
+      checked_inverse_kinematics(design, Q, mode, singularity_threshold, true);
+  RobotStiffness result;
+  result.theta = ik.theta;
+  result.mode = mode;
+  for (int i = 0; i < design.legs; ++i) {
+    LegStiffness leg;
+    leg.K = leg_stiffness(i, ik.theta[i]);
+    leg.rank = stiffness_rank(leg.K);
+    leg.null_space = stiffness_null_space(leg.K);
+    result.legs.push_back(leg);
+  }
+  result.K = elastic_platform_stiffness(design, Q, ik.theta);
+  if (engine::is_singular_stiffness(result.K)) {
+    throw SingularConfiguration(
+        "K_C is singular: the pose has a motion that neither the legs nor the platform resist (a "
+        "pivot of the equilibrated K_C is below " +
+        format_value(engine::kSingularPivot) + ")");
+  }
+  return result;
+}
+
+Matrix6d elastic_platform_stiffness(const Design& design, const Matrix3d& Q,
+                                    const std::vector<double>& theta) {
+  const engine::Structure structure = robot_structure(design, Q, theta);
+  engine::StructureData data;
+  const Matrix6d K = engine::output_stiffness(structure, data);
+  return 0.5 * (K + K.transpose());
 }
 
 StiffnessIndices stiffness_indices(const Matrix6d& K) {

@@ -52,6 +52,11 @@ Matrix6d vjm_leg_stiffness(const Design& design, int leg, const Matrix3d& Q, dou
 
 RobotStiffness robot_stiffness_vjm(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
                                    double singularity_threshold) {
+  if (has_elastic_platform(design)) {
+    // The VJM model is per leg, summed on a rigid platform (eq. 10).
+    throw InvalidInput(
+        "platform", "a rigid platform for the VJM model (use --solver dense or fast)", "elastic");
+  }
   return robot_stiffness_from_legs(
       design, Q, mode, singularity_threshold,
       [&](int leg, double theta) { return vjm_leg_stiffness(design, leg, Q, theta); });

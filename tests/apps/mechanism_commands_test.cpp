@@ -13,34 +13,9 @@
 namespace msa {
 namespace {
 
-const std::string kCli = MSA_CLI_PATH;
 const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
 
-class MechanismCommands : public ::testing::Test {
- protected:
-  void SetUp() override { dir_ = test::scratch_directory(); }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  test::RunResult run(const std::string& arguments) const {
-    return test::run_program(kCli, arguments, dir_);
-  }
-  nlohmann::json run_json(const std::string& arguments) const {
-    const test::RunResult r = run(arguments + " --json");
-    EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, "");
-    return nlohmann::json::parse(r.out);
-  }
-  std::filesystem::path dir_;
-};
-
-Matrix6d matrix_of(const nlohmann::json& rows) {
-  Matrix6d M;
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) {
-      M(r, c) = rows.at(r).at(c).get<double>();
-    }
-  }
-  return M;
-}
+class MechanismCommands : public test::CommandTest {};
 
 // The committed example is what the command writes (it cannot go stale), and its stiffness is
 // the robot's K_C (JSON keeps 17 digits; the models agree to 1e-10, M33).
@@ -53,8 +28,8 @@ TEST_F(MechanismCommands, RobotAtHomeAsAMechanismFile) {
   const nlohmann::json mechanism = run_json("stiffness " + test::quoted(out));
   const nlohmann::json robot = run_json(
       "stiffness " + test::quoted(kExamples + "wrist-rehab.yaml") + " --orientation 0,0,0");
-  const Matrix6d K = matrix_of(mechanism.at("K"));
-  const Matrix6d K_robot = matrix_of(robot.at("K"));
+  const Matrix6d K = test::matrix6_of(mechanism.at("K"));
+  const Matrix6d K_robot = test::matrix6_of(robot.at("K"));
   EXPECT_LT((K - K_robot).norm(), 1e-10 * K_robot.norm());
   EXPECT_EQ(mechanism.at("outputs"), nlohmann::json::array({"O"}));
   EXPECT_EQ(mechanism.at("rank").get<int>(), 6);
@@ -65,7 +40,7 @@ TEST_F(MechanismCommands, RobotAtHomeAsAMechanismFile) {
 TEST_F(MechanismCommands, DeflectionOfTheDelta) {
   const std::string delta = test::quoted(kExamples + "mechanisms/delta.yaml");
   const io::Mechanism mechanism = io::load_mechanism(kExamples + "mechanisms/delta.yaml");
-  const Matrix6d K = matrix_of(run_json("stiffness " + delta).at("K"));
+  const Matrix6d K = test::matrix6_of(run_json("stiffness " + delta).at("K"));
   const nlohmann::json out = run_json("deflection " + delta);
   Vector6d wrench, deflection;
   for (int k = 0; k < 6; ++k) {

@@ -15,38 +15,13 @@ namespace msa {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const std::string kCli = MSA_CLI_PATH;
 const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
-
-Matrix6d matrix_of(const nlohmann::json& rows) {
-  Matrix6d M;
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) {
-      M(r, c) = rows.at(r).at(c).get<double>();
-    }
-  }
-  return M;
-}
 
 double relative(const Matrix6d& a, const Matrix6d& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
 }
 
-class RobotCommands : public ::testing::Test {
- protected:
-  void SetUp() override { dir_ = test::scratch_directory(); }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  test::RunResult run(const std::string& arguments) const {
-    return test::run_program(kCli, arguments, dir_);
-  }
-  nlohmann::json run_json(const std::string& arguments) const {
-    const test::RunResult r = run(arguments + " --json");
-    EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, "");
-    return nlohmann::json::parse(r.out);
-  }
-  std::filesystem::path dir_;
-};
+class RobotCommands : public test::CommandTest {};
 
 TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
   for (const char* name : {"agile-eye.yaml", "wrist-rehab.yaml", "middle-actuated.yaml"}) {
@@ -58,24 +33,25 @@ TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
     const nlohmann::json out =
         run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5 --solver dense");
     // JSON keeps 17 digits: the numbers are the library's to rounding.
-    EXPECT_LT(relative(matrix_of(out.at("K")), expected.K), 1e-15) << name;
+    EXPECT_LT(relative(test::matrix6_of(out.at("K")), expected.K), 1e-15) << name;
     EXPECT_EQ(out.at("mode"), "+++");
     EXPECT_EQ(out.at("solver"), "dense");
     ASSERT_EQ(out.at("legs").size(), 3u);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(out.at("legs").at(i).at("rank"), 4);
-      EXPECT_LT(relative(matrix_of(out.at("legs").at(i).at("K")), expected.legs[i].K), 1e-15);
+      EXPECT_LT(relative(test::matrix6_of(out.at("legs").at(i).at("K")), expected.legs[i].K),
+                1e-15);
       EXPECT_NEAR(out.at("theta_deg").at(i).get<double>(), expected.theta[i] / kDeg, 1e-12);
     }
     // fast is the default solver (the dense system is the documented check).
     const nlohmann::json fast =
         run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5");
     EXPECT_EQ(fast.at("solver"), "fast");
-    EXPECT_LT(relative(matrix_of(fast.at("K")), expected.K), 1e-10);
+    EXPECT_LT(relative(test::matrix6_of(fast.at("K")), expected.K), 1e-10);
     const nlohmann::json vjm =
         run_json("stiffness " + test::quoted(path) + " --orientation 10,5,-5 --solver vjm");
     EXPECT_EQ(vjm.at("solver"), "vjm");
-    EXPECT_LT(relative(matrix_of(vjm.at("K")), expected.K), 1e-9);
+    EXPECT_LT(relative(test::matrix6_of(vjm.at("K")), expected.K), 1e-9);
   }
 }
 

@@ -91,6 +91,40 @@ TEST(Calculix, SolidModelAgreesWithMsaWithinFivePercent) {
   }
 }
 
+TEST(Calculix, ElasticPlatformAgreesWithMsaWithinFivePercent) {
+  // The spokes as solids (M34) against MSA's Timoshenko spokes, the bar of the rigid platform
+  // (docs/validation.md: wrist-rehab +1 %). The elastic platform must be modelled, not merely
+  // tolerated: the gap to the rigid platform's K_C is well above the agreement.
+  const spm::Design design = example("wrist-rehab-elastic-platform");
+  const spm::Design rigid = example("wrist-rehab");
+  const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+  const spm::WorkingMode mode = spm::default_mode(design);
+  const Matrix6d msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense).K;
+  const Matrix6d msa_rigid = spm::robot_stiffness(rigid, Q, mode, engine::Solver::dense).K;
+  const Deck deck = calculix_deck(design, Q, mode, MeshOptions{});
+  EXPECT_NE(deck.text.find("ELSET=EPLATFORM"), std::string::npos);
+  const FeaResult fea = run_calculix(deck, test::scratch_directory());
+  const auto block = [](const Matrix6d& K, bool rotational) {
+    return Eigen::SelfAdjointEigenSolver<Matrix3d>(rotational
+                                                       ? Matrix3d(K.bottomRightCorner<3, 3>())
+                                                       : Matrix3d(K.topLeftCorner<3, 3>()),
+                                                   Eigen::EigenvaluesOnly)
+        .eigenvalues();
+  };
+  double platform_effect = 0.0;
+  for (bool rotational : {false, true}) {
+    const Vector3d difference = (block(fea.K, rotational) - block(msa, rotational)).array() /
+                                block(msa, rotational).array();
+    const Vector3d effect = (block(msa_rigid, rotational) - block(msa, rotational)).array() /
+                            block(msa, rotational).array();
+    platform_effect = std::max(platform_effect, effect.cwiseAbs().maxCoeff());
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LT(std::abs(difference(k)), 0.05) << (rotational ? " rot " : " trans ") << k;
+    }
+  }
+  EXPECT_GT(platform_effect, 0.10);
+}
+
 TEST(Calculix, CommandLine) {
   const auto dir = test::scratch_directory();
   const test::RunResult r = test::run_program(

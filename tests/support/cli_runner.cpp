@@ -83,4 +83,37 @@ std::filesystem::path scratch_directory() {
   return dir;
 }
 
+Matrix6d matrix6_of(const nlohmann::json& rows) {
+  Matrix6d M;
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) {
+      M(r, c) = rows.at(r).at(c).get<double>();
+    }
+  }
+  return M;
+}
+
+void CommandTest::SetUp() {
+  dir_ = scratch_directory();
+}
+
+void CommandTest::TearDown() {
+  std::filesystem::remove_all(dir_);
+}
+
+RunResult CommandTest::run(const std::string& arguments) const {
+  return run_program(MSA_CLI_PATH, arguments, dir_);
+}
+
+nlohmann::json CommandTest::run_json(const std::string& arguments) const {
+  const RunResult r = run(arguments + " --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  return nlohmann::json::parse(r.out);
+}
+
+std::string CommandTest::error(const std::string& arguments, int status) const {
+  return expect_one_line_error(run(arguments), status);
+}
+
 }  // namespace msa::test

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "msa/types.hpp"
 
 namespace msa::test {
 
@@ -33,5 +36,21 @@ std::string expect_one_line_error(const RunResult& r, int status);
 
 /// A fresh scratch directory named after the running test.
 std::filesystem::path scratch_directory();
+
+/// A 6x6 matrix from the JSON rows of a command's output.
+Matrix6d matrix6_of(const nlohmann::json& rows);
+
+/// The fixture of the end-to-end command tests: a fresh scratch directory per test, the program
+/// (msa-stiffness) run with arguments, or with --json (then exit 0, nothing on stderr, the JSON).
+class CommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  RunResult run(const std::string& arguments) const;
+  nlohmann::json run_json(const std::string& arguments) const;
+  /// A failed run: `status`, one line on stderr (returned).
+  std::string error(const std::string& arguments, int status) const;
+  std::filesystem::path dir_;
+};
 
 }  // namespace msa::test

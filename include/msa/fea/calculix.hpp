@@ -8,7 +8,10 @@
 /// two reference nodes and a relative rotation parallel to the axis (*EQUATION). The actuator is a
 /// SPRING1 on a node whose degree of freedom is the rotation about its axis. The platform is a
 /// pair of nodes at O (translation, rotation) loaded by six unit load cases; their deflections
-/// are the compliance columns, K_fea = C^-1.
+/// are the compliance columns, K_fea = C^-1. An elastic platform (design key `platform`, M34)
+/// adds one straight solid spoke per leg (C3D20R, the platform's rectangle, its radial side along
+/// the spoke's y axis as in MSA): its outer face is a rigid body carrying joint 5-6, its inner
+/// face is tied to the platform's reference nodes at O (the hub and its rigid link to O).
 
 #include <filesystem>
 #include <optional>
@@ -35,7 +38,8 @@ struct Deck {
 /// The deck for `design` at orientation Q (mode for the actuated angles). Six unit load cases print
 /// the platform's deflection (.dat); a seventh, under `shape_wrench` (N, N m at O) when given,
 /// writes the deformed shape of the whole mesh to the .frd for viewing (else the first case's).
-/// Throws InvalidInput for sections other than rectangles, Unreachable for an unreachable pose.
+/// Throws InvalidInput for sections (links' or platform's) other than rectangles, Unreachable for
+/// an unreachable pose.
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
                    const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench = {});
 

@@ -47,4 +47,13 @@ Mechanism parse_mechanism(const std::string& text, const std::string& source);
 /// mapping (the caller's own reader then reports what is wrong).
 std::string document_kind(const std::string& text);
 
+/// A top-level scalar of a YAML mapping (e.g. a design file's `robot:`) and where it is.
+struct DocumentScalar {
+  bool present = false;  ///< false when the key is absent, not a scalar, or the text not YAML
+  std::string value;
+  int line = 0;    ///< 1-based
+  int column = 0;  ///< 1-based
+};
+DocumentScalar document_scalar(const std::string& text, const std::string& key);
+
 }  // namespace msa::io

@@ -10,6 +10,7 @@
 
 #include "msa/io/design_yaml.hpp"
 #include "msa/planar/design.hpp"
+#include "msa/planar/kinematics.hpp"
 
 namespace msa::io {
 
@@ -21,5 +22,13 @@ planar::Design load_planar_design(const std::string& path);
 
 /// Same, from text; `source` names it in messages (a file path or e.g. "<string>").
 planar::Design parse_planar_design(const std::string& text, const std::string& source);
+
+/// The robot at `pose` with the leg configurations `ik` (every leg reachable, else
+/// planar::Unreachable) as a mechanism file (docs/mechanism-file.md): per leg the revolute joints
+/// about z at A_i, B_i, C_i (the actuated one with the actuator stiffness), the proximal and distal
+/// links as straight beams (section radial axis in the plane), a rigid link C_i -> P; ground the
+/// base points, output P. Its stiffness is planar::robot_stiffness's K_C (tested to 1e-10).
+std::string planar_mechanism_to_yaml(const planar::Design& design, const planar::Pose& pose,
+                                     const planar::InverseKinematics& ik);
 
 }  // namespace msa::io

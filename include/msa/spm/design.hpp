@@ -3,10 +3,12 @@
 /// A 3-RRR (N-RRR) spherical parallel manipulator design (docs/conventions.md).
 /// SI units inside: angles in rad, lengths in m, moduli in Pa, stiffness in N m/rad.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "msa/elements/curved_beam.hpp"
+#include "msa/elements/straight_beam.hpp"
 
 namespace msa::spm {
 
@@ -21,6 +23,20 @@ struct LinkDesign {
   double radius = 0.0;  ///< arc radius about O, m
   Section section;
   Material material;
+};
+
+/// The moving platform (design key `platform`; docs/model.md, M34). Rigid: the legs' joints 5-6
+/// are joined into one body with O (eq. 10). Elastic: a straight beam ("spoke") of `section` and
+/// `material` from each leg's attachment point R2 v_i to a hub node, the hub rigidly joined to
+/// O, where the output stays (so K_C keeps its meaning). A spoke's section axis y (the
+/// rectangle's radial side) is the platform axis z_P made normal to the spoke.
+struct PlatformDesign {
+  enum class Type { rigid, elastic };
+  Type type = Type::rigid;
+  Section section;    ///< elastic only
+  Material material;  ///< elastic only
+  /// The hub in the platform frame, m; nullopt: the centroid of the attachment points R2 v_i^P.
+  std::optional<Vector3d> hub;
 };
 
 struct Design {
@@ -38,7 +54,21 @@ struct Design {
   /// The tool (handle) point in the platform frame, m: where a patient's hand or a camera
   /// loads the platform (design key tool.point; O by default).
   Vector3d tool_point = Vector3d::Zero();
+  PlatformDesign platform;  ///< rigid by default
 };
+
+/// True for a design with an elastic platform (PlatformDesign::Type::elastic).
+bool has_elastic_platform(const Design& design);
+
+/// The hub of an elastic platform in the platform frame, m: PlatformDesign::hub, or the centroid
+/// of the attachment points R2 v_i^P when none is given.
+Vector3d platform_hub(const Design& design);
+
+/// The spoke of leg `leg` (from 0) of an elastic platform, in the platform frame: a straight beam
+/// from R2 v_i^P to the hub, and its local axes (straight_beam_frame with y from z_P). At pose Q
+/// the axes are Q times these.
+StraightBeam platform_spoke(const Design& design, int leg);
+Matrix3d platform_spoke_frame(const Design& design, int leg);
 
 /// The largest tool-point distance from O a design file accepts, m (kMaxLinkRadius's scale).
 constexpr double kMaxToolDistance = 1e3;
@@ -58,7 +88,8 @@ constexpr double kSuspiciousYoungsModulus = 1e5;  ///< Pa (a modulus in GPa type
 
 /// Throws InvalidInput (naming the key, e.g. "angles.alpha1") unless every value is physical:
 /// legs in [1, 64], arc angles in (0, 180) deg, beta angles in [0, 180] deg, positive radii and
-/// actuator stiffness, one actuation per leg, sections with a shear factor under timoshenko.
+/// actuator stiffness, one actuation per leg, sections with a shear factor under timoshenko; for an
+/// elastic platform, spokes of non-zero length not along the platform axis ("platform.hub").
 void validate_design(const Design& design);
 
 /// Throws InvalidInput (naming the key) for a value outside its meaningful range (above): what

@@ -14,7 +14,10 @@
 namespace msa::spm {
 
 /// The robot at orientation Q with actuated angles theta (rad, from inverse_kinematics), nodes
-/// labelled "leg N node K" as in leg_model, the output at O (base axes, SI).
+/// labelled "leg N node K" as in leg_model, the output at O (base axes, SI). With an elastic
+/// platform (design key `platform`, M34) each leg ends at its joint 5-6 (leg_model_to_platform)
+/// and a spoke (platform_spoke) joins it to the hub, rigidly joined to O (nodes "platform O",
+/// "platform hub"; elements "platform spoke N").
 engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
                                   const std::vector<double>& theta);
 

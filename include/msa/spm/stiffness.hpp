@@ -27,6 +27,10 @@ std::optional<engine::Solver> parse_solver(const std::string& name);
 /// (rad, from inverse_kinematics).
 engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta);
 
+/// The same leg without its platform link 6-e: its output node is the platform side of joint 5-6
+/// at R2 v_i (where an elastic platform's spoke starts; robot_structure).
+engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3d& Q, double theta);
+
 struct LegStiffness {
   Matrix6d K;  ///< at O, base axes, (dp; dphi) x (F; M)
   int rank = 0;
@@ -36,7 +40,7 @@ struct LegStiffness {
 struct RobotStiffness {
   std::vector<double> theta;  ///< actuated angles, rad
   WorkingMode mode;
-  Matrix6d K;  ///< K_C = sum of the legs' K, at O in B, SI
+  Matrix6d K;  ///< K_C = sum of the legs' K (rigid platform; else M34), at O in B, SI
   std::vector<LegStiffness> legs;
 };
 
@@ -55,13 +59,21 @@ InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3
                                              bool check_parallel);
 
 /// K_C at orientation Q in working mode `mode`: checked_inverse_kinematics() (serial and parallel
-/// singularities below `singularity_threshold` are refused), one chain per leg, eq. (10).
-/// Throws Unreachable or SingularConfiguration.
+/// singularities below `singularity_threshold` are refused), one chain per leg, eq. (10). With an
+/// elastic platform (M34) K_C is elastic_platform_stiffness() instead (the legs' K, on a rigid
+/// platform, are still reported). Throws Unreachable or SingularConfiguration.
 RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const WorkingMode& mode,
                                engine::Solver solver, double singularity_threshold = 0.0);
 
-/// K_C from any per-leg model: checked_inverse_kinematics(), then `leg_stiffness(leg, theta)` for
-/// each leg (6x6 at O, base axes), with ranks and null spaces, summed (eq. 10).
+/// K_C of a design with an elastic platform (M34): the whole robot_structure() (legs, spokes,
+/// hub) condensed at O by the general structure model (M31), symmetrised. theta from
+/// inverse_kinematics. Throws StructureSingular for an internal mobility.
+Matrix6d elastic_platform_stiffness(const Design& design, const Matrix3d& Q,
+                                    const std::vector<double>& theta);
+
+/// K_C from any per-leg model (a rigid platform): checked_inverse_kinematics(), then
+/// `leg_stiffness(leg, theta)` for each leg (6x6 at O, base axes), with ranks and null spaces,
+/// summed (eq. 10).
 RobotStiffness robot_stiffness_from_legs(
     const Design& design, const Matrix3d& Q, const WorkingMode& mode, double singularity_threshold,
     const std::function<Matrix6d(int leg, double theta)>& leg_stiffness);

@@ -1,0 +1,106 @@
+// The robot families and the dispatch of the pose commands (apps/robots.hpp).
+#include "robots.hpp"
+
+#include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
+#include "msa/io/mechanism_yaml.hpp"
+#include "msa/sys/text.hpp"
+
+namespace msa::cli {
+
+const std::vector<RobotFamily>& robot_families() {
+  // A new robot: its handlers in apps/<robot>_commands.cpp and one line here.
+  static const std::vector<RobotFamily> families = {
+      {kDefaultRobot, spherical_commands()},
+      {"planar-3rrr", planar_commands()},
+  };
+  return families;
+}
+
+const RobotFamily& robot_family(const std::string& path) {
+  const std::vector<RobotFamily>& families = robot_families();
+  io::DocumentScalar robot;
+  try {
+    robot = io::document_scalar(io::read_text_file(path, "the design file"), "robot");
+  } catch (const io::InputFileError&) {
+    return families.front();  // the design reader reports the file
+  }
+  if (!robot.present) {
+    return families.front();
+  }
+  std::string names;
+  for (const RobotFamily& family : families) {
+    if (family.name == robot.value) {
+      return family;
+    }
+    names += (names.empty() ? "" : ", ") + family.name;
+  }
+  throw io::DesignFileError(sys::escaped(path, 200) + ":" + std::to_string(robot.line) + ":" +
+                            std::to_string(robot.column) + ": key 'robot': expected one of " +
+                            names + ", got " + sys::quoted(robot.value));
+}
+
+std::string to_string(RobotCommand command) {
+  switch (command) {
+    case RobotCommand::stiffness:
+      return "stiffness";
+    case RobotCommand::deflection:
+      return "deflection";
+    case RobotCommand::ik:
+      return "ik";
+    case RobotCommand::fk:
+      return "fk";
+    case RobotCommand::mechanism:
+      return "mechanism";
+  }
+  return "?";
+}
+
+int run_robot_command(RobotCommand command, const RobotRequest& request) {
+  const RobotFamily& family = robot_family(request.common.design_path);
+  const RobotCommands& c = family.commands;
+  CommandHandler handler = nullptr;
+  switch (command) {
+    case RobotCommand::stiffness:
+      handler = c.stiffness;
+      break;
+    case RobotCommand::deflection:
+      handler = c.deflection;
+      break;
+    case RobotCommand::ik:
+      handler = c.ik;
+      break;
+    case RobotCommand::fk:
+      handler = c.fk;
+      break;
+    case RobotCommand::mechanism:
+      handler = c.mechanism;
+      break;
+  }
+  if (handler == nullptr) {
+    throw UsageError(to_string(command) + ": not available for robot " + family.name + " yet");
+  }
+  return handler(request);
+}
+
+void require_spherical_design(const std::string& path) {
+  const RobotFamily& family = robot_family(path);
+  if (family.name != kDefaultRobot) {
+    throw UsageError(command_name() + ": not available for robot " + family.name + " yet");
+  }
+}
+
+void add_planar_pose_option(CLI::App& command, std::string& pose) {
+  command.add_option("--pose", pose,
+                     "platform pose X,Y,PHI of a planar robot: the centre P in m and the rotation "
+                     "about z in deg (not for a spherical design, which takes --orientation)");
+}
+
+void refuse_flag(const std::string& value, const std::string& flag, const std::string& robot,
+                 const std::string& reason) {
+  if (!value.empty()) {
+    throw UsageError(flag + " does not apply to a " + robot + " design; " + reason);
+  }
+}
+
+}  // namespace msa::cli
