@@ -16,8 +16,8 @@
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "support/matchers.hpp"
-#include "support/random_chain.hpp"
 #include "support/random.hpp"
+#include "support/random_chain.hpp"
 
 namespace msa::engine {
 namespace {
