@@ -1,6 +1,10 @@
 # Thin wrapper: Debian packages, configure, build, test, demo. See README.md.
 BUILD_DIR ?= build
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# Unity builds (CMake compiles the sources of a target eight at a time): a fresh build takes about
+# 30 % less time (TSan tree: 173 s instead of 243 s for the program). The code is kept valid for
+# them: no two files define the same name in an anonymous namespace (docs/architecture.md).
+UNITY = -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release $(UNITY)
 DEMO_DESIGN ?= examples/wrist-rehab.yaml
 MSA := $(BUILD_DIR)/bin/msa-stiffness
 
@@ -68,7 +72,7 @@ FUZZERS = design poses command_line study
 # One clang build tree instrumented with AddressSanitizer + UBSan and libFuzzer's coverage
 # (build-fuzz, -O1 -g1) serves both the sanitized test suite and the fuzzers: one build instead
 # of two. The program it builds runs the ordinary build's Python package for pictures.
-SANITIZED_BUILD = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
+SANITIZED_BUILD = -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF $(UNITY) \
   -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python -DMSA_BUILD_FUZZERS=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
 
@@ -91,7 +95,7 @@ sanitize:
 	  MSA_PROPERTY_RUNS=200 MSA_SANITIZED=1 \
 	  ctest --test-dir build-fuzz --output-on-failure -j 2 -E "consumer_find_package"
 	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
-	  -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
+	  $(UNITY) -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \
 	  -DMSA_SANITIZE=thread -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" > /dev/null
 	@cmake --build build-tsan --target msa_threaded_tests
 	@TSAN_OPTIONS=halt_on_error=1 MSA_SANITIZED=1 build-tsan/bin/msa_threaded_tests

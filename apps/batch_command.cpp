@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/npy.hpp"
@@ -32,9 +33,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 struct BatchOptions {
   CommonOptions common;
   std::string poses;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
@@ -125,9 +126,7 @@ void print_json(const nlohmann::json& document) {
 
 namespace msa::cli {
 
-namespace {
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-}
+namespace {}
 
 void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation,
                       bool orientation_required) {

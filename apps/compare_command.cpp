@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/io/quantity.hpp"
@@ -22,9 +23,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 struct CompareOptions {
   std::vector<std::string> designs;
   std::string workspace, at = "0,0,0", index = "effective-rot-stiffness", mode, point = "centre",

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "mechanism_commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
@@ -14,9 +15,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 // "(a, b, c)" in engineering form; entries below 1e-12 of the largest are rounding noise: 0.
 std::string triple(const Vector3d& v) {
   const double scale = v.cwiseAbs().maxCoeff();

@@ -2,12 +2,12 @@
 //                   --out FILE.png|.svg|.pdf
 // The manipulator at a pose with its compliance ellipsoids (drawn by the Python package), true to
 // a stated scale so that designs can be compared by eye.
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "msa/sys/output_files.hpp"
@@ -28,17 +28,10 @@ struct DrawOptions {
   bool force_scale_given = false, moment_scale_given = false;
 };
 
-// All digits: Python reads back the very value given.
-std::string number(double value) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, error == std::errc() ? end : buffer);
-}
-
 void check_scale(bool given, double value, const std::string& flag, const std::string& unit) {
   if (given && !(std::isfinite(value) && value > 0.0)) {
     throw UsageError(flag + ": expected a positive " + unit + " value drawn as 1 mm, got " +
-                     number(value));
+                     format_value(value));
   }
 }
 
@@ -59,10 +52,10 @@ int run_draw(const DrawOptions& options) {
                                      options.pose.mode.empty() ? "default" : options.pose.mode,
                                      temporary};
   if (options.force_scale_given) {
-    arguments.push_back("--force-scale=" + number(options.force_scale));
+    arguments.push_back("--force-scale=" + format_value(options.force_scale));
   }
   if (options.moment_scale_given) {
-    arguments.push_back("--moment-scale=" + number(options.moment_scale));
+    arguments.push_back("--moment-scale=" + format_value(options.moment_scale));
   }
   run_python_module("msa_stiffness.draw", arguments);
   outputs.commit();

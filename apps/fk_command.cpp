@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/spm/stiffness.hpp"
@@ -11,11 +12,7 @@
 
 namespace msa::cli {
 
-namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 int spherical_fk(const RobotRequest& options) {
   const spm::Design design = load_design_file(options.common.design_path);

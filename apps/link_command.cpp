@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "mechanism_commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/elements/curved_beam.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/kinematics.hpp"
@@ -67,8 +68,7 @@ int run_link(const LinkOptions& options) {
   std::cout << "Compliance of the " << options.link << " link of '" << design.name << "' ("
             << to_string(design.beam_theory) << "), clamped at R " << (proximal ? "u_1" : "w_1")
             << ", loaded at R " << (proximal ? "w_1" : "v_1") << "\nleg 1 at home, mode +; radius "
-            << beam.radius << " m, arc " << beam.arc_angle * 180.0 / 3.14159265358979323846
-            << " deg\n\n";
+            << beam.radius << " m, arc " << beam.arc_angle / kDegree << " deg\n\n";
   // Components below 1e-15 are rounding residue of exact zeros.
   const Matrix3d shown = frame.unaryExpr([](double x) { return std::abs(x) < 1e-15 ? 0.0 : x; });
   std::cout << "Tip frame in B:  e1 (tangent, into the link) = " << shown.col(0).transpose()

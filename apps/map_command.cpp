@@ -14,6 +14,8 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "msa/constants.hpp"
+#include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/npy.hpp"
 #include "msa/io/poses_csv.hpp"
@@ -25,9 +27,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 struct MapOptions {
   CommonOptions common;
   std::string mode, grid, at = "0,0,0", index, wrench, out, solver = "fast";
@@ -75,12 +74,6 @@ Cut parse_cut(const std::string& text) {
   return cut;
 }
 
-std::string number(double value) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, error == std::errc() ? end : buffer);
-}
-
 int run_map(const MapOptions& options) {
   const spm::Design design = load_design_file(options.common.design_path);
   const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
@@ -96,11 +89,12 @@ int run_map(const MapOptions& options) {
   const Cut cut = parse_cut(options.cut);
   for (const auto& [flag, value] : {std::pair{"--vmin", options.vmin}, {"--vmax", options.vmax}}) {
     if (value && !std::isfinite(*value)) {
-      throw UsageError(std::string(flag) + ": expected a finite number, got " + number(*value));
+      throw UsageError(std::string(flag) + ": expected a finite number, got " +
+                       format_value(*value));
     }
   }
   if (options.vmin && options.vmax && !(*options.vmin < *options.vmax)) {
-    throw UsageError("--vmax: expected a value above --vmin, got " + number(*options.vmax));
+    throw UsageError("--vmax: expected a value above --vmin, got " + format_value(*options.vmax));
   }
   if (options.log &&
       ((options.vmin && !(*options.vmin > 0)) || (options.vmax && !(*options.vmax > 0)))) {
@@ -162,8 +156,9 @@ int run_map(const MapOptions& options) {
       bool cell_ok = r.status == spm::PoseStatus::ok;
       const bool cell_cut = cell_ok && cut.index != nullptr && !(cut.index->value(r) >= cut.min);
       cell_ok = cell_ok && !cell_cut;
-      text += number(degrees[k](0)) + "," + number(degrees[k](1)) + "," + number(degrees[k](2)) +
-              "," + (cell_cut ? std::string("below-cut") : spm::to_string(r.status));
+      text += format_value(degrees[k](0)) + "," + format_value(degrees[k](1)) + "," +
+              format_value(degrees[k](2)) + "," +
+              (cell_cut ? std::string("below-cut") : spm::to_string(r.status));
       ok += cell_ok ? 1 : 0;
       below_cut += cell_cut ? 1 : 0;
       for (std::size_t i = 0; i < indices.size(); ++i) {
@@ -171,7 +166,7 @@ int run_map(const MapOptions& options) {
         if (cell_ok && !std::isfinite(value)) {
           throw std::logic_error("a result of an ok cell is not finite");
         }
-        text += "," + (cell_ok ? number(value) : std::string());
+        text += "," + (cell_ok ? format_value(value) : std::string());
         if (options.npz) {
           grid_values[i].push_back(cell_ok ? value : std::nan(""));
         }

@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "mechanism_commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/mechanism_yaml.hpp"
 #include "msa/io/quantity.hpp"
@@ -15,9 +16,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 const std::vector<std::string> kTwistLabels = {"dp_x",   "dp_y",   "dp_z",
                                                "dphi_x", "dphi_y", "dphi_z"};
 const std::vector<std::string> kWrenchLabels = {"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"};

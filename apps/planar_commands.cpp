@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/io/quantity.hpp"
@@ -19,8 +20,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr const char* kRobot = "planar-3rrr";
 
 const std::vector<std::string> kTwistLabels = {"dp_x",   "dp_y",   "dp_z",

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "mechanism_commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
@@ -17,9 +18,6 @@
 namespace msa::cli {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 nlohmann::json vector_json(const Vector3d& v) {
   return to_json(v);
 }

@@ -20,6 +20,7 @@
 #include <random>
 #include <thread>
 
+#include "msa/constants.hpp"
 #include "msa/elements/straight_beam.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -33,8 +34,6 @@
 namespace {
 
 using namespace msa;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 const spm::Design& design_named(const std::string& name) {
   static std::map<std::string, spm::Design> designs;
   auto found = designs.find(name);
@@ -56,7 +55,7 @@ const std::vector<Vector3d>& poses_for(const std::string& name) {
   }
   const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
   std::mt19937 rng(42);
-  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
   std::vector<Vector3d> poses;
   while (poses.size() < 4096) {
     const Vector3d zyx(angle(rng), angle(rng), angle(rng));

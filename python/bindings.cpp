@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
@@ -27,9 +28,6 @@ namespace py = pybind11;
 using namespace msa;
 
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 // Every number that enters from Python is checked as the command line checks it (ValueError):
 // finite, and angles within io::kMaxAngleDegrees, wrenches within 1e9 N (N m).
 void require_finite_within(const char* quantity, const double* values, std::size_t count,
@@ -44,7 +42,8 @@ void require_finite_within(const char* quantity, const double* values, std::size
 Matrix3d orientation(const std::array<double, 3>& zyx_deg) {
   require_finite_within("orientation", zyx_deg.data(), 3, io::kMaxAngleDegrees,
                         "three finite angles Z, Y, X in deg, each within +-1e5");
-  return spm::orientation_from_zyx(zyx_deg[0] * kDeg, zyx_deg[1] * kDeg, zyx_deg[2] * kDeg);
+  return spm::orientation_from_zyx(zyx_deg[0] * kDegree, zyx_deg[1] * kDegree,
+                                   zyx_deg[2] * kDegree);
 }
 
 Vector6d wrench_of(const std::array<double, 6>& w) {
@@ -103,7 +102,7 @@ py::array_t<double> matrix(const Matrix6d& K) {
 std::vector<double> degrees(const std::vector<double>& radians) {
   std::vector<double> out;
   for (double a : radians) {
-    out.push_back(spm::wrap_angle(a) / kDeg + 0.0);
+    out.push_back(spm::wrap_angle(a) / kDegree + 0.0);
   }
   return out;
 }
@@ -145,10 +144,10 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("legs", [](const spm::Design& d) { return d.legs; })
       .def_property_readonly("angles_deg",
                              [](const spm::Design& d) {
-                               return std::map<std::string, double>{{"alpha1", d.alpha1 / kDeg},
-                                                                    {"alpha2", d.alpha2 / kDeg},
-                                                                    {"beta1", d.beta1 / kDeg},
-                                                                    {"beta2", d.beta2 / kDeg}};
+                               return std::map<std::string, double>{{"alpha1", d.alpha1 / kDegree},
+                                                                    {"alpha2", d.alpha2 / kDegree},
+                                                                    {"beta1", d.beta1 / kDegree},
+                                                                    {"beta2", d.beta2 / kDegree}};
                              })
       .def_property_readonly("radii",
                              [](const spm::Design& d) {
@@ -196,7 +195,7 @@ PYBIND11_MODULE(_core, m) {
                               "finite angles in deg, each within +-1e5");
         std::vector<double> theta;
         for (double t : theta_deg) {
-          theta.push_back(t * kDeg);
+          theta.push_back(t * kDegree);
         }
         py::list out;
         for (const spm::AssemblyMode& s : spm::forward_kinematics(d, theta)) {
@@ -349,7 +348,7 @@ PYBIND11_MODULE(_core, m) {
                                      format_value(row[a]));
                 }
               }
-              zyx.emplace_back(row[0] * kDeg, row[1] * kDeg, row[2] * kDeg);
+              zyx.emplace_back(row[0] * kDegree, row[1] * kDegree, row[2] * kDegree);
             }
             spm::evaluate_batch(plan, zyx, working_mode, request, threads, results);
             // The chunk's results into the numpy arrays, on all threads too (memory-bound
@@ -367,7 +366,7 @@ PYBIND11_MODULE(_core, m) {
                 if (theta_data != nullptr) {
                   for (int leg = 0; leg < d.legs; ++leg) {
                     theta_data[d.legs * k + leg] =
-                        ok ? spm::wrap_angle(r.theta[leg]) / kDeg + 0.0 : nan;
+                        ok ? spm::wrap_angle(r.theta[leg]) / kDegree + 0.0 : nan;
                   }
                 }
                 for (std::size_t c = 0; c < table.size(); ++c) {

@@ -1,4 +1,5 @@
 #include "msa/section.hpp"
+#include "msa/constants.hpp"
 
 #include <cmath>
 
@@ -7,9 +8,6 @@
 namespace msa {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 double validated_shear_factor(std::optional<double> given, double shape_default) {
   if (!given) {
     return shape_default;

@@ -1,6 +1,7 @@
 // Cross-sections: Saint-Venant torsion (eq. M6) against tabulated values, the tube's shear form
 // factor (M7) against its limits and a brute-force integral, validation.
 #include "msa/section.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ TEST(Section, RectangleConstants) {
 }
 
 TEST(Section, CircleAndTube) {
-  const double pi = 3.14159265358979323846;
+  const double pi = kPi;
   const Section c = circle_section(0.01);
   EXPECT_DOUBLE_EQ(c.torsion_constant, pi * std::pow(0.01, 4) / 32.0);
   EXPECT_DOUBLE_EQ(c.shear_factor, 10.0 / 9.0);

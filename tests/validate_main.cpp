@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "msa/constants.hpp"
 #include "msa/fea/calculix.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/vjm.hpp"
@@ -19,8 +20,6 @@
 namespace {
 
 using namespace msa;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 // Infinite when either holds a non-finite entry (maxCoeff may drop a NaN).
 double max_relative(const Matrix6d& a, const Matrix6d& b) {
   if (!a.allFinite() || !b.allFinite()) {
@@ -100,7 +99,8 @@ int main(int argc, char** argv) {
   for (const std::string& name : designs) {
     const spm::Design design = io::load_design(examples + name + ".yaml");
     for (const Vector3d& zyx : poses) {
-      const Matrix3d Q = spm::orientation_from_zyx(zyx(0) * kDeg, zyx(1) * kDeg, zyx(2) * kDeg);
+      const Matrix3d Q =
+          spm::orientation_from_zyx(zyx(0) * kDegree, zyx(1) * kDegree, zyx(2) * kDegree);
       const spm::WorkingMode mode = spm::default_mode(design);
       const Matrix6d msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense).K;
       const Matrix6d vjm = spm::robot_stiffness_vjm(design, Q, mode).K;
@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
         "(%%) |\n|---|---|---|---|---|\n");
     for (const std::string& name : {std::string("agile-eye"), std::string("non-symmetric")}) {
       const spm::Design design = io::load_design(examples + name + ".yaml");
-      const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+      const Matrix3d Q = spm::orientation_from_zyx(10 * kDegree, 5 * kDegree, -5 * kDegree);
       const Matrix6d msa =
           spm::robot_stiffness(design, Q, spm::default_mode(design), engine::Solver::dense).K;
       for (const auto& [along, across] : {std::pair<int, int>{15, 2}, {0, 2}, {60, 2}, {0, 3}}) {

@@ -1,4 +1,5 @@
 #include "msa/elements/curved_beam.hpp"
+#include "msa/constants.hpp"
 
 #include <cmath>
 
@@ -8,8 +9,6 @@
 namespace msa {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
 // c_alpha alpha + c_sin sin(alpha) + c_sin2 sin(2 alpha) / 2 without cancellation for small
 // alpha (eq. M9a): below 1 rad by its Taylor series, whose alpha^(2k+1) coefficient is
 // c_alpha + c_sin + c_sin2 for k = 0 and (-1)^k (c_sin + 4^k c_sin2) / (2k+1)! after; 30 terms

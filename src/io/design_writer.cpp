@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/design.hpp"
 #include "msa/spm/kinematics.hpp"
@@ -11,8 +12,6 @@
 namespace msa::io {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 using Tree = nlohmann::ordered_json;
 
 // An angle (rad) in degrees when the reader's conversion (deg * pi/180) gives it back exactly,

@@ -1,6 +1,7 @@
 // Mechanism files (docs/mechanism-file.md): named nodes, elements, ground and outputs, read into
 // the general structure model (engine/structure.hpp).
 #include "msa/io/mechanism_yaml.hpp"
+#include "msa/constants.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -388,7 +389,7 @@ class MechanismReader {
       normal.normalize();
       double angle = std::atan2(start.cross(tip).dot(normal), start.dot(tip));
       if (angle <= 0.0) {
-        angle += 2.0 * 3.14159265358979323846;
+        angle += 2.0 * kPi;
       }
       const Section section = section_of(element, key);
       const Material material = material_of(element, key);
@@ -400,8 +401,7 @@ class MechanismReader {
       result.frame = arc_tip_frame(beam, placement);
       std::ostringstream description;
       description.precision(6);
-      description << "circular arc, radius " << radius << " m, "
-                  << angle * 180.0 / 3.14159265358979323846 << " deg";
+      description << "circular arc, radius " << radius << " m, " << angle / kDegree << " deg";
       result.description = description.str();
       reader_.located(element, key, [&] {
         builder_.add_flexible_link(i, j, *result.compliance, label);

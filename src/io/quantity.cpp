@@ -1,4 +1,5 @@
 #include "msa/io/quantity.hpp"
+#include "msa/constants.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,9 +9,6 @@
 namespace msa::io {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 struct Unit {
   const char* name;  ///< as listed in messages
   double to_si;

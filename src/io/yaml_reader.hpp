@@ -14,15 +14,13 @@
 #include <utility>
 #include <vector>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::io::detail {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 inline std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) {

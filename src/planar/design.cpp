@@ -1,4 +1,5 @@
 #include "msa/planar/design.hpp"
+#include "msa/constants.hpp"
 
 #include <cmath>
 #include <utility>
@@ -8,9 +9,6 @@
 namespace msa::planar {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegree = kPi / 180.0;
-
 void require_finite_angle(const std::string& key, double angle) {
   if (!std::isfinite(angle)) {
     throw InvalidInput(key, "a finite angle (deg)", format_value(angle));

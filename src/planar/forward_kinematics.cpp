@@ -7,14 +7,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/planar/kinematics.hpp"
 
 namespace msa::planar {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kScanSteps = 4096;
 
 using Vector2d = Eigen::Vector2d;

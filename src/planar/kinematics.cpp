@@ -1,4 +1,5 @@
 #include "msa/planar/kinematics.hpp"
+#include "msa/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,6 @@
 namespace msa::planar {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-
 // The z component of the cross product of two vectors of the base plane.
 double cross_z(const Vector3d& a, const Vector3d& b) {
   return a.x() * b.y() - a.y() * b.x();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "batch_kernel.hpp"
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 
@@ -27,7 +28,7 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
   for (int i = 0; i < plan.legs; ++i) {
     if (request.theta || plan.legs != 3) {
       const double theta = std::atan2(get.sin_theta(i), get.cos_theta(i));
-      result.theta[i] = theta == -3.14159265358979323846 ? -theta : theta;
+      result.theta[i] = theta == -kPi ? -theta : theta;
     }
   }
   if (request.indices && request.conditioning) {

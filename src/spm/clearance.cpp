@@ -1,4 +1,5 @@
 #include "msa/spm/clearance.hpp"
+#include "msa/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +10,6 @@
 namespace msa::spm {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 /// An arc on the unit sphere about O, with what the distance needs precomputed: the points
 /// cos t start + sin t in_plane, t in [0, angle]; end = cos angle start + sin angle in_plane;
 /// normal = start x in_plane (M29).

@@ -1,4 +1,5 @@
 #include "msa/spm/design.hpp"
+#include "msa/constants.hpp"
 
 #include <cmath>
 #include <utility>
@@ -9,9 +10,6 @@
 namespace msa::spm {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegree = kPi / 180.0;
-
 void require_angle_in(const std::string& key, double angle, double low_deg, double high_deg,
                       bool open) {
   const double deg = angle / kDegree;

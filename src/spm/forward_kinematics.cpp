@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/kinematics.hpp"
@@ -13,9 +14,6 @@
 namespace msa::spm {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
 // v on the cone of half-angle alpha2 about w: v = cos a2 w + sin a2 (cos psi p + sin psi q).
 struct Cone {
   Vector3d w, p, q;

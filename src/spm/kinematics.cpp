@@ -1,4 +1,5 @@
 #include "msa/spm/kinematics.hpp"
+#include "msa/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +10,7 @@
 
 namespace msa::spm {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 Matrix3d orientation_from_zyx(double z, double y, double x) {
   // Rz(z) Ry(y) Rx(x) written out (three sine-cosine pairs, no matrix products); glibc's sincos

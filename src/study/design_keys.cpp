@@ -5,15 +5,13 @@
 #include <limits>
 #include <optional>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/study/study.hpp"
 
 namespace msa::study {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 spm::LinkDesign& link_of(spm::Design& design, bool proximal) {
   return proximal ? design.proximal : design.distal;
 }
@@ -166,11 +164,11 @@ const DesignKey* find_design_key(const std::string& key) {
 }
 
 double to_file_units(const DesignKey& key, double si) {
-  return key.kind == io::QuantityKind::angle ? si * 180.0 / 3.14159265358979323846 : si;
+  return key.kind == io::QuantityKind::angle ? si / kDegree : si;
 }
 
 double from_file_units(const DesignKey& key, double value) {
-  return key.kind == io::QuantityKind::angle ? value * (3.14159265358979323846 / 180.0) : value;
+  return key.kind == io::QuantityKind::angle ? value * kDegree : value;
 }
 
 }  // namespace msa::study

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/spm/clearance.hpp"
 #include "msa/study/study.hpp"
@@ -12,9 +13,6 @@
 namespace msa::study {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // Design properties: no aggregate.
 const std::vector<std::pair<std::string, std::string>>& design_properties() {
   static const std::vector<std::pair<std::string, std::string>> properties{

@@ -1,6 +1,7 @@
 // The JSON of design studies (docs/design-studies.md): one design's record, the study's
 // description. Shared by the command line (report.json, sweep.json, --json) and Python.
 #include "msa/study/report.hpp"
+#include "msa/constants.hpp"
 
 #include <cmath>
 
@@ -8,9 +9,7 @@
 
 namespace msa::study {
 
-namespace {
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-}  // namespace
+namespace {}  // namespace
 
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);

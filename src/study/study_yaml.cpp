@@ -1,6 +1,7 @@
 // The study-file schema (docs/design-studies.md, "Study file"), on the validating YAML reader of
 // the design files.
 #include "msa/study/study_yaml.hpp"
+#include "msa/constants.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -27,8 +28,6 @@ using io::QuantityKind;
 using io::detail::Reader;
 
 constexpr std::size_t kMaxWorkspacePoses = 1000000;
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 std::string flow_text(const YAML::Node& node) {
   if (node.IsScalar()) {
     return node.Scalar();

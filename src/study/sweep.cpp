@@ -10,6 +10,7 @@
 #include <random>
 #include <thread>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/study/study.hpp"
 
@@ -299,7 +300,7 @@ std::vector<std::string> record_cells(const Study& study, const DesignRecord& re
   cells.push_back(e.feasible ? "1" : "0");
   cells.push_back(e.valid && e.violated >= 0 ? study.constraints[e.violated].measure.name() : "");
   for (int k = 0; k < 3; ++k) {
-    cells.push_back(e.valid ? number(e.worst_pose(k) * 180.0 / 3.14159265358979323846) : "");
+    cells.push_back(e.valid ? number(e.worst_pose(k) / kDegree) : "");
   }
   cells.push_back(e.error);
   return cells;

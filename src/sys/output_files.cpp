@@ -22,6 +22,12 @@ std::string reason(int error_number) {
   return std::strerror(error_number);
 }
 
+}  // namespace
+
+// Named (not anonymous): OutputFiles::Output holds one, and a type with internal linkage in a
+// member of a class with external linkage is an error when files are compiled together.
+namespace detail {
+
 // A buffered stream onto a file descriptor that remembers the first write error (errno), so the
 // message can say why ("No space left on device"), which std::ofstream cannot.
 class DescriptorBuffer : public std::streambuf {
@@ -103,6 +109,9 @@ class DescriptorBuffer : public std::streambuf {
   std::vector<char> buffer_;
   int error_ = 0;
 };
+}  // namespace detail
+
+namespace {
 
 // The file a path finally names, following symlinks (also dangling ones) to their last link.
 std::filesystem::path resolve_links(const std::filesystem::path& path, const std::string& flag) {
@@ -143,7 +152,7 @@ struct OutputFiles::Output {
   std::string temporary;   // empty when written in place
   int fd = -1;
   int cleanup_slot = -1;
-  std::unique_ptr<DescriptorBuffer> buffer;
+  std::unique_ptr<detail::DescriptorBuffer> buffer;
   std::unique_ptr<std::ostream> stream;
   bool external = false;  // written by another program (reserve)
 
@@ -259,7 +268,7 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
 
 std::ostream& OutputFiles::open(const std::string& path, const std::string& flag) {
   Output& output = prepare(path, flag);
-  output.buffer = std::make_unique<DescriptorBuffer>(output.fd);
+  output.buffer = std::make_unique<detail::DescriptorBuffer>(output.fd);
   output.stream = std::make_unique<std::ostream>(output.buffer.get());
   return *output.stream;
 }

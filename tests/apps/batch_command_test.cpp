@@ -7,12 +7,13 @@
 #include <sstream>
 
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
 
-const std::string kCli = MSA_CLI_PATH;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kCli;
+using msa::test::kExamples;
 
 class BatchCommand : public ::testing::Test {
  protected:

@@ -21,12 +21,13 @@
 #include <sstream>
 
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
 
-const std::string kCli = MSA_CLI_PATH;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kCli;
+using msa::test::kExamples;
 
 using Rng = std::mt19937_64;
 
@@ -273,8 +274,8 @@ TEST(CliProperty, RandomRunsKeepTheContract) {
   const std::filesystem::path root = test::scratch_directory();
   const std::filesystem::path work = root / "work";
   Rng rng(20261215);
-  // 600 runs (15 s); MSA_PROPERTY_RUNS sets another count (make sanitize: fewer, each run of the
-  // sanitized program being slower).
+  // 600 runs (90 s in the Release build: the map runs draw with Python); MSA_PROPERTY_RUNS sets
+  // another count (make sanitize: fewer, each run of the sanitized program being slower).
   const char* runs_text = std::getenv("MSA_PROPERTY_RUNS");
   const int runs = runs_text != nullptr ? std::max(50, std::atoi(runs_text)) : 600;
   std::map<int, int> statuses;

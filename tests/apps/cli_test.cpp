@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "msa/constants.hpp"
 #include "msa/elements/curved_beam.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/design.hpp"
@@ -23,9 +24,8 @@
 #include "support/cli_runner.hpp"
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-const std::string kCli = MSA_CLI_PATH;
+using msa::kPi;
+using msa::test::kCli;
 const std::string kAgileEye = std::string(MSA_SOURCE_DIR) + "/examples/agile-eye.yaml";
 
 using msa::test::expect_one_line_error;

@@ -13,7 +13,7 @@
 namespace msa {
 namespace {
 
-const std::string kCli = MSA_CLI_PATH;
+using msa::test::kCli;
 const std::string kWrist = std::string(MSA_SOURCE_DIR) + "/examples/wrist-rehab.yaml";
 const std::string kAgileEye = std::string(MSA_SOURCE_DIR) + "/examples/agile-eye.yaml";
 

@@ -5,11 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
 
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kExamples;
 
 TEST(MapCommand, WritesCsvJsonAndPng) {
   const auto dir = test::scratch_directory();

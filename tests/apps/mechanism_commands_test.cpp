@@ -6,14 +6,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "msa/constants.hpp"
 #include "msa/io/mechanism_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
 
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kExamples;
 
 class MechanismCommands : public test::CommandTest {};
 
@@ -71,7 +73,7 @@ TEST_F(MechanismCommands, LinkListsAndShowsElements) {
   const nlohmann::json rod = run_json("link " + delta + " --link 'rod 1a'");
   // A tube's axial compliance L/(EA) in the beam's frame: 0.5 m, E 120 GPa, 10 x 1 mm tube (the
   // frame is rotated to global axes and back: rounding, 1e-12 relative).
-  const double area = 3.14159265358979323846 / 4.0 * (0.01 * 0.01 - 0.008 * 0.008);
+  const double area = kPi / 4.0 * (0.01 * 0.01 - 0.008 * 0.008);
   const double axial = 0.5 / (120e9 * area);
   EXPECT_NEAR(rod.at("compliance").at(0).at(0).get<double>(), axial, 1e-12 * axial);
   const std::string error =

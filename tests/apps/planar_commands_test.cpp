@@ -9,15 +9,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "msa/constants.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/planar/stiffness.hpp"
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kExamples;
 const std::string kPlanar = kExamples + "planar-3rrr.yaml";
 const std::string kPose = " --pose 0.02,-0.01,5";
 
@@ -27,7 +27,7 @@ double relative(const Matrix6d& a, const Matrix6d& b) {
 
 class PlanarCommands : public test::CommandTest {};
 
-const planar::Pose kLibraryPose(0.02, -0.01, 5 * kDeg);
+const planar::Pose kLibraryPose(0.02, -0.01, 5 * kDegree);
 
 // The JSON K is the library's K_C (fast and dense), with its blocks, ranks and measures.
 TEST_F(PlanarCommands, StiffnessIsTheLibrarys) {
@@ -53,7 +53,7 @@ TEST_F(PlanarCommands, StiffnessIsTheLibrarys) {
     EXPECT_EQ(out.at("legs").at(0).at("rank").get<int>(), expected.legs[0].rank);
     EXPECT_NEAR(out.at("singularity").at("serial").get<double>(), expected.measures.serial, 1e-15);
     EXPECT_NEAR(out.at("theta_deg").at(1).get<double>(),
-                planar::wrap_angle(expected.actuated(1)) / kDeg, 1e-12);
+                planar::wrap_angle(expected.actuated(1)) / kDegree, 1e-12);
   }
   const test::RunResult text = run("stiffness " + test::quoted(kPlanar) + kPose);
   EXPECT_EQ(text.status, 0) << text.err;

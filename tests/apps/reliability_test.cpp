@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -17,12 +18,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
 
-const std::string kCli = MSA_CLI_PATH;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kCli;
+using msa::test::kExamples;
 
 class Reliability : public ::testing::Test {
  protected:
@@ -369,6 +371,12 @@ TEST_F(Reliability, BoundedReadsAndStreamingMemory) {
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
     return usage.ru_maxrss;
   };
+  if (std::getenv("MSA_SANITIZED") != nullptr) {
+    // Under ASan the peak RSS measures its quarantine, not the program: one streamed batch
+    // checks the memory accesses; the memory bound is the ordinary build's check.
+    peak_kib(20000);
+    return;
+  }
   const long small = peak_kib(100000);
   const long large = peak_kib(1000000);
   RecordProperty("peak_rss_kib_1e5_poses", static_cast<int>(small));

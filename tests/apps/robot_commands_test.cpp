@@ -7,15 +7,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kExamples;
 
 double relative(const Matrix6d& a, const Matrix6d& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
@@ -27,7 +27,7 @@ TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
   for (const char* name : {"agile-eye.yaml", "wrist-rehab.yaml", "middle-actuated.yaml"}) {
     const std::string path = kExamples + name;
     const spm::Design design = io::load_design(path);
-    const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+    const Matrix3d Q = spm::orientation_from_zyx(10 * kDegree, 5 * kDegree, -5 * kDegree);
     const spm::RobotStiffness expected =
         spm::robot_stiffness(design, Q, spm::default_mode(design), engine::Solver::dense);
     const nlohmann::json out =
@@ -41,7 +41,7 @@ TEST_F(RobotCommands, StiffnessJsonMatchesTheLibrary) {
       EXPECT_EQ(out.at("legs").at(i).at("rank"), 4);
       EXPECT_LT(relative(test::matrix6_of(out.at("legs").at(i).at("K")), expected.legs[i].K),
                 1e-15);
-      EXPECT_NEAR(out.at("theta_deg").at(i).get<double>(), expected.theta[i] / kDeg, 1e-12);
+      EXPECT_NEAR(out.at("theta_deg").at(i).get<double>(), expected.theta[i] / kDegree, 1e-12);
     }
     // fast is the default solver (the dense system is the documented check).
     const nlohmann::json fast =
@@ -69,7 +69,7 @@ TEST_F(RobotCommands, StiffnessTableIsReadable) {
 TEST_F(RobotCommands, DeflectionIsTheInverseStiffnessTimesTheWrench) {
   const std::string path = kExamples + "agile-eye.yaml";
   const spm::Design design = io::load_design(path);
-  const Matrix3d Q = spm::orientation_from_zyx(-20 * kDeg, 10 * kDeg, 15 * kDeg);
+  const Matrix3d Q = spm::orientation_from_zyx(-20 * kDegree, 10 * kDegree, 15 * kDegree);
   const Matrix6d K = spm::robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::dense).K;
   Vector6d wrench;
   wrench << 10, -5, 20, 0.5, -1, 2;

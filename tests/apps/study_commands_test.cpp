@@ -10,12 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/examples.hpp"
 
 namespace msa {
 namespace {
 
-const std::string kCli = MSA_CLI_PATH;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kCli;
+using msa::test::kExamples;
 
 // The default design over a coarse patch of the wrist's range, alpha1 and the proximal depth free.
 std::string small_study(const std::string& constraints, const std::string& extra = "") {

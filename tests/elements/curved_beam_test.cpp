@@ -1,5 +1,6 @@
 // The curved link's closed form (eq. M9) against independent computations.
 #include "msa/elements/curved_beam.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +16,6 @@
 
 namespace msa {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-
 // The 20 x 10 mm aluminium link of ../shared/docs/paper-notes.md, R = 0.1 m.
 CurvedBeam aluminium_link(double arc_angle, BeamTheory theory) {
   return make_curved_beam(0.1, arc_angle, rectangle_section(0.020, 0.010),
@@ -70,7 +67,7 @@ TEST_P(CurvedBeamAngles, MatchesCastiglianoQuadrature) {
     for (const Section& section : {rectangle_section(0.020, 0.010), rectangle_section(0.008, 0.020),
                                    tube_section(0.02, 0.002), circle_section(0.012)}) {
       const CurvedBeam beam =
-          make_curved_beam(0.15, GetParam() * kDeg, section, make_material(70e9, 0.33), theory);
+          make_curved_beam(0.15, GetParam() * kDegree, section, make_material(70e9, 0.33), theory);
       // Both sides are exact to rounding (~1e-15 relative); 1e-10 is the bar and leaves
       // room for cancellation in the small coupling terms.
       const Matrix6d closed_form = curved_beam_tip_compliance(beam);
@@ -86,7 +83,7 @@ TEST_P(CurvedBeamAngles, MatchesCastiglianoQuadrature) {
 
 TEST_P(CurvedBeamAngles, SymmetricPositiveDefinite) {
   for (BeamTheory theory : {BeamTheory::euler_bernoulli, BeamTheory::timoshenko}) {
-    const Matrix6d C = curved_beam_tip_compliance(aluminium_link(GetParam() * kDeg, theory));
+    const Matrix6d C = curved_beam_tip_compliance(aluminium_link(GetParam() * kDegree, theory));
     ASSERT_TRUE(C.allFinite());  // LLT takes a NaN pivot for a success
     EXPECT_EQ((C - C.transpose()).cwiseAbs().maxCoeff(), 0.0);
     EXPECT_EQ(Eigen::LLT<Matrix6d>(C).info(), Eigen::Success);
@@ -98,7 +95,7 @@ class PaperArcAngles : public ::testing::TestWithParam<double> {};
 TEST_P(PaperArcAngles, DiscretisedFrameConvergesAtSecondOrder) {
   // A chain of N straight chords (tests/support/frame_fem): the chord polygon approximates the arc
   // to O(1/N^2), so the error must fall by 4 per halving and be below 1e-5 at N = 512.
-  const CurvedBeam beam = aluminium_link(GetParam() * kDeg, BeamTheory::timoshenko);
+  const CurvedBeam beam = aluminium_link(GetParam() * kDegree, BeamTheory::timoshenko);
   const Vector3d start(1.0, 0.0, 0.0);
   const Vector3d normal(0.0, 0.0, 1.0);
   const Matrix6d exact = curved_beam_global_tip_compliance(beam, {Vector3d::Zero(), start, normal});
@@ -180,7 +177,7 @@ TEST(CurvedBeam, PaperNotesTorsionExample) {
 }
 
 TEST(CurvedBeam, GlobalPlacementIsFrameInvariant) {
-  const CurvedBeam beam = aluminium_link(75.0 * kDeg, BeamTheory::timoshenko);
+  const CurvedBeam beam = aluminium_link(75.0 * kDegree, BeamTheory::timoshenko);
   const ArcPlacement placement{Vector3d::Zero(), Vector3d(1.0, 0.0, 0.0), Vector3d(0.0, 0.0, 1.0)};
   const Matrix3d R = rotation_about(Vector3d(0.3, -0.5, 0.8), 1.1);
   const ArcPlacement rotated{Vector3d::Zero(), R * placement.start_direction, R * placement.normal};

@@ -1,5 +1,6 @@
 // The CalculiX model (M25): deck structure, the .dat reader, and a real ccx run against MSA.
 #include "msa/fea/calculix.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +12,6 @@
 
 namespace msa::fea {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 spm::Design example(const std::string& name) {
   return io::load_design(std::string(MSA_SOURCE_DIR) + "/examples/" + name + ".yaml");
 }
@@ -70,7 +68,7 @@ TEST(Calculix, SolidModelAgreesWithMsaWithinFivePercent) {
   // joints) where the beam theory has free warping along the whole arc.
   for (const char* name : {"agile-eye", "non-symmetric"}) {
     const spm::Design design = example(name);
-    const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+    const Matrix3d Q = spm::orientation_from_zyx(10 * kDegree, 5 * kDegree, -5 * kDegree);
     const Matrix6d msa = spm::robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::dense).K;
     const FeaResult fea =
         run_calculix(calculix_deck(design, Q, {1, 1, 1}, MeshOptions{}), test::scratch_directory());
@@ -97,7 +95,7 @@ TEST(Calculix, ElasticPlatformAgreesWithMsaWithinFivePercent) {
   // tolerated: the gap to the rigid platform's K_C is well above the agreement.
   const spm::Design design = example("wrist-rehab-elastic-platform");
   const spm::Design rigid = example("wrist-rehab");
-  const Matrix3d Q = spm::orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+  const Matrix3d Q = spm::orientation_from_zyx(10 * kDegree, 5 * kDegree, -5 * kDegree);
   const spm::WorkingMode mode = spm::default_mode(design);
   const Matrix6d msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense).K;
   const Matrix6d msa_rigid = spm::robot_stiffness(rigid, Q, mode, engine::Solver::dense).K;

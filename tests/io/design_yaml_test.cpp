@@ -12,15 +12,16 @@
 #include <random>
 #include <string>
 
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/material.hpp"
 #include "msa/section.hpp"
 
+namespace design_yaml_test {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using msa::kDegree;
+using msa::kPi;
 
 // A valid design. The proximal link is written in block style and the distal link in flow style
 // with different numbers, so that every line below is unique and a test can change one of them.
@@ -152,8 +153,8 @@ void expect_relative(double actual, double expected, double tolerance = 1e-14) {
 TEST(DesignYamlTest, ValidTextParses) {
   const msa::spm::Design d = parse(kValid);
   EXPECT_EQ(d.name, "test-design");
-  expect_relative(d.alpha2, 80.0 * kDeg);
-  expect_relative(d.beta2, 50.0 * kDeg);
+  expect_relative(d.alpha2, 80.0 * kDegree);
+  expect_relative(d.beta2, 50.0 * kDegree);
   expect_relative(d.distal.radius, 0.10);
   expect_relative(d.distal.section.area, 0.006 * 0.018);
   expect_relative(d.distal.material.youngs_modulus, 69.0e9);
@@ -166,8 +167,8 @@ TEST(DesignYamlTest, AgileEyeExampleGivesSiValues) {
   EXPECT_EQ(d.legs, 3);
   expect_relative(d.alpha1, kPi / 2.0);
   expect_relative(d.alpha2, kPi / 2.0);
-  expect_relative(d.beta1, 54.7356103 * kDeg);
-  expect_relative(d.beta2, 54.7356103 * kDeg);
+  expect_relative(d.beta1, 54.7356103 * kDegree);
+  expect_relative(d.beta2, 54.7356103 * kDegree);
   // The isotropic tilt acos(1/sqrt(3)) to the 7 decimals of the file.
   EXPECT_NEAR(d.beta1, std::acos(1.0 / std::sqrt(3.0)), 1e-9);
   for (const msa::spm::LinkDesign* link : {&d.proximal, &d.distal}) {
@@ -706,7 +707,7 @@ TEST(DesignYamlUnitsTest, EveryKindConvertsAndSpellingsOfProductsAgree) {
   EXPECT_EQ(unit_factor(QuantityKind::modulus, "N/mm^2"), 1e6);
   EXPECT_EQ(unit_factor(QuantityKind::density, "g/cm^3"), 1e3);
   EXPECT_EQ(unit_factor(QuantityKind::angle, "rad"), 1.0);
-  EXPECT_EQ(unit_factor(QuantityKind::angle, "deg"), kDeg);
+  EXPECT_EQ(unit_factor(QuantityKind::angle, "deg"), kDegree);
   // One N m/deg is 180/pi N m/rad.
   expect_relative(unit_factor(QuantityKind::torsional_stiffness, "N m/deg"), 180.0 / kPi);
   for (const char* spelling : {"N m/rad", "N*m/rad", "Nm/rad", "N\xc2\xb7m/rad", " N  m / rad "}) {
@@ -871,3 +872,5 @@ TEST(DesignWriterTest, RandomDesignsReadBackExactly) {
     }
   }
 }
+
+}  // namespace design_yaml_test

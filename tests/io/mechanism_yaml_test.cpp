@@ -19,7 +19,7 @@
 namespace msa::io {
 namespace {
 
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kExamples;
 
 double relative_difference(const MatrixXd& A, const MatrixXd& B) {
   return (A - B).norm() / B.norm();

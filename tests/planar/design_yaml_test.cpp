@@ -1,5 +1,6 @@
 // The planar design-file reader (msa::io::parse_planar_design, load_planar_design;
 // docs/planar-3rrr.md section 8): SI values, units, defaults, and one-line located errors.
+#include "msa/constants.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 
 #include <gtest/gtest.h>
@@ -10,14 +11,13 @@
 #include "msa/planar/stiffness.hpp"
 #include "support/matchers.hpp"
 
+namespace planar_design_yaml_test {
 namespace {
+using msa::kDegree;
 
 using msa::io::DesignFileError;
 using msa::io::parse_planar_design;
 namespace planar = msa::planar;
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 const char* const kValid = R"(robot: planar-3rrr
 name: test
 base_radius: 0.6
@@ -63,8 +63,8 @@ TEST(PlanarDesignYaml, ReadsEveryKeyInSi) {
   EXPECT_EQ(d.name, "test");
   EXPECT_DOUBLE_EQ(d.base_radius, 0.6);
   EXPECT_DOUBLE_EQ(d.platform_radius, 0.12);
-  EXPECT_NEAR(d.base_angles[1], 200 * kDeg, 1e-15);
-  EXPECT_NEAR(d.platform_angles[2], 330 * kDeg, 1e-15);  // the default
+  EXPECT_NEAR(d.base_angles[1], 200 * kDegree, 1e-15);
+  EXPECT_NEAR(d.platform_angles[2], 330 * kDegree, 1e-15);  // the default
   EXPECT_DOUBLE_EQ(d.proximal.length, 0.45);
   EXPECT_DOUBLE_EQ(d.distal.length, 0.35);
   // Width in the plane (the section's radial side), height out of it.
@@ -138,3 +138,5 @@ TEST(PlanarDesignYaml, BadFilesGiveOneLocatedLine) {
 }
 
 }  // namespace
+
+}  // namespace planar_design_yaml_test

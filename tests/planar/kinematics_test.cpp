@@ -2,6 +2,7 @@
 // kinematics in every working and assembly mode, the Jacobian against finite differences of the
 // inverse kinematics, and the singularity measures.
 #include "msa/planar/kinematics.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,23 +12,12 @@
 
 #include "msa/errors.hpp"
 #include "msa/planar/stiffness.hpp"
+#include "support/planar_designs.hpp"
 
 namespace msa::planar {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-Design with_actuation(Actuation a0, Actuation a1, Actuation a2) {
-  Design design = default_design();
-  design.actuation = {a0, a1, a2};
-  return design;
-}
-
-std::vector<Design> actuation_schemes() {
-  return {with_actuation(Actuation::base, Actuation::base, Actuation::base),
-          with_actuation(Actuation::middle, Actuation::middle, Actuation::middle),
-          with_actuation(Actuation::base, Actuation::middle, Actuation::base)};
-}
+using test::actuation_schemes;
+using test::with_actuation;
 
 std::string scheme_name(const Design& design) {
   std::string name;

@@ -16,23 +16,15 @@
 #include "msa/spatial.hpp"
 #include "support/frame_fem.hpp"
 #include "support/matchers.hpp"
+#include "support/planar_designs.hpp"
 
 namespace msa::planar {
 namespace {
 
 using test::near_diagonal_scaled;
 
-Design with_actuation(Actuation a0, Actuation a1, Actuation a2) {
-  Design design = default_design();
-  design.actuation = {a0, a1, a2};
-  return design;
-}
-
-std::vector<Design> actuation_schemes() {
-  return {with_actuation(Actuation::base, Actuation::base, Actuation::base),
-          with_actuation(Actuation::middle, Actuation::middle, Actuation::middle),
-          with_actuation(Actuation::middle, Actuation::base, Actuation::middle)};
-}
+using test::actuation_schemes;
+using test::with_actuation;
 
 std::string scientific(double value) {
   std::ostringstream out;

@@ -1,5 +1,6 @@
 // The batch kernel (M23) against the engine's dense solver, its statuses, and thread invariance.
 #include "msa/spm/batch.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,15 +17,12 @@
 
 namespace msa::spm {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 // The four example designs, the non-symmetric one with R1 != R2 and a middle-actuated leg.
 using test::example_designs;
 
 TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
   for (const Design& design : example_designs()) {
     const BatchPlan plan = make_batch_plan(design);
     BatchRequest request;
@@ -67,14 +65,14 @@ TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
 
 TEST(Batch, StatusesForUnreachableAndSingularPoses) {
   Design flat = example_designs()[0];
-  flat.alpha1 = 90 * kDeg;  // 90/90/0/90: parallel-singular at home
+  flat.alpha1 = 90 * kDegree;  // 90/90/0/90: parallel-singular at home
   const BatchPlan plan = make_batch_plan(flat);
   PoseResult result;
   evaluate_pose(plan, Matrix3d::Identity(), {1, 1, 1}, BatchRequest{}, result);
   EXPECT_EQ(result.status, PoseStatus::singular);
   Design short_arcs = example_designs()[1];
-  short_arcs.alpha1 = short_arcs.alpha2 = 30 * kDeg;
-  evaluate_pose(make_batch_plan(short_arcs), orientation_from_zyx(0, 80 * kDeg, 0), {1, 1, 1},
+  short_arcs.alpha1 = short_arcs.alpha2 = 30 * kDegree;
+  evaluate_pose(make_batch_plan(short_arcs), orientation_from_zyx(0, 80 * kDegree, 0), {1, 1, 1},
                 BatchRequest{}, result);
   EXPECT_EQ(result.status, PoseStatus::unreachable);
 }
@@ -83,7 +81,7 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   const BatchPlan plan = make_batch_plan(example_designs()[0]);
   std::vector<Vector3d> poses;
   std::mt19937 rng(2);
-  std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
+  std::uniform_real_distribution<double> angle(-40 * kDegree, 40 * kDegree);
   for (int k = 0; k < 5000; ++k) {
     poses.push_back(test::draw_three(angle, rng));
   }
@@ -140,18 +138,22 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
   for (double z : special) {
     for (double y : special) {
       for (double x : special) {
-        poses.emplace_back(z * kDeg, y * kDeg, x * kDeg);
+        poses.emplace_back(z * kDegree, y * kDegree, x * kDegree);
       }
     }
   }
   ASSERT_EQ(poses.size(), 2197u);
   int compared = 0, singular = 0, unreachable = 0, ok = 0;
   // Every working mode; under the sanitizers (make sanitize sets MSA_SANITIZED, where the dense
-  // solver is ~10 times slower) the all-+ and all-- modes only: the same code paths.
+  // solver is ~10 times slower) one mode per design, a different one each (all +, all -, mixed):
+  // the same code paths.
   const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
+  const int sanitized_modes[] = {0, 7, 2, 5};
+  int design_number = 0;
   for (const Design& design : example_designs()) {
     const BatchPlan plan = make_batch_plan(design);
-    for (int bits = 0; bits < 8; bits += sanitized ? 7 : 1) {
+    const int first_mode = sanitized ? sanitized_modes[design_number++ % 4] : 0;
+    for (int bits = first_mode; bits < (sanitized ? first_mode + 1 : 8); ++bits) {
       const WorkingMode mode{bits & 1 ? -1 : 1, bits & 2 ? -1 : 1, bits & 4 ? -1 : 1};
       std::vector<PoseResult> reference;
       BatchRequest request;
@@ -172,7 +174,7 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
           for (std::size_t k = 0; k < poses.size(); ++k) {
             ASSERT_EQ(results[k].status, reference[k].status)
                 << design.name << " mode " << to_string(mode) << " pose "
-                << (poses[k] / kDeg).transpose() << " solver " << engine::to_string(solver)
+                << (poses[k] / kDegree).transpose() << " solver " << engine::to_string(solver)
                 << " indices " << indices;
             ++compared;
           }
@@ -251,7 +253,7 @@ TEST(Batch, WorkerExceptionsReachTheCaller) {
 // up to ~1e5 (the wrist design's K spans N/m to N m/rad).
 TEST(Batch, IndicesAtAToolPointAgreeWithRigidBodyMotionUnderForcesThere) {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> angle(-25 * kDeg, 25 * kDeg), coordinate(-0.1, 0.1);
+  std::uniform_real_distribution<double> angle(-25 * kDegree, 25 * kDegree), coordinate(-0.1, 0.1);
   for (const Design& design : example_designs()) {
     const BatchPlan plan = make_batch_plan(design);
     int checked = 0;

@@ -3,6 +3,7 @@
 // link_clearance on the example designs against dense point samples of the links placed as the
 // stiffness model places them (M21), its 120-degree symmetry and the zero-section limit.
 #include "msa/spm/clearance.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,10 +23,6 @@
 
 namespace msa::spm {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-
 Vector3d point_on(const Arc& arc, double t) {
   return arc.radius * (std::cos(t) * arc.start + std::sin(t) * arc.in_plane);
 }
@@ -233,33 +230,36 @@ TEST(Clearance, ArcDistanceKnownCases) {
                     std::cos(latitude) * std::sin(longitude), std::sin(latitude));
   };
   // Concentric spheres, overlapping directions: the radial gap. B starts inside A's directions.
-  EXPECT_NEAR(arc_distance(0.1, x, y, 0.25, on_equator(30 * kDeg), z), 0.15, 1e-16);
+  EXPECT_NEAR(arc_distance(0.1, x, y, 0.25, on_equator(30 * kDegree), z), 0.15, 1e-16);
   // Crossing on different spheres: the radial gap too.
-  EXPECT_NEAR(arc_distance(0.1, x, y, 0.25, at(45 * kDeg, -20 * kDeg), at(45 * kDeg, 20 * kDeg)),
+  EXPECT_NEAR(arc_distance(0.1, x, y, 0.25, at(45 * kDegree, -20 * kDegree),
+                           at(45 * kDegree, 20 * kDegree)),
               0.15, 1e-16);
   // Crossing on one sphere: zero exactly (the crossing test returns a zero chord).
-  EXPECT_EQ(arc_distance(0.15, x, y, 0.15, at(45 * kDeg, -20 * kDeg), at(45 * kDeg, 20 * kDeg)),
+  EXPECT_EQ(arc_distance(0.15, x, y, 0.15, at(45 * kDegree, -20 * kDegree),
+                         at(45 * kDegree, 20 * kDegree)),
             0.0);
   // Touching at a shared end (coaxial motors: every proximal link starts at R1 u = -R1 z).
   EXPECT_EQ(arc_distance(0.15, -z, x, 0.15, -z, y), 0.0);
   // One great circle, disjoint: the chord of the 30 degree gap between A's end and B's start.
-  EXPECT_NEAR(arc_distance(0.15, x, on_equator(30 * kDeg), 0.15, on_equator(60 * kDeg), y),
-              2 * 0.15 * std::sin(15 * kDeg), 1e-16);
+  EXPECT_NEAR(arc_distance(0.15, x, on_equator(30 * kDegree), 0.15, on_equator(60 * kDegree), y),
+              2 * 0.15 * std::sin(15 * kDegree), 1e-16);
   // The same arcs run the other way round (ends swapped): the same distance.
-  EXPECT_NEAR(arc_distance(0.15, on_equator(30 * kDeg), x, 0.15, y, on_equator(60 * kDeg)),
-              2 * 0.15 * std::sin(15 * kDeg), 1e-16);
+  EXPECT_NEAR(arc_distance(0.15, on_equator(30 * kDegree), x, 0.15, y, on_equator(60 * kDegree)),
+              2 * 0.15 * std::sin(15 * kDegree), 1e-16);
   // A meridian arc above the equator arc: B's lower end at latitude 10 deg projects inside A,
   // chord 2 sin(5 deg); with radii 0.1 and 0.2: sqrt((Ra - Rb)^2 + Ra Rb chord^2).
-  const double chord = 2 * std::sin(5 * kDeg);
-  EXPECT_NEAR(arc_distance(0.1, x, y, 0.2, at(45 * kDeg, 10 * kDeg), at(45 * kDeg, 80 * kDeg)),
-              std::sqrt(0.01 + 0.02 * chord * chord), 1e-16);
+  const double chord = 2 * std::sin(5 * kDegree);
+  EXPECT_NEAR(
+      arc_distance(0.1, x, y, 0.2, at(45 * kDegree, 10 * kDegree), at(45 * kDegree, 80 * kDegree)),
+      std::sqrt(0.01 + 0.02 * chord * chord), 1e-16);
   // End to end: A on the equator to longitude 30, B on the meridian 60 from latitude 20 to 50;
   // each end projects outside the other arc, so the closest pair is (A's end, B's start):
   // cos(angle) = cos 20 cos 30.
   const double end_to_end =
-      2 * 0.15 * std::sin(0.5 * std::acos(std::cos(20 * kDeg) * std::cos(30 * kDeg)));
-  EXPECT_NEAR(arc_distance(0.15, x, on_equator(30 * kDeg), 0.15, at(60 * kDeg, 20 * kDeg),
-                           at(60 * kDeg, 50 * kDeg)),
+      2 * 0.15 * std::sin(0.5 * std::acos(std::cos(20 * kDegree) * std::cos(30 * kDegree)));
+  EXPECT_NEAR(arc_distance(0.15, x, on_equator(30 * kDegree), 0.15, at(60 * kDegree, 20 * kDegree),
+                           at(60 * kDegree, 50 * kDegree)),
               end_to_end, 1e-16);
   // Arcs about one centre lie in planes through O, never parallel unless they are one plane.
   // Opposite quarter circles of one great circle: 90 degrees apart (chord R sqrt 2).
@@ -267,8 +267,9 @@ TEST(Clearance, ArcDistanceKnownCases) {
   // An arc of radius 0 (the point O): the other arc's radius.
   EXPECT_NEAR(arc_distance(0.0, x, y, 0.2, z, -x), 0.2, 1e-16);
   // Symmetric in its arguments.
-  EXPECT_EQ(arc_distance(0.1, x, y, 0.2, at(45 * kDeg, 10 * kDeg), at(45 * kDeg, 80 * kDeg)),
-            arc_distance(0.2, at(45 * kDeg, 10 * kDeg), at(45 * kDeg, 80 * kDeg), 0.1, x, y));
+  EXPECT_EQ(
+      arc_distance(0.1, x, y, 0.2, at(45 * kDegree, 10 * kDegree), at(45 * kDegree, 80 * kDegree)),
+      arc_distance(0.2, at(45 * kDegree, 10 * kDegree), at(45 * kDegree, 80 * kDegree), 0.1, x, y));
 }
 
 TEST(Clearance, DegenerateArcsGiveFiniteExactDistances) {
@@ -296,8 +297,8 @@ TEST(Clearance, DegenerateArcsGiveFiniteExactDistances) {
   EXPECT_NEAR(long_arc.angle, kPi - 1e-7, 1e-15);
   EXPECT_NEAR(long_arc.in_plane.dot(y), 1.0, 1e-15);
   // The point at latitude 5 deg above y lies 5 deg off the long arc's plane, near its middle.
-  const Vector3d above(0.0, std::cos(5 * kDeg), std::sin(5 * kDeg));
-  EXPECT_NEAR(arc_distance(0.15, x, far, 0.15, above, above), 2 * 0.15 * std::sin(2.5 * kDeg),
+  const Vector3d above(0.0, std::cos(5 * kDegree), std::sin(5 * kDegree));
+  EXPECT_NEAR(arc_distance(0.15, x, far, 0.15, above, above), 2 * 0.15 * std::sin(2.5 * kDegree),
               1e-16);
   // The 1e-9 rad arc's far end is the closest to the quarter circle y -> z (whose plane has the
   // normal x): chord^2 = cos^2 + (1 - sin)^2 = 2 - 2 sin(1e-9).
@@ -402,7 +403,7 @@ BruteForceClearance brute_force_clearance(const Design& design, const Matrix3d& 
 std::vector<std::pair<Matrix3d, std::vector<double>>> reachable_poses(const Design& design,
                                                                       int count, unsigned seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
   std::vector<std::pair<Matrix3d, std::vector<double>>> poses;
   Matrix3d Q = Matrix3d::Identity();
   while (static_cast<int>(poses.size()) < count) {
@@ -527,7 +528,7 @@ TEST(Clearance, DefaultDesignAtHome) {
   // Without the proximal links' common base point (beta1 = 20 deg), a positive clearance of a
   // few centimetres: the links of 150 mm arcs are 120 deg apart in azimuth.
   Design tilted = design;
-  tilted.beta1 = 20 * kDeg;
+  tilted.beta1 = 20 * kDegree;
   const InverseKinematics tilted_ik =
       inverse_kinematics(tilted, Matrix3d::Identity(), default_mode(tilted));
   ASSERT_TRUE(tilted_ik.all_reachable());
@@ -642,7 +643,7 @@ TEST(Clearance, RefusesBadInput) {
   // One leg: no pair.
   Design one = design;
   one.legs = 1;
-  const Clearance none = link_clearance(one, Matrix3d::Identity(), {-90 * kDeg});
+  const Clearance none = link_clearance(one, Matrix3d::Identity(), {-90 * kDegree});
   EXPECT_EQ(none.distance, std::numeric_limits<double>::infinity());
   EXPECT_EQ(none.leg_a, -1);
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "msa/constants.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/kinematics.hpp"
 #include "support/examples.hpp"
@@ -19,9 +20,6 @@
 
 namespace msa::spm {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 using test::example_designs;
 
 // The actuated joint variable of leg i at Q, from the geometry alone (not from the Jacobian's
@@ -91,7 +89,7 @@ std::vector<Design> designs_to_check() {
 // (acos' = -1 / sin gamma near the edge of a leg's reach).
 TEST(Conditioning, AgreesWithFiniteDifferencesOfTheInverseKinematics) {
   std::mt19937 rng(29);
-  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
   double max_error = 0.0;
   int total = 0;
   for (const Design& design : designs_to_check()) {
@@ -125,7 +123,7 @@ TEST(Conditioning, AgreesWithFiniteDifferencesOfTheInverseKinematics) {
 
 TEST(Conditioning, IsInTheUnitIntervalAndTheSameForBothSolvers) {
   std::mt19937 rng(31);
-  std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
+  std::uniform_real_distribution<double> angle(-40 * kDegree, 40 * kDegree);
   double max_difference = 0.0;
   for (const Design& design : designs_to_check()) {
     const BatchPlan plan = make_batch_plan(design);
@@ -168,7 +166,7 @@ TEST(Conditioning, IsInTheUnitIntervalAndTheSameForBothSolvers) {
 // the index is filled too.
 TEST(Conditioning, IsZeroAtParallelSingularities) {
   Design flat = example_designs()[0];
-  flat.alpha1 = 90 * kDeg;
+  flat.alpha1 = 90 * kDegree;
   const Design middle = example_designs()[2];
   for (const Design& design : {flat, middle}) {
     const BatchPlan plan = make_batch_plan(design);
@@ -218,7 +216,7 @@ TEST(Conditioning, IsZeroAtASerialSingularity) {
     return worst - 5e-13;
   };
   double lo = 0.0, hi = 0.0;
-  for (double t = 0.0; t < 180 * kDeg; t += kDeg) {
+  for (double t = 0.0; t < 180 * kDegree; t += kDegree) {
     if (excess(t) > 0.0) {
       hi = t;
       break;
@@ -259,7 +257,7 @@ TEST(Conditioning, IsZeroAtASerialSingularity) {
   EXPECT_GT(inside.conditioning, 1e-5);
   EXPECT_LT(inside.conditioning, 1e-2);
   RecordProperty("conditioning_inside", scientific(inside.conditioning));
-  RecordProperty("flexion_deg", scientific(lo / kDeg));
+  RecordProperty("flexion_deg", scientific(lo / kDegree));
   RecordProperty("conditioning_fast", scientific(fast.conditioning));
   RecordProperty("serial_measure", scientific(fast.singularity.serial));
 }
@@ -326,7 +324,7 @@ TEST(Conditioning, IsOneAtTheAgileEyesIsotropicPose) {
 // the 4-leg design (mixed and middle actuation, singular poses included), for any thread count.
 TEST(Conditioning, BatchEqualsSinglePoseBitForBit) {
   std::mt19937 rng(37);
-  std::uniform_real_distribution<double> angle(-35 * kDeg, 35 * kDeg);
+  std::uniform_real_distribution<double> angle(-35 * kDegree, 35 * kDegree);
   std::vector<Vector3d> poses;
   for (int k = 0; k < 203; ++k) {
     poses.push_back(test::draw_three(angle, rng));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/mechanism_yaml.hpp"
@@ -14,12 +15,11 @@
 #include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "msa/spm/vjm.hpp"
+#include "support/examples.hpp"
 
 namespace msa::spm {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples/";
+using msa::test::kExamples;
 
 double relative_difference(const MatrixXd& A, const MatrixXd& B) {
   return (A - B).norm() / B.norm();
@@ -44,7 +44,7 @@ Matrix6d stiffness(const Design& design, const Matrix3d& Q) {
 }
 
 TEST(ElasticPlatform, StiffeningThePlatformConvergesToTheRigidOneLikeOneOverE) {
-  const Matrix3d Q = orientation_from_zyx(10 * kDeg, 5 * kDeg, -5 * kDeg);
+  const Matrix3d Q = orientation_from_zyx(10 * kDegree, 5 * kDegree, -5 * kDegree);
   const Matrix6d rigid = stiffness(rigid_design(), Q);
   std::vector<double> gaps;
   for (const double factor : {1.0, 1e1, 1e2, 1e3, 1e4}) {
@@ -64,7 +64,7 @@ TEST(ElasticPlatform, StiffeningThePlatformConvergesToTheRigidOneLikeOneOverE) {
 TEST(ElasticPlatform, KIsSymmetricPositiveDefiniteAndSofterThanRigid) {
   const Design design = elastic_design();
   for (const Vector3d& zyx : {Vector3d(0, 0, 0), Vector3d(10, 5, -5), Vector3d(-20, 10, 15)}) {
-    const Matrix3d Q = orientation_from_zyx(zyx(0) * kDeg, zyx(1) * kDeg, zyx(2) * kDeg);
+    const Matrix3d Q = orientation_from_zyx(zyx(0) * kDegree, zyx(1) * kDegree, zyx(2) * kDegree);
     const RobotStiffness robot =
         robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
     EXPECT_LT((robot.K - robot.K.transpose()).norm(), 1e-14 * robot.K.norm());
@@ -89,7 +89,7 @@ TEST(ElasticPlatform, MechanismFileGivesTheSameStiffness) {
   offset.platform.hub = Vector3d(0.01, -0.005, 0.02);
   for (const Design& design : {elastic_design(), offset}) {
     for (const Vector3d& zyx : {Vector3d(0, 0, 0), Vector3d(10, 5, -5), Vector3d(-20, 10, 15)}) {
-      const Matrix3d Q = orientation_from_zyx(zyx(0) * kDeg, zyx(1) * kDeg, zyx(2) * kDeg);
+      const Matrix3d Q = orientation_from_zyx(zyx(0) * kDegree, zyx(1) * kDegree, zyx(2) * kDegree);
       const RobotStiffness robot =
           robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
       const std::string text = io::mechanism_to_yaml(design, Q, robot.theta);

@@ -1,6 +1,7 @@
 // Kinematics of the spherical manipulator: IK/FK consistency over all modes, the Jacobian against
 // finite differences, the convention's check value, the Agile Eye's assembly-mode structure.
 #include "msa/spm/kinematics.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,16 +14,13 @@
 
 namespace msa::spm {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 Design angles_only(double alpha1, double alpha2, double beta1, double beta2) {
   Design d;
   d.name = "kinematics";
-  d.alpha1 = alpha1 * kDeg;
-  d.alpha2 = alpha2 * kDeg;
-  d.beta1 = beta1 * kDeg;
-  d.beta2 = beta2 * kDeg;
+  d.alpha1 = alpha1 * kDegree;
+  d.alpha2 = alpha2 * kDegree;
+  d.beta1 = beta1 * kDegree;
+  d.beta2 = beta2 * kDegree;
   return d;
 }
 
@@ -44,13 +42,13 @@ TEST(SpmKinematics, ConventionCheckValue) {
   const InverseKinematics ik = inverse_kinematics(design, Matrix3d::Identity(), {+1, +1, +1});
   ASSERT_TRUE(ik.all_reachable());
   for (double theta : ik.theta) {
-    EXPECT_NEAR(theta / kDeg, -90.0, 1e-6);
+    EXPECT_NEAR(theta / kDegree, -90.0, 1e-6);
   }
 }
 
 TEST(SpmKinematics, InverseAndForwardAreConsistentInEveryMode) {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> angle(-40 * kDeg, 40 * kDeg);
+  std::uniform_real_distribution<double> angle(-40 * kDegree, 40 * kDegree);
   int checked = 0, round_trips = 0;
   for (const Design& design : designs()) {
     for (int trial = 0; trial < 40; ++trial) {
@@ -102,10 +100,10 @@ TEST(SpmKinematics, AgileEyeHasEightAssemblyModesClosedUnderHalfTurns) {
   // So the assembly modes come in fours; the Agile Eye has eight real ones for every input
   // (Bonev, Chablat and Wenger, "Working and assembly modes of the Agile Eye", ICRA 2006).
   // The exact angle atan(sqrt 2) here: the design file's 54.7356103 deg leaves v_i . v_j ~ 1e-9.
-  const double beta = std::atan(std::sqrt(2.0)) / kDeg;
+  const double beta = std::atan(std::sqrt(2.0)) / kDegree;
   const Design design = angles_only(90, 90, beta, beta);
   std::mt19937 rng(8);
-  std::uniform_real_distribution<double> angle(-180 * kDeg, 180 * kDeg);
+  std::uniform_real_distribution<double> angle(-180 * kDegree, 180 * kDegree);
   for (int trial = 0; trial < 100; ++trial) {
     const std::vector<double> theta{angle(rng), angle(rng), angle(rng)};
     const std::vector<AssemblyMode> solutions = forward_kinematics(design, theta);
@@ -141,7 +139,7 @@ TEST(SpmKinematics, AgileEyeHasEightAssemblyModesClosedUnderHalfTurns) {
 TEST(SpmKinematics, JacobianMatchesFiniteDifferencesOfInverseKinematics) {
   // Central differences with step 1e-6 rad: truncation ~1e-12, rounding ~1e-10; tolerance 1e-7.
   std::mt19937 rng(9);
-  std::uniform_real_distribution<double> angle(-30 * kDeg, 30 * kDeg);
+  std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
   int checked = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Design design = designs()[trial % designs().size()];
@@ -171,7 +169,7 @@ TEST(SpmKinematics, UnreachablePosesAreReportedPerLeg) {
   const Design design = angles_only(30, 30, 20, 20);
   // A 60 deg tilt is beyond the reach alpha1 + alpha2 of every leg's cone here.
   const InverseKinematics ik =
-      inverse_kinematics(design, orientation_from_zyx(0, 80 * kDeg, 0), default_mode(design));
+      inverse_kinematics(design, orientation_from_zyx(0, 80 * kDegree, 0), default_mode(design));
   EXPECT_FALSE(ik.all_reachable());
   int unreachable = 0;
   for (bool reachable : ik.reachable) {

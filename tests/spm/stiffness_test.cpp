@@ -1,6 +1,7 @@
 // The spherical manipulator's stiffness model against an independent whole-mechanism frame model,
 // limits and identities.
 #include "msa/spm/stiffness.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,16 +16,13 @@
 
 namespace msa::spm {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 Design make_design(double alpha1, double alpha2, double beta1, double beta2) {
   Design d;
   d.name = "test";
-  d.alpha1 = alpha1 * kDeg;
-  d.alpha2 = alpha2 * kDeg;
-  d.beta1 = beta1 * kDeg;
-  d.beta2 = beta2 * kDeg;
+  d.alpha1 = alpha1 * kDegree;
+  d.alpha2 = alpha2 * kDegree;
+  d.beta1 = beta1 * kDegree;
+  d.beta2 = beta2 * kDegree;
   d.proximal = {0.12, rectangle_section(0.008, 0.020), make_material(70e9, 0.33)};
   d.distal = {0.10, rectangle_section(0.010, 0.016), make_material(70e9, 0.33)};
   d.actuator_stiffness = 1e4;
@@ -52,7 +50,7 @@ using test::frame_model_stiffness;
 
 TEST(SpmStiffness, LegsHaveRankFourWithPassiveNullSpace) {
   for (const Design& design : {agile_eye(), non_symmetric()}) {
-    const Matrix3d Q = orientation_from_zyx(10 * kDeg, -5 * kDeg, 8 * kDeg);
+    const Matrix3d Q = orientation_from_zyx(10 * kDegree, -5 * kDegree, 8 * kDegree);
     const RobotStiffness result =
         robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
     for (int i = 0; i < design.legs; ++i) {
@@ -95,7 +93,7 @@ TEST(SpmStiffness, WholeMechanismFrameModelAgreesAndConverges) {
   // required at 128, and the tight check is on the Richardson extrapolation
   // (4 K_64 - K_32) / 3, whose O(N^-4) error must be below 1e-6.
   for (const Design& design : {agile_eye(), non_symmetric()}) {
-    const Matrix3d Q = orientation_from_zyx(15 * kDeg, 10 * kDeg, -5 * kDeg);
+    const Matrix3d Q = orientation_from_zyx(15 * kDegree, 10 * kDegree, -5 * kDegree);
     const Matrix6d msa = robot_stiffness(design, Q, default_mode(design), engine::Solver::dense).K;
     const Matrix6d K32 = frame_model_stiffness(design, Q, 32);
     const Matrix6d K64 = frame_model_stiffness(design, Q, 64);
@@ -120,7 +118,7 @@ TEST(SpmStiffness, WholeMechanismFrameModelAgreesAndConverges) {
 
 TEST(SpmStiffness, DenseAndFastAgreeOnRandomPoses) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> angle(-20 * kDeg, 20 * kDeg);
+  std::uniform_real_distribution<double> angle(-20 * kDegree, 20 * kDegree);
   int evaluated = 0;
   for (const Design& design : {agile_eye(), non_symmetric()}) {
     for (int trial = 0; trial < 50; ++trial) {
@@ -144,7 +142,7 @@ TEST(SpmStiffness, RigidLinkLimitIsTheActuatorStiffness) {
   // actuators give a mechanism of rigid links, with a relative error of order 1e-6 (the link
   // compliance left); the translational block grows with E.
   for (Design design : {agile_eye(), make_design(50, 75, 40, 30)}) {
-    const Matrix3d Q = orientation_from_zyx(5 * kDeg, -10 * kDeg, 12 * kDeg);
+    const Matrix3d Q = orientation_from_zyx(5 * kDegree, -10 * kDegree, 12 * kDegree);
     const RobotStiffness flexible =
         robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);
     for (LinkDesign* link : {&design.proximal, &design.distal}) {
@@ -195,8 +193,8 @@ TEST(SpmStiffness, ThreeFoldSymmetry) {
   // For a symmetric design, the pose Rz(120) Q Rz(120)^T is the pose Q seen after relabelling the
   // legs, so K_C maps as diag(Rz, Rz) K_C diag(Rz, Rz)^T.
   const Design design = agile_eye();
-  const Matrix3d Q = orientation_from_zyx(12 * kDeg, 7 * kDeg, -9 * kDeg);
-  const Matrix3d Rz = rotation_z(120 * kDeg);
+  const Matrix3d Q = orientation_from_zyx(12 * kDegree, 7 * kDegree, -9 * kDegree);
+  const Matrix3d Rz = rotation_z(120 * kDegree);
   const Matrix6d K = robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::fast).K;
   const Matrix6d K_rotated =
       robot_stiffness(design, Rz * Q * Rz.transpose(), {1, 1, 1}, engine::Solver::fast).K;

@@ -1,5 +1,6 @@
 // The virtual joint method model (M24) against the MSA model.
 #include "msa/spm/vjm.hpp"
+#include "msa/constants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,14 +14,11 @@
 
 namespace msa::spm {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 TEST(Vjm, AgreesWithMsaOnRandomPosesOfEveryExampleDesign) {
   // Every example design, including non-symmetric (R1 != R2, a middle-actuated leg).
   const std::vector<Design> designs = test::example_designs();
   std::mt19937 rng(23);
-  std::uniform_real_distribution<double> angle(-35 * kDeg, 35 * kDeg);
+  std::uniform_real_distribution<double> angle(-35 * kDegree, 35 * kDegree);
   double worst = 0.0;
   for (const Design& design : designs) {
     int checked = 0;

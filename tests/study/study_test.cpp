@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/batch.hpp"
@@ -15,12 +16,11 @@
 #include "msa/spm/stiffness.hpp"
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
+#include "support/examples.hpp"
 
 namespace msa::study {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const std::string kExamples = std::string(MSA_SOURCE_DIR) + "/examples";
+using msa::test::kExamples;
 
 Study study_from(const std::string& text) {
   return parse_study(text, "study.yaml", kExamples);
@@ -51,7 +51,7 @@ optimize: {evaluations: 400}
 )";
 
 TEST(StudyFile, ReadsTheWristExample) {
-  const Study s = load_study(kExamples + "/wrist-study.yaml");
+  const Study s = load_study(kExamples + "wrist-study.yaml");
   EXPECT_EQ(s.variables.size(), 6u);
   EXPECT_EQ(s.bases.size(), 2u);  // actuation: base, middle
   EXPECT_EQ(s.bases[1].actuation[0], spm::Actuation::middle);
@@ -113,7 +113,7 @@ TEST(StudyFile, ErrorsAreOneLocatedLine) {
 }
 
 TEST(StudyFile, SelfContainedTextReadsBackToTheSameStudy) {
-  const Study s = load_study(kExamples + "/wrist-study.yaml");
+  const Study s = load_study(kExamples + "wrist-study.yaml");
   const Study again = parse_study(study_to_yaml(s), "<inline>", "/nonexistent");
   ASSERT_EQ(again.workspace.zyx.size(), s.workspace.zyx.size());
   for (std::size_t k = 0; k < s.workspace.zyx.size(); ++k) {
@@ -203,7 +203,7 @@ TEST(Evaluation, MassIsDensityTimesSectionAreaTimesArcLength) {
   const spm::Design& d = s.bases.front();  // 10 x 10 mm, R 150 mm, 50 and 90 deg, 1240 kg/m^3
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 1, buffers);
-  const double by_hand = 3 * 1240.0 * 1e-4 * 0.15 * (50 + 90) * kDeg;
+  const double by_hand = 3 * 1240.0 * 1e-4 * 0.15 * (50 + 90) * kDegree;
   EXPECT_NEAR(e.constraints[0], by_hand, 1e-15);
   EXPECT_NEAR(e.margins[0], 0.16 - by_hand, 1e-15);
   EXPECT_EQ(e.feasible, by_hand <= 0.16);
@@ -387,7 +387,7 @@ TEST(Optimize, OneObjectiveIsNotWorseThanABruteForceGridAndWithinItsResolution) 
   for (const DesignRecord& r : result.all) {
     EXPECT_FALSE(better(s, r.evaluation, result.best.evaluation));
   }
-  EXPECT_DOUBLE_EQ(result.best_design.alpha1, result.best.x[0] * kDeg);
+  EXPECT_DOUBLE_EQ(result.best_design.alpha1, result.best.x[0] * kDegree);
 }
 
 TEST(Optimize, SameSeedSameResultWhateverTheThreads) {

@@ -12,6 +12,9 @@
 
 namespace msa::test {
 
+/// The program under test (the build tree's bin/msa-stiffness).
+inline const std::string kCli = MSA_CLI_PATH;
+
 struct RunResult {
   int status = -1;  ///< the exit status, or -1 when the program did not exit normally
   std::string out;
