@@ -86,13 +86,6 @@ nlohmann::json actuated_json(const Vector3d& actuated) {
   return {degrees(actuated(0)), degrees(actuated(1)), degrees(actuated(2))};
 }
 
-std::string pose_text(const planar::Pose& pose) {
-  std::ostringstream out;
-  out << std::setprecision(6) << "(x, y, phi) = (" << pose.x() * 1e3 << " mm, " << pose.y() * 1e3
-      << " mm, " << degrees(pose.z()).get<double>() << " deg)";
-  return out.str();
-}
-
 // The header every pose command's JSON shares.
 nlohmann::json header_json(const planar::Design& design, const planar::Pose& pose,
                            const planar::WorkingMode& mode, const Vector3d& actuated) {
@@ -103,21 +96,6 @@ nlohmann::json header_json(const planar::Design& design, const planar::Pose& pos
   out["mode"] = planar::to_string(mode);
   out["theta_deg"] = actuated_json(actuated);
   return out;
-}
-
-// The legs that cannot reach the pose, as a PoseError (exit 3).
-void require_reachable(const planar::InverseKinematics& ik, const planar::Pose& pose,
-                       const planar::WorkingMode& mode) {
-  std::string legs;
-  for (int leg = 0; leg < planar::kLegs; ++leg) {
-    if (!ik.legs[static_cast<std::size_t>(leg)].reachable) {
-      legs += (legs.empty() ? "" : ", ") + std::to_string(leg + 1);
-    }
-  }
-  if (!legs.empty()) {
-    throw PoseError("the pose " + pose_text(pose) + " is out of reach of leg(s) " + legs +
-                    " in working mode " + planar::to_string(mode));
-  }
 }
 
 struct Loaded {
@@ -140,9 +118,6 @@ planar::RobotStiffness stiffness_of(const RobotRequest& request, const Loaded& l
     throw UsageError("--point tool: a planar-3rrr design has no tool point; loads act at P");
   }
   const engine::Solver solver = planar_solver(request.solver);
-  const planar::InverseKinematics ik =
-      planar::inverse_kinematics(loaded.design, loaded.pose, loaded.mode);
-  require_reachable(ik, loaded.pose, loaded.mode);
   return planar::robot_stiffness(loaded.design, loaded.pose, loaded.mode, solver,
                                  request.pose.singularity_threshold);
 }
@@ -201,8 +176,9 @@ int planar_stiffness(const RobotRequest& request) {
   std::ostream& out = std::cout;
   out << "Cartesian stiffness K_C of '" << loaded.design.name
       << "' (planar-3rrr) at P, base frame\n"
-      << "pose " << pose_text(loaded.pose) << ", working mode " << planar::to_string(loaded.mode)
-      << ", solver " << request.solver << ", " << to_string(loaded.design.beam_theory) << "\n"
+      << "pose " << planar::describe_pose(loaded.pose) << ", working mode "
+      << planar::to_string(loaded.mode) << ", solver " << request.solver << ", "
+      << to_string(loaded.design.beam_theory) << "\n"
       << "actuated angles theta = (";
   for (int i = 0; i < 3; ++i) {
     out << (i ? ", " : "") << std::setprecision(6) << degrees(result.actuated(i)).get<double>();
@@ -263,7 +239,7 @@ int planar_deflection(const RobotRequest& request) {
     return 0;
   }
   std::cout << "Deflection of '" << loaded.design.name << "' (planar-3rrr) at P (base frame), pose "
-            << pose_text(loaded.pose) << ", mode " << planar::to_string(loaded.mode)
+            << planar::describe_pose(loaded.pose) << ", mode " << planar::to_string(loaded.mode)
             << ", wrench applied there\n"
             << "translation (dp_x, dp_y, dp_z) = " << triple(deflection.head<3>() * 1e3)
             << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
@@ -276,14 +252,13 @@ int planar_deflection(const RobotRequest& request) {
 int planar_ik(const RobotRequest& request) {
   const Loaded loaded = load(request);
   const planar::InverseKinematics ik =
-      planar::inverse_kinematics(loaded.design, loaded.pose, loaded.mode);
-  require_reachable(ik, loaded.pose, loaded.mode);
+      planar::checked_inverse_kinematics(loaded.design, loaded.pose, loaded.mode);
   const planar::SingularityMeasures measures =
       planar::singularity_measures(loaded.design, loaded.pose, ik);
   // As for the spherical robot: defined at a parallel singularity, not at a serial one (a
   // stretched or folded leg, where the working mode is undetermined).
   if (measures.serial < request.pose.singularity_threshold) {
-    throw PoseError("serial singularity at " + pose_text(loaded.pose) + " (measure " +
+    throw PoseError("serial singularity at " + planar::describe_pose(loaded.pose) + " (measure " +
                     io::engineering(measures.serial) + " below --singularity-threshold)");
   }
   const Vector3d actuated = planar::actuated_angles(loaded.design, ik);
@@ -311,8 +286,8 @@ int planar_ik(const RobotRequest& request) {
     return 0;
   }
   std::cout << "Inverse kinematics of '" << loaded.design.name << "' (planar-3rrr), pose "
-            << pose_text(loaded.pose) << ", working mode " << planar::to_string(loaded.mode)
-            << "\n";
+            << planar::describe_pose(loaded.pose) << ", working mode "
+            << planar::to_string(loaded.mode) << "\n";
   for (int leg = 0; leg < planar::kLegs; ++leg) {
     const planar::LegConfiguration& c = ik.legs[static_cast<std::size_t>(leg)];
     std::cout << std::setprecision(8) << "  leg " << leg + 1 << " ("
@@ -373,8 +348,7 @@ int planar_fk(const RobotRequest& request) {
 int planar_mechanism(const RobotRequest& request) {
   const Loaded loaded = load(request);
   const planar::InverseKinematics ik =
-      planar::inverse_kinematics(loaded.design, loaded.pose, loaded.mode);
-  require_reachable(ik, loaded.pose, loaded.mode);
+      planar::checked_inverse_kinematics(loaded.design, loaded.pose, loaded.mode);
   const std::string text = io::planar_mechanism_to_yaml(loaded.design, loaded.pose, ik);
   if (request.out == "-") {
     std::cout << text;

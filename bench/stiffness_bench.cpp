@@ -266,6 +266,27 @@ void BM_Batch(benchmark::State& state, const std::string& name) {
   state.counters["threads"] = threads;
 }
 
+// The batch on a design with an elastic platform (M34): the whole structure per pose on one
+// thread, its sparse pattern analysed once per thread (compare structure/wrist-rehab, which
+// reuses one StructureData by hand, and batch/wrist-rehab, the rigid platform's kernel).
+void BM_BatchElasticPlatform(benchmark::State& state) {
+  const std::string name = "wrist-rehab-elastic-platform";
+  const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
+  const auto& base = poses_for(name);
+  std::vector<Vector3d> poses;
+  for (std::size_t k = 0; k < 512; ++k) {
+    poses.push_back(base[k % base.size()]);
+  }
+  std::vector<spm::PoseResult> results(poses.size());
+  for (auto _ : state) {
+    spm::evaluate_batch(plan, poses, {1, 1, 1}, spm::BatchRequest{}, 1, results);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.counters["us_per_pose"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * poses.size()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 // Inverse kinematics alone (the library's, with its trigonometric calls).
 void BM_InverseKinematics(benchmark::State& state, const std::string& name) {
   const spm::Design& design = design_named(name);
@@ -548,6 +569,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("ik/" + name).c_str(), BM_InverseKinematics, name);
     benchmark::RegisterBenchmark(("clearance/" + name).c_str(), BM_LinkClearance, name);
   }
+  benchmark::RegisterBenchmark("batch/wrist-rehab-elastic-platform-512-poses",
+                               BM_BatchElasticPlatform)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
   benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower, false)
       ->Unit(benchmark::kMillisecond);

@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "bindings_support.hpp"
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -26,37 +27,15 @@
 
 namespace py = pybind11;
 using namespace msa;
+using namespace msa::python;
 
 namespace {
-// Every number that enters from Python is checked as the command line checks it (ValueError):
-// finite, and angles within io::kMaxAngleDegrees, wrenches within 1e9 N (N m).
-void require_finite_within(const char* quantity, const double* values, std::size_t count,
-                           double limit, const char* what) {
-  for (std::size_t k = 0; k < count; ++k) {
-    if (!std::isfinite(values[k]) || std::abs(values[k]) > limit) {
-      throw InvalidInput(quantity, what, format_value(values[k]));
-    }
-  }
-}
 
 Matrix3d orientation(const std::array<double, 3>& zyx_deg) {
   require_finite_within("orientation", zyx_deg.data(), 3, io::kMaxAngleDegrees,
                         "three finite angles Z, Y, X in deg, each within +-1e5");
   return spm::orientation_from_zyx(zyx_deg[0] * kDegree, zyx_deg[1] * kDegree,
                                    zyx_deg[2] * kDegree);
-}
-
-Vector6d wrench_of(const std::array<double, 6>& w) {
-  require_finite_within("wrench", w.data(), 6, 1e9,
-                        "six finite numbers Fx, Fy, Fz (N), Mx, My, Mz (N m), each within +-1e9");
-  return Eigen::Map<const Vector6d>(w.data());
-}
-
-double threshold_of(double threshold) {
-  if (!(threshold >= 0.0 && threshold <= 1.0)) {
-    throw InvalidInput("singularity_threshold", "a number in [0, 1]", format_value(threshold));
-  }
-  return threshold;
 }
 
 engine::Solver batch_solver(const std::string& solver) {
@@ -88,17 +67,6 @@ spm::WorkingMode mode_of(const spm::Design& design, const std::string& text) {
   return *mode;
 }
 
-py::array_t<double> matrix(const Matrix6d& K) {
-  py::array_t<double> out({6, 6});
-  auto r = out.mutable_unchecked<2>();
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      r(i, j) = K(i, j);
-    }
-  }
-  return out;
-}
-
 std::vector<double> degrees(const std::vector<double>& radians) {
   std::vector<double> out;
   for (double a : radians) {
@@ -121,6 +89,10 @@ spm::RobotStiffness robot(const spm::Design& d, const std::array<double, 3>& zyx
 }
 
 }  // namespace
+
+namespace msa::python {
+void bind_planar(py::module_& m);  // planar_bindings.cpp
+}  // namespace msa::python
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "MSA stiffness models of the 3-RRR spherical parallel manipulator (C++ core).";
@@ -547,4 +519,8 @@ PYBIND11_MODULE(_core, m) {
       py::arg("study"), py::arg("threads") = 0, py::arg("seed") = py::none(),
       py::arg("evaluations") = py::none(),
       "The study's optimum (one objective) or Pareto front (several), without the GIL.");
+
+  // The planar 3-RRR robot: PlanarDesign and overloads of ik, fk, stiffness, leg_stiffness and
+  // deflection on it (planar_bindings.cpp).
+  bind_planar(m);
 }

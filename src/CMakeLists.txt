@@ -15,6 +15,7 @@ add_library(msa_engine
   engine/chain_solver.cpp
   engine/stiffness.cpp
   engine/structure.cpp
+  engine/stiffness_matrix.cpp
 )
 target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -79,8 +80,8 @@ set_target_properties(msa_planar_io PROPERTIES EXPORT_NAME planar_io POSITION_IN
 add_library(msa::planar_io ALIAS msa_planar_io)
 
 # Layer 3: validation models (CalculiX decks), built on the robot layer.
-add_library(msa_fea fea/calculix.cpp)
-target_link_libraries(msa_fea PUBLIC msa_spm msa_sys PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+add_library(msa_fea fea/calculix.cpp fea/deck_writer.cpp fea/planar_calculix.cpp)
+target_link_libraries(msa_fea PUBLIC msa_spm msa_planar msa_sys PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_fea PROPERTIES EXPORT_NAME fea POSITION_INDEPENDENT_CODE ON)
 add_library(msa::fea ALIAS msa_fea)
 

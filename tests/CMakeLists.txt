@@ -22,6 +22,7 @@ add_executable(msa_tests
   elements/joint_test.cpp
   engine/stiffness_test.cpp
   engine/structure_test.cpp
+  engine/stiffness_matrix_test.cpp
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp

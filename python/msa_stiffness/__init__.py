@@ -10,6 +10,12 @@ poses raise UnreachableError and SingularError (RuntimeError).
     import msa_stiffness as msa
     d = msa.Design.from_yaml("examples/wrist-rehab.yaml")
     K = msa.stiffness(d, (0, 0, 0))
+
+The planar 3-RRR robot (robot: planar-3rrr) is a PlanarDesign; ik, fk, stiffness, leg_stiffness
+and deflection take it with a pose (x, y, phi) in m, m, deg, and K_C is at the platform centre P:
+
+    p = msa.PlanarDesign.from_yaml("examples/planar-3rrr.yaml")
+    K = msa.stiffness(p, (0.0, 0.0, 0.0))
 """
 import json as _json
 
@@ -17,20 +23,23 @@ import numpy as _np
 
 from . import _core
 from .study import Study, optimize, sweep
-from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, SingularError,
-                    UnreachableError, fk, leg_geometry, leg_stiffness, pose_indices, stiffness)
+from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, PlanarDesign,
+                    SingularError, UnreachableError, fk, leg_geometry, leg_stiffness, pose_indices,
+                    stiffness)
 
 
 def ik(design, orientation, mode=""):
     """Actuated angles (numpy array, deg, wrapped to (-180, 180]) placing the platform at the
     orientation Z, Y, X (deg) in the working mode ('+' per leg by default). Raises
-    UnreachableError (or SingularError at a serial singularity)."""
+    UnreachableError (or SingularError at a serial singularity). For a PlanarDesign,
+    `orientation` is the pose (x m, y m, phi deg) and the mode defaults to the design's."""
     return _np.array(_core.ik(design, tuple(orientation), mode))
 
 
 def deflection(design, orientation, wrench, mode="", point="centre"):
     """Deflection (numpy array: dp in m of the point, dphi in rad, base frame) under the wrench
-    (F in N, M in N m) applied at O, or at the design's tool point with point='tool'."""
+    (F in N, M in N m) applied at O, or at the design's tool point with point='tool'. For a
+    PlanarDesign, `orientation` is the pose (x m, y m, phi deg) and the wrench acts at P."""
     return _np.array(_core.deflection(design, tuple(orientation), tuple(wrench), mode, point))
 
 
@@ -55,7 +64,7 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     result["status"] = status_categorical(result["status_code"])
     return result
 
-__all__ = ["Study", "sweep", "optimize", "Design", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
+__all__ = ["Study", "sweep", "optimize", "Design", "PlanarDesign", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
            "batch", "deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
            "stiffness", "WRIST_PRESETS"]
 

@@ -1,5 +1,7 @@
 #include "msa/fea/calculix.hpp"
 
+#include "deck_writer.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,155 +23,7 @@ namespace msa::fea {
 
 namespace {
 
-// CalculiX reads each number of a card in at most 20 characters, and tells integers (degrees of
-// freedom) from reals by the decimal point: 12 significant digits, always with an exponent.
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.11e", value);
-  return buffer;
-}
-
-struct Writer {
-  std::ostringstream nodes, elements, sets, constraints;
-  int next_node = 1;
-  int next_element = 1;
-
-  int node(const Vector3d& p) {
-    nodes << next_node << ", " << number(p.x()) << ", " << number(p.y()) << ", " << number(p.z())
-          << "\n";
-    return next_node++;
-  }
-};
-
-// A rigid body: reference and rotation nodes at O tied to the nodes of one link end face.
-struct Body {
-  int ref = 0;
-  int rot = 0;
-};
-
-Body rigid_body(Writer& w, const std::string& name, const std::vector<int>& face) {
-  Body body{w.node(Vector3d::Zero()), w.node(Vector3d::Zero())};
-  w.sets << "*NSET, NSET=" << name << "\n";
-  for (std::size_t k = 0; k < face.size(); ++k) {
-    w.sets << face[k] << (k + 1 == face.size() || k % 12 == 11 ? "\n" : ", ");
-  }
-  w.constraints << "*RIGID BODY, NSET=" << name << ", REF NODE=" << body.ref
-                << ", ROT NODE=" << body.rot << "\n";
-  return body;
-}
-
-// A linear equation sum c_k u(node_k, dof_k) = 0, the first term dependent.
-void equation(Writer& w, const std::vector<std::tuple<int, int, double>>& terms) {
-  w.constraints << "*EQUATION\n" << terms.size() << "\n";
-  for (std::size_t k = 0; k < terms.size(); ++k) {
-    const auto& [node, dof, coefficient] = terms[k];
-    w.constraints << node << ", " << dof << ", " << number(coefficient)
-                  << (k + 1 == terms.size() || k % 4 == 3 ? "\n" : ", ");
-  }
-}
-
-// Indices of the largest component of a (k) and of the other two (j1, j2).
-void axis_indices(const Vector3d& a, int& k, int& j1, int& j2) {
-  a.cwiseAbs().maxCoeff(&k);
-  j1 = (k + 1) % 3;
-  j2 = (k + 2) % 3;
-}
-
-// Body B rotates relative to A (or to the ground when A.rot == 0) only about the axis a:
-// delta_j = (a_j / a_k) delta_k for j != k, delta = rot_B - rot_A, dependent rot_B's j.
-void rotation_parallel(Writer& w, const Body& A, const Body& B, const Vector3d& a) {
-  int k, j1, j2;
-  axis_indices(a, k, j1, j2);
-  for (int j : {j1, j2}) {
-    std::vector<std::tuple<int, int, double>> terms{{B.rot, j + 1, 1.0},
-                                                    {B.rot, k + 1, -a(j) / a(k)}};
-    if (A.rot != 0) {
-      terms.emplace_back(A.rot, j + 1, -1.0);
-      terms.emplace_back(A.rot, k + 1, a(j) / a(k));
-    }
-    equation(w, terms);
-  }
-}
-
-void equal_translations(Writer& w, const Body& A, const Body& B) {
-  for (int d = 1; d <= 3; ++d) {
-    equation(w, {{B.ref, d, 1.0}, {A.ref, d, -1.0}});
-  }
-}
-
-// A torsional spring on the rotation of B relative to A (A.rot == 0: the ground) about a: a node
-// whose first degree of freedom is (delta_k / a_k), delta parallel to a.
-void torsion_spring(Writer& w, const Body& A, const Body& B, const Vector3d& a, double stiffness,
-                    int index) {
-  int k, j1, j2;
-  axis_indices(a, k, j1, j2);
-  // A SPRINGA (axial spring) from that node to a fixed node one metre away along x: its energy is
-  // (k/2) (rotation about a)^2.
-  const int spring = w.node(Vector3d::Zero());
-  const int ground = w.node(Vector3d::UnitX());
-  std::vector<std::tuple<int, int, double>> terms{{spring, 1, 1.0}, {B.rot, k + 1, -1.0 / a(k)}};
-  if (A.rot != 0) {
-    terms.emplace_back(A.rot, k + 1, 1.0 / a(k));
-  }
-  equation(w, terms);
-  w.constraints << "*BOUNDARY\n" << spring << ", 2, 3\n" << ground << ", 1, 3\n";
-  std::ostringstream element;
-  element << "*ELEMENT, TYPE=SPRINGA, ELSET=ESPRING" << index << "\n"
-          << w.next_element++ << ", " << spring << ", " << ground << "\n"
-          << "*SPRING, ELSET=ESPRING" << index << "\n"
-          << number(stiffness) << "\n";
-  w.constraints << element.str();
-}
-
-// A structured mesh of C3D20R hexahedra, ns x ne x nz elements: position(s, e, z) is the point at
-// the fraction s in [0, 1] along and the fractions e, z in [-1/2, 1/2] across, with (along, e, z)
-// right-handed. Returns the nodes of the start (s = 0) and end (s = 1) faces.
-void brick_mesh(Writer& w, int ns, int ne, int nz,
-                const std::function<Vector3d(double, double, double)>& position,
-                const std::string& elset, std::vector<int>& start_face,
-                std::vector<int>& end_face) {
-  std::map<std::tuple<int, int, int>, int> id;
-  for (int i = 0; i <= 2 * ns; ++i) {
-    for (int j = 0; j <= 2 * ne; ++j) {
-      for (int k = 0; k <= 2 * nz; ++k) {
-        if ((i % 2) + (j % 2) + (k % 2) > 1) {
-          continue;  // no face or volume centres in a 20-node hexahedron
-        }
-        const int n = w.node(position(static_cast<double>(i) / (2 * ns),
-                                      static_cast<double>(j) / (2 * ne) - 0.5,
-                                      static_cast<double>(k) / (2 * nz) - 0.5));
-        id[{i, j, k}] = n;
-        if (i == 0) {
-          start_face.push_back(n);
-        }
-        if (i == 2 * ns) {
-          end_face.push_back(n);
-        }
-      }
-    }
-  }
-  w.elements << "*ELEMENT, TYPE=C3D20R, ELSET=" << elset << "\n";
-  // Node order of a 20-node brick in natural coordinates (xi, eta, zeta) in {-1, 0, 1}.
-  const int order[20][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1},
-                            {1, -1, 1},   {1, 1, 1},   {-1, 1, 1}, {0, -1, -1}, {1, 0, -1},
-                            {0, 1, -1},   {-1, 0, -1}, {0, -1, 1}, {1, 0, 1},   {0, 1, 1},
-                            {-1, 0, 1},   {-1, -1, 0}, {1, -1, 0}, {1, 1, 0},   {-1, 1, 0}};
-  for (int a = 0; a < ns; ++a) {
-    for (int b = 0; b < ne; ++b) {
-      for (int c = 0; c < nz; ++c) {
-        w.elements << w.next_element++;
-        for (int q = 0; q < 20; ++q) {
-          const int i = 2 * a + 1 + order[q][0];
-          const int j = 2 * b + 1 + order[q][1];
-          const int k = 2 * c + 1 + order[q][2];
-          // The element number and 15 nodes on the first line, the other 5 on the next.
-          w.elements << (q == 15 ? ",\n" : ", ") << id.at({i, j, k});
-        }
-        w.elements << "\n";
-      }
-    }
-  }
-}
+using namespace detail;
 
 // The solid mesh of one link: xi along the arc, eta along the arc normal, zeta radial
 // ((tangent, normal, radial) is right-handed).
@@ -192,34 +46,6 @@ void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const V
       elset, start_face, end_face);
 }
 
-// The solid mesh of a straight spoke from p to q with local axes R (columns x, y, z; x along):
-// eta along y (the rectangle's radial side), zeta along z. About one element per largest side
-// along (at least 8).
-void spoke_mesh(Writer& w, const Vector3d& p, const Vector3d& q, const Matrix3d& R,
-                double radial_side, double normal_side, const MeshOptions& mesh,
-                std::vector<int>& start_face, std::vector<int>& end_face) {
-  const double length = (q - p).norm();
-  const int ns =
-      std::max(8, static_cast<int>(std::ceil(length / std::max(radial_side, normal_side))));
-  brick_mesh(
-      w, ns, mesh.elements_radial, mesh.elements_normal,
-      [&](double s, double e, double z) {
-        return Vector3d(p + s * (q - p) + e * radial_side * R.col(1) + z * normal_side * R.col(2));
-      },
-      "EPLATFORM", start_face, end_face);
-}
-
-// Ties the nodes of `faces` to the existing body's reference and rotation nodes.
-void tie_to_body(Writer& w, const std::string& name, const std::vector<int>& faces,
-                 const Body& body) {
-  w.sets << "*NSET, NSET=" << name << "\n";
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    w.sets << faces[k] << (k + 1 == faces.size() || k % 12 == 11 ? "\n" : ", ");
-  }
-  w.constraints << "*RIGID BODY, NSET=" << name << ", REF NODE=" << body.ref
-                << ", ROT NODE=" << body.rot << "\n";
-}
-
 }  // namespace
 
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
@@ -239,10 +65,7 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
   Writer w;
   const Body platform{w.node(Vector3d::Zero()), w.node(Vector3d::Zero())};
   // Section sides from the constants (rectangle: A = radial normal, I_normal = normal radial^3/12).
-  const auto sides = [](const Section& s) {
-    const double radial = std::sqrt(12.0 * s.inertia_normal / s.area);
-    return std::pair<double, double>(radial, s.area / radial);
-  };
+  const auto sides = rectangle_sides;
   const auto [proximal_radial, proximal_normal] = sides(design.proximal.section);
   const auto [distal_radial, distal_normal] = sides(design.distal.section);
   const CurvedBeam proximal = spm::proximal_beam(design);
@@ -279,8 +102,8 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
     if (elastic) {
       const Matrix3d R = Q * spm::platform_spoke_frame(design, i);
       std::vector<int> outer, inner;
-      spoke_mesh(w, design.distal.radius * v, Q * spm::platform_hub(design), R, platform_radial,
-                 platform_normal, mesh, outer, inner);
+      bar_mesh(w, design.distal.radius * v, Q * spm::platform_hub(design), R, platform_radial,
+               platform_normal, mesh, "EPLATFORM", outer, inner);
       platform_side = rigid_body(w, "NS" + leg + "A", outer);
       hub_face.insert(hub_face.end(), inner.begin(), inner.end());
     }
@@ -295,48 +118,15 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
   if (elastic) {
     tie_to_body(w, "NHUB", hub_face, platform);
   }
-  std::ostringstream deck;
-  deck << "** msa-stiffness: CalculiX model of '" << design.name << "' (SI units)\n"
-       << "*NODE, NSET=NALL\n"
-       << w.nodes.str() << w.elements.str() << w.sets.str() << "*NSET, NSET=NPLATFORM\n"
-       << platform.ref << ", " << platform.rot << "\n";
-  const auto material = [&](const std::string& name, const spm::LinkDesign& link) {
-    deck << "*MATERIAL, NAME=" << name << "\n*ELASTIC\n"
-         << number(link.material.youngs_modulus) << ", " << number(link.material.poisson_ratio)
-         << "\n";
-  };
-  material("MPROXIMAL", design.proximal);
-  material("MDISTAL", design.distal);
-  deck << "*SOLID SECTION, ELSET=EPROXIMAL, MATERIAL=MPROXIMAL\n"
-       << "*SOLID SECTION, ELSET=EDISTAL, MATERIAL=MDISTAL\n";
+  std::vector<DeckMaterial> materials{
+      {"EPROXIMAL", design.proximal.material.youngs_modulus,
+       design.proximal.material.poisson_ratio},
+      {"EDISTAL", design.distal.material.youngs_modulus, design.distal.material.poisson_ratio}};
   if (elastic) {
-    deck << "*MATERIAL, NAME=MPLATFORM\n*ELASTIC\n"
-         << number(design.platform.material.youngs_modulus) << ", "
-         << number(design.platform.material.poisson_ratio) << "\n"
-         << "*SOLID SECTION, ELSET=EPLATFORM, MATERIAL=MPLATFORM\n";
+    materials.push_back({"EPLATFORM", design.platform.material.youngs_modulus,
+                         design.platform.material.poisson_ratio});
   }
-  deck << w.constraints.str();
-  for (int load = 0; load < 6; ++load) {
-    deck << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n"
-         << (load < 3 ? platform.ref : platform.rot) << ", " << load % 3 + 1 << ", 1.0\n"
-         << "*NODE PRINT, NSET=NPLATFORM\nU\n"
-         << (load == 0 && !shape_wrench ? "*NODE FILE\nU\n" : "") << "*END STEP\n";
-  }
-  if (shape_wrench) {
-    deck << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";
-    for (int k = 0; k < 6; ++k) {
-      deck << (k < 3 ? platform.ref : platform.rot) << ", " << k % 3 + 1 << ", "
-           << number((*shape_wrench)(k)) << "\n";
-    }
-    deck << "*NODE FILE\nU\n*END STEP\n";
-  }
-  Deck result;
-  result.text = deck.str();
-  result.platform_node = platform.ref;
-  result.platform_rotation_node = platform.rot;
-  result.nodes = w.next_node - 1;
-  result.elements = w.next_element - 1;
-  return result;
+  return assemble_deck(w, "'" + design.name + "'", platform, materials, shape_wrench);
 }
 
 Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rotation_node) {

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "msa/errors.hpp"
@@ -11,6 +12,13 @@ namespace msa::io {
 
 std::string read_text_file(const std::string& path, const std::string& what,
                            std::size_t max_bytes) {
+  // A directory opens on Linux and fails only when read, which would look like a failing disk
+  // (exit 4): it is the user's path that is wrong (exit 2, and located when a file names it).
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    throw InputFileError(sys::escaped(path, 200) + ": cannot open " + what +
+                         " (it is a directory; expected a file)");
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     const int error = errno;

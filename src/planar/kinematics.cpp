@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 #include "msa/errors.hpp"
 
@@ -86,6 +89,29 @@ InverseKinematics inverse_kinematics(const Design& design, const Pose& pose,
   InverseKinematics ik;
   for (int i = 0; i < kLegs; ++i) {
     ik.legs[i] = leg_inverse_kinematics(design, i, pose, mode[i]);
+  }
+  return ik;
+}
+
+std::string describe_pose(const Pose& pose) {
+  std::ostringstream out;
+  out << std::setprecision(6) << "(x, y, phi) = (" << pose.x() * 1e3 << " mm, " << pose.y() * 1e3
+      << " mm, " << wrap_angle(pose.z()) / kDegree + 0.0 << " deg)";  // + 0.0: no "-0"
+  return out.str();
+}
+
+InverseKinematics checked_inverse_kinematics(const Design& design, const Pose& pose,
+                                             const WorkingMode& mode) {
+  InverseKinematics ik = inverse_kinematics(design, pose, mode);
+  std::string legs;
+  for (int i = 0; i < kLegs; ++i) {
+    if (!ik.legs[i].reachable) {
+      legs += (legs.empty() ? "" : ", ") + std::to_string(i + 1);
+    }
+  }
+  if (!legs.empty()) {
+    throw Unreachable("the pose " + describe_pose(pose) + " is out of reach of leg(s) " + legs +
+                      " in working mode " + to_string(mode));
   }
   return ik;
 }

@@ -1,6 +1,5 @@
 #include "msa/planar/stiffness.hpp"
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <vector>
 
@@ -57,17 +56,7 @@ engine::Model leg_model(const Design& design, int leg, const Pose& pose,
 RobotStiffness robot_stiffness(const Design& design, const Pose& pose, const WorkingMode& mode,
                                engine::Solver solver, double singularity_threshold) {
   RobotStiffness result;
-  result.ik = inverse_kinematics(design, pose, mode);
-  if (!result.ik.all_reachable()) {
-    std::string legs;
-    for (int i = 0; i < kLegs; ++i) {
-      if (!result.ik.legs[i].reachable) {
-        legs += (legs.empty() ? "" : ", ") + std::to_string(i + 1);
-      }
-    }
-    throw Unreachable("the pose is out of reach of leg " + legs + " in working mode " +
-                      to_string(mode));
-  }
+  result.ik = checked_inverse_kinematics(design, pose, mode);
   result.actuated = actuated_angles(design, result.ik);
   result.measures = singularity_measures(design, pose, result.ik);
   if (!(result.measures.serial >= singularity_threshold) || result.measures.serial == 0.0) {
@@ -95,12 +84,7 @@ RobotStiffness robot_stiffness(const Design& design, const Pose& pose, const Wor
     result.legs[i].K = engine::cartesian_stiffness(chains[i], data[i], solver);
     result.legs[i].rank = stiffness_rank(result.legs[i].K);
   }
-  if (engine::is_singular_stiffness(result.K)) {
-    throw SingularConfiguration(
-        "K_C is singular: the pose has a motion that no leg resists (a pivot of the equilibrated "
-        "K_C is below " +
-        format_value(engine::kSingularPivot) + ")");
-  }
+  engine::require_nonsingular_stiffness(result.K, "no leg resists");
   return result;
 }
 
@@ -118,19 +102,6 @@ Matrix3d actuator_only_stiffness(const Design& design, const Pose& pose,
   // W = J^T tau for the deflection dq = J dx, so W = J^T diag(k) J dx.
   const Matrix3d J = velocity_jacobian(design, pose, ik);
   return design.actuator_stiffness * J.transpose() * J;
-}
-
-int stiffness_rank(const Matrix6d& K) {
-  Vector6d scale;
-  for (int i = 0; i < 6; ++i) {
-    scale(i) = K(i, i) > 0.0 ? 1.0 / std::sqrt(K(i, i)) : 1.0;
-  }
-  const Eigen::JacobiSVD<Matrix6d> svd(scale.asDiagonal() * K * scale.asDiagonal());
-  int rank = 0;
-  for (int i = 0; i < 6; ++i) {
-    rank += svd.singularValues()(i) > 1e-9 * svd.singularValues()(0) ? 1 : 0;
-  }
-  return rank;
 }
 
 }  // namespace msa::planar

@@ -7,6 +7,7 @@
 
 #include "batch_kernel.hpp"
 #include "msa/constants.hpp"
+#include "msa/engine/structure.hpp"
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 
@@ -109,8 +110,12 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
       }
     }
     if (has_elastic_platform(plan.design)) {
-      // The legs do not sum on an elastic platform (M34): the whole structure per pose.
-      result.K = elastic_platform_stiffness(plan.design, Q, ik.theta);
+      // The legs do not sum on an elastic platform (M34): the whole structure per pose. One
+      // factorisation buffer per thread (evaluate_pose has no work argument): the topology is the
+      // design's, so each thread analyses the pattern once (for its first pose or a new design)
+      // and every later pose only refactorises, with the same result to the last bit.
+      thread_local engine::StructureData structure_data;
+      result.K = elastic_platform_stiffness(plan.design, Q, ik.theta, structure_data);
     }
     result.singularity = singularity_measures(plan.design, Q, ik.theta);
     if (engine::is_singular_stiffness(result.K)) {

@@ -1,8 +1,5 @@
 #include "msa/spm/stiffness.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <cmath>
 
 #include "msa/elements/curved_beam.hpp"
@@ -59,43 +56,6 @@ engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3
   return leg_chain(design, leg, Q, theta).build();
 }
 
-namespace {
-
-struct ScaledSvd {
-  Vector6d scale;
-  Eigen::JacobiSVD<Matrix6d> svd;
-  int rank = 0;
-};
-
-ScaledSvd scaled_svd(const Matrix6d& K) {
-  ScaledSvd result;
-  for (int i = 0; i < 6; ++i) {
-    result.scale(i) = K(i, i) > 0.0 ? 1.0 / std::sqrt(K(i, i)) : 1.0;
-  }
-  result.svd.compute(result.scale.asDiagonal() * K * result.scale.asDiagonal(),
-                     Eigen::ComputeFullV);
-  for (int i = 0; i < 6; ++i) {
-    result.rank += result.svd.singularValues()(i) > 1e-9 * result.svd.singularValues()(0) ? 1 : 0;
-  }
-  return result;
-}
-
-}  // namespace
-
-int stiffness_rank(const Matrix6d& K) {
-  return scaled_svd(K).rank;
-}
-
-Matrix6Xd stiffness_null_space(const Matrix6d& K) {
-  const ScaledSvd s = scaled_svd(K);
-  Matrix6Xd basis(6, 6 - s.rank);
-  for (int k = 0; k < 6 - s.rank; ++k) {
-    // (S K S) y = 0  <=>  K (S y) = 0.
-    basis.col(k) = (s.scale.asDiagonal() * s.svd.matrixV().col(s.rank + k)).normalized();
-  }
-  return basis;
-}
-
 InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3d& Q,
                                              const WorkingMode& mode, double singularity_threshold,
                                              bool check_parallel) {
@@ -143,12 +103,7 @@ RobotStiffness robot_stiffness_from_legs(
     result.legs.push_back(leg);
   }
   // The same verdict as batch evaluation, whichever solver (M27).
-  if (engine::is_singular_stiffness(result.K)) {
-    throw SingularConfiguration(
-        "K_C is singular: the pose has a motion that no leg resists (a pivot of the equilibrated "
-        "K_C is below " +
-        format_value(engine::kSingularPivot) + ")");
-  }
+  engine::require_nonsingular_stiffness(result.K, "no leg resists");
   return result;
 }
 
@@ -178,52 +133,20 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
     result.legs.push_back(leg);
   }
   result.K = elastic_platform_stiffness(design, Q, ik.theta);
-  if (engine::is_singular_stiffness(result.K)) {
-    throw SingularConfiguration(
-        "K_C is singular: the pose has a motion that neither the legs nor the platform resist (a "
-        "pivot of the equilibrated K_C is below " +
-        format_value(engine::kSingularPivot) + ")");
-  }
+  engine::require_nonsingular_stiffness(result.K, "neither the legs nor the platform resist");
   return result;
 }
 
 Matrix6d elastic_platform_stiffness(const Design& design, const Matrix3d& Q,
                                     const std::vector<double>& theta) {
-  const engine::Structure structure = robot_structure(design, Q, theta);
   engine::StructureData data;
-  const Matrix6d K = engine::output_stiffness(structure, data);
+  return elastic_platform_stiffness(design, Q, theta, data);
+}
+
+Matrix6d elastic_platform_stiffness(const Design& design, const Matrix3d& Q,
+                                    const std::vector<double>& theta, engine::StructureData& data) {
+  const Matrix6d K = engine::output_stiffness(robot_structure(design, Q, theta), data);
   return 0.5 * (K + K.transpose());
-}
-
-StiffnessIndices stiffness_indices(const Matrix6d& K) {
-  Eigen::LLT<Matrix6d> llt(K);
-  if (llt.info() != Eigen::Success) {
-    throw SingularConfiguration("K_C is not positive definite: the pose is singular");
-  }
-  StiffnessIndices indices;
-  Eigen::SelfAdjointEigenSolver<Matrix3d> translational(K.topLeftCorner<3, 3>());
-  Eigen::SelfAdjointEigenSolver<Matrix3d> rotational(K.bottomRightCorner<3, 3>());
-  indices.translational_eigenvalues = translational.eigenvalues();
-  indices.translational_directions = translational.eigenvectors();
-  indices.rotational_eigenvalues = rotational.eigenvalues();
-  indices.rotational_directions = rotational.eigenvectors();
-  // Under a unit force alone the translation is C_tt F (C = K^-1): its largest norm is the
-  // largest singular value of the symmetric C_tt, i.e. its largest eigenvalue (M22).
-  const Matrix6d C = llt.solve(Matrix6d::Identity());
-  Eigen::SelfAdjointEigenSolver<Matrix3d> force(C.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly);
-  Eigen::SelfAdjointEigenSolver<Matrix3d> moment(C.bottomRightCorner<3, 3>(),
-                                                 Eigen::EigenvaluesOnly);
-  indices.worst_force_deflection = force.eigenvalues().maxCoeff();
-  indices.worst_moment_deflection = moment.eigenvalues().maxCoeff();
-  return indices;
-}
-
-Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench) {
-  Eigen::LLT<Matrix6d> llt(K);
-  if (llt.info() != Eigen::Success) {
-    throw SingularConfiguration("K_C is not positive definite: the pose is singular");
-  }
-  return llt.solve(wrench);
 }
 
 MatrixXd velocity_jacobian(const Design& design, const Matrix3d& Q,

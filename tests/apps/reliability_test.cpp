@@ -332,6 +332,18 @@ TEST_F(Reliability, SignalsLeaveNoTemporaryFiles) {
   EXPECT_TRUE(gone) << "ccx (pid " << ccx << ") outlived fea";
 }
 
+// A directory where a file is expected is the user's mistake (exit 2, located in a study file),
+// not a failing disk (the fuzzer found `design: !` reading the examples folder as exit 4).
+TEST_F(Reliability, ADirectoryForAFileIsBadInput) {
+  EXPECT_NE(test::expect_one_line_error(run("stiffness " + kExamples + " --orientation 0,0,0"), 2)
+                .find("it is a directory"),
+            std::string::npos);
+  const std::string study = write("study.yaml", "design: ''\nmode: any\n");
+  const std::string line = test::expect_one_line_error(run("sweep " + study + " --out s"), 2);
+  EXPECT_NE(line.find("study.yaml:1:"), std::string::npos) << line;
+  EXPECT_NE(line.find("it is a directory"), std::string::npos) << line;
+}
+
 // 9. The environment's failures are exit 4 with the reason.
 TEST_F(Reliability, EnvironmentFailuresAreExitFour) {
   const std::string design = kExamples + "wrist-rehab.yaml";

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <sstream>
 
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/planar_design_yaml.hpp"
+#include "msa/planar/stiffness.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "support/cli_runner.hpp"
 
@@ -121,6 +124,44 @@ TEST(Calculix, ElasticPlatformAgreesWithMsaWithinFivePercent) {
     }
   }
   EXPECT_GT(platform_effect, 0.10);
+}
+
+// The planar 3-RRR robot (issue: "CalculiX for one pose"): straight solid bars between the
+// joints against MSA's Timoshenko beams, on the bar of the spherical robot (block eigenvalues
+// within 5 %). Its stocky links (400 mm long, 40 x 60 mm) make the end faces' rigidity and the
+// shear matter more than on the spherical links. The check must see the links: with rigid links
+// the in-plane stiffness would be the actuators' alone (J^T k J), far above K_C.
+TEST(Calculix, PlanarRobotAgreesWithMsaWithinFivePercent) {
+  const planar::Design design =
+      io::load_planar_design(std::string(MSA_SOURCE_DIR) + "/examples/planar-3rrr.yaml");
+  const planar::Pose pose(0.01, -0.005, 5.0 * kDegree);
+  const planar::RobotStiffness msa =
+      planar::robot_stiffness(design, pose, design.working_mode, engine::Solver::dense);
+  const Deck deck = calculix_deck(design, pose, design.working_mode, MeshOptions{});
+  const FeaResult fea = run_calculix(deck, test::scratch_directory(), "planar");
+  RecordProperty("elements", deck.elements);
+  const auto eigenvalues = [](const Matrix3d& K) {
+    return Eigen::SelfAdjointEigenSolver<Matrix3d>(K, Eigen::EigenvaluesOnly).eigenvalues();
+  };
+  for (bool in_plane : {true, false}) {
+    const auto block = [&](const Matrix6d& K) {
+      return eigenvalues(in_plane ? planar::in_plane_block(K) : planar::out_of_plane_block(K));
+    };
+    const Vector3d difference = (block(fea.K) - block(msa.K)).array() / block(msa.K).array();
+    std::ostringstream text;
+    text << difference.transpose();
+    RecordProperty(in_plane ? "in_plane_differences" : "out_of_plane_differences", text.str());
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LT(std::abs(difference(k)), 0.05)
+          << (in_plane ? "in plane " : "out of plane ") << k << ": " << difference.transpose();
+    }
+  }
+  const Vector3d rigid_links = eigenvalues(planar::actuator_only_stiffness(design, pose, msa.ik));
+  const Vector3d links_effect =
+      (rigid_links - eigenvalues(planar::in_plane_block(msa.K))).array() / rigid_links.array();
+  RecordProperty("links_effect_percent",
+                 static_cast<int>(100 * links_effect.cwiseAbs().maxCoeff()));
+  EXPECT_GT(links_effect.cwiseAbs().maxCoeff(), 0.10);
 }
 
 TEST(Calculix, CommandLine) {

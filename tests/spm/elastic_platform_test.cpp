@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,41 @@ TEST(ElasticPlatform, BatchUsesTheStructureModel) {
       EXPECT_GT(results[k].rotational_eigenvalues(0), 0.0);
     }
   }
+}
+
+// The batch reuses one factorisation per thread across poses (the sparse pattern analysed once):
+// the results must not depend on that, on the thread count nor on the order of the poses.
+TEST(ElasticPlatform, BatchResultsDoNotDependOnReuseOrThreads) {
+  const Design design = elastic_design();
+  const BatchPlan plan = make_batch_plan(design);
+  std::vector<Vector3d> zyx;
+  for (int k = 0; k < 24; ++k) {
+    zyx.emplace_back(0.3 * std::sin(1.3 * k), 0.25 * std::cos(0.7 * k), 0.2 * std::sin(2.1 * k));
+  }
+  BatchRequest request;
+  std::vector<PoseResult> one, two;
+  evaluate_batch(plan, zyx, default_mode(design), request, 1, one);
+  evaluate_batch(plan, zyx, default_mode(design), request, 2, two);
+  std::vector<Vector3d> reversed(zyx.rbegin(), zyx.rend());
+  std::vector<PoseResult> backwards;
+  evaluate_batch(plan, reversed, default_mode(design), request, 1, backwards);
+  int ok = 0;
+  for (std::size_t k = 0; k < zyx.size(); ++k) {
+    ASSERT_EQ(one[k].status, two[k].status) << k;
+    if (one[k].status != PoseStatus::ok) {
+      continue;
+    }
+    ++ok;
+    // Bit for bit: the same matrix, the same ordering, the same arithmetic.
+    EXPECT_TRUE(one[k].K == two[k].K) << k;
+    EXPECT_TRUE(one[k].K == backwards[zyx.size() - 1 - k].K) << k;
+    // And the same as a fresh factorisation (1e-12: the rounding of one 6x6 condensation).
+    const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
+    const InverseKinematics ik = inverse_kinematics(design, Q, default_mode(design));
+    EXPECT_LT(relative_difference(one[k].K, elastic_platform_stiffness(design, Q, ik.theta)), 1e-12)
+        << k;
+  }
+  EXPECT_GT(ok, 20);
 }
 
 TEST(ElasticPlatform, VjmRefusesIt) {

@@ -17,12 +17,13 @@
 #include <optional>
 #include <string>
 
+#include "msa/planar/kinematics.hpp"
 #include "msa/spm/kinematics.hpp"
 
 namespace msa::fea {
 
 struct MeshOptions {
-  int elements_along = 0;   ///< per link along the arc; 0: one per 3 deg (at least 8)
+  int elements_along = 0;   ///< per curved link along the arc; 0: one per 3 deg (at least 8)
   int elements_radial = 2;  ///< across the radial side
   int elements_normal = 2;  ///< across the normal side
 };
@@ -42,6 +43,17 @@ struct Deck {
 /// an unreachable pose.
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
                    const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench = {});
+
+/// The deck of the planar 3-RRR robot at `pose` (x, y in m, phi in rad) in working mode `mode`:
+/// the links as straight C3D20R bars from joint to joint (the rectangle's width in the plane), each
+/// end face a rigid body with its reference node at the joint point; revolute joints about z as
+/// equations; the actuated joint's spring (and the passive joints' when their stiffness is not 0);
+/// the platform a rigid body through the three C_i with its reference node at P, where the six
+/// unit load cases act. Throws InvalidInput for sections other than rectangles,
+/// planar::Unreachable for an unreachable pose.
+Deck calculix_deck(const planar::Design& design, const planar::Pose& pose,
+                   const planar::WorkingMode& mode, const MeshOptions& mesh,
+                   const std::optional<Vector6d>& shape_wrench = {});
 
 struct FeaResult {
   Matrix6d K;  ///< at O, base axes, SI

@@ -5,6 +5,8 @@
 /// directly. Lengths m, angles rad, legs numbered from 0.
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "msa/planar/design.hpp"
@@ -56,6 +58,20 @@ struct InverseKinematics {
 };
 InverseKinematics inverse_kinematics(const Design& design, const Pose& pose,
                                      const WorkingMode& mode);
+
+/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI).
+class Unreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// "(x, y, phi) = (X mm, Y mm, PHI deg)", six significant digits: the pose in messages.
+std::string describe_pose(const Pose& pose);
+
+/// inverse_kinematics() that refuses a pose some leg cannot reach: throws Unreachable "the pose
+/// (x, y, phi) = (...) is out of reach of leg(s) 1, 3 in working mode +-+".
+InverseKinematics checked_inverse_kinematics(const Design& design, const Pose& pose,
+                                             const WorkingMode& mode);
 
 /// The actuated angle of each leg: theta_i with base actuation, q_i with middle actuation, rad.
 Vector3d actuated_angles(const Design& design, const InverseKinematics& ik);

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "msa/engine/stiffness.hpp"
+#include "msa/engine/stiffness_matrix.hpp"
 #include "msa/planar/kinematics.hpp"
 
 namespace msa::planar {
@@ -40,12 +41,6 @@ struct RobotStiffness {
   std::array<LegStiffness, kLegs> legs;
 };
 
-/// The pose is out of reach of at least one leg in the working mode.
-class Unreachable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// K_C at `pose` in working mode `mode`: inverse kinematics (Unreachable naming the legs that
 /// cannot reach), the singularity measures (SingularConfiguration when either is below
 /// `singularity_threshold`, or is 0), one chain per leg, engine::parallel_stiffness; throws
@@ -66,9 +61,7 @@ Matrix3d out_of_plane_block(const Matrix6d& K);
 Matrix3d actuator_only_stiffness(const Design& design, const Pose& pose,
                                  const InverseKinematics& ik);
 
-/// Numerical rank of a stiffness matrix, judged on its unit-diagonal scaling
-/// K_ij / sqrt(K_ii K_jj) with singular values below 1e-9 of the largest taken as zero (the
-/// verdict does not depend on the units).
-int stiffness_rank(const Matrix6d& K);
+/// Numerical rank of a stiffness matrix (the engine's, msa/engine/stiffness_matrix.hpp).
+using engine::stiffness_rank;
 
 }  // namespace msa::planar

@@ -15,7 +15,12 @@
 #include <vector>
 
 #include "msa/engine/stiffness.hpp"
+#include "msa/engine/stiffness_matrix.hpp"
 #include "msa/spm/kinematics.hpp"
+
+namespace msa::engine {
+class StructureData;  // msa/engine/structure.hpp
+}  // namespace msa::engine
 
 namespace msa::spm {
 
@@ -71,6 +76,12 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
 Matrix6d elastic_platform_stiffness(const Design& design, const Matrix3d& Q,
                                     const std::vector<double>& theta);
 
+/// The same with the caller's factorisation buffers: a design's structure has one topology at
+/// every pose, so reusing `data` over a workspace analyses the sparse pattern once and then only
+/// refactorises (M32); the result is the same to the last bit.
+Matrix6d elastic_platform_stiffness(const Design& design, const Matrix3d& Q,
+                                    const std::vector<double>& theta, engine::StructureData& data);
+
 /// K_C from any per-leg model (a rigid platform): checked_inverse_kinematics(), then
 /// `leg_stiffness(leg, theta)` for each leg (6x6 at O, base axes), with ranks and null spaces,
 /// summed (eq. 10).
@@ -78,29 +89,18 @@ RobotStiffness robot_stiffness_from_legs(
     const Design& design, const Matrix3d& Q, const WorkingMode& mode, double singularity_threshold,
     const std::function<Matrix6d(int leg, double theta)>& leg_stiffness);
 
-/// Stiffness indices of K_C (docs/model.md, M22).
-struct StiffnessIndices {
-  Vector3d translational_eigenvalues;  ///< of the 3x3 block K_tt, ascending, N/m
-  Matrix3d translational_directions;   ///< matching unit eigenvectors (columns), in B
-  Vector3d rotational_eigenvalues;     ///< of the block K_rr, ascending, N m/rad
-  Matrix3d rotational_directions;
-  double worst_force_deflection = 0.0;   ///< max |dp| under a unit force at O (no moment), m/N
-  double worst_moment_deflection = 0.0;  ///< max |dphi| under a unit moment (no force), rad/(N m)
-};
-/// Throws SingularConfiguration unless K is positive definite.
-StiffnessIndices stiffness_indices(const Matrix6d& K);
+/// The robot-independent readings of K_C (indices, rank, null space, deflection): the engine's
+/// (msa/engine/stiffness_matrix.hpp), under the names this robot's callers use.
+using engine::stiffness_indices;
+using engine::stiffness_null_space;
+using engine::stiffness_rank;
+using engine::StiffnessIndices;
 
-/// Numerical rank of a stiffness matrix, judged on its unit-diagonal scaling
-/// K_ij / sqrt(K_ii K_jj) with singular values below 1e-9 of the largest taken as zero.
-int stiffness_rank(const Matrix6d& K);
-
-/// Basis of the null space of K (unit columns), from the same scaled SVD mapped back to twists
-/// (the null space, unlike eigenvectors, does not depend on the units).
-Matrix6Xd stiffness_null_space(const Matrix6d& K);
-
-/// Platform deflection at O under wrench W (F; M) at O: dt = K_C^-1 W (m, rad). Throws
-/// SingularConfiguration if K_C is not positive definite.
-Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench);
+/// Platform deflection at O under wrench W (F; M) at O: dt = K_C^-1 W (m, rad) (the engine's
+/// output_deflection). Throws SingularConfiguration if K_C is not positive definite.
+inline Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench) {
+  return engine::output_deflection(K, wrench);
+}
 
 /// Velocity Jacobian: theta_dot = J omega, row i = (w_i x v_i)^T / det[u_i, w_i, v_i] (1/1).
 /// Throws SingularConfiguration at a serial singularity (|det| < 1e-12).

@@ -1,0 +1,177 @@
+// Python bindings of the planar 3-RRR robot (docs/planar-3rrr.md): PlanarDesign, and ik, fk,
+// stiffness, leg_stiffness and deflection overloaded on it. Poses are (x, y, phi) in m, m, deg
+// as on the command line (--pose X,Y,PHI); K_C is at the platform centre P in the base frame.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bindings_support.hpp"
+#include "msa/constants.hpp"
+#include "msa/errors.hpp"
+#include "msa/io/planar_design_yaml.hpp"
+#include "msa/planar/kinematics.hpp"
+#include "msa/planar/stiffness.hpp"
+#include "msa/sys/text.hpp"
+
+namespace msa::python {
+namespace {
+
+// The Python class planar::Unreachable becomes: the module's UnreachableError, the spherical
+// robot's, so one `except msa.UnreachableError` serves both robots.
+PyObject* unreachable_error = nullptr;
+
+planar::Pose planar_pose_of(const std::array<double, 3>& pose) {
+  require_finite_within("pose", pose.data(), 2, planar::kMaxLength,
+                        "X, Y finite in m, each within +-1000, and PHI in deg");
+  require_finite_within("pose", pose.data() + 2, 1, 1e5,
+                        "a finite rotation PHI in deg, within +-1e5");
+  return planar::Pose(pose[0], pose[1], pose[2] * kDegree);
+}
+
+planar::WorkingMode planar_mode_of(const planar::Design& design, const std::string& text) {
+  return text.empty() ? design.working_mode : planar::parse_working_mode(text);
+}
+
+engine::Solver planar_solver_of(const std::string& solver) {
+  if (solver == "fast") {
+    return engine::Solver::fast;
+  }
+  if (solver == "dense") {
+    return engine::Solver::dense;
+  }
+  throw InvalidInput("solver", "dense or fast (the planar robot has no VJM model)",
+                     sys::quoted(solver));
+}
+
+void require_centre(const std::string& point) {
+  if (point != "centre" && point != "center") {
+    throw InvalidInput("point", "centre (a planar-3rrr design has no tool point; loads act at P)",
+                       sys::quoted(point));
+  }
+}
+
+double degrees(double radians) {
+  return planar::wrap_angle(radians) / kDegree + 0.0;  // + 0.0: no "-0"
+}
+
+}  // namespace
+
+void bind_planar(py::module_& m) {
+  unreachable_error = m.attr("UnreachableError").ptr();
+  py::register_exception_translator([](std::exception_ptr pending) {
+    try {
+      if (pending) {
+        std::rethrow_exception(pending);
+      }
+    } catch (const planar::Unreachable& error) {
+      PyErr_SetString(unreachable_error, error.what());
+    }
+  });
+
+  py::class_<planar::Design>(m, "PlanarDesign",
+                             "A validated planar 3-RRR design (robot: planar-3rrr; SI inside).")
+      .def_static(
+          "from_yaml", [](const std::string& path) { return io::load_planar_design(path); },
+          py::arg("path"), "Reads and validates a planar design file (docs/planar-3rrr.md).")
+      .def_static(
+          "from_text",
+          [](const std::string& text, const std::string& source) {
+            return io::parse_planar_design(text, source);
+          },
+          py::arg("text"), py::arg("source") = "<text>",
+          "Parses planar design text (YAML or JSON); `source` names it in error messages.")
+      .def_property_readonly("name", [](const planar::Design& d) { return d.name; })
+      .def_property_readonly(
+          "working_mode", [](const planar::Design& d) { return planar::to_string(d.working_mode); })
+      .def_property_readonly("actuation", [](const planar::Design& d) {
+        std::vector<std::string> out;
+        for (const planar::Actuation a : d.actuation) {
+          out.push_back(planar::to_string(a));
+        }
+        return out;
+      });
+
+  m.def(
+      "ik",
+      [](const planar::Design& d, const std::array<double, 3>& pose, const std::string& mode) {
+        const planar::InverseKinematics ik =
+            planar::checked_inverse_kinematics(d, planar_pose_of(pose), planar_mode_of(d, mode));
+        const Vector3d actuated = planar::actuated_angles(d, ik);
+        return std::vector<double>{degrees(actuated(0)), degrees(actuated(1)),
+                                   degrees(actuated(2))};
+      },
+      py::arg("design"), py::arg("pose"), py::arg("mode") = "",
+      "Planar: the actuated angles (deg, wrapped to (-180, 180]; joint A with base actuation, B "
+      "with middle) for the pose (x m, y m, phi deg) in the working mode (the design's by "
+      "default). Raises UnreachableError.");
+  m.def(
+      "fk",
+      [](const planar::Design& d, const std::vector<double>& theta_deg) {
+        if (theta_deg.size() != 3) {
+          throw InvalidInput("theta", "three actuated angles in deg",
+                             std::to_string(theta_deg.size()) + " values");
+        }
+        require_finite_within("theta", theta_deg.data(), 3, 1e5,
+                              "finite angles in deg, each within +-1e5");
+        const Vector3d actuated(theta_deg[0] * kDegree, theta_deg[1] * kDegree,
+                                theta_deg[2] * kDegree);
+        py::list out;
+        for (const planar::AssemblyMode& a : planar::forward_kinematics(d, actuated)) {
+          out.append(py::make_tuple(
+              std::vector<double>{a.pose.x() + 0.0, a.pose.y() + 0.0, degrees(a.pose.z())},
+              planar::to_string(a.mode)));
+        }
+        return out;
+      },
+      py::arg("design"), py::arg("theta"),
+      "Planar: every assembly mode for the actuated angles (deg): a list of (pose (x m, y m, phi "
+      "deg), working mode).");
+  m.def(
+      "stiffness",
+      [](const planar::Design& d, const std::array<double, 3>& pose, const std::string& mode,
+         const std::string& solver, double threshold, const std::string& point) {
+        require_centre(point);
+        return matrix(planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
+                                              planar_solver_of(solver), threshold_of(threshold))
+                          .K);
+      },
+      py::arg("design"), py::arg("pose"), py::arg("mode") = "", py::arg("solver") = "fast",
+      py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
+      "Planar: K_C (6x6) at the platform centre P in the base frame, rows (dp; dphi), columns "
+      "(F; M), N/m, N/rad, N m/rad, for the pose (x m, y m, phi deg).");
+  m.def(
+      "leg_stiffness",
+      [](const planar::Design& d, const std::array<double, 3>& pose, const std::string& mode) {
+        py::list out;
+        for (const planar::LegStiffness& leg :
+             planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
+                                     engine::Solver::fast, 1e-6)
+                 .legs) {
+          out.append(py::make_tuple(matrix(leg.K), leg.rank));
+        }
+        return out;
+      },
+      py::arg("design"), py::arg("pose"), py::arg("mode") = "",
+      "Planar: each leg's K_Ci at P (6x6) with its rank (4 with free passive joints).");
+  m.def(
+      "deflection",
+      [](const planar::Design& d, const std::array<double, 3>& pose, const std::array<double, 6>& w,
+         const std::string& mode, const std::string& point) {
+        require_centre(point);
+        const Vector6d wrench = wrench_of(w);
+        const Matrix6d K = planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
+                                                   engine::Solver::fast, 1e-6)
+                               .K;
+        const Vector6d dt = engine::output_deflection(K, wrench);
+        return std::vector<double>(dt.data(), dt.data() + 6);
+      },
+      py::arg("design"), py::arg("pose"), py::arg("wrench"), py::arg("mode") = "",
+      py::arg("point") = "centre",
+      "Planar: the deflection of P (dp in m, dphi in rad, base frame) under the wrench (F in N, "
+      "M in N m) at P.");
+}
+
+}  // namespace msa::python
