@@ -1,14 +1,21 @@
-// msa-stiffness fea DESIGN --orientation Z,Y,X [--mode] [--out DIR] [--json]
+// msa-stiffness fea DESIGN --orientation Z,Y,X | --pose X,Y,PHI [--mode] [--out DIR] [--json]
 // The same pose as a CalculiX model (solid links), compared with the MSA model.
 #include <Eigen/Eigenvalues>
+#include <array>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "msa/fea/calculix.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/planar_design_yaml.hpp"
+#include "msa/planar/stiffness.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "planar_commands.hpp"
+#include "robots.hpp"
 
 namespace msa::cli {
 
@@ -17,79 +24,78 @@ namespace {
 struct FeaOptions {
   CommonOptions common;
   PoseOptions pose;
+  std::string planar_pose;  // --pose, planar designs
   std::string out = "fea-out";
   int elements_along = 0;
   int elements_across = 2;
   std::string wrench;
 };
 
-Vector3d block_eigenvalues(const Matrix6d& K, bool rotational) {
-  const Matrix3d block =
-      rotational ? Matrix3d(K.bottomRightCorner<3, 3>()) : Matrix3d(K.topLeftCorner<3, 3>());
+// What both robots' runs hand to the report: the two stiffnesses, the deck's size and files, and
+// the two 3x3 blocks whose eigenvalues are compared (the spherical robot's translational and
+// rotational ones at O, the planar robot's in-plane and out-of-plane ones at P).
+struct FeaComparison {
+  std::string title;   // "'NAME'" or "'NAME' (planar-3rrr)"
+  std::string centre;  // "O" or "P"
+  std::string beam_theory;
+  nlohmann::json header;
+  fea::FeaResult fea;
+  Matrix6d K_msa;
+  std::array<std::string, 2> block_names;      // for the table
+  std::array<std::string, 2> block_json_keys;  // for the JSON
+  std::function<Matrix3d(const Matrix6d&, int)> block;
+};
+
+Vector3d block_eigenvalues(const Matrix3d& block) {
   return Eigen::SelfAdjointEigenSolver<Matrix3d>(block, Eigen::EigenvaluesOnly).eigenvalues();
 }
 
-int run_fea(const FeaOptions& options) {
-  const spm::Design design = load_design_file(options.common.design_path);
-  const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
-  fea::MeshOptions mesh;
-  mesh.elements_along = options.elements_along;
-  mesh.elements_radial = mesh.elements_normal = options.elements_across;
-  std::optional<Vector6d> shape_wrench;
-  if (!options.wrench.empty()) {
-    shape_wrench = parse_wrench(options.wrench);
-  }
-  // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
-  // before the pose's verdict (exit 3).
-  const fea::Deck deck = fea::calculix_deck(design, Q, mode, mesh, shape_wrench);
-  const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
-                                                       options.pose.singularity_threshold);
-  const fea::FeaResult fea = fea::run_calculix(deck, options.out);
-  const double max_difference = (fea.K - msa.K).cwiseAbs().maxCoeff() / msa.K.cwiseAbs().maxCoeff();
+int report_fea(const FeaOptions& options, const FeaComparison& c) {
+  const fea::FeaResult& fea = c.fea;
+  const double max_difference =
+      (fea.K - c.K_msa).cwiseAbs().maxCoeff() / c.K_msa.cwiseAbs().maxCoeff();
   Vector3d eig[2][2];  // [block][fea, msa]
   for (int b = 0; b < 2; ++b) {
-    eig[b][0] = block_eigenvalues(fea.K, b == 1);
-    eig[b][1] = block_eigenvalues(msa.K, b == 1);
+    eig[b][0] = block_eigenvalues(c.block(fea.K, b));
+    eig[b][1] = block_eigenvalues(c.block(c.K_msa, b));
   }
   const auto relative = [&](int b) {
     return Vector3d((eig[b][0] - eig[b][1]).array() / eig[b][1].array());
   };
+  const std::string shape = (fea.deck.parent_path() / (fea.deck.stem().string() + ".frd")).string();
   if (options.common.json) {
-    nlohmann::json out = pose_json(design, Q, msa.theta, mode);
+    nlohmann::json out = c.header;
     out["K_fea"] = to_json(fea.K);
-    out["K_msa"] = to_json(msa.K);
+    out["K_msa"] = to_json(c.K_msa);
     out["difference"] = {{"max_abs_entry_over_max_abs_entry", max_difference},
-                         {"translational_eigenvalues", to_json(relative(0))},
-                         {"rotational_eigenvalues", to_json(relative(1))}};
-    out["eigenvalues"] = {{"translational_fea", to_json(eig[0][0])},
-                          {"translational_msa", to_json(eig[0][1])},
-                          {"rotational_fea", to_json(eig[1][0])},
-                          {"rotational_msa", to_json(eig[1][1])}};
+                         {c.block_json_keys[0] + "_eigenvalues", to_json(relative(0))},
+                         {c.block_json_keys[1] + "_eigenvalues", to_json(relative(1))}};
+    out["eigenvalues"] = {{c.block_json_keys[0] + "_fea", to_json(eig[0][0])},
+                          {c.block_json_keys[0] + "_msa", to_json(eig[0][1])},
+                          {c.block_json_keys[1] + "_fea", to_json(eig[1][0])},
+                          {c.block_json_keys[1] + "_msa", to_json(eig[1][1])}};
     out["deck"] = fea.deck.string();
-    out["deformed_shape"] = (fea.deck.parent_path() / "spm.frd").string();
+    out["deformed_shape"] = shape;
     out["mesh"] = {{"nodes", fea.nodes}, {"elements", fea.elements}, {"type", "C3D20R"}};
     out["ccx_seconds"] = fea.seconds;
-    out["msa_beam_theory"] = to_string(design.beam_theory);
+    out["msa_beam_theory"] = c.beam_theory;
     print_json(out);
     return 0;
   }
-  std::cout << "CalculiX model of '" << design.name << "': " << fea.elements << " C3D20R elements, "
+  std::cout << "CalculiX model of " << c.title << ": " << fea.elements << " C3D20R elements, "
             << fea.nodes << " nodes, ccx " << std::setprecision(3) << fea.seconds << " s\n"
             << "deck: " << fea.deck.string() << "\ndeformed shape ("
-            << (options.wrench.empty() ? "unit F_x" : "--wrench")
-            << "), CalculiX .frd: " << (fea.deck.parent_path() / "spm.frd").string()
-            << "\n\nK_fea (N/m, N/rad, N m/rad):\n";
+            << (options.wrench.empty() ? "unit F_x" : "--wrench") << "), CalculiX .frd: " << shape
+            << "\n\nK_fea at " << c.centre << " (N/m, N/rad, N m/rad):\n";
   const std::vector<std::string> rows{"dp_x", "dp_y", "dp_z", "dphi_x", "dphi_y", "dphi_z"};
   const std::vector<std::string> cols{"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"};
   print_matrix(std::cout, fea.K, rows, cols);
-  std::cout << "\nK_msa (" << to_string(design.beam_theory) << "):\n";
-  print_matrix(std::cout, msa.K, rows, cols);
+  std::cout << "\nK_msa (" << c.beam_theory << "):\n";
+  print_matrix(std::cout, c.K_msa, rows, cols);
   std::cout << "\nmax |K_fea - K_msa| / max |K_msa| = " << std::setprecision(3) << max_difference
             << "\n";
-  const char* names[2] = {"translational (N/m)", "rotational (N m/rad)"};
   for (int b = 0; b < 2; ++b) {
-    std::cout << names[b] << " eigenvalues:\n";
+    std::cout << c.block_names[b] << " eigenvalues:\n";
     for (int k = 0; k < 3; ++k) {
       std::cout << "  fea " << std::setw(12) << std::setprecision(6) << eig[b][0](k) << "  msa "
                 << std::setw(12) << eig[b][1](k) << "  difference " << std::setprecision(3)
@@ -99,6 +105,78 @@ int run_fea(const FeaOptions& options) {
   return 0;
 }
 
+fea::MeshOptions mesh_of(const FeaOptions& options) {
+  fea::MeshOptions mesh;
+  mesh.elements_along = options.elements_along;
+  mesh.elements_radial = mesh.elements_normal = options.elements_across;
+  return mesh;
+}
+
+std::optional<Vector6d> shape_wrench_of(const FeaOptions& options) {
+  if (options.wrench.empty()) {
+    return std::nullopt;
+  }
+  return parse_wrench(options.wrench);
+}
+
+int run_planar_fea(const FeaOptions& options) {
+  refuse_flag(options.pose.orientation, "--orientation", "planar-3rrr",
+              "give the platform pose with --pose X,Y,PHI (m, m, deg)");
+  const planar::Design design = io::load_planar_design(options.common.design_path);
+  const planar::Pose pose = parse_planar_pose(options.planar_pose);
+  const planar::WorkingMode mode = parse_planar_mode(options.pose.mode, design);
+  // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
+  // before the pose's verdict (exit 3).
+  const fea::Deck deck =
+      fea::calculix_deck(design, pose, mode, mesh_of(options), shape_wrench_of(options));
+  const planar::RobotStiffness msa = planar::robot_stiffness(
+      design, pose, mode, engine::Solver::dense, options.pose.singularity_threshold);
+  FeaComparison c;
+  c.title = "'" + design.name + "' (planar-3rrr)";
+  c.centre = "P";
+  c.beam_theory = to_string(design.beam_theory);
+  c.header = planar_header_json(design, pose, mode, msa.actuated);
+  c.fea = fea::run_calculix(deck, options.out, "planar");
+  c.K_msa = msa.K;
+  c.block_names = {"in-plane (x, y, phi_z)", "out-of-plane (z, phi_x, phi_y)"};
+  c.block_json_keys = {"in_plane", "out_of_plane"};
+  c.block = [](const Matrix6d& K, int b) {
+    return b == 0 ? planar::in_plane_block(K) : planar::out_of_plane_block(K);
+  };
+  return report_fea(options, c);
+}
+
+int run_fea(const FeaOptions& options) {
+  if (robot_family(options.common.design_path).name == "planar-3rrr") {
+    return run_planar_fea(options);
+  }
+  refuse_flag(options.planar_pose, "--pose", kDefaultRobot,
+              "give the platform orientation with --orientation Z,Y,X (deg)");
+  require_orientation(options.pose);
+  const spm::Design design = load_design_file(options.common.design_path);
+  const Matrix3d Q = parse_orientation(options.pose.orientation);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
+  // before the pose's verdict (exit 3).
+  const fea::Deck deck =
+      fea::calculix_deck(design, Q, mode, mesh_of(options), shape_wrench_of(options));
+  const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
+                                                       options.pose.singularity_threshold);
+  FeaComparison c;
+  c.title = "'" + design.name + "'";
+  c.centre = "O";
+  c.beam_theory = to_string(design.beam_theory);
+  c.header = pose_json(design, Q, msa.theta, mode);
+  c.fea = fea::run_calculix(deck, options.out);
+  c.K_msa = msa.K;
+  c.block_names = {"translational (N/m)", "rotational (N m/rad)"};
+  c.block_json_keys = {"translational", "rotational"};
+  c.block = [](const Matrix6d& K, int b) {
+    return b == 0 ? Matrix3d(K.topLeftCorner<3, 3>()) : Matrix3d(K.bottomRightCorner<3, 3>());
+  };
+  return report_fea(options, c);
+}
+
 }  // namespace
 
 void add_fea_command(CLI::App& app, Runner& runner) {
@@ -106,10 +184,11 @@ void add_fea_command(CLI::App& app, Runner& runner) {
   CLI::App* command = app.add_subcommand(
       "fea",
       "the pose as a CalculiX model (links as C3D20R solids, rigid-body joints, torsion-spring "
-      "actuators), run with ccx; K_fea at O beside K_msa (N/m, N/rad, N m/rad) and their "
-      "differences");
+      "actuators), run with ccx; K_fea at O (at P for a planar design, --pose) beside K_msa "
+      "(N/m, N/rad, N m/rad) and their differences");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true);
+  add_pose_options(*command, options->pose, true, false);
+  add_planar_pose_option(*command, options->planar_pose);
   command->add_option("--out", options->out,
                       "directory for the deck and ccx's files (default fea-out)");
   command->add_option("--wrench", options->wrench,

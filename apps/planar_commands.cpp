@@ -15,6 +15,7 @@
 #include "msa/spm/stiffness.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
+#include "planar_commands.hpp"
 #include "robots.hpp"
 
 namespace msa::cli {
@@ -30,33 +31,6 @@ const std::vector<std::string> kWrenchLabels = {"F_x", "F_y", "F_z", "M_x", "M_y
 void refuse_spherical_flags(const RobotRequest& request) {
   refuse_flag(request.pose.orientation, "--orientation", kRobot,
               "give the platform pose with --pose X,Y,PHI (m, m, deg)");
-}
-
-planar::Pose parse_pose(const std::string& text) {
-  if (text.empty()) {
-    throw UsageError("--pose is required for a planar-3rrr design (X,Y,PHI in m, m, deg)");
-  }
-  const std::vector<double> values = parse_number_list(
-      text, 3, "--pose", "X,Y,PHI: the platform centre in m and its rotation in deg", 1e300);
-  if (std::abs(values[0]) > planar::kMaxLength || std::abs(values[1]) > planar::kMaxLength) {
-    throw UsageError("--pose: expected X and Y within +-1000 m, got " + sys::quoted(text));
-  }
-  if (std::abs(values[2]) > 1e5) {
-    throw UsageError("--pose: expected PHI within +-1e5 deg, got " + sys::quoted(text));
-  }
-  return planar::Pose(values[0], values[1], values[2] * kDegree);
-}
-
-planar::WorkingMode parse_planar_mode(const std::string& text, const planar::Design& design) {
-  if (text.empty()) {
-    return design.working_mode;
-  }
-  try {
-    return planar::parse_working_mode(text);
-  } catch (const InvalidInput&) {
-    throw UsageError("--mode: expected one + or - per leg (3 characters, e.g. +++), got " +
-                     sys::quoted(text));
-  }
 }
 
 engine::Solver planar_solver(const std::string& solver) {
@@ -86,18 +60,6 @@ nlohmann::json actuated_json(const Vector3d& actuated) {
   return {degrees(actuated(0)), degrees(actuated(1)), degrees(actuated(2))};
 }
 
-// The header every pose command's JSON shares.
-nlohmann::json header_json(const planar::Design& design, const planar::Pose& pose,
-                           const planar::WorkingMode& mode, const Vector3d& actuated) {
-  nlohmann::json out;
-  out["design"] = design.name;
-  out["robot"] = kRobot;
-  out["pose"] = pose_json(pose);
-  out["mode"] = planar::to_string(mode);
-  out["theta_deg"] = actuated_json(actuated);
-  return out;
-}
-
 struct Loaded {
   planar::Design design;
   planar::Pose pose = planar::Pose::Zero();
@@ -108,7 +70,7 @@ Loaded load(const RobotRequest& request) {
   refuse_spherical_flags(request);
   Loaded loaded;
   loaded.design = io::load_planar_design(request.common.design_path);
-  loaded.pose = parse_pose(request.planar_pose);
+  loaded.pose = parse_planar_pose(request.planar_pose);
   loaded.mode = parse_planar_mode(request.pose.mode, loaded.design);
   return loaded;
 }
@@ -146,7 +108,8 @@ int planar_stiffness(const RobotRequest& request) {
   const Matrix3d in_plane = planar::in_plane_block(result.K);
   const Matrix3d out_of_plane = planar::out_of_plane_block(result.K);
   if (request.common.json) {
-    nlohmann::json out = header_json(loaded.design, loaded.pose, loaded.mode, result.actuated);
+    nlohmann::json out =
+        planar_header_json(loaded.design, loaded.pose, loaded.mode, result.actuated);
     out["solver"] = request.solver;
     out["K"] = to_json(result.K);
     out["K_in_plane"] = matrix3_json(in_plane);
@@ -227,7 +190,8 @@ int planar_deflection(const RobotRequest& request) {
     throw std::logic_error("the deflection is not finite");  // bounded inputs: a defect
   }
   if (request.common.json) {
-    nlohmann::json out = header_json(loaded.design, loaded.pose, loaded.mode, result.actuated);
+    nlohmann::json out =
+        planar_header_json(loaded.design, loaded.pose, loaded.mode, result.actuated);
     out["wrench"] = std::vector<double>(wrench.data(), wrench.data() + 6);
     out["deflection"] = std::vector<double>(deflection.data(), deflection.data() + 6);
     out["point"] = "centre";
@@ -263,7 +227,7 @@ int planar_ik(const RobotRequest& request) {
   }
   const Vector3d actuated = planar::actuated_angles(loaded.design, ik);
   if (request.common.json) {
-    nlohmann::json out = header_json(loaded.design, loaded.pose, loaded.mode, actuated);
+    nlohmann::json out = planar_header_json(loaded.design, loaded.pose, loaded.mode, actuated);
     nlohmann::json legs = nlohmann::json::array();
     for (int leg = 0; leg < planar::kLegs; ++leg) {
       const planar::LegConfiguration& c = ik.legs[static_cast<std::size_t>(leg)];
@@ -362,6 +326,45 @@ int planar_mechanism(const RobotRequest& request) {
 }
 
 }  // namespace
+
+planar::Pose parse_planar_pose(const std::string& text) {
+  if (text.empty()) {
+    throw UsageError("--pose is required for a planar-3rrr design (X,Y,PHI in m, m, deg)");
+  }
+  const std::vector<double> values = parse_number_list(
+      text, 3, "--pose", "X,Y,PHI: the platform centre in m and its rotation in deg", 1e300);
+  if (std::abs(values[0]) > planar::kMaxLength || std::abs(values[1]) > planar::kMaxLength) {
+    throw UsageError("--pose: expected X and Y within +-1000 m, got " + sys::quoted(text));
+  }
+  if (std::abs(values[2]) > 1e5) {
+    throw UsageError("--pose: expected PHI within +-1e5 deg, got " + sys::quoted(text));
+  }
+  return planar::Pose(values[0], values[1], values[2] * kDegree);
+}
+
+planar::WorkingMode parse_planar_mode(const std::string& text, const planar::Design& design) {
+  if (text.empty()) {
+    return design.working_mode;
+  }
+  try {
+    return planar::parse_working_mode(text);
+  } catch (const InvalidInput&) {
+    throw UsageError("--mode: expected one + or - per leg (3 characters, e.g. +++), got " +
+                     sys::quoted(text));
+  }
+}
+
+// The header every pose command's JSON shares.
+nlohmann::json planar_header_json(const planar::Design& design, const planar::Pose& pose,
+                                  const planar::WorkingMode& mode, const Vector3d& actuated) {
+  nlohmann::json out;
+  out["design"] = design.name;
+  out["robot"] = kRobot;
+  out["pose"] = pose_json(pose);
+  out["mode"] = planar::to_string(mode);
+  out["theta_deg"] = actuated_json(actuated);
+  return out;
+}
 
 RobotCommands planar_commands() {
   RobotCommands commands;

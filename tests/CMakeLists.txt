@@ -80,7 +80,7 @@ add_test(NAME consumer_find_package
 
 # The validation report generator (make validate); a quick run is part of the tests.
 add_executable(msa_validate validate_main.cpp)
-target_link_libraries(msa_validate PRIVATE msa_test_support msa::fea msa_warnings)
+target_link_libraries(msa_validate PRIVATE msa_test_support msa::fea msa_planar_io msa_warnings)
 target_compile_definitions(msa_validate PRIVATE MSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME validate_quick COMMAND msa_validate --quick)
 

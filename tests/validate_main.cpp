@@ -14,6 +14,8 @@
 #include "msa/constants.hpp"
 #include "msa/fea/calculix.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/planar_design_yaml.hpp"
+#include "msa/planar/stiffness.hpp"
 #include "msa/spm/vjm.hpp"
 #include "support/mechanism_frame_model.hpp"
 
@@ -128,6 +130,68 @@ int main(int argc, char** argv) {
     }
   }
   if (!quick) {
+    // The general structure model's two new cases (M33, M34 and docs/planar-3rrr.md): an elastic
+    // platform (spokes as solids) and the planar robot (straight links as solids), against
+    // CalculiX on the default mesh with the bound of the curved links.
+    std::printf(
+        "\n## Elastic platform and planar 3-RRR (CalculiX)\n\n"
+        "The spherical robot with an elastic platform (its spokes C3D20R solids too) and the "
+        "planar 3-RRR robot (straight C3D20R links between the joint points). For the planar "
+        "robot the blocks are the in-plane (x, y, phi_z) and out-of-plane (z, phi_x, phi_y) "
+        "ones of K_C at P.\n\n"
+        "| design | pose | elements | first block eig. (%%) | second block eig. (%%) |\n"
+        "|---|---|---|---|---|\n");
+    const spm::Design elastic = io::load_design(examples + "wrist-rehab-elastic-platform.yaml");
+    for (const Vector3d& zyx : poses) {
+      const Matrix3d Q =
+          spm::orientation_from_zyx(zyx(0) * kDegree, zyx(1) * kDegree, zyx(2) * kDegree);
+      const spm::WorkingMode mode = spm::default_mode(elastic);
+      const Matrix6d msa = spm::robot_stiffness(elastic, Q, mode, engine::Solver::dense).K;
+      const fea::FeaResult fea =
+          fea::run_calculix(fea::calculix_deck(elastic, Q, mode, mesh), scratch);
+      const Vector3d translational = eigen_differences(fea.K, msa, false);
+      const Vector3d rotational = eigen_differences(fea.K, msa, true);
+      std::printf(
+          "| wrist-rehab-elastic-platform | Z,Y,X %g, %g, %g deg | %d | trans. %s | rot. %s "
+          "|\n",
+          zyx(0), zyx(1), zyx(2), fea.elements, range_text(translational).c_str(),
+          range_text(rotational).c_str());
+      for (const Vector3d& d : {translational, rotational}) {
+        check(d.allFinite() && d.minCoeff() >= -1.0 && d.maxCoeff() <= 6.0,
+              "CalculiX (elastic platform) eigenvalues outside [-1, 6] %");
+      }
+    }
+    const planar::Design planar_design = io::load_planar_design(examples + "planar-3rrr.yaml");
+    for (const Vector3d& pose :
+         {Vector3d(0, 0, 0), Vector3d(0.01, -0.005, 5), Vector3d(-0.04, 0.03, 15)}) {
+      const planar::Pose P(pose(0), pose(1), pose(2) * kDegree);
+      const Matrix6d msa = planar::robot_stiffness(planar_design, P, planar_design.working_mode,
+                                                   engine::Solver::dense)
+                               .K;
+      const fea::FeaResult fea =
+          fea::run_calculix(fea::calculix_deck(planar_design, P, planar_design.working_mode, mesh),
+                            scratch, "planar");
+      const auto block_differences = [&](bool in_plane) {
+        const auto eig = [&](const Matrix6d& K) {
+          return Eigen::SelfAdjointEigenSolver<Matrix3d>(
+                     in_plane ? planar::in_plane_block(K) : planar::out_of_plane_block(K),
+                     Eigen::EigenvaluesOnly)
+              .eigenvalues();
+        };
+        return Vector3d(100.0 * (eig(fea.K) - eig(msa)).array() / eig(msa).array());
+      };
+      const Vector3d in_plane = block_differences(true);
+      const Vector3d out_of_plane = block_differences(false);
+      std::printf(
+          "| planar-3rrr | x, y, phi %g m, %g m, %g deg | %d | in plane %s | out of plane "
+          "%s |\n",
+          pose(0), pose(1), pose(2), fea.elements, range_text(in_plane).c_str(),
+          range_text(out_of_plane).c_str());
+      for (const Vector3d& d : {in_plane, out_of_plane}) {
+        check(d.allFinite() && d.minCoeff() >= -1.0 && d.maxCoeff() <= 6.0,
+              "CalculiX (planar) eigenvalues outside [-1, 6] %");
+      }
+    }
     std::printf(
         "\n## Mesh convergence (CalculiX, pose 10, 5, -5)\n\n"
         "| design | elements along x across | elements | trans. eig. (%%) | rot. eig. "
@@ -165,7 +229,13 @@ int main(int argc, char** argv) {
         "(Agile Eye) +3 to +5 %%, 20 x 8 and 16 x 10 mm (non-symmetric) +2.5 to +3.6 %%, the "
         "10 x 10 mm square of wrist-rehab +1 %%. The beam theory's shear form factor 6/5 and its "
         "thin-curved-beam kinematics (h/R up to 0.17) account for the rest. Refining the mesh "
-        "moves the result by less than 1 %%, toward MSA.\n");
+        "moves the result by less than 1 %%, toward MSA.\n"
+        "- The elastic platform adds straight 10 x 6 mm spokes: +1.1 to +1.3 %%, as for the square "
+        "links of the same design.\n"
+        "- The planar robot's 400 mm links are stocky (40 x 60 mm, length 7 to 10 times the "
+        "section): in the plane, where the links bend across their 40 mm width, +0.8 %%; out of "
+        "the plane +2.0 to +2.4 %%, where they bend across their 60 mm height and twist, and the "
+        "rigid end faces restrain the warping of the rectangle most.\n");
   }
   std::filesystem::remove_all(scratch);
   return failures == 0 ? 0 : 1;

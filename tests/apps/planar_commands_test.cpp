@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -127,6 +128,31 @@ TEST_F(PlanarCommands, MechanismExportIsTheRobot) {
       relative(test::matrix6_of(run_json("stiffness " + middle_out).at("K")),
                test::matrix6_of(run_json("stiffness " + test::quoted(middle) + kPose).at("K"))),
       1e-10);
+}
+
+// fea: the planar deck through ccx beside the library's K_C at P, its blocks within the
+// validation bar (5 %; docs/validation.md measures +0.8 % in plane, +2.0..2.4 % out of plane).
+TEST_F(PlanarCommands, FeaComparesCalculixWithMsa) {
+  const std::string out_dir = test::quoted((dir_ / "fea").string());
+  const nlohmann::json out = run_json("fea " + test::quoted(kPlanar) + kPose + " --out " + out_dir);
+  const planar::RobotStiffness expected =
+      planar::robot_stiffness(io::load_planar_design(kPlanar), kLibraryPose,
+                              planar::WorkingMode{1, 1, 1}, engine::Solver::dense);
+  EXPECT_LT(relative(test::matrix6_of(out.at("K_msa")), expected.K), 1e-14);
+  EXPECT_EQ(out.at("robot"), "planar-3rrr");
+  for (const char* block : {"in_plane_eigenvalues", "out_of_plane_eigenvalues"}) {
+    for (const auto& difference : out.at("difference").at(block)) {
+      EXPECT_LT(std::abs(difference.get<double>()), 0.05) << block;
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(out.at("deck").get<std::string>()));
+  EXPECT_NE(out.at("deformed_shape").get<std::string>().find("planar.frd"), std::string::npos);
+  EXPECT_NE(
+      error("fea " + test::quoted(kPlanar) + " --orientation 0,0,0", 2).find("--pose X,Y,PHI"),
+      std::string::npos);
+  EXPECT_NE(error("fea " + test::quoted(kPlanar) + " --pose 5,0,0 --out " + out_dir, 3)
+                .find("out of reach of leg(s) 1, 2, 3"),
+            std::string::npos);
 }
 
 TEST_F(PlanarCommands, Errors) {
