@@ -54,7 +54,7 @@ demo:
 # errors, here.
 bench:
 	@$(MAKE) --no-print-directory deps
-	@cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSA_BUILD_TESTS=OFF \
+	@cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSA_BUILD_TESTS=OFF $(UNITY) \
 	  -DMSA_BUILD_BENCHMARKS=ON \
 	  -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized -Wno-error=uninitialized -Wno-error=maybe-uninitialized -Wno-error=array-bounds" > /dev/null
 	@cmake --build build-bench --target msa_bench
