@@ -22,6 +22,7 @@ namespace msa::io {
 namespace {
 
 using detail::locate;
+using detail::read_choice;
 using detail::read_material;
 using detail::read_section;
 using detail::Reader;
@@ -42,14 +43,8 @@ spm::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const st
 
 spm::Actuation read_actuation(const Reader& reader, const YAML::Node& node,
                               const std::string& key) {
-  const std::string value = reader.text(node, key, "base or middle");
-  if (value == "base") {
-    return spm::Actuation::base;
-  }
-  if (value == "middle") {
-    return spm::Actuation::middle;
-  }
-  reader.fail(node.Mark(), key, "expected base or middle, got " + sys::quoted(value));
+  return read_choice<spm::Actuation>(
+      reader, node, key, {{"base", spm::Actuation::base}, {"middle", spm::Actuation::middle}});
 }
 
 // A point [x, y, z] of three lengths in the platform frame (tool.point, platform.hub).

@@ -24,6 +24,7 @@ namespace msa::io {
 namespace {
 
 using detail::locate;
+using detail::read_choice;
 using detail::read_material;
 using detail::read_section;
 using detail::Reader;
@@ -59,14 +60,9 @@ planar::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const
 
 planar::Actuation read_actuation(const Reader& reader, const YAML::Node& node,
                                  const std::string& key) {
-  const std::string value = reader.text(node, key, "base or middle");
-  if (value == "base") {
-    return planar::Actuation::base;
-  }
-  if (value == "middle") {
-    return planar::Actuation::middle;
-  }
-  reader.fail(node.Mark(), key, "expected base or middle, got " + sys::quoted(value));
+  return read_choice<planar::Actuation>(
+      reader, node, key,
+      {{"base", planar::Actuation::base}, {"middle", planar::Actuation::middle}});
 }
 
 std::array<double, planar::kLegs> read_angles(const Reader& reader, const YAML::Node& node,

@@ -130,15 +130,9 @@ std::pair<YAML::Node, bool> locate(const YAML::Node& root, const std::string& pa
 }
 
 BeamTheory read_beam_theory(const Reader& reader, const YAML::Node& node, const std::string& key) {
-  const std::string value = reader.text(node, key, "euler-bernoulli or timoshenko");
-  if (value == "timoshenko") {
-    return BeamTheory::timoshenko;
-  }
-  if (value == "euler-bernoulli") {
-    return BeamTheory::euler_bernoulli;
-  }
-  reader.fail(node.Mark(), key,
-              "expected euler-bernoulli or timoshenko, got " + sys::quoted(value));
+  return read_choice<BeamTheory>(
+      reader, node, key,
+      {{"euler-bernoulli", BeamTheory::euler_bernoulli}, {"timoshenko", BeamTheory::timoshenko}});
 }
 
 void located_document_check(const Reader& reader, const YAML::Node& root,

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "msa/elements/beam_theory.hpp"
 #include "msa/material.hpp"
@@ -29,6 +30,24 @@ Section read_section(const Reader& reader, const YAML::Node& node, const std::st
 
 /// A `material:` preset name or mapping {E, nu, density}.
 Material read_material(const Reader& reader, const YAML::Node& node, const std::string& key);
+
+/// One of a fixed set of words, e.g. `actuation: base | middle`: the value of the word given, or a
+/// located error "expected A, B or C, got 'x'".
+template <class Value>
+Value read_choice(const Reader& reader, const YAML::Node& node, const std::string& key,
+                  const std::vector<std::pair<std::string, Value>>& choices) {
+  std::string expected;
+  for (std::size_t k = 0; k < choices.size(); ++k) {
+    expected += (k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + choices[k].first;
+  }
+  const std::string value = reader.text(node, key, expected);
+  for (const auto& [word, result] : choices) {
+    if (value == word) {
+      return result;
+    }
+  }
+  reader.fail(node.Mark(), key, "expected " + expected + ", got " + sys::quoted(value));
+}
 
 /// `beam_theory: euler-bernoulli | timoshenko`.
 BeamTheory read_beam_theory(const Reader& reader, const YAML::Node& node, const std::string& key);
