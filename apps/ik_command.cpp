@@ -11,14 +11,12 @@
 namespace msa::cli {
 
 int spherical_ik(const RobotRequest& options) {
-  refuse_planar_pose(options);
-  require_orientation(options.pose);
-  const spm::Design design = load_design_file(options.common.design_path);
-  const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
   // IK is defined at a parallel singularity; a serial one leaves theta undetermined.
-  const spm::InverseKinematics ik =
-      spm::checked_inverse_kinematics(design, Q, mode, options.pose.singularity_threshold, false);
+  const SphericalPose pose = load_spherical_pose(options);
+  const spm::Design& design = pose.design;
+  const Matrix3d& Q = pose.Q;
+  const spm::WorkingMode& mode = pose.mode;
+  const spm::InverseKinematics& ik = pose.ik;
   const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, ik.theta);
   const nlohmann::json theta = degrees_json(ik.theta);
   if (options.common.json) {

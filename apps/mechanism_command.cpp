@@ -13,14 +13,8 @@
 namespace msa::cli {
 
 int spherical_mechanism(const RobotRequest& options) {
-  refuse_planar_pose(options);
-  require_orientation(options.pose);
-  const spm::Design design = load_design_file(options.common.design_path);
-  const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
-  const spm::InverseKinematics ik =
-      spm::checked_inverse_kinematics(design, Q, mode, options.pose.singularity_threshold, false);
-  const std::string text = io::mechanism_to_yaml(design, Q, ik.theta);
+  const SphericalPose pose = load_spherical_pose(options);
+  const std::string text = io::mechanism_to_yaml(pose.design, pose.Q, pose.ik.theta);
   if (options.out == "-") {
     std::cout << text;
     return 0;
