@@ -29,8 +29,9 @@ const std::vector<std::string> kTopKeys = {"kind",     "name",  "beam_theory", "
                                            "sections", "nodes", "ground",      "output",
                                            "elements", "wrench"};
 
+// Lists in keys count from 1, as in design and study files (the default names too: "beam 1").
 std::string element_key(std::size_t index) {
-  return "elements[" + std::to_string(index) + "]";
+  return "elements[" + std::to_string(index + 1) + "]";
 }
 
 class MechanismReader {
@@ -158,7 +159,7 @@ class MechanismReader {
     Vector3d point;
     for (std::size_t k = 0; k < 3; ++k) {
       point(static_cast<Eigen::Index>(k)) =
-          reader_.quantity(node[k], key + "[" + std::to_string(k) + "]", QuantityKind::length);
+          reader_.quantity(node[k], key + "[" + std::to_string(k + 1) + "]", QuantityKind::length);
       if (std::abs(point(static_cast<Eigen::Index>(k))) > 1e3) {
         reader_.fail(node[k].Mark(), key, "expected coordinates within 1000 m of the origin");
       }
@@ -173,7 +174,7 @@ class MechanismReader {
     Vector3d direction;
     for (std::size_t k = 0; k < 3; ++k) {
       direction(static_cast<Eigen::Index>(k)) =
-          reader_.number(node[k], key + "[" + std::to_string(k) + "]", "-");
+          reader_.number(node[k], key + "[" + std::to_string(k + 1) + "]", "-");
     }
     if (!(direction.norm() > 1e-12) || !(direction.norm() < 1e12)) {
       reader_.fail(node.Mark(), key, "expected a non-zero direction");
@@ -189,7 +190,7 @@ class MechanismReader {
     Vector6d six;
     for (std::size_t k = 0; k < 6; ++k) {
       six(static_cast<Eigen::Index>(k)) =
-          reader_.number(node[k], key + "[" + std::to_string(k) + "]", k < 3 ? "N" : "N m");
+          reader_.number(node[k], key + "[" + std::to_string(k + 1) + "]", k < 3 ? "N" : "N m");
     }
     return six;
   }
@@ -209,7 +210,7 @@ class MechanismReader {
       }
       for (std::size_t c = 0; c < Size; ++c) {
         M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = reader_.number(
-            node[r][c], key + "[" + std::to_string(r) + "][" + std::to_string(c) + "]", "SI");
+            node[r][c], key + "[" + std::to_string(r + 1) + "][" + std::to_string(c + 1) + "]", "SI");
       }
     }
     return M;

@@ -188,7 +188,7 @@ TEST(MechanismFile, BadFilesAreLocatedOneLineErrors) {
   expect_error(kHead +
                    "  - {type: joint, joint: revolute, from: g, to: a}\n"
                    "  - {type: beam, from: a, to: b, section: bar, material: steel}\n",
-               "m.yaml:13:", "key 'elements[0].axis': missing required key");
+               "m.yaml:13:", "key 'elements[1].axis': missing required key");
   // A mobile structure: a pendulum hung from the output by a ball.
   std::string pendulum = kHead;
   pendulum.replace(pendulum.find("ground:"), 0, "  c: [0.3, 0, 0]\n  d: [0.3, 0, -0.2]\n");
@@ -199,7 +199,7 @@ TEST(MechanismFile, BadFilesAreLocatedOneLineErrors) {
                    "  - {type: joint, name: hook, joint: spherical, from: b, to: c}\n"
                    "  - {type: beam, name: pendulum, from: c, to: d, section: bar, material: "
                    "steel}\n",
-               "m.yaml:17:", "key 'elements[2]': the structure has an internal mobility");
+               "m.yaml:17:", "key 'elements[3]': the structure has an internal mobility");
   // An unknown key, with a suggestion.
   expect_error(kHead + "  - {type: beam, from: a, too: b, section: bar, material: steel}\n",
                "m.yaml:13:", "did you mean 'to'?");
