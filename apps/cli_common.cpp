@@ -126,8 +126,6 @@ void print_json(const nlohmann::json& document) {
 
 namespace msa::cli {
 
-namespace {}
-
 void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orientation,
                       bool orientation_required) {
   if (with_orientation) {

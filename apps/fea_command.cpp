@@ -192,11 +192,13 @@ void add_fea_command(CLI::App& app, Runner& runner) {
   command->add_option("--out", options->out,
                       "directory for the deck and ccx's files (default fea-out)");
   command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz at O (N, N m): the load of the deformed shape written to "
-                      "the .frd (default: a unit F_x)");
+                      "Fx,Fy,Fz,Mx,My,Mz at O (at P for a planar design; N, N m): the load of the "
+                      "deformed shape written to the .frd (default: a unit F_x)");
   command
-      ->add_option("--elements-along", options->elements_along,
-                   "elements along each link (default: one per 3 deg of arc, at least 8)")
+      ->add_option(
+          "--elements-along", options->elements_along,
+          "elements along each link (default: one per 3 deg of arc for curved links, about "
+          "one per largest section side for straight ones; at least 8)")
       ->check(CLI::Range(4, 1000));
   command
       ->add_option("--elements-across", options->elements_across,

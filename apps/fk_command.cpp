@@ -12,8 +12,6 @@
 
 namespace msa::cli {
 
-namespace {}  // namespace
-
 int spherical_fk(const RobotRequest& options) {
   const spm::Design design = load_design_file(options.common.design_path);
   if (design.legs != 3) {

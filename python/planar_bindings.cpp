@@ -21,6 +21,7 @@ namespace {
 
 // The Python class planar::Unreachable becomes: the module's UnreachableError, the spherical
 // robot's, so one `except msa.UnreachableError` serves both robots.
+// (A module attribute: it lives as long as the module, which outlives every call.)
 PyObject* unreachable_error = nullptr;
 
 planar::Pose planar_pose_of(const std::array<double, 3>& pose) {
@@ -53,7 +54,7 @@ void require_centre(const std::string& point) {
   }
 }
 
-double degrees(double radians) {
+double wrapped_degrees(double radians) {
   return planar::wrap_angle(radians) / kDegree + 0.0;  // + 0.0: no "-0"
 }
 
@@ -100,8 +101,8 @@ void bind_planar(py::module_& m) {
         const planar::InverseKinematics ik =
             planar::checked_inverse_kinematics(d, planar_pose_of(pose), planar_mode_of(d, mode));
         const Vector3d actuated = planar::actuated_angles(d, ik);
-        return std::vector<double>{degrees(actuated(0)), degrees(actuated(1)),
-                                   degrees(actuated(2))};
+        return std::vector<double>{wrapped_degrees(actuated(0)), wrapped_degrees(actuated(1)),
+                                   wrapped_degrees(actuated(2))};
       },
       py::arg("design"), py::arg("pose"), py::arg("mode") = "",
       "Planar: the actuated angles (deg, wrapped to (-180, 180]; joint A with base actuation, B "
@@ -121,7 +122,7 @@ void bind_planar(py::module_& m) {
         py::list out;
         for (const planar::AssemblyMode& a : planar::forward_kinematics(d, actuated)) {
           out.append(py::make_tuple(
-              std::vector<double>{a.pose.x() + 0.0, a.pose.y() + 0.0, degrees(a.pose.z())},
+              std::vector<double>{a.pose.x() + 0.0, a.pose.y() + 0.0, wrapped_degrees(a.pose.z())},
               planar::to_string(a.mode)));
         }
         return out;

@@ -35,7 +35,8 @@ ScaledSvd scaled_svd(const Matrix6d& K) {
 Eigen::LLT<Matrix6d> positive_definite_factor(const Matrix6d& K) {
   Eigen::LLT<Matrix6d> llt(K);
   if (llt.info() != Eigen::Success) {
-    throw SingularConfiguration("K_C is not positive definite: the pose is singular");
+    throw SingularConfiguration(
+        "the stiffness is not positive definite (a singular pose or structure)");
   }
   return llt;
 }

@@ -23,7 +23,8 @@ namespace msa::fea {
 
 namespace {
 
-using namespace detail;
+using detail::brick_mesh;
+using detail::Writer;
 
 // The solid mesh of one link: xi along the arc, eta along the arc normal, zeta radial
 // ((tangent, normal, radial) is right-handed).
@@ -50,6 +51,7 @@ void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const V
 
 Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
                    const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench) {
+  using namespace detail;
   for (const spm::LinkDesign* link : {&design.proximal, &design.distal}) {
     if (link->section.shape != SectionShape::rectangle) {
       throw InvalidInput("section.shape", "rectangle for the CalculiX model",
@@ -103,7 +105,7 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
       const Matrix3d R = Q * spm::platform_spoke_frame(design, i);
       std::vector<int> outer, inner;
       bar_mesh(w, design.distal.radius * v, Q * spm::platform_hub(design), R, platform_radial,
-               platform_normal, mesh, "EPLATFORM", outer, inner);
+               platform_normal, mesh, 0, "EPLATFORM", outer, inner);
       platform_side = rigid_body(w, "NS" + leg + "A", outer);
       hub_face.insert(hub_face.end(), inner.begin(), inner.end());
     }

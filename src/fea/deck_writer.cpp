@@ -149,11 +149,13 @@ void brick_mesh(Writer& w, int ns, int ne, int nz,
 
 // eta along y (the rectangle's radial side), zeta along z.
 void bar_mesh(Writer& w, const Vector3d& p, const Vector3d& q, const Matrix3d& R,
-              double radial_side, double normal_side, const MeshOptions& mesh,
+              double radial_side, double normal_side, const MeshOptions& mesh, int elements_along,
               const std::string& elset, std::vector<int>& start_face, std::vector<int>& end_face) {
   const double length = (q - p).norm();
   const int ns =
-      std::max(8, static_cast<int>(std::ceil(length / std::max(radial_side, normal_side))));
+      elements_along > 0
+          ? elements_along
+          : std::max(8, static_cast<int>(std::ceil(length / std::max(radial_side, normal_side))));
   brick_mesh(
       w, ns, mesh.elements_radial, mesh.elements_normal,
       [&](double s, double e, double z) {

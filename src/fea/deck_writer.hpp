@@ -58,10 +58,11 @@ void brick_mesh(Writer& w, int ns, int ne, int nz,
                 const std::string& elset, std::vector<int>& start_face, std::vector<int>& end_face);
 
 // The solid mesh of a straight bar from p to q with local axes R (columns x, y, z; x along): a
-// rectangle radial_side along y by normal_side along z. About one element per largest side
-// along (at least 8).
+// rectangle radial_side along y by normal_side along z; `elements_along` along it, or when 0
+// about one element per largest side (at least 8); mesh.elements_radial and elements_normal
+// across.
 void bar_mesh(Writer& w, const Vector3d& p, const Vector3d& q, const Matrix3d& R,
-              double radial_side, double normal_side, const MeshOptions& mesh,
+              double radial_side, double normal_side, const MeshOptions& mesh, int elements_along,
               const std::string& elset, std::vector<int>& start_face, std::vector<int>& end_face);
 
 // Ties the nodes of `faces` to the existing body's reference and rotation nodes.

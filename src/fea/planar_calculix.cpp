@@ -49,9 +49,10 @@ Deck calculix_deck(const planar::Design& design, const planar::Pose& pose,
     std::vector<int> p_start, p_end, d_start, d_end;
     // Local y = z x (along): the section's radial side (width) in the plane, as in MSA.
     bar_mesh(w, leg.A, leg.B, straight_beam_frame(leg.A, leg.B, z.cross(leg.B - leg.A)),
-             proximal_radial, proximal_normal, mesh, "EPROXIMAL", p_start, p_end);
+             proximal_radial, proximal_normal, mesh, mesh.elements_along, "EPROXIMAL", p_start,
+             p_end);
     bar_mesh(w, leg.B, leg.C, straight_beam_frame(leg.B, leg.C, z.cross(leg.C - leg.B)),
-             distal_radial, distal_normal, mesh, "EDISTAL", d_start, d_end);
+             distal_radial, distal_normal, mesh, mesh.elements_along, "EDISTAL", d_start, d_end);
     const Body a = rigid_body(w, "NP" + name + "A", p_start, leg.A);
     const Body b1 = rigid_body(w, "NP" + name + "B", p_end, leg.B);
     const Body b2 = rigid_body(w, "ND" + name + "A", d_start, leg.B);

@@ -178,26 +178,26 @@ std::vector<AssemblyMode> forward_kinematics(const Design& design,
 
   // Fourier coefficients of the degree-16 trigonometric polynomial from 64 exact samples.
   constexpr int kSamples = 64;
-  constexpr int kDegree = 16;
+  constexpr int kPolynomialDegree = 16;
   std::vector<double> samples(kSamples);
   for (int n = 0; n < kSamples; ++n) {
     samples[n] = eliminant(g, 2.0 * kPi * n / kSamples);
   }
   using Complex = std::complex<double>;
-  std::vector<Complex> c(2 * kDegree + 1);  // c[k + 16] multiplies z^k, z = exp(i psi)
+  std::vector<Complex> c(2 * kPolynomialDegree + 1);  // c[k + 16] multiplies z^k, z = exp(i psi)
   double largest = 0.0;
-  for (int k = -kDegree; k <= kDegree; ++k) {
+  for (int k = -kPolynomialDegree; k <= kPolynomialDegree; ++k) {
     Complex sum = 0.0;
     for (int n = 0; n < kSamples; ++n) {
       sum += samples[n] * std::polar(1.0, -2.0 * kPi * k * n / kSamples);
     }
-    c[k + kDegree] = sum / double(kSamples);
-    largest = std::max(largest, std::abs(c[k + kDegree]));
+    c[k + kPolynomialDegree] = sum / double(kSamples);
+    largest = std::max(largest, std::abs(c[k + kPolynomialDegree]));
   }
   std::vector<double> candidates;
   if (largest > 0.0) {
     // z^16 f = sum c_k z^(k+16); drop leading coefficients that vanish (a lower degree).
-    int top = 2 * kDegree;
+    int top = 2 * kPolynomialDegree;
     while (top > 0 && std::abs(c[top]) < 1e-13 * largest) {
       --top;
     }

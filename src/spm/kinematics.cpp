@@ -10,8 +10,6 @@
 
 namespace msa::spm {
 
-namespace {}
-
 Matrix3d orientation_from_zyx(double z, double y, double x) {
   // Rz(z) Ry(y) Rx(x) written out (three sine-cosine pairs, no matrix products); glibc's sincos
   // computes each pair at about the cost of one of them (batch evaluation calls this per pose).

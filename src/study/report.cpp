@@ -9,8 +9,6 @@
 
 namespace msa::study {
 
-namespace {}  // namespace
-
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }

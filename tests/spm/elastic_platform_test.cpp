@@ -164,13 +164,42 @@ TEST(ElasticPlatform, BatchResultsDoNotDependOnReuseOrThreads) {
     // Bit for bit: the same matrix, the same ordering, the same arithmetic.
     EXPECT_TRUE(one[k].K == two[k].K) << k;
     EXPECT_TRUE(one[k].K == backwards[zyx.size() - 1 - k].K) << k;
-    // And the same as a fresh factorisation (1e-12: the rounding of one 6x6 condensation).
+    // And the same as a fresh factorisation, to the last bit (the same pattern gives the same
+    // ordering, hence the same arithmetic).
     const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
     const InverseKinematics ik = inverse_kinematics(design, Q, default_mode(design));
-    EXPECT_LT(relative_difference(one[k].K, elastic_platform_stiffness(design, Q, ik.theta)), 1e-12)
-        << k;
+    EXPECT_TRUE(one[k].K == elastic_platform_stiffness(design, Q, ik.theta)) << k;
   }
   EXPECT_GT(ok, 20);
+}
+
+// One thread's factorisation across designs: design A, then B with other numbers (the same
+// pattern), then B' with middle actuation (another pattern), then A again: every K the same to the
+// last bit as in a fresh process's first call (robot_stiffness's own fresh factorisation).
+TEST(ElasticPlatform, BatchReuseAcrossDesignsIsExact) {
+  const Design a = elastic_design();
+  Design b = elastic_design(10.0);
+  Design c = elastic_design();
+  c.actuation.assign(c.legs, Actuation::middle);
+  const std::vector<Vector3d> zyx{Vector3d(0.1, 0.05, -0.02), Vector3d(-0.2, 0.1, 0.15)};
+  BatchRequest request;
+  request.solver = engine::Solver::dense;
+  const auto run = [&](const Design& design) {
+    std::vector<PoseResult> results;
+    evaluate_batch(make_batch_plan(design), zyx, default_mode(design), request, 1, results);
+    return results;
+  };
+  for (const Design* design : std::vector<const Design*>{&a, &b, &c, &a, &c, &b}) {
+    const std::vector<PoseResult> results = run(*design);
+    for (std::size_t k = 0; k < zyx.size(); ++k) {
+      const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
+      const InverseKinematics ik = inverse_kinematics(*design, Q, default_mode(*design));
+      if (results[k].status != PoseStatus::ok) {
+        continue;  // (middle actuation may be singular here; the others are checked)
+      }
+      EXPECT_TRUE(results[k].K == elastic_platform_stiffness(*design, Q, ik.theta)) << k;
+    }
+  }
 }
 
 TEST(ElasticPlatform, VjmRefusesIt) {

@@ -23,7 +23,10 @@
 namespace msa::fea {
 
 struct MeshOptions {
-  int elements_along = 0;   ///< per curved link along the arc; 0: one per 3 deg (at least 8)
+  /// Per link along it; 0: for a curved link one per 3 deg of arc, for a straight one (the planar
+  /// robot's links) about one per largest section side, at least 8 either way. The spherical
+  /// robot's platform spokes always take the straight links' automatic count.
+  int elements_along = 0;
   int elements_radial = 2;  ///< across the radial side
   int elements_normal = 2;  ///< across the normal side
 };
