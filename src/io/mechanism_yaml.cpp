@@ -210,7 +210,8 @@ class MechanismReader {
       }
       for (std::size_t c = 0; c < Size; ++c) {
         M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = reader_.number(
-            node[r][c], key + "[" + std::to_string(r + 1) + "][" + std::to_string(c + 1) + "]", "SI");
+            node[r][c], key + "[" + std::to_string(r + 1) + "][" + std::to_string(c + 1) + "]",
+            "SI");
       }
     }
     return M;
