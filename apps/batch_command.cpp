@@ -29,6 +29,7 @@
 #include "msa/spm/batch.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
+#include "robots.hpp"
 
 namespace msa::cli {
 
@@ -84,10 +85,14 @@ void append_number(std::string& out, double value) {
 
 // The output's columns, names (public: interface.md) and units, in order; then the input's
 // other columns, passed through.
-std::vector<std::pair<std::string, std::string>> columns(const std::vector<Field>& fields,
-                                                         int legs) {
-  std::vector<std::pair<std::string, std::string>> out{
-      {"z", "deg"}, {"y", "deg"}, {"x", "deg"}, {"status", "-"}};
+std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
+                                                         const std::vector<Field>& fields) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (int k = 0; k < 3; ++k) {
+    out.emplace_back(space.columns.names[k], space.columns.units[k]);
+  }
+  out.emplace_back("status", "-");
+  const int legs = space.legs;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 1; i <= legs; ++i) {
@@ -150,10 +155,10 @@ void append_double(std::string& out, double value) {
 // One record of the .npy output: the CSV row's values, status as its code (0 ok, 1 unreachable,
 // 2 singular), NaN where the CSV is empty; passed-through columns as numbers, NaN when empty.
 // Returns the index of a passed-through column that is not a number, or -1.
-int format_record(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
+int format_record(std::string& out, const Vector3d& pose, const spm::PoseResult& r,
                   const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < 3; ++k) {
-    append_double(out, zyx_degrees(k));
+    append_double(out, pose(k));
   }
   out += static_cast<char>(static_cast<int>(r.status));
   const bool ok = r.status == spm::PoseStatus::ok;
@@ -204,10 +209,10 @@ int format_record(std::string& out, const Vector3d& zyx_degrees, const spm::Pose
   return -1;
 }
 
-void format_row(std::string& out, const Vector3d& zyx_degrees, const spm::PoseResult& r,
+void format_row(std::string& out, const Vector3d& pose, const spm::PoseResult& r,
                 const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < 3; ++k) {
-    append_number(out, zyx_degrees(k));
+    append_number(out, pose(k));
     out += ',';
   }
   out += spm::to_string(r.status);
@@ -261,9 +266,10 @@ void check_row_finite(const spm::PoseResult& r, const std::vector<Field>& fields
 }
 
 int run_batch(const BatchOptions& options) {
-  const spm::Design design = load_design_file(options.common.design_path);
-  const std::vector<Field> fields = parse_fields(options.fields);
   spm::BatchRequest request;
+  const PoseSpace space =
+      load_pose_space(options.common, options.mode, options.point, request.point);
+  const std::vector<Field> fields = parse_fields(options.fields);
   request.solver = parse_solver(options.solver);
   request.singularity_threshold = options.singularity_threshold;
   for (const Field& field : fields) {
@@ -277,9 +283,6 @@ int run_batch(const BatchOptions& options) {
   } else if (request.deflection) {
     throw UsageError("--wrench: the field 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
   }
-  request.point = point_in_platform(design, options.point);
-  const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
-  const spm::BatchPlan plan = spm::make_batch_plan(design);
   if (options.common.json) {
     struct stat out_info {
     }, stdout_info{};
@@ -303,7 +306,7 @@ int run_batch(const BatchOptions& options) {
     }
     input = &file;
   }
-  io::PoseCsvReader reader(*input, options.poses == "-" ? "<stdin>" : options.poses);
+  io::PoseCsvReader reader(*input, options.poses == "-" ? "<stdin>" : options.poses, space.columns);
   if (options.header_units && options.out.size() > 4 &&
       options.out.compare(options.out.size() - 4, 4, ".npy") == 0) {
     throw UsageError(
@@ -330,7 +333,7 @@ int run_batch(const BatchOptions& options) {
                                                : std::max(1u, std::thread::hardware_concurrency());
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<spm::PoseResult> results;
-  std::vector<Vector3d> degrees, radians;
+  std::vector<Vector3d> poses;
   std::vector<std::string> extras;
   const bool pass_through = !reader.extra_columns().empty();
   // Binary output by the extension: NumPy's .npy, a structured array with the CSV's columns.
@@ -342,29 +345,25 @@ int run_batch(const BatchOptions& options) {
     return extension == ".npy";
   }();
   const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
-  const auto output_columns = columns(fields, design.legs);
+  const auto output_columns = columns(space, fields);
   std::vector<std::string> blocks(workers);
   std::size_t counts[3] = {0, 0, 0};
   std::size_t total = 0;
   double compute_seconds = 0.0;
   const auto start = std::chrono::steady_clock::now();
   for (;;) {
-    degrees.clear();
+    poses.clear();
     extras.clear();
-    if (reader.read(kChunk, degrees, &extras) == 0) {
+    if (reader.read(kChunk, poses, &extras) == 0) {
       break;
     }
-    radians.resize(degrees.size());
-    for (std::size_t k = 0; k < degrees.size(); ++k) {
-      radians[k] = degrees[k] * kDegree;
-    }
     const auto compute_start = std::chrono::steady_clock::now();
-    spm::evaluate_batch(plan, radians, mode, request, static_cast<int>(workers), results);
+    space.evaluate(poses, request, static_cast<int>(workers), results, {});
     compute_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - compute_start).count();
     std::vector<std::thread> pool;
     std::vector<std::exception_ptr> errors(workers);
-    const std::size_t per = (degrees.size() + workers - 1) / workers;
+    const std::size_t per = (poses.size() + workers - 1) / workers;
     const auto join_all = [&] {
       for (std::thread& thread : pool) {
         thread.join();
@@ -375,17 +374,17 @@ int run_batch(const BatchOptions& options) {
         pool.emplace_back([&, t] {
           try {
             blocks[t].clear();
-            const std::size_t begin = std::min(degrees.size(), t * per);
-            const std::size_t end = std::min(degrees.size(), begin + per);
+            const std::size_t begin = std::min(poses.size(), t * per);
+            const std::size_t end = std::min(poses.size(), begin + per);
             for (std::size_t k = begin; k < end; ++k) {
               if (results[k].status == spm::PoseStatus::ok) {
-                check_row_finite(results[k], fields, design.legs);
+                check_row_finite(results[k], fields, space.legs);
               }
               const std::string* extra = pass_through ? &extras[k] : nullptr;
               if (!npy) {
-                format_row(blocks[t], degrees[k], results[k], fields, design.legs, extra);
-              } else if (const int bad = format_record(blocks[t], degrees[k], results[k], fields,
-                                                       design.legs, extra);
+                format_row(blocks[t], poses[k], results[k], fields, space.legs, extra);
+              } else if (const int bad = format_record(blocks[t], poses[k], results[k], fields,
+                                                       space.legs, extra);
                          bad >= 0) {
                 std::string value = *extra;
                 for (int c = 0; c < bad; ++c) {
@@ -423,10 +422,10 @@ int run_batch(const BatchOptions& options) {
     for (const std::string& block : blocks) {
       out.write(block.data(), static_cast<std::streamsize>(block.size()));
     }
-    for (std::size_t k = 0; k < degrees.size(); ++k) {
+    for (std::size_t k = 0; k < poses.size(); ++k) {
       ++counts[static_cast<int>(results[k].status)];
     }
-    total += degrees.size();
+    total += poses.size();
     if (terminal && !options.quiet) {
       std::fprintf(stderr, "\rbatch: %zu poses done", total);
     }
@@ -455,10 +454,11 @@ int run_batch(const BatchOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.common.json) {
     nlohmann::json summary;
-    summary["design"] = design.name;
+    summary["design"] = space.design_name;
+    summary["robot"] = space.robot;
     summary["out"] = options.out;
     summary["fields"] = options.fields;
-    summary["mode"] = spm::to_string(mode);
+    summary["mode"] = space.mode;
     summary["solver"] = options.solver;
     summary["threads"] = workers;
     summary["poses"] = total;
@@ -493,12 +493,16 @@ void add_batch_command(CLI::App& app, Runner& runner) {
   auto options = std::make_shared<BatchOptions>();
   CLI::App* command = app.add_subcommand(
       "batch",
-      "K_C for every pose of a CSV (header z,y,x: Z-Y-X Euler angles in deg; other columns are "
-      "passed through): one output row per input row, z,y,x,status (ok, unreachable, singular) "
+      "K_C for every pose of a CSV (header z,y,x: Z-Y-X Euler angles in deg; x,y,phi in m, m, "
+      "deg for a planar-3rrr design; other columns are passed through): one output row per "
+      "input row, the pose's columns, status (ok, unreachable, singular) "
       "then the fields (default theta,K: theta1..thetaN in deg, K11..K66 row-major in N/m, "
       "N/rad, N m/rad), then the input's other columns; a summary on stderr");
   add_common_options(*command, options->common);
-  command->add_option("--poses", options->poses, "input CSV with header z,y,x (deg); - for stdin")
+  command
+      ->add_option("--poses", options->poses,
+                   "input CSV with header z,y,x (deg), or x,y,phi (m, m, deg) for a planar-3rrr "
+                   "design; - for stdin")
       ->required();
   command
       ->add_option("--out", options->out,

@@ -3,6 +3,7 @@
 // The table of Popov and Klimchik (2018)'s kind: each design, working mode and actuation over a
 // workspace: reach, min / mean / a quantile / max of each index and where its worst pose is.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "msa/study/study.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
+#include "robots.hpp"
 
 namespace msa::cli {
 
@@ -33,10 +35,13 @@ struct CompareOptions {
   double singularity_threshold = 1e-6;
 };
 
-std::vector<Vector3d> workspace_poses(const CompareOptions& options, std::string& kind) {
-  std::vector<Vector3d> degrees;
-  const std::vector<double> at = parse_number_list(
-      options.at, 3, "--at", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
+// The workspace in the robot's pose coordinates, as written (PoseSpace::columns): a poses file or
+// a grid (with the robot's presets), the coordinates off the grid from --at.
+std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseSpace& space,
+                                      std::string& kind) {
+  std::vector<Vector3d> poses;
+  const std::vector<double> at =
+      parse_number_list(options.at, 3, "--at", space.at_description, io::kMaxAngleDegrees);
   if (options.workspace.size() > 4 &&
       options.workspace.compare(options.workspace.size() - 4, 4, ".csv") == 0) {
     kind = "poses";
@@ -44,33 +49,33 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, std::string
     if (!in) {
       throw UsageError("--workspace: cannot open the poses file " + sys::quoted(options.workspace));
     }
-    io::PoseCsvReader reader(in, options.workspace);
+    io::PoseCsvReader reader(in, options.workspace, space.columns);
     std::vector<std::string> extras;
-    while (reader.read(4096, degrees, &extras) > 0) {
-      if (degrees.size() > 1000000) {
+    while (reader.read(4096, poses, &extras) > 0) {
+      if (poses.size() > 1000000) {
         throw UsageError("--workspace: expected at most 1000000 poses");
       }
     }
-    return degrees;
+    return poses;
   }
   kind = "grid";
-  std::vector<spm::GridAxis> grid;
+  std::vector<engine::GridAxis> grid;
   try {
-    grid = spm::parse_grid(options.workspace);
+    grid = engine::parse_grid(options.workspace, space.columns, space.grid_presets);
   } catch (const InvalidInput& error) {
     throw UsageError(std::string("--workspace: expected a poses file (.csv) or ") +
                      error.expected() + ", got " + error.got());
   }
-  const Vector3d at_deg(at[0], at[1], at[2]);
-  for (std::size_t k = 0; k < spm::grid_cells(grid); ++k) {
-    degrees.push_back(spm::grid_cell(grid, at_deg, k));
+  const Vector3d at_values(at[0], at[1], at[2]);
+  for (std::size_t k = 0; k < engine::grid_cells(grid); ++k) {
+    poses.push_back(engine::grid_cell(grid, at_values, k));
   }
-  return degrees;
+  return poses;
 }
 
 struct IndexSummary {
   double min = 0, mean = 0, quantile = 0, max = 0;
-  Vector3d worst_deg = Vector3d::Zero();
+  Vector3d worst = Vector3d::Zero();  ///< the worst pose, in the robot's coordinates
 };
 
 struct Row {
@@ -89,69 +94,71 @@ double quantile_of(std::vector<double> values, double q) {
 
 int run_compare(const CompareOptions& options) {
   const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, false);
-  std::string kind;
-  const std::vector<Vector3d> degrees = workspace_poses(options, kind);
-  std::vector<Vector3d> radians;
-  for (const Vector3d& d : degrees) {
-    radians.push_back(d * kDegree);
-  }
   spm::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
   request_indices(request, indices, options.wrench);
+  // Every design, working mode and actuation scheme through its robot's PoseSpace; the designs
+  // must share a robot (one workspace, one set of coordinates).
+  RobotRequest robot;
+  robot.common.design_path = options.designs.front();
+  robot.pose.mode = options.mode;
+  robot.point = options.point;
+  const PoseSpace first = load_pose_space(robot, request.point);
+  std::string kind;
+  const std::vector<Vector3d> poses = workspace_poses(options, first, kind);
   std::vector<Row> rows;
   std::vector<spm::PoseResult> results;
   for (const std::string& path : options.designs) {
-    const spm::Design base = load_design_file(path);
-    request.point = point_in_platform(base, options.point);
-    std::vector<std::vector<spm::Actuation>> schemes{base.actuation};
-    if (options.actuations) {
-      schemes = {std::vector<spm::Actuation>(base.legs, spm::Actuation::base),
-                 std::vector<spm::Actuation>(base.legs, spm::Actuation::middle)};
+    robot.common.design_path = path;
+    robot.actuation.clear();
+    robot.pose.mode = options.mode;
+    const PoseSpace base = load_pose_space(robot, request.point);
+    if (base.robot != first.robot) {
+      throw UsageError("DESIGN: expected designs of one robot, got " +
+                       sys::quoted(options.designs.front(), 200) + " (" + first.robot + ") and " +
+                       sys::quoted(path, 200) + " (" + base.robot + ")");
     }
-    std::vector<spm::WorkingMode> modes{parse_mode(options.mode, base.legs)};
+    std::vector<std::string> modes{options.mode};
     if (options.modes) {
-      if (base.legs > 8) {
+      if (base.working_modes.empty()) {
         throw UsageError("--modes: tries every working mode, at most 8 legs");
       }
-      modes = study::all_working_modes(base.legs);
+      modes = base.working_modes;
     }
-    for (const std::vector<spm::Actuation>& scheme : schemes) {
-      spm::Design design = base;
-      design.actuation = scheme;
-      std::string actuation;
-      const bool uniform = std::all_of(scheme.begin(), scheme.end(),
-                                       [&](spm::Actuation a) { return a == scheme.front(); });
-      for (std::size_t leg = 0; leg < (uniform ? 1 : scheme.size()); ++leg) {
-        actuation += (leg ? "," : "") + spm::to_string(scheme[leg]);
-      }
-      const spm::BatchPlan plan = spm::make_batch_plan(design);
-      for (const spm::WorkingMode& mode : modes) {
-        spm::evaluate_batch(plan, radians, mode, request, options.threads, results);
-        Row row{design.name, spm::to_string(mode), actuation, 0.0, {}};
+    const std::vector<std::string> schemes = options.actuations
+                                                 ? std::vector<std::string>{"base", "middle"}
+                                                 : std::vector<std::string>{""};
+    for (const std::string& scheme : schemes) {
+      robot.actuation = scheme;
+      for (const std::string& mode : modes) {
+        robot.pose.mode = mode;
+        const PoseSpace space = load_pose_space(robot, request.point);
+        space.evaluate(poses, request, options.threads, results, {});
+        Row row{space.design_name, space.mode, space.actuation, 0.0, {}};
         std::size_t ok = 0;
         for (const spm::PoseResult& r : results) {
           ok += r.status == spm::PoseStatus::ok ? 1 : 0;
         }
         row.reachable =
-            radians.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(radians.size());
+            poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
         if (ok > 0) {
           for (const spm::PoseIndex* index : indices) {
             std::vector<double> values;
             IndexSummary summary;
             const bool better_large = spm::larger_is_better(*index);
             double worst = 0.0;
-            bool first = true;
+            bool first_value = true;
             for (std::size_t k = 0; k < results.size(); ++k) {
               if (results[k].status != spm::PoseStatus::ok) {
                 continue;
               }
               const double v = index->value(results[k]);
               values.push_back(v);
-              if (first || (better_large ? v < worst : v > worst)) {
+              if (first_value || (better_large ? v < worst : v > worst)) {
                 worst = v;
-                summary.worst_deg = degrees[k];
-                first = false;
+                summary.worst = poses[k];
+                first_value = false;
               }
             }
             double sum = 0.0;
@@ -169,6 +176,16 @@ int run_compare(const CompareOptions& options) {
       }
     }
   }
+  // The coordinates of the worst poses: names and units (upper case in the table, "Z,Y,X").
+  const engine::PoseCoordinates& coordinates = first.columns;
+  const bool euler = std::string(coordinates.names[0]) == "z";
+  std::string upper_names;
+  for (int k = 0; k < 3; ++k) {
+    std::string name = coordinates.names[k];
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    upper_names += (k ? "," : "") + name;
+  }
   const std::string q = "q" + format_value(options.quantile);
   nlohmann::json json_rows = nlohmann::json::array();
   for (const Row& row : rows) {
@@ -184,19 +201,29 @@ int run_compare(const CompareOptions& options) {
       const IndexSummary& s = row.indices[i];
       j[indices[i]->name] = {
           {"min", s.min}, {"mean", s.mean},           {q, s.quantile},
-          {"max", s.max}, {"unit", indices[i]->unit}, {"worst_pose_zyx_deg", to_json(s.worst_deg)}};
+          {"max", s.max}, {"unit", indices[i]->unit}, {"worst_pose", to_json(s.worst)}};
+      if (euler) {
+        j[indices[i]->name]["worst_pose_zyx_deg"] = to_json(s.worst);
+      }
     }
     json_rows.push_back(j);
   }
   nlohmann::json document{{"rows", json_rows},
                           {"workspace", options.workspace},
                           {"workspace_kind", kind},
-                          {"poses", degrees.size()},
+                          {"poses", poses.size()},
+                          {"robot", first.robot},
+                          {"coordinates", nlohmann::json::array()},
                           {"point", options.point},
+                          {"output_point", first.output_point},
                           {"quantile", options.quantile},
                           {"indices", nlohmann::json::array()},
                           {"command_line", invocation()},
                           {"version", "msa-stiffness 0.1.0"}};
+  for (int k = 0; k < 3; ++k) {
+    document["coordinates"].push_back(
+        {{"name", coordinates.names[k]}, {"unit", coordinates.units[k]}});
+  }
   for (const spm::PoseIndex* index : indices) {
     document["indices"].push_back({{"name", index->name},
                                    {"unit", index->unit},
@@ -220,8 +247,10 @@ int run_compare(const CompareOptions& options) {
            {std::string("min"), std::string("mean"), q, std::string("max")}) {
         csv_file << "," << index->name << ":" << what << " (" << index->unit << ")";
       }
-      csv_file << "," << index->name << ":worst_z (deg)," << index->name << ":worst_y (deg),"
-               << index->name << ":worst_x (deg)";
+      for (int k = 0; k < 3; ++k) {
+        csv_file << "," << index->name << ":worst_" << coordinates.names[k] << " ("
+                 << coordinates.units[k] << ")";
+      }
     }
     csv_file << "\n";
     for (const Row& row : rows) {
@@ -237,7 +266,7 @@ int run_compare(const CompareOptions& options) {
         }
         const IndexSummary& s = row.indices[i];
         for (const double v :
-             {s.min, s.mean, s.quantile, s.max, s.worst_deg(0), s.worst_deg(1), s.worst_deg(2)}) {
+             {s.min, s.mean, s.quantile, s.max, s.worst(0), s.worst(1), s.worst(2)}) {
           csv_file << "," << format_value(v);
         }
       }
@@ -256,12 +285,12 @@ int run_compare(const CompareOptions& options) {
     return 0;
   }
   // The table: one line per design x mode x actuation, each index's min / mean / q / max.
-  std::cout << "workspace " << sys::escaped(options.workspace, 200) << " (" << degrees.size()
+  std::cout << "workspace " << sys::escaped(options.workspace, 200) << " (" << poses.size()
             << " poses), indices at the " << options.point << " point\n";
   std::vector<std::string> header{"design", "mode", "actuation", "reach"};
   for (const spm::PoseIndex* index : indices) {
     header.push_back(std::string(index->name) + " (" + index->unit + ") min / mean / " + q +
-                     " / max @ worst Z,Y,X");
+                     " / max @ worst " + upper_names);
   }
   std::vector<std::vector<std::string>> table{header};
   for (const Row& row : rows) {
@@ -275,8 +304,8 @@ int run_compare(const CompareOptions& options) {
       const IndexSummary& s = row.indices[i];
       line.push_back(io::engineering(s.min, 4) + " / " + io::engineering(s.mean, 4) + " / " +
                      io::engineering(s.quantile, 4) + " / " + io::engineering(s.max, 4) + " @ " +
-                     io::engineering(s.worst_deg(0), 4) + "," + io::engineering(s.worst_deg(1), 4) +
-                     "," + io::engineering(s.worst_deg(2), 4));
+                     io::engineering(s.worst(0), 4) + "," + io::engineering(s.worst(1), 4) + "," +
+                     io::engineering(s.worst(2), 4));
     }
     table.push_back(line);
   }
@@ -315,9 +344,12 @@ void add_compare_command(CLI::App& app, Runner& runner) {
   command
       ->add_option("--workspace", options->workspace,
                    "a wrist preset, a grid AXIS:FROM:TO:COUNT[,...] (deg) or a poses file (.csv, "
-                   "header z,y,x)")
+                   "header z,y,x); for planar-3rrr designs AXIS x, y (m) or phi (deg) and the "
+                   "header x,y,phi")
       ->required();
-  command->add_option("--at", options->at, "the fixed Euler angles Z,Y,X of a grid (deg)");
+  command->add_option("--at", options->at,
+                      "the fixed Euler angles Z,Y,X of a grid (deg); X,Y,PHI (m, m, deg) for "
+                      "planar-3rrr designs");
   command->add_option("--index", options->index, "one or more of " + index_help());
   command->add_option("--mode", options->mode, "working mode (default all +)");
   command->add_flag("--modes", options->modes, "every working mode");

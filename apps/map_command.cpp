@@ -23,6 +23,7 @@
 #include "msa/spm/map.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
+#include "robots.hpp"
 
 namespace msa::cli {
 
@@ -75,16 +76,17 @@ Cut parse_cut(const std::string& text) {
 }
 
 int run_map(const MapOptions& options) {
-  const spm::Design design = load_design_file(options.common.design_path);
-  const spm::WorkingMode mode = parse_mode(options.mode, design.legs);
-  std::vector<spm::GridAxis> grid;
+  spm::BatchRequest request;
+  const PoseSpace space =
+      load_pose_space(options.common, options.mode, options.point, request.point);
+  std::vector<engine::GridAxis> grid;
   try {
-    grid = spm::parse_grid(options.grid);
+    grid = engine::parse_grid(options.grid, space.columns, space.grid_presets);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
   }
-  const std::vector<double> at = parse_number_list(
-      options.at, 3, "--at", "three angles Z,Y,X in degrees", io::kMaxAngleDegrees);
+  const std::vector<double> at =
+      parse_number_list(options.at, 3, "--at", space.at_description, io::kMaxAngleDegrees);
   const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, true);
   const Cut cut = parse_cut(options.cut);
   for (const auto& [flag, value] : {std::pair{"--vmin", options.vmin}, {"--vmax", options.vmax}}) {
@@ -100,9 +102,7 @@ int run_map(const MapOptions& options) {
       ((options.vmin && !(*options.vmin > 0)) || (options.vmax && !(*options.vmax > 0)))) {
     throw UsageError("--log: expected a positive --vmin and --vmax for a log colour scale");
   }
-  spm::BatchRequest request;
   request.indices = true;
-  request.point = point_in_platform(design, options.point);
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
   request_indices(request, indices, options.wrench);
@@ -121,7 +121,10 @@ int run_map(const MapOptions& options) {
   std::vector<std::vector<double>> grid_values(options.npz ? indices.size() : 0);
   std::vector<signed char> grid_status;
 
-  csv_file << "z (deg),y (deg),x (deg),status";
+  for (int k = 0; k < 3; ++k) {
+    csv_file << space.columns.names[k] << " (" << space.columns.units[k] << "),";
+  }
+  csv_file << "status";
   for (const spm::PoseIndex* index : indices) {
     csv_file << "," << index->name << " (" << index->unit << ")";
   }
@@ -130,34 +133,31 @@ int run_map(const MapOptions& options) {
   // in chunks: memory stays bounded whatever the grid's size.
   const std::size_t n0 = static_cast<std::size_t>(grid[0].count);
   const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
-  const std::size_t total = spm::grid_cells(grid);
-  const Vector3d at_deg(at[0], at[1], at[2]);
-  const auto cell = [&](std::size_t k) { return spm::grid_cell(grid, at_deg, k); };
-  const spm::BatchPlan plan = spm::make_batch_plan(design);
+  const std::size_t total = engine::grid_cells(grid);
+  const Vector3d at_values(at[0], at[1], at[2]);
+  const auto cell = [&](std::size_t k) { return engine::grid_cell(grid, at_values, k); };
   const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000 && !options.quiet;
   constexpr std::size_t kChunk = 1 << 16;
-  std::vector<Vector3d> degrees, radians;
+  std::vector<Vector3d> cells;
   std::vector<spm::PoseResult> results;
   std::size_t ok = 0, below_cut = 0;
   std::string text;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < total; first += kChunk) {
     const std::size_t last = std::min(total, first + kChunk);
-    degrees.clear();
-    radians.clear();
+    cells.clear();
     for (std::size_t k = first; k < last; ++k) {
-      degrees.push_back(cell(k));
-      radians.push_back(degrees.back() * kDegree);
+      cells.push_back(cell(k));
     }
-    spm::evaluate_batch(plan, radians, mode, request, options.threads, results);
+    space.evaluate(cells, request, options.threads, results, {});
     text.clear();
-    for (std::size_t k = 0; k < degrees.size(); ++k) {
+    for (std::size_t k = 0; k < cells.size(); ++k) {
       const spm::PoseResult& r = results[k];
       bool cell_ok = r.status == spm::PoseStatus::ok;
       const bool cell_cut = cell_ok && cut.index != nullptr && !(cut.index->value(r) >= cut.min);
       cell_ok = cell_ok && !cell_cut;
-      text += format_value(degrees[k](0)) + "," + format_value(degrees[k](1)) + "," +
-              format_value(degrees[k](2)) + "," +
+      text += format_value(cells[k](0)) + "," + format_value(cells[k](1)) + "," +
+              format_value(cells[k](2)) + "," +
               (cell_cut ? std::string("below-cut") : spm::to_string(r.status));
       ok += cell_ok ? 1 : 0;
       below_cut += cell_cut ? 1 : 0;
@@ -187,25 +187,44 @@ int run_map(const MapOptions& options) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json meta;
-  meta["design"] = design.name;
+  meta["design"] = space.design_name;
+  meta["robot"] = space.robot;
   meta["design_file"] = options.common.design_path;
-  meta["mode"] = spm::to_string(mode);
-  meta["at_deg"] = at;
+  meta["mode"] = space.mode;
+  // The pose's coordinates and the fixed values (their units); at_deg when all are angles.
+  nlohmann::json coordinates = nlohmann::json::array();
+  bool all_degrees = true;
+  for (int k = 0; k < 3; ++k) {
+    coordinates.push_back({{"name", space.columns.names[k]}, {"unit", space.columns.units[k]}});
+    all_degrees = all_degrees && std::string(space.columns.units[k]) == "deg";
+  }
+  meta["coordinates"] = coordinates;
+  meta["at"] = at;
+  if (all_degrees) {
+    meta["at_deg"] = at;
+  }
   nlohmann::json axes = nlohmann::json::array();
-  for (const spm::GridAxis& g : grid) {
-    axes.push_back(
-        {{"axis", std::string(1, g.axis)}, {"from", g.from}, {"to", g.to}, {"count", g.count}});
+  for (const engine::GridAxis& g : grid) {
+    // The values written out (the one grid expansion, engine::grid_values): readers need not
+    // recompute them.
+    axes.push_back({{"axis", g.name},
+                    {"from", g.from},
+                    {"to", g.to},
+                    {"count", g.count},
+                    {"unit", space.columns.units[g.coordinate]},
+                    {"values", engine::grid_values(g)}});
   }
   meta["grid"] = axes;
   meta["grid_spec"] = options.grid;
   meta["preset"] = nullptr;
-  for (const auto& [name, spec] : spm::wrist_presets()) {
+  for (const auto& [name, spec] : space.grid_presets) {
     if (options.grid == name) {
       meta["preset"] = name;
     }
   }
   meta["point"] = options.point == "tool" ? "tool" : "centre";
-  meta["tool_point"] = to_json(Vector3d(design.tool_point));
+  meta["tool_point"] = to_json(space.tool_point);
+  meta["output_point"] = space.output_point;
   meta["cut"] = nullptr;
   if (cut.index != nullptr) {
     meta["cut"] = {{"index", cut.index->name}, {"min", cut.min}, {"unit", cut.index->unit}};
@@ -253,14 +272,11 @@ int run_map(const MapOptions& options) {
       shape.push_back(n1);
     }
     std::vector<std::pair<std::string, std::string>> members;
-    for (const spm::GridAxis& g : grid) {
-      std::vector<double> values;
-      for (int k = 0; k < g.count; ++k) {
-        values.push_back(g.value(k));
-      }
-      members.emplace_back(std::string(1, g.axis), io::npy_doubles(values, {values.size()}));
+    for (const engine::GridAxis& g : grid) {
+      const std::vector<double> values = engine::grid_values(g);
+      members.emplace_back(g.name, io::npy_doubles(values, {values.size()}));
     }
-    members.emplace_back("at_deg", io::npy_doubles(at, {3}));
+    members.emplace_back(all_degrees ? "at_deg" : "at", io::npy_doubles(at, {3}));
     members.emplace_back("status", io::npy_int8(grid_status, shape));
     for (std::size_t i = 0; i < indices.size(); ++i) {
       members.emplace_back(indices[i]->name, io::npy_doubles(grid_values[i], shape));
@@ -275,7 +291,7 @@ int run_map(const MapOptions& options) {
                     {outputs.written_path(1), outputs.written_path(0), png_temporary});
   outputs.commit();
   if (options.common.json) {
-    print_json({{"design", design.name},
+    print_json({{"design", space.design_name},
                 {"files", options.npz ? nlohmann::json{csv, json, png, npz}
                                       : nlohmann::json{csv, json, png}},
                 {"cells", total},
@@ -297,8 +313,9 @@ void add_map_command(CLI::App& app, Runner& runner) {
   auto options = std::make_shared<MapOptions>();
   CLI::App* command = app.add_subcommand(
       "map",
-      "stiffness indices over a grid of orientations (one or two Euler angles, the others fixed "
-      "by --at; deg), written as PREFIX.csv (one row per cell, units in the header), PREFIX.json "
+      "stiffness indices over a grid of poses (one or two Euler angles, the others fixed by --at; "
+      "deg; for a planar-3rrr design one or two of x, y (m) and phi (deg)), written as PREFIX.csv "
+      "(one row per cell, units in the header), PREFIX.json "
       "(metadata) and PREFIX.png (or .svg, .pdf: --format; heat map or curve, unreachable, "
       "singular and below-cut cells masked, home marked)");
   add_common_options(*command, options->common);
@@ -307,9 +324,11 @@ void add_map_command(CLI::App& app, Runner& runner) {
       ->add_option("--grid", options->grid,
                    "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT] (AXIS z, y or x; deg) or a wrist "
                    "preset: flexion-extension (y), radial-ulnar (x), pronation-supination (z), "
-                   "wrist (y and x)")
+                   "wrist (y and x); for a planar-3rrr design AXIS x, y (m) or phi (deg)")
       ->required();
-  command->add_option("--at", options->at, "the fixed Euler angles Z,Y,X (deg, default 0,0,0)");
+  command->add_option("--at", options->at,
+                      "the fixed Euler angles Z,Y,X (deg, default 0,0,0); for a planar-3rrr "
+                      "design the fixed X,Y,PHI (m, m, deg)");
   command->add_option("--index", options->index, "one or more of " + index_help())->required();
   command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m)");
   add_point_option(*command, options->point, "the point of the wrench, deflection and indices");

@@ -11,6 +11,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/planar/batch.hpp"
 #include "msa/planar/stiffness.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "msa/sys/output_files.hpp"
@@ -75,10 +76,14 @@ Loaded load(const RobotRequest& request) {
   return loaded;
 }
 
-planar::RobotStiffness stiffness_of(const RobotRequest& request, const Loaded& loaded) {
+void refuse_tool_point(const RobotRequest& request) {
   if (request.point != "centre") {
     throw UsageError("--point tool: a planar-3rrr design has no tool point; loads act at P");
   }
+}
+
+planar::RobotStiffness stiffness_of(const RobotRequest& request, const Loaded& loaded) {
+  refuse_tool_point(request);
   const engine::Solver solver = planar_solver(request.solver);
   return planar::robot_stiffness(loaded.design, loaded.pose, loaded.mode, solver,
                                  request.pose.singularity_threshold);
@@ -366,6 +371,46 @@ nlohmann::json planar_header_json(const planar::Design& design, const planar::Po
   return out;
 }
 
+namespace {
+
+// Poses as x, y (m) and phi (deg), evaluated by planar::evaluate_batch.
+PoseSpace planar_poses(const RobotRequest& request, Vector3d& request_point) {
+  refuse_spherical_flags(request);
+  refuse_tool_point(request);
+  planar::Design design = io::load_planar_design(request.common.design_path);
+  if (!request.actuation.empty()) {
+    design.actuation.fill(request.actuation == "middle" ? planar::Actuation::middle
+                                                        : planar::Actuation::base);
+  }
+  const planar::WorkingMode mode = parse_planar_mode(request.pose.mode, design);
+  request_point = Vector3d::Zero();
+  PoseSpace space;
+  space.robot = kRobot;
+  space.design_name = design.name;
+  space.legs = planar::kLegs;
+  space.columns = planar::pose_coordinates();
+  space.output_point = "the platform centre P";
+  space.at_description = "X,Y,PHI: the platform centre in m and its rotation in deg";
+  space.mode = planar::to_string(mode);
+  for (const planar::WorkingMode& m : planar::all_working_modes()) {
+    space.working_modes.push_back(planar::to_string(m));
+  }
+  space.actuation = actuation_text(design.actuation);
+  space.evaluate = [design, mode](const std::vector<Vector3d>& poses,
+                                  const engine::BatchRequest& batch, int threads,
+                                  std::vector<engine::PoseResult>& results,
+                                  const std::function<void(std::size_t)>& progress) {
+    std::vector<planar::Pose> si(poses.size());
+    for (std::size_t k = 0; k < si.size(); ++k) {
+      si[k] = planar::Pose(poses[k](0), poses[k](1), poses[k](2) * kDegree);
+    }
+    planar::evaluate_batch(design, si, mode, batch, threads, results, progress);
+  };
+  return space;
+}
+
+}  // namespace
+
 RobotCommands planar_commands() {
   RobotCommands commands;
   commands.stiffness = planar_stiffness;
@@ -373,6 +418,7 @@ RobotCommands planar_commands() {
   commands.ik = planar_ik;
   commands.fk = planar_fk;
   commands.mechanism = planar_mechanism;
+  commands.poses = planar_poses;
   return commands;
 }
 

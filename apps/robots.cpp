@@ -83,6 +83,23 @@ int run_robot_command(RobotCommand command, const RobotRequest& request) {
   return handler(request);
 }
 
+PoseSpace load_pose_space(const RobotRequest& request, Vector3d& request_point) {
+  const RobotFamily& family = robot_family(request.common.design_path);
+  if (family.commands.poses == nullptr) {
+    throw UsageError(command_name() + ": not available for robot " + family.name + " yet");
+  }
+  return family.commands.poses(request, request_point);
+}
+
+PoseSpace load_pose_space(const CommonOptions& common, const std::string& mode,
+                          const std::string& point, Vector3d& request_point) {
+  RobotRequest request;
+  request.common = common;
+  request.pose.mode = mode;
+  request.point = point;
+  return load_pose_space(request, request_point);
+}
+
 void require_spherical_design(const std::string& path) {
   const RobotFamily& family = robot_family(path);
   if (family.name != kDefaultRobot) {

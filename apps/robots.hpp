@@ -6,11 +6,17 @@
 // (apps/<robot>_commands.cpp, a `<robot>_commands()` function) and one line in robot_families()
 // (apps/robots.cpp).
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "cli_common.hpp"
 #include "mechanism_commands.hpp"
+#include "msa/engine/pose_grid.hpp"
+#include "msa/engine/pose_result.hpp"
 
 namespace msa::cli {
 
@@ -28,10 +34,54 @@ struct RobotRequest {
   std::string point = "centre";
   std::string theta;      ///< fk's --theta
   std::string out = "-";  ///< mechanism's --out
+  /// compare's --actuations: "base" or "middle" actuates that joint of every leg; empty: the
+  /// design's.
+  std::string actuation;
 };
 
 /// A command's handler for one robot; returns the exit status.
 using CommandHandler = int (*)(const RobotRequest&);
+
+/// A design's poses as the batch and map commands see them, whatever the robot: the three
+/// coordinates of a pose as a CSV names them (with their units) and the evaluation of many poses
+/// given in those units into the engine's PoseResults (msa/engine/pose_result.hpp).
+struct PoseSpace {
+  std::string robot;                  ///< the design file's `robot:`
+  std::string design_name;            ///< the design's `name:`
+  int legs = 3;                       ///< actuated joints (theta1..thetaN)
+  engine::PoseCoordinates columns{};  ///< the coordinates' names and units (CSV, --grid)
+  const char* at_description = "";    ///< map's --at: "three angles Z,Y,X in degrees"
+  /// Named grids for --grid (name, spec): the spherical robot's wrist presets.
+  std::vector<std::pair<std::string, std::string>> grid_presets;
+  std::string mode;                        ///< the working mode, as written (+++)
+  std::vector<std::string> working_modes;  ///< every working mode of the design, as written
+  std::string actuation;  ///< "base", "middle", or one per leg ("base,middle,base")
+  Vector3d tool_point = Vector3d::Zero();     ///< in the platform frame (m), zero when none
+  const char* output_point = "the centre O";  ///< where K_C is given, for titles
+  /// Evaluates `poses` (coordinates as in `columns`, in `units`) with `request` on `threads`
+  /// threads (<= 0: all); `progress` as engine::evaluate_in_blocks.
+  std::function<void(const std::vector<Vector3d>& poses, const engine::BatchRequest& request,
+                     int threads, std::vector<engine::PoseResult>& results,
+                     const std::function<void(std::size_t)>& progress)>
+      evaluate;
+};
+
+/// A design's actuation as PoseSpace::actuation writes it: "base" or "middle" when every leg has
+/// it, else one per leg ("base,middle,base"); to_string of the robot's Actuation, found by ADL.
+template <class Actuations>
+std::string actuation_text(const Actuations& actuation) {
+  const bool uniform = std::all_of(actuation.begin(), actuation.end(),
+                                   [&](auto a) { return a == actuation.front(); });
+  std::string text;
+  for (std::size_t leg = 0; leg < (uniform ? 1 : actuation.size()); ++leg) {
+    text += (leg ? "," : "") + to_string(actuation[leg]);
+  }
+  return text;
+}
+
+/// A robot's PoseSpace for request.common.design_path, request.pose.mode and request.point
+/// (centre or tool: sets request_point, in the platform frame, for the BatchRequest).
+using PoseSpaceLoader = PoseSpace (*)(const RobotRequest& request, Vector3d& request_point);
 
 /// A robot family's handlers; nullptr: "COMMAND: not available for robot NAME yet" (exit 2).
 struct RobotCommands {
@@ -40,6 +90,7 @@ struct RobotCommands {
   CommandHandler ik = nullptr;
   CommandHandler fk = nullptr;
   CommandHandler mechanism = nullptr;
+  PoseSpaceLoader poses = nullptr;  ///< batch, map
 };
 
 struct RobotFamily {
@@ -68,9 +119,16 @@ std::string to_string(RobotCommand command);
 /// and the robot when the family has no handler for it).
 int run_robot_command(RobotCommand command, const RobotRequest& request);
 
+/// The PoseSpace of the robot of request.common.design_path (UsageError "COMMAND: not available
+/// for robot NAME yet" when the family has none); `request_point` as PoseSpaceLoader.
+PoseSpace load_pose_space(const RobotRequest& request, Vector3d& request_point);
+/// load_pose_space of the design, --mode and --point of a command over many poses.
+PoseSpace load_pose_space(const CommonOptions& common, const std::string& mode,
+                          const std::string& point, Vector3d& request_point);
+
 /// UsageError "COMMAND: not available for robot NAME yet" unless the design file at `path` is a
-/// spherical-3rrr one: what the commands without a table entry (batch, compare, fea, draw, link,
-/// map, the studies) call through load_design_file.
+/// spherical-3rrr one: what the commands without a table entry (compare, fea, draw, link, the
+/// studies) call through load_design_file.
 void require_spherical_design(const std::string& path);
 
 /// --pose X,Y,PHI (m, m, deg), the planar robots' pose.

@@ -1,10 +1,62 @@
 // The spherical 3-RRR's row of the robot table (apps/robots.cpp).
 #include "spherical_commands.hpp"
 
+#include <memory>
+
 #include "commands.hpp"
+#include "msa/constants.hpp"
+#include "msa/io/poses_csv.hpp"
+#include "msa/spm/batch.hpp"
+#include "msa/spm/map.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/study/study.hpp"
 
 namespace msa::cli {
+
+namespace {
+
+// Poses as Z-Y-X Euler angles in degrees, evaluated by the batch kernel (msa/spm/batch.hpp).
+PoseSpace spherical_poses(const RobotRequest& request, Vector3d& request_point) {
+  refuse_planar_pose(request);
+  spm::Design design = load_design_file(request.common.design_path);
+  if (!request.actuation.empty()) {
+    design.actuation.assign(static_cast<std::size_t>(design.legs), request.actuation == "middle"
+                                                                       ? spm::Actuation::middle
+                                                                       : spm::Actuation::base);
+  }
+  const spm::WorkingMode mode = parse_mode(request.pose.mode, design.legs);
+  request_point = point_in_platform(design, request.point);
+  PoseSpace space;
+  space.robot = kDefaultRobot;
+  space.design_name = design.name;
+  space.legs = design.legs;
+  space.columns = io::euler_pose_columns();
+  space.at_description = "three angles Z,Y,X in degrees";
+  space.grid_presets = spm::wrist_presets();
+  space.mode = spm::to_string(mode);
+  if (design.legs <= 8) {  // 2^legs modes: compare --modes refuses more
+    for (const spm::WorkingMode& m : study::all_working_modes(design.legs)) {
+      space.working_modes.push_back(spm::to_string(m));
+    }
+  }
+  space.actuation = actuation_text(design.actuation);
+  space.tool_point = design.tool_point;
+  // The plan is made once and shared by every call (a copy of the PoseSpace shares it too).
+  const auto plan = std::make_shared<const spm::BatchPlan>(spm::make_batch_plan(design));
+  space.evaluate = [plan, mode](const std::vector<Vector3d>& zyx_degrees,
+                                const engine::BatchRequest& batch, int threads,
+                                std::vector<engine::PoseResult>& results,
+                                const std::function<void(std::size_t)>& progress) {
+    std::vector<Vector3d> radians(zyx_degrees.size());
+    for (std::size_t k = 0; k < radians.size(); ++k) {
+      radians[k] = zyx_degrees[k] * kDegree;
+    }
+    spm::evaluate_batch(*plan, radians, mode, batch, threads, results, progress);
+  };
+  return space;
+}
+
+}  // namespace
 
 RobotCommands spherical_commands() {
   RobotCommands commands;
@@ -13,6 +65,7 @@ RobotCommands spherical_commands() {
   commands.ik = spherical_ik;
   commands.fk = spherical_fk;
   commands.mechanism = spherical_mechanism;
+  commands.poses = spherical_poses;
   return commands;
 }
 

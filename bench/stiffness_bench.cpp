@@ -24,6 +24,7 @@
 #include "msa/elements/straight_beam.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/planar/batch.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/clearance.hpp"
 #include "msa/spm/robot_structure.hpp"
@@ -280,6 +281,26 @@ void BM_BatchElasticPlatform(benchmark::State& state) {
   std::vector<spm::PoseResult> results(poses.size());
   for (auto _ : state) {
     spm::evaluate_batch(plan, poses, {1, 1, 1}, spm::BatchRequest{}, 1, results);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.counters["us_per_pose"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * poses.size()) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The planar 3-RRR's batch (planar::evaluate_batch): robot_stiffness per pose, no leg ranks, on one
+// thread, over 512 poses of its workspace (x, y within 0.1 m, phi within 30 deg).
+void BM_PlanarBatch(benchmark::State& state) {
+  const planar::Design design = planar::default_design();
+  std::vector<planar::Pose> poses;
+  for (std::size_t k = 0; k < 512; ++k) {
+    const double t = static_cast<double>(k) / 512.0;
+    poses.emplace_back(0.1 * std::sin(2 * kPi * 7 * t), 0.1 * std::cos(2 * kPi * 5 * t),
+                       0.5 * std::sin(2 * kPi * 3 * t));
+  }
+  std::vector<engine::PoseResult> results;
+  for (auto _ : state) {
+    planar::evaluate_batch(design, poses, design.working_mode, engine::BatchRequest{}, 1, results);
     benchmark::DoNotOptimize(results.data());
   }
   state.counters["us_per_pose"] =
@@ -571,6 +592,8 @@ int main(int argc, char** argv) {
   }
   benchmark::RegisterBenchmark("batch/wrist-rehab-elastic-platform-512-poses",
                                BM_BatchElasticPlatform)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("planar/batch-512-poses", BM_PlanarBatch)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
   benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower, false)

@@ -16,6 +16,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/planar/batch.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
@@ -24,6 +25,7 @@
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
 #include "msa/sys/text.hpp"
+#include "pose_batch.hpp"
 
 namespace py = pybind11;
 using namespace msa;
@@ -143,13 +145,46 @@ PYBIND11_MODULE(_core, m) {
       [](const std::string& spec) {
         py::list out;
         for (const spm::GridAxis& g : spm::parse_grid(spec)) {
-          out.append(py::make_tuple(std::string(1, g.axis), g.from, g.to, g.count));
+          out.append(py::make_tuple(g.name, g.from, g.to, g.count));
         }
         return out;
       },
       py::arg("spec"),
       "[(axis, from, to, count)] from 'AXIS:FROM:TO:COUNT[,...]' (deg) or a wrist preset name.");
   m.attr("WRIST_PRESETS") = spm::wrist_presets();
+  m.def(
+      "grid",
+      [](const std::string& spec, const std::array<double, 3>& at, bool planar_robot) {
+        // The one grid expansion (engine::grid_cell), as map and compare run it: the spherical
+        // robot's Euler angles with the wrist presets, or the planar robot's x, y, phi.
+        require_finite_within("at", at.data(), 3, io::kMaxAngleDegrees,
+                              "three finite numbers, each within +-1e5");
+        const std::vector<engine::GridAxis> grid =
+            planar_robot ? engine::parse_grid(spec, planar::pose_coordinates(), {})
+                         : spm::parse_grid(spec);
+        py::list axes;
+        for (const engine::GridAxis& g : grid) {
+          const std::vector<double> values = engine::grid_values(g);
+          py::array_t<double> array(static_cast<py::ssize_t>(values.size()));
+          std::copy(values.begin(), values.end(), array.mutable_data());
+          axes.append(py::make_tuple(g.name, array));
+        }
+        const std::size_t count = engine::grid_cells(grid);
+        py::array_t<double> cells({static_cast<py::ssize_t>(count), py::ssize_t(3)});
+        double* out = cells.mutable_data();
+        const Vector3d fixed(at[0], at[1], at[2]);
+        for (std::size_t k = 0; k < count; ++k) {
+          const Vector3d cell = engine::grid_cell(grid, fixed, k);
+          for (int c = 0; c < 3; ++c) {
+            out[3 * k + static_cast<std::size_t>(c)] = cell(c);
+          }
+        }
+        return py::make_tuple(axes, cells);
+      },
+      py::arg("spec"), py::arg("at"), py::arg("planar") = false,
+      "(axes [(name, values)], cells (N, 3)) of a grid 'AXIS:FROM:TO:COUNT[,...]' (or a preset), "
+      "the first axis slowest, the coordinates off the grid from `at`: Z, Y, X in deg, or x, y "
+      "(m), phi (deg) with planar=True.");
   m.def(
       "ik",
       [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode) {
@@ -246,9 +281,6 @@ PYBIND11_MODULE(_core, m) {
          const std::string& mode, const std::string& solver, int threads, bool indices,
          std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point,
          std::optional<std::vector<std::string>> fields) {
-        if (poses.ndim() != 2 || poses.shape(1) != 3) {
-          throw InvalidInput("poses", "an (N, 3) array of Z, Y, X in deg", "another shape");
-        }
         spm::BatchRequest request;
         request.solver = batch_solver(solver);
         request.indices = indices;
@@ -258,122 +290,19 @@ PYBIND11_MODULE(_core, m) {
           request.deflection = true;
           request.wrench = wrench_of(*wrench);
         }
-        if (threads < 0 || threads > 1024) {
-          throw InvalidInput("threads", "0 (all cores) to 1024", std::to_string(threads));
-        }
+        threads_of(threads);
         const spm::BatchPlan plan = spm::make_batch_plan(d);
         const spm::WorkingMode working_mode = mode_of(d, mode);
-        const py::ssize_t workers =
-            threads > 0
-                ? threads
-                : static_cast<py::ssize_t>(std::max(1u, std::thread::hardware_concurrency()));
-        const py::ssize_t n = poses.shape(0);
-        // The outputs are numpy arrays filled without the GIL: K (n, 6, 6), theta (n, legs),
-        // status codes (n,) int8 (PoseStatus: 0 ok, 1 unreachable, 2 singular), one column per
-        // index of spm::pose_indices() (the names of map and batch).
-        // `fields` (K, theta, index names) limits the outputs to those: less memory to fill.
-        const std::vector<spm::PoseIndex>& table = spm::pose_indices();
-        const auto wanted = [&](const std::string& name) {
-          return !fields || std::find(fields->begin(), fields->end(), name) != fields->end();
-        };
-        if (fields) {
-          for (const std::string& name : *fields) {
-            if (name != "K" && name != "theta" && spm::find_pose_index(name) == nullptr) {
-              throw InvalidInput("fields", "some of K, theta, " + spm::pose_index_names(),
-                                 sys::quoted(name));
-            }
-          }
-        }
-        request.conditioning = request.indices && wanted("conditioning");
-        const py::ssize_t k_rows = wanted("K") ? n : 0, theta_rows = wanted("theta") ? n : 0;
-        py::array_t<double> K({k_rows, py::ssize_t(6), py::ssize_t(6)});
-        py::array_t<double> theta({theta_rows, py::ssize_t(d.legs)});
-        py::array_t<std::int8_t> status(n);
-        std::vector<py::array_t<double>> columns;
-        std::vector<double*> column_data;
-        std::vector<char> computed;  // the index is computed by this request (else NaN)
-        for (std::size_t c = 0; c < table.size(); ++c) {
-          computed.push_back(spm::computes_index(request, table[c]));
-          columns.emplace_back(wanted(table[c].name) ? n : 0);
-          column_data.push_back(wanted(table[c].name) ? columns.back().mutable_data() : nullptr);
-        }
-        double* k_data = k_rows > 0 ? K.mutable_data() : nullptr;
-        double* theta_data = theta_rows > 0 ? theta.mutable_data() : nullptr;
-        std::int8_t* status_data = status.mutable_data();
-        const double* in = poses.data();
-        {
-          py::gil_scoped_release release;
-          // Chunks bound the memory of the PoseResults whatever n is.
-          constexpr py::ssize_t kChunk = 1 << 16;
-          std::vector<Vector3d> zyx;
-          std::vector<spm::PoseResult> results;
-          const double nan = std::nan("");
-          for (py::ssize_t first = 0; first < n; first += kChunk) {
-            const py::ssize_t last = std::min(n, first + kChunk);
-            zyx.clear();
-            for (py::ssize_t k = first; k < last; ++k) {
-              const double* row = in + 3 * k;
-              for (int a = 0; a < 3; ++a) {
-                if (!std::isfinite(row[a]) || std::abs(row[a]) > io::kMaxAngleDegrees) {
-                  throw InvalidInput("poses[" + std::to_string(k) + "]",
-                                     "three finite angles Z, Y, X in deg, each within +-1e5",
-                                     format_value(row[a]));
-                }
+        return evaluate_pose_batch(
+            poses, "Z, Y, X in deg", d.legs, request, threads, fields,
+            [&](const std::vector<Vector3d>& zyx_degrees, const spm::BatchRequest& r,
+                std::vector<spm::PoseResult>& results) {
+              std::vector<Vector3d> zyx(zyx_degrees.size());
+              for (std::size_t k = 0; k < zyx.size(); ++k) {
+                zyx[k] = zyx_degrees[k] * kDegree;
               }
-              zyx.emplace_back(row[0] * kDegree, row[1] * kDegree, row[2] * kDegree);
-            }
-            spm::evaluate_batch(plan, zyx, working_mode, request, threads, results);
-            // The chunk's results into the numpy arrays, on all threads too (memory-bound
-            // copying, as long as a fifth of the kernel on one thread).
-            const auto fill = [&](py::ssize_t begin, py::ssize_t end) {
-              for (py::ssize_t k = begin; k < end; ++k) {
-                const spm::PoseResult& r = results[static_cast<std::size_t>(k - first)];
-                const bool ok = r.status == spm::PoseStatus::ok;
-                status_data[k] = static_cast<std::int8_t>(r.status);
-                if (k_data != nullptr) {
-                  for (int e = 0; e < 36; ++e) {
-                    k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
-                  }
-                }
-                if (theta_data != nullptr) {
-                  for (int leg = 0; leg < d.legs; ++leg) {
-                    theta_data[d.legs * k + leg] =
-                        ok ? spm::wrap_angle(r.theta[leg]) / kDegree + 0.0 : nan;
-                  }
-                }
-                for (std::size_t c = 0; c < table.size(); ++c) {
-                  if (column_data[c] != nullptr) {
-                    column_data[c][k] = ok && computed[c] ? table[c].value(r) : nan;
-                  }
-                }
-              }
-            };
-            const py::ssize_t per = (last - first + workers - 1) / workers;
-            std::vector<std::thread> pool;
-            for (py::ssize_t t = 1; t < workers; ++t) {
-              const py::ssize_t begin = std::min(last, first + t * per);
-              pool.emplace_back(fill, begin, std::min(last, begin + per));
-            }
-            fill(first, std::min(last, first + per));
-            for (std::thread& thread : pool) {
-              thread.join();
-            }
-          }
-        }
-        py::dict out;
-        out["status_code"] = status;
-        if (wanted("K")) {
-          out["K"] = K;
-        }
-        if (wanted("theta")) {
-          out["theta"] = theta;
-        }
-        for (std::size_t c = 0; c < table.size(); ++c) {
-          if (column_data[c] != nullptr) {
-            out[py::str(table[c].name)] = columns[c];
-          }
-        }
-        return out;
+              spm::evaluate_batch(plan, zyx, working_mode, r, threads, results);
+            });
       },
       py::arg("design"), py::arg("poses"), py::arg("mode") = "", py::arg("solver") = "fast",
       py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),

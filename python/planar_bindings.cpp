@@ -1,10 +1,12 @@
 // Python bindings of the planar 3-RRR robot (docs/planar-3rrr.md): PlanarDesign, and ik, fk,
 // stiffness, leg_stiffness and deflection overloaded on it. Poses are (x, y, phi) in m, m, deg
 // as on the command line (--pose X,Y,PHI); K_C is at the platform centre P in the base frame.
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,9 +14,11 @@
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/planar_design_yaml.hpp"
+#include "msa/planar/batch.hpp"
 #include "msa/planar/kinematics.hpp"
 #include "msa/planar/stiffness.hpp"
 #include "msa/sys/text.hpp"
+#include "pose_batch.hpp"
 
 namespace msa::python {
 namespace {
@@ -173,6 +177,40 @@ void bind_planar(py::module_& m) {
       py::arg("point") = "centre",
       "Planar: the deflection of P (dp in m, dphi in rad, base frame) under the wrench (F in N, "
       "M in N m) at P.");
+  m.def(
+      "batch",
+      [](const planar::Design& d,
+         py::array_t<double, py::array::c_style | py::array::forcecast> poses,
+         const std::string& mode, const std::string& solver, int threads, bool indices,
+         std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point,
+         std::optional<std::vector<std::string>> fields) {
+        require_centre(point);
+        engine::BatchRequest request;
+        request.solver = planar_solver_of(solver);
+        request.indices = indices;
+        request.singularity_threshold = threshold_of(threshold);
+        if (wrench) {
+          request.deflection = true;
+          request.wrench = wrench_of(*wrench);
+        }
+        const planar::WorkingMode working_mode = planar_mode_of(d, mode);
+        return evaluate_pose_batch(
+            poses, "X, Y in m and PHI in deg", planar::kLegs, request, threads, fields,
+            [&](const std::vector<Vector3d>& written, const engine::BatchRequest& r,
+                std::vector<engine::PoseResult>& results) {
+              std::vector<planar::Pose> si(written.size());
+              for (std::size_t k = 0; k < si.size(); ++k) {
+                si[k] = planar::Pose(written[k](0), written[k](1), written[k](2) * kDegree);
+              }
+              planar::evaluate_batch(d, si, working_mode, r, threads, results);
+            });
+      },
+      py::arg("design"), py::arg("poses"), py::arg("mode") = "", py::arg("solver") = "fast",
+      py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),
+      py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
+      py::arg("fields") = py::none(),
+      "Planar: K_C at P and indices for many poses (an (N, 3) array of x m, y m, phi deg), "
+      "computed without the GIL on all threads: the dict of the spherical robot's batch.");
 }
 
 }  // namespace msa::python

@@ -1,3 +1,5 @@
+find_package(Threads REQUIRED)
+
 # Layer 1: the general MSA engine (spatial algebra, sections, elements, assembly, solvers).
 # It knows nothing about spherical manipulators.
 add_library(msa_engine
@@ -16,10 +18,13 @@ add_library(msa_engine
   engine/stiffness.cpp
   engine/structure.cpp
   engine/stiffness_matrix.cpp
+  engine/pose_result.cpp
+  engine/pose_indices.cpp
+  engine/pose_grid.cpp
 )
 target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(msa_engine PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+target_link_libraries(msa_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
 add_library(msa::engine ALIAS msa_engine)
 
@@ -43,7 +48,6 @@ add_library(msa_spm
   spm/batch_measures.cpp
   spm/batch_unpack.cpp
   spm/batch_threads.cpp
-  spm/pose_indices.cpp
   spm/vjm.cpp
   spm/map.cpp
   spm/clearance.cpp
@@ -57,7 +61,6 @@ add_library(msa_spm
   io/design_writer.cpp
   io/npy.cpp
 )
-find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 target_link_libraries(msa_spm PUBLIC msa_engine msa_sys Threads::Threads PRIVATE yaml-cpp
                                       nlohmann_json::nlohmann_json ZLIB::ZLIB
@@ -67,7 +70,7 @@ add_library(msa::spm ALIAS msa_spm)
 
 # Layer 2: the planar 3-RRR manipulator (docs/planar-3rrr.md), built only on the engine.
 add_library(msa_planar planar/design.cpp planar/kinematics.cpp planar/forward_kinematics.cpp
-                       planar/stiffness.cpp)
+                       planar/stiffness.cpp planar/batch.cpp)
 target_link_libraries(msa_planar PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_planar PROPERTIES EXPORT_NAME planar POSITION_INDEPENDENT_CODE ON)
 add_library(msa::planar ALIAS msa_planar)

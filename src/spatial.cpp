@@ -1,6 +1,18 @@
 #include "msa/spatial.hpp"
 
+#include <cmath>
+
+#include "msa/constants.hpp"
+
 namespace msa {
+
+double wrap_angle(double angle) {
+  double wrapped = std::remainder(angle, 2.0 * kPi);  // in [-pi, pi]
+  if (wrapped <= -kPi) {
+    wrapped += 2.0 * kPi;
+  }
+  return wrapped;
+}
 
 Matrix3d skew(const Vector3d& v) {
   Matrix3d S;

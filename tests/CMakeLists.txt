@@ -23,6 +23,7 @@ add_executable(msa_tests
   engine/stiffness_test.cpp
   engine/structure_test.cpp
   engine/stiffness_matrix_test.cpp
+  engine/pose_result_test.cpp
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp
@@ -31,6 +32,7 @@ add_executable(msa_tests
   planar/kinematics_test.cpp
   planar/stiffness_test.cpp
   planar/design_yaml_test.cpp
+  planar/batch_test.cpp
   spm/elastic_platform_test.cpp
   spm/conditioning_test.cpp
   spm/vjm_test.cpp

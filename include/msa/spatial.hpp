@@ -9,6 +9,9 @@
 
 namespace msa {
 
+/// Wraps an angle to (-pi, pi] (rad).
+double wrap_angle(double angle);
+
 /// Skew-symmetric matrix [v]x such that [v]x a = v x a (eq. M1).
 Matrix3d skew(const Vector3d& v);
 

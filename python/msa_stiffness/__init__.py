@@ -115,32 +115,33 @@ Design.replace = _replace
 WRIST_PRESETS = dict(_core.WRIST_PRESETS)  # name -> grid (docs/model.md, M26)
 
 
-def parse_grid(spec):
-    """[(axis, values in deg), ...] from 'AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]' or a preset."""
-    return [(axis, _np.linspace(low, high, count)) for axis, low, high, count in
-            _core.parse_grid(spec)]
+def parse_grid(spec, design=None):
+    """[(axis, values), ...] from 'AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]' or a preset: the
+    Euler angles z, y, x (deg), or for a PlanarDesign x, y (m) and phi (deg)."""
+    axes, _ = _core.grid(spec, (0.0, 0.0, 0.0), isinstance(design, PlanarDesign))
+    return [(axis, _np.asarray(values)) for axis, values in axes]
 
 
 def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wrench=None,
         mode="", threads=0, solver="fast", point="centre"):
-    """Indices over a grid of orientations. Returns a dict: 'axes' [(name, values deg)], 'zyx'
-    (cells, 3), 'status' (cells,), and each index as an array shaped like the grid (first axis
-    along the first grid axis), NaN where unreachable or singular."""
-    axes = parse_grid(grid)
-    order = {"z": 0, "y": 1, "x": 2}
-    mesh = _np.meshgrid(*[values for _, values in axes], indexing="ij")
-    cells = _np.tile(_np.asarray(at, dtype=float), (mesh[0].size, 1))
-    for (name, _), values in zip(axes, mesh):
-        cells[:, order[name]] = values.ravel()
+    """Indices over a grid of poses: of orientations (Z, Y, X in deg), or for a PlanarDesign of
+    x, y (m) and phi (deg). Returns a dict: 'axes' [(name, values)], 'cells' (cells, 3) (also
+    'zyx' for the spherical robot), 'status' (cells,), and each index as an array shaped like the
+    grid (first axis along the first grid axis), NaN where unreachable or singular."""
+    planar = isinstance(design, PlanarDesign)
+    axes, cells = _core.grid(grid, tuple(float(v) for v in at), planar)
+    axes = [(axis, _np.asarray(values)) for axis, values in axes]
+    shape = tuple(len(values) for _, values in axes)
     known = [name for name, _, _ in pose_indices()]
     for name in index:
         if name not in known:
             raise ValueError("--index: unknown index '" + name + "'")
     result = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
                    wrench=wrench, point=point, fields=list(index))
-    shape = mesh[0].shape
-    out = {"axes": axes, "zyx": cells,
+    out = {"axes": axes, "cells": cells,
            "status": _np.asarray(result["status"]).reshape(shape)}
+    if not planar:
+        out["zyx"] = cells
     for name in index:
         if name not in result:
             raise ValueError("--index: unknown index '" + name + "'")

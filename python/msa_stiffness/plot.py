@@ -103,9 +103,11 @@ def number(value):
     return f"{value:.2e}"
 
 
-def axis_label(axis, preset=None):
-    """'Y (deg)', or with a wrist preset the anatomy: 'Y (deg): extension <- -> flexion'."""
-    label = f"{axis.upper()} (deg)"
+def axis_label(axis, preset=None, unit="deg"):
+    """'Y (deg)' for an Euler angle, 'x (mm)' or 'phi (deg)' for a planar robot's coordinates,
+    or with a wrist preset the anatomy: 'Y (deg): extension <- -> flexion'."""
+    name = axis.upper() if len(axis) == 1 and unit == "deg" else axis
+    label = f"{name} ({unit})"
     if preset in WRIST_PRESETS and axis in ANATOMY:
         negative, positive = ANATOMY[axis]
         label += f": {negative} \u2190  \u2192 {positive}"
@@ -240,19 +242,22 @@ def no_cell_text(panel, status, mode=None):
                zorder=10, bbox=dict(facecolor="white", edgecolor="0.3", boxstyle="round"))
 
 
-def mark_home(panel, x_range, y_range=None):
-    """The home pose (all angles 0) as a red cross, when inside the grid; returns its handle."""
+def mark_home(panel, x_range, y_range=None, unit="deg"):
+    """The home pose (all coordinates 0) as a red cross, when inside the grid; returns its
+    handle. `unit`: of the grid's axis (a curve's label) or "" when not all angles."""
     inside = min(x_range) <= 0 <= max(x_range) and (y_range is None or
                                                       min(y_range) <= 0 <= max(y_range))
     if not inside:
         return None
     if y_range is None:
-        return panel.axvline(0, color="red", lw=1, ls=":", zorder=3, label="home (0 deg)")
+        return panel.axvline(0, color="red", lw=1, ls=":", zorder=3, label=f"home (0 {unit})")
     return panel.plot([0], [0], ls="none", marker="+", color="red", ms=12, mew=2, zorder=3,
-                      label="home (all angles 0)")[0]
+                      label="home (all angles 0)" if unit == "deg" else
+                      "home (all coordinates 0)")[0]
 
 
-def heat_map(panel, axes, data, status, norm, cmap="viridis", contours=0, preset=None, mode=None):
+def heat_map(panel, axes, data, status, norm, cmap="viridis", contours=0, preset=None, mode=None,
+             axis_units=("deg", "deg")):
     """One index over two grid axes on `panel` (data in display units, first axis vertical):
     masked cells hatched by kind, optional labelled contour lines. Returns the image, or None
     when no cell is usable."""
@@ -274,8 +279,10 @@ def heat_map(panel, axes, data, status, norm, cmap="viridis", contours=0, preset
     draw_masks(panel, status, x_edges, y_edges)
     panel.set_xlim(x_edges[0], x_edges[-1])
     panel.set_ylim(y_edges[0], y_edges[-1])
-    panel.set_xlabel(axis_label(a1, preset))
-    panel.set_ylabel(axis_label(a0, preset))
+    panel.set_xlabel(axis_label(a1, preset, axis_units[1]))
+    panel.set_ylabel(axis_label(a0, preset, axis_units[0]))
+    if axis_units[0] == axis_units[1] == "mm":
+        panel.set_aspect("equal")  # a workspace in the plane: lengths to scale
     return image
 
 
@@ -298,7 +305,7 @@ def _contours(panel, x, y, data, norm, count):
 
 
 def curve(panel, axis, grid, data, status, limits, log=False, preset=None, mode=None, cut=None,
-          unit=""):
+          unit="", axis_unit="deg"):
     """One index over one grid axis (data in display units): masked cells hatched by kind, the
     y axis without offset notation, a constant shown as a flat line within +-5 %."""
     data = np.asarray(data, dtype=float)
@@ -324,7 +331,7 @@ def curve(panel, axis, grid, data, status, limits, log=False, preset=None, mode=
         panel.axhline(cut, color="0.3", ls="--", lw=1, zorder=1.5)
     draw_masks(panel, status, edges)
     panel.set_xlim(edges[0], edges[-1])
-    panel.set_xlabel(axis_label(axis, preset))
+    panel.set_xlabel(axis_label(axis, preset, axis_unit))
     panel.grid(alpha=0.3)
 
 
@@ -392,13 +399,26 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
              mode=None):
     """Draws a map into `out` (format by extension).
 
-    axes: [(name, 1-D values in deg)], one or two; values: {index: SI array shaped like the grid};
+    axes: [(name, 1-D values in deg)] or [(name, values, unit)] (unit "deg" or "m", shown in
+    mm), one or two; values: {index: SI array shaped like the grid};
     status: an array of ok / unreachable / singular / below-cut like the grid (None: NaN cells
     are 'unreachable or singular'); title: one or more lines; units: {index: SI unit} (default:
     INDICES); preset: a wrist preset (anatomical axis labels); options: the JSON's "plot"
     (ranges in SI, log, contours, cmap); cut: the JSON's "cut"; mode: the working mode (named
     when no cell is reachable). Returns the (closed) figure, for inspection."""
     options = options or {}
+    # Each axis in display units: angles in deg, lengths (m in the files) in mm.
+    axis_units = []
+    shown = []
+    for axis in axes:
+        name, grid = axis[0], np.asarray(axis[1], dtype=float)
+        unit = axis[2] if len(axis) > 2 else "deg"
+        if unit == "m":
+            grid, unit = grid * 1e3, "mm"
+        shown.append((name, grid))
+        axis_units.append(unit)
+    axes = shown
+    home_unit = axis_units[0] if all(u == "deg" for u in axis_units) or len(axes) == 1 else ""
     names = list(values)
     status = derived_status(values, status)
     values, status = apply_cut(values, status, cut)
@@ -425,16 +445,16 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
         cut_value = cut["min"] * factor if cut and cut.get("index") == name else None
         if two_d:
             image = heat_map(panel, axes, data, status, make_norm(*limits, index_log), cmap,
-                             contours, preset, mode)
+                             contours, preset, mode, axis_units)
             if image is not None:
                 colour_bar(figure, image, panel, with_unit(short, unit), index_log)
-            home = mark_home(panel, axes[1][1], axes[0][1])
+            home = mark_home(panel, axes[1][1], axes[0][1], home_unit)
         else:
             (axis, grid), = axes
             curve(panel, axis, grid, data, status, limits, index_log, preset, mode, cut_value,
-                  unit)
+                  unit, axis_units[0])
             panel.set_ylabel(with_unit(short, unit))
-            home = mark_home(panel, grid)
+            home = mark_home(panel, grid, unit=home_unit)
         panel.set_title(wrapped(label + (" (log scale)" if index_log else ""), 42), fontsize=10)
     if home is not None:
         handles.append(home)
@@ -452,11 +472,25 @@ def map_title(meta):
     """The title lines: design, working mode, fixed angles; where the indices are evaluated; the
     load when an index depends on it."""
     grid_axes = {g["axis"] for g in meta["grid"]}
-    fixed = ", ".join(f"{axis.upper()} = {number(value)}" for axis, value in
-                      zip("zyx", meta.get("at_deg", (0, 0, 0))) if axis not in grid_axes)
+    coordinates = meta.get("coordinates")
+    if coordinates is None:  # the spherical robot's Euler angles (maps before "coordinates")
+        fixed = ", ".join(f"{axis.upper()} = {number(value)}" for axis, value in
+                          zip("zyx", meta.get("at_deg", (0, 0, 0))) if axis not in grid_axes)
+        fixed = f"{fixed} deg" if fixed else ""
+    else:
+        parts = []
+        for coordinate, value in zip(coordinates, meta.get("at", (0, 0, 0))):
+            name, unit = coordinate["name"], coordinate["unit"]
+            if name in grid_axes:
+                continue
+            if unit == "m":
+                value, unit = value * 1e3, "mm"
+            shown = name.upper() if len(name) == 1 and unit == "deg" else name
+            parts.append(f"{shown} = {number(value)} {unit}")
+        fixed = ", ".join(parts)
     lines = [f"{meta.get('design', '')}: working mode {meta.get('mode', 'default')}"
-             + (f", {fixed} deg" if fixed else "")]
-    where = "at the centre O"
+             + (f", {fixed}" if fixed else "")]
+    where = "at " + meta.get("output_point", "the centre O")
     tool = meta.get("tool_point")
     if meta.get("point") == "tool" and tool is not None:
         where = "at the tool point (" + ", ".join(number(1e3 * c) for c in tool) + \
@@ -475,8 +509,11 @@ def read_map(meta, csv_path):
     """(axes, values {index: SI array}, status array, units {index: SI unit}) from the map's CSV,
     whose header is `z (deg),y (deg),x (deg),status,NAME (UNIT),...` and rows run over the grid
     with the first axis slowest; numbers are empty unless the status is ok."""
-    axes = [(g["axis"], np.linspace(g["from"], g["to"], g["count"])) for g in meta["grid"]]
-    shape = tuple(len(grid) for _, grid in axes)
+    # The values the command wrote (its one grid expansion); older maps give only the ends.
+    axes = [(g["axis"], np.asarray(g["values"], dtype=float) if "values" in g else
+             np.linspace(g["from"], g["to"], g["count"]), g.get("unit", "deg"))
+            for g in meta["grid"]]
+    shape = tuple(len(axis[1]) for axis in axes)
     indices = meta["indices"]
     values = {name: np.full(shape, np.nan) for name in indices}
     status = np.full(shape, "unreachable", dtype=object)

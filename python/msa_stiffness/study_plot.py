@@ -1213,7 +1213,7 @@ def compare_figure(compare_json):
                      (f" ({meta['poses']} poses)" if meta.get("poses") else ""))
     if meta.get("point"):
         where.append("indices at the tool point" if meta["point"] == "tool"
-                     else "indices at the centre O")
+                     else "indices at " + meta.get("output_point", "the centre O"))
     if where:
         title.append(", ".join(where))
     figure.suptitle("\n".join(plot.wrapped(line, 140) for line in title), fontsize=10)

@@ -77,12 +77,12 @@ int deflection_column(const Model& model, int node) {
   return 6 * model.node_count() + 6 * node;
 }
 
-Data::Data(const Model& model)
-    : system(MatrixXd::Zero(model.unknown_count(), model.unknown_count())),
-      lu(model.unknown_count() - 6),
-      a_inverse_b(MatrixXd::Zero(model.unknown_count() - 6, 6)),
-      row_scale(model.unknown_count() - 6),
-      column_scale(model.unknown_count() - 6) {}
+// The dense buffers are sized by the dense solver when it first runs (assemble_system and the
+// assignments below resize them): the fast solver never touches them, and zeroing a 12n x 12n
+// matrix it does not use cost more than the fast solution itself (a planar leg: 2 x 56 kB).
+Data::Data(const Model& model) {
+  (void)model;
+}
 
 void assemble_system(const Model& model, Data& data) {
   data.factorised_model = nullptr;

@@ -76,6 +76,10 @@ bool parse_angle(const char* p, const char* end, double& value) {
          std::abs(value) <= kMaxAngleDegrees;
 }
 
+std::string names_of(const engine::PoseCoordinates& columns) {
+  return std::string(columns.names[0]) + "," + columns.names[1] + "," + columns.names[2];
+}
+
 }  // namespace
 
 bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
@@ -113,12 +117,25 @@ bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
   return true;
 }
 
-PoseCsvReader::PoseCsvReader(std::istream& in, std::string source)
-    : in_(in), source_(std::move(source)) {
+const engine::PoseCoordinates& euler_pose_columns() {
+  static const engine::PoseCoordinates columns{
+      {"z", "y", "x"}, {"deg", "deg", "deg"}, "Euler angles in degrees"};
+  return columns;
+}
+
+std::string PoseCsvReader::expected() const {
+  return names_of(pose_columns_) + " (" + pose_columns_.meaning + ")";
+}
+
+PoseCsvReader::PoseCsvReader(std::istream& in, std::string source,
+                             const engine::PoseCoordinates& columns)
+    : in_(in), pose_columns_(columns), source_(std::move(source)) {
+  const auto& n = pose_columns_.names;
+  const std::string names = names_of(pose_columns_);
   std::string line;
   if (!next_line(line)) {
     line_number_ = 1;
-    fail("the file is empty; expected the header 'z,y,x' (Euler angles in degrees)");
+    fail("the file is empty; expected the header '" + names + "' (" + pose_columns_.meaning + ")");
   }
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) {
     line.erase(0, 3);  // a UTF-8 byte-order mark, as spreadsheet programs write
@@ -132,21 +149,19 @@ PoseCsvReader::PoseCsvReader(std::istream& in, std::string source)
     std::string lower = name;
     std::transform(lower.begin(), lower.end(), lower.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const int axis = lower == "z" ? 0 : lower == "y" ? 1 : lower == "x" ? 2 : -1;
+    const int axis = lower == n[0] ? 0 : lower == n[1] ? 1 : lower == n[2] ? 2 : -1;
     if (axis >= 0 && found[axis] < 0) {
       found[axis] = static_cast<int>(k);
     } else if (axis >= 0 || name.empty()) {
       fail(std::string(name.empty() ? "an empty column name" : "the column '" + name + "' twice") +
-           " in the header; expected z,y,x (Euler angles in degrees) and other named columns");
+           " in the header; expected " + expected() + " and other named columns");
     } else {
       extra_columns_.push_back(name);
     }
   }
   if (!split || found[0] < 0 || found[1] < 0 || found[2] < 0) {
-    fail(
-        "expected the header 'z,y,x' (Euler angles in degrees, other columns passed through), "
-        "got " +
-        sys::quoted(line));
+    fail("expected the header '" + names + "' (" + pose_columns_.meaning +
+         ", other columns passed through), got " + sys::quoted(line));
   }
   columns_ = fields.size();
   for (int axis = 0; axis < 3; ++axis) {
@@ -219,8 +234,8 @@ bool PoseCsvReader::next_line(std::string& line) {
     // (+1: the carriage return of a CRLF line, removed below, does not count.)
     if (line.size() > kMaxPoseLineBytes + 1) {
       ++line_number_;
-      fail("line longer than " + std::to_string(kMaxPoseLineBytes) +
-           " bytes; expected z,y,x in degrees");
+      fail("line longer than " + std::to_string(kMaxPoseLineBytes) + " bytes; expected " +
+           expected());
     }
     if (newline != stop) {
       ++position_;
@@ -238,22 +253,23 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
                                 std::vector<std::string>* extras) {
   if (!extra_columns_.empty() && extras == nullptr) {
     line_number_ = 1;
-    fail("unexpected column '" + extra_columns_.front() + "' in the header; expected z,y,x");
+    fail("unexpected column '" + extra_columns_.front() + "' in the header; expected " +
+         names_of(pose_columns_));
   }
   std::size_t read = 0;
   std::string extra;
   std::string line;
   while (read < count && next_line(line)) {
     if (line.size() > kMaxPoseLineBytes) {
-      fail("line longer than " + std::to_string(kMaxPoseLineBytes) +
-           " bytes; expected z,y,x in degrees");
+      fail("line longer than " + std::to_string(kMaxPoseLineBytes) + " bytes; expected " +
+           expected());
     }
     if (compact(line).empty()) {
-      fail("blank line; expected three numbers z,y,x in degrees (one row per pose)");
+      fail("blank line; expected three numbers " + expected() + ", one row per pose");
     }
     Vector3d pose;
     if (!parse_row(line, pose, &extra)) {
-      fail("expected three finite numbers z,y,x in degrees (each within +-" +
+      fail("expected three finite numbers " + expected() + " (each within +-" +
            std::to_string(static_cast<long>(kMaxAngleDegrees)) + "), got " + sys::quoted(line));
     }
     degrees.push_back(pose);
@@ -264,7 +280,7 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
     ++rows_;
   }
   if (read == 0 && rows_ == 0) {
-    fail("no poses after the header; expected rows z,y,x in degrees");
+    fail("no poses after the header; expected rows " + expected());
   }
   return read;
 }

@@ -18,14 +18,6 @@ double cross_z(const Vector3d& a, const Vector3d& b) {
 }
 }  // namespace
 
-double wrap_angle(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * kPi);  // in [-pi, pi]
-  if (wrapped <= -kPi) {
-    wrapped += 2.0 * kPi;
-  }
-  return wrapped;
-}
-
 Vector3d planar_direction(double angle) {
   return Vector3d(std::cos(angle), std::sin(angle), 0.0);
 }

@@ -54,7 +54,8 @@ engine::Model leg_model(const Design& design, int leg, const Pose& pose,
 }
 
 RobotStiffness robot_stiffness(const Design& design, const Pose& pose, const WorkingMode& mode,
-                               engine::Solver solver, double singularity_threshold) {
+                               engine::Solver solver, double singularity_threshold,
+                               LegDetail detail) {
   RobotStiffness result;
   result.ik = checked_inverse_kinematics(design, pose, mode);
   result.actuated = actuated_angles(design, result.ik);
@@ -69,20 +70,14 @@ RobotStiffness robot_stiffness(const Design& design, const Pose& pose, const Wor
                                 format_value(result.measures.parallel) + ", threshold " +
                                 format_value(singularity_threshold) + ")");
   }
-  std::vector<engine::Model> chains;
-  std::vector<engine::Data> data;
+  // Eq. (10): every leg's chain ends at P, so K_C is the sum of the legs' stiffnesses there.
   for (int i = 0; i < kLegs; ++i) {
-    chains.push_back(leg_model(design, i, pose, result.ik.legs[i]));
-  }
-  for (const engine::Model& chain : chains) {
-    data.emplace_back(chain);
-  }
-  result.K = engine::parallel_stiffness(chains, data, solver);  // eq. (10)
-  // The legs one by one for their ranks (the sum above already holds their stiffnesses; this
-  // recomputation is cheap: 6x6 work per element with the fast solver).
-  for (int i = 0; i < kLegs; ++i) {
-    result.legs[i].K = engine::cartesian_stiffness(chains[i], data[i], solver);
-    result.legs[i].rank = stiffness_rank(result.legs[i].K);
+    const engine::Model chain = leg_model(design, i, pose, result.ik.legs[i]);
+    engine::Data data(chain);
+    result.legs[i].K = engine::cartesian_stiffness(chain, data, solver);
+    result.K += result.legs[i].K;
+    // The rank is a 6x6 SVD, about as costly as the leg's stiffness: only when asked.
+    result.legs[i].rank = detail == LegDetail::ranks ? stiffness_rank(result.legs[i].K) : -1;
   }
   engine::require_nonsingular_stiffness(result.K, "no leg resists");
   return result;

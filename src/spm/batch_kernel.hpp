@@ -85,9 +85,6 @@ extern template void fast_kernel<Lane>(const BatchPlan&, const std::array<Lane, 
 std::array<double, 9> row_major(const Matrix3d& Q);
 
 // batch_measures.cpp
-/// The requested indices and deflection of a pose whose K is set (M22, at request.point); a K
-/// that is not positive definite there makes the pose singular.
-void fill_indices(const BatchRequest& request, const Matrix3d& Q, PoseResult& result);
 /// The kinematic conditioning (M28) on the fast path, by the kernel's formulas.
 double fast_conditioning(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode);
 /// The kinematic conditioning (M28) on the reference path, from inverse_kinematics()' angles.

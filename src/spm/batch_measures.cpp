@@ -52,37 +52,6 @@ double conditioning_of_axes(const BatchPlan& plan, const std::array<Vector3d, kM
 
 }  // namespace
 
-void fill_indices(const BatchRequest& request, const Matrix3d& Q, PoseResult& result) {
-  // At a tool point p (platform frame), K is transported there (M3): its block eigenvalues and
-  // worst deflections are those of the point; K_C at O is transported congruently, so it is
-  // positive definite exactly when K_C is.
-  const Matrix6d K =
-      request.point.isZero() ? result.K : transport_stiffness(result.K, Q * request.point);
-  Eigen::LLT<Matrix6d> llt(K);
-  if (llt.info() != Eigen::Success) {
-    result.status = PoseStatus::singular;
-    return;
-  }
-  if (request.indices) {
-    // The iterative 3x3 solver, not computeDirect: the closed form loses up to 1e-8 relative on
-    // blocks whose eigenvalues spread over decades.
-    Eigen::SelfAdjointEigenSolver<Matrix3d> t(K.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly);
-    Eigen::SelfAdjointEigenSolver<Matrix3d> r(K.bottomRightCorner<3, 3>(), Eigen::EigenvaluesOnly);
-    result.translational_eigenvalues = t.eigenvalues();
-    result.rotational_eigenvalues = r.eigenvalues();
-    const Matrix6d C = llt.solve(Matrix6d::Identity());
-    Eigen::SelfAdjointEigenSolver<Matrix3d> cf(C.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly);
-    Eigen::SelfAdjointEigenSolver<Matrix3d> cm(C.bottomRightCorner<3, 3>(), Eigen::EigenvaluesOnly);
-    result.worst_force_deflection = cf.eigenvalues()(2);
-    result.worst_moment_deflection = cm.eigenvalues()(2);
-  }
-  if (request.deflection) {
-    const Vector6d dt = llt.solve(request.wrench);
-    result.deflection_magnitude = dt.head<3>().norm();
-    result.rotation_magnitude = dt.tail<3>().norm();
-  }
-}
-
 // The conditioning on the fast path: w_i and v_i by the kernel's formulas (M18, no trigonometric
 // calls) in scalar arithmetic, not read from the lanes, so that a pose gets the same bits in a
 // SIMD lane of evaluate_batch() as in evaluate_pose(). For a reachable pose.

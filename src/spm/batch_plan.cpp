@@ -43,18 +43,6 @@ BatchPlan::LinkAtCentre link_at_centre(const CurvedBeam& beam) {
 
 }  // namespace
 
-std::string to_string(PoseStatus status) {
-  switch (status) {
-    case PoseStatus::ok:
-      return "ok";
-    case PoseStatus::unreachable:
-      return "unreachable";
-    case PoseStatus::singular:
-      return "singular";
-  }
-  return "unknown";
-}
-
 BatchPlan make_batch_plan(const Design& design) {
   validate_design(design);
   if (design.legs > kMaxBatchLegs) {

@@ -62,7 +62,7 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    fill_indices(request, Q, result);
+    engine::fill_pose_indices(request, Q, result);
   }
 }
 
@@ -130,7 +130,7 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    fill_indices(request, Q, result);
+    engine::fill_pose_indices(request, Q, result);
   }
 }
 

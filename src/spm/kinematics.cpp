@@ -38,14 +38,6 @@ Vector3d zyx_from_orientation(const Matrix3d& Q) {
   return Vector3d(z, y, x);
 }
 
-double wrap_angle(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * kPi);  // in [-pi, pi]
-  if (wrapped <= -kPi) {
-    wrapped += 2.0 * kPi;
-  }
-  return wrapped;
-}
-
 LegAxes leg_axes(const Design& design, int leg) {
   const double eta = 2.0 * kPi * leg / design.legs;
   const Matrix3d Rz = rotation_z(eta);

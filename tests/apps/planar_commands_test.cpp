@@ -4,11 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "msa/constants.hpp"
 #include "msa/io/planar_design_yaml.hpp"
@@ -177,12 +182,6 @@ TEST_F(PlanarCommands, Errors) {
   const std::string pose = error("stiffness " + spherical + " --pose 0,0,0", 2);
   EXPECT_NE(pose.find("--orientation"), std::string::npos) << pose;
   // The commands without a planar handler say so.
-  EXPECT_NE(error("map " + design +
-                      " --grid 'Z:-10:10:3,Y:0:0:1,X:0:0:1' --index min-trans-stiffness --out " +
-                      test::quoted((dir_ / "m").string()),
-                  2)
-                .find("map: not available for robot planar-3rrr yet"),
-            std::string::npos);
   EXPECT_NE(error("link " + design + " --link proximal", 2)
                 .find("not available for robot planar-3rrr yet"),
             std::string::npos);
@@ -201,6 +200,223 @@ TEST_F(PlanarCommands, Errors) {
       run_json("stiffness " + test::quoted(explicit_spherical) + " --orientation 10,0,0");
   const nlohmann::json b = run_json("stiffness " + spherical + " --orientation 10,0,0");
   EXPECT_EQ(a.at("K"), b.at("K"));
+}
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  for (std::string field; std::getline(stream, field, ',');) {
+    fields.push_back(field);
+  }
+  if (!line.empty() && line.back() == ',') {
+    fields.emplace_back();
+  }
+  return fields;
+}
+
+// batch reads x,y,phi (m, m, deg) and writes, per row, what `stiffness --pose` gives at that
+// pose, bit for bit (both print doubles that read back exactly); an unreachable row stays empty
+// and the passed-through column follows.
+TEST_F(PlanarCommands, BatchRowsAreTheStiffnessCommands) {
+  const std::string design = test::quoted(kPlanar);
+  const std::string poses = (dir_ / "poses.csv").string();
+  std::ofstream(poses) << "id,x,y,phi\nA,0.02,-0.01,5\nB,0,0,0\nC,2,0,0\n";
+  const std::string out = (dir_ / "out.csv").string();
+  const test::RunResult r =
+      run("batch " + design + " --poses " + test::quoted(poses) + " --out " + test::quoted(out) +
+          " --mode +-+ --fields theta,K,effective-trans-stiffness --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> lines = lines_of(out);
+  ASSERT_EQ(lines.size(), 4u);
+  const std::vector<std::string> header = fields_of(lines[0]);
+  ASSERT_EQ(header.size(), 3u + 1u + 3u + 36u + 1u + 1u);
+  EXPECT_EQ(header[0], "x");
+  EXPECT_EQ(header[1], "y");
+  EXPECT_EQ(header[2], "phi");
+  EXPECT_EQ(header[3], "status");
+  EXPECT_EQ(header[4], "theta1");
+  EXPECT_EQ(header[7], "K11");
+  EXPECT_EQ(header[43], "effective-trans-stiffness");
+  EXPECT_EQ(header[44], "id");
+  for (const auto& [row, pose] : {std::pair{1, std::string("0.02,-0.01,5")}, {2, "0,0,0"}}) {
+    const std::vector<std::string> f = fields_of(lines[static_cast<std::size_t>(row)]);
+    ASSERT_EQ(f.size(), header.size());
+    EXPECT_EQ(f[3], "ok");
+    const nlohmann::json expected =
+        run_json("stiffness " + design + " --pose " + pose + " --mode +-+");
+    for (int k = 0; k < 36; ++k) {
+      EXPECT_EQ(std::stod(f[7 + static_cast<std::size_t>(k)]),
+                expected.at("K").at(k / 6).at(k % 6).get<double>())
+          << "row " << row << " K" << k / 6 + 1 << k % 6 + 1;
+    }
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(std::stod(f[4 + static_cast<std::size_t>(i)]),
+                  expected.at("theta_deg").at(i).get<double>(), 1e-12);
+    }
+    // 1 / the largest eigenvalue of the compliance's force block (docs/model.md, M22).
+    const Matrix6d K = test::matrix6_of(expected.at("K"));
+    const Matrix3d C = K.inverse().topLeftCorner<3, 3>();
+    const double worst = Eigen::SelfAdjointEigenSolver<Matrix3d>(C).eigenvalues()(2);
+    EXPECT_NEAR(std::stod(f[43]), 1.0 / worst, 1e-10 / worst);
+  }
+  const std::vector<std::string> unreachable = fields_of(lines[3]);
+  EXPECT_EQ(unreachable[3], "unreachable");
+  EXPECT_EQ(unreachable[4], "");
+  EXPECT_EQ(unreachable.back(), "C");
+  // --json's summary names the robot and the columns' units.
+  const std::string summary_out = (dir_ / "s.csv").string();
+  const nlohmann::json summary = run_json("batch " + design + " --poses " + test::quoted(poses) +
+                                          " --out " + test::quoted(summary_out) + " --quiet");
+  EXPECT_EQ(summary.at("robot"), "planar-3rrr");
+  EXPECT_EQ(summary.at("units").at("x"), "m");
+  EXPECT_EQ(summary.at("units").at("phi"), "deg");
+  EXPECT_EQ(summary.at("unreachable"), 1);
+}
+
+TEST_F(PlanarCommands, BatchErrors) {
+  const std::string design = test::quoted(kPlanar);
+  const std::string euler = (dir_ / "euler.csv").string();
+  std::ofstream(euler) << "z,y,x\n0,0,0\n";
+  const std::string out = test::quoted((dir_ / "o.csv").string());
+  const std::string header =
+      error("batch " + design + " --poses " + test::quoted(euler) + " --out " + out, 2);
+  EXPECT_NE(header.find("euler.csv:1: expected the header 'x,y,phi'"), std::string::npos) << header;
+  const std::string poses = (dir_ / "p.csv").string();
+  std::ofstream(poses) << "x,y,phi\n0,0,0\n0,abc,0\n";
+  const std::string row =
+      error("batch " + design + " --poses " + test::quoted(poses) + " --out " + out, 2);
+  EXPECT_NE(row.find("p.csv:3: expected three finite numbers x,y,phi"), std::string::npos) << row;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "o.csv"));
+  std::ofstream(poses) << "x,y,phi\n0,0,0\n";
+  EXPECT_NE(error("batch " + design + " --poses " + test::quoted(poses) + " --out " + out +
+                      " --point tool",
+                  2)
+                .find("no tool point"),
+            std::string::npos);
+  EXPECT_NE(error("batch " + design + " --poses " + test::quoted(poses) + " --out " + out +
+                      " --orientation 0,0,0",
+                  2)
+                .find("--orientation"),
+            std::string::npos);
+}
+
+// map over the plane: the CSV's cells in row-major order with the index batch gives, the JSON's
+// coordinates, grid values and units, the picture, the .npz's members.
+TEST_F(PlanarCommands, MapOverTheWorkspace) {
+  const std::string design = test::quoted(kPlanar);
+  const std::string prefix = (dir_ / "m").string();
+  const test::RunResult r = run("map " + design +
+                                " --grid y:-0.05:0.05:5,x:-0.04:0.04:3 --at 0,0,5 --index "
+                                "effective-trans-stiffness,conditioning --npz --quiet --out " +
+                                test::quoted(prefix));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> lines = lines_of(prefix + ".csv");
+  ASSERT_EQ(lines.size(), 1u + 15u);
+  EXPECT_EQ(lines[0],
+            "x (m),y (m),phi (deg),status,effective-trans-stiffness (N/m),conditioning (-)");
+  // Cell 4 = (y index 1, x index 1): y = -0.025, x = 0, phi = 5.
+  const std::vector<std::string> cell = fields_of(lines[1 + 4]);
+  EXPECT_EQ(cell[0], "0");
+  EXPECT_EQ(cell[1], "-0.025");
+  EXPECT_EQ(cell[2], "5");
+  EXPECT_EQ(cell[3], "ok");
+  const std::string poses = (dir_ / "cell.csv").string();
+  std::ofstream(poses) << "x,y,phi\n0,-0.025,5\n";
+  const std::string out = (dir_ / "cell-out.csv").string();
+  ASSERT_EQ(run("batch " + design + " --poses " + test::quoted(poses) + " --out " +
+                test::quoted(out) + " --fields effective-trans-stiffness,conditioning --quiet")
+                .status,
+            0);
+  const std::vector<std::string> batch = fields_of(lines_of(out)[1]);
+  EXPECT_EQ(cell[4], batch[4]);
+  EXPECT_EQ(cell[5], batch[5]);
+  const nlohmann::json meta = nlohmann::json::parse(test::read_text(prefix + ".json"));
+  EXPECT_EQ(meta.at("robot"), "planar-3rrr");
+  EXPECT_EQ(meta.at("at"), nlohmann::json::parse("[0.0, 0.0, 5.0]"));
+  EXPECT_FALSE(meta.contains("at_deg"));  // not all angles
+  EXPECT_EQ(meta.at("coordinates").at(2).at("name"), "phi");
+  EXPECT_EQ(meta.at("coordinates").at(0).at("unit"), "m");
+  EXPECT_EQ(meta.at("grid").at(0).at("axis"), "y");
+  EXPECT_EQ(meta.at("grid").at(0).at("unit"), "m");
+  EXPECT_EQ(meta.at("grid").at(0).at("values").size(), 5u);
+  EXPECT_EQ(meta.at("grid").at(1).at("values").at(2).get<double>(), 0.04);
+  EXPECT_EQ(meta.at("output_point"), "the platform centre P");
+  // A PNG of some size; the .npz holds the fixed coordinates as "at".
+  const std::string png = test::read_text(prefix + ".png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const std::string npz = test::read_text(prefix + ".npz");
+  EXPECT_NE(npz.find("at.npy"), std::string::npos);
+  EXPECT_EQ(npz.find("at_deg.npy"), std::string::npos);
+  EXPECT_NE(npz.find("y.npy"), std::string::npos);  // the grid axes by name
+  EXPECT_NE(npz.find("x.npy"), std::string::npos);
+  // The spherical robot's axes are refused, naming the planar ones.
+  const std::string wrong =
+      error("map " + design + " --grid z:-10:10:3 --index conditioning --out " +
+                test::quoted(prefix + "2"),
+            2);
+  EXPECT_NE(wrong.find("AXIS x, y or phi"), std::string::npos) << wrong;
+  EXPECT_NE(error("map " + design + " --grid wrist --index conditioning --out " +
+                      test::quoted(prefix + "2"),
+                  2)
+                .find("--grid"),
+            std::string::npos);
+}
+
+// compare: Popov and Klimchik (2018)'s table, every working mode and both actuation schemes, the
+// same over a grid and over its poses in a file.
+TEST_F(PlanarCommands, CompareModesAndActuations) {
+  const std::string design = test::quoted(kPlanar);
+  const nlohmann::json out = run_json("compare " + design +
+                                      " --workspace x:-0.1:0.1:5,y:-0.1:0.1:5 --at 0,0,10 "
+                                      "--modes --actuations --index effective-trans-stiffness");
+  ASSERT_EQ(out.at("rows").size(), 16u);
+  EXPECT_EQ(out.at("robot"), "planar-3rrr");
+  EXPECT_EQ(out.at("poses"), 25);
+  EXPECT_EQ(out.at("coordinates").at(2).at("name"), "phi");
+  // The same 25 poses from a file give the same rows.
+  std::ofstream poses_file((dir_ / "g.csv").string());
+  poses_file << "x,y,phi\n";
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      poses_file << -0.1 + 0.05 * i << "," << -0.1 + 0.05 * j << ",10\n";
+    }
+  }
+  poses_file.close();
+  const nlohmann::json from_file =
+      run_json("compare " + design + " --workspace " + test::quoted((dir_ / "g.csv").string()) +
+               " --modes --actuations --index effective-trans-stiffness");
+  ASSERT_EQ(from_file.at("rows").size(), 16u);
+  bool found = false;
+  for (std::size_t k = 0; k < 16; ++k) {
+    const nlohmann::json& a = out.at("rows").at(k);
+    const nlohmann::json& b = from_file.at("rows").at(k);
+    EXPECT_EQ(a.at("mode"), b.at("mode"));
+    EXPECT_EQ(a.at("actuation"), b.at("actuation"));
+    EXPECT_EQ(a.at("reachable"), b.at("reachable"));
+    if (!a.at("effective-trans-stiffness").is_null()) {
+      EXPECT_DOUBLE_EQ(a.at("effective-trans-stiffness").at("min").get<double>(),
+                       b.at("effective-trans-stiffness").at("min").get<double>());
+      EXPECT_EQ(a.at("effective-trans-stiffness").at("worst_pose").size(), 3u);
+      EXPECT_FALSE(a.at("effective-trans-stiffness").contains("worst_pose_zyx_deg"));
+    }
+    found = found || (a.at("mode") == "+-+" && a.at("actuation") == "middle");
+  }
+  EXPECT_TRUE(found);
+  // Designs of two robots are refused.
+  const std::string spherical = test::quoted(kExamples + "wrist-rehab.yaml");
+  EXPECT_NE(error("compare " + design + " " + spherical + " --workspace x:0:0.01:2", 2)
+                .find("expected designs of one robot"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import msa_stiffness as msa
+from msa_stiffness import plot
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EXAMPLES = os.path.join(ROOT, "examples")
@@ -105,3 +106,83 @@ def test_elastic_platform_design_equals_the_command_line():
     stiff = design.replace({"platform.material.E": 2e12})
     gap = np.abs(msa.stiffness(stiff, (10, 5, -5)) - rigid).max()
     assert gap < 1e-2 * np.abs(np.abs(K - rigid).max())
+
+
+def test_batch_equals_stiffness_pose_by_pose_and_the_command_line(tmp_path):
+    design = planar()
+    poses = np.array([[0.01, -0.005, 5.0], [0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [-0.03, 0.02, -12.0]])
+    result = msa.batch(design, poses, wrench=(5.0, -3.0, 2.0, 0.1, -0.2, 0.3))
+    assert list(result["status"]) == ["ok", "ok", "unreachable", "ok"]
+    for k in (0, 1, 3):
+        # The same library path: equal to the last bit.
+        assert np.array_equal(result["K"][k], msa.stiffness(design, tuple(poses[k])))
+        dt = msa.deflection(design, tuple(poses[k]), (5.0, -3.0, 2.0, 0.1, -0.2, 0.3))
+        assert result["deflection"][k] == pytest.approx(np.linalg.norm(dt[:3]), rel=1e-12)
+    assert np.isnan(result["K"][2]).all() and np.isnan(result["theta"][2]).all()
+    assert result["theta"].shape == (4, 3)
+    # The command line's batch over the same poses.
+    path = tmp_path / "poses.csv"
+    path.write_text("x,y,phi\n" + "\n".join(",".join(repr(v) for v in row) for row in poses) + "\n")
+    out = tmp_path / "out.csv"
+    subprocess.run([CLI, "batch", PLANAR, "--poses", str(path), "--out", str(out), "--quiet"],
+                   check=True)
+    rows = [line.split(",") for line in out.read_text().splitlines()[1:]]
+    for k in (0, 1, 3):
+        K = np.array([float(v) for v in rows[k][7:43]]).reshape(6, 6)
+        assert np.array_equal(K, result["K"][k])
+    # Threads change nothing.
+    one = msa.batch(design, poses, threads=1)
+    assert np.array_equal(one["K"], result["K"], equal_nan=True)
+    with pytest.raises(ValueError, match="point"):
+        msa.batch(design, poses, point="tool")
+    with pytest.raises(ValueError, match="X, Y in m and PHI in deg"):
+        msa.batch(design, np.zeros((2, 2)))
+
+
+def test_map_over_the_plane_is_batch_over_the_grid():
+    design = planar()
+    data = msa.map(design, "y:-0.05:0.05:5,x:-0.04:0.04:3", at=(0.0, 0.0, 5.0),
+                   index=("effective-trans-stiffness", "conditioning"))
+    assert [name for name, _ in data["axes"]] == ["y", "x"]
+    assert data["effective-trans-stiffness"].shape == (5, 3)
+    assert "zyx" not in data
+    # Cell (1, 2): y = -0.025, x = 0.04, phi = 5 (the first axis slowest).
+    assert tuple(data["cells"][1 * 3 + 2]) == (0.04, -0.025, 5.0)
+    single = msa.batch(design, np.array([[0.04, -0.025, 5.0]]))
+    assert data["effective-trans-stiffness"][1, 2] == single["effective-trans-stiffness"][0]
+    assert 0 < data["conditioning"].min() <= data["conditioning"].max() <= 1
+    # The planar axes only; the spherical robot keeps its Euler angles and presets.
+    assert [a for a, _ in msa.parse_grid("phi:-10:10:3", design)] == ["phi"]
+    with pytest.raises(ValueError, match="AXIS x, y or phi"):
+        msa.map(design, "z:-10:10:3")
+    assert [a for a, _ in msa.parse_grid("wrist")] == ["y", "x"]
+
+
+def test_the_map_picture_of_the_plane_has_its_units(tmp_path):
+    """`msa-stiffness map` on the planar robot: axes in mm and deg, the fixed coordinate in the
+    title, equal scales on a workspace map, K at P."""
+    prefix = str(tmp_path / "plane")
+    subprocess.run([CLI, "map", PLANAR, "--grid", "y:-0.1:0.1:21,x:-0.1:0.1:21", "--at", "0,0,10",
+                    "--index", "effective-trans-stiffness", "--format", "svg", "--out", prefix,
+                    "--quiet"], check=True)
+    with open(prefix + ".svg", encoding="utf-8") as f:
+        svg = f.read()
+    for expected in ("x (mm)", "y (mm)", "phi = 10 deg", "home (all coordinates 0)",
+                     "translational stiffness (N/mm)"):
+        assert expected in svg, expected
+    meta = json.load(open(prefix + ".json", encoding="utf-8"))
+    axes, values, status, _ = plot.read_map(meta, prefix + ".csv")
+    assert [(name, unit) for name, _, unit in axes] == [("y", "m"), ("x", "m")]
+    assert values["effective-trans-stiffness"].shape == (21, 21)
+    figure = plot.plot_map(axes, values, status, "t", str(tmp_path / "again.png"))
+    panel = figure.axes[0]
+    assert panel.get_xlim() == pytest.approx((-105.0, 105.0))  # mm, half a cell beyond the grid
+    assert panel.get_aspect() == 1.0
+    curve = str(tmp_path / "phi")
+    subprocess.run([CLI, "map", PLANAR, "--grid", "phi:-30:30:13", "--at", "0.02,0,0", "--index",
+                    "effective-trans-stiffness", "--format", "svg", "--out", curve, "--quiet"],
+                   check=True)
+    with open(curve + ".svg", encoding="utf-8") as f:
+        svg = f.read()
+    for expected in ("phi (deg)", "x = 20 mm, y = 0 mm", "home (0 deg)"):
+        assert expected in svg, expected

@@ -31,6 +31,7 @@ std::string to_string(Solver solver);
 
 /// Work buffers for one model, sized once (Pinocchio-style Model/Data split).
 struct Data {
+  /// Empty buffers: the dense solver sizes them for `model` when it runs (the fast one needs none).
   explicit Data(const Model& model);
 
   MatrixXd system;                   ///< the square matrix of eq. (8), 12 n x 12 n

@@ -1,18 +1,20 @@
 #pragma once
 /// @file
-/// Streaming reader of pose files: CSV with the header z,y,x (intrinsic Z-Y-X Euler angles in
-/// degrees; case, spaces and a UTF-8 byte-order mark are accepted) and one pose per row; other
-/// columns (an id, a time stamp), in any order around z, y, x, are kept as written and passed
-/// through (a field in double quotes may hold commas, "" a quote). Rows are
-/// read in chunks, so memory stays bounded whatever the file's size. Every malformed row, a blank
-/// line, a line longer than kMaxPoseLineBytes, an angle beyond kMaxAngleDegrees or a file without
-/// poses raises InputFileError "FILE:LINE: ...".
+/// Streaming reader of pose files: CSV with a header naming the robot's three pose coordinates
+/// (engine::PoseCoordinates: z,y,x, intrinsic Z-Y-X Euler angles in degrees, for the spherical
+/// robot; x,y,phi in m, m and degrees for the planar one; case, spaces and a UTF-8 byte-order mark
+/// are accepted) and one pose per row; other columns (an id, a time stamp), in any order around
+/// them, are kept as written and passed through (a field in double quotes may hold commas, "" a
+/// quote). Rows are read in chunks, so memory stays bounded whatever the file's size. Every
+/// malformed row, a blank line, a line longer than kMaxPoseLineBytes, a value beyond
+/// kMaxAngleDegrees or a file without poses raises InputFileError "FILE:LINE: ...".
 
 #include <cstddef>
 #include <istream>
 #include <string>
 #include <vector>
 
+#include "msa/engine/pose_grid.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/types.hpp"
 
@@ -23,19 +25,24 @@ constexpr std::size_t kMaxPoseLineBytes = 4096;
 /// sines would keep fewer than 13 significant digits.
 constexpr double kMaxAngleDegrees = 1e5;
 
+/// z,y,x (deg): "Euler angles in degrees", the spherical robot's pose coordinates (the default).
+const engine::PoseCoordinates& euler_pose_columns();
+
 class PoseCsvReader {
  public:
   /// Reads and checks the header. `source` names the input in messages.
-  PoseCsvReader(std::istream& in, std::string source);
+  PoseCsvReader(std::istream& in, std::string source,
+                const engine::PoseCoordinates& columns = euler_pose_columns());
 
-  /// Appends up to `count` poses (Z, Y, X in degrees, as written) to `degrees`, and, when the
+  /// Appends up to `count` poses (the three coordinates in the order of the coordinates' names, as
+  /// written) to `degrees`, and, when the
   /// header has other columns, each row's other fields as written, joined by commas, to
   /// `extras`; returns how many were read, 0 at the end of the input (InputFileError if the file
   /// held no pose at all, or if it has other columns and `extras` is null).
   std::size_t read(std::size_t count, std::vector<Vector3d>& degrees,
                    std::vector<std::string>* extras = nullptr);
 
-  /// The header's columns other than z, y, x, in order, as written (trimmed).
+  /// The header's columns other than the pose's, in order, as written (trimmed).
   const std::vector<std::string>& extra_columns() const { return extra_columns_; }
 
   /// Rows read so far.
@@ -47,10 +54,14 @@ class PoseCsvReader {
 
   bool parse_row(const std::string& line, Vector3d& pose, std::string* extra);
 
+  // "z,y,x (Euler angles in degrees)": the pose columns in messages.
+  std::string expected() const;
+
   std::istream& in_;
+  engine::PoseCoordinates pose_columns_;
   std::vector<std::string> extra_columns_;
   std::size_t columns_ = 3;
-  int slot_[3] = {0, 1, 2};  ///< the column of z, y and x
+  int slot_[3] = {0, 1, 2};  ///< the column of each pose coordinate
   std::string source_;
   std::size_t line_number_ = 0;
   std::size_t rows_ = 0;

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "msa/engine/pose_result.hpp"
 #include "msa/planar/design.hpp"
+#include "msa/spatial.hpp"
 #include "msa/types.hpp"
 
 namespace msa::planar {
@@ -18,8 +20,8 @@ namespace msa::planar {
 /// rotation of the platform frame about z (rad).
 using Pose = Vector3d;
 
-/// Wraps an angle to (-pi, pi].
-double wrap_angle(double angle);
+/// Wraps an angle to (-pi, pi] (msa/spatial.hpp).
+using msa::wrap_angle;
 
 /// The unit vector (cos angle, sin angle, 0).
 Vector3d planar_direction(double angle);
@@ -131,10 +133,8 @@ Matrix3d velocity_jacobian(const Design& design, const Pose& pose, const Inverse
 ///  - parallel = |det[l_x, l_y, m_i / r_p]| / (3 sqrt(3) / 2), m_i = ((C_i - P) x l_i) . z: 0 when
 ///    the three transmission lines are concurrent or parallel (A singular); 3 sqrt(3) / 2 is the
 ///    largest value, lines tangent to the platform circle at 120 deg.
-struct SingularityMeasures {
-  double serial = 0.0;
-  double parallel = 0.0;
-};
+/// (The engine's pair, msa/engine/pose_result.hpp, which every robot's pose results share.)
+using engine::SingularityMeasures;
 SingularityMeasures singularity_measures(const Design& design, const Pose& pose,
                                          const InverseKinematics& ik);
 

@@ -30,8 +30,14 @@ engine::Model leg_model(const Design& design, int leg, const Pose& pose,
 
 struct LegStiffness {
   Matrix6d K = Matrix6d::Zero();  ///< at P, base axes, (dp; dphi) x (F; M), SI
-  int rank = 0;  ///< 6 - the number of passive joints (4 with zero passive stiffness)
+  /// 6 - the number of passive joints (4 with zero passive stiffness); -1 when not computed
+  /// (LegDetail::none).
+  int rank = 0;
 };
+
+/// Whether robot_stiffness computes each leg's rank (a 6x6 SVD per leg): the stiffness command
+/// reports them; a batch of poses needs only K_C.
+enum class LegDetail { ranks, none };
 
 struct RobotStiffness {
   InverseKinematics ik;
@@ -43,10 +49,11 @@ struct RobotStiffness {
 
 /// K_C at `pose` in working mode `mode`: inverse kinematics (Unreachable naming the legs that
 /// cannot reach), the singularity measures (SingularConfiguration when either is below
-/// `singularity_threshold`, or is 0), one chain per leg, engine::parallel_stiffness; throws
-/// SingularConfiguration when K_C fails engine::is_singular_stiffness.
+/// `singularity_threshold`, or is 0), one chain per leg, their stiffnesses at P summed (eq. 10);
+/// throws SingularConfiguration when K_C fails engine::is_singular_stiffness.
 RobotStiffness robot_stiffness(const Design& design, const Pose& pose, const WorkingMode& mode,
-                               engine::Solver solver, double singularity_threshold = 0.0);
+                               engine::Solver solver, double singularity_threshold = 0.0,
+                               LegDetail detail = LegDetail::ranks);
 
 /// The in-plane block of a 6x6 stiffness: rows and columns (x, y, phi_z) = indices (0, 1, 5),
 /// i.e. (dp_x, dp_y, dphi_z) x (F_x, F_y, M_z).

@@ -16,13 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "msa/engine/pose_result.hpp"
 #include "msa/engine/stiffness.hpp"
 #include "msa/spm/indices.hpp"  // the index table of PoseResults (PoseIndex, pose_indices())
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::spm {
 
-constexpr int kMaxBatchLegs = 8;
+constexpr int kMaxBatchLegs = engine::kMaxActuatedJoints;
 
 /// Pose-independent data of a design, built once.
 struct BatchPlan {
@@ -48,43 +49,12 @@ struct BatchPlan {
 /// Throws InvalidInput for more than kMaxBatchLegs legs.
 BatchPlan make_batch_plan(const Design& design);
 
-enum class PoseStatus { ok, unreachable, singular };
-std::string to_string(PoseStatus status);
-
-/// What to compute beyond K_C.
-struct BatchRequest {
-  bool theta = true;     ///< the actuated angles (one atan2 per leg); w_i needs none
-  bool indices = false;  ///< stiffness indices (eigenvalues, worst deflections)
-  bool deflection = false;
-  /// The conditioning index (with `indices`): a 3x3 SVD, about 15 % of a pose's cost, so only
-  /// when asked.
-  bool conditioning = false;
-  Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at the point below
-  /// The point the indices and the deflection refer to, in the platform frame (m): O by default,
-  /// the design's tool point for `--point tool`. K is transported there (docs/model.md, M3); the
-  /// PoseResult's K stays K_C at O.
-  Vector3d point = Vector3d::Zero();
-  double singularity_threshold = 1e-6;
-  engine::Solver solver = engine::Solver::fast;
-};
-
-struct PoseResult {
-  PoseStatus status = PoseStatus::ok;
-  std::array<double, kMaxBatchLegs> theta{};  ///< rad
-  Matrix6d K = Matrix6d::Zero();
-  SingularityMeasures singularity;
-  // Filled when requested (and status ok):
-  Vector3d translational_eigenvalues = Vector3d::Zero();  ///< ascending, N/m
-  Vector3d rotational_eigenvalues = Vector3d::Zero();     ///< ascending, N m/rad
-  double worst_force_deflection = 0.0;                    ///< m/N
-  double worst_moment_deflection = 0.0;                   ///< rad/(N m)
-  double deflection_magnitude = 0.0;                      ///< |dp| (m) under the wrench
-  double rotation_magnitude = 0.0;                        ///< |dphi| (rad) under the wrench
-  /// Kinematic conditioning sigma_min(J) / sigma_max(J) of omega = J theta_dot (docs/model.md,
-  /// M28), dimensionless in [0, 1], 0 at a serial or parallel singularity of the actuated joints.
-  /// Filled with `indices` for every reachable pose, singular ones included.
-  double conditioning = 0.0;
-};
+// The pose results every robot shares (msa/engine/pose_result.hpp), under the spherical robot's
+// names.
+using engine::BatchRequest;
+using engine::PoseResult;
+using engine::PoseStatus;
+using engine::to_string;
 
 /// One pose: orientation Q, working mode (one sign per leg). No heap allocation for Solver::fast.
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,

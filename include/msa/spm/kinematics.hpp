@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "msa/engine/pose_result.hpp"
+#include "msa/spatial.hpp"
 #include "msa/spm/design.hpp"
 #include "msa/types.hpp"
 
@@ -18,8 +20,8 @@ Matrix3d orientation_from_zyx(double z, double y, double x);
 /// The inverse of orientation_from_zyx: (z, y, x) in rad, y in [-pi/2, pi/2].
 Vector3d zyx_from_orientation(const Matrix3d& Q);
 
-/// Wraps an angle to (-pi, pi].
-double wrap_angle(double angle);
+/// Wraps an angle to (-pi, pi] (msa/spatial.hpp).
+using msa::wrap_angle;
 
 /// The fixed axes of leg i (unit vectors in B): u_i (actuated base axis, from O toward the motor),
 /// a_i and b_i = u_i x a_i (zero reference and quadrature of the actuated angle), and v_i^P
@@ -93,13 +95,10 @@ std::vector<AssemblyMode> forward_kinematics(const Design& design,
 /// Working mode of each leg at (Q, theta): sign((u_i x w_i) . v_i) (+1 when 0).
 WorkingMode working_mode(const Design& design, const Matrix3d& Q, const std::vector<double>& theta);
 
-/// Distances to singularity in [0, 1]: serial = min_i |det[u_i, w_i, v_i]|; parallel = |det of
-/// the normalised w_i x v_i| (3 legs; for other leg counts the smallest singular value of the
-/// stacked normalised rows). Both 0 at a singularity.
-struct SingularityMeasures {
-  double serial = 0.0;
-  double parallel = 0.0;
-};
+/// Distances to singularity in [0, 1] (msa/engine/pose_result.hpp): serial = min_i |det[u_i,
+/// w_i, v_i]|; parallel = |det of the normalised w_i x v_i| (3 legs; for other leg counts the
+/// smallest singular value of the stacked normalised rows). Both 0 at a singularity.
+using engine::SingularityMeasures;
 SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
                                          const std::vector<double>& theta);
 

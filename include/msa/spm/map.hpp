@@ -7,18 +7,15 @@
 #include <utility>
 #include <vector>
 
+#include "msa/engine/pose_grid.hpp"
 #include "msa/types.hpp"
 
 namespace msa::spm {
 
-/// One axis of a grid: Euler angle 'z', 'y' or 'x', `count` values from `from` to `to` (deg).
-struct GridAxis {
-  char axis = 'y';
-  double from = 0.0;
-  double to = 0.0;
-  int count = 1;
-  double value(int k) const { return count == 1 ? from : from + (to - from) * k / (count - 1); }
-};
+/// The grids of the engine (msa/engine/pose_grid.hpp) over the Euler angles z, y, x (deg).
+using engine::grid_cell;
+using engine::grid_cells;
+using engine::GridAxis;
 
 /// Named grids over the platform's Euler angles for the wrist, assuming the forearm along the
 /// platform's z axis: pronation/supination about z, flexion/extension about y, radial/ulnar
@@ -27,14 +24,9 @@ struct GridAxis {
 /// pronation 80 / supination 80 deg.
 const std::vector<std::pair<std::string, std::string>>& wrist_presets();
 
-/// "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" (deg) or a preset name; one or two different axes,
-/// COUNT in [1, 4000]. Throws InvalidInput naming --grid.
+/// engine::parse_grid over the Euler angles z, y, x (deg, io::euler_pose_columns) with the wrist
+/// presets: "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" or a preset name. Throws InvalidInput naming
+/// --grid.
 std::vector<GridAxis> parse_grid(const std::string& spec);
-
-/// Cell k of a grid in row-major order (the first axis slowest): Z, Y, X in degrees, the angles
-/// not on the grid from `at_deg`. Maps and design studies use this one expansion.
-Vector3d grid_cell(const std::vector<GridAxis>& grid, const Vector3d& at_deg, std::size_t k);
-/// The number of cells of a grid.
-std::size_t grid_cells(const std::vector<GridAxis>& grid);
 
 }  // namespace msa::spm

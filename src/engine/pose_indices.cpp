@@ -1,11 +1,11 @@
-#include "msa/spm/indices.hpp"
+#include "msa/engine/pose_indices.hpp"
 
 #include <string>
 #include <vector>
 
-#include "msa/spm/batch.hpp"
+#include "msa/engine/pose_result.hpp"
 
-namespace msa::spm {
+namespace msa::engine {
 
 const std::vector<PoseIndex>& pose_indices() {
   using R = PoseResult;
@@ -54,8 +54,8 @@ const std::vector<PoseIndex>& pose_indices() {
        "parallel singularity measure (0: singular)", "measure"},
       // The kinematic conditioning (M28): of the actuated joints, unlike the two measures above.
       {"conditioning", "-", true, [](const R& r) { return r.conditioning; },
-       "kinematic conditioning sigma_min(J) / sigma_max(J) of omega = J theta_dot, 0 singular .. "
-       "1 isotropic",
+       "kinematic conditioning sigma_min(J) / sigma_max(J) of the platform's velocity = J "
+       "theta_dot, 0 singular .. 1 isotropic",
        "kinematic conditioning (0: singular)", "conditioning"},
   };
   return indices;
@@ -100,4 +100,4 @@ std::string pose_index_names() {
   return names;
 }
 
-}  // namespace msa::spm
+}  // namespace msa::engine

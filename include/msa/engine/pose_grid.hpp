@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// A robot's three pose coordinates as files and flags name them, and grids over one or two of
+/// them (docs/model.md, M26): the one grid expansion that `map`, `compare`, the design studies
+/// and Python share, whatever the robot (the spherical robot's Z-Y-X Euler angles, the planar
+/// robot's x, y, phi).
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "msa/types.hpp"
+
+namespace msa::engine {
+
+/// The three coordinates of a robot's pose as written in files and flags (public names).
+struct PoseCoordinates {
+  std::array<const char*, 3> names;  ///< lower case, in the order of the pose vector
+  std::array<const char*, 3> units;  ///< of each, as written ("deg", "m")
+  const char* meaning;               ///< for messages, e.g. "Euler angles in degrees"
+};
+
+/// One axis of a grid: coordinate `coordinate` (0, 1 or 2, named `name`), `count` values from
+/// `from` to `to` (the coordinate's unit as written).
+struct GridAxis {
+  int coordinate = 0;
+  std::string name;
+  double from = 0.0;
+  double to = 0.0;
+  int count = 1;
+  double value(int k) const { return count == 1 ? from : from + (to - from) * k / (count - 1); }
+};
+
+/// The largest count of a grid axis.
+constexpr int kMaxGridCount = 4000;
+
+/// "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" with AXIS one of the coordinates' names, or the
+/// name of one of `presets` (name, spec); one or two different axes, FROM and TO finite within
+/// +-1e5, COUNT in [1, kMaxGridCount]. Throws InvalidInput naming `flag`.
+std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates& coordinates,
+                                 const std::vector<std::pair<std::string, std::string>>& presets,
+                                 const std::string& flag = "--grid");
+
+/// Cell k of a grid in row-major order (the first axis slowest): the three coordinates, those not
+/// on the grid from `at`.
+Vector3d grid_cell(const std::vector<GridAxis>& grid, const Vector3d& at, std::size_t k);
+
+/// The number of cells of a grid.
+std::size_t grid_cells(const std::vector<GridAxis>& grid);
+
+/// The values of one axis, in order (what grid_cell uses).
+std::vector<double> grid_values(const GridAxis& axis);
+
+}  // namespace msa::engine

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The stiffness indices of a pose (docs/model.md, M22 and M28): the one table of their public
+/// names, units, meanings and plot labels, and of how each is read from a PoseResult, whichever
+/// robot filled it. `map --index`, `batch --fields`, `compare`, the design studies, the Python
+/// package (`pose_indices`, `batch`, `map`) and its pictures (msa_stiffness.plot) all take them
+/// from here.
+
+#include <string>
+#include <vector>
+
+namespace msa::engine {
+
+struct PoseResult;    // msa/engine/pose_result.hpp
+struct BatchRequest;  // msa/engine/pose_result.hpp
+
+/// A stiffness index of a pose, as `map --index`, `batch --fields` and Python name it (public
+/// names), with its unit and how to read it from a PoseResult (docs/model.md, M22).
+struct PoseIndex {
+  const char* name;
+  const char* unit;
+  bool needs_indices;  ///< computed only with BatchRequest::indices
+  double (*value)(const PoseResult&);
+  const char* meaning;   ///< one line for --help and the docs
+  const char* title;     ///< a picture's panel title (msa_stiffness.plot)
+  const char* quantity;  ///< a picture's colour bar or y axis, without the unit
+};
+/// Every index, in the documented order.
+const std::vector<PoseIndex>& pose_indices();
+/// nullptr when unknown.
+const PoseIndex* find_pose_index(const std::string& name);
+/// "a, b, c" for messages.
+std::string pose_index_names();
+/// Asks `request` for what `index` needs (indices, deflection, conditioning).
+void request_index(BatchRequest& request, const PoseIndex& index);
+/// Whether `request` computes `index` (the converse of request_index).
+bool computes_index(const BatchRequest& request, const PoseIndex& index);
+/// Whether a larger value of the index is better (a stiffness, a distance to a singularity) or
+/// worse (a deflection).
+bool larger_is_better(const PoseIndex& index);
+
+}  // namespace msa::engine

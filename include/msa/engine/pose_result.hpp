@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// What any parallel manipulator's evaluation of many poses gives, whatever the robot
+/// (docs/model.md, M22, M23): the status of a pose, its actuated angles, K_C, the distances to
+/// singularity and the stiffness indices read from K_C; the request saying what to compute; and
+/// the one split of many poses over threads. The robots (spm, planar) fill PoseResults their own
+/// way; the index table (msa/engine/pose_indices.hpp), the batch and map commands, the studies and
+/// Python read them without knowing which robot filled them.
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+
+#include "msa/engine/stiffness.hpp"
+#include "msa/types.hpp"
+
+namespace msa::engine {
+
+/// The most actuated joints a PoseResult holds (fixed-size: no heap allocation per pose).
+constexpr int kMaxActuatedJoints = 8;
+
+enum class PoseStatus { ok, unreachable, singular };
+/// "ok", "unreachable", "singular" (the batch and map outputs' status column).
+std::string to_string(PoseStatus status);
+
+/// Distances to singularity in [0, 1], both 0 at a singularity and larger away from it: serial
+/// (a leg's own Jacobian loses rank) and parallel (the platform gains a free motion). Each robot
+/// defines its measures (docs/model.md, docs/planar-3rrr.md).
+struct SingularityMeasures {
+  double serial = 0.0;
+  double parallel = 0.0;
+};
+
+/// What to compute beyond K_C.
+struct BatchRequest {
+  bool theta = true;     ///< the actuated angles
+  bool indices = false;  ///< stiffness indices (eigenvalues, worst deflections)
+  bool deflection = false;
+  /// The conditioning index (with `indices`): an SVD per pose, so only when asked.
+  bool conditioning = false;
+  Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at the point below
+  /// The point the indices and the deflection refer to, in the platform frame (m): the robot's
+  /// output point by default. K is transported there (docs/model.md, M3); the PoseResult's K
+  /// stays K_C at the output point.
+  Vector3d point = Vector3d::Zero();
+  double singularity_threshold = 1e-6;
+  Solver solver = Solver::fast;
+};
+
+struct PoseResult {
+  PoseStatus status = PoseStatus::ok;
+  std::array<double, kMaxActuatedJoints> theta{};  ///< the actuated angles, rad
+  Matrix6d K = Matrix6d::Zero();
+  SingularityMeasures singularity;
+  // Filled when requested (and status ok):
+  Vector3d translational_eigenvalues = Vector3d::Zero();  ///< ascending, N/m
+  Vector3d rotational_eigenvalues = Vector3d::Zero();     ///< ascending, N m/rad
+  double worst_force_deflection = 0.0;                    ///< m/N
+  double worst_moment_deflection = 0.0;                   ///< rad/(N m)
+  double deflection_magnitude = 0.0;                      ///< |dp| (m) under the wrench
+  double rotation_magnitude = 0.0;                        ///< |dphi| (rad) under the wrench
+  /// Kinematic conditioning sigma_min(J) / sigma_max(J) of the Jacobian between the actuated
+  /// rates and the platform's velocity (docs/model.md, M28; each robot defines J), dimensionless
+  /// in [0, 1], 0 at a serial or parallel singularity. Filled with `indices` and `conditioning`
+  /// for every reachable pose, singular ones included.
+  double conditioning = 0.0;
+};
+
+/// The stiffness indices and the deflection of `result.K` (K_C at the output point, base axes)
+/// at request.point, given in the platform frame whose orientation in the base is
+/// `platform_rotation` (docs/model.md, M22): K transported there (M3), its 3x3 block eigenvalues,
+/// the largest eigenvalues of the compliance's blocks (worst deflections) and the deflection under
+/// request.wrench. Sets status singular when the transported K is not positive definite.
+void fill_pose_indices(const BatchRequest& request, const Matrix3d& platform_rotation,
+                       PoseResult& result);
+
+/// Runs `evaluate(begin, end)` over [0, count) on `threads` threads (<= 0: all hardware threads)
+/// in contiguous blocks whose starts are multiples of `step`, each block in calls of at most
+/// `step` items: a pose is computed by the same code whatever the split, so the results do not
+/// depend on the thread count (bit for bit). The first block runs on the calling thread unless
+/// `progress` is set (then it is called from the calling thread, every 100 ms, with the number of
+/// items done). The first exception of any thread is rethrown on the calling thread once every
+/// thread has stopped; a thread the system refuses stops and joins the started ones, then throws
+/// std::system_error.
+void evaluate_in_blocks(std::size_t count, int threads, std::size_t step,
+                        const std::function<void(std::size_t begin, std::size_t end)>& evaluate,
+                        const std::function<void(std::size_t)>& progress = {});
+
+}  // namespace msa::engine

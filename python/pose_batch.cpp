@@ -1,0 +1,145 @@
+// The batch bindings' shared body (python/pose_batch.hpp).
+#include "pose_batch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <thread>
+
+#include "msa/constants.hpp"
+#include "msa/engine/pose_indices.hpp"
+#include "msa/errors.hpp"
+#include "msa/io/poses_csv.hpp"
+#include "msa/spatial.hpp"
+#include "msa/sys/text.hpp"
+
+namespace msa::python {
+
+int threads_of(int threads) {
+  if (threads < 0 || threads > 1024) {
+    throw InvalidInput("threads", "0 (all cores) to 1024", std::to_string(threads));
+  }
+  return threads;
+}
+
+py::dict evaluate_pose_batch(
+    py::array_t<double, py::array::c_style | py::array::forcecast> poses, const char* description,
+    int legs, engine::BatchRequest request, int threads,
+    const std::optional<std::vector<std::string>>& fields,
+    const std::function<void(const std::vector<Vector3d>& poses,
+                             const engine::BatchRequest& request,
+                             std::vector<engine::PoseResult>& results)>& evaluate) {
+  if (poses.ndim() != 2 || poses.shape(1) != 3) {
+    throw InvalidInput("poses", std::string("an (N, 3) array of ") + description, "another shape");
+  }
+  threads_of(threads);
+  const py::ssize_t workers =
+      threads > 0 ? threads
+                  : static_cast<py::ssize_t>(std::max(1u, std::thread::hardware_concurrency()));
+  const py::ssize_t n = poses.shape(0);
+  // The outputs are numpy arrays filled without the GIL. `fields` limits them: less memory.
+  const std::vector<engine::PoseIndex>& table = engine::pose_indices();
+  const auto wanted = [&](const std::string& name) {
+    return !fields || std::find(fields->begin(), fields->end(), name) != fields->end();
+  };
+  if (fields) {
+    for (const std::string& name : *fields) {
+      if (name != "K" && name != "theta" && engine::find_pose_index(name) == nullptr) {
+        throw InvalidInput("fields", "some of K, theta, " + engine::pose_index_names(),
+                           sys::quoted(name));
+      }
+    }
+  }
+  request.conditioning = request.indices && wanted("conditioning");
+  const py::ssize_t k_rows = wanted("K") ? n : 0, theta_rows = wanted("theta") ? n : 0;
+  py::array_t<double> K({k_rows, py::ssize_t(6), py::ssize_t(6)});
+  py::array_t<double> theta({theta_rows, py::ssize_t(legs)});
+  py::array_t<std::int8_t> status(n);
+  std::vector<py::array_t<double>> columns;
+  std::vector<double*> column_data;
+  std::vector<char> computed;  // the index is computed by this request (else NaN)
+  for (const engine::PoseIndex& index : table) {
+    computed.push_back(engine::computes_index(request, index));
+    columns.emplace_back(wanted(index.name) ? n : 0);
+    column_data.push_back(wanted(index.name) ? columns.back().mutable_data() : nullptr);
+  }
+  double* k_data = k_rows > 0 ? K.mutable_data() : nullptr;
+  double* theta_data = theta_rows > 0 ? theta.mutable_data() : nullptr;
+  std::int8_t* status_data = status.mutable_data();
+  const double* in = poses.data();
+  {
+    py::gil_scoped_release release;
+    // Chunks bound the memory of the PoseResults whatever n is.
+    constexpr py::ssize_t kChunk = 1 << 16;
+    std::vector<Vector3d> chunk;
+    std::vector<engine::PoseResult> results;
+    const double nan = std::nan("");
+    for (py::ssize_t first = 0; first < n; first += kChunk) {
+      const py::ssize_t last = std::min(n, first + kChunk);
+      chunk.clear();
+      for (py::ssize_t k = first; k < last; ++k) {
+        const double* row = in + 3 * k;
+        for (int a = 0; a < 3; ++a) {
+          if (!std::isfinite(row[a]) || std::abs(row[a]) > io::kMaxAngleDegrees) {
+            throw InvalidInput(
+                "poses[" + std::to_string(k) + "]",
+                std::string("three finite numbers ") + description + ", each within +-1e5",
+                format_value(row[a]));
+          }
+        }
+        chunk.emplace_back(row[0], row[1], row[2]);
+      }
+      evaluate(chunk, request, results);
+      // The chunk's results into the numpy arrays, on all threads too (memory-bound copying, as
+      // long as a fifth of the spherical kernel on one thread).
+      const auto fill = [&](py::ssize_t begin, py::ssize_t end) {
+        for (py::ssize_t k = begin; k < end; ++k) {
+          const engine::PoseResult& r = results[static_cast<std::size_t>(k - first)];
+          const bool ok = r.status == engine::PoseStatus::ok;
+          status_data[k] = static_cast<std::int8_t>(r.status);
+          if (k_data != nullptr) {
+            for (int e = 0; e < 36; ++e) {
+              k_data[36 * k + e] = ok ? r.K(e / 6, e % 6) : nan;
+            }
+          }
+          if (theta_data != nullptr) {
+            for (int leg = 0; leg < legs; ++leg) {
+              theta_data[legs * k + leg] = ok ? wrap_angle(r.theta[leg]) / kDegree + 0.0 : nan;
+            }
+          }
+          for (std::size_t c = 0; c < table.size(); ++c) {
+            if (column_data[c] != nullptr) {
+              column_data[c][k] = ok && computed[c] ? table[c].value(r) : nan;
+            }
+          }
+        }
+      };
+      const py::ssize_t per = (last - first + workers - 1) / workers;
+      std::vector<std::thread> pool;
+      for (py::ssize_t t = 1; t < workers; ++t) {
+        const py::ssize_t begin = std::min(last, first + t * per);
+        pool.emplace_back(fill, begin, std::min(last, begin + per));
+      }
+      fill(first, std::min(last, first + per));
+      for (std::thread& thread : pool) {
+        thread.join();
+      }
+    }
+  }
+  py::dict out;
+  out["status_code"] = status;
+  if (wanted("K")) {
+    out["K"] = K;
+  }
+  if (wanted("theta")) {
+    out["theta"] = theta;
+  }
+  for (std::size_t c = 0; c < table.size(); ++c) {
+    if (column_data[c] != nullptr) {
+      out[py::str(table[c].name)] = columns[c];
+    }
+  }
+  return out;
+}
+
+}  // namespace msa::python

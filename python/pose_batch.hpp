@@ -1,0 +1,41 @@
+#pragma once
+// One conversion of many poses' results into numpy arrays for every robot's `batch` binding
+// (bindings.cpp, planar_bindings.cpp): the poses checked, evaluated in chunks without the GIL by
+// the robot's evaluator, and the engine's PoseResults copied out on all threads.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "msa/engine/pose_result.hpp"
+
+namespace msa::python {
+
+namespace py = pybind11;
+
+/// Evaluates poses given as written (three coordinates per row, checked finite within +-1e5)
+/// into SI arrays.
+using PoseEvaluator = std::function<void(const std::vector<Vector3d>& poses,
+                                         std::vector<engine::PoseResult>& results)>;
+
+/// The batch binding's body: `poses` an (N, 3) array (ValueError naming `description`, e.g.
+/// "Z, Y, X in deg", otherwise); returns the dict of numpy arrays 'status_code' (int8: 0 ok, 1
+/// unreachable, 2 singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and one column (N,) per index
+/// of engine::pose_indices(), NaN where not ok or not computed by `request`; `fields` (K, theta,
+/// index names) limits the outputs to those. `request.conditioning` is set when asked for.
+py::dict evaluate_pose_batch(
+    py::array_t<double, py::array::c_style | py::array::forcecast> poses, const char* description,
+    int legs, engine::BatchRequest request, int threads,
+    const std::optional<std::vector<std::string>>& fields,
+    const std::function<void(const std::vector<Vector3d>& poses,
+                             const engine::BatchRequest& request,
+                             std::vector<engine::PoseResult>& results)>& evaluate);
+
+/// "threads": 0 (all cores) to 1024, ValueError otherwise.
+int threads_of(int threads);
+
+}  // namespace msa::python
