@@ -13,6 +13,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/io/quantity.hpp"
 #include "msa/spm/vjm.hpp"
 #include "msa/sys/cleanup.hpp"
 #include "msa/sys/process.hpp"
@@ -431,6 +432,23 @@ nlohmann::json pose_json(const spm::Design& design, const Matrix3d& Q,
   out["theta_deg"] = degrees_json(theta);
   out["mode"] = spm::to_string(mode);
   return out;
+}
+
+namespace {
+// "(a, b, c)" in engineering form; entries below 1e-12 of the largest are rounding noise: 0.
+std::string engineering_triple(const Vector3d& v) {
+  const double scale = v.cwiseAbs().maxCoeff();
+  return "(" + io::engineering(v.x(), 6, scale) + ", " + io::engineering(v.y(), 6, scale) + ", " +
+         io::engineering(v.z(), 6, scale) + ")";
+}
+}  // namespace
+
+void print_deflection(std::ostream& out, const Vector6d& deflection) {
+  out << "translation (dp_x, dp_y, dp_z) = " << engineering_triple(deflection.head<3>() * 1e3)
+      << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
+      << "rotation (dphi_x, dphi_y, dphi_z) = "
+      << engineering_triple(deflection.tail<3>() / kDegree)
+      << " deg, |dphi| = " << io::engineering(deflection.tail<3>().norm() / kDegree) << " deg\n";
 }
 
 }  // namespace msa::cli

@@ -64,6 +64,10 @@ void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::s
 
 /// Writes JSON to stdout (indented, with a final newline).
 void print_json(const nlohmann::json& document);
+/// The deflection table's two lines: "translation (dp_x, dp_y, dp_z) = (...) mm, |dp| = ... mm"
+/// and "rotation (dphi_x, dphi_y, dphi_z) = (...) deg, |dphi| = ... deg" (entries below 1e-12 of
+/// the largest are rounding noise, printed 0).
+void print_deflection(std::ostream& out, const Vector6d& deflection);
 
 }  // namespace msa::cli
 

@@ -14,16 +14,6 @@
 
 namespace msa::cli {
 
-namespace {
-// "(a, b, c)" in engineering form; entries below 1e-12 of the largest are rounding noise: 0.
-std::string triple(const Vector3d& v) {
-  const double scale = v.cwiseAbs().maxCoeff();
-  return "(" + io::engineering(v.x(), 6, scale) + ", " + io::engineering(v.y(), 6, scale) + ", " +
-         io::engineering(v.z(), 6, scale) + ")";
-}
-
-}  // namespace
-
 int spherical_deflection(const RobotRequest& options) {
   refuse_planar_pose(options);
   require_orientation(options.pose);
@@ -59,12 +49,8 @@ int spherical_deflection(const RobotRequest& options) {
   }
   std::cout << "Deflection of '" << design.name << "' at "
             << (options.point == "tool" ? "the tool point" : "O") << " (base frame), mode "
-            << spm::to_string(mode) << ", wrench applied there\n"
-            << "translation (dp_x, dp_y, dp_z) = " << triple(deflection.head<3>() * 1e3)
-            << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
-            << "rotation (dphi_x, dphi_y, dphi_z) = " << triple(deflection.tail<3>() / kDegree)
-            << " deg, |dphi| = " << io::engineering(deflection.tail<3>().norm() / kDegree)
-            << " deg\n";
+            << spm::to_string(mode) << ", wrench applied there\n";
+  print_deflection(std::cout, deflection);
   return 0;
 }
 

@@ -176,13 +176,6 @@ int planar_stiffness(const RobotRequest& request) {
   return 0;
 }
 
-// "(a, b, c)" in engineering form; entries below 1e-12 of the largest are rounding noise: 0.
-std::string triple(const Vector3d& v) {
-  const double scale = v.cwiseAbs().maxCoeff();
-  return "(" + io::engineering(v.x(), 6, scale) + ", " + io::engineering(v.y(), 6, scale) + ", " +
-         io::engineering(v.z(), 6, scale) + ")";
-}
-
 int planar_deflection(const RobotRequest& request) {
   if (request.wrench.empty()) {
     throw UsageError("--wrench is required");
@@ -209,12 +202,8 @@ int planar_deflection(const RobotRequest& request) {
   }
   std::cout << "Deflection of '" << loaded.design.name << "' (planar-3rrr) at P (base frame), pose "
             << planar::describe_pose(loaded.pose) << ", mode " << planar::to_string(loaded.mode)
-            << ", wrench applied there\n"
-            << "translation (dp_x, dp_y, dp_z) = " << triple(deflection.head<3>() * 1e3)
-            << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
-            << "rotation (dphi_x, dphi_y, dphi_z) = " << triple(deflection.tail<3>() / kDegree)
-            << " deg, |dphi| = " << io::engineering(deflection.tail<3>().norm() / kDegree)
-            << " deg\n";
+            << ", wrench applied there\n";
+  print_deflection(std::cout, deflection);
   return 0;
 }
 

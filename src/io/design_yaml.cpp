@@ -116,15 +116,19 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   if (!root || root.IsNull()) {
     reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
   }
+  // `robot:` is optional here (a design file without it is a spherical one); the command line
+  // routes other robots to their own readers (apps/robots.cpp). It is checked before the keys,
+  // so that another robot's file read here is named as such, not by its first unknown key.
+  if (root.IsMap() && root["robot"] &&
+      reader.text(root["robot"], "robot", "spherical-3rrr") != "spherical-3rrr") {
+    reader.fail(root["robot"].Mark(), "robot",
+                "expected spherical-3rrr (a spherical design; another robot's file needs its own "
+                "reader), got " +
+                    sys::quoted(root["robot"].Scalar()));
+  }
   reader.mapping(root, "",
                  {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation",
                   "beam_theory", "tool", "robot", "platform"});
-  // `robot:` is optional here (a design file without it is a spherical one); the command line
-  // routes other robots to their own readers (apps/robots.cpp).
-  if (root["robot"] && reader.text(root["robot"], "robot", "spherical-3rrr") != "spherical-3rrr") {
-    reader.fail(root["robot"].Mark(), "robot",
-                "expected spherical-3rrr, got " + sys::quoted(root["robot"].Scalar()));
-  }
   spm::Design design;
   // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
   if (root["name"]) {

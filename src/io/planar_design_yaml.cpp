@@ -85,16 +85,20 @@ planar::Design read_design(const Reader& reader, const YAML::Node& root,
   if (!root || root.IsNull()) {
     reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
   }
+  // `robot:` first, so that another robot's file read here is named as such, not by its first
+  // unknown key.
+  if (root.IsMap()) {
+    const YAML::Node robot = reader.required(root, "", "robot");
+    const std::string robot_name = reader.text(robot, "robot", kPlanarRobotName);
+    if (robot_name != kPlanarRobotName) {
+      reader.fail(robot.Mark(), "robot",
+                  std::string("expected ") + kPlanarRobotName + ", got " + sys::quoted(robot_name));
+    }
+  }
   reader.mapping(root, "",
                  {"robot", "name", "base_radius", "platform_radius", "base_angles",
                   "platform_angles", "proximal", "distal", "material", "actuator_stiffness",
                   "passive_stiffness", "actuation", "mode", "beam_theory"});
-  const YAML::Node robot = reader.required(root, "", "robot");
-  const std::string robot_name = reader.text(robot, "robot", kPlanarRobotName);
-  if (robot_name != kPlanarRobotName) {
-    reader.fail(robot.Mark(), "robot",
-                std::string("expected ") + kPlanarRobotName + ", got " + sys::quoted(robot_name));
-  }
   planar::Design design = planar::default_design();
   // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
   if (root["name"]) {

@@ -186,3 +186,10 @@ def test_the_map_picture_of_the_plane_has_its_units(tmp_path):
         svg = f.read()
     for expected in ("phi (deg)", "x = 20 mm, y = 0 mm", "home (0 deg)"):
         assert expected in svg, expected
+
+
+def test_a_design_file_read_by_the_other_robots_reader_names_the_robot():
+    with pytest.raises(msa.DesignError, match="key 'robot': expected spherical-3rrr"):
+        msa.Design.from_yaml(PLANAR)
+    with pytest.raises(msa.DesignError, match="key 'robot': missing required key"):
+        msa.PlanarDesign.from_yaml(os.path.join(EXAMPLES, "wrist-rehab.yaml"))
