@@ -100,20 +100,24 @@ int run_compare(const CompareOptions& options) {
   request_indices(request, indices, options.wrench);
   // Every design, working mode and actuation scheme through its robot's PoseSpace; the designs
   // must share a robot (one workspace, one set of coordinates).
-  RobotRequest robot;
-  robot.common.design_path = options.designs.front();
-  robot.pose.mode = options.mode;
-  robot.point = options.point;
-  const PoseSpace first = load_pose_space(robot, request.point);
+  // Each design is read once; its modes and actuations are variants of the loaded design.
+  std::vector<PoseSpace> bases;
+  std::vector<Vector3d> points;  // each design's --point, in its platform frame
+  for (const std::string& path : options.designs) {
+    CommonOptions common;
+    common.design_path = path;
+    points.emplace_back(Vector3d::Zero());
+    bases.push_back(load_pose_space(common, options.mode, options.point, points.back()));
+  }
+  const PoseSpace& first = bases.front();
   std::string kind;
   const std::vector<Vector3d> poses = workspace_poses(options, first, kind);
   std::vector<Row> rows;
   std::vector<spm::PoseResult> results;
-  for (const std::string& path : options.designs) {
-    robot.common.design_path = path;
-    robot.actuation.clear();
-    robot.pose.mode = options.mode;
-    const PoseSpace base = load_pose_space(robot, request.point);
+  for (std::size_t d = 0; d < bases.size(); ++d) {
+    const PoseSpace& base = bases[d];
+    const std::string& path = options.designs[d];
+    request.point = points[d];
     if (base.robot != first.robot) {
       throw UsageError("DESIGN: expected designs of one robot, got " +
                        sys::quoted(options.designs.front(), 200) + " (" + first.robot + ") and " +
@@ -130,10 +134,8 @@ int run_compare(const CompareOptions& options) {
                                                  ? std::vector<std::string>{"base", "middle"}
                                                  : std::vector<std::string>{""};
     for (const std::string& scheme : schemes) {
-      robot.actuation = scheme;
       for (const std::string& mode : modes) {
-        robot.pose.mode = mode;
-        const PoseSpace space = load_pose_space(robot, request.point);
+        const PoseSpace space = base.variant(mode, scheme);
         space.evaluate(poses, request, options.threads, results, {});
         Row row{space.design_name, space.mode, space.actuation, 0.0, {}};
         std::size_t ok = 0;

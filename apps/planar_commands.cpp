@@ -362,17 +362,15 @@ nlohmann::json planar_header_json(const planar::Design& design, const planar::Po
 
 namespace {
 
-// Poses as x, y (m) and phi (deg), evaluated by planar::evaluate_batch.
-PoseSpace planar_poses(const RobotRequest& request, Vector3d& request_point) {
-  refuse_spherical_flags(request);
-  refuse_tool_point(request);
-  planar::Design design = io::load_planar_design(request.common.design_path);
-  if (!request.actuation.empty()) {
-    design.actuation.fill(request.actuation == "middle" ? planar::Actuation::middle
-                                                        : planar::Actuation::base);
+// The PoseSpace of a loaded design (as spherical_space): poses as x, y (m) and phi (deg),
+// evaluated by planar::evaluate_batch.
+PoseSpace planar_space(planar::Design design, const std::string& mode_text,
+                       const std::string& actuation) {
+  if (!actuation.empty()) {
+    design.actuation.fill(actuation == "middle" ? planar::Actuation::middle
+                                                : planar::Actuation::base);
   }
-  const planar::WorkingMode mode = parse_planar_mode(request.pose.mode, design);
-  request_point = Vector3d::Zero();
+  const planar::WorkingMode mode = parse_planar_mode(mode_text, design);
   PoseSpace space;
   space.robot = kRobot;
   space.design_name = design.name;
@@ -395,7 +393,18 @@ PoseSpace planar_poses(const RobotRequest& request, Vector3d& request_point) {
     }
     planar::evaluate_batch(design, si, mode, batch, threads, results, progress);
   };
+  space.variant = [design](const std::string& variant_mode, const std::string& variant_actuation) {
+    return planar_space(design, variant_mode, variant_actuation);
+  };
   return space;
+}
+
+PoseSpace planar_poses(const RobotRequest& request, Vector3d& request_point) {
+  refuse_spherical_flags(request);
+  refuse_tool_point(request);
+  request_point = Vector3d::Zero();
+  return planar_space(io::load_planar_design(request.common.design_path), request.pose.mode,
+                      request.actuation);
 }
 
 }  // namespace

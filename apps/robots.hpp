@@ -34,8 +34,7 @@ struct RobotRequest {
   std::string point = "centre";
   std::string theta;      ///< fk's --theta
   std::string out = "-";  ///< mechanism's --out
-  /// compare's --actuations: "base" or "middle" actuates that joint of every leg; empty: the
-  /// design's.
+  /// "base" or "middle" actuates that joint of every leg; empty: the design's.
   std::string actuation;
 };
 
@@ -64,6 +63,10 @@ struct PoseSpace {
                      int threads, std::vector<engine::PoseResult>& results,
                      const std::function<void(std::size_t)>& progress)>
       evaluate;
+  /// The same design in working mode `mode` ("": the design's) with every leg actuated at
+  /// `actuation` ("base", "middle"; "": the design's own), without reading the file again
+  /// (compare --modes --actuations).
+  std::function<PoseSpace(const std::string& mode, const std::string& actuation)> variant;
 };
 
 /// A design's actuation as PoseSpace::actuation writes it: "base" or "middle" when every leg has

@@ -15,17 +15,15 @@ namespace msa::cli {
 
 namespace {
 
-// Poses as Z-Y-X Euler angles in degrees, evaluated by the batch kernel (msa/spm/batch.hpp).
-PoseSpace spherical_poses(const RobotRequest& request, Vector3d& request_point) {
-  refuse_planar_pose(request);
-  spm::Design design = load_design_file(request.common.design_path);
-  if (!request.actuation.empty()) {
-    design.actuation.assign(static_cast<std::size_t>(design.legs), request.actuation == "middle"
-                                                                       ? spm::Actuation::middle
-                                                                       : spm::Actuation::base);
+// The PoseSpace of a loaded design in working mode `mode_text`, with every leg actuated at
+// `actuation` ("base", "middle"; empty: the design's own). Variants reuse the loaded design.
+PoseSpace spherical_space(spm::Design design, const std::string& mode_text,
+                          const std::string& actuation) {
+  if (!actuation.empty()) {
+    design.actuation.assign(static_cast<std::size_t>(design.legs),
+                            actuation == "middle" ? spm::Actuation::middle : spm::Actuation::base);
   }
-  const spm::WorkingMode mode = parse_mode(request.pose.mode, design.legs);
-  request_point = point_in_platform(design, request.point);
+  const spm::WorkingMode mode = parse_mode(mode_text, design.legs);
   PoseSpace space;
   space.robot = kDefaultRobot;
   space.design_name = design.name;
@@ -53,7 +51,18 @@ PoseSpace spherical_poses(const RobotRequest& request, Vector3d& request_point) 
     }
     spm::evaluate_batch(*plan, radians, mode, batch, threads, results, progress);
   };
+  space.variant = [design](const std::string& variant_mode, const std::string& variant_actuation) {
+    return spherical_space(design, variant_mode, variant_actuation);
+  };
   return space;
+}
+
+// Poses as Z-Y-X Euler angles in degrees, evaluated by the batch kernel (msa/spm/batch.hpp).
+PoseSpace spherical_poses(const RobotRequest& request, Vector3d& request_point) {
+  refuse_planar_pose(request);
+  const spm::Design design = load_design_file(request.common.design_path);
+  request_point = point_in_platform(design, request.point);
+  return spherical_space(design, request.pose.mode, request.actuation);
 }
 
 }  // namespace

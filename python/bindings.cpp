@@ -294,7 +294,8 @@ PYBIND11_MODULE(_core, m) {
         const spm::BatchPlan plan = spm::make_batch_plan(d);
         const spm::WorkingMode working_mode = mode_of(d, mode);
         return evaluate_pose_batch(
-            poses, "Z, Y, X in deg", d.legs, request, threads, fields,
+            poses, "Z, Y, X in deg", "three finite angles Z, Y, X in deg", d.legs, request, threads,
+            fields,
             [&](const std::vector<Vector3d>& zyx_degrees, const spm::BatchRequest& r,
                 std::vector<spm::PoseResult>& results) {
               std::vector<Vector3d> zyx(zyx_degrees.size());

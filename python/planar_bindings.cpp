@@ -195,7 +195,8 @@ void bind_planar(py::module_& m) {
         }
         const planar::WorkingMode working_mode = planar_mode_of(d, mode);
         return evaluate_pose_batch(
-            poses, "X, Y in m and PHI in deg", planar::kLegs, request, threads, fields,
+            poses, "X, Y in m and PHI in deg", "three finite numbers X, Y in m and PHI in deg",
+            planar::kLegs, request, threads, fields,
             [&](const std::vector<Vector3d>& written, const engine::BatchRequest& r,
                 std::vector<engine::PoseResult>& results) {
               std::vector<planar::Pose> si(written.size());

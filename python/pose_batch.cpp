@@ -24,7 +24,7 @@ int threads_of(int threads) {
 
 py::dict evaluate_pose_batch(
     py::array_t<double, py::array::c_style | py::array::forcecast> poses, const char* description,
-    int legs, engine::BatchRequest request, int threads,
+    const char* values, int legs, engine::BatchRequest request, int threads,
     const std::optional<std::vector<std::string>>& fields,
     const std::function<void(const std::vector<Vector3d>& poses,
                              const engine::BatchRequest& request,
@@ -81,10 +81,8 @@ py::dict evaluate_pose_batch(
         const double* row = in + 3 * k;
         for (int a = 0; a < 3; ++a) {
           if (!std::isfinite(row[a]) || std::abs(row[a]) > io::kMaxAngleDegrees) {
-            throw InvalidInput(
-                "poses[" + std::to_string(k) + "]",
-                std::string("three finite numbers ") + description + ", each within +-1e5",
-                format_value(row[a]));
+            throw InvalidInput("poses[" + std::to_string(k) + "]",
+                               std::string(values) + ", each within +-1e5", format_value(row[a]));
           }
         }
         chunk.emplace_back(row[0], row[1], row[2]);

@@ -23,7 +23,7 @@ std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates&
   const auto& n = coordinates.names;
   const std::string expected =
       "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT] with AXIS " + std::string(n[0]) + ", " + n[1] +
-      " or " + n[2] + " (" + coordinates.meaning + ") and COUNT in [1, " +
+      " or " + n[2] + ", " + coordinates.axis_units + " and COUNT in [1, " +
       std::to_string(kMaxGridCount) + "]" + (names.empty() ? "" : ", or a preset (" + names + ")");
   std::vector<GridAxis> axes;
   std::stringstream parts(text);

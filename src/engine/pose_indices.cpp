@@ -54,8 +54,9 @@ const std::vector<PoseIndex>& pose_indices() {
        "parallel singularity measure (0: singular)", "measure"},
       // The kinematic conditioning (M28): of the actuated joints, unlike the two measures above.
       {"conditioning", "-", true, [](const R& r) { return r.conditioning; },
-       "kinematic conditioning sigma_min(J) / sigma_max(J) of the platform's velocity = J "
-       "theta_dot, 0 singular .. 1 isotropic",
+       "kinematic conditioning sigma_min(J) / sigma_max(J) of the Jacobian J between the "
+       "actuated rates and the platform's velocity (each robot's, M28), 0 singular .. 1 "
+       "isotropic",
        "kinematic conditioning (0: singular)", "conditioning"},
   };
   return indices;

@@ -118,13 +118,20 @@ bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
 }
 
 const engine::PoseCoordinates& euler_pose_columns() {
-  static const engine::PoseCoordinates columns{
-      {"z", "y", "x"}, {"deg", "deg", "deg"}, "Euler angles in degrees"};
+  static const engine::PoseCoordinates columns{{"z", "y", "x"},
+                                               {"deg", "deg", "deg"},
+                                               "Euler angles in degrees",
+                                               "in degrees",
+                                               "angles in deg"};
   return columns;
 }
 
 std::string PoseCsvReader::expected() const {
   return names_of(pose_columns_) + " (" + pose_columns_.meaning + ")";
+}
+
+std::string PoseCsvReader::values() const {
+  return names_of(pose_columns_) + " " + pose_columns_.in_units;
 }
 
 PoseCsvReader::PoseCsvReader(std::istream& in, std::string source,
@@ -235,7 +242,7 @@ bool PoseCsvReader::next_line(std::string& line) {
     if (line.size() > kMaxPoseLineBytes + 1) {
       ++line_number_;
       fail("line longer than " + std::to_string(kMaxPoseLineBytes) + " bytes; expected " +
-           expected());
+           values());
     }
     if (newline != stop) {
       ++position_;
@@ -262,14 +269,14 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
   while (read < count && next_line(line)) {
     if (line.size() > kMaxPoseLineBytes) {
       fail("line longer than " + std::to_string(kMaxPoseLineBytes) + " bytes; expected " +
-           expected());
+           values());
     }
     if (compact(line).empty()) {
-      fail("blank line; expected three numbers " + expected() + ", one row per pose");
+      fail("blank line; expected three numbers " + values() + " (one row per pose)");
     }
     Vector3d pose;
     if (!parse_row(line, pose, &extra)) {
-      fail("expected three finite numbers " + expected() + " (each within +-" +
+      fail("expected three finite numbers " + values() + " (each within +-" +
            std::to_string(static_cast<long>(kMaxAngleDegrees)) + "), got " + sys::quoted(line));
     }
     degrees.push_back(pose);
@@ -280,7 +287,7 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
     ++rows_;
   }
   if (read == 0 && rows_ == 0) {
-    fail("no poses after the header; expected rows " + expected());
+    fail("no poses after the header; expected rows " + values());
   }
   return read;
 }

@@ -11,7 +11,11 @@ namespace msa::planar {
 
 const engine::PoseCoordinates& pose_coordinates() {
   static const engine::PoseCoordinates coordinates{
-      {"x", "y", "phi"}, {"m", "m", "deg"}, "the platform centre in m and its rotation in degrees"};
+      {"x", "y", "phi"},
+      {"m", "m", "deg"},
+      "the platform centre in m and its rotation in degrees",
+      "in m, m and degrees",
+      "x and y in m, phi in deg"};
   return coordinates;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -202,25 +203,9 @@ TEST_F(PlanarCommands, Errors) {
   EXPECT_EQ(a.at("K"), b.at("K"));
 }
 
-std::vector<std::string> lines_of(const std::string& path) {
-  std::vector<std::string> lines;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    lines.push_back(line);
-  }
-  return lines;
-}
-
-std::vector<std::string> fields_of(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  for (std::string field; std::getline(stream, field, ',');) {
-    fields.push_back(field);
-  }
-  if (!line.empty() && line.back() == ',') {
-    fields.emplace_back();
-  }
-  return fields;
+// The lines of a file and the fields of a CSV line (the tests' helpers, tests/support).
+std::vector<std::string> file_lines(const std::string& path) {
+  return test::lines_of(test::read_text(path));
 }
 
 // batch reads x,y,phi (m, m, deg) and writes, per row, what `stiffness --pose` gives at that
@@ -235,9 +220,9 @@ TEST_F(PlanarCommands, BatchRowsAreTheStiffnessCommands) {
       run("batch " + design + " --poses " + test::quoted(poses) + " --out " + test::quoted(out) +
           " --mode +-+ --fields theta,K,effective-trans-stiffness --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<std::string> lines = lines_of(out);
+  const std::vector<std::string> lines = file_lines(out);
   ASSERT_EQ(lines.size(), 4u);
-  const std::vector<std::string> header = fields_of(lines[0]);
+  const std::vector<std::string> header = test::csv_cells(lines[0]);
   ASSERT_EQ(header.size(), 3u + 1u + 3u + 36u + 1u + 1u);
   EXPECT_EQ(header[0], "x");
   EXPECT_EQ(header[1], "y");
@@ -248,7 +233,7 @@ TEST_F(PlanarCommands, BatchRowsAreTheStiffnessCommands) {
   EXPECT_EQ(header[43], "effective-trans-stiffness");
   EXPECT_EQ(header[44], "id");
   for (const auto& [row, pose] : {std::pair{1, std::string("0.02,-0.01,5")}, {2, "0,0,0"}}) {
-    const std::vector<std::string> f = fields_of(lines[static_cast<std::size_t>(row)]);
+    const std::vector<std::string> f = test::csv_cells(lines[static_cast<std::size_t>(row)]);
     ASSERT_EQ(f.size(), header.size());
     EXPECT_EQ(f[3], "ok");
     const nlohmann::json expected =
@@ -268,7 +253,7 @@ TEST_F(PlanarCommands, BatchRowsAreTheStiffnessCommands) {
     const double worst = Eigen::SelfAdjointEigenSolver<Matrix3d>(C).eigenvalues()(2);
     EXPECT_NEAR(std::stod(f[43]), 1.0 / worst, 1e-10 / worst);
   }
-  const std::vector<std::string> unreachable = fields_of(lines[3]);
+  const std::vector<std::string> unreachable = test::csv_cells(lines[3]);
   EXPECT_EQ(unreachable[3], "unreachable");
   EXPECT_EQ(unreachable[4], "");
   EXPECT_EQ(unreachable.back(), "C");
@@ -294,7 +279,9 @@ TEST_F(PlanarCommands, BatchErrors) {
   std::ofstream(poses) << "x,y,phi\n0,0,0\n0,abc,0\n";
   const std::string row =
       error("batch " + design + " --poses " + test::quoted(poses) + " --out " + out, 2);
-  EXPECT_NE(row.find("p.csv:3: expected three finite numbers x,y,phi"), std::string::npos) << row;
+  EXPECT_NE(row.find("p.csv:3: expected three finite numbers x,y,phi in m, m and degrees"),
+            std::string::npos)
+      << row;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "o.csv"));
   std::ofstream(poses) << "x,y,phi\n0,0,0\n";
   EXPECT_NE(error("batch " + design + " --poses " + test::quoted(poses) + " --out " + out +
@@ -319,12 +306,12 @@ TEST_F(PlanarCommands, MapOverTheWorkspace) {
                                 "effective-trans-stiffness,conditioning --npz --quiet --out " +
                                 test::quoted(prefix));
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::vector<std::string> lines = lines_of(prefix + ".csv");
+  const std::vector<std::string> lines = file_lines(prefix + ".csv");
   ASSERT_EQ(lines.size(), 1u + 15u);
   EXPECT_EQ(lines[0],
             "x (m),y (m),phi (deg),status,effective-trans-stiffness (N/m),conditioning (-)");
   // Cell 4 = (y index 1, x index 1): y = -0.025, x = 0, phi = 5.
-  const std::vector<std::string> cell = fields_of(lines[1 + 4]);
+  const std::vector<std::string> cell = test::csv_cells(lines[1 + 4]);
   EXPECT_EQ(cell[0], "0");
   EXPECT_EQ(cell[1], "-0.025");
   EXPECT_EQ(cell[2], "5");
@@ -336,7 +323,7 @@ TEST_F(PlanarCommands, MapOverTheWorkspace) {
                 test::quoted(out) + " --fields effective-trans-stiffness,conditioning --quiet")
                 .status,
             0);
-  const std::vector<std::string> batch = fields_of(lines_of(out)[1]);
+  const std::vector<std::string> batch = test::csv_cells(file_lines(out)[1]);
   EXPECT_EQ(cell[4], batch[4]);
   EXPECT_EQ(cell[5], batch[5]);
   const nlohmann::json meta = nlohmann::json::parse(test::read_text(prefix + ".json"));
@@ -365,11 +352,13 @@ TEST_F(PlanarCommands, MapOverTheWorkspace) {
                 test::quoted(prefix + "2"),
             2);
   EXPECT_NE(wrong.find("AXIS x, y or phi"), std::string::npos) << wrong;
-  EXPECT_NE(error("map " + design + " --grid wrist --index conditioning --out " +
-                      test::quoted(prefix + "2"),
-                  2)
-                .find("--grid"),
-            std::string::npos);
+  // The wrist presets are the spherical robot's: the planar grid has none, and says so.
+  const std::string preset = error(
+      "map " + design + " --grid wrist --index conditioning --out " + test::quoted(prefix + "2"),
+      2);
+  EXPECT_NE(preset.find("--grid: expected AXIS:FROM:TO:COUNT"), std::string::npos) << preset;
+  EXPECT_NE(preset.find("AXIS x, y or phi"), std::string::npos) << preset;
+  EXPECT_EQ(preset.find("preset"), std::string::npos) << preset;
 }
 
 // compare: Popov and Klimchik (2018)'s table, every working mode and both actuation schemes, the
@@ -386,9 +375,12 @@ TEST_F(PlanarCommands, CompareModesAndActuations) {
   // The same 25 poses from a file give the same rows.
   std::ofstream poses_file((dir_ / "g.csv").string());
   poses_file << "x,y,phi\n";
+  // The grid's values exactly as the grid computes them (from + (to - from) k / (count - 1)),
+  // with every digit: the file's poses are the grid's cells, bit for bit.
+  poses_file << std::setprecision(17);
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 5; ++j) {
-      poses_file << -0.1 + 0.05 * i << "," << -0.1 + 0.05 * j << ",10\n";
+      poses_file << -0.1 + 0.2 * i / 4 << "," << -0.1 + 0.2 * j / 4 << ",10\n";
     }
   }
   poses_file.close();
@@ -403,11 +395,15 @@ TEST_F(PlanarCommands, CompareModesAndActuations) {
     EXPECT_EQ(a.at("mode"), b.at("mode"));
     EXPECT_EQ(a.at("actuation"), b.at("actuation"));
     EXPECT_EQ(a.at("reachable"), b.at("reachable"));
-    if (!a.at("effective-trans-stiffness").is_null()) {
-      EXPECT_DOUBLE_EQ(a.at("effective-trans-stiffness").at("min").get<double>(),
-                       b.at("effective-trans-stiffness").at("min").get<double>());
-      EXPECT_EQ(a.at("effective-trans-stiffness").at("worst_pose").size(), 3u);
-      EXPECT_FALSE(a.at("effective-trans-stiffness").contains("worst_pose_zyx_deg"));
+    const nlohmann::json& ia = a.at("effective-trans-stiffness");
+    const nlohmann::json& ib = b.at("effective-trans-stiffness");
+    ASSERT_EQ(ia.is_null(), ib.is_null()) << k;
+    if (!ia.is_null()) {
+      EXPECT_EQ(ia.at("min"), ib.at("min")) << k;
+      EXPECT_EQ(ia.at("mean"), ib.at("mean")) << k;
+      EXPECT_EQ(ia.at("worst_pose"), ib.at("worst_pose")) << k;
+      EXPECT_EQ(ia.at("worst_pose").size(), 3u);
+      EXPECT_FALSE(ia.contains("worst_pose_zyx_deg"));
     }
     found = found || (a.at("mode") == "+-+" && a.at("actuation") == "middle");
   }

@@ -7,9 +7,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "msa/engine/pose_grid.hpp"
@@ -135,14 +137,23 @@ TEST(EvaluateInBlocks, CoversEveryItemOnceForAnyThreadCountAndStep) {
   }
 }
 
+// Work of about 0.3 s per thread (30 us per item, counted every 4096): the progress, reported every
+// 100 ms from the calling thread, passes through intermediate counts, never decreases and ends at
+// the count.
 TEST(EvaluateInBlocks, ReportsProgressUpToTheCount) {
   std::vector<std::size_t> reports;
+  constexpr std::size_t kCount = 16000;
   evaluate_in_blocks(
-      10000, 2, 4, [](std::size_t, std::size_t) {},
+      kCount, 2, 4,
+      [](std::size_t begin, std::size_t end) {
+        std::this_thread::sleep_for(std::chrono::microseconds(30 * (end - begin)));
+      },
       [&](std::size_t done) { reports.push_back(done); });
-  ASSERT_FALSE(reports.empty());
-  EXPECT_EQ(reports.back(), 10000u);
+  ASSERT_GE(reports.size(), 3u);
+  EXPECT_EQ(reports.back(), kCount);
   EXPECT_TRUE(std::is_sorted(reports.begin(), reports.end()));
+  EXPECT_TRUE(std::any_of(reports.begin(), reports.end(),
+                          [](std::size_t done) { return done > 0 && done < kCount; }));
 }
 
 TEST(EvaluateInBlocks, RethrowsAWorkersExceptionOnTheCaller) {
@@ -157,7 +168,8 @@ TEST(EvaluateInBlocks, RethrowsAWorkersExceptionOnTheCaller) {
   }
 }
 
-const PoseCoordinates kPlanar{{"x", "y", "phi"}, {"m", "m", "deg"}, "x, y in m, phi in deg"};
+const PoseCoordinates kPlanar{
+    {"x", "y", "phi"}, {"m", "m", "deg"}, "x, y in m, phi in deg", "in m, m, deg", "lengths in m"};
 
 TEST(PoseGrid, ExpandsRowMajorWithTheFirstAxisSlowest) {
   const std::vector<GridAxis> grid = parse_grid("phi:-10:10:3,x:0:0.1:2", kPlanar, {});

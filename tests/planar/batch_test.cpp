@@ -69,6 +69,37 @@ TEST(PlanarBatch, EveryPoseIsRobotStiffnessPoseByPose) {
   EXPECT_GT(counts[2], 0);
 }
 
+// robot_stiffness sums the legs' stiffnesses as the engine's parallel_stiffness does (eq. 10: the
+// chains end at one point, P; from zero, in leg order): the same bits.
+TEST(PlanarBatch, RobotStiffnessIsTheEnginesParallelSum) {
+  const std::vector<Pose> poses = batch_poses(30, 14);
+  for (const Design& design : actuation_schemes()) {
+    for (const Pose& pose : poses) {
+      const InverseKinematics ik = inverse_kinematics(design, pose, design.working_mode);
+      if (!ik.all_reachable()) {
+        continue;
+      }
+      RobotStiffness robot;
+      try {
+        robot = robot_stiffness(design, pose, design.working_mode, engine::Solver::fast, 1e-3,
+                                LegDetail::none);
+      } catch (const SingularConfiguration&) {
+        continue;
+      }
+      std::vector<engine::Model> chains;
+      for (int i = 0; i < kLegs; ++i) {
+        chains.push_back(leg_model(design, i, pose, ik.legs[i]));
+      }
+      std::vector<engine::Data> data;
+      for (const engine::Model& chain : chains) {
+        data.emplace_back(chain);
+      }
+      EXPECT_EQ(robot.K, engine::parallel_stiffness(chains, data, engine::Solver::fast));
+      EXPECT_EQ(robot.legs[0].rank, -1);  // not computed with LegDetail::none
+    }
+  }
+}
+
 TEST(PlanarBatch, ResultsDoNotDependOnTheThreadCount) {
   const std::vector<Pose> poses = batch_poses(200, 12);
   const Design design = default_design();
@@ -156,7 +187,8 @@ TEST(PlanarBatch, ConditioningIsThatOfTheFiniteDifferenceJacobian) {
 }
 
 // At a threshold above every measure, every reachable pose is singular, and its conditioning is
-// still reported; a stretched leg (serial singularity) has conditioning 0.
+// still reported; near a stretched leg (a serial singularity) the conditioning vanishes with
+// the serial measure.
 TEST(PlanarBatch, SingularPosesKeepTheirConditioning) {
   const Design design = default_design();
   engine::BatchRequest request;

@@ -20,6 +20,8 @@ struct PoseCoordinates {
   std::array<const char*, 3> names;  ///< lower case, in the order of the pose vector
   std::array<const char*, 3> units;  ///< of each, as written ("deg", "m")
   const char* meaning;               ///< for messages, e.g. "Euler angles in degrees"
+  const char* in_units;    ///< after the names in a row's message: "in degrees" (z,y,x in degrees)
+  const char* axis_units;  ///< in a grid's message: "angles in deg"
 };
 
 /// One axis of a grid: coordinate `coordinate` (0, 1 or 2, named `name`), `count` values from

@@ -54,8 +54,10 @@ class PoseCsvReader {
 
   bool parse_row(const std::string& line, Vector3d& pose, std::string* extra);
 
-  // "z,y,x (Euler angles in degrees)": the pose columns in messages.
+  // "z,y,x (Euler angles in degrees)": the pose columns in the header's messages.
   std::string expected() const;
+  // "z,y,x in degrees": the pose columns in a row's messages.
+  std::string values() const;
 
   std::istream& in_;
   engine::PoseCoordinates pose_columns_;
