@@ -300,7 +300,7 @@ int run_compare(const CompareOptions& options) {
                                   io::engineering(100.0 * row.reachable, 4) + " %"};
     for (std::size_t i = 0; i < indices.size(); ++i) {
       if (row.indices.empty()) {
-        line.push_back("unreachable");
+        line.push_back("no usable pose");  // every pose unreachable or singular
         continue;
       }
       const IndexSummary& s = row.indices[i];

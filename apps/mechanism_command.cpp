@@ -1,4 +1,5 @@
-// msa-stiffness mechanism DESIGN --orientation Z,Y,X [--mode +++] [--out FILE.yaml]
+// msa-stiffness mechanism DESIGN --orientation Z,Y,X [--mode +++] [--point centre|tool]
+//                          [--out FILE.yaml]
 // The robot at one pose as a mechanism file (docs/mechanism-file.md): the starting point for a
 // model the robot's design file cannot hold (an elastic platform, added parts, other joints).
 #include <iostream>
@@ -14,7 +15,8 @@ namespace msa::cli {
 
 int spherical_mechanism(const RobotRequest& options) {
   const SphericalPose pose = load_spherical_pose(options);
-  const std::string text = io::mechanism_to_yaml(pose.design, pose.Q, pose.ik.theta);
+  const std::string text =
+      io::mechanism_to_yaml(pose.design, pose.Q, pose.ik.theta, options.point == "tool");
   if (options.out == "-") {
     std::cout << text;
     return 0;
@@ -37,6 +39,9 @@ void add_mechanism_command(CLI::App& app, Runner& runner) {
   add_pose_options(*command, options->pose, true, false);
   add_planar_pose_option(*command, options->planar_pose);
   command->add_option("--out", options->out, "the mechanism file to write (default -: stdout)");
+  add_point_option(*command, options->point,
+                   "the output node: O, or a node `tool` at the design's tool point (rigid to the "
+                   "platform)");
   command->callback([options, &runner] {
     runner = [options] { return run_robot_command(RobotCommand::mechanism, *options); };
   });

@@ -304,6 +304,7 @@ int planar_fk(const RobotRequest& request) {
 }
 
 int planar_mechanism(const RobotRequest& request) {
+  refuse_tool_point(request);
   const Loaded loaded = load(request);
   const planar::InverseKinematics ik =
       planar::checked_inverse_kinematics(loaded.design, loaded.pose, loaded.mode);

@@ -57,9 +57,10 @@ target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_w
 target_precompile_headers(msa_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
 
 # The threaded tests alone (ThreadSanitizer, make sanitize): the batch kernel's thread pool and
-# the commands that run it.
+# the commands that run it, the engine's split of poses over threads and the planar batch.
 add_executable(msa_threaded_tests spm/batch_test.cpp study/study_test.cpp apps/batch_command_test.cpp
-                                  apps/map_command_test.cpp)
+                                  apps/map_command_test.cpp planar/batch_test.cpp
+                                  engine/pose_result_test.cpp)
 target_link_libraries(msa_threaded_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                                  nlohmann_json::nlohmann_json)
 target_compile_definitions(msa_threaded_tests PRIVATE

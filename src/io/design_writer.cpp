@@ -203,7 +203,7 @@ std::string design_to_yaml(const spm::Design& design) {
 }
 
 std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
-                              const std::vector<double>& theta) {
+                              const std::vector<double>& theta, bool output_at_tool_point) {
   Tree t;
   t["kind"] = "mechanism";
   t["name"] = design.name + " at one pose";
@@ -308,9 +308,16 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
     elements.push_back(
         Tree{{"type", "rigid"}, {"name", "platform hub"}, {"from", hub_name}, {"to", "O"}});
   }
+  // The tool point: a node rigid to O (one body with the platform), the output instead of O.
+  std::string output = "O";
+  if (output_at_tool_point && !design.tool_point.isZero()) {
+    output = "tool";
+    nodes[output] = point(Q * design.tool_point);
+    elements.push_back(Tree{{"type", "rigid"}, {"name", "tool"}, {"from", "O"}, {"to", output}});
+  }
   t["nodes"] = nodes;
   t["ground"] = ground;
-  t["output"] = "O";
+  t["output"] = output;
   t["elements"] = elements;
   std::string out =
       "# written by msa-stiffness: the robot at one pose as a mechanism file (SI units)\n";

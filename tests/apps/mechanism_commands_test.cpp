@@ -37,6 +37,33 @@ TEST_F(MechanismCommands, RobotAtHomeAsAMechanismFile) {
   EXPECT_EQ(mechanism.at("rank").get<int>(), 6);
 }
 
+// --point tool: the output is a node at the design's tool point, rigid to the platform, and the
+// file's stiffness is the robot's K at the tool point (the models agree to 1e-10, M33; the
+// transport, M3, is exact), for the rigid and the elastic platform at a tilted pose.
+TEST_F(MechanismCommands, ToolPointAsTheOutput) {
+  for (const char* name : {"wrist-rehab.yaml", "wrist-rehab-elastic-platform.yaml"}) {
+    const std::string design = test::quoted(kExamples + name);
+    const std::string out = (dir_ / (std::string("tool-") + name)).string();
+    const test::RunResult written = run(
+        "mechanism " + design + " --orientation 20,-15,10 --point tool --out " + test::quoted(out));
+    ASSERT_EQ(written.status, 0) << written.err;
+    const nlohmann::json mechanism = run_json("stiffness " + test::quoted(out));
+    EXPECT_EQ(mechanism.at("outputs"), nlohmann::json::array({"tool"})) << name;
+    const nlohmann::json robot = run_json("stiffness " + design + " --orientation 20,-15,10");
+    const Matrix6d K = test::matrix6_of(mechanism.at("K"));
+    const Matrix6d K_tool = test::matrix6_of(robot.at("K_tool"));
+    EXPECT_LT((K - K_tool).norm(), 1e-10 * K_tool.norm()) << name;
+    // ... and not K at O: the tool point is 80 mm off it.
+    EXPECT_GT((K - test::matrix6_of(robot.at("K"))).norm(), 1e-3 * K_tool.norm()) << name;
+  }
+  // The planar robot has no tool point.
+  EXPECT_NE(error("mechanism " + test::quoted(kExamples + "planar-3rrr.yaml") +
+                      " --pose 0,0,0 --point tool",
+                  2)
+                .find("no tool point"),
+            std::string::npos);
+}
+
 // deflection: the output's deflection solves K dt = W (the file's wrench), and every node and
 // element is reported; the grounded nodes do not move.
 TEST_F(MechanismCommands, DeflectionOfTheDelta) {

@@ -37,8 +37,10 @@ std::string design_to_yaml(const spm::Design& design);
 /// (docs/mechanism-file.md): every leg's joints, arcs and rigid links as named elements, the
 /// platform a rigid star to O, the output O. Its stiffness is the robot's K_C (tested to 1e-10);
 /// it is the starting point for what a robot design cannot say (an elastic platform, added parts).
+/// With `output_at_tool_point` and a design with a tool point, a node `tool` rigid to O is the
+/// output: the file's stiffness is then K at the tool point (K_C transported, M3).
 std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
-                              const std::vector<double>& theta);
+                              const std::vector<double>& theta, bool output_at_tool_point = false);
 
 /// The same content as JSON text (keys in the file's order), for Python's Design.to_dict().
 std::string design_to_json(const spm::Design& design);
