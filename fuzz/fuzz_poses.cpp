@@ -1,26 +1,34 @@
-// libFuzzer harness: the streaming pose-file reader. Documented outcomes only: poses within the
-// angle bound, or one InputFileError whose message is located and one line.
+// libFuzzer harness: the streaming pose-file reader, with each robot's pose coordinates (the
+// spherical robot's z,y,x and the planar robot's x,y,phi), extra columns passed through.
+// Documented outcomes only: poses within the bound, one passed-through field list per pose when
+// the header has other columns, or one InputFileError whose message is located and one line.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "msa/io/poses_csv.hpp"
+#include "msa/planar/batch.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+namespace {
+
+void read_all(const std::string& text, const msa::engine::PoseCoordinates& coordinates) {
+  std::istringstream in(text);
   try {
-    msa::io::PoseCsvReader reader(in, "<fuzz>");
+    msa::io::PoseCsvReader reader(in, "<fuzz>", coordinates);
     std::vector<msa::Vector3d> poses;
-    while (reader.read(7, poses) > 0) {
+    std::vector<std::string> extras;
+    const bool pass_through = !reader.extra_columns().empty();
+    while (reader.read(7, poses, pass_through ? &extras : nullptr) > 0) {
     }
     for (const msa::Vector3d& pose : poses) {
       if (!pose.allFinite() || pose.cwiseAbs().maxCoeff() > msa::io::kMaxAngleDegrees) {
         std::abort();
       }
     }
-    if (poses.size() != reader.rows()) {
+    if (poses.size() != reader.rows() || (pass_through && extras.size() != poses.size())) {
       std::abort();
     }
   } catch (const msa::io::InputFileError& error) {
@@ -30,5 +38,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::abort();
     }
   }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  read_all(text, msa::io::euler_pose_columns());
+  read_all(text, msa::planar::pose_coordinates());
   return 0;
 }

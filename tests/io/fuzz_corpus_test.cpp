@@ -11,6 +11,7 @@
 #include "msa/io/mechanism_yaml.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/planar/batch.hpp"
 #include "msa/study/study_yaml.hpp"
 
 namespace msa::io {
@@ -65,17 +66,24 @@ TEST(FuzzCorpus, PoseInputsEndInADocumentedOutcome) {
   int inputs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "poses")) {
     ++inputs;
-    std::istringstream in(read(entry.path()));
-    try {
-      PoseCsvReader reader(in, "<corpus>");
-      std::vector<Vector3d> poses;
-      while (reader.read(100, poses) > 0) {
+    // With each robot's pose coordinates, as fuzz/fuzz_poses.cpp reads them.
+    for (const engine::PoseCoordinates* coordinates :
+         {&euler_pose_columns(), &planar::pose_coordinates()}) {
+      std::istringstream in(read(entry.path()));
+      try {
+        PoseCsvReader reader(in, "<corpus>", *coordinates);
+        std::vector<Vector3d> poses;
+        std::vector<std::string> extras;
+        const bool pass_through = !reader.extra_columns().empty();
+        while (reader.read(100, poses, pass_through ? &extras : nullptr) > 0) {
+        }
+        EXPECT_EQ(poses.size(), reader.rows());
+      } catch (const InputFileError& error) {
+        expect_one_located_line(error.what(), "<corpus>:");
       }
-    } catch (const InputFileError& error) {
-      expect_one_located_line(error.what(), "<corpus>:");
     }
   }
-  EXPECT_GE(inputs, 4);
+  EXPECT_GE(inputs, 6);
 }
 
 TEST(FuzzCorpus, StudyInputsEndInADocumentedOutcome) {
