@@ -111,7 +111,7 @@ void print_summary(const study::Study& s, const std::vector<study::DesignRecord>
     for (std::size_t i = 0; i < s.choices.size(); ++i) {
       row.push_back(s.choices[i].labels[s.combinations[r.combination][i]]);
     }
-    row.push_back(spm::to_string(r.evaluation.mode));
+    row.push_back(study::to_string(r.evaluation.mode));
     for (const double value : r.evaluation.objectives) {
       row.push_back(shown(value));
     }
@@ -243,7 +243,7 @@ int run_sweep(const StudyOptions& options) {
 std::string map_indices(const study::Study& s) {
   std::vector<std::string> names;
   const auto add = [&](const study::Measure& m) {
-    if (spm::find_pose_index(m.index) != nullptr &&
+    if (engine::find_pose_index(m.index) != nullptr &&
         std::find(names.begin(), names.end(), m.index) == names.end()) {
       names.push_back(m.index);
     }
@@ -302,7 +302,7 @@ int run_optimize(const StudyOptions& options) {
   std::vector<std::string> files{report, evaluations};
   write_records(evaluations_file, s, result.all);
   if (result.feasible) {
-    outputs.open(best_yaml, "--out") << io::design_to_yaml(result.best_design);
+    outputs.open(best_yaml, "--out") << s.robot().to_yaml(result.best_design);
     files.push_back(best_yaml);
   }
   const bool several = s.objectives.size() > 1;
@@ -319,7 +319,10 @@ int run_optimize(const StudyOptions& options) {
   j["constraints"] = best["constraints"];
   j["feasible"] = result.feasible;
   j["reachable"] = best["reachable"];
-  j["worst_pose_zyx_deg"] = best["worst_pose_zyx_deg"];
+  j["worst_pose"] = best["worst_pose"];
+  if (best.contains("worst_pose_zyx_deg")) {
+    j["worst_pose_zyx_deg"] = best["worst_pose_zyx_deg"];
+  }
   j["baseline"] = study::record_json(s, baseline);
   j["evaluations"] = result.evaluations;
   j["method"] = result.method;
@@ -386,17 +389,17 @@ int run_optimize(const StudyOptions& options) {
   // The optimum's map over the workspace (a grid or preset), by the map command itself.
   if (result.feasible && s.workspace.kind != "poses") {
     const std::string saved = invocation();
-    std::ostringstream at;
-    at << s.workspace.at_deg(0) << "," << s.workspace.at_deg(1) << "," << s.workspace.at_deg(2);
+    const std::string at = format_value(s.workspace.at(0)) + "," + format_value(s.workspace.at(1)) +
+                           "," + format_value(s.workspace.at(2));
     std::vector<std::string> arguments{"msa-stiffness",
                                        "map",
                                        best_yaml,
                                        "--grid",
                                        s.workspace.spec,
                                        "--at",
-                                       at.str(),
+                                       at,
                                        "--mode",
-                                       spm::to_string(result.best.evaluation.mode),
+                                       study::to_string(result.best.evaluation.mode),
                                        "--index",
                                        map_indices(s),
                                        "--point",

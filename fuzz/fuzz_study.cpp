@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   // Bounded work per input: a few designs over at most a few hundred poses.
-  if (study.workspace.zyx.size() > 400) {
+  if (study.workspace.poses.size() > 400) {
     return 0;
   }
   const std::size_t designs = std::min<std::size_t>(3, msa::study::sweep_size(study));

@@ -427,8 +427,10 @@ PYBIND11_MODULE(_core, m) {
         nlohmann::json report = study::study_json(s, "python: msa_stiffness.optimize");
         const nlohmann::json best = study::record_json(s, result.best);
         for (const char* key : {"variables", "choices", "mode", "objectives", "constraints",
-                                "reachable", "worst_pose_zyx_deg"}) {
-          report[key] = best[key];
+                                "reachable", "worst_pose", "worst_pose_zyx_deg"}) {
+          if (best.contains(key)) {  // worst_pose_zyx_deg: the spherical robot's only
+            report[key] = best[key];
+          }
         }
         report["feasible"] = result.feasible;
         report["evaluations"] = result.evaluations;

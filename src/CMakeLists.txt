@@ -93,8 +93,9 @@ add_library(msa::fea ALIAS msa_fea)
 find_package(NLopt REQUIRED)
 find_package(pagmo REQUIRED)
 add_library(msa_study study/design_keys.cpp study/evaluate.cpp study/sweep.cpp study/report.cpp
-                      study/optimize.cpp study/study_yaml.cpp)
-target_link_libraries(msa_study PUBLIC msa_spm nlohmann_json::nlohmann_json PRIVATE yaml-cpp NLopt::nlopt Pagmo::pagmo
+                      study/optimize.cpp study/study_yaml.cpp study/robot.cpp
+                      study/spherical_robot.cpp study/planar_robot.cpp)
+target_link_libraries(msa_study PUBLIC msa_spm msa_planar msa_planar_io nlohmann_json::nlohmann_json PRIVATE yaml-cpp NLopt::nlopt Pagmo::pagmo
                                                        $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_study PROPERTIES EXPORT_NAME study POSITION_INDEPENDENT_CODE ON)
 add_library(msa::study ALIAS msa_study)

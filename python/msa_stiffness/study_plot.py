@@ -368,6 +368,26 @@ def best_index(values, feasible, sense):
     return int(candidates[pick(values[candidates])])
 
 
+def title_width(figure, fontsize=10):
+    """How many characters of a title at `fontsize` fit across the figure (a character is about
+    0.56 of the font size wide), so that no title runs off a narrow figure."""
+    return max(40, int(figure.get_figwidth() * 72 / (0.56 * fontsize)))
+
+
+def off_grid(workspace):
+    """' at phi = 15 deg': a grid workspace's coordinates off the grid, as written ('' for the
+    others)."""
+    coordinates = workspace.get("coordinates") or []
+    at = workspace.get("at")
+    spec = workspace.get("spec") or ""
+    if workspace.get("kind") != "grid" or not at or len(coordinates) != len(at):
+        return ""
+    on_grid = {part.split(":")[0] for part in spec.split(",")}
+    rest = [f"{c['name']} = {plot.number(value)}{' ' + c['unit'] if c.get('unit') else ''}"
+            for c, value in zip(coordinates, at) if c["name"] not in on_grid]
+    return " at " + ", ".join(rest) if rest else ""
+
+
 def study_where(meta, mode=True):
     """'workspace y:-40:40:9,x:-20:20:5 (45 poses), indices at the centre O, working mode +++'
     (mode False: a report's "mode" is its optimum's, not the study's)."""
@@ -376,10 +396,12 @@ def study_where(meta, mode=True):
     if isinstance(workspace, dict) and (workspace.get("spec") or workspace.get("kind")):
         spec = workspace.get("spec") or workspace.get("kind")
         poses = workspace.get("poses")
-        parts.append(f"workspace {spec}" + (f" ({poses} poses)" if poses else ""))
+        parts.append(f"workspace {spec}" + (f" ({poses} poses)" if poses else "")
+                     + off_grid(workspace))
     point = meta.get("point")
     if point:
-        parts.append("indices at the tool point" if point == "tool" else "indices at the centre O")
+        parts.append("indices at the tool point" if point == "tool"
+                     else "indices at " + meta.get("output_point", "the centre O"))
     if mode and meta.get("mode"):
         mode = meta["mode"]
         parts.append("best working mode of each design" if mode == "any"
@@ -440,7 +462,8 @@ def sweep_figure(designs_csv, sweep_json):
     if designs.count and feasible == 0:
         reasons = designs.infeasible_label().partition(", ")[2]
         title.append("no design is feasible" + (f" ({reasons})" if reasons else ""))
-    figure.suptitle("\n".join(plot.wrapped(line, 140) for line in title), fontsize=10)
+    title_chars = title_width(figure)
+    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title), fontsize=10)
     return figure
 
 
@@ -900,7 +923,9 @@ def convergence_figure(report_json):
     where = study_where(report, mode=False)
     if where:
         title.append(where)
-    figure.suptitle("\n".join(plot.wrapped(line, 110) for line in title if line), fontsize=10)
+    title_chars = title_width(figure)
+    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title if line),
+                    fontsize=10)
     figure.tight_layout()
     return figure
 
@@ -1026,7 +1051,8 @@ def pareto_figure(report_json, evaluations_csv, pareto_csv):
     where = study_where(report, mode=False)
     if where:
         title.append(where)
-    figure.suptitle("\n".join(plot.wrapped(line, 130) for line in title), fontsize=10)
+    title_chars = title_width(figure)
+    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title), fontsize=10)
     figure.tight_layout(rect=(0, legend_height, 1, 1))
     return figure
 
@@ -1216,7 +1242,8 @@ def compare_figure(compare_json):
                      else "indices at " + meta.get("output_point", "the centre O"))
     if where:
         title.append(", ".join(where))
-    figure.suptitle("\n".join(plot.wrapped(line, 140) for line in title), fontsize=10)
+    title_chars = title_width(figure)
+    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title), fontsize=10)
     figure.tight_layout(rect=(0, legend_height, 1, 1))
     return figure
 

@@ -26,13 +26,13 @@ Tree angle(double radians) {
   return std::string(buffer, error == std::errc() ? end : buffer) + " rad";
 }
 
-Tree section_tree(const Section& s) {
+Tree section_tree(const Section& s, const detail::SectionKeys& keys = {}) {
   Tree t;
   t["shape"] = to_string(s.shape);
   switch (s.shape) {
     case SectionShape::rectangle:
-      t["radial"] = s.dimensions[0];
-      t["normal"] = s.dimensions[1];
+      t[keys.radial] = s.dimensions[0];
+      t[keys.normal] = s.dimensions[1];
       break;
     case SectionShape::circle:
       t["diameter"] = s.dimensions[0];
@@ -43,8 +43,8 @@ Tree section_tree(const Section& s) {
       break;
     case SectionShape::custom:
       t["A"] = s.area;
-      t["I_radial"] = s.inertia_radial;
-      t["I_normal"] = s.inertia_normal;
+      t[keys.inertia_radial] = s.inertia_radial;
+      t[keys.inertia_normal] = s.inertia_normal;
       t["J"] = s.torsion_constant;
       break;
   }
@@ -180,8 +180,12 @@ void emit(const Tree& node, int indent, std::string& out) {
 
 namespace detail {
 
-Tree section_yaml_tree(const Section& section) {
-  return section_tree(section);
+Tree section_yaml_tree(const Section& section, const SectionKeys& keys) {
+  return section_tree(section, keys);
+}
+
+Tree angle_yaml(double radians) {
+  return angle(radians);
 }
 
 Tree material_yaml_tree(const Material& material) {

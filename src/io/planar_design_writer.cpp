@@ -1,4 +1,5 @@
-// Writing the planar 3-RRR at one pose as a mechanism file (docs/mechanism-file.md): the chains
+// Writing planar 3-RRR designs: as a design file (docs/planar-3rrr.md, section 8; the inverse of
+// parse_planar_design), and at one pose as a mechanism file (docs/mechanism-file.md): the chains
 // of planar::leg_model as named elements, so that its stiffness is the robot's K_C.
 #include <string>
 #include <vector>
@@ -8,6 +9,48 @@
 #include "yaml_writer.hpp"
 
 namespace msa::io {
+
+std::string planar_design_to_yaml(const planar::Design& d) {
+  using Tree = nlohmann::ordered_json;
+  const auto angles = [](const std::array<double, planar::kLegs>& values) {
+    Tree list = Tree::array();
+    for (const double a : values) {
+      list.push_back(detail::angle_yaml(a));
+    }
+    return list;
+  };
+  const auto link = [](const planar::LinkDesign& l) {
+    return Tree{{"length", l.length},
+                {"section", detail::section_yaml_tree(l.section, detail::kPlanarSectionKeys)},
+                {"material", detail::material_yaml_tree(l.material)}};
+  };
+  Tree t;
+  t["robot"] = kPlanarRobotName;
+  t["name"] = d.name;
+  t["base_radius"] = d.base_radius;
+  t["platform_radius"] = d.platform_radius;
+  t["base_angles"] = angles(d.base_angles);
+  t["platform_angles"] = angles(d.platform_angles);
+  t["proximal"] = link(d.proximal);
+  t["distal"] = link(d.distal);
+  t["actuator_stiffness"] = d.actuator_stiffness;
+  t["passive_stiffness"] = d.passive_joint_stiffness;
+  const bool uniform = d.actuation[1] == d.actuation[0] && d.actuation[2] == d.actuation[0];
+  if (uniform) {
+    t["actuation"] = planar::to_string(d.actuation[0]);
+  } else {
+    Tree list = Tree::array();
+    for (const planar::Actuation a : d.actuation) {
+      list.push_back(planar::to_string(a));
+    }
+    t["actuation"] = list;
+  }
+  t["mode"] = planar::to_string(d.working_mode);
+  t["beam_theory"] = to_string(d.beam_theory);
+  std::string out = "# written by msa-stiffness (SI units; angles in deg unless marked rad)\n";
+  detail::emit_yaml(t, out);
+  return out;
+}
 
 std::string planar_mechanism_to_yaml(const planar::Design& design, const planar::Pose& pose,
                                      const planar::InverseKinematics& ik) {

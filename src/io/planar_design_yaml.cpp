@@ -48,7 +48,7 @@ planar::LinkDesign read_link(const Reader& reader, const YAML::Node& node, const
   planar::LinkDesign link;
   link.length = read_length(reader, node, key, "length");
   link.section = read_section(reader, reader.required(node, key, "section"), key + ".section",
-                              {"width", "height", "I_out_of_plane", "I_in_plane"});
+                              detail::kPlanarSectionKeys);
   if (node["material"] || !default_material) {
     link.material =
         read_material(reader, reader.required(node, key, "material"), key + ".material");
@@ -80,8 +80,10 @@ std::array<double, planar::kLegs> read_angles(const Reader& reader, const YAML::
   return angles;
 }
 
-planar::Design read_design(const Reader& reader, const YAML::Node& root,
-                           const std::string& source) {
+}  // namespace
+
+planar::Design detail::read_planar_design_document(const Reader& reader, const YAML::Node& root,
+                                                   const std::string& source) {
   if (!root || root.IsNull()) {
     reader.fail(YAML::Mark(), "", "the design file is empty; expected a mapping of design keys");
   }
@@ -175,13 +177,11 @@ planar::Design read_design(const Reader& reader, const YAML::Node& root,
   return design;
 }
 
-}  // namespace
-
 planar::Design parse_planar_design(const std::string& text, const std::string& source) {
-  return detail::read_document<planar::Design>(text, source, "design",
-                                               [&](const Reader& reader, const YAML::Node& root) {
-                                                 return read_design(reader, root, source);
-                                               });
+  return detail::read_document<planar::Design>(
+      text, source, "design", [&](const Reader& reader, const YAML::Node& root) {
+        return detail::read_planar_design_document(reader, root, source);
+      });
 }
 
 planar::Design load_planar_design(const std::string& path) {

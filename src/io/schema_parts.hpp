@@ -25,6 +25,9 @@ struct SectionKeys {
   const char* inertia_radial = "I_radial";
   const char* inertia_normal = "I_normal";
 };
+/// The planar robot's names: width (in the plane) and height (out of it), I_out_of_plane and
+/// I_in_plane.
+inline constexpr SectionKeys kPlanarSectionKeys{"width", "height", "I_out_of_plane", "I_in_plane"};
 Section read_section(const Reader& reader, const YAML::Node& node, const std::string& key,
                      const SectionKeys& keys = SectionKeys());
 

@@ -18,6 +18,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/planar/design.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::io::detail {
@@ -241,5 +242,9 @@ class Reader {
 /// validated as load_design does (design_yaml.cpp).
 spm::Design read_design_document(const Reader& reader, const YAML::Node& root,
                                  const std::string& source, std::vector<std::string>* warnings);
+
+/// The same for a planar 3-RRR design document, as load_planar_design (planar_design_yaml.cpp).
+planar::Design read_planar_design_document(const Reader& reader, const YAML::Node& root,
+                                           const std::string& source);
 
 }  // namespace msa::io::detail

@@ -6,11 +6,16 @@
 #include <string>
 
 #include "msa/section.hpp"
+#include "schema_parts.hpp"
 
 namespace msa::io::detail {
 
-/// A section as the design and mechanism files spell it (shape and dimensions, SI).
-nlohmann::ordered_json section_yaml_tree(const Section& section);
+/// A section as the design and mechanism files spell it (shape and dimensions, SI; a rectangle's
+/// sides and a custom section's second moments named by `keys`, as the schema reads them).
+nlohmann::ordered_json section_yaml_tree(const Section& section, const SectionKeys& keys = {});
+/// An angle (rad) in degrees when the readers' conversion (deg * pi/180) gives it back exactly,
+/// else as "X rad".
+nlohmann::ordered_json angle_yaml(double radians);
 /// A material as {E, nu, density} (density only when given).
 nlohmann::ordered_json material_yaml_tree(const Material& material);
 

@@ -1,13 +1,12 @@
-// One design over the study's workspace (docs/design-studies.md, "Evaluation"): the batch
-// kernel's poses, each pose measure reduced over the reachable, non-singular poses, the design
-// properties, the constraints' margins.
+// One design over the study's workspace (docs/design-studies.md, "Evaluation"): its robot's
+// evaluation of the poses (StudyRobot::prepare), each pose measure reduced over the reachable,
+// non-singular poses, the design properties, the constraints' margins.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
-#include "msa/spm/clearance.hpp"
 #include "msa/study/study.hpp"
 
 namespace msa::study {
@@ -20,14 +19,10 @@ const std::vector<std::pair<std::string, std::string>>& design_properties() {
   return properties;
 }
 
-// The mass of one curved link: density times section area times arc length R alpha (kg).
-double link_mass(const spm::LinkDesign& link, double arc_angle) {
-  return link.material.density * link.section.area * link.radius * arc_angle;
-}
-
-double property_value(const spm::Design& design, const std::string& name, double reachable) {
-  const double proximal = design.legs * link_mass(design.proximal, design.alpha1);
-  const double distal = design.legs * link_mass(design.distal, design.alpha2);
+double property_value(const RobotDesign& design, const std::string& name, double reachable) {
+  const StudyRobot& robot = study_robot(design);
+  const double proximal = robot.link_mass(design, true);
+  const double distal = robot.link_mass(design, false);
   if (name == "mass") {
     return proximal + distal;
   }
@@ -53,37 +48,35 @@ double quantile_of(std::vector<double>& values, double q) {
 
 // The index of a pose measure and whether its worst value is its smallest.
 struct PoseMeasureRef {
-  const spm::PoseIndex* index = nullptr;  // nullptr: clearance
+  const engine::PoseIndex* index = nullptr;  // nullptr: clearance
 };
 
-double pose_value(const PoseMeasureRef& ref, const spm::PoseResult& result, double clearance) {
+double pose_value(const PoseMeasureRef& ref, const engine::PoseResult& result, double clearance) {
   return ref.index == nullptr ? clearance : ref.index->value(result);
 }
 
 PoseMeasureRef pose_measure(const std::string& name) {
-  return {name == "clearance" ? nullptr : spm::find_pose_index(name)};
+  return {name == "clearance" ? nullptr : engine::find_pose_index(name)};
 }
 
-Evaluation evaluate_in_mode(const Study& study, const spm::Design& design,
-                            const spm::BatchPlan& plan, const spm::WorkingMode& mode,
-                            const spm::BatchRequest& request, const spm::ClearancePlan* clearance,
-                            int threads, EvaluationBuffers& buffers) {
+Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
+                            const PoseEvaluator& evaluate, const WorkingMode& mode,
+                            const ClearanceFunction& clearance, EvaluationBuffers& buffers) {
   Evaluation e;
   e.valid = true;
   e.mode = mode;
-  const std::vector<Vector3d>& poses = study.workspace.zyx;
-  spm::evaluate_batch(plan, poses, mode, request, threads, buffers.results);
+  const std::vector<Vector3d>& poses = study.workspace.poses;
+  evaluate(mode, buffers.results);
   std::size_t ok = 0;
   buffers.clearance.assign(poses.size(), kNaN);
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    const spm::PoseResult& r = buffers.results[k];
-    if (r.status != spm::PoseStatus::ok) {
+    const engine::PoseResult& r = buffers.results[k];
+    if (r.status != engine::PoseStatus::ok) {
       continue;
     }
     ++ok;
-    if (clearance != nullptr) {
-      const Matrix3d Q = spm::orientation_from_zyx(poses[k](0), poses[k](1), poses[k](2));
-      buffers.clearance[k] = spm::link_clearance(*clearance, Q, r.theta).distance;
+    if (clearance) {
+      buffers.clearance[k] = clearance(poses[k], r);
     }
   }
   e.reachable = poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
@@ -105,7 +98,7 @@ Evaluation evaluate_in_mode(const Study& study, const spm::Design& design,
                                      : -std::numeric_limits<double>::infinity();
     std::size_t worst_pose = 0;
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      if (buffers.results[k].status != spm::PoseStatus::ok) {
+      if (buffers.results[k].status != engine::PoseStatus::ok) {
         continue;
       }
       const double v = pose_value(ref, buffers.results[k], buffers.clearance[k]);
@@ -180,21 +173,9 @@ Evaluation evaluate_in_mode(const Study& study, const spm::Design& design,
 
 }  // namespace
 
-std::vector<spm::WorkingMode> all_working_modes(int legs) {
-  std::vector<spm::WorkingMode> modes;
-  for (unsigned bits = 0; bits < (1u << legs); ++bits) {
-    spm::WorkingMode mode(legs);
-    for (int leg = 0; leg < legs; ++leg) {
-      mode[leg] = (bits >> (legs - 1 - leg)) & 1u ? -1 : +1;
-    }
-    modes.push_back(mode);
-  }
-  return modes;
-}
-
 std::vector<std::string> measure_names() {
   std::vector<std::string> names;
-  for (const spm::PoseIndex& index : spm::pose_indices()) {
+  for (const engine::PoseIndex& index : engine::pose_indices()) {
     names.push_back(index.name);
   }
   names.push_back("clearance");
@@ -205,7 +186,7 @@ std::vector<std::string> measure_names() {
 }
 
 bool is_pose_measure(const std::string& index) {
-  return index == "clearance" || spm::find_pose_index(index) != nullptr;
+  return index == "clearance" || engine::find_pose_index(index) != nullptr;
 }
 
 bool is_known_measure(const std::string& index) {
@@ -236,7 +217,7 @@ std::string Measure::unit() const {
   if (index == "clearance") {
     return "m";
   }
-  if (const spm::PoseIndex* pose = spm::find_pose_index(index)) {
+  if (const engine::PoseIndex* pose = engine::find_pose_index(index)) {
     return pose->unit;
   }
   for (const auto& [name, unit] : design_properties()) {
@@ -270,25 +251,26 @@ bool better(const Study& study, const Evaluation& a, const Evaluation& b) {
   return study.objectives[0].maximize ? fa > fb : fa < fb;
 }
 
-Evaluation evaluate_design(const Study& study, const spm::Design& design, int threads,
+Evaluation evaluate_design(const Study& study, const RobotDesign& design, int threads,
                            EvaluationBuffers& buffers) {
   return evaluate_design(study, design, study.mode, threads, buffers);
 }
 
-Evaluation evaluate_design(const Study& study, const spm::Design& design,
-                           const std::optional<spm::WorkingMode>& mode, int threads,
+Evaluation evaluate_design(const Study& study, const RobotDesign& design,
+                           const std::optional<WorkingMode>& mode, int threads,
                            EvaluationBuffers& buffers) {
-  spm::BatchRequest request;
+  const StudyRobot& robot = study_robot(design);
+  engine::BatchRequest request;
   request.theta = true;
-  request.point = study.at_tool_point ? design.tool_point : Vector3d::Zero();
+  request.point = study.at_tool_point ? robot.tool_point(design) : Vector3d::Zero();
   request.singularity_threshold = study.singularity_threshold;
   request.wrench = study.wrench;
   bool with_clearance = false;
   const auto need = [&](const Measure& m) {
     if (m.index == "clearance") {
       with_clearance = true;
-    } else if (const spm::PoseIndex* index = spm::find_pose_index(m.index)) {
-      spm::request_index(request, *index);
+    } else if (const engine::PoseIndex* index = engine::find_pose_index(m.index)) {
+      engine::request_index(request, *index);
     }
   };
   for (const Objective& o : study.objectives) {
@@ -297,20 +279,17 @@ Evaluation evaluate_design(const Study& study, const spm::Design& design,
   for (const Constraint& c : study.constraints) {
     need(c.measure);
   }
-  const spm::BatchPlan plan = spm::make_batch_plan(design);
-  std::optional<spm::ClearancePlan> clearance;
-  if (with_clearance) {
-    clearance = spm::make_clearance_plan(design);
-  }
-  const spm::ClearancePlan* clearance_plan = clearance ? &*clearance : nullptr;
+  const PoseEvaluator evaluate = robot.prepare(design, study.workspace.poses, request, threads);
+  // The study reader refuses `clearance` for a robot without it.
+  const ClearanceFunction clearance =
+      with_clearance && robot.has_clearance ? robot.clearance(design) : ClearanceFunction();
   if (mode) {
-    return evaluate_in_mode(study, design, plan, *mode, request, clearance_plan, threads, buffers);
+    return evaluate_in_mode(study, design, evaluate, *mode, clearance, buffers);
   }
   Evaluation best;
   bool first = true;
-  for (const spm::WorkingMode& each : all_working_modes(design.legs)) {
-    Evaluation e =
-        evaluate_in_mode(study, design, plan, each, request, clearance_plan, threads, buffers);
+  for (const WorkingMode& each : robot.working_modes(design)) {
+    Evaluation e = evaluate_in_mode(study, design, evaluate, each, clearance, buffers);
     if (first || better(study, e, best)) {
       best = std::move(e);
       first = false;
@@ -319,13 +298,12 @@ Evaluation evaluate_design(const Study& study, const spm::Design& design,
   return best;
 }
 
-spm::Design make_design(const Study& study, std::size_t combination, const std::vector<double>& x) {
-  spm::Design design = study.bases.at(combination);
+RobotDesign make_design(const Study& study, std::size_t combination, const std::vector<double>& x) {
+  RobotDesign design = study.bases.at(combination);
   for (std::size_t i = 0; i < study.variables.size(); ++i) {
     study.variables[i].key->set(design, from_file_units(*study.variables[i].key, x.at(i)));
   }
-  spm::check_design_ranges(design);
-  spm::validate_design(design);
+  study_robot(design).check(design);
   return design;
 }
 

@@ -34,7 +34,7 @@ constexpr double kInfeasible = 1e3;
 
 struct Subproblem {
   std::size_t combination = 0;
-  std::optional<spm::WorkingMode> mode;  // set for `any`: one mode per subproblem
+  std::optional<WorkingMode> mode;  // set for `any`: one mode per subproblem
 };
 
 std::vector<Subproblem> subproblems(const Study& study, bool split_modes) {
@@ -44,7 +44,7 @@ std::vector<Subproblem> subproblems(const Study& study, bool split_modes) {
       list.push_back({c, study.mode});
       continue;
     }
-    for (const spm::WorkingMode& mode : all_working_modes(study.bases[c].legs)) {
+    for (const WorkingMode& mode : study.robot().working_modes(study.bases[c])) {
       list.push_back({c, mode});
     }
   }
@@ -94,7 +94,7 @@ DesignRecord evaluate_unit(const Study& study, const Subproblem& sub, const doub
     record.x[i] = v.lower + (v.upper - v.lower) * t;
   }
   try {
-    const spm::Design design = make_design(study, record.combination, record.x);
+    const RobotDesign design = make_design(study, record.combination, record.x);
     record.evaluation = evaluate_design(study, design, sub.mode, threads, buffers);
   } catch (const InvalidInput& error) {
     record.evaluation = Evaluation{};
@@ -551,9 +551,16 @@ OptimizeResult optimize(const Study& study, int threads,
                                                        : optimize_many(study, threads, progress);
   if (result.best.evaluation.valid) {
     result.best_design = make_design(study, result.best.combination, result.best.x);
+    if (study.robot().set_mode && !result.best.evaluation.mode.empty()) {
+      study.robot().set_mode(result.best_design, result.best.evaluation.mode);
+    }
     // Named after the study, so that maps and tables of the optimum say what it is.
-    const std::string name = study.name + " optimum (of " + result.best_design.name + ")";
-    result.best_design.name = name.size() <= 200 ? name : result.best_design.name;
+    std::visit(
+        [&](auto& design) {
+          const std::string name = study.name + " optimum (of " + design.name + ")";
+          design.name = name.size() <= 200 ? name : design.name;
+        },
+        result.best_design);
   }
   return result;
 }

@@ -26,7 +26,7 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
   row["variables"] = variables.is_null() ? nlohmann::json::object() : variables;
   row["choices"] = choices.is_null() ? nlohmann::json::object() : choices;
   const Evaluation& e = r.evaluation;
-  row["mode"] = e.valid ? nlohmann::json(spm::to_string(e.mode)) : nlohmann::json(nullptr);
+  row["mode"] = e.valid ? nlohmann::json(to_string(e.mode)) : nlohmann::json(nullptr);
   nlohmann::json objectives = nlohmann::json::array();
   for (std::size_t k = 0; k < s.objectives.size(); ++k) {
     objectives.push_back({{"name", s.objectives[k].measure.name()},
@@ -66,11 +66,19 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
                         ? nlohmann::json(s.constraints[e.violated].measure.name())
                         : nlohmann::json(nullptr);
   row["reachable"] = e.reachable;
+  // The worst pose in the robot's coordinates as files write them; the spherical robot's also
+  // under its original name, worst_pose_zyx_deg (the JSON contract, docs/interface.md).
+  const engine::PoseCoordinates& coordinates = *s.robot().coordinates;
+  const Vector3d written = pose_as_written(coordinates, e.worst_pose);
   nlohmann::json worst = nlohmann::json::array();
   for (int k = 0; k < 3; ++k) {
-    worst.push_back(number_or_null(e.worst_pose(k) / kDegree));
+    worst.push_back(number_or_null(written(k)));
   }
-  row["worst_pose_zyx_deg"] = e.valid && std::isfinite(e.worst_pose(0)) ? worst : nullptr;
+  const bool has_worst = e.valid && std::isfinite(e.worst_pose(0));
+  row["worst_pose"] = has_worst ? worst : nullptr;
+  if (s.bases.front().index() == 0) {
+    row["worst_pose_zyx_deg"] = has_worst ? worst : nullptr;
+  }
   if (!e.error.empty()) {
     row["error"] = e.error;
   }
@@ -82,13 +90,27 @@ nlohmann::json study_json(const Study& s, const std::string& command_line) {
   nlohmann::json j;
   j["study"] = s.name;
   j["study_file"] = s.source;
-  j["design"] = s.bases.front().name;
+  const StudyRobot& robot = s.robot();
+  j["robot"] = robot.name;
+  j["design"] = design_name(s.bases.front());
+  j["output_point"] = robot.output_point;
+  nlohmann::json coordinates = nlohmann::json::array();
+  bool all_degrees = true;
+  for (int k = 0; k < 3; ++k) {
+    coordinates.push_back(
+        {{"name", robot.coordinates->names[k]}, {"unit", robot.coordinates->units[k]}});
+    all_degrees = all_degrees && std::string(robot.coordinates->units[k]) == "deg";
+  }
+  const std::vector<double> at{s.workspace.at(0), s.workspace.at(1), s.workspace.at(2)};
   j["workspace"] = {{"kind", s.workspace.kind},
                     {"spec", s.workspace.spec},
-                    {"poses", s.workspace.zyx.size()},
-                    {"at_deg", std::vector<double>{s.workspace.at_deg(0), s.workspace.at_deg(1),
-                                                   s.workspace.at_deg(2)}}};
-  j["mode"] = s.mode ? spm::to_string(*s.mode) : "any";
+                    {"poses", s.workspace.poses.size()},
+                    {"coordinates", coordinates},
+                    {"at", at}};
+  if (all_degrees) {
+    j["workspace"]["at_deg"] = at;  // the spherical robot's original key
+  }
+  j["mode"] = s.mode ? to_string(*s.mode) : "any";
   nlohmann::json variables = nlohmann::json::array();
   for (const Variable& v : s.variables) {
     variables.push_back(

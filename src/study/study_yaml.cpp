@@ -5,11 +5,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <variant>
 
 #include "../io/schema_parts.hpp"
 #include "../io/yaml_reader.hpp"
@@ -63,7 +66,8 @@ struct BaseDocument {
 };
 
 Measure read_measure(const Reader& reader, const YAML::Node& entry, const std::string& key,
-                     const std::string& name_key, const YAML::Node& name_node) {
+                     const std::string& name_key, const YAML::Node& name_node,
+                     const StudyRobot& robot) {
   Measure m;
   m.index = reader.text(name_node, key + "." + name_key, "an index name");
   if (!is_known_measure(m.index)) {
@@ -73,6 +77,10 @@ Measure read_measure(const Reader& reader, const YAML::Node& entry, const std::s
     }
     reader.fail(name_node.Mark(), key + "." + name_key,
                 "expected one of " + names + ", got " + sys::quoted(m.index));
+  }
+  if (m.index == "clearance" && !robot.has_clearance) {
+    reader.fail(name_node.Mark(), key + "." + name_key,
+                "not for a " + robot.name + " design: " + robot.no_clearance);
   }
   const YAML::Node over = entry["over"];
   if (!is_pose_measure(m.index)) {
@@ -124,7 +132,8 @@ double read_limit(const Reader& reader, const YAML::Node& node, const std::strin
 }
 
 std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& node,
-                                     const std::string& path) {
+                                     const std::string& path,
+                                     const engine::PoseCoordinates& coordinates) {
   // A regular file only: a device or a FIFO could block the reader forever.
   std::error_code status_error;
   if (!std::filesystem::is_regular_file(path, status_error)) {
@@ -136,12 +145,12 @@ std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& nod
     reader.fail(node.Mark(), "workspace.poses",
                 "cannot open the poses file " + sys::quoted(path) + ": " + std::strerror(errno));
   }
-  std::vector<Vector3d> degrees;
+  std::vector<Vector3d> written;
   std::vector<std::string> extras;
   try {
-    io::PoseCsvReader poses(in, path);
-    while (poses.read(4096, degrees, &extras) > 0) {
-      if (degrees.size() > kMaxWorkspacePoses) {
+    io::PoseCsvReader poses(in, path, coordinates);
+    while (poses.read(4096, written, &extras) > 0) {
+      if (written.size() > kMaxWorkspacePoses) {
         reader.fail(node.Mark(), "workspace.poses",
                     "expected at most " + std::to_string(kMaxWorkspacePoses) + " poses");
       }
@@ -149,11 +158,33 @@ std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& nod
   } catch (const io::InputFileError& error) {
     throw DesignFileError(error.what());
   }
-  return degrees;
+  return written;
 }
 
-Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std::string& folder) {
+bool is_angle(const engine::PoseCoordinates& coordinates, int j) {
+  return std::string(coordinates.units[j]) == "deg";
+}
+
+// "[Z, Y, X] in degrees", "[X, Y, PHI] (m, m, deg)": a pose as a study file writes it.
+std::string pose_form(const engine::PoseCoordinates& coordinates) {
+  std::string names, units;
+  bool all_angles = true;
+  for (int j = 0; j < 3; ++j) {
+    std::string name = coordinates.names[j];
+    for (char& c : name) {
+      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    names += (j == 0 ? "" : ", ") + name;
+    units += (j == 0 ? "" : ", ") + std::string(coordinates.units[j]);
+    all_angles = all_angles && is_angle(coordinates, j);
+  }
+  return "[" + names + "]" + (all_angles ? std::string(" in degrees") : " (" + units + ")");
+}
+
+Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std::string& folder,
+                         const StudyRobot& robot) {
   reader.mapping(node, "workspace", {"preset", "grid", "poses", "at"});
+  const engine::PoseCoordinates& coordinates = *robot.coordinates;
   Workspace w;
   int given = 0;
   for (const char* kind : {"preset", "grid", "poses"}) {
@@ -169,48 +200,54 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
   const YAML::Node value = node[w.kind];
   const std::string key = "workspace." + w.kind;
   if (node["at"] && w.kind == "poses") {
-    reader.fail(node["at"].Mark(), "workspace.at", "'at' fixes the angles of a grid, not of poses");
+    reader.fail(node["at"].Mark(), "workspace.at",
+                "'at' fixes the coordinates off a grid, not of poses");
   }
   if (w.kind == "poses") {
-    std::vector<Vector3d> degrees;
-    if (value.IsSequence()) {  // inline [[Z, Y, X], ...], deg (what study_to_yaml writes)
+    if (value.IsSequence()) {  // inline rows, as written (what study_to_yaml writes)
       w.spec = "inline";
       for (std::size_t k = 0; k < value.size(); ++k) {
         const YAML::Node row = value[k];
         const std::string row_key = key + "[" + std::to_string(k + 1) + "]";
         if (!row.IsSequence() || row.size() != 3) {
-          reader.fail(reader.where(row), row_key, "expected [Z, Y, X] in degrees");
+          reader.fail(reader.where(row), row_key, "expected " + pose_form(coordinates));
         }
-        Vector3d zyx;
+        Vector3d pose;
         for (int j = 0; j < 3; ++j) {
-          zyx(j) = reader.number(row[j], row_key, "deg");
-          if (std::abs(zyx(j)) > io::kMaxAngleDegrees) {
-            reader.fail(row[j].Mark(), row_key, "expected an angle within +-1e5 deg");
+          pose(j) = reader.number(row[j], row_key, coordinates.units[j]);
+          if (std::abs(pose(j)) > io::kMaxAngleDegrees) {
+            reader.fail(row[j].Mark(), row_key,
+                        std::string("expected a value within +-1e5 ") + coordinates.units[j]);
           }
         }
-        degrees.push_back(zyx);
+        w.written.push_back(pose);
       }
-      if (degrees.empty() || degrees.size() > kMaxWorkspacePoses) {
+      if (w.written.empty() || w.written.size() > kMaxWorkspacePoses) {
         reader.fail(value.Mark(), key, "expected 1 to 1000000 poses");
       }
     } else {
-      w.spec = reader.text(value, key, "a poses file (CSV with z,y,x in degrees)");
+      w.spec = reader.text(value, key,
+                           std::string("a poses file (CSV with ") + coordinates.names[0] + "," +
+                               coordinates.names[1] + "," + coordinates.names[2] + ")");
       const std::filesystem::path path = std::filesystem::path(w.spec).is_absolute()
                                              ? std::filesystem::path(w.spec)
                                              : std::filesystem::path(folder) / w.spec;
-      degrees = read_pose_file(reader, value, path.string());
+      w.written = read_pose_file(reader, value, path.string(), coordinates);
     }
-    for (const Vector3d& d : degrees) {
-      w.zyx.push_back(d * kDegree);
+    for (const Vector3d& pose : w.written) {
+      w.poses.push_back(pose_in_si(coordinates, pose));
     }
-    w.degrees = degrees;
     return w;
   }
   w.spec = reader.text(value, key, w.kind == "preset" ? "a preset name" : "a grid spec");
   if (w.kind == "preset") {
+    if (robot.grid_presets.empty()) {
+      reader.fail(value.Mark(), key,
+                  "a " + robot.name + " design has no workspace presets: give a grid or poses");
+    }
     bool known = false;
     std::string names;
-    for (const auto& [name, spec] : spm::wrist_presets()) {
+    for (const auto& [name, spec] : robot.grid_presets) {
       known = known || name == w.spec;
       names += (names.empty() ? "" : ", ") + name;
     }
@@ -219,21 +256,23 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
     }
   }
   try {
-    w.grid = spm::parse_grid(w.spec);
+    w.grid = engine::parse_grid(w.spec, coordinates, robot.grid_presets, key);
   } catch (const InvalidInput& error) {
     reader.fail(value.Mark(), key, "expected " + error.expected() + ", got " + error.got());
   }
   if (const YAML::Node at = node["at"]) {
     if (!at.IsSequence() || at.size() != 3) {
-      reader.fail(reader.where(at), "workspace.at", "expected [Z, Y, X] in degrees");
+      reader.fail(reader.where(at), "workspace.at", "expected " + pose_form(coordinates));
     }
     for (int j = 0; j < 3; ++j) {
-      w.at_deg(j) = reader.quantity(at[j], "workspace.at", QuantityKind::angle) / kDegree;
+      w.at(j) = is_angle(coordinates, j)
+                    ? reader.quantity(at[j], "workspace.at", QuantityKind::angle) / kDegree
+                    : reader.quantity(at[j], "workspace.at", QuantityKind::length);
     }
   }
-  const std::size_t cells = spm::grid_cells(w.grid);
+  const std::size_t cells = engine::grid_cells(w.grid);
   for (std::size_t k = 0; k < cells; ++k) {
-    w.zyx.push_back(spm::grid_cell(w.grid, w.at_deg, k) * kDegree);
+    w.poses.push_back(pose_in_si(coordinates, engine::grid_cell(w.grid, w.at, k)));
   }
   return w;
 }
@@ -261,6 +300,24 @@ BaseDocument read_base(const Reader& reader, const YAML::Node& node, const std::
   }
 }
 
+// The robot of a base design: its `robot:` (none: the spherical robot, as design files).
+const StudyRobot& robot_of(const Reader& base_reader, const YAML::Node& root) {
+  const std::vector<StudyRobot>& robots = study_robots();
+  if (!root.IsMap() || !root["robot"]) {
+    return robots.front();
+  }
+  const std::string name = base_reader.text(root["robot"], "robot", "a robot's name");
+  if (const StudyRobot* robot = find_study_robot(name)) {
+    return *robot;
+  }
+  std::string names;
+  for (const StudyRobot& robot : robots) {
+    names += (names.empty() ? "" : ", ") + robot.name;
+  }
+  base_reader.fail(root["robot"].Mark(), "robot",
+                   "expected one of " + names + ", got " + sys::quoted(name));
+}
+
 }  // namespace
 
 Study parse_study(const std::string& text, const std::string& source, const std::string& folder,
@@ -285,6 +342,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     const BaseDocument base =
         read_base(reader, reader.required(root, "", "design"), source, folder);
     const Reader base_reader(base.source);
+    const StudyRobot& robot = robot_of(base_reader, base.root);
 
     // Choices: every combination of alternatives is a base design, read and validated now.
     std::vector<std::vector<YAML::Node>> alternatives;
@@ -296,6 +354,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
       for (const auto& entry : choices) {
         const std::string key = entry.first.Scalar();
+        if (key == "robot") {
+          reader.fail(entry.first.Mark(), "choices.robot",
+                      "the robot is the base design's: a study varies one robot");
+        }
         const YAML::Node list = entry.second;
         if (!list.IsSequence() || list.size() == 0) {
           reader.fail(reader.where(list), "choices." + key,
@@ -327,8 +389,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         set_path(document, study.choices[i].key, alternatives[i][odometer[i]]);
       }
       try {
-        study.bases.push_back(io::detail::read_design_document(base_reader, document, base.source,
-                                                               c == 0 ? warnings : nullptr));
+        study.bases.push_back(robot.read(document, base.source, c == 0 ? warnings : nullptr));
       } catch (const DesignFileError& error) {
         if (study.choices.empty()) {
           throw;
@@ -350,30 +411,30 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
     }
 
-    study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder);
+    study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder, robot);
 
     if (const YAML::Node mode = root["mode"]) {
       const std::string written = reader.text(mode, "mode", "a working mode or any");
       if (written != "any") {
-        const spm::WorkingMode parsed =
-            spm::parse_working_mode(written).value_or(spm::WorkingMode{});
-        for (const spm::Design& design : study.bases) {
-          if (static_cast<int>(parsed.size()) != design.legs || parsed.empty()) {
+        for (const RobotDesign& design : study.bases) {
+          const std::optional<WorkingMode> parsed = robot.parse_mode(design, written);
+          if (!parsed) {
+            const std::size_t legs = robot.default_mode(design).size();
             reader.fail(mode.Mark(), "mode",
-                        "expected any or one + or - per leg (" + std::to_string(design.legs) +
-                            "), got " + sys::quoted(written));
+                        "expected any or one + or - per leg (" + std::to_string(legs) + "), got " +
+                            sys::quoted(written));
           }
+          study.mode = *parsed;
         }
-        study.mode = parsed;
       } else {
-        for (const spm::Design& design : study.bases) {
-          if (design.legs > 8) {
+        for (const RobotDesign& design : study.bases) {
+          if (robot.default_mode(design).size() > 8) {
             reader.fail(mode.Mark(), "mode", "'any' tries every mode: at most 8 legs");
           }
         }
       }
     } else {
-      study.mode = spm::default_mode(study.bases.front());
+      study.mode = robot.default_mode(study.bases.front());
     }
 
     if (const YAML::Node variables = root["variables"]) {
@@ -385,14 +446,15 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         const std::string name = entry.first.Scalar();
         const std::string key = "variables." + name;
         Variable v;
-        v.key = find_design_key(name);
+        v.key = find_design_key(robot, name);
         if (v.key == nullptr) {
           std::string names;
-          for (const DesignKey& k : design_keys()) {
+          for (const DesignKey& k : robot.keys) {
             names += (names.empty() ? "" : ", ") + k.key;
           }
           reader.fail(entry.first.Mark(), key,
-                      "expected a numeric design key (" + names + "), got " + sys::quoted(name));
+                      "expected a numeric design key of a " + robot.name + " design (" + names +
+                          "), got " + sys::quoted(name));
         }
         for (const Choice& choice : study.choices) {
           if (name == choice.key || name.rfind(choice.key + ".", 0) == 0) {
@@ -419,19 +481,21 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         }
         for (std::size_t c = 0; c < study.bases.size(); ++c) {
           if (std::isnan(v.key->get(study.bases[c]))) {
+            const bool proximal = name.rfind("proximal", 0) == 0;
+            const std::string shape = std::visit(
+                [&](const auto& design) {
+                  return to_string(proximal ? design.proximal.section.shape
+                                            : design.distal.section.shape);
+                },
+                study.bases[c]);
             reader.fail(entry.first.Mark(), key,
-                        "the design's section has no such dimension (its shape is " +
-                            to_string(name.rfind("proximal", 0) == 0
-                                          ? study.bases[c].proximal.section.shape
-                                          : study.bases[c].distal.section.shape) +
-                            ")");
+                        "the design's section has no such dimension (its shape is " + shape + ")");
           }
           for (const double bound : {v.lower, v.upper}) {
-            spm::Design design = study.bases[c];
+            RobotDesign design = study.bases[c];
             try {
               v.key->set(design, from_file_units(*v.key, bound));
-              spm::check_design_ranges(design);
-              spm::validate_design(design);
+              robot.check(design);
             } catch (const InvalidInput& error) {
               reader.fail(bounds.Mark(), key,
                           "the bound " + io::engineering(bound) +
@@ -462,7 +526,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         Objective o;
         o.maximize = static_cast<bool>(entry["maximize"]);
         const char* sense = o.maximize ? "maximize" : "minimize";
-        o.measure = read_measure(reader, entry, key, sense, entry[sense]);
+        o.measure = read_measure(reader, entry, key, sense, entry[sense], robot);
         check_measure(o.measure);
         study.objectives.push_back(o);
       }
@@ -477,7 +541,8 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         const YAML::Node entry =
             reader.mapping(constraints[k], key, {"index", "over", "min", "max"});
         Constraint c;
-        c.measure = read_measure(reader, entry, key, "index", reader.required(entry, key, "index"));
+        c.measure =
+            read_measure(reader, entry, key, "index", reader.required(entry, key, "index"), robot);
         if (!entry["min"] && !entry["max"]) {
           reader.fail(entry.Mark(), key, "expected min, max or both");
         }
@@ -495,10 +560,15 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
     }
     if (uses_mass) {
-      for (const spm::Design& design : study.bases) {
-        for (const auto& [link, material] : {std::pair{"proximal", design.proximal.material},
-                                             std::pair{"distal", design.distal.material}}) {
-          if (!(material.density > 0.0)) {
+      for (const RobotDesign& each : study.bases) {
+        const auto [proximal, distal] = std::visit(
+            [](const auto& design) {
+              return std::pair{design.proximal.material.density, design.distal.material.density};
+            },
+            each);
+        for (const auto& [link, density] :
+             {std::pair{"proximal", proximal}, std::pair{"distal", distal}}) {
+          if (!(density > 0.0)) {
             reader.fail(root.Mark(), std::string(link) + ".material.density",
                         "a mass needs the links' density: give material.density (kg/m^3) or "
                         "use a preset");
@@ -548,6 +618,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         reader.fail(point.Mark(), "point", "expected centre or tool, got " + sys::quoted(written));
       }
       study.at_tool_point = written == "tool";
+      if (study.at_tool_point && !robot.has_tool_point) {
+        reader.fail(point.Mark(), "point",
+                    "a " + robot.name + " design has no tool point: " + robot.no_tool_point);
+      }
     }
     if (const YAML::Node threshold = root["singularity_threshold"]) {
       study.singularity_threshold =
@@ -637,7 +711,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     document["design"] = YAML::Clone(base.root);
     if (study.workspace.kind == "poses") {
       YAML::Node poses(YAML::NodeType::Sequence);
-      for (const Vector3d& d : study.workspace.degrees) {
+      for (const Vector3d& d : study.workspace.written) {
         YAML::Node row(YAML::NodeType::Sequence);
         row.SetStyle(YAML::EmitterStyle::Flow);
         for (int j = 0; j < 3; ++j) {

@@ -103,7 +103,7 @@ DesignRecord record_at(const Study& study, std::size_t k,
 }
 
 void evaluate_record(const Study& study, DesignRecord& record, EvaluationBuffers& buffers) {
-  spm::Design design;
+  RobotDesign design;
   try {
     design = make_design(study, record.combination, record.x);
   } catch (const InvalidInput& error) {
@@ -264,9 +264,12 @@ std::vector<std::string> record_columns(const Study& study) {
   for (const std::string& name : margin_columns(study)) {
     columns.push_back(name);
   }
-  for (const char* name : {"feasible", "violated", "worst_z", "worst_y", "worst_x", "error"}) {
-    columns.push_back(name);
+  columns.push_back("feasible");
+  columns.push_back("violated");
+  for (const char* coordinate : study.robot().coordinates->names) {
+    columns.push_back(std::string("worst_") + coordinate);
   }
+  columns.push_back("error");
   return columns;
 }
 
@@ -279,7 +282,7 @@ std::vector<std::string> record_cells(const Study& study, const DesignRecord& re
     cells.push_back(study.choices[i].labels[study.combinations[record.combination][i]]);
   }
   const Evaluation& e = record.evaluation;
-  cells.push_back(e.valid ? spm::to_string(e.mode) : "");
+  cells.push_back(e.valid ? to_string(e.mode) : "");
   for (const std::string& name : measure_columns(study)) {
     double value = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < study.objectives.size() && e.valid; ++i) {
@@ -299,8 +302,9 @@ std::vector<std::string> record_cells(const Study& study, const DesignRecord& re
   }
   cells.push_back(e.feasible ? "1" : "0");
   cells.push_back(e.valid && e.violated >= 0 ? study.constraints[e.violated].measure.name() : "");
+  const Vector3d worst = pose_as_written(*study.robot().coordinates, e.worst_pose);
   for (int k = 0; k < 3; ++k) {
-    cells.push_back(e.valid ? number(e.worst_pose(k) / kDegree) : "");
+    cells.push_back(e.valid ? number(worst(k)) : "");
   }
   cells.push_back(e.error);
   return cells;

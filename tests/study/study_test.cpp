@@ -54,11 +54,11 @@ TEST(StudyFile, ReadsTheWristExample) {
   const Study s = load_study(kExamples + "wrist-study.yaml");
   EXPECT_EQ(s.variables.size(), 6u);
   EXPECT_EQ(s.bases.size(), 2u);  // actuation: base, middle
-  EXPECT_EQ(s.bases[1].actuation[0], spm::Actuation::middle);
+  EXPECT_EQ(std::get<spm::Design>(s.bases[1]).actuation[0], spm::Actuation::middle);
   EXPECT_FALSE(s.mode.has_value());  // any
   EXPECT_EQ(s.objectives.size(), 2u);
   EXPECT_TRUE(s.at_tool_point);
-  EXPECT_FALSE(s.workspace.zyx.empty());
+  EXPECT_FALSE(s.workspace.poses.empty());
   EXPECT_EQ(s.variables[4].key->key, "proximal.section.radial");
   EXPECT_DOUBLE_EQ(s.variables[4].lower, 0.006);  // "6 mm"
   EXPECT_EQ(s.variables[0].lower, 30.0);          // deg, as written
@@ -115,13 +115,13 @@ TEST(StudyFile, ErrorsAreOneLocatedLine) {
 TEST(StudyFile, SelfContainedTextReadsBackToTheSameStudy) {
   const Study s = load_study(kExamples + "wrist-study.yaml");
   const Study again = parse_study(study_to_yaml(s), "<inline>", "/nonexistent");
-  ASSERT_EQ(again.workspace.zyx.size(), s.workspace.zyx.size());
-  for (std::size_t k = 0; k < s.workspace.zyx.size(); ++k) {
-    EXPECT_EQ(again.workspace.zyx[k], s.workspace.zyx[k]);
+  ASSERT_EQ(again.workspace.poses.size(), s.workspace.poses.size());
+  for (std::size_t k = 0; k < s.workspace.poses.size(); ++k) {
+    EXPECT_EQ(again.workspace.poses[k], s.workspace.poses[k]);
   }
   ASSERT_EQ(again.bases.size(), s.bases.size());
   for (std::size_t c = 0; c < s.bases.size(); ++c) {
-    EXPECT_EQ(io::design_to_yaml(again.bases[c]), io::design_to_yaml(s.bases[c]));
+    EXPECT_EQ(again.robot().to_yaml(again.bases[c]), s.robot().to_yaml(s.bases[c]));
   }
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
     EXPECT_EQ(again.variables[i].lower, s.variables[i].lower);
@@ -131,7 +131,7 @@ TEST(StudyFile, SelfContainedTextReadsBackToTheSameStudy) {
   const Study poses = study_from(with(kSmall, "workspace: {grid: \"y:-30:30:5,x:-20:20:3\"}",
                                       "workspace: {poses: [[1.5, -20.25, 3], [0, 0.1, 0]]}"));
   const Study poses_again = parse_study(study_to_yaml(poses), "<inline>", "/nonexistent");
-  EXPECT_EQ(poses_again.workspace.zyx, poses.workspace.zyx);
+  EXPECT_EQ(poses_again.workspace.poses, poses.workspace.poses);
 }
 
 // Per pose, the effective rotational stiffness from the dense MSA solver (a different code path
@@ -161,11 +161,11 @@ TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
               "  - {maximize: effective-rot-stiffness, over: q25}\n"
               "  - {minimize: reachable}");
   const Study s = study_from(text);
-  const spm::Design& d = s.bases.front();
+  const spm::Design& d = std::get<spm::Design>(s.bases.front());
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 1, buffers);
   std::vector<double> values;
-  for (const Vector3d& zyx : s.workspace.zyx) {
+  for (const Vector3d& zyx : s.workspace.poses) {
     bool ok = false;
     const double v = dense_effective_rot_stiffness(d, zyx, *s.mode, &ok);
     if (ok) {
@@ -190,7 +190,7 @@ TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
   EXPECT_NEAR(e.objectives[2], values.back(), 1e-9 * values.back());
   EXPECT_NEAR(e.objectives[3], q25, 1e-9 * values.back());
   EXPECT_DOUBLE_EQ(e.objectives[4], static_cast<double>(values.size()) /
-                                        static_cast<double>(s.workspace.zyx.size()));
+                                        static_cast<double>(s.workspace.poses.size()));
   EXPECT_DOUBLE_EQ(e.reachable, e.objectives[4]);
   // The worst pose is where the minimum is.
   bool ok = false;
@@ -200,7 +200,8 @@ TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
 
 TEST(Evaluation, MassIsDensityTimesSectionAreaTimesArcLength) {
   const Study s = study_from(std::string(kSmall) + "");
-  const spm::Design& d = s.bases.front();  // 10 x 10 mm, R 150 mm, 50 and 90 deg, 1240 kg/m^3
+  const spm::Design& d =
+      std::get<spm::Design>(s.bases.front());  // 10 x 10 mm, R 150 mm, 50 and 90 deg, 1240 kg/m^3
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 1, buffers);
   const double by_hand = 3 * 1240.0 * 1e-4 * 0.15 * (50 + 90) * kDegree;
@@ -233,11 +234,11 @@ TEST(Evaluation, ClearanceIsTheWorkspaceMinimumOfTheLinkClearance) {
   // Motors apart (beta1 40 deg) and distal links outside the proximal ones: a real clearance.
   text = with(text, "design: wrist-rehab.yaml", "design: non-symmetric.yaml");
   const Study s = study_from(text);
-  const spm::Design& d = s.bases.front();
+  const spm::Design& d = std::get<spm::Design>(s.bases.front());
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 1, buffers);
   double smallest = std::numeric_limits<double>::infinity();
-  for (const Vector3d& zyx : s.workspace.zyx) {
+  for (const Vector3d& zyx : s.workspace.poses) {
     const Matrix3d Q = spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
     const spm::InverseKinematics ik = spm::inverse_kinematics(d, Q, *s.mode);
     if (!ik.all_reachable()) {
@@ -387,7 +388,7 @@ TEST(Optimize, OneObjectiveIsNotWorseThanABruteForceGridAndWithinItsResolution) 
   for (const DesignRecord& r : result.all) {
     EXPECT_FALSE(better(s, r.evaluation, result.best.evaluation));
   }
-  EXPECT_DOUBLE_EQ(result.best_design.alpha1, result.best.x[0] * kDegree);
+  EXPECT_DOUBLE_EQ(std::get<spm::Design>(result.best_design).alpha1, result.best.x[0] * kDegree);
 }
 
 TEST(Optimize, SameSeedSameResultWhateverTheThreads) {

@@ -23,6 +23,11 @@ planar::Design load_planar_design(const std::string& path);
 /// Same, from text; `source` names it in messages (a file path or e.g. "<string>").
 planar::Design parse_planar_design(const std::string& text, const std::string& source);
 
+/// The design as a design file that parse_planar_design reads back to the same Design, value for
+/// value (numbers in SI as their shortest exact decimal, angles in degrees when that reads back
+/// exactly and in rad otherwise, materials as {E, nu, density}).
+std::string planar_design_to_yaml(const planar::Design& design);
+
 /// The robot at `pose` with the leg configurations `ik` (every leg reachable, else
 /// planar::Unreachable) as a mechanism file (docs/mechanism-file.md): per leg the revolute joints
 /// about z at A_i, B_i, C_i (the actuated one with the actuator stiffness), the proximal and distal

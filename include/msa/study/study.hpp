@@ -2,9 +2,11 @@
 /// @file
 /// Design studies (docs/design-studies.md): which geometry, working mode and actuation to build.
 /// A Study is an immutable description (base designs, workspace, variables, objectives,
-/// constraints); evaluate_design() measures one design over the workspace with the batch kernel
-/// (docs/model.md, M23), sweep() and optimize() explore the variables. Results never depend on
-/// the thread count: designs are independent and each is evaluated in a fixed order.
+/// constraints); evaluate_design() measures one design over the workspace with its robot's
+/// evaluation of many poses (the spherical robot's batch kernel, docs/model.md, M23; the planar
+/// robot's planar::evaluate_batch), sweep() and optimize() explore the variables. The robot is the
+/// base design's (msa/study/robot.hpp). Results never depend on the thread count: designs are
+/// independent and each is evaluated in a fixed order.
 
 #include <cstdint>
 #include <functional>
@@ -13,18 +15,18 @@
 #include <string>
 #include <vector>
 
+#include "msa/engine/pose_grid.hpp"
+#include "msa/engine/pose_indices.hpp"
 #include "msa/io/quantity.hpp"
-#include "msa/spm/batch.hpp"
-#include "msa/spm/design.hpp"
 #include "msa/spm/kinematics.hpp"
-#include "msa/spm/map.hpp"
+#include "msa/study/robot.hpp"
 
 namespace msa::study {
 
 /// How a pose index is reduced over the workspace's reachable, non-singular poses.
 enum class Aggregate { none, min, mean, max, quantile };
 
-/// A quantity of a design: a pose index (spm::pose_indices(), or `clearance`) reduced over the
+/// A quantity of a design: a pose index (engine::pose_indices(), or `clearance`) reduced over the
 /// workspace, or a design property (`mass`, `proximal-mass`, `distal-mass`: kg; `reachable`: the
 /// fraction of the workspace's poses that are reachable and not singular), which has no
 /// aggregate.
@@ -56,23 +58,6 @@ struct Constraint {
   std::optional<double> min, max;
 };
 
-/// A numeric design-file key (docs/design-file.md), e.g. "angles.alpha1" or
-/// "distal.section.radial", with its kind of quantity and how to read and change it in a
-/// Design. Angles are rad inside, degrees in files and tables (io::QuantityKind::angle).
-struct DesignKey {
-  std::string key;
-  io::QuantityKind kind = io::QuantityKind::length;
-  /// NaN when the key does not apply to this design (a circle has no `radial`).
-  std::function<double(const spm::Design&)> get;
-  /// Sets the value (SI, rad) and rebuilds what depends on it (a section's constants, a
-  /// material's shear modulus). Throws InvalidInput naming the key for an invalid value.
-  std::function<void(spm::Design&, double)> set;
-};
-/// Every numeric design-file key a study may vary.
-const std::vector<DesignKey>& design_keys();
-/// nullptr when unknown.
-const DesignKey* find_design_key(const std::string& key);
-
 /// A continuous variable: a design key between bounds, in the design file's units (deg for
 /// angles, SI otherwise): the values a user reads in designs.csv, exactly (a grid's 60 deg is
 /// 60, not 59.99999999999999).
@@ -87,13 +72,16 @@ struct Choice {
   std::vector<std::string> labels;
 };
 
+/// The poses over which designs are measured, in the coordinates of the study's robot
+/// (StudyRobot::coordinates: the spherical robot's Z, Y, X; the planar robot's x, y, phi).
 struct Workspace {
   std::string kind;                    ///< "preset", "grid" or "poses"
   std::string spec;                    ///< the preset name, grid spec or poses file as written
-  std::vector<spm::GridAxis> grid;     ///< preset and grid
-  Vector3d at_deg = Vector3d::Zero();  ///< the fixed angles of a grid, deg
-  std::vector<Vector3d> zyx;           ///< every pose, rad (a grid in row-major order)
-  std::vector<Vector3d> degrees;       ///< `poses`: as read, deg
+  std::vector<engine::GridAxis> grid;  ///< preset and grid
+  /// The fixed coordinates of a grid, as written (deg for angles, m for lengths).
+  Vector3d at = Vector3d::Zero();
+  std::vector<Vector3d> poses;    ///< every pose, SI (rad, m; a grid in row-major order)
+  std::vector<Vector3d> written;  ///< `poses`: as read (deg for angles, m for lengths)
 };
 
 struct SweepSettings {
@@ -118,12 +106,12 @@ struct Study {
   std::string source;  ///< the study file, for messages
   std::vector<Choice> choices;
   /// One base design per combination of the choices' alternatives, in odometer order (the last
-  /// choice varies fastest); a single one without choices.
-  std::vector<spm::Design> bases;
+  /// choice varies fastest); a single one without choices. All of one robot.
+  std::vector<RobotDesign> bases;
   std::vector<std::vector<int>> combinations;  ///< the alternative of each choice, per base
   std::vector<Variable> variables;
   Workspace workspace;
-  std::optional<spm::WorkingMode> mode;  ///< empty: `any`, the best single mode of each design
+  std::optional<WorkingMode> mode;  ///< empty: `any`, the best single mode of each design
   std::vector<Objective> objectives;
   std::vector<Constraint> constraints;
   Vector6d wrench = Vector6d::Zero();  ///< for the `deflection` index: N, N m at the point
@@ -133,18 +121,21 @@ struct Study {
   OptimizeSettings optimize;
   /// The study as one self-contained study file (io: study_to_yaml).
   std::string document;
+
+  /// The robot of the base designs.
+  const StudyRobot& robot() const { return study_robot(bases.front()); }
 };
 
 /// The design of combination `combination` with the variables at `x` (file units). Throws
-/// InvalidInput naming the key when the values make an invalid design (spm::validate_design and the
-/// design file's ranges).
-spm::Design make_design(const Study& study, std::size_t combination, const std::vector<double>& x);
+/// InvalidInput naming the key when the values make an invalid design (the robot's
+/// validate_design and the design file's ranges).
+RobotDesign make_design(const Study& study, std::size_t combination, const std::vector<double>& x);
 
 /// One design measured over the workspace.
 struct Evaluation {
   bool valid = false;  ///< false: the variables made an invalid design (`error` says why)
   std::string error;
-  spm::WorkingMode mode;
+  WorkingMode mode;
   /// In the measures' units; NaN when undefined (no pose reachable for a pose measure).
   std::vector<double> objectives, constraints;
   /// constraint value - min, or max - value (the smaller of both): >= 0 when met; NaN undefined.
@@ -153,13 +144,14 @@ struct Evaluation {
   int violated = -1;       ///< the first constraint not met, -1 none
   double violation = 0.0;  ///< sum of the relative violations (ranks infeasible designs)
   double reachable = 0.0;  ///< fraction of the poses reachable and not singular
-  /// The pose (Z, Y, X, rad) where the first objective's index is worst (NaN without one).
+  /// The pose (the robot's coordinates, SI) where the first objective's index is worst (NaN
+  /// without one).
   Vector3d worst_pose = Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 /// Work buffers of evaluate_design, one per thread.
 struct EvaluationBuffers {
-  std::vector<spm::PoseResult> results;
+  std::vector<engine::PoseResult> results;
   std::vector<double> values;
   std::vector<double> clearance;
 };
@@ -167,15 +159,16 @@ struct EvaluationBuffers {
 /// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping
 /// the best: feasible first, then the smallest violation, then the first objective). `threads`
 /// for the poses (results are the same for any count).
-Evaluation evaluate_design(const Study& study, const spm::Design& design, int threads,
+Evaluation evaluate_design(const Study& study, const RobotDesign& design, int threads,
                            EvaluationBuffers& buffers);
 
 /// The same in the given mode, or in every mode when empty.
-Evaluation evaluate_design(const Study& study, const spm::Design& design,
-                           const std::optional<spm::WorkingMode>& mode, int threads,
+Evaluation evaluate_design(const Study& study, const RobotDesign& design,
+                           const std::optional<WorkingMode>& mode, int threads,
                            EvaluationBuffers& buffers);
 
-/// Every working mode of `legs` legs (at most 8), "+++" first, the last leg's sign fastest.
+/// Every working mode of a spherical robot of `legs` legs (at most 8), "+++" first, the last
+/// leg's sign fastest.
 std::vector<spm::WorkingMode> all_working_modes(int legs);
 
 /// Whether evaluation a is better than b for the study (feasible first, then the smaller
@@ -207,7 +200,7 @@ struct ConvergencePoint {
 struct OptimizeResult {
   bool feasible = false;
   DesignRecord best;  ///< the optimum (one objective) or the front's compromise (several)
-  spm::Design best_design;
+  RobotDesign best_design;
   std::vector<DesignRecord> pareto;  ///< several objectives: the feasible non-dominated designs
   std::vector<DesignRecord> all;     ///< every design evaluated, in order
   std::vector<ConvergencePoint> history;
@@ -225,7 +218,8 @@ OptimizeResult optimize(const Study& study, int threads,
 
 /// The columns of designs.csv: each variable and choice by its key, `mode`, each objective and
 /// constraint by its measure's name, then `margin:NAME` per constraint, `feasible`, `violated`,
-/// `worst_z`, `worst_y`, `worst_x` (deg), `error`.
+/// `worst_` and each pose coordinate (the spherical robot's `worst_z`, `worst_y`, `worst_x` in deg;
+/// the planar robot's `worst_x`, `worst_y` in m and `worst_phi` in deg), `error`.
 std::vector<std::string> record_columns(const Study& study);
 /// One row of designs.csv (variables in the design file's units: deg for angles, SI otherwise;
 /// an undefined value is an empty field, never NaN).

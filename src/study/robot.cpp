@@ -1,0 +1,63 @@
+// The registration of the robots a study can vary (include/msa/study/robot.hpp): one StudyRobot
+// per alternative of RobotDesign, in the same order.
+#include "msa/study/robot.hpp"
+#include "msa/constants.hpp"
+
+namespace msa::study {
+
+namespace {
+
+bool is_angle_coordinate(const engine::PoseCoordinates& coordinates, int j) {
+  return std::string(coordinates.units[j]) == "deg";
+}
+
+}  // namespace
+
+Vector3d pose_as_written(const engine::PoseCoordinates& coordinates, const Vector3d& si) {
+  Vector3d written = si;
+  for (int j = 0; j < 3; ++j) {
+    written(j) = is_angle_coordinate(coordinates, j) ? si(j) / kDegree : si(j);
+  }
+  return written;
+}
+
+Vector3d pose_in_si(const engine::PoseCoordinates& coordinates, const Vector3d& written) {
+  Vector3d si = written;
+  for (int j = 0; j < 3; ++j) {
+    si(j) = is_angle_coordinate(coordinates, j) ? written(j) * kDegree : written(j);
+  }
+  return si;
+}
+
+std::string to_string(const WorkingMode& mode) {
+  std::string text;
+  for (const int sign : mode) {
+    text += sign < 0 ? '-' : '+';
+  }
+  return text;
+}
+
+const std::vector<StudyRobot>& study_robots() {
+  static const std::vector<StudyRobot> robots{spherical_study_robot(), planar_study_robot()};
+  static_assert(std::variant_size_v<RobotDesign> == 2, "one StudyRobot per robot design");
+  return robots;
+}
+
+const StudyRobot& study_robot(const RobotDesign& design) {
+  return study_robots()[design.index()];
+}
+
+const StudyRobot* find_study_robot(const std::string& name) {
+  for (const StudyRobot& robot : study_robots()) {
+    if (robot.name == name) {
+      return &robot;
+    }
+  }
+  return nullptr;
+}
+
+std::string design_name(const RobotDesign& design) {
+  return std::visit([](const auto& d) { return d.name; }, design);
+}
+
+}  // namespace msa::study
