@@ -48,6 +48,7 @@ add_executable(msa_tests
   apps/cli_property_test.cpp
   apps/designer_test.cpp
   study/study_test.cpp
+  study/planar_study_test.cpp
   apps/study_commands_test.cpp
   apps/mechanism_commands_test.cpp
   apps/planar_commands_test.cpp

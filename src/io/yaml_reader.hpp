@@ -167,6 +167,19 @@ class Reader {
     return value * factor;
   }
 
+  // The same in the file's bare unit (degrees for angles), a bare number exactly as written
+  // (15, not 15 deg to rad and back, 15.000000000000002): for values that are reported as given.
+  double quantity_as_written(const YAML::Node& node, const std::string& key,
+                             QuantityKind kind) const {
+    double value = 0.0;
+    if (node.IsScalar() && node.Tag() != "!" && !looks_boolean(node.Scalar()) &&
+        YAML::convert<double>::decode(node, value) && std::isfinite(value)) {
+      return value;
+    }
+    const double si = quantity(node, key, kind);
+    return kind == QuantityKind::angle ? si / kDegree : si;
+  }
+
   std::string text(const YAML::Node& node, const std::string& key, const std::string& what) const {
     if (!node.IsScalar()) {
       fail(where(node), key, "expected " + what + ", got " + describe(node));

@@ -265,9 +265,9 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
       reader.fail(reader.where(at), "workspace.at", "expected " + pose_form(coordinates));
     }
     for (int j = 0; j < 3; ++j) {
-      w.at(j) = is_angle(coordinates, j)
-                    ? reader.quantity(at[j], "workspace.at", QuantityKind::angle) / kDegree
-                    : reader.quantity(at[j], "workspace.at", QuantityKind::length);
+      w.at(j) = reader.quantity_as_written(
+          at[j], "workspace.at",
+          is_angle(coordinates, j) ? QuantityKind::angle : QuantityKind::length);
     }
   }
   const std::size_t cells = engine::grid_cells(w.grid);

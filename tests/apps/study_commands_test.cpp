@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -195,6 +196,79 @@ TEST(StudyCommands, BadStudiesAndOutputsAreRefused) {
           kCli, "sweep " + good.string() + " --out " + (dir / "out").string() + " --threads 0",
           dir),
       2);
+}
+
+// The planar robot's study (examples/planar-study.yaml) end to end: sweep and optimize write their
+// files with the planar coordinates (worst_x, worst_y, worst_phi; no Euler angles), and the
+// optimum's best.yaml, in the optimum's own working mode, gives through `stiffness` the optimum's
+// objective at its weakest pose (an independent path: the CLI's dense solve of one pose against
+// the study's batch evaluation) and through `fea` (CalculiX) a K_C within the validation bar.
+TEST(PlanarStudyCommands, SweepAndOptimizeTheMachiningRobot) {
+  const auto dir = test::scratch_directory();
+  const std::string study = test::quoted(kExamples + "planar-study.yaml");
+  const test::RunResult sweep = test::run_program(
+      kCli, "sweep " + study + " --out " + (dir / "sweep").string() + " --json --quiet", dir);
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  EXPECT_EQ(nlohmann::json::parse(sweep.out)["designs"], 80);  // 40 samples x 2 actuations
+  const auto lines = test::lines_of(test::read_text(dir / "sweep" / "designs.csv"));
+  ASSERT_EQ(lines.size(), 81u);
+  const std::vector<std::string> header = test::csv_cells(lines[0]);
+  for (const char* column :
+       {"proximal.length", "distal.section.width", "actuation", "mode",
+        "effective-trans-stiffness:min", "mass", "worst_x", "worst_y", "worst_phi"}) {
+    EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
+  }
+  EXPECT_EQ(std::find(header.begin(), header.end(), "worst_z"), header.end());
+  EXPECT_TRUE(is_png(dir / "sweep" / "sweep.png"));
+  const nlohmann::json meta = nlohmann::json::parse(test::read_text(dir / "sweep" / "sweep.json"));
+  EXPECT_EQ(meta["robot"], "planar-3rrr");
+  EXPECT_EQ(meta["output_point"], "the platform centre P");
+  EXPECT_EQ(meta["workspace"]["coordinates"][2]["name"], "phi");
+  EXPECT_EQ(meta["workspace"]["at"][2], 15.0);
+  EXPECT_FALSE(meta["workspace"].contains("at_deg"));
+
+  const test::RunResult optimize = test::run_program(
+      kCli, "optimize " + study + " --out " + (dir / "opt").string() + " --evaluations 400 --quiet",
+      dir);
+  ASSERT_EQ(optimize.status, 0) << optimize.err;
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "opt" / "report.json"));
+  EXPECT_EQ(report["robot"], "planar-3rrr");
+  EXPECT_TRUE(report["feasible"].get<bool>());
+  EXPECT_FALSE(report.contains("worst_pose_zyx_deg"));
+  for (const char* file : {"best.yaml", "evaluations.csv", "pareto.csv", "convergence.png",
+                           "pareto.png", "best-map.csv", "best-map.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "opt" / file)) << file;
+  }
+  EXPECT_TRUE(is_png(dir / "opt" / "pareto.png"));
+  EXPECT_EQ(test::lines_of(test::read_text(dir / "opt" / "best-map.csv")).size(), 1u + 121u);
+  const std::string best = test::quoted((dir / "opt" / "best.yaml").string());
+  EXPECT_NE(test::read_text(dir / "opt" / "best.yaml")
+                .find("mode: \"" + report["mode"].get<std::string>() + "\""),
+            std::string::npos);
+  const auto& worst = report["worst_pose"];  // x, y in m, phi in deg
+  ASSERT_EQ(worst.size(), 3u);
+  char pose[128];
+  std::snprintf(pose, sizeof pose, " --pose %.17g,%.17g,%.17g", worst[0].get<double>(),
+                worst[1].get<double>(), worst[2].get<double>());
+  const test::RunResult stiffness =
+      test::run_program(kCli, "stiffness " + best + pose + " --solver dense --json", dir);
+  ASSERT_EQ(stiffness.status, 0) << stiffness.err;
+  const nlohmann::json k = nlohmann::json::parse(stiffness.out);
+  EXPECT_EQ(k["mode"], report["mode"]);  // the design file's mode, no --mode given
+  const Matrix3d compliance = test::matrix6_of(k["K"]).inverse().topLeftCorner<3, 3>();
+  const double felt = 1.0 / Eigen::SelfAdjointEigenSolver<Matrix3d>(compliance).eigenvalues()(2);
+  const double objective = report["objectives"][0]["value"].get<double>();
+  // The pose goes through 17 digits and deg -> rad; the fast and dense solvers agree to ~1e-12.
+  EXPECT_NEAR(felt, objective, 1e-9 * objective);
+  const test::RunResult fea = test::run_program(
+      kCli, "fea " + best + pose + " --json --out " + (dir / "fea").string(), dir);
+  ASSERT_EQ(fea.status, 0) << fea.err;
+  // docs/validation.md: the planar solid model within 5 % of the beam model.
+  for (const char* block : {"in_plane_eigenvalues", "out_of_plane_eigenvalues"}) {
+    for (const auto& d : nlohmann::json::parse(fea.out)["difference"][block]) {
+      EXPECT_LT(std::abs(d.get<double>()), 0.05) << block;
+    }
+  }
 }
 
 TEST(CompareCommand, OneRowPerDesignModeAndActuation) {

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "msa/planar/stiffness.hpp"
 #include "support/matchers.hpp"
@@ -139,4 +141,63 @@ TEST(PlanarDesignYaml, BadFilesGiveOneLocatedLine) {
 
 }  // namespace
 
+}  // namespace planar_design_yaml_test
+
+namespace planar_design_yaml_test {
+namespace {
+
+// Every field of two designs, bit for bit.
+void expect_same_design(const planar::Design& a, const planar::Design& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.base_radius, b.base_radius);
+  EXPECT_EQ(a.platform_radius, b.platform_radius);
+  EXPECT_EQ(a.base_angles, b.base_angles);
+  EXPECT_EQ(a.platform_angles, b.platform_angles);
+  for (const auto& [x, y] : {std::pair{&a.proximal, &b.proximal}, {&a.distal, &b.distal}}) {
+    EXPECT_EQ(x->length, y->length);
+    EXPECT_EQ(x->section.shape, y->section.shape);
+    EXPECT_EQ(x->section.area, y->section.area);
+    EXPECT_EQ(x->section.inertia_radial, y->section.inertia_radial);
+    EXPECT_EQ(x->section.inertia_normal, y->section.inertia_normal);
+    EXPECT_EQ(x->section.torsion_constant, y->section.torsion_constant);
+    EXPECT_EQ(x->section.shear_factor, y->section.shear_factor);
+    EXPECT_EQ(x->section.shear_factor_given, y->section.shear_factor_given);
+    EXPECT_EQ(x->section.dimensions[0], y->section.dimensions[0]);
+    EXPECT_EQ(x->section.dimensions[1], y->section.dimensions[1]);
+    EXPECT_EQ(x->material.youngs_modulus, y->material.youngs_modulus);
+    EXPECT_EQ(x->material.poisson_ratio, y->material.poisson_ratio);
+    EXPECT_EQ(x->material.density, y->material.density);
+  }
+  EXPECT_EQ(a.actuator_stiffness, b.actuator_stiffness);
+  EXPECT_EQ(a.passive_joint_stiffness, b.passive_joint_stiffness);
+  EXPECT_EQ(a.actuation, b.actuation);
+  EXPECT_EQ(a.working_mode, b.working_mode);
+  EXPECT_EQ(a.beam_theory, b.beam_theory);
+}
+
+// planar_design_to_yaml (the design file of a study's optimum): read back, every field is the
+// same double, and writing again gives the same text. Cases: the file above (rectangle and tube,
+// per-link materials, passive stiffness, mixed actuation, mode, Euler-Bernoulli), a custom section
+// with a given shear factor, and angles and lengths that are not round in degrees or mm (written
+// in rad, or as the shortest exact decimal).
+TEST(PlanarDesignYaml, WrittenDesignReadsBackBitForBit) {
+  std::vector<std::string> texts{kValid};
+  texts.push_back(with("  section: {shape: tube, outer_diameter: 40 mm, wall: 4 mm}",
+                       "  section: {shape: custom, A: 1.7e-4, I_in_plane: 3.1e-9, "
+                       "I_out_of_plane: 5.3e-9, J: 4e-9, shear_factor: 1.4}"));
+  texts.push_back(with("base_angles: [80, 200, 320]",
+                       "base_angles: [1.2345678 rad, 200.1, 0.1]\n"
+                       "platform_angles: [91.123456789, 211, 333.3]"));
+  texts.push_back(with("length: 0.45", "length: 0.4512345678901234"));
+  for (const std::string& text : texts) {
+    const planar::Design design = parse_planar_design(text, "d.yaml");
+    const std::string written = msa::io::planar_design_to_yaml(design);
+    const planar::Design back = parse_planar_design(written, "best.yaml");
+    SCOPED_TRACE(written);
+    expect_same_design(back, design);
+    EXPECT_EQ(msa::io::planar_design_to_yaml(back), written);
+  }
+}
+
+}  // namespace
 }  // namespace planar_design_yaml_test

@@ -21,19 +21,12 @@
 namespace msa::study {
 namespace {
 using msa::test::kExamples;
+using msa::test::with;
 
 Study study_from(const std::string& text) {
   return parse_study(text, "study.yaml", kExamples);
 }
 
-// `text` with its first `from` replaced by `to` (which must be there).
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) {
-    throw std::logic_error("the test's study has no " + from);
-  }
-  return text.replace(at, from.size(), to);
-}
 
 // A small study of the default design over a coarse grid.
 const char* const kSmall = R"(design: wrist-rehab.yaml
