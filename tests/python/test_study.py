@@ -3,12 +3,15 @@ import os
 import pickle
 import subprocess
 
+import numpy as np
 import pandas as pd
 import pytest
 
 import msa_stiffness as msa
 
 EXAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "examples")
+CLI = os.environ.get("MSA_CLI", os.path.join(os.path.dirname(__file__), "..", "..", "build", "bin",
+                                             "msa-stiffness"))
 
 STUDY = """design: wrist-rehab.yaml
 workspace: {grid: "y:-30:30:5,x:-20:20:3"}
@@ -114,3 +117,32 @@ class _Fake:
 
     def nthreads(self):
         return {"w": 1}
+
+
+def test_a_planar_study_is_the_command_lines_and_its_optimum_gives_its_objective(tmp_path):
+    """The planar 3-RRR's study (examples/planar-study.yaml) from Python: the sweep's rows are
+    the command line's designs.csv bit for bit; the optimum is a PlanarDesign in the optimum's
+    working mode whose K_C at the weakest pose (x, y in m, phi in deg), solved densely, gives the
+    optimum's objective."""
+    path = os.path.join(EXAMPLES, "planar-study.yaml")
+    planar_study = msa.Study.from_yaml(path)
+    rows = msa.sweep(planar_study, threads=2)
+    subprocess.run([CLI, "sweep", path, "--out", str(tmp_path / "sweep"), "--quiet"], check=True,
+                   capture_output=True)
+    expected = pd.read_csv(tmp_path / "sweep" / "designs.csv", float_precision="round_trip",
+                           keep_default_na=False, na_values=[""])
+    pd.testing.assert_frame_equal(rows, expected, check_exact=True)
+    assert {"worst_x", "worst_y", "worst_phi"} <= set(rows.columns)
+    assert "worst_z" not in rows.columns
+    assert pickle.loads(pickle.dumps(planar_study)).to_yaml() == planar_study.to_yaml()
+
+    result = msa.optimize(planar_study, evaluations=300)
+    best = result["best_design"]
+    assert isinstance(best, msa.PlanarDesign)
+    assert best.working_mode == result["mode"]
+    assert "worst_pose_zyx_deg" not in result
+    K = msa.stiffness(best, result["worst_pose"], solver="dense")
+    felt = 1.0 / np.linalg.eigvalsh(np.linalg.inv(K)[:3, :3]).max()
+    objective = result["objectives"][0]["value"]
+    # The fast kernel of the study and the dense solve agree to ~1e-12 (tests/planar).
+    assert felt == pytest.approx(objective, rel=1e-9)
