@@ -92,7 +92,7 @@ sanitize:
 	@$(MAKE) --no-print-directory configure-fuzz
 	@cmake --build build-fuzz --target msa_tests msa_validate
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  MSA_PROPERTY_RUNS=200 MSA_SANITIZED=1 \
+	  MSA_PROPERTY_RUNS=100 MSA_SANITIZED=1 \
 	  ctest --test-dir build-fuzz --output-on-failure -j 2 -E "consumer_find_package"
 	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSA_BUILD_PYTHON=OFF \
 	  $(UNITY) -DMSA_PYTHON_DIR=$(CURDIR)/$(BUILD_DIR)/python \

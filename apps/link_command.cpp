@@ -38,12 +38,10 @@ int run_link(const LinkOptions& options) {
         "leg 1 cannot reach the home orientation in working mode '+', so the link's "
         "frame is undefined");
   }
-  const spm::LegAxes axes = spm::leg_axes(design, 0);
-  const Vector3d w = spm::intermediate_axis(design, 0, *theta);
-  const Vector3d start = proximal ? axes.u : w;
-  const Vector3d end = proximal ? w : axes.v_platform;
+  const spm::LegGeometry g = spm::leg_geometry(design, 0, Matrix3d::Identity(), *theta);
+  const Vector3d end = proximal ? g.w : g.v;
   const CurvedBeam beam = proximal ? spm::proximal_beam(design) : spm::distal_beam(design);
-  const ArcPlacement placement{Vector3d::Zero(), start, start.cross(end).normalized()};
+  const ArcPlacement& placement = proximal ? g.proximal_arc : g.distal_arc;
   const Matrix6d C = curved_beam_tip_compliance(beam);
   const Matrix3d frame = arc_tip_frame(beam, placement);
   if (!C.allFinite()) {

@@ -245,14 +245,12 @@ PYBIND11_MODULE(_core, m) {
             spm::checked_inverse_kinematics(d, Q, mode_of(d, mode), 0.0, false);
         py::list legs;
         for (int i = 0; i < d.legs; ++i) {
-          const spm::LegAxes axes = spm::leg_axes(d, i);
-          const Vector3d w = spm::intermediate_axis(d, i, ik.theta[i]);
-          const Vector3d v = Q * axes.v_platform;
+          const spm::LegGeometry g = spm::leg_geometry(d, i, Q, ik.theta[i]);
           const auto vec = [](const Vector3d& x) { return std::vector<double>{x(0), x(1), x(2)}; };
           py::dict leg;
-          leg["u"] = vec(axes.u);
-          leg["w"] = vec(w);
-          leg["v"] = vec(v);
+          leg["u"] = vec(g.u);
+          leg["w"] = vec(g.w);
+          leg["v"] = vec(g.v);
           leg["actuation"] = spm::to_string(d.actuation[i]);
           legs.append(leg);
         }

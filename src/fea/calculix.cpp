@@ -1,6 +1,7 @@
 #include "msa/fea/calculix.hpp"
 
 #include "deck_writer.hpp"
+#include "msa/constants.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -26,23 +27,27 @@ namespace {
 using detail::brick_mesh;
 using detail::Writer;
 
-// The solid mesh of one link: xi along the arc, eta along the arc normal, zeta radial
-// ((tangent, normal, radial) is right-handed).
-void link_mesh(Writer& w, const CurvedBeam& beam, const Vector3d& start, const Vector3d& normal,
-               double radial_side, double normal_side, const MeshOptions& mesh,
-               const std::string& elset, std::vector<int>& start_face, std::vector<int>& end_face) {
+// The solid mesh of one link placed as the beam model places it (spm::leg_geometry): xi along
+// the arc, eta along the arc normal, zeta radial ((tangent, normal, radial) is right-handed).
+void link_mesh(Writer& w, const CurvedBeam& beam, const ArcPlacement& arc, double radial_side,
+               double normal_side, const MeshOptions& mesh, const std::string& elset,
+               std::vector<int>& start_face, std::vector<int>& end_face) {
+  // At least one element per 3 deg of arc (docs/validation.md), at least 8; the 1e-9 keeps an
+  // arc of a whole number of 3 deg steps (90 deg: 30) from gaining one by rounding.
   const int ns =
       mesh.elements_along > 0
           ? mesh.elements_along
-          : std::max(
-                8, static_cast<int>(std::ceil(beam.arc_angle / (3.0 * 3.14159265358979 / 180.0))));
+          : std::max(8, static_cast<int>(std::ceil(beam.arc_angle / (3.0 * kDegree) - 1e-9)));
+  const Vector3d& start = arc.start_direction;
+  const Vector3d& normal = arc.normal;
   const Vector3d tangent_dir = normal.cross(start);
   brick_mesh(
       w, ns, mesh.elements_normal, mesh.elements_radial,
       [&](double s, double e, double z) {
         const double phi = beam.arc_angle * s;
         const Vector3d radial = std::cos(phi) * start + std::sin(phi) * tangent_dir;
-        return Vector3d((beam.radius + z * radial_side) * radial + e * normal_side * normal);
+        return Vector3d(arc.centre + (beam.radius + z * radial_side) * radial +
+                        e * normal_side * normal);
       },
       elset, start_face, end_face);
 }
@@ -76,16 +81,16 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
       elastic ? sides(design.platform.section) : std::pair<double, double>(0.0, 0.0);
   std::vector<int> hub_face;  // the spokes' inner end faces
   for (int i = 0; i < design.legs; ++i) {
-    const spm::LegAxes axes = spm::leg_axes(design, i);
-    const Vector3d u = axes.u;
-    const Vector3d wv = spm::intermediate_axis(design, i, ik.theta[i]);
-    const Vector3d v = Q * axes.v_platform;
+    const spm::LegGeometry g = spm::leg_geometry(design, i, Q, ik.theta[i]);
+    const Vector3d& u = g.u;
+    const Vector3d& wv = g.w;
+    const Vector3d& v = g.v;
     const std::string leg = std::to_string(i + 1);
     std::vector<int> p_start, p_end, d_start, d_end;
-    link_mesh(w, proximal, u, u.cross(wv).normalized(), proximal_radial, proximal_normal, mesh,
-              "EPROXIMAL", p_start, p_end);
-    link_mesh(w, distal, wv, wv.cross(v).normalized(), distal_radial, distal_normal, mesh,
-              "EDISTAL", d_start, d_end);
+    link_mesh(w, proximal, g.proximal_arc, proximal_radial, proximal_normal, mesh, "EPROXIMAL",
+              p_start, p_end);
+    link_mesh(w, distal, g.distal_arc, distal_radial, distal_normal, mesh, "EDISTAL", d_start,
+              d_end);
     const Body b1 = rigid_body(w, "NP" + leg + "A", p_start);
     const Body b2 = rigid_body(w, "NP" + leg + "B", p_end);
     const Body b3 = rigid_body(w, "ND" + leg + "A", d_start);

@@ -243,10 +243,11 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
   for (int leg = 0; leg < design.legs; ++leg) {
     // The chain of leg_model (docs/model.md, M21), with the rigid segment R1 w -> R2 w explicit.
     const std::string n = std::to_string(leg + 1);
-    const spm::LegAxes axes = spm::leg_axes(design, leg);
-    const Vector3d u = axes.u;
-    const Vector3d w = spm::intermediate_axis(design, leg, theta[static_cast<std::size_t>(leg)]);
-    const Vector3d v = Q * axes.v_platform;
+    const spm::LegGeometry g =
+        spm::leg_geometry(design, leg, Q, theta[static_cast<std::size_t>(leg)]);
+    const Vector3d& u = g.u;
+    const Vector3d& w = g.w;
+    const Vector3d& v = g.v;
     const bool base_actuated =
         design.actuation[static_cast<std::size_t>(leg)] == spm::Actuation::base;
     nodes["base " + n] = point(R1 * u);

@@ -57,6 +57,17 @@ Vector3d intermediate_axis(const Design& design, int leg, double theta) {
          std::sin(design.alpha1) * (std::cos(theta) * axes.a + std::sin(theta) * axes.b);
 }
 
+LegGeometry leg_geometry(const Design& design, int leg, const Matrix3d& Q, double theta) {
+  const LegAxes axes = leg_axes(design, leg);
+  LegGeometry g;
+  g.u = axes.u;
+  g.w = intermediate_axis(design, leg, theta);
+  g.v = Q * axes.v_platform;
+  g.proximal_arc = ArcPlacement{Vector3d::Zero(), g.u, g.u.cross(g.w).normalized()};
+  g.distal_arc = ArcPlacement{Vector3d::Zero(), g.w, g.w.cross(g.v).normalized()};
+  return g;
+}
+
 WorkingMode default_mode(const Design& design) {
   return WorkingMode(design.legs, +1);
 }

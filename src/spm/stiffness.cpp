@@ -21,25 +21,22 @@ std::optional<engine::Solver> parse_solver(const std::string& name) {
 namespace {
 // The leg's chain from the base to the platform side of joint 5-6 (at R2 v_i), open at its end.
 engine::ChainBuilder leg_chain(const Design& design, int leg, const Matrix3d& Q, double theta) {
-  const LegAxes axes = leg_axes(design, leg);
-  const Vector3d u = axes.u;
-  const Vector3d w = intermediate_axis(design, leg, theta);
-  const Vector3d v = Q * axes.v_platform;
+  const LegGeometry g = leg_geometry(design, leg, Q, theta);
+  const Vector3d& u = g.u;
+  const Vector3d& w = g.w;
+  const Vector3d& v = g.v;
   const CurvedBeam proximal = proximal_beam(design);
   const CurvedBeam distal = distal_beam(design);
-  // Arc planes: normals u x w and w x v (spm-convention.md, section principal axes).
-  const ArcPlacement proximal_arc{Vector3d::Zero(), u, u.cross(w).normalized()};
-  const ArcPlacement distal_arc{Vector3d::Zero(), w, w.cross(v).normalized()};
   const bool base_actuated = design.actuation[leg] == Actuation::base;
   const double k = design.actuator_stiffness;
   const double R1 = design.proximal.radius;
   const double R2 = design.distal.radius;
   engine::ChainBuilder chain(R1 * u);
   chain.add_joint(revolute_joint(u, base_actuated ? k : 0.0), "joint 1-2")
-      .add_flexible_link(R1 * w, curved_beam_global_tip_compliance(proximal, proximal_arc),
+      .add_flexible_link(R1 * w, curved_beam_global_tip_compliance(proximal, g.proximal_arc),
                          "proximal link 2-3")
       .add_joint(revolute_joint(w, base_actuated ? 0.0 : k), "joint 3-4")
-      .add_flexible_link(R2 * v, curved_beam_global_tip_compliance(distal, distal_arc),
+      .add_flexible_link(R2 * v, curved_beam_global_tip_compliance(distal, g.distal_arc),
                          "distal link 4-5")
       .add_joint(revolute_joint(v), "joint 5-6");
   return chain;

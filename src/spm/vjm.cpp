@@ -9,19 +9,18 @@
 namespace msa::spm {
 
 Matrix6d vjm_leg_stiffness(const Design& design, int leg, const Matrix3d& Q, double theta) {
-  const LegAxes axes = leg_axes(design, leg);
-  const Vector3d u = axes.u;
-  const Vector3d w = intermediate_axis(design, leg, theta);
-  const Vector3d v = Q * axes.v_platform;
+  const LegGeometry g = leg_geometry(design, leg, Q, theta);
+  const Vector3d& u = g.u;
+  const Vector3d& w = g.w;
+  const Vector3d& v = g.v;
   const bool base = design.actuation[leg] == Actuation::base;
   const double R1 = design.proximal.radius;
   const double R2 = design.distal.radius;
   // Virtual springs: the proximal link at its tip R1 w, the distal link at its tip R2 v (each
   // with its tip compliance), and the actuator about its axis through O.
-  const Matrix6d C_proximal = curved_beam_global_tip_compliance(
-      proximal_beam(design), ArcPlacement{Vector3d::Zero(), u, u.cross(w).normalized()});
-  const Matrix6d C_distal = curved_beam_global_tip_compliance(
-      distal_beam(design), ArcPlacement{Vector3d::Zero(), w, w.cross(v).normalized()});
+  const Matrix6d C_proximal =
+      curved_beam_global_tip_compliance(proximal_beam(design), g.proximal_arc);
+  const Matrix6d C_distal = curved_beam_global_tip_compliance(distal_beam(design), g.distal_arc);
   // J_theta: how each virtual joint moves the end-effector point O (twists at O).
   Eigen::Matrix<double, 6, 13> J_theta = Eigen::Matrix<double, 6, 13>::Zero();
   J_theta.leftCols<6>() = rigid_transfer(-R1 * w);

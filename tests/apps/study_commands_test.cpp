@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -205,13 +206,23 @@ TEST(StudyCommands, BadStudiesAndOutputsAreRefused) {
 // the study's batch evaluation) and through `fea` (CalculiX) a K_C within the validation bar.
 TEST(PlanarStudyCommands, SweepAndOptimizeTheMachiningRobot) {
   const auto dir = test::scratch_directory();
-  const std::string study = test::quoted(kExamples + "planar-study.yaml");
+  // The example as it is; under the sanitizers (MSA_SANITIZED: each pose ~10 times slower) with
+  // 8 samples instead of 40 and 100 evaluations instead of 400: the same code paths.
+  const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
+  const int samples = sanitized ? 8 : 40;
+  const std::string example = test::read_text(kExamples + "planar-study.yaml");
+  const std::string study =
+      test::quoted(write(dir / "planar-study.yaml",
+                         test::with(test::with(example, "design: planar-3rrr.yaml",
+                                               "design: " + kExamples + "planar-3rrr.yaml"),
+                                    "samples: 40", "samples: " + std::to_string(samples)))
+                       .string());
   const test::RunResult sweep = test::run_program(
       kCli, "sweep " + study + " --out " + (dir / "sweep").string() + " --json --quiet", dir);
   ASSERT_EQ(sweep.status, 0) << sweep.err;
-  EXPECT_EQ(nlohmann::json::parse(sweep.out)["designs"], 80);  // 40 samples x 2 actuations
+  EXPECT_EQ(nlohmann::json::parse(sweep.out)["designs"], 2 * samples);  // x 2 actuations
   const auto lines = test::lines_of(test::read_text(dir / "sweep" / "designs.csv"));
-  ASSERT_EQ(lines.size(), 81u);
+  ASSERT_EQ(lines.size(), 1u + 2u * static_cast<unsigned>(samples));
   const std::vector<std::string> header = test::csv_cells(lines[0]);
   for (const char* column :
        {"proximal.length", "distal.section.width", "actuation", "mode",
@@ -227,9 +238,11 @@ TEST(PlanarStudyCommands, SweepAndOptimizeTheMachiningRobot) {
   EXPECT_EQ(meta["workspace"]["at"][2], 15.0);
   EXPECT_FALSE(meta["workspace"].contains("at_deg"));
 
-  const test::RunResult optimize = test::run_program(
-      kCli, "optimize " + study + " --out " + (dir / "opt").string() + " --evaluations 400 --quiet",
-      dir);
+  const test::RunResult optimize =
+      test::run_program(kCli,
+                        "optimize " + study + " --out " + (dir / "opt").string() +
+                            " --evaluations " + (sanitized ? "100" : "400") + " --quiet",
+                        dir);
   ASSERT_EQ(optimize.status, 0) << optimize.err;
   const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "opt" / "report.json"));
   EXPECT_EQ(report["robot"], "planar-3rrr");
@@ -264,8 +277,9 @@ TEST(PlanarStudyCommands, SweepAndOptimizeTheMachiningRobot) {
       kCli, "fea " + best + pose + " --json --out " + (dir / "fea").string(), dir);
   ASSERT_EQ(fea.status, 0) << fea.err;
   // docs/validation.md: the planar solid model within 5 % of the beam model.
+  const nlohmann::json comparison = nlohmann::json::parse(fea.out);
   for (const char* block : {"in_plane_eigenvalues", "out_of_plane_eigenvalues"}) {
-    for (const auto& d : nlohmann::json::parse(fea.out)["difference"][block]) {
+    for (const auto& d : comparison.at("difference").at(block)) {
       EXPECT_LT(std::abs(d.get<double>()), 0.05) << block;
     }
   }

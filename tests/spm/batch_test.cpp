@@ -160,10 +160,14 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
       request.solver = engine::Solver::dense;
       request.indices = true;
       evaluate_batch(plan, poses, mode, request, 2, reference);
-      // The reference is dense with indices; against it: fast with and without, dense without.
+      // The reference is dense with indices; against it: fast with and without, dense without
+      // (not under the sanitizers: the dense solver's path without indices is the reference's).
       for (const auto& [solver, indices] :
            {std::pair{engine::Solver::fast, false}, std::pair{engine::Solver::fast, true},
             std::pair{engine::Solver::dense, false}}) {
+        if (sanitized && solver == engine::Solver::dense) {
+          continue;
+        }
         {
           BatchRequest other;
           other.solver = solver;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "msa/elements/curved_beam.hpp"
 #include "msa/engine/pose_result.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/design.hpp"
@@ -36,6 +37,21 @@ LegAxes leg_axes(const Design& design, int leg);
 
 /// w_i = cos alpha1 u_i + sin alpha1 (cos theta a_i + sin theta b_i).
 Vector3d intermediate_axis(const Design& design, int leg, double theta);
+
+/// The geometry of leg i at a pose, the one definition every model of the leg uses (the MSA chain
+/// of spm/stiffness.cpp, the VJM, the CalculiX deck, the `link` command): the joint axes through O
+/// (u_i fixed, w_i from theta_i, v_i = Q v_i^P) and the placements of the two arcs on the unit
+/// sphere's great circles (spm-convention.md, section principal axes): the proximal arc from u_i
+/// toward w_i in the plane of normal u_i x w_i, the distal arc from w_i toward v_i, normal
+/// w_i x v_i, both centred at O (scaled by each link's radius R1, R2 through its CurvedBeam).
+struct LegGeometry {
+  Vector3d u = Vector3d::Zero();
+  Vector3d w = Vector3d::Zero();
+  Vector3d v = Vector3d::Zero();
+  ArcPlacement proximal_arc;
+  ArcPlacement distal_arc;
+};
+LegGeometry leg_geometry(const Design& design, int leg, const Matrix3d& Q, double theta);
 
 /// Working mode: one sign per leg, +1 or -1 (spm-convention.md).
 using WorkingMode = std::vector<int>;
