@@ -88,6 +88,12 @@ void bind_planar(py::module_& m) {
           },
           py::arg("text"), py::arg("source") = "<text>",
           "Parses planar design text (YAML or JSON); `source` names it in error messages.")
+      .def(
+          "to_yaml", [](const planar::Design& d) { return io::planar_design_to_yaml(d); },
+          "The design as a planar design file that from_text reads back to the same design.")
+      .def(
+          "_to_json", [](const planar::Design& d) { return io::planar_design_to_json(d); },
+          "The design's keys as JSON text (PlanarDesign.to_dict parses it).")
       .def_property_readonly("name", [](const planar::Design& d) { return d.name; })
       .def_property_readonly(
           "working_mode", [](const planar::Design& d) { return planar::to_string(d.working_mode); })

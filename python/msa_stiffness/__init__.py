@@ -108,6 +108,7 @@ def _replace(self, changes=None, **keys):
 
 
 Design.to_dict = _to_dict
+PlanarDesign.to_dict = _to_dict  # the planar design file's keys (docs/planar-3rrr.md, section 8)
 Design.from_dict = staticmethod(_from_dict)
 Design.replace = _replace
 

@@ -21,9 +21,9 @@ def _study_from_keys(folder=".", **keys):
     """A Study from keyword arguments with the study file's keys, e.g.
     Study.from_keys(design="examples/wrist-rehab.yaml", workspace={"preset": "wrist"},
     variables={"angles.alpha1": [40, 80]}, objectives=[{"maximize": "effective-rot-stiffness",
-    "over": "min"}]). `design` may be a path (relative to `folder`), a dict of design keys or a
-    Design. Validated like a file; errors name '<keywords>' and the key."""
-    if "design" in keys and isinstance(keys["design"], _core.Design):
+    "over": "min"}]). `design` may be a path (relative to `folder`), a dict of design keys, a
+    Design or a PlanarDesign. Validated like a file; errors name '<keywords>' and the key."""
+    if "design" in keys and isinstance(keys["design"], (_core.Design, _core.PlanarDesign)):
         keys["design"] = keys["design"].to_dict()
     return Study.from_text(_json.dumps(keys, indent=1), "<keywords>", folder)
 

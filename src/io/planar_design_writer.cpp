@@ -10,7 +10,10 @@
 
 namespace msa::io {
 
-std::string planar_design_to_yaml(const planar::Design& d) {
+namespace {
+
+// The design's keys as the planar design file names them (docs/planar-3rrr.md, section 8).
+nlohmann::ordered_json planar_design_tree(const planar::Design& d) {
   using Tree = nlohmann::ordered_json;
   const auto angles = [](const std::array<double, planar::kLegs>& values) {
     Tree list = Tree::array();
@@ -47,9 +50,19 @@ std::string planar_design_to_yaml(const planar::Design& d) {
   }
   t["mode"] = planar::to_string(d.working_mode);
   t["beam_theory"] = to_string(d.beam_theory);
+  return t;
+}
+
+}  // namespace
+
+std::string planar_design_to_yaml(const planar::Design& d) {
   std::string out = "# written by msa-stiffness (SI units; angles in deg unless marked rad)\n";
-  detail::emit_yaml(t, out);
+  detail::emit_yaml(planar_design_tree(d), out);
   return out;
+}
+
+std::string planar_design_to_json(const planar::Design& d) {
+  return planar_design_tree(d).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string planar_mechanism_to_yaml(const planar::Design& design, const planar::Pose& pose,

@@ -67,7 +67,7 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
                         : nlohmann::json(nullptr);
   row["reachable"] = e.reachable;
   // The worst pose in the robot's coordinates as files write them; the spherical robot's also
-  // under its original name, worst_pose_zyx_deg (the JSON contract, docs/interface.md).
+  // under its original name, worst_pose_zyx_deg (kept for the JSON's readers, docs/commands.md).
   const engine::PoseCoordinates& coordinates = *s.robot().coordinates;
   const Vector3d written = pose_as_written(coordinates, e.worst_pose);
   nlohmann::json worst = nlohmann::json::array();

@@ -268,6 +268,13 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
       w.at(j) = reader.quantity_as_written(
           at[j], "workspace.at",
           is_angle(coordinates, j) ? QuantityKind::angle : QuantityKind::length);
+      // As the grid axes and pose files (io::kMaxAngleDegrees): also refuses what a unit made
+      // infinite (1e308 km).
+      if (!(std::abs(w.at(j)) <= io::kMaxAngleDegrees)) {
+        reader.fail(at[j].Mark(), "workspace.at",
+                    std::string("expected a value within +-1e5 ") + coordinates.units[j] +
+                        ", got " + sys::quoted(at[j].Scalar()));
+      }
     }
   }
   const std::size_t cells = engine::grid_cells(w.grid);
@@ -357,6 +364,12 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         if (key == "robot") {
           reader.fail(entry.first.Mark(), "choices.robot",
                       "the robot is the base design's: a study varies one robot");
+        }
+        if (key == "mode") {
+          // A planar design file names a mode; the study's modes are its own `mode` key, so
+          // that every combination is evaluated in the mode its rows say.
+          reader.fail(entry.first.Mark(), "choices.mode",
+                      "the working mode is the study's key 'mode' (a mode or any), not a choice");
         }
         const YAML::Node list = entry.second;
         if (!list.IsSequence() || list.size() == 0) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <sstream>
 
 #include "msa/io/design_yaml.hpp"
@@ -48,6 +49,21 @@ TEST(Calculix, DeckHasTheExpectedStructure) {
   EXPECT_EQ(steps, 6u);
   spm::Design tube = example("middle-actuated");
   EXPECT_THROW(calculix_deck(tube, Matrix3d::Identity(), {1, 1, 1}, mesh), InvalidInput);
+}
+
+// The default mesh: one element per 3 deg of arc along each link (at least 8), 2 x 2 across.
+// The Agile Eye's arcs are 90 deg: exactly 30 each (a rounding in the step, e.g. a truncated pi,
+// would make it 31); non-symmetric's 50 and 75 deg arcs: ceil(16.7) = 17 and exactly 25.
+TEST(Calculix, DefaultMeshHasOneElementPerThreeDegrees) {
+  EXPECT_EQ(
+      calculix_deck(example("agile-eye"), Matrix3d::Identity(), {1, 1, 1}, MeshOptions{}).elements,
+      6 * 30 * 4 + 3);
+  const spm::Design design = example("non-symmetric");
+  const auto along = [](double arc) {
+    return static_cast<int>(std::ceil(arc / (3 * kDegree) - 1e-9));
+  };
+  EXPECT_EQ(calculix_deck(design, Matrix3d::Identity(), {1, 1, 1}, MeshOptions{}).elements,
+            3 * 4 * (along(design.alpha1) + along(design.alpha2)) + 3);
 }
 
 TEST(Calculix, ReadsTheSixLoadCases) {

@@ -136,6 +136,14 @@ def test_a_planar_study_is_the_command_lines_and_its_optimum_gives_its_objective
     assert "worst_z" not in rows.columns
     assert pickle.loads(pickle.dumps(planar_study)).to_yaml() == planar_study.to_yaml()
 
+    # The same study from keywords, its base design given as a PlanarDesign.
+    base = msa.PlanarDesign.from_yaml(os.path.join(EXAMPLES, "planar-3rrr.yaml"))
+    assert msa.PlanarDesign.from_text(base.to_yaml()).to_dict() == base.to_dict()
+    keyed = msa.Study.from_keys(design=base, workspace={"grid": "y:-0.1:0.1:3,x:-0.1:0.1:3"},
+                                variables={"proximal.length": ["300 mm", "500 mm"]},
+                                objectives=[{"minimize": "mass"}])
+    assert keyed.sweep_size == 5
+
     result = msa.optimize(planar_study, evaluations=300)
     best = result["best_design"]
     assert isinstance(best, msa.PlanarDesign)

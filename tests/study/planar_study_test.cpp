@@ -253,7 +253,11 @@ TEST(PlanarStudyFile, ErrorsAreOneLocatedLine) {
       {"workspace: {grid: \"y:-0.1:0.1:5,x:-0.1:0.1:5\", at: [0, 0, 10]}",
        "workspace: {grid: \"z:-10:10:3\"}", "key 'workspace.grid'"},
       {"mode: \"+++\"", "mode: \"+++\"\nchoices: {robot: [planar-3rrr]}", "key 'choices.robot'"},
+      {"mode: \"+++\"", "choices: {mode: [\"+++\", \"---\"]}",
+       "study.yaml:3:11: key 'choices.mode': the working mode is the study's key 'mode'"},
       {"mode: \"+++\"", "mode: \"++\"", "study.yaml:3:7: key 'mode'"},
+      {"at: [0, 0, 10]", "at: [1e308 m, 0, 0]",
+       "study.yaml:2:53: key 'workspace.at': expected a value within +-1e5 m, got '1e308 m'"},
       {"proximal.length: [300 mm, 500 mm]", "proximal.length: [300 mm, 2000 m]",
        "study.yaml:5:20: key 'variables.proximal.length': the bound 2000 makes an invalid design"},
   };

@@ -27,6 +27,8 @@ planar::Design parse_planar_design(const std::string& text, const std::string& s
 /// value (numbers in SI as their shortest exact decimal, angles in degrees when that reads back
 /// exactly and in rad otherwise, materials as {E, nu, density}).
 std::string planar_design_to_yaml(const planar::Design& design);
+/// The same keys as JSON text (Python's PlanarDesign.to_dict).
+std::string planar_design_to_json(const planar::Design& design);
 
 /// The robot at `pose` with the leg configurations `ik` (every leg reachable, else
 /// planar::Unreachable) as a mechanism file (docs/mechanism-file.md): per leg the revolute joints

@@ -101,7 +101,8 @@ struct StudyRobot {
   /// The tool point in the platform frame, m (zero without one).
   std::function<Vector3d(const RobotDesign&)> tool_point;
   /// Prepares the evaluation of `poses` (SI coordinates) with `request` on `threads` threads
-  /// (what can be computed once per design, e.g. the spherical robot's batch plan).
+  /// (what can be computed once per design, e.g. the spherical robot's batch plan). The
+  /// evaluator refers to `poses`, which must outlive it (evaluate_design passes the study's).
   std::function<PoseEvaluator(const RobotDesign&, const std::vector<Vector3d>& poses,
                               const engine::BatchRequest& request, int threads)>
       prepare;
