@@ -11,6 +11,7 @@
 #include <limits>
 #include <set>
 
+#include "located_errors.hpp"
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -236,10 +237,7 @@ TEST(PlanarStudyKeys, EveryKeyChangesItsFieldAndSurvivesTheDesignFile) {
 }
 
 TEST(PlanarStudyFile, ErrorsAreOneLocatedLine) {
-  struct Case {
-    std::string replace, with, expected;
-  };
-  const std::vector<Case> cases{
+  const std::vector<test_support::TextEdit> cases{
       {"proximal.length: [300 mm, 500 mm]", "angles.alpha1: [30, 90]",
        "study.yaml:5:3: key 'variables.angles.alpha1': expected a numeric design key of a "
        "planar-3rrr design (base_radius, platform_radius, proximal.length,"},
@@ -261,18 +259,7 @@ TEST(PlanarStudyFile, ErrorsAreOneLocatedLine) {
       {"proximal.length: [300 mm, 500 mm]", "proximal.length: [300 mm, 2000 m]",
        "study.yaml:5:20: key 'variables.proximal.length': the bound 2000 makes an invalid design"},
   };
-  for (const Case& c : cases) {
-    const std::string text = with(kPlanar, c.replace, c.with);
-    try {
-      planar_study(text);
-      ADD_FAILURE() << "accepted: " << c.with;
-    } catch (const io::DesignFileError& error) {
-      const std::string message = error.what();
-      EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-      EXPECT_EQ(message.rfind("study.yaml:", 0), 0u) << message;
-    }
-  }
+  test_support::expect_located_errors(kPlanar, cases, planar_study, "study.yaml:");
 }
 
 // The optimum of `mode: any` is written in its own working mode, so that the design file alone

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "located_errors.hpp"
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -26,7 +27,6 @@ using msa::test::with;
 Study study_from(const std::string& text) {
   return parse_study(text, "study.yaml", kExamples);
 }
-
 
 // A small study of the default design over a coarse grid.
 const char* const kSmall = R"(design: wrist-rehab.yaml
@@ -58,10 +58,7 @@ TEST(StudyFile, ReadsTheWristExample) {
 }
 
 TEST(StudyFile, ErrorsAreOneLocatedLine) {
-  struct Case {
-    std::string replace, with, expected;
-  };
-  const std::vector<Case> cases{
+  const std::vector<test_support::TextEdit> cases{
       {"mode: \"+++\"", "mode: \"++\"", "study.yaml:3:7: key 'mode'"},
       {"mode: \"+++\"", "modes: any", "study.yaml:3:1: key 'modes': unknown key (did you mean"},
       {"over: min}", "over: q200}", "key 'objectives[1].over': expected min, mean, max or qNN"},
@@ -89,20 +86,7 @@ TEST(StudyFile, ErrorsAreOneLocatedLine) {
       {"mode: \"+++\"", "mode: \"+++\"\nchoices: {actuation: [base, sideways]}",
        "key 'choices': the design with actuation: sideways is invalid"},
   };
-  for (const Case& c : cases) {
-    std::string text = kSmall;
-    const std::size_t at = text.find(c.replace);
-    ASSERT_NE(at, std::string::npos) << c.replace;
-    text.replace(at, c.replace.size(), c.with);
-    try {
-      study_from(text);
-      ADD_FAILURE() << "accepted: " << c.with;
-    } catch (const io::DesignFileError& error) {
-      const std::string message = error.what();
-      EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    }
-  }
+  test_support::expect_located_errors(kSmall, cases, study_from);
 }
 
 TEST(StudyFile, SelfContainedTextReadsBackToTheSameStudy) {
