@@ -195,14 +195,27 @@ engine::Structure lattice_tower(int levels) {
 }
 
 // The target: 1,000 elements condensed (assembly, equilibration, sparse LU, mobility
-// test, condensation) in under 10 ms: with a fresh StructureData each time (nothing reused), and
-// with one reused (its pattern analysed once, as for many configurations of one mechanism).
-void BM_LatticeTower(benchmark::State& state, bool reuse) {
+// test, condensation) in under 10 ms, three ways:
+// - fresh: a new StructureData each time, nothing reused: every buffer is allocated and its pages
+//   touched for the first time (glibc returns the freed heap top to the kernel each time);
+// - new-topology: one StructureData, but two towers of different sizes in turn, so that the
+//   pattern is analysed (ordering, elimination tree) and factorised every time in buffers that
+//   are already there, as for a program that condenses many different mechanisms;
+// - reused: one StructureData and one tower (its pattern analysed once, as for many
+//   configurations of one mechanism).
+enum class TowerReuse { fresh, new_topology, reused };
+
+void BM_LatticeTower(benchmark::State& state, TowerReuse reuse) {
   const engine::Structure tower = lattice_tower(100);
-  engine::StructureData reused;
+  const engine::Structure other = lattice_tower(99);
+  engine::StructureData kept;
+  bool odd = false;
   for (auto _ : state) {
     engine::StructureData fresh;
-    const Matrix6d K = engine::output_stiffness(tower, reuse ? reused : fresh);
+    odd = !odd;
+    const bool use_other = reuse == TowerReuse::new_topology && odd;
+    const Matrix6d K = engine::output_stiffness(use_other ? other : tower,
+                                                reuse == TowerReuse::fresh ? fresh : kept);
     benchmark::DoNotOptimize(K.data());
   }
   state.counters["elements"] = tower.element_count();
@@ -596,10 +609,14 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("planar/batch-512-poses", BM_PlanarBatch)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
-  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower, false)
+  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower,
+                               TowerReuse::fresh)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements-new-topology",
+                               BM_LatticeTower, TowerReuse::new_topology)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements-reused", BM_LatticeTower,
-                               true)
+                               TowerReuse::reused)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("study/design-341-poses", BM_StudyDesign)
       ->Arg(0)

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "msa/elements/flexible_link.hpp"
 #include "msa/errors.hpp"
@@ -298,6 +299,13 @@ struct StructureData::Impl {
   int interior = 0;
   int outputs = 0;
   Eigen::SparseMatrix<double> A;
+  // A's block pattern (see Assembly): groups' first unknowns, then per column group its blocks'
+  // row groups and their offsets within each column.
+  std::vector<int> group_first;
+  std::vector<std::pair<int, int>> block_pairs;
+  std::vector<int> column_blocks;
+  std::vector<int> block_rows;
+  std::vector<int> block_offset;
   MatrixXd B;
   MatrixXd D;
   VectorXd scale;  // symmetric equilibration of A
@@ -343,43 +351,72 @@ Matrix12d element_stiffness(const Structure& s, const StructureElement& element)
   return std::get<ElementStiffness>(element.kind).stiffness;
 }
 
+// The interior matrix A is made of whole blocks, group x group, where a group is the unknowns of
+// one body (its 6 twist components) or of one joint (its 6 - p multipliers). Assembly runs twice
+// over the elements: first the blocks' positions (the pattern), then their values written
+// straight into A's compressed columns, so that no triplet list (144k entries, 2.3 MB for a
+// 1,000-element structure) and no conversion temporaries are allocated: on this machine the
+// first touch of their pages cost more than the factorisation.
 class Assembly {
  public:
-  Assembly(const Structure& s, StructureData::Impl& d) : s_(s), d_(d) {
+  Assembly(const Structure& s, StructureData::Impl& d) : s_(s), d_(d) {}
+
+  void run() {
     d_.B.setZero(d_.interior, d_.outputs);
     d_.D.setZero(d_.outputs, d_.outputs);
-    // Each element adds at most four 6x6 blocks (a joint also its constraint rows): one
-    // allocation, not a doubling per growth (page faults dominated the large structures).
-    triplets_.reserve(static_cast<std::size_t>(s.element_count()) * 4 * 36);
+    find_groups();
+    d_.block_pairs.clear();
+    pattern_only_ = true;
+    add_elements();
+    build_pattern();
+    pattern_only_ = false;
+    add_elements();
   }
 
-  // Adds M to the block (row unknowns of body a) x (column unknowns of body b); grounded bodies
-  // have no unknowns.
-  template <class Block>
-  void add(int row, int col, const Block& M) {
+ private:
+  // Adds the block `make()` (a matrix) at (row unknowns, column unknowns); grounded bodies have
+  // no unknowns (-1). In the pattern pass only the position is recorded.
+  template <class MakeBlock>
+  void add(int row, int col, const MakeBlock& make) {
     if (row < 0 || col < 0) {
       return;
     }
-    for (int r = 0; r < M.rows(); ++r) {
-      for (int c = 0; c < M.cols(); ++c) {
-        const int R = row + r;
-        const int C = col + c;
-        if (R < d_.interior && C < d_.interior) {
-          // Explicit zeros too: the pattern stays the same from one configuration to the next.
-          triplets_.emplace_back(R, C, M(r, c));
-        } else if (R < d_.interior) {
-          d_.B(R, C - d_.interior) += M(r, c);
-        } else if (C >= d_.interior) {
-          d_.D(R - d_.interior, C - d_.interior) += M(r, c);
-        }
-        // (output row, interior column): the transpose of B, by symmetry.
+    const bool interior_row = row < d_.interior;
+    const bool interior_col = col < d_.interior;
+    if (pattern_only_) {
+      if (interior_row && interior_col) {
+        d_.block_pairs.emplace_back(col, row);
       }
+      return;
+    }
+    if (!interior_row && interior_col) {
+      return;  // (output row, interior column): the transpose of B, by symmetry
+    }
+    const auto M = make();
+    if (interior_row && interior_col) {
+      const int group = group_of(col);
+      const auto first = d_.block_rows.begin() + d_.column_blocks[group];
+      const auto last = d_.block_rows.begin() + d_.column_blocks[group + 1];
+      const auto block = std::lower_bound(first, last, row) - d_.block_rows.begin();
+      const int offset = d_.block_offset[block];
+      int* outer = d_.A.outerIndexPtr();
+      double* values = d_.A.valuePtr();
+      for (int c = 0; c < M.cols(); ++c) {
+        double* column = values + outer[col + c] + offset;
+        for (int r = 0; r < M.rows(); ++r) {
+          column[r] += M(r, c);
+        }
+      }
+    } else if (interior_row) {
+      d_.B.block(row, col - d_.interior, M.rows(), M.cols()) += M;
+    } else {
+      d_.D.block(row - d_.interior, col - d_.interior, M.rows(), M.cols()) += M;
     }
   }
 
   int column(int node) const { return d_.body_column[s_.body_of(node)]; }
 
-  void run() {
+  void add_elements() {
     for (int e = 0; e < s_.element_count(); ++e) {
       const StructureElement& element = s_.element(e);
       const int i = element.first_node;
@@ -389,40 +426,111 @@ class Assembly {
       }
       const Matrix6d T_i = node_map(s_, i);
       const Matrix6d T_j = node_map(s_, j);
+      const int ci = column(i);
+      const int cj = column(j);
       if (const auto* joint = std::get_if<JointElement>(&element.kind)) {
         // Eq. (6): lambda^r (T_j q_j - T_i q_i) = 0, multipliers at d_.joint_row[e].
         const auto R = constrained_selection(*joint);
-        const MatrixXd G_i = -R * T_i;
-        const MatrixXd G_j = R * T_j;
         const int row = d_.joint_row[e];
-        add(row, column(i), G_i);
-        add(row, column(j), G_j);
-        add(column(i), row, MatrixXd(G_i.transpose()));
-        add(column(j), row, MatrixXd(G_j.transpose()));
+        const auto G_i = [&] { return MatrixXd(-R * T_i); };
+        const auto G_j = [&] { return MatrixXd(R * T_j); };
+        add(row, ci, G_i);
+        add(row, cj, G_j);
+        add(ci, row, [&] { return MatrixXd(G_i().transpose()); });
+        add(cj, row, [&] { return MatrixXd(G_j().transpose()); });
         // Eq. (5): the joint's spring on the relative twist.
-        const Matrix6d K_r = joint_spring(*joint);
         if (joint->is_elastic()) {
-          add(column(i), column(i), Matrix6d(T_i.transpose() * K_r * T_i));
-          add(column(i), column(j), Matrix6d(-T_i.transpose() * K_r * T_j));
-          add(column(j), column(i), Matrix6d(-T_j.transpose() * K_r * T_i));
-          add(column(j), column(j), Matrix6d(T_j.transpose() * K_r * T_j));
+          const Matrix6d K_r = pattern_only_ ? Matrix6d::Zero() : joint_spring(*joint);
+          add(ci, ci, [&] { return Matrix6d(T_i.transpose() * K_r * T_i); });
+          add(ci, cj, [&] { return Matrix6d(-T_i.transpose() * K_r * T_j); });
+          add(cj, ci, [&] { return Matrix6d(-T_j.transpose() * K_r * T_i); });
+          add(cj, cj, [&] { return Matrix6d(T_j.transpose() * K_r * T_j); });
         }
         continue;
       }
       // Eq. (3): the element's 12x12 stiffness in its bodies' twists.
-      const Matrix12d K = element_stiffness(s_, element);
-      add(column(i), column(i), Matrix6d(T_i.transpose() * K.topLeftCorner<6, 6>() * T_i));
-      add(column(i), column(j), Matrix6d(T_i.transpose() * K.topRightCorner<6, 6>() * T_j));
-      add(column(j), column(i), Matrix6d(T_j.transpose() * K.bottomLeftCorner<6, 6>() * T_i));
-      add(column(j), column(j), Matrix6d(T_j.transpose() * K.bottomRightCorner<6, 6>() * T_j));
+      const Matrix12d K = pattern_only_ ? Matrix12d::Zero() : element_stiffness(s_, element);
+      add(ci, ci, [&] { return Matrix6d(T_i.transpose() * K.topLeftCorner<6, 6>() * T_i); });
+      add(ci, cj, [&] { return Matrix6d(T_i.transpose() * K.topRightCorner<6, 6>() * T_j); });
+      add(cj, ci, [&] { return Matrix6d(T_j.transpose() * K.bottomLeftCorner<6, 6>() * T_i); });
+      add(cj, cj, [&] { return Matrix6d(T_j.transpose() * K.bottomRightCorner<6, 6>() * T_j); });
     }
   }
 
-  std::vector<Eigen::Triplet<double>> triplets_;
+  // The groups' first unknowns, ascending (bodies are numbered before joints), and n at the end.
+  void find_groups() {
+    d_.group_first.clear();
+    for (const int col : d_.body_column) {
+      if (col >= 0 && col < d_.interior) {
+        d_.group_first.push_back(col);
+      }
+    }
+    for (const int row : d_.joint_row) {
+      if (row >= 0) {
+        d_.group_first.push_back(row);
+      }
+    }
+    std::sort(d_.group_first.begin(), d_.group_first.end());
+    d_.group_first.push_back(d_.interior);
+  }
 
- private:
+  int group_of(int first_unknown) const {
+    return static_cast<int>(
+        std::lower_bound(d_.group_first.begin(), d_.group_first.end(), first_unknown) -
+        d_.group_first.begin());
+  }
+
+  // A's compressed columns from the recorded blocks: each column of a group holds, in order, the
+  // rows of the groups it meets. Explicit zeros are kept, so the pattern depends on the topology
+  // only and stays the same from one configuration to the next.
+  void build_pattern() {
+    auto& pairs = d_.block_pairs;  // (column group's first unknown, row group's first unknown)
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    const int groups = static_cast<int>(d_.group_first.size()) - 1;
+    d_.column_blocks.assign(static_cast<std::size_t>(groups) + 1, 0);
+    d_.block_rows.resize(pairs.size());
+    d_.block_offset.resize(pairs.size());
+    std::vector<int> column_size(static_cast<std::size_t>(groups), 0);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const int group = group_of(pairs[k].first);
+      const int row_group = group_of(pairs[k].second);
+      d_.block_rows[k] = pairs[k].second;
+      d_.block_offset[k] = column_size[group];
+      column_size[group] += d_.group_first[row_group + 1] - d_.group_first[row_group];
+      d_.column_blocks[group + 1] = static_cast<int>(k) + 1;
+    }
+    for (int g = 0; g < groups; ++g) {
+      d_.column_blocks[g + 1] = std::max(d_.column_blocks[g + 1], d_.column_blocks[g]);
+    }
+    const int n = d_.interior;
+    d_.A.resize(n, n);
+    int* outer = d_.A.outerIndexPtr();
+    outer[0] = 0;
+    for (int g = 0; g < groups; ++g) {
+      for (int col = d_.group_first[g]; col < d_.group_first[g + 1]; ++col) {
+        outer[col + 1] = outer[col] + column_size[g];
+      }
+    }
+    d_.A.resizeNonZeros(outer[n]);
+    int* inner = d_.A.innerIndexPtr();
+    for (int g = 0; g < groups; ++g) {
+      for (int col = d_.group_first[g]; col < d_.group_first[g + 1]; ++col) {
+        int position = outer[col];
+        for (int k = d_.column_blocks[g]; k < d_.column_blocks[g + 1]; ++k) {
+          const int row_group = group_of(d_.block_rows[k]);
+          for (int row = d_.block_rows[k]; row < d_.group_first[row_group + 1]; ++row) {
+            inner[position++] = row;
+          }
+        }
+      }
+    }
+    std::fill(d_.A.valuePtr(), d_.A.valuePtr() + outer[n], 0.0);
+  }
+
   const Structure& s_;
   StructureData::Impl& d_;
+  bool pattern_only_ = true;
 };
 
 void number_unknowns(const Structure& s, StructureData::Impl& d) {
@@ -631,8 +739,7 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
     d.factorised = &structure;
     return d.K;
   }
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(assembly.triplets_.begin(), assembly.triplets_.end());
+  Eigen::SparseMatrix<double>& A = d.A;
   // Symmetric equilibration (Ruiz, 2001): S A S with rows and columns of unit largest entry, so
   // that stiffnesses (1e2..1e9 in N, m) and constraint rows (1, m) meet on one scale and the
   // pivots, like the mobility test, reflect the structure rather than the units.
@@ -670,7 +777,6 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
       it.valueRef() *= d.scale(it.row()) * d.scale(col);
     }
   }
-  d.A = std::move(A);
   // The symbolic analysis (ordering, elimination tree) depends only on the pattern, which the
   // explicit zeros keep fixed for a given topology: analyse again only when it changes.
   const auto same = [](const std::vector<int>& stored, const int* begin, std::size_t size) {
