@@ -12,11 +12,13 @@ add_library(msa_engine
   elements/straight_beam.cpp
   elements/flexible_link.cpp
   elements/joint.cpp
+  elements/corotational.cpp
   engine/model.cpp
   engine/dense_solver.cpp
   engine/chain_solver.cpp
   engine/stiffness.cpp
   engine/structure.cpp
+  engine/nonlinear.cpp
   engine/stiffness_matrix.cpp
   engine/pose_result.cpp
   engine/pose_indices.cpp

@@ -20,8 +20,10 @@ add_executable(msa_tests
   elements/curved_beam_test.cpp
   elements/straight_beam_test.cpp
   elements/joint_test.cpp
+  elements/corotational_test.cpp
   engine/stiffness_test.cpp
   engine/structure_test.cpp
+  engine/nonlinear_test.cpp
   engine/stiffness_matrix_test.cpp
   engine/pose_result_test.cpp
   spm/stiffness_test.cpp

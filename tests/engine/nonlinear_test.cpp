@@ -1,0 +1,253 @@
+// The nonlinear static solution (M44-M46) against independent computations: the linear
+// structure model at zero load (a different assembly and solver), closed forms (a cantilever
+// rolled into a circle by a tip moment, Euler's buckling load) and the elastica integrated as an
+// ODE by shooting (a different model altogether: the inextensible Euler-Bernoulli rod).
+#include "msa/engine/nonlinear.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "msa/constants.hpp"
+#include "msa/elements/straight_beam.hpp"
+#include "msa/engine/structure.hpp"
+#include "msa/errors.hpp"
+#include "support/matchers.hpp"
+
+namespace msa::engine {
+namespace nonlinear_test {
+
+// 10 mm along local y, 20 mm along z: bending in the x-y plane (about z) is about the weaker axis,
+// so that the in-plane tests below are not lateral-torsional buckling problems.
+const Section kSection = rectangle_section(0.01, 0.02);
+const Material kSteel = make_material(210e9, 0.3);
+
+// Bending stiffness about local z (deflection in the local x-y plane): E * b h^3 / 12 with the
+// 20 mm side in y.
+double bending_stiffness_z() {
+  return kSteel.youngs_modulus * kSection.inertia_normal;
+}
+
+// `count` straight elements from a to b (y hint for the sections), node 0 clamped, the last
+// node the output.
+struct Built {
+  NonlinearStructure nonlinear;
+  Structure linear;
+};
+
+void add_beam(NonlinearStructure& s, StructureBuilder& b, int i, int j, const Vector3d& hint,
+              BeamTheory theory) {
+  const Vector3d p = s.positions[i];
+  const Vector3d q = s.positions[j];
+  const StraightBeam beam = make_straight_beam((q - p).norm(), kSection, kSteel, theory);
+  const Matrix12d K = straight_beam_global_stiffness(beam, straight_beam_frame(p, q, hint));
+  s.elements.push_back({i, j, make_corotational_element(K, p, q, hint), "beam"});
+  b.add_element_stiffness(i, j, K);
+}
+
+Built cantilever(int count, const Vector3d& a, const Vector3d& b_end, const Vector3d& hint,
+                 BeamTheory theory = BeamTheory::euler_bernoulli) {
+  Built built;
+  StructureBuilder b;
+  for (int k = 0; k <= count; ++k) {
+    const Vector3d p = a + (b_end - a) * (static_cast<double>(k) / count);
+    built.nonlinear.positions.push_back(p);
+    b.add_node(p);
+  }
+  for (int k = 0; k < count; ++k) {
+    add_beam(built.nonlinear, b, k, k + 1, hint, theory);
+  }
+  built.nonlinear.clamped = {0};
+  built.nonlinear.output = count;
+  b.ground(0).add_output(count);
+  built.linear = b.build();
+  return built;
+}
+
+TEST(Nonlinear, UnloadedTangentIsTheLinearCondensedStiffness) {
+  // A space frame with a closed loop: an oblique cantilever whose tip is braced back to a second
+  // clamped node by two more beams, Timoshenko elements.
+  NonlinearStructure s;
+  StructureBuilder b;
+  for (const Vector3d& p : {Vector3d(0, 0, 0), Vector3d(0.2, 0.1, 0.3), Vector3d(0.4, 0.2, 0.5),
+                            Vector3d(0.5, -0.3, 0.0), Vector3d(0.45, -0.05, 0.25)}) {
+    s.positions.push_back(p);
+    b.add_node(p);
+  }
+  const Vector3d hint = Vector3d::UnitX();
+  add_beam(s, b, 0, 1, hint, BeamTheory::timoshenko);
+  add_beam(s, b, 1, 2, hint, BeamTheory::timoshenko);
+  add_beam(s, b, 3, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  add_beam(s, b, 4, 2, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  add_beam(s, b, 1, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  s.clamped = {0, 3};
+  s.output = 2;
+  b.ground(0).ground(3).add_output(2);
+  const Structure linear = b.build();
+  StructureData data;
+  const Matrix6d expected = output_stiffness(linear, data);
+  const NonlinearSolution solution = solve_nonlinear(s, Vector6d::Zero());
+  EXPECT_EQ(solution.status, NonlinearStatus::converged);
+  EXPECT_EQ(solution.output_deflection.norm(), 0.0);
+  // Two factorisations of the same matrix (SparseLU on the twists against the structure model's
+  // equilibrated one): rounding only, relative to each entry's diagonal.
+  EXPECT_TRUE(test::near_diagonal_scaled(solution.tangent_stiffness, expected, 1e-10));
+}
+
+TEST(Nonlinear, ASmallLoadGivesTheLinearDeflection) {
+  const Built c = cantilever(6, Vector3d(0, 0, 0), Vector3d(0.3, 0.4, 0.5), Vector3d::UnitZ(),
+                             BeamTheory::timoshenko);
+  StructureData data;
+  const Matrix6d K = output_stiffness(c.linear, data);
+  Vector6d W;
+  W << 0.3, -0.2, 0.1, 0.01, 0.02, -0.015;  // N, N m: deflections of about 1e-6 m
+  const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W);
+  const Vector6d linear = K.ldlt().solve(W);
+  // The nonlinear part grows as the square of the deflection over the length: 1e-5 relative.
+  EXPECT_LT((solution.output_deflection - linear).norm(), 1e-4 * linear.norm());
+}
+
+TEST(Nonlinear, ATipMomentRollsTheCantileverIntoACircle) {
+  // M = 2 pi EI / L bends each element by 2 pi / n at constant curvature with no axial force:
+  // the nodes lie on a closed regular polygon (side L/n), the tip back at the root, turned once.
+  const int n = 16;
+  const double L = 1.0;
+  const Built c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  Vector6d W = Vector6d::Zero();
+  W(5) = 2.0 * kPi * bending_stiffness_z() / L;
+  NonlinearOptions options;
+  options.load_steps = 16;
+  const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W, options);
+  ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+  // Newton's tolerance (1e-10 of the load) on a structure 1 m long.
+  EXPECT_LT(solution.nodes[n].position.norm(), 1e-8 * L);
+  EXPECT_LT((solution.nodes[n].rotation - Matrix3d::Identity()).norm(), 1e-8);
+  const double circumradius = (L / n) / (2.0 * std::sin(kPi / n));
+  const Vector3d centre(0.0, circumradius, 0.0);
+  for (int k = 0; k <= n; ++k) {
+    EXPECT_NEAR((solution.nodes[k].position - centre).norm(), circumradius, 1e-8) << k;
+  }
+  EXPECT_NEAR(solution.nodes[n / 2].position.y(), 2.0 * circumradius, 1e-8);
+}
+
+// The elastica: EI theta'' = -P cos(theta), theta(0) = 0, theta'(L) = 0 (a tip force P along +y
+// on a cantilever along +x), by RK4 and bisection on theta'(0). Returns (x, y, theta) at the tip.
+Vector3d elastica_tip(double P_over_EI, double L) {
+  const auto integrate = [&](double curvature_at_root) {
+    Eigen::Vector4d state(0.0, curvature_at_root, 0.0, 0.0);  // theta, theta', x, y
+    const auto rate = [&](const Eigen::Vector4d& z) {
+      return Eigen::Vector4d(z(1), -P_over_EI * std::cos(z(0)), std::cos(z(0)), std::sin(z(0)));
+    };
+    const int steps = 4000;
+    const double h = L / steps;
+    for (int k = 0; k < steps; ++k) {
+      const Eigen::Vector4d k1 = rate(state);
+      const Eigen::Vector4d k2 = rate(state + 0.5 * h * k1);
+      const Eigen::Vector4d k3 = rate(state + 0.5 * h * k2);
+      const Eigen::Vector4d k4 = rate(state + h * k3);
+      state += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return state;
+  };
+  double low = 0.0;
+  double high = P_over_EI * L;
+  for (int k = 0; k < 200 && high - low > 1e-15; ++k) {
+    const double middle = 0.5 * (low + high);
+    (integrate(middle)(1) > 0.0 ? high : low) = middle;
+  }
+  const Eigen::Vector4d tip = integrate(0.5 * (low + high));
+  return {tip(2), tip(3), tip(0)};
+}
+
+TEST(Nonlinear, TipForceFollowsTheElastica) {
+  const double L = 1.0;
+  const double load_parameter = 3.0;  // P L^2 / EI: tip rotation about 1 rad
+  const double P = load_parameter * bending_stiffness_z() / (L * L);
+  const Vector3d expected = elastica_tip(P / bending_stiffness_z(), L);
+  Vector6d W = Vector6d::Zero();
+  W(1) = P;
+  double previous_error = 0.0;
+  for (const int n : {8, 16, 32}) {
+    const Built c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+    const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W);
+    ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+    const Vector3d tip(solution.nodes[n].position.x(), solution.nodes[n].position.y(),
+                       solution.output_deflection(5));
+    const double error = (tip - expected).norm();
+    // The elements are extensible (EA finite): axial strain P/(EA) ~ 1e-6 separates them from the
+    // inextensible elastica; the discretisation error falls as 1/n^2.
+    if (n == 32) {
+      EXPECT_LT(error, 2e-4 * L) << tip.transpose() << " vs " << expected.transpose();
+      EXPECT_GT(previous_error / error, 3.0) << "second-order convergence";
+    }
+    previous_error = error;
+  }
+  // The linear answer is far off at this load: P L^3 / (3 EI) = L, against about 0.67 L.
+  EXPECT_GT(std::abs(expected.y() - load_parameter / 3.0 * L), 0.2 * L);
+}
+
+TEST(Nonlinear, TheSolutionTurnsWithTheProblem) {
+  const Matrix3d Q = Eigen::AngleAxisd(0.7, Vector3d(1, 2, -1).normalized()).toRotationMatrix();
+  const double L = 0.5;
+  const Built plain = cantilever(8, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  const Built turned = cantilever(8, Vector3d(0, 0, 0), Q * Vector3d(L, 0, 0), Q.col(1));
+  Vector6d W;
+  W << 20.0, 300.0, -150.0, 5.0, -8.0, 12.0;  // N, N m
+  Vector6d W_turned;
+  W_turned << Q * W.head<3>(), Q * W.tail<3>();
+  const NonlinearSolution a = solve_nonlinear(plain.nonlinear, W);
+  const NonlinearSolution b = solve_nonlinear(turned.nonlinear, W_turned);
+  ASSERT_EQ(a.status, NonlinearStatus::converged) << a.message;
+  ASSERT_EQ(b.status, NonlinearStatus::converged) << b.message;
+  EXPECT_GT(a.output_deflection.tail<3>().norm(), 0.1);  // 7 deg and 2 cm: far from linear
+  // Newton's tolerance and the rounding of Q.
+  EXPECT_LT((Q * a.output_deflection.head<3>() - b.output_deflection.head<3>()).norm(), 1e-9);
+  EXPECT_LT((Q * a.output_deflection.tail<3>() - b.output_deflection.tail<3>()).norm(), 1e-9);
+  Matrix6d T = Matrix6d::Zero();
+  T.topLeftCorner<3, 3>() = Q;
+  T.bottomRightCorner<3, 3>() = Q;
+  EXPECT_TRUE(test::near_diagonal_scaled(T * a.tangent_stiffness * T.transpose(),
+                                         b.tangent_stiffness, 1e-8));
+}
+
+TEST(Nonlinear, AColumnBucklesAtEulersLoadAndIsReported) {
+  // A cantilever column under an axial compression of 1.5 times Euler's P_cr = pi^2 EI / (4 L^2)
+  // (the weaker axis): the tangent stops being positive definite at P_cr, and the solver stops
+  // there rather than follow the unstable straight branch.
+  const double L = 1.0;
+  const int n = 16;
+  const Built c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  const double EI_weak =
+      kSteel.youngs_modulus * std::min(kSection.inertia_radial, kSection.inertia_normal);
+  const double P_cr = kPi * kPi * EI_weak / (4.0 * L * L);
+  Vector6d W = Vector6d::Zero();
+  W(0) = -1.5 * P_cr;
+  const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W);
+  ASSERT_EQ(solution.status, NonlinearStatus::limit_point) << solution.message;
+  ASSERT_TRUE(solution.critical_load_factor.has_value());
+  // 16 cubic elements approximate the buckling load to about 1e-5 (the error of the consistent
+  // geometric stiffness falls as 1/n^4); the axial shortening, 1e-5, moves it a little more.
+  EXPECT_NEAR(*solution.critical_load_factor * 1.5, 1.0, 1e-3);
+  EXPECT_LT(solution.load_factor, *solution.critical_load_factor);
+  EXPECT_NE(solution.message.find("positive definite"), std::string::npos);
+}
+
+TEST(Nonlinear, BadStructuresAreRefusedNamingTheFault) {
+  Built c = cantilever(2, Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d::UnitY());
+  NonlinearStructure s = c.nonlinear;
+  s.output = 0;
+  EXPECT_THROW(solve_nonlinear(s, Vector6d::Zero()), InvalidInput);
+  s = c.nonlinear;
+  s.clamped.clear();
+  EXPECT_THROW(solve_nonlinear(s, Vector6d::Zero()), InvalidInput);
+  s = c.nonlinear;
+  s.elements[0].second_node = 7;
+  EXPECT_THROW(solve_nonlinear(s, Vector6d::Zero()), InvalidInput);
+  Vector6d W = Vector6d::Zero();
+  W(0) = std::nan("");
+  EXPECT_THROW(solve_nonlinear(c.nonlinear, W), InvalidInput);
+}
+
+}  // namespace nonlinear_test
+}  // namespace msa::engine
