@@ -16,6 +16,7 @@ add_library(msa_cli STATIC
   compare_command.cpp
   mechanism_commands.cpp
   mechanism_command.cpp
+  nonlinear_report.cpp
   robots.cpp
   spherical_commands.cpp
   planar_commands.cpp

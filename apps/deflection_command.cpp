@@ -2,6 +2,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "mechanism_commands.hpp"
@@ -9,7 +10,9 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "nonlinear_report.hpp"
 #include "spherical_commands.hpp"
 
 namespace msa::cli {
@@ -30,8 +33,23 @@ int spherical_deflection(const RobotRequest& options) {
   // The wrench acts at the chosen point and that point's displacement is reported: K
   // transported there (M3); the rotation is the platform's, the same everywhere.
   const Vector3d point = Q * point_in_platform(design, options.point);
-  const Vector6d deflection =
-      spm::platform_deflection(transport_stiffness(result.K, point), wrench);
+  const Vector6d linear = spm::platform_deflection(transport_stiffness(result.K, point), wrench);
+  std::optional<engine::NonlinearSolution> nonlinear;
+  if (options.nonlinear.enabled) {
+    if (options.solver == "vjm") {
+      throw UsageError(
+          "--solver vjm does not apply with --nonlinear: the large-displacement model is the MSA "
+          "structure");
+    }
+    // The wrench is a dead load at the point, which moves with the platform: the structure's
+    // output is that point (M44), each curved link in --link-segments arcs.
+    spm::RobotStructureOptions structure_options;
+    structure_options.link_segments = options.nonlinear.link_segments;
+    structure_options.output_point = point_in_platform(design, options.point);
+    nonlinear = solve_or_explain(spm::robot_structure(design, Q, result.theta, structure_options),
+                                 wrench, options.nonlinear);
+  }
+  const Vector6d deflection = nonlinear ? nonlinear->output_deflection : linear;
   if (!deflection.allFinite()) {
     throw std::logic_error("the deflection is not finite");  // bounded inputs: a defect
   }
@@ -39,6 +57,9 @@ int spherical_deflection(const RobotRequest& options) {
     nlohmann::json out = pose_json(design, Q, result.theta, mode);
     out["wrench"] = std::vector<double>(values.begin(), values.end());
     out["deflection"] = std::vector<double>(deflection.data(), deflection.data() + 6);
+    if (nonlinear) {
+      add_nonlinear_json(out, *nonlinear, linear, options.nonlinear, true);
+    }
     out["point"] = options.point == "tool" ? "tool" : "centre";
     out["point_base_m"] = to_json(point);
     out["units"] =
@@ -51,6 +72,9 @@ int spherical_deflection(const RobotRequest& options) {
             << (options.point == "tool" ? "the tool point" : "O") << " (base frame), mode "
             << spm::to_string(mode) << ", wrench applied there\n";
   print_deflection(std::cout, deflection);
+  if (nonlinear) {
+    print_nonlinear_summary(std::cout, *nonlinear, linear);
+  }
   return 0;
 }
 
@@ -60,8 +84,8 @@ int run_deflection(const RobotRequest& options) {
   if (is_mechanism_file(options.common.design_path)) {
     refuse_pose_flags(options.pose);
     refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
-    return run_mechanism_deflection(options.common.design_path, options.wrench,
-                                    options.common.json);
+    return run_mechanism_deflection(options.common.design_path, options.wrench, options.common.json,
+                                    options.nonlinear);
   }
   return run_robot_command(RobotCommand::deflection, options);
 }
@@ -85,8 +109,14 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
   add_point_option(*command, options->point,
                    "where the wrench acts and whose displacement is "
                    "reported");
-  command->callback(
-      [options, &runner] { runner = [options] { return run_deflection(*options); }; });
+  add_nonlinear_options(*command, options->nonlinear, true);
+  command->callback([options, command, &runner] {
+    runner = [options, command] {
+      check_nonlinear_options(*command, options->nonlinear,
+                              !is_mechanism_file(options->common.design_path));
+      return run_deflection(*options);
+    };
+  });
 }
 
 }  // namespace msa::cli

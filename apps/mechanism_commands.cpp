@@ -126,7 +126,76 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
   return 0;
 }
 
-int run_mechanism_deflection(const std::string& path, const std::string& wrench_text, bool json) {
+namespace {
+
+// The JSON common to the linear and the nonlinear deflection of a mechanism.
+nlohmann::json deflection_json(const io::Mechanism& mechanism, const std::string& output,
+                               const Vector6d& wrench, const Vector6d& deflection,
+                               const std::vector<Vector6d>& nodes) {
+  nlohmann::json out;
+  out["kind"] = "mechanism";
+  out["name"] = mechanism.name;
+  out["output"] = output;
+  out["wrench"] = six_json(wrench);
+  out["deflection"] = six_json(deflection);
+  nlohmann::json by_name = nlohmann::json::object();
+  for (int k = 0; k < mechanism.structure.node_count(); ++k) {
+    by_name[mechanism.structure.node_label(k)] = six_json(nodes[k]);
+  }
+  out["nodes"] = by_name;
+  return out;
+}
+
+// Every node's line of the table: its displacement (mm) and rotation (deg, named `rotation`).
+void print_nodes(const engine::Structure& s, const std::vector<Vector6d>& nodes,
+                 const char* rotation) {
+  std::cout << "\nEvery node (mm, deg):\n";
+  std::size_t width = 4;
+  for (int k = 0; k < s.node_count(); ++k) {
+    width = std::max(width, s.node_label(k).size());
+  }
+  for (int k = 0; k < s.node_count(); ++k) {
+    std::cout << "  " << std::left << std::setw(static_cast<int>(width)) << s.node_label(k)
+              << std::right << "  dp " << triple(nodes[k].head<3>() * 1e3) << "  " << rotation
+              << " " << triple(nodes[k].tail<3>() / kDegree) << "\n";
+  }
+}
+
+// --nonlinear on a mechanism file: the deflected state of every node (displacement and rotation
+// vector) instead of the linear one; element wrenches are not reported.
+int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string& output,
+                               const Vector6d& wrench, const Vector6d& linear,
+                               const NonlinearRequest& request, bool json) {
+  const engine::NonlinearSolution solution = solve_or_explain(mechanism.structure, wrench, request);
+  const engine::Structure& s = mechanism.structure;
+  std::vector<Vector6d> nodes;
+  for (int k = 0; k < s.node_count(); ++k) {
+    Vector6d dt;
+    dt << solution.nodes[k].position - s.position(k), rotation_vector(solution.nodes[k].rotation);
+    nodes.push_back(dt);
+  }
+  if (json) {
+    nlohmann::json out =
+        deflection_json(mechanism, output, wrench, solution.output_deflection, nodes);
+    add_nonlinear_json(out, solution, linear, request, false);
+    out["units"] =
+        "deflection and nodes: (dp_x, dp_y, dp_z) m, rotation vector (phi_x, phi_y, phi_z) rad, "
+        "global axes; wrench (F; M) N, N m; tangent_stiffness N/m, N/rad, N m/rad";
+    print_json(out);
+    return 0;
+  }
+  std::cout << "Deflection of mechanism '" << mechanism.name << "' at '" << output
+            << "' under the wrench there (global axes), large displacements\n";
+  print_deflection(std::cout, solution.output_deflection);
+  print_nonlinear_summary(std::cout, solution, linear);
+  print_nodes(s, nodes, "phi");
+  return 0;
+}
+
+}  // namespace
+
+int run_mechanism_deflection(const std::string& path, const std::string& wrench_text, bool json,
+                             const NonlinearRequest& nonlinear) {
   const io::Mechanism mechanism = io::load_mechanism(path);
   if (mechanism.structure.output_nodes().size() != 1) {
     throw UsageError("deflection: the mechanism has " +
@@ -147,18 +216,12 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
   const engine::StructureState state =
       engine::structure_state(mechanism.structure, data, deflection);
   const std::string output = output_names(mechanism).front();
+  if (nonlinear.enabled) {
+    return report_nonlinear_mechanism(mechanism, output, wrench, deflection, nonlinear, json);
+  }
   if (json) {
-    nlohmann::json out;
-    out["kind"] = "mechanism";
-    out["name"] = mechanism.name;
-    out["output"] = output;
-    out["wrench"] = six_json(wrench);
-    out["deflection"] = six_json(deflection);
-    nlohmann::json nodes = nlohmann::json::object();
-    for (int k = 0; k < mechanism.structure.node_count(); ++k) {
-      nodes[mechanism.structure.node_label(k)] = six_json(state.node_deflections[k]);
-    }
-    out["nodes"] = nodes;
+    nlohmann::json out =
+        deflection_json(mechanism, output, wrench, deflection, state.node_deflections);
     nlohmann::json elements = nlohmann::json::object();
     for (int e = 0; e < mechanism.structure.element_count(); ++e) {
       elements[mechanism.structure.element(e).label] = six_json(state.element_wrenches[e]);
@@ -175,22 +238,9 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
     throw std::logic_error("the deflection is not finite");
   }
   std::cout << "Deflection of mechanism '" << mechanism.name << "' at '" << output
-            << "' under the wrench there (global axes)\n"
-            << "translation (dp_x, dp_y, dp_z) = " << triple(deflection.head<3>() * 1e3)
-            << " mm, |dp| = " << io::engineering(deflection.head<3>().norm() * 1e3) << " mm\n"
-            << "rotation (dphi_x, dphi_y, dphi_z) = " << triple(deflection.tail<3>() / kDegree)
-            << " deg, |dphi| = " << io::engineering(deflection.tail<3>().norm() / kDegree)
-            << " deg\n\nEvery node (mm, deg):\n";
-  std::size_t width = 4;
-  for (int k = 0; k < mechanism.structure.node_count(); ++k) {
-    width = std::max(width, mechanism.structure.node_label(k).size());
-  }
-  for (int k = 0; k < mechanism.structure.node_count(); ++k) {
-    const Vector6d& dt = state.node_deflections[k];
-    std::cout << "  " << std::left << std::setw(static_cast<int>(width))
-              << mechanism.structure.node_label(k) << std::right << "  dp "
-              << triple(dt.head<3>() * 1e3) << "  dphi " << triple(dt.tail<3>() / kDegree) << "\n";
-  }
+            << "' under the wrench there (global axes)\n";
+  print_deflection(std::cout, deflection);
+  print_nodes(mechanism.structure, state.node_deflections, "dphi");
   return 0;
 }
 

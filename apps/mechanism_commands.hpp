@@ -2,6 +2,7 @@
 // The commands that also accept a mechanism file (kind: mechanism): stiffness, deflection, link.
 
 #include <string>
+#include "nonlinear_report.hpp"
 
 #include "cli_common.hpp"
 
@@ -19,7 +20,8 @@ void refuse_pose_flags(const PoseOptions& pose);
 int run_mechanism_stiffness(const std::string& path, bool json);
 /// The output's deflection under the wrench (--wrench, else the file's `wrench:`), and every
 /// node's deflection and every element's wrench.
-int run_mechanism_deflection(const std::string& path, const std::string& wrench, bool json);
+int run_mechanism_deflection(const std::string& path, const std::string& wrench, bool json,
+                             const NonlinearRequest& nonlinear = {});
 /// One flexible element's compliance (in its frame and in global axes); with no name, the list
 /// of elements.
 int run_mechanism_link(const std::string& path, const std::string& element, bool json);

@@ -177,6 +177,11 @@ int planar_stiffness(const RobotRequest& request) {
 }
 
 int planar_deflection(const RobotRequest& request) {
+  if (request.nonlinear.enabled) {
+    throw UsageError(
+        "--nonlinear does not apply to a planar-3rrr design yet; it applies to spherical designs "
+        "and mechanism files");
+  }
   if (request.wrench.empty()) {
     throw UsageError("--wrench is required");
   }

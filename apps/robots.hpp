@@ -17,6 +17,7 @@
 #include "mechanism_commands.hpp"
 #include "msa/engine/pose_grid.hpp"
 #include "msa/engine/pose_result.hpp"
+#include "nonlinear_report.hpp"
 
 namespace msa::cli {
 
@@ -36,6 +37,7 @@ struct RobotRequest {
   std::string out = "-";  ///< mechanism's --out
   /// "base" or "middle" actuates that joint of every leg; empty: the design's.
   std::string actuation;
+  NonlinearRequest nonlinear;  ///< deflection's --nonlinear, --steps, --link-segments
 };
 
 /// A command's handler for one robot; returns the exit status.

@@ -13,6 +13,7 @@ add_library(msa_engine
   elements/flexible_link.cpp
   elements/joint.cpp
   elements/corotational.cpp
+  elements/joint_constraints.cpp
   engine/model.cpp
   engine/dense_solver.cpp
   engine/chain_solver.cpp

@@ -31,6 +31,7 @@ add_executable(msa_tests
   spm/batch_test.cpp
   spm/clearance_test.cpp
   spm/robot_structure_test.cpp
+  spm/robot_nonlinear_test.cpp
   planar/kinematics_test.cpp
   planar/stiffness_test.cpp
   planar/design_yaml_test.cpp
@@ -44,6 +45,7 @@ add_executable(msa_tests
   io/fuzz_corpus_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
+  apps/nonlinear_commands_test.cpp
   apps/batch_command_test.cpp
   apps/map_command_test.cpp
   apps/reliability_test.cpp

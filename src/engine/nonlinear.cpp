@@ -11,6 +11,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "msa/elements/flexible_link.hpp"
+#include "msa/elements/joint_constraints.hpp"
 #include "msa/errors.hpp"
 
 namespace msa::engine {
@@ -19,31 +21,95 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// The unknowns: six per free node, (dp; dphi) in global axes.
-struct Numbering {
-  std::vector<int> first;  // first unknown of each node, -1 if clamped
-  int size = 0;
+// The structure as the solver sees it (M44): six unknowns per free rigid body (its reference
+// node's state), the elements' ends on their bodies, the joints' constraint rows after them.
+struct LargeMotionElement {
+  int first_body = 0;
+  int second_body = 0;
+  Vector3d first_offset;
+  Vector3d second_offset;
+  CorotationalElement element;
 };
 
-Numbering number_nodes(const NonlinearStructure& s) {
-  Numbering numbering;
-  numbering.first.assign(s.positions.size(), 0);
-  for (const int node : s.clamped) {
-    numbering.first[node] = -1;
-  }
-  for (int& first : numbering.first) {
-    if (first == 0) {
-      first = numbering.size;
-      numbering.size += 6;
-    }
-  }
-  return numbering;
+struct LargeMotionJoint {
+  int first_body = 0;
+  int second_body = 0;
+  Vector3d first_offset;
+  Vector3d second_offset;
+  const Joint* joint = nullptr;
+  int first_row = 0;  // of its multipliers
+  int count = 0;
+};
+
+struct LargeMotionModel {
+  std::vector<int> first;      // first unknown of each body, -1 if grounded
+  std::vector<Vector3d> rest;  // each body's reference position at rest
+  std::vector<LargeMotionElement> elements;
+  std::vector<LargeMotionJoint> joints;
+  int twists = 0;  // 6 per free body
+  int size = 0;    // twists and multipliers
+  int output_body = 0;
+};
+
+// A vector not parallel to the chord, for the element's rest frame: the global axis least
+// aligned with it.
+Vector3d frame_hint(const Vector3d& chord) {
+  Eigen::Index axis = 0;
+  chord.cwiseAbs().minCoeff(&axis);
+  return Vector3d::Unit(axis);
 }
 
-double nonlinear_structure_size(const NonlinearStructure& s) {
+LargeMotionModel make_large_motion_model(const Structure& s) {
+  LargeMotionModel m;
+  m.first.assign(s.body_count(), -1);
+  for (int b = 0; b < s.body_count(); ++b) {
+    m.rest.push_back(s.position(s.body_reference(b)));
+    if (!s.body_is_grounded(b)) {
+      m.first[b] = m.twists;
+      m.twists += 6;
+    }
+  }
+  m.size = m.twists;
+  const auto offset = [&](int node) {
+    return Vector3d(s.position(node) - s.position(s.body_reference(s.body_of(node))));
+  };
+  for (int e = 0; e < s.element_count(); ++e) {
+    const StructureElement& element = s.element(e);
+    const int i = element.first_node;
+    const int j = element.second_node;
+    const int bi = s.body_of(i);
+    const int bj = s.body_of(j);
+    if (bi == bj) {
+      continue;  // inside one rigid body: no strain (M30)
+    }
+    if (const auto* joint = std::get_if<JointElement>(&element.kind)) {
+      if (m.first[bi] < 0 && m.first[bj] < 0) {
+        continue;  // between grounded bodies: nothing moves
+      }
+      LargeMotionJoint record{bi, bj, offset(i), offset(j), joint, m.size, 6 - joint->free_count()};
+      m.size += record.count;
+      m.joints.push_back(record);
+      continue;
+    }
+    Matrix12d K;
+    if (const auto* link = std::get_if<FlexibleLink>(&element.kind)) {
+      K = flexible_link_stiffness(link->compliance_at_second_node, s.position(j) - s.position(i));
+    } else {
+      K = std::get<ElementStiffness>(element.kind).stiffness;
+    }
+    const Vector3d chord = s.position(j) - s.position(i);
+    m.elements.push_back(
+        {bi, bj, offset(i), offset(j),
+         make_corotational_element(K, s.position(i), s.position(j), frame_hint(chord))});
+  }
+  m.output_body = s.body_of(s.output_nodes().front());
+  return m;
+}
+
+double nonlinear_structure_size(const Structure& s) {
   double size = 0.0;
-  for (const Vector3d& p : s.positions) {
-    size = std::max(size, (p - s.positions.front()).norm());
+  for (int n = 0; n < s.node_count(); ++n) {
+    size = std::max(size, (s.position(n) - s.position(0)).norm());
   }
   return std::max(size, 1e-3);
 }
@@ -58,111 +124,173 @@ double scaled_norm(const VectorXd& v, double length) {
   return std::sqrt(sum);
 }
 
-// The internal forces and the tangent of every element, assembled over the free unknowns (M44).
-void assemble(const NonlinearStructure& s, const Numbering& numbering,
-              const std::vector<NodeState>& nodes, VectorXd& internal, SparseMatrix& tangent) {
-  internal.setZero(numbering.size);
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(s.elements.size() * 144);
-  for (const NonlinearElement& e : s.elements) {
-    const CorotationalResponse r =
-        corotational_response(e.element, nodes[e.first_node], nodes[e.second_node]);
-    const int ends[2] = {numbering.first[e.first_node], numbering.first[e.second_node]};
-    for (int a = 0; a < 2; ++a) {
-      if (ends[a] < 0) {
+// Adds the 12 x 12 block M of two bodies' unknowns (rows a, columns b; -1: grounded).
+void add_body_block(std::vector<Eigen::Triplet<double>>& triplets, const int (&rows)[2],
+                    const int (&cols)[2], const Matrix12d& M) {
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) {
+      if (rows[a] < 0 || cols[b] < 0) {
         continue;
       }
-      internal.segment<6>(ends[a]) += r.internal_force.segment<6>(6 * a);
-      for (int b = 0; b < 2; ++b) {
-        if (ends[b] < 0) {
-          continue;
-        }
-        for (int row = 0; row < 6; ++row) {
-          for (int col = 0; col < 6; ++col) {
-            triplets.emplace_back(ends[a] + row, ends[b] + col,
-                                  r.tangent(6 * a + row, 6 * b + col));
-          }
+      for (int r = 0; r < 6; ++r) {
+        for (int c = 0; c < 6; ++c) {
+          triplets.emplace_back(rows[a] + r, cols[b] + c, M(6 * a + r, 6 * b + c));
         }
       }
     }
   }
-  tangent.resize(numbering.size, numbering.size);
-  tangent.setFromTriplets(triplets.begin(), triplets.end());
 }
 
-void apply_increment(const Numbering& numbering, const VectorXd& increment,
-                     std::vector<NodeState>& nodes) {
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    const int first = numbering.first[n];
+// The gradient of the Lagrangian U + mu^T g (elements' and springs' forces, constraint forces)
+// in the twist rows and the constraints in the multiplier rows, and its Jacobian (M44, M47).
+void assemble_large_motion(const LargeMotionModel& m, const std::vector<NodeState>& bodies,
+                           const VectorXd& multipliers, VectorXd& gradient,
+                           SparseMatrix& jacobian) {
+  gradient.setZero(m.size);
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve((m.elements.size() + m.joints.size()) * 144 + m.joints.size() * 144);
+  const auto add_forces = [&](const int(&ends)[2], const Vector12d& f) {
+    for (int a = 0; a < 2; ++a) {
+      if (ends[a] >= 0) {
+        gradient.segment<6>(ends[a]) += f.segment<6>(6 * a);
+      }
+    }
+  };
+  for (const LargeMotionElement& e : m.elements) {
+    const CorotationalResponse r =
+        corotational_response(e.element, BodyEnd{bodies[e.first_body], e.first_offset},
+                              BodyEnd{bodies[e.second_body], e.second_offset});
+    const int ends[2] = {m.first[e.first_body], m.first[e.second_body]};
+    add_forces(ends, r.internal_force);
+    add_body_block(triplets, ends, ends, r.tangent);
+  }
+  for (const LargeMotionJoint& joint : m.joints) {
+    const JointResponse r =
+        joint_response(*joint.joint, BodyEnd{bodies[joint.first_body], joint.first_offset},
+                       BodyEnd{bodies[joint.second_body], joint.second_offset});
+    const int ends[2] = {m.first[joint.first_body], m.first[joint.second_body]};
+    const auto mu = multipliers.segment(joint.first_row - m.twists, joint.count);
+    Vector12d force = r.spring_force;
+    Matrix12d tangent = r.spring_tangent;
+    for (int k = 0; k < joint.count; ++k) {
+      force += mu(k) * r.jacobian.row(k).transpose();
+      tangent += mu(k) * r.curvature[static_cast<std::size_t>(k)];
+      gradient(joint.first_row + k) = r.value(k);
+      for (int a = 0; a < 2; ++a) {
+        if (ends[a] < 0) {
+          continue;
+        }
+        for (int c = 0; c < 6; ++c) {
+          const double entry = r.jacobian(k, 6 * a + c);
+          triplets.emplace_back(joint.first_row + k, ends[a] + c, entry);
+          triplets.emplace_back(ends[a] + c, joint.first_row + k, entry);
+        }
+      }
+    }
+    add_forces(ends, force);
+    add_body_block(triplets, ends, ends, tangent);
+  }
+  jacobian.resize(m.size, m.size);
+  jacobian.setFromTriplets(triplets.begin(), triplets.end());
+}
+
+void apply_increment(const LargeMotionModel& m, const VectorXd& increment,
+                     std::vector<NodeState>& bodies) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const int first = m.first[b];
     if (first >= 0) {
-      nodes[n].position += increment.segment<3>(first);
-      nodes[n].rotation = rotation_matrix(increment.segment<3>(first + 3)) * nodes[n].rotation;
+      bodies[b].position += increment.segment<3>(first);
+      bodies[b].rotation = rotation_matrix(increment.segment<3>(first + 3)) * bodies[b].rotation;
     }
   }
 }
 
-// Is the tangent still positive definite (M46)? Its determinant keeps the sign it has at rest
-// (+1) until an eigenvalue crosses zero: a limit point or a bifurcation (LU, any tangent). When the
-// tangent is symmetric (forces only: at equilibrium the elements' moments at each node cancel), an
-// LDL^T also counts eigenvalues crossing in pairs (a square column's two buckling modes). Under an
-// applied moment the tangent is not symmetric (a fixed moment vector is not conservative in 3-D)
-// and its symmetric part may be indefinite on a stable path (a cantilever rolled up by a tip
-// moment), so only the determinant is used there.
-bool positive_definite(const SparseMatrix& tangent,
-                       Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>& lu) {
-  lu.compute(tangent);
-  if (lu.info() != Eigen::Success || lu.signDeterminant() <= 0.0) {
+// Is the tangent still positive definite (M46)? Its determinant (LU) keeps the sign it has at
+// rest until an eigenvalue crosses zero: a limit point or a bifurcation. With joints the
+// Jacobian is the saddle-point matrix [K G^T; G 0], whose determinant changes sign exactly when
+// the stiffness on the constraints' null space loses an eigenvalue. Without joints and when the
+// tangent is symmetric (forces only: at equilibrium the elements' moments at each node cancel),
+// an LDL^T also counts eigenvalues crossing in pairs (a square column's two buckling modes).
+// Under an applied moment the tangent is not symmetric (a fixed moment vector is not
+// conservative in 3-D) and its symmetric part may be indefinite on a stable path (a cantilever
+// rolled up by a tip moment), so only the determinant is used there.
+bool keeps_its_sign(const SparseMatrix& jacobian, bool has_constraints, double rest_sign,
+                    Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>& lu) {
+  lu.compute(jacobian);
+  if (lu.info() != Eigen::Success || lu.signDeterminant() != rest_sign) {
     return false;
   }
-  const SparseMatrix transpose = tangent.transpose();
-  const double asymmetry = (tangent - transpose).norm();
-  if (asymmetry > 1e-9 * tangent.norm()) {
+  if (has_constraints) {
     return true;
   }
-  const SparseMatrix symmetric = 0.5 * (tangent + transpose);
+  const SparseMatrix transpose = jacobian.transpose();
+  if ((jacobian - transpose).norm() > 1e-9 * jacobian.norm()) {
+    return true;
+  }
+  const SparseMatrix symmetric = 0.5 * (jacobian + transpose);
   Eigen::SimplicialLDLT<SparseMatrix> ldlt(symmetric);
   return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
 }
 
+// The state of the whole structure: each body's reference node, and the joints' multipliers
+// (their constraint wrenches).
+struct LargeMotionState {
+  std::vector<NodeState> bodies;
+  VectorXd multipliers;
+};
+
 class NewtonSolver {
  public:
-  NewtonSolver(const NonlinearStructure& s, const Vector6d& wrench, const NonlinearOptions& options)
+  NewtonSolver(const Structure& s, const Vector6d& wrench, const NonlinearOptions& options)
       : s_(s),
         options_(options),
-        numbering_(number_nodes(s)),
+        model_(make_large_motion_model(s)),
         length_(nonlinear_structure_size(s)) {
-    load_.setZero(numbering_.size);
-    load_.segment<6>(numbering_.first[s.output]) = wrench;
-    load_norm_ = scaled_norm(load_, length_);
+    load_.setZero(model_.size);
+    if (model_.first[model_.output_body] < 0) {
+      throw InvalidInput("structure output", "a node that can move", "a grounded one");
+    }
+    load_.segment<6>(model_.first[model_.output_body]) = wrench;
+    load_norm_ = scaled_norm(load_.head(model_.twists), length_);
   }
 
-  // Newton from `nodes` to equilibrium at `factor` (M45); false if it does not converge.
-  bool equilibrate(std::vector<NodeState>& nodes, double factor, LoadStep& step) {
-    VectorXd internal;
-    SparseMatrix tangent;
+  // Newton from `state` to equilibrium at `factor` (M45); false if it does not converge.
+  bool equilibrate(LargeMotionState& state, double factor, LoadStep& step) {
+    VectorXd gradient;
+    SparseMatrix jacobian;
+    const int twists = model_.twists;
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
-      assemble(s_, numbering_, nodes, internal, tangent);
-      const VectorXd residual = factor * load_ - internal;
-      lu_.compute(tangent);
+      try {
+        assemble_large_motion(model_, state.bodies, state.multipliers, gradient, jacobian);
+      } catch (const InvalidInput& error) {
+        // An iterate that turned an element too far (M42): a failed step, to be halved.
+        last_failure_ = error.what();
+        return false;
+      }
+      const VectorXd residual = gradient - factor * load_;
+      lu_.compute(jacobian);
       if (lu_.info() != Eigen::Success) {
         return false;
       }
-      const VectorXd increment = lu_.solve(residual);
+      const VectorXd increment = -lu_.solve(residual);
       if (!increment.allFinite()) {
         return false;
       }
-      apply_increment(numbering_, increment, nodes);
+      apply_increment(model_, increment, state.bodies);
+      state.multipliers += increment.tail(model_.size - twists);
       // The residual before this correction and the correction itself are both small: Newton's
       // quadratic convergence makes the state after it better still.
-      const double relative = scaled_norm(residual, length_) / load_norm_;
-      const double moved = scaled_norm(increment, 1.0 / length_);
+      const double relative = scaled_norm(residual.head(twists), length_) / load_norm_;
+      const double violation = residual.tail(model_.size - twists).norm();
+      const double moved = scaled_norm(increment.head(twists), 1.0 / length_);
       step.iterations = iteration;
       step.residual = relative;
       // Or the correction is down to the rounding of the positions: the out-of-balance force
       // left is the rounding of the internal forces (eps EA, 1e-8 N for a steel bar of 2 cm^2),
       // which a small load's tolerance can be below.
       constexpr double kRoundingOfPositions = 1e-14;
-      if ((relative <= options_.tolerance && moved <= options_.tolerance * length_) ||
+      if ((relative <= options_.tolerance && violation <= options_.tolerance * length_ &&
+           moved <= options_.tolerance * length_) ||
           moved <= kRoundingOfPositions * length_) {
         return true;
       }
@@ -170,43 +298,54 @@ class NewtonSolver {
     return false;
   }
 
-  // The tangent at `nodes`, its positive definiteness, and the condensed stiffness at the output
-  // through (K^-1)_oo = (K_oo - K_oi K_ii^-1 K_io)^-1 (M46).
-  bool stable(const std::vector<NodeState>& nodes) {
-    VectorXd internal;
-    SparseMatrix tangent;
-    assemble(s_, numbering_, nodes, internal, tangent);
-    last_tangent_ = tangent;
-    return positive_definite(tangent, lu_);
+  bool stable(const LargeMotionState& state) {
+    VectorXd gradient;
+    assemble_large_motion(model_, state.bodies, state.multipliers, gradient, last_jacobian_);
+    return keeps_its_sign(last_jacobian_, !model_.joints.empty(), rest_sign_, lu_);
   }
 
-  Matrix6d output_stiffness() {
-    lu_.compute(last_tangent_);
+  // The condensed tangent compliance at the output, (J^-1)_oo: the inverse of
+  // K_oo - K_oi K_ii^-1 K_io with the joints' constraints kept (M46), from the factorisation
+  // left by stable().
+  Matrix6d output_compliance() {
     if (lu_.info() != Eigen::Success) {
       throw SingularConfiguration(
           "the structure's tangent stiffness is singular: it is a mechanism or at a limit point");
     }
-    MatrixXd unit = MatrixXd::Zero(numbering_.size, 6);
-    unit.block<6, 6>(numbering_.first[s_.output], 0).setIdentity();
+    const int out = model_.first[model_.output_body];
+    MatrixXd unit = MatrixXd::Zero(model_.size, 6);
+    unit.block<6, 6>(out, 0).setIdentity();
     const MatrixXd solved = lu_.solve(unit);
-    const Matrix6d compliance = solved.block<6, 6>(numbering_.first[s_.output], 0);
-    const Matrix6d K = compliance.inverse();
-    if (!K.allFinite()) {
-      throw SingularConfiguration("the structure's tangent stiffness at the output is not finite");
+    const Matrix6d compliance = solved.block<6, 6>(out, 0);
+    if (!compliance.allFinite()) {
+      throw SingularConfiguration("the structure's tangent compliance at the output is not finite");
     }
-    return K;
+    return compliance;
   }
 
   NonlinearSolution run() {
     NonlinearSolution solution;
-    std::vector<NodeState> nodes(s_.positions.size());
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-      nodes[n].position = s_.positions[n];
+    LargeMotionState state;
+    state.multipliers.setZero(model_.size - model_.twists);
+    for (const Vector3d& p : model_.rest) {
+      state.bodies.push_back({p, Matrix3d::Identity()});
     }
-    if (!stable(nodes)) {
-      throw SingularConfiguration(
-          "the unloaded structure is not stable: its stiffness is not positive definite (a "
-          "mechanism, or an element with a non-positive stiffness)");
+    {
+      VectorXd gradient;
+      assemble_large_motion(model_, state.bodies, state.multipliers, gradient, last_jacobian_);
+      lu_.compute(last_jacobian_);
+      if (lu_.info() != Eigen::Success || lu_.signDeterminant() == 0.0) {
+        throw SingularConfiguration(
+            "the unloaded structure is singular: it is a mechanism, or its constraints are "
+            "dependent");
+      }
+      // At rest K is positive definite on the constraints' null space; the saddle-point matrix
+      // then has the sign (-1)^(number of constraints).
+      rest_sign_ = (model_.size - model_.twists) % 2 == 0 ? 1.0 : -1.0;
+      if (lu_.signDeterminant() != rest_sign_) {
+        throw SingularConfiguration(
+            "the unloaded structure is not stable: its stiffness is not positive definite");
+      }
     }
     double factor = 0.0;
     const double full_step = 1.0 / options_.load_steps;
@@ -214,7 +353,7 @@ class NewtonSolver {
     int halvings = 0;
     while (load_norm_ > 0.0 && factor < 1.0) {
       const double target = std::min(1.0, factor + step_size);
-      std::vector<NodeState> trial = nodes;
+      LargeMotionState trial = state;
       LoadStep step;
       step.load_factor = target;
       if (!equilibrate(trial, target, step)) {
@@ -222,14 +361,15 @@ class NewtonSolver {
           solution.status = NonlinearStatus::diverged;
           solution.message = "Newton's method did not converge beyond the load factor " +
                              std::to_string(factor) + " even with steps of " +
-                             std::to_string(step_size) + " (more load steps may help)";
+                             std::to_string(step_size) + " (more load steps may help)" +
+                             (last_failure_.empty() ? "" : "; last failure: " + last_failure_);
           break;
         }
         step_size *= 0.5;
         continue;
       }
       if (!stable(trial)) {
-        solution.critical_load_factor = locate_limit(nodes, factor, target);
+        solution.critical_load_factor = locate_limit(state, factor, target);
         solution.status = NonlinearStatus::limit_point;
         std::ostringstream text;
         text << "the tangent stiffness stops being positive definite at " << std::setprecision(6)
@@ -239,7 +379,7 @@ class NewtonSolver {
         solution.message = text.str();
         break;
       }
-      nodes = std::move(trial);
+      state = std::move(trial);
       factor = target;
       solution.steps.push_back(step);
       halvings = 0;
@@ -248,26 +388,42 @@ class NewtonSolver {
     if (solution.status == NonlinearStatus::converged) {
       solution.message = "converged in " + std::to_string(solution.steps.size()) + " load steps";
     }
-    stable(nodes);
-    solution.tangent_stiffness = output_stiffness();
+    stable(state);
+    solution.tangent_compliance = output_compliance();
+    // Invertible unless a joint holds the output: its pivots then fall to rounding, 1e-16 of the
+    // largest. Translations are divided by the structure's size first, so that m/N and
+    // 1/(N m) meet on one scale; the threshold 1e-12 leaves 1e4 of margin above rounding and
+    // takes a stiffness ratio of 1e12 between two directions to reach.
+    Matrix6d scale = Matrix6d::Identity();
+    scale.topLeftCorner<3, 3>() /= length_;
+    Eigen::FullPivLU<Matrix6d> inverse(scale * solution.tangent_compliance * scale);
+    inverse.setThreshold(1e-12);
+    if (inverse.isInvertible()) {
+      solution.tangent_stiffness = Matrix6d(scale * inverse.inverse() * scale);
+    }
     solution.load_factor = factor;
-    const NodeState& out = nodes[s_.output];
-    solution.output_deflection << out.position - s_.positions[s_.output],
+    for (int n = 0; n < s_.node_count(); ++n) {
+      const int b = s_.body_of(n);
+      const NodeState& body = state.bodies[b];
+      const Vector3d offset = s_.position(n) - model_.rest[b];
+      solution.nodes.push_back({body.position + body.rotation * offset, body.rotation});
+    }
+    const NodeState& out = solution.nodes[s_.output_nodes().front()];
+    solution.output_deflection << out.position - s_.position(s_.output_nodes().front()),
         rotation_vector(out.rotation);
-    solution.nodes = std::move(nodes);
     return solution;
   }
 
  private:
-  // Bisection between a stable equilibrium at `low` (in `nodes`, updated) and an unstable one at
+  // Bisection between a stable equilibrium at `low` (in `state`, updated) and an unstable one at
   // `high`, each midpoint solved from the last stable state.
-  double locate_limit(std::vector<NodeState>& nodes, double low, double high) {
+  double locate_limit(LargeMotionState& state, double low, double high) {
     while (high - low > options_.critical_tolerance) {
       const double middle = 0.5 * (low + high);
-      std::vector<NodeState> trial = nodes;
+      LargeMotionState trial = state;
       LoadStep step;
       if (equilibrate(trial, middle, step) && stable(trial)) {
-        nodes = std::move(trial);
+        state = std::move(trial);
         low = middle;
       } else {
         high = middle;
@@ -276,57 +432,26 @@ class NewtonSolver {
     return 0.5 * (low + high);
   }
 
-  const NonlinearStructure& s_;
+  const Structure& s_;
   NonlinearOptions options_;
-  Numbering numbering_;
+  LargeMotionModel model_;
   double length_;
   VectorXd load_;
   double load_norm_ = 0.0;
+  double rest_sign_ = 1.0;
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
-  SparseMatrix last_tangent_;
+  SparseMatrix last_jacobian_;
+  std::string last_failure_;
 };
 
 }  // namespace
 
-void check_nonlinear_structure(const NonlinearStructure& s) {
-  const int nodes = static_cast<int>(s.positions.size());
-  const auto check_node = [&](int node, const std::string& what) {
-    if (node < 0 || node >= nodes) {
-      throw InvalidInput(what, "one of the " + std::to_string(nodes) + " nodes",
-                         std::to_string(node));
-    }
-  };
-  std::vector<bool> used(s.positions.size(), false);
-  for (const NonlinearElement& e : s.elements) {
-    check_node(e.first_node, "element '" + e.label + "' first node");
-    check_node(e.second_node, "element '" + e.label + "' second node");
-    if (e.first_node == e.second_node) {
-      throw InvalidInput("element '" + e.label + "'", "two different nodes",
-                         "node " + std::to_string(e.first_node) + " twice");
-    }
-    used[e.first_node] = used[e.second_node] = true;
-  }
-  for (int n = 0; n < nodes; ++n) {
-    if (!used[n]) {
-      throw InvalidInput("node " + std::to_string(n), "a node joined by an element",
-                         "a node without elements");
-    }
-  }
-  if (s.clamped.empty()) {
-    throw InvalidInput("clamped nodes", "at least one", "none");
-  }
-  for (const int node : s.clamped) {
-    check_node(node, "clamped node");
-  }
-  check_node(s.output, "output node");
-  if (std::find(s.clamped.begin(), s.clamped.end(), s.output) != s.clamped.end()) {
-    throw InvalidInput("output node", "a free node", "a clamped one");
-  }
-}
-
-NonlinearSolution solve_nonlinear(const NonlinearStructure& structure, const Vector6d& wrench,
+NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
                                   const NonlinearOptions& options) {
-  check_nonlinear_structure(structure);
+  if (structure.output_nodes().size() != 1) {
+    throw InvalidInput("structure outputs", "exactly one output node",
+                       std::to_string(structure.output_nodes().size()));
+  }
   if (!wrench.allFinite()) {
     throw InvalidInput("wrench", "finite forces (N) and moments (N m)", "non-finite ones");
   }

@@ -1,18 +1,41 @@
 #include "msa/spm/robot_structure.hpp"
 
 #include "msa/elements/straight_beam.hpp"
+#include "msa/errors.hpp"
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::spm {
 
+namespace {
+
+// The output at O, or at a point of the platform joined rigidly to it.
+void add_output(engine::StructureBuilder& builder, int platform, const Design& design,
+                const Matrix3d& Q, const Vector3d& output_point) {
+  if (!output_point.allFinite()) {
+    throw InvalidInput("output point", "finite coordinates (m)", "non-finite ones");
+  }
+  if (output_point.norm() <= 1e-12 * design.distal.radius) {
+    builder.add_output(platform);
+    return;
+  }
+  const int point = builder.add_node(Q * output_point, "output point");
+  builder.add_rigid_link(platform, point, "platform to the output point");
+  builder.add_output(point);
+}
+
+}  // namespace
+
 engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
-                                  const std::vector<double>& theta) {
+                                  const std::vector<double>& theta,
+                                  const RobotStructureOptions& options) {
+  const int link_segments = options.link_segments;
   engine::StructureBuilder builder;
   if (!has_elastic_platform(design)) {
     int platform = -1;
     for (int leg = 0; leg < design.legs; ++leg) {
-      const int output = engine::add_chain(builder, leg_model(design, leg, Q, theta[leg]),
-                                           "leg " + std::to_string(leg + 1) + " ");
+      const int output =
+          engine::add_chain(builder, leg_model(design, leg, Q, theta[leg], link_segments),
+                            "leg " + std::to_string(leg + 1) + " ");
       if (platform < 0) {
         platform = output;
       } else {
@@ -20,7 +43,7 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
         builder.add_rigid_link(platform, output, "platform");
       }
     }
-    builder.add_output(platform);
+    add_output(builder, platform, design, Q, options.output_point);
     return builder.build();
   }
   // The elastic platform (M34): each leg ends at the platform side of its joint 5-6 (R2 v_i),
@@ -34,15 +57,16 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
   }
   for (int leg = 0; leg < design.legs; ++leg) {
     const std::string name = std::to_string(leg + 1);
-    const int end = engine::add_chain(builder, leg_model_to_platform(design, leg, Q, theta[leg]),
-                                      "leg " + name + " ");
+    const int end =
+        engine::add_chain(builder, leg_model_to_platform(design, leg, Q, theta[leg], link_segments),
+                          "leg " + name + " ");
     // The spoke's axes rotate with the platform (straight_beam_frame in the platform frame).
     const Matrix3d frame = Q * platform_spoke_frame(design, leg);
     builder.add_element_stiffness(
         end, hub, straight_beam_global_stiffness(platform_spoke(design, leg), frame),
         "platform spoke " + name);
   }
-  builder.add_output(centre);
+  add_output(builder, centre, design, Q, options.output_point);
   return builder.build();
 }
 

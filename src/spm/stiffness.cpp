@@ -4,6 +4,7 @@
 
 #include "msa/elements/curved_beam.hpp"
 #include "msa/errors.hpp"
+#include "msa/spatial.hpp"
 #include "msa/spm/robot_structure.hpp"
 
 namespace msa::spm {
@@ -19,8 +20,30 @@ std::optional<engine::Solver> parse_solver(const std::string& name) {
 }
 
 namespace {
+// A curved link as `segments` equal arcs, each with its exact compliance (eq. 1), from the
+// chain's last node to the arc's tip `end` (given, so that one segment is the link as before, to
+// the bit).
+void add_curved_link(engine::ChainBuilder& chain, const CurvedBeam& beam,
+                     const ArcPlacement& placement, int segments, const Vector3d& end,
+                     const std::string& label) {
+  CurvedBeam piece = beam;
+  piece.arc_angle = beam.arc_angle / segments;
+  for (int k = 0; k < segments; ++k) {
+    ArcPlacement part = placement;
+    part.start_direction =
+        rotation_about(placement.normal, k * piece.arc_angle) * placement.start_direction;
+    chain.add_flexible_link(k + 1 == segments ? end : arc_tip_point(piece, part),
+                            curved_beam_global_tip_compliance(piece, part),
+                            segments == 1 ? label : label + " part " + std::to_string(k + 1));
+  }
+}
+
 // The leg's chain from the base to the platform side of joint 5-6 (at R2 v_i), open at its end.
-engine::ChainBuilder leg_chain(const Design& design, int leg, const Matrix3d& Q, double theta) {
+engine::ChainBuilder leg_chain(const Design& design, int leg, const Matrix3d& Q, double theta,
+                               int segments) {
+  if (segments < 1 || segments > 1000) {
+    throw InvalidInput("link segments", "a whole number from 1 to 1000", std::to_string(segments));
+  }
   const LegGeometry g = leg_geometry(design, leg, Q, theta);
   const Vector3d& u = g.u;
   const Vector3d& w = g.w;
@@ -29,28 +52,27 @@ engine::ChainBuilder leg_chain(const Design& design, int leg, const Matrix3d& Q,
   const CurvedBeam distal = distal_beam(design);
   const bool base_actuated = design.actuation[leg] == Actuation::base;
   const double k = design.actuator_stiffness;
-  const double R1 = design.proximal.radius;
-  const double R2 = design.distal.radius;
-  engine::ChainBuilder chain(R1 * u);
-  chain.add_joint(revolute_joint(u, base_actuated ? k : 0.0), "joint 1-2")
-      .add_flexible_link(R1 * w, curved_beam_global_tip_compliance(proximal, g.proximal_arc),
-                         "proximal link 2-3")
-      .add_joint(revolute_joint(w, base_actuated ? 0.0 : k), "joint 3-4")
-      .add_flexible_link(R2 * v, curved_beam_global_tip_compliance(distal, g.distal_arc),
-                         "distal link 4-5")
-      .add_joint(revolute_joint(v), "joint 5-6");
+  engine::ChainBuilder chain(design.proximal.radius * u);
+  chain.add_joint(revolute_joint(u, base_actuated ? k : 0.0), "joint 1-2");
+  add_curved_link(chain, proximal, g.proximal_arc, segments, design.proximal.radius * w,
+                  "proximal link 2-3");
+  chain.add_joint(revolute_joint(w, base_actuated ? 0.0 : k), "joint 3-4");
+  add_curved_link(chain, distal, g.distal_arc, segments, design.distal.radius * v,
+                  "distal link 4-5");
+  chain.add_joint(revolute_joint(v), "joint 5-6");
   return chain;
 }
 }  // namespace
 
-engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta) {
-  engine::ChainBuilder chain = leg_chain(design, leg, Q, theta);
+engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta,
+                        int link_segments) {
+  engine::ChainBuilder chain = leg_chain(design, leg, Q, theta, link_segments);
   return chain.add_rigid_link(Vector3d::Zero(), "platform 6-e").build();
 }
 
-engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3d& Q,
-                                    double theta) {
-  return leg_chain(design, leg, Q, theta).build();
+engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3d& Q, double theta,
+                                    int link_segments) {
+  return leg_chain(design, leg, Q, theta, link_segments).build();
 }
 
 InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3d& Q,

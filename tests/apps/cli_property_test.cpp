@@ -153,6 +153,12 @@ Scenario scenario(Rng& rng) {
   if (command == "deflection" || ((command == "batch" || command == "map") && chance(rng, 0.3))) {
     flag("--wrench", numbers(rng, 6));
   }
+  if (command == "deflection" && chance(rng, 0.1)) {
+    // Large displacements, kept cheap: two load steps, whole links.
+    groups.push_back({"--nonlinear"});
+    flag("--steps", noisy(rng, 0.3) ? pick(rng, std::vector<std::string>{"0", "x", "-3"}) : "2");
+    flag("--link-segments", noisy(rng, 0.3) ? "0" : "1");
+  }
   if (command == "fk") {
     flag("--theta", numbers(rng, 3));
   }

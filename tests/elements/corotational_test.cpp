@@ -158,9 +158,13 @@ TEST(Corotational, RotationVectorInvertsRodrigues) {
 }
 
 TEST(Corotational, AnEndTurnedTooFarIsRefusedNamingTheRemedy) {
+  // Both ends turned by 170 deg about an axis normal to the chord, the ends not moved: the
+  // element's frame follows the chord, so each end is turned by about 170 deg in it.
   const Case c = straight_case();
+  const Vector3d turn =
+      (c.p_j - c.p_i).cross(Vector3d::UnitZ()).normalized() * (170.0 * kPi / 180.0);
   try {
-    corotational_response(c.element, at(c.p_i), at(c.p_j, Vector3d(0.0, 0.0, 2.9)));
+    corotational_response(c.element, at(c.p_i, turn), at(c.p_j, turn));
     FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& error) {
     EXPECT_NE(std::string(error.what()).find("split the element"), std::string::npos);

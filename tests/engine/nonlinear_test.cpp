@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "msa/constants.hpp"
+#include "msa/elements/joint.hpp"
 #include "msa/elements/straight_beam.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/errors.hpp"
@@ -29,80 +30,69 @@ double bending_stiffness_z() {
   return kSteel.youngs_modulus * kSection.inertia_normal;
 }
 
-// `count` straight elements from a to b (y hint for the sections), node 0 clamped, the last
-// node the output.
-struct Built {
-  NonlinearStructure nonlinear;
-  Structure linear;
-};
-
-void add_beam(NonlinearStructure& s, StructureBuilder& b, int i, int j, const Vector3d& hint,
-              BeamTheory theory) {
-  const Vector3d p = s.positions[i];
-  const Vector3d q = s.positions[j];
+void add_beam(StructureBuilder& b, const std::vector<Vector3d>& points, int i, int j,
+              const Vector3d& hint, BeamTheory theory) {
+  const Vector3d& p = points[i];
+  const Vector3d& q = points[j];
   const StraightBeam beam = make_straight_beam((q - p).norm(), kSection, kSteel, theory);
-  const Matrix12d K = straight_beam_global_stiffness(beam, straight_beam_frame(p, q, hint));
-  s.elements.push_back({i, j, make_corotational_element(K, p, q, hint), "beam"});
-  b.add_element_stiffness(i, j, K);
+  b.add_element_stiffness(i, j,
+                          straight_beam_global_stiffness(beam, straight_beam_frame(p, q, hint)));
 }
 
-Built cantilever(int count, const Vector3d& a, const Vector3d& b_end, const Vector3d& hint,
-                 BeamTheory theory = BeamTheory::euler_bernoulli) {
-  Built built;
+// `count` straight elements from a to b (y hint for the sections), node 0 clamped, the last
+// node the output.
+Structure cantilever(int count, const Vector3d& a, const Vector3d& b_end, const Vector3d& hint,
+                     BeamTheory theory = BeamTheory::euler_bernoulli) {
   StructureBuilder b;
+  std::vector<Vector3d> points;
   for (int k = 0; k <= count; ++k) {
-    const Vector3d p = a + (b_end - a) * (static_cast<double>(k) / count);
-    built.nonlinear.positions.push_back(p);
-    b.add_node(p);
+    points.push_back(a + (b_end - a) * (static_cast<double>(k) / count));
+    b.add_node(points.back());
   }
   for (int k = 0; k < count; ++k) {
-    add_beam(built.nonlinear, b, k, k + 1, hint, theory);
+    add_beam(b, points, k, k + 1, hint, theory);
   }
-  built.nonlinear.clamped = {0};
-  built.nonlinear.output = count;
   b.ground(0).add_output(count);
-  built.linear = b.build();
-  return built;
+  return b.build();
 }
 
 TEST(Nonlinear, UnloadedTangentIsTheLinearCondensedStiffness) {
   // A space frame with a closed loop: an oblique cantilever whose tip is braced back to a second
   // clamped node by two more beams, Timoshenko elements.
-  NonlinearStructure s;
   StructureBuilder b;
-  for (const Vector3d& p : {Vector3d(0, 0, 0), Vector3d(0.2, 0.1, 0.3), Vector3d(0.4, 0.2, 0.5),
-                            Vector3d(0.5, -0.3, 0.0), Vector3d(0.45, -0.05, 0.25)}) {
-    s.positions.push_back(p);
+  const std::vector<Vector3d> points{Vector3d(0, 0, 0), Vector3d(0.2, 0.1, 0.3),
+                                     Vector3d(0.4, 0.2, 0.5), Vector3d(0.5, -0.3, 0.0),
+                                     Vector3d(0.45, -0.05, 0.25)};
+  for (const Vector3d& p : points) {
     b.add_node(p);
   }
   const Vector3d hint = Vector3d::UnitX();
-  add_beam(s, b, 0, 1, hint, BeamTheory::timoshenko);
-  add_beam(s, b, 1, 2, hint, BeamTheory::timoshenko);
-  add_beam(s, b, 3, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
-  add_beam(s, b, 4, 2, Vector3d::UnitZ(), BeamTheory::timoshenko);
-  add_beam(s, b, 1, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
-  s.clamped = {0, 3};
-  s.output = 2;
+  add_beam(b, points, 0, 1, hint, BeamTheory::timoshenko);
+  add_beam(b, points, 1, 2, hint, BeamTheory::timoshenko);
+  add_beam(b, points, 3, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  add_beam(b, points, 4, 2, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  add_beam(b, points, 1, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
   b.ground(0).ground(3).add_output(2);
-  const Structure linear = b.build();
+  const Structure s = b.build();
   StructureData data;
-  const Matrix6d expected = output_stiffness(linear, data);
+  const Matrix6d expected = output_stiffness(s, data);
   const NonlinearSolution solution = solve_nonlinear(s, Vector6d::Zero());
   EXPECT_EQ(solution.status, NonlinearStatus::converged);
   EXPECT_EQ(solution.output_deflection.norm(), 0.0);
   // Two factorisations of the same matrix (SparseLU on the twists against the structure model's
   // equilibrated one): rounding only, relative to each entry's diagonal.
-  EXPECT_TRUE(test::near_diagonal_scaled(solution.tangent_stiffness, expected, 1e-10));
+  ASSERT_TRUE(solution.tangent_stiffness.has_value());
+  EXPECT_TRUE(test::near_diagonal_scaled(*solution.tangent_stiffness, expected, 1e-10));
 }
 
 TEST(Nonlinear, ASmallLoadGivesTheLinearDeflection) {
-  const Built c = cantilever(6, Vector3d(0, 0, 0), Vector3d(0.3, 0.4, 0.5), Vector3d::UnitZ(),
-                             BeamTheory::timoshenko);
+  const Structure c = cantilever(6, Vector3d(0, 0, 0), Vector3d(0.3, 0.4, 0.5), Vector3d::UnitZ(),
+                                 BeamTheory::timoshenko);
   StructureData data;
-  const Matrix6d K = output_stiffness(c.linear, data);
+  const Matrix6d K = output_stiffness(c, data);
   Vector6d W;
   W << 0.3, -0.2, 0.1, 0.01, 0.02, -0.015;  // N, N m: deflections of about 1e-6 m
-  const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W);
+  const NonlinearSolution solution = solve_nonlinear(c, W);
   const Vector6d linear = K.ldlt().solve(W);
   // The nonlinear part grows as the square of the deflection over the length: 1e-5 relative.
   EXPECT_LT((solution.output_deflection - linear).norm(), 1e-4 * linear.norm());
@@ -113,12 +103,12 @@ TEST(Nonlinear, ATipMomentRollsTheCantileverIntoACircle) {
   // the nodes lie on a closed regular polygon (side L/n), the tip back at the root, turned once.
   const int n = 16;
   const double L = 1.0;
-  const Built c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  const Structure c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
   Vector6d W = Vector6d::Zero();
   W(5) = 2.0 * kPi * bending_stiffness_z() / L;
   NonlinearOptions options;
   options.load_steps = 16;
-  const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W, options);
+  const NonlinearSolution solution = solve_nonlinear(c, W, options);
   ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
   // Newton's tolerance (1e-10 of the load) on a structure 1 m long.
   EXPECT_LT(solution.nodes[n].position.norm(), 1e-8 * L);
@@ -169,8 +159,8 @@ TEST(Nonlinear, TipForceFollowsTheElastica) {
   W(1) = P;
   double previous_error = 0.0;
   for (const int n : {8, 16, 32}) {
-    const Built c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
-    const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W);
+    const Structure c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+    const NonlinearSolution solution = solve_nonlinear(c, W);
     ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
     const Vector3d tip(solution.nodes[n].position.x(), solution.nodes[n].position.y(),
                        solution.output_deflection(5));
@@ -190,14 +180,14 @@ TEST(Nonlinear, TipForceFollowsTheElastica) {
 TEST(Nonlinear, TheSolutionTurnsWithTheProblem) {
   const Matrix3d Q = Eigen::AngleAxisd(0.7, Vector3d(1, 2, -1).normalized()).toRotationMatrix();
   const double L = 0.5;
-  const Built plain = cantilever(8, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
-  const Built turned = cantilever(8, Vector3d(0, 0, 0), Q * Vector3d(L, 0, 0), Q.col(1));
+  const Structure plain = cantilever(8, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  const Structure turned = cantilever(8, Vector3d(0, 0, 0), Q * Vector3d(L, 0, 0), Q.col(1));
   Vector6d W;
   W << 20.0, 300.0, -150.0, 5.0, -8.0, 12.0;  // N, N m
   Vector6d W_turned;
   W_turned << Q * W.head<3>(), Q * W.tail<3>();
-  const NonlinearSolution a = solve_nonlinear(plain.nonlinear, W);
-  const NonlinearSolution b = solve_nonlinear(turned.nonlinear, W_turned);
+  const NonlinearSolution a = solve_nonlinear(plain, W);
+  const NonlinearSolution b = solve_nonlinear(turned, W_turned);
   ASSERT_EQ(a.status, NonlinearStatus::converged) << a.message;
   ASSERT_EQ(b.status, NonlinearStatus::converged) << b.message;
   EXPECT_GT(a.output_deflection.tail<3>().norm(), 0.1);  // 7 deg and 2 cm: far from linear
@@ -207,8 +197,8 @@ TEST(Nonlinear, TheSolutionTurnsWithTheProblem) {
   Matrix6d T = Matrix6d::Zero();
   T.topLeftCorner<3, 3>() = Q;
   T.bottomRightCorner<3, 3>() = Q;
-  EXPECT_TRUE(test::near_diagonal_scaled(T * a.tangent_stiffness * T.transpose(),
-                                         b.tangent_stiffness, 1e-8));
+  EXPECT_TRUE(test::near_diagonal_scaled(T * a.tangent_compliance * T.transpose(),
+                                         b.tangent_compliance, 1e-8));
 }
 
 TEST(Nonlinear, AColumnBucklesAtEulersLoadAndIsReported) {
@@ -217,13 +207,13 @@ TEST(Nonlinear, AColumnBucklesAtEulersLoadAndIsReported) {
   // there rather than follow the unstable straight branch.
   const double L = 1.0;
   const int n = 16;
-  const Built c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  const Structure c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
   const double EI_weak =
       kSteel.youngs_modulus * std::min(kSection.inertia_radial, kSection.inertia_normal);
   const double P_cr = kPi * kPi * EI_weak / (4.0 * L * L);
   Vector6d W = Vector6d::Zero();
   W(0) = -1.5 * P_cr;
-  const NonlinearSolution solution = solve_nonlinear(c.nonlinear, W);
+  const NonlinearSolution solution = solve_nonlinear(c, W);
   ASSERT_EQ(solution.status, NonlinearStatus::limit_point) << solution.message;
   ASSERT_TRUE(solution.critical_load_factor.has_value());
   // 16 cubic elements approximate the buckling load to about 1e-5 (the error of the consistent
@@ -233,20 +223,66 @@ TEST(Nonlinear, AColumnBucklesAtEulersLoadAndIsReported) {
   EXPECT_NE(solution.message.find("positive definite"), std::string::npos);
 }
 
-TEST(Nonlinear, BadStructuresAreRefusedNamingTheFault) {
-  Built c = cantilever(2, Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d::UnitY());
-  NonlinearStructure s = c.nonlinear;
-  s.output = 0;
-  EXPECT_THROW(solve_nonlinear(s, Vector6d::Zero()), InvalidInput);
-  s = c.nonlinear;
-  s.clamped.clear();
-  EXPECT_THROW(solve_nonlinear(s, Vector6d::Zero()), InvalidInput);
-  s = c.nonlinear;
-  s.elements[0].second_node = 7;
-  EXPECT_THROW(solve_nonlinear(s, Vector6d::Zero()), InvalidInput);
+// A rigid arm of length a on an elastic hinge (spring k about z) under a fixed force F normal to
+// the arm at rest: k phi = F a cos(phi). No flexible element at all: the joint's large-rotation
+// law (M47) and the rigid body's offset (the hinge node is not the body's reference) alone.
+TEST(Nonlinear, ASpringHingeTurnsAsItsClosedForm) {
+  const double a = 0.3;
+  const double k = 50.0;                        // N m/rad
+  for (const double ratio : {0.2, 1.0, 3.0}) {  // F a / k
+    StructureBuilder b;
+    b.add_node(Vector3d(0.1, 0.2, 0.0), "base");
+    b.add_node(Vector3d(0.1, 0.2, 0.0), "arm root");
+    b.add_node(Vector3d(0.1 + a, 0.2, 0.0), "arm tip");
+    b.add_joint(0, 1, revolute_joint(Vector3d::UnitZ(), k), "hinge");
+    b.add_rigid_link(1, 2, "arm");
+    b.ground(0).add_output(2);
+    const Structure s = b.build();
+    Vector6d W = Vector6d::Zero();
+    W(1) = ratio * k / a;
+    const NonlinearSolution solution = solve_nonlinear(s, W);
+    ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+    double phi = 0.5;  // phi = ratio cos(phi) by Newton
+    for (int it = 0; it < 50; ++it) {
+      phi -= (phi - ratio * std::cos(phi)) / (1.0 + ratio * std::sin(phi));
+    }
+    // Newton's tolerance, 1e-10 of the load.
+    EXPECT_NEAR(solution.output_deflection(5), phi, 1e-9) << ratio;
+    EXPECT_NEAR(solution.nodes[2].position.x(), 0.1 + a * std::cos(phi), 1e-9);
+    EXPECT_NEAR(solution.nodes[2].position.y(), 0.2 + a * std::sin(phi), 1e-9);
+    EXPECT_LT((solution.nodes[1].position - Vector3d(0.1, 0.2, 0.0)).norm(),
+              1e-12);  // the hinge stays
+    // The loaded compliance: the hinge lets the arm turn only, so a small extra wrench dW turns
+    // it by dphi = (s . dW) / (k + F a sin(phi)), s = (a t; e_z) the twist of the tip per
+    // radian (t the path's tangent), from the derivative of k phi = F a cos(phi): C = s s^T /
+    // (k + F a sin(phi)), of rank one, and no finite stiffness.
+    Vector6d path;
+    path << a * Vector3d(-std::sin(phi), std::cos(phi), 0.0), Vector3d::UnitZ();
+    const Matrix6d expected = path * path.transpose() / (k + W(1) * a * std::sin(phi));
+    EXPECT_TRUE(test::near_max_relative(solution.tangent_compliance, expected, 1e-8));
+    EXPECT_FALSE(solution.tangent_stiffness.has_value());
+  }
+}
+
+TEST(Nonlinear, BadRequestsAreRefused) {
+  const Structure c = cantilever(2, Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d::UnitY());
   Vector6d W = Vector6d::Zero();
   W(0) = std::nan("");
-  EXPECT_THROW(solve_nonlinear(c.nonlinear, W), InvalidInput);
+  EXPECT_THROW(solve_nonlinear(c, W), InvalidInput);
+  NonlinearOptions options;
+  options.load_steps = 0;
+  EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
+  // Two outputs: the condensed stiffness would be 12 x 12.
+  StructureBuilder b;
+  b.add_node(Vector3d(0, 0, 0));
+  b.add_node(Vector3d(1, 0, 0));
+  b.add_node(Vector3d(2, 0, 0));
+  const Matrix12d K = straight_beam_global_stiffness(
+      make_straight_beam(1.0, kSection, kSteel, BeamTheory::timoshenko),
+      straight_beam_frame(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d::UnitY()));
+  b.add_element_stiffness(0, 1, K).add_element_stiffness(1, 2, K);
+  b.ground(0).add_output(1).add_output(2);
+  EXPECT_THROW(solve_nonlinear(b.build(), Vector6d::Zero()), InvalidInput);
 }
 
 }  // namespace nonlinear_test

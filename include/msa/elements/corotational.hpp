@@ -46,6 +46,15 @@ struct NodeState {
   Matrix3d rotation = Matrix3d::Identity();
 };
 
+/// An element's end fixed to a rigid body (docs/model.md, M30): the body's state (that of its
+/// reference node) and the end's offset from the reference at rest (global axes, m). The end
+/// moves with the body, x = x_ref + R d0 and R_end = R, so the element's derivatives are those of
+/// the body's state. A node that is its own body has offset zero.
+struct BodyEnd {
+  NodeState body;
+  Vector3d offset = Vector3d::Zero();
+};
+
 /// The element's strain energy, its internal force and its tangent at a state (M41-M43).
 struct CorotationalResponse {
   double energy = 0.0;  ///< J
@@ -66,6 +75,11 @@ struct CorotationalResponse {
 /// frame (the rotation's logarithm loses precision near 180 deg): the element must be split.
 CorotationalResponse corotational_response(const CorotationalElement& element, const NodeState& i,
                                            const NodeState& j);
+
+/// The same with the ends on rigid bodies: forces and tangent are those of the bodies' states,
+/// (F; M about the body's reference node) and d/d(dp_ref; dphi_ref).
+CorotationalResponse corotational_response(const CorotationalElement& element, const BodyEnd& i,
+                                           const BodyEnd& j);
 
 /// The rotation vector (axis times angle, rad) of a rotation matrix, for angles below 180 deg.
 Vector3d rotation_vector(const Matrix3d& R);

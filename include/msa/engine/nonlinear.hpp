@@ -4,8 +4,10 @@
 /// wrench at its output node: large displacements and rotations, small strains
 /// (docs/model.md, section 8: M44-M46).
 ///
-/// This first form holds flexible elements between nodes, clamped nodes and one loaded output
-/// node (no joints or rigid links yet: those of the general structure model are the next step).
+/// It solves the general structure model (engine/structure.hpp, M30-M31) with one output node:
+/// its flexible elements become co-rotational elements (M40-M43) with their linear stiffness at
+/// rest, its rigid bodies stay rigid (each moves with its reference node's state), and its joints
+/// keep their constraints exactly at large rotations (M47), with Lagrange multipliers.
 /// Newton-Raphson with load stepping follows the load from zero; along the path the tangent is
 /// watched, and where it stops being positive definite (buckling, a limit point) the solver stops
 /// and reports the critical load factor instead of iterating through it.
@@ -15,27 +17,10 @@
 #include <vector>
 
 #include "msa/elements/corotational.hpp"
+#include "msa/engine/structure.hpp"
 #include "msa/types.hpp"
 
 namespace msa::engine {
-
-struct NonlinearElement {
-  int first_node = 0;
-  int second_node = 0;
-  CorotationalElement element;
-  std::string label;  ///< for messages
-};
-
-struct NonlinearStructure {
-  std::vector<Vector3d> positions;  ///< the nodes at rest, m
-  std::vector<NonlinearElement> elements;
-  std::vector<int> clamped;  ///< nodes held in place and orientation
-  int output = -1;           ///< the node where the wrench acts and the stiffness is reported
-};
-
-/// Checks indices, that the output is a free node, that every node has an element, and that
-/// some node is clamped. Throws InvalidInput naming the element or node.
-void check_nonlinear_structure(const NonlinearStructure& structure);
 
 struct NonlinearOptions {
   int load_steps = 10;      ///< equal load increments from 0 to the full wrench
@@ -68,10 +53,13 @@ struct NonlinearSolution {
   double load_factor = 0.0;  ///< the load factor of that equilibrium
   /// The output node's displacement and rotation vector there, (dp; phi), m and rad.
   Vector6d output_deflection = Vector6d::Zero();
-  /// The tangent stiffness at the output there (material plus geometric parts, every other node
-  /// free to follow): dW = K dt for a small extra twist dt (dp; dphi, spatial). At zero load it is
-  /// the linear condensed stiffness.
-  Matrix6d tangent_stiffness = Matrix6d::Zero();
+  /// The tangent compliance at the output there (material plus geometric parts, every other node
+  /// free to follow): dt = C dW for a small extra wrench dW (dt = (dp; dphi), spatial). At zero
+  /// load it is the linear condensed compliance.
+  Matrix6d tangent_compliance = Matrix6d::Zero();
+  /// Its inverse, dW = K dt: empty when a joint holds the output rigidly in some direction (C is
+  /// singular there and K infinite).
+  std::optional<Matrix6d> tangent_stiffness;
   std::vector<LoadStep> steps;
   /// Where the tangent stopped being positive definite, as a fraction of the wrench.
   std::optional<double> critical_load_factor;
@@ -79,9 +67,9 @@ struct NonlinearSolution {
 };
 
 /// Follows `wrench` (F; M at the output node, global axes, N and N m) from zero. Throws
-/// InvalidInput for a bad structure or options, SingularConfiguration when the unloaded structure
-/// is a mechanism.
-NonlinearSolution solve_nonlinear(const NonlinearStructure& structure, const Vector6d& wrench,
+/// InvalidInput for bad options, a structure without exactly one output or a joint without a
+/// large-motion law, SingularConfiguration when the unloaded structure is a mechanism.
+NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
                                   const NonlinearOptions& options = {});
 
 }  // namespace msa::engine

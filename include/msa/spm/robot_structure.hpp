@@ -18,7 +18,17 @@ namespace msa::spm {
 /// platform (design key `platform`, M34) each leg ends at its joint 5-6 (leg_model_to_platform)
 /// and a spoke (platform_spoke) joins it to the hub, rigidly joined to O (nodes "platform O",
 /// "platform hub"; elements "platform spoke N").
+struct RobotStructureOptions {
+  /// As in leg_model: the same stiffness, each curved link in that many arcs (for the
+  /// large-displacement model, M44).
+  int link_segments = 1;
+  /// The output: O (the default) or a point fixed to the platform (platform frame, m, e.g. the
+  /// tool point), node "output point", joined rigidly to the platform. A wrench there then moves
+  /// with that point under large displacements.
+  Vector3d output_point = Vector3d::Zero();
+};
 engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
-                                  const std::vector<double>& theta);
+                                  const std::vector<double>& theta,
+                                  const RobotStructureOptions& options = {});
 
 }  // namespace msa::spm

@@ -29,12 +29,17 @@ namespace msa::spm {
 std::optional<engine::Solver> parse_solver(const std::string& name);
 
 /// The engine model of one leg (index from 0) at platform orientation Q with actuated angle theta
-/// (rad, from inverse_kinematics).
-engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta);
+/// (rad, from inverse_kinematics). `link_segments` splits each curved link into that many equal
+/// arcs, each with its exact compliance (eq. 1): the same leg stiffness (a series of exact arcs
+/// is the exact arc), more nodes for the large-displacement model (M44), where each arc turns as
+/// one co-rotational element. Throws InvalidInput unless 1 <= link_segments <= 1000.
+engine::Model leg_model(const Design& design, int leg, const Matrix3d& Q, double theta,
+                        int link_segments = 1);
 
 /// The same leg without its platform link 6-e: its output node is the platform side of joint 5-6
 /// at R2 v_i (where an elastic platform's spoke starts; robot_structure).
-engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3d& Q, double theta);
+engine::Model leg_model_to_platform(const Design& design, int leg, const Matrix3d& Q, double theta,
+                                    int link_segments = 1);
 
 struct LegStiffness {
   Matrix6d K;  ///< at O, base axes, (dp; dphi) x (F; M)

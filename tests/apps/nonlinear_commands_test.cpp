@@ -1,0 +1,140 @@
+// `deflection --nonlinear` end to end (docs/commands.md, deflection): the program against the
+// library's nonlinear solution, the linear limit, the tool point, mechanism files, and the flags
+// refused where they do not apply.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "msa/constants.hpp"
+#include "msa/engine/nonlinear.hpp"
+#include "msa/io/design_yaml.hpp"
+#include "msa/spm/robot_structure.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "support/cli_runner.hpp"
+#include "support/examples.hpp"
+
+namespace msa {
+namespace nonlinear_commands_test {
+using msa::test::kExamples;
+
+class NonlinearCommands : public test::CommandTest {};
+
+Vector6d six_of(const nlohmann::json& values) {
+  Vector6d v;
+  for (int k = 0; k < 6; ++k) {
+    v(k) = values.at(k).get<double>();
+  }
+  return v;
+}
+
+TEST_F(NonlinearCommands, DeflectionMatchesTheLibraryAndReportsTheLinearAnswer) {
+  const std::string path = kExamples + "wrist-rehab.yaml";
+  const spm::Design design = io::load_design(path);
+  // 10 N sideways at the handle: tens of millimetres, where the two models part.
+  const nlohmann::json out = run_json("deflection " + test::quoted(path) +
+                                      " --orientation 0,0,0 --wrench 10,0,0,0,1.2,0 --nonlinear "
+                                      "--steps 8 --link-segments 2");
+  EXPECT_EQ(out.at("model"), "nonlinear");
+  EXPECT_EQ(out.at("load_steps"), 8);
+  EXPECT_EQ(out.at("link_segments"), 2);
+  EXPECT_EQ(out.at("steps").size(), 8u);
+  EXPECT_EQ(out.at("steps").back().at("load_factor").get<double>(), 1.0);
+  ASSERT_TRUE(out.contains("tangent_stiffness"));
+  const spm::RobotStiffness linear =
+      spm::robot_stiffness(design, Matrix3d::Identity(), {1, 1, 1}, engine::Solver::dense);
+  spm::RobotStructureOptions options;
+  options.link_segments = 2;
+  Vector6d W;
+  W << 10, 0, 0, 0, 1.2, 0;
+  engine::NonlinearOptions steps;
+  steps.load_steps = 8;
+  const engine::NonlinearSolution expected = engine::solve_nonlinear(
+      spm::robot_structure(design, Matrix3d::Identity(), linear.theta, options), W, steps);
+  // The same computation in the program and here; JSON prints 17 digits.
+  EXPECT_LT((six_of(out.at("deflection")) - expected.output_deflection).norm(),
+            1e-12 * expected.output_deflection.norm());
+  const Vector6d linear_deflection = linear.K.ldlt().solve(W);
+  EXPECT_LT((six_of(out.at("linear_deflection")) - linear_deflection).norm(),
+            1e-10 * linear_deflection.norm());
+  EXPECT_GT((expected.output_deflection - linear_deflection).norm(),
+            0.05 * linear_deflection.norm());
+  // The table names the model and how far the linear answer is.
+  const test::RunResult table = run("deflection " + test::quoted(path) +
+                                    " --orientation 0,0,0 --wrench 10,0,0,0,1.2,0 --nonlinear");
+  EXPECT_EQ(table.status, 0) << table.err;
+  EXPECT_NE(table.out.find("large displacements"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("linear model:"), std::string::npos) << table.out;
+}
+
+TEST_F(NonlinearCommands, ASmallWrenchAtTheToolPointGivesTheLinearDeflection) {
+  const std::string path = kExamples + "wrist-rehab.yaml";
+  const std::string common =
+      "deflection " + test::quoted(path) + " --orientation 10,-5,8 --point tool --wrench ";
+  const nlohmann::json out = run_json(common + "0.001,0.002,-0.003,0,0,0 --nonlinear");
+  const nlohmann::json linear = run_json(common + "0.001,0.002,-0.003,0,0,0");
+  // Deflections of micrometres: the nonlinear part is 1e-6 of them.
+  const Vector6d a = six_of(out.at("deflection"));
+  const Vector6d b = six_of(linear.at("deflection"));
+  EXPECT_LT((a - b).norm(), 1e-4 * b.norm());
+  EXPECT_EQ(out.at("point"), "tool");
+}
+
+TEST_F(NonlinearCommands, MechanismFileAtSmallLoadIsLinear) {
+  const std::string path = kExamples + "mechanisms/wrist-rehab-home.yaml";
+  const nlohmann::json linear =
+      run_json("deflection " + test::quoted(path) + " --wrench 0.001,0,0,0,0,0.0005");
+  const nlohmann::json out =
+      run_json("deflection " + test::quoted(path) + " --wrench 0.001,0,0,0,0,0.0005 --nonlinear");
+  const Vector6d a = six_of(out.at("deflection"));
+  const Vector6d b = six_of(linear.at("deflection"));
+  EXPECT_LT((a - b).norm(), 1e-4 * b.norm());
+  EXPECT_EQ(out.at("nodes").size(), linear.at("nodes").size());
+  EXPECT_FALSE(out.contains("link_segments"));  // a mechanism file's elements are as given
+}
+
+TEST_F(NonlinearCommands, FlagsAreRefusedWhereTheyDoNotApply) {
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  EXPECT_NE(error("deflection " + design + " --orientation 0,0,0 --wrench 1,0,0,0,0,0 --steps 5", 2)
+                .find("--steps applies only with --nonlinear"),
+            std::string::npos);
+  EXPECT_NE(
+      error("deflection " + design + " --orientation 0,0,0 --wrench 1,0,0,0,0,0 --link-segments 3",
+            2)
+          .find("--link-segments"),
+      std::string::npos);
+  EXPECT_NE(error("deflection " + design +
+                      " --orientation 0,0,0 --wrench 1,0,0,0,0,0 --nonlinear --steps 0",
+                  2)
+                .find("--steps"),
+            std::string::npos);
+  EXPECT_NE(error("deflection " + design +
+                      " --orientation 0,0,0 --wrench 1,0,0,0,0,0 --nonlinear --solver vjm",
+                  2)
+                .find("--solver vjm"),
+            std::string::npos);
+  const std::string mechanism = test::quoted(kExamples + "mechanisms/wrist-rehab-home.yaml");
+  EXPECT_NE(
+      error("deflection " + mechanism + " --wrench 1,0,0,0,0,0 --nonlinear --link-segments 2", 2)
+          .find("--link-segments does not apply to a mechanism file"),
+      std::string::npos);
+  const std::string planar = test::quoted(kExamples + "planar-3rrr.yaml");
+  EXPECT_NE(error("deflection " + planar + " --pose 0,0,0 --wrench 1,0,0,0,0,0 --nonlinear", 2)
+                .find("--nonlinear"),
+            std::string::npos);
+}
+
+TEST_F(NonlinearCommands, AWrenchTheRobotCannotCarryIsExitThreeNamingTheLoadFactor) {
+  // 20 N sideways at the handle at home: the solution stops near three quarters of the load
+  // (tests/spm/robot_nonlinear_test.cpp); the program says so rather than print a state that
+  // does not carry the wrench.
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  const std::string message =
+      error("deflection " + design +
+                " --orientation 0,0,0 --wrench 20,0,0,0,2.4,0 --nonlinear --link-segments 1",
+            3);
+  EXPECT_NE(message.find("does not carry the whole wrench"), std::string::npos) << message;
+  EXPECT_NE(message.find("load factor"), std::string::npos) << message;
+}
+
+}  // namespace nonlinear_commands_test
+}  // namespace msa

@@ -1,0 +1,131 @@
+// The spherical robot in the nonlinear model (M44-M47): at zero load its tangent is K_C, at a
+// small load its deflection is the linear one, and under a patient's push the two part.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "msa/engine/nonlinear.hpp"
+#include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
+#include "msa/spm/stiffness.hpp"
+#include "support/examples.hpp"
+#include "support/matchers.hpp"
+
+namespace msa::spm {
+namespace robot_nonlinear_test {
+
+Matrix3d orientation_zyx_deg(double z, double y, double x) {
+  const double d = 3.14159265358979323846 / 180.0;
+  return (Eigen::AngleAxisd(z * d, Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(y * d, Vector3d::UnitY()) * Eigen::AngleAxisd(x * d, Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// Every example design at home and at an oblique pose: the structure's joints (revolute, the
+// actuators elastic), its rigid platform and its curved links (one co-rotational element each,
+// their exact stiffness at rest) give back the linear K_C. Two solvers of the same linear
+// equations at rest: 1e-10, the chain solvers' own agreement bar (M33).
+TEST(RobotNonlinear, UnloadedTangentIsTheLinearStiffness) {
+  for (const Design& design : test::example_designs()) {
+    for (const Matrix3d& Q : {Matrix3d(Matrix3d::Identity()), orientation_zyx_deg(20, -15, 10)}) {
+      RobotStiffness linear;
+      try {
+        linear = robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-3);
+      } catch (const std::exception&) {
+        continue;
+      }
+      const engine::Structure s = robot_structure(design, Q, linear.theta);
+      const engine::NonlinearSolution solution = engine::solve_nonlinear(s, Vector6d::Zero());
+      ASSERT_TRUE(solution.tangent_stiffness.has_value()) << design.name;
+      EXPECT_TRUE(test::near_diagonal_scaled(*solution.tangent_stiffness, linear.K, 1e-10))
+          << design.name;
+    }
+  }
+}
+
+TEST(RobotNonlinear, ASmallLoadGivesTheLinearDeflection) {
+  const Design design = test::example_designs().front();
+  const Matrix3d Q = orientation_zyx_deg(20, -15, 10);
+  const RobotStiffness linear =
+      robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-3);
+  const engine::Structure s = robot_structure(design, Q, linear.theta);
+  // A push along the platform axis at a handle 0.12 m above O, as the wrench at O.
+  const Vector3d axis = Q.col(2);
+  const Vector3d handle = 0.12 * axis;
+  const auto wrench_at_O = [&](double newtons) {
+    const Vector3d F = newtons * axis;
+    Vector6d W;
+    W << F, handle.cross(F);
+    return W;
+  };
+  const Vector6d small = wrench_at_O(1e-3);
+  const engine::NonlinearSolution a = engine::solve_nonlinear(s, small);
+  ASSERT_EQ(a.status, engine::NonlinearStatus::converged) << a.message;
+  const Vector6d linear_small = linear.K.ldlt().solve(small);
+  // The nonlinear part grows with the deflection over the links' size: 1e-6 relative here.
+  EXPECT_LT((a.output_deflection - linear_small).norm(), 1e-4 * linear_small.norm());
+}
+
+// Splitting each curved link into arcs (exact compliances in series) leaves K_C as it is, and
+// under a patient's push the nonlinear deflection settles as the arcs get shorter: 10 N sideways
+// at a handle 0.12 m above O at home (about 60 mm and 18 deg in the linear model).
+TEST(RobotNonlinear, SplitLinksKeepKcAndTheLoadedDeflectionConverges) {
+  const Design design = test::example_designs().front();
+  const Matrix3d Q = Matrix3d::Identity();
+  const RobotStiffness linear =
+      robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-3);
+  const Vector3d handle = 0.12 * Q.col(2);
+  const Vector3d F = 10.0 * Q.col(0);
+  Vector6d W;
+  W << F, handle.cross(F);
+  std::vector<Vector6d> deflections;
+  for (const int segments : {1, 2, 4}) {
+    const engine::Structure s =
+        robot_structure(design, Q, linear.theta, RobotStructureOptions{segments, Vector3d::Zero()});
+    engine::StructureData data;
+    // A series of exact arcs is the exact arc: rounding only (1e-10, as M33).
+    EXPECT_TRUE(test::near_diagonal_scaled(engine::output_stiffness(s, data), linear.K, 1e-10))
+        << segments;
+    const engine::NonlinearSolution solution = engine::solve_nonlinear(s, W);
+    ASSERT_EQ(solution.status, engine::NonlinearStatus::converged) << solution.message;
+    deflections.push_back(solution.output_deflection);
+  }
+  const Vector6d linear_deflection = linear.K.ldlt().solve(W);
+  const auto size = [](const Vector6d& t) { return t.head<3>().norm() + 0.1 * t.tail<3>().norm(); };
+  // Halving the arcs again changes the answer by a quarter as much (second order), and by
+  // 2e-3 of it at four arcs a link (measured 1.2e-3); the linear answer is 10 % away.
+  const double first = size(deflections[1] - deflections[0]);
+  const double second = size(deflections[2] - deflections[1]);
+  EXPECT_LT(second, 0.5 * first);
+  EXPECT_LT(second, 2e-3 * size(deflections[2]));
+  EXPECT_GT(size(deflections[2] - linear_deflection), 0.05 * size(deflections[2]));
+}
+
+// The output at a point of the platform (the tool point): the linear structure gives K_C
+// transported there (M3), for the rigid and the elastic platform, and the nonlinear one agrees
+// at zero load.
+TEST(RobotNonlinear, AnOutputPointOnThePlatformIsKcTransported) {
+  for (const Design& design : test::example_designs()) {
+    const Matrix3d Q = orientation_zyx_deg(15, 10, -5);
+    RobotStiffness linear;
+    try {
+      linear = robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-3);
+    } catch (const std::exception&) {
+      continue;
+    }
+    RobotStructureOptions options;
+    options.output_point = Vector3d(0.01, -0.02, 0.12);  // platform frame, m
+    const engine::Structure s = robot_structure(design, Q, linear.theta, options);
+    engine::StructureData data;
+    const Matrix6d expected = transport_stiffness(linear.K, Q * options.output_point);
+    EXPECT_TRUE(test::near_diagonal_scaled(engine::output_stiffness(s, data), expected, 1e-10))
+        << design.name;
+    const engine::NonlinearSolution solution = engine::solve_nonlinear(s, Vector6d::Zero());
+    ASSERT_TRUE(solution.tangent_stiffness.has_value());
+    EXPECT_TRUE(test::near_diagonal_scaled(*solution.tangent_stiffness, expected, 1e-10))
+        << design.name;
+  }
+}
+
+}  // namespace robot_nonlinear_test
+}  // namespace msa::spm
