@@ -109,7 +109,9 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
   add_point_option(*command, options->point,
                    "where the wrench acts and whose displacement is "
                    "reported");
-  add_nonlinear_options(*command, options->nonlinear, true);
+  add_nonlinear_options(*command, options->nonlinear, true,
+                        "large displacements: follow the wrench from zero with Newton's method "
+                        "and report the deflected state (docs/model.md, section 8)");
   command->callback([options, command, &runner] {
     runner = [options, command] {
       check_nonlinear_options(*command, options->nonlinear,

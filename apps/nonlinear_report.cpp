@@ -9,19 +9,19 @@
 
 namespace msa::cli {
 
-void add_nonlinear_options(CLI::App& command, NonlinearRequest& request, bool segments) {
-  command.add_flag("--nonlinear", request.enabled,
-                   "large displacements: follow the wrench from zero with Newton's method and "
-                   "report the deflected state (docs/model.md, section 8)");
+void add_nonlinear_options(CLI::App& command, NonlinearRequest& request, bool segments,
+                           const std::string& what) {
+  command.add_flag(request.flag, request.enabled, what);
   command
-      .add_option("--steps", request.load_steps,
-                  "with --nonlinear: equal load steps from zero to the wrench (default 10)")
+      .add_option(
+          "--steps", request.load_steps,
+          "with " + request.flag + ": equal load steps from zero to the wrench (default 10)")
       ->check(CLI::Range(1, 10000));
   if (segments) {
     command
         .add_option("--link-segments", request.link_segments,
-                    "with --nonlinear: arcs per curved link, each one co-rotational element "
-                    "(default 4)")
+                    "with " + request.flag +
+                        ": arcs per curved link, each one co-rotational element (default 4)")
         ->check(CLI::Range(1, 64));
   }
 }
@@ -34,7 +34,7 @@ void check_nonlinear_options(const CLI::App& command, const NonlinearRequest& re
   };
   for (const char* flag : {"--steps", "--link-segments"}) {
     if (!request.enabled && given(flag)) {
-      throw UsageError(std::string(flag) + " applies only with --nonlinear");
+      throw UsageError(std::string(flag) + " applies only with " + request.flag);
     }
   }
   if (!segments_apply && given("--link-segments")) {

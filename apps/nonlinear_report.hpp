@@ -5,21 +5,25 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 #include "msa/engine/nonlinear.hpp"
 
 namespace msa::cli {
 
 struct NonlinearRequest {
-  bool enabled = false;  ///< --nonlinear
-  int load_steps = 10;   ///< --steps
+  bool enabled = false;              ///< --nonlinear (deflection), --loaded (stiffness)
+  std::string flag = "--nonlinear";  ///< which of the two, for messages
+  int load_steps = 10;               ///< --steps
   /// --link-segments: arcs per curved link (the spherical robot); 4 keep the loaded deflection
   /// within 2e-3 of its limit (tests/spm/robot_nonlinear_test.cpp).
   int link_segments = 4;
 };
 
-/// Adds --nonlinear, --steps and (when `segments`) --link-segments to a command.
-void add_nonlinear_options(CLI::App& command, NonlinearRequest& request, bool segments);
+/// Adds request.flag (--nonlinear or --loaded, described by `what`), --steps and (when
+/// `segments`) --link-segments to a command.
+void add_nonlinear_options(CLI::App& command, NonlinearRequest& request, bool segments,
+                           const std::string& what);
 
 /// Refuses --steps or --link-segments given without --nonlinear, and --link-segments where
 /// `segments_apply` is false (a mechanism file), so that neither is silently ignored

@@ -107,6 +107,11 @@ void print_matrix3(std::ostream& out, const Matrix3d& M, const std::vector<std::
 }
 
 int planar_stiffness(const RobotRequest& request) {
+  if (request.nonlinear.enabled || !request.wrench.empty()) {
+    throw UsageError(
+        "--loaded and --wrench do not apply to stiffness of a planar-3rrr design yet; they apply "
+        "to spherical designs");
+  }
   const Loaded loaded = load(request);
   const planar::RobotStiffness result = stiffness_of(request, loaded);
   const spm::StiffnessIndices indices = spm::stiffness_indices(result.K);

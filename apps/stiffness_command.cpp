@@ -1,10 +1,12 @@
 // msa-stiffness stiffness DESIGN --orientation Z,Y,X [--mode +++] [--solver fast|dense|vjm]
 // [--json] K_C at O in the base frame (and at the tool point), headlined by the effective
 // stiffnesses a user feels, with the block eigen-structure.
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "mechanism_commands.hpp"
@@ -12,7 +14,9 @@
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "nonlinear_report.hpp"
 #include "spherical_commands.hpp"
 
 namespace msa::cli {
@@ -46,6 +50,29 @@ int spherical_stiffness(const RobotRequest& options) {
   const Vector3d tool = Q * design.tool_point;
   const Matrix6d K_tool = transport_stiffness(result.K, tool);
   const spm::StiffnessIndices tool_indices = spm::stiffness_indices(K_tool);
+  // --loaded: the tangent stiffness at O of the robot deflected by the wrench there (M46).
+  std::optional<engine::NonlinearSolution> loaded;
+  Vector6d wrench = Vector6d::Zero();
+  if (options.nonlinear.enabled) {
+    if (options.wrench.empty()) {
+      throw UsageError("--loaded needs --wrench (the load the robot is under)");
+    }
+    if (options.solver == "vjm") {
+      throw UsageError(
+          "--solver vjm does not apply with --loaded: the large-displacement model is the MSA "
+          "structure");
+    }
+    wrench = parse_wrench(options.wrench);
+    spm::RobotStructureOptions structure_options;
+    structure_options.link_segments = options.nonlinear.link_segments;
+    loaded = solve_or_explain(spm::robot_structure(design, Q, result.theta, structure_options),
+                              wrench, options.nonlinear);
+    if (!loaded->tangent_stiffness) {
+      throw PoseError("the loaded robot's stiffness at O is infinite in some direction");
+    }
+  } else if (!options.wrench.empty()) {
+    throw UsageError("--wrench applies to stiffness only with --loaded");
+  }
 
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, result.theta, mode);
@@ -71,6 +98,16 @@ int spherical_stiffness(const RobotRequest& options) {
     out["tool_point_base"] = to_json(tool);
     out["K_tool"] = to_json(K_tool);
     out["indices_tool"] = indices_json(K_tool);
+    if (loaded) {
+      nlohmann::json part;
+      part["wrench"] = std::vector<double>(wrench.data(), wrench.data() + 6);
+      part["K"] = to_json(*loaded->tangent_stiffness);
+      part["deflection"] = std::vector<double>(loaded->output_deflection.data(),
+                                               loaded->output_deflection.data() + 6);
+      add_nonlinear_json(part, *loaded, result.K.ldlt().solve(wrench), options.nonlinear, true);
+      part.erase("tangent_stiffness");  // it is K
+      out["loaded"] = part;
+    }
     out["units"] =
         "K, K_tool: N/m, N/rad, N m/rad; rows (dp_x, dp_y, dp_z, dphi_x, dphi_y, dphi_z), "
         "columns (F_x, F_y, F_z, M_x, M_y, M_z); eigenvalues N/m and N m/rad; worst "
@@ -139,6 +176,16 @@ int spherical_stiffness(const RobotRequest& options) {
     out << " " << leg.rank;
   }
   out << "\n";
+  if (loaded) {
+    out << "\nLoaded by the wrench at O: deflection\n";
+    print_deflection(out, loaded->output_deflection);
+    print_nonlinear_summary(out, *loaded, result.K.ldlt().solve(wrench));
+    out << "tangent stiffness of the loaded robot at O (N/m, N/rad, N m/rad; material and "
+           "geometric parts):\n";
+    print_matrix(out, *loaded->tangent_stiffness,
+                 {"dp_x", "dp_y", "dp_z", "dphi_x", "dphi_y", "dphi_z"},
+                 {"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"});
+  }
   return 0;
 }
 
@@ -148,6 +195,11 @@ int run_stiffness(const RobotRequest& options) {
   if (is_mechanism_file(options.common.design_path)) {
     refuse_pose_flags(options.pose);
     refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
+    if (options.nonlinear.enabled || !options.wrench.empty()) {
+      throw UsageError(
+          "--loaded and --wrench do not apply to stiffness of a mechanism file yet: use "
+          "deflection --nonlinear, whose JSON has the loaded tangent_stiffness");
+    }
     return run_mechanism_stiffness(options.common.design_path, options.common.json);
   }
   return run_robot_command(RobotCommand::stiffness, options);
@@ -168,7 +220,19 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
   add_pose_options(*command, options->pose, true, false);
   add_planar_pose_option(*command, options->planar_pose);
   add_solver_option(*command, options->solver, true);
-  command->callback([options, &runner] { runner = [options] { return run_stiffness(*options); }; });
+  command->add_option("--wrench", options->wrench,
+                      "with --loaded: Fx,Fy,Fz,Mx,My,Mz at O, base frame (N, N m)");
+  options->nonlinear.flag = "--loaded";
+  add_nonlinear_options(*command, options->nonlinear, true,
+                        "also the tangent stiffness of the robot deflected by --wrench (large "
+                        "displacements, docs/model.md, section 8)");
+  command->callback([options, command, &runner] {
+    runner = [options, command] {
+      check_nonlinear_options(*command, options->nonlinear,
+                              !is_mechanism_file(options->common.design_path));
+      return run_stiffness(*options);
+    };
+  });
 }
 
 }  // namespace msa::cli

@@ -352,7 +352,12 @@ class NewtonSolver {
     double step_size = full_step;
     int halvings = 0;
     while (load_norm_ > 0.0 && factor < 1.0) {
-      const double target = std::min(1.0, factor + step_size);
+      // Snapped to the full load when within rounding of it (ten steps of 0.1 sum to
+      // 0.9999999999999999, which would leave a step of 1e-16).
+      double target = std::min(1.0, factor + step_size);
+      if (target > 1.0 - 1e-9 * full_step) {
+        target = 1.0;
+      }
       LargeMotionState trial = state;
       LoadStep step;
       step.load_factor = target;

@@ -136,5 +136,27 @@ TEST_F(NonlinearCommands, AWrenchTheRobotCannotCarryIsExitThreeNamingTheLoadFact
   EXPECT_NE(message.find("load factor"), std::string::npos) << message;
 }
 
+TEST_F(NonlinearCommands, StiffnessLoadedIsTheTangentOfTheDeflectedRobot) {
+  const std::string path = test::quoted(kExamples + "wrist-rehab.yaml");
+  const std::string pose = "stiffness " + path + " --orientation 0,0,0";
+  const nlohmann::json unloaded = run_json(pose);
+  // A tiny load: the loaded K is the unloaded K_C (to the nonlinear part, 1e-6 of it).
+  const nlohmann::json tiny = run_json(pose + " --wrench 0.001,0,0,0,0,0 --loaded");
+  const Matrix6d K = test::matrix6_of(unloaded.at("K"));
+  EXPECT_LT((test::matrix6_of(tiny.at("loaded").at("K")) - K).norm(), 1e-4 * K.norm());
+  EXPECT_EQ(tiny.at("K"), unloaded.at("K"));  // the unloaded keys are unchanged
+  // 10 N sideways at the handle: the loaded robot is another stiffness.
+  const nlohmann::json pushed = run_json(pose + " --wrench 10,0,0,0,1.2,0 --loaded");
+  const nlohmann::json& loaded = pushed.at("loaded");
+  EXPECT_GT((test::matrix6_of(loaded.at("K")) - K).norm(), 0.05 * K.norm());
+  EXPECT_EQ(loaded.at("steps").size(), 10u);
+  EXPECT_EQ(loaded.at("link_segments"), 4);
+  EXPECT_FALSE(loaded.contains("tangent_stiffness"));  // it is "K"
+  EXPECT_NE(error(pose + " --loaded", 2).find("--loaded needs --wrench"), std::string::npos);
+  EXPECT_NE(error(pose + " --wrench 1,0,0,0,0,0", 2).find("only with --loaded"), std::string::npos);
+  EXPECT_NE(error(pose + " --steps 3", 2).find("--steps applies only with --loaded"),
+            std::string::npos);
+}
+
 }  // namespace nonlinear_commands_test
 }  // namespace msa

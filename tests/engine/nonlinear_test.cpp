@@ -110,6 +110,7 @@ TEST(Nonlinear, ATipMomentRollsTheCantileverIntoACircle) {
   options.load_steps = 16;
   const NonlinearSolution solution = solve_nonlinear(c, W, options);
   ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+  EXPECT_EQ(solution.steps.size(), 16u);  // no step lost or added to rounding
   // Newton's tolerance (1e-10 of the load) on a structure 1 m long.
   EXPECT_LT(solution.nodes[n].position.norm(), 1e-8 * L);
   EXPECT_LT((solution.nodes[n].rotation - Matrix3d::Identity()).norm(), 1e-8);
@@ -162,6 +163,9 @@ TEST(Nonlinear, TipForceFollowsTheElastica) {
     const Structure c = cantilever(n, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
     const NonlinearSolution solution = solve_nonlinear(c, W);
     ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+    // Ten steps of 0.1, whose sum rounds below 1: still ten, the last at exactly 1.
+    ASSERT_EQ(solution.steps.size(), 10u);
+    EXPECT_EQ(solution.steps.back().load_factor, 1.0);
     const Vector3d tip(solution.nodes[n].position.x(), solution.nodes[n].position.y(),
                        solution.output_deflection(5));
     const double error = (tip - expected).norm();
