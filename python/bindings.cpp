@@ -13,6 +13,7 @@
 
 #include "bindings_support.hpp"
 #include "msa/constants.hpp"
+#include "msa/engine/nonlinear.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
@@ -20,6 +21,7 @@
 #include "msa/spatial.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/spm/vjm.hpp"
 #include "msa/study/report.hpp"
 #include "msa/study/study.hpp"
@@ -273,6 +275,65 @@ PYBIND11_MODULE(_core, m) {
       py::arg("point") = "centre",
       "Deflection (dp in m of the point, dphi in rad) under the wrench (F in N, M in N m) applied "
       "at O, or at the tool point with point='tool'.");
+  m.def(
+      "nonlinear_deflection",
+      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::array<double, 6>& w,
+         const std::string& mode, const std::string& point, int steps, int link_segments) {
+        if (steps < 1 || steps > 10000) {
+          throw InvalidInput("steps", "a whole number from 1 to 10000", std::to_string(steps));
+        }
+        if (link_segments < 1 || link_segments > 64) {
+          throw InvalidInput("link_segments", "a whole number from 1 to 64",
+                             std::to_string(link_segments));
+        }
+        const Vector6d wrench = wrench_of(w);
+        const Matrix3d Q = orientation(zyx);
+        const spm::RobotStiffness linear = robot(d, zyx, mode, "fast", 1e-6);
+        spm::RobotStructureOptions options;
+        options.link_segments = link_segments;
+        options.output_point = point_of(d, point);
+        engine::NonlinearOptions solver;
+        solver.load_steps = steps;
+        const engine::NonlinearSolution s = engine::solve_nonlinear(
+            spm::robot_structure(d, Q, linear.theta, options), wrench, solver);
+        const auto six = [](const Vector6d& v) {
+          return std::vector<double>(v.data(), v.data() + 6);
+        };
+        static const char* const kStatus[] = {"converged", "limit_point", "diverged"};
+        py::dict out;
+        out["status"] = kStatus[static_cast<int>(s.status)];
+        out["message"] = s.message;
+        out["load_factor"] = s.load_factor;
+        out["deflection"] = six(s.output_deflection);
+        out["linear_deflection"] = six(spm::platform_deflection(
+            transport_stiffness(linear.K, Q * point_of(d, point)), wrench));
+        out["tangent_stiffness"] =
+            s.tangent_stiffness ? py::object(matrix(*s.tangent_stiffness)) : py::object(py::none());
+        out["tangent_compliance"] = matrix(s.tangent_compliance);
+        out["critical_load_factor"] = s.critical_load_factor
+                                          ? py::object(py::float_(*s.critical_load_factor))
+                                          : py::object(py::none());
+        py::list load_steps;
+        for (const engine::LoadStep& step : s.steps) {
+          py::dict entry;
+          entry["load_factor"] = step.load_factor;
+          entry["iterations"] = step.iterations;
+          entry["residual"] = step.residual;
+          load_steps.append(entry);
+        }
+        out["steps"] = load_steps;
+        return out;
+      },
+      py::arg("design"), py::arg("orientation"), py::arg("wrench"), py::arg("mode") = "",
+      py::arg("point") = "centre", py::arg("steps") = 10, py::arg("link_segments") = 4,
+      "Large displacements (docs/model.md, section 8): the wrench (N, N m, a dead load at O or at "
+      "the tool point with point='tool') followed from zero in `steps` load steps, each curved "
+      "link in `link_segments` arcs. A dict: status ('converged', 'limit_point' where the "
+      "tangent stops being positive definite, or 'diverged'), message, load_factor (of the last "
+      "equilibrium), deflection (the point's displacement in m and the rotation vector in rad "
+      "there), linear_deflection (as deflection()), tangent_stiffness (6x6 at the point in the "
+      "loaded state, None if infinite), tangent_compliance, critical_load_factor (or None), steps "
+      "(load_factor, iterations, residual each).");
   m.def(
       "batch",
       [](const spm::Design& d, py::array_t<double, py::array::c_style | py::array::forcecast> poses,

@@ -43,6 +43,24 @@ def deflection(design, orientation, wrench, mode="", point="centre"):
     return _np.array(_core.deflection(design, tuple(orientation), tuple(wrench), mode, point))
 
 
+def nonlinear_deflection(design, orientation, wrench, mode="", point="centre", steps=10,
+                         link_segments=4):
+    """Large displacements (docs/model.md, section 8; the command line's deflection
+    --nonlinear): the wrench (F in N, M in N m, a dead load at O, or at the tool point with
+    point='tool') followed from zero in `steps` load steps, each curved link in `link_segments`
+    arcs. Returns a dict: 'status' ('converged'; 'limit_point' where the tangent stops being
+    positive definite; 'diverged'), 'message', 'load_factor' (of the last equilibrium),
+    'deflection' (numpy array: the point's displacement in m and the rotation vector in rad,
+    base frame), 'linear_deflection' (as deflection()), 'tangent_stiffness' (6x6 in the loaded
+    state at the point, None if infinite), 'tangent_compliance', 'critical_load_factor' (or
+    None) and 'steps' (load_factor, iterations, residual each)."""
+    result = _core.nonlinear_deflection(design, tuple(orientation), tuple(wrench), mode, point,
+                                        steps, link_segments)
+    result["deflection"] = _np.array(result["deflection"])
+    result["linear_deflection"] = _np.array(result["linear_deflection"])
+    return result
+
+
 def status_categorical(codes):
     """The status codes of `batch` (int8: 0 ok, 1 unreachable, 2 singular) as a pandas
     Categorical: compares with strings (status == "ok") at the cost of one byte per pose."""
@@ -65,7 +83,7 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     return result
 
 __all__ = ["Study", "sweep", "optimize", "Design", "PlanarDesign", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
-           "batch", "deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
+           "batch", "deflection", "nonlinear_deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
            "stiffness", "WRIST_PRESETS"]
 
 

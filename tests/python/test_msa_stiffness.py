@@ -55,6 +55,31 @@ def test_deflection_is_the_inverse_stiffness_times_the_wrench():
                        rtol=1e-10, atol=0)
 
 
+def test_nonlinear_deflection_limits_and_the_command_line():
+    design = example("wrist-rehab")
+    # At a tiny load the loaded tangent is K_C and the deflection the linear one (the
+    # nonlinear part is 1e-6 of it).
+    tiny = msa.nonlinear_deflection(design, (0, 0, 0), [0.001, 0, 0, 0, 0, 0])
+    assert tiny["status"] == "converged"
+    K = msa.stiffness(design, (0, 0, 0))
+    assert abs(tiny["tangent_stiffness"] - K).max() <= 1e-4 * abs(K).max()
+    difference = np.linalg.norm(tiny["deflection"] - tiny["linear_deflection"])
+    assert difference <= 1e-4 * np.linalg.norm(tiny["linear_deflection"])
+    # 10 N sideways at a handle 0.12 m above O: the same numbers as the program's JSON.
+    pushed = msa.nonlinear_deflection(design, (0, 0, 0), [10, 0, 0, 0, 1.2, 0], steps=8,
+                                      link_segments=2)
+    out = subprocess.run(
+        [CLI, "deflection", os.path.join(EXAMPLES, "wrist-rehab.yaml"), "--orientation", "0,0,0", "--wrench",
+         "10,0,0,0,1.2,0", "--nonlinear", "--steps", "8", "--link-segments", "2", "--json"],
+        check=True, capture_output=True, text=True)
+    program = json.loads(out.stdout)
+    assert np.linalg.norm(pushed["deflection"] - program["deflection"]) <= 1e-12 * np.linalg.norm(
+        pushed["deflection"])
+    assert len(pushed["steps"]) == 8 and pushed["critical_load_factor"] is None
+    with pytest.raises(ValueError, match="steps"):
+        msa.nonlinear_deflection(design, (0, 0, 0), [1, 0, 0, 0, 0, 0], steps=0)
+
+
 def test_forward_kinematics_contains_the_pose():
     design = example("non-symmetric")
     theta = msa.ik(design, (12, -7, 4), "+-+")
