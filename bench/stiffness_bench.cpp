@@ -21,7 +21,9 @@
 #include <thread>
 
 #include "msa/constants.hpp"
+#include "msa/elements/corotational.hpp"
 #include "msa/elements/straight_beam.hpp"
+#include "msa/engine/nonlinear.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/planar/batch.hpp"
@@ -222,6 +224,54 @@ void BM_LatticeTower(benchmark::State& state, TowerReuse reuse) {
   state.counters["ms"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// Issue 13's target: the nonlinear solution of the default design under a handle load (10 N
+// sideways at 0.12 m above O, at home; 20 N there is past the limit load), 10 load steps, each
+// curved link in `segments` arcs: the structure, Newton's iterations and the loaded tangent.
+void BM_NonlinearHandleLoad(benchmark::State& state, int segments) {
+  const spm::Design& design = design_named("wrist-rehab");
+  const Matrix3d Q = Matrix3d::Identity();
+  const spm::InverseKinematics ik = spm::inverse_kinematics(design, Q, {1, 1, 1});
+  spm::RobotStructureOptions options;
+  options.link_segments = segments;
+  const engine::Structure structure = spm::robot_structure(design, Q, ik.theta, options);
+  Vector6d wrench;
+  wrench << 10.0, 0.0, 0.0, 0.0, 1.2, 0.0;
+  int iterations = 0;
+  for (auto _ : state) {
+    const engine::NonlinearSolution solution = engine::solve_nonlinear(structure, wrench);
+    if (solution.status != engine::NonlinearStatus::converged) {
+      state.SkipWithError(solution.message.c_str());
+      break;
+    }
+    iterations = 0;
+    for (const engine::LoadStep& step : solution.steps) {
+      iterations += step.iterations;
+    }
+    benchmark::DoNotOptimize(solution.output_deflection.data());
+  }
+  state.counters["newton_iterations"] = iterations;
+  state.counters["ms"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// One co-rotational element's energy, forces and tangent (nested automatic differentiation).
+void BM_CorotationalElement(benchmark::State& state) {
+  const StraightBeam beam = make_straight_beam(0.3, rectangle_section(0.02, 0.01),
+                                               make_material(210e9, 0.3), BeamTheory::timoshenko);
+  const Vector3d p(0.0, 0.0, 0.0);
+  const Vector3d q(0.3, 0.0, 0.0);
+  const CorotationalElement element = make_corotational_element(
+      straight_beam_global_stiffness(beam, straight_beam_frame(p, q, Vector3d::UnitY())), p, q,
+      Vector3d::UnitY());
+  const NodeState i{Vector3d(0.001, 0.002, 0.0), rotation_matrix(Vector3d(0.1, 0.05, -0.1))};
+  const NodeState j{Vector3d(0.31, 0.02, 0.01), rotation_matrix(Vector3d(-0.05, 0.2, 0.15))};
+  for (auto _ : state) {
+    const CorotationalResponse r = corotational_response(element, i, j);
+    benchmark::DoNotOptimize(r.tangent.data());
+  }
 }
 
 // The engine's structured solver (eq. M17), models built per pose.
@@ -609,6 +659,13 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("planar/batch-512-poses", BM_PlanarBatch)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
+  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-1-segment", BM_NonlinearHandleLoad,
+                               1)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-4-segments",
+                               BM_NonlinearHandleLoad, 4)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("nonlinear/corotational-element", BM_CorotationalElement);
   benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower,
                                TowerReuse::fresh)
       ->Unit(benchmark::kMillisecond);
