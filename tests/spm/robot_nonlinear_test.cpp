@@ -68,7 +68,8 @@ TEST(RobotNonlinear, ASmallLoadGivesTheLinearDeflection) {
 
 // Splitting each curved link into arcs (exact compliances in series) leaves K_C as it is, and
 // under a patient's push the nonlinear deflection settles as the arcs get shorter: 10 N sideways
-// at a handle 0.12 m above O at home (O moves by about 24 mm and the platform turns by 18 deg in the linear model).
+// at a handle 0.12 m above O at home (O moves by about 24 mm and the platform turns by 18 deg in
+// the linear model).
 TEST(RobotNonlinear, SplitLinksKeepKcAndTheLoadedDeflectionConverges) {
   const Design design = test::example_designs().front();
   const Matrix3d Q = Matrix3d::Identity();
