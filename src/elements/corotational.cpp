@@ -113,7 +113,10 @@ CorotationalResponse corotational_response(const CorotationalElement& element, c
 }
 
 Vector3d rotation_vector(const Matrix3d& R) {
-  return log_of<double>(R);
+  // Through the quaternion, which stays accurate up to and at 180 deg (where the closed form of
+  // log_of divides by sin = 0); angles in [0, 180] deg.
+  const Eigen::AngleAxisd turn(R);
+  return turn.angle() * turn.axis();
 }
 
 Matrix3d rotation_matrix(const Vector3d& phi) {

@@ -208,26 +208,37 @@ void apply_increment(const LargeMotionModel& m, const VectorXd& increment,
 // Is the tangent still positive definite (M46)? Its determinant (LU) keeps the sign it has at
 // rest until an eigenvalue crosses zero: a limit point or a bifurcation. With joints the
 // Jacobian is the saddle-point matrix [K G^T; G 0], whose determinant changes sign exactly when
-// the stiffness on the constraints' null space loses an eigenvalue. Without joints and when the
-// tangent is symmetric (forces only: at equilibrium the elements' moments at each node cancel),
-// an LDL^T also counts eigenvalues crossing in pairs (a square column's two buckling modes).
-// Under an applied moment the tangent is not symmetric (a fixed moment vector is not
-// conservative in 3-D) and its symmetric part may be indefinite on a stable path (a cantilever
-// rolled up by a tip moment), so only the determinant is used there.
-bool keeps_its_sign(const SparseMatrix& jacobian, bool has_constraints, double rest_sign,
+// the stiffness on the constraints' null space loses an eigenvalue. When the tangent is symmetric
+// (forces only: at equilibrium the elements' moments at each node cancel), an LDL^T also counts
+// eigenvalues crossing in pairs (a square column's two buckling modes), which the determinant
+// misses: of K itself without joints, and with joints of K + rho G^T G, which is positive
+// definite exactly when K is on the constraints' null space once rho is large (Finsler's lemma;
+// rho = 1e4 max K_ii / max (G^T G)_ii puts the constrained directions four orders above the
+// stiffest element). Under an applied moment the tangent is not symmetric (a fixed moment
+// vector is not conservative in 3-D) and its symmetric part may be indefinite on a stable path
+// (a cantilever rolled up by a tip moment), so only the determinant is used there.
+bool keeps_its_sign(const SparseMatrix& jacobian, int twists, double rest_sign,
                     Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>& lu) {
   lu.compute(jacobian);
   if (lu.info() != Eigen::Success || lu.signDeterminant() != rest_sign) {
     return false;
   }
-  if (has_constraints) {
-    return true;
-  }
   const SparseMatrix transpose = jacobian.transpose();
   if ((jacobian - transpose).norm() > 1e-9 * jacobian.norm()) {
     return true;
   }
-  const SparseMatrix symmetric = 0.5 * (jacobian + transpose);
+  const SparseMatrix K = jacobian.topLeftCorner(twists, twists);
+  SparseMatrix symmetric = 0.5 * (K + SparseMatrix(K.transpose()));
+  const Eigen::Index constraints = jacobian.rows() - twists;
+  if (constraints > 0) {
+    const SparseMatrix G = jacobian.bottomLeftCorner(constraints, twists);
+    const SparseMatrix GtG = SparseMatrix(G.transpose()) * G;
+    const double largest_K = symmetric.diagonal().cwiseAbs().maxCoeff();
+    const double largest_G = GtG.diagonal().maxCoeff();
+    if (largest_G > 0.0) {
+      symmetric += (1e4 * largest_K / largest_G) * GtG;
+    }
+  }
   Eigen::SimplicialLDLT<SparseMatrix> ldlt(symmetric);
   return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
 }
@@ -272,6 +283,12 @@ class NewtonSolver {
       if (lu_.info() != Eigen::Success) {
         return false;
       }
+      if (lu_.signDeterminant() != rest_sign_) {
+        // An iterate where the tangent has lost an eigenvalue: the step would cross a limit
+        // point or jump to another branch (a snap-through), so it fails and is halved.
+        crossed_ = true;
+        return false;
+      }
       const VectorXd increment = -lu_.solve(residual);
       if (!increment.allFinite()) {
         return false;
@@ -301,7 +318,7 @@ class NewtonSolver {
   bool stable(const LargeMotionState& state) {
     VectorXd gradient;
     assemble_large_motion(model_, state.bodies, state.multipliers, gradient, last_jacobian_);
-    return keeps_its_sign(last_jacobian_, !model_.joints.empty(), rest_sign_, lu_);
+    return keeps_its_sign(last_jacobian_, model_.twists, rest_sign_, lu_);
   }
 
   // The condensed tangent compliance at the output, (J^-1)_oo: the inverse of
@@ -361,13 +378,30 @@ class NewtonSolver {
       LargeMotionState trial = state;
       LoadStep step;
       step.load_factor = target;
+      crossed_ = false;
       if (!equilibrate(trial, target, step)) {
         if (++halvings > options_.max_halvings) {
-          solution.status = NonlinearStatus::diverged;
-          solution.message = "Newton's method did not converge beyond the load factor " +
-                             std::to_string(factor) + " even with steps of " +
-                             std::to_string(step_size) + " (more load steps may help)" +
-                             (last_failure_.empty() ? "" : "; last failure: " + last_failure_);
+          std::ostringstream text;
+          text << std::setprecision(6);
+          if (crossed_) {
+            // The smallest steps still meet an unstable tangent: a limit point (a fold, where
+            // the load cannot grow) between here and the last step tried.
+            solution.status = NonlinearStatus::limit_point;
+            solution.critical_load_factor = factor + 0.5 * step_size;
+            text << "the tangent stiffness stops being positive definite at about "
+                 << *solution.critical_load_factor << " of the load (a limit point: the structure "
+                 << "snaps through or buckles); the state reported is the last stable "
+                    "equilibrium, at "
+                 << factor;
+          } else {
+            solution.status = NonlinearStatus::diverged;
+            text << "Newton's method did not converge beyond the load factor " << factor
+                 << " even with steps of " << step_size;
+            text << (last_failure_.empty() ? std::string(" (more load steps may help)")
+                                           : "; last failure: " + last_failure_ +
+                                                 " (more segments per link may help)");
+          }
+          solution.message = text.str();
           break;
         }
         step_size *= 0.5;
@@ -380,7 +414,8 @@ class NewtonSolver {
         text << "the tangent stiffness stops being positive definite at " << std::setprecision(6)
              << *solution.critical_load_factor
              << " of the load (buckling or a limit point); the state reported is the last "
-                "stable equilibrium";
+                "stable equilibrium, at "
+             << factor;
         solution.message = text.str();
         break;
       }
@@ -420,11 +455,15 @@ class NewtonSolver {
   }
 
  private:
-  // Bisection between a stable equilibrium at `low` (in `state`, updated) and an unstable one at
-  // `high`, each midpoint solved from the last stable state.
-  double locate_limit(LargeMotionState& state, double low, double high) {
+  // Bisection between a stable equilibrium at `low` (in `state` and `factor`, both updated to
+  // the last stable midpoint) and an unstable one at `high`, each midpoint solved from the last
+  // stable state.
+  double locate_limit(LargeMotionState& state, double& low, double high) {
     while (high - low > options_.critical_tolerance) {
       const double middle = 0.5 * (low + high);
+      if (!(middle > low && middle < high)) {
+        break;  // the interval is down to adjacent doubles
+      }
       LargeMotionState trial = state;
       LoadStep step;
       if (equilibrate(trial, middle, step) && stable(trial)) {
@@ -447,6 +486,7 @@ class NewtonSolver {
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
   SparseMatrix last_jacobian_;
   std::string last_failure_;
+  bool crossed_ = false;  // the last failed step met a tangent that had lost an eigenvalue
 };
 
 }  // namespace
@@ -461,10 +501,22 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
     throw InvalidInput("wrench", "finite forces (N) and moments (N m)", "non-finite ones");
   }
   if (options.load_steps < 1 || options.max_iterations < 1 || options.max_halvings < 0 ||
-      !(options.tolerance > 0.0) || !(options.critical_tolerance > 0.0)) {
+      !(options.tolerance >= 1e-15) || !(options.critical_tolerance >= 1e-12)) {
     throw InvalidInput("nonlinear options",
-                       "at least one load step and iteration, positive tolerances",
+                       "at least one load step and iteration, tolerances of at least 1e-15 "
+                       "(Newton) and 1e-12 (limit load)",
                        "steps " + std::to_string(options.load_steps));
+  }
+  // An internal mobility is the linear model's to name (M32): StructureSingular with the free
+  // motion and the elements involved. An output held rigidly by a joint is not an error here:
+  // the tangent compliance is reported, and no stiffness.
+  try {
+    StructureData data;
+    condensed_stiffness(structure, data);
+  } catch (const StructureSingular& error) {
+    if (error.kind() == StructureSingular::Kind::mobility) {
+      throw;
+    }
   }
   return NewtonSolver(structure, wrench, options).run();
 }

@@ -656,7 +656,7 @@ std::string quoted_list(const std::vector<std::string>& names, std::size_t shown
         "the structure's constraints are dependent: a closed loop of rigid bodies and joints is "
         "over-constrained, or an output is held rigidly in some direction (make a link in the "
         "way flexible or free a joint direction)",
-        {}, {});
+        {}, {}, StructureSingular::Kind::dependent_constraints);
   }
   std::vector<std::string> nodes;
   std::vector<int> node_indices;
@@ -762,7 +762,7 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
                 "joint " + quoted(structure.element(e).label) +
                     " joins two bodies that are each grounded or an output: the outputs are rigid "
                     "in its constrained directions (put a flexible element in between)",
-                {e}, {});
+                {e}, {}, StructureSingular::Kind::rigid_output);
           }
         }
         VectorXd mode = VectorXd::Zero(n);

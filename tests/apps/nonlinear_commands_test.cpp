@@ -125,8 +125,8 @@ TEST_F(NonlinearCommands, FlagsAreRefusedWhereTheyDoNotApply) {
 
 TEST_F(NonlinearCommands, AWrenchTheRobotCannotCarryIsExitThreeNamingTheLoadFactor) {
   // 20 N sideways at the handle at home: the solution stops near three quarters of the load
-  // (tests/spm/robot_nonlinear_test.cpp); the program says so rather than print a state that
-  // does not carry the wrench.
+  // (measured with 1 to 4 arcs per link: a snap-through near 15 N); the program says so rather
+  // than print a state that does not carry the wrench.
   const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
   const std::string message =
       error("deflection " + design +

@@ -155,6 +155,10 @@ TEST(Corotational, RotationVectorInvertsRodrigues) {
         << phi.transpose();
   }
   EXPECT_EQ(rotation_vector(Matrix3d::Identity()).norm(), 0.0);
+  // Exactly 180 deg: finite, pi long, about the axis (either sign is the same rotation).
+  const Vector3d half_turn = rotation_vector(Vector3d(1.0, -1.0, -1.0).asDiagonal());
+  EXPECT_NEAR(half_turn.norm(), kPi, 1e-15);
+  EXPECT_NEAR(std::abs(half_turn.x()), kPi, 1e-15);
 }
 
 TEST(Corotational, AnEndTurnedTooFarIsRefusedNamingTheRemedy) {

@@ -268,6 +268,96 @@ TEST(Nonlinear, ASpringHingeTurnsAsItsClosedForm) {
   }
 }
 
+// A square column has two buckling modes at one load, whose two eigenvalues cross zero
+// together and leave the determinant's sign as it was: the LDL^T test must see them, with a
+// joint in the structure too (the test of K + rho G^T G, M46).
+TEST(Nonlinear, ASquareColumnWithAHingeBucklesAtEulersLoad) {
+  const Section square = rectangle_section(0.01, 0.01);
+  const double L = 1.0;
+  const int n = 16;
+  StructureBuilder b;
+  std::vector<Vector3d> points;
+  for (int k = 0; k <= n; ++k) {
+    points.push_back(Vector3d(L * k / n, 0, 0));
+    b.add_node(points.back());
+  }
+  for (int k = 0; k < n; ++k) {
+    const StraightBeam beam =
+        make_straight_beam(L / n, square, kSteel, BeamTheory::euler_bernoulli);
+    b.add_element_stiffness(
+        k, k + 1,
+        straight_beam_global_stiffness(
+            beam, straight_beam_frame(points[k], points[k + 1], Vector3d::UnitY())));
+  }
+  const int cap = b.add_node(points[n], "cap");
+  b.add_joint(n, cap, revolute_joint(Vector3d::UnitX(), 1e3), "torsion hinge");
+  b.ground(0).add_output(cap);
+  const double P_cr = kPi * kPi * kSteel.youngs_modulus * square.inertia_normal / (4.0 * L * L);
+  Vector6d W = Vector6d::Zero();
+  W(0) = -1.5 * P_cr;
+  const NonlinearSolution solution = solve_nonlinear(b.build(), W);
+  ASSERT_EQ(solution.status, NonlinearStatus::limit_point) << solution.message;
+  EXPECT_NEAR(*solution.critical_load_factor * 1.5, 1.0, 1e-3);  // as the rectangular column
+  // The state reported is the last stable one, at the load factor reported.
+  EXPECT_LT(solution.load_factor, *solution.critical_load_factor);
+  EXPECT_GT(solution.load_factor, *solution.critical_load_factor - 1e-5);
+}
+
+// A shallow clamped arch under a load at its apex far above its limit load: the solver must
+// not step over the limit onto the snapped-through branch and call that converged.
+TEST(Nonlinear, AShallowArchSnapsThroughAndIsReportedNotJumped) {
+  StructureBuilder b;
+  std::vector<Vector3d> points;
+  const int n = 4;
+  const Vector3d A(-1, 0, 0);
+  const Vector3d C(0, 0.05, 0);
+  const Vector3d B(1, 0, 0);
+  for (int k = 0; k <= n; ++k) {
+    points.push_back(A + (C - A) * (static_cast<double>(k) / n));
+  }
+  for (int k = 1; k <= n; ++k) {
+    points.push_back(C + (B - C) * (static_cast<double>(k) / n));
+  }
+  for (const Vector3d& p : points) {
+    b.add_node(p);
+  }
+  for (int k = 0; k + 1 < static_cast<int>(points.size()); ++k) {
+    add_beam(b, points, k, k + 1, Vector3d::UnitZ(), BeamTheory::euler_bernoulli);
+  }
+  b.ground(0).ground(2 * n).add_output(n);
+  const Structure s = b.build();
+  // The limit load, from a load just above it located by bisection (1 kN).
+  Vector6d W = Vector6d::Zero();
+  W(1) = -1e3;
+  const NonlinearSolution located = solve_nonlinear(s, W);
+  ASSERT_EQ(located.status, NonlinearStatus::limit_point) << located.message;
+  const double limit = *located.critical_load_factor * 1e3;
+  // 30 kN, 150 times more: still the same limit (within the smallest step tried, 1/2560 of
+  // the load), the apex short of the snap (its height is 50 mm).
+  W(1) = -3e4;
+  const NonlinearSolution pushed = solve_nonlinear(s, W);
+  ASSERT_EQ(pushed.status, NonlinearStatus::limit_point) << pushed.message;
+  EXPECT_NEAR(*pushed.critical_load_factor * 3e4, limit, 3e4 / 2560.0);
+  EXPECT_GT(pushed.output_deflection(1), -0.05);
+}
+
+TEST(Nonlinear, AMechanismIsNamedNotBuckled) {
+  // A bar between two ball joints spins freely about its axis: the linear model's mobility
+  // report, not a limit point.
+  StructureBuilder b;
+  const std::vector<Vector3d> points{Vector3d(0, 0, 0), Vector3d(0, 0, 0), Vector3d(0.5, 0.1, 0),
+                                     Vector3d(0.5, 0.1, 0), Vector3d(0.5, 0.6, 0.2)};
+  for (const Vector3d& p : points) {
+    b.add_node(p);
+  }
+  b.add_joint(0, 1, spherical_joint(), "ball 1");
+  add_beam(b, points, 1, 2, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  b.add_joint(2, 3, spherical_joint(), "ball 2");
+  add_beam(b, points, 3, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
+  b.ground(0).ground(4).add_output(3);
+  EXPECT_THROW(solve_nonlinear(b.build(), Vector6d::Zero()), StructureSingular);
+}
+
 TEST(Nonlinear, BadRequestsAreRefused) {
   const Structure c = cantilever(2, Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d::UnitY());
   Vector6d W = Vector6d::Zero();
@@ -275,6 +365,9 @@ TEST(Nonlinear, BadRequestsAreRefused) {
   EXPECT_THROW(solve_nonlinear(c, W), InvalidInput);
   NonlinearOptions options;
   options.load_steps = 0;
+  EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
+  options = NonlinearOptions{};
+  options.critical_tolerance = 1e-20;  // below the spacing of doubles near 1: would never end
   EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
   // Two outputs: the condensed stiffness would be 12 x 12.
   StructureBuilder b;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "msa/engine/nonlinear.hpp"
+#include "msa/io/design_yaml.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
@@ -26,6 +27,7 @@ Matrix3d orientation_zyx_deg(double z, double y, double x) {
 // their exact stiffness at rest) give back the linear K_C. Two solvers of the same linear
 // equations at rest: 1e-10, the chain solvers' own agreement bar (M33).
 TEST(RobotNonlinear, UnloadedTangentIsTheLinearStiffness) {
+  int compared = 0;
   for (const Design& design : test::example_designs()) {
     for (const Matrix3d& Q : {Matrix3d(Matrix3d::Identity()), orientation_zyx_deg(20, -15, 10)}) {
       RobotStiffness linear;
@@ -39,8 +41,10 @@ TEST(RobotNonlinear, UnloadedTangentIsTheLinearStiffness) {
       ASSERT_TRUE(solution.tangent_stiffness.has_value()) << design.name;
       EXPECT_TRUE(test::near_diagonal_scaled(*solution.tangent_stiffness, linear.K, 1e-10))
           << design.name;
+      ++compared;
     }
   }
+  EXPECT_GE(compared, 7);  // every example at both poses but one that cannot reach (7 of 8)
 }
 
 TEST(RobotNonlinear, ASmallLoadGivesTheLinearDeflection) {
@@ -62,7 +66,7 @@ TEST(RobotNonlinear, ASmallLoadGivesTheLinearDeflection) {
   const engine::NonlinearSolution a = engine::solve_nonlinear(s, small);
   ASSERT_EQ(a.status, engine::NonlinearStatus::converged) << a.message;
   const Vector6d linear_small = linear.K.ldlt().solve(small);
-  // The nonlinear part grows with the deflection over the links' size: 1e-6 relative here.
+  // The nonlinear part grows with the deflection over the links' size: 1e-5 relative here.
   EXPECT_LT((a.output_deflection - linear_small).norm(), 1e-4 * linear_small.norm());
 }
 
@@ -106,7 +110,11 @@ TEST(RobotNonlinear, SplitLinksKeepKcAndTheLoadedDeflectionConverges) {
 // transported there (M3), for the rigid and the elastic platform, and the nonlinear one agrees
 // at zero load.
 TEST(RobotNonlinear, AnOutputPointOnThePlatformIsKcTransported) {
-  for (const Design& design : test::example_designs()) {
+  std::vector<Design> designs = test::example_designs();
+  designs.push_back(io::load_design(test::kExamples + "wrist-rehab-elastic-platform.yaml"));
+  ASSERT_TRUE(has_elastic_platform(designs.back()));
+  int compared = 0;
+  for (const Design& design : designs) {
     const Matrix3d Q = orientation_zyx_deg(15, 10, -5);
     RobotStiffness linear;
     try {
@@ -125,7 +133,9 @@ TEST(RobotNonlinear, AnOutputPointOnThePlatformIsKcTransported) {
     ASSERT_TRUE(solution.tangent_stiffness.has_value());
     EXPECT_TRUE(test::near_diagonal_scaled(*solution.tangent_stiffness, expected, 1e-10))
         << design.name;
+    ++compared;
   }
+  EXPECT_GE(compared, 5);  // the examples that reach the pose, the elastic platform among them
 }
 
 }  // namespace robot_nonlinear_test

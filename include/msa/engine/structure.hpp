@@ -50,14 +50,25 @@ struct StructureElement {
 /// reader can point at them.
 class StructureSingular : public SingularConfiguration {
  public:
-  StructureSingular(const std::string& message, std::vector<int> elements, std::vector<int> nodes)
-      : SingularConfiguration(message), elements_(std::move(elements)), nodes_(std::move(nodes)) {}
+  /// What makes the structure singular: a motion with the outputs held that nothing resists,
+  /// dependent constraints (an over-constrained rigid loop, or an output held rigidly), or a
+  /// joint between two bodies that are each grounded or an output.
+  enum class Kind { mobility, dependent_constraints, rigid_output };
+
+  StructureSingular(const std::string& message, std::vector<int> elements, std::vector<int> nodes,
+                    Kind kind = Kind::mobility)
+      : SingularConfiguration(message),
+        elements_(std::move(elements)),
+        nodes_(std::move(nodes)),
+        kind_(kind) {}
   const std::vector<int>& elements() const { return elements_; }
   const std::vector<int>& nodes() const { return nodes_; }
+  Kind kind() const { return kind_; }
 
  private:
   std::vector<int> elements_;
   std::vector<int> nodes_;
+  Kind kind_;
 };
 
 class StructureBuilder;
