@@ -380,18 +380,23 @@ class NewtonSolver {
       step.load_factor = target;
       crossed_ = false;
       if (!equilibrate(trial, target, step)) {
-        if (++halvings > options_.max_halvings) {
+        // Halvings count from the last success, but a step never gets smaller than the full
+        // step over 2^max_halvings (successes alone double it back only one step at a time).
+        const double smallest_step = std::ldexp(full_step, -options_.max_halvings);
+        if (++halvings > options_.max_halvings || step_size <= smallest_step) {
           std::ostringstream text;
           text << std::setprecision(6);
           if (crossed_) {
             // The smallest steps still meet an unstable tangent: a limit point (a fold, where
             // the load cannot grow) between here and the last step tried.
+            // Located by bisection like a limit found after a step (each midpoint whose Newton
+            // iterates stay stable and converge raises the lower bound).
             solution.status = NonlinearStatus::limit_point;
-            solution.critical_load_factor = factor + 0.5 * step_size;
-            text << "the tangent stiffness stops being positive definite at about "
-                 << *solution.critical_load_factor << " of the load (a limit point: the structure "
-                 << "snaps through or buckles); the state reported is the last stable "
-                    "equilibrium, at "
+            solution.critical_load_factor = locate_limit(state, factor, factor + step_size);
+            text << "the tangent stiffness stops being positive definite at the load factor "
+                 << *solution.critical_load_factor
+                 << " (a limit point: the structure snaps through or buckles); the state "
+                    "reported is the last stable equilibrium, at the load factor "
                  << factor;
           } else {
             solution.status = NonlinearStatus::diverged;
@@ -411,10 +416,10 @@ class NewtonSolver {
         solution.critical_load_factor = locate_limit(state, factor, target);
         solution.status = NonlinearStatus::limit_point;
         std::ostringstream text;
-        text << "the tangent stiffness stops being positive definite at " << std::setprecision(6)
-             << *solution.critical_load_factor
-             << " of the load (buckling or a limit point); the state reported is the last "
-                "stable equilibrium, at "
+        text << "the tangent stiffness stops being positive definite at the load factor "
+             << std::setprecision(6) << *solution.critical_load_factor
+             << " (buckling or a limit point); the state reported is the last stable "
+                "equilibrium, at the load factor "
              << factor;
         solution.message = text.str();
         break;
