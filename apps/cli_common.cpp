@@ -87,6 +87,10 @@ nlohmann::json to_json(const Matrix6d& M) {
   return rows;
 }
 
+nlohmann::json to_json(const Vector6d& v) {
+  return std::vector<double>(v.data(), v.data() + 6);
+}
+
 nlohmann::json to_json(const Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }

@@ -57,6 +57,7 @@ void require_finite(const nlohmann::json& document);
 
 nlohmann::json to_json(const Matrix6d& M);
 nlohmann::json to_json(const Vector3d& v);
+nlohmann::json to_json(const Vector6d& v);
 
 /// Prints a 6x6 matrix with row and column labels, `unit_note` underneath.
 void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::string>& row_labels,

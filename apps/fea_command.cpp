@@ -7,13 +7,19 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <vector>
 
 #include "commands.hpp"
+#include "msa/constants.hpp"
 #include "msa/fea/calculix.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/planar/stiffness.hpp"
+#include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "nonlinear_report.hpp"
 #include "planar_commands.hpp"
 #include "robots.hpp"
 
@@ -29,6 +35,9 @@ struct FeaOptions {
   int elements_along = 0;
   int elements_across = 2;
   std::string wrench;
+  std::string point = "centre";
+  NonlinearRequest nonlinear;
+  std::string load_factors = "0.25,0.5,0.75,1";
 };
 
 // What both robots' runs hand to the report: the two stiffnesses, the deck's size and files, and
@@ -120,6 +129,11 @@ std::optional<Vector6d> shape_wrench_of(const FeaOptions& options) {
 }
 
 int run_planar_fea(const FeaOptions& options) {
+  if (options.nonlinear.enabled) {
+    throw UsageError(
+        "--nonlinear applies to spherical designs only: the planar robot has no "
+        "large-displacement model yet");
+  }
   refuse_flag(options.pose.orientation, "--orientation", "planar-3rrr",
               "give the platform pose with --pose X,Y,PHI (m, m, deg)");
   const planar::Design design = io::load_planar_design(options.common.design_path);
@@ -146,6 +160,144 @@ int run_planar_fea(const FeaOptions& options) {
   return report_fea(options, c);
 }
 
+std::vector<double> parse_load_factors(const std::string& text) {
+  std::vector<double> factors;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const std::vector<double> one =
+        parse_number_list(item, 1, "--load-factors", "fractions of the wrench in (0, 1]", 1.0);
+    if (!(one[0] > 0.0) || (!factors.empty() && !(one[0] > factors.back()))) {
+      throw UsageError(
+          "--load-factors: expected increasing fractions of the wrench in (0, 1], "
+          "got '" +
+          text + "'");
+    }
+    factors.push_back(one[0]);
+  }
+  if (factors.empty() || factors.size() > 100) {
+    throw UsageError("--load-factors: expected 1 to 100 fractions of the wrench, got '" + text +
+                     "'");
+  }
+  return factors;
+}
+
+// |a - b| / |b|.
+double relative_difference(const Vector3d& a, const Vector3d& b) {
+  return (a - b).norm() / b.norm();
+}
+
+// fea --nonlinear (M48): CalculiX with NLGEOM beside the large-displacement MSA model and the
+// linear one, at each load factor of a force at the point.
+int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, const Matrix3d& Q,
+                      const spm::WorkingMode& mode) {
+  if (options.wrench.empty()) {
+    throw UsageError("--nonlinear needs --wrench (the load followed from zero)");
+  }
+  const Vector6d wrench = parse_wrench(options.wrench);
+  if (wrench.tail<3>().norm() != 0.0 || wrench.head<3>().norm() == 0.0) {
+    throw UsageError(
+        "--wrench: with --nonlinear a nonzero force and no moment (Fx,Fy,Fz,0,0,0): CalculiX "
+        "turns a moment on a rotation node with its rotation vector, not as the fixed moment of "
+        "the MSA model; apply the force at the tool point (--point tool) for a moment about O");
+  }
+  fea::LargeDeflectionLoad load;
+  load.force = wrench.head<3>();
+  load.point = point_in_platform(design, options.point);
+  load.load_factors = parse_load_factors(options.load_factors);
+  const fea::Deck deck =
+      fea::calculix_large_deflection_deck(design, Q, mode, mesh_of(options), load);
+  const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
+                                                       options.pose.singularity_threshold);
+  const Vector3d point = Q * load.point;
+  const Matrix6d K_point = transport_stiffness(msa.K, point);
+  spm::RobotStructureOptions structure_options;
+  structure_options.link_segments = options.nonlinear.link_segments;
+  structure_options.output_point = load.point;
+  const engine::Structure structure = spm::robot_structure(design, Q, msa.theta, structure_options);
+  const fea::FeaLargeDeflection fea = fea::run_calculix_large_deflection(deck, options.out);
+  struct Row {
+    double factor;
+    Vector6d fea, nonlinear, linear;
+  };
+  std::vector<Row> rows;
+  for (const fea::FeaLoadLevel& level : fea.levels) {
+    const Vector6d applied = level.load_factor * wrench;
+    const engine::NonlinearSolution solution =
+        solve_or_explain(structure, applied, options.nonlinear);
+    rows.push_back({level.load_factor, level.deflection, solution.output_deflection,
+                    spm::platform_deflection(K_point, applied)});
+    if (!rows.back().fea.allFinite() || !rows.back().nonlinear.allFinite() ||
+        !rows.back().linear.allFinite()) {
+      throw std::logic_error("a deflection is not finite");  // bounded inputs: a defect
+    }
+  }
+  if (!fea.complete) {
+    throw PoseError("CalculiX does not carry the whole wrench: " + fea.message);
+  }
+  const auto difference = [](const Vector6d& model, const Vector6d& reference) {
+    return std::array<double, 2>{relative_difference(model.head<3>(), reference.head<3>()),
+                                 relative_difference(model.tail<3>(), reference.tail<3>())};
+  };
+  if (options.common.json) {
+    nlohmann::json out = pose_json(design, Q, msa.theta, mode);
+    out["model"] = "nonlinear";
+    out["wrench"] = to_json(wrench);
+    out["point"] = options.point == "tool" ? "tool" : "centre";
+    out["point_base_m"] = to_json(point);
+    nlohmann::json levels = nlohmann::json::array();
+    for (const Row& row : rows) {
+      const auto nonlinear = difference(row.nonlinear, row.fea);
+      const auto linear = difference(row.linear, row.fea);
+      levels.push_back(
+          {{"load_factor", row.factor},
+           {"fea", to_json(row.fea)},
+           {"msa_nonlinear", to_json(row.nonlinear)},
+           {"msa_linear", to_json(row.linear)},
+           {"nonlinear_difference", {{"translation", nonlinear[0]}, {"rotation", nonlinear[1]}}},
+           {"linear_difference", {{"translation", linear[0]}, {"rotation", linear[1]}}}});
+    }
+    out["levels"] = levels;
+    out["link_segments"] = options.nonlinear.link_segments;
+    out["deck"] = fea.deck.string();
+    out["mesh"] = {{"nodes", fea.nodes}, {"elements", fea.elements}, {"type", "C3D20R"}};
+    out["ccx_seconds"] = fea.seconds;
+    out["units"] =
+        "deflections (dp_x, dp_y, dp_z) m of the point, (phi_x, phi_y, phi_z) rad (rotation "
+        "vector), base frame; differences |model - fea| / |fea|";
+    print_json(out);
+    return 0;
+  }
+  std::cout << "CalculiX large-deflection model (NLGEOM) of '" << design.name
+            << "': " << fea.elements << " elements, " << fea.nodes << " nodes, ccx "
+            << std::setprecision(3) << fea.seconds << " s\ndeck: " << fea.deck.string()
+            << "\nforce (N) " << wrench.head<3>().transpose() << " at "
+            << (options.point == "tool" ? "the tool point" : "O")
+            << "; |dp| (mm) of the point and |phi| (deg) of the platform, differences from "
+               "CalculiX\n\n";
+  std::cout << "  load  CalculiX |dp|  |phi|  MSA nonlinear |dp|  |phi|  diff dp    phi  "
+               "MSA linear |dp|  |phi|  diff dp    phi\n";
+  for (const Row& row : rows) {
+    const auto nonlinear = difference(row.nonlinear, row.fea);
+    const auto linear = difference(row.linear, row.fea);
+    const auto mm = [](const Vector6d& d) { return 1e3 * d.head<3>().norm(); };
+    const auto deg = [](const Vector6d& d) { return d.tail<3>().norm() / kDegree; };
+    const auto percent = [](double x) {
+      std::ostringstream text;
+      text << std::fixed << std::setprecision(2) << 100.0 * x << " %";
+      return text.str();
+    };
+    std::cout << std::fixed << std::setprecision(2) << std::setw(6) << row.factor << std::setw(15)
+              << mm(row.fea) << std::setw(7) << deg(row.fea) << std::setw(20) << mm(row.nonlinear)
+              << std::setw(7) << deg(row.nonlinear) << std::setw(9) << percent(nonlinear[0])
+              << std::setw(9) << percent(nonlinear[1]) << std::setw(17) << mm(row.linear)
+              << std::setw(7) << deg(row.linear) << std::setw(9) << percent(linear[0])
+              << std::setw(9) << percent(linear[1]) << "\n"
+              << std::defaultfloat;
+  }
+  return 0;
+}
+
 int run_fea(const FeaOptions& options) {
   if (robot_family(options.common.design_path).name == "planar-3rrr") {
     return run_planar_fea(options);
@@ -156,6 +308,12 @@ int run_fea(const FeaOptions& options) {
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  if (options.nonlinear.enabled) {
+    return run_nonlinear_fea(options, design, Q, mode);
+  }
+  if (options.point != "centre") {
+    throw UsageError("--point applies only with --nonlinear: K_fea is compared at O");
+  }
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
   const fea::Deck deck =
@@ -204,7 +362,24 @@ void add_fea_command(CLI::App& app, Runner& runner) {
       ->add_option("--elements-across", options->elements_across,
                    "elements across each side of the section (default 2)")
       ->check(CLI::Range(1, 8));
-  command->callback([options, &runner] { runner = [options] { return run_fea(*options); }; });
+  add_point_option(*command, options->point,
+                   "with --nonlinear: where the force acts and whose displacement is compared");
+  add_nonlinear_options(*command, options->nonlinear, true,
+                        "large displacements: CalculiX with NLGEOM (exact joints, the force "
+                        "ramped from zero) beside the large-displacement and the linear MSA "
+                        "models at each --load-factors (docs/model.md, M48)");
+  command->add_option("--load-factors", options->load_factors,
+                      "with --nonlinear: the fractions of --wrench compared, increasing, in (0, "
+                      "1] (default 0.25,0.5,0.75,1)");
+  command->callback([options, command, &runner] {
+    runner = [options, command] {
+      check_nonlinear_options(*command, options->nonlinear, true);
+      if (!options->nonlinear.enabled && command->get_option("--load-factors")->count() > 0) {
+        throw UsageError("--load-factors applies only with --nonlinear");
+      }
+      return run_fea(*options);
+    };
+  });
 }
 
 }  // namespace msa::cli

@@ -58,10 +58,6 @@ engine::NonlinearSolution solve_or_explain(const engine::Structure& structure,
 
 namespace {
 
-nlohmann::json six(const Vector6d& v) {
-  return std::vector<double>(v.data(), v.data() + 6);
-}
-
 // |a - b| / |b| for the translation and the rotation, each.
 std::string relative_text(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   if (!(b.norm() > 0.0)) {
@@ -78,7 +74,7 @@ void add_nonlinear_json(nlohmann::json& out, const engine::NonlinearSolution& so
                         const Vector6d& linear_deflection, const NonlinearRequest& request,
                         bool with_segments) {
   out["model"] = "nonlinear";
-  out["linear_deflection"] = six(linear_deflection);
+  out["linear_deflection"] = to_json(linear_deflection);
   out["load_steps"] = request.load_steps;
   if (with_segments) {
     out["link_segments"] = request.link_segments;

@@ -3,6 +3,8 @@
 #include "deck_writer.hpp"
 #include "msa/constants.hpp"
 
+#include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "msa/elements/corotational.hpp"
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
@@ -54,8 +57,24 @@ void link_mesh(Writer& w, const CurvedBeam& beam, const ArcPlacement& arc, doubl
 
 }  // namespace
 
-Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
-                   const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench) {
+namespace {
+
+// Large rotations (NLGEOM): what the deck adds for the load and the reading of the platform.
+struct LargeRotationParts {
+  std::vector<int> platform_nodes;  // the platform body's own points (the handle, its frame)
+  int load_node = 0;
+  std::vector<int> frame_nodes;  // r Q e_x, r Q e_y, r Q e_z
+  double frame_radius = 0.0;
+};
+
+// The spherical robot's deck. Linear: every joint as *EQUATIONs on the bodies' reference and
+// rotation nodes, the platform a pair of nodes at O (M25). Large rotations (`large`, M48): each
+// body also carries a node on its joint's axis, a revolute joint is two tied points (the
+// reference nodes at O, the axis nodes), the actuator a lever spring, and the platform a rigid
+// body with the load point and three frame points, whose displacements give its rotation.
+Deck robot_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
+                const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench,
+                const LargeDeflectionLoad* large) {
   using namespace detail;
   for (const spm::LinkDesign* link : {&design.proximal, &design.distal}) {
     if (link->section.shape != SectionShape::rectangle) {
@@ -71,6 +90,7 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
   const spm::InverseKinematics ik = spm::checked_inverse_kinematics(design, Q, mode, 0.0, false);
   Writer w;
   const Body platform{w.node(Vector3d::Zero()), w.node(Vector3d::Zero())};
+  LargeRotationParts parts;
   // Section sides from the constants (rectangle: A = radial normal, I_normal = normal radial^3/12).
   const auto sides = rectangle_sides;
   const auto [proximal_radial, proximal_normal] = sides(design.proximal.section);
@@ -80,6 +100,12 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
   const auto [platform_radial, platform_normal] =
       elastic ? sides(design.platform.section) : std::pair<double, double>(0.0, 0.0);
   std::vector<int> hub_face;  // the spokes' inner end faces
+  // A node of a body on an axis through O (large rotations), at distance r from O.
+  const auto axis_node = [&](std::vector<int>& body_nodes, const Vector3d& axis, double r) {
+    const int node = w.node(r * axis);
+    body_nodes.push_back(node);
+    return node;
+  };
   for (int i = 0; i < design.legs; ++i) {
     const spm::LegGeometry g = spm::leg_geometry(design, i, Q, ik.theta[i]);
     const Vector3d& u = g.u;
@@ -91,30 +117,64 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
               p_start, p_end);
     link_mesh(w, distal, g.distal_arc, distal_radial, distal_normal, mesh, "EDISTAL", d_start,
               d_end);
+    const bool base = design.actuation[i] == spm::Actuation::base;
+    int q1 = 0, q2 = 0, q3 = 0, q4 = 0, lever_end = 0, anchor = 0;
+    const double r = proximal.radius;
+    if (large) {
+      q1 = axis_node(p_start, u, proximal.radius);
+      q2 = axis_node(p_end, wv, proximal.radius);
+      q3 = axis_node(d_start, wv, proximal.radius);
+      q4 = axis_node(d_end, v, distal.radius);
+      // The actuator's lever: a point of the turning body r from the axis, and 10 r along the
+      // tangent its anchor on the other body (the ground for a base motor).
+      const Vector3d axis = base ? u : wv;
+      const Vector3d e = axis.unitOrthogonal();
+      const Vector3d at = (base ? Vector3d::Zero() : Vector3d(r * wv)) + r * e;
+      lever_end = w.node(at);
+      anchor = w.node(at + 10.0 * r * axis.cross(e));
+      (base ? p_start : d_start).push_back(lever_end);
+      if (base) {
+        w.constraints << "*BOUNDARY\n" << anchor << ", 1, 3\n";
+      } else {
+        p_end.push_back(anchor);
+      }
+    }
     const Body b1 = rigid_body(w, "NP" + leg + "A", p_start);
     const Body b2 = rigid_body(w, "NP" + leg + "B", p_end);
     const Body b3 = rigid_body(w, "ND" + leg + "A", d_start);
     const Body b4 = rigid_body(w, "ND" + leg + "B", d_end);
-    const bool base = design.actuation[i] == spm::Actuation::base;
     // Joint 1-2 about u: translations fixed, rotation about u only (elastic when base-actuated).
     w.constraints << "*BOUNDARY\n" << b1.ref << ", 1, 3\n";
-    rotation_parallel(w, Body{}, b1, u);
     // Joint 3-4 about w (elastic when middle-actuated); the reference nodes at O make the rigid
     // segment R1 w -> R2 w part of the distal body.
     equal_translations(w, b2, b3);
-    rotation_parallel(w, b2, b3, wv);
     // Joint 5-6 about v to the platform: its rigid body, or the outer end of the leg's spoke,
     // whose inner end is tied to the platform body (M34: the hub, rigid to O, is that body).
     Body platform_side = platform;
+    int q5 = 0;
     if (elastic) {
       const Matrix3d R = Q * spm::platform_spoke_frame(design, i);
       std::vector<int> outer, inner;
       bar_mesh(w, design.distal.radius * v, Q * spm::platform_hub(design), R, platform_radial,
                platform_normal, mesh, 0, "EPLATFORM", outer, inner);
+      if (large) {
+        q5 = axis_node(outer, v, distal.radius);
+      }
       platform_side = rigid_body(w, "NS" + leg + "A", outer);
       hub_face.insert(hub_face.end(), inner.begin(), inner.end());
+    } else if (large) {
+      q5 = axis_node(parts.platform_nodes, v, distal.radius);
     }
     equal_translations(w, platform_side, b4);
+    if (large) {
+      tie_points(w, 0, q1);
+      tie_points(w, q2, q3);
+      tie_points(w, q5, q4);
+      lever_spring(w, lever_end, anchor, design.actuator_stiffness, r, i + 1);
+      continue;
+    }
+    rotation_parallel(w, Body{}, b1, u);
+    rotation_parallel(w, b2, b3, wv);
     rotation_parallel(w, platform_side, b4, v);
     if (base) {
       torsion_spring(w, Body{}, b1, u, design.actuator_stiffness, i + 1);
@@ -122,8 +182,19 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
       torsion_spring(w, b2, b3, wv, design.actuator_stiffness, i + 1);
     }
   }
-  if (elastic) {
-    tie_to_body(w, "NHUB", hub_face, platform);
+  std::vector<int>& platform_nodes = elastic ? hub_face : parts.platform_nodes;
+  if (large) {
+    // The load point and three frame points, r along the platform's axes.
+    parts.load_node = w.node(Q * large->point);
+    platform_nodes.push_back(parts.load_node);
+    parts.frame_radius = design.distal.radius;
+    for (int k = 0; k < 3; ++k) {
+      parts.frame_nodes.push_back(w.node(parts.frame_radius * Q.col(k)));
+      platform_nodes.push_back(parts.frame_nodes.back());
+    }
+  }
+  if (elastic || large) {
+    tie_to_body(w, elastic ? "NHUB" : "NPLATFORMBODY", platform_nodes, platform);
   }
   std::vector<DeckMaterial> materials{
       {"EPROXIMAL", design.proximal.material.youngs_modulus,
@@ -133,7 +204,55 @@ Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::Work
     materials.push_back({"EPLATFORM", design.platform.material.youngs_modulus,
                          design.platform.material.poisson_ratio});
   }
-  return assemble_deck(w, "'" + design.name + "'", platform, materials, shape_wrench);
+  const std::string title = "'" + design.name + "'";
+  if (!large) {
+    return assemble_deck(w, title, platform, materials, shape_wrench);
+  }
+  // The ties' stiffness: 1e5 times the stiffest link's E h (the stiffness scale of one of its
+  // solid elements), so a tie stretches by 1e-5 of the link's own local deflection while the
+  // system stays well conditioned.
+  double scale = 0.0;
+  for (const spm::LinkDesign* link : {&design.proximal, &design.distal}) {
+    scale = std::max(scale, link->material.youngs_modulus * sides(link->section).first);
+  }
+  if (elastic) {
+    scale = std::max(scale, design.platform.material.youngs_modulus * platform_radial);
+  }
+  write_point_ties(w, 1e5 * scale);
+  std::vector<int> printed{parts.load_node, platform.ref};
+  printed.insert(printed.end(), parts.frame_nodes.begin(), parts.frame_nodes.end());
+  Deck deck = assemble_large_deflection_deck(w, title, platform, materials, parts.load_node,
+                                             large->force, large->load_factors, printed);
+  deck.point_nodes = printed;
+  deck.load_point = Q * large->point;
+  deck.frame_axes = Q;
+  deck.frame_radius = parts.frame_radius;
+  deck.load_factors = large->load_factors;
+  return deck;
+}
+
+}  // namespace
+
+Deck calculix_deck(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
+                   const MeshOptions& mesh, const std::optional<Vector6d>& shape_wrench) {
+  return robot_deck(design, Q, mode, mesh, shape_wrench, nullptr);
+}
+
+Deck calculix_large_deflection_deck(const spm::Design& design, const Matrix3d& Q,
+                                    const spm::WorkingMode& mode, const MeshOptions& mesh,
+                                    const LargeDeflectionLoad& load) {
+  if (!load.force.allFinite() || !load.point.allFinite()) {
+    throw InvalidInput("wrench", "finite forces (N) and a finite point (m)", "non-finite ones");
+  }
+  if (load.load_factors.empty() ||
+      !std::is_sorted(load.load_factors.begin(), load.load_factors.end()) ||
+      !(load.load_factors.front() > 0.0) || !(load.load_factors.back() <= 1.0) ||
+      std::adjacent_find(load.load_factors.begin(), load.load_factors.end()) !=
+          load.load_factors.end()) {
+    throw InvalidInput("load factors", "increasing fractions of the load in (0, 1]",
+                       std::to_string(load.load_factors.size()) + " values");
+  }
+  return robot_deck(design, Q, mode, mesh, std::nullopt, &load);
 }
 
 Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rotation_node) {
@@ -164,13 +283,24 @@ Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rota
   return C;
 }
 
-FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
-                       const std::string& job) {
+namespace {
+
+struct CcxRun {
+  std::filesystem::path inp;
+  std::string dat;  // empty when ccx wrote none
+  std::string log_path;
+  bool succeeded = false;
+  double seconds = 0.0;
+};
+
+// Writes the deck into `directory` as `job`.inp and runs ccx there.
+CcxRun run_ccx(const Deck& deck, const std::filesystem::path& directory, const std::string& job) {
   sys::create_output_directory(directory.string(), "--out");
-  const std::filesystem::path inp = directory / (job + ".inp");
+  CcxRun run;
+  run.inp = directory / (job + ".inp");
   {
     sys::OutputFiles outputs;
-    outputs.open(inp.string(), "--out") << deck.text;
+    outputs.open(run.inp.string(), "--out") << deck.text;
     outputs.commit();
   }
   // ccx without a shell: an argument vector, the directory as its working directory, a timeout,
@@ -186,20 +316,121 @@ FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
   std::filesystem::remove(directory / (job + ".dat"), ignored);
   const auto start = std::chrono::steady_clock::now();
   const sys::ProcessResult status = sys::run_process(request, "install Debian's calculix-ccx");
-  FeaResult result;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ifstream dat_file(directory / (job + ".dat"));
   std::stringstream dat;
   dat << dat_file.rdbuf();
-  if (!status.succeeded() || dat.str().empty()) {
-    throw EnvironmentFailure("ccx failed (see " + (directory / (job + ".log")).string() +
-                             "): " + sys::last_line_of(request.log_path));
+  run.dat = dat.str();
+  run.log_path = request.log_path;
+  run.succeeded = status.succeeded();
+  return run;
+}
+
+[[noreturn]] void ccx_failed(const CcxRun& run) {
+  throw EnvironmentFailure("ccx failed (see " + run.log_path +
+                           "): " + sys::last_line_of(run.log_path));
+}
+
+}  // namespace
+
+FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
+                       const std::string& job) {
+  const CcxRun run = run_ccx(deck, directory, job);
+  if (!run.succeeded || run.dat.empty()) {
+    ccx_failed(run);
   }
-  result.compliance =
-      compliance_from_dat(dat.str(), deck.platform_node, deck.platform_rotation_node);
+  FeaResult result;
+  result.seconds = run.seconds;
+  result.compliance = compliance_from_dat(run.dat, deck.platform_node, deck.platform_rotation_node);
   result.compliance = 0.5 * (result.compliance + result.compliance.transpose());
   result.K = result.compliance.inverse();
-  result.deck = inp;
+  result.deck = run.inp;
+  result.nodes = deck.nodes;
+  result.elements = deck.elements;
+  return result;
+}
+
+std::vector<FeaLoadLevel> large_deflection_from_dat(const std::string& dat, const Deck& deck) {
+  // Blocks "displacements (vx,vy,vz) for set NPOINTS and time  t", then "node ux uy uz" lines.
+  std::map<double, std::map<int, Vector3d>> blocks;
+  std::istringstream in(dat);
+  std::string line;
+  std::map<int, Vector3d>* block = nullptr;
+  while (std::getline(in, line)) {
+    const std::size_t at = line.find("displacements");
+    if (at != std::string::npos) {
+      const std::size_t time = line.find("time");
+      block = time == std::string::npos ? nullptr
+                                        : &blocks[std::strtod(line.c_str() + time + 4, nullptr)];
+      continue;
+    }
+    std::istringstream fields(line);
+    int node = 0;
+    Vector3d u;
+    if (block != nullptr && (fields >> node >> u.x() >> u.y() >> u.z())) {
+      (*block)[node] = u;
+    }
+  }
+  std::vector<FeaLoadLevel> levels;
+  for (const auto& [time, displacements] : blocks) {
+    const auto factor = std::find_if(deck.load_factors.begin(), deck.load_factors.end(),
+                                     [&](double f) { return std::abs(f - time) <= 1e-6; });
+    if (factor == deck.load_factors.end()) {
+      continue;  // not a printed load factor
+    }
+    std::vector<Vector3d> u;
+    for (const int node : deck.point_nodes) {
+      const auto found = displacements.find(node);
+      if (found == displacements.end() || !found->second.allFinite()) {
+        throw std::runtime_error(
+            "the CalculiX results lack the platform's displacements at load "
+            "factor " +
+            std::to_string(time));
+      }
+      u.push_back(found->second);
+    }
+    // The platform's rotation: the frame points (r Q e_k from O) moved to r R Q e_k, so
+    // R = B A^-1 with A, B the frame before and after (relative to the reference at O), made
+    // exactly orthogonal (the printed digits) by the nearest rotation.
+    Matrix3d B;
+    for (int k = 0; k < 3; ++k) {
+      B.col(k) = deck.frame_radius * deck.frame_axes.col(k) + u[2 + k] - u[1];
+    }
+    const Matrix3d A = deck.frame_radius * deck.frame_axes;
+    const Eigen::JacobiSVD<Matrix3d> svd(B * A.inverse(),
+                                         Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+    FeaLoadLevel level;
+    level.load_factor = *factor;
+    level.deflection << u[0], rotation_vector(R);
+    levels.push_back(level);
+  }
+  return levels;
+}
+
+FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
+                                                 const std::filesystem::path& directory,
+                                                 const std::string& job) {
+  if (deck.point_nodes.empty()) {
+    throw std::logic_error("run_calculix_large_deflection: not a large-deflection deck");
+  }
+  const CcxRun run = run_ccx(deck, directory, job);
+  FeaLargeDeflection result;
+  result.levels = large_deflection_from_dat(run.dat, deck);
+  if (!run.succeeded && result.levels.empty()) {
+    ccx_failed(run);
+  }
+  result.complete = result.levels.size() == deck.load_factors.size();
+  if (!result.complete) {
+    result.message =
+        "ccx stopped " +
+        (result.levels.empty()
+             ? std::string("before the first load factor")
+             : "after load factor " + std::to_string(result.levels.back().load_factor)) +
+        " (see " + run.log_path + "): " + sys::last_line_of(run.log_path);
+  }
+  result.seconds = run.seconds;
+  result.deck = run.inp;
   result.nodes = deck.nodes;
   result.elements = deck.elements;
   return result;

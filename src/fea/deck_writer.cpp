@@ -97,6 +97,45 @@ void torsion_spring(Writer& w, const Body& A, const Body& B, const Vector3d& a, 
   w.constraints << element.str();
 }
 
+void tie_points(Writer& w, int a, int b) {
+  w.point_ties.emplace_back(a, b);
+}
+
+void write_point_ties(Writer& w, double stiffness) {
+  for (int d = 1; d <= 3; ++d) {
+    std::ostringstream between;   // SPRING2: the two nodes
+    std::ostringstream grounded;  // SPRING1: the node
+    for (const auto& [a, b] : w.point_ties) {
+      if (a == 0) {
+        grounded << w.next_element++ << ", " << b << "\n";
+      } else {
+        between << w.next_element++ << ", " << b << ", " << a << "\n";
+      }
+    }
+    const std::string tag = std::to_string(d);
+    // Under *SPRING the degrees of freedom (integers) come first, then the stiffness (a real).
+    if (!between.str().empty()) {
+      w.constraints << "*ELEMENT, TYPE=SPRING2, ELSET=ETIE" << tag << "\n"
+                    << between.str() << "*SPRING, ELSET=ETIE" << tag << "\n"
+                    << d << ", " << d << "\n"
+                    << number(stiffness) << "\n";
+    }
+    if (!grounded.str().empty()) {
+      w.constraints << "*ELEMENT, TYPE=SPRING1, ELSET=EGROUND" << tag << "\n"
+                    << grounded.str() << "*SPRING, ELSET=EGROUND" << tag << "\n"
+                    << d << "\n"
+                    << number(stiffness) << "\n";
+    }
+  }
+}
+
+void lever_spring(Writer& w, int lever_end, int anchor, double stiffness, double r, int index) {
+  w.constraints << "*ELEMENT, TYPE=SPRINGA, ELSET=ESPRING" << index << "\n"
+                << w.next_element++ << ", " << lever_end << ", " << anchor << "\n"
+                << "*SPRING, ELSET=ESPRING" << index << "\n"
+                << number(stiffness / (r * r)) << "\n";
+}
+
 // A structured mesh of C3D20R hexahedra, ns x ne x nz elements: position(s, e, z) is the point at
 // the fraction s in [0, 1] along and the fractions e, z in [-1/2, 1/2] across, with (along, e, z)
 // right-handed. Returns the nodes of the start (s = 0) and end (s = 1) faces.
@@ -180,10 +219,10 @@ std::pair<double, double> rectangle_sides(const Section& s) {
   return {radial, s.area / radial};
 }
 
-Deck assemble_deck(const Writer& w, const std::string& title, const Body& output,
-                   const std::vector<DeckMaterial>& materials,
-                   const std::optional<Vector6d>& shape_wrench) {
-  std::ostringstream deck;
+namespace {
+// What every deck starts with: nodes, elements, sets, materials and sections, constraints.
+void write_model(std::ostream& deck, const Writer& w, const std::string& title, const Body& output,
+                 const std::vector<DeckMaterial>& materials) {
   deck << "** msa-stiffness: CalculiX model of " << title << " (SI units)\n"
        << "*NODE, NSET=NALL\n"
        << w.nodes.str() << w.elements.str() << w.sets.str() << "*NSET, NSET=NPLATFORM\n"
@@ -194,6 +233,14 @@ Deck assemble_deck(const Writer& w, const std::string& title, const Body& output
          << "*SOLID SECTION, ELSET=" << m.elset << ", MATERIAL=M" << m.elset << "\n";
   }
   deck << w.constraints.str();
+}
+}  // namespace
+
+Deck assemble_deck(const Writer& w, const std::string& title, const Body& output,
+                   const std::vector<DeckMaterial>& materials,
+                   const std::optional<Vector6d>& shape_wrench) {
+  std::ostringstream deck;
+  write_model(deck, w, title, output, materials);
   for (int load = 0; load < 6; ++load) {
     deck << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n"
          << (load < 3 ? output.ref : output.rot) << ", " << load % 3 + 1 << ", 1.0\n"
@@ -208,6 +255,38 @@ Deck assemble_deck(const Writer& w, const std::string& title, const Body& output
     }
     deck << "*NODE FILE\nU\n*END STEP\n";
   }
+  Deck result;
+  result.text = deck.str();
+  result.platform_node = output.ref;
+  result.platform_rotation_node = output.rot;
+  result.nodes = w.next_node - 1;
+  result.elements = w.next_element - 1;
+  return result;
+}
+
+Deck assemble_large_deflection_deck(const Writer& w, const std::string& title, const Body& output,
+                                    const std::vector<DeckMaterial>& materials, int load_node,
+                                    const Vector3d& force, const std::vector<double>& load_factors,
+                                    const std::vector<int>& printed_nodes) {
+  std::ostringstream deck;
+  write_model(deck, w, title, output, materials);
+  deck << "*NSET, NSET=NPOINTS\n";
+  for (std::size_t k = 0; k < printed_nodes.size(); ++k) {
+    deck << printed_nodes[k] << (k + 1 == printed_nodes.size() || k % 12 == 11 ? "\n" : ", ");
+  }
+  deck << "*TIME POINTS, NAME=TLEVELS\n";
+  for (std::size_t k = 0; k < load_factors.size(); ++k) {
+    deck << number(load_factors[k]) << (k + 1 == load_factors.size() || k % 6 == 5 ? "\n" : ", ");
+  }
+  // One step, the load ramped over its unit time (the load factor), at most 1/20 of it per
+  // increment so that every increment starts close to its equilibrium.
+  deck << "*STEP, NLGEOM, INC=10000\n*STATIC\n"
+       << number(0.05) << ", " << number(1.0) << ", " << number(1e-6) << ", " << number(0.05)
+       << "\n*CLOAD\n";
+  for (int k = 0; k < 3; ++k) {
+    deck << load_node << ", " << k + 1 << ", " << number(force(k)) << "\n";
+  }
+  deck << "*NODE PRINT, NSET=NPOINTS, TIME POINTS=TLEVELS\nU\n*NODE FILE\nU\n*END STEP\n";
   Deck result;
   result.text = deck.str();
   result.platform_node = output.ref;

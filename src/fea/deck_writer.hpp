@@ -24,6 +24,9 @@ struct Writer {
   std::ostringstream nodes, elements, sets, constraints;
   int next_node = 1;
   int next_element = 1;
+  /// Large rotations (NLGEOM): point ties, written by write_point_ties. Each pair's points
+  /// coincide at rest; a first node 0 is the ground.
+  std::vector<std::pair<int, int>> point_ties;
 
   int node(const Vector3d& p);
 };
@@ -49,6 +52,23 @@ void equal_translations(Writer& w, const Body& A, const Body& B);
 // about a; `index` names its element set.
 void torsion_spring(Writer& w, const Body& A, const Body& B, const Vector3d& a, double stiffness,
                     int index);
+
+// Large rotations (NLGEOM), where the *EQUATIONs on rotation nodes above are linearised: the point
+// `b` of one body is tied to the coincident point `a` of another (a == 0: to the ground) by stiff
+// springs on each global translation. Translations are linear in the displacements, so the tie
+// holds exactly at any rotation; two such points on a joint's axis (the reference nodes at O and
+// one more) make an exact revolute joint.
+void tie_points(Writer& w, int a, int b);
+
+// The ties' elements (SPRING2 between two bodies, SPRING1 to the ground, one set per direction)
+// of `stiffness` (N/m).
+void write_point_ties(Writer& w, double stiffness);
+
+// Large rotations: a torsional spring of `stiffness` about an axis as a lever, a SPRINGA of
+// stiffness / r^2 from `lever_end` (a point of the turning body at distance r from the axis)
+// along the tangent to `anchor` (a point of the other body, or a grounded node, `length` away).
+// Its moment is k sin(phi) cos(phi) = k phi (1 - 2 phi^2 / 3 + ...): 0.2 % low at 3 deg.
+void lever_spring(Writer& w, int lever_end, int anchor, double stiffness, double r, int index);
 
 // A structured mesh of C3D20R hexahedra, ns x ne x nz elements: position(s, e, z) is the point at
 // the fraction s in [0, 1] along and the fractions e, z in [-1/2, 1/2] across, with (along, e, z)
@@ -85,5 +105,12 @@ struct DeckMaterial {
 Deck assemble_deck(const Writer& w, const std::string& title, const Body& output,
                    const std::vector<DeckMaterial>& materials,
                    const std::optional<Vector6d>& shape_wrench);
+
+// The large-deflection deck (NLGEOM, M48): one step ramping `force` (N, base axes) at `load_node`
+// from zero, printing the displacements of the set NPOINTS at each load factor (*TIME POINTS).
+Deck assemble_large_deflection_deck(const Writer& w, const std::string& title, const Body& output,
+                                    const std::vector<DeckMaterial>& materials, int load_node,
+                                    const Vector3d& force, const std::vector<double>& load_factors,
+                                    const std::vector<int>& printed_nodes);
 
 }  // namespace msa::fea::detail

@@ -6,11 +6,15 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "msa/engine/nonlinear.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/planar/stiffness.hpp"
+#include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "support/cli_runner.hpp"
 
@@ -213,6 +217,125 @@ TEST(Calculix, CommandLine) {
           dir),
       2);
   EXPECT_NE(line.find("rectangle"), std::string::npos) << line;
+}
+
+// The large-deflection deck (M48): exact joints as tied points (no *EQUATION on rotation nodes,
+// whose rotation vectors do not compose linearly), a lever spring per actuator, one NLGEOM step.
+TEST(CalculixLargeDeflection, DeckKeepsTheJointsExact) {
+  const spm::Design design = example("wrist-rehab");
+  MeshOptions mesh;
+  mesh.elements_along = 10;
+  LargeDeflectionLoad load;
+  load.force = Vector3d(8.0, 0.0, 0.0);
+  load.point = design.tool_point;
+  load.load_factors = {0.25, 1.0};
+  const Deck deck =
+      calculix_large_deflection_deck(design, Matrix3d::Identity(), {1, 1, 1}, mesh, load);
+  // Equations only for the translations at O of joints 3-4 and 5-6 (3 each per leg): none on
+  // rotation nodes.
+  std::size_t equations = 0;
+  for (std::size_t at = deck.text.find("*EQUATION"); at != std::string::npos;
+       at = deck.text.find("*EQUATION", at + 1)) {
+    ++equations;
+  }
+  EXPECT_EQ(equations, 3u * 2u * 3u);
+  for (const char* keyword : {"*STEP, NLGEOM", "TYPE=SPRING2", "TYPE=SPRING1", "TYPE=SPRINGA",
+                              "TIME POINTS=TLEVELS", "NSET=NPLATFORMBODY"}) {
+    EXPECT_NE(deck.text.find(keyword), std::string::npos) << keyword;
+  }
+  // The load point, O and three frame points are printed; the load point is the handle.
+  ASSERT_EQ(deck.point_nodes.size(), 5u);
+  EXPECT_LT((deck.load_point - design.tool_point).norm(), 1e-15);
+  load.load_factors = {1.0, 0.5};
+  EXPECT_THROW(calculix_large_deflection_deck(design, Matrix3d::Identity(), {1, 1, 1}, mesh, load),
+               InvalidInput);
+}
+
+// The reader: a known rigid motion of the platform (30 deg about a skew axis and a translation)
+// printed with CalculiX's seven digits gives back the load point's displacement and the rotation
+// vector to that precision.
+TEST(CalculixLargeDeflection, ReadsThePlatformsRotationFromItsPoints) {
+  Deck deck;
+  deck.point_nodes = {7, 1, 20, 21, 22};
+  deck.load_point = Vector3d(0.01, 0.02, 0.08);
+  deck.frame_axes = spm::orientation_from_zyx(0.3, -0.2, 0.1);
+  deck.frame_radius = 0.15;
+  deck.load_factors = {0.5, 1.0};
+  const Vector3d phi = (kPi / 6.0) * Vector3d(1.0, -2.0, 0.5).normalized();
+  const Matrix3d R = Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
+  const Vector3d shift(1e-3, -2e-3, 0.5e-3);
+  std::vector<Vector3d> rest{deck.load_point, Vector3d::Zero()};
+  for (int k = 0; k < 3; ++k) {
+    rest.push_back(deck.frame_radius * deck.frame_axes.col(k));
+  }
+  std::string dat;
+  for (const double time : {0.25, 1.0}) {  // 0.25 is not a printed factor: skipped
+    char line[160];
+    std::snprintf(line, sizeof(line),
+                  " displacements (vx,vy,vz) for set NPOINTS and time  %.7E\n\n", time);
+    dat += line;
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      const Vector3d u = time * shift + (R - Matrix3d::Identity()) * rest[k];
+      std::snprintf(line, sizeof(line), "%10d %13.6E %13.6E %13.6E\n", deck.point_nodes[k], u.x(),
+                    u.y(), u.z());
+      dat += line;
+    }
+  }
+  const std::vector<FeaLoadLevel> levels = large_deflection_from_dat(dat, deck);
+  ASSERT_EQ(levels.size(), 1u);
+  EXPECT_EQ(levels[0].load_factor, 1.0);
+  const Vector3d expected = shift + (R - Matrix3d::Identity()) * deck.load_point;
+  // Seven digits of displacements of about 0.05 m: 5e-9 m each; over 0.15 m, 1e-7 rad.
+  EXPECT_LT((levels[0].deflection.head<3>() - expected).norm(), 3e-8);
+  EXPECT_LT((levels[0].deflection.tail<3>() - phi).norm(), 1e-6);
+  // A missing node is an error, not a zero.
+  const std::size_t last = dat.rfind("        22");
+  EXPECT_THROW(large_deflection_from_dat(dat.substr(0, last), deck), std::runtime_error);
+}
+
+// One quick case of `fea --nonlinear` (docs/validation.md has the table): the default design
+// pushed sideways at its handle by the force that deflects it by 20 % of the link radius in the
+// linear model. Both MSA models agree with CalculiX NLGEOM at 1 % of the radius (the linear
+// validation's +1.0 % of wrist-rehab, +1.4 % on this coarse mesh of 10 elements per link: bound
+// 2.5 %); at 20 % only the large-displacement model still does, the linear one is 10 % off.
+TEST(CalculixLargeDeflection, AgreesWithTheLargeDisplacementModel) {
+  const spm::Design design = example("wrist-rehab");
+  const Matrix3d Q = Matrix3d::Identity();
+  MeshOptions mesh;
+  mesh.elements_along = 10;
+  LargeDeflectionLoad load;
+  load.force = Vector3d(8.0, 0.0, 0.0);
+  load.point = design.tool_point;
+  load.load_factors = {0.05, 1.0};
+  const FeaLargeDeflection fea = run_calculix_large_deflection(
+      calculix_large_deflection_deck(design, Q, {1, 1, 1}, mesh, load), test::scratch_directory());
+  ASSERT_TRUE(fea.complete) << fea.message;
+  ASSERT_EQ(fea.levels.size(), 2u);
+  const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::dense);
+  const Matrix6d K_point = transport_stiffness(msa.K, Q * load.point);
+  spm::RobotStructureOptions options;
+  options.link_segments = 4;
+  options.output_point = load.point;
+  const engine::Structure structure = spm::robot_structure(design, Q, msa.theta, options);
+  const auto relative = [](const Vector6d& a, const Vector6d& b, int at) {
+    return (a.segment<3>(at) - b.segment<3>(at)).norm() / b.segment<3>(at).norm();
+  };
+  for (const FeaLoadLevel& level : fea.levels) {
+    Vector6d wrench = Vector6d::Zero();
+    wrench.head<3>() = level.load_factor * load.force;
+    const engine::NonlinearSolution nonlinear = engine::solve_nonlinear(structure, wrench);
+    ASSERT_EQ(nonlinear.status, engine::NonlinearStatus::converged) << nonlinear.message;
+    const Vector6d linear = spm::platform_deflection(K_point, wrench);
+    for (int at : {0, 3}) {
+      EXPECT_LT(relative(nonlinear.output_deflection, level.deflection, at), 0.025)
+          << level.load_factor;
+      if (level.load_factor < 0.1) {
+        EXPECT_LT(relative(linear, level.deflection, at), 0.025);
+      } else {
+        EXPECT_GT(relative(linear, level.deflection, at), 0.08);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "msa/planar/kinematics.hpp"
 #include "msa/spm/kinematics.hpp"
@@ -37,6 +38,14 @@ struct Deck {
   int platform_rotation_node = 0;  ///< its three degrees of freedom are the platform rotation
   int nodes = 0;
   int elements = 0;
+  /// Large-deflection decks only: the printed nodes (the load point, the platform's reference
+  /// at O, then three frame points frame_radius along the platform's axes), where the load acts
+  /// (base frame, m) and the load factors printed.
+  std::vector<int> point_nodes;
+  Vector3d load_point = Vector3d::Zero();
+  Matrix3d frame_axes = Matrix3d::Identity();  ///< the frame points' directions (Q)
+  double frame_radius = 0.0;
+  std::vector<double> load_factors;
 };
 
 /// The deck for `design` at orientation Q (mode for the actuated angles). Six unit load cases print
@@ -58,6 +67,23 @@ Deck calculix_deck(const planar::Design& design, const planar::Pose& pose,
                    const planar::WorkingMode& mode, const MeshOptions& mesh,
                    const std::optional<Vector6d>& shape_wrench = {});
 
+/// The load of a large-deflection run: a force (a dead load: fixed in the base frame) at a point
+/// of the platform.
+struct LargeDeflectionLoad {
+  Vector3d force = Vector3d::Zero();  ///< N, base axes
+  Vector3d point = Vector3d::Zero();  ///< platform frame, m (O, or the tool point)
+  /// The fractions of the force at which the deflection is printed: increasing, in (0, 1].
+  std::vector<double> load_factors{1.0};
+};
+
+/// The geometrically nonlinear deck (NLGEOM, docs/model.md M48) of the same solid model: joints
+/// kept exact at large rotations (each revolute joint two tied points on its axis), the actuator
+/// a lever spring, the platform a rigid body carrying the load point. One step ramps the force
+/// from zero. Throws as calculix_deck, and InvalidInput for non-finite loads or bad factors.
+Deck calculix_large_deflection_deck(const spm::Design& design, const Matrix3d& Q,
+                                    const spm::WorkingMode& mode, const MeshOptions& mesh,
+                                    const LargeDeflectionLoad& load);
+
 struct FeaResult {
   Matrix6d K;  ///< at O, base axes, SI
   Matrix6d compliance;
@@ -71,6 +97,33 @@ struct FeaResult {
 /// std::runtime_error (with ccx's last output line) when ccx is missing or fails.
 FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
                        const std::string& job = "spm");
+
+/// The deflection at one load factor: the load point's displacement and the platform's rotation
+/// vector, (dp; phi), m and rad, base frame.
+struct FeaLoadLevel {
+  double load_factor = 0.0;
+  Vector6d deflection = Vector6d::Zero();
+};
+
+struct FeaLargeDeflection {
+  std::vector<FeaLoadLevel> levels;  ///< one per load factor reached
+  bool complete = false;             ///< every load factor of the deck reached
+  std::string message;               ///< when not: where and why ccx stopped
+  double seconds = 0.0;              ///< wall time of ccx
+  std::filesystem::path deck;
+  int nodes = 0;
+  int elements = 0;
+};
+
+/// Runs a large-deflection deck as run_calculix does. Throws EnvironmentFailure when ccx fails
+/// or stops before the full load (its last output line), std::runtime_error when the results
+/// lack a load factor.
+FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
+                                                 const std::filesystem::path& directory,
+                                                 const std::string& job = "spm-nonlinear");
+
+/// The deflections at each load factor from the .dat of a large-deflection deck.
+std::vector<FeaLoadLevel> large_deflection_from_dat(const std::string& dat, const Deck& deck);
 
 /// The 6x6 compliance from a .dat file of six steps printing the two platform nodes.
 Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rotation_node);
