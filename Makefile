@@ -64,7 +64,8 @@ bench:
 validate:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory build
-	@$(BUILD_DIR)/bin/msa_validate > docs/validation.md.tmp && mv docs/validation.md.tmp docs/validation.md
+	@$(BUILD_DIR)/bin/msa_validate --large-deflection-csv $(BUILD_DIR)/large-deflection.csv > docs/validation.md.tmp && mv docs/validation.md.tmp docs/validation.md
+	@/usr/bin/python3 tools/plot_large_deflection.py $(BUILD_DIR)/large-deflection.csv docs/images/large-deflection.png
 	@cat docs/validation.md
 
 FUZZERS = design poses command_line study

@@ -371,7 +371,9 @@ PYBIND11_MODULE(_core, m) {
       "K_C and indices for many poses (an (N, 3) array of Z, Y, X in deg), computed without the "
       "GIL on all threads: a dict of numpy arrays, 'status_code' (int8: 0 ok, 1 unreachable, 2 "
       "singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and the index columns of `map` (N,), "
-      "NaN where not ok. SI units; indices at the tool point with point='tool'.");
+      "NaN where not ok. SI units; indices at the tool point with point='tool'. "
+      "loaded-deflection and linear-error (large displacements under `wrench`, a Newton path "
+      "per pose) only when `fields` names them.");
   m.attr("STATUS_NAMES") = py::make_tuple("ok", "unreachable", "singular");
   m.def(
       "pose_indices",

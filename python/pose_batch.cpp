@@ -51,6 +51,12 @@ py::dict evaluate_pose_batch(
     }
   }
   request.conditioning = request.indices && wanted("conditioning");
+  // The large-displacement indices cost a Newton path per pose: only when `fields` names them.
+  request.large_displacement = fields && (wanted("loaded-deflection") || wanted("linear-error"));
+  if (request.large_displacement && request.wrench.isZero()) {
+    throw InvalidInput("wrench", "a nonzero wrench for loaded-deflection and linear-error", "none");
+  }
+  request.deflection = request.deflection || request.large_displacement;
   const py::ssize_t k_rows = wanted("K") ? n : 0, theta_rows = wanted("theta") ? n : 0;
   py::array_t<double> K({k_rows, py::ssize_t(6), py::ssize_t(6)});
   py::array_t<double> theta({theta_rows, py::ssize_t(legs)});

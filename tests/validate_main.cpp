@@ -12,10 +12,13 @@
 #include <string>
 
 #include "msa/constants.hpp"
+#include "msa/engine/nonlinear.hpp"
 #include "msa/fea/calculix.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/planar/stiffness.hpp"
+#include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
 #include "msa/spm/vjm.hpp"
 #include "support/mechanism_frame_model.hpp"
 
@@ -68,8 +71,100 @@ void check(bool ok, const std::string& what) {
 
 }  // namespace
 
+// Large deflections (M48): CalculiX NLGEOM against the large-displacement MSA model (4 arcs per
+// link) and the linear one, for a force at a point of the platform whose linear deflection there
+// is 20 % of the distal link's radius, at 1 to 20 % of it. Rows to stdout, the differences to
+// `csv` for the plot (tools/plot_large_deflection.py).
+struct LargeDeflectionCase {
+  std::string design;
+  Vector3d zyx;         // deg
+  Vector3d direction;   // of the force, platform frame
+  bool at_tool = true;  // at the design's tool point, else at O
+  std::string label;
+};
+
+void large_deflection_rows(const std::string& examples, const fea::MeshOptions& mesh,
+                           const std::filesystem::path& scratch, std::FILE* csv) {
+  const std::vector<LargeDeflectionCase> cases{
+      {"wrist-rehab", {0, 0, 0}, {1, 0, 0}, true, "sideways at home"},
+      {"wrist-rehab", {20, -15, 10}, {0, 0, 1}, true, "along the platform axis"},
+      {"agile-eye", {10, 5, -5}, {1, 0, 0}, false, "sideways at O"}};
+  const std::vector<double> factors{0.05, 0.1, 0.25, 0.5, 0.75, 1.0};
+  for (const LargeDeflectionCase& c : cases) {
+    const spm::Design design = io::load_design(examples + c.design + ".yaml");
+    const Matrix3d Q =
+        spm::orientation_from_zyx(c.zyx(0) * kDegree, c.zyx(1) * kDegree, c.zyx(2) * kDegree);
+    const spm::WorkingMode mode = spm::default_mode(design);
+    const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense);
+    const Vector3d point = c.at_tool ? design.tool_point : Vector3d::Zero();
+    const Matrix6d K_point = transport_stiffness(msa.K, Q * point);
+    Vector6d unit = Vector6d::Zero();
+    unit.head<3>() = Q * c.direction;
+    const double radius = design.distal.radius;
+    const double force = 0.2 * radius / spm::platform_deflection(K_point, unit).head<3>().norm();
+    fea::LargeDeflectionLoad load;
+    load.force = force * unit.head<3>();
+    load.point = point;
+    load.load_factors = factors;
+    const fea::FeaLargeDeflection fea = fea::run_calculix_large_deflection(
+        fea::calculix_large_deflection_deck(design, Q, mode, mesh, load), scratch);
+    std::fprintf(stderr, "ccx NLGEOM: %s %s in %.1f s\n", c.design.c_str(), c.label.c_str(),
+                 fea.seconds);
+    const std::string where = c.design + " " + c.label;
+    check(fea.complete, "CalculiX NLGEOM short of the full load, " + where + ": " + fea.message);
+    spm::RobotStructureOptions options;
+    options.link_segments = 4;
+    options.output_point = point;
+    const engine::Structure structure = spm::robot_structure(design, Q, msa.theta, options);
+    double top_nonlinear = 0.0, top_linear = 0.0;
+    for (const fea::FeaLoadLevel& level : fea.levels) {
+      const Vector6d wrench = level.load_factor * force * unit;
+      const engine::NonlinearSolution nonlinear = engine::solve_nonlinear(structure, wrench);
+      check(nonlinear.status == engine::NonlinearStatus::converged,
+            "the large-displacement model short of the load, " + where + ": " + nonlinear.message);
+      const Vector6d linear = spm::platform_deflection(K_point, wrench);
+      const auto relative = [&](const Vector6d& model, int at) {
+        return 100.0 * (model.segment<3>(at) - level.deflection.segment<3>(at)).norm() /
+               level.deflection.segment<3>(at).norm();
+      };
+      const double d[4] = {relative(nonlinear.output_deflection, 0),
+                           relative(nonlinear.output_deflection, 3), relative(linear, 0),
+                           relative(linear, 3)};
+      std::printf(
+          "| %s | %g, %g, %g | %s, %.3g N | %.0f %% | %.2f, %.2f | %.2f, %.2f | %.2f, "
+          "%.2f |\n",
+          c.design.c_str(), c.zyx(0), c.zyx(1), c.zyx(2), c.label.c_str(),
+          level.load_factor * force, 100.0 * level.load_factor * 0.2,
+          1e3 * level.deflection.head<3>().norm(), level.deflection.tail<3>().norm() / kDegree,
+          d[0], d[1], d[2], d[3]);
+      if (csv != nullptr) {
+        std::fprintf(csv, "%s (%s),%.6g,%.6g,%.6g,%.6g,%.6g\n", c.design.c_str(), c.label.c_str(),
+                     100.0 * level.load_factor * 0.2, d[0], d[1], d[2], d[3]);
+      }
+      // Within the linear validation's bound for CalculiX (+6 %) at every level.
+      check(std::isfinite(d[0] + d[1]) && d[0] <= 6.0 && d[1] <= 6.0,
+            "large-displacement MSA vs CalculiX NLGEOM beyond 6 %, " + where);
+      top_nonlinear = std::max(d[0], d[1]);
+      top_linear = std::max(d[2], d[3]);
+    }
+    check(top_linear > top_nonlinear,
+          "the linear model closer to CalculiX NLGEOM than the nonlinear one at 20 %, " + where);
+  }
+}
+
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  std::FILE* csv = nullptr;
+  if (argc > 2 && std::strcmp(argv[1], "--large-deflection-csv") == 0) {
+    csv = std::fopen(argv[2], "w");
+    if (csv == nullptr) {
+      std::fprintf(stderr, "msa_validate: cannot write %s\n", argv[2]);
+      return 4;
+    }
+    std::fprintf(csv,
+                 "case,load_percent_of_radius,nonlinear_translation,nonlinear_rotation,"
+                 "linear_translation,linear_rotation\n");
+  }
   const std::string examples = std::string(MSA_SOURCE_DIR) + "/examples/";
   const std::vector<std::string> designs =
       quick ? std::vector<std::string>{"agile-eye"}
@@ -216,6 +311,20 @@ int main(int argc, char** argv) {
       }
     }
     std::printf(
+        "\n## Large deflections (CalculiX NLGEOM)\n\n"
+        "`fea --nonlinear` (M48): the same solid model, geometrically nonlinear, its joints kept "
+        "exact at large rotations, a force ramped from zero at a point of the platform (the "
+        "handle, or O). The full force deflects that point by 20 %% of the link radius in the "
+        "linear model; rows at 1 to 20 %%. Columns: CalculiX's displacement |dp| of the point and "
+        "rotation |phi| of the platform; then |model - CalculiX| / |CalculiX| of the translation "
+        "and of the rotation vector for the large-displacement MSA model (4 co-rotational arcs "
+        "per link, M40-M47) and for the linear one. ![differences against "
+        "load](images/large-deflection.png)\n\n"
+        "| design | pose Z,Y,X (deg) | force | load (of R) | CalculiX \\|dp\\| (mm), \\|phi\\| "
+        "(deg) | "
+        "nonlinear MSA (%%) | linear MSA (%%) |\n|---|---|---|---|---|---|---|\n");
+    large_deflection_rows(examples, mesh, scratch, csv);
+    std::printf(
         "\n## Why they differ\n\n"
         "- VJM and MSA are the same beam model solved by different algebra (bordered system of "
         "virtual joints versus the 84-unknown MSA system): they agree to rounding.\n"
@@ -235,8 +344,21 @@ int main(int argc, char** argv) {
         "- The planar robot's 400 mm links are stocky (40 x 60 mm, length 7 to 10 times the "
         "section): in the plane, where the links bend across their 40 mm width, +0.8 %%; out of "
         "the plane +2.0 to +2.4 %%, where they bend across their 60 mm height and twist, and the "
-        "rigid end faces restrain the warping of the rectangle most.\n");
+        "rigid end faces restrain the warping of the rectangle most.\n"
+        "- Under large deflections the large-displacement model keeps the linear validation's "
+        "difference (the solid model's stiffer joint faces) at every load, while the linear "
+        "model drifts: it misses the rotation of the links and of the platform under load, "
+        "so its error grows about in proportion to the deflection. The joints and springs of "
+        "the NLGEOM model are exact up to the lever springs of the actuators (moment k sin phi "
+        "cos phi, 0.2 %% low at 3 deg). The elastic platform is not in the table: CalculiX's "
+        "Newton iterations on it stall at 95 %% of the 20 %% load (the rotation node of one "
+        "spoke's outer face keeps being corrected by 1e-4 rad), where the MSA model converges "
+        "with a positive definite tangent; unexplained so far.\n");
   }
   std::filesystem::remove_all(scratch);
+  if (csv != nullptr && std::fclose(csv) != 0) {
+    std::fprintf(stderr, "msa_validate: cannot write the large-deflection table\n");
+    return 4;
+  }
   return failures == 0 ? 0 : 1;
 }

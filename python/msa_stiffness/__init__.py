@@ -75,7 +75,9 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     Categorical of ok, unreachable, singular), 'status_code' (int8, 0 1 2), 'K' (N, 6, 6), 'theta'
     (N, legs, deg) and every index of `map` (N,), NaN where the pose is not ok; indices at the
     tool point with point='tool'. `fields` (e.g. ("effective-rot-stiffness",), or "K", "theta")
-    returns only those (and the status): less memory for big batches."""
+    returns only those (and the status): less memory for big batches. The large-displacement
+    indices, loaded-deflection and linear-error (a Newton path per pose under `wrench`), are
+    computed only when `fields` names them."""
     result = _core.batch(design, _np.asarray(poses, dtype=float), mode, solver, threads, indices,
                          None if wrench is None else tuple(wrench), singularity_threshold, point,
                          None if fields is None else list(fields))

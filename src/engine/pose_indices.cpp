@@ -40,6 +40,14 @@ const std::vector<PoseIndex>& pose_indices() {
       {"deflection", "m", false, [](const R& r) { return r.deflection_magnitude; },
        "|dp| of the point under --wrench applied there", "displacement under the load",
        "displacement"},
+      {"loaded-deflection", "m", false, [](const R& r) { return r.loaded_deflection; },
+       "|dp| of the point under --wrench applied there, large displacements (the nonlinear "
+       "solution; M49)",
+       "displacement under the load, large displacements", "displacement"},
+      {"linear-error", "-", false, [](const R& r) { return r.linear_error; },
+       "how far the linear deflection under --wrench is from the large-displacement one: "
+       "|d_lin - d| / |d|, d = (dp; R dphi), R the distal link radius (M49)",
+       "linear model's error under the load", "relative error"},
       {"worst-force-deflection", "m/N", true, [](const R& r) { return r.worst_force_deflection; },
        "largest |dp| of the point per unit force applied there (no moment)",
        "worst displacement per unit force", "displacement per force"},
@@ -74,7 +82,9 @@ const PoseIndex* find_pose_index(const std::string& name) {
 void request_index(BatchRequest& request, const PoseIndex& index) {
   const std::string name = index.name;
   request.indices = request.indices || index.needs_indices;
-  request.deflection = request.deflection || name == "deflection";
+  const bool large = name == "loaded-deflection" || name == "linear-error";
+  request.deflection = request.deflection || name == "deflection" || large;
+  request.large_displacement = request.large_displacement || large;
   request.conditioning = request.conditioning || name == "conditioning";
 }
 
@@ -86,11 +96,15 @@ bool computes_index(const BatchRequest& request, const PoseIndex& index) {
   if (name == "conditioning") {
     return request.conditioning;
   }
+  if (name == "loaded-deflection" || name == "linear-error") {
+    return request.large_displacement;
+  }
   return !index.needs_indices || request.indices;
 }
 
 bool larger_is_better(const PoseIndex& index) {
-  return std::string(index.name).find("deflection") == std::string::npos;
+  const std::string name = index.name;
+  return name.find("deflection") == std::string::npos && name != "linear-error";
 }
 
 std::string pose_index_names() {

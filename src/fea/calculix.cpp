@@ -100,7 +100,7 @@ Deck robot_deck(const spm::Design& design, const Matrix3d& Q, const spm::Working
   const auto [platform_radial, platform_normal] =
       elastic ? sides(design.platform.section) : std::pair<double, double>(0.0, 0.0);
   std::vector<int> hub_face;  // the spokes' inner end faces
-  // A node of a body on an axis through O (large rotations), at distance r from O.
+  // A node of a body on an axis through O (large rotations), at distance r from O along it.
   const auto axis_node = [&](std::vector<int>& body_nodes, const Vector3d& axis, double r) {
     const int node = w.node(r * axis);
     body_nodes.push_back(node);
@@ -120,18 +120,25 @@ Deck robot_deck(const spm::Design& design, const Matrix3d& Q, const spm::Working
     const bool base = design.actuation[i] == spm::Actuation::base;
     int q1 = 0, q2 = 0, q3 = 0, q4 = 0, lever_end = 0, anchor = 0;
     const double r = proximal.radius;
+    // Large rotations: each body's reference node at its joint on the axis (near its face, which
+    // CalculiX's nonlinear rigid-body constraints converge best with) and a second axis node at
+    // O; a joint ties the two pairs.
+    Vector3d at1 = Vector3d::Zero(), at2 = Vector3d::Zero(), at4 = Vector3d::Zero();
     if (large) {
-      q1 = axis_node(p_start, u, proximal.radius);
-      q2 = axis_node(p_end, wv, proximal.radius);
-      q3 = axis_node(d_start, wv, proximal.radius);
-      q4 = axis_node(d_end, v, distal.radius);
+      at1 = proximal.radius * u;
+      at2 = proximal.radius * wv;
+      at4 = distal.radius * v;
+      q1 = axis_node(p_start, u, 0.0);
+      q2 = axis_node(p_end, wv, 0.0);
+      q3 = axis_node(d_start, wv, 0.0);
+      q4 = axis_node(d_end, v, 0.0);
       // The actuator's lever: a point of the turning body r from the axis, and 10 r along the
       // tangent its anchor on the other body (the ground for a base motor).
       const Vector3d axis = base ? u : wv;
       const Vector3d e = axis.unitOrthogonal();
-      const Vector3d at = (base ? Vector3d::Zero() : Vector3d(r * wv)) + r * e;
-      lever_end = w.node(at);
-      anchor = w.node(at + 10.0 * r * axis.cross(e));
+      const Vector3d lever = (base ? at1 : at2) + r * e;
+      lever_end = w.node(lever);
+      anchor = w.node(lever + 10.0 * r * axis.cross(e));
       (base ? p_start : d_start).push_back(lever_end);
       if (base) {
         w.constraints << "*BOUNDARY\n" << anchor << ", 1, 3\n";
@@ -139,14 +146,14 @@ Deck robot_deck(const spm::Design& design, const Matrix3d& Q, const spm::Working
         p_end.push_back(anchor);
       }
     }
-    const Body b1 = rigid_body(w, "NP" + leg + "A", p_start);
-    const Body b2 = rigid_body(w, "NP" + leg + "B", p_end);
-    const Body b3 = rigid_body(w, "ND" + leg + "A", d_start);
-    const Body b4 = rigid_body(w, "ND" + leg + "B", d_end);
+    const Body b1 = rigid_body(w, "NP" + leg + "A", p_start, at1);
+    const Body b2 = rigid_body(w, "NP" + leg + "B", p_end, at2);
+    const Body b3 = rigid_body(w, "ND" + leg + "A", d_start, at2);
+    const Body b4 = rigid_body(w, "ND" + leg + "B", d_end, at4);
     // Joint 1-2 about u: translations fixed, rotation about u only (elastic when base-actuated).
     w.constraints << "*BOUNDARY\n" << b1.ref << ", 1, 3\n";
-    // Joint 3-4 about w (elastic when middle-actuated); the reference nodes at O make the rigid
-    // segment R1 w -> R2 w part of the distal body.
+    // Joint 3-4 about w (elastic when middle-actuated); the reference nodes on the axis make the
+    // rigid segment R1 w -> R2 w part of the distal body.
     equal_translations(w, b2, b3);
     // Joint 5-6 about v to the platform: its rigid body, or the outer end of the leg's spoke,
     // whose inner end is tied to the platform body (M34: the hub, rigid to O, is that body).
@@ -158,18 +165,29 @@ Deck robot_deck(const spm::Design& design, const Matrix3d& Q, const spm::Working
       bar_mesh(w, design.distal.radius * v, Q * spm::platform_hub(design), R, platform_radial,
                platform_normal, mesh, 0, "EPLATFORM", outer, inner);
       if (large) {
-        q5 = axis_node(outer, v, distal.radius);
+        q5 = axis_node(outer, v, 0.0);
       }
-      platform_side = rigid_body(w, "NS" + leg + "A", outer);
+      platform_side = rigid_body(w, "NS" + leg + "A", outer, at4);
       hub_face.insert(hub_face.end(), inner.begin(), inner.end());
+      if (large) {
+        tie_points(w, platform_side.ref, b4.ref);
+      } else {
+        equal_translations(w, platform_side, b4);
+      }
     } else if (large) {
-      q5 = axis_node(parts.platform_nodes, v, distal.radius);
+      // The platform's one reference node is at O: its point at the joint is a node of its body,
+      // tied to b4's reference, and b4's node at O is tied to the platform's reference.
+      tie_points(w, axis_node(parts.platform_nodes, v, distal.radius), b4.ref);
+      tie_points(w, platform.ref, q4);
+    } else {
+      equal_translations(w, platform_side, b4);
     }
-    equal_translations(w, platform_side, b4);
     if (large) {
       tie_points(w, 0, q1);
       tie_points(w, q2, q3);
-      tie_points(w, q5, q4);
+      if (elastic) {
+        tie_points(w, q5, q4);
+      }
       lever_spring(w, lever_end, anchor, design.actuator_stiffness, r, i + 1);
       continue;
     }
@@ -372,9 +390,11 @@ std::vector<FeaLoadLevel> large_deflection_from_dat(const std::string& dat, cons
     }
   }
   std::vector<FeaLoadLevel> levels;
-  for (const auto& [time, displacements] : blocks) {
+  for (const auto& block_at_time : blocks) {
+    const double time = block_at_time.first;
+    const std::map<int, Vector3d>& displacements = block_at_time.second;
     const auto factor = std::find_if(deck.load_factors.begin(), deck.load_factors.end(),
-                                     [&](double f) { return std::abs(f - time) <= 1e-6; });
+                                     [time](double f) { return std::abs(f - time) <= 1e-6; });
     if (factor == deck.load_factors.end()) {
       continue;  // not a printed load factor
     }

@@ -43,6 +43,12 @@ void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mo
     throw InvalidInput("point", "the platform centre P (a planar-3rrr design has no tool point)",
                        "a point off P");
   }
+  if (request.large_displacement) {
+    throw InvalidInput("index",
+                       "an index of the linear model (planar-3rrr has no large-"
+                       "displacement model yet)",
+                       "loaded-deflection or linear-error");
+  }
   result = engine::PoseResult{};
   const InverseKinematics ik = inverse_kinematics(design, pose, mode);
   if (!ik.all_reachable()) {

@@ -10,6 +10,7 @@
 #include "msa/engine/structure.hpp"
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
+#include "msa/spm/robot_structure.hpp"
 
 namespace msa::spm {
 
@@ -63,6 +64,9 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
   }
   if (request.indices || request.deflection) {
     engine::fill_pose_indices(request, Q, result);
+  }
+  if (request.large_displacement && result.status == PoseStatus::ok) {
+    fill_large_displacement_indices(plan.design, Q, request, result);
   }
 }
 
@@ -131,6 +135,9 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
   }
   if (request.indices || request.deflection) {
     engine::fill_pose_indices(request, Q, result);
+  }
+  if (request.large_displacement && result.status == PoseStatus::ok) {
+    fill_large_displacement_indices(plan.design, Q, request, result);
   }
 }
 

@@ -1,7 +1,9 @@
 #include "msa/spm/robot_structure.hpp"
 
 #include "msa/elements/straight_beam.hpp"
+#include "msa/engine/nonlinear.hpp"
 #include "msa/errors.hpp"
+#include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::spm {
@@ -68,6 +70,41 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
   }
   add_output(builder, centre, design, Q, options.output_point);
   return builder.build();
+}
+
+void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
+                                     const engine::BatchRequest& request,
+                                     engine::PoseResult& result) {
+  RobotStructureOptions options;
+  options.link_segments = request.link_segments;
+  options.output_point = request.point;
+  engine::NonlinearOptions path;
+  path.load_steps = request.load_steps;
+  const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
+  engine::NonlinearSolution solution;
+  try {
+    solution =
+        engine::solve_nonlinear(robot_structure(design, Q, theta, options), request.wrench, path);
+  } catch (const SingularConfiguration&) {
+    result.status = engine::PoseStatus::singular;
+    return;
+  }
+  if (solution.status != engine::NonlinearStatus::converged) {
+    result.status = engine::PoseStatus::singular;  // the tangent's limit point (M46)
+    return;
+  }
+  // M49: translations and rotations on one scale, a rotation counted as the displacement it
+  // makes at the links' radius.
+  const double size = design.distal.radius;
+  const auto scaled = [&](Vector6d d) {
+    d.tail<3>() *= size;
+    return d;
+  };
+  const Vector6d linear =
+      platform_deflection(transport_stiffness(result.K, Q * request.point), request.wrench);
+  const Vector6d loaded = scaled(solution.output_deflection);
+  result.loaded_deflection = solution.output_deflection.head<3>().norm();
+  result.linear_error = (scaled(linear) - loaded).norm() / loaded.norm();
 }
 
 }  // namespace msa::spm

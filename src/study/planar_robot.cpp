@@ -60,6 +60,7 @@ StudyRobot planar_study_robot() {
   robot.output_point = "the platform centre P";
   robot.no_tool_point = "the planar robot's loads and indices are at the platform centre P";
   robot.no_clearance = "the clearance of links is a measure of the spherical robot only";
+  robot.no_large_displacement = "the planar robot has no large-displacement model yet";
   robot.read = [](const YAML::Node& root, const std::string& source,
                   std::vector<std::string>*) -> RobotDesign {
     return io::detail::read_planar_design_document(io::detail::Reader(source), root, source);

@@ -70,6 +70,7 @@ StudyRobot spherical_study_robot() {
   robot.keys = spherical_keys();
   robot.has_tool_point = true;
   robot.has_clearance = true;
+  robot.has_large_displacement = true;
   robot.read = [](const YAML::Node& root, const std::string& source,
                   std::vector<std::string>* warnings) -> RobotDesign {
     return io::detail::read_design_document(io::detail::Reader(source), root, source, warnings);

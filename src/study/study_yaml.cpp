@@ -82,6 +82,11 @@ Measure read_measure(const Reader& reader, const YAML::Node& entry, const std::s
     reader.fail(name_node.Mark(), key + "." + name_key,
                 "not for a " + robot.name + " design: " + robot.no_clearance);
   }
+  if ((m.index == "loaded-deflection" || m.index == "linear-error") &&
+      !robot.has_large_displacement) {
+    reader.fail(name_node.Mark(), key + "." + name_key,
+                "not for a " + robot.name + " design: " + robot.no_large_displacement);
+  }
   const YAML::Node over = entry["over"];
   if (!is_pose_measure(m.index)) {
     if (over) {
@@ -621,9 +626,16 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
       return false;
     };
-    if (uses("deflection") && !root["wrench"]) {
-      reader.fail(root.Mark(), "wrench",
-                  "the index 'deflection' needs a load: wrench: [Fx, Fy, Fz, Mx, My, Mz]");
+    for (const char* loaded : {"deflection", "loaded-deflection", "linear-error"}) {
+      if (uses(loaded) && !root["wrench"]) {
+        reader.fail(root.Mark(), "wrench",
+                    std::string("the index '") + loaded +
+                        "' needs a load: wrench: [Fx, Fy, Fz, Mx, My, Mz]");
+      }
+      if (uses(loaded) && loaded != std::string("deflection") && study.wrench.isZero()) {
+        reader.fail(root["wrench"].Mark(), "wrench",
+                    std::string("the index '") + loaded + "' needs a nonzero load");
+      }
     }
     if (const YAML::Node point = root["point"]) {
       const std::string written = reader.text(point, "point", "centre or tool");

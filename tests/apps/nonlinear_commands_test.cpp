@@ -158,5 +158,78 @@ TEST_F(NonlinearCommands, StiffnessLoadedIsTheTangentOfTheDeflectedRobot) {
             std::string::npos);
 }
 
+// `map --index linear-error,loaded-deflection` (M49): each cell as `deflection --nonlinear` at
+// that pose computes it (its deflection and linear_deflection, 1e-9: printed digits), and the
+// index refused where it cannot be computed.
+TEST_F(NonlinearCommands, MapLinearErrorIsTheDeflectionCommandsDifference) {
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  const std::string prefix = (dir_ / "linear-error").string();
+  const std::string out = test::quoted(prefix);
+  const test::RunResult map =
+      run("map " + design +
+          " --grid z:-20:20:2 --index linear-error,loaded-deflection --wrench 3,0,0,0,0,0 "
+          "--point tool --out " +
+          out);
+  ASSERT_EQ(map.status, 0) << map.err;
+  const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
+  ASSERT_EQ(lines.size(), 3u);  // the header and two cells
+  EXPECT_EQ(lines[0], "z (deg),y (deg),x (deg),status,linear-error (-),loaded-deflection (m)");
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    const std::vector<std::string> cells = test::csv_cells(lines[r]);
+    ASSERT_EQ(cells[3], "ok");
+    const nlohmann::json j = run_json("deflection " + design + " --orientation " + cells[0] +
+                                      ",0,0 --wrench 3,0,0,0,0,0 --point tool --nonlinear");
+    Vector6d d = six_of(j.at("deflection")), lin = six_of(j.at("linear_deflection"));
+    EXPECT_NEAR(std::stod(cells[5]), d.head<3>().norm(), 1e-9);
+    const double radius = 0.15;  // the design's distal radius
+    d.tail<3>() *= radius;
+    lin.tail<3>() *= radius;
+    EXPECT_NEAR(std::stod(cells[4]), (lin - d).norm() / d.norm(), 1e-9);
+  }
+  EXPECT_NE(error("map " + design + " --grid z:-20:20:2 --index linear-error --out " + out, 2)
+                .find("needs --wrench"),
+            std::string::npos);
+  EXPECT_NE(error("map " + design +
+                      " --grid z:-20:20:2 --index linear-error --wrench 0,0,0,0,0,0 --out " + out,
+                  2)
+                .find("nonzero"),
+            std::string::npos);
+  const std::string planar = test::quoted(kExamples + "planar-3rrr.yaml");
+  EXPECT_NE(
+      error("map " + planar +
+                " --grid x:-0.01:0.01:2 --index linear-error --wrench 1,0,0,0,0,0 --out " + out,
+            2)
+          .find("large-displacement"),
+      std::string::npos);
+}
+
+// `fea --nonlinear`'s flags, refused before any ccx run.
+TEST_F(NonlinearCommands, FeaNonlinearFlagsAreRefusedWhereTheyDoNotApply) {
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  const std::string out = " --out " + test::quoted((dir_ / "fea").string());
+  EXPECT_NE(error("fea " + design + " --orientation 0,0,0 --point tool" + out, 2).find("--point"),
+            std::string::npos);
+  EXPECT_NE(error("fea " + design + " --orientation 0,0,0 --nonlinear" + out, 2).find("--wrench"),
+            std::string::npos);
+  EXPECT_NE(
+      error("fea " + design + " --orientation 0,0,0 --nonlinear --wrench 1,0,0,0,0.1,0" + out, 2)
+          .find("no moment"),
+      std::string::npos);
+  EXPECT_NE(
+      error("fea " + design +
+                " --orientation 0,0,0 --nonlinear --wrench 1,0,0,0,0,0 --load-factors 0.5,0.2" +
+                out,
+            2)
+          .find("--load-factors"),
+      std::string::npos);
+  EXPECT_NE(error("fea " + design + " --orientation 0,0,0 --load-factors 0.5" + out, 2)
+                .find("--load-factors applies only with --nonlinear"),
+            std::string::npos);
+  const std::string planar = test::quoted(kExamples + "planar-3rrr.yaml");
+  EXPECT_NE(error("fea " + planar + " --pose 0,0,0 --nonlinear --wrench 1,0,0,0,0,0" + out, 2)
+                .find("--nonlinear"),
+            std::string::npos);
+}
+
 }  // namespace nonlinear_commands_test
 }  // namespace msa

@@ -231,14 +231,14 @@ TEST(CalculixLargeDeflection, DeckKeepsTheJointsExact) {
   load.load_factors = {0.25, 1.0};
   const Deck deck =
       calculix_large_deflection_deck(design, Matrix3d::Identity(), {1, 1, 1}, mesh, load);
-  // Equations only for the translations at O of joints 3-4 and 5-6 (3 each per leg): none on
-  // rotation nodes.
+  // Equations only for the translations of joint 3-4's reference nodes (3 per leg; the other
+  // joints' points are tied by springs): none on rotation nodes.
   std::size_t equations = 0;
   for (std::size_t at = deck.text.find("*EQUATION"); at != std::string::npos;
        at = deck.text.find("*EQUATION", at + 1)) {
     ++equations;
   }
-  EXPECT_EQ(equations, 3u * 2u * 3u);
+  EXPECT_EQ(equations, 3u * 3u);
   for (const char* keyword : {"*STEP, NLGEOM", "TYPE=SPRING2", "TYPE=SPRING1", "TYPE=SPRINGA",
                               "TIME POINTS=TLEVELS", "NSET=NPLATFORMBODY"}) {
     EXPECT_NE(deck.text.find(keyword), std::string::npos) << keyword;

@@ -333,3 +333,24 @@ def test_batch_fields_return_only_those_with_the_same_values():
     assert list(one["status"]) == list(full["status"])
     with pytest.raises(ValueError, match="fields"):
         msa.batch(design, poses, fields=("stiffnes",))
+
+
+def test_linear_error_index_is_the_nonlinear_deflections_difference():
+    """map(index=('linear-error', 'loaded-deflection')) (docs/model.md, M49): each cell as
+    nonlinear_deflection computes it, 1e-12; refused without a nonzero wrench."""
+    design = example("wrist-rehab")
+    wrench = [3, 0, 0, 0, 0, 0]
+    out = msa.map(design, "z:-20:20:2", index=("linear-error", "loaded-deflection"),
+                  wrench=wrench, point="tool")
+    radius = 0.15  # the design's distal radius
+    for k, z in enumerate((-20.0, 20.0)):
+        solution = msa.nonlinear_deflection(design, (z, 0, 0), wrench, point="tool")
+        d = np.array(solution["deflection"])
+        lin = np.array(solution["linear_deflection"])
+        d[3:] *= radius
+        lin[3:] *= radius
+        assert out["linear-error"][k] == pytest.approx(np.linalg.norm(lin - d) / np.linalg.norm(d),
+                                                       rel=1e-12)
+        assert out["loaded-deflection"][k] == pytest.approx(np.linalg.norm(d[:3]), rel=1e-12)
+    with pytest.raises(Exception, match="nonzero"):
+        msa.batch(design, [[0, 0, 0]], wrench=[0] * 6, fields=["linear-error"])

@@ -3,6 +3,7 @@ PNG that decodes, SVG text (kept as text) with the labels, units and title, PDF 
 the numbers behind them (axis limits, colour scales, drawn ellipsoid radii). The map fixtures are
 written here, as `msa-stiffness map` writes them, so that plot.py is tested on its own."""
 import html
+import importlib.util
 import itertools
 import json
 import math
@@ -12,6 +13,7 @@ import subprocess
 import warnings
 
 import matplotlib.image
+import matplotlib.pyplot
 import numpy as np
 import pytest
 
@@ -300,3 +302,40 @@ def test_draw_writes_the_format_of_the_extension_and_takes_fixed_scales(tmp_path
     assert "1 mm in the drawing = 0.2 deg/(N m)" in text
     r = run_cli("draw", design, "--orientation", "0,20,10", "--force-scale", "-1", "--out", out)
     assert r.returncode == 2 and "--force-scale" in r.stderr
+
+
+def test_large_deflection_plot_reads_back(tmp_path):
+    """tools/plot_large_deflection.py (docs/validation.md): the PNG decodes at the figure's size,
+    each panel's y axis covers its largest difference from 0, the x axis the loads; a bad table
+    is exit 2 and no picture."""
+    script = os.path.join(ROOT, "tools", "plot_large_deflection.py")
+    spec = importlib.util.spec_from_file_location("plot_large_deflection", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    table = tmp_path / "table.csv"
+    table.write_text(
+        "case,load_percent_of_radius,nonlinear_translation,nonlinear_rotation,"
+        "linear_translation,linear_rotation\n"
+        "a (x),1,1.0,1.1,1.2,1.3\na (x),20,1.1,1.2,11.0,10.0\n"
+        "b (y),1,2.0,2.1,3.0,4.0\nb (y),20,2.5,3.0,28.5,56.5\n")
+    out = tmp_path / "plot.png"
+    done = subprocess.run(["/usr/bin/python3", script, str(table), str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert matplotlib.image.imread(str(out)).shape[:2] == (550, 1100)  # 10 x 5 in, 110 dpi
+    cases = module.read_table(str(table))
+    assert list(cases) == ["a (x)", "b (y)"]
+    figure = module.plot(cases, str(tmp_path / "again.png"))
+    translation, rotation = figure.axes[:2]
+    assert translation.get_ylim()[0] == 0 and translation.get_ylim()[1] >= 28.5
+    assert rotation.get_ylim()[0] == 0 and rotation.get_ylim()[1] >= 56.5
+    assert translation.get_xlim()[0] == 0 and translation.get_xlim()[1] >= 20
+    assert "% of the link radius" in translation.get_xlabel()
+    matplotlib.pyplot.close(figure)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("case,load_percent_of_radius\na,not-a-number\n")
+    missing = tmp_path / "none.png"
+    done = subprocess.run(["/usr/bin/python3", script, str(bad), str(missing)],
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and "bad.csv" in done.stderr
+    assert not missing.exists()

@@ -7,6 +7,7 @@
 #include "msa/engine/nonlinear.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spatial.hpp"
+#include "msa/spm/batch.hpp"
 #include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
 #include "support/examples.hpp"
@@ -136,6 +137,61 @@ TEST(RobotNonlinear, AnOutputPointOnThePlatformIsKcTransported) {
     ++compared;
   }
   EXPECT_GE(compared, 5);  // the examples that reach the pose, the elastic platform among them
+}
+
+// The large-displacement indices (M49) through the batch, against a direct solve and the linear
+// deflection computed here: loaded-deflection is the solution's |dp| and linear-error the scaled
+// difference, to 1e-12 (the same arithmetic in another order). The linear model's error is of
+// first order in the load: halving the load halves it (to 5 %: the second-order remainder at
+// 1.5 and 3 N sideways is 2 %); a load past the structure's limit makes the pose singular.
+TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
+  const Design design = io::load_design(test::kExamples + "wrist-rehab.yaml");
+  const std::vector<Vector3d> zyx{Vector3d::Zero(), Vector3d(0.2, -0.1, 0.15)};
+  BatchRequest request;
+  request.point = design.tool_point;
+  request.large_displacement = true;
+  request.deflection = true;
+  const BatchPlan plan = make_batch_plan(design);
+  const auto run = [&](double force) {
+    request.wrench = Vector6d::Zero();
+    request.wrench(0) = force;
+    std::vector<PoseResult> results;
+    evaluate_batch(plan, zyx, default_mode(design), request, 2, results);
+    return results;
+  };
+  const std::vector<PoseResult> results = run(3.0);
+  for (std::size_t k = 0; k < zyx.size(); ++k) {
+    ASSERT_EQ(results[k].status, PoseStatus::ok);
+    const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
+    const RobotStiffness linear =
+        robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-6);
+    RobotStructureOptions options;
+    options.link_segments = 4;
+    options.output_point = design.tool_point;
+    const engine::NonlinearSolution solution =
+        engine::solve_nonlinear(robot_structure(design, Q, linear.theta, options), request.wrench);
+    const Vector6d lin =
+        platform_deflection(transport_stiffness(linear.K, Q * design.tool_point), request.wrench);
+    const double R = design.distal.radius;
+    Vector6d d = solution.output_deflection, e = lin - solution.output_deflection;
+    d.tail<3>() *= R;
+    e.tail<3>() *= R;
+    EXPECT_NEAR(results[k].loaded_deflection, solution.output_deflection.head<3>().norm(), 1e-14);
+    EXPECT_NEAR(results[k].linear_error, e.norm() / d.norm(), 1e-12);
+    EXPECT_GT(results[k].linear_error, 0.02);  // 3 N at the handle: a few percent
+  }
+  const std::vector<PoseResult> half = run(1.5);
+  for (std::size_t k = 0; k < zyx.size(); ++k) {
+    EXPECT_NEAR(results[k].linear_error / half[k].linear_error, 2.0, 0.1);
+  }
+  // 20 N sideways 0.12 m above O (the wrench at O) is past the limit point (about 15 N at home,
+  // tests/apps/nonlinear_commands_test.cpp): that pose becomes singular.
+  request.point = Vector3d::Zero();
+  request.wrench << 20.0, 0.0, 0.0, 0.0, 2.4, 0.0;
+  request.link_segments = 1;
+  std::vector<PoseResult> past;
+  evaluate_batch(plan, {Vector3d::Zero()}, default_mode(design), request, 1, past);
+  EXPECT_EQ(past[0].status, PoseStatus::singular);
 }
 
 }  // namespace robot_nonlinear_test

@@ -46,6 +46,12 @@ struct BatchRequest {
   Vector3d point = Vector3d::Zero();
   double singularity_threshold = 1e-6;
   Solver solver = Solver::fast;
+  /// The large-displacement solution under `wrench` at `point` (the indices loaded-deflection and
+  /// linear-error, M49): one Newton path per pose (load_steps steps), each curved link in
+  /// link_segments co-rotational arcs. Robots without a large-displacement model refuse it.
+  bool large_displacement = false;
+  int link_segments = 4;
+  int load_steps = 10;
 };
 
 struct PoseResult {
@@ -60,6 +66,11 @@ struct PoseResult {
   double worst_moment_deflection = 0.0;                   ///< rad/(N m)
   double deflection_magnitude = 0.0;                      ///< |dp| (m) under the wrench
   double rotation_magnitude = 0.0;                        ///< |dphi| (rad) under the wrench
+  /// With `large_displacement`: |dp| (m) of the point in the large-displacement solution under
+  /// the wrench, and the linear deflection's relative difference from it,
+  /// |d_lin - d| / |d| with d = (dp; R dphi), R the structure's size (M49).
+  double loaded_deflection = 0.0;
+  double linear_error = 0.0;
   /// Kinematic conditioning sigma_min(J) / sigma_max(J) of the Jacobian between the actuated
   /// rates and the platform's velocity (docs/model.md, M28; each robot defines J), dimensionless
   /// in [0, 1], 0 at a serial or parallel singularity. Filled with `indices` and `conditioning`

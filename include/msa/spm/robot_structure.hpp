@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "msa/engine/pose_result.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/spm/kinematics.hpp"
 
@@ -30,5 +31,14 @@ struct RobotStructureOptions {
 engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
                                   const std::vector<double>& theta,
                                   const RobotStructureOptions& options = {});
+
+/// The indices of large displacements (M49) for a pose whose result.K (K_C at O) and
+/// result.theta are filled: the robot's structure with its output at request.point
+/// (link_segments arcs per link) follows request.wrench from zero (load_steps steps). Fills
+/// loaded_deflection and linear_error; a pose whose structure does not carry the whole wrench
+/// (a limit point, a divergence) becomes singular.
+void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
+                                     const engine::BatchRequest& request,
+                                     engine::PoseResult& result);
 
 }  // namespace msa::spm

@@ -73,8 +73,10 @@ struct StudyRobot {
   std::string output_point = "the centre O";
   bool has_tool_point = false;
   bool has_clearance = false;
+  /// Whether the large-displacement indices (loaded-deflection, linear-error; M49) apply.
+  bool has_large_displacement = false;
   /// Why not, for the messages refusing them.
-  std::string no_tool_point, no_clearance;
+  std::string no_tool_point, no_clearance, no_large_displacement;
 
   /// Reads a base design: the root mapping of a design document (a design file or a study's
   /// inline design, choices applied) as the robot's design-file reader does, located errors in
