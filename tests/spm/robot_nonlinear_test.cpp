@@ -2,6 +2,7 @@
 // small load its deflection is the linear one, and under a patient's push the two part.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <vector>
 
 #include "msa/engine/nonlinear.hpp"
@@ -150,6 +151,9 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
   BatchRequest request;
   request.point = design.tool_point;
   request.large_displacement = true;
+  // Under the sanitizers (MSA_SANITIZED, each solve ~30 times slower) one arc per link: the
+  // comparison is of two paths through the same model, whatever its arcs.
+  request.link_segments = std::getenv("MSA_SANITIZED") != nullptr ? 1 : 4;
   request.deflection = true;
   const BatchPlan plan = make_batch_plan(design);
   const auto run = [&](double force) {
@@ -166,7 +170,7 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
     const RobotStiffness linear =
         robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-6);
     RobotStructureOptions options;
-    options.link_segments = 4;
+    options.link_segments = request.link_segments;
     options.output_point = design.tool_point;
     const engine::NonlinearSolution solution =
         engine::solve_nonlinear(robot_structure(design, Q, linear.theta, options), request.wrench);
