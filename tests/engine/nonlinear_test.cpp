@@ -10,10 +10,13 @@
 #include <functional>
 
 #include "msa/constants.hpp"
+#include "msa/elements/curved_beam.hpp"
 #include "msa/elements/joint.hpp"
 #include "msa/elements/straight_beam.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/errors.hpp"
+#include "msa/section.hpp"
+#include "msa/spatial.hpp"
 #include "support/matchers.hpp"
 
 namespace msa::engine {
@@ -380,6 +383,51 @@ TEST(Nonlinear, BadRequestsAreRefused) {
   b.add_element_stiffness(0, 1, K).add_element_stiffness(1, 2, K);
   b.ground(0).add_output(1).add_output(2);
   EXPECT_THROW(solve_nonlinear(b.build(), Vector6d::Zero()), InvalidInput);
+}
+
+// The textbook check of a curved element at large deflection (Bathe and Bolourchi 1979, and
+// Simo and Vu-Quoc 1986, Cardona and Geradin 1988 after them): a 45 deg arc of radius 100 in
+// the x-y plane, clamped at the origin, a 1 x 1 section (A = 1, I = 1/12, J = 1/6), E = 1e7,
+// G = 5e6 (shear factor 1.2), 8 elements (here exact arcs, M9, each co-rotational), loaded at
+// its tip by 600 out of the plane. The published tip positions are (47.2, 15.9, 53.4) (Bathe
+// and Bolourchi), (47.23, 15.79, 53.37) (Simo and Vu-Quoc) and, converged with shear,
+// (47.06, 15.57, 53.58): within 0.5 of each, about 0.8 % of the tip's 63 units of travel. The
+// linear solution (z = 98, no inward motion) is far outside.
+TEST(Nonlinear, TheBatheBolourchiBendReachesItsPublishedTipPosition) {
+  const double radius = 100.0;
+  const CurvedBeam whole = make_curved_beam(
+      radius, kPi / 4.0, custom_section(1.0, 1.0 / 12.0, 1.0 / 12.0, 1.0 / 6.0, 1.2),
+      make_material(1e7, 0.0), BeamTheory::timoshenko);
+  constexpr int kElements = 8;
+  CurvedBeam piece = whole;
+  piece.arc_angle = whole.arc_angle / kElements;
+  ArcPlacement arc;  // centre (0, 100, 0), from the origin towards +x about +z
+  arc.centre = Vector3d(0.0, radius, 0.0);
+  arc.start_direction = -Vector3d::UnitY();
+  arc.normal = Vector3d::UnitZ();
+  StructureBuilder b;
+  b.add_node(arc_start_point(whole, arc));
+  for (int k = 0; k < kElements; ++k) {
+    ArcPlacement part = arc;
+    part.start_direction = rotation_about(arc.normal, k * piece.arc_angle) * arc.start_direction;
+    b.add_node(arc_tip_point(piece, part));
+    b.add_flexible_link(k, k + 1, curved_beam_global_tip_compliance(piece, part));
+  }
+  b.ground(0).add_output(kElements);
+  const Structure s = b.build();
+  const Vector3d rest_tip = arc_tip_point(whole, arc);
+  ASSERT_LT((rest_tip - Vector3d(70.71, 29.29, 0.0)).norm(), 0.01);
+  Vector6d load = Vector6d::Zero();
+  load(2) = 600.0;
+  NonlinearOptions options;
+  options.load_steps = 20;
+  const NonlinearSolution solution = solve_nonlinear(s, load, options);
+  ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+  const Vector3d tip = rest_tip + solution.output_deflection.head<3>();
+  for (const Vector3d& published :
+       {Vector3d(47.2, 15.9, 53.4), Vector3d(47.23, 15.79, 53.37), Vector3d(47.06, 15.57, 53.58)}) {
+    EXPECT_LT((tip - published).cwiseAbs().maxCoeff(), 0.5) << tip.transpose();
+  }
 }
 
 }  // namespace nonlinear_test
