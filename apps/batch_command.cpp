@@ -272,17 +272,15 @@ int run_batch(const BatchOptions& options) {
   const std::vector<Field> fields = parse_fields(options.fields);
   request.solver = parse_solver(options.solver);
   request.singularity_threshold = options.singularity_threshold;
+  std::vector<const spm::PoseIndex*> indices;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::index) {
-      spm::request_index(request, *field.index);
+      indices.push_back(field.index);
     }
   }
-  // A given --wrench is always checked, whether or not a field uses it.
-  if (!options.wrench.empty()) {
-    request.wrench = parse_wrench(options.wrench);
-  } else if (request.deflection) {
-    throw UsageError("--wrench: the field 'deflection' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
-  }
+  // A given --wrench is always checked, whether or not a field uses it; the fields that need
+  // one are named (request_indices).
+  request_indices(request, indices, options.wrench);
   if (options.common.json) {
     struct stat out_info {
     }, stdout_info{};

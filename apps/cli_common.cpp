@@ -329,11 +329,11 @@ void request_indices(spm::BatchRequest& request, const std::vector<const spm::Po
   for (const spm::PoseIndex* index : indices) {
     spm::request_index(request, *index);
     if (request.deflection && wrench.empty()) {
-      throw UsageError("--wrench: the index '" + std::string(index->name) +
+      throw UsageError("--wrench: '" + std::string(index->name) +
                        "' needs --wrench Fx,Fy,Fz,Mx,My,Mz");
     }
     if (request.large_displacement && request.wrench.isZero()) {
-      throw UsageError("--wrench: the index '" + std::string(index->name) +
+      throw UsageError("--wrench: '" + std::string(index->name) +
                        "' needs a nonzero wrench (the load followed from zero)");
     }
   }

@@ -166,11 +166,12 @@ std::vector<double> parse_load_factors(const std::string& text) {
   std::string item;
   while (std::getline(in, item, ',')) {
     const std::vector<double> one =
-        parse_number_list(item, 1, "--load-factors", "fractions of the wrench in (0, 1]", 1.0);
-    if (!(one[0] > 0.0) || (!factors.empty() && !(one[0] > factors.back()))) {
+        parse_number_list(item, 1, "--load-factors", "fractions of the wrench in [1e-4, 1]", 1.0);
+    // CalculiX prints times with 7 digits: factors from 1e-4, 1e-4 apart, stay distinct.
+    if (!(one[0] >= 1e-4) || (!factors.empty() && !(one[0] >= factors.back() + 1e-4))) {
       throw UsageError(
-          "--load-factors: expected increasing fractions of the wrench in (0, 1], "
-          "got '" +
+          "--load-factors: expected increasing fractions of the wrench in [1e-4, 1], at least "
+          "1e-4 apart, got '" +
           text + "'");
     }
     factors.push_back(one[0]);
@@ -182,9 +183,12 @@ std::vector<double> parse_load_factors(const std::string& text) {
   return factors;
 }
 
-// |a - b| / |b|.
-double relative_difference(const Vector3d& a, const Vector3d& b) {
-  return (a - b).norm() / b.norm();
+// |a - b| / |b|; none when b is zero (no rotation, say) and a is not.
+std::optional<double> relative_difference(const Vector3d& a, const Vector3d& b) {
+  if (b.norm() > 0.0) {
+    return (a - b).norm() / b.norm();
+  }
+  return a == b ? std::optional<double>(0.0) : std::nullopt;
 }
 
 // fea --nonlinear (M48): CalculiX with NLGEOM beside the large-displacement MSA model and the
@@ -233,11 +237,16 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
     }
   }
   if (!fea.complete) {
-    throw PoseError("CalculiX does not carry the whole wrench: " + fea.message);
+    throw PoseError("CalculiX stops short of the whole wrench: " + fea.message +
+                    " (the MSA model carries every level reached)");
   }
   const auto difference = [](const Vector6d& model, const Vector6d& reference) {
-    return std::array<double, 2>{relative_difference(model.head<3>(), reference.head<3>()),
-                                 relative_difference(model.tail<3>(), reference.tail<3>())};
+    return std::array<std::optional<double>, 2>{
+        relative_difference(model.head<3>(), reference.head<3>()),
+        relative_difference(model.tail<3>(), reference.tail<3>())};
+  };
+  const auto json_of = [](const std::optional<double>& x) {
+    return x ? nlohmann::json(*x) : nlohmann::json();
   };
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, msa.theta, mode);
@@ -254,11 +263,14 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
            {"fea", to_json(row.fea)},
            {"msa_nonlinear", to_json(row.nonlinear)},
            {"msa_linear", to_json(row.linear)},
-           {"nonlinear_difference", {{"translation", nonlinear[0]}, {"rotation", nonlinear[1]}}},
-           {"linear_difference", {{"translation", linear[0]}, {"rotation", linear[1]}}}});
+           {"nonlinear_difference",
+            {{"translation", json_of(nonlinear[0])}, {"rotation", json_of(nonlinear[1])}}},
+           {"linear_difference",
+            {{"translation", json_of(linear[0])}, {"rotation", json_of(linear[1])}}}});
     }
     out["levels"] = levels;
     out["link_segments"] = options.nonlinear.link_segments;
+    out["load_steps"] = options.nonlinear.load_steps;
     out["deck"] = fea.deck.string();
     out["mesh"] = {{"nodes", fea.nodes}, {"elements", fea.elements}, {"type", "C3D20R"}};
     out["ccx_seconds"] = fea.seconds;
@@ -282,9 +294,12 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
     const auto linear = difference(row.linear, row.fea);
     const auto mm = [](const Vector6d& d) { return 1e3 * d.head<3>().norm(); };
     const auto deg = [](const Vector6d& d) { return d.tail<3>().norm() / kDegree; };
-    const auto percent = [](double x) {
+    const auto percent = [](const std::optional<double>& x) {
+      if (!x) {
+        return std::string("-");
+      }
       std::ostringstream text;
-      text << std::fixed << std::setprecision(2) << 100.0 * x << " %";
+      text << std::fixed << std::setprecision(2) << 100.0 * *x << " %";
       return text.str();
     };
     std::cout << std::fixed << std::setprecision(2) << std::setw(6) << row.factor << std::setw(15)
@@ -310,9 +325,6 @@ int run_fea(const FeaOptions& options) {
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
   if (options.nonlinear.enabled) {
     return run_nonlinear_fea(options, design, Q, mode);
-  }
-  if (options.point != "centre") {
-    throw UsageError("--point applies only with --nonlinear: K_fea is compared at O");
   }
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
@@ -374,8 +386,10 @@ void add_fea_command(CLI::App& app, Runner& runner) {
   command->callback([options, command, &runner] {
     runner = [options, command] {
       check_nonlinear_options(*command, options->nonlinear, true);
-      if (!options->nonlinear.enabled && command->get_option("--load-factors")->count() > 0) {
-        throw UsageError("--load-factors applies only with --nonlinear");
+      for (const char* flag : {"--load-factors", "--point"}) {
+        if (!options->nonlinear.enabled && command->get_option(flag)->count() > 0) {
+          throw UsageError(std::string(flag) + " applies only with --nonlinear");
+        }
       }
       return run_fea(*options);
     };

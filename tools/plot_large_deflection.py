@@ -16,14 +16,24 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 
+COLUMNS = ("case", "load_percent_of_radius", "nonlinear_translation", "nonlinear_rotation",
+           "linear_translation", "linear_rotation")
+
+
 def read_table(path):
+    """{case: {column: [values]}}; ValueError naming what is missing or not a number."""
     cases = {}
     with open(path, newline="") as table:
-        for row in csv.DictReader(table):
-            case = cases.setdefault(row["case"], {key: [] for key in row if key != "case"})
-            for key, value in row.items():
-                if key != "case":
-                    case[key].append(float(value))
+        reader = csv.DictReader(table)
+        missing = [name for name in COLUMNS if name not in (reader.fieldnames or ())]
+        if missing:
+            raise ValueError("missing columns " + ", ".join(missing))
+        for row in reader:
+            if any(row.get(name) is None for name in COLUMNS):
+                raise ValueError(f"line {reader.line_num}: a short row")
+            case = cases.setdefault(row["case"], {key: [] for key in COLUMNS[1:]})
+            for key in COLUMNS[1:]:
+                case[key].append(float(row[key]))
     return cases
 
 

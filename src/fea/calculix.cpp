@@ -262,12 +262,14 @@ Deck calculix_large_deflection_deck(const spm::Design& design, const Matrix3d& Q
   if (!load.force.allFinite() || !load.point.allFinite()) {
     throw InvalidInput("wrench", "finite forces (N) and a finite point (m)", "non-finite ones");
   }
-  if (load.load_factors.empty() ||
-      !std::is_sorted(load.load_factors.begin(), load.load_factors.end()) ||
-      !(load.load_factors.front() > 0.0) || !(load.load_factors.back() <= 1.0) ||
-      std::adjacent_find(load.load_factors.begin(), load.load_factors.end()) !=
-          load.load_factors.end()) {
-    throw InvalidInput("load factors", "increasing fractions of the load in (0, 1]",
+  // CalculiX prints times with 7 digits: factors from 1e-4 and 1e-4 apart stay distinct.
+  bool valid = !load.load_factors.empty() && load.load_factors.front() >= 1e-4 &&
+               load.load_factors.back() <= 1.0;
+  for (std::size_t k = 1; valid && k < load.load_factors.size(); ++k) {
+    valid = load.load_factors[k] >= load.load_factors[k - 1] + 1e-4;
+  }
+  if (!valid) {
+    throw InvalidInput("load factors", "increasing fractions of the load in [1e-4, 1], 1e-4 apart",
                        std::to_string(load.load_factors.size()) + " values");
   }
   return robot_deck(design, Q, mode, mesh, std::nullopt, &load);
@@ -435,19 +437,39 @@ FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
     throw std::logic_error("run_calculix_large_deflection: not a large-deflection deck");
   }
   const CcxRun run = run_ccx(deck, directory, job);
-  FeaLargeDeflection result;
-  result.levels = large_deflection_from_dat(run.dat, deck);
-  if (!run.succeeded && result.levels.empty()) {
-    ccx_failed(run);
+  // ccx's own verdict: the last *ERROR line of its log (e.g. "too many cutbacks" when its
+  // Newton iterations stall); none when it was killed or could not read the deck.
+  std::string ccx_error;
+  {
+    std::ifstream log(run.log_path);
+    std::string line;
+    while (std::getline(log, line)) {
+      const std::size_t at = line.find("*ERROR");
+      if (at != std::string::npos) {
+        ccx_error = line.substr(at);
+      }
+    }
   }
-  result.complete = result.levels.size() == deck.load_factors.size();
+  if (!run.succeeded && ccx_error.empty()) {
+    ccx_failed(run);  // killed, or no verdict: the environment (exit 4)
+  }
+  // A run that stopped may have left its last block half printed: only whole blocks are read.
+  std::string dat = run.dat;
+  if (!run.succeeded) {
+    const std::size_t last = dat.rfind("displacements");
+    dat = last == std::string::npos ? std::string() : dat.substr(0, last);
+  }
+  FeaLargeDeflection result;
+  result.levels = large_deflection_from_dat(dat, deck);
+  result.complete = run.succeeded && result.levels.size() == deck.load_factors.size();
   if (!result.complete) {
     result.message =
         "ccx stopped " +
         (result.levels.empty()
              ? std::string("before the first load factor")
              : "after load factor " + std::to_string(result.levels.back().load_factor)) +
-        " (see " + run.log_path + "): " + sys::last_line_of(run.log_path);
+        " (its Newton iterations; see " + run.log_path +
+        "): " + (ccx_error.empty() ? sys::last_line_of(run.log_path) : ccx_error);
   }
   result.seconds = run.seconds;
   result.deck = run.inp;

@@ -56,8 +56,8 @@ void torsion_spring(Writer& w, const Body& A, const Body& B, const Vector3d& a, 
 // Large rotations (NLGEOM), where the *EQUATIONs on rotation nodes above are linearised: the point
 // `b` of one body is tied to the coincident point `a` of another (a == 0: to the ground) by stiff
 // springs on each global translation. Translations are linear in the displacements, so the tie
-// holds exactly at any rotation; two such points on a joint's axis (the reference nodes at O and
-// one more) make an exact revolute joint.
+// holds exactly at any rotation; two such pairs of points on a joint's axis (the bodies' reference
+// nodes at the joint and one more node each at O) make an exact revolute joint.
 void tie_points(Writer& w, int a, int b);
 
 // The ties' elements (SPRING2 between two bodies, SPRING1 to the ground, one set per direction)

@@ -75,6 +75,9 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
 void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
                                      const engine::BatchRequest& request,
                                      engine::PoseResult& result) {
+  if (!(request.wrench.stableNorm() > 0.0)) {
+    throw InvalidInput("wrench", "a nonzero wrench for the large-displacement indices", "zero");
+  }
   RobotStructureOptions options;
   options.link_segments = request.link_segments;
   options.output_point = request.point;
@@ -103,8 +106,11 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   const Vector6d linear =
       platform_deflection(transport_stiffness(result.K, Q * request.point), request.wrench);
   const Vector6d loaded = scaled(solution.output_deflection);
-  result.loaded_deflection = solution.output_deflection.head<3>().norm();
-  result.linear_error = (scaled(linear) - loaded).norm() / loaded.norm();
+  // stableNorm: a tiny wrench's deflection does not underflow to 0 in the squares.
+  result.loaded_deflection = solution.output_deflection.head<3>().stableNorm();
+  const double size_of_loaded = loaded.stableNorm();
+  result.linear_error =
+      size_of_loaded > 0.0 ? (scaled(linear) - loaded).stableNorm() / size_of_loaded : 0.0;
 }
 
 }  // namespace msa::spm

@@ -3,6 +3,8 @@
 // refused where they do not apply.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include "msa/constants.hpp"
@@ -165,14 +167,14 @@ TEST_F(NonlinearCommands, MapLinearErrorIsTheDeflectionCommandsDifference) {
   const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
   const std::string prefix = (dir_ / "linear-error").string();
   const std::string out = test::quoted(prefix);
+  // Under the sanitizers (MSA_SANITIZED, each Newton path ~30 times slower) one cell.
+  const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
   const test::RunResult map =
-      run("map " + design +
-          " --grid z:-20:20:2 --index linear-error,loaded-deflection --wrench 3,0,0,0,0,0 "
-          "--point tool --out " +
-          out);
+      run("map " + design + (sanitized ? " --grid z:20:20:1" : " --grid z:-20:20:2") +
+          " --index linear-error,loaded-deflection --wrench 3,0,0,0,0,0 --point tool --out " + out);
   ASSERT_EQ(map.status, 0) << map.err;
   const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
-  ASSERT_EQ(lines.size(), 3u);  // the header and two cells
+  ASSERT_EQ(lines.size(), sanitized ? 2u : 3u);  // the header and the cells
   EXPECT_EQ(lines[0], "z (deg),y (deg),x (deg),status,linear-error (-),loaded-deflection (m)");
   for (std::size_t r = 1; r < lines.size(); ++r) {
     const std::vector<std::string> cells = test::csv_cells(lines[r]);
@@ -225,9 +227,20 @@ TEST_F(NonlinearCommands, FeaNonlinearFlagsAreRefusedWhereTheyDoNotApply) {
   EXPECT_NE(error("fea " + design + " --orientation 0,0,0 --load-factors 0.5" + out, 2)
                 .find("--load-factors applies only with --nonlinear"),
             std::string::npos);
+  // Factors CalculiX cannot tell apart (it prints 7 digits) or below its smallest increment.
+  for (const char* factors : {"1e-9,1", "0.5,0.50001"}) {
+    EXPECT_NE(error("fea " + design + " --orientation 0,0,0 --nonlinear --wrench 1,0,0,0,0,0 " +
+                        "--load-factors " + factors + out,
+                    2)
+                  .find("--load-factors"),
+              std::string::npos)
+        << factors;
+  }
   const std::string planar = test::quoted(kExamples + "planar-3rrr.yaml");
   EXPECT_NE(error("fea " + planar + " --pose 0,0,0 --nonlinear --wrench 1,0,0,0,0,0" + out, 2)
                 .find("--nonlinear"),
+            std::string::npos);
+  EXPECT_NE(error("fea " + planar + " --pose 0,0,0 --point tool" + out, 2).find("--point"),
             std::string::npos);
 }
 

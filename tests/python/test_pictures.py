@@ -339,3 +339,9 @@ def test_large_deflection_plot_reads_back(tmp_path):
                           capture_output=True, text=True)
     assert done.returncode == 2 and "bad.csv" in done.stderr
     assert not missing.exists()
+    short = tmp_path / "short.csv"
+    short.write_text(",".join(module.COLUMNS) + "\na (x),1,1.0\n")
+    done = subprocess.run(["/usr/bin/python3", script, str(short), str(missing)],
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and "short row" in done.stderr
+    assert not missing.exists()

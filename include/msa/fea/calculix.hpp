@@ -72,7 +72,8 @@ Deck calculix_deck(const planar::Design& design, const planar::Pose& pose,
 struct LargeDeflectionLoad {
   Vector3d force = Vector3d::Zero();  ///< N, base axes
   Vector3d point = Vector3d::Zero();  ///< platform frame, m (O, or the tool point)
-  /// The fractions of the force at which the deflection is printed: increasing, in (0, 1].
+  /// The fractions of the force at which the deflection is printed: increasing, in [1e-4, 1],
+  /// at least 1e-4 apart (CalculiX prints times with 7 digits).
   std::vector<double> load_factors{1.0};
 };
 
@@ -115,9 +116,10 @@ struct FeaLargeDeflection {
   int elements = 0;
 };
 
-/// Runs a large-deflection deck as run_calculix does. Throws EnvironmentFailure when ccx fails
-/// or stops before the full load (its last output line), std::runtime_error when the results
-/// lack a load factor.
+/// Runs a large-deflection deck as run_calculix does. When ccx stops short of the full load with
+/// its own *ERROR (its Newton iterations stalled) the result is not `complete` and `message`
+/// quotes it, with the levels reached. Throws EnvironmentFailure when ccx cannot run, is killed
+/// or fails without a verdict, std::runtime_error when a printed block lacks a point.
 FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
                                                  const std::filesystem::path& directory,
                                                  const std::string& job = "spm-nonlinear");
