@@ -237,8 +237,7 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
     }
   }
   if (!fea.complete) {
-    throw PoseError("CalculiX stops short of the whole wrench: " + fea.message +
-                    " (the MSA model carries every level reached)");
+    throw PoseError("CalculiX stops short of the whole wrench: " + fea.message);
   }
   const auto difference = [](const Vector6d& model, const Vector6d& reference) {
     return std::array<std::optional<double>, 2>{
