@@ -496,7 +496,8 @@ def map_title(meta):
         where = "at the tool point (" + ", ".join(number(1e3 * c) for c in tool) + \
                 ") mm, platform frame"
     wrench = meta.get("wrench")
-    if wrench is not None and "deflection" in meta["indices"]:
+    loaded = ("deflection", "loaded-deflection", "linear-error")  # the indices under the load
+    if wrench is not None and any(name in meta["indices"] for name in loaded):
         force = ", ".join(number(v) for v in wrench[:3])
         moment = ", ".join(number(v) for v in wrench[3:])
         lines.append(f"load F = ({force}) N, M = ({moment}) N m {where}")

@@ -345,3 +345,16 @@ def test_large_deflection_plot_reads_back(tmp_path):
                           capture_output=True, text=True)
     assert done.returncode == 2 and "short row" in done.stderr
     assert not missing.exists()
+
+
+def test_a_linear_error_map_says_its_load(tmp_path):
+    """linear-error (docs/model.md, M49) depends on the wrench: the title gives it, as for
+    deflection, and the colour bar is the relative error (dimensionless)."""
+    def cell(z, y, x):
+        return "ok", {"linear-error": 0.04 + 1e-3 * y / 30.0}
+    meta = write_map(tmp_path, [("y", -30, 30, 5), ("x", -30, 30, 5)], ["linear-error"], cell,
+                     wrench=[3, 0, 0, 0, 0, 0])
+    text = svg_text(plot_quietly(meta, tmp_path / "map.svg"))
+    for expected in ("load F = (3, 0, 0) N, M = (0, 0, 0) N m", "linear model's error under the load",
+                     "relative error"):
+        assert expected in text, expected
