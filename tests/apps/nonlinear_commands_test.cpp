@@ -61,8 +61,9 @@ TEST_F(NonlinearCommands, DeflectionMatchesTheLibraryAndReportsTheLinearAnswer) 
   EXPECT_GT((expected.output_deflection - linear_deflection).norm(),
             0.05 * linear_deflection.norm());
   // The table names the model and how far the linear answer is.
-  const test::RunResult table = run("deflection " + test::quoted(path) +
-                                    " --orientation 0,0,0 --wrench 10,0,0,0,1.2,0 --nonlinear");
+  const test::RunResult table =
+      run("deflection " + test::quoted(path) +
+          " --orientation 0,0,0 --wrench 10,0,0,0,1.2,0 --nonlinear --link-segments 1");
   EXPECT_EQ(table.status, 0) << table.err;
   EXPECT_NE(table.out.find("large displacements"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("linear model:"), std::string::npos) << table.out;
@@ -167,26 +168,29 @@ TEST_F(NonlinearCommands, MapLinearErrorIsTheDeflectionCommandsDifference) {
   const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
   const std::string prefix = (dir_ / "linear-error").string();
   const std::string out = test::quoted(prefix);
-  // Under the sanitizers (MSA_SANITIZED, each Newton path ~30 times slower) one cell.
-  const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
-  const test::RunResult map =
-      run("map " + design + (sanitized ? " --grid z:20:20:1" : " --grid z:-20:20:2") +
-          " --index linear-error,loaded-deflection --wrench 3,0,0,0,0,0 --point tool --out " + out);
-  ASSERT_EQ(map.status, 0) << map.err;
-  const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
-  ASSERT_EQ(lines.size(), sanitized ? 2u : 3u);  // the header and the cells
-  EXPECT_EQ(lines[0], "z (deg),y (deg),x (deg),status,linear-error (-),loaded-deflection (m)");
-  for (std::size_t r = 1; r < lines.size(); ++r) {
-    const std::vector<std::string> cells = test::csv_cells(lines[r]);
-    ASSERT_EQ(cells[3], "ok");
-    const nlohmann::json j = run_json("deflection " + design + " --orientation " + cells[0] +
-                                      ",0,0 --wrench 3,0,0,0,0,0 --point tool --nonlinear");
-    Vector6d d = six_of(j.at("deflection")), lin = six_of(j.at("linear_deflection"));
-    EXPECT_NEAR(std::stod(cells[5]), d.head<3>().norm(), 1e-9);
-    const double radius = 0.15;  // the design's distal radius
-    d.tail<3>() *= radius;
-    lin.tail<3>() *= radius;
-    EXPECT_NEAR(std::stod(cells[4]), (lin - d).norm() / d.norm(), 1e-9);
+  // Under the sanitizers (MSA_SANITIZED: each Newton path of 4 arcs per link takes 20 s there)
+  // only the refusals below; the batch path of the same indices is checked there by
+  // RobotNonlinear.LargeDisplacementIndicesThroughTheBatch.
+  if (std::getenv("MSA_SANITIZED") == nullptr) {
+    const test::RunResult map = run(
+        "map " + design + " --grid z:-20:20:2" +
+        " --index linear-error,loaded-deflection --wrench 3,0,0,0,0,0 --point tool --out " + out);
+    ASSERT_EQ(map.status, 0) << map.err;
+    const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
+    ASSERT_EQ(lines.size(), 3u);  // the header and two cells
+    EXPECT_EQ(lines[0], "z (deg),y (deg),x (deg),status,linear-error (-),loaded-deflection (m)");
+    for (std::size_t r = 1; r < lines.size(); ++r) {
+      const std::vector<std::string> cells = test::csv_cells(lines[r]);
+      ASSERT_EQ(cells[3], "ok");
+      const nlohmann::json j = run_json("deflection " + design + " --orientation " + cells[0] +
+                                        ",0,0 --wrench 3,0,0,0,0,0 --point tool --nonlinear");
+      Vector6d d = six_of(j.at("deflection")), lin = six_of(j.at("linear_deflection"));
+      EXPECT_NEAR(std::stod(cells[5]), d.head<3>().norm(), 1e-9);
+      const double radius = 0.15;  // the design's distal radius
+      d.tail<3>() *= radius;
+      lin.tail<3>() *= radius;
+      EXPECT_NEAR(std::stod(cells[4]), (lin - d).norm() / d.norm(), 1e-9);
+    }
   }
   EXPECT_NE(error("map " + design + " --grid z:-20:20:2 --index linear-error --out " + out, 2)
                 .find("needs --wrench"),

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "msa/engine/nonlinear.hpp"
@@ -306,11 +307,14 @@ TEST(CalculixLargeDeflection, AgreesWithTheLargeDisplacementModel) {
   LargeDeflectionLoad load;
   load.force = Vector3d(8.0, 0.0, 0.0);
   load.point = design.tool_point;
-  load.load_factors = {0.05, 1.0};
+  // Under the sanitizers (MSA_SANITIZED: each MSA path of 4 arcs per link ~20 s) the 20 % level
+  // only.
+  const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
+  load.load_factors = sanitized ? std::vector<double>{1.0} : std::vector<double>{0.05, 1.0};
   const FeaLargeDeflection fea = run_calculix_large_deflection(
       calculix_large_deflection_deck(design, Q, {1, 1, 1}, mesh, load), test::scratch_directory());
   ASSERT_TRUE(fea.complete) << fea.message;
-  ASSERT_EQ(fea.levels.size(), 2u);
+  ASSERT_EQ(fea.levels.size(), load.load_factors.size());
   const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, {1, 1, 1}, engine::Solver::dense);
   const Matrix6d K_point = transport_stiffness(msa.K, Q * load.point);
   spm::RobotStructureOptions options;

@@ -147,13 +147,17 @@ TEST(RobotNonlinear, AnOutputPointOnThePlatformIsKcTransported) {
 // 1.5 and 3 N sideways is 2 %); a load past the structure's limit makes the pose singular.
 TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
   const Design design = io::load_design(test::kExamples + "wrist-rehab.yaml");
-  const std::vector<Vector3d> zyx{Vector3d::Zero(), Vector3d(0.2, -0.1, 0.15)};
+  // Under the sanitizers (MSA_SANITIZED, each solve ~75 times slower) one pose and one arc per
+  // link: the comparison is of two paths through the same model, whatever its arcs.
+  const bool sanitized = std::getenv("MSA_SANITIZED") != nullptr;
+  std::vector<Vector3d> zyx{Vector3d(0.2, -0.1, 0.15)};
+  if (!sanitized) {
+    zyx.push_back(Vector3d::Zero());
+  }
   BatchRequest request;
   request.point = design.tool_point;
   request.large_displacement = true;
-  // Under the sanitizers (MSA_SANITIZED, each solve ~30 times slower) one arc per link: the
-  // comparison is of two paths through the same model, whatever its arcs.
-  request.link_segments = std::getenv("MSA_SANITIZED") != nullptr ? 1 : 4;
+  request.link_segments = sanitized ? 1 : 4;
   request.deflection = true;
   const BatchPlan plan = make_batch_plan(design);
   const auto run = [&](double force) {
