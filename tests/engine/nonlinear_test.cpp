@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 
 #include "msa/constants.hpp"
@@ -155,6 +156,12 @@ Vector3d elastica_tip(double P_over_EI, double L) {
 }
 
 TEST(Nonlinear, TipForceFollowsTheElastica) {
+  // A convergence study of the numerics (16 and 32 elements, 40 s under the sanitizers): the
+  // sanitizers guard memory and undefined behaviour, which the other tests here exercise on the
+  // same code (MSA_SANITIZED, make sanitize).
+  if (std::getenv("MSA_SANITIZED") != nullptr) {
+    GTEST_SKIP() << "a convergence study: run unsanitized";
+  }
   const double L = 1.0;
   const double load_parameter = 3.0;  // P L^2 / EI: tip rotation about 1 rad
   const double P = load_parameter * bending_stiffness_z() / (L * L);

@@ -77,6 +77,11 @@ TEST(RobotNonlinear, ASmallLoadGivesTheLinearDeflection) {
 // at a handle 0.12 m above O at home (O moves by about 24 mm and the platform turns by 18 deg in
 // the linear model).
 TEST(RobotNonlinear, SplitLinksKeepKcAndTheLoadedDeflectionConverges) {
+  // A convergence study (1, 2 and 4 arcs per link, 30 s under the sanitizers), whose code the
+  // other tests here run sanitized (MSA_SANITIZED, make sanitize).
+  if (std::getenv("MSA_SANITIZED") != nullptr) {
+    GTEST_SKIP() << "a convergence study: run unsanitized";
+  }
   const Design design = test::example_designs().front();
   const Matrix3d Q = Matrix3d::Identity();
   const RobotStiffness linear =
@@ -188,9 +193,11 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
     EXPECT_NEAR(results[k].linear_error, e.norm() / d.norm(), 1e-12);
     EXPECT_GT(results[k].linear_error, 0.02);  // 3 N at the handle: a few percent
   }
-  const std::vector<PoseResult> half = run(1.5);
-  for (std::size_t k = 0; k < zyx.size(); ++k) {
-    EXPECT_NEAR(results[k].linear_error / half[k].linear_error, 2.0, 0.1);
+  if (!sanitized) {
+    const std::vector<PoseResult> half = run(1.5);
+    for (std::size_t k = 0; k < zyx.size(); ++k) {
+      EXPECT_NEAR(results[k].linear_error / half[k].linear_error, 2.0, 0.1);
+    }
   }
   // 20 N sideways 0.12 m above O (the wrench at O) is past the limit point (about 15 N at home,
   // tests/apps/nonlinear_commands_test.cpp): that pose becomes singular.
