@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <utility>
 
 #include "msa/section.hpp"
 
@@ -20,13 +21,20 @@ int Writer::node(const Vector3d& p) {
   return next_node++;
 }
 
+namespace {
+// The nodes of a set's data lines, at most 12 per line (CalculiX reads 16 entries a line).
+void write_node_list(std::ostream& out, const std::vector<int>& nodes) {
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    out << nodes[k] << (k + 1 == nodes.size() || k % 12 == 11 ? "\n" : ", ");
+  }
+}
+}  // namespace
+
 Body rigid_body(Writer& w, const std::string& name, const std::vector<int>& face,
                 const Vector3d& at) {
   Body body{w.node(at), w.node(at)};
   w.sets << "*NSET, NSET=" << name << "\n";
-  for (std::size_t k = 0; k < face.size(); ++k) {
-    w.sets << face[k] << (k + 1 == face.size() || k % 12 == 11 ? "\n" : ", ");
-  }
+  write_node_list(w.sets, face);
   w.constraints << "*RIGID BODY, NSET=" << name << ", REF NODE=" << body.ref
                 << ", ROT NODE=" << body.rot << "\n";
   return body;
@@ -207,9 +215,7 @@ void bar_mesh(Writer& w, const Vector3d& p, const Vector3d& q, const Matrix3d& R
 void tie_to_body(Writer& w, const std::string& name, const std::vector<int>& faces,
                  const Body& body) {
   w.sets << "*NSET, NSET=" << name << "\n";
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    w.sets << faces[k] << (k + 1 == faces.size() || k % 12 == 11 ? "\n" : ", ");
-  }
+  write_node_list(w.sets, faces);
   w.constraints << "*RIGID BODY, NSET=" << name << ", REF NODE=" << body.ref
                 << ", ROT NODE=" << body.rot << "\n";
 }
@@ -234,6 +240,16 @@ void write_model(std::ostream& deck, const Writer& w, const std::string& title, 
   }
   deck << w.constraints.str();
 }
+// The deck's text with what its readers need: the output body's nodes and the model's size.
+Deck finished_deck(std::string text, const Writer& w, const Body& output) {
+  Deck result;
+  result.text = std::move(text);
+  result.platform_node = output.ref;
+  result.platform_rotation_node = output.rot;
+  result.nodes = w.next_node - 1;
+  result.elements = w.next_element - 1;
+  return result;
+}
 }  // namespace
 
 Deck assemble_deck(const Writer& w, const std::string& title, const Body& output,
@@ -255,13 +271,7 @@ Deck assemble_deck(const Writer& w, const std::string& title, const Body& output
     }
     deck << "*NODE FILE\nU\n*END STEP\n";
   }
-  Deck result;
-  result.text = deck.str();
-  result.platform_node = output.ref;
-  result.platform_rotation_node = output.rot;
-  result.nodes = w.next_node - 1;
-  result.elements = w.next_element - 1;
-  return result;
+  return finished_deck(deck.str(), w, output);
 }
 
 Deck assemble_large_deflection_deck(const Writer& w, const std::string& title, const Body& output,
@@ -271,9 +281,7 @@ Deck assemble_large_deflection_deck(const Writer& w, const std::string& title, c
   std::ostringstream deck;
   write_model(deck, w, title, output, materials);
   deck << "*NSET, NSET=NPOINTS\n";
-  for (std::size_t k = 0; k < printed_nodes.size(); ++k) {
-    deck << printed_nodes[k] << (k + 1 == printed_nodes.size() || k % 12 == 11 ? "\n" : ", ");
-  }
+  write_node_list(deck, printed_nodes);
   deck << "*TIME POINTS, NAME=TLEVELS\n";
   for (std::size_t k = 0; k < load_factors.size(); ++k) {
     deck << number(load_factors[k]) << (k + 1 == load_factors.size() || k % 6 == 5 ? "\n" : ", ");
@@ -287,13 +295,7 @@ Deck assemble_large_deflection_deck(const Writer& w, const std::string& title, c
     deck << load_node << ", " << k + 1 << ", " << number(force(k)) << "\n";
   }
   deck << "*NODE PRINT, NSET=NPOINTS, TIME POINTS=TLEVELS\nU\n*NODE FILE\nU\n*END STEP\n";
-  Deck result;
-  result.text = deck.str();
-  result.platform_node = output.ref;
-  result.platform_rotation_node = output.rot;
-  result.nodes = w.next_node - 1;
-  result.elements = w.next_element - 1;
-  return result;
+  return finished_deck(deck.str(), w, output);
 }
 
 }  // namespace msa::fea::detail
