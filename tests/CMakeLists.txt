@@ -21,6 +21,7 @@ add_executable(msa_tests
   elements/straight_beam_test.cpp
   elements/joint_test.cpp
   elements/corotational_test.cpp
+  elements/joint_constraints_test.cpp
   engine/stiffness_test.cpp
   engine/structure_test.cpp
   engine/nonlinear_test.cpp
@@ -59,6 +60,9 @@ add_executable(msa_tests
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)
+# The private closed-form kinematics of src/elements, which the tests differentiate twice as the
+# oracle of the analytic derivatives.
+target_include_directories(msa_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_precompile_headers(msa_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
 
 # The threaded tests alone (ThreadSanitizer, make sanitize): the batch kernel's thread pool and

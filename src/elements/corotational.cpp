@@ -1,59 +1,75 @@
 // The co-rotational element (docs/model.md, section 8: M40-M43).
 //
-// The seven deformations d = (theta_i; u; theta_j) of M41 are computed once, generically in the
-// scalar type, and evaluated with nested forward automatic differentiation (Eigen's AutoDiff) at
-// the state perturbed as R <- (I + [delta]x)(I + [Delta]x) R, p <- p + delta + Delta: the value
-// gives d, the inner derivatives B = dd/d(delta), the mixed second derivatives the geometric
-// part (M43). The energy is the linear element's, so only d needs differentiating, and the
-// derivatives are exact to rounding (no step size), which tests/elements/corotational_test.cpp
-// checks against finite differences.
+// The deformations d = (theta_i; u; theta_j) of M41 and their first derivatives B are in closed
+// form (corotational_kinematics.hpp, M42a), generic in the scalar type. The internal forces
+// f = B^T K7 d are then differentiated once by forward automatic differentiation (Eigen's
+// AutoDiff) along the spatial increments of the second body's state, and the tangent's other
+// six columns follow from the forces' equivariance under rigid motions (M43a). The derivatives
+// are exact to rounding (no step size): tests/elements/corotational_test.cpp checks them against
+// finite differences and against the nested AutoDiff of the same deformations.
 #include "msa/elements/corotational.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "corotational_kinematics.hpp"
 #include "msa/constants.hpp"
 #include "msa/elements/straight_beam.hpp"
 #include "msa/errors.hpp"
-#include "perturbed_ends.hpp"
+#include "msa/spatial.hpp"
 
 namespace msa {
 
 namespace {
 
-using namespace detail;  // NOLINT(google-build-using-namespace): the AutoDiff helpers
+using namespace detail;  // NOLINT(google-build-using-namespace): the rotation helpers
 
-// The deformations of M41 at perturbed ends: the end rotations in the element's frame and the
-// chord's stretch.
-template <class S>
-Eigen::Matrix<S, 7, 1> deformations(const CorotationalElement& e, const PerturbedEnds<S>& ends) {
-  // The element's frame (M40): the ends' mean rotation R_m = R_i exp(log(R_i^T R_j) / 2), turned
-  // by the smallest rotation that takes the rest chord it carries onto the current chord. It
-  // follows the element whatever local axes were chosen at rest, so the response does not
-  // depend on them (the mean of two turned y axes would: by 1e-5 at tens of degrees).
-  const Mat3<S> I = Mat3<S>::Identity();
-  const Mat3<S> rest = e.rest_frame.cast<S>();
-  const Vec3<S> chord = ends.x_j - ends.x_i;
-  using std::sqrt;
-  const S length = sqrt(chord.squaredNorm());
-  const Vec3<S> e1 = chord / length;
-  const Vec3<S> half = log_of(Mat3<S>(ends.R_i.transpose() * ends.R_j)) * S(0.5);
-  const Mat3<S> mean = ends.R_i * exp_of(half);
-  const Vec3<S> carried = mean * rest.col(0);
-  const Mat3<S> V = skew_of(Vec3<S>(carried.cross(e1)));
-  const Mat3<S> align = I + V + V * V / (1.0 + carried.dot(e1));
-  const Mat3<S> frame = align * mean * rest;
-  Eigen::Matrix<S, 7, 1> d;
-  d.template segment<3>(0) = log_of(Mat3<S>(frame.transpose() * ends.R_i * rest));
-  d(3) = length - e.rest_length;
-  d.template segment<3>(4) = log_of(Mat3<S>(frame.transpose() * ends.R_j * rest));
-  return d;
+using CorotationalJet = Eigen::AutoDiffScalar<Vector6d>;
+
+// The generalised forces on the two bodies (F; M about each reference node, M42) and, through
+// the scalar type, their derivatives along the second body's increments; the deformations too.
+struct BodyForces {
+  Eigen::Matrix<CorotationalJet, 12, 1> force;
+  Eigen::Matrix<double, 7, 1> deformations;
+};
+
+// Flattened: GCC otherwise calls, rather than inlines, the AutoDiff scalars' 6-vector operations
+// (most of the time went into those calls).
+[[gnu::flatten]] BodyForces body_forces(const CorotationalElement& element,
+                                        const Eigen::Matrix<double, 7, 7>& K7, const BodyEnd& i,
+                                        const BodyEnd& j) {
+  // The second body perturbed as R <- (I + [Delta]x) R, x <- x + Delta (first order is all one
+  // derivative needs); the first one held.
+  Vec3<CorotationalJet> delta_p;
+  Vec3<CorotationalJet> delta_phi;
+  for (int k = 0; k < 3; ++k) {
+    delta_p(k) = CorotationalJet(0.0, Vector6d::Unit(k));
+    delta_phi(k) = CorotationalJet(0.0, Vector6d::Unit(3 + k));
+  }
+  const Mat3<CorotationalJet> R_i = i.body.rotation.cast<CorotationalJet>();
+  const Mat3<CorotationalJet> R_j =
+      Mat3<CorotationalJet>(Mat3<CorotationalJet>::Identity() + skew_of(delta_phi)) *
+      j.body.rotation;
+  const Vec3<CorotationalJet> r_i =
+      R_i * i.offset;  // the ends' offsets from the references, turned
+  const Vec3<CorotationalJet> r_j = R_j * j.offset;
+  const Vec3<CorotationalJet> x_i = i.body.position.cast<CorotationalJet>() + r_i;
+  const Vec3<CorotationalJet> x_j = j.body.position + delta_p + r_j;
+  const CorotationalKinematics<CorotationalJet> k =
+      corotational_kinematics(element, x_i, R_i, x_j, R_j);
+  // An end at offset r moves by dx_ref - [r]x dphi_ref (M44): B on the bodies' increments.
+  Eigen::Matrix<CorotationalJet, 7, 12> B = k.B;
+  B.middleCols<3>(3) -= k.B.leftCols<3>() * skew_of(r_i);
+  B.middleCols<3>(9) -= k.B.middleCols<3>(6) * skew_of(r_j);
+  const Eigen::Matrix<CorotationalJet, 7, 1> local = K7 * k.d;  // the local end forces of M41
+  BodyForces forces;
+  forces.force = B.transpose() * local;
+  for (int r = 0; r < 7; ++r) {
+    forces.deformations(r) = k.d(r).value();
+  }
+  return forces;
 }
-
-// The local degrees of freedom of the seven deformations: the first end's rotation, the second
-// end's axial translation and rotation (the first end is the frame's origin, M41).
-constexpr std::array<int, 7> kLocalDof{3, 4, 5, 6, 9, 10, 11};
 
 }  // namespace
 
@@ -79,28 +95,31 @@ CorotationalResponse corotational_response(const CorotationalElement& element, c
 
 CorotationalResponse corotational_response(const CorotationalElement& element, const BodyEnd& i,
                                            const BodyEnd& j) {
-  const SecondOrder<7> d = differentiate<7>(
-      i, j, [&](const PerturbedEnds<Outer>& ends) { return deformations(element, ends); });
-  const Eigen::Matrix<double, 7, 1>& value = d.value;
-  const Eigen::Matrix<double, 7, 12>& B = d.jacobian;   // dd / d(delta) (M42)
-  const std::array<Matrix12d, 7>& curvature = d.mixed;  // d^2 d_k / d(delta) d(Delta) (M43)
-  Eigen::Matrix<double, 7, 7> K7;
-  for (int r = 0; r < 7; ++r) {
-    for (int c = 0; c < 7; ++c) {
-      K7(r, c) = element.local_stiffness(kLocalDof[r], kLocalDof[c]);
-    }
-  }
-  const Eigen::Matrix<double, 7, 1> f = K7 * value;  // the local end forces of M41
+  const Eigen::Matrix<double, 7, 7> K7 = corotational_stiffness7(element);
+  const BodyForces forces = body_forces(element, K7, i, j);
+  const Eigen::Matrix<double, 7, 1>& d = forces.deformations;
   CorotationalResponse response;
-  response.energy = 0.5 * value.dot(f);
-  response.internal_force = B.transpose() * f;
-  // M43: material part B^T K B, geometric part sum_k f_k d^2 d_k (row: delta, column: Delta).
-  response.tangent = B.transpose() * K7 * B;
-  for (int k = 0; k < 7; ++k) {
-    response.tangent += f(k) * curvature[k];
+  response.energy = 0.5 * d.dot(K7 * d);
+  // M43a: the columns of the second body are the forces' derivatives. The energy does not
+  // change under rigid motions, so the forces turn with the element and do not change when it
+  // translates: K_xi = -K_xj, and a rigid turn w (dx = w x x_ref, dphi = w at both bodies)
+  // turns every force and moment, K_phi_i = -[f]x + K_xj [x_j - x_i]x - K_phi_j.
+  Eigen::Matrix<double, 12, 6> second;
+  for (int r = 0; r < 12; ++r) {
+    response.internal_force(r) = forces.force(r).value();
+    second.row(r) = forces.force(r).derivatives().transpose();
   }
-  response.largest_local_rotation =
-      std::max(value.segment<3>(0).norm(), value.segment<3>(4).norm());
+  const Eigen::Matrix<double, 12, 3> K_xj = second.leftCols<3>();
+  const Eigen::Matrix<double, 12, 3> K_phij = second.rightCols<3>();
+  Eigen::Matrix<double, 12, 3> turned;
+  for (int b = 0; b < 4; ++b) {
+    turned.middleRows<3>(3 * b) = skew(response.internal_force.segment<3>(3 * b));
+  }
+  response.tangent.leftCols<3>() = -K_xj;
+  response.tangent.middleCols<3>(3) =
+      -turned + K_xj * skew(Vector3d(j.body.position - i.body.position)) - K_phij;
+  response.tangent.rightCols<6>() = second;
+  response.largest_local_rotation = std::max(d.segment<3>(0).norm(), d.segment<3>(4).norm());
   constexpr double kLargestLocalRotation = 150.0 * kPi / 180.0;
   if (!(response.largest_local_rotation <= kLargestLocalRotation) ||
       !response.tangent.allFinite()) {

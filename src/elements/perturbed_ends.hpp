@@ -22,11 +22,28 @@ using Inner = Eigen::AutoDiffScalar<Vector12d>;
 using InnerVector = Eigen::Matrix<Inner, 12, 1>;
 using Outer = Eigen::AutoDiffScalar<InnerVector>;
 
+// The plain value of a (possibly nested) automatic-differentiation scalar, for branches.
 inline double plain(double x) {
   return x;
 }
-inline double plain(const Outer& x) {
-  return x.value().value();
+template <class D>
+double plain(const Eigen::AutoDiffScalar<D>& x) {
+  return plain(x.value());
+}
+
+// atan2 that keeps the derivatives' fixed size (Eigen's AutoDiff atan2 returns dynamic-size
+// derivatives, a heap allocation per call): d atan2(y, x) = (x dy - y dx) / (x^2 + y^2).
+inline double atan2_of(double y, double x) {
+  return std::atan2(y, x);
+}
+template <class D>
+Eigen::AutoDiffScalar<D> atan2_of(const Eigen::AutoDiffScalar<D>& y,
+                                  const Eigen::AutoDiffScalar<D>& x) {
+  using Real = typename Eigen::AutoDiffScalar<D>::Real;
+  const Real r2 = y.value() * y.value() + x.value() * x.value();
+  return Eigen::AutoDiffScalar<D>(
+      atan2_of(y.value(), x.value()),
+      D((y.derivatives() * x.value() - x.derivatives() * y.value()) / r2));
 }
 
 template <class S>
@@ -56,10 +73,9 @@ Vec3<S> log_of(const Mat3<S>& R) {
     // asin(x)/x = 1 + x^2/6 + 3x^4/40 + 5x^6/112 + O(x^8): below 1e-32 here.
     factor = 1.0 + s * (1.0 / 6.0 + s * (3.0 / 40.0 + s * (5.0 / 112.0)));
   } else {
-    using std::atan2;
     using std::sqrt;
     const S sine = sqrt(s);
-    factor = atan2(sine, c) / sine;
+    factor = atan2_of(sine, c) / sine;
   }
   return factor * w;
 }
@@ -87,6 +103,60 @@ Mat3<S> exp_of(const Vec3<S>& phi) {
   const Mat3<S> K = skew_of(phi);
   return Mat3<S>(Mat3<S>::Identity() + a * K + b * (K * K));
 }
+
+// The left Jacobian of SO(3) (M42a): exp([psi + dpsi]x) = exp([J_l(psi) dpsi]x) exp([psi]x) to
+// first order, J_l = I + b [psi]x + c [psi]x^2 with b = (1 - cos t)/t^2, c = (t - sin t)/t^3, t =
+// |psi|, b and c expanded in t^2 near 0 (0/0 in closed form).
+template <class S>
+Mat3<S> left_jacobian(const Vec3<S>& psi) {
+  const S s = psi.squaredNorm();
+  S b;
+  S c;
+  if (plain(s) < 1e-4) {
+    // Truncation below s^3 / 40320 and s^3 / 362880: 1e-17.
+    b = 0.5 - s * (1.0 / 24.0 - s * (1.0 / 720.0));
+    c = 1.0 / 6.0 - s * (1.0 / 120.0 - s * (1.0 / 5040.0));
+  } else {
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S t = sqrt(s);
+    b = (1.0 - cos(t)) / s;
+    c = (t - sin(t)) / (s * t);
+  }
+  const Mat3<S> K = skew_of(psi);
+  return Mat3<S>(Mat3<S>::Identity() + K * b + (K * K) * c);
+}
+
+// Its inverse: a left increment w of exp([psi]x) changes psi by J_l^-1(psi) w (M42a).
+// J_l^-1 = I - [psi]x / 2 + e [psi]x^2, e = (1 - (t/2) cot(t/2)) / t^2, expanded in t^2 near 0.
+template <class S>
+Mat3<S> left_jacobian_inverse(const Vec3<S>& psi) {
+  const S s = psi.squaredNorm();
+  S e;
+  if (plain(s) < 1e-4) {
+    // 1/12 + t^2/720 + t^4/30240 + t^6/1209600: truncation below 1e-18.
+    e = 1.0 / 12.0 + s * (1.0 / 720.0 + s * (1.0 / 30240.0));
+  } else {
+    using std::sqrt;
+    using std::tan;
+    const S t = sqrt(s);
+    e = (1.0 - 0.5 * t / tan(0.5 * t)) / s;
+  }
+  const Mat3<S> K = skew_of(psi);
+  return Mat3<S>(Mat3<S>::Identity() - K * S(0.5) + (K * K) * e);
+}
+
+// A constant matrix in products with S: as it is where Eigen multiplies S by double (double, and
+// AutoDiff over doubles), cast where it does not (nested AutoDiff).
+template <class S>
+struct ConstantIn {
+  static const Matrix3d& of(const Matrix3d& m) { return m; }
+};
+template <>
+struct ConstantIn<Outer> {
+  static Mat3<Outer> of(const Matrix3d& m) { return m.cast<Outer>(); }
+};
 
 /// The two ends' perturbed states.
 template <class S>

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "elements/corotational_kinematics.hpp"
 
 #include "msa/constants.hpp"
 #include "msa/elements/curved_beam.hpp"
@@ -145,6 +146,56 @@ TEST(Corotational, ForceAndTangentAreTheDerivativesOfEnergyAndForce) {
     // Away from rest the geometric part matters: the tangent is not the rest stiffness turned.
     EXPECT_FALSE(test::near_max_relative(
         r.tangent, corotational_response(c.element, at(c.p_i), at(c.p_j)).tangent, 1e-3));
+  }
+}
+
+// The oracle of the closed-form derivatives (M42a, M43a): the same deformations differentiated
+// twice by nested forward AutoDiff at R <- (I + [delta]x)(I + [Delta]x) R, with no closed form
+// of B and no equivariance, then B^T K7 B + sum_k (K7 d)_k d^2 d_k.
+CorotationalResponse nested_autodiff_response(const CorotationalElement& element, const BodyEnd& i,
+                                              const BodyEnd& j) {
+  using detail::Outer;
+  const detail::SecondOrder<7> d =
+      detail::differentiate<7>(i, j, [&](const detail::PerturbedEnds<Outer>& ends) {
+        return detail::corotational_kinematics(element, ends.x_i, ends.R_i, ends.x_j, ends.R_j).d;
+      });
+  const Eigen::Matrix<double, 7, 7> K7 = detail::corotational_stiffness7(element);
+  const Eigen::Matrix<double, 7, 1> f = K7 * d.value;
+  CorotationalResponse response;
+  response.energy = 0.5 * d.value.dot(f);
+  response.internal_force = d.jacobian.transpose() * f;
+  response.tangent = d.jacobian.transpose() * K7 * d.jacobian;
+  for (int k = 0; k < 7; ++k) {
+    response.tangent += f(k) * d.mixed[static_cast<std::size_t>(k)];
+  }
+  return response;
+}
+
+TEST(Corotational, ClosedFormDerivativesMatchTheNestedAutoDiffOfTheDeformations) {
+  for (const Case& c : {straight_case(), curved_case()}) {
+    const auto [i, j] = deformed(c);
+    // The ends on rigid bodies too (M44): references 5 cm away, so the offsets' own curvature
+    // enters the tangent.
+    const Vector3d offset_i(0.05, -0.02, 0.01);
+    const Vector3d offset_j(-0.01, 0.03, 0.04);
+    const std::array<std::pair<BodyEnd, BodyEnd>, 3> states{{
+        {BodyEnd{at(c.p_i), Vector3d::Zero()}, BodyEnd{at(c.p_j), Vector3d::Zero()}},
+        {BodyEnd{i, Vector3d::Zero()}, BodyEnd{j, Vector3d::Zero()}},
+        {BodyEnd{{i.position - i.rotation * offset_i, i.rotation}, offset_i},
+         BodyEnd{{j.position - j.rotation * offset_j, j.rotation}, offset_j}},
+    }};
+    for (const auto& [end_i, end_j] : states) {
+      const CorotationalResponse fast = corotational_response(c.element, end_i, end_j);
+      const CorotationalResponse oracle = nested_autodiff_response(c.element, end_i, end_j);
+      // Two exact computations of the same derivatives: they differ by rounding, a few eps of
+      // the largest entries (stiffnesses to 1e9 N/m, forces to 1e4 N), so 1e-11 relative.
+      EXPECT_NEAR(fast.energy, oracle.energy, 1e-12 * (1.0 + oracle.energy));
+      // At rest the forces are rounding (1e-7 N), compared against the forces' scale, K l.
+      const double scale = std::max(oracle.internal_force.cwiseAbs().maxCoeff(),
+                                    oracle.tangent.cwiseAbs().maxCoeff() * 0.1);
+      EXPECT_LT((fast.internal_force - oracle.internal_force).cwiseAbs().maxCoeff(), 1e-11 * scale);
+      EXPECT_TRUE(test::near_max_relative(fast.tangent, oracle.tangent, 1e-11));
+    }
   }
 }
 
