@@ -226,21 +226,35 @@ void BM_LatticeTower(benchmark::State& state, TowerReuse reuse) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// Issue 13's target: the nonlinear solution of the default design under a handle load (10 N
-// sideways at 0.12 m above O, at home; 20 N there is past the limit load), 10 load steps, each
-// curved link in `segments` arcs: the structure, Newton's iterations and the loaded tangent.
-void BM_NonlinearHandleLoad(benchmark::State& state, int segments) {
+// Issue 13's target: the nonlinear solution of the default design under a handle load (0.12 m
+// above O): 10 N sideways at home (20 N there is past the limit load), or 20 N along the
+// platform axis at Z,Y,X = 20,-15,10 deg (the issue's two cases; the linear model deflects O by
+// 24 mm and 30 mm). Each curved link in `segments` arcs; `load_steps` 10 (deflection
+// --nonlinear's default) or 1 (the map's indices, M49: the path control splits the load where the
+// path bends). Timed: the structure's solution, Newton's iterations and the loaded tangent.
+enum class HandleLoad { sideways_10N_at_home, along_axis_20N_tilted };
+
+void BM_NonlinearHandleLoad(benchmark::State& state, int segments, int load_steps,
+                            HandleLoad load) {
   const spm::Design& design = design_named("wrist-rehab");
-  const Matrix3d Q = Matrix3d::Identity();
+  const Matrix3d Q =
+      load == HandleLoad::sideways_10N_at_home
+          ? Matrix3d::Identity()
+          : spm::orientation_from_zyx(20.0 * kPi / 180.0, -15.0 * kPi / 180.0, 10.0 * kPi / 180.0);
   const spm::InverseKinematics ik = spm::inverse_kinematics(design, Q, {1, 1, 1});
   spm::RobotStructureOptions options;
   options.link_segments = segments;
   const engine::Structure structure = spm::robot_structure(design, Q, ik.theta, options);
+  const Vector3d handle = 0.12 * Q.col(2);
+  const Vector3d force = load == HandleLoad::sideways_10N_at_home ? Vector3d(10.0 * Q.col(0))
+                                                                  : Vector3d(20.0 * Q.col(2));
   Vector6d wrench;
-  wrench << 10.0, 0.0, 0.0, 0.0, 1.2, 0.0;
+  wrench << force, handle.cross(force);
+  engine::NonlinearOptions path;
+  path.load_steps = load_steps;
   int iterations = 0;
   for (auto _ : state) {
-    const engine::NonlinearSolution solution = engine::solve_nonlinear(structure, wrench);
+    const engine::NonlinearSolution solution = engine::solve_nonlinear(structure, wrench, path);
     if (solution.status != engine::NonlinearStatus::converged) {
       state.SkipWithError(solution.message.c_str());
       break;
@@ -659,11 +673,17 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("planar/batch-512-poses", BM_PlanarBatch)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("bare-lu-78x78-x3", BM_BareLU78);
-  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-1-segment", BM_NonlinearHandleLoad,
-                               1)
+  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-1-segment-10-steps",
+                               BM_NonlinearHandleLoad, 1, 10, HandleLoad::sideways_10N_at_home)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-4-segments",
-                               BM_NonlinearHandleLoad, 4)
+  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-4-segments-10-steps",
+                               BM_NonlinearHandleLoad, 4, 10, HandleLoad::sideways_10N_at_home)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-10N-handle-4-segments-map-path",
+                               BM_NonlinearHandleLoad, 4, 1, HandleLoad::sideways_10N_at_home)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("nonlinear/wrist-rehab-20N-along-axis-4-segments-map-path",
+                               BM_NonlinearHandleLoad, 4, 1, HandleLoad::along_axis_20N_tilted)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("nonlinear/corotational-element", BM_CorotationalElement);
   benchmark::RegisterBenchmark("structure/lattice-tower-1004-elements", BM_LatticeTower,

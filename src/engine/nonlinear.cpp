@@ -141,13 +141,48 @@ void add_body_block(std::vector<Eigen::Triplet<double>>& triplets, const int (&r
   }
 }
 
+// The Jacobian's storage: its pattern is the structure's and does not change along the path, so
+// it is laid out once (the first assembly's triplets, in the order the assembly emits them) and
+// each later assembly adds its entries straight into the values through `slot` (M45a).
+struct JacobianStorage {
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<int> slot;  // where each triplet's value goes in matrix.valuePtr()
+  SparseMatrix matrix;
+  bool laid_out = false;
+};
+
+void store_jacobian(JacobianStorage& storage, int size) {
+  if (!storage.laid_out) {
+    storage.matrix.resize(size, size);
+    storage.matrix.setFromTriplets(storage.triplets.begin(), storage.triplets.end());
+    storage.matrix.makeCompressed();
+    const int* outer = storage.matrix.outerIndexPtr();
+    const int* inner = storage.matrix.innerIndexPtr();
+    storage.slot.clear();
+    storage.slot.reserve(storage.triplets.size());
+    for (const Eigen::Triplet<double>& t : storage.triplets) {
+      const int* first = inner + outer[t.col()];
+      const int* last = inner + outer[t.col() + 1];
+      storage.slot.push_back(static_cast<int>(std::lower_bound(first, last, t.row()) - inner));
+    }
+    storage.laid_out = true;
+    return;
+  }
+  double* values = storage.matrix.valuePtr();
+  std::fill(values, values + storage.matrix.nonZeros(), 0.0);
+  for (std::size_t t = 0; t < storage.triplets.size(); ++t) {
+    values[storage.slot[t]] += storage.triplets[t].value();
+  }
+}
+
 // The gradient of the Lagrangian U + mu^T g (elements' and springs' forces, constraint forces)
 // in the twist rows and the constraints in the multiplier rows, and its Jacobian (M44, M47).
 void assemble_large_motion(const LargeMotionModel& m, const std::vector<NodeState>& bodies,
                            const VectorXd& multipliers, VectorXd& gradient,
-                           SparseMatrix& jacobian) {
+                           JacobianStorage& storage) {
   gradient.setZero(m.size);
-  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<Eigen::Triplet<double>>& triplets = storage.triplets;
+  triplets.clear();
   triplets.reserve((m.elements.size() + m.joints.size()) * 144 + m.joints.size() * 144);
   const auto add_forces = [&](const int(&ends)[2], const Vector12d& f) {
     for (int a = 0; a < 2; ++a) {
@@ -190,8 +225,7 @@ void assemble_large_motion(const LargeMotionModel& m, const std::vector<NodeStat
     add_forces(ends, force);
     add_body_block(triplets, ends, ends, tangent);
   }
-  jacobian.resize(m.size, m.size);
-  jacobian.setFromTriplets(triplets.begin(), triplets.end());
+  store_jacobian(storage, m.size);
 }
 
 void apply_increment(const LargeMotionModel& m, const VectorXd& increment,
@@ -217,10 +251,29 @@ void apply_increment(const LargeMotionModel& m, const VectorXd& increment,
 // stiffest element). Under an applied moment the tangent is not symmetric (a fixed moment
 // vector is not conservative in 3-D) and its symmetric part may be indefinite on a stable path
 // (a cantilever rolled up by a tip moment), so only the determinant is used there.
-bool keeps_its_sign(const SparseMatrix& jacobian, int twists, double rest_sign,
-                    Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>& lu) {
-  lu.compute(jacobian);
-  if (lu.info() != Eigen::Success || lu.signDeterminant() != rest_sign) {
+using SparseLU = Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>;
+
+// An LU whose column ordering is chosen once, on the first matrix: every later one has the same
+// pattern (M45a), and the numerical factorisation still pivots on the rows.
+class PatternedLU {
+ public:
+  void factorize(const SparseMatrix& matrix) {
+    if (!analysed_) {
+      lu_.analyzePattern(matrix);
+      analysed_ = true;
+    }
+    lu_.factorize(matrix);
+  }
+  SparseLU& lu() { return lu_; }  // non-const: Eigen's signDeterminant() is
+
+ private:
+  SparseLU lu_;
+  bool analysed_ = false;
+};
+
+bool keeps_its_sign(const SparseMatrix& jacobian, int twists, double rest_sign, PatternedLU& lu) {
+  lu.factorize(jacobian);
+  if (lu.lu().info() != Eigen::Success || lu.lu().signDeterminant() != rest_sign) {
     return false;
   }
   const SparseMatrix transpose = jacobian.transpose();
@@ -268,28 +321,28 @@ class NewtonSolver {
   // Newton from `state` to equilibrium at `factor` (M45); false if it does not converge.
   bool equilibrate(LargeMotionState& state, double factor, LoadStep& step) {
     VectorXd gradient;
-    SparseMatrix jacobian;
     const int twists = model_.twists;
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
       try {
-        assemble_large_motion(model_, state.bodies, state.multipliers, gradient, jacobian);
+        assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
       } catch (const InvalidInput& error) {
         // An iterate that turned an element too far (M42): a failed step, to be halved.
         last_failure_ = error.what();
         return false;
       }
       const VectorXd residual = gradient - factor * load_;
-      lu_.compute(jacobian);
-      if (lu_.info() != Eigen::Success) {
+      newton_lu_.factorize(storage_.matrix);
+      SparseLU& lu = newton_lu_.lu();
+      if (lu.info() != Eigen::Success) {
         return false;
       }
-      if (lu_.signDeterminant() != rest_sign_) {
+      if (lu.signDeterminant() != rest_sign_) {
         // An iterate where the tangent has lost an eigenvalue: the step would cross a limit
         // point or jump to another branch (a snap-through), so it fails and is halved.
         crossed_ = true;
         return false;
       }
-      const VectorXd increment = -lu_.solve(residual);
+      const VectorXd increment = -lu.solve(residual);
       if (!increment.allFinite()) {
         return false;
       }
@@ -317,22 +370,47 @@ class NewtonSolver {
 
   bool stable(const LargeMotionState& state) {
     VectorXd gradient;
-    assemble_large_motion(model_, state.bodies, state.multipliers, gradient, last_jacobian_);
-    return keeps_its_sign(last_jacobian_, model_.twists, rest_sign_, lu_);
+    assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
+    return keeps_its_sign(storage_.matrix, model_.twists, rest_sign_, converged_lu_);
+  }
+
+  // The distance between two states of the structure: positions and rotations (times the
+  // structure's size) of every body, root sum of squares.
+  double distance(const LargeMotionState& a, const LargeMotionState& b) const {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < a.bodies.size(); ++k) {
+      sum += (a.bodies[k].position - b.bodies[k].position).squaredNorm() +
+             length_ * length_ *
+                 rotation_vector(a.bodies[k].rotation * b.bodies[k].rotation.transpose())
+                     .squaredNorm();
+    }
+    return std::sqrt(sum);
+  }
+
+  // The Euler predictor (M45): from an equilibrium, the tangent's response to the extra load,
+  // dq = J^-1 (d lambda W) with J factorised there by stable(), so that Newton starts within the
+  // step's second-order change and converges in two or three iterations instead of five or six.
+  void predict(LargeMotionState& state, double load_increment) {
+    const VectorXd increment = converged_lu_.lu().solve(load_increment * load_);
+    if (increment.allFinite()) {
+      apply_increment(model_, increment, state.bodies);
+      state.multipliers += increment.tail(model_.size - model_.twists);
+    }
   }
 
   // The condensed tangent compliance at the output, (J^-1)_oo: the inverse of
   // K_oo - K_oi K_ii^-1 K_io with the joints' constraints kept (M46), from the factorisation
   // left by stable().
   Matrix6d output_compliance() {
-    if (lu_.info() != Eigen::Success) {
+    SparseLU& lu = converged_lu_.lu();
+    if (lu.info() != Eigen::Success) {
       throw SingularConfiguration(
           "the structure's tangent stiffness is singular: it is a mechanism or at a limit point");
     }
     const int out = model_.first[model_.output_body];
     MatrixXd unit = MatrixXd::Zero(model_.size, 6);
     unit.block<6, 6>(out, 0).setIdentity();
-    const MatrixXd solved = lu_.solve(unit);
+    const MatrixXd solved = lu.solve(unit);
     const Matrix6d compliance = solved.block<6, 6>(out, 0);
     if (!compliance.allFinite()) {
       throw SingularConfiguration("the structure's tangent compliance at the output is not finite");
@@ -349,9 +427,10 @@ class NewtonSolver {
     }
     {
       VectorXd gradient;
-      assemble_large_motion(model_, state.bodies, state.multipliers, gradient, last_jacobian_);
-      lu_.compute(last_jacobian_);
-      if (lu_.info() != Eigen::Success || lu_.signDeterminant() == 0.0) {
+      assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
+      converged_lu_.factorize(storage_.matrix);
+      SparseLU& lu = converged_lu_.lu();
+      if (lu.info() != Eigen::Success || lu.signDeterminant() == 0.0) {
         throw SingularConfiguration(
             "the unloaded structure is singular: it is a mechanism, or its constraints are "
             "dependent");
@@ -359,7 +438,7 @@ class NewtonSolver {
       // At rest K is positive definite on the constraints' null space; the saddle-point matrix
       // then has the sign (-1)^(number of constraints).
       rest_sign_ = (model_.size - model_.twists) % 2 == 0 ? 1.0 : -1.0;
-      if (lu_.signDeterminant() != rest_sign_) {
+      if (lu.signDeterminant() != rest_sign_) {
         throw SingularConfiguration(
             "the unloaded structure is not stable: its stiffness is not positive definite");
       }
@@ -376,6 +455,8 @@ class NewtonSolver {
         target = 1.0;
       }
       LargeMotionState trial = state;
+      predict(trial, target - factor);
+      const LargeMotionState predicted = trial;
       LoadStep step;
       step.load_factor = target;
       crossed_ = false;
@@ -409,6 +490,17 @@ class NewtonSolver {
           solution.message = text.str();
           break;
         }
+        step_size *= 0.5;
+        continue;
+      }
+      // Path control (M45): Newton's correction of the Euler prediction is second order in the
+      // step; when it is a large part of the prediction, the path bends within the step (or Newton
+      // reached another branch), so the step is halved down to the smallest one.
+      const double predicted_change = distance(state, predicted);
+      const double corrected_change = distance(predicted, trial);
+      if (predicted_change > 0.0 &&
+          corrected_change > options_.largest_correction * predicted_change &&
+          step_size > std::ldexp(full_step, -options_.max_halvings)) {
         step_size *= 0.5;
         continue;
       }
@@ -488,8 +580,9 @@ class NewtonSolver {
   VectorXd load_;
   double load_norm_ = 0.0;
   double rest_sign_ = 1.0;
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
-  SparseMatrix last_jacobian_;
+  JacobianStorage storage_;   // the Jacobian of the last assembly
+  PatternedLU newton_lu_;     // of the last Newton iterate
+  PatternedLU converged_lu_;  // of the last equilibrium tested by stable()
   std::string last_failure_;
   bool crossed_ = false;  // the last failed step met a tangent that had lost an eigenvalue
 };
@@ -506,7 +599,8 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
     throw InvalidInput("wrench", "finite forces (N) and moments (N m)", "non-finite ones");
   }
   if (options.load_steps < 1 || options.max_iterations < 1 || options.max_halvings < 0 ||
-      !(options.tolerance >= 1e-15) || !(options.critical_tolerance >= 1e-12)) {
+      !(options.tolerance >= 1e-15) || !(options.critical_tolerance >= 1e-12) ||
+      !(options.largest_correction > 0.0)) {
     throw InvalidInput("nonlinear options",
                        "at least one load step and iteration, tolerances of at least 1e-15 "
                        "(Newton) and 1e-12 (limit load)",

@@ -83,6 +83,9 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   options.output_point = request.point;
   engine::NonlinearOptions path;
   path.load_steps = request.load_steps;
+  // A pose past a limit point is singular: where the limit lies is not needed, so it is not
+  // located (the bisection would solve some twenty more equilibria).
+  path.critical_tolerance = 1.0;
   const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
   engine::NonlinearSolution solution;
   try {

@@ -126,6 +126,27 @@ TEST(Nonlinear, ATipMomentRollsTheCantileverIntoACircle) {
   EXPECT_NEAR(solution.nodes[n / 2].position.y(), 2.0 * circumradius, 1e-8);
 }
 
+TEST(Nonlinear, OneLoadStepIsSplitWhereThePathBends) {
+  // The same roll into a circle asked in one step: the path control (M45) halves the step
+  // wherever Newton's correction exceeds a quarter of the Euler prediction, so the path is
+  // still followed and the polygon closes as before.
+  const int n = 16;
+  const Structure c = cantilever(n, Vector3d(0, 0, 0), Vector3d(1.0, 0, 0), Vector3d::UnitY());
+  Vector6d W = Vector6d::Zero();
+  W(5) = 2.0 * kPi * bending_stiffness_z();
+  NonlinearOptions options;
+  options.load_steps = 1;
+  const NonlinearSolution solution = solve_nonlinear(c, W, options);
+  ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+  EXPECT_GT(solution.steps.size(), 4u);
+  EXPECT_LT(solution.nodes[n].position.norm(), 1e-8);
+  EXPECT_LT((solution.nodes[n].rotation - Matrix3d::Identity()).norm(), 1e-8);
+  // A path nearly straight is taken in one step: 1 % of that moment turns the tip by 3.6 deg.
+  const NonlinearSolution small = solve_nonlinear(c, 0.01 * W, options);
+  ASSERT_EQ(small.status, NonlinearStatus::converged) << small.message;
+  EXPECT_EQ(small.steps.size(), 1u);
+}
+
 // The elastica: EI theta'' = -P cos(theta), theta(0) = 0, theta'(L) = 0 (a tip force P along +y
 // on a cantilever along +x), by RK4 and bisection on theta'(0). Returns (x, y, theta) at the tip.
 Vector3d elastica_tip(double P_over_EI, double L) {
@@ -349,6 +370,14 @@ TEST(Nonlinear, AShallowArchSnapsThroughAndIsReportedNotJumped) {
   ASSERT_EQ(pushed.status, NonlinearStatus::limit_point) << pushed.message;
   EXPECT_NEAR(*pushed.critical_load_factor * 3e4, limit, 3e4 / 2560.0);
   EXPECT_GT(pushed.output_deflection(1), -0.05);
+  // In one load step (as the map's indices ask, M49): the path control and the tangent's sign
+  // still stop it at the limit (within the smallest step, 1/256 of the load), not past the snap.
+  NonlinearOptions one_step;
+  one_step.load_steps = 1;
+  const NonlinearSolution jumped = solve_nonlinear(s, W, one_step);
+  ASSERT_EQ(jumped.status, NonlinearStatus::limit_point) << jumped.message;
+  EXPECT_NEAR(*jumped.critical_load_factor * 3e4, limit, 3e4 / 256.0);
+  EXPECT_GT(jumped.output_deflection(1), -0.05);
 }
 
 TEST(Nonlinear, AMechanismIsNamedNotBuckled) {
@@ -378,6 +407,9 @@ TEST(Nonlinear, BadRequestsAreRefused) {
   EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
   options = NonlinearOptions{};
   options.critical_tolerance = 1e-20;  // below the spacing of doubles near 1: would never end
+  EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
+  options = NonlinearOptions{};
+  options.largest_correction = 0.0;  // every step would be rejected down to the smallest
   EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
   // Two outputs: the condensed stiffness would be 12 x 12.
   StructureBuilder b;

@@ -26,6 +26,10 @@ struct NonlinearOptions {
   int load_steps = 10;      ///< equal load increments from 0 to the full wrench
   int max_iterations = 30;  ///< Newton iterations per step before the step is halved
   int max_halvings = 8;     ///< halvings of a step that does not converge
+  /// Path control: a step whose Newton correction moves the structure by more than this
+  /// fraction of the step's Euler prediction is halved (the path bends within it, or Newton
+  /// reached another branch), down to the smallest step (the load step over 2^max_halvings).
+  double largest_correction = 0.25;
   /// Converged when the residual (out-of-balance forces, moments divided by the structure's
   /// size) is below tolerance times the applied load, and the last correction moved no node by
   /// more than tolerance times the structure's size.

@@ -47,11 +47,13 @@ struct BatchRequest {
   double singularity_threshold = 1e-6;
   Solver solver = Solver::fast;
   /// The large-displacement solution under `wrench` at `point` (the indices loaded-deflection and
-  /// linear-error, M49): one Newton path per pose (load_steps steps), each curved link in
-  /// link_segments co-rotational arcs. Robots without a large-displacement model refuse it.
+  /// linear-error, M49): one Newton path per pose, its largest load step the wrench over
+  /// load_steps (1: the whole wrench at once where the path is nearly straight, halved by the
+  /// path control where it bends, M45), each curved link in link_segments co-rotational arcs.
+  /// Robots without a large-displacement model refuse it.
   bool large_displacement = false;
   int link_segments = 4;
-  int load_steps = 10;
+  int load_steps = 1;
 };
 
 struct PoseResult {

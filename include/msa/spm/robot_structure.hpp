@@ -34,7 +34,8 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
 
 /// The indices of large displacements (M49) for a pose whose result.K (K_C at O) and
 /// result.theta are filled: the robot's structure with its output at request.point
-/// (link_segments arcs per link) follows request.wrench from zero (load_steps steps). Fills
+/// (link_segments arcs per link) follows request.wrench from zero (steps of at most the wrench
+/// over load_steps, M45). Fills
 /// loaded_deflection and linear_error; a pose whose structure does not carry the whole wrench
 /// (a limit point, a divergence) becomes singular.
 void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
