@@ -271,7 +271,8 @@ void BM_NonlinearHandleLoad(benchmark::State& state, int segments, int load_step
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// One co-rotational element's energy, forces and tangent (nested automatic differentiation).
+// One co-rotational element's energy, forces and tangent (B in closed form, one forward
+// automatic differentiation of the forces, M42a-M43a).
 void BM_CorotationalElement(benchmark::State& state) {
   const StraightBeam beam = make_straight_beam(0.3, rectangle_section(0.02, 0.01),
                                                make_material(210e9, 0.3), BeamTheory::timoshenko);

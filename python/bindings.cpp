@@ -327,7 +327,8 @@ PYBIND11_MODULE(_core, m) {
       py::arg("design"), py::arg("orientation"), py::arg("wrench"), py::arg("mode") = "",
       py::arg("point") = "centre", py::arg("steps") = 10, py::arg("link_segments") = 4,
       "Large displacements (docs/model.md, section 8): the wrench (N, N m, a dead load at O or at "
-      "the tool point with point='tool') followed from zero in `steps` load steps, each curved "
+      "the tool point with point='tool') followed from zero in load steps of at most 1/`steps` of "
+      "it (halved where the path bends), each curved "
       "link in `link_segments` arcs. A dict: status ('converged', 'limit_point' where the "
       "tangent stops being positive definite, or 'diverged'), message, load_factor (of the last "
       "equilibrium), deflection (the point's displacement in m and the rotation vector in rad "

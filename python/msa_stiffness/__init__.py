@@ -47,8 +47,8 @@ def nonlinear_deflection(design, orientation, wrench, mode="", point="centre", s
                          link_segments=4):
     """Large displacements (docs/model.md, section 8; the command line's deflection
     --nonlinear): the wrench (F in N, M in N m, a dead load at O, or at the tool point with
-    point='tool') followed from zero in `steps` load steps, each curved link in `link_segments`
-    arcs. Returns a dict: 'status' ('converged'; 'limit_point' where the tangent stops being
+    point='tool') followed from zero in load steps of at most 1/`steps` of it (halved where the
+    path bends, docs/model.md M45), each curved link in `link_segments` arcs. Returns a dict: 'status' ('converged'; 'limit_point' where the tangent stops being
     positive definite; 'diverged'), 'message', 'load_factor' (of the last equilibrium),
     'deflection' (numpy array: the point's displacement in m and the rotation vector in rad,
     base frame), 'linear_deflection' (as deflection()), 'tangent_stiffness' (6x6 in the loaded

@@ -7,7 +7,7 @@
 #include <array>
 
 #include "msa/elements/corotational.hpp"
-#include "perturbed_ends.hpp"
+#include "rotations.hpp"
 
 namespace msa::detail {
 

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "msa/errors.hpp"
-#include "perturbed_ends.hpp"
+#include "rotations.hpp"
 
 namespace msa {
 

@@ -152,7 +152,9 @@ struct JacobianStorage {
 };
 
 void store_jacobian(JacobianStorage& storage, int size) {
-  if (!storage.laid_out) {
+  // Laid out again if the assembly ever emits another sequence (it does not: its triplets
+  // follow the model's elements and joints).
+  if (!storage.laid_out || storage.slot.size() != storage.triplets.size()) {
     storage.matrix.resize(size, size);
     storage.matrix.setFromTriplets(storage.triplets.begin(), storage.triplets.end());
     storage.matrix.makeCompressed();
@@ -319,7 +321,11 @@ class NewtonSolver {
   }
 
   // Newton from `state` to equilibrium at `factor` (M45); false if it does not converge.
-  bool equilibrate(LargeMotionState& state, double factor, LoadStep& step) {
+  // `predicted` and `largest_correction`: the path control's reference and limit (M45): Newton
+  // stops as soon as an iterate has moved further than that from the prediction, with
+  // path_rejected_ set (no limit: nullptr).
+  bool equilibrate(LargeMotionState& state, double factor, LoadStep& step,
+                   const LargeMotionState* predicted = nullptr, double largest_correction = 0.0) {
     VectorXd gradient;
     const int twists = model_.twists;
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
@@ -348,6 +354,10 @@ class NewtonSolver {
       }
       apply_increment(model_, increment, state.bodies);
       state.multipliers += increment.tail(model_.size - twists);
+      if (predicted != nullptr && distance(*predicted, state) > largest_correction) {
+        path_rejected_ = true;
+        return false;
+      }
       // The residual before this correction and the correction itself are both small: Newton's
       // quadratic convergence makes the state after it better still.
       const double relative = scaled_norm(residual.head(twists), length_) / load_norm_;
@@ -460,10 +470,25 @@ class NewtonSolver {
       LoadStep step;
       step.load_factor = target;
       crossed_ = false;
-      if (!equilibrate(trial, target, step)) {
+      path_rejected_ = false;
+      // Path control (M45): Newton's correction of the Euler prediction is second order in the
+      // step; when it grows past a quarter of the prediction, the path bends within the step (or
+      // Newton is heading for another branch), so the step is halved, down to the smallest one.
+      // Its limit has a floor at Newton's own tolerance on the motion, so that rounding (a
+      // prediction that moves nothing) does not reject steps.
+      const double smallest_step = std::ldexp(full_step, -options_.max_halvings);
+      const double predicted_change = distance(state, predicted);
+      const bool controlled = step_size > smallest_step && predicted_change > 0.0;
+      last_failure_.clear();
+      if (!equilibrate(trial, target, step, controlled ? &predicted : nullptr,
+                       std::max(options_.largest_correction * predicted_change,
+                                options_.tolerance * length_))) {
+        if (path_rejected_) {
+          step_size *= 0.5;
+          continue;
+        }
         // Halvings count from the last success, but a step never gets smaller than the full
         // step over 2^max_halvings (successes alone double it back only one step at a time).
-        const double smallest_step = std::ldexp(full_step, -options_.max_halvings);
         if (++halvings > options_.max_halvings || step_size <= smallest_step) {
           std::ostringstream text;
           text << std::setprecision(6);
@@ -490,17 +515,6 @@ class NewtonSolver {
           solution.message = text.str();
           break;
         }
-        step_size *= 0.5;
-        continue;
-      }
-      // Path control (M45): Newton's correction of the Euler prediction is second order in the
-      // step; when it is a large part of the prediction, the path bends within the step (or Newton
-      // reached another branch), so the step is halved down to the smallest one.
-      const double predicted_change = distance(state, predicted);
-      const double corrected_change = distance(predicted, trial);
-      if (predicted_change > 0.0 &&
-          corrected_change > options_.largest_correction * predicted_change &&
-          step_size > std::ldexp(full_step, -options_.max_halvings)) {
         step_size *= 0.5;
         continue;
       }
@@ -584,7 +598,8 @@ class NewtonSolver {
   PatternedLU newton_lu_;     // of the last Newton iterate
   PatternedLU converged_lu_;  // of the last equilibrium tested by stable()
   std::string last_failure_;
-  bool crossed_ = false;  // the last failed step met a tangent that had lost an eigenvalue
+  bool crossed_ = false;        // the last failed step met a tangent that had lost an eigenvalue
+  bool path_rejected_ = false;  // the last failed step moved too far from its prediction
 };
 
 }  // namespace
@@ -603,7 +618,7 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
       !(options.largest_correction > 0.0)) {
     throw InvalidInput("nonlinear options",
                        "at least one load step and iteration, tolerances of at least 1e-15 "
-                       "(Newton) and 1e-12 (limit load)",
+                       "(Newton) and 1e-12 (limit load), a positive largest correction",
                        "steps " + std::to_string(options.load_steps));
   }
   // An internal mobility is the linear model's to name (M32): StructureSingular with the free

@@ -86,6 +86,9 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   // A pose past a limit point is singular: where the limit lies is not needed, so it is not
   // located (the bisection would solve some twenty more equilibria).
   path.critical_tolerance = 1.0;
+  // The whole load as the largest step: as many halvings as make the smallest step 1/4096 of the
+  // load, finer than deflection --nonlinear's default (ten steps over 2^8).
+  path.max_halvings = 12;
   const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
   engine::NonlinearSolution solution;
   try {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include "elements/corotational_kinematics.hpp"
+#include "support/nested_autodiff.hpp"
 
 #include "msa/constants.hpp"
 #include "msa/elements/curved_beam.hpp"

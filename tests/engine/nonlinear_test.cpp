@@ -145,6 +145,18 @@ TEST(Nonlinear, OneLoadStepIsSplitWhereThePathBends) {
   const NonlinearSolution small = solve_nonlinear(c, 0.01 * W, options);
   ASSERT_EQ(small.status, NonlinearStatus::converged) << small.message;
   EXPECT_EQ(small.steps.size(), 1u);
+  // The split is the path control's: a quarter of the roll, which Newton takes in one step
+  // with the control off, is split with it on.
+  options.largest_correction = 1e9;
+  const NonlinearSolution uncontrolled = solve_nonlinear(c, 0.25 * W, options);
+  options.largest_correction = 0.25;
+  const NonlinearSolution controlled = solve_nonlinear(c, 0.25 * W, options);
+  ASSERT_EQ(uncontrolled.status, NonlinearStatus::converged) << uncontrolled.message;
+  ASSERT_EQ(controlled.status, NonlinearStatus::converged) << controlled.message;
+  EXPECT_EQ(uncontrolled.steps.size(), 1u);
+  EXPECT_GE(controlled.steps.size(), 2u);
+  // The same equilibrium either way (Newton's tolerance on a structure 1 m long).
+  EXPECT_LT((controlled.nodes[n].position - uncontrolled.nodes[n].position).norm(), 1e-8);
 }
 
 // The elastica: EI theta'' = -P cos(theta), theta(0) = 0, theta'(L) = 0 (a tip force P along +y

@@ -147,7 +147,9 @@ TEST(RobotNonlinear, AnOutputPointOnThePlatformIsKcTransported) {
 
 // The large-displacement indices (M49) through the batch, against a direct solve and the linear
 // deflection computed here: loaded-deflection is the solution's |dp| and linear-error the scaled
-// difference, to 1e-12 (the same arithmetic in another order). The linear model's error is of
+// difference. The batch takes the whole load as its largest step and the direct solve ten
+// steps: two paths to the same equilibrium, each converged to Newton's tolerance (1e-10 of the
+// load and of the size), so 1e-12 m and 1e-10 relative. The linear model's error is of
 // first order in the load: halving the load halves it (to 5 %: the second-order remainder at
 // 1.5 and 3 N sideways is 2 %); a load past the structure's limit makes the pose singular.
 TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
@@ -189,8 +191,8 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
     Vector6d d = solution.output_deflection, e = lin - solution.output_deflection;
     d.tail<3>() *= R;
     e.tail<3>() *= R;
-    EXPECT_NEAR(results[k].loaded_deflection, solution.output_deflection.head<3>().norm(), 1e-14);
-    EXPECT_NEAR(results[k].linear_error, e.norm() / d.norm(), 1e-12);
+    EXPECT_NEAR(results[k].loaded_deflection, solution.output_deflection.head<3>().norm(), 1e-12);
+    EXPECT_NEAR(results[k].linear_error, e.norm() / d.norm(), 1e-10);
     EXPECT_GT(results[k].linear_error, 0.02);  // 3 N at the handle: a few percent
   }
   if (!sanitized) {

@@ -23,19 +23,23 @@
 namespace msa::engine {
 
 struct NonlinearOptions {
-  int load_steps = 10;      ///< equal load increments from 0 to the full wrench
+  /// The largest load step is the wrench over load_steps; steps are halved where Newton fails
+  /// or the path control asks, and double back (up to that) after a success.
+  int load_steps = 10;
   int max_iterations = 30;  ///< Newton iterations per step before the step is halved
-  int max_halvings = 8;     ///< halvings of a step that does not converge
-  /// Path control: a step whose Newton correction moves the structure by more than this
-  /// fraction of the step's Euler prediction is halved (the path bends within it, or Newton
-  /// reached another branch), down to the smallest step (the load step over 2^max_halvings).
-  double largest_correction = 0.25;
+  /// Halvings of a step that does not converge, from the last success; the smallest step is
+  /// the largest over 2^max_halvings.
+  int max_halvings = 8;
   /// Converged when the residual (out-of-balance forces, moments divided by the structure's
   /// size) is below tolerance times the applied load, and the last correction moved no node by
   /// more than tolerance times the structure's size.
   double tolerance = 1e-10;
   /// Locate a limit point to this fraction of the load (bisection of the load factor).
   double critical_tolerance = 1e-6;
+  /// Path control (M45): a step in which a Newton iterate moves the structure further from the
+  /// step's Euler prediction than this fraction of the prediction is halved (the path bends
+  /// within it, or Newton is heading for another branch), down to the smallest step.
+  double largest_correction = 0.25;
 };
 
 struct LoadStep {
