@@ -152,9 +152,9 @@ struct JacobianStorage {
 };
 
 void store_jacobian(JacobianStorage& storage, int size) {
-  // Laid out again if the assembly ever emits another sequence (it does not: its triplets
-  // follow the model's elements and joints).
-  if (!storage.laid_out || storage.slot.size() != storage.triplets.size()) {
+  // The assembly emits the same sequence every time: its triplets follow the model's elements
+  // and joints, whatever their values (zeros included).
+  if (!storage.laid_out) {
     storage.matrix.resize(size, size);
     storage.matrix.setFromTriplets(storage.triplets.begin(), storage.triplets.end());
     storage.matrix.makeCompressed();
@@ -398,8 +398,8 @@ class NewtonSolver {
   }
 
   // The Euler predictor (M45): from an equilibrium, the tangent's response to the extra load,
-  // dq = J^-1 (d lambda W) with J factorised there by stable(), so that Newton starts within the
-  // step's second-order change and converges in two or three iterations instead of five or six.
+  // dq = J^-1 (d lambda W) with J factorised there by stable(): the step's first Newton iteration
+  // without a new assembly and factorisation, and the reference of the path control.
   void predict(LargeMotionState& state, double load_increment) {
     const VectorXd increment = converged_lu_.lu().solve(load_increment * load_);
     if (increment.allFinite()) {

@@ -16,6 +16,7 @@
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "support/matchers.hpp"
+#include "support/spatial_increment.hpp"
 
 namespace msa {
 namespace corotational_test {
@@ -65,13 +66,7 @@ std::pair<NodeState, NodeState> deformed(const Case& c) {
 
 // The state after a spatial increment h e_k: positions add, rotations turn as exp([h e]x) R.
 std::pair<NodeState, NodeState> incremented(std::pair<NodeState, NodeState> s, int k, double h) {
-  NodeState& node = k < 6 ? s.first : s.second;
-  const int local = k % 6;
-  if (local < 3) {
-    node.position(local) += h;
-  } else {
-    node.rotation = rotation_matrix(h * Vector3d::Unit(local - 3)) * node.rotation;
-  }
+  test::increment_spatially(k < 6 ? s.first : s.second, k % 6, h);
   return s;
 }
 

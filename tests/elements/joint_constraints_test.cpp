@@ -9,6 +9,7 @@
 
 #include "msa/errors.hpp"
 #include "support/matchers.hpp"
+#include "support/spatial_increment.hpp"
 
 namespace msa {
 namespace joint_constraints_test {
@@ -26,13 +27,7 @@ Ends deformed() {
 
 // The state after a spatial increment h e_k: positions add, rotations turn as exp([h e]x) R.
 Ends incremented(Ends s, int k, double h) {
-  NodeState& body = k < 6 ? s.first.body : s.second.body;
-  const int local = k % 6;
-  if (local < 3) {
-    body.position(local) += h;
-  } else {
-    body.rotation = rotation_matrix(h * Vector3d::Unit(local - 3)) * body.rotation;
-  }
+  test::increment_spatially(k < 6 ? s.first.body : s.second.body, k % 6, h);
   return s;
 }
 
