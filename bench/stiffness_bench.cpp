@@ -230,8 +230,10 @@ void BM_LatticeTower(benchmark::State& state, TowerReuse reuse) {
 // above O): 10 N sideways at home (20 N there is past the limit load), or 20 N along the
 // platform axis at Z,Y,X = 20,-15,10 deg (the two cases; the linear model deflects O by
 // 24 mm and 30 mm). Each curved link in `segments` arcs; `load_steps` 10 (deflection
-// --nonlinear's default) or 1 (the map's indices, M49: the path control splits the load where the
-// path bends). Timed: the structure's solution, Newton's iterations and the loaded tangent.
+// --nonlinear's default, a new work buffer each time as for the one solution of the command) or 1
+// (the map's indices, M49: the path control splits the load where the path bends; one work
+// buffer for all, as a map's thread keeps it from pose to pose, M45a). Timed: the structure's
+// solution, Newton's iterations and the loaded tangent.
 enum class HandleLoad { sideways_10N_at_home, along_axis_20N_tilted };
 
 void BM_NonlinearHandleLoad(benchmark::State& state, int segments, int load_steps,
@@ -252,9 +254,12 @@ void BM_NonlinearHandleLoad(benchmark::State& state, int segments, int load_step
   wrench << force, handle.cross(force);
   engine::NonlinearOptions path;
   path.load_steps = load_steps;
+  engine::NonlinearData kept;
   int iterations = 0;
   for (auto _ : state) {
-    const engine::NonlinearSolution solution = engine::solve_nonlinear(structure, wrench, path);
+    engine::NonlinearData fresh;
+    const engine::NonlinearSolution solution =
+        engine::solve_nonlinear(structure, wrench, path, load_steps == 1 ? kept : fresh);
     if (solution.status != engine::NonlinearStatus::converged) {
       state.SkipWithError(solution.message.c_str());
       break;

@@ -25,6 +25,7 @@ add_executable(msa_tests
   engine/stiffness_test.cpp
   engine/structure_test.cpp
   engine/nonlinear_test.cpp
+  engine/klu_factorization_test.cpp
   engine/stiffness_matrix_test.cpp
   engine/pose_result_test.cpp
   spm/stiffness_test.cpp

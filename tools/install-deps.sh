@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ make pkg-config
   libeigen3-dev libyaml-cpp-dev zlib1g-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  calculix-ccx libnlopt-cxx-dev libpagmo-dev
+  calculix-ccx libnlopt-cxx-dev libpagmo-dev libsuitesparse-dev
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-matplotlib python3-pandas python3-pytest python3-distributed
 )
 if [ $# -gt 0 ]; then

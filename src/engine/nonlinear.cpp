@@ -5,21 +5,208 @@
 #include <Eigen/LU>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 
+#include "klu_factorization.hpp"
 #include "msa/elements/flexible_link.hpp"
 #include "msa/elements/joint_constraints.hpp"
 #include "msa/errors.hpp"
 
 namespace msa::engine {
 
-namespace {
+// The solver's work buffers (NonlinearData): what depends only on the Jacobian's pattern is
+// computed once per pattern.
+namespace nonlinear_work {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// The Jacobian's storage: its pattern is the structure's and does not change along the path, so
+// it is laid out once (the first assembly's triplets, in the order the assembly emits them) and
+// each later assembly adds its entries straight into the values through `slot` (M45a).
+struct JacobianStorage {
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<int> slot;  // where each triplet's value goes in matrix.valuePtr()
+  std::vector<std::pair<int, int>> positions;  // each triplet's (row, column) when laid out
+  SparseMatrix matrix;
+  // Counts the layouts: what was computed from the pattern (orderings) is valid while it stays
+  // the same. 0: not laid out.
+  int layout = 0;
+};
+
+// Is the tangent still positive definite (M46)? Its determinant (LU) keeps the sign it has at
+// rest until an eigenvalue crosses zero: a limit point or a bifurcation. With joints the
+// Jacobian is the saddle-point matrix [K G^T; G 0], whose determinant changes sign exactly when
+// the stiffness on the constraints' null space loses an eigenvalue. When the tangent is symmetric
+// (forces only: at equilibrium the elements' moments at each node cancel), an LDL^T also counts
+// eigenvalues crossing in pairs (a square column's two buckling modes), which the determinant
+// misses: of K itself without joints, and with joints of K + rho G^T G, which is positive
+// definite exactly when K is on the constraints' null space once rho is large (Finsler's lemma;
+// rho = 1e4 max K_ii / max (G^T G)_ii puts the constrained directions four orders above the
+// stiffest element). Under an applied moment the tangent is not symmetric (a fixed moment
+// vector is not conservative in 3-D) and its symmetric part may be indefinite on a stable path
+// (a cantilever rolled up by a tip moment), so only the determinant is used there.
+//
+// The Jacobian's LU (M45a): its ordering is analysed once per pattern (JacobianStorage::layout);
+// the first factorisation of each solution chooses the row pivots, the later ones keep them
+// while they stay good (KluFactorization), so that a solution does not depend on what the work
+// buffer solved before.
+class PatternedLU {
+ public:
+  void begin_solution() { pivots_chosen_ = false; }
+  bool factorize(const SparseMatrix& matrix, int layout) {
+    pivots_chosen_ = lu_.factorize(matrix, layout, !pivots_chosen_);
+    return pivots_chosen_;
+  }
+  KluFactorization& lu() { return lu_; }
+
+ private:
+  KluFactorization lu_;
+  bool pivots_chosen_ = false;
+};
+
+// The symmetric half of the stability test (M46): the LDL^T of S = K + rho G^T G (of K alone
+// without joints). S's pattern is the twists' block of the Jacobian's (G^T G couples only the
+// bodies a joint joins, whose block is there), so everything that depends only on the pattern is
+// laid out once: where each entry of S and its mirror are in the Jacobian, the pairs of entries of
+// G whose products make each entry of G^T G, and the LDL^T's ordering. Each test then fills S's
+// values from the Jacobian's and refactorises.
+class PairedEigenvalueTest {
+ public:
+  // True unless the symmetric tangent has lost a pair of eigenvalues; an unsymmetric one (under
+  // an applied moment) is left to the determinant's sign.
+  bool keeps_its_pivots(const SparseMatrix& jacobian, int twists, int layout) {
+    if (layout != laid_out_for_) {
+      lay_out(jacobian, twists);
+      laid_out_for_ = layout;
+    }
+    const double* j = jacobian.valuePtr();
+    // Unsymmetric when |J - J^T| > 1e-9 |J| (Frobenius norms; each pair is counted twice in both).
+    double difference = 0.0;
+    double size = 0.0;
+    for (std::size_t p = 0; p < mirror_.size(); ++p) {
+      const double d = j[p] - j[mirror_[p]];
+      difference += d * d;
+      size += j[p] * j[p];
+    }
+    if (difference > 1e-18 * size) {
+      return true;
+    }
+    double* values = symmetric_.valuePtr();
+    double largest_K = 0.0;
+    double largest_G = 0.0;
+    for (std::size_t q = 0; q < in_jacobian_.size(); ++q) {
+      const int p = in_jacobian_[q];
+      values[q] = 0.5 * (j[p] + j[mirror_[p]]);
+      double gram = 0.0;
+      for (int k = gram_begin_[q]; k < gram_begin_[q + 1]; ++k) {
+        gram += j[gram_pairs_[k].first] * j[gram_pairs_[k].second];
+      }
+      gram_[q] = gram;
+      if (is_diagonal_[q]) {
+        largest_K = std::max(largest_K, std::abs(values[q]));
+        largest_G = std::max(largest_G, gram);
+      }
+    }
+    if (largest_G > 0.0) {
+      const double rho = 1e4 * largest_K / largest_G;
+      for (std::size_t q = 0; q < in_jacobian_.size(); ++q) {
+        values[q] += rho * gram_[q];
+      }
+    }
+    ldlt_.factorize(symmetric_);
+    return ldlt_.info() == Eigen::Success && (ldlt_.vectorD().array() > 0.0).all();
+  }
+
+ private:
+  void lay_out(const SparseMatrix& jacobian, int twists) {
+    const int* outer = jacobian.outerIndexPtr();
+    const int* inner = jacobian.innerIndexPtr();
+    const auto position = [&](int row, int col) {
+      const int* found = std::lower_bound(inner + outer[col], inner + outer[col + 1], row);
+      // The pattern is structurally symmetric (each block is added with its mirror's
+      // positions), so the mirror is always there.
+      if (found == inner + outer[col + 1] || *found != row) {
+        throw std::logic_error("nonlinear: the Jacobian's pattern is not symmetric");
+      }
+      return static_cast<int>(found - inner);
+    };
+    mirror_.resize(static_cast<std::size_t>(jacobian.nonZeros()));
+    for (int col = 0; col < jacobian.cols(); ++col) {
+      for (int p = outer[col]; p < outer[col + 1]; ++p) {
+        mirror_[p] = position(col, inner[p]);
+      }
+    }
+    symmetric_ = jacobian.topLeftCorner(twists, twists);
+    symmetric_.makeCompressed();
+    in_jacobian_.clear();
+    is_diagonal_.clear();
+    gram_begin_.assign(1, 0);
+    gram_pairs_.clear();
+    for (int col = 0; col < twists; ++col) {
+      for (int p = outer[col]; p < outer[col + 1] && inner[p] < twists; ++p) {
+        const int row = inner[p];
+        in_jacobian_.push_back(p);
+        is_diagonal_.push_back(row == col);
+        // (G^T G)(row, col) = sum over constraints k of G(k, row) G(k, col): the multiplier
+        // rows present in both columns, merged (each column's rows are sorted).
+        auto a = static_cast<int>(
+            std::lower_bound(inner + outer[row], inner + outer[row + 1], twists) - inner);
+        auto b = static_cast<int>(
+            std::lower_bound(inner + outer[col], inner + outer[col + 1], twists) - inner);
+        while (a < outer[row + 1] && b < outer[col + 1]) {
+          if (inner[a] < inner[b]) {
+            ++a;
+          } else if (inner[b] < inner[a]) {
+            ++b;
+          } else {
+            gram_pairs_.emplace_back(a++, b++);
+          }
+        }
+        gram_begin_.push_back(static_cast<int>(gram_pairs_.size()));
+      }
+    }
+    gram_.resize(in_jacobian_.size());
+    ldlt_.analyzePattern(symmetric_);
+  }
+
+  std::vector<int> mirror_;       // the position of each Jacobian entry's mirror
+  std::vector<int> in_jacobian_;  // the position in the Jacobian of each entry of S
+  std::vector<bool> is_diagonal_;
+  std::vector<int> gram_begin_;  // each entry's pairs in gram_pairs_
+  std::vector<std::pair<int, int>> gram_pairs_;
+  std::vector<double> gram_;
+  SparseMatrix symmetric_;
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
+  int laid_out_for_ = 0;
+};
+
+}  // namespace nonlinear_work
+
+struct NonlinearData::Impl {
+  nonlinear_work::JacobianStorage storage;  // the Jacobian of the last assembly
+  // Two factorisations, swapped when an equilibrium is accepted: the last Newton iterate's and
+  // the last stable equilibrium's (its last iterate's, M46).
+  nonlinear_work::PatternedLU lu[2];
+  nonlinear_work::PairedEigenvalueTest pairs;
+  StructureData linear;  // the linear model's, for the mobility test
+};
+
+NonlinearData::NonlinearData() : impl_(std::make_unique<Impl>()) {}
+NonlinearData::~NonlinearData() = default;
+NonlinearData::NonlinearData(NonlinearData&&) noexcept = default;
+NonlinearData& NonlinearData::operator=(NonlinearData&&) noexcept = default;
+
+namespace {
+
+using nonlinear_work::JacobianStorage;
+using nonlinear_work::PairedEigenvalueTest;
+using nonlinear_work::PatternedLU;
+using nonlinear_work::SparseMatrix;
 
 // The structure as the solver sees it (M44): six unknowns per free rigid body (its reference
 // node's state), the elements' ends on their bodies, the joints' constraint rows after them.
@@ -141,20 +328,24 @@ void add_body_block(std::vector<Eigen::Triplet<double>>& triplets, const int (&r
   }
 }
 
-// The Jacobian's storage: its pattern is the structure's and does not change along the path, so
-// it is laid out once (the first assembly's triplets, in the order the assembly emits them) and
-// each later assembly adds its entries straight into the values through `slot` (M45a).
-struct JacobianStorage {
-  std::vector<Eigen::Triplet<double>> triplets;
-  std::vector<int> slot;  // where each triplet's value goes in matrix.valuePtr()
-  SparseMatrix matrix;
-  bool laid_out = false;
-};
-
 void store_jacobian(JacobianStorage& storage, int size) {
-  // The assembly emits the same sequence every time: its triplets follow the model's elements
-  // and joints, whatever their values (zeros included).
-  if (!storage.laid_out) {
+  // The assembly emits the same sequence every time for one structure: its triplets follow the
+  // model's elements and joints, whatever their values (zeros included). A work buffer reused
+  // for another structure keeps the layout when the sequence of positions is the same (another
+  // pose of one robot).
+  const auto same_positions = [&] {
+    if (storage.positions.size() != storage.triplets.size() || storage.matrix.rows() != size) {
+      return false;
+    }
+    for (std::size_t t = 0; t < storage.triplets.size(); ++t) {
+      if (storage.positions[t].first != storage.triplets[t].row() ||
+          storage.positions[t].second != storage.triplets[t].col()) {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (storage.layout == 0 || !same_positions()) {
     storage.matrix.resize(size, size);
     storage.matrix.setFromTriplets(storage.triplets.begin(), storage.triplets.end());
     storage.matrix.makeCompressed();
@@ -167,7 +358,12 @@ void store_jacobian(JacobianStorage& storage, int size) {
       const int* last = inner + outer[t.col() + 1];
       storage.slot.push_back(static_cast<int>(std::lower_bound(first, last, t.row()) - inner));
     }
-    storage.laid_out = true;
+    storage.positions.clear();
+    storage.positions.reserve(storage.triplets.size());
+    for (const Eigen::Triplet<double>& t : storage.triplets) {
+      storage.positions.emplace_back(t.row(), t.col());
+    }
+    ++storage.layout;
     return;
   }
   double* values = storage.matrix.valuePtr();
@@ -241,63 +437,6 @@ void apply_increment(const LargeMotionModel& m, const VectorXd& increment,
   }
 }
 
-// Is the tangent still positive definite (M46)? Its determinant (LU) keeps the sign it has at
-// rest until an eigenvalue crosses zero: a limit point or a bifurcation. With joints the
-// Jacobian is the saddle-point matrix [K G^T; G 0], whose determinant changes sign exactly when
-// the stiffness on the constraints' null space loses an eigenvalue. When the tangent is symmetric
-// (forces only: at equilibrium the elements' moments at each node cancel), an LDL^T also counts
-// eigenvalues crossing in pairs (a square column's two buckling modes), which the determinant
-// misses: of K itself without joints, and with joints of K + rho G^T G, which is positive
-// definite exactly when K is on the constraints' null space once rho is large (Finsler's lemma;
-// rho = 1e4 max K_ii / max (G^T G)_ii puts the constrained directions four orders above the
-// stiffest element). Under an applied moment the tangent is not symmetric (a fixed moment
-// vector is not conservative in 3-D) and its symmetric part may be indefinite on a stable path
-// (a cantilever rolled up by a tip moment), so only the determinant is used there.
-using SparseLU = Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>;
-
-// An LU whose column ordering is chosen once, on the first matrix: every later one has the same
-// pattern (M45a), and the numerical factorisation still pivots on the rows.
-class PatternedLU {
- public:
-  void factorize(const SparseMatrix& matrix) {
-    if (!analysed_) {
-      lu_.analyzePattern(matrix);
-      analysed_ = true;
-    }
-    lu_.factorize(matrix);
-  }
-  SparseLU& lu() { return lu_; }  // non-const: Eigen's signDeterminant() is
-
- private:
-  SparseLU lu_;
-  bool analysed_ = false;
-};
-
-bool keeps_its_sign(const SparseMatrix& jacobian, int twists, double rest_sign, PatternedLU& lu) {
-  lu.factorize(jacobian);
-  if (lu.lu().info() != Eigen::Success || lu.lu().signDeterminant() != rest_sign) {
-    return false;
-  }
-  const SparseMatrix transpose = jacobian.transpose();
-  if ((jacobian - transpose).norm() > 1e-9 * jacobian.norm()) {
-    return true;
-  }
-  const SparseMatrix K = jacobian.topLeftCorner(twists, twists);
-  SparseMatrix symmetric = 0.5 * (K + SparseMatrix(K.transpose()));
-  const Eigen::Index constraints = jacobian.rows() - twists;
-  if (constraints > 0) {
-    const SparseMatrix G = jacobian.bottomLeftCorner(constraints, twists);
-    const SparseMatrix GtG = SparseMatrix(G.transpose()) * G;
-    const double largest_K = symmetric.diagonal().cwiseAbs().maxCoeff();
-    const double largest_G = GtG.diagonal().maxCoeff();
-    if (largest_G > 0.0) {
-      symmetric += (1e4 * largest_K / largest_G) * GtG;
-    }
-  }
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt(symmetric);
-  return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
-}
-
 // The state of the whole structure: each body's reference node, and the joints' multipliers
 // (their constraint wrenches).
 struct LargeMotionState {
@@ -307,11 +446,18 @@ struct LargeMotionState {
 
 class NewtonSolver {
  public:
-  NewtonSolver(const Structure& s, const Vector6d& wrench, const NonlinearOptions& options)
+  NewtonSolver(const Structure& s, const Vector6d& wrench, const NonlinearOptions& options,
+               NonlinearData::Impl& work)
       : s_(s),
         options_(options),
         model_(make_large_motion_model(s)),
-        length_(nonlinear_structure_size(s)) {
+        length_(nonlinear_structure_size(s)),
+        storage_(work.storage),
+        newton_lu_(&work.lu[0]),
+        converged_lu_(&work.lu[1]),
+        pairs_(work.pairs) {
+    newton_lu_->begin_solution();
+    converged_lu_->begin_solution();
     load_.setZero(model_.size);
     if (model_.first[model_.output_body] < 0) {
       throw InvalidInput("structure output", "a node that can move", "a grounded one");
@@ -337,12 +483,12 @@ class NewtonSolver {
         return false;
       }
       const VectorXd residual = gradient - factor * load_;
-      newton_lu_.factorize(storage_.matrix);
-      SparseLU& lu = newton_lu_.lu();
-      if (lu.info() != Eigen::Success) {
+      newton_lu_->factorize(storage_.matrix, storage_.layout);
+      KluFactorization& lu = newton_lu_->lu();
+      if (!lu.succeeded()) {
         return false;
       }
-      if (lu.signDeterminant() != rest_sign_) {
+      if (lu.sign_of_determinant() != rest_sign_) {
         // An iterate where the tangent has lost an eigenvalue: the step would cross a limit
         // point or jump to another branch (a snap-through), so it fails and is halved.
         crossed_ = true;
@@ -378,10 +524,17 @@ class NewtonSolver {
     return false;
   }
 
-  bool stable(const LargeMotionState& state) {
-    VectorXd gradient;
-    assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
-    return keeps_its_sign(storage_.matrix, model_.twists, rest_sign_, converged_lu_);
+  // Is the equilibrium equilibrate() has just reached stable (M46)? Tested on the tangent of its
+  // last iterate, assembled and factorised there, whose determinant's sign Newton has already
+  // checked: the equilibrium is within Newton's tolerance of it, as close as it is to the exact
+  // one. When stable, that factorisation becomes the equilibrium's (the predictor's, the loaded
+  // tangent's).
+  bool stable_after_newton() {
+    if (!pairs_.keeps_its_pivots(storage_.matrix, model_.twists, storage_.layout)) {
+      return false;
+    }
+    std::swap(newton_lu_, converged_lu_);
+    return true;
   }
 
   // The distance between two states of the structure: positions and rotations (times the
@@ -398,10 +551,10 @@ class NewtonSolver {
   }
 
   // The Euler predictor (M45): from an equilibrium, the tangent's response to the extra load,
-  // dq = J^-1 (d lambda W) with J factorised there by stable(): the step's first Newton iteration
-  // without a new assembly and factorisation, and the reference of the path control.
+  // dq = J^-1 (d lambda W) with J factorised at its last Newton iterate: the step's first Newton
+  // iteration without a new assembly and factorisation, and the reference of the path control.
   void predict(LargeMotionState& state, double load_increment) {
-    const VectorXd increment = converged_lu_.lu().solve(load_increment * load_);
+    const VectorXd increment = converged_lu_->lu().solve(VectorXd(load_increment * load_));
     if (increment.allFinite()) {
       apply_increment(model_, increment, state.bodies);
       state.multipliers += increment.tail(model_.size - model_.twists);
@@ -410,10 +563,10 @@ class NewtonSolver {
 
   // The condensed tangent compliance at the output, (J^-1)_oo: the inverse of
   // K_oo - K_oi K_ii^-1 K_io with the joints' constraints kept (M46), from the factorisation
-  // left by stable().
+  // of the last stable equilibrium.
   Matrix6d output_compliance() {
-    SparseLU& lu = converged_lu_.lu();
-    if (lu.info() != Eigen::Success) {
+    KluFactorization& lu = converged_lu_->lu();
+    if (!lu.succeeded()) {
       throw SingularConfiguration(
           "the structure's tangent stiffness is singular: it is a mechanism or at a limit point");
     }
@@ -438,9 +591,9 @@ class NewtonSolver {
     {
       VectorXd gradient;
       assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
-      converged_lu_.factorize(storage_.matrix);
-      SparseLU& lu = converged_lu_.lu();
-      if (lu.info() != Eigen::Success || lu.signDeterminant() == 0.0) {
+      converged_lu_->factorize(storage_.matrix, storage_.layout);
+      KluFactorization& lu = converged_lu_->lu();
+      if (!lu.succeeded() || lu.sign_of_determinant() == 0.0) {
         throw SingularConfiguration(
             "the unloaded structure is singular: it is a mechanism, or its constraints are "
             "dependent");
@@ -448,7 +601,7 @@ class NewtonSolver {
       // At rest K is positive definite on the constraints' null space; the saddle-point matrix
       // then has the sign (-1)^(number of constraints).
       rest_sign_ = (model_.size - model_.twists) % 2 == 0 ? 1.0 : -1.0;
-      if (lu.signDeterminant() != rest_sign_) {
+      if (lu.sign_of_determinant() != rest_sign_) {
         throw SingularConfiguration(
             "the unloaded structure is not stable: its stiffness is not positive definite");
       }
@@ -518,7 +671,7 @@ class NewtonSolver {
         step_size *= 0.5;
         continue;
       }
-      if (!stable(trial)) {
+      if (!stable_after_newton()) {
         solution.critical_load_factor = locate_limit(state, factor, target);
         solution.status = NonlinearStatus::limit_point;
         std::ostringstream text;
@@ -539,7 +692,6 @@ class NewtonSolver {
     if (solution.status == NonlinearStatus::converged) {
       solution.message = "converged in " + std::to_string(solution.steps.size()) + " load steps";
     }
-    stable(state);
     solution.tangent_compliance = output_compliance();
     // Invertible unless a joint holds the output: its pivots then fall to rounding, 1e-16 of the
     // largest. Translations are divided by the structure's size first, so that m/N and
@@ -577,7 +729,7 @@ class NewtonSolver {
       }
       LargeMotionState trial = state;
       LoadStep step;
-      if (equilibrate(trial, middle, step) && stable(trial)) {
+      if (equilibrate(trial, middle, step) && stable_after_newton()) {
         state = std::move(trial);
         low = middle;
       } else {
@@ -594,9 +746,13 @@ class NewtonSolver {
   VectorXd load_;
   double load_norm_ = 0.0;
   double rest_sign_ = 1.0;
-  JacobianStorage storage_;   // the Jacobian of the last assembly
-  PatternedLU newton_lu_;     // of the last Newton iterate
-  PatternedLU converged_lu_;  // of the last equilibrium tested by stable()
+  // In the work buffer (NonlinearData::Impl): the Jacobian of the last assembly; the
+  // factorisations of the last Newton iterate and of the last stable equilibrium, swapped when
+  // an equilibrium is accepted; the symmetric stability test.
+  JacobianStorage& storage_;
+  PatternedLU* newton_lu_;
+  PatternedLU* converged_lu_;
+  PairedEigenvalueTest& pairs_;
   std::string last_failure_;
   bool crossed_ = false;        // the last failed step met a tangent that had lost an eigenvalue
   bool path_rejected_ = false;  // the last failed step moved too far from its prediction
@@ -606,6 +762,12 @@ class NewtonSolver {
 
 NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
                                   const NonlinearOptions& options) {
+  NonlinearData work;
+  return solve_nonlinear(structure, wrench, options, work);
+}
+
+NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
+                                  const NonlinearOptions& options, NonlinearData& work) {
   if (structure.output_nodes().size() != 1) {
     throw InvalidInput("structure outputs", "exactly one output node",
                        std::to_string(structure.output_nodes().size()));
@@ -625,14 +787,13 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
   // motion and the elements involved. An output held rigidly by a joint is not an error here:
   // the tangent compliance is reported, and no stiffness.
   try {
-    StructureData data;
-    condensed_stiffness(structure, data);
+    condensed_stiffness(structure, work.impl().linear);
   } catch (const StructureSingular& error) {
     if (error.kind() == StructureSingular::Kind::mobility) {
       throw;
     }
   }
-  return NewtonSolver(structure, wrench, options).run();
+  return NewtonSolver(structure, wrench, options, work.impl()).run();
 }
 
 }  // namespace msa::engine

@@ -90,10 +90,14 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   // load, finer than deflection --nonlinear's default (ten steps over 2^8).
   path.max_halvings = 12;
   const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
+  // One work buffer per thread (fill_large_displacement_indices has no work argument, like
+  // the elastic platform's in batch_unpack.cpp): every pose of a design has the same topology,
+  // so each thread analyses the pattern once and the results are the same to the last bit.
+  thread_local engine::NonlinearData work;
   engine::NonlinearSolution solution;
   try {
-    solution =
-        engine::solve_nonlinear(robot_structure(design, Q, theta, options), request.wrench, path);
+    solution = engine::solve_nonlinear(robot_structure(design, Q, theta, options), request.wrench,
+                                       path, work);
   } catch (const SingularConfiguration&) {
     result.status = engine::PoseStatus::singular;
     return;

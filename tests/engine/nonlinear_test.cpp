@@ -346,6 +346,38 @@ TEST(Nonlinear, ASquareColumnWithAHingeBucklesAtEulersLoad) {
   EXPECT_GT(solution.load_factor, *solution.critical_load_factor - 1e-5);
 }
 
+// A work buffer reused from one structure to the next (a map's poses) changes nothing: the same
+// bits as new buffers, whether the pattern is the last one's (another cantilever of the same
+// topology), a new one (a column with a joint) or an old one again.
+TEST(Nonlinear, AReusedWorkBufferGivesTheSameBitsAsANewOne) {
+  Vector6d W;
+  W << 0.0, -400.0, 150.0, 30.0, 0.0, 20.0;  // a tip moment: the unsymmetric tangent
+  Vector6d push = Vector6d::Zero();
+  push(0) = -2000.0;
+  push(1) = 50.0;
+  const std::vector<std::pair<Structure, Vector6d>> problems = {
+      {cantilever(8, Vector3d::Zero(), Vector3d(1.0, 0.0, 0.0), Vector3d::UnitY()), W},
+      {cantilever(8, Vector3d::Zero(), Vector3d(0.8, 0.3, 0.1), Vector3d::UnitZ()), W},
+      {cantilever(5, Vector3d::Zero(), Vector3d(0.0, 0.0, 1.0), Vector3d::UnitX()), push},
+      {cantilever(8, Vector3d::Zero(), Vector3d(1.0, 0.0, 0.0), Vector3d::UnitY()), W}};
+  NonlinearData work;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const NonlinearSolution fresh = solve_nonlinear(problems[k].first, problems[k].second);
+    const NonlinearSolution reused =
+        solve_nonlinear(problems[k].first, problems[k].second, NonlinearOptions{}, work);
+    ASSERT_EQ(fresh.status, NonlinearStatus::converged) << fresh.message;
+    EXPECT_EQ(reused.status, fresh.status);
+    EXPECT_EQ(reused.steps.size(), fresh.steps.size()) << "problem " << k;
+    for (int r = 0; r < 6; ++r) {
+      EXPECT_EQ(reused.output_deflection(r), fresh.output_deflection(r)) << "problem " << k;
+      for (int c = 0; c < 6; ++c) {
+        EXPECT_EQ(reused.tangent_compliance(r, c), fresh.tangent_compliance(r, c))
+            << "problem " << k;
+      }
+    }
+  }
+}
+
 // A shallow clamped arch under a load at its apex far above its limit load: the solver must
 // not step over the limit onto the snapped-through branch and call that converged.
 TEST(Nonlinear, AShallowArchSnapsThroughAndIsReportedNotJumped) {

@@ -12,6 +12,7 @@
 /// watched, and where it stops being positive definite (buckling, a limit point) the solver stops
 /// and reports the critical load factor instead of iterating through it.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,10 +75,33 @@ struct NonlinearSolution {
   std::string message;  ///< what happened, for a report
 };
 
+/// The solver's work buffers (opaque), reusable from one call to the next: what depends only on
+/// the structure's sparsity pattern (the Jacobian's layout, the orderings of its factorisations,
+/// the linear model's) is computed once while it stays the same, so that solving many poses of
+/// one robot only refactorises. The results are the same to the last bit as with new buffers.
+/// One per thread.
+class NonlinearData {
+ public:
+  NonlinearData();
+  ~NonlinearData();
+  NonlinearData(NonlinearData&&) noexcept;
+  NonlinearData& operator=(NonlinearData&&) noexcept;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Follows `wrench` (F; M at the output node, global axes, N and N m) from zero. Throws
 /// InvalidInput for bad options, a structure without exactly one output or a joint without a
 /// large-motion law, SingularConfiguration when the unloaded structure is a mechanism.
 NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
                                   const NonlinearOptions& options = {});
+
+/// The same with the caller's work buffers (many structures of one topology: a map's poses).
+NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
+                                  const NonlinearOptions& options, NonlinearData& work);
 
 }  // namespace msa::engine
