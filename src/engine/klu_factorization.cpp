@@ -135,6 +135,10 @@ bool KluFactorization::succeeded() const {
   return state_->succeeded;
 }
 
+double KluFactorization::pivot_ratio() const {
+  return state_->succeeded ? state_->ratio_of_pivots() : 0.0;
+}
+
 double KluFactorization::sign_of_determinant() const {
   const State& s = *state_;
   if (!s.succeeded) {

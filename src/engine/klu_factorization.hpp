@@ -26,6 +26,9 @@ class KluFactorization {
   bool succeeded() const;
   // +1 or -1: the sign of the determinant of the last matrix factorised (0 if it failed).
   double sign_of_determinant() const;
+  // The smallest |U_kk| over the largest in the last factorisation, KLU's rows scaled to a
+  // largest entry of 1: rounding (1e-16 and below) for a singular matrix, 0 if it failed.
+  double pivot_ratio() const;
   // Solves with the last matrix factorised (requires succeeded()).
   VectorXd solve(const VectorXd& rhs);
   MatrixXd solve(const MatrixXd& rhs);

@@ -189,9 +189,7 @@ class PairedEigenvalueTest {
 
 struct NonlinearData::Impl {
   nonlinear_work::JacobianStorage storage;  // the Jacobian of the last assembly
-  // Two factorisations, swapped when an equilibrium is accepted: the last Newton iterate's and
-  // the last stable equilibrium's (its last iterate's, M46).
-  nonlinear_work::PatternedLU lu[2];
+  nonlinear_work::PatternedLU lu;           // the tangent's, from one Newton iterate to the next
   nonlinear_work::PairedEigenvalueTest pairs;
   StructureData linear;  // the linear model's, for the mobility test
 };
@@ -453,11 +451,10 @@ class NewtonSolver {
         model_(make_large_motion_model(s)),
         length_(nonlinear_structure_size(s)),
         storage_(work.storage),
-        newton_lu_(&work.lu[0]),
-        converged_lu_(&work.lu[1]),
-        pairs_(work.pairs) {
-    newton_lu_->begin_solution();
-    converged_lu_->begin_solution();
+        lu_(work.lu),
+        pairs_(work.pairs),
+        linear_(work.linear) {
+    lu_.begin_solution();
     load_.setZero(model_.size);
     if (model_.first[model_.output_body] < 0) {
       throw InvalidInput("structure output", "a node that can move", "a grounded one");
@@ -483,8 +480,8 @@ class NewtonSolver {
         return false;
       }
       const VectorXd residual = gradient - factor * load_;
-      newton_lu_->factorize(storage_.matrix, storage_.layout);
-      KluFactorization& lu = newton_lu_->lu();
+      lu_.factorize(storage_.matrix, storage_.layout);
+      KluFactorization& lu = lu_.lu();
       if (!lu.succeeded()) {
         return false;
       }
@@ -527,14 +524,26 @@ class NewtonSolver {
   // Is the equilibrium equilibrate() has just reached stable (M46)? Tested on the tangent of its
   // last iterate, assembled and factorised there, whose determinant's sign Newton has already
   // checked: the equilibrium is within Newton's tolerance of it, as close as it is to the exact
-  // one. When stable, that factorisation becomes the equilibrium's (the predictor's, the loaded
-  // tangent's).
+  // one. When stable, the equilibrium's predictor and loaded tangent come from it.
   bool stable_after_newton() {
     if (!pairs_.keeps_its_pivots(storage_.matrix, model_.twists, storage_.layout)) {
       return false;
     }
-    std::swap(newton_lu_, converged_lu_);
+    record_equilibrium();
     return true;
+  }
+
+  // What the next steps need of an accepted equilibrium's tangent, from its factorisation before
+  // Newton's next iterates refactorise it: its response to the wrench (the Euler predictor's
+  // direction, M45) and its condensed compliance at the output (M46), in one solve.
+  void record_equilibrium() {
+    const int out = model_.first[model_.output_body];
+    MatrixXd rhs = MatrixXd::Zero(model_.size, 7);
+    rhs.col(0) = load_;
+    rhs.block<6, 6>(out, 1).setIdentity();
+    const MatrixXd solved = lu_.lu().solve(rhs);
+    load_response_ = solved.col(0);
+    compliance_ = solved.block<6, 6>(out, 1);
   }
 
   // The distance between two states of the structure: positions and rotations (times the
@@ -554,7 +563,7 @@ class NewtonSolver {
   // dq = J^-1 (d lambda W) with J factorised at its last Newton iterate: the step's first Newton
   // iteration without a new assembly and factorisation, and the reference of the path control.
   void predict(LargeMotionState& state, double load_increment) {
-    const VectorXd increment = converged_lu_->lu().solve(VectorXd(load_increment * load_));
+    const VectorXd increment = load_increment * load_response_;
     if (increment.allFinite()) {
       apply_increment(model_, increment, state.bodies);
       state.multipliers += increment.tail(model_.size - model_.twists);
@@ -562,23 +571,27 @@ class NewtonSolver {
   }
 
   // The condensed tangent compliance at the output, (J^-1)_oo: the inverse of
-  // K_oo - K_oi K_ii^-1 K_io with the joints' constraints kept (M46), from the factorisation
-  // of the last stable equilibrium.
-  Matrix6d output_compliance() {
-    KluFactorization& lu = converged_lu_->lu();
-    if (!lu.succeeded()) {
-      throw SingularConfiguration(
-          "the structure's tangent stiffness is singular: it is a mechanism or at a limit point");
-    }
-    const int out = model_.first[model_.output_body];
-    MatrixXd unit = MatrixXd::Zero(model_.size, 6);
-    unit.block<6, 6>(out, 0).setIdentity();
-    const MatrixXd solved = lu.solve(unit);
-    const Matrix6d compliance = solved.block<6, 6>(out, 0);
-    if (!compliance.allFinite()) {
+  // K_oo - K_oi K_ii^-1 K_io with the joints' constraints kept (M46), of the last stable
+  // equilibrium.
+  Matrix6d output_compliance() const {
+    if (!compliance_.allFinite()) {
       throw SingularConfiguration("the structure's tangent compliance at the output is not finite");
     }
-    return compliance;
+    return compliance_;
+  }
+
+  // The unloaded structure's tangent is singular or nearly: an internal mobility is the linear
+  // model's to name (M32), with the free motion and the elements involved (StructureSingular).
+  // An output held rigidly by a joint is not an error here: the tangent compliance is reported,
+  // and no stiffness.
+  void name_any_mobility() {
+    try {
+      condensed_stiffness(s_, linear_);
+    } catch (const StructureSingular& error) {
+      if (error.kind() == StructureSingular::Kind::mobility) {
+        throw;
+      }
+    }
   }
 
   NonlinearSolution run() {
@@ -591,8 +604,16 @@ class NewtonSolver {
     {
       VectorXd gradient;
       assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
-      converged_lu_->factorize(storage_.matrix, storage_.layout);
-      KluFactorization& lu = converged_lu_->lu();
+      lu_.factorize(storage_.matrix, storage_.layout);
+      KluFactorization& lu = lu_.lu();
+      // A mobility makes the unloaded tangent singular (K is positive semidefinite at rest, so a
+      // motion without energy is in its null space): its smallest pivot is rounding, 1e-16 of
+      // the largest and below; a sound structure's, of stiffnesses and constraint rows on one
+      // row scale, stays orders of magnitude above 1e-12.
+      constexpr double kSuspectPivotRatio = 1e-12;
+      if (!lu.succeeded() || lu.pivot_ratio() < kSuspectPivotRatio) {
+        name_any_mobility();
+      }
       if (!lu.succeeded() || lu.sign_of_determinant() == 0.0) {
         throw SingularConfiguration(
             "the unloaded structure is singular: it is a mechanism, or its constraints are "
@@ -605,6 +626,7 @@ class NewtonSolver {
         throw SingularConfiguration(
             "the unloaded structure is not stable: its stiffness is not positive definite");
       }
+      record_equilibrium();
     }
     double factor = 0.0;
     const double full_step = 1.0 / options_.load_steps;
@@ -746,13 +768,15 @@ class NewtonSolver {
   VectorXd load_;
   double load_norm_ = 0.0;
   double rest_sign_ = 1.0;
-  // In the work buffer (NonlinearData::Impl): the Jacobian of the last assembly; the
-  // factorisations of the last Newton iterate and of the last stable equilibrium, swapped when
-  // an equilibrium is accepted; the symmetric stability test.
+  // In the work buffer (NonlinearData::Impl): the Jacobian of the last assembly, its
+  // factorisation, the symmetric stability test, the linear model's buffers.
   JacobianStorage& storage_;
-  PatternedLU* newton_lu_;
-  PatternedLU* converged_lu_;
+  PatternedLU& lu_;
   PairedEigenvalueTest& pairs_;
+  StructureData& linear_;
+  // Of the last stable equilibrium (record_equilibrium).
+  VectorXd load_response_;
+  Matrix6d compliance_ = Matrix6d::Zero();
   std::string last_failure_;
   bool crossed_ = false;        // the last failed step met a tangent that had lost an eigenvalue
   bool path_rejected_ = false;  // the last failed step moved too far from its prediction
@@ -782,16 +806,6 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
                        "at least one load step and iteration, tolerances of at least 1e-15 "
                        "(Newton) and 1e-12 (limit load), a positive largest correction",
                        "steps " + std::to_string(options.load_steps));
-  }
-  // An internal mobility is the linear model's to name (M32): StructureSingular with the free
-  // motion and the elements involved. An output held rigidly by a joint is not an error here:
-  // the tangent compliance is reported, and no stiffness.
-  try {
-    condensed_stiffness(structure, work.impl().linear);
-  } catch (const StructureSingular& error) {
-    if (error.kind() == StructureSingular::Kind::mobility) {
-      throw;
-    }
   }
   return NewtonSolver(structure, wrench, options, work.impl()).run();
 }
