@@ -89,6 +89,16 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   // The whole load as the largest step: as many halvings as make the smallest step 1/4096 of the
   // load, finer than deflection --nonlinear's default (ten steps over 2^8).
   path.max_halvings = 12;
+  // Path control (M45) at half the prediction instead of a quarter: a map's load is the whole
+  // load in one step, whose Newton correction is the linear model's error, 4 to 85 % for the
+  // default design under 10 to 20 N at a 120 mm handle, so a quarter would split most steps; a
+  // jump to another branch is a correction of the order of the prediction itself, still refused,
+  // and every iterate keeps the determinant's sign (no limit point is crossed). On 15 x 15
+  // grids of +-30 deg under 20 N along the platform axis and 10 N sideways, both reach the same
+  // equilibria (1e-14) and the same verdicts (ok or singular), with 1.0 steps a pose instead of
+  // 1.8 under the axial load (test:
+  // RobotNonlinear.LargeDisplacementIndicesThroughTheBatch against the default path).
+  path.largest_correction = 0.5;
   const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
   // One work buffer per thread (fill_large_displacement_indices has no work argument, like
   // the elastic platform's in batch_unpack.cpp): every pose of a design has the same topology,

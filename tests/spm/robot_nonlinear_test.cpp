@@ -200,6 +200,31 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
     for (std::size_t k = 0; k < zyx.size(); ++k) {
       EXPECT_NEAR(results[k].linear_error / half[k].linear_error, 2.0, 0.1);
     }
+    // 20 N along the platform axis at the handle: the map's path (the whole load as one step,
+    // the path control at half the prediction) reaches the equilibrium of the default path (ten
+    // steps, a quarter); the linear model is 4 % off at home and over 10 % at the tilted pose.
+    // The difference is Newton's tolerance (1e-10 of the deflection), checked with a margin of
+    // 10.
+    request.point = design.tool_point;
+    for (std::size_t k = 0; k < zyx.size(); ++k) {
+      const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
+      request.wrench = Vector6d::Zero();
+      request.wrench.head<3>() = 20.0 * Q.col(2);
+      std::vector<PoseResult> axial;
+      evaluate_batch(plan, {zyx[k]}, default_mode(design), request, 1, axial);
+      ASSERT_EQ(axial[0].status, PoseStatus::ok);
+      RobotStructureOptions options;
+      options.link_segments = request.link_segments;
+      options.output_point = design.tool_point;
+      const RobotStiffness linear =
+          robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-6);
+      const engine::NonlinearSolution careful = engine::solve_nonlinear(
+          robot_structure(design, Q, linear.theta, options), request.wrench);
+      ASSERT_EQ(careful.status, engine::NonlinearStatus::converged) << careful.message;
+      EXPECT_NEAR(axial[0].loaded_deflection, careful.output_deflection.head<3>().norm(),
+                  1e-9 * axial[0].loaded_deflection);
+      EXPECT_GT(axial[0].linear_error, k == 0 ? 0.1 : 0.03) << "pose " << k;
+    }
   }
   // 20 N sideways 0.12 m above O (the wrench at O) is past the limit point (about 15 N at home,
   // tests/apps/nonlinear_commands_test.cpp): that pose becomes singular.
