@@ -252,8 +252,13 @@ void BM_NonlinearHandleLoad(benchmark::State& state, int segments, int load_step
                                                                   : Vector3d(20.0 * Q.col(2));
   Vector6d wrench;
   wrench << force, handle.cross(force);
+  // The map's own path (spm::large_displacement_path) for its one step; deflection --nonlinear's
+  // defaults for ten.
   engine::NonlinearOptions path;
   path.load_steps = load_steps;
+  if (load_steps == 1) {
+    path = spm::large_displacement_path(1);
+  }
   engine::NonlinearData kept;
   int iterations = 0;
   for (auto _ : state) {

@@ -72,17 +72,9 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
   return builder.build();
 }
 
-void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
-                                     const engine::BatchRequest& request,
-                                     engine::PoseResult& result) {
-  if (!(request.wrench.stableNorm() > 0.0)) {
-    throw InvalidInput("wrench", "a nonzero wrench for the large-displacement indices", "zero");
-  }
-  RobotStructureOptions options;
-  options.link_segments = request.link_segments;
-  options.output_point = request.point;
+engine::NonlinearOptions large_displacement_path(int load_steps) {
   engine::NonlinearOptions path;
-  path.load_steps = request.load_steps;
+  path.load_steps = load_steps;
   // A pose past a limit point is singular: where the limit lies is not needed, so it is not
   // located (the bisection would solve some twenty more equilibria).
   path.critical_tolerance = 1.0;
@@ -99,6 +91,19 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   // 1.8 under the axial load (test:
   // RobotNonlinear.LargeDisplacementIndicesThroughTheBatch against the default path).
   path.largest_correction = 0.5;
+  return path;
+}
+
+void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
+                                     const engine::BatchRequest& request,
+                                     engine::PoseResult& result) {
+  if (!(request.wrench.stableNorm() > 0.0)) {
+    throw InvalidInput("wrench", "a nonzero wrench for the large-displacement indices", "zero");
+  }
+  RobotStructureOptions options;
+  options.link_segments = request.link_segments;
+  options.output_point = request.point;
+  const engine::NonlinearOptions path = large_displacement_path(request.load_steps);
   const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
   // One work buffer per thread (fill_large_displacement_indices has no work argument, like
   // the elastic platform's in batch_unpack.cpp): every pose of a design has the same topology,

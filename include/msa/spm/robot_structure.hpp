@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "msa/engine/nonlinear.hpp"
 #include "msa/engine/pose_result.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/spm/kinematics.hpp"
@@ -31,6 +32,10 @@ struct RobotStructureOptions {
 engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
                                   const std::vector<double>& theta,
                                   const RobotStructureOptions& options = {});
+
+/// The load path of the large-displacement indices (M45, M49): steps of at most the wrench over
+/// load_steps, 12 halvings, the path control at half the prediction, limit points not located.
+engine::NonlinearOptions large_displacement_path(int load_steps);
 
 /// The indices of large displacements (M49) for a pose whose result.K (K_C at O) and
 /// result.theta are filled: the robot's structure with its output at request.point
