@@ -28,13 +28,15 @@ add_library(msa_engine
 )
 target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# SuiteSparse's KLU (Debian's libsuitesparse-dev): the nonlinear solver's sparse LU, which keeps
-# its pivots from one Newton iterate to the next (M45a). Private: no engine header includes it.
+# SuiteSparse (Debian's libsuitesparse-dev): KLU, the nonlinear solver's sparse LU, which keeps
+# its pivots from one Newton iterate to the next (M45a), and AMD, the ordering of the sparse
+# LDL^T factorisations (M31, M46). Private: no engine header includes them.
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
+find_library(AMD_LIBRARY amd REQUIRED)
 target_include_directories(msa_engine SYSTEM PRIVATE ${KLU_INCLUDE_DIR})
 target_link_libraries(msa_engine PUBLIC Eigen3::Eigen Threads::Threads
-                      PRIVATE ${KLU_LIBRARY} $<BUILD_INTERFACE:msa_warnings>)
+                      PRIVATE ${KLU_LIBRARY} ${AMD_LIBRARY} $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
 add_library(msa::engine ALIAS msa_engine)
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "amd_ordering.hpp"
 #include "klu_factorization.hpp"
 #include "msa/elements/flexible_link.hpp"
 #include "msa/elements/joint_constraints.hpp"
@@ -181,7 +182,7 @@ class PairedEigenvalueTest {
   std::vector<std::pair<int, int>> gram_pairs_;
   std::vector<double> gram_;
   SparseMatrix symmetric_;
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, SuiteSparseAmdOrdering> ldlt_;
   int laid_out_for_ = 0;
 };
 

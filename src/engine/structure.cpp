@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "amd_ordering.hpp"
 #include "msa/elements/flexible_link.hpp"
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
@@ -310,7 +312,11 @@ struct StructureData::Impl {
   MatrixXd D;
   VectorXd scale;  // symmetric equilibration of A
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  // Without joints A is the interior stiffness: symmetric, positive definite unless mobile.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, SuiteSparseAmdOrdering> ldlt;
   bool pattern_analysed = false;
+  bool lu_analysed = false;
+  bool ldlt_analysed = false;
   std::vector<int> pattern_outer;
   std::vector<int> pattern_inner;
   const Structure* factorised = nullptr;
@@ -787,13 +793,51 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
   const auto nonzeros = static_cast<std::size_t>(d.A.nonZeros());
   if (!d.pattern_analysed || !same(d.pattern_outer, outer, static_cast<std::size_t>(n) + 1) ||
       !same(d.pattern_inner, inner, nonzeros)) {
-    d.lu.analyzePattern(d.A);
     d.pattern_outer.assign(outer, outer + n + 1);
     d.pattern_inner.assign(inner, inner + nonzeros);
     d.pattern_analysed = true;
+    d.lu_analysed = false;
+    d.ldlt_analysed = false;
+  }
+  // B's condensation with whichever factorisation holds.
+  const auto condense = [&](const auto& solver) {
+    // A^-1 B = S (S A S)^-1 S B; K = D - B^T A^-1 B (eq. M31).
+    const MatrixXd scaled_b = d.scale.asDiagonal() * d.B;
+    d.a_inverse_b = d.scale.asDiagonal() * MatrixXd(solver.solve(scaled_b));
+    const MatrixXd K = d.D - d.B.transpose() * d.a_inverse_b;
+    if (!K.allFinite()) {
+      throw SingularConfiguration("the structure's condensed stiffness is not finite");
+    }
+    d.K = 0.5 * (K + K.transpose());
+    d.factorised = &structure;
+    return d.K;
+  };
+  VectorXd mode;
+  // A structure without joints: A is its interior stiffness, symmetric and positive definite
+  // unless the structure is mobile, so a sparse LDL^T (SuiteSparse's AMD ordering) factorises
+  // it, several times faster than the LU (1004 beams: ordering and factorisation 1.6 ms against
+  // 7.7 ms with new buffers, the factorisation alone 0.8 ms against 2.2 ms). All its pivots
+  // positive prove A positive definite (Sylvester's law of inertia), and the mobility test below
+  // still applies to it; any other outcome (a pivot not positive: a mobility, or rounding on a near
+  // one) is left to the LU, which finds and names the motion.
+  const bool has_joints =
+      std::any_of(d.joint_row.begin(), d.joint_row.end(), [](int row) { return row >= 0; });
+  if (!has_joints) {
+    if (!d.ldlt_analysed) {
+      d.ldlt.analyzePattern(d.A);
+      d.ldlt_analysed = true;
+    }
+    d.ldlt.factorize(d.A);
+    if (d.ldlt.info() == Eigen::Success && (d.ldlt.vectorD().array() > 0.0).all() &&
+        smallest_singular_value(d.ldlt, d.scale, mode) >= kMobilityThreshold) {
+      return condense(d.ldlt);
+    }
+  }
+  if (!d.lu_analysed) {
+    d.lu.analyzePattern(d.A);
+    d.lu_analysed = true;
   }
   d.lu.factorize(d.A);
-  VectorXd mode;
   if (d.lu.info() != Eigen::Success) {
     // An exactly zero pivot: find the motion on a lightly regularised copy (1e-9 of the
     // equilibrated entries on the diagonal), whose smallest mode is the mobility.
@@ -813,16 +857,7 @@ MatrixXd condensed_stiffness(const Structure& structure, StructureData& data) {
   if (smallest_singular_value(d.lu, d.scale, mode) < kMobilityThreshold) {
     report_mobility(structure, d, mode);
   }
-  // A^-1 B = S (S A S)^-1 S B; K = D - B^T A^-1 B (eq. M31).
-  const MatrixXd scaled_b = d.scale.asDiagonal() * d.B;
-  d.a_inverse_b = d.scale.asDiagonal() * MatrixXd(d.lu.solve(scaled_b));
-  const MatrixXd K = d.D - d.B.transpose() * d.a_inverse_b;
-  if (!K.allFinite()) {
-    throw SingularConfiguration("the structure's condensed stiffness is not finite");
-  }
-  d.K = 0.5 * (K + K.transpose());
-  d.factorised = &structure;
-  return d.K;
+  return condense(d.lu);
 }
 
 Matrix6d output_stiffness(const Structure& structure, StructureData& data) {

@@ -338,6 +338,46 @@ TEST(Structure, NamesTheCentreOfAFreeSwing) {
   }
 }
 
+// Without joints A is factorised by LDL^T (M31): a node held by a bar alone (a 12 x 12
+// stiffness with only the axial term, joints nowhere) moves freely across it, and the LU behind
+// the LDL^T still names the motion; the same data then condenses a sound frame as new data does.
+TEST(Structure, NamesAMobilityOfAFrameWithoutJoints) {
+  const Vector3d tip(0.3, 0.0, 0.0);
+  const Vector3d hanging(0.3, -0.2, 0.0);
+  const auto frame = [&](bool with_bar) {
+    StructureBuilder b;
+    b.add_node(Vector3d::Zero(), "ground");
+    b.add_node(tip, "out");
+    b.ground(0);
+    b.add_flexible_link(
+        0, 1, beam_compliance(beam_of_length(0.3), Vector3d::Zero(), tip, Vector3d::UnitZ()),
+        "cantilever");
+    if (with_bar) {
+      b.add_node(hanging, "hanging");
+      const Vector3d e = (hanging - tip).normalized();
+      Eigen::Matrix<double, 12, 1> axial = Eigen::Matrix<double, 12, 1>::Zero();
+      axial.head<3>() = -e;
+      axial.segment<3>(6) = e;
+      b.add_element_stiffness(1, 2, 1e6 * axial * axial.transpose(), "bar");
+    }
+    b.add_output(1);
+    return b.build();
+  };
+  StructureData data;
+  try {
+    output_stiffness(frame(true), data);
+    FAIL() << "a mobile structure was condensed";
+  } catch (const SingularConfiguration& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("internal mobility"), std::string::npos) << message;
+    EXPECT_NE(message.find("of 'hanging'"), std::string::npos) << message;
+  }
+  const Structure sound = frame(false);
+  StructureData fresh;
+  const Matrix6d expected = output_stiffness(sound, fresh);
+  EXPECT_EQ(output_stiffness(sound, data), expected);
+}
+
 // Dependent constraints (three balls holding one rigid body) are refused with the reason.
 TEST(Structure, RefusesDependentConstraints) {
   StructureBuilder b;
