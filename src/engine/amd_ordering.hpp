@@ -4,7 +4,9 @@
 // structures here (a 1004-beam frame: 0.4 ms against 7.5 ms), which matters whenever a pattern
 // is new (docs/model.md, M31).
 #include <Eigen/SparseCore>
+#include <new>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <amd.h>
@@ -20,9 +22,14 @@ struct SuiteSparseAmdOrdering {
     pattern.makeCompressed();
     const auto n = static_cast<int>(pattern.rows());
     std::vector<int> order(static_cast<std::size_t>(n));
-    if (amd_order(n, pattern.outerIndexPtr(), pattern.innerIndexPtr(), order.data(), nullptr,
-                  nullptr) < AMD_OK) {
-      throw std::runtime_error("AMD could not order the matrix (out of memory)");
+    const int status = amd_order(n, pattern.outerIndexPtr(), pattern.innerIndexPtr(), order.data(),
+                                 nullptr, nullptr);
+    if (status == AMD_OUT_OF_MEMORY) {
+      throw std::bad_alloc();
+    }
+    if (status < AMD_OK) {
+      throw std::logic_error("AMD: an invalid matrix pattern (status " + std::to_string(status) +
+                             ")");
     }
     permutation.resize(n);
     for (int k = 0; k < n; ++k) {

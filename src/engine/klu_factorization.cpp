@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace msa::engine {
@@ -43,10 +45,20 @@ double* values(const Eigen::SparseMatrix<double>& m) {
   return const_cast<double*>(m.valuePtr());
 }
 
-// Kept pivots degraded: the smallest pivot relative to the largest fell this far below its value
-// when the pivots were chosen (partial pivoting keeps it; a pivot sequence that no longer fits
-// the matrix loses orders of magnitude).
+// Kept pivots degraded: the smallest pivot relative to the largest, or the reciprocal pivot
+// growth (KLU's rgrowth: min over columns of max |A| / max |U|, 1 without growth), fell this far
+// below its value when the pivots were chosen (partial pivoting keeps both; a pivot sequence
+// that no longer fits the matrix loses orders of magnitude in one or the other).
 constexpr double kPivotDegradation = 1e-3;
+
+// KLU's errors other than a singular matrix are the environment's (memory) or a misuse.
+[[noreturn]] void throw_klu_error(const char* what, int status) {
+  if (status == KLU_OUT_OF_MEMORY) {
+    throw std::bad_alloc();
+  }
+  throw std::runtime_error(std::string("KLU could not ") + what + " the matrix (status " +
+                           std::to_string(status) + ")");
+}
 
 }  // namespace
 
@@ -60,6 +72,7 @@ struct KluFactorization::State {
   double column_sign = 1.0;  // of the column ordering (fixed by the analysis)
   double row_sign = 1.0;     // of the row pivots (fixed when they are chosen)
   double pivot_ratio = 0.0;  // min |U_kk| / max |U_kk| when the pivots were chosen
+  double growth = 0.0;       // the reciprocal pivot growth then
 
   State() { klu_defaults(&common); }
   ~State() { release(); }
@@ -74,26 +87,41 @@ struct KluFactorization::State {
       klu_free_symbolic(&symbolic, &common);
     }
   }
+  // 0 when a pivot is not finite (a non-finite matrix: KLU reports it factorised).
   double ratio_of_pivots() const {
     const auto* diagonal = static_cast<const double*>(numeric->Udiag);
     double smallest = INFINITY;
     double largest = 0.0;
     for (int k = 0; k < size; ++k) {
+      if (!std::isfinite(diagonal[k])) {
+        return 0.0;
+      }
       smallest = std::min(smallest, std::abs(diagonal[k]));
       largest = std::max(largest, std::abs(diagonal[k]));
     }
     return largest > 0.0 ? smallest / largest : 0.0;
   }
+  double pivot_growth(const Eigen::SparseMatrix<double>& m) {
+    if (klu_rgrowth(column_starts(m), row_indices(m), values(m), symbolic, numeric, &common) == 0) {
+      return 0.0;
+    }
+    return common.rgrowth;
+  }
   bool choose_pivots(const Eigen::SparseMatrix<double>& m) {
     release_numeric();
     numeric = klu_factor(column_starts(m), row_indices(m), values(m), symbolic, &common);
+    if (common.status < KLU_OK) {
+      release_numeric();
+      throw_klu_error("factorise", common.status);
+    }
     if (numeric == nullptr || common.status != KLU_OK) {
       release_numeric();
-      return false;
+      return false;  // singular
     }
     row_sign = permutation_parity(numeric->Pnum, size);
     pivot_ratio = ratio_of_pivots();
-    return true;
+    growth = pivot_growth(m);
+    return pivot_ratio > 0.0;
   }
 };
 
@@ -112,8 +140,7 @@ bool KluFactorization::factorize(const Eigen::SparseMatrix<double>& matrix, int 
     s.size = static_cast<int>(matrix.rows());
     s.symbolic = klu_analyze(s.size, column_starts(matrix), row_indices(matrix), &s.common);
     if (s.symbolic == nullptr) {
-      throw std::runtime_error("KLU could not analyse the matrix (status " +
-                               std::to_string(s.common.status) + ")");
+      throw_klu_error("analyse", s.common.status);
     }
     s.column_sign = permutation_parity(s.symbolic->Q, s.size);
     s.layout = layout;
@@ -122,7 +149,11 @@ bool KluFactorization::factorize(const Eigen::SparseMatrix<double>& matrix, int 
     const bool kept = klu_refactor(column_starts(matrix), row_indices(matrix), values(matrix),
                                    s.symbolic, s.numeric, &s.common) != 0 &&
                       s.common.status == KLU_OK;
-    if (kept && s.ratio_of_pivots() >= kPivotDegradation * s.pivot_ratio) {
+    if (s.common.status < KLU_OK) {
+      throw_klu_error("refactorise", s.common.status);
+    }
+    if (kept && s.ratio_of_pivots() >= kPivotDegradation * s.pivot_ratio &&
+        s.pivot_growth(matrix) >= kPivotDegradation * s.growth) {
       s.succeeded = true;
       return true;
     }

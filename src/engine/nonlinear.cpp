@@ -80,7 +80,7 @@ class PairedEigenvalueTest {
  public:
   // True unless the symmetric tangent has lost a pair of eigenvalues; an unsymmetric one (under
   // an applied moment) is left to the determinant's sign.
-  bool keeps_its_pivots(const SparseMatrix& jacobian, int twists, int layout) {
+  bool stays_positive_definite(const SparseMatrix& jacobian, int twists, int layout) {
     if (layout != laid_out_for_) {
       lay_out(jacobian, twists);
       laid_out_for_ = layout;
@@ -436,6 +436,19 @@ void apply_increment(const LargeMotionModel& m, const VectorXd& increment,
   }
 }
 
+// An internal mobility is the linear model's to name (M32), with the free motion and the
+// elements involved (StructureSingular). An output held rigidly by a joint is not an error here:
+// the tangent compliance is reported, and no stiffness.
+void name_any_mobility(const Structure& s, StructureData& linear) {
+  try {
+    condensed_stiffness(s, linear);
+  } catch (const StructureSingular& error) {
+    if (error.kind() == StructureSingular::Kind::mobility) {
+      throw;
+    }
+  }
+}
+
 // The state of the whole structure: each body's reference node, and the joints' multipliers
 // (their constraint wrenches).
 struct LargeMotionState {
@@ -527,7 +540,7 @@ class NewtonSolver {
   // checked: the equilibrium is within Newton's tolerance of it, as close as it is to the exact
   // one. When stable, the equilibrium's predictor and loaded tangent come from it.
   bool stable_after_newton() {
-    if (!pairs_.keeps_its_pivots(storage_.matrix, model_.twists, storage_.layout)) {
+    if (!pairs_.stays_positive_definite(storage_.matrix, model_.twists, storage_.layout)) {
       return false;
     }
     record_equilibrium();
@@ -581,20 +594,6 @@ class NewtonSolver {
     return compliance_;
   }
 
-  // The unloaded structure's tangent is singular or nearly: an internal mobility is the linear
-  // model's to name (M32), with the free motion and the elements involved (StructureSingular).
-  // An output held rigidly by a joint is not an error here: the tangent compliance is reported,
-  // and no stiffness.
-  void name_any_mobility() {
-    try {
-      condensed_stiffness(s_, linear_);
-    } catch (const StructureSingular& error) {
-      if (error.kind() == StructureSingular::Kind::mobility) {
-        throw;
-      }
-    }
-  }
-
   NonlinearSolution run() {
     NonlinearSolution solution;
     LargeMotionState state;
@@ -607,13 +606,16 @@ class NewtonSolver {
       assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
       lu_.factorize(storage_.matrix, storage_.layout);
       KluFactorization& lu = lu_.lu();
-      // A mobility makes the unloaded tangent singular (K is positive semidefinite at rest, so a
-      // motion without energy is in its null space): its smallest pivot is rounding, 1e-16 of
-      // the largest and below; a sound structure's, of stiffnesses and constraint rows on one
-      // row scale, stays orders of magnitude above 1e-12.
+      // Without the linear test first (check_mobility off), a mobility still shows here: it
+      // makes the unloaded tangent singular (K is positive semidefinite at rest, so a motion
+      // without energy is in its null space), its factorisation fails or its smallest pivot is
+      // rounding, and the linear model is asked to name it. The two scales differ (rows only
+      // here, Ruiz's rows and columns there), so this is a guard, not the linear test: a sound
+      // structure's ratio, of stiffnesses and constraint rows on one row scale, stays orders of
+      // magnitude above 1e-12 (the default design's is 6.5e-10 to 2e-8).
       constexpr double kSuspectPivotRatio = 1e-12;
-      if (!lu.succeeded() || lu.pivot_ratio() < kSuspectPivotRatio) {
-        name_any_mobility();
+      if (!options_.check_mobility && (!lu.succeeded() || lu.pivot_ratio() < kSuspectPivotRatio)) {
+        name_any_mobility(s_, linear_);
       }
       if (!lu.succeeded() || lu.sign_of_determinant() == 0.0) {
         throw SingularConfiguration(
@@ -807,6 +809,9 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
                        "at least one load step and iteration, tolerances of at least 1e-15 "
                        "(Newton) and 1e-12 (limit load), a positive largest correction",
                        "steps " + std::to_string(options.load_steps));
+  }
+  if (options.check_mobility) {
+    name_any_mobility(structure, work.impl().linear);
   }
   return NewtonSolver(structure, wrench, options, work.impl()).run();
 }

@@ -85,12 +85,16 @@ engine::NonlinearOptions large_displacement_path(int load_steps) {
   // load in one step, whose Newton correction is the linear model's error, 4 to 85 % for the
   // default design under 10 to 20 N at a 120 mm handle, so a quarter would split most steps; a
   // jump to another branch is a correction of the order of the prediction itself, still refused,
-  // and every iterate keeps the determinant's sign (no limit point is crossed). On 15 x 15
+  // and every iterate keeps the determinant's sign (no single eigenvalue crosses zero; a pair
+  // crossing together is only seen at the step's end, by the LDL^T of M46). On 15 x 15
   // grids of +-30 deg under 20 N along the platform axis and 10 N sideways, both reach the same
   // equilibria (1e-14) and the same verdicts (ok or singular), with 1.0 steps a pose instead of
   // 1.8 under the axial load (test:
   // RobotNonlinear.LargeDisplacementIndicesThroughTheBatch against the default path).
   path.largest_correction = 0.5;
+  // The pose's linear stiffness is computed before (result.K, found regular): the linear model's
+  // mobility test is not run again (M46; a singular unloaded tangent is still refused).
+  path.check_mobility = false;
   return path;
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <limits>
 #include <random>
 
 namespace msa::engine {
@@ -119,6 +120,11 @@ TEST(KluFactorization, ASingularMatrixIsRefusedAndANewPatternAnalysedAgain) {
   KluFactorization lu;
   EXPECT_FALSE(lu.factorize(S, 1, true));
   EXPECT_FALSE(lu.succeeded());
+  EXPECT_EQ(lu.sign_of_determinant(), 0.0);
+  // A non-finite entry (an iterate gone astray): a failed factorisation, not a sign.
+  SparseMatrix poisoned = sparse(saddle_point(12, 3, 0.5, random));
+  poisoned.valuePtr()[5] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(lu.factorize(poisoned, 1, true));
   EXPECT_EQ(lu.sign_of_determinant(), 0.0);
   // Another size and pattern, under a new layout number: analysed again.
   const MatrixXd C = saddle_point(18, 2, 0.5, random);

@@ -348,17 +348,35 @@ TEST(Nonlinear, ASquareColumnWithAHingeBucklesAtEulersLoad) {
 
 // A work buffer reused from one structure to the next (a map's poses) changes nothing: the same
 // bits as new buffers, whether the pattern is the last one's (another cantilever of the same
-// topology), a new one (a column with a joint) or an old one again.
+// topology), a new one (a shorter cantilever under a force alone: the symmetric tangent's LDL^T;
+// a column capped by a torsion hinge: the joint's multipliers and G^T G in that LDL^T) or an old
+// one again.
 TEST(Nonlinear, AReusedWorkBufferGivesTheSameBitsAsANewOne) {
   Vector6d W;
   W << 0.0, -400.0, 150.0, 30.0, 0.0, 20.0;  // a tip moment: the unsymmetric tangent
   Vector6d push = Vector6d::Zero();
   push(0) = -2000.0;
   push(1) = 50.0;
+  StructureBuilder hinged;
+  std::vector<Vector3d> points;
+  for (int k = 0; k <= 6; ++k) {
+    points.push_back(Vector3d(0.8 * k / 6, 0.0, 0.0));
+    hinged.add_node(points.back());
+  }
+  for (int k = 0; k < 6; ++k) {
+    add_beam(hinged, points, k, k + 1, Vector3d::UnitY(), BeamTheory::timoshenko);
+  }
+  const int cap = hinged.add_node(points.back(), "cap");
+  hinged.add_joint(6, cap, revolute_joint(Vector3d::UnitX(), 50.0), "torsion hinge");
+  hinged.ground(0).add_output(cap);
+  Vector6d squeeze = Vector6d::Zero();
+  squeeze(0) = -0.5 * kPi * kPi * bending_stiffness_z() / (4.0 * 0.8 * 0.8) * 0.25;
+  squeeze(2) = 30.0;
   const std::vector<std::pair<Structure, Vector6d>> problems = {
       {cantilever(8, Vector3d::Zero(), Vector3d(1.0, 0.0, 0.0), Vector3d::UnitY()), W},
       {cantilever(8, Vector3d::Zero(), Vector3d(0.8, 0.3, 0.1), Vector3d::UnitZ()), W},
       {cantilever(5, Vector3d::Zero(), Vector3d(0.0, 0.0, 1.0), Vector3d::UnitX()), push},
+      {hinged.build(), squeeze},
       {cantilever(8, Vector3d::Zero(), Vector3d(1.0, 0.0, 0.0), Vector3d::UnitY()), W}};
   NonlinearData work;
   for (std::size_t k = 0; k < problems.size(); ++k) {
@@ -438,7 +456,15 @@ TEST(Nonlinear, AMechanismIsNamedNotBuckled) {
   b.add_joint(2, 3, spherical_joint(), "ball 2");
   add_beam(b, points, 3, 4, Vector3d::UnitZ(), BeamTheory::timoshenko);
   b.ground(0).ground(4).add_output(3);
-  EXPECT_THROW(solve_nonlinear(b.build(), Vector6d::Zero()), StructureSingular);
+  const Structure mechanism = b.build();
+  EXPECT_THROW(solve_nonlinear(mechanism, Vector6d::Zero()), StructureSingular);
+  // Without the linear test first (the map's path), the singular unloaded tangent still calls
+  // for it, and the mobility is named the same.
+  NonlinearOptions unchecked;
+  unchecked.check_mobility = false;
+  Vector6d W = Vector6d::Zero();
+  W(1) = 10.0;
+  EXPECT_THROW(solve_nonlinear(mechanism, W, unchecked), StructureSingular);
 }
 
 TEST(Nonlinear, BadRequestsAreRefused) {

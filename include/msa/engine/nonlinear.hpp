@@ -41,6 +41,11 @@ struct NonlinearOptions {
   /// step's Euler prediction than this fraction of the prediction is halved (the path bends
   /// within it, or Newton is heading for another branch), down to the smallest step.
   double largest_correction = 0.25;
+  /// Run the linear model's mobility test (M32) before any load, so that an internal mobility is
+  /// named with its free motion and elements (StructureSingular). Off only where the structure's
+  /// linear stiffness has just been computed and found regular (the map's indices, M49): a
+  /// singular unloaded tangent is then still refused, and named when the linear test agrees.
+  bool check_mobility = true;
 };
 
 struct LoadStep {
