@@ -35,28 +35,57 @@ using namespace msa::python;
 
 namespace {
 
+// The ranges of the study file's optimize.seed and of optimize --evaluations
+// (src/study/study_yaml.cpp, apps/study_commands.cpp).
+constexpr std::int64_t kMaxSeed = 4294967295;
+constexpr std::int64_t kMinEvaluations = 10, kMaxEvaluations = 10000000;
+
+// A grid argument: the library's parse_grid of the spherical robot's Euler angles (with the wrist
+// presets) or of the planar robot's x, y, phi, its errors under the argument's name (the
+// library names the flag --grid).
+std::vector<engine::GridAxis> grid_of(const std::string& name, py::handle spec_arg,
+                                      bool planar_robot) {
+  const std::string spec =
+      text_arg(name.c_str(), spec_arg, "a grid AXIS:FROM:TO:COUNT[,...] or a preset name");
+  try {
+    return planar_robot ? engine::parse_grid(spec, planar::pose_coordinates(), {})
+                        : spm::parse_grid(spec);
+  } catch (const InvalidInput& error) {
+    throw InvalidInput(name, error.expected(), error.got());
+  }
+}
+
+// The orientation argument: Z, Y, X in deg, checked as --orientation is.
+std::array<double, 3> zyx_of(py::handle value) {
+  const char* const what = "three finite angles Z, Y, X in deg, each within +-1e5";
+  const std::array<double, 3> zyx = three_numbers("orientation", value, what);
+  require_finite_within("orientation", zyx.data(), 3, io::kMaxAngleDegrees, what);
+  return zyx;
+}
+
 Matrix3d orientation(const std::array<double, 3>& zyx_deg) {
-  require_finite_within("orientation", zyx_deg.data(), 3, io::kMaxAngleDegrees,
-                        "three finite angles Z, Y, X in deg, each within +-1e5");
   return spm::orientation_from_zyx(zyx_deg[0] * kDegree, zyx_deg[1] * kDegree,
                                    zyx_deg[2] * kDegree);
 }
 
-engine::Solver batch_solver(const std::string& solver) {
+engine::Solver batch_solver(py::handle value) {
+  const std::string solver = text_arg("solver", value, "dense or fast");
   if (const std::optional<engine::Solver> parsed = spm::parse_solver(solver)) {
     return *parsed;
   }
   throw InvalidInput("solver", "dense or fast", sys::quoted(solver));
 }
 
-Vector3d point_of(const spm::Design& design, const std::string& point) {
+Vector3d point_of(const spm::Design& design, py::handle value) {
+  const std::string point = text_arg("point", value, "centre or tool");
   if (point != "centre" && point != "center" && point != "tool") {
     throw InvalidInput("point", "centre or tool", sys::quoted(point));
   }
   return point == "tool" ? design.tool_point : Vector3d::Zero();
 }
 
-spm::WorkingMode mode_of(const spm::Design& design, const std::string& text) {
+spm::WorkingMode mode_of(const spm::Design& design, py::handle value) {
+  const std::string text = text_arg("mode", value, "one + or - per leg");
   if (text.empty()) {
     return spm::default_mode(design);
   }
@@ -79,8 +108,12 @@ std::vector<double> degrees(const std::vector<double>& radians) {
   return out;
 }
 
-spm::RobotStiffness robot(const spm::Design& d, const std::array<double, 3>& zyx,
-                          const std::string& mode, const std::string& solver, double threshold) {
+// K_C and the legs' stiffness at a pose; `solver` and `threshold` the Python arguments, or
+// their defaults (fast, 1e-6) where the function has none.
+spm::RobotStiffness robot(const spm::Design& d, const std::array<double, 3>& zyx, py::handle mode,
+                          py::handle solver_arg = py::str("fast"),
+                          py::handle threshold = py::float_(1e-6)) {
+  const std::string solver = text_arg("solver", solver_arg, "dense, fast or vjm");
   if (solver == "vjm") {
     return spm::robot_stiffness_vjm(d, orientation(zyx), mode_of(d, mode), threshold_of(threshold));
   }
@@ -90,6 +123,29 @@ spm::RobotStiffness robot(const spm::Design& d, const std::array<double, 3>& zyx
   }
   return spm::robot_stiffness(d, orientation(zyx), mode_of(d, mode), *parsed,
                               threshold_of(threshold));
+}
+
+// A design function called with something else than the designs it has overloads for: one
+// TypeError naming `design` (pybind11 would list every overload's signature over many lines).
+// Registered after the overloads, so it is tried last; a design it accepts reaching it means the
+// other arguments do not fit (missing, unknown keywords).
+void refuse_other_designs(py::module_& m, const char* function, bool planar_too) {
+  const std::string name = function;
+  const char* const expected =
+      planar_too ? "a Design or a PlanarDesign" : "a Design (the spherical robot's)";
+  m.def(
+      function,
+      [name, expected, planar_too](py::object design, const py::args& args,
+                                   const py::kwargs& kwargs) {
+        if (py::isinstance<spm::Design>(design) ||
+            (planar_too && py::isinstance<planar::Design>(design))) {
+          throw py::type_error(name + "(): the arguments do not fit, got " +
+                               given(py::make_tuple(args, kwargs), false) +
+                               "; see help(msa_stiffness." + name + ")");
+        }
+        throw_type_error("design", expected, design);
+      },
+      py::arg("design"));
 }
 
 }  // namespace
@@ -107,12 +163,13 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<spm::Design>(m, "Design", "A validated design (SI inside; see interface.md).")
       .def_static(
-          "from_yaml", [](const std::string& path) { return io::load_design(path); },
+          "from_yaml",
+          [](const py::object& path) { return io::load_design(path_arg("path", path)); },
           py::arg("path"), "Reads and validates a design file (YAML, SI, angles in deg).")
       .def_static(
           "from_text",
-          [](const std::string& text, const std::string& source) {
-            return io::parse_design(text, source);
+          [](const py::object& text, const py::object& source) {
+            return io::parse_design(text_arg("text", text), text_arg("source", source));
           },
           py::arg("text"), py::arg("source") = "<text>",
           "Parses design text (YAML or JSON); `source` names it in error messages.")
@@ -144,9 +201,9 @@ PYBIND11_MODULE(_core, m) {
 
   m.def(
       "parse_grid",
-      [](const std::string& spec) {
+      [](const py::object& spec) {
         py::list out;
-        for (const spm::GridAxis& g : spm::parse_grid(spec)) {
+        for (const spm::GridAxis& g : grid_of("spec", spec, false)) {
           out.append(py::make_tuple(g.name, g.from, g.to, g.count));
         }
         return out;
@@ -156,14 +213,16 @@ PYBIND11_MODULE(_core, m) {
   m.attr("WRIST_PRESETS") = spm::wrist_presets();
   m.def(
       "grid",
-      [](const std::string& spec, const std::array<double, 3>& at, bool planar_robot) {
+      [](const py::object& spec_arg, const py::object& at_arg, const py::object& planar_arg,
+         const py::object& name_arg) {
         // The one grid expansion (engine::grid_cell), as map and compare run it: the spherical
         // robot's Euler angles with the wrist presets, or the planar robot's x, y, phi.
-        require_finite_within("at", at.data(), 3, io::kMaxAngleDegrees,
-                              "three finite numbers, each within +-1e5");
+        const std::string name = text_arg("name", name_arg);
+        const char* const what = "three finite numbers, each within +-1e5";
+        const std::array<double, 3> at = three_numbers("at", at_arg, what);
+        require_finite_within("at", at.data(), 3, io::kMaxAngleDegrees, what);
         const std::vector<engine::GridAxis> grid =
-            planar_robot ? engine::parse_grid(spec, planar::pose_coordinates(), {})
-                         : spm::parse_grid(spec);
+            grid_of(name, spec_arg, flag_arg("planar", planar_arg));
         py::list axes;
         for (const engine::GridAxis& g : grid) {
           const std::vector<double> values = engine::grid_values(g);
@@ -183,25 +242,27 @@ PYBIND11_MODULE(_core, m) {
         }
         return py::make_tuple(axes, cells);
       },
-      py::arg("spec"), py::arg("at"), py::arg("planar") = false,
+      py::arg("spec"), py::arg("at"), py::arg("planar") = false, py::arg("name") = "spec",
       "(axes [(name, values)], cells (N, 3)) of a grid 'AXIS:FROM:TO:COUNT[,...]' (or a preset), "
       "the first axis slowest, the coordinates off the grid from `at`: Z, Y, X in deg, or x, y "
-      "(m), phi (deg) with planar=True.");
+      "(m), phi (deg) with planar=True; errors name the argument `name`.");
   m.def(
       "ik",
-      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode) {
-        return degrees(
-            spm::checked_inverse_kinematics(d, orientation(zyx), mode_of(d, mode), 0.0, false)
-                .theta);
+      [](const spm::Design& d, const py::object& zyx, const py::object& mode) {
+        return degrees(spm::checked_inverse_kinematics(d, orientation(zyx_of(zyx)),
+                                                       mode_of(d, mode), 0.0, false)
+                           .theta);
       },
       py::arg("design"), py::arg("orientation"), py::arg("mode") = "",
       "Actuated angles (deg, wrapped to (-180, 180]) for the orientation Z, Y, X (deg) in the "
       "working mode ('+' per leg by default). Raises UnreachableError.");
   m.def(
       "fk",
-      [](const spm::Design& d, const std::vector<double>& theta_deg) {
+      [](const spm::Design& d, const py::object& theta_arg) {
+        const char* const what = "finite angles in deg, each within +-1e5";
+        const std::vector<double> theta_deg = numbers_arg("theta", theta_arg, 0, what);
         require_finite_within("theta", theta_deg.data(), theta_deg.size(), io::kMaxAngleDegrees,
-                              "finite angles in deg, each within +-1e5");
+                              what);
         std::vector<double> theta;
         for (double t : theta_deg) {
           theta.push_back(t * kDegree);
@@ -218,8 +279,9 @@ PYBIND11_MODULE(_core, m) {
       "working mode).");
   m.def(
       "stiffness",
-      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode,
-         const std::string& solver, double threshold, const std::string& point) {
+      [](const spm::Design& d, const py::object& orientation_arg, const py::object& mode,
+         const py::object& solver, const py::object& threshold, const py::object& point) {
+        const std::array<double, 3> zyx = zyx_of(orientation_arg);
         const Matrix6d K = robot(d, zyx, mode, solver, threshold).K;
         return matrix(transport_stiffness(K, orientation(zyx) * point_of(d, point)));
       },
@@ -230,9 +292,9 @@ PYBIND11_MODULE(_core, m) {
       "N/m, N/rad, N m/rad. solver: fast (default), dense (the paper's system) or vjm.");
   m.def(
       "leg_stiffness",
-      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode) {
+      [](const spm::Design& d, const py::object& zyx, const py::object& mode) {
         py::list out;
-        for (const spm::LegStiffness& leg : robot(d, zyx, mode, "fast", 1e-6).legs) {
+        for (const spm::LegStiffness& leg : robot(d, zyx_of(zyx), mode).legs) {
           out.append(py::make_tuple(matrix(leg.K), leg.rank));
         }
         return out;
@@ -241,8 +303,8 @@ PYBIND11_MODULE(_core, m) {
       "Each leg's K_Ci at O (6x6) with its rank.");
   m.def(
       "leg_geometry",
-      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::string& mode) {
-        const Matrix3d Q = orientation(zyx);
+      [](const spm::Design& d, const py::object& zyx, const py::object& mode) {
+        const Matrix3d Q = orientation(zyx_of(zyx));
         const spm::InverseKinematics ik =
             spm::checked_inverse_kinematics(d, Q, mode_of(d, mode), 0.0, false);
         py::list legs;
@@ -263,10 +325,11 @@ PYBIND11_MODULE(_core, m) {
       "pose, and its actuation.");
   m.def(
       "deflection",
-      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::array<double, 6>& w,
-         const std::string& mode, const std::string& point) {
+      [](const spm::Design& d, const py::object& orientation_arg, const py::object& w,
+         const py::object& mode, const py::object& point) {
+        const std::array<double, 3> zyx = zyx_of(orientation_arg);
         const Vector6d wrench = wrench_of(w);
-        const Matrix6d K = robot(d, zyx, mode, "fast", 1e-6).K;
+        const Matrix6d K = robot(d, zyx, mode).K;
         const Vector6d dt = spm::platform_deflection(
             transport_stiffness(K, orientation(zyx) * point_of(d, point)), wrench);
         return std::vector<double>(dt.data(), dt.data() + 6);
@@ -277,18 +340,15 @@ PYBIND11_MODULE(_core, m) {
       "at O, or at the tool point with point='tool'.");
   m.def(
       "nonlinear_deflection",
-      [](const spm::Design& d, const std::array<double, 3>& zyx, const std::array<double, 6>& w,
-         const std::string& mode, const std::string& point, int steps, int link_segments) {
-        if (steps < 1 || steps > 10000) {
-          throw InvalidInput("steps", "a whole number from 1 to 10000", std::to_string(steps));
-        }
-        if (link_segments < 1 || link_segments > 64) {
-          throw InvalidInput("link_segments", "a whole number from 1 to 64",
-                             std::to_string(link_segments));
-        }
+      [](const spm::Design& d, const py::object& orientation_arg, const py::object& w,
+         const py::object& mode, const py::object& point, const py::object& steps_arg,
+         const py::object& segments_arg) {
+        const int steps = static_cast<int>(whole_arg("steps", steps_arg, 1, 10000));
+        const int link_segments = static_cast<int>(whole_arg("link_segments", segments_arg, 1, 64));
+        const std::array<double, 3> zyx = zyx_of(orientation_arg);
         const Vector6d wrench = wrench_of(w);
         const Matrix3d Q = orientation(zyx);
-        const spm::RobotStiffness linear = robot(d, zyx, mode, "fast", 1e-6);
+        const spm::RobotStiffness linear = robot(d, zyx, mode);
         spm::RobotStructureOptions options;
         options.link_segments = link_segments;
         options.output_point = point_of(d, point);
@@ -337,20 +397,20 @@ PYBIND11_MODULE(_core, m) {
       "(load_factor, iterations, residual each).");
   m.def(
       "batch",
-      [](const spm::Design& d, py::array_t<double, py::array::c_style | py::array::forcecast> poses,
-         const std::string& mode, const std::string& solver, int threads, bool indices,
-         std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point,
-         std::optional<std::vector<std::string>> fields) {
+      [](const spm::Design& d, const py::object& poses, const py::object& mode,
+         const py::object& solver, const py::object& threads_arg_, const py::object& indices,
+         const py::object& wrench, const py::object& threshold, const py::object& point,
+         const py::object& fields) {
         spm::BatchRequest request;
         request.solver = batch_solver(solver);
-        request.indices = indices;
+        request.indices = flag_arg("indices", indices);
         request.singularity_threshold = threshold_of(threshold);
         request.point = point_of(d, point);
-        if (wrench) {
+        if (!wrench.is_none()) {
           request.deflection = true;
-          request.wrench = wrench_of(*wrench);
+          request.wrench = wrench_of(wrench);
         }
-        threads_of(threads);
+        const int threads = threads_arg(threads_arg_);
         const spm::BatchPlan plan = spm::make_batch_plan(d);
         const spm::WorkingMode working_mode = mode_of(d, mode);
         return evaluate_pose_batch(
@@ -409,13 +469,15 @@ PYBIND11_MODULE(_core, m) {
   // that Dask can send it to workers that do not see the study's files.
   py::class_<study::Study>(m, "Study", "A validated design study (docs/design-studies.md).")
       .def_static(
-          "from_yaml", [](const std::string& path) { return study::load_study(path); },
+          "from_yaml",
+          [](const py::object& path) { return study::load_study(path_arg("path", path)); },
           py::arg("path"),
           "Reads and validates a study file; its paths are relative to its folder.")
       .def_static(
           "from_text",
-          [](const std::string& text, const std::string& source, const std::string& folder) {
-            return study::parse_study(text, source, folder);
+          [](const py::object& text, const py::object& source, const py::object& folder) {
+            return study::parse_study(text_arg("text", text), text_arg("source", source),
+                                      path_arg("folder", folder));
           },
           py::arg("text"), py::arg("source") = "<text>", py::arg("folder") = ".",
           "Parses study text (YAML or JSON); relative paths from `folder`.")
@@ -454,7 +516,14 @@ PYBIND11_MODULE(_core, m) {
                       }));
   m.def(
       "sweep_csv",
-      [](const study::Study& s, std::size_t first, std::size_t last, int threads, bool header) {
+      [](const py::object& study_arg, const py::object& first_arg, const py::object& last_arg,
+         const py::object& threads_arg_, const py::object& header_arg) {
+        const study::Study& s = instance_arg<study::Study>("study", study_arg, "a Study");
+        const auto size = static_cast<std::int64_t>(study::sweep_size(s));
+        const auto first = static_cast<std::size_t>(whole_arg("first", first_arg, 0, size));
+        const auto last = static_cast<std::size_t>(whole_arg("last", last_arg, 0, size));
+        const int threads = threads_arg(threads_arg_);
+        const bool header = flag_arg("header", header_arg);
         std::vector<study::DesignRecord> records;
         {
           py::gil_scoped_release release;
@@ -467,16 +536,17 @@ PYBIND11_MODULE(_core, m) {
       "Sweep designs [first, last) as the rows of designs.csv (text), without the GIL.");
   m.def(
       "optimize",
-      [](study::Study s, int threads, py::object seed, py::object evaluations) {
-        if (!seed.is_none()) {
-          s.optimize.seed = seed.cast<std::uint64_t>();
+      [](const py::object& study_arg, const py::object& threads_arg_, const py::object& seed,
+         const py::object& evaluations) {
+        // A copy: the seed and the budget given here do not change the caller's study.
+        study::Study s = instance_arg<study::Study>("study", study_arg, "a Study");
+        const int threads = threads_arg(threads_arg_);
+        if (!seed.is_none()) {  // the study file's range (optimize.seed)
+          s.optimize.seed = static_cast<std::uint64_t>(whole_arg("seed", seed, 0, kMaxSeed));
         }
-        if (!evaluations.is_none()) {
-          const auto n = evaluations.cast<std::size_t>();
-          if (n < 10 || n > 10000000) {
-            throw InvalidInput("evaluations", "an integer in [10, 1e7]", std::to_string(n));
-          }
-          s.optimize.evaluations = n;
+        if (!evaluations.is_none()) {  // optimize --evaluations' range
+          s.optimize.evaluations = static_cast<std::size_t>(
+              whole_arg("evaluations", evaluations, kMinEvaluations, kMaxEvaluations));
         }
         if (s.objectives.empty()) {
           throw InvalidInput("objectives", "at least one objective", "none");
@@ -517,4 +587,10 @@ PYBIND11_MODULE(_core, m) {
   // The planar 3-RRR robot: PlanarDesign and overloads of ik, fk, stiffness, leg_stiffness and
   // deflection on it (planar_bindings.cpp).
   bind_planar(m);
+  for (const char* function : {"ik", "fk", "stiffness", "leg_stiffness", "deflection", "batch"}) {
+    refuse_other_designs(m, function, true);
+  }
+  for (const char* function : {"leg_geometry", "nonlinear_deflection"}) {
+    refuse_other_designs(m, function, false);
+  }
 }

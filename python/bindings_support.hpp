@@ -1,13 +1,20 @@
 #pragma once
-// The checks and conversions every binding shares (bindings.cpp, planar_bindings.cpp): numbers
-// from Python are checked as the command line checks them (ValueError), matrices leave as numpy
-// arrays.
+// The checks and conversions every binding shares (bindings.cpp, planar_bindings.cpp,
+// pose_batch.cpp): arguments arrive as Python objects and are converted here, so that a wrong one
+// is a one-line TypeError (wrong type) or ValueError (a value out of range) naming the argument,
+// what was expected and what was given, "NAME: expected WHAT, got VALUE" as on the command line;
+// never pybind11's multi-line "incompatible function arguments" nor the RuntimeError of a failed
+// cast. Numbers are checked as the command line checks them; matrices leave as numpy arrays.
 
 #include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include "msa/errors.hpp"
 #include "msa/types.hpp"
@@ -15,6 +22,54 @@
 namespace msa::python {
 
 namespace py = pybind11;
+
+/// `value` as a message shows it: its repr, escaped and cut after 60 characters, and with
+/// `with_type` its type, e.g. "'theta' (str)".
+std::string given(py::handle value, bool with_type = true);
+
+/// Throws TypeError "NAME: expected EXPECTED, got GIVEN (TYPE)".
+[[noreturn]] void throw_type_error(const std::string& name, const std::string& expected,
+                                   py::handle value);
+
+/// A str (TypeError otherwise; ValueError if it is not encodable as UTF-8, a lone surrogate).
+std::string text_arg(const char* name, py::handle value, const std::string& expected = "a string");
+
+/// A file name: a str or os.PathLike, not empty and without NUL (which would cut the name the
+/// operating system sees, and open another file).
+std::string path_arg(const char* name, py::handle value);
+
+/// True or False (numpy.bool_ too); not 0, 1, None or a string.
+bool flag_arg(const char* name, py::handle value);
+
+/// A real number (int, float, numpy scalars); not a bool nor a string, which Python would convert.
+double number_arg(const char* name, py::handle value, const std::string& expected);
+
+/// An integer (int, numpy integer; not a bool nor 2.5) in [low, high]: TypeError for another type,
+/// ValueError out of the range, also for 2**64.
+std::int64_t whole_arg(const char* name, py::handle value, std::int64_t low, std::int64_t high);
+
+/// A sequence (list, tuple, 1-D array; not a str) of `count` real numbers, any count if 0.
+std::vector<double> numbers_arg(const char* name, py::handle value, std::size_t count,
+                                const std::string& expected);
+
+/// A sequence of str; a str itself, a sequence of its characters to Python, is a TypeError.
+std::vector<std::string> texts_arg(const char* name, py::handle value, const std::string& expected);
+
+/// "threads": 0 (all cores) to 1024.
+int threads_arg(py::handle value);
+
+/// An instance of a bound class T (TypeError naming `expected` otherwise).
+template <class T>
+T& instance_arg(const char* name, py::handle value, const char* expected) {
+  if (!py::isinstance<T>(value)) {
+    throw_type_error(name, expected, value);
+  }
+  return value.cast<T&>();
+}
+
+/// Three numbers, e.g. an orientation or a pose, for the range checks below.
+std::array<double, 3> three_numbers(const char* name, py::handle value,
+                                    const std::string& expected);
 
 // Every number that enters from Python is checked as the command line checks it (ValueError):
 // finite, and angles within io::kMaxAngleDegrees, wrenches within 1e9 N (N m).
@@ -27,15 +82,18 @@ inline void require_finite_within(const char* quantity, const double* values, st
   }
 }
 
-inline Vector6d wrench_of(const std::array<double, 6>& w) {
-  require_finite_within("wrench", w.data(), 6, 1e9,
-                        "six finite numbers Fx, Fy, Fz (N), Mx, My, Mz (N m), each within +-1e9");
+inline Vector6d wrench_of(py::handle value) {
+  const char* const what = "six finite numbers Fx, Fy, Fz (N), Mx, My, Mz (N m), each within +-1e9";
+  const std::vector<double> w = numbers_arg("wrench", value, 6, what);
+  require_finite_within("wrench", w.data(), 6, 1e9, what);
   return Eigen::Map<const Vector6d>(w.data());
 }
 
-inline double threshold_of(double threshold) {
+inline double threshold_of(py::handle value) {
+  const char* const what = "a number in [0, 1]";
+  const double threshold = number_arg("singularity_threshold", value, what);
   if (!(threshold >= 0.0 && threshold <= 1.0)) {
-    throw InvalidInput("singularity_threshold", "a number in [0, 1]", format_value(threshold));
+    throw InvalidInput("singularity_threshold", what, format_value(threshold));
   }
   return threshold;
 }

@@ -28,7 +28,9 @@ namespace {
 // (A module attribute: it lives as long as the module, which outlives every call.)
 PyObject* unreachable_error = nullptr;
 
-planar::Pose planar_pose_of(const std::array<double, 3>& pose) {
+planar::Pose planar_pose_of(py::handle value) {
+  const std::array<double, 3> pose =
+      three_numbers("pose", value, "three numbers X, Y in m and PHI in deg");
   require_finite_within("pose", pose.data(), 2, planar::kMaxLength,
                         "X, Y finite in m, each within +-1000, and PHI in deg");
   require_finite_within("pose", pose.data() + 2, 1, 1e5,
@@ -36,11 +38,17 @@ planar::Pose planar_pose_of(const std::array<double, 3>& pose) {
   return planar::Pose(pose[0], pose[1], pose[2] * kDegree);
 }
 
-planar::WorkingMode planar_mode_of(const planar::Design& design, const std::string& text) {
-  return text.empty() ? design.working_mode : planar::parse_working_mode(text);
+planar::WorkingMode planar_mode_of(const planar::Design& design, py::handle value) {
+  const std::string text = text_arg("mode", value, "three signs + or -, one per leg");
+  try {
+    return text.empty() ? design.working_mode : planar::parse_working_mode(text);
+  } catch (const InvalidInput& error) {  // the library echoes the text as it is: cut it here
+    throw InvalidInput("mode", error.expected(), sys::quoted(text));
+  }
 }
 
-engine::Solver planar_solver_of(const std::string& solver) {
+engine::Solver planar_solver_of(py::handle value) {
+  const std::string solver = text_arg("solver", value, "dense or fast");
   if (solver == "fast") {
     return engine::Solver::fast;
   }
@@ -51,7 +59,8 @@ engine::Solver planar_solver_of(const std::string& solver) {
                      sys::quoted(solver));
 }
 
-void require_centre(const std::string& point) {
+void require_centre(py::handle value) {
+  const std::string point = text_arg("point", value, "centre");
   if (point != "centre" && point != "center") {
     throw InvalidInput("point", "centre (a planar-3rrr design has no tool point; loads act at P)",
                        sys::quoted(point));
@@ -79,12 +88,13 @@ void bind_planar(py::module_& m) {
   py::class_<planar::Design>(m, "PlanarDesign",
                              "A validated planar 3-RRR design (robot: planar-3rrr; SI inside).")
       .def_static(
-          "from_yaml", [](const std::string& path) { return io::load_planar_design(path); },
+          "from_yaml",
+          [](const py::object& path) { return io::load_planar_design(path_arg("path", path)); },
           py::arg("path"), "Reads and validates a planar design file (docs/planar-3rrr.md).")
       .def_static(
           "from_text",
-          [](const std::string& text, const std::string& source) {
-            return io::parse_planar_design(text, source);
+          [](const py::object& text, const py::object& source) {
+            return io::parse_planar_design(text_arg("text", text), text_arg("source", source));
           },
           py::arg("text"), py::arg("source") = "<text>",
           "Parses planar design text (YAML or JSON); `source` names it in error messages.")
@@ -107,7 +117,7 @@ void bind_planar(py::module_& m) {
 
   m.def(
       "ik",
-      [](const planar::Design& d, const std::array<double, 3>& pose, const std::string& mode) {
+      [](const planar::Design& d, const py::object& pose, const py::object& mode) {
         const planar::InverseKinematics ik =
             planar::checked_inverse_kinematics(d, planar_pose_of(pose), planar_mode_of(d, mode));
         const Vector3d actuated = planar::actuated_angles(d, ik);
@@ -120,13 +130,10 @@ void bind_planar(py::module_& m) {
       "default). Raises UnreachableError.");
   m.def(
       "fk",
-      [](const planar::Design& d, const std::vector<double>& theta_deg) {
-        if (theta_deg.size() != 3) {
-          throw InvalidInput("theta", "three actuated angles in deg",
-                             std::to_string(theta_deg.size()) + " values");
-        }
-        require_finite_within("theta", theta_deg.data(), 3, 1e5,
-                              "finite angles in deg, each within +-1e5");
+      [](const planar::Design& d, const py::object& theta_arg) {
+        const char* const what = "three finite actuated angles in deg, each within +-1e5";
+        const std::vector<double> theta_deg = numbers_arg("theta", theta_arg, 3, what);
+        require_finite_within("theta", theta_deg.data(), 3, 1e5, what);
         const Vector3d actuated(theta_deg[0] * kDegree, theta_deg[1] * kDegree,
                                 theta_deg[2] * kDegree);
         py::list out;
@@ -142,8 +149,8 @@ void bind_planar(py::module_& m) {
       "deg), working mode).");
   m.def(
       "stiffness",
-      [](const planar::Design& d, const std::array<double, 3>& pose, const std::string& mode,
-         const std::string& solver, double threshold, const std::string& point) {
+      [](const planar::Design& d, const py::object& pose, const py::object& mode,
+         const py::object& solver, const py::object& threshold, const py::object& point) {
         require_centre(point);
         return matrix(planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
                                               planar_solver_of(solver), threshold_of(threshold))
@@ -155,7 +162,7 @@ void bind_planar(py::module_& m) {
       "(F; M), N/m, N/rad, N m/rad, for the pose (x m, y m, phi deg).");
   m.def(
       "leg_stiffness",
-      [](const planar::Design& d, const std::array<double, 3>& pose, const std::string& mode) {
+      [](const planar::Design& d, const py::object& pose, const py::object& mode) {
         py::list out;
         for (const planar::LegStiffness& leg :
              planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
@@ -169,8 +176,8 @@ void bind_planar(py::module_& m) {
       "Planar: each leg's K_Ci at P (6x6) with its rank (4 with free passive joints).");
   m.def(
       "deflection",
-      [](const planar::Design& d, const std::array<double, 3>& pose, const std::array<double, 6>& w,
-         const std::string& mode, const std::string& point) {
+      [](const planar::Design& d, const py::object& pose, const py::object& w,
+         const py::object& mode, const py::object& point) {
         require_centre(point);
         const Vector6d wrench = wrench_of(w);
         const Matrix6d K = planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
@@ -185,20 +192,20 @@ void bind_planar(py::module_& m) {
       "M in N m) at P.");
   m.def(
       "batch",
-      [](const planar::Design& d,
-         py::array_t<double, py::array::c_style | py::array::forcecast> poses,
-         const std::string& mode, const std::string& solver, int threads, bool indices,
-         std::optional<std::array<double, 6>> wrench, double threshold, const std::string& point,
-         std::optional<std::vector<std::string>> fields) {
+      [](const planar::Design& d, const py::object& poses, const py::object& mode,
+         const py::object& solver, const py::object& threads_arg_, const py::object& indices,
+         const py::object& wrench, const py::object& threshold, const py::object& point,
+         const py::object& fields) {
         require_centre(point);
         engine::BatchRequest request;
         request.solver = planar_solver_of(solver);
-        request.indices = indices;
+        request.indices = flag_arg("indices", indices);
         request.singularity_threshold = threshold_of(threshold);
-        if (wrench) {
+        if (!wrench.is_none()) {
           request.deflection = true;
-          request.wrench = wrench_of(*wrench);
+          request.wrench = wrench_of(wrench);
         }
+        const int threads = threads_arg(threads_arg_);
         const planar::WorkingMode working_mode = planar_mode_of(d, mode);
         return evaluate_pose_batch(
             poses, "X, Y in m and PHI in deg", "three finite numbers X, Y in m and PHI in deg",

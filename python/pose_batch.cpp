@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <thread>
 
+#include "bindings_support.hpp"
 #include "msa/constants.hpp"
 #include "msa/engine/pose_indices.hpp"
 #include "msa/errors.hpp"
@@ -15,24 +16,42 @@
 
 namespace msa::python {
 
-int threads_of(int threads) {
-  if (threads < 0 || threads > 1024) {
-    throw InvalidInput("threads", "0 (all cores) to 1024", std::to_string(threads));
+namespace {
+
+using PoseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// The poses argument as an (N, 3) array of doubles: anything numpy converts (lists, arrays of
+// any number type), TypeError for what it cannot, ValueError for another shape.
+PoseArray pose_array(py::handle value, const char* description) {
+  const std::string expected = std::string("an (N, 3) array of ") + description;
+  PoseArray poses = PoseArray::ensure(value);  // a null array, the Python error cleared
+  if (!poses) {
+    throw_type_error("poses", expected, value);
   }
-  return threads;
+  if (poses.ndim() != 2 || poses.shape(1) != 3) {
+    std::string shape;
+    for (py::ssize_t a = 0; a < poses.ndim(); ++a) {
+      shape += (a > 0 ? ", " : "") + std::to_string(poses.shape(a));
+    }
+    throw InvalidInput("poses", expected,
+                       "an array of shape (" + shape + (poses.ndim() == 1 ? ",)" : ")"));
+  }
+  return poses;
 }
 
+}  // namespace
+
 py::dict evaluate_pose_batch(
-    py::array_t<double, py::array::c_style | py::array::forcecast> poses, const char* description,
-    const char* values, int legs, engine::BatchRequest request, int threads,
-    const std::optional<std::vector<std::string>>& fields,
+    py::handle poses_arg, const char* description, const char* values, int legs,
+    engine::BatchRequest request, int threads, py::handle fields_arg,
     const std::function<void(const std::vector<Vector3d>& poses,
                              const engine::BatchRequest& request,
                              std::vector<engine::PoseResult>& results)>& evaluate) {
-  if (poses.ndim() != 2 || poses.shape(1) != 3) {
-    throw InvalidInput("poses", std::string("an (N, 3) array of ") + description, "another shape");
-  }
-  threads_of(threads);
+  const PoseArray poses = pose_array(poses_arg, description);
+  const std::optional<std::vector<std::string>> fields =
+      fields_arg.is_none() ? std::nullopt
+                           : std::optional(texts_arg("fields", fields_arg,
+                                                     "a sequence of names: K, theta, indices"));
   const py::ssize_t workers =
       threads > 0 ? threads
                   : static_cast<py::ssize_t>(std::max(1u, std::thread::hardware_concurrency()));

@@ -21,7 +21,7 @@ import json as _json
 
 import numpy as _np
 
-from . import _core
+from . import _checks, _core
 from .study import Study, optimize, sweep
 from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, PlanarDesign,
                     SingularError, UnreachableError, fk, leg_geometry, leg_stiffness, pose_indices,
@@ -33,14 +33,14 @@ def ik(design, orientation, mode=""):
     orientation Z, Y, X (deg) in the working mode ('+' per leg by default). Raises
     UnreachableError (or SingularError at a serial singularity). For a PlanarDesign,
     `orientation` is the pose (x m, y m, phi deg) and the mode defaults to the design's."""
-    return _np.array(_core.ik(design, tuple(orientation), mode))
+    return _np.array(_core.ik(design, orientation, mode))
 
 
 def deflection(design, orientation, wrench, mode="", point="centre"):
     """Deflection (numpy array: dp in m of the point, dphi in rad, base frame) under the wrench
     (F in N, M in N m) applied at O, or at the design's tool point with point='tool'. For a
     PlanarDesign, `orientation` is the pose (x m, y m, phi deg) and the wrench acts at P."""
-    return _np.array(_core.deflection(design, tuple(orientation), tuple(wrench), mode, point))
+    return _np.array(_core.deflection(design, orientation, wrench, mode, point))
 
 
 def nonlinear_deflection(design, orientation, wrench, mode="", point="centre", steps=10,
@@ -54,8 +54,8 @@ def nonlinear_deflection(design, orientation, wrench, mode="", point="centre", s
     base frame), 'linear_deflection' (as deflection()), 'tangent_stiffness' (6x6 in the loaded
     state at the point, None if infinite), 'tangent_compliance', 'critical_load_factor' (or
     None) and 'steps' (load_factor, iterations, residual each)."""
-    result = _core.nonlinear_deflection(design, tuple(orientation), tuple(wrench), mode, point,
-                                        steps, link_segments)
+    result = _core.nonlinear_deflection(design, orientation, wrench, mode, point, steps,
+                                        link_segments)
     result["deflection"] = _np.array(result["deflection"])
     result["linear_deflection"] = _np.array(result["linear_deflection"])
     return result
@@ -65,7 +65,16 @@ def status_categorical(codes):
     """The status codes of `batch` (int8: 0 ok, 1 unreachable, 2 singular) as a pandas
     Categorical: compares with strings (status == "ok") at the cost of one byte per pose."""
     import pandas as pd
-    return pd.Categorical.from_codes(_np.asarray(codes), categories=list(STATUS_NAMES))
+    expected = "a 1-D array of status codes 0, 1, 2"
+    try:
+        array = _np.asarray(codes)
+    except (TypeError, ValueError):  # ragged nested lists
+        raise _checks.type_error("codes", expected, codes) from None
+    if array.dtype.kind not in "iu" or array.ndim != 1:
+        raise _checks.type_error("codes", expected, codes)
+    if array.size and not (array.min() >= 0 and array.max() < len(STATUS_NAMES)):
+        raise _checks.value_error("codes", expected, codes)
+    return pd.Categorical.from_codes(array, categories=list(STATUS_NAMES))
 
 
 def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench=None,
@@ -78,9 +87,8 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     returns only those (and the status): less memory for big batches. The large-displacement
     indices, loaded-deflection and linear-error (a Newton path per pose under `wrench`), are
     computed only when `fields` names them."""
-    result = _core.batch(design, _np.asarray(poses, dtype=float), mode, solver, threads, indices,
-                         None if wrench is None else tuple(wrench), singularity_threshold, point,
-                         None if fields is None else list(fields))
+    result = _core.batch(design, poses, mode, solver, threads, indices, wrench,
+                         singularity_threshold, point, fields)
     result["status"] = status_categorical(result["status_code"])
     return result
 
@@ -94,7 +102,7 @@ def design(**keys):
     design(name="x", angles=dict(alpha1=50, alpha2=90, beta1=0, beta2=90), proximal=dict(...),
     distal=dict(...), actuator=dict(stiffness=50.0)). Validated like a file; errors name
     '<keywords>' and the key."""
-    return Design.from_text(_json.dumps(keys, indent=1), "<keywords>")
+    return Design.from_text(_checks.keys_text("keys", keys), "<keywords>")
 
 
 def _to_dict(self):
@@ -107,7 +115,7 @@ def _to_dict(self):
 def _from_dict(keys, source="<dict>"):
     """A Design from a nested dict of design-file keys (values may carry units, "150 mm"),
     validated like a file; errors name `source` and the key."""
-    return Design.from_text(_json.dumps(keys, indent=1), source)
+    return Design.from_text(_checks.keys_text("keys", keys), source)
 
 
 def _replace(self, changes=None, **keys):
@@ -115,14 +123,20 @@ def _replace(self, changes=None, **keys):
     d.replace({"angles.alpha1": 60, "proximal.radius": "160 mm"}) (or keyword arguments for
     top-level keys, d.replace(name="variant")). No text replacement, and a key the design file
     does not have is an error (ValueError naming it)."""
+    changes = dict(_checks.check_keys("changes", {} if changes is None else changes), **keys)
     tree = self.to_dict()
-    for dotted, value in dict(changes or {}, **keys).items():
+    expected = "dotted keys of the design file such as 'angles.alpha1'"
+    for dotted, value in changes.items():
         parts = dotted.split(".")
+        if not all(parts):
+            raise _checks.value_error("changes", expected, dotted)
         node = tree
-        for part in parts[:-1]:
-            if not isinstance(node.get(part), dict):
-                node[part] = {} if part not in node else node[part]
-            node = node[part]
+        for k, part in enumerate(parts[:-1]):
+            node = node.setdefault(part, {})  # a group the design does not have yet: tool
+            if not isinstance(node, dict):
+                raise ValueError("changes: expected %s, got %s ('%s' is a value, not a group of "
+                                 "keys)" % (expected, _checks.given(dotted, False),
+                                            ".".join(parts[:k + 1])))
         node[parts[-1]] = value
     return _from_dict(tree, "<replace>")
 
@@ -139,6 +153,8 @@ WRIST_PRESETS = dict(_core.WRIST_PRESETS)  # name -> grid (docs/model.md, M26)
 def parse_grid(spec, design=None):
     """[(axis, values), ...] from 'AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]' or a preset: the
     Euler angles z, y, x (deg), or for a PlanarDesign x, y (m) and phi (deg)."""
+    _checks.instance("design", design, (type(None), Design, PlanarDesign),
+                     "None, a Design or a PlanarDesign")
     axes, _ = _core.grid(spec, (0.0, 0.0, 0.0), isinstance(design, PlanarDesign))
     return [(axis, _np.asarray(values)) for axis, values in axes]
 
@@ -149,24 +165,24 @@ def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wr
     x, y (m) and phi (deg). Returns a dict: 'axes' [(name, values)], 'cells' (cells, 3) (also
     'zyx' for the spherical robot), 'status' (cells,), and each index as an array shaped like the
     grid (first axis along the first grid axis), NaN where unreachable or singular."""
+    _checks.instance("design", design, (Design, PlanarDesign), "a Design or a PlanarDesign")
     planar = isinstance(design, PlanarDesign)
-    axes, cells = _core.grid(grid, tuple(float(v) for v in at), planar)
+    axes, cells = _core.grid(grid, at, planar, "grid")
     axes = [(axis, _np.asarray(values)) for axis, values in axes]
     shape = tuple(len(values) for _, values in axes)
     known = [name for name, _, _ in pose_indices()]
+    index = _checks.texts("index", index, "a sequence of index names (pose_indices())")
     for name in index:
         if name not in known:
-            raise ValueError("--index: unknown index '" + name + "'")
+            raise _checks.value_error("index", "index names among " + ", ".join(known), name)
+    if "deflection" in index and wrench is None:
+        raise _checks.value_error("wrench", "a wrench for the index 'deflection'", wrench)
     result = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
-                   wrench=wrench, point=point, fields=list(index))
+                   wrench=wrench, point=point, fields=index)
     out = {"axes": axes, "cells": cells,
            "status": _np.asarray(result["status"]).reshape(shape)}
     if not planar:
         out["zyx"] = cells
     for name in index:
-        if name not in result:
-            raise ValueError("--index: unknown index '" + name + "'")
-        if name == "deflection" and wrench is None:
-            raise ValueError("--index: 'deflection' needs a wrench")
         out[name] = result[name].reshape(shape)
     return out

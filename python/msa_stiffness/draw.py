@@ -29,6 +29,7 @@ from matplotlib.patches import Patch  # noqa: E402
 
 import msa_stiffness as msa  # noqa: E402
 
+from . import _checks  # noqa: E402
 from .plot import (CURVE_MARGIN, INDICES, WRIST_PRESETS, curve, display_unit,  # noqa: E402
                    figure_legend, heat_map, make_norm, mark_home, mask_legend, number, save,
                    style_axis, value_range, with_unit, wrapped)
@@ -64,6 +65,9 @@ def drawn_radii(design, orientation, mode="", force_scale=None, moment_scale=Non
     'rotational' (semi-axes, mm, ascending), their 'directions' (3x3, columns), 'compliance'
     (the block eigenvalues: m/N and rad/(N m)) and the scales used: 'force_scale' (m/N per mm),
     'moment_scale' (deg/(N m) per mm), automatic (round_125) where None."""
+    _checks.instance("design", design, msa.Design, "a Design (the spherical robot's)")
+    force_scale = None if force_scale is None else _checks.positive("force_scale", force_scale)
+    moment_scale = None if moment_scale is None else _checks.positive("moment_scale", moment_scale)
     C = np.linalg.inv(msa.stiffness(design, orientation, mode))
     r1 = design.radii[0] * 1e3
     out = {"compliance": {}, "directions": {}}
@@ -105,6 +109,8 @@ def draw(design, orientation, out, mode="", force_scale=None, moment_scale=None)
     the compliance ellipsoids true to a stated scale (module docstring): the translational one at
     O, the rotational one (the same for every point of the platform) in a panel beside.
     Returns drawn_radii(...)."""
+    _checks.instance("design", design, msa.Design, "a Design (the spherical robot's)")
+    out = _checks.path("out", out)
     legs = msa.leg_geometry(design, orientation, mode)
     r1, r2 = (1e3 * r for r in design.radii)
     radii = drawn_radii(design, orientation, mode, force_scale, moment_scale)
@@ -196,6 +202,16 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
     for heat maps, a y range for curves) in one display unit, masked cells hatched by kind.
     log None: a logarithmic scale when the finite values span more than LOG_RATIO (the designs
     differ by orders of magnitude, which a linear scale would show as one flat colour)."""
+    designs = _checks.instances("designs", designs, msa.Design, "a non-empty sequence of Designs")
+    labels = _checks.texts("labels", labels, "one label (str) per design")
+    if len(labels) != len(designs):
+        raise _checks.value_error("labels", "%d labels, one per design" % len(designs), labels)
+    index = _checks.text("index", index, "an index name (pose_indices())")
+    out = _checks.path("out", out)
+    _checks.flag_or_none("log", log)
+    if _checks.text("cmap", cmap, "a matplotlib colour map name") not in matplotlib.colormaps:
+        raise _checks.value_error("cmap", "a matplotlib colour map name", cmap)
+    _checks.whole("contours", contours, 0, 100)
     maps = [msa.map(d, grid, at=at, index=(index,), wrench=wrench, mode=mode) for d in designs]
     label, short, si_unit = INDICES.get(index, (index, index, ""))
     pooled = np.concatenate([m[index].ravel() for m in maps])

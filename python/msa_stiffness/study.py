@@ -13,7 +13,7 @@ import io as _io
 import json as _json
 import math as _math
 
-from . import _core
+from . import _checks, _core
 from ._core import Study
 
 
@@ -25,7 +25,7 @@ def _study_from_keys(folder=".", **keys):
     Design or a PlanarDesign. Validated like a file; errors name '<keywords>' and the key."""
     if "design" in keys and isinstance(keys["design"], (_core.Design, _core.PlanarDesign)):
         keys["design"] = keys["design"].to_dict()
-    return Study.from_text(_json.dumps(keys, indent=1), "<keywords>", folder)
+    return Study.from_text(_checks.keys_text("keys", keys), "<keywords>", folder)
 
 
 Study.from_keys = staticmethod(_study_from_keys)
@@ -51,21 +51,22 @@ def sweep(study, client=None, threads=0, chunk=None):
     and returns a pandas DataFrame with the columns of designs.csv. Without `client`, on
     `threads` threads here (0: all cores). With a distributed.Client, in tasks of `chunk`
     designs (default: about four tasks per worker thread); the result is identical."""
-    n = study.sweep_size
+    n = _checks.instance("study", study, Study, "a Study").sweep_size
+    # No design yet, but the checks of `threads` (and the header the client's rows go under).
+    header = _core.sweep_csv(study, 0, 0, threads, True)
     if client is None:
         return _frame(_core.sweep_csv(study, 0, n, threads, True))
+    if not all(callable(getattr(client, name, None)) for name in ("nthreads", "map", "gather")):
+        raise _checks.type_error("client", "None or a distributed.Client", client)
     if chunk is None:
         workers = max(1, sum(client.nthreads().values()))
         chunk = max(1, _math.ceil(n / (4 * workers)))
-    if int(chunk) < 1:
-        raise ValueError("chunk: expected a positive number of designs, got %r" % (chunk,))
-    chunk = int(chunk)
+    chunk = _checks.whole("chunk", chunk, 1, 2**63 - 1)
     text = study.to_yaml()
     starts = list(range(0, n, chunk))
     futures = client.map(_sweep_chunk, [text] * len(starts), starts,
                          [min(n, s + chunk) for s in starts], pure=False)
     parts = client.gather(futures)
-    header = _core.sweep_csv(study, 0, 0, 1, True)
     return _frame(header + "".join(parts))
 
 

@@ -118,6 +118,12 @@ class _Fake:
     def nthreads(self):
         return {"w": 1}
 
+    def map(self, *args, **kwargs):
+        raise AssertionError("no task may be submitted")
+
+    def gather(self, *args, **kwargs):
+        raise AssertionError("no task may be submitted")
+
 
 def test_a_planar_study_is_the_command_lines_and_its_optimum_gives_its_objective(tmp_path):
     """The planar 3-RRR's study (examples/planar-study.yaml) from Python: the sweep's rows are
