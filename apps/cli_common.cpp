@@ -240,8 +240,28 @@ const std::string& command_name() {
   return command_name_text();
 }
 
+namespace {
+std::string& nested_invocation_text() {
+  static std::string text;
+  return text;
+}
+}  // namespace
+
+void set_nested_invocation(const std::string& text) {
+  nested_invocation_text() = text;
+}
+
 void set_invocation(int argc, char** argv) {
   command_name_text() = argc > 1 ? sys::escaped(argv[1], 100) : "";
+  if (!nested_invocation_text().empty()) {
+    invocation_text() = nested_invocation_text();
+    nested_invocation_text().clear();
+    return;
+  }
+  invocation_text() = quoted_command_line(argc, argv);
+}
+
+std::string quoted_command_line(int argc, char** argv) {
   std::string text = "msa-stiffness";
   for (int k = 1; k < argc; ++k) {
     const std::string argument = argv[k];
@@ -255,7 +275,7 @@ void set_invocation(int argc, char** argv) {
     }
     text += " " + (plain ? argument : quoted + "'");
   }
-  invocation_text() = text;
+  return text;
 }
 
 void set_invocation_text(const std::string& text) {

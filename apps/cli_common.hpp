@@ -110,6 +110,11 @@ Vector3d point_in_platform(const spm::Design& design, const std::string& point);
 /// (map's JSON `command_line`); set by run_command_line.
 const std::string& invocation();
 void set_invocation(int argc, char** argv);
+/// "msa-stiffness ARG..." with each argument after argv[0] shell-quoted where needed.
+std::string quoted_command_line(int argc, char** argv);
+/// The invocation() the next set_invocation() records instead of its arguments: a command run by
+/// another one on temporary files (optimize's map) records the command line it stands for.
+void set_nested_invocation(const std::string& text);
 /// The subcommand of this run (argv[1], "" when none), for messages; set by set_invocation.
 const std::string& command_name();
 /// Restores a saved invocation() (after a command ran another one, e.g. optimize's map).

@@ -20,6 +20,7 @@
 #include "msa/study/report.hpp"
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
+#include "msa/sys/directory_lock.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
 
@@ -32,9 +33,22 @@ struct StudyOptions {
   int threads = 0;
   bool json = false, quiet = false;
   int top = 5;
-  std::optional<std::uint64_t> seed;
-  std::optional<std::size_t> evaluations;
+  std::optional<std::string> seed, evaluations;  // checked by parse_count
 };
+
+// A count or a seed typed on the command line: digits only (CLI11 would read "-1" as 2^64 - 1),
+// within [low, high].
+std::uint64_t parse_count(const std::string& text, const std::string& flag, std::uint64_t low,
+                          std::uint64_t high) {
+  const bool digits = !text.empty() && text.size() <= 19 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  const std::uint64_t value = digits ? std::stoull(text) : 0;
+  if (!digits || value < low || value > high) {
+    throw UsageError(flag + ": expected an integer in [" + std::to_string(low) + ", " +
+                     std::to_string(high) + "], got " + sys::quoted(text));
+  }
+  return value;
+}
 
 study::Study load_study_file(const std::string& path) {
   std::vector<std::string> warnings;
@@ -45,9 +59,12 @@ study::Study load_study_file(const std::string& path) {
   return s;
 }
 
+// Designs a sweep evaluates at a time: a block's records (about 0.6 kB each) are all it holds.
+constexpr std::size_t kSweepBlock = 65536;
+
 void write_records(std::ostream& out, const study::Study& s,
-                   const std::vector<study::DesignRecord>& records) {
-  std::string text = study::csv_line(study::record_columns(s));
+                   const std::vector<study::DesignRecord>& records, bool header = true) {
+  std::string text = header ? study::csv_line(study::record_columns(s)) : std::string();
   for (const study::DesignRecord& r : records) {
     text += study::csv_line(study::record_cells(s, r));
     if (text.size() > (1u << 20)) {
@@ -56,17 +73,6 @@ void write_records(std::ostream& out, const study::Study& s,
     }
   }
   out << text;
-}
-
-// The designs in order of merit (feasible first, then by the first objective).
-std::vector<std::size_t> ranking(const study::Study& s,
-                                 const std::vector<study::DesignRecord>& records) {
-  std::vector<std::size_t> order(records.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return study::better(s, records[a].evaluation, records[b].evaluation);
-  });
-  return order;
 }
 
 // Columns of a table line up by code points (names may be UTF-8).
@@ -163,6 +169,7 @@ std::function<void(std::size_t)> progress_bar(bool enabled, std::size_t total, c
 int run_sweep(const StudyOptions& options) {
   const study::Study s = load_study_file(options.study_path);
   const std::string dir = prepare_directory(options.out);
+  const sys::DirectoryLock lock(dir, "--out");
   sys::OutputFiles outputs;
   outputs.add_input(options.study_path, "STUDY");
   const std::string csv = dir + "/designs.csv", json = dir + "/sweep.json",
@@ -173,19 +180,39 @@ int run_sweep(const StudyOptions& options) {
   const std::size_t total = study::sweep_size(s);
   const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<study::DesignRecord> records =
-      study::sweep(s, 0, total, options.threads, progress_bar(terminal, total, "sweep"));
+  // Designs in blocks: each block's rows go to designs.csv, only the best `top` (and the best of
+  // all, feasible or not) stay in memory (docs/reliability.md, "Bounds").
+  const std::vector<double> hypercube = study::sweep_hypercube(s);
+  const std::function<void(std::size_t)> bar = progress_bar(terminal, total, "sweep");
+  std::vector<study::DesignRecord> records;  // the best so far, in order of merit
+  std::size_t feasible = 0;
+  write_records(csv_file, s, {});
+  for (std::size_t first = 0; first < total; first += kSweepBlock) {
+    const std::size_t last = std::min(total, first + kSweepBlock);
+    const std::function<void(std::size_t)> block_progress =
+        bar ? std::function<void(std::size_t)>([&](std::size_t done) { bar(first + done); })
+            : std::function<void(std::size_t)>();
+    std::vector<study::DesignRecord> block =
+        study::sweep(s, first, last, options.threads, block_progress, hypercube);
+    write_records(csv_file, s, block, false);
+    for (study::DesignRecord& r : block) {
+      feasible += r.evaluation.feasible ? 1 : 0;
+      records.push_back(std::move(r));
+    }
+    // Stable: of equal designs the earlier stays first, as in one sort of every design.
+    std::stable_sort(records.begin(), records.end(),
+                     [&](const study::DesignRecord& a, const study::DesignRecord& b) {
+                       return study::better(s, a.evaluation, b.evaluation);
+                     });
+    records.resize(std::min<std::size_t>(records.size(), static_cast<std::size_t>(options.top)));
+  }
   if (terminal) {
     std::fprintf(stderr, "\r%60s\r", "");
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_records(csv_file, s, records);
-  const std::vector<std::size_t> order = ranking(s, records);
-  std::size_t feasible = 0;
-  for (const study::DesignRecord& r : records) {
-    feasible += r.evaluation.feasible ? 1 : 0;
-  }
+  std::vector<std::size_t> order(records.size());
+  std::iota(order.begin(), order.end(), 0);
   nlohmann::json meta = study::study_json(s, invocation());
   meta["method"] = s.sweep.method == study::SweepSettings::Method::grid ? "grid" : "lhs";
   meta["points"] = s.sweep.points;
@@ -261,6 +288,66 @@ std::string map_indices(const study::Study& s) {
   return list.empty() ? "effective-rot-stiffness" : list;
 }
 
+// Runs `map` of the optimum (DIR/best.yaml, still a temporary file of `outputs`) into temporary
+// files reserved in `outputs` for DIR/best-map.{csv,json,png}; the map's JSON records the command
+// line it stands for. Returns the map's exit status (its message printed).
+int run_optimum_map(const study::Study& s, const study::OptimizeResult& result,
+                    sys::OutputFiles& outputs, const std::string& dir) {
+  const std::string design = outputs.written_path(2);  // best.yaml, opened third
+  const std::string prefix =
+      outputs.reserve_group(dir + "/best-map", {".csv", ".json", ".png"}, "--out");
+  const std::string at = format_value(s.workspace.at(0)) + "," + format_value(s.workspace.at(1)) +
+                         "," + format_value(s.workspace.at(2));
+  std::string wrench;
+  for (int k = 0; k < 6 && s.wrench != Vector6d::Zero(); ++k) {
+    wrench += (k ? "," : "") + format_value(s.wrench(k));
+  }
+  // The map's arguments, reading `design_file` and writing `out_prefix`.
+  const auto map_arguments = [&](const std::string& design_file, const std::string& out_prefix) {
+    std::vector<std::string> arguments{"msa-stiffness",
+                                       "map",
+                                       design_file,
+                                       "--grid",
+                                       s.workspace.spec,
+                                       "--at",
+                                       at,
+                                       "--mode",
+                                       study::to_string(result.best.evaluation.mode),
+                                       "--index",
+                                       map_indices(s),
+                                       "--point",
+                                       s.at_tool_point ? "tool" : "centre",
+                                       "--out",
+                                       out_prefix,
+                                       "--quiet",
+                                       "--singularity-threshold",
+                                       format_value(s.singularity_threshold)};
+    if (!wrench.empty()) {
+      arguments.push_back("--wrench");
+      arguments.push_back(wrench);
+    }
+    return arguments;
+  };
+  const auto pointers = [](std::vector<std::string>& arguments) {
+    std::vector<char*> argv;
+    for (std::string& argument : arguments) {
+      argv.push_back(argument.data());
+    }
+    return argv;
+  };
+  std::vector<std::string> as_typed = map_arguments(dir + "/best.yaml", dir + "/best-map");
+  std::vector<char*> typed_argv = pointers(as_typed);
+  const std::string shown =
+      quoted_command_line(static_cast<int>(typed_argv.size()), typed_argv.data());
+  std::vector<std::string> arguments = map_arguments(design, prefix);
+  std::vector<char*> argv = pointers(arguments);
+  const std::string saved = invocation();
+  set_nested_invocation(shown);
+  const int status = run_command_line(static_cast<int>(argv.size()), argv.data());
+  set_invocation_text(saved);
+  return status;
+}
+
 int run_optimize(const StudyOptions& options) {
   study::Study s = load_study_file(options.study_path);
   if (s.objectives.empty()) {
@@ -268,12 +355,20 @@ int run_optimize(const StudyOptions& options) {
                      ": key 'objectives': optimize needs at least one objective");
   }
   if (options.seed) {
-    s.optimize.seed = *options.seed;
+    s.optimize.seed = parse_count(*options.seed, "--seed", 0, study::kMaxSeed);
   }
   if (options.evaluations) {
-    s.optimize.evaluations = *options.evaluations;
+    s.optimize.evaluations = parse_count(*options.evaluations, "--evaluations",
+                                         study::kMinEvaluations, study::kMaxEvaluations);
+  }
+  if (s.optimize.evaluations < study::minimum_evaluations(s)) {
+    throw UsageError((options.evaluations ? std::string("--evaluations")
+                                          : options.study_path + ": key 'optimize.evaluations'") +
+                     ": expected " + study::evaluations_expected(s) + ", got " +
+                     std::to_string(s.optimize.evaluations));
   }
   const std::string dir = prepare_directory(options.out);
+  const sys::DirectoryLock lock(dir, "--out");
   const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
   const auto start = std::chrono::steady_clock::now();
   const study::OptimizeResult result = study::optimize(
@@ -338,6 +433,7 @@ int run_optimize(const StudyOptions& options) {
                                  : "[evaluations, best feasible objective]";
   if (several) {
     j["pareto"] = result.pareto.size();
+    j["population"] = result.population;
   }
   std::string unmet;
   if (!result.feasible) {
@@ -385,44 +481,11 @@ int run_optimize(const StudyOptions& options) {
                        outputs.written_path(result.feasible ? 3 : 2), pareto_temporary});
     files.push_back(pareto_png);
   }
-  outputs.commit();
-  // The optimum's map over the workspace (a grid or preset), by the map command itself.
-  if (result.feasible && s.workspace.kind != "poses") {
-    const std::string saved = invocation();
-    const std::string at = format_value(s.workspace.at(0)) + "," + format_value(s.workspace.at(1)) +
-                           "," + format_value(s.workspace.at(2));
-    std::vector<std::string> arguments{"msa-stiffness",
-                                       "map",
-                                       best_yaml,
-                                       "--grid",
-                                       s.workspace.spec,
-                                       "--at",
-                                       at,
-                                       "--mode",
-                                       study::to_string(result.best.evaluation.mode),
-                                       "--index",
-                                       map_indices(s),
-                                       "--point",
-                                       s.at_tool_point ? "tool" : "centre",
-                                       "--out",
-                                       dir + "/best-map",
-                                       "--quiet",
-                                       "--singularity-threshold",
-                                       format_value(s.singularity_threshold)};
-    if (s.wrench != Vector6d::Zero()) {
-      std::ostringstream wrench;
-      for (int k = 0; k < 6; ++k) {
-        wrench << (k ? "," : "") << s.wrench(k);
-      }
-      arguments.push_back("--wrench");
-      arguments.push_back(wrench.str());
-    }
-    std::vector<char*> argv;
-    for (std::string& argument : arguments) {
-      argv.push_back(argument.data());
-    }
-    const int status = run_command_line(static_cast<int>(argv.size()), argv.data());
-    set_invocation_text(saved);
+  // The optimum's map over the workspace (a grid or preset), by the map command itself, into
+  // temporary files of this transaction: the directory gets every new file or none.
+  const bool with_map = result.feasible && s.workspace.kind != "poses";
+  if (with_map) {
+    const int status = run_optimum_map(s, result, outputs, dir);
     if (status != 0) {
       return status;
     }
@@ -430,6 +493,19 @@ int run_optimize(const StudyOptions& options) {
       files.push_back(dir + "/best-map" + extension);
     }
   }
+  // What an earlier run left and this one does not write goes: the directory is this run's.
+  const auto stale = [&](const std::string& path, bool written) {
+    if (!written) {
+      outputs.remove_on_commit(path, "--out");
+    }
+  };
+  stale(best_yaml, result.feasible);
+  stale(pareto_csv, several);
+  stale(pareto_png, several);
+  for (const char* extension : {".csv", ".json", ".png"}) {
+    stale(dir + "/best-map" + extension, with_map);
+  }
+  outputs.commit();
   if (options.json) {
     nlohmann::json summary{{"study", s.name},
                            {"feasible", result.feasible},
@@ -505,11 +581,11 @@ void add_optimize_command(CLI::App& app, Runner& runner) {
       "of several (pagmo2 NSGA-II): DIR/best.yaml, DIR/report.json, DIR/evaluations.csv, "
       "DIR/pareto.csv, pictures and the optimum's map; exit 3 when no design is feasible");
   add_study_options(*command, *options);
-  command->add_option("--seed", options->seed, "random seed (default: the study's, else 1)");
-  command
-      ->add_option("--evaluations", options->evaluations,
-                   "evaluation budget (default: the study's, else 2000)")
-      ->check(CLI::Range(std::size_t{10}, std::size_t{10000000}));
+  command->add_option("--seed", options->seed,
+                      "random seed in [0, 4294967295] (default: the study's, else 1)");
+  command->add_option("--evaluations", options->evaluations,
+                      "evaluation budget in [10, 100000]: the most designs evaluated (default: "
+                      "the study's, else 2000)");
   command->callback([options, &runner] { runner = [options] { return run_optimize(*options); }; });
 }
 

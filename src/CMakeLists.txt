@@ -42,7 +42,7 @@ add_library(msa::engine ALIAS msa_engine)
 
 # The operating-system boundary: output files that appear atomically, child processes without a
 # shell, cleanup on signals, escaping of echoed input (docs/reliability.md). No mechanics.
-add_library(msa_sys sys/cleanup.cpp sys/output_files.cpp sys/process.cpp)
+add_library(msa_sys sys/cleanup.cpp sys/directory_lock.cpp sys/output_files.cpp sys/process.cpp)
 target_include_directories(msa_sys PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(msa_sys PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)

@@ -56,6 +56,7 @@ add_executable(msa_tests
   study/study_test.cpp
   study/planar_study_test.cpp
   apps/study_commands_test.cpp
+  apps/study_reliability_test.cpp
   apps/mechanism_commands_test.cpp
   apps/planar_commands_test.cpp
 )

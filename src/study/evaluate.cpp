@@ -59,6 +59,74 @@ PoseMeasureRef pose_measure(const std::string& name) {
   return {name == "clearance" ? nullptr : engine::find_pose_index(name)};
 }
 
+// One measure reduced over the usable poses as they arrive, chunk after chunk: the minimum, the
+// maximum, the sum in pose order (so the mean is the same for any chunk size), the worst pose
+// (the first of the worst values) and, for a quantile only, every value.
+struct MeasureReduction {
+  const Measure* measure = nullptr;
+  bool worst_is_smallest = true;
+  PoseMeasureRef ref;
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  std::size_t count = 0;
+  std::size_t worst_pose = 0;
+  std::vector<double>* values = nullptr;  // quantile: a buffer of EvaluationBuffers
+
+  void add(double v, std::size_t pose) {
+    if (count == 0 || (worst_is_smallest ? v < worst() : v > worst())) {
+      worst_pose = pose;
+    }
+    min = std::min(min, v);
+    max = std::max(max, v);
+    sum += v;
+    ++count;
+    if (values != nullptr) {
+      values->push_back(v);
+    }
+  }
+  double worst() const { return worst_is_smallest ? min : max; }
+  double value() const {
+    switch (measure->over) {
+      case Aggregate::min:
+        return min;
+      case Aggregate::max:
+        return max;
+      case Aggregate::mean:
+        return sum / static_cast<double>(count);
+      case Aggregate::quantile:
+        return quantile_of(*values, measure->quantile);
+      case Aggregate::none:
+        break;
+    }
+    return kNaN;
+  }
+};
+
+// The objectives' then the constraints' pose measures, each with the sense of its worst value.
+std::vector<MeasureReduction> pose_reductions(const Study& study, EvaluationBuffers& buffers) {
+  std::vector<MeasureReduction> reductions;
+  const auto add = [&](const Measure& m, bool worst_is_smallest) {
+    if (is_pose_measure(m.index)) {
+      reductions.push_back({&m, worst_is_smallest, pose_measure(m.index)});
+    }
+  };
+  for (const Objective& o : study.objectives) {
+    add(o.measure, o.maximize);
+  }
+  for (const Constraint& c : study.constraints) {
+    add(c.measure, c.min.has_value());
+  }
+  buffers.values.resize(reductions.size());
+  for (std::size_t k = 0; k < reductions.size(); ++k) {
+    if (reductions[k].measure->over == Aggregate::quantile) {
+      buffers.values[k].clear();
+      reductions[k].values = &buffers.values[k];
+    }
+  }
+  return reductions;
+}
+
 Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
                             const PoseEvaluator& evaluate, const WorkingMode& mode,
                             const ClearanceFunction& clearance, EvaluationBuffers& buffers) {
@@ -66,70 +134,38 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
   e.valid = true;
   e.mode = mode;
   const std::vector<Vector3d>& poses = study.workspace.poses;
-  evaluate(mode, buffers.results);
+  std::vector<MeasureReduction> reductions = pose_reductions(study, buffers);
+  // The workspace in chunks (engine::kWorkspaceChunk): the results of one chunk at a time.
   std::size_t ok = 0;
-  buffers.clearance.assign(poses.size(), kNaN);
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    const engine::PoseResult& r = buffers.results[k];
-    if (r.status != engine::PoseStatus::ok) {
-      continue;
-    }
-    ++ok;
-    if (clearance) {
-      buffers.clearance[k] = clearance(poses[k], r);
+  for (std::size_t first = 0; first < poses.size(); first += engine::kWorkspaceChunk) {
+    const std::size_t count = std::min(engine::kWorkspaceChunk, poses.size() - first);
+    buffers.chunk.assign(poses.begin() + static_cast<std::ptrdiff_t>(first),
+                         poses.begin() + static_cast<std::ptrdiff_t>(first + count));
+    evaluate(mode, buffers.chunk, buffers.results);
+    for (std::size_t k = 0; k < count; ++k) {
+      const engine::PoseResult& r = buffers.results[k];
+      if (r.status != engine::PoseStatus::ok) {
+        continue;
+      }
+      ++ok;
+      const double clearance_value = clearance ? clearance(buffers.chunk[k], r) : kNaN;
+      for (MeasureReduction& reduction : reductions) {
+        reduction.add(pose_value(reduction.ref, r, clearance_value), first + k);
+      }
     }
   }
   e.reachable = poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
-
-  // A measure's value; for the first pose measure of the objectives (else constraints) also
-  // where it is worst.
-  bool worst_found = false;
-  const auto measure_value = [&](const Measure& m, bool worst_is_smallest) {
+  if (!reductions.empty() && ok > 0) {
+    // Where the first pose measure (of the objectives, else of the constraints) is worst.
+    e.worst_pose = poses[reductions.front().worst_pose];
+  }
+  std::size_t next_reduction = 0;
+  const auto measure_value = [&](const Measure& m, bool) {
     if (!is_pose_measure(m.index)) {
       return property_value(design, m.index, e.reachable);
     }
-    if (ok == 0) {
-      return kNaN;
-    }
-    const PoseMeasureRef ref = pose_measure(m.index);
-    std::vector<double>& values = buffers.values;
-    values.clear();
-    double worst = worst_is_smallest ? std::numeric_limits<double>::infinity()
-                                     : -std::numeric_limits<double>::infinity();
-    std::size_t worst_pose = 0;
-    for (std::size_t k = 0; k < poses.size(); ++k) {
-      if (buffers.results[k].status != engine::PoseStatus::ok) {
-        continue;
-      }
-      const double v = pose_value(ref, buffers.results[k], buffers.clearance[k]);
-      values.push_back(v);
-      if (worst_is_smallest ? v < worst : v > worst) {
-        worst = v;
-        worst_pose = k;
-      }
-    }
-    if (!worst_found) {
-      worst_found = true;
-      e.worst_pose = poses[worst_pose];
-    }
-    switch (m.over) {
-      case Aggregate::min:
-        return *std::min_element(values.begin(), values.end());
-      case Aggregate::max:
-        return *std::max_element(values.begin(), values.end());
-      case Aggregate::mean: {
-        double sum = 0.0;
-        for (const double v : values) {
-          sum += v;
-        }
-        return sum / static_cast<double>(values.size());
-      }
-      case Aggregate::quantile:
-        return quantile_of(values, m.quantile);
-      case Aggregate::none:
-        break;
-    }
-    return kNaN;
+    const MeasureReduction& reduction = reductions[next_reduction++];
+    return ok == 0 ? kNaN : reduction.value();
   };
 
   for (const Objective& objective : study.objectives) {
@@ -279,7 +315,7 @@ Evaluation evaluate_design(const Study& study, const RobotDesign& design,
   for (const Constraint& c : study.constraints) {
     need(c.measure);
   }
-  const PoseEvaluator evaluate = robot.prepare(design, study.workspace.poses, request, threads);
+  const PoseEvaluator evaluate = robot.prepare(design, request, threads);
   // The study reader refuses `clearance` for a robot without it.
   const ClearanceFunction clearance =
       with_clearance && robot.has_clearance ? robot.clearance(design) : ClearanceFunction();

@@ -51,7 +51,12 @@ std::vector<Subproblem> subproblems(const Study& study, bool split_modes) {
   return list;
 }
 
-// Every evaluation of a run, and the best so far.
+bool dominates(const Study& study, const DesignRecord& a, const DesignRecord& b);
+
+// Every evaluation of a run, the best so far and, with several objectives, the feasible
+// non-dominated designs (kept as each design arrives: a design dominated once stays dominated,
+// and what a newcomer dominates leaves, so the set equals the non-dominated subset of all the
+// feasible records at any time, in O(front) a design instead of O(records^2) a generation).
 class Archive {
  public:
   explicit Archive(const Study& study) : study_(study) {}
@@ -66,20 +71,42 @@ class Archive {
     if (study_.objectives.size() == 1 && best_.evaluation.feasible) {
       history_.push_back({records_.size(), best_.evaluation.objectives[0]});
     }
+    if (study_.objectives.size() > 1 && record.evaluation.feasible) {
+      add_to_front(records_.size() - 1);
+    }
   }
   std::size_t size() const { return records_.size(); }
   const std::vector<DesignRecord>& records() const { return records_; }
   const DesignRecord& best() const { return best_; }
   bool has_best() const { return has_best_; }
   std::vector<ConvergencePoint>& history() { return history_; }
+  /// The front's records in the order they arrived.
+  const std::vector<std::size_t>& front() const { return front_; }
 
  private:
+  void add_to_front(std::size_t k) {
+    const DesignRecord& r = records_[k];
+    for (const std::size_t f : front_) {
+      const DesignRecord& other = records_[f];
+      const bool repeat = other.combination == r.combination && other.x == r.x &&
+                          other.evaluation.mode == r.evaluation.mode;
+      if (repeat || dominates(study_, other, r)) {
+        return;
+      }
+    }
+    front_.erase(std::remove_if(front_.begin(), front_.end(),
+                                [&](std::size_t f) { return dominates(study_, r, records_[f]); }),
+                 front_.end());
+    front_.push_back(k);
+  }
+
   const Study& study_;
   std::mutex mutex_;
   std::vector<DesignRecord> records_;
   DesignRecord best_;
   bool has_best_ = false;
   std::vector<ConvergencePoint> history_;
+  std::vector<std::size_t> front_;
 };
 
 // Evaluates the variables in the unit cube `u` for one subproblem.
@@ -178,12 +205,18 @@ struct NloptContext {
   std::vector<double> last_u;
   DesignRecord last;
   std::size_t objective = 0;  // the objective minimised (its scaled, signed value)
+  // The archive's size at which the search stops: the budget is a hard limit, whatever the
+  // algorithm's own count of evaluations (NLopt counts the cached repeats too).
+  std::size_t limit = std::numeric_limits<std::size_t>::max();
 };
 
 const DesignRecord& evaluate_cached(NloptContext& c, const double* u) {
   const std::size_t n = c.study->variables.size();
   if (c.last_u.size() == n && std::equal(c.last_u.begin(), c.last_u.end(), u)) {
     return c.last;
+  }
+  if (c.archive->size() >= c.limit) {
+    throw nlopt::forced_stop();  // NLopt ends the run; run_nlopt keeps what was found
   }
   c.last = evaluate_unit(*c.study, *c.sub, u, c.threads, *c.buffers);
   c.last_u.assign(u, u + n);
@@ -223,6 +256,8 @@ void run_nlopt(nlopt::opt& opt, std::vector<double>& u) {
     opt.optimize(u, value);
   } catch (const nlopt::roundoff_limited&) {
     // The best point so far is kept in the archive: a roundoff stop is an answer, not a failure.
+  } catch (const nlopt::forced_stop&) {
+    // The budget is spent (evaluate_cached): the archive holds the answer.
   }
 }
 
@@ -231,6 +266,7 @@ void polish(NloptContext& context, std::vector<double>& u, std::size_t evaluatio
   const std::size_t n = u.size();
   const Study& study = *context.study;
   context.penalise = false;
+  context.limit = context.archive->size() + evaluations;
   nlopt::opt local(nlopt::LN_COBYLA, static_cast<unsigned>(n));
   local.set_lower_bounds(std::vector<double>(n, 0.0));
   local.set_upper_bounds(std::vector<double>(n, 1.0));
@@ -239,7 +275,7 @@ void polish(NloptContext& context, std::vector<double>& u, std::size_t evaluatio
     local.add_inequality_mconstraint(nlopt_constraints, &context,
                                      std::vector<double>(study.constraints.size(), 1e-9));
   }
-  local.set_maxeval(static_cast<int>(evaluations));
+  local.set_maxeval(static_cast<int>(std::min<std::size_t>(evaluations, 1u << 30)));
   local.set_xtol_rel(1e-7);
   local.set_initial_step(std::vector<double>(n, 0.05));
   run_nlopt(local, u);
@@ -253,25 +289,31 @@ OptimizeResult optimize_one(const Study& study, int threads,
   Progress progress{callback};
   EvaluationBuffers buffers;
   const std::size_t n = study.variables.size();
-  const std::size_t per = std::max<std::size_t>(20, study.optimize.evaluations / subs.size());
+  // The budget is the total: split evenly over the subproblems (the first ones get the
+  // remainder), at least one evaluation each (minimum_evaluations, checked by optimize()).
+  const std::size_t budget = study.optimize.evaluations;
   nlopt::srand(study.optimize.seed);
-  for (const Subproblem& sub : subs) {
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    const Subproblem& sub = subs[s];
+    const std::size_t per = budget / subs.size() + (s < budget % subs.size() ? 1 : 0);
     NloptContext context{&study,    &sub,      &archive, &buffers, threads,
                          scales[0], &progress, true,     {},       {}};
+    const std::size_t before = archive.size();
+    context.limit = before + per;
     if (n == 0) {
       const double none = 0.0;
       evaluate_cached(context, &none);
       continue;
     }
-    const std::size_t before = archive.size();
-    // Global: DIRECT-L on the penalised objective (box constraints only).
+    // Global: DIRECT-L on the penalised objective (box constraints only), 60 % of the share.
     std::vector<double> u(n, 0.5);
     {
       nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(n));
       global.set_lower_bounds(std::vector<double>(n, 0.0));
       global.set_upper_bounds(std::vector<double>(n, 1.0));
       global.set_min_objective(nlopt_objective, &context);
-      global.set_maxeval(static_cast<int>(per * 6 / 10));
+      context.limit = before + std::max<std::size_t>(1, per * 6 / 10);
+      global.set_maxeval(static_cast<int>(context.limit - before));
       run_nlopt(global, u);
     }
     // Local: COBYLA from the best point of this subproblem, the constraints as such.
@@ -407,29 +449,10 @@ bool dominates(const Study& study, const DesignRecord& a, const DesignRecord& b)
 }
 
 // The feasible non-dominated records, without repeats, sorted by the first objective.
-std::vector<DesignRecord> pareto_front(const Study& study, const std::vector<DesignRecord>& all) {
-  std::vector<const DesignRecord*> feasible;
-  for (const DesignRecord& r : all) {
-    if (r.evaluation.feasible) {
-      feasible.push_back(&r);
-    }
-  }
+std::vector<DesignRecord> pareto_front(const Study& study, const Archive& archive) {
   std::vector<DesignRecord> front;
-  for (const DesignRecord* r : feasible) {
-    bool dominated = false;
-    for (const DesignRecord* other : feasible) {
-      if (dominates(study, *other, *r)) {
-        dominated = true;
-        break;
-      }
-    }
-    const bool repeat = std::any_of(front.begin(), front.end(), [&](const DesignRecord& f) {
-      return f.combination == r->combination && f.x == r->x &&
-             f.evaluation.mode == r->evaluation.mode;
-    });
-    if (!dominated && !repeat) {
-      front.push_back(*r);
-    }
+  for (const std::size_t k : archive.front()) {
+    front.push_back(archive.records()[k]);
   }
   std::sort(front.begin(), front.end(), [&](const DesignRecord& a, const DesignRecord& b) {
     return scaled_objective(study, a, 0, 1.0) < scaled_objective(study, b, 0, 1.0);
@@ -466,6 +489,14 @@ std::size_t compromise(const Study& study, const std::vector<DesignRecord>& fron
   return best;
 }
 
+// NSGA-II's population: the study's, or the largest multiple of 4 (at least 8) that 80 % of a
+// smaller budget can evaluate once.
+std::size_t nsga2_population(const Study& study) {
+  const std::size_t wanted = static_cast<std::size_t>(study.optimize.population);
+  const std::size_t affordable = study.optimize.evaluations * 8 / 10 / 4 * 4;
+  return std::max<std::size_t>(8, std::min(wanted, affordable));
+}
+
 OptimizeResult optimize_many(const Study& study, int threads,
                              const std::function<void(std::size_t)>& callback) {
   ParetoProblem udp;
@@ -476,16 +507,19 @@ OptimizeResult optimize_many(const Study& study, int threads,
   udp.threads =
       threads <= 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
   udp.progress = std::make_shared<Progress>(Progress{callback});
-  const std::size_t population = static_cast<std::size_t>(study.optimize.population);
-  // 80 % of the budget for NSGA-II, the rest to polish the front's ends (below).
-  const unsigned generations = static_cast<unsigned>(
-      std::max<std::size_t>(1, study.optimize.evaluations * 8 / 10 / population - 1));
+  // 80 % of the budget for NSGA-II (the first population and the generations, a population of
+  // evaluations each), the rest to polish the front's ends (below). A budget smaller than the
+  // population shrinks the population (NSGA-II's tournament needs a multiple of 4, at least 8).
+  const std::size_t population = nsga2_population(study);
+  const std::size_t rounds = study.optimize.evaluations * 8 / 10 / population;
+  const unsigned generations = static_cast<unsigned>(rounds > 0 ? rounds - 1 : 0);
   pagmo::problem problem{udp};
   // NSGA-II's defaults (crossover 0.95, distribution indices 10 and 50, mutation 1/n).
   const double mutation = 1.0 / static_cast<double>(std::max<std::size_t>(1, udp.dimension()));
   const pagmo::bfe evaluator{pagmo::member_bfe{}};
-  pagmo::population pop(problem, evaluator, population, static_cast<unsigned>(study.optimize.seed));
   OptimizeResult result;
+  pagmo::population pop(problem, evaluator, population, static_cast<unsigned>(study.optimize.seed));
+  result.population = population;
   for (unsigned g = 0; g < generations; ++g) {
     pagmo::nsga2 algorithm(1, 0.95, 10.0, mutation, 50.0,
                            static_cast<unsigned>(study.optimize.seed + g));
@@ -493,7 +527,7 @@ OptimizeResult optimize_many(const Study& study, int threads,
     pop = algorithm.evolve(pop);
     const Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
     result.history.push_back(
-        {archive.size(), static_cast<double>(pareto_front(study, archive.records()).size())});
+        {archive.size(), static_cast<double>(pareto_front(study, archive).size())});
   }
   Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
   // The front's ends: an evolutionary front is thin near its extremes, so each objective alone
@@ -503,7 +537,7 @@ OptimizeResult optimize_many(const Study& study, int threads,
   const std::size_t remaining =
       study.optimize.evaluations > archive.size() ? study.optimize.evaluations - archive.size() : 0;
   for (std::size_t k = 0; k < study.objectives.size() && n > 0; ++k) {
-    const std::vector<DesignRecord> front = pareto_front(study, archive.records());
+    const std::vector<DesignRecord> front = pareto_front(study, archive);
     if (front.empty()) {
       break;
     }
@@ -530,11 +564,11 @@ OptimizeResult optimize_many(const Study& study, int threads,
     }
   }
   result.history.push_back(
-      {archive.size(), static_cast<double>(pareto_front(study, archive.records()).size())});
+      {archive.size(), static_cast<double>(pareto_front(study, archive).size())});
   result.method = "NSGA-II (pagmo2) + COBYLA at the front's ends (NLopt)";
   result.evaluations = archive.size();
   result.all = archive.records();
-  result.pareto = pareto_front(study, archive.records());
+  result.pareto = pareto_front(study, archive);
   result.feasible = !result.pareto.empty();
   result.best = result.feasible ? result.pareto[compromise(study, result.pareto)] : archive.best();
   return result;
@@ -542,10 +576,33 @@ OptimizeResult optimize_many(const Study& study, int threads,
 
 }  // namespace
 
+std::size_t minimum_evaluations(const Study& study) {
+  if (study.objectives.size() != 1) {
+    return kMinEvaluations;
+  }
+  return std::max(kMinEvaluations, subproblems(study, true).size());
+}
+
+std::string evaluations_expected(const Study& study) {
+  const std::size_t least = minimum_evaluations(study);
+  std::string text = "an evaluation budget in [" + std::to_string(least) + ", " +
+                     std::to_string(kMaxEvaluations) + "]";
+  if (least > kMinEvaluations) {
+    text += " (one design at least for each of the " + std::to_string(least) +
+            " combinations of choices" + (study.mode ? "" : " and working modes") + ")";
+  }
+  return text;
+}
+
 OptimizeResult optimize(const Study& study, int threads,
                         const std::function<void(std::size_t)>& progress) {
   if (study.objectives.empty()) {
     throw InvalidInput("objectives", "at least one objective", "none");
+  }
+  const std::size_t least = minimum_evaluations(study);
+  if (study.optimize.evaluations < least || study.optimize.evaluations > kMaxEvaluations) {
+    throw InvalidInput("evaluations", evaluations_expected(study),
+                       std::to_string(study.optimize.evaluations));
   }
   OptimizeResult result = study.objectives.size() == 1 ? optimize_one(study, threads, progress)
                                                        : optimize_many(study, threads, progress);

@@ -96,12 +96,12 @@ StudyRobot spherical_study_robot() {
                                    : arc_mass(design.distal, design.alpha2));
   };
   robot.tool_point = [](const RobotDesign& d) { return spherical(d).tool_point; };
-  robot.prepare = [](const RobotDesign& d, const std::vector<Vector3d>& poses,
-                     const engine::BatchRequest& request, int threads) -> PoseEvaluator {
+  robot.prepare = [](const RobotDesign& d, const engine::BatchRequest& request,
+                     int threads) -> PoseEvaluator {
     // The batch plan (the design's pose-independent data) once per design, for every mode.
     auto plan = std::make_shared<const spm::BatchPlan>(spm::make_batch_plan(spherical(d)));
-    return [plan, &poses, request, threads](const WorkingMode& mode,
-                                            std::vector<engine::PoseResult>& results) {
+    return [plan, request, threads](const WorkingMode& mode, const std::vector<Vector3d>& poses,
+                                    std::vector<engine::PoseResult>& results) {
       spm::evaluate_batch(*plan, poses, mode, request, threads, results);
     };
   };

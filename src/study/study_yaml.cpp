@@ -26,11 +26,28 @@ namespace msa::study {
 
 namespace {
 
+using engine::kMaxWorkspacePoses;
 using io::DesignFileError;
 using io::QuantityKind;
 using io::detail::Reader;
 
-constexpr std::size_t kMaxWorkspacePoses = 1000000;
+// A key of `variables` or `choices` given twice, or inside another one of them (a design key and
+// one of its parts): the designs' rows would name values the evaluated design does not have.
+void refuse_repeated_key(const Reader& reader, std::vector<std::string>& seen,
+                         const YAML::Node& key_node, const std::string& table) {
+  const std::string key = key_node.Scalar();
+  for (const std::string& other : seen) {
+    const bool nested = key.rfind(other + ".", 0) == 0 || other.rfind(key + ".", 0) == 0;
+    if (key == other || nested) {
+      reader.fail(key_node.Mark(), table + "." + key,
+                  key == other
+                      ? std::string("duplicated key")
+                      : "overlaps the key '" + other + "' (one of them is part of the other)");
+    }
+  }
+  seen.push_back(key);
+}
+
 std::string flow_text(const YAML::Node& node) {
   if (node.IsScalar()) {
     return node.Scalar();
@@ -228,7 +245,8 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
         w.written.push_back(pose);
       }
       if (w.written.empty() || w.written.size() > kMaxWorkspacePoses) {
-        reader.fail(value.Mark(), key, "expected 1 to 1000000 poses");
+        reader.fail(value.Mark(), key,
+                    "expected 1 to " + std::to_string(kMaxWorkspacePoses) + " poses");
       }
     } else {
       w.spec = reader.text(value, key,
@@ -283,6 +301,11 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
     }
   }
   const std::size_t cells = engine::grid_cells(w.grid);
+  if (cells > kMaxWorkspacePoses) {
+    reader.fail(value.Mark(), key,
+                "expected at most " + std::to_string(kMaxWorkspacePoses) + " poses, got " +
+                    std::to_string(cells) + " cells (map streams larger grids)");
+  }
   for (std::size_t k = 0; k < cells; ++k) {
     w.poses.push_back(pose_in_si(coordinates, engine::grid_cell(w.grid, w.at, k)));
   }
@@ -300,6 +323,13 @@ BaseDocument read_base(const Reader& reader, const YAML::Node& node, const std::
                                          : std::filesystem::path(folder) / written;
   std::string text;
   try {
+    // A regular file only, as the poses file: a FIFO or a device could block the reader.
+    std::error_code status_error;
+    const std::filesystem::file_status status = std::filesystem::status(path, status_error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+      reader.fail(node.Mark(), "design",
+                  "expected a regular design file, got " + sys::quoted(path.string()));
+    }
     text = io::read_text_file(path.string(), "the design file");
   } catch (const io::InputFileError& error) {
     reader.fail(node.Mark(), "design", error.what());
@@ -364,7 +394,9 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         reader.fail(reader.where(choices), "choices",
                     "expected a mapping of design keys to lists of alternatives");
       }
+      std::vector<std::string> seen;
       for (const auto& entry : choices) {
+        refuse_repeated_key(reader, seen, entry.first, "choices");
         const std::string key = entry.first.Scalar();
         if (key == "robot") {
           reader.fail(entry.first.Mark(), "choices.robot",
@@ -460,7 +492,9 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         reader.fail(reader.where(variables), "variables",
                     "expected a mapping of design keys to [lower, upper]");
       }
+      std::vector<std::string> seen;
       for (const auto& entry : variables) {
+        refuse_repeated_key(reader, seen, entry.first, "variables");
         const std::string name = entry.first.Scalar();
         const std::string key = "variables." + name;
         Variable v;
@@ -693,7 +727,8 @@ Study parse_study(const std::string& text, const std::string& source, const std:
             static_cast<std::size_t>(integer("samples", 1, static_cast<double>(kMaxSweepDesigns)));
       }
       if (sweep["seed"]) {
-        study.sweep.seed = static_cast<std::uint64_t>(integer("seed", 0, 4294967295.0));
+        study.sweep.seed =
+            static_cast<std::uint64_t>(integer("seed", 0, static_cast<double>(kMaxSeed)));
       }
     }
     if (sweep_size(study) > kMaxSweepDesigns ||
@@ -718,10 +753,12 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         return value;
       };
       if (optimize["seed"]) {
-        study.optimize.seed = static_cast<std::uint64_t>(integer("seed", 0, 4294967295.0));
+        study.optimize.seed =
+            static_cast<std::uint64_t>(integer("seed", 0, static_cast<double>(kMaxSeed)));
       }
       if (optimize["evaluations"]) {
-        study.optimize.evaluations = static_cast<std::size_t>(integer("evaluations", 10, 10000000));
+        study.optimize.evaluations = static_cast<std::size_t>(
+            integer("evaluations", kMinEvaluations, static_cast<double>(kMaxEvaluations)));
       }
       if (optimize["population"]) {
         study.optimize.population = static_cast<int>(integer("population", 8, 10000));

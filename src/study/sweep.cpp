@@ -47,27 +47,36 @@ std::size_t below(std::mt19937_64& rng, std::size_t n) {
   return static_cast<std::size_t>(r % n);
 }
 
+}  // namespace
+
 // The Latin hypercube of the study's seed: samples x variables values in [0, 1): each variable's
 // samples fall one in each of `samples` equal strata, in a random order (Fisher-Yates), at a
 // random place inside the stratum (McKay, Beckman and Conover, Technometrics 21 (1979) 239).
-std::vector<std::vector<double>> latin_hypercube(const Study& study) {
+// Row-major and flat: 8 bytes a value (at most kMaxSweepDesigns rows).
+std::vector<double> sweep_hypercube(const Study& study) {
+  if (study.sweep.method != SweepSettings::Method::lhs || study.variables.empty()) {
+    return {};
+  }
   const std::size_t n = study.sweep.samples, d = study.variables.size();
   std::mt19937_64 rng(study.sweep.seed);
-  std::vector<std::vector<double>> unit(n, std::vector<double>(d));
-  std::vector<std::size_t> order(n);
+  std::vector<double> unit(n * d);
+  std::vector<std::uint32_t> order(n);
   for (std::size_t j = 0; j < d; ++j) {
     for (std::size_t k = 0; k < n; ++k) {
-      order[k] = k;
+      order[k] = static_cast<std::uint32_t>(k);
     }
     for (std::size_t k = n; k > 1; --k) {
       std::swap(order[k - 1], order[below(rng, k)]);
     }
     for (std::size_t k = 0; k < n; ++k) {
-      unit[k][j] = (static_cast<double>(order[k]) + unit_uniform(rng)) / static_cast<double>(n);
+      unit[k * d + j] =
+          (static_cast<double>(order[k]) + unit_uniform(rng)) / static_cast<double>(n);
     }
   }
   return unit;
 }
+
+namespace {
 
 std::vector<double> grid_point(const Study& study, std::size_t point) {
   std::vector<double> x(study.variables.size());
@@ -84,8 +93,7 @@ std::vector<double> grid_point(const Study& study, std::size_t point) {
   return x;
 }
 
-DesignRecord record_at(const Study& study, std::size_t k,
-                       const std::vector<std::vector<double>>& hypercube) {
+DesignRecord record_at(const Study& study, std::size_t k, const std::vector<double>& hypercube) {
   const std::size_t per = points_per_combination(study);
   DesignRecord record;
   record.combination = k / per;
@@ -94,7 +102,7 @@ DesignRecord record_at(const Study& study, std::size_t k,
     record.x.resize(study.variables.size());
     for (std::size_t i = 0; i < study.variables.size(); ++i) {
       const Variable& v = study.variables[i];
-      record.x[i] = v.lower + (v.upper - v.lower) * hypercube[point][i];
+      record.x[i] = v.lower + (v.upper - v.lower) * hypercube[point * study.variables.size() + i];
     }
   } else {
     record.x = grid_point(study, point);
@@ -130,10 +138,7 @@ std::size_t sweep_size(const Study& study) {
 }
 
 DesignRecord sweep_design(const Study& study, std::size_t k) {
-  const std::vector<std::vector<double>> hypercube =
-      study.sweep.method == SweepSettings::Method::lhs ? latin_hypercube(study)
-                                                       : std::vector<std::vector<double>>{};
-  DesignRecord record = record_at(study, k, hypercube);
+  DesignRecord record = record_at(study, k, sweep_hypercube(study));
   EvaluationBuffers buffers;
   evaluate_record(study, record, buffers);
   return record;
@@ -141,11 +146,14 @@ DesignRecord sweep_design(const Study& study, std::size_t k) {
 
 std::vector<DesignRecord> sweep(const Study& study, std::size_t first, std::size_t last,
                                 int threads, const std::function<void(std::size_t)>& progress) {
+  return sweep(study, first, last, threads, progress, sweep_hypercube(study));
+}
+
+std::vector<DesignRecord> sweep(const Study& study, std::size_t first, std::size_t last,
+                                int threads, const std::function<void(std::size_t)>& progress,
+                                const std::vector<double>& hypercube) {
   last = std::min(last, sweep_size(study));
   first = std::min(first, last);
-  const std::vector<std::vector<double>> hypercube =
-      study.sweep.method == SweepSettings::Method::lhs ? latin_hypercube(study)
-                                                       : std::vector<std::vector<double>>{};
   std::vector<DesignRecord> records(last - first);
   for (std::size_t k = first; k < last; ++k) {
     records[k - first] = record_at(study, k, hypercube);

@@ -179,7 +179,8 @@ void OutputFiles::add_input(const std::string& path, const std::string& flag) {
   }
 }
 
-OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::string& flag) {
+OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::string& flag,
+                                          const std::string& temporary_name) {
   if (path.empty()) {
     throw InvalidInput(flag, "a file name", "nothing");
   }
@@ -229,7 +230,9 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
         final_path.has_parent_path() ? final_path.parent_path() : std::filesystem::path(".");
     // A new file gets 0666 less the umask (applied by open); a replaced one keeps its mode.
     const BlockedSignals blocked;  // until the temporary is registered for removal
-    for (int attempt = 0; attempt < 100 && output->fd < 0; ++attempt) {
+    // A given name is tried once (a group's names share their random part).
+    for (int attempt = 0; attempt < (temporary_name.empty() ? 100 : 1) && output->fd < 0;
+         ++attempt) {
       // The temporary keeps the target's extension: it tells other programs (matplotlib) the
       // format. ".png" alone is an extension too.
       const std::string name = final_path.filename().string();
@@ -239,7 +242,8 @@ OutputFiles::Output& OutputFiles::prepare(const std::string& path, const std::st
           (dot == std::string::npos ? name : name.substr(0, dot)).substr(0, 180);
       const std::string extension = dot == std::string::npos ? "" : name.substr(dot);
       const std::filesystem::path temporary =
-          directory / ("." + stem + ".tmp-" + random_suffix() + extension);
+          temporary_name.empty() ? directory / ("." + stem + ".tmp-" + random_suffix() + extension)
+                                 : std::filesystem::path(temporary_name);
       // O_EXCL | O_NOFOLLOW: never an existing file, never through a planted symlink.
       output->fd =
           ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
@@ -286,6 +290,31 @@ std::string OutputFiles::reserve(const std::string& path, const std::string& fla
   return output.temporary;
 }
 
+std::string OutputFiles::reserve_group(const std::string& prefix,
+                                       const std::vector<std::string>& extensions,
+                                       const std::string& flag) {
+  const std::filesystem::path path(prefix);
+  const std::filesystem::path directory =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const std::string temporary =
+      (directory / ("." + path.filename().string().substr(0, 180) + ".tmp-" + random_suffix()))
+          .string();
+  for (const std::string& extension : extensions) {
+    const std::string target = prefix + extension;
+    struct stat info {};
+    if (::stat(target.c_str(), &info) == 0 && !S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode)) {
+      throw InvalidInput(flag, "a file (written by another command), not a device",
+                         sys::quoted(target));
+    }
+    prepare(target, flag, temporary + extension).external = true;
+  }
+  return temporary;
+}
+
+void OutputFiles::remove_on_commit(const std::string& path, const std::string& flag) {
+  stale_.emplace_back(path, flag);
+}
+
 const std::string& OutputFiles::target(std::size_t k) const {
   return outputs_.at(k)->target;
 }
@@ -321,12 +350,24 @@ void OutputFiles::commit() {
       }
     }
     if (!output->temporary.empty()) {
-      struct stat info {};
-      if (output->external && (::fstat(output->fd, &info) != 0 || info.st_size == 0)) {
-        throw EnvironmentFailure(output->flag + ": the program that writes " +
-                                 sys::quoted(output->target) + " wrote nothing");
-      }
-      if (::fsync(output->fd) != 0) {
+      if (output->external) {
+        // By its name: the other program may have renamed its own file onto the reserved one.
+        const int fd = ::open(output->temporary.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+        struct stat info {};
+        const bool written = fd >= 0 && ::fstat(fd, &info) == 0 && info.st_size > 0;
+        const int synced = written ? ::fsync(fd) : 0;
+        const int error = errno;
+        if (fd >= 0) {
+          ::close(fd);
+        }
+        if (!written) {
+          throw EnvironmentFailure(output->flag + ": the program that writes " +
+                                   sys::quoted(output->target) + " wrote nothing");
+        }
+        if (synced != 0) {
+          fail(error);
+        }
+      } else if (::fsync(output->fd) != 0) {
         const int error = errno;
         fail(error);
       }
@@ -352,6 +393,13 @@ void OutputFiles::commit() {
     }
     unregister_temporary(output->cleanup_slot);
     output->temporary.clear();
+  }
+  for (const auto& [path, flag] : stale_) {
+    if (::unlink(path.c_str()) != 0 && errno != ENOENT) {
+      const int error = errno;
+      throw EnvironmentFailure(flag + ": cannot remove the earlier run's " + sys::quoted(path) +
+                               " (" + reason(error) + ")");
+    }
   }
 }
 

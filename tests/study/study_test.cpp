@@ -175,6 +175,52 @@ TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
               1e-9 * values.front());
 }
 
+// A workspace larger than one chunk (engine::kWorkspaceChunk) is reduced chunk after chunk: the
+// same minimum, mean, quantile and worst pose as the reduction of one evaluation of every pose.
+TEST(Evaluation, ChunkedWorkspaceEqualsOneBatchOfEveryPose) {
+  const Study s = study_from(
+      "design: wrist-rehab.yaml\nworkspace: {grid: \"y:-30:30:300,x:-20:20:230\"}\n"
+      "objectives:\n  - {maximize: effective-rot-stiffness, over: min}\n"
+      "  - {maximize: effective-rot-stiffness, over: mean}\n"
+      "  - {maximize: effective-rot-stiffness, over: q10}\n");
+  ASSERT_GT(s.workspace.poses.size(), engine::kWorkspaceChunk);
+  const spm::Design& d = std::get<spm::Design>(s.bases.front());
+  EvaluationBuffers buffers;
+  const Evaluation e = evaluate_design(s, d, 2, buffers);
+  // The independent path: every pose in one call of the batch kernel, reduced here.
+  const engine::PoseIndex& index = *engine::find_pose_index("effective-rot-stiffness");
+  engine::BatchRequest request;  // as evaluate_design asks
+  request.theta = true;
+  request.singularity_threshold = s.singularity_threshold;
+  engine::request_index(request, index);
+  std::vector<engine::PoseResult> results;
+  spm::evaluate_batch(spm::make_batch_plan(d), s.workspace.poses, *s.mode, request, 1, results);
+  std::vector<double> values;
+  double sum = 0.0;
+  std::size_t worst = 0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    if (results[k].status == engine::PoseStatus::ok) {
+      const double v = index.value(results[k]);
+      if (values.empty() || v < index.value(results[worst])) {
+        worst = k;
+      }
+      values.push_back(v);
+      sum += v;
+    }
+  }
+  ASSERT_GT(values.size(), engine::kWorkspaceChunk);
+  std::sort(values.begin(), values.end());
+  const double position = 0.1 * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(position);
+  const double q10 =
+      values[below] + (position - static_cast<double>(below)) * (values[below + 1] - values[below]);
+  // The same kernel on the same poses, summed in the same order: equal to the last bit.
+  EXPECT_EQ(e.objectives[0], values.front());
+  EXPECT_EQ(e.objectives[1], sum / static_cast<double>(values.size()));
+  EXPECT_EQ(e.objectives[2], q10);
+  EXPECT_EQ(e.worst_pose, s.workspace.poses[worst]);
+}
+
 TEST(Evaluation, MassIsDensityTimesSectionAreaTimesArcLength) {
   const Study s = study_from(std::string(kSmall) + "");
   const spm::Design& d =
@@ -351,7 +397,8 @@ TEST(Optimize, OneObjectiveIsNotWorseThanABruteForceGridAndWithinItsResolution) 
   ASSERT_TRUE(grid.evaluation.feasible);
   const OptimizeResult result = optimize(s, 2);
   ASSERT_TRUE(result.feasible);
-  EXPECT_LE(result.evaluations, s.optimize.evaluations + 1);
+  EXPECT_LE(result.evaluations, s.optimize.evaluations);  // the budget is a hard limit
+  EXPECT_EQ(result.evaluations, result.all.size());
   const double found = result.best.evaluation.objectives[0];
   const double brute = grid.evaluation.objectives[0];
   // Not worse than the grid (a relative 1e-12 for rounding), and not better by more than the
@@ -396,6 +443,28 @@ TEST(Optimize, SameSeedSameResultWhateverTheThreads) {
       EXPECT_FALSE(dominates);
     }
   }
+  // And complete (the front is kept as designs arrive): every feasible design that no other
+  // dominates is on it, once per design.
+  std::set<std::vector<std::string>> undominated;
+  for (const DesignRecord& r : a.all) {
+    bool dominated = !r.evaluation.feasible;
+    for (const DesignRecord& other : a.all) {
+      const auto& f = other.evaluation.objectives;
+      const auto& g = r.evaluation.objectives;
+      dominated = dominated || (other.evaluation.feasible && f[0] >= g[0] && f[1] <= g[1] &&
+                                (f[0] > g[0] || f[1] < g[1]));
+    }
+    if (!dominated) {
+      std::vector<std::string> key = record_cells(s, r);
+      undominated.insert(key);
+    }
+  }
+  std::set<std::vector<std::string>> front;
+  for (const DesignRecord& member : a.pareto) {
+    front.insert(record_cells(s, member));
+  }
+  EXPECT_EQ(front, undominated);
+  EXPECT_LE(a.evaluations, 400u);
   // Another seed explores differently.
   Study other = s;
   other.optimize.seed = 4;

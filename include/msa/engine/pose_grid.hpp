@@ -38,6 +38,13 @@ struct GridAxis {
 /// The largest count of a grid axis.
 constexpr int kMaxGridCount = 4000;
 
+/// The most poses a workspace evaluated as a whole may have (a study's workspace, `compare
+/// --workspace`): its per-pose values are kept for the quantiles (8 bytes a pose and measure);
+/// the poses themselves are evaluated in chunks of kWorkspaceChunk, so that the results (about
+/// 530 bytes a pose) never exceed about 35 MB. `map` and `batch` stream and have no such cap.
+constexpr std::size_t kMaxWorkspacePoses = 1000000;
+constexpr std::size_t kWorkspaceChunk = 65536;
+
 /// "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" with AXIS one of the coordinates' names, or the
 /// name of one of `presets` (name, spec); one or two different axes, FROM and TO finite within
 /// +-1e5, COUNT in [1, kMaxGridCount]. Throws InvalidInput naming `flag`.

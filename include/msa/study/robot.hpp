@@ -50,10 +50,12 @@ struct DesignKey {
   std::function<void(RobotDesign&, double)> set;
 };
 
-/// The evaluation of one design at the study's poses in a working mode: fills one PoseResult
-/// per pose (engine::PoseStatus, the indices asked for).
+/// The evaluation of one design at some of the study's poses (SI coordinates; a chunk of the
+/// workspace at a time) in a working mode: fills one PoseResult per pose (engine::PoseStatus, the
+/// indices asked for).
 using PoseEvaluator =
-    std::function<void(const WorkingMode& mode, std::vector<engine::PoseResult>& results)>;
+    std::function<void(const WorkingMode& mode, const std::vector<Vector3d>& poses,
+                       std::vector<engine::PoseResult>& results)>;
 
 /// The clearance (m) of a usable pose (its SI coordinates and its result, for the joint angles).
 using ClearanceFunction =
@@ -102,11 +104,9 @@ struct StudyRobot {
   std::function<double(const RobotDesign&, bool proximal)> link_mass;
   /// The tool point in the platform frame, m (zero without one).
   std::function<Vector3d(const RobotDesign&)> tool_point;
-  /// Prepares the evaluation of `poses` (SI coordinates) with `request` on `threads` threads
-  /// (what can be computed once per design, e.g. the spherical robot's batch plan). The
-  /// evaluator refers to `poses`, which must outlive it (evaluate_design passes the study's).
-  std::function<PoseEvaluator(const RobotDesign&, const std::vector<Vector3d>& poses,
-                              const engine::BatchRequest& request, int threads)>
+  /// Prepares the evaluation of poses with `request` on `threads` threads (what can be computed
+  /// once per design, e.g. the spherical robot's batch plan).
+  std::function<PoseEvaluator(const RobotDesign&, const engine::BatchRequest& request, int threads)>
       prepare;
   /// The clearance of usable poses (has_clearance only).
   std::function<ClearanceFunction(const RobotDesign&)> clearance;

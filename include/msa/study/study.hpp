@@ -98,8 +98,16 @@ struct OptimizeSettings {
   int population = 48;             ///< several objectives (NSGA-II): a multiple of 4
 };
 
-/// The largest number of designs a sweep may ask for.
-constexpr std::size_t kMaxSweepDesigns = 10000000;
+/// The largest number of designs a sweep may ask for (points^variables x combinations, or
+/// samples x combinations): a bound of its time (docs/reliability.md, "Bounds").
+constexpr std::size_t kMaxSweepDesigns = 1000000;
+/// The range of an optimisation's budget (`optimize.evaluations`, `--evaluations`). Every design
+/// evaluated is kept for evaluations.csv and the front (about 0.6 kB each): the upper bound
+/// bounds the memory.
+constexpr std::size_t kMinEvaluations = 10;
+constexpr std::size_t kMaxEvaluations = 100000;
+/// The largest seed (sweep and optimize): NLopt and pagmo2 take 32-bit seeds.
+constexpr std::uint64_t kMaxSeed = 4294967295u;
 
 struct Study {
   std::string name;    ///< from the study file's name
@@ -151,9 +159,9 @@ struct Evaluation {
 
 /// Work buffers of evaluate_design, one per thread.
 struct EvaluationBuffers {
-  std::vector<engine::PoseResult> results;
-  std::vector<double> values;
-  std::vector<double> clearance;
+  std::vector<Vector3d> chunk;              ///< the poses of one chunk of the workspace
+  std::vector<engine::PoseResult> results;  ///< their results
+  std::vector<std::vector<double>> values;  ///< per measure with a quantile: its pose values
 };
 
 /// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping
@@ -191,6 +199,13 @@ DesignRecord sweep_design(const Study& study, std::size_t k);
 /// `progress` (if set) is called from the calling thread with the number done.
 std::vector<DesignRecord> sweep(const Study& study, std::size_t first, std::size_t last,
                                 int threads, const std::function<void(std::size_t)>& progress = {});
+/// The unit-cube values of the study's Latin hypercube (samples x variables, row-major; empty for
+/// a grid): computed once, then given to sweep() block after block.
+std::vector<double> sweep_hypercube(const Study& study);
+/// sweep() with the study's hypercube computed beforehand.
+std::vector<DesignRecord> sweep(const Study& study, std::size_t first, std::size_t last,
+                                int threads, const std::function<void(std::size_t)>& progress,
+                                const std::vector<double>& hypercube);
 
 struct ConvergencePoint {
   std::size_t evaluations = 0;
@@ -204,8 +219,9 @@ struct OptimizeResult {
   std::vector<DesignRecord> pareto;  ///< several objectives: the feasible non-dominated designs
   std::vector<DesignRecord> all;     ///< every design evaluated, in order
   std::vector<ConvergencePoint> history;
-  std::size_t evaluations = 0;
-  std::string method;  ///< e.g. "DIRECT-L + COBYLA (NLopt)"
+  std::size_t evaluations = 0;  ///< designs evaluated: `all.size()`, never above the budget
+  std::size_t population = 0;   ///< several objectives: NSGA-II's population
+  std::string method;           ///< e.g. "DIRECT-L + COBYLA (NLopt)"
 };
 
 /// One objective: per combination (and per mode for `any`), NLopt's DIRECT-L on the penalised
@@ -215,6 +231,12 @@ struct OptimizeResult {
 /// and any thread count.
 OptimizeResult optimize(const Study& study, int threads,
                         const std::function<void(std::size_t)>& progress = {});
+
+/// The smallest budget optimize() accepts for `study`: kMinEvaluations, and with one objective one
+/// design for each subproblem (combination of the choices, times the working modes for `any`).
+std::size_t minimum_evaluations(const Study& study);
+/// "an evaluation budget in [N, 100000] ...": what optimize() expects, for messages.
+std::string evaluations_expected(const Study& study);
 
 /// The columns of designs.csv: each variable and choice by its key, `mode`, each objective and
 /// constraint by its measure's name, then `margin:NAME` per constraint, `feasible`, `violated`,

@@ -38,6 +38,18 @@ class OutputFiles {
   /// temporary file in the target's directory, or the device itself). Committed like open().
   std::string reserve(const std::string& path, const std::string& flag);
 
+  /// Reserves outputs PREFIX + each extension that another command writes as a group, named by
+  /// a prefix (`map --out PREFIX`): returns the temporary prefix it must write to (a hidden name
+  /// beside PREFIX, the same for every extension). The other command may replace the reserved
+  /// files (by renaming its own onto them); they are committed like reserve().
+  std::string reserve_group(const std::string& prefix, const std::vector<std::string>& extensions,
+                            const std::string& flag);
+
+  /// A file an earlier run of the command may have left that this run does not write (an
+  /// optimisation without a feasible design has no best.yaml): removed by commit(), after the
+  /// new outputs are in place, so that the directory holds one run's files only.
+  void remove_on_commit(const std::string& path, const std::string& flag);
+
   /// Flushes every stream and checks it (EnvironmentFailure on a write error), so that another
   /// program can read the outputs at written_path() before commit().
   void flush();
@@ -55,8 +67,10 @@ class OutputFiles {
   struct Output;
 
  private:
-  Output& prepare(const std::string& path, const std::string& flag);
+  Output& prepare(const std::string& path, const std::string& flag,
+                  const std::string& temporary_name = "");
   std::vector<std::unique_ptr<Output>> outputs_;
+  std::vector<std::pair<std::string, std::string>> stale_;  // path, flag
   struct Input {
     std::string path, flag;
     dev_t device;
