@@ -154,13 +154,10 @@ namespace msa::python {
 void bind_planar(py::module_& m);  // planar_bindings.cpp
 }  // namespace msa::python
 
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "MSA stiffness models of the 3-RRR spherical parallel manipulator (C++ core).";
-  py::register_exception<io::DesignFileError>(m, "DesignError", PyExc_ValueError);
-  py::register_exception<InvalidInput>(m, "InvalidInputError", PyExc_ValueError);
-  py::register_exception<spm::Unreachable>(m, "UnreachableError", PyExc_RuntimeError);
-  py::register_exception<SingularConfiguration>(m, "SingularError", PyExc_RuntimeError);
+namespace {
 
+// Design: the spherical robot's design class.
+void bind_spherical_design(py::module_& m) {
   py::class_<spm::Design>(m, "Design", "A validated design (SI inside; see interface.md).")
       .def_static(
           "from_yaml",
@@ -198,7 +195,10 @@ PYBIND11_MODULE(_core, m) {
       .def(
           "_to_json", [](const spm::Design& d) { return io::design_to_json(d); },
           "The design's keys as JSON text (Design.to_dict parses it).");
+}
 
+// Grids of poses: parse_grid, WRIST_PRESETS, grid.
+void bind_grids(py::module_& m) {
   m.def(
       "parse_grid",
       [](const py::object& spec) {
@@ -246,6 +246,10 @@ PYBIND11_MODULE(_core, m) {
       "(axes [(name, values)], cells (N, 3)) of a grid 'AXIS:FROM:TO:COUNT[,...]' (or a preset), "
       "the first axis slowest, the coordinates off the grid from `at`: Z, Y, X in deg, or x, y "
       "(m), phi (deg) with planar=True; errors name the argument `name`.");
+}
+
+// The functions of one pose of the spherical robot.
+void bind_spherical_poses(py::module_& m) {
   m.def(
       "ik",
       [](const spm::Design& d, const py::object& zyx, const py::object& mode) {
@@ -395,6 +399,10 @@ PYBIND11_MODULE(_core, m) {
       "there), linear_deflection (as deflection()), tangent_stiffness (6x6 at the point in the "
       "loaded state, None if infinite), tangent_compliance, critical_load_factor (or None), steps "
       "(load_factor, iterations, residual each).");
+}
+
+// Many poses (batch) and the table of indices.
+void bind_spherical_batch(py::module_& m) {
   m.def(
       "batch",
       [](const spm::Design& d, const py::object& poses, const py::object& mode,
@@ -464,7 +472,10 @@ PYBIND11_MODULE(_core, m) {
       },
       "Every index of map, batch and studies as a dict: name, unit (SI), meaning, title and "
       "quantity (the pictures' labels), larger_is_better (msa/spm/indices.hpp).");
+}
 
+// Design studies: Study, sweep_csv, optimize.
+void bind_studies(py::module_& m) {
   // Design studies (docs/design-studies.md). A Study pickles as its self-contained text, so
   // that Dask can send it to workers that do not see the study's files.
   py::class_<study::Study>(m, "Study", "A validated design study (docs/design-studies.md).")
@@ -583,6 +594,22 @@ PYBIND11_MODULE(_core, m) {
       py::arg("study"), py::arg("threads") = 0, py::arg("seed") = py::none(),
       py::arg("evaluations") = py::none(),
       "The study's optimum (one objective) or Pareto front (several), without the GIL.");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "MSA stiffness models of the 3-RRR spherical parallel manipulator (C++ core).";
+  py::register_exception<io::DesignFileError>(m, "DesignError", PyExc_ValueError);
+  py::register_exception<InvalidInput>(m, "InvalidInputError", PyExc_ValueError);
+  py::register_exception<spm::Unreachable>(m, "UnreachableError", PyExc_RuntimeError);
+  py::register_exception<SingularConfiguration>(m, "SingularError", PyExc_RuntimeError);
+
+  bind_spherical_design(m);
+  bind_grids(m);
+  bind_spherical_poses(m);
+  bind_spherical_batch(m);
+  bind_studies(m);
 
   // The planar 3-RRR robot: PlanarDesign and overloads of ik, fk, stiffness, leg_stiffness and
   // deflection on it (planar_bindings.cpp).

@@ -4,8 +4,9 @@ matrix structural analysis (MSA), from Python.
 SI units inside; angles in degrees at this interface (orientations are intrinsic Z-Y-X Euler
 angles, Q = Rz(z) Ry(y) Rx(x)). K_C is the 6x6 stiffness at the centre O in the base frame, rows
 (dp_x, dp_y, dp_z, dphi_x, dphi_y, dphi_z), columns (F_x, F_y, F_z, M_x, M_y, M_z), in N/m, N/rad,
-N m/rad. Bad input raises ValueError with the command line's message; unreachable and singular
-poses raise UnreachableError and SingularError (RuntimeError).
+N m/rad. A wrong argument raises TypeError (its type) or ValueError (its value), one line naming
+the argument, what was expected and what was given (docs/reliability.md, "Python"); unreachable
+and singular poses raise UnreachableError and SingularError (RuntimeError).
 
     import msa_stiffness as msa
     d = msa.Design.from_yaml("examples/wrist-rehab.yaml")

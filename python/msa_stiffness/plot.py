@@ -43,7 +43,7 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
-from . import _core  # noqa: E402
+from . import _checks, _core  # noqa: E402
 
 # name -> (what the panel title says, what the colour bar or y axis says, SI unit of the files):
 # the library's one table of indices (msa/spm/indices.hpp), not a copy.
@@ -519,7 +519,7 @@ def read_map(meta, csv_path):
     values = {name: np.full(shape, np.nan) for name in indices}
     status = np.full(shape, "unreachable", dtype=object)
     units = dict(meta.get("units") or {})
-    with open(csv_path, encoding="utf-8", newline="") as f:
+    with open(_checks.path("csv_path", csv_path), encoding="utf-8", newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
         columns = {}

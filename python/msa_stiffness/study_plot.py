@@ -45,7 +45,7 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
-from . import plot  # noqa: E402
+from . import _checks, plot  # noqa: E402
 
 LOG_SPAN = 30.0  # a positive stiffness or compliance spanning more than this is drawn in log
 DPI = 110
@@ -88,7 +88,8 @@ VARIABLE_UNITS = {
 
 
 def read_json(path):
-    with open(path, encoding="utf-8") as f:
+    # open(5) would read file descriptor 5: a file name is checked first
+    with open(_checks.path("path", path), encoding="utf-8") as f:
         return json.load(f)
 
 
@@ -96,8 +97,8 @@ class Table:
     """A CSV written by the program: a header, then rows; empty cells are undefined values."""
 
     def __init__(self, path):
-        self.path = str(path)
-        with open(path, encoding="utf-8", newline="") as f:
+        self.path = _checks.path("path", path)
+        with open(self.path, encoding="utf-8", newline="") as f:
             reader = csv.reader(f)
             header = next(reader, None)
             if header is None:

@@ -228,3 +228,15 @@ def test_a_path_with_a_nul_is_refused_not_cut():
     # The operating system would see "…wrist-rehab.yaml" and read it.
     with pytest.raises(ValueError, match=r"^path: .*without NUL"):
         msa.Design.from_yaml(WRIST + "\0.bak")
+
+
+@pytest.mark.parametrize("reader", ["study_plot.read_json", "study_plot.Table",
+                                    "plot.read_map"])
+@pytest.mark.parametrize("value", [3, None, "", "a\0b"])
+def test_the_pictures_readers_take_file_names_only(reader, value):
+    # open(3) would read whatever file descriptor 3 is.
+    from msa_stiffness import plot, study_plot
+    read = {"study_plot.read_json": study_plot.read_json, "study_plot.Table": study_plot.Table,
+            "plot.read_map": lambda path: plot.read_map({"grid": [], "indices": []}, path)}[reader]
+    with pytest.raises((TypeError, ValueError), match=r"^(path|csv_path): expected a file name"):
+        read(value)
