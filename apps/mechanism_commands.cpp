@@ -1,8 +1,12 @@
 // stiffness, deflection and link on a mechanism file (kind: mechanism, docs/mechanism-file.md):
 // the general structure model condensed onto the file's output nodes.
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "mechanism_commands.hpp"
@@ -14,6 +18,9 @@
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::cli {
+
+// A mechanism file's wrench and --wrench have one bound (docs/reliability.md).
+static_assert(io::kMaxMechanismWrench == kMaxWrench);
 
 namespace {
 const std::vector<std::string> kTwistLabels = {"dp_x",   "dp_y",   "dp_z",
@@ -51,6 +58,19 @@ std::string triple(const Vector3d& v) {
          io::engineering(v.z(), 6, scale) + ")";
 }
 
+// Called once every number of a result is computed, before anything is printed: a non-finite
+// one is a defect (exit 70), never printed, and never after part of a table went out.
+void require_finite_result(bool finite) {
+  if (!finite) {
+    throw std::logic_error("a result is not finite");
+  }
+}
+
+bool all_finite(const std::vector<Vector6d>& values) {
+  return std::all_of(values.begin(), values.end(),
+                     [](const Vector6d& value) { return value.allFinite(); });
+}
+
 }  // namespace
 
 bool is_mechanism_file(const std::string& path) {
@@ -80,6 +100,13 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
   const std::vector<std::string> outputs = output_names(mechanism);
   const bool single = outputs.size() == 1;
   const bool definite = single && !engine::is_singular_stiffness(K);
+  std::optional<spm::StiffnessIndices> indices;
+  if (definite) {
+    indices = spm::stiffness_indices(K);
+  }
+  require_finite_result(K.allFinite() &&
+                        (!indices || (std::isfinite(1.0 / indices->worst_moment_deflection) &&
+                                      std::isfinite(1.0 / indices->worst_force_deflection))));
   if (json) {
     nlohmann::json out;
     out["kind"] = "mechanism";
@@ -100,16 +127,15 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
     print_json(out);
     return 0;
   }
-  std::ostream& out = std::cout;
+  std::ostringstream out;  // written out whole, once complete
   out << "Stiffness of mechanism '" << mechanism.name << "' (" << mechanism.structure.node_count()
       << " nodes, " << mechanism.structure.element_count() << " elements), global axes\n";
-  if (definite) {
-    const spm::StiffnessIndices indices = spm::stiffness_indices(K);
+  if (indices) {
     out << "Felt at '" << outputs.front() << "' (weakest direction):\n"
         << "  effective rotational stiffness    " << std::setw(10)
-        << io::engineering(1.0 / indices.worst_moment_deflection, 4) << " N m/rad\n"
+        << io::engineering(1.0 / indices->worst_moment_deflection, 4) << " N m/rad\n"
         << "  effective translational stiffness " << std::setw(10)
-        << io::engineering(1.0 / indices.worst_force_deflection, 4) << " N/m\n";
+        << io::engineering(1.0 / indices->worst_force_deflection, 4) << " N/m\n";
   } else if (single) {
     out << "K is singular at '" << outputs.front() << "': rank " << spm::stiffness_rank(K)
         << " (the output has a free motion)\n";
@@ -123,6 +149,7 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
           kTwistLabels, kWrenchLabels);
     }
   }
+  std::cout << out.str();
   return 0;
 }
 
@@ -147,17 +174,17 @@ nlohmann::json deflection_json(const io::Mechanism& mechanism, const std::string
 }
 
 // Every node's line of the table: its displacement (mm) and rotation (deg, named `rotation`).
-void print_nodes(const engine::Structure& s, const std::vector<Vector6d>& nodes,
+void print_nodes(std::ostream& out, const engine::Structure& s, const std::vector<Vector6d>& nodes,
                  const char* rotation) {
-  std::cout << "\nEvery node (mm, deg):\n";
+  out << "\nEvery node (mm, deg):\n";
   std::size_t width = 4;
   for (int k = 0; k < s.node_count(); ++k) {
     width = std::max(width, s.node_label(k).size());
   }
   for (int k = 0; k < s.node_count(); ++k) {
-    std::cout << "  " << std::left << std::setw(static_cast<int>(width)) << s.node_label(k)
-              << std::right << "  dp " << triple(nodes[k].head<3>() * 1e3) << "  " << rotation
-              << " " << triple(nodes[k].tail<3>() / kDegree) << "\n";
+    out << "  " << std::left << std::setw(static_cast<int>(width)) << s.node_label(k) << std::right
+        << "  dp " << triple(nodes[k].head<3>() * 1e3) << "  " << rotation << " "
+        << triple(nodes[k].tail<3>() / kDegree) << "\n";
   }
 }
 
@@ -174,6 +201,9 @@ int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string
     dt << solution.nodes[k].position - s.position(k), rotation_vector(solution.nodes[k].rotation);
     nodes.push_back(dt);
   }
+  require_finite_result(solution.output_deflection.allFinite() && all_finite(nodes) &&
+                        solution.tangent_compliance.allFinite() &&
+                        (!solution.tangent_stiffness || solution.tangent_stiffness->allFinite()));
   if (json) {
     nlohmann::json out =
         deflection_json(mechanism, output, wrench, solution.output_deflection, nodes);
@@ -184,11 +214,13 @@ int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string
     print_json(out);
     return 0;
   }
-  std::cout << "Deflection of mechanism '" << mechanism.name << "' at '" << output
-            << "' under the wrench there (global axes), large displacements\n";
-  print_deflection(std::cout, solution.output_deflection);
-  print_nonlinear_summary(std::cout, solution, linear);
-  print_nodes(s, nodes, "phi");
+  std::ostringstream out;  // written out whole, once complete
+  out << "Deflection of mechanism '" << mechanism.name << "' at '" << output
+      << "' under the wrench there (global axes), large displacements\n";
+  print_deflection(out, solution.output_deflection);
+  print_nonlinear_summary(out, solution, linear);
+  print_nodes(out, s, nodes, "phi");
+  std::cout << out.str();
   return 0;
 }
 
@@ -215,6 +247,9 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
   const Vector6d deflection = K.llt().solve(wrench);
   const engine::StructureState state =
       engine::structure_state(mechanism.structure, data, deflection);
+  // The linear answer is part of every report (the nonlinear one shows it beside its own).
+  require_finite_result(deflection.allFinite() && all_finite(state.node_deflections) &&
+                        all_finite(state.element_wrenches));
   const std::string output = output_names(mechanism).front();
   if (nonlinear.enabled) {
     return report_nonlinear_mechanism(mechanism, output, wrench, deflection, nonlinear, json);
@@ -234,13 +269,12 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
     print_json(out);
     return 0;
   }
-  if (!deflection.allFinite()) {
-    throw std::logic_error("the deflection is not finite");
-  }
-  std::cout << "Deflection of mechanism '" << mechanism.name << "' at '" << output
-            << "' under the wrench there (global axes)\n";
-  print_deflection(std::cout, deflection);
-  print_nodes(mechanism.structure, state.node_deflections, "dphi");
+  std::ostringstream out;  // written out whole, once complete
+  out << "Deflection of mechanism '" << mechanism.name << "' at '" << output
+      << "' under the wrench there (global axes)\n";
+  print_deflection(out, deflection);
+  print_nodes(out, mechanism.structure, state.node_deflections, "dphi");
+  std::cout << out.str();
   return 0;
 }
 
@@ -283,6 +317,7 @@ int run_mechanism_link(const std::string& path, const std::string& element_name,
   const Matrix6d& C = *found->compliance;
   // In the element's own frame when it has one (a beam's x, y, z; an arc's tip frame).
   const Matrix6d C_local = found->frame ? Matrix6d(rotate_6x6(C, found->frame->transpose())) : C;
+  require_finite_result(C.allFinite() && C_local.allFinite());
   if (json) {
     nlohmann::json out;
     out["kind"] = "mechanism";
@@ -302,15 +337,17 @@ int run_mechanism_link(const std::string& path, const std::string& element_name,
     print_json(out);
     return 0;
   }
-  std::cout << "Compliance of element '" << found->name << "' of mechanism '" << mechanism.name
-            << "': " << found->description << ", clamped at 'from', loaded at 'to'\n";
+  std::ostringstream out;  // written out whole, once complete
+  out << "Compliance of element '" << found->name << "' of mechanism '" << mechanism.name
+      << "': " << found->description << ", clamped at 'from', loaded at 'to'\n";
   if (found->frame) {
-    std::cout << "\nIn the element's frame (e1, e2, e3 = columns in global axes):\n";
-    print_matrix(std::cout, C_local, {"u1", "u2", "u3", "theta1", "theta2", "theta3"},
+    out << "\nIn the element's frame (e1, e2, e3 = columns in global axes):\n";
+    print_matrix(out, C_local, {"u1", "u2", "u3", "theta1", "theta2", "theta3"},
                  {"F1", "F2", "F3", "M1", "M2", "M3"});
   }
-  std::cout << "\nIn global axes (m/N, 1/N, rad/(N m)):\n";
-  print_matrix(std::cout, C, kTwistLabels, kWrenchLabels);
+  out << "\nIn global axes (m/N, 1/N, rad/(N m)):\n";
+  print_matrix(out, C, kTwistLabels, kWrenchLabels);
+  std::cout << out.str();
   return 0;
 }
 

@@ -5,6 +5,7 @@
 
 #include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/mechanism_yaml.hpp"
 #include "msa/spm/design.hpp"
 #include "msa/spm/kinematics.hpp"
 #include "yaml_writer.hpp"
@@ -210,7 +211,7 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
                               const std::vector<double>& theta, bool output_at_tool_point) {
   Tree t;
   t["kind"] = "mechanism";
-  t["name"] = design.name + " at one pose";
+  t["name"] = mechanism_name_at_pose(design.name);  // within the reader's limit
   t["beam_theory"] = to_string(design.beam_theory);
   Tree materials;
   materials["proximal"] = link_tree(design.proximal)["material"];

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <map>
 #include <set>
@@ -29,6 +30,19 @@ const std::vector<std::string> kTopKeys = {"kind",     "name",  "beam_theory", "
                                            "sections", "nodes", "ground",      "output",
                                            "elements", "wrench"};
 
+// A range's bound as the documentation writes it: "1e9", "1e-6" (format_value gives "1e+09").
+std::string bound_text(double bound) {
+  std::string text = format_value(bound);
+  for (const auto& [from, to] :
+       {std::pair<const char*, const char*>{"e+0", "e"}, {"e+", "e"}, {"e-0", "e-"}}) {
+    const std::size_t at = text.find(from);
+    if (at != std::string::npos) {
+      text.replace(at, std::string(from).size(), to);
+    }
+  }
+  return text;
+}
+
 // Lists in keys count from 1, as in design and study files (the default names too: "beam 1").
 std::string element_key(std::size_t index) {
   return "elements[" + std::to_string(index + 1) + "]";
@@ -49,10 +63,19 @@ class MechanismReader {
     if (kind != "mechanism") {
       reader_.fail(root_["kind"].Mark(), "kind", "expected mechanism, got " + sys::quoted(kind));
     }
-    mechanism.name = root_["name"] ? reader_.text(root_["name"], "name", "a name") : source;
-    if (!sys::is_printable_text(mechanism.name) || mechanism.name.size() > 200) {
-      reader_.fail(root_["name"] ? root_["name"].Mark() : YAML::Mark(), "name",
-                   "expected printable UTF-8 text of at most 200 bytes on one line");
+    // Without a name, the path, escaped and bounded as design files do (a long path is no error).
+    mechanism.name = sys::escaped(source, kMaxMechanismNameBytes);
+    if (const YAML::Node name = root_["name"]) {
+      mechanism.name = reader_.text(name, "name", "a name");
+      if (!sys::is_printable_text(mechanism.name) ||
+          mechanism.name.size() > kMaxMechanismNameBytes) {
+        reader_.fail(name.Mark(), "name",
+                     "expected printable UTF-8 text of at most " +
+                         std::to_string(kMaxMechanismNameBytes) + " bytes on one line, got " +
+                         (sys::is_printable_text(mechanism.name)
+                              ? std::to_string(mechanism.name.size()) + " bytes"
+                              : sys::quoted(mechanism.name)));
+      }
     }
     read_theory();
     read_tables();
@@ -109,11 +132,22 @@ class MechanismReader {
     }
   }
 
+  // A mapping of names (nodes, materials, sections): the reader's check of its keys, with every
+  // name allowed, refuses a name given twice (YAML itself would keep one silently).
+  void require_unique_names(const YAML::Node& table, const std::string& key) const {
+    std::vector<std::string> names;
+    for (const auto& entry : table) {
+      names.push_back(entry.first.Scalar());
+    }
+    reader_.mapping(table, key, names);
+  }
+
   void read_tables() {
     if (const YAML::Node materials = root_["materials"]) {
       if (!materials.IsMap()) {
         reader_.fail(materials.Mark(), "materials", "expected a mapping of names to materials");
       }
+      require_unique_names(materials, "materials");
       for (const auto& entry : materials) {
         const std::string name = entry.first.Scalar();
         materials_.emplace(name, detail::read_material(reader_, entry.second, "materials." + name));
@@ -123,6 +157,7 @@ class MechanismReader {
       if (!sections.IsMap()) {
         reader_.fail(sections.Mark(), "sections", "expected a mapping of names to sections");
       }
+      require_unique_names(sections, "sections");
       for (const auto& entry : sections) {
         const std::string name = entry.first.Scalar();
         sections_.emplace(name, detail::read_section(reader_, entry.second, "sections." + name));
@@ -136,11 +171,7 @@ class MechanismReader {
       reader_.fail(reader_.where(nodes), "nodes",
                    "expected a mapping of node names to points [x, y, z]");
     }
-    std::vector<std::string> names;
-    for (const auto& entry : nodes) {
-      names.push_back(entry.first.Scalar());
-    }
-    reader_.mapping(nodes, "nodes", names);  // duplicated names
+    require_unique_names(nodes, "nodes");
     for (const auto& entry : nodes) {
       const std::string name = entry.first.Scalar();
       if (!sys::is_printable_text(name) || name.empty() || name.size() > 100) {
@@ -189,15 +220,23 @@ class MechanismReader {
     }
     Vector6d six;
     for (std::size_t k = 0; k < 6; ++k) {
-      six(static_cast<Eigen::Index>(k)) =
-          reader_.number(node[k], key + "[" + std::to_string(k + 1) + "]", k < 3 ? "N" : "N m");
+      const std::string entry = key + "[" + std::to_string(k + 1) + "]";
+      const char* unit = k < 3 ? "N" : "N m";
+      six(static_cast<Eigen::Index>(k)) = reader_.number(node[k], entry, unit);
+      if (std::abs(six(static_cast<Eigen::Index>(k))) > kMaxMechanismWrench) {
+        reader_.fail(node[k].Mark(), entry,
+                     "expected a number within +-" + bound_text(kMaxMechanismWrench) + " (" + unit +
+                         "), got " + Reader::as_written(node[k], ""));
+      }
     }
     return six;
   }
 
+  // Entries within +-max_entry, each at its place; a compliance's diagonal entries (its
+  // compliances along the axes) at least `min_diagonal`.
   template <int Size>
-  Eigen::Matrix<double, Size, Size> read_matrix(const YAML::Node& node,
-                                                const std::string& key) const {
+  Eigen::Matrix<double, Size, Size> read_matrix(const YAML::Node& node, const std::string& key,
+                                                double max_entry, double min_diagonal) const {
     const std::string shape = std::to_string(Size) + " rows of " + std::to_string(Size) +
                               " numbers (SI, translation first)";
     if (!node.IsSequence() || node.size() != Size) {
@@ -209,9 +248,17 @@ class MechanismReader {
         reader_.fail(reader_.where(node[r]), key, "expected " + shape);
       }
       for (std::size_t c = 0; c < Size; ++c) {
-        M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = reader_.number(
-            node[r][c], key + "[" + std::to_string(r + 1) + "][" + std::to_string(c + 1) + "]",
-            "SI");
+        const std::string entry =
+            key + "[" + std::to_string(r + 1) + "][" + std::to_string(c + 1) + "]";
+        const double value = reader_.number(node[r][c], entry, "SI");
+        if (std::abs(value) > max_entry || (r == c && value < min_diagonal)) {
+          const std::string low =
+              r == c && min_diagonal > 0.0 ? bound_text(min_diagonal) : "-" + bound_text(max_entry);
+          reader_.fail(node[r][c].Mark(), entry,
+                       "expected a number within [" + low + ", " + bound_text(max_entry) +
+                           "] (SI), got " + Reader::as_written(node[r][c], ""));
+        }
+        M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = value;
       }
     }
     return M;
@@ -330,6 +377,11 @@ class MechanismReader {
       const Vector3d p = points_[static_cast<std::size_t>(i)];
       const Vector3d q = points_[static_cast<std::size_t>(j)];
       const Vector3d axis = q - p;
+      if (!(axis.norm() >= kMinElementLength)) {
+        reader_.fail(element.Mark(), key,
+                     "expected a beam of at least " + bound_text(kMinElementLength) +
+                         " m from 'from' to 'to', got " + format_value(axis.norm()) + " m");
+      }
       // The section's radial axis: `y` when given, else the global axis least aligned with the
       // beam (any is right for a symmetric section).
       Vector3d y_hint;
@@ -366,7 +418,13 @@ class MechanismReader {
       const Vector3d start = points_[static_cast<std::size_t>(i)] - centre;
       const Vector3d tip = points_[static_cast<std::size_t>(j)] - centre;
       const double radius = start.norm();
-      if (!(radius > 0.0) || std::abs(tip.norm() - radius) > 1e-9 * radius) {
+      if (!(radius >= kMinElementLength)) {
+        reader_.fail(element["centre"].Mark(), key + ".centre",
+                     "expected an arc of radius at least " + bound_text(kMinElementLength) +
+                         " m (the distance from 'centre' to 'from'), got " + format_value(radius) +
+                         " m");
+      }
+      if (std::abs(tip.norm() - radius) > 1e-9 * radius) {
         reader_.fail(element["centre"].Mark(), key + ".centre",
                      "expected a point equidistant from 'from' and 'to' (the arc's centre), got "
                      "distances " +
@@ -440,9 +498,13 @@ class MechanismReader {
           stiffness = kind == "revolute" ? reader_.quantity(k, key + ".stiffness",
                                                             QuantityKind::torsional_stiffness)
                                          : reader_.number(k, key + ".stiffness", "N/m");
-          if (!(stiffness >= 0.0) || stiffness > 1e15) {
+          if (stiffness != 0.0 &&
+              !(stiffness >= kMinSpringStiffness && stiffness <= kMaxSpringStiffness)) {
             reader_.fail(k.Mark(), key + ".stiffness",
-                         "expected 0 (passive) or a positive stiffness up to 1e15");
+                         "expected 0 (passive) or a stiffness in [" +
+                             bound_text(kMinSpringStiffness) + ", " +
+                             bound_text(kMaxSpringStiffness) + "], got " +
+                             Reader::as_written(k, format_value(stiffness)));
           }
         }
         joint =
@@ -486,20 +548,42 @@ class MechanismReader {
       const std::pair<int, int> nodes = ends();
       const int i = nodes.first;
       const int j = nodes.second;
-      const Matrix6d C = read_matrix<6>(reader_.required(element, key, "matrix"), key + ".matrix");
+      const YAML::Node matrix = reader_.required(element, key, "matrix");
+      const Matrix6d C =
+          read_matrix<6>(matrix, key + ".matrix", kMaxComplianceEntry, 1.0 / kMaxSpringStiffness);
       result.compliance = C;
       result.description = "flexible element given by its compliance";
       reader_.located(element, key, [&] {
         builder_.add_flexible_link(i, j, C, label);
         return 0;
       });
+      // Positive definite (checked above) is not enough: a nearly singular C would give a
+      // stiffness C^-1 past any bound.
+      const double smallest =
+          Eigen::SelfAdjointEigenSolver<Matrix6d>(C, Eigen::EigenvaluesOnly).eigenvalues()(0);
+      if (!(smallest * kMaxSpringStiffness >= 1.0)) {
+        reader_.fail(matrix.Mark(), key + ".matrix",
+                     "expected a compliance whose stiffness C^-1 is at most " +
+                         bound_text(kMaxSpringStiffness) +
+                         " (SI; its smallest eigenvalue at least " +
+                         bound_text(1.0 / kMaxSpringStiffness) +
+                         "), got a smallest eigenvalue of " + format_value(smallest));
+      }
     } else if (type == "stiffness") {
       reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
       const std::pair<int, int> nodes = ends();
       const int i = nodes.first;
       const int j = nodes.second;
-      const Matrix12d K =
-          read_matrix<12>(reader_.required(element, key, "matrix"), key + ".matrix");
+      const YAML::Node matrix = reader_.required(element, key, "matrix");
+      const Matrix12d K = read_matrix<12>(matrix, key + ".matrix", kMaxStiffnessEntry, 0.0);
+      // A stiffness of 1e-300 everywhere would pass the checks below (they are relative) and make
+      // the deflection overflow.
+      if (!(K.cwiseAbs().maxCoeff() >= kMinSpringStiffness)) {
+        reader_.fail(matrix.Mark(), key + ".matrix",
+                     "expected a stiffness whose largest entry is at least " +
+                         bound_text(kMinSpringStiffness) + " (SI), got " +
+                         format_value(K.cwiseAbs().maxCoeff()));
+      }
       result.description = "flexible element given by its 12x12 stiffness";
       reader_.located(element, key, [&] {
         builder_.add_element_stiffness(i, j, K, label);
@@ -531,6 +615,21 @@ class MechanismReader {
 };
 
 }  // namespace
+
+std::string mechanism_name_at_pose(std::string_view design_name) {
+  constexpr std::string_view kSuffix = " at one pose";
+  constexpr std::string_view kCut = "...";
+  if (design_name.size() + kSuffix.size() <= kMaxMechanismNameBytes) {
+    return std::string(design_name) + std::string(kSuffix);
+  }
+  std::size_t keep = kMaxMechanismNameBytes - kSuffix.size() - kCut.size();
+  // Back to the first byte of a character (UTF-8 continuation bytes are 10xxxxxx), so that the
+  // name stays valid UTF-8.
+  while (keep > 0 && (static_cast<unsigned char>(design_name[keep]) & 0xC0u) == 0x80u) {
+    --keep;
+  }
+  return std::string(design_name.substr(0, keep)) + std::string(kCut) + std::string(kSuffix);
+}
 
 Mechanism parse_mechanism(const std::string& text, const std::string& source) {
   return detail::read_document<Mechanism>(text, source, "mechanism",

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "msa/io/mechanism_yaml.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/planar/stiffness.hpp"
 #include "yaml_writer.hpp"
@@ -70,7 +71,7 @@ std::string planar_mechanism_to_yaml(const planar::Design& design, const planar:
   using Tree = nlohmann::ordered_json;
   Tree t;
   t["kind"] = "mechanism";
-  t["name"] = design.name + " at one pose";
+  t["name"] = mechanism_name_at_pose(design.name);  // within the reader's limit
   t["beam_theory"] = to_string(design.beam_theory);
   t["materials"] = Tree{{"proximal", detail::material_yaml_tree(design.proximal.material)},
                         {"distal", detail::material_yaml_tree(design.distal.material)}};

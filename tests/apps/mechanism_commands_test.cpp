@@ -129,5 +129,93 @@ TEST_F(MechanismCommands, BadUsesExit2WithOneLine) {
             std::string::npos);
 }
 
+// The audit's reproducers: a file whose values a double cannot carry (a wrench of 1e308, a
+// compliance of 1e300 or 1e-320) or that names a material twice is exit 2 with one located line
+// and nothing on stdout, in every command and with --json; the same file in range is read.
+TEST_F(MechanismCommands, OutOfRangeValuesAndDuplicateNamesExit2) {
+  int files = 0;
+  const auto mount = [&](const std::string& diagonal, const std::string& wrench) {
+    std::string text =
+        "kind: mechanism\nnodes:\n  g: [0, 0, 0]\n  b: [0, 0, 0]\nground: g\noutput: b\n"
+        "wrench: " +
+        wrench + "\nelements:\n  - type: compliance\n    from: g\n    to: b\n    matrix:\n";
+    for (int r = 0; r < 6; ++r) {
+      text += "      - [";
+      for (int c = 0; c < 6; ++c) {
+        text += (c > 0 ? ", " : "") + (r == c ? diagonal : std::string("0"));
+      }
+      text += "]\n";
+    }
+    const std::string path = (dir_ / ("mount-" + std::to_string(++files) + ".yaml")).string();
+    std::ofstream(path) << text;
+    return test::quoted(path);
+  };
+  const std::string good = mount("1e-3", "[1, 0, 0, 0, 0, 0]");
+  EXPECT_NEAR(run_json("deflection " + good).at("deflection").at(0).get<double>(), 1e-3, 1e-15);
+  const std::string huge_wrench = mount("1e-3", "[1e308, 0, 0, 0, 0, 0]");
+  for (const char* command : {"deflection ", "stiffness ", "link "}) {
+    for (const char* json : {"", " --json"}) {
+      EXPECT_NE(test::expect_one_line_error(run(command + huge_wrench + json), 2)
+                    .find(":7:10: key 'wrench[1]': expected a number within +-1e9 (N), got 1e308"),
+                std::string::npos)
+          << command << json;
+    }
+  }
+  for (const char* entry : {"1e300", "1e-320"}) {
+    const std::string file = mount(entry, "[1, 0, 0, 0, 0, 0]");
+    for (const char* command : {"deflection ", "stiffness "}) {
+      EXPECT_NE(test::expect_one_line_error(run(command + file), 2)
+                    .find(std::string(":13:10: key 'elements[1].matrix[1][1]': expected a "
+                                      "number within [1e-15, 1e12] (SI), got ") +
+                          entry),
+                std::string::npos)
+          << command << entry;
+    }
+  }
+  const std::string twice = (dir_ / "twice.yaml").string();
+  std::ofstream(twice) << "kind: mechanism\nmaterials:\n  steel: {E: 200 GPa, nu: 0.3}\n"
+                          "  steel: {E: 2 GPa, nu: 0.3}\n"
+                          "nodes:\n  g: [0, 0, 0]\n  b: [0.3, 0, 0]\nground: g\noutput: b\n"
+                          "elements:\n  - {type: beam, from: g, to: b, section: {shape: circle, "
+                          "diameter: 10 mm}, material: steel}\n";
+  EXPECT_NE(test::expect_one_line_error(run("stiffness " + test::quoted(twice)), 2)
+                .find("twice.yaml:4:3: key 'materials.steel': duplicated key"),
+            std::string::npos);
+}
+
+// A design whose name has 200 bytes (the most a design file takes; ASCII, 2-byte and 4-byte
+// characters) is written at one pose as a mechanism file that stiffness reads back: the name is
+// cut at a character so that " at one pose" fits in the same limit. Both robots.
+TEST_F(MechanismCommands, LongDesignNamesGiveReadableMechanismFiles) {
+  struct Case {
+    const char* design;
+    const char* pose;
+    std::string character;  // repeated to 200 bytes
+  };
+  for (const Case& c : {Case{"wrist-rehab.yaml", "--orientation 0,0,0", "n"},
+                        Case{"wrist-rehab.yaml", "--orientation 0,0,0", "\xc3\xa9"},
+                        Case{"planar-3rrr.yaml", "--pose 0,0,0", "\xf0\x9f\xa6\xbe"}}) {
+    std::string name;
+    while (name.size() < 200) {
+      name += c.character;
+    }
+    ASSERT_EQ(name.size(), 200u);
+    std::string text = test::read_text(kExamples + c.design);
+    const std::size_t line = text.find("\nname: ") + 1;
+    text.replace(line, text.find('\n', line) - line, "name: \"" + name + "\"");
+    const std::string design = (dir_ / "long-name.yaml").string();
+    std::ofstream(design) << text;
+    // (The design takes the name: the design reader's limit is 200 bytes too.)
+    const std::string out = (dir_ / "long-name-mechanism.yaml").string();
+    const test::RunResult written =
+        run("mechanism " + test::quoted(design) + " " + c.pose + " --out " + test::quoted(out));
+    ASSERT_EQ(written.status, 0) << written.err;
+    const std::string read_name = run_json("stiffness " + test::quoted(out)).at("name");
+    EXPECT_LE(read_name.size(), 200u) << c.design;
+    EXPECT_EQ(read_name.substr(read_name.size() - 15), "... at one pose");
+    EXPECT_EQ(name.rfind(read_name.substr(0, read_name.size() - 15), 0), 0u) << read_name;
+  }
+}
+
 }  // namespace
 }  // namespace msa

@@ -13,6 +13,8 @@
 #include "msa/io/poses_csv.hpp"
 #include "msa/planar/batch.hpp"
 #include "msa/study/study_yaml.hpp"
+// The mechanism harness's own checks (the fuzz directory is not on the include path).
+#include "../../fuzz/mechanism_outcome.hpp"
 
 namespace msa::io {
 namespace {
@@ -99,6 +101,24 @@ TEST(FuzzCorpus, StudyInputsEndInADocumentedOutcome) {
     }
   }
   EXPECT_GE(inputs, 2);
+}
+
+// Every mechanism seed, findings included, through the harness's checks (fuzz/fuzz_mechanism.cpp):
+// refused with one located line, or read with finite results. Both outcomes occur.
+TEST(FuzzCorpus, MechanismInputsEndInADocumentedOutcome) {
+  int refused = 0;
+  int accepted = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "mechanism")) {
+    try {
+      const fuzz::MechanismOutcome outcome =
+          fuzz::mechanism_outcome(read(entry.path()), "<corpus>");
+      ++(outcome == fuzz::MechanismOutcome::read ? accepted : refused);
+    } catch (const fuzz::Undocumented& finding) {
+      ADD_FAILURE() << entry.path() << ": " << finding.what;
+    }
+  }
+  EXPECT_GE(refused, 10);
+  EXPECT_GE(accepted, 10);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/sys/text.hpp"
 #include "support/examples.hpp"
 #include "support/frame_fem.hpp"
 #include "support/random.hpp"
@@ -149,6 +150,14 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
+// The expectations of a bad file's message: one line, at `where` (FILE:LINE:), saying `what`.
+void expect_error(const std::string& text, const std::string& where, const std::string& what) {
+  const std::string message = error_of(text);
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_EQ(message.rfind(where, 0), 0u) << message << " for\n" << text;
+  EXPECT_NE(message.find(what), std::string::npos) << message;
+}
+
 const std::string kHead = R"(kind: mechanism
 materials:
   steel: {E: 200 GPa, nu: 0.3}
@@ -169,13 +178,6 @@ TEST(MechanismFile, BadFilesAreLocatedOneLineErrors) {
                            "stiffness: 100}\n"
                            "  - {type: beam, from: a, to: b, section: bar, material: steel}\n";
   EXPECT_EQ(error_of(good), "no error");
-  const auto expect_error = [](const std::string& text, const std::string& where,
-                               const std::string& what) {
-    const std::string message = error_of(text);
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_EQ(message.rfind(where, 0), 0u) << message << " for\n" << text;
-    EXPECT_NE(message.find(what), std::string::npos) << message;
-  };
   // A dangling node name.
   expect_error(kHead +
                    "  - {type: joint, joint: revolute, from: g, to: a, axis: [0, 0, 1]}\n"
@@ -211,6 +213,162 @@ TEST(MechanismFile, BadFilesAreLocatedOneLineErrors) {
                    "  - {type: joint, joint: revolute, from: g, to: a, axis: [0, 0, 1], "
                    "stiffness: 10}\n",
                "m.yaml:9:", "a node at an end of at least one element");
+}
+
+const std::string kBeam = "  - {type: beam, from: a, to: b, section: bar, material: steel}\n";
+const std::string kSpring =
+    "  - {type: joint, joint: revolute, from: g, to: a, axis: [0, 0, 1], stiffness: 100}\n";
+
+// A material or section named twice is refused at the second (YAML keeps one silently), as a
+// node or an element named twice is.
+TEST(MechanismFile, MaterialsAndSectionsNamedTwiceAreRefused) {
+  std::string materials = kHead;
+  materials.replace(materials.find("sections:"), 0, "  steel: {E: 2 GPa, nu: 0.3}\n");
+  expect_error(materials + kSpring + kBeam, "m.yaml:4:3:", "key 'materials.steel': duplicated key");
+  std::string sections = kHead;
+  sections.replace(sections.find("nodes:"), 0, "  bar: {shape: circle, diameter: 20 mm}\n");
+  expect_error(sections + kSpring + kBeam, "m.yaml:6:3:", "key 'sections.bar': duplicated key");
+  // In flow style too, and for nodes as before.
+  std::string flow = kHead;
+  flow.replace(flow.find("  bar: {shape"), 0, "  rod: {shape: circle, diameter: 1 mm}\n");
+  flow.replace(flow.find("  bar: {shape"), 0, "  rod: {shape: circle, diameter: 2 mm}\n");
+  expect_error(flow + kSpring + kBeam, "m.yaml:6:3:", "key 'sections.rod': duplicated key");
+  std::string nodes = kHead;
+  nodes.replace(nodes.find("ground:"), 0, "  a: [1, 0, 0]\n");
+  expect_error(nodes + kSpring + kBeam, "m.yaml:10:3:", "key 'nodes.a': duplicated key");
+}
+
+std::string diagonal_rows(const std::string& indent, int size, const std::string& diagonal) {
+  std::string rows;
+  for (int r = 0; r < size; ++r) {
+    rows += indent + "- [";
+    for (int c = 0; c < size; ++c) {
+      rows += (c > 0 ? ", " : "") + (r == c ? diagonal : std::string("0"));
+    }
+    rows += "]\n";
+  }
+  return rows;
+}
+
+// A compliance element from g to b (at the same point: a zero-length mount) of diagonal entries
+// `diagonal`, under the file's wrench.
+std::string mount(const std::string& diagonal, const std::string& wrench) {
+  return "kind: mechanism\nnodes:\n  g: [0, 0, 0]\n  b: [0, 0, 0]\nground: g\noutput: b\n"
+         "wrench: " +
+         wrench + "\nelements:\n  - type: compliance\n    from: g\n    to: b\n    matrix:\n" +
+         diagonal_rows("      ", 6, diagonal);
+}
+
+// Values a double cannot carry through the model are refused at their place (exit 2 in the
+// commands), so that every result is finite: the wrench within +-1e9 as --wrench, a
+// compliance's entries within 1e12 and its stiffness C^-1 at most 1e15, a stiffness element's
+// entries within 1e22 and its largest at least 1e-6, a spring 0 or in [1e-6, 1e15], beams and
+// arcs of at least 1e-6 m.
+TEST(MechanismFile, ValuesBeyondTheRangesAreRefusedAtTheirPlace) {
+  const std::string good = mount("1e-3", "[1, 0, 0, 0, 0, 0]");
+  ASSERT_EQ(error_of(good), "no error");
+  engine::StructureData data;
+  const Matrix6d K = engine::output_stiffness(parse_mechanism(good, "m.yaml").structure, data);
+  EXPECT_NEAR(K(0, 0), 1e3, 1e-9);
+  // At the bounds: still read.
+  EXPECT_EQ(error_of(mount("1e-15", "[1e9, -1e9, 0, 0, 0, 1e9]")), "no error");
+  EXPECT_EQ(error_of(mount("1e12", "[1, 0, 0, 0, 0, 0]")), "no error");
+  expect_error(mount("1e-3", "[1e308, 0, 0, 0, 0, 0]"),
+               "m.yaml:7:10:", "key 'wrench[1]': expected a number within +-1e9 (N), got 1e308");
+  expect_error(mount("1e-3", "[0, 0, 0, 0, 0, -1.5e9]"),
+               "m.yaml:7:", "key 'wrench[6]': expected a number within +-1e9 (N m), got -1.5e9");
+  expect_error(mount("1e300", "[1, 0, 0, 0, 0, 0]"), "m.yaml:13:",
+               "key 'elements[1].matrix[1][1]': expected a number within [1e-15, 1e12] (SI), got "
+               "1e300");
+  expect_error(mount("1e-320", "[1, 0, 0, 0, 0, 0]"), "m.yaml:13:",
+               "key 'elements[1].matrix[1][1]': expected a number within [1e-15, 1e12]");
+  // Off the diagonal.
+  std::string coupled = mount("1e-3", "[1, 0, 0, 0, 0, 0]");
+  coupled.replace(coupled.rfind("0]"), 1, "2e12");
+  expect_error(coupled, "m.yaml:17:",
+               "key 'elements[1].matrix[5][6]': expected a number within [-1e12, 1e12]");
+  // Positive definite, diagonal within the range, but nearly singular: C^-1 would pass 1e15.
+  std::string nearly = mount("1", "[1, 0, 0, 0, 0, 0]");
+  nearly.replace(nearly.find("[1, 0,", nearly.find("matrix")), 6, "[1, 0.9999999999999999,");
+  nearly.replace(nearly.find("[0, 1,"), 6, "[0.9999999999999999, 1,");
+  expect_error(
+      nearly, "m.yaml:13:",
+      "key 'elements[1].matrix': expected a compliance whose stiffness C^-1 is at most 1e15");
+  // A spring of 1e-320: neither passive nor a stiffness.
+  expect_error(kHead +
+                   "  - {type: joint, joint: revolute, from: g, to: a, axis: [0, 0, 1], "
+                   "stiffness: 1e-320}\n" +
+                   kBeam,
+               "m.yaml:13:",
+               "key 'elements[1].stiffness': expected 0 (passive) or a stiffness in [1e-6, 1e15], "
+               "got 1e-320");
+  for (const char* stiffness : {"0", "1e-6", "1e15", "2e4 N m/rad"}) {
+    EXPECT_EQ(error_of(kHead +
+                       "  - {type: joint, joint: revolute, from: g, to: a, axis: [0, 0, 1], "
+                       "stiffness: " +
+                       stiffness + "}\n" + kBeam),
+              "no error")
+        << stiffness;
+  }
+  // A beam 1e-90 m long (12 E I / L^3 would overflow) and an arc of radius 1e-90 m.
+  std::string tiny = kHead;
+  tiny.replace(tiny.find("[0.3, 0, 0]"), 11, "[1e-90, 0, 0]");
+  expect_error(tiny + kSpring + kBeam,
+               "m.yaml:14:", "key 'elements[2]': expected a beam of at least 1e-6 m");
+  expect_error(tiny + kSpring +
+                   "  - {type: arc, from: a, to: b, centre: [5e-91, 1e-90, 0], section: bar, "
+                   "material: steel}\n",
+               "m.yaml:14:", "key 'elements[2].centre': expected an arc of radius at least 1e-6 m");
+}
+
+// A stiffness element: entries within +-1e22 at their place, the largest at least 1e-6 (a
+// structure of 1e-300 springs would pass every relative check and its deflection overflow).
+TEST(MechanismFile, StiffnessElementEntriesAreBounded) {
+  const auto element = [](const std::string& k) {
+    // An axial spring of stiffness k along x between g and b, 1 m apart: [k -k; -k k] on dp_x.
+    std::string rows;
+    for (int r = 0; r < 12; ++r) {
+      rows += "      - [";
+      for (int c = 0; c < 12; ++c) {
+        const bool axial = (r == 0 || r == 6) && (c == 0 || c == 6);
+        rows += (c > 0 ? ", " : "") + (axial ? (r == c ? k : "-" + k) : std::string("0"));
+      }
+      rows += "]\n";
+    }
+    return "kind: mechanism\nnodes:\n  g: [0, 0, 0]\n  b: [1, 0, 0]\nground: g\noutput: b\n"
+           "elements:\n  - type: stiffness\n    from: g\n    to: b\n    matrix:\n" +
+           rows;
+  };
+  EXPECT_EQ(error_of(element("1e3")), "no error");
+  expect_error(
+      element("1e300"), "m.yaml:12:",
+      "key 'elements[1].matrix[1][1]': expected a number within [-1e22, 1e22] (SI), got 1e300");
+  expect_error(element("1e-300"), "m.yaml:12:",
+               "key 'elements[1].matrix': expected a stiffness whose largest entry is at least "
+               "1e-6 (SI), got 1e-300");
+}
+
+// The name of a robot written at one pose stays within the reader's 200 bytes, cut at a
+// character boundary (here 2- and 4-byte characters, cut at every offset), so that the file the
+// mechanism command writes is always read back.
+TEST(MechanismFile, NamesAtOnePoseStayWithinTheLimit) {
+  EXPECT_EQ(mechanism_name_at_pose("wrist"), "wrist at one pose");
+  const std::string fits(kMaxMechanismNameBytes - 12, 'a');
+  EXPECT_EQ(mechanism_name_at_pose(fits), fits + " at one pose");
+  for (const std::string& character :
+       {std::string("a"), std::string("\xc3\xa9"), std::string("\xf0\x9f\xa6\xbe")}) {
+    for (std::size_t lead = 0; lead < 4; ++lead) {
+      std::string name(lead, 'x');
+      while (name.size() + character.size() <= kMaxMechanismNameBytes) {
+        name += character;
+      }
+      const std::string written = mechanism_name_at_pose(name);
+      EXPECT_LE(written.size(), kMaxMechanismNameBytes) << written;
+      EXPECT_TRUE(sys::is_printable_text(written)) << written;
+      EXPECT_EQ(written.substr(written.size() - 15), "... at one pose");
+      EXPECT_EQ(name.rfind(written.substr(0, written.size() - 15), 0), 0u);
+    }
+  }
 }
 
 // An internal mobility is reported at the first joint that moves: a Delta whose rods have balls

@@ -9,12 +9,43 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "msa/engine/structure.hpp"
 #include "msa/io/design_yaml.hpp"
 
 namespace msa::io {
+
+/// Ranges of a mechanism file's own values (docs/mechanism-file.md, docs/reliability.md "Ranges
+/// of input values"); its materials, sections and coordinates have those of design files. Within
+/// them every stiffness of an element lies in about 1e-36 .. 1e36 (SI) and there are at most some
+/// 1e5 elements (a file of at most 1 MiB), so no condensed stiffness, deflection or index comes
+/// near the range of a double (1e308): every result is finite.
+/// The wrench's components, N and N m: those of --wrench (cli::kMaxWrench, checked equal).
+inline constexpr double kMaxMechanismWrench = 1e9;
+/// A joint's spring (N m/rad, N/m) when not 0 (passive), and the stiffness C^-1 of a compliance
+/// element (the inverse of its smallest eigenvalue): what turns a wrench into a deflection. The
+/// floor keeps a spring of 1e-320 (a subnormal, below any physics) from making K^-1 overflow.
+inline constexpr double kMinSpringStiffness = 1e-6;
+inline constexpr double kMaxSpringStiffness = 1e15;
+/// The entries of a compliance element's matrix (SI): a stiffness of at least 1e-12 (a deflection
+/// under the largest wrench of at most 1e21 m).
+inline constexpr double kMaxComplianceEntry = 1e12;
+/// The entries of a stiffness element's 12x12 matrix (SI): a spring of kMaxSpringStiffness across
+/// the largest distance two nodes may be apart (3.5e3 m: within 1000 m of the origin), k d^2. Its
+/// largest entry must be at least kMinSpringStiffness.
+inline constexpr double kMaxStiffnessEntry = 1e22;
+/// The length of a beam and the radius of an arc, m (the smallest section length): shorter, a
+/// beam's 12 E I / L^3 would overflow.
+inline constexpr double kMinElementLength = 1e-6;
+/// The file's `name`, bytes (printable UTF-8 on one line): it reaches JSON and terminals.
+inline constexpr std::size_t kMaxMechanismNameBytes = 200;
+
+/// The `name` of a robot's design written at one pose (mechanism_to_yaml): "NAME at one pose",
+/// NAME cut at a character boundary and marked "..." when the whole would pass
+/// kMaxMechanismNameBytes, so that the written file is always read back.
+std::string mechanism_name_at_pose(std::string_view design_name);
 
 struct MechanismElement {
   std::string name;

@@ -1,0 +1,2 @@
+kind: mechanism
+nodes: {a: [0, 0, 0
