@@ -24,6 +24,7 @@
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
 #include "msa/io/npy.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
@@ -265,6 +266,154 @@ void check_row_finite(const spm::PoseResult& r, const std::vector<Field>& fields
   }
 }
 
+// Binary output by the extension (any case): NumPy's .npy, a structured array with the CSV's
+// columns.
+bool npy_output(const std::string& out) {
+  if (out.size() <= 4) {
+    return false;
+  }
+  std::string extension = out.substr(out.size() - 4);
+  for (char& c : extension) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return extension == ".npy";
+}
+
+// A .npy file's header holds the row count, known only when the last row is written: it is
+// rewritten at the end, which a stream (a pipe, a FIFO, /dev/stdout on a terminal) cannot take.
+// Refused before anything is read, so that an error never leaves a stream with a header of 0
+// rows (docs/reliability.md).
+void refuse_npy_stream(const std::string& out) {
+  const std::string kind = io::special_file_kind(out);
+  if (!kind.empty()) {
+    throw UsageError(
+        "--out: expected a regular file or a new file name for .npy output (its "
+        "header's row count is written last), not " +
+        kind + ", got " + sys::quoted(out, 200) + "; write CSV to a stream");
+  }
+}
+
+// The rows of one chunk formatted in parallel, one block of text (CSV) or records (.npy) per
+// worker, in order. `first_line` is the line number of the chunk's first row in `source`.
+struct ChunkFormat {
+  const std::vector<Field>& fields;
+  int legs;
+  bool npy;
+  const std::string& source;
+  const std::vector<std::string>& extra_columns;
+};
+
+void format_chunk(const ChunkFormat& format, const std::vector<Vector3d>& poses,
+                  const std::vector<spm::PoseResult>& results,
+                  const std::vector<std::string>& extras, std::size_t first_line,
+                  std::vector<std::string>& blocks) {
+  const unsigned workers = static_cast<unsigned>(blocks.size());
+  const bool pass_through = !format.extra_columns.empty();
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(workers);
+  const std::size_t per = (poses.size() + workers - 1) / workers;
+  const auto join_all = [&] {
+    for (std::thread& thread : pool) {
+      thread.join();
+    }
+  };
+  const auto format_block = [&](unsigned t) {
+    blocks[t].clear();
+    const std::size_t begin = std::min(poses.size(), t * per);
+    const std::size_t end = std::min(poses.size(), begin + per);
+    for (std::size_t k = begin; k < end; ++k) {
+      if (results[k].status == spm::PoseStatus::ok) {
+        check_row_finite(results[k], format.fields, format.legs);
+      }
+      const std::string* extra = pass_through ? &extras[k] : nullptr;
+      if (!format.npy) {
+        format_row(blocks[t], poses[k], results[k], format.fields, format.legs, extra);
+      } else if (const int bad = format_record(blocks[t], poses[k], results[k], format.fields,
+                                               format.legs, extra);
+                 bad >= 0) {
+        std::string value = *extra;
+        for (int c = 0; c < bad; ++c) {
+          value.erase(0, value.find(',') + 1);
+        }
+        value = value.substr(0, value.find(','));
+        throw io::InputFileError(
+            sys::escaped(format.source, 200) + ":" + std::to_string(first_line + k) + ": column '" +
+            sys::escaped(format.extra_columns[bad], 100) +
+            "': expected a number for .npy output (it holds numbers only; write CSV to "
+            "pass text through), got " +
+            sys::quoted(value));
+      }
+    }
+  };
+  try {
+    for (unsigned t = 0; t < workers; ++t) {
+      pool.emplace_back([&, t] {
+        try {
+          format_block(t);
+        } catch (...) {
+          errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
+        }
+      });
+    }
+  } catch (...) {
+    join_all();  // a thread the system refused: the started ones joined, then exit 4
+    throw;
+  }
+  join_all();
+  for (const std::exception_ptr& error : errors) {
+    if (error) {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
+// What a run did, for its summary.
+struct BatchTally {
+  std::size_t poses;
+  std::size_t counts[3];  // ok, unreachable, singular
+  unsigned threads;
+  double compute_seconds, seconds;
+};
+
+// The summary: JSON on stdout with --json, one line on stderr unless --quiet.
+void report_batch(const BatchOptions& options, const PoseSpace& space,
+                  const std::vector<std::pair<std::string, std::string>>& output_columns,
+                  const std::vector<std::string>& passed_through, const BatchTally& tally) {
+  if (options.common.json) {
+    nlohmann::json summary;
+    summary["design"] = space.design_name;
+    summary["robot"] = space.robot;
+    summary["out"] = options.out;
+    summary["fields"] = options.fields;
+    summary["mode"] = space.mode;
+    summary["solver"] = options.solver;
+    summary["threads"] = tally.threads;
+    summary["poses"] = tally.poses;
+    summary["ok"] = tally.counts[0];
+    summary["unreachable"] = tally.counts[1];
+    summary["singular"] = tally.counts[2];
+    summary["seconds"] = tally.seconds;
+    summary["compute_seconds"] = tally.compute_seconds;
+    summary["point"] = options.point == "tool" ? "tool" : "centre";
+    nlohmann::json units;
+    for (const auto& [name, unit] : output_columns) {
+      units[name] = unit;
+    }
+    summary["units"] = units;
+    summary["passed_through"] = passed_through;
+    print_json(summary);
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr,
+                 "batch: %zu poses (%zu ok, %zu unreachable, %zu singular) in %.3f s (%.3f s "
+                 "computing), %.0f poses/s, solver %s, %u threads\n",
+                 tally.poses, tally.counts[0], tally.counts[1], tally.counts[2], tally.seconds,
+                 tally.compute_seconds,
+                 tally.seconds > 0 ? static_cast<double>(tally.poses) / tally.seconds : 0.0,
+                 options.solver.c_str(), tally.threads);
+  }
+}
+
 int run_batch(const BatchOptions& options) {
   spm::BatchRequest request;
   const PoseSpace space =
@@ -305,11 +454,14 @@ int run_batch(const BatchOptions& options) {
     input = &file;
   }
   io::PoseCsvReader reader(*input, options.poses == "-" ? "<stdin>" : options.poses, space.columns);
-  if (options.header_units && options.out.size() > 4 &&
-      options.out.compare(options.out.size() - 4, 4, ".npy") == 0) {
+  const bool npy = npy_output(options.out);
+  if (options.header_units && npy) {
     throw UsageError(
         "--header-units: only for CSV output; a .npy file's field names are the "
         "bare column names");
+  }
+  if (npy) {
+    refuse_npy_stream(options.out);
   }
 
   // The output: written to a temporary file renamed at the end (sys::OutputFiles), so an error or
@@ -333,17 +485,9 @@ int run_batch(const BatchOptions& options) {
   std::vector<spm::PoseResult> results;
   std::vector<Vector3d> poses;
   std::vector<std::string> extras;
-  const bool pass_through = !reader.extra_columns().empty();
-  // Binary output by the extension: NumPy's .npy, a structured array with the CSV's columns.
-  const bool npy = options.out.size() > 4 && [&] {
-    std::string extension = options.out.substr(options.out.size() - 4);
-    for (char& c : extension) {
-      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    }
-    return extension == ".npy";
-  }();
   const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
   const auto output_columns = columns(space, fields);
+  const ChunkFormat format{fields, space.legs, npy, source, reader.extra_columns()};
   std::vector<std::string> blocks(workers);
   std::size_t counts[3] = {0, 0, 0};
   std::size_t total = 0;
@@ -359,59 +503,8 @@ int run_batch(const BatchOptions& options) {
     space.evaluate(poses, request, static_cast<int>(workers), results, {});
     compute_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - compute_start).count();
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(workers);
-    const std::size_t per = (poses.size() + workers - 1) / workers;
-    const auto join_all = [&] {
-      for (std::thread& thread : pool) {
-        thread.join();
-      }
-    };
-    try {
-      for (unsigned t = 0; t < workers; ++t) {
-        pool.emplace_back([&, t] {
-          try {
-            blocks[t].clear();
-            const std::size_t begin = std::min(poses.size(), t * per);
-            const std::size_t end = std::min(poses.size(), begin + per);
-            for (std::size_t k = begin; k < end; ++k) {
-              if (results[k].status == spm::PoseStatus::ok) {
-                check_row_finite(results[k], fields, space.legs);
-              }
-              const std::string* extra = pass_through ? &extras[k] : nullptr;
-              if (!npy) {
-                format_row(blocks[t], poses[k], results[k], fields, space.legs, extra);
-              } else if (const int bad = format_record(blocks[t], poses[k], results[k], fields,
-                                                       space.legs, extra);
-                         bad >= 0) {
-                std::string value = *extra;
-                for (int c = 0; c < bad; ++c) {
-                  value.erase(0, value.find(',') + 1);
-                }
-                value = value.substr(0, value.find(','));
-                throw io::InputFileError(
-                    sys::escaped(source, 200) + ":" + std::to_string(total + k + 2) + ": column '" +
-                    sys::escaped(reader.extra_columns()[bad], 100) +
-                    "': expected a number for .npy output (it holds numbers only; write CSV to "
-                    "pass text through), got " +
-                    sys::quoted(value));
-              }
-            }
-          } catch (...) {
-            errors[t] = std::current_exception();  // rethrown on the main thread, never escapes
-          }
-        });
-      }
-    } catch (...) {
-      join_all();  // a thread the system refused: the started ones joined, then exit 4
-      throw;
-    }
-    join_all();
-    for (const std::exception_ptr& error : errors) {
-      if (error) {
-        std::rethrow_exception(error);
-      }
-    }
+    // Line numbers: the header is line 1.
+    format_chunk(format, poses, results, extras, total + 2, blocks);
     if (!header_written) {
       out << (npy ? npy_header(output_columns, reader.extra_columns(), 0)
                   : header(output_columns, reader.extra_columns(), options.header_units));
@@ -434,9 +527,13 @@ int run_batch(const BatchOptions& options) {
   if (npy) {
     // The row count, now known, into the space the header reserved (the same length).
     const std::string final_header = npy_header(output_columns, reader.extra_columns(), total);
+    // A write error (a full disk, a file-size limit) is reported with its reason, before the
+    // seek that would fail because of it.
+    outputs.flush();
     if (!out.seekp(0)) {
+      const int error = errno;
       throw EnvironmentFailure("--out: cannot seek in " + sys::quoted(options.out, 200) +
-                               " to write the .npy row count; expected a regular file");
+                               " to write the .npy row count (" + std::strerror(error) + ")");
     }
     out.write(final_header.data(), static_cast<std::streamsize>(final_header.size()));
   }
@@ -448,40 +545,12 @@ int run_batch(const BatchOptions& options) {
   } else {
     outputs.commit();
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (options.common.json) {
-    nlohmann::json summary;
-    summary["design"] = space.design_name;
-    summary["robot"] = space.robot;
-    summary["out"] = options.out;
-    summary["fields"] = options.fields;
-    summary["mode"] = space.mode;
-    summary["solver"] = options.solver;
-    summary["threads"] = workers;
-    summary["poses"] = total;
-    summary["ok"] = counts[0];
-    summary["unreachable"] = counts[1];
-    summary["singular"] = counts[2];
-    summary["seconds"] = seconds;
-    summary["compute_seconds"] = compute_seconds;
-    summary["point"] = options.point == "tool" ? "tool" : "centre";
-    nlohmann::json units;
-    for (const auto& [name, unit] : output_columns) {
-      units[name] = unit;
-    }
-    summary["units"] = units;
-    summary["passed_through"] = reader.extra_columns();
-    print_json(summary);
-  }
-  if (!options.quiet) {
-    std::fprintf(stderr,
-                 "batch: %zu poses (%zu ok, %zu unreachable, %zu singular) in %.3f s (%.3f s "
-                 "computing), %.0f poses/s, solver %s, %u threads\n",
-                 total, counts[0], counts[1], counts[2], seconds, compute_seconds,
-                 seconds > 0 ? static_cast<double>(total) / seconds : 0.0, options.solver.c_str(),
-                 workers);
-  }
+  BatchTally tally{total,
+                   {counts[0], counts[1], counts[2]},
+                   workers,
+                   compute_seconds,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  report_batch(options, space, output_columns, reader.extra_columns(), tally);
   return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spm/vjm.hpp"
@@ -160,22 +161,46 @@ void add_singularity_threshold_option(CLI::App& command, double& threshold,
   command
       .add_option("--singularity-threshold", threshold,
                   what + " (default " + format_value(threshold) + ")")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            // CLI::Range lets NaN through (every comparison with NaN is false).
-            double value = 0.0;
-            std::size_t used = 0;
-            try {
-              value = std::stod(text, &used);
-            } catch (const std::exception&) {
-              used = 0;
-            }
-            if (used != text.size() || !(value >= 0.0 && value <= 1.0)) {
-              return "expected a number in [0, 1], got " + sys::quoted(text);
-            }
-            return std::string();
-          },
-          "in [0, 1]"));
+      ->check(finite_range(0.0, 1.0));
+}
+
+CLI::Validator finite_range(double low, double high) {
+  const std::string range = "[" + format_value(low) + ", " + format_value(high) + "]";
+  return CLI::Validator(
+      [low, high, range](const std::string& text) {
+        double value = 0.0;
+        std::size_t used = 0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        // Written so that NaN fails: every comparison with it is false.
+        if (used == 0 || used != text.size() || !(value >= low && value <= high)) {
+          return "expected a number in " + range + ", got " + sys::quoted(text);
+        }
+        return std::string();
+      },
+      "in " + range);
+}
+
+void check_output_prefix(const std::string& prefix, const std::string& flag) {
+  std::string kind = io::special_file_kind(prefix);
+  // /dev/stdout is a regular file when standard output is redirected to one: a name under /dev
+  // or /proc is a device or a stream either way, never a place for new files.
+  std::error_code ignored;
+  const std::string resolved = std::filesystem::weakly_canonical(prefix, ignored).string();
+  for (const char* root : {"/dev/", "/proc/"}) {
+    if (kind.empty() && (prefix.rfind(root, 0) == 0 || resolved.rfind(root, 0) == 0)) {
+      kind = std::string("a name under ") + root + " (devices and streams)";
+    }
+  }
+  if (!kind.empty()) {
+    throw UsageError(flag +
+                     ": expected a prefix of file names (PREFIX.csv, PREFIX.json, ...), "
+                     "not " +
+                     kind + ", got " + sys::quoted(prefix));
+  }
 }
 
 Matrix3d parse_orientation(const std::string& text) {

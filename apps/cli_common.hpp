@@ -95,6 +95,14 @@ void require_orientation(const PoseOptions& options);
 /// --singularity-threshold: a finite number in [0, 1] (NaN refused), `what` for --help.
 void add_singularity_threshold_option(CLI::App& command, double& threshold,
                                       const std::string& what);
+/// The check of every floating-point flag: a number in [low, high], NaN and the infinities
+/// refused (CLI::Range lets NaN through, every comparison with it being false), so a bad value
+/// is exit 2 naming the flag: "--quantile: expected a number in [0, 100], got 'nan'".
+CLI::Validator finite_range(double low, double high);
+/// --out PREFIX (PREFIX.csv, PREFIX.json, ...): UsageError naming `flag` when PREFIX itself is an
+/// existing directory, FIFO, device or socket, or a name under /dev or /proc (/dev/stdout would
+/// give /dev/stdout.csv, also when standard output is a regular file).
+void check_output_prefix(const std::string& prefix, const std::string& flag);
 /// Q from "Z,Y,X" in degrees (UsageError naming --orientation otherwise).
 Matrix3d parse_orientation(const std::string& text);
 /// The working mode from "+-+" (one sign per leg; empty text gives all '+').

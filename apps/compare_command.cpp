@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
+#include "msa/io/input_file.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/spm/batch.hpp"
@@ -45,6 +46,13 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
   if (options.workspace.size() > 4 &&
       options.workspace.compare(options.workspace.size() - 4, 4, ".csv") == 0) {
     kind = "poses";
+    // Read to its end before anything is evaluated: a FIFO or a device could block forever or
+    // never end (a study's poses file is refused the same way).
+    const std::string special = io::special_file_kind(options.workspace);
+    if (!special.empty()) {
+      throw UsageError("--workspace: expected a regular poses file (.csv), not " + special +
+                       ", got " + sys::quoted(options.workspace));
+    }
     std::ifstream in(options.workspace, std::ios::binary);
     if (!in) {
       throw UsageError("--workspace: cannot open the poses file " + sys::quoted(options.workspace));
@@ -93,6 +101,9 @@ double quantile_of(std::vector<double> values, double q) {
 }
 
 int run_compare(const CompareOptions& options) {
+  if (!options.out.empty()) {
+    check_output_prefix(options.out, "--out");
+  }
   const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, false);
   spm::BatchRequest request;
   request.indices = true;
@@ -360,7 +371,7 @@ void add_compare_command(CLI::App& app, Runner& runner) {
   command
       ->add_option("--quantile", options->quantile,
                    "the percentile reported beside min, mean, max (default 5)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(finite_range(0.0, 100.0));
   command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz for the index deflection");
   add_point_option(*command, options->point, "the point of the indices");
   command->add_option("--out", options->out, "output prefix: PREFIX.csv, PREFIX.json, PREFIX.png");

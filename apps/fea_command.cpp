@@ -59,7 +59,9 @@ Vector3d block_eigenvalues(const Matrix3d& block) {
   return Eigen::SelfAdjointEigenSolver<Matrix3d>(block, Eigen::EigenvaluesOnly).eigenvalues();
 }
 
-int report_fea(const FeaOptions& options, const FeaComparison& c) {
+// The run's files replace the previous run's only here, once every result is known to be
+// reportable (fea::RunDirectory): any failure before leaves --out as it was.
+int report_fea(const FeaOptions& options, const FeaComparison& c, fea::RunDirectory& directory) {
   const fea::FeaResult& fea = c.fea;
   const double max_difference =
       (fea.K - c.K_msa).cwiseAbs().maxCoeff() / c.K_msa.cwiseAbs().maxCoeff();
@@ -88,9 +90,12 @@ int report_fea(const FeaOptions& options, const FeaComparison& c) {
     out["mesh"] = {{"nodes", fea.nodes}, {"elements", fea.elements}, {"type", "C3D20R"}};
     out["ccx_seconds"] = fea.seconds;
     out["msa_beam_theory"] = c.beam_theory;
+    require_finite(out);
+    directory.commit();
     print_json(out);
     return 0;
   }
+  directory.commit();
   std::cout << "CalculiX model of " << c.title << ": " << fea.elements << " C3D20R elements, "
             << fea.nodes << " nodes, ccx " << std::setprecision(3) << fea.seconds << " s\n"
             << "deck: " << fea.deck.string() << "\ndeformed shape ("
@@ -150,14 +155,15 @@ int run_planar_fea(const FeaOptions& options) {
   c.centre = "P";
   c.beam_theory = to_string(design.beam_theory);
   c.header = planar_header_json(design, pose, mode, msa.actuated);
-  c.fea = fea::run_calculix(deck, options.out, "planar");
+  fea::RunDirectory directory(options.out);
+  c.fea = fea::run_calculix(deck, directory, "planar");
   c.K_msa = msa.K;
   c.block_names = {"in-plane (x, y, phi_z)", "out-of-plane (z, phi_x, phi_y)"};
   c.block_json_keys = {"in_plane", "out_of_plane"};
   c.block = [](const Matrix6d& K, int b) {
     return b == 0 ? planar::in_plane_block(K) : planar::out_of_plane_block(K);
   };
-  return report_fea(options, c);
+  return report_fea(options, c, directory);
 }
 
 std::vector<double> parse_load_factors(const std::string& text) {
@@ -219,7 +225,8 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
   structure_options.link_segments = options.nonlinear.link_segments;
   structure_options.output_point = load.point;
   const engine::Structure structure = spm::robot_structure(design, Q, msa.theta, structure_options);
-  const fea::FeaLargeDeflection fea = fea::run_calculix_large_deflection(deck, options.out);
+  fea::RunDirectory directory(options.out);
+  const fea::FeaLargeDeflection fea = fea::run_calculix_large_deflection(deck, directory);
   struct Row {
     double factor;
     Vector6d fea, nonlinear, linear;
@@ -276,9 +283,12 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
     out["units"] =
         "deflections (dp_x, dp_y, dp_z) m of the point, (phi_x, phi_y, phi_z) rad (rotation "
         "vector), base frame; differences |model - fea| / |fea|";
+    require_finite(out);
+    directory.commit();  // only a complete, reportable run replaces the previous one
     print_json(out);
     return 0;
   }
+  directory.commit();
   std::cout << "CalculiX large-deflection model (NLGEOM) of '" << design.name
             << "': " << fea.elements << " elements, " << fea.nodes << " nodes, ccx "
             << std::setprecision(3) << fea.seconds << " s\ndeck: " << fea.deck.string()
@@ -336,14 +346,15 @@ int run_fea(const FeaOptions& options) {
   c.centre = "O";
   c.beam_theory = to_string(design.beam_theory);
   c.header = pose_json(design, Q, msa.theta, mode);
-  c.fea = fea::run_calculix(deck, options.out);
+  fea::RunDirectory directory(options.out);
+  c.fea = fea::run_calculix(deck, directory);
   c.K_msa = msa.K;
   c.block_names = {"translational (N/m)", "rotational (N m/rad)"};
   c.block_json_keys = {"translational", "rotational"};
   c.block = [](const Matrix6d& K, int b) {
     return b == 0 ? Matrix3d(K.topLeftCorner<3, 3>()) : Matrix3d(K.bottomRightCorner<3, 3>());
   };
-  return report_fea(options, c);
+  return report_fea(options, c, directory);
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ Cut parse_cut(const std::string& text) {
 }
 
 int run_map(const MapOptions& options) {
+  check_output_prefix(options.out, "--out");
   spm::BatchRequest request;
   const PoseSpace space =
       load_pose_space(options.common, options.mode, options.point, request.point);

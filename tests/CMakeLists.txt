@@ -51,6 +51,7 @@ add_executable(msa_tests
   apps/batch_command_test.cpp
   apps/map_command_test.cpp
   apps/reliability_test.cpp
+  apps/reliability_outputs_test.cpp
   apps/cli_property_test.cpp
   apps/designer_test.cpp
   study/study_test.cpp

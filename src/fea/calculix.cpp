@@ -5,10 +5,12 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -20,8 +22,10 @@
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/sys/cleanup.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/process.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::fea {
 
@@ -303,58 +307,145 @@ Matrix6d compliance_from_dat(const std::string& dat, int platform_node, int rota
   return C;
 }
 
+RunDirectory::RunDirectory(const std::filesystem::path& directory) : directory_(directory) {
+  // The outermost missing ancestor: what a failed run removes again (when still empty).
+  std::error_code ignored;
+  for (std::filesystem::path missing = directory; !missing.empty();
+       missing = missing.parent_path()) {
+    if (std::filesystem::exists(std::filesystem::symlink_status(missing, ignored))) {
+      break;
+    }
+    created_ = missing;
+    if (missing == missing.parent_path()) {
+      break;
+    }
+  }
+  sys::create_output_directory(directory.string(), "--out");
+  std::string name = (directory / ".msa-fea.tmp-XXXXXX").string();
+  // mkdtemp: created exclusively (mode 0700), a name no other run has; registered before any
+  // signal can come, so that an interrupted run leaves no staging directory behind.
+  const sys::BlockedSignals blocked;
+  if (::mkdtemp(name.data()) == nullptr) {
+    const int error = errno;
+    const std::string reason = std::strerror(error);
+    remove_created();
+    throw EnvironmentFailure("--out: cannot create a directory in " +
+                             sys::quoted(directory.string()) + " (" + reason + ")");
+  }
+  staging_ = name;
+  try {
+    cleanup_slot_ = sys::register_temporary(staging_.string());
+  } catch (...) {
+    std::filesystem::remove(staging_, ignored);
+    remove_created();
+    throw;
+  }
+}
+
+void RunDirectory::remove_created() const {
+  if (created_.empty()) {
+    return;
+  }
+  // Only the empty directories this run created, innermost first: another program may have
+  // put a file there meanwhile.
+  std::error_code ignored;
+  for (std::filesystem::path d = directory_; !d.empty(); d = d.parent_path()) {
+    if (!std::filesystem::remove(d, ignored) || d == created_ || d == d.parent_path()) {
+      break;
+    }
+  }
+}
+
+RunDirectory::~RunDirectory() {
+  if (committed_) {
+    return;
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(staging_, ignored);
+  sys::unregister_temporary(cleanup_slot_);
+  remove_created();
+}
+
+void RunDirectory::commit() {
+  std::error_code error;
+  std::vector<std::filesystem::path> staged;
+  for (std::filesystem::directory_iterator entry(staging_, error), end; !error && entry != end;
+       entry.increment(error)) {
+    staged.push_back(entry->path());
+  }
+  if (error) {
+    throw EnvironmentFailure("--out: cannot read the directory " + sys::quoted(staging_.string()) +
+                             " (" + error.message() + ")");
+  }
+  // The deck last: a deck of this pose is in place only when its results are.
+  std::stable_partition(staged.begin(), staged.end(),
+                        [](const std::filesystem::path& p) { return p.extension() != ".inp"; });
+  for (const std::filesystem::path& from : staged) {
+    const std::filesystem::path to = directory_ / from.filename();
+    if (::rename(from.c_str(), to.c_str()) != 0) {
+      const int rename_error = errno;
+      throw EnvironmentFailure("--out: cannot write " + sys::quoted(to.string()) + " (" +
+                               std::strerror(rename_error) + ")");
+    }
+  }
+  std::filesystem::remove(staging_, error);
+  sys::unregister_temporary(cleanup_slot_);
+  committed_ = true;
+}
+
 namespace {
 
 struct CcxRun {
-  std::filesystem::path inp;
-  std::string dat;  // empty when ccx wrote none
-  std::string log_path;
+  std::filesystem::path inp;  // where the deck is once committed
+  std::string dat;            // empty when ccx wrote none
+  std::string log_path;       // in the staging directory
   bool succeeded = false;
+  std::string how;  // how ccx ended when it did not succeed: "exit status 1"
   double seconds = 0.0;
 };
 
-// Writes the deck into `directory` as `job`.inp and runs ccx there.
-CcxRun run_ccx(const Deck& deck, const std::filesystem::path& directory, const std::string& job) {
-  sys::create_output_directory(directory.string(), "--out");
+// Writes the deck into the staging directory as `job`.inp and runs ccx there.
+CcxRun run_ccx(const Deck& deck, const RunDirectory& directory, const std::string& job) {
   CcxRun run;
-  run.inp = directory / (job + ".inp");
+  run.inp = directory.directory() / (job + ".inp");
   {
     sys::OutputFiles outputs;
-    outputs.open(run.inp.string(), "--out") << deck.text;
+    outputs.open((directory.staging() / (job + ".inp")).string(), "--out") << deck.text;
     outputs.commit();
   }
-  // ccx without a shell: an argument vector, the directory as its working directory, a timeout,
-  // and killed with this process (sys::run_process).
+  // ccx without a shell: an argument vector, the staging directory as its working directory, a
+  // timeout, and killed with this process (sys::run_process). The staging directory is fresh,
+  // so no stale result of an earlier run can be read as this run's.
   sys::ProcessRequest request;
   request.arguments = {"ccx", "-i", job};
-  request.working_directory = directory.string();
-  request.log_path = (directory / (job + ".log")).string();
+  request.working_directory = directory.staging().string();
+  request.log_path = (directory.staging() / (job + ".log")).string();
   request.environment = {{"OMP_NUM_THREADS", "2"}};
   request.timeout_seconds = 3600.0;
-  // Stale results of an earlier run must not be read as this run's.
-  std::error_code ignored;
-  std::filesystem::remove(directory / (job + ".dat"), ignored);
   const auto start = std::chrono::steady_clock::now();
   const sys::ProcessResult status = sys::run_process(request, "install Debian's calculix-ccx");
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::ifstream dat_file(directory / (job + ".dat"));
+  std::ifstream dat_file(directory.staging() / (job + ".dat"));
   std::stringstream dat;
   dat << dat_file.rdbuf();
   run.dat = dat.str();
   run.log_path = request.log_path;
   run.succeeded = status.succeeded();
+  run.how = status.signal_number != 0 ? "killed by signal " + std::to_string(status.signal_number)
+                                      : "exit status " + std::to_string(status.exit_status);
   return run;
 }
 
+// The log is in the staging directory, removed with it: its last line is quoted instead.
 [[noreturn]] void ccx_failed(const CcxRun& run) {
-  throw EnvironmentFailure("ccx failed (see " + run.log_path +
-                           "): " + sys::last_line_of(run.log_path));
+  const std::string last = sys::last_line_of(run.log_path);
+  throw EnvironmentFailure("ccx failed (" + (run.succeeded ? std::string("no results") : run.how) +
+                           ")" + (last.empty() ? std::string() : ": " + last));
 }
 
 }  // namespace
 
-FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
-                       const std::string& job) {
+FeaResult run_calculix(const Deck& deck, RunDirectory& directory, const std::string& job) {
   const CcxRun run = run_ccx(deck, directory, job);
   if (!run.succeeded || run.dat.empty()) {
     ccx_failed(run);
@@ -367,6 +458,14 @@ FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
   result.deck = run.inp;
   result.nodes = deck.nodes;
   result.elements = deck.elements;
+  return result;
+}
+
+FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
+                       const std::string& job) {
+  RunDirectory run(directory);
+  FeaResult result = run_calculix(deck, run, job);
+  run.commit();
   return result;
 }
 
@@ -430,8 +529,7 @@ std::vector<FeaLoadLevel> large_deflection_from_dat(const std::string& dat, cons
   return levels;
 }
 
-FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
-                                                 const std::filesystem::path& directory,
+FeaLargeDeflection run_calculix_large_deflection(const Deck& deck, RunDirectory& directory,
                                                  const std::string& job) {
   if (deck.point_nodes.empty()) {
     throw std::logic_error("run_calculix_large_deflection: not a large-deflection deck");
@@ -468,13 +566,22 @@ FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
         (result.levels.empty()
              ? std::string("before the first load factor")
              : "after load factor " + std::to_string(result.levels.back().load_factor)) +
-        " (its Newton iterations; see " + run.log_path +
-        "): " + (ccx_error.empty() ? sys::last_line_of(run.log_path) : ccx_error);
+        " (its Newton iterations): " +
+        (ccx_error.empty() ? sys::last_line_of(run.log_path) : ccx_error);
   }
   result.seconds = run.seconds;
   result.deck = run.inp;
   result.nodes = deck.nodes;
   result.elements = deck.elements;
+  return result;
+}
+
+FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
+                                                 const std::filesystem::path& directory,
+                                                 const std::string& job) {
+  RunDirectory run(directory);
+  FeaLargeDeflection result = run_calculix_large_deflection(deck, run, job);
+  run.commit();
   return result;
 }
 

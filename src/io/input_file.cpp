@@ -1,5 +1,7 @@
 #include "msa/io/input_file.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -14,10 +16,17 @@ std::string read_text_file(const std::string& path, const std::string& what,
                            std::size_t max_bytes) {
   // A directory opens on Linux and fails only when read, which would look like a failing disk
   // (exit 4): it is the user's path that is wrong (exit 2, and located when a file names it).
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) {
+  const std::string kind = special_file_kind(path);
+  if (kind == "a directory") {
     throw InputFileError(sys::escaped(path, 200) + ": cannot open " + what +
                          " (it is a directory; expected a file)");
+  }
+  // A FIFO (a pipe, <(...)) blocks in open() until a writer comes, and can be read only once,
+  // while a design file is read more than once (its kind and robot, then its keys): refused
+  // rather than a run that hangs. A character device is bounded by max_bytes (/dev/zero).
+  if (kind == "a FIFO" || kind == "a socket") {
+    throw InputFileError(sys::escaped(path, 200) + ": cannot open " + what + " (it is " + kind +
+                         "; expected a regular file)");
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) {
@@ -41,6 +50,26 @@ std::string read_text_file(const std::string& path, const std::string& what,
                              std::strerror(error) + ")");
   }
   return content;
+}
+
+std::string special_file_kind(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode)) {
+    return "";
+  }
+  if (S_ISDIR(info.st_mode)) {
+    return "a directory";
+  }
+  if (S_ISFIFO(info.st_mode)) {
+    return "a FIFO";
+  }
+  if (S_ISCHR(info.st_mode)) {
+    return "a character device";
+  }
+  if (S_ISBLK(info.st_mode)) {
+    return "a block device";
+  }
+  return S_ISSOCK(info.st_mode) ? "a socket" : "not a regular file";
 }
 
 }  // namespace msa::io

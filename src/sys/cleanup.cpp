@@ -1,10 +1,14 @@
 #include "msa/sys/cleanup.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <mutex>
 
@@ -29,6 +33,35 @@ TemporarySlot temporaries[kSlots];
 ChildSlot children[kSlots];
 std::mutex claim_mutex;  // claiming a slot; the handler only reads the atomics
 
+// A registered directory (fea's staging directory, where ccx names its own files): its entries,
+// then itself; async-signal-safe calls only (open, getdents64, unlinkat, rmdir, nanosleep). A
+// child killed a moment ago may still finish creating a file: the directory is read again.
+void remove_directory(const char* path) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) {
+      return;
+    }
+    alignas(struct dirent64) char buffer[8192];
+    for (ssize_t got; (got = ::getdents64(fd, buffer, sizeof(buffer))) > 0;) {
+      for (ssize_t at = 0; at < got;) {
+        const auto* entry = reinterpret_cast<const struct dirent64*>(buffer + at);
+        at += entry->d_reclen;
+        const char* name = entry->d_name;
+        if (std::strcmp(name, ".") != 0 && std::strcmp(name, "..") != 0) {
+          ::unlinkat(fd, name, 0);
+        }
+      }
+    }
+    ::close(fd);
+    if (::rmdir(path) == 0 || errno != ENOTEMPTY) {
+      return;
+    }
+    const struct timespec pause { 0, 1000000 };
+    ::nanosleep(&pause, nullptr);
+  }
+}
+
 extern "C" void on_signal(int signal_number) {
   for (ChildSlot& child : children) {
     const pid_t pid = child.pid.load();
@@ -37,8 +70,9 @@ extern "C" void on_signal(int signal_number) {
     }
   }
   for (TemporarySlot& slot : temporaries) {
-    if (slot.used.load()) {
-      ::unlink(slot.path);
+    // unlink refuses a directory (EISDIR on Linux, EPERM in POSIX).
+    if (slot.used.load() && ::unlink(slot.path) != 0 && (errno == EISDIR || errno == EPERM)) {
+      remove_directory(slot.path);
     }
   }
   ::signal(signal_number, SIG_DFL);

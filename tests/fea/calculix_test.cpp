@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "msa/engine/nonlinear.hpp"
@@ -218,6 +220,44 @@ TEST(Calculix, CommandLine) {
           dir),
       2);
   EXPECT_NE(line.find("rectangle"), std::string::npos) << line;
+}
+
+// The output directory as one transaction: the staging directory is inside it, removed with its
+// files when not committed (and the directory with it when the run created it); commit() moves
+// every staged file over the previous ones.
+TEST(Calculix, RunDirectoryIsOneTransaction) {
+  const auto dir = test::scratch_directory();
+  const auto write = [](const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+  };
+  {
+    const RunDirectory run(dir / "new" / "out");
+    EXPECT_EQ(run.staging().parent_path(), dir / "new" / "out");
+    write(run.staging() / "spm.dat", "staged");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "new"));
+  write(dir / "spm.dat", "old");
+  write(dir / "spm.inp", "old deck");
+  write(dir / "notes.txt", "kept");
+  {
+    RunDirectory run(dir);
+    write(run.staging() / "spm.dat", "new");
+    write(run.staging() / "spm.inp", "new deck");
+    write(run.staging() / "spooles.out", "new solver log");
+    EXPECT_EQ(test::read_text(dir / "spm.dat"), "old");
+    run.commit();
+  }
+  EXPECT_EQ(test::read_text(dir / "spm.dat"), "new");
+  EXPECT_EQ(test::read_text(dir / "spm.inp"), "new deck");
+  EXPECT_EQ(test::read_text(dir / "spooles.out"), "new solver log");
+  EXPECT_EQ(test::read_text(dir / "notes.txt"), "kept");
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_FALSE(entry.is_directory()) << entry.path() << " left";
+    ++entries;
+  }
+  EXPECT_EQ(entries, 4u);
+  std::filesystem::remove_all(dir);
 }
 
 // The large-deflection deck (M48): exact joints as tied points (no *EQUATION on rotation nodes,

@@ -94,8 +94,45 @@ struct FeaResult {
   int elements = 0;
 };
 
-/// Writes the deck into `directory` as `job`.inp, runs ccx there, reads `job`.dat. Throws
-/// std::runtime_error (with ccx's last output line) when ccx is missing or fails.
+/// The output directory of CalculiX runs, changed as one transaction (docs/reliability.md): ccx
+/// runs in a fresh staging directory created exclusively inside it (registered for removal on
+/// signals, sys::register_temporary), and commit() renames the staged files over the previous
+/// run's only when the caller has accepted the results. Destroyed without commit() (any failure)
+/// it removes the staging directory, and the directory itself when this object created it, so
+/// the previous run's files stay as they were. Throws EnvironmentFailure (naming --out) when the
+/// directories cannot be created.
+class RunDirectory {
+ public:
+  explicit RunDirectory(const std::filesystem::path& directory);
+  ~RunDirectory();
+  RunDirectory(const RunDirectory&) = delete;
+  RunDirectory& operator=(const RunDirectory&) = delete;
+
+  /// Where the files end up (as given), and where ccx writes them until commit().
+  const std::filesystem::path& directory() const { return directory_; }
+  const std::filesystem::path& staging() const { return staging_; }
+
+  /// Renames every staged file into directory() (replacing files of the same names), then removes
+  /// the staging directory. Throws EnvironmentFailure when a rename fails (the files renamed
+  /// before it stay: best effort, as for sys::OutputFiles).
+  void commit();
+
+ private:
+  void remove_created() const;
+  std::filesystem::path directory_;
+  std::filesystem::path staging_;
+  std::filesystem::path created_;  ///< the outermost directory created here, or empty
+  int cleanup_slot_ = -1;
+  bool committed_ = false;
+};
+
+/// Writes the deck into the staging directory of `directory` as `job`.inp, runs ccx there and
+/// reads `job`.dat; nothing is committed (the caller commits once it accepts the result). The
+/// result's `deck` is the committed path, directory()/`job`.inp. Throws EnvironmentFailure (with
+/// ccx's last output line) when ccx is missing or fails.
+FeaResult run_calculix(const Deck& deck, RunDirectory& directory, const std::string& job = "spm");
+
+/// The same in its own RunDirectory, committed when the result has been read.
 FeaResult run_calculix(const Deck& deck, const std::filesystem::path& directory,
                        const std::string& job = "spm");
 
@@ -116,10 +153,15 @@ struct FeaLargeDeflection {
   int elements = 0;
 };
 
-/// Runs a large-deflection deck as run_calculix does. When ccx stops short of the full load with
-/// its own *ERROR (its Newton iterations stalled) the result is not `complete` and `message`
-/// quotes it, with the levels reached. Throws EnvironmentFailure when ccx cannot run, is killed
-/// or fails without a verdict, std::runtime_error when a printed block lacks a point.
+/// Runs a large-deflection deck as run_calculix does (staged, not committed). When ccx stops short
+/// of the full load with its own *ERROR (its Newton iterations stalled) the result is not
+/// `complete` and `message` quotes it, with the levels reached. Throws EnvironmentFailure when
+/// ccx cannot run, is killed or fails without a verdict, std::runtime_error when a printed block
+/// lacks a point.
+FeaLargeDeflection run_calculix_large_deflection(const Deck& deck, RunDirectory& directory,
+                                                 const std::string& job = "spm-nonlinear");
+
+/// The same in its own RunDirectory, committed when a result (complete or not) has been read.
 FeaLargeDeflection run_calculix_large_deflection(const Deck& deck,
                                                  const std::filesystem::path& directory,
                                                  const std::string& job = "spm-nonlinear");

@@ -24,4 +24,11 @@ constexpr std::size_t kMaxTextFileBytes = std::size_t{1} << 20;
 std::string read_text_file(const std::string& path, const std::string& what,
                            std::size_t max_bytes = kMaxTextFileBytes);
 
+/// What `path` names (symlinks followed) when it exists and is not a regular file: "a
+/// directory", "a FIFO", "a character device", "a block device" or "a socket"; empty for a
+/// regular file or a name that does not exist (opening it then says why). Inputs read to their
+/// end and outputs that must be rewound (.npy) or that name files (a PREFIX) check it, since a
+/// FIFO without a writer blocks the reader forever and a device cannot be taken back.
+std::string special_file_kind(const std::string& path);
+
 }  // namespace msa::io

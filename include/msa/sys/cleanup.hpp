@@ -40,6 +40,7 @@ class BlockedSignals {
 void unblock_signals_in_child();
 
 /// Registers a temporary file to remove on a signal; returns a slot for unregister_temporary.
+/// A directory (a staging directory that another program fills) is removed with its files.
 /// Throws EnvironmentFailure when the path is too long or every slot is in use.
 int register_temporary(const std::string& path);
 void unregister_temporary(int slot);
