@@ -43,6 +43,10 @@ void add_mechanism_command(CLI::App& app, Runner& runner) {
                    "the output node: O, or a node `tool` at the design's tool point (rigid to the "
                    "platform)");
   command->callback([options, &runner] {
+    if (options->common.json) {
+      // Not ignored: the output is a mechanism file (YAML), which --json would not change.
+      throw UsageError("--json: not for mechanism, which writes a mechanism file (YAML)");
+    }
     runner = [options] { return run_robot_command(RobotCommand::mechanism, *options); };
   });
 }

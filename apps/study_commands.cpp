@@ -147,15 +147,41 @@ void print_summary(const study::Study& s, const std::vector<study::DesignRecord>
   }
 }
 
-std::string prepare_directory(const std::string& out) {
-  std::error_code error;
-  std::filesystem::create_directories(out, error);
-  if (error || !std::filesystem::is_directory(out)) {
-    throw EnvironmentFailure("--out: cannot create the directory " + sys::quoted(out) + " (" +
-                             (error ? error.message() : "not a directory") + ")");
+// The --out directory, created (with its missing parents) if need be. A run that fails before
+// committing its files removes what it created (nothing is left of a failed run); keep() once the
+// directory holds the run's files.
+class OutputDirectory {
+ public:
+  explicit OutputDirectory(const std::string& out) : path_(out) {
+    std::error_code error;
+    for (std::filesystem::path p = out; !p.empty() && !std::filesystem::exists(p, error);
+         p = p.parent_path()) {
+      created_.push_back(p);
+      if (p == p.parent_path()) {
+        break;
+      }
+    }
+    std::filesystem::create_directories(out, error);
+    if (error || !std::filesystem::is_directory(out)) {
+      throw EnvironmentFailure("--out: cannot create the directory " + sys::quoted(out) + " (" +
+                               (error ? error.message() : "not a directory") + ")");
+    }
   }
-  return out;
-}
+  ~OutputDirectory() {
+    for (const std::filesystem::path& p : created_) {  // the deepest first; only empty ones go
+      std::error_code ignored;
+      std::filesystem::remove(p, ignored);
+    }
+  }
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+  const std::string& path() const { return path_; }
+  void keep() { created_.clear(); }
+
+ private:
+  std::string path_;
+  std::vector<std::filesystem::path> created_;
+};
 
 std::function<void(std::size_t)> progress_bar(bool enabled, std::size_t total, const char* what) {
   if (!enabled) {
@@ -168,7 +194,8 @@ std::function<void(std::size_t)> progress_bar(bool enabled, std::size_t total, c
 
 int run_sweep(const StudyOptions& options) {
   const study::Study s = load_study_file(options.study_path);
-  const std::string dir = prepare_directory(options.out);
+  OutputDirectory directory(options.out);
+  const std::string& dir = directory.path();
   const sys::DirectoryLock lock(dir, "--out");
   sys::OutputFiles outputs;
   outputs.add_input(options.study_path, "STUDY");
@@ -234,6 +261,7 @@ int run_sweep(const StudyOptions& options) {
   run_python_module("msa_stiffness.study_plot",
                     {"sweep", outputs.written_path(0), outputs.written_path(1), png_temporary});
   outputs.commit();
+  directory.keep();
   if (options.json) {
     print_json({{"study", s.name},
                 {"designs", total},
@@ -367,7 +395,8 @@ int run_optimize(const StudyOptions& options) {
                      ": expected " + study::evaluations_expected(s) + ", got " +
                      std::to_string(s.optimize.evaluations));
   }
-  const std::string dir = prepare_directory(options.out);
+  OutputDirectory directory(options.out);
+  const std::string& dir = directory.path();
   const sys::DirectoryLock lock(dir, "--out");
   const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
   const auto start = std::chrono::steady_clock::now();
@@ -506,6 +535,7 @@ int run_optimize(const StudyOptions& options) {
     stale(dir + "/best-map" + extension, with_map);
   }
   outputs.commit();
+  directory.keep();
   if (options.json) {
     nlohmann::json summary{{"study", s.name},
                            {"feasible", result.feasible},

@@ -35,10 +35,11 @@ using namespace msa::python;
 
 namespace {
 
-// The ranges of the study file's optimize.seed and of optimize --evaluations
-// (src/study/study_yaml.cpp, apps/study_commands.cpp).
-constexpr std::int64_t kMaxSeed = 4294967295;
-constexpr std::int64_t kMinEvaluations = 10, kMaxEvaluations = 10000000;
+// The ranges of the study file's optimize.seed and of optimize --evaluations (one definition:
+// include/msa/study/study.hpp).
+constexpr auto kMaxSeed = static_cast<std::int64_t>(study::kMaxSeed);
+constexpr auto kMinEvaluations = static_cast<std::int64_t>(study::kMinEvaluations);
+constexpr auto kMaxEvaluations = static_cast<std::int64_t>(study::kMaxEvaluations);
 
 // A grid argument: the library's parse_grid of the spherical robot's Euler angles (with the wrist
 // presets) or of the planar robot's x, y, phi, its errors under the argument's name (the

@@ -94,16 +94,28 @@ def read_json(path):
 
 
 class Table:
-    """A CSV written by the program: a header, then rows; empty cells are undefined values."""
+    """A CSV written by the program: a header, then rows; empty cells are undefined values.
 
-    def __init__(self, path):
+    With `max_rows`, a longer file is thinned to every `stride`-th row (the first kept), so that
+    what a picture reads stays bounded (a sweep may have 1e6 designs: docs/reliability.md);
+    `total` is the file's row count either way."""
+
+    def __init__(self, path, max_rows=None):
         self.path = _checks.path("path", path)
+        self.total = 0
+        self.stride = 1
+        if max_rows is not None:
+            with open(self.path, encoding="utf-8", newline="") as f:
+                self.total = max(0, sum(1 for row in csv.reader(f) if row) - 1)
+            self.stride = max(1, -(-self.total // max_rows))
         with open(self.path, encoding="utf-8", newline="") as f:
             reader = csv.reader(f)
             header = next(reader, None)
             if header is None:
                 raise ValueError(f"{self.path}: empty file, expected a header line")
-            self.rows = [row for row in reader if row]
+            self.rows = [row for k, row in enumerate(r for r in reader if r)
+                         if k % self.stride == 0]
+        self.total = self.total if max_rows is not None else len(self.rows)
         self.header = header
         self.columns = {name: k for k, name in enumerate(header)}
 
@@ -414,10 +426,15 @@ def study_where(meta, mode=True):
 # sweep
 
 
+# The most designs a sweep's picture reads (and draws): every k-th of a larger sweep.
+MAX_DRAWN_DESIGNS = 100_000
+
+
 def sweep_figure(designs_csv, sweep_json):
     """The sweep's picture (see the module's description); returns the Figure."""
     meta = read_json(sweep_json) if not isinstance(sweep_json, dict) else sweep_json
-    designs = Designs(Table(designs_csv), meta.get("choices") or [])
+    table = Table(designs_csv, max_rows=MAX_DRAWN_DESIGNS)
+    designs = Designs(table, meta.get("choices") or [])
     variables = meta.get("variables") or []
     objectives = meta.get("objectives_spec") or []
     for spec in objectives:
@@ -455,8 +472,11 @@ def sweep_figure(designs_csv, sweep_json):
     if several and designs.count > 0:
         _objective_plane(panels[-1], designs, objectives)
     feasible = int(designs.feasible.sum())
+    if table.stride > 1:  # the counts of the whole sweep, from its JSON
+        feasible = int(meta.get("feasible", feasible))
     title = [f"sweep '{meta.get('study', '')}' of {meta.get('design', 'the design')}: "
-             f"{designs.count} designs ({_method(meta)}), {feasible} feasible"]
+             f"{table.total} designs ({_method(meta)}), {feasible} feasible"
+             + (f"; one design in {table.stride} drawn" if table.stride > 1 else "")]
     where = study_where(meta)
     if where:
         title.append(where)

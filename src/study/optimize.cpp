@@ -51,7 +51,7 @@ std::vector<Subproblem> subproblems(const Study& study, bool split_modes) {
   return list;
 }
 
-bool dominates(const Study& study, const DesignRecord& a, const DesignRecord& b);
+double scaled_objective(const Study& study, const DesignRecord& r, std::size_t k, double scale);
 
 // Every evaluation of a run, the best so far and, with several objectives, the feasible
 // non-dominated designs (kept as each design arrives: a design dominated once stays dominated,
@@ -86,18 +86,47 @@ class Archive {
  private:
   void add_to_front(std::size_t k) {
     const DesignRecord& r = records_[k];
-    for (const std::size_t f : front_) {
-      const DesignRecord& other = records_[f];
-      const bool repeat = other.combination == r.combination && other.x == r.x &&
-                          other.evaluation.mode == r.evaluation.mode;
-      if (repeat || dominates(study_, other, r)) {
+    const std::size_t m = study_.objectives.size();
+    // The objectives to minimise (signed), flat per front member: the comparisons touch no
+    // record (a front of 1e4 designs is checked 1e5 times in a long run).
+    std::vector<double> g(m);
+    for (std::size_t j = 0; j < m; ++j) {
+      g[j] = scaled_objective(study_, r, j, 1.0);
+    }
+    const auto compare = [&](const double* f) {  // -1: f dominates g, 1: g dominates f, 0
+      bool f_better = false, g_better = false;
+      for (std::size_t j = 0; j < m; ++j) {
+        f_better = f_better || f[j] < g[j];
+        g_better = g_better || g[j] < f[j];
+      }
+      return f_better == g_better ? 0 : (f_better ? -1 : 1);
+    };
+    for (std::size_t i = 0; i < front_.size(); ++i) {
+      const double* f = &front_values_[i * m];
+      const int order = compare(f);
+      if (order < 0) {
         return;
       }
+      if (order == 0 && std::equal(g.begin(), g.end(), f)) {
+        const DesignRecord& other = records_[front_[i]];
+        if (other.combination == r.combination && other.x == r.x &&
+            other.evaluation.mode == r.evaluation.mode) {
+          return;  // a repeat
+        }
+      }
     }
-    front_.erase(std::remove_if(front_.begin(), front_.end(),
-                                [&](std::size_t f) { return dominates(study_, r, records_[f]); }),
-                 front_.end());
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < front_.size(); ++i) {
+      if (compare(&front_values_[i * m]) <= 0) {  // not dominated by the newcomer
+        front_[kept] = front_[i];
+        std::copy_n(&front_values_[i * m], m, &front_values_[kept * m]);
+        ++kept;
+      }
+    }
+    front_.resize(kept);
+    front_values_.resize(kept * m);
     front_.push_back(k);
+    front_values_.insert(front_values_.end(), g.begin(), g.end());
   }
 
   const Study& study_;
@@ -107,6 +136,7 @@ class Archive {
   bool has_best_ = false;
   std::vector<ConvergencePoint> history_;
   std::vector<std::size_t> front_;
+  std::vector<double> front_values_;  // m per member of front_
 };
 
 // Evaluates the variables in the unit cube `u` for one subproblem.
@@ -436,18 +466,6 @@ struct ParetoProblem {
   std::string get_name() const { return "msa-stiffness design study"; }
 };
 
-bool dominates(const Study& study, const DesignRecord& a, const DesignRecord& b) {
-  bool strictly = false;
-  for (std::size_t k = 0; k < study.objectives.size(); ++k) {
-    const double fa = scaled_objective(study, a, k, 1.0), fb = scaled_objective(study, b, k, 1.0);
-    if (fa > fb) {
-      return false;
-    }
-    strictly = strictly || fa < fb;
-  }
-  return strictly;
-}
-
 // The feasible non-dominated records, without repeats, sorted by the first objective.
 std::vector<DesignRecord> pareto_front(const Study& study, const Archive& archive) {
   std::vector<DesignRecord> front;
@@ -526,8 +544,7 @@ OptimizeResult optimize_many(const Study& study, int threads,
     algorithm.set_bfe(evaluator);
     pop = algorithm.evolve(pop);
     const Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
-    result.history.push_back(
-        {archive.size(), static_cast<double>(pareto_front(study, archive).size())});
+    result.history.push_back({archive.size(), static_cast<double>(archive.front().size())});
   }
   Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
   // The front's ends: an evolutionary front is thin near its extremes, so each objective alone
@@ -563,8 +580,7 @@ OptimizeResult optimize_many(const Study& study, int threads,
       polish(context, u, budget);
     }
   }
-  result.history.push_back(
-      {archive.size(), static_cast<double>(pareto_front(study, archive).size())});
+  result.history.push_back({archive.size(), static_cast<double>(archive.front().size())});
   result.method = "NSGA-II (pagmo2) + COBYLA at the front's ends (NLopt)";
   result.evaluations = archive.size();
   result.all = archive.records();

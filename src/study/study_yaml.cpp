@@ -323,13 +323,6 @@ BaseDocument read_base(const Reader& reader, const YAML::Node& node, const std::
                                          : std::filesystem::path(folder) / written;
   std::string text;
   try {
-    // A regular file only, as the poses file: a FIFO or a device could block the reader.
-    std::error_code status_error;
-    const std::filesystem::file_status status = std::filesystem::status(path, status_error);
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-      reader.fail(node.Mark(), "design",
-                  "expected a regular design file, got " + sys::quoted(path.string()));
-    }
     text = io::read_text_file(path.string(), "the design file");
   } catch (const io::InputFileError& error) {
     reader.fail(node.Mark(), "design", error.what());

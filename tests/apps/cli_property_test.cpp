@@ -70,11 +70,9 @@ std::string numbers(Rng& rng, int count) {
   return noisy(rng, 0.05) ? text + "," : text;
 }
 
-// An example design with a few values replaced, lines dropped or junk added.
-std::string design_text(Rng& rng) {
-  static const std::vector<std::string> names = {"wrist-rehab", "agile-eye", "middle-actuated",
-                                                 "non-symmetric"};
-  std::istringstream in(test::read_text(kExamples + pick(rng, names) + ".yaml"));
+// A file's text with a few values replaced, lines dropped or junk added.
+std::string mutated(Rng& rng, const std::string& text) {
+  std::istringstream in(text);
   std::string line, out;
   while (std::getline(in, line)) {
     if (noisy(rng, 0.03)) {
@@ -101,6 +99,13 @@ std::string design_text(Rng& rng) {
   return out;
 }
 
+// An example design, mutated.
+std::string design_text(Rng& rng) {
+  static const std::vector<std::string> names = {"wrist-rehab", "agile-eye", "middle-actuated",
+                                                 "non-symmetric"};
+  return mutated(rng, test::read_text(kExamples + pick(rng, names) + ".yaml"));
+}
+
 std::string poses_text(Rng& rng) {
   std::string text =
       noisy(rng, 0.3) ? pick(rng, std::vector<std::string>{"\xEF\xBB\xBFZ,Y,X", "x,y,z", "", "z,y"})
@@ -114,8 +119,10 @@ std::string poses_text(Rng& rng) {
 
 struct Scenario {
   std::vector<std::string> arguments;
-  std::set<std::string> outputs;  // files (relative to the work directory) a success may write
+  std::set<std::string> outputs;      // files (relative to the work directory) a success may write
+  std::set<std::string> output_dirs;  // directories whose every file a success may write
   bool json = false;
+  bool reports_on_status_3 = false;  // optimize without a feasible design writes its report
 };
 
 Scenario scenario(Rng& rng) {
@@ -276,87 +283,273 @@ void expect_finite_text(const std::string& text, const std::string& context) {
   }
 }
 
-TEST(CliProperty, RandomRunsKeepTheContract) {
-  const std::filesystem::path root = test::scratch_directory();
-  const std::filesystem::path work = root / "work";
-  Rng rng(20261215);
-  // 600 runs (90 s in the Release build: the map runs draw with Python); MSA_PROPERTY_RUNS sets
-  // another count (make sanitize: fewer, each run of the sanitized program being slower).
-  const char* runs_text = std::getenv("MSA_PROPERTY_RUNS");
-  const int runs = runs_text != nullptr ? std::max(50, std::atoi(runs_text)) : 600;
-  std::map<int, int> statuses;
-  for (int run = 0; run < runs; ++run) {
-    noise = pick(rng, std::vector<double>{0.0, 0.0, 0.1, 0.3, 1.0});
-    std::filesystem::remove_all(work);
-    std::filesystem::create_directories(work / "adir");
-    std::ofstream(work / "design.yaml", std::ios::binary) << design_text(rng);
-    std::ofstream(work / "poses.csv", std::ios::binary) << poses_text(rng);
-    std::ofstream(work / "existing.csv") << "previous\n";
-    std::filesystem::create_symlink("existing.csv", work / "link.csv");
-    const Scenario s = scenario(rng);
-    const auto before = snapshot(work);
-    std::string arguments = "-C " + test::quoted(work.string()) + " " + test::quoted(kCli);
-    std::string shown;
-    for (const std::string& argument : s.arguments) {
-      arguments += " " + test::quoted(argument);
-      shown += " " + test::quoted(argument);
+// Whether `name` (relative to the work directory) is one of the scenario's outputs.
+bool declared(const Scenario& s, const std::string& name) {
+  if (s.outputs.count(name) > 0 || (name == "existing.csv" && s.outputs.count("link.csv") > 0)) {
+    return true;
+  }
+  for (const std::string& dir : s.output_dirs) {
+    if (name == dir || name.rfind(dir + "/", 0) == 0) {
+      return true;
     }
-    const test::RunResult r = test::run_program("/usr/bin/env", arguments, root);
-    const std::string context = "run " + std::to_string(run) + ": msa-stiffness" + shown +
-                                "\nstderr: " + r.err.substr(0, 500) + "\ndesign:\n" +
-                                test::read_text(work / "design.yaml").substr(0, 3000);
-    ++statuses[r.status];
-    if (noise == 0.0 && r.status == 2 && std::getenv("MSA_PROPERTY_DEBUG")) {
-      std::fprintf(stderr, "%s\n", context.substr(0, 400).c_str());
+  }
+  return false;
+}
+
+// The work directory every run starts from: the inputs, a file, a link to it and a directory.
+void lay_out(const std::filesystem::path& work, Rng& rng) {
+  std::filesystem::remove_all(work);
+  std::filesystem::create_directories(work / "adir");
+  std::ofstream(work / "design.yaml", std::ios::binary) << design_text(rng);
+  std::ofstream(work / "poses.csv", std::ios::binary) << poses_text(rng);
+  std::ofstream(work / "existing.csv") << "previous\n";
+  std::filesystem::create_symlink("existing.csv", work / "link.csv");
+}
+
+// Runs one scenario in `work` and checks the contract of docs/reliability.md; returns the status.
+int run_and_check(const Scenario& s, const std::filesystem::path& root,
+                  const std::filesystem::path& work, int run, const std::string& environment) {
+  const auto before = snapshot(work);
+  std::string arguments =
+      "-C " + test::quoted(work.string()) + " " + environment + " " + test::quoted(kCli);
+  std::string shown;
+  for (const std::string& argument : s.arguments) {
+    arguments += " " + test::quoted(argument);
+    shown += " " + test::quoted(argument);
+  }
+  const test::RunResult r = test::run_program("/usr/bin/env", arguments, root);
+  const std::string context = "run " + std::to_string(run) + ": msa-stiffness" + shown +
+                              "\nstderr: " + r.err.substr(0, 500) + "\ndesign:\n" +
+                              test::read_text(work / "design.yaml").substr(0, 3000);
+  if (noise == 0.0 && r.status == 2 && std::getenv("MSA_PROPERTY_DEBUG")) {
+    std::fprintf(stderr, "%s\n", context.substr(0, 400).c_str());
+  }
+  EXPECT_TRUE(r.status == 0 || r.status == 2 || r.status == 3 || r.status == 4) << context;
+  const std::vector<std::string> lines = test::lines_of(r.err);
+  for (const std::string& line : lines) {
+    EXPECT_TRUE(printable_line(line)) << context;
+    EXPECT_LT(line.size(), 3000u) << context;
+  }
+  const auto after = snapshot(work);
+  const bool wrote = r.status == 0 || (r.status == 3 && s.reports_on_status_3);
+  if (r.status != 0) {
+    EXPECT_EQ(r.out, "") << context;
+    EXPECT_GE(lines.size(), 1u) << context;
+    for (std::size_t k = 0; k + 1 < lines.size(); ++k) {
+      EXPECT_NE(lines[k].find(": warning: "), std::string::npos) << context;
     }
-    ASSERT_TRUE(r.status == 0 || r.status == 2 || r.status == 3 || r.status == 4) << context;
-    const std::vector<std::string> lines = test::lines_of(r.err);
-    for (const std::string& line : lines) {
-      EXPECT_TRUE(printable_line(line)) << context;
-      EXPECT_LT(line.size(), 3000u) << context;
-    }
-    const auto after = snapshot(work);
-    if (r.status != 0) {
-      EXPECT_EQ(r.out, "") << context;
-      ASSERT_GE(lines.size(), 1u) << context;
-      for (std::size_t k = 0; k + 1 < lines.size(); ++k) {
-        EXPECT_NE(lines[k].find(": warning: "), std::string::npos) << context;
-      }
+    if (!wrote) {
       EXPECT_EQ(after, before) << context;  // nothing left behind, nothing changed
-      continue;
-    }
-    // Success: only the declared outputs are new or changed, and every number is finite.
-    for (const auto& [name, content] : after) {
-      const auto was = before.find(name);
-      const bool changed = was == before.end() || was->second != content;
-      const bool declared =
-          s.outputs.count(name) > 0 || (name == "existing.csv" && s.outputs.count("link.csv") > 0);
-      EXPECT_TRUE(!changed || declared) << context << "\nunexpected file: " << name;
-      if (changed && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") != 0) {
-        expect_finite_text(content, context + "\nin " + name);
-      }
-    }
-    for (const auto& [name, content] : before) {
-      EXPECT_TRUE(after.count(name) > 0) << context << "\nremoved: " << name;
-    }
-    if (s.json && !s.outputs.count("-")) {
-      const nlohmann::json document = nlohmann::json::parse(r.out, nullptr, false);
-      EXPECT_FALSE(document.is_discarded()) << context << "\nstdout: " << r.out.substr(0, 500);
-      expect_finite_json(document, context);
-    } else {
-      expect_finite_text(r.out, context);
+      return r.status;
     }
   }
-  std::filesystem::remove_all(root);
-  // The runs must reach every outcome, or the generator has gone blind.
-  for (const int status : {0, 2, 3, 4}) {
-    EXPECT_GT(statuses[status], 0) << "no run ended with status " << status;
+  // Success: only the declared outputs are new or changed, and every number is finite.
+  for (const auto& [name, content] : after) {
+    const auto was = before.find(name);
+    const bool changed = was == before.end() || was->second != content;
+    EXPECT_TRUE(!changed || declared(s, name)) << context << "\nunexpected file: " << name;
+    if (changed && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") != 0) {
+      expect_finite_text(content, context + "\nin " + name);
+    }
   }
+  for (const auto& [name, content] : before) {
+    EXPECT_TRUE(after.count(name) > 0 || declared(s, name)) << context << "\nremoved: " << name;
+  }
+  if (r.status != 0) {
+    return r.status;
+  }
+  if (s.json && !s.outputs.count("-")) {
+    const nlohmann::json document = nlohmann::json::parse(r.out, nullptr, false);
+    EXPECT_FALSE(document.is_discarded()) << context << "\nstdout: " << r.out.substr(0, 500);
+    expect_finite_json(document, context);
+  } else {
+    expect_finite_text(r.out, context);
+  }
+  return r.status;
+}
+
+// The runs must reach every outcome, or the generator has gone blind.
+void expect_every_status(const std::map<int, int>& statuses) {
   std::ostringstream summary;
   for (const auto& [status, count] : statuses) {
     summary << status << ":" << count << " ";
   }
-  RecordProperty("statuses", summary.str());
+  for (const int status : {0, 2, 3, 4}) {
+    EXPECT_GT(statuses.count(status), 0u)
+        << "no run ended with status " << status << " (" << summary.str() << ")";
+  }
+  ::testing::Test::RecordProperty("statuses", summary.str());
+}
+
+int property_runs(int default_runs, int divisor) {
+  // MSA_PROPERTY_RUNS sets another count (make sanitize: fewer, each run of the sanitized
+  // program being slower); `divisor` scales it for the slower commands.
+  const char* runs_text = std::getenv("MSA_PROPERTY_RUNS");
+  return runs_text != nullptr ? std::max(50 / divisor, std::atoi(runs_text) / divisor)
+                              : default_runs;
+}
+
+TEST(CliProperty, RandomRunsKeepTheContract) {
+  const std::filesystem::path root = test::scratch_directory();
+  const std::filesystem::path work = root / "work";
+  Rng rng(20261215);
+  // 600 runs (90 s in the Release build: the map runs draw with Python).
+  const int runs = property_runs(600, 1);
+  std::map<int, int> statuses;
+  for (int run = 0; run < runs; ++run) {
+    noise = pick(rng, std::vector<double>{0.0, 0.0, 0.1, 0.3, 1.0});
+    lay_out(work, rng);
+    const Scenario s = scenario(rng);
+    ++statuses[run_and_check(s, root, work, run, "")];
+    if (HasFatalFailure() || HasNonfatalFailure()) {
+      break;
+    }
+  }
+  std::filesystem::remove_all(root);
+  expect_every_status(statuses);
+}
+
+// The study commands (sweep, optimize), compare, mechanism, and mechanism files read by
+// stiffness and deflection (linear and --nonlinear): their inputs mutated as above.
+std::string study_text(Rng& rng) {
+  std::string text =
+      "design: " + std::string(chance(rng, 0.7) ? "design.yaml" : kExamples + "wrist-rehab.yaml") +
+      "\nworkspace: {grid: \"y:-20:20:3,x:-20:20:3\"}\n" + (chance(rng, 0.3) ? "mode: any\n" : "") +
+      "variables:\n  angles.alpha1: [40, 80]\n  proximal.section.radial: [6 mm, 20 mm]\n" +
+      (chance(rng, 0.2) ? "choices:\n  actuation: [base, middle]\n" : "") +
+      "objectives:\n  - {maximize: effective-rot-stiffness, over: " +
+      pick(rng, std::vector<std::string>{"min", "mean", "q10"}) + "}\n" +
+      (chance(rng, 0.4) ? "  - {minimize: mass}\n" : "") + "constraints:\n  - {index: mass, max: " +
+      pick(rng, std::vector<std::string>{"0.2", "0.001"}) + " kg}\n" +
+      pick(rng, std::vector<std::string>{"sweep: {method: grid, points: 3}\n",
+                                         "sweep: {method: lhs, samples: 6, seed: 2}\n"}) +
+      "optimize: {evaluations: 40, population: 8}\n";
+  return mutated(rng, text);
+}
+
+Scenario study_scenario(Rng& rng) {
+  Scenario s;
+  const std::string command =
+      pick(rng, std::vector<std::string>{"sweep", "optimize", "compare", "mechanism",
+                                         "mechanism-file", "mechanism-file"});
+  std::vector<std::vector<std::string>> groups;
+  const auto flag = [&](const std::string& name, const std::string& value) {
+    if (noisy(rng, 0.05)) {
+      groups.push_back({name});  // the value forgotten
+    } else {
+      groups.push_back({name, value});
+    }
+  };
+  const auto out_dir = [&] {
+    const std::string dir =
+        chance(rng, 0.85) ? "sdir"
+                          : pick(rng, std::vector<std::string>{"adir", "existing.csv", "/dev/null",
+                                                               "nodir/sdir", "design.yaml"});
+    flag("--out", dir);
+    s.output_dirs.insert(dir);
+  };
+  if (command == "sweep" || command == "optimize") {
+    s.arguments = {command, !noisy(rng, 0.1) ? "study.yaml" : "/dev/zero"};
+    out_dir();
+    s.reports_on_status_3 = command == "optimize";
+    if (command == "optimize" && chance(rng, 0.3)) {
+      flag("--evaluations", noisy(rng, 0.5)
+                                ? pick(rng, std::vector<std::string>{"-1", "2.5", "9", "1e9", "x"})
+                                : "20");
+    }
+    if (command == "optimize" && chance(rng, 0.3)) {
+      flag("--seed",
+           noisy(rng, 0.5) ? pick(rng, std::vector<std::string>{"-1", "4294967296", "x"}) : "7");
+    }
+    groups.push_back({"--quiet"});
+  } else if (command == "compare") {
+    s.arguments = {"compare", "design.yaml"};
+    if (chance(rng, 0.4)) {
+      s.arguments.push_back(kExamples + "agile-eye.yaml");
+    }
+    flag("--workspace",
+         noisy(rng, 0.3) ? pick(rng, std::vector<std::string>{"y:-1:1:0", "poses.csv", "adir", "q"})
+                         : pick(rng, std::vector<std::string>{"y:-20:20:4", "poses.csv",
+                                                              "y:-10:10:3,x:-10:10:2"}));
+    flag("--index", noisy(rng, 0.3) ? "nope" : "min-rot-stiffness,deflection");
+    if (chance(rng, 0.4)) {
+      flag("--quantile", noisy(rng, 0.5) ? number(rng) : "10");
+    }
+    if (chance(rng, 0.3)) {
+      flag("--wrench", numbers(rng, 6));
+    }
+    if (chance(rng, 0.3)) {
+      groups.push_back({"--modes"});
+    }
+    if (chance(rng, 0.5)) {
+      const std::string prefix =
+          chance(rng, 0.8) ? "cmp"
+                           : pick(rng, std::vector<std::string>{"adir", "/dev/stdout", "nodir/c"});
+      flag("--out", prefix);
+      for (const char* extension : {".csv", ".json", ".png"}) {
+        s.outputs.insert(prefix + extension);
+      }
+    }
+  } else if (command == "mechanism") {
+    s.arguments = {"mechanism", "design.yaml"};
+    flag("--orientation", numbers(rng, 3));
+    const std::string out = chance(rng, 0.5) ? "m.yaml" : "-";
+    flag("--out", out);
+    s.outputs.insert(out);
+  } else {
+    s.arguments = {pick(rng, std::vector<std::string>{"stiffness", "deflection", "deflection"}),
+                   "mech.yaml"};
+    if (s.arguments[0] == "deflection") {
+      if (chance(rng, 0.7)) {
+        flag("--wrench", numbers(rng, 6));
+      }
+      if (chance(rng, 0.3)) {
+        groups.push_back({"--nonlinear"});
+        flag("--steps", noisy(rng, 0.3) ? "0" : "2");
+      }
+    }
+  }
+  if (chance(rng, 0.4) && command != "sweep" && command != "optimize") {
+    groups.push_back({"--json"});
+    s.json = true;
+  }
+  std::shuffle(groups.begin(), groups.end(), rng);
+  for (const std::vector<std::string>& group : groups) {
+    s.arguments.insert(s.arguments.end(), group.begin(), group.end());
+  }
+  return s;
+}
+
+TEST(CliProperty, StudiesCompareAndMechanismFilesKeepTheContract) {
+  const std::filesystem::path root = test::scratch_directory();
+  const std::filesystem::path work = root / "work";
+  // Pictures are drawn by a stand-in interpreter that writes a PNG signature to the last argument
+  // (the picture's path): their own tests cover them, this test the commands' contract, at a
+  // fraction of the time (matplotlib takes about a second a picture).
+  const std::filesystem::path stub = root / "python-stub";
+  std::ofstream(stub)
+      << "#!/bin/sh\nfor a; do last=$a; done\nprintf '\\211PNG\\r\\n' > \"$last\"\n";
+  std::filesystem::permissions(stub, std::filesystem::perms::owner_all);
+  const std::string environment = "MSA_STIFFNESS_PYTHON=" + test::quoted(stub.string());
+  static const std::vector<std::string> mechanisms = {"delta", "wrist-rehab-home",
+                                                      "wrist-rehab-elastic-platform"};
+  Rng rng(20261225);
+  const int runs = property_runs(150, 4);
+  std::map<int, int> statuses;
+  for (int run = 0; run < runs; ++run) {
+    noise = pick(rng, std::vector<double>{0.0, 0.0, 0.1, 0.3, 1.0});
+    lay_out(work, rng);
+    std::ofstream(work / "study.yaml", std::ios::binary) << study_text(rng);
+    std::ofstream(work / "mech.yaml", std::ios::binary) << mutated(
+        rng, test::read_text(kExamples + "mechanisms/" + pick(rng, mechanisms) + ".yaml"));
+    const Scenario s = study_scenario(rng);
+    ++statuses[run_and_check(s, root, work, run, environment)];
+    if (HasFatalFailure() || HasNonfatalFailure()) {
+      break;
+    }
+  }
+  std::filesystem::remove_all(root);
+  expect_every_status(statuses);
 }
 
 }  // namespace

@@ -162,9 +162,8 @@ TEST_F(StudyReliability, ADesignThatIsAFifoIsRefused) {
   const auto study =
       write_study_file(dir_ / "s.yaml", "design: design.yaml\nworkspace: {preset: wrist}\n");
   const std::string line = error("sweep " + study.string() + " --out " + (dir_ / "o").string(), 2);
-  EXPECT_NE(line.find("s.yaml:1:9: key 'design': expected a regular design file"),
-            std::string::npos)
-      << line;
+  EXPECT_NE(line.find("s.yaml:1:9: key 'design': "), std::string::npos) << line;
+  EXPECT_NE(line.find("(it is a FIFO; expected a regular file)"), std::string::npos) << line;
 }
 
 // A run that fails after the search (here the optimum's map cannot be written) leaves the

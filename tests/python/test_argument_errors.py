@@ -207,7 +207,7 @@ def test_fields_given_as_one_string_is_a_type_error_naming_it():
     ("seed", 2**32, ValueError, r"^seed: .*got 4294967296$"),
     ("seed", 2.5, TypeError, r"^seed: .*got 2\.5 \(float\)$"),
     ("seed", True, TypeError, r"^seed: .*got True \(bool\)$"),
-    ("evaluations", -1, ValueError, r"^evaluations: expected a whole number from 10 to 10000000"),
+    ("evaluations", -1, ValueError, r"^evaluations: expected a whole number from 10 to 100000"),
     ("evaluations", 9, ValueError, r"^evaluations: .*got 9$"),
     ("evaluations", 2.5, TypeError, r"^evaluations: .*got 2\.5 \(float\)$"),
     ("evaluations", math.nan, TypeError, r"^evaluations: .*got nan \(float\)$"),
