@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "msa/constants.hpp"
+#include "msa/engine/workspace_reduction.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/poses_csv.hpp"
@@ -60,8 +61,9 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
     io::PoseCsvReader reader(in, options.workspace, space.columns);
     std::vector<std::string> extras;
     while (reader.read(4096, poses, &extras) > 0) {
-      if (poses.size() > 1000000) {
-        throw UsageError("--workspace: expected at most 1000000 poses");
+      if (poses.size() > engine::kMaxWorkspacePoses) {
+        throw UsageError("--workspace: expected at most " +
+                         std::to_string(engine::kMaxWorkspacePoses) + " poses");
       }
     }
     return poses;
@@ -75,6 +77,12 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
                      error.expected() + ", got " + error.got());
   }
   const Vector3d at_values(at[0], at[1], at[2]);
+  // One cap for every workspace evaluated as a whole (map streams larger grids).
+  if (engine::grid_cells(grid) > engine::kMaxWorkspacePoses) {
+    throw UsageError("--workspace: expected at most " + std::to_string(engine::kMaxWorkspacePoses) +
+                     " poses, got " + std::to_string(engine::grid_cells(grid)) +
+                     " cells (map streams larger grids)");
+  }
   for (std::size_t k = 0; k < engine::grid_cells(grid); ++k) {
     poses.push_back(engine::grid_cell(grid, at_values, k));
   }
@@ -92,12 +100,50 @@ struct Row {
   std::vector<IndexSummary> indices;  // empty when no pose is reachable
 };
 
-double quantile_of(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(values.size() - 1, below + 1);
-  return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+struct WorkspaceBuffers {
+  std::vector<Vector3d> chunk;
+  std::vector<spm::PoseResult> results;
+};
+
+// One row: a design in a mode and actuation over the workspace, in chunks (the study's path).
+Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
+                const std::vector<const spm::PoseIndex*>& indices, const spm::BatchRequest& request,
+                const CompareOptions& options, WorkspaceBuffers& buffers) {
+  std::vector<engine::WorkspaceReduction> reductions;
+  for (const spm::PoseIndex* index : indices) {
+    reductions.emplace_back(spm::larger_is_better(*index), true);
+  }
+  std::size_t ok = 0;
+  engine::evaluate_workspace_in_chunks(
+      poses, buffers.chunk, buffers.results,
+      [&](const std::vector<Vector3d>& chunk, std::vector<spm::PoseResult>& results) {
+        space.evaluate(chunk, request, options.threads, results, {});
+      },
+      [&](std::size_t first, const std::vector<Vector3d>& chunk,
+          const std::vector<spm::PoseResult>& results) {
+        for (std::size_t k = 0; k < chunk.size(); ++k) {
+          if (results[k].status != spm::PoseStatus::ok) {
+            continue;
+          }
+          ++ok;
+          for (std::size_t i = 0; i < indices.size(); ++i) {
+            reductions[i].add(indices[i]->value(results[k]), first + k);
+          }
+        }
+      });
+  Row row{space.design_name, space.mode, space.actuation, 0.0, {}};
+  row.reachable = poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
+  for (std::size_t i = 0; i < indices.size() && ok > 0; ++i) {
+    engine::WorkspaceReduction& r = reductions[i];
+    IndexSummary summary;
+    summary.min = r.min();
+    summary.max = r.max();
+    summary.mean = r.mean();
+    summary.quantile = r.quantile(options.quantile / 100.0);
+    summary.worst = poses[r.worst_pose()];
+    row.indices.push_back(summary);
+  }
+  return row;
 }
 
 int run_compare(const CompareOptions& options) {
@@ -124,7 +170,7 @@ int run_compare(const CompareOptions& options) {
   std::string kind;
   const std::vector<Vector3d> poses = workspace_poses(options, first, kind);
   std::vector<Row> rows;
-  std::vector<spm::PoseResult> results;
+  WorkspaceBuffers buffers;
   for (std::size_t d = 0; d < bases.size(); ++d) {
     const PoseSpace& base = bases[d];
     const std::string& path = options.designs[d];
@@ -147,45 +193,7 @@ int run_compare(const CompareOptions& options) {
     for (const std::string& scheme : schemes) {
       for (const std::string& mode : modes) {
         const PoseSpace space = base.variant(mode, scheme);
-        space.evaluate(poses, request, options.threads, results, {});
-        Row row{space.design_name, space.mode, space.actuation, 0.0, {}};
-        std::size_t ok = 0;
-        for (const spm::PoseResult& r : results) {
-          ok += r.status == spm::PoseStatus::ok ? 1 : 0;
-        }
-        row.reachable =
-            poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
-        if (ok > 0) {
-          for (const spm::PoseIndex* index : indices) {
-            std::vector<double> values;
-            IndexSummary summary;
-            const bool better_large = spm::larger_is_better(*index);
-            double worst = 0.0;
-            bool first_value = true;
-            for (std::size_t k = 0; k < results.size(); ++k) {
-              if (results[k].status != spm::PoseStatus::ok) {
-                continue;
-              }
-              const double v = index->value(results[k]);
-              values.push_back(v);
-              if (first_value || (better_large ? v < worst : v > worst)) {
-                worst = v;
-                summary.worst = poses[k];
-                first_value = false;
-              }
-            }
-            double sum = 0.0;
-            for (const double v : values) {
-              sum += v;
-            }
-            summary.min = *std::min_element(values.begin(), values.end());
-            summary.max = *std::max_element(values.begin(), values.end());
-            summary.mean = sum / static_cast<double>(values.size());
-            summary.quantile = quantile_of(values, options.quantile / 100.0);
-            row.indices.push_back(summary);
-          }
-        }
-        rows.push_back(row);
+        rows.push_back(compare_row(space, poses, indices, request, options, buffers));
       }
     }
   }

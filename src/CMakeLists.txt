@@ -24,6 +24,7 @@ add_library(msa_engine
   engine/stiffness_matrix.cpp
   engine/pose_result.cpp
   engine/pose_indices.cpp
+  engine/workspace_reduction.cpp
   engine/pose_grid.cpp
 )
 target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

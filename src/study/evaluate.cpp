@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "msa/constants.hpp"
+#include "msa/engine/workspace_reduction.hpp"
 #include "msa/errors.hpp"
 #include "msa/study/study.hpp"
 
@@ -35,17 +36,6 @@ double property_value(const RobotDesign& design, const std::string& name, double
   return reachable;
 }
 
-// Linear interpolation between order statistics (numpy's default "linear" method), so that a
-// user can recompute any qNN from the pose values.
-double quantile_of(std::vector<double>& values, double q) {
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(values.size() - 1, below + 1);
-  const double fraction = position - static_cast<double>(below);
-  return values[below] + fraction * (values[above] - values[below]);
-}
-
 // The index of a pose measure and whether its worst value is its smallest.
 struct PoseMeasureRef {
   const engine::PoseIndex* index = nullptr;  // nullptr: clearance
@@ -59,43 +49,22 @@ PoseMeasureRef pose_measure(const std::string& name) {
   return {name == "clearance" ? nullptr : engine::find_pose_index(name)};
 }
 
-// One measure reduced over the usable poses as they arrive, chunk after chunk: the minimum, the
-// maximum, the sum in pose order (so the mean is the same for any chunk size), the worst pose
-// (the first of the worst values) and, for a quantile only, every value.
+// A pose measure, the sense of its worst value, and its reduction over the usable poses.
 struct MeasureReduction {
   const Measure* measure = nullptr;
-  bool worst_is_smallest = true;
   PoseMeasureRef ref;
-  double min = std::numeric_limits<double>::infinity();
-  double max = -std::numeric_limits<double>::infinity();
-  double sum = 0.0;
-  std::size_t count = 0;
-  std::size_t worst_pose = 0;
-  std::vector<double>* values = nullptr;  // quantile: a buffer of EvaluationBuffers
+  engine::WorkspaceReduction reduction;
 
-  void add(double v, std::size_t pose) {
-    if (count == 0 || (worst_is_smallest ? v < worst() : v > worst())) {
-      worst_pose = pose;
-    }
-    min = std::min(min, v);
-    max = std::max(max, v);
-    sum += v;
-    ++count;
-    if (values != nullptr) {
-      values->push_back(v);
-    }
-  }
-  double worst() const { return worst_is_smallest ? min : max; }
-  double value() const {
+  double value() {
     switch (measure->over) {
       case Aggregate::min:
-        return min;
+        return reduction.min();
       case Aggregate::max:
-        return max;
+        return reduction.max();
       case Aggregate::mean:
-        return sum / static_cast<double>(count);
+        return reduction.mean();
       case Aggregate::quantile:
-        return quantile_of(*values, measure->quantile);
+        return reduction.quantile(measure->quantile);
       case Aggregate::none:
         break;
     }
@@ -104,11 +73,13 @@ struct MeasureReduction {
 };
 
 // The objectives' then the constraints' pose measures, each with the sense of its worst value.
-std::vector<MeasureReduction> pose_reductions(const Study& study, EvaluationBuffers& buffers) {
+std::vector<MeasureReduction> pose_reductions(const Study& study) {
   std::vector<MeasureReduction> reductions;
   const auto add = [&](const Measure& m, bool worst_is_smallest) {
     if (is_pose_measure(m.index)) {
-      reductions.push_back({&m, worst_is_smallest, pose_measure(m.index)});
+      reductions.push_back(
+          {&m, pose_measure(m.index),
+           engine::WorkspaceReduction(worst_is_smallest, m.over == Aggregate::quantile)});
     }
   };
   for (const Objective& o : study.objectives) {
@@ -116,13 +87,6 @@ std::vector<MeasureReduction> pose_reductions(const Study& study, EvaluationBuff
   }
   for (const Constraint& c : study.constraints) {
     add(c.measure, c.min.has_value());
-  }
-  buffers.values.resize(reductions.size());
-  for (std::size_t k = 0; k < reductions.size(); ++k) {
-    if (reductions[k].measure->over == Aggregate::quantile) {
-      buffers.values[k].clear();
-      reductions[k].values = &buffers.values[k];
-    }
   }
   return reductions;
 }
@@ -134,37 +98,38 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
   e.valid = true;
   e.mode = mode;
   const std::vector<Vector3d>& poses = study.workspace.poses;
-  std::vector<MeasureReduction> reductions = pose_reductions(study, buffers);
-  // The workspace in chunks (engine::kWorkspaceChunk): the results of one chunk at a time.
+  std::vector<MeasureReduction> reductions = pose_reductions(study);
   std::size_t ok = 0;
-  for (std::size_t first = 0; first < poses.size(); first += engine::kWorkspaceChunk) {
-    const std::size_t count = std::min(engine::kWorkspaceChunk, poses.size() - first);
-    buffers.chunk.assign(poses.begin() + static_cast<std::ptrdiff_t>(first),
-                         poses.begin() + static_cast<std::ptrdiff_t>(first + count));
-    evaluate(mode, buffers.chunk, buffers.results);
-    for (std::size_t k = 0; k < count; ++k) {
-      const engine::PoseResult& r = buffers.results[k];
-      if (r.status != engine::PoseStatus::ok) {
-        continue;
-      }
-      ++ok;
-      const double clearance_value = clearance ? clearance(buffers.chunk[k], r) : kNaN;
-      for (MeasureReduction& reduction : reductions) {
-        reduction.add(pose_value(reduction.ref, r, clearance_value), first + k);
-      }
-    }
-  }
+  engine::evaluate_workspace_in_chunks(
+      poses, buffers.chunk, buffers.results,
+      [&](const std::vector<Vector3d>& chunk, std::vector<engine::PoseResult>& results) {
+        evaluate(mode, chunk, results);
+      },
+      [&](std::size_t first, const std::vector<Vector3d>& chunk,
+          const std::vector<engine::PoseResult>& results) {
+        for (std::size_t k = 0; k < chunk.size(); ++k) {
+          const engine::PoseResult& r = results[k];
+          if (r.status != engine::PoseStatus::ok) {
+            continue;
+          }
+          ++ok;
+          const double clearance_value = clearance ? clearance(chunk[k], r) : kNaN;
+          for (MeasureReduction& m : reductions) {
+            m.reduction.add(pose_value(m.ref, r, clearance_value), first + k);
+          }
+        }
+      });
   e.reachable = poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
   if (!reductions.empty() && ok > 0) {
     // Where the first pose measure (of the objectives, else of the constraints) is worst.
-    e.worst_pose = poses[reductions.front().worst_pose];
+    e.worst_pose = poses[reductions.front().reduction.worst_pose()];
   }
   std::size_t next_reduction = 0;
   const auto measure_value = [&](const Measure& m, bool) {
     if (!is_pose_measure(m.index)) {
       return property_value(design, m.index, e.reachable);
     }
-    const MeasureReduction& reduction = reductions[next_reduction++];
+    MeasureReduction& reduction = reductions[next_reduction++];
     return ok == 0 ? kNaN : reduction.value();
   };
 

@@ -161,7 +161,6 @@ struct Evaluation {
 struct EvaluationBuffers {
   std::vector<Vector3d> chunk;              ///< the poses of one chunk of the workspace
   std::vector<engine::PoseResult> results;  ///< their results
-  std::vector<std::vector<double>> values;  ///< per measure with a quantile: its pose values
 };
 
 /// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping
