@@ -352,249 +352,269 @@ class MechanismReader {
           element["name"] ? element["name"].Mark() : element.Mark(), key + ".name",
           "expected a name no other element has, got " + sys::quoted(result.name) + " again");
     }
-    const std::string label = result.name;
-    const auto ends = [&]() {
-      const YAML::Node from = reader_.required(element, key, "from");
-      const YAML::Node to = reader_.required(element, key, "to");
-      const int i =
-          node_index(reader_.text(from, key + ".from", "a node name"), from, key + ".from");
-      const int j = node_index(reader_.text(to, key + ".to", "a node name"), to, key + ".to");
-      if (i == j) {
-        reader_.fail(to.Mark(), key + ".to",
-                     "expected a node other than 'from' (an element joins two nodes), got " +
-                         sys::quoted(to.Scalar()) + " again");
-      }
-      return std::pair<int, int>(i, j);
-    };
     if (type == "beam") {
-      reader_.mapping(element, key,
-                      {"type", "name", "from", "to", "section", "material", "y", "beam_theory"});
-      const std::pair<int, int> nodes = ends();
-      const int i = nodes.first;
-      const int j = nodes.second;
-      const Section section = section_of(element, key);
-      const Material material = material_of(element, key);
-      const Vector3d p = points_[static_cast<std::size_t>(i)];
-      const Vector3d q = points_[static_cast<std::size_t>(j)];
-      const Vector3d axis = q - p;
-      if (!(axis.norm() >= kMinElementLength)) {
-        reader_.fail(element.Mark(), key,
-                     "expected a beam of at least " + bound_text(kMinElementLength) +
-                         " m from 'from' to 'to', got " + format_value(axis.norm()) + " m");
-      }
-      // The section's radial axis: `y` when given, else the global axis least aligned with the
-      // beam (any is right for a symmetric section).
-      Vector3d y_hint;
-      if (element["y"]) {
-        y_hint = read_direction(element["y"], key + ".y");
-      } else {
-        Eigen::Index least = 0;
-        axis.cwiseAbs().minCoeff(&least);
-        y_hint = Vector3d::Unit(least);
-      }
-      const BeamTheory theory = element_theory(element, key);
-      const Matrix3d frame =
-          reader_.located(element, key, [&] { return straight_beam_frame(p, q, y_hint); });
-      const StraightBeam beam = reader_.located(
-          element, key, [&] { return make_straight_beam(axis.norm(), section, material, theory); });
-      result.compliance = rotate_6x6(straight_beam_tip_compliance(beam), frame);
-      result.frame = frame;
-      std::ostringstream description;
-      description.precision(6);
-      description << "straight beam, " << axis.norm() << " m";
-      result.description = description.str();
-      reader_.located(element, key, [&] {
-        builder_.add_element_stiffness(i, j, straight_beam_global_stiffness(beam, frame), label);
-        return 0;
-      });
+      read_beam(element, key, result);
     } else if (type == "arc") {
-      reader_.mapping(
-          element, key,
-          {"type", "name", "from", "to", "centre", "normal", "section", "material", "beam_theory"});
-      const std::pair<int, int> nodes = ends();
-      const int i = nodes.first;
-      const int j = nodes.second;
-      const Vector3d centre = read_point(reader_.required(element, key, "centre"), key + ".centre");
-      const Vector3d start = points_[static_cast<std::size_t>(i)] - centre;
-      const Vector3d tip = points_[static_cast<std::size_t>(j)] - centre;
-      const double radius = start.norm();
-      if (!(radius >= kMinElementLength)) {
-        reader_.fail(element["centre"].Mark(), key + ".centre",
-                     "expected an arc of radius at least " + bound_text(kMinElementLength) +
-                         " m (the distance from 'centre' to 'from'), got " + format_value(radius) +
-                         " m");
-      }
-      if (std::abs(tip.norm() - radius) > 1e-9 * radius) {
-        reader_.fail(element["centre"].Mark(), key + ".centre",
-                     "expected a point equidistant from 'from' and 'to' (the arc's centre), got "
-                     "distances " +
-                         format_value(radius) + " m and " + format_value(tip.norm()) + " m");
-      }
-      // The arc runs from `from` to `to` by a right-handed turn about its normal: `normal` when
-      // given (arcs beyond 180 deg), else the shorter arc.
-      Vector3d normal = start.cross(tip);
-      if (element["normal"]) {
-        const Vector3d given = read_direction(element["normal"], key + ".normal");
-        if (std::abs(given.dot(start)) > 1e-9 * radius ||
-            std::abs(given.dot(tip)) > 1e-9 * radius) {
-          reader_.fail(element["normal"].Mark(), key + ".normal",
-                       "expected the normal of the arc's plane (perpendicular to centre->from and "
-                       "centre->to)");
-        }
-        normal = given;
-      } else if (!(normal.norm() > 1e-9 * radius * radius)) {
-        reader_.fail(element["centre"].Mark(), key,
-                     "'from', 'to' and 'centre' are aligned: give the arc plane's 'normal'");
-      }
-      normal.normalize();
-      double angle = std::atan2(start.cross(tip).dot(normal), start.dot(tip));
-      if (angle <= 0.0) {
-        angle += 2.0 * kPi;
-      }
-      const Section section = section_of(element, key);
-      const Material material = material_of(element, key);
-      const BeamTheory theory = element_theory(element, key);
-      const CurvedBeam beam = reader_.located(
-          element, key, [&] { return make_curved_beam(radius, angle, section, material, theory); });
-      const ArcPlacement placement{centre, start / radius, normal};
-      result.compliance = curved_beam_global_tip_compliance(beam, placement);
-      result.frame = arc_tip_frame(beam, placement);
-      std::ostringstream description;
-      description.precision(6);
-      description << "circular arc, radius " << radius << " m, " << angle / kDegree << " deg";
-      result.description = description.str();
-      reader_.located(element, key, [&] {
-        builder_.add_flexible_link(i, j, *result.compliance, label);
-        return 0;
-      });
+      read_arc(element, key, result);
     } else if (type == "rigid") {
       reader_.mapping(element, key, {"type", "name", "from", "to"});
-      const std::pair<int, int> nodes = ends();
+      const std::pair<int, int> nodes = ends(element, key);
       const int i = nodes.first;
       const int j = nodes.second;
       result.description = "rigid link";
-      builder_.add_rigid_link(i, j, label);
+      builder_.add_rigid_link(i, j, result.name);
     } else if (type == "joint") {
-      reader_.mapping(element, key,
-                      {"type", "name", "from", "to", "joint", "axis", "axes", "stiffness"});
-      const std::pair<int, int> nodes = ends();
-      const int i = nodes.first;
-      const int j = nodes.second;
-      const YAML::Node kind_node = reader_.required(element, key, "joint");
-      const std::string kind = reader_.text(kind_node, key + ".joint",
-                                            "revolute, prismatic, universal, spherical or weld");
-      Joint joint;
-      const auto no_key = [&](const char* name) {
-        if (element[name]) {
-          reader_.fail(element[name].Mark(), key + "." + name,
-                       "a " + kind + " joint has no '" + name + "'");
-        }
-      };
-      if (kind == "revolute" || kind == "prismatic") {
-        no_key("axes");
-        const Vector3d axis = read_direction(reader_.required(element, key, "axis"), key + ".axis");
-        double stiffness = 0.0;
-        if (const YAML::Node k = element["stiffness"]) {
-          stiffness = kind == "revolute" ? reader_.quantity(k, key + ".stiffness",
-                                                            QuantityKind::torsional_stiffness)
-                                         : reader_.number(k, key + ".stiffness", "N/m");
-          if (stiffness != 0.0 &&
-              !(stiffness >= kMinSpringStiffness && stiffness <= kMaxSpringStiffness)) {
-            reader_.fail(k.Mark(), key + ".stiffness",
-                         "expected 0 (passive) or a stiffness in [" +
-                             bound_text(kMinSpringStiffness) + ", " +
-                             bound_text(kMaxSpringStiffness) + "], got " +
-                             Reader::as_written(k, format_value(stiffness)));
-          }
-        }
-        joint =
-            kind == "revolute" ? revolute_joint(axis, stiffness) : prismatic_joint(axis, stiffness);
-        result.description = kind + " joint, " +
-                             (stiffness > 0.0 ? "elastic " + format_value(stiffness) +
-                                                    (kind == "revolute" ? " N m/rad" : " N/m")
-                                              : std::string("passive"));
-      } else if (kind == "universal") {
-        no_key("axis");
-        no_key("stiffness");
-        const YAML::Node axes = reader_.required(element, key, "axes");
-        if (!axes.IsSequence() || axes.size() != 2) {
-          reader_.fail(reader_.where(axes), key + ".axes",
-                       "expected two directions [[x, y, z], [x, y, z]]");
-        }
-        const Vector3d a = read_direction(axes[0], key + ".axes[0]");
-        const Vector3d b = read_direction(axes[1], key + ".axes[1]");
-        if (a.cross(b).norm() < 1e-6) {
-          reader_.fail(axes.Mark(), key + ".axes", "expected two axes that are not parallel");
-        }
-        joint = universal_joint(a, b);
-        result.description = "universal joint, passive";
-      } else if (kind == "spherical" || kind == "weld") {
-        no_key("axis");
-        no_key("axes");
-        no_key("stiffness");
-        joint = kind == "spherical" ? spherical_joint() : rigid_joint();
-        result.description = kind + " joint" + (kind == "spherical" ? ", passive" : "");
-      } else {
-        reader_.fail(
-            kind_node.Mark(), key + ".joint",
-            "expected revolute, prismatic, universal, spherical or weld, got " + sys::quoted(kind));
-      }
-      reader_.located(element, key, [&] {
-        builder_.add_joint(i, j, joint, label);
-        return 0;
-      });
+      read_joint(element, key, result);
     } else if (type == "compliance") {
-      reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
-      const std::pair<int, int> nodes = ends();
-      const int i = nodes.first;
-      const int j = nodes.second;
-      const YAML::Node matrix = reader_.required(element, key, "matrix");
-      const Matrix6d C =
-          read_matrix<6>(matrix, key + ".matrix", kMaxComplianceEntry, 1.0 / kMaxSpringStiffness);
-      result.compliance = C;
-      result.description = "flexible element given by its compliance";
-      reader_.located(element, key, [&] {
-        builder_.add_flexible_link(i, j, C, label);
-        return 0;
-      });
-      // Positive definite (checked above) is not enough: a nearly singular C would give a
-      // stiffness C^-1 past any bound.
-      const double smallest =
-          Eigen::SelfAdjointEigenSolver<Matrix6d>(C, Eigen::EigenvaluesOnly).eigenvalues()(0);
-      if (!(smallest * kMaxSpringStiffness >= 1.0)) {
-        reader_.fail(matrix.Mark(), key + ".matrix",
-                     "expected a compliance whose stiffness C^-1 is at most " +
-                         bound_text(kMaxSpringStiffness) +
-                         " (SI; its smallest eigenvalue at least " +
-                         bound_text(1.0 / kMaxSpringStiffness) +
-                         "), got a smallest eigenvalue of " + format_value(smallest));
-      }
+      read_compliance(element, key, result);
     } else if (type == "stiffness") {
-      reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
-      const std::pair<int, int> nodes = ends();
-      const int i = nodes.first;
-      const int j = nodes.second;
-      const YAML::Node matrix = reader_.required(element, key, "matrix");
-      const Matrix12d K = read_matrix<12>(matrix, key + ".matrix", kMaxStiffnessEntry, 0.0);
-      // A stiffness of 1e-300 everywhere would pass the checks below (they are relative) and make
-      // the deflection overflow.
-      if (!(K.cwiseAbs().maxCoeff() >= kMinSpringStiffness)) {
-        reader_.fail(matrix.Mark(), key + ".matrix",
-                     "expected a stiffness whose largest entry is at least " +
-                         bound_text(kMinSpringStiffness) + " (SI), got " +
-                         format_value(K.cwiseAbs().maxCoeff()));
-      }
-      result.description = "flexible element given by its 12x12 stiffness";
-      reader_.located(element, key, [&] {
-        builder_.add_element_stiffness(i, j, K, label);
-        return 0;
-      });
+      read_stiffness(element, key, result);
     } else {
       reader_.fail(
           element["type"].Mark(), key + ".type",
           "expected beam, arc, rigid, joint, compliance or stiffness, got " + sys::quoted(type));
     }
     return result;
+  }
+
+  // The element's two nodes, checked different.
+  std::pair<int, int> ends(const YAML::Node& element, const std::string& key) const {
+    const YAML::Node from = reader_.required(element, key, "from");
+    const YAML::Node to = reader_.required(element, key, "to");
+    const int i = node_index(reader_.text(from, key + ".from", "a node name"), from, key + ".from");
+    const int j = node_index(reader_.text(to, key + ".to", "a node name"), to, key + ".to");
+    if (i == j) {
+      reader_.fail(to.Mark(), key + ".to",
+                   "expected a node other than 'from' (an element joins two nodes), got " +
+                       sys::quoted(to.Scalar()) + " again");
+    }
+    return {i, j};
+  }
+
+  void read_beam(const YAML::Node& element, const std::string& key, MechanismElement& result) {
+    reader_.mapping(element, key,
+                    {"type", "name", "from", "to", "section", "material", "y", "beam_theory"});
+    const std::pair<int, int> nodes = ends(element, key);
+    const int i = nodes.first;
+    const int j = nodes.second;
+    const Section section = section_of(element, key);
+    const Material material = material_of(element, key);
+    const Vector3d p = points_[static_cast<std::size_t>(i)];
+    const Vector3d q = points_[static_cast<std::size_t>(j)];
+    const Vector3d axis = q - p;
+    if (!(axis.norm() >= kMinElementLength)) {
+      reader_.fail(element.Mark(), key,
+                   "expected a beam of at least " + bound_text(kMinElementLength) +
+                       " m from 'from' to 'to', got " + format_value(axis.norm()) + " m");
+    }
+    // The section's radial axis: `y` when given, else the global axis least aligned with the
+    // beam (any is right for a symmetric section).
+    Vector3d y_hint;
+    if (element["y"]) {
+      y_hint = read_direction(element["y"], key + ".y");
+    } else {
+      Eigen::Index least = 0;
+      axis.cwiseAbs().minCoeff(&least);
+      y_hint = Vector3d::Unit(least);
+    }
+    const BeamTheory theory = element_theory(element, key);
+    const Matrix3d frame =
+        reader_.located(element, key, [&] { return straight_beam_frame(p, q, y_hint); });
+    const StraightBeam beam = reader_.located(
+        element, key, [&] { return make_straight_beam(axis.norm(), section, material, theory); });
+    result.compliance = rotate_6x6(straight_beam_tip_compliance(beam), frame);
+    result.frame = frame;
+    std::ostringstream description;
+    description.precision(6);
+    description << "straight beam, " << axis.norm() << " m";
+    result.description = description.str();
+    reader_.located(element, key, [&] {
+      builder_.add_element_stiffness(i, j, straight_beam_global_stiffness(beam, frame),
+                                     result.name);
+      return 0;
+    });
+  }
+
+  void read_arc(const YAML::Node& element, const std::string& key, MechanismElement& result) {
+    reader_.mapping(
+        element, key,
+        {"type", "name", "from", "to", "centre", "normal", "section", "material", "beam_theory"});
+    const std::pair<int, int> nodes = ends(element, key);
+    const int i = nodes.first;
+    const int j = nodes.second;
+    const Vector3d centre = read_point(reader_.required(element, key, "centre"), key + ".centre");
+    const Vector3d start = points_[static_cast<std::size_t>(i)] - centre;
+    const Vector3d tip = points_[static_cast<std::size_t>(j)] - centre;
+    const double radius = start.norm();
+    if (!(radius >= kMinElementLength)) {
+      reader_.fail(element["centre"].Mark(), key + ".centre",
+                   "expected an arc of radius at least " + bound_text(kMinElementLength) +
+                       " m (the distance from 'centre' to 'from'), got " + format_value(radius) +
+                       " m");
+    }
+    if (std::abs(tip.norm() - radius) > 1e-9 * radius) {
+      reader_.fail(element["centre"].Mark(), key + ".centre",
+                   "expected a point equidistant from 'from' and 'to' (the arc's centre), got "
+                   "distances " +
+                       format_value(radius) + " m and " + format_value(tip.norm()) + " m");
+    }
+    // The arc runs from `from` to `to` by a right-handed turn about its normal: `normal` when
+    // given (arcs beyond 180 deg), else the shorter arc.
+    Vector3d normal = start.cross(tip);
+    if (element["normal"]) {
+      const Vector3d given = read_direction(element["normal"], key + ".normal");
+      if (std::abs(given.dot(start)) > 1e-9 * radius || std::abs(given.dot(tip)) > 1e-9 * radius) {
+        reader_.fail(element["normal"].Mark(), key + ".normal",
+                     "expected the normal of the arc's plane (perpendicular to centre->from and "
+                     "centre->to)");
+      }
+      normal = given;
+    } else if (!(normal.norm() > 1e-9 * radius * radius)) {
+      reader_.fail(element["centre"].Mark(), key,
+                   "'from', 'to' and 'centre' are aligned: give the arc plane's 'normal'");
+    }
+    normal.normalize();
+    double angle = std::atan2(start.cross(tip).dot(normal), start.dot(tip));
+    if (angle <= 0.0) {
+      angle += 2.0 * kPi;
+    }
+    const Section section = section_of(element, key);
+    const Material material = material_of(element, key);
+    const BeamTheory theory = element_theory(element, key);
+    const CurvedBeam beam = reader_.located(
+        element, key, [&] { return make_curved_beam(radius, angle, section, material, theory); });
+    const ArcPlacement placement{centre, start / radius, normal};
+    result.compliance = curved_beam_global_tip_compliance(beam, placement);
+    result.frame = arc_tip_frame(beam, placement);
+    std::ostringstream description;
+    description.precision(6);
+    description << "circular arc, radius " << radius << " m, " << angle / kDegree << " deg";
+    result.description = description.str();
+    reader_.located(element, key, [&] {
+      builder_.add_flexible_link(i, j, *result.compliance, result.name);
+      return 0;
+    });
+  }
+
+  void read_joint(const YAML::Node& element, const std::string& key, MechanismElement& result) {
+    reader_.mapping(element, key,
+                    {"type", "name", "from", "to", "joint", "axis", "axes", "stiffness"});
+    const std::pair<int, int> nodes = ends(element, key);
+    const int i = nodes.first;
+    const int j = nodes.second;
+    const YAML::Node kind_node = reader_.required(element, key, "joint");
+    const std::string kind = reader_.text(kind_node, key + ".joint",
+                                          "revolute, prismatic, universal, spherical or weld");
+    Joint joint;
+    const auto no_key = [&](const char* name) {
+      if (element[name]) {
+        reader_.fail(element[name].Mark(), key + "." + name,
+                     "a " + kind + " joint has no '" + name + "'");
+      }
+    };
+    if (kind == "revolute" || kind == "prismatic") {
+      no_key("axes");
+      const Vector3d axis = read_direction(reader_.required(element, key, "axis"), key + ".axis");
+      double stiffness = 0.0;
+      if (const YAML::Node k = element["stiffness"]) {
+        stiffness = kind == "revolute"
+                        ? reader_.quantity(k, key + ".stiffness", QuantityKind::torsional_stiffness)
+                        : reader_.number(k, key + ".stiffness", "N/m");
+        if (stiffness != 0.0 &&
+            !(stiffness >= kMinSpringStiffness && stiffness <= kMaxSpringStiffness)) {
+          reader_.fail(k.Mark(), key + ".stiffness",
+                       "expected 0 (passive) or a stiffness in [" +
+                           bound_text(kMinSpringStiffness) + ", " +
+                           bound_text(kMaxSpringStiffness) + "], got " +
+                           Reader::as_written(k, format_value(stiffness)));
+        }
+      }
+      joint =
+          kind == "revolute" ? revolute_joint(axis, stiffness) : prismatic_joint(axis, stiffness);
+      result.description = kind + " joint, " +
+                           (stiffness > 0.0 ? "elastic " + format_value(stiffness) +
+                                                  (kind == "revolute" ? " N m/rad" : " N/m")
+                                            : std::string("passive"));
+    } else if (kind == "universal") {
+      no_key("axis");
+      no_key("stiffness");
+      const YAML::Node axes = reader_.required(element, key, "axes");
+      if (!axes.IsSequence() || axes.size() != 2) {
+        reader_.fail(reader_.where(axes), key + ".axes",
+                     "expected two directions [[x, y, z], [x, y, z]]");
+      }
+      const Vector3d a = read_direction(axes[0], key + ".axes[0]");
+      const Vector3d b = read_direction(axes[1], key + ".axes[1]");
+      if (a.cross(b).norm() < 1e-6) {
+        reader_.fail(axes.Mark(), key + ".axes", "expected two axes that are not parallel");
+      }
+      joint = universal_joint(a, b);
+      result.description = "universal joint, passive";
+    } else if (kind == "spherical" || kind == "weld") {
+      no_key("axis");
+      no_key("axes");
+      no_key("stiffness");
+      joint = kind == "spherical" ? spherical_joint() : rigid_joint();
+      result.description = kind + " joint" + (kind == "spherical" ? ", passive" : "");
+    } else {
+      reader_.fail(
+          kind_node.Mark(), key + ".joint",
+          "expected revolute, prismatic, universal, spherical or weld, got " + sys::quoted(kind));
+    }
+    reader_.located(element, key, [&] {
+      builder_.add_joint(i, j, joint, result.name);
+      return 0;
+    });
+  }
+
+  void read_compliance(const YAML::Node& element, const std::string& key,
+                       MechanismElement& result) {
+    reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
+    const std::pair<int, int> nodes = ends(element, key);
+    const int i = nodes.first;
+    const int j = nodes.second;
+    const YAML::Node matrix = reader_.required(element, key, "matrix");
+    const Matrix6d C =
+        read_matrix<6>(matrix, key + ".matrix", kMaxComplianceEntry, 1.0 / kMaxSpringStiffness);
+    result.compliance = C;
+    result.description = "flexible element given by its compliance";
+    reader_.located(element, key, [&] {
+      builder_.add_flexible_link(i, j, C, result.name);
+      return 0;
+    });
+    // Positive definite (checked above) is not enough: a nearly singular C would give a
+    // stiffness C^-1 past any bound.
+    const double smallest =
+        Eigen::SelfAdjointEigenSolver<Matrix6d>(C, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    if (!(smallest * kMaxSpringStiffness >= 1.0)) {
+      reader_.fail(matrix.Mark(), key + ".matrix",
+                   "expected a compliance whose stiffness C^-1 is at most " +
+                       bound_text(kMaxSpringStiffness) + " (SI; its smallest eigenvalue at least " +
+                       bound_text(1.0 / kMaxSpringStiffness) + "), got a smallest eigenvalue of " +
+                       format_value(smallest));
+    }
+  }
+
+  void read_stiffness(const YAML::Node& element, const std::string& key, MechanismElement& result) {
+    reader_.mapping(element, key, {"type", "name", "from", "to", "matrix"});
+    const std::pair<int, int> nodes = ends(element, key);
+    const int i = nodes.first;
+    const int j = nodes.second;
+    const YAML::Node matrix = reader_.required(element, key, "matrix");
+    const Matrix12d K = read_matrix<12>(matrix, key + ".matrix", kMaxStiffnessEntry, 0.0);
+    // A stiffness of 1e-300 everywhere would pass the checks below (they are relative) and make
+    // the deflection overflow.
+    if (!(K.cwiseAbs().maxCoeff() >= kMinSpringStiffness)) {
+      reader_.fail(matrix.Mark(), key + ".matrix",
+                   "expected a stiffness whose largest entry is at least " +
+                       bound_text(kMinSpringStiffness) + " (SI), got " +
+                       format_value(K.cwiseAbs().maxCoeff()));
+    }
+    result.description = "flexible element given by its 12x12 stiffness";
+    reader_.located(element, key, [&] {
+      builder_.add_element_stiffness(i, j, K, result.name);
+      return 0;
+    });
   }
 
   BeamTheory element_theory(const YAML::Node& element, const std::string& key) const {
