@@ -13,16 +13,19 @@ void add_nonlinear_options(CLI::App& command, NonlinearRequest& request, bool se
                            const std::string& what) {
   command.add_flag(request.flag, request.enabled, what);
   command
-      .add_option(
-          "--steps", request.load_steps,
-          "with " + request.flag + ": equal load steps from zero to the wrench (default 10)")
-      ->check(CLI::Range(1, 10000));
+      .add_option("--steps", request.load_steps,
+                  "with " + request.flag +
+                      ": equal load steps from zero to the wrench (default 10, at most " +
+                      std::to_string(engine::kMaxLoadSteps) + ")")
+      ->check(CLI::Range(1, engine::kMaxLoadSteps));
   if (segments) {
     command
         .add_option("--link-segments", request.link_segments,
                     "with " + request.flag +
-                        ": arcs per curved link, each one co-rotational element (default 4)")
-        ->check(CLI::Range(1, 64));
+                        ": arcs per curved link, each one co-rotational element (default 4, at "
+                        "most " +
+                        std::to_string(kMaxLinkSegments) + ")")
+        ->check(CLI::Range(1, kMaxLinkSegments));
   }
 }
 
@@ -86,6 +89,7 @@ void add_nonlinear_json(nlohmann::json& out, const engine::NonlinearSolution& so
                      {"residual", step.residual}});
   }
   out["steps"] = steps;
+  out["newton_iterations"] = solution.newton_iterations;
   if (solution.tangent_stiffness) {
     out["tangent_stiffness"] = to_json(*solution.tangent_stiffness);
   }

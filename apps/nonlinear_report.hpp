@@ -11,6 +11,11 @@
 
 namespace msa::cli {
 
+/// The most arcs per curved link (`--link-segments`): the cost of a Newton iteration grows with
+/// them (about 1.3 ms at 32 for the spherical robot), and with engine::kMaxLoadSteps and the
+/// solver's budget (M45) they bound the command's time (docs/commands.md, deflection).
+constexpr int kMaxLinkSegments = 32;
+
 struct NonlinearRequest {
   bool enabled = false;              ///< --nonlinear (deflection), --loaded (stiffness)
   std::string flag = "--nonlinear";  ///< which of the two, for messages
@@ -37,8 +42,9 @@ engine::NonlinearSolution solve_or_explain(const engine::Structure& structure,
 
 /// JSON keys of the large-displacement part: `model` ("nonlinear"), `linear_deflection`,
 /// `load_steps`, `link_segments` (when given), `steps` (each load step's `load_factor`,
-/// `iterations`, `residual`), `tangent_stiffness` (6x6 at the point in the loaded state, absent
-/// when a joint holds the point rigidly) and `tangent_compliance`.
+/// `iterations`, `residual`), `newton_iterations` (the solution's total), `tangent_stiffness` (6x6
+/// at the point in the loaded state, absent when a joint holds the point rigidly) and
+/// `tangent_compliance`.
 void add_nonlinear_json(nlohmann::json& out, const engine::NonlinearSolution& solution,
                         const Vector6d& linear_deflection, const NonlinearRequest& request,
                         bool with_segments);

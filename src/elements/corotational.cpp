@@ -29,16 +29,18 @@ using CorotationalJet = Eigen::AutoDiffScalar<Vector6d>;
 
 // The generalised forces on the two bodies (F; M about each reference node, M42) and, through
 // the scalar type, their derivatives along the second body's increments; the deformations too.
+template <int N>
 struct BodyForces {
   Eigen::Matrix<CorotationalJet, 12, 1> force;
-  Eigen::Matrix<double, 7, 1> deformations;
+  Eigen::Matrix<double, N, 1> deformations;
 };
 
+// `kinematics(x_i, R_i, x_j, R_j)` gives the N deformations and their B (M42a, M41a).
 // Flattened: GCC otherwise calls, rather than inlines, the AutoDiff scalars' 6-vector operations
 // (most of the time went into those calls).
-[[gnu::flatten]] BodyForces body_forces(const CorotationalElement& element,
-                                        const Eigen::Matrix<double, 7, 7>& K7, const BodyEnd& i,
-                                        const BodyEnd& j) {
+template <int N, class Kinematics>
+[[gnu::flatten]] BodyForces<N> body_forces(const Eigen::Matrix<double, N, N>& K, const BodyEnd& i,
+                                           const BodyEnd& j, const Kinematics& kinematics) {
   // The second body perturbed as R <- (I + [Delta]x) R, x <- x + Delta (first order is all one
   // derivative needs); the first one held.
   Vec3<CorotationalJet> delta_p;
@@ -56,19 +58,47 @@ struct BodyForces {
   const Vec3<CorotationalJet> r_j = R_j * j.offset;
   const Vec3<CorotationalJet> x_i = i.body.position.cast<CorotationalJet>() + r_i;
   const Vec3<CorotationalJet> x_j = j.body.position + delta_p + r_j;
-  const CorotationalKinematics<CorotationalJet> k =
-      corotational_kinematics(element, x_i, R_i, x_j, R_j);
+  const ElementKinematics<CorotationalJet, N> k = kinematics(x_i, R_i, x_j, R_j);
   // An end at offset r moves by dx_ref - [r]x dphi_ref (M44): B on the bodies' increments.
-  Eigen::Matrix<CorotationalJet, 7, 12> B = k.B;
-  B.middleCols<3>(3) -= k.B.leftCols<3>() * skew_of(r_i);
-  B.middleCols<3>(9) -= k.B.middleCols<3>(6) * skew_of(r_j);
-  const Eigen::Matrix<CorotationalJet, 7, 1> local = K7 * k.d;  // the local end forces of M41
-  BodyForces forces;
+  Eigen::Matrix<CorotationalJet, N, 12> B = k.B;
+  B.template middleCols<3>(3) -= k.B.template leftCols<3>() * skew_of(r_i);
+  B.template middleCols<3>(9) -= k.B.template middleCols<3>(6) * skew_of(r_j);
+  const Eigen::Matrix<CorotationalJet, N, 1> local = K * k.d;  // the local end forces of M41
+  BodyForces<N> forces;
   forces.force = B.transpose() * local;
-  for (int r = 0; r < 7; ++r) {
+  for (int r = 0; r < N; ++r) {
     forces.deformations(r) = k.d(r).value();
   }
   return forces;
+}
+
+// The response from the forces and their second body's derivatives (M43a): the columns of the
+// second body are the forces' derivatives. The energy does not change under rigid motions, so
+// the forces turn with the element and do not change when it translates: K_xi = -K_xj, and a
+// rigid turn w (dx = w x x_ref, dphi = w at both bodies) turns every force and moment,
+// K_phi_i = -[f]x + K_xj [x_j - x_i]x - K_phi_j.
+template <int N>
+CorotationalResponse response_of(const BodyForces<N>& forces, const Eigen::Matrix<double, N, N>& K,
+                                 const BodyEnd& i, const BodyEnd& j) {
+  const Eigen::Matrix<double, N, 1>& d = forces.deformations;
+  CorotationalResponse response;
+  response.energy = 0.5 * d.dot(K * d);
+  Eigen::Matrix<double, 12, 6> second;
+  for (int r = 0; r < 12; ++r) {
+    response.internal_force(r) = forces.force(r).value();
+    second.row(r) = forces.force(r).derivatives().transpose();
+  }
+  const Eigen::Matrix<double, 12, 3> K_xj = second.leftCols<3>();
+  const Eigen::Matrix<double, 12, 3> K_phij = second.rightCols<3>();
+  Eigen::Matrix<double, 12, 3> turned;
+  for (int b = 0; b < 4; ++b) {
+    turned.middleRows<3>(3 * b) = skew(response.internal_force.segment<3>(3 * b));
+  }
+  response.tangent.leftCols<3>() = -K_xj;
+  response.tangent.middleCols<3>(3) =
+      -turned + K_xj * skew(Vector3d(j.body.position - i.body.position)) - K_phij;
+  response.tangent.rightCols<6>() = second;
+  return response;
 }
 
 }  // namespace
@@ -88,6 +118,23 @@ CorotationalElement make_corotational_element(const Matrix12d& global_stiffness,
   return element;
 }
 
+CorotationalElement make_point_spring_element(const Matrix12d& global_stiffness,
+                                              const Vector3d& chord) {
+  // M41a: d = (u; psi) is, at rest, B0 t with the rigid motions as its null space, so
+  // K = B0^T K6 B0; with the first end held (dp_i = dphi_i = 0) d = (dp_j + [c0]x dphi_j / 2;
+  // dphi_j), whose inverse E (dp_j = u - [c0]x psi / 2, dphi_j = psi) gives K6 = E^T K_jj E.
+  Matrix6d E = Matrix6d::Identity();
+  E.topRightCorner<3, 3>() = -0.5 * skew(chord);
+  CorotationalElement element;
+  element.zero_length = true;
+  element.point_stiffness = E.transpose() * global_stiffness.bottomRightCorner<6, 6>() * E;
+  element.local_stiffness = global_stiffness;
+  element.rest_frame = Matrix3d::Identity();
+  element.rest_length = chord.norm();
+  element.rest_chord = chord;
+  return element;
+}
+
 CorotationalResponse corotational_response(const CorotationalElement& element, const NodeState& i,
                                            const NodeState& j) {
   return corotational_response(element, BodyEnd{i, Vector3d::Zero()}, BodyEnd{j, Vector3d::Zero()});
@@ -95,31 +142,28 @@ CorotationalResponse corotational_response(const CorotationalElement& element, c
 
 CorotationalResponse corotational_response(const CorotationalElement& element, const BodyEnd& i,
                                            const BodyEnd& j) {
-  const Eigen::Matrix<double, 7, 7> K7 = corotational_stiffness7(element);
-  const BodyForces forces = body_forces(element, K7, i, j);
-  const Eigen::Matrix<double, 7, 1>& d = forces.deformations;
   CorotationalResponse response;
-  response.energy = 0.5 * d.dot(K7 * d);
-  // M43a: the columns of the second body are the forces' derivatives. The energy does not
-  // change under rigid motions, so the forces turn with the element and do not change when it
-  // translates: K_xi = -K_xj, and a rigid turn w (dx = w x x_ref, dphi = w at both bodies)
-  // turns every force and moment, K_phi_i = -[f]x + K_xj [x_j - x_i]x - K_phi_j.
-  Eigen::Matrix<double, 12, 6> second;
-  for (int r = 0; r < 12; ++r) {
-    response.internal_force(r) = forces.force(r).value();
-    second.row(r) = forces.force(r).derivatives().transpose();
+  if (element.zero_length) {
+    const auto kinematics = [&](const auto& x_i, const auto& R_i, const auto& x_j,
+                                const auto& R_j) {
+      return point_spring_kinematics(element, x_i, R_i, x_j, R_j);
+    };
+    const BodyForces<6> forces = body_forces(element.point_stiffness, i, j, kinematics);
+    response = response_of(forces, element.point_stiffness, i, j);
+    // Each end turns by half the relative rotation from the mean frame; the relative rotation
+    // itself is kept below 150 deg, where its logarithm and J_l^-1 stay accurate (M42).
+    response.largest_local_rotation = forces.deformations.tail<3>().norm();
+  } else {
+    const Eigen::Matrix<double, 7, 7> K7 = corotational_stiffness7(element);
+    const auto kinematics = [&](const auto& x_i, const auto& R_i, const auto& x_j,
+                                const auto& R_j) {
+      return corotational_kinematics(element, x_i, R_i, x_j, R_j);
+    };
+    const BodyForces<7> forces = body_forces(K7, i, j, kinematics);
+    response = response_of(forces, K7, i, j);
+    const Eigen::Matrix<double, 7, 1>& d = forces.deformations;
+    response.largest_local_rotation = std::max(d.segment<3>(0).norm(), d.segment<3>(4).norm());
   }
-  const Eigen::Matrix<double, 12, 3> K_xj = second.leftCols<3>();
-  const Eigen::Matrix<double, 12, 3> K_phij = second.rightCols<3>();
-  Eigen::Matrix<double, 12, 3> turned;
-  for (int b = 0; b < 4; ++b) {
-    turned.middleRows<3>(3 * b) = skew(response.internal_force.segment<3>(3 * b));
-  }
-  response.tangent.leftCols<3>() = -K_xj;
-  response.tangent.middleCols<3>(3) =
-      -turned + K_xj * skew(Vector3d(j.body.position - i.body.position)) - K_phij;
-  response.tangent.rightCols<6>() = second;
-  response.largest_local_rotation = std::max(d.segment<3>(0).norm(), d.segment<3>(4).norm());
   constexpr double kLargestLocalRotation = 150.0 * kPi / 180.0;
   if (!(response.largest_local_rotation <= kLargestLocalRotation) ||
       !response.tangent.allFinite()) {

@@ -11,13 +11,17 @@
 
 namespace msa::detail {
 
-/// The deformations d = (theta_i; u; theta_j) of M41 and B = dd / d(dx_i, dphi_i, dx_j, dphi_j),
-/// the ends' spatial increments (M42).
-template <class S>
-struct CorotationalKinematics {
-  Eigen::Matrix<S, 7, 1> d;
-  Eigen::Matrix<S, 7, 12> B;
+/// An element's N deformations d and B = dd / d(dx_i, dphi_i, dx_j, dphi_j), the ends' spatial
+/// increments (M42): N = 7 for an element with a chord (M41), 6 for one of no length (M41a).
+template <class S, int N>
+struct ElementKinematics {
+  Eigen::Matrix<S, N, 1> d;
+  Eigen::Matrix<S, N, 12> B;
 };
+
+/// The deformations d = (theta_i; u; theta_j) of M41 and their B.
+template <class S>
+using CorotationalKinematics = ElementKinematics<S, 7>;
 
 /// The local degrees of freedom of the seven deformations: the first end's rotation, the second
 /// end's axial translation and rotation (the first end is the frame's origin, M41).
@@ -99,6 +103,46 @@ CorotationalKinematics<S> corotational_kinematics(const CorotationalElement& e, 
   k.B.template block<3, 3>(4, 3) = -L_j * Omega_i;
   k.B.template block<3, 3>(4, 6) = -LG_j;
   k.B.template block<3, 3>(4, 9) = L_j - L_j * Omega_j;
+  return k;
+}
+
+/// The mean rotation's spatial increment per end (M42a): w_M = (I - Q) dphi_i + Q dphi_j with
+/// Q = R_i N R_i^T, N = J_l(psi/2) J_l^-1(psi) / 2, psi = log(R_i^T R_j).
+template <class S>
+Mat3<S> mean_rotation_rate(const Mat3<S>& R_i, const Vec3<S>& psi) {
+  const Vec3<S> half = psi * S(0.5);
+  const Mat3<S> N = Mat3<S>(left_jacobian(half) * left_jacobian_inverse(psi)) * S(0.5);
+  return R_i * N * R_i.transpose();
+}
+
+/// An element of no length (M41a: a compliant mount, a spring between two coincident points),
+/// which has no chord to follow: its frame is the ends' mean rotation M = R_i exp(psi / 2),
+/// psi = log(R_i^T R_j), and its six deformations are the relative translation and rotation in
+/// that frame, d = (M^T (x_j - x_i) - c0; psi) (psi's components are the same in M's axes as in
+/// R_i's, since exp(-psi/2) psi = psi). B in closed form, with w_M of M42a:
+/// du = M^T (dc + [c]x w_M), dpsi = J_l^-1(psi) R_i^T (dphi_j - dphi_i).
+template <class S>
+ElementKinematics<S, 6> point_spring_kinematics(const CorotationalElement& e, const Vec3<S>& x_i,
+                                                const Mat3<S>& R_i, const Vec3<S>& x_j,
+                                                const Mat3<S>& R_j) {
+  const Mat3<S> I = Mat3<S>::Identity();
+  const Vec3<S> psi = log_of(Mat3<S>(R_i.transpose() * R_j));
+  const Mat3<S> mean_t = Mat3<S>(R_i * exp_of(Vec3<S>(psi * S(0.5)))).transpose();
+  const Vec3<S> chord = x_j - x_i;
+  ElementKinematics<S, 6> k;
+  k.d.template head<3>() = mean_t * chord - e.rest_chord.template cast<S>();
+  k.d.template tail<3>() = psi;
+  const Mat3<S> Q = mean_rotation_rate(R_i, psi);
+  const Mat3<S> turn = mean_t * skew_of(chord);  // du per w_M
+  const Mat3<S> L = left_jacobian_inverse(psi) * R_i.transpose();
+  k.B.template block<3, 3>(0, 0) = -mean_t;
+  k.B.template block<3, 3>(0, 3) = turn * Mat3<S>(I - Q);
+  k.B.template block<3, 3>(0, 6) = mean_t;
+  k.B.template block<3, 3>(0, 9) = turn * Q;
+  k.B.template block<3, 3>(3, 0).setZero();
+  k.B.template block<3, 3>(3, 3) = -L;
+  k.B.template block<3, 3>(3, 6).setZero();
+  k.B.template block<3, 3>(3, 9) = L;
   return k;
 }
 

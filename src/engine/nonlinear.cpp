@@ -237,12 +237,24 @@ struct LargeMotionModel {
   int output_body = 0;
 };
 
+// Two points closer than this times the larger of 1 m and the structure's size are one point, as
+// a joint's two nodes are (docs/mechanism-file.md, Conventions).
+constexpr double kCoincidentPoints = 1e-9;
+
 // A vector not parallel to the chord, for the element's rest frame: the global axis least
 // aligned with it.
 Vector3d frame_hint(const Vector3d& chord) {
   Eigen::Index axis = 0;
   chord.cwiseAbs().minCoeff(&axis);
   return Vector3d::Unit(axis);
+}
+
+double nonlinear_structure_size(const Structure& s) {
+  double size = 0.0;
+  for (int n = 0; n < s.node_count(); ++n) {
+    size = std::max(size, (s.position(n) - s.position(0)).norm());
+  }
+  return std::max(size, 1e-3);
 }
 
 LargeMotionModel make_large_motion_model(const Structure& s) {
@@ -256,6 +268,7 @@ LargeMotionModel make_large_motion_model(const Structure& s) {
     }
   }
   m.size = m.twists;
+  const double size = nonlinear_structure_size(s);
   const auto offset = [&](int node) {
     return Vector3d(s.position(node) - s.position(s.body_reference(s.body_of(node))));
   };
@@ -284,20 +297,19 @@ LargeMotionModel make_large_motion_model(const Structure& s) {
       K = std::get<ElementStiffness>(element.kind).stiffness;
     }
     const Vector3d chord = s.position(j) - s.position(i);
+    // An element of no length (a compliant mount between two coincident nodes, within the
+    // tolerance that makes a joint's two nodes one point) has no chord to follow: a point
+    // spring whose frame is its ends' mean rotation (M41a).
+    if (chord.norm() <= kCoincidentPoints * std::max(1.0, size)) {
+      m.elements.push_back({bi, bj, offset(i), offset(j), make_point_spring_element(K, chord)});
+      continue;
+    }
     m.elements.push_back(
         {bi, bj, offset(i), offset(j),
          make_corotational_element(K, s.position(i), s.position(j), frame_hint(chord))});
   }
   m.output_body = s.body_of(s.output_nodes().front());
   return m;
-}
-
-double nonlinear_structure_size(const Structure& s) {
-  double size = 0.0;
-  for (int n = 0; n < s.node_count(); ++n) {
-    size = std::max(size, (s.position(n) - s.position(0)).norm());
-  }
-  return std::max(size, 1e-3);
 }
 
 // Forces and moments on one scale: moments divided by the structure's size (M45).
@@ -469,6 +481,7 @@ class NewtonSolver {
         pairs_(work.pairs),
         linear_(work.linear) {
     lu_.begin_solution();
+    budget_ = newton_iteration_budget(options_);
     load_.setZero(model_.size);
     if (model_.first[model_.output_body] < 0) {
       throw InvalidInput("structure output", "a node that can move", "a grounded one");
@@ -486,6 +499,10 @@ class NewtonSolver {
     VectorXd gradient;
     const int twists = model_.twists;
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
+      if (budget_exhausted()) {
+        return false;
+      }
+      ++iterations_;
       try {
         assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
       } catch (const InvalidInput& error) {
@@ -594,47 +611,126 @@ class NewtonSolver {
     return compliance_;
   }
 
-  NonlinearSolution run() {
-    NonlinearSolution solution;
+  // The unloaded structure, checked (a mechanism, an unstable rest) and its tangent recorded.
+  LargeMotionState rest_equilibrium() {
     LargeMotionState state;
     state.multipliers.setZero(model_.size - model_.twists);
     for (const Vector3d& p : model_.rest) {
       state.bodies.push_back({p, Matrix3d::Identity()});
     }
-    {
-      VectorXd gradient;
-      assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
-      lu_.factorize(storage_.matrix, storage_.layout);
-      KluFactorization& lu = lu_.lu();
-      // Without the linear test first (check_mobility off), a mobility still shows here: it
-      // makes the unloaded tangent singular (K is positive semidefinite at rest, so a motion
-      // without energy is in its null space), its factorisation fails or its smallest pivot is
-      // rounding, and the linear model is asked to name it. The two scales differ (rows only
-      // here, Ruiz's rows and columns there), so this is a guard, not the linear test: a sound
-      // structure's ratio, of stiffnesses and constraint rows on one row scale, stays orders of
-      // magnitude above 1e-12 (the default design's is 6.5e-10 to 2e-8).
-      constexpr double kSuspectPivotRatio = 1e-12;
-      if (!options_.check_mobility && (!lu.succeeded() || lu.pivot_ratio() < kSuspectPivotRatio)) {
-        name_any_mobility(s_, linear_);
-      }
-      if (!lu.succeeded() || lu.sign_of_determinant() == 0.0) {
-        throw SingularConfiguration(
-            "the unloaded structure is singular: it is a mechanism, or its constraints are "
-            "dependent");
-      }
-      // At rest K is positive definite on the constraints' null space; the saddle-point matrix
-      // then has the sign (-1)^(number of constraints).
-      rest_sign_ = (model_.size - model_.twists) % 2 == 0 ? 1.0 : -1.0;
-      if (lu.sign_of_determinant() != rest_sign_) {
-        throw SingularConfiguration(
-            "the unloaded structure is not stable: its stiffness is not positive definite");
-      }
-      record_equilibrium();
+    VectorXd gradient;
+    assemble_large_motion(model_, state.bodies, state.multipliers, gradient, storage_);
+    lu_.factorize(storage_.matrix, storage_.layout);
+    KluFactorization& lu = lu_.lu();
+    // Without the linear test first (check_mobility off), a mobility still shows here: it
+    // makes the unloaded tangent singular (K is positive semidefinite at rest, so a motion
+    // without energy is in its null space), its factorisation fails or its smallest pivot is
+    // rounding, and the linear model is asked to name it. The two scales differ (rows only
+    // here, Ruiz's rows and columns there), so this is a guard, not the linear test: a sound
+    // structure's ratio, of stiffnesses and constraint rows on one row scale, stays orders of
+    // magnitude above 1e-12 (the default design's is 6.5e-10 to 2e-8).
+    constexpr double kSuspectPivotRatio = 1e-12;
+    if (!options_.check_mobility && (!lu.succeeded() || lu.pivot_ratio() < kSuspectPivotRatio)) {
+      name_any_mobility(s_, linear_);
     }
+    if (!lu.succeeded() || lu.sign_of_determinant() == 0.0) {
+      throw SingularConfiguration(
+          "the unloaded structure is singular: it is a mechanism, or its constraints are "
+          "dependent");
+    }
+    // At rest K is positive definite on the constraints' null space; the saddle-point matrix
+    // then has the sign (-1)^(number of constraints).
+    rest_sign_ = (model_.size - model_.twists) % 2 == 0 ? 1.0 : -1.0;
+    if (lu.sign_of_determinant() != rest_sign_) {
+      throw SingularConfiguration(
+          "the unloaded structure is not stable: its stiffness is not positive definite");
+    }
+    record_equilibrium();
+    return state;
+  }
+
+  // A failed load step, remembered so that a halved step that repeats it exactly (the same
+  // target, clipped to the full load, and the same path control) is not solved again.
+  struct FailedAttempt {
+    bool valid = false;
+    double target = 0.0;
+    bool controlled = false;
+    bool crossed = false;
+    bool path_rejected = false;
+    std::string reason;
+  };
+
+  // One load step from the equilibrium `state` at `factor` to `target` (M45): the Euler
+  // prediction, then Newton, with the path control when `controlled` and the prediction moves
+  // the structure. The result is in `trial` (a copy of `state` on entry).
+  bool attempt(const LargeMotionState& state, LargeMotionState& trial, double factor, double target,
+               LoadStep& step, bool controlled) {
+    predict(trial, target - factor);
+    const LargeMotionState predicted = trial;
+    crossed_ = false;
+    path_rejected_ = false;
+    last_failure_.clear();
+    const double predicted_change = distance(state, predicted);
+    const bool control = controlled && predicted_change > 0.0;
+    return equilibrate(
+        trial, target, step, control ? &predicted : nullptr,
+        std::max(options_.largest_correction * predicted_change, options_.tolerance * length_));
+  }
+
+  // The work budget of one solution (M45): Newton iterations, each one assembly and one
+  // factorisation, over every step tried and the limit's bisection.
+  bool budget_exhausted() const { return iterations_ >= budget_; }
+
+  std::string budget_message(double factor) const {
+    std::ostringstream text;
+    text << std::setprecision(6) << "the solution stopped at the load factor " << factor
+         << " after its budget of " << budget_ << " Newton iterations, short of the full load";
+    return text.str();
+  }
+
+  static std::string limit_message(double critical, double factor, const char* what) {
+    std::ostringstream text;
+    text << std::setprecision(6)
+         << "the tangent stiffness stops being positive definite at the load factor " << critical
+         << " (" << what
+         << "); the state reported is the last stable equilibrium, at the load factor " << factor;
+    return text.str();
+  }
+
+  // The smallest steps fail: a limit point when they met an unstable tangent, a divergence
+  // otherwise.
+  void give_up(NonlinearSolution& solution, LargeMotionState& state, double& factor,
+               double step_size) {
+    if (crossed_) {
+      // The smallest steps still meet an unstable tangent: a limit point (a fold, where the
+      // load cannot grow) between here and the last step tried. Located by bisection like a
+      // limit found after a step (each midpoint whose Newton iterates stay stable and converge
+      // raises the lower bound).
+      solution.status = NonlinearStatus::limit_point;
+      solution.critical_load_factor = locate_limit(state, factor, factor + step_size);
+      solution.message = limit_message(*solution.critical_load_factor, factor,
+                                       "a limit point: the structure snaps through or buckles");
+      return;
+    }
+    solution.status = NonlinearStatus::diverged;
+    std::ostringstream text;
+    text << std::setprecision(6) << "Newton's method did not converge beyond the load factor "
+         << factor << " even with steps of " << step_size;
+    text << (last_failure_.empty()
+                 ? std::string(" (more load steps may help)")
+                 : "; last failure: " + last_failure_ + " (more segments per link may help)");
+    solution.message = text.str();
+  }
+
+  NonlinearSolution run() {
+    NonlinearSolution solution;
+    LargeMotionState state = rest_equilibrium();
     double factor = 0.0;
     const double full_step = 1.0 / options_.load_steps;
+    const double smallest_step = std::ldexp(full_step, -options_.max_halvings);
     double step_size = full_step;
     int halvings = 0;
+    FailedAttempt failed;
     while (load_norm_ > 0.0 && factor < 1.0) {
       // Snapped to the full load when within rounding of it (ten steps of 0.1 sum to
       // 0.9999999999999999, which would leave a step of 1e-16).
@@ -642,77 +738,58 @@ class NewtonSolver {
       if (target > 1.0 - 1e-9 * full_step) {
         target = 1.0;
       }
-      LargeMotionState trial = state;
-      predict(trial, target - factor);
-      const LargeMotionState predicted = trial;
-      LoadStep step;
-      step.load_factor = target;
-      crossed_ = false;
-      path_rejected_ = false;
       // Path control (M45): Newton's correction of the Euler prediction is second order in the
       // step; when it grows past a quarter of the prediction, the path bends within the step (or
       // Newton is heading for another branch), so the step is halved, down to the smallest one.
       // Its limit has a floor at Newton's own tolerance on the motion, so that rounding (a
-      // prediction that moves nothing) does not reject steps.
-      const double smallest_step = std::ldexp(full_step, -options_.max_halvings);
-      const double predicted_change = distance(state, predicted);
-      const bool controlled = step_size > smallest_step && predicted_change > 0.0;
-      last_failure_.clear();
-      if (!equilibrate(trial, target, step, controlled ? &predicted : nullptr,
-                       std::max(options_.largest_correction * predicted_change,
-                                options_.tolerance * length_))) {
-        if (path_rejected_) {
-          step_size *= 0.5;
-          continue;
-        }
-        // Halvings count from the last success, but a step never gets smaller than the full
-        // step over 2^max_halvings (successes alone double it back only one step at a time).
-        if (++halvings > options_.max_halvings || step_size <= smallest_step) {
-          std::ostringstream text;
-          text << std::setprecision(6);
-          if (crossed_) {
-            // The smallest steps still meet an unstable tangent: a limit point (a fold, where
-            // the load cannot grow) between here and the last step tried.
-            // Located by bisection like a limit found after a step (each midpoint whose Newton
-            // iterates stay stable and converge raises the lower bound).
-            solution.status = NonlinearStatus::limit_point;
-            solution.critical_load_factor = locate_limit(state, factor, factor + step_size);
-            text << "the tangent stiffness stops being positive definite at the load factor "
-                 << *solution.critical_load_factor
-                 << " (a limit point: the structure snaps through or buckles); the state "
-                    "reported is the last stable equilibrium, at the load factor "
-                 << factor;
-          } else {
-            solution.status = NonlinearStatus::diverged;
-            text << "Newton's method did not converge beyond the load factor " << factor
-                 << " even with steps of " << step_size;
-            text << (last_failure_.empty() ? std::string(" (more load steps may help)")
-                                           : "; last failure: " + last_failure_ +
-                                                 " (more segments per link may help)");
-          }
-          solution.message = text.str();
+      // prediction that moves nothing) does not reject steps. Off at the smallest step.
+      const bool controlled = step_size > smallest_step;
+      LargeMotionState trial = state;
+      LoadStep step;
+      step.load_factor = target;
+      // A halved step whose target is still clipped to the full load repeats the attempt that
+      // has just failed, from the same state to the same load with the same control: it would
+      // fail again in the same way, so its outcome is taken without solving it again (M45).
+      const bool repeated =
+          failed.valid && failed.target == target && failed.controlled == controlled;
+      if (repeated) {
+        crossed_ = failed.crossed;
+        path_rejected_ = failed.path_rejected;
+        last_failure_ = failed.reason;
+      } else if (attempt(state, trial, factor, target, step, controlled)) {
+        failed.valid = false;
+        if (!stable_after_newton()) {
+          solution.critical_load_factor = locate_limit(state, factor, target);
+          solution.status = NonlinearStatus::limit_point;
+          solution.message =
+              limit_message(*solution.critical_load_factor, factor, "buckling or a limit point");
           break;
         }
+        state = std::move(trial);
+        factor = target;
+        solution.steps.push_back(step);
+        halvings = 0;
+        step_size = std::min(full_step, 2.0 * step_size);
+        continue;
+      } else {
+        failed = {true, target, controlled, crossed_, path_rejected_, last_failure_};
+      }
+      if (budget_exhausted()) {
+        solution.status = NonlinearStatus::diverged;
+        solution.message = budget_message(factor);
+        break;
+      }
+      if (path_rejected_) {
         step_size *= 0.5;
         continue;
       }
-      if (!stable_after_newton()) {
-        solution.critical_load_factor = locate_limit(state, factor, target);
-        solution.status = NonlinearStatus::limit_point;
-        std::ostringstream text;
-        text << "the tangent stiffness stops being positive definite at the load factor "
-             << std::setprecision(6) << *solution.critical_load_factor
-             << " (buckling or a limit point); the state reported is the last stable "
-                "equilibrium, at the load factor "
-             << factor;
-        solution.message = text.str();
+      // Halvings count from the last success, but a step never gets smaller than the full
+      // step over 2^max_halvings (successes alone double it back only one step at a time).
+      if (++halvings > options_.max_halvings || step_size <= smallest_step) {
+        give_up(solution, state, factor, step_size);
         break;
       }
-      state = std::move(trial);
-      factor = target;
-      solution.steps.push_back(step);
-      halvings = 0;
-      step_size = std::min(full_step, 2.0 * step_size);
+      step_size *= 0.5;
     }
     if (solution.status == NonlinearStatus::converged) {
       solution.message = "converged in " + std::to_string(solution.steps.size()) + " load steps";
@@ -730,6 +807,7 @@ class NewtonSolver {
       solution.tangent_stiffness = Matrix6d(scale * inverse.inverse() * scale);
     }
     solution.load_factor = factor;
+    solution.newton_iterations = iterations_;
     for (int n = 0; n < s_.node_count(); ++n) {
       const int b = s_.body_of(n);
       const NodeState& body = state.bodies[b];
@@ -747,7 +825,8 @@ class NewtonSolver {
   // the last stable midpoint) and an unstable one at `high`, each midpoint solved from the last
   // stable state.
   double locate_limit(LargeMotionState& state, double& low, double high) {
-    while (high - low > options_.critical_tolerance) {
+    // Within the solution's budget: when it runs out, the bracket reached is reported.
+    while (high - low > options_.critical_tolerance && !budget_exhausted()) {
       const double middle = 0.5 * (low + high);
       if (!(middle > low && middle < high)) {
         break;  // the interval is down to adjacent doubles
@@ -757,7 +836,7 @@ class NewtonSolver {
       if (equilibrate(trial, middle, step) && stable_after_newton()) {
         state = std::move(trial);
         low = middle;
-      } else {
+      } else if (!budget_exhausted()) {
         high = middle;
       }
     }
@@ -783,9 +862,18 @@ class NewtonSolver {
   std::string last_failure_;
   bool crossed_ = false;        // the last failed step met a tangent that had lost an eigenvalue
   bool path_rejected_ = false;  // the last failed step moved too far from its prediction
+  int iterations_ = 0;          // Newton iterations so far (assemblies and factorisations)
+  int budget_ = 0;              // their most (M45)
 };
 
 }  // namespace
+
+int newton_iteration_budget(const NonlinearOptions& options) {
+  if (options.max_total_iterations > 0) {
+    return options.max_total_iterations;
+  }
+  return 10 * options.load_steps + 400;
+}
 
 NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
                                   const NonlinearOptions& options) {
@@ -802,12 +890,15 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
   if (!wrench.allFinite()) {
     throw InvalidInput("wrench", "finite forces (N) and moments (N m)", "non-finite ones");
   }
-  if (options.load_steps < 1 || options.max_iterations < 1 || options.max_halvings < 0 ||
+  if (options.load_steps < 1 || options.load_steps > kMaxLoadSteps || options.max_iterations < 1 ||
+      options.max_halvings < 0 || options.max_total_iterations < 0 ||
       !(options.tolerance >= 1e-15) || !(options.critical_tolerance >= 1e-12) ||
       !(options.largest_correction > 0.0)) {
     throw InvalidInput("nonlinear options",
-                       "at least one load step and iteration, tolerances of at least 1e-15 "
-                       "(Newton) and 1e-12 (limit load), a positive largest correction",
+                       "1 to " + std::to_string(kMaxLoadSteps) +
+                           " load steps, at least one iteration, a budget not negative, "
+                           "tolerances of at least 1e-15 "
+                           "(Newton) and 1e-12 (limit load), a positive largest correction",
                        "steps " + std::to_string(options.load_steps));
   }
   if (options.check_mobility) {

@@ -3,7 +3,9 @@
 // refused where they do not apply.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -93,6 +95,37 @@ TEST_F(NonlinearCommands, MechanismFileAtSmallLoadIsLinear) {
   EXPECT_LT((a - b).norm(), 1e-4 * b.norm());
   EXPECT_EQ(out.at("nodes").size(), linear.at("nodes").size());
   EXPECT_FALSE(out.contains("link_segments"));  // a mechanism file's elements are as given
+}
+
+// A compliant mount of no length (docs/mechanism-file.md, `compliance`) under an arm: refused
+// by --nonlinear before (no chord to follow), now a point spring (M41a). A small load is the
+// linear answer; a large one turns the arm by tens of degrees, about the soft axis, as
+// k phi = F a cos(phi) (the mount's other directions 1e6 times stiffer).
+TEST_F(NonlinearCommands, AZeroLengthMountIsSolvedAndIsLinearAtSmallLoads) {
+  const std::filesystem::path file = dir_ / "mount.yaml";
+  std::ofstream(file) << "kind: mechanism\nname: arm on a mount\nnodes:\n  ground: [0, 0, 0]\n"
+                         "  mount top: [0, 0, 0]\n  tip: [0.2, 0, 0]\nground: ground\n"
+                         "output: tip\nelements:\n  - type: compliance\n    name: mount\n"
+                         "    from: ground\n    to: mount top\n    matrix:\n"
+                         "      - [1e-8, 0, 0, 0, 0, 0]\n      - [0, 1e-8, 0, 0, 0, 0]\n"
+                         "      - [0, 0, 1e-8, 0, 0, 0]\n      - [0, 0, 0, 5e-8, 0, 0]\n"
+                         "      - [0, 0, 0, 0, 5e-8, 0]\n      - [0, 0, 0, 0, 0, 0.05]\n"
+                         "  - {type: rigid, from: mount top, to: tip}\n";
+  const std::string common = "deflection " + test::quoted(file.string()) + " --wrench ";
+  const nlohmann::json small = run_json(common + "0.001,0.002,0,0,0,0.0001 --nonlinear");
+  const nlohmann::json linear = run_json(common + "0.001,0.002,0,0,0,0.0001");
+  // Rotations of 1e-4 rad: the nonlinear part is 1e-4 of the deflection, 1e-3 leaves ten.
+  const Vector6d a = six_of(small.at("deflection"));
+  const Vector6d b = six_of(linear.at("deflection"));
+  EXPECT_LT((a - b).norm(), 1e-3 * b.norm());
+  // 20 N along y at 0.2 m on k = 20 N m/rad: phi = 0.2 cos(phi) by Newton, 0.196 rad.
+  const nlohmann::json large = run_json(common + "0,20,0,0,0,0 --nonlinear");
+  double phi = 0.2;
+  for (int it = 0; it < 50; ++it) {
+    phi -= (phi - 0.2 * std::cos(phi)) / (1.0 + 0.2 * std::sin(phi));
+  }
+  // The stiff directions' compliance (1e-8 m/N, 5e-8 rad/(N m)) shifts it by about 1e-6 rad.
+  EXPECT_NEAR(large.at("deflection").at(5).get<double>(), phi, 1e-5);
 }
 
 TEST_F(NonlinearCommands, FlagsAreRefusedWhereTheyDoNotApply) {

@@ -54,6 +54,22 @@ Case curved_case() {
   return {make_corotational_element(K, p_i, p_j, placement.normal), K, p_i, p_j};
 }
 
+// A compliant mount of no length (M41a): a 6 x 6 compliance with every coupling between
+// translations and rotations, its two ends at one point.
+Case mount_case() {
+  Matrix6d A;
+  A << 3, 1, 0, 0.5, 0, 0.2, 0, 2, 1, 0, 0.3, 0, 1, 0, 4, 0.1, 0, 0.4, 0, 0.2, 0, 1, 0.1, 0, 0.3, 0,
+      0.1, 0, 2, 0.2, 0, 0.4, 0, 0.3, 0, 1;
+  Matrix6d K22 = A * A.transpose();
+  K22.topLeftCorner<3, 3>() *= 1e6;   // N/m
+  K22.topRightCorner<3, 3>() *= 1e4;  // N/rad
+  K22.bottomLeftCorner<3, 3>() *= 1e4;
+  K22.bottomRightCorner<3, 3>() *= 1e2;  // N m/rad
+  const Vector3d p(0.1, -0.2, 0.05);
+  const Matrix12d K = flexible_link_stiffness(Matrix6d(K22.inverse()), Vector3d::Zero());
+  return {make_point_spring_element(K, Vector3d::Zero()), K, p, p};
+}
+
 NodeState at(const Vector3d& p, const Vector3d& rotation = Vector3d::Zero()) {
   return {p, rotation_matrix(rotation)};
 }
@@ -71,7 +87,7 @@ std::pair<NodeState, NodeState> incremented(std::pair<NodeState, NodeState> s, i
 }
 
 TEST(Corotational, AtRestTheTangentIsTheLinearStiffness) {
-  for (const Case& c : {straight_case(), curved_case()}) {
+  for (const Case& c : {straight_case(), curved_case(), mount_case()}) {
     const CorotationalResponse r = corotational_response(c.element, at(c.p_i), at(c.p_j));
     // Zero up to the rounding of the rest frame (1e-16 rad) times stiffnesses up to 1e9.
     EXPECT_LT(r.energy, 1e-20);
@@ -82,7 +98,7 @@ TEST(Corotational, AtRestTheTangentIsTheLinearStiffness) {
 }
 
 TEST(Corotational, ARigidMotionStrainsNothing) {
-  for (const Case& c : {straight_case(), curved_case()}) {
+  for (const Case& c : {straight_case(), curved_case(), mount_case()}) {
     // 100 deg about an oblique axis through a point off the element, and a translation.
     const Matrix3d Q = rotation_matrix(Vector3d(0.9, -1.1, 0.8) * (100.0 * kPi / 180.0) /
                                        Vector3d(0.9, -1.1, 0.8).norm());
@@ -105,7 +121,7 @@ TEST(Corotational, ARigidMotionStrainsNothing) {
 }
 
 TEST(Corotational, InternalForcesAreSelfEquilibrated) {
-  for (const Case& c : {straight_case(), curved_case()}) {
+  for (const Case& c : {straight_case(), curved_case(), mount_case()}) {
     const auto [i, j] = deformed(c);
     const CorotationalResponse r = corotational_response(c.element, i, j);
     const Vector3d F_i = r.internal_force.segment<3>(0);
@@ -121,7 +137,7 @@ TEST(Corotational, InternalForcesAreSelfEquilibrated) {
 }
 
 TEST(Corotational, ForceAndTangentAreTheDerivativesOfEnergyAndForce) {
-  for (const Case& c : {straight_case(), curved_case()}) {
+  for (const Case& c : {straight_case(), curved_case(), mount_case()}) {
     const auto state = deformed(c);
     const CorotationalResponse r = corotational_response(c.element, state.first, state.second);
     // Central differences with h = 1e-6 (m, rad): truncation h^2 |f'''| ~ 1e-12 relative,

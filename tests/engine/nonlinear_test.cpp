@@ -311,6 +311,89 @@ TEST(Nonlinear, ASpringHingeTurnsAsItsClosedForm) {
   }
 }
 
+// A compliant mount of no length (M41a) as the hinge: a point spring between the base and the
+// arm's root, at one point, soft about z (k) and 1e6 times stiffer in every other direction. Its
+// frame is the ends' mean rotation, so a turn phi about z is its relative rotation psi = phi e_z
+// exactly, of energy k phi^2 / 2: the arm turns as the spring hinge's closed form
+// k phi = F a cos(phi), and its root shifts by the stiff translations' compliance times F. And
+// at a small load it is the linear model.
+TEST(Nonlinear, AZeroLengthMountTurnsAsItsClosedFormAndIsLinearAtSmallLoads) {
+  const double a = 0.3;
+  const double k = 50.0;  // N m/rad
+  const auto mounted_arm = [&] {
+    StructureBuilder b;
+    b.add_node(Vector3d(0.1, 0.2, 0.0), "base");
+    b.add_node(Vector3d(0.1, 0.2, 0.0), "arm root");
+    b.add_node(Vector3d(0.1 + a, 0.2, 0.0), "arm tip");
+    Matrix6d C = Matrix6d::Identity() * 1e-6 / k;  // m/N, rad/(N m): the stiff directions
+    C(5, 5) = 1.0 / k;
+    b.add_flexible_link(0, 1, C, "mount");
+    b.add_rigid_link(1, 2, "arm");
+    b.ground(0).add_output(2);
+    return b.build();
+  };
+  const Structure s = mounted_arm();
+  for (const double ratio : {0.2, 1.0, 3.0}) {  // F a / k
+    Vector6d W = Vector6d::Zero();
+    W(1) = ratio * k / a;
+    const NonlinearSolution solution = solve_nonlinear(s, W);
+    ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+    double phi = 0.5;  // phi = ratio cos(phi) by Newton
+    for (int it = 0; it < 50; ++it) {
+      phi -= (phi - ratio * std::cos(phi)) / (1.0 + ratio * std::sin(phi));
+    }
+    // The moment about the root is F a cos(phi) whatever the root's shift, so phi is the closed
+    // form's to Newton's tolerance (1e-10 of the load); the root moves by the mount's isotropic
+    // translational compliance times F (the same in every frame), the tip a from it.
+    EXPECT_NEAR(solution.output_deflection(5), phi, 1e-9) << ratio;
+    const Vector3d root(0.1, 0.2 + 1e-6 / k * W(1), 0.0);
+    EXPECT_LT((solution.nodes[1].position - root).norm(), 1e-12);
+    EXPECT_NEAR(solution.nodes[2].position.x(), root.x() + a * std::cos(phi), 1e-9);
+    EXPECT_NEAR(solution.nodes[2].position.y(), root.y() + a * std::sin(phi), 1e-9);
+  }
+  // A small load: the linear model (M31) to the load's square, 1e-6 relative at 1e-6 of k / a.
+  Vector6d W;
+  W << 0.3, -0.2, 0.5, 0.01, -0.02, 0.03;
+  W *= 1e-6 * k / a;
+  const NonlinearSolution small = solve_nonlinear(s, W);
+  ASSERT_EQ(small.status, NonlinearStatus::converged) << small.message;
+  StructureData data;
+  const Vector6d linear = output_stiffness(s, data).ldlt().solve(W);
+  EXPECT_TRUE(test::near_max_relative(small.output_deflection, linear, 1e-6));
+}
+
+// The work budget (M45): a solution makes at most newton_iteration_budget Newton iterations,
+// failed steps and the bisection included, and stops short of the load when they run out.
+TEST(Nonlinear, TheNewtonIterationsStayWithinTheBudget) {
+  StructureBuilder b;
+  b.add_node(Vector3d::Zero(), "base");
+  b.add_node(Vector3d::Zero(), "arm root");
+  b.add_node(Vector3d(0.3, 0.0, 0.0), "arm tip");
+  b.add_joint(0, 1, revolute_joint(Vector3d::UnitZ(), 50.0), "hinge");
+  b.add_rigid_link(1, 2, "arm");
+  b.ground(0).add_output(2);
+  const Structure s = b.build();
+  Vector6d W = Vector6d::Zero();
+  W(1) = 3.0 * 50.0 / 0.3;  // turns the arm by 74 deg
+  NonlinearOptions options;
+  EXPECT_EQ(newton_iteration_budget(options), 10 * 10 + 400);
+  const NonlinearSolution whole = solve_nonlinear(s, W, options);
+  ASSERT_EQ(whole.status, NonlinearStatus::converged) << whole.message;
+  EXPECT_GT(whole.newton_iterations, 10);
+  EXPECT_LE(whole.newton_iterations, newton_iteration_budget(options));
+  // A budget of 12 iterations runs out within the first steps: diverged, at the last
+  // equilibrium reached, naming the budget.
+  options.max_total_iterations = 12;
+  const NonlinearSolution cut = solve_nonlinear(s, W, options);
+  EXPECT_EQ(cut.status, NonlinearStatus::diverged);
+  EXPECT_EQ(cut.newton_iterations, 12);
+  EXPECT_LT(cut.load_factor, 1.0);
+  EXPECT_NE(cut.message.find("budget of 12 Newton iterations"), std::string::npos) << cut.message;
+  // More load steps than the documented maximum are refused.
+  options.load_steps = kMaxLoadSteps + 1;
+  EXPECT_THROW(solve_nonlinear(s, W, options), InvalidInput);
+}
+
 // A square column has two buckling modes at one load, whose two eigenvalues cross zero
 // together and leave the determinant's sign as it was: the LDL^T test must see them, with a
 // joint in the structure too (the test of K + rho G^T G, M46).

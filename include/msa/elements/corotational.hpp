@@ -31,6 +31,13 @@ struct CorotationalElement {
   /// node to the second, y normal to it (from a hint), z = x cross y.
   Matrix3d rest_frame;
   double rest_length = 0.0;  ///< chord length at rest, m
+  /// An element of no length (M41a, make_point_spring_element): no chord, its frame the ends'
+  /// mean rotation, six deformations resisted by point_stiffness.
+  bool zero_length = false;
+  /// Its stiffness on the deformations (relative translation; relative rotation) in the frame.
+  Matrix6d point_stiffness = Matrix6d::Zero();
+  /// Its chord at rest (global axes, m), within rounding of zero.
+  Vector3d rest_chord = Vector3d::Zero();
 };
 
 /// Builds the element from its free-free stiffness in global axes at rest (symmetric, with the
@@ -39,6 +46,13 @@ struct CorotationalElement {
 CorotationalElement make_corotational_element(const Matrix12d& global_stiffness,
                                               const Vector3d& p_i, const Vector3d& p_j,
                                               const Vector3d& y_hint);
+
+/// An element of no length (M41a): a spring between two coincident points (a compliant mount),
+/// from its free-free stiffness in global axes at rest and its chord (zero, or within rounding of
+/// it). Its frame is the mean of its ends' rotations, so it needs no chord; at rest its tangent
+/// is `global_stiffness`.
+CorotationalElement make_point_spring_element(const Matrix12d& global_stiffness,
+                                              const Vector3d& chord);
 
 /// A node's state: where it is and how it has rotated since rest.
 struct NodeState {

@@ -23,6 +23,10 @@
 
 namespace msa::engine {
 
+/// The most load steps a solution may ask for (`--steps`): with the budget below, the work of one
+/// solution stays bounded (docs/commands.md, deflection; docs/reliability.md).
+constexpr int kMaxLoadSteps = 100;
+
 struct NonlinearOptions {
   /// The largest load step is the wrench over load_steps; steps are halved where Newton fails
   /// or the path control asks, and double back (up to that) after a success.
@@ -31,6 +35,11 @@ struct NonlinearOptions {
   /// Halvings of a step that does not converge, from the last success; the smallest step is
   /// the largest over 2^max_halvings.
   int max_halvings = 8;
+  /// The work budget of one solution (M45): its Newton iterations, each one assembly and one
+  /// sparse factorisation, over every step tried (failed ones too) and the limit's bisection.
+  /// 0: 10 per load step and 400 (newton_iteration_budget). When it runs out the solution stops
+  /// (diverged, or a limit point located only to the bracket reached).
+  int max_total_iterations = 0;
   /// Converged when the residual (out-of-balance forces, moments divided by the structure's
   /// size) is below tolerance times the applied load, and the last correction moved no node by
   /// more than tolerance times the structure's size.
@@ -78,7 +87,13 @@ struct NonlinearSolution {
   /// Where the tangent stopped being positive definite, as a fraction of the wrench.
   std::optional<double> critical_load_factor;
   std::string message;  ///< what happened, for a report
+  /// Newton iterations made (assemblies and factorisations), at most the budget.
+  int newton_iterations = 0;
 };
+
+/// The budget of Newton iterations of one solution: max_total_iterations, or when 0
+/// 10 * load_steps + 400 (M45).
+int newton_iteration_budget(const NonlinearOptions& options);
 
 /// The solver's work buffers (opaque), reusable from one call to the next: what depends only on
 /// the structure's sparsity pattern (the Jacobian's layout, the orderings of its factorisations,

@@ -1,0 +1,120 @@
+// The work bound of the large-displacement commands (docs/commands.md, deflection; docs/
+// reliability.md, "Work and time"): at the largest accepted --steps and --link-segments, with a
+// wrench the robot carries and one it does not, and the map's indices under a wrench no pose
+// carries, the program finishes within the documented time and memory. Each child is timed
+// (wall clock) and its peak resident memory read from wait4 (the child's own, with the children it
+// waited for, e.g. the map's picture), so other tests' children do not enter it.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "msa/engine/nonlinear.hpp"
+#include "support/cli_runner.hpp"
+#include "support/examples.hpp"
+
+namespace msa {
+namespace budget_nonlinear_test {
+
+struct Measured {
+  int status = -1;
+  double seconds = 0.0;
+  double peak_mib = 0.0;
+};
+
+// Runs the program with `arguments` (no shell), its output to /dev/null.
+Measured run_measured(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv;
+  std::string program = test::kCli;
+  argv.push_back(program.data());
+  std::vector<std::string> copies = arguments;
+  for (std::string& a : copies) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
+        std::freopen("/dev/null", "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Measured m;
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid) {
+    return m;
+  }
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+  return m;
+}
+
+bool sanitized() {
+  const char* value = std::getenv("MSA_SANITIZED");
+  return value != nullptr && std::string(value) == "1";
+}
+
+// The documented bounds (docs/commands.md, deflection) with a margin of three for CI machines:
+// measured on the 2-core development machine, release build, at --steps 100 --link-segments 32:
+// 0.6 s and 47 MiB carried, 0.35 s uncarried (worst case, the whole budget of 1,400 Newton
+// iterations: 2 s). Sanitized builds (ASan + UBSan at -O1, about ten times slower) run the same
+// paths at 4 arcs per link instead of 32, within the same bound.
+constexpr double kSecondsBound = 3.0 * 2.0;
+constexpr double kPeakMibBound = 3.0 * 50.0;
+
+std::vector<std::string> deflection_at_maxima(const std::string& wrench) {
+  return {"deflection",
+          test::kExamples + "wrist-rehab.yaml",
+          "--orientation",
+          "0,0,0",
+          "--wrench",
+          wrench,
+          "--nonlinear",
+          "--steps",
+          std::to_string(engine::kMaxLoadSteps),
+          "--link-segments",
+          sanitized() ? "4" : "32"};
+}
+
+TEST(BudgetNonlinear, TheLargestStepsAndSegmentsFinishWithinTheBoundForACarriedLoad) {
+  // 10 N sideways and 1.2 N m (the handle's load at O): carried, 100 load steps.
+  const Measured m = run_measured(deflection_at_maxima("10,0,0,0,1.2,0"));
+  EXPECT_EQ(m.status, 0);
+  EXPECT_LT(m.seconds, kSecondsBound);
+  EXPECT_LT(m.peak_mib, kPeakMibBound);
+}
+
+TEST(BudgetNonlinear, TheLargestStepsAndSegmentsFinishWithinTheBoundForALoadNotCarried) {
+  // 50 N m about z: a limit point at about a quarter of it, exit 3 naming the load factor.
+  const Measured m = run_measured(deflection_at_maxima("0,0,0,0,0,50"));
+  EXPECT_EQ(m.status, 3);
+  EXPECT_LT(m.seconds, kSecondsBound);
+  EXPECT_LT(m.peak_mib, kPeakMibBound);
+}
+
+TEST(BudgetNonlinear, AMapWhereNoPoseCarriesTheLoadFinishesWithinItsBound) {
+  // 50 N m about z over a wrist grid of 3 x 3 (2 x 2 sanitized) poses: every reachable pose is
+  // singular. Documented: at most 410 Newton iterations a pose (about 0.1 s at 4 arcs per link),
+  // measured 10 to 20 ms a pose; the picture (Python, matplotlib) takes about 1 s and 100 MiB.
+  const std::string out = (test::scratch_directory() / "map").string();
+  const Measured m = run_measured({"map", test::kExamples + "wrist-rehab.yaml", "--grid",
+                                   sanitized() ? "y:-70:80:2,x:-20:30:2" : "y:-70:80:3,x:-20:30:3",
+                                   "--index", "linear-error", "--wrench", "0,0,0,0,0,50", "--out",
+                                   out, "--quiet", "--threads", "1"});
+  EXPECT_EQ(m.status, 0);
+  EXPECT_LT(m.seconds, 3.0 * 2.0);     // 9 poses x 0.1 s at worst, and the picture
+  EXPECT_LT(m.peak_mib, 3.0 * 150.0);  // the picture's Python dominates
+}
+
+}  // namespace budget_nonlinear_test
+}  // namespace msa
