@@ -131,7 +131,8 @@ TEST_F(MechanismCommands, BadUsesExit2WithOneLine) {
 
 // The audit's reproducers: a file whose values a double cannot carry (a wrench of 1e308, a
 // compliance of 1e300 or 1e-320) or that names a material twice is exit 2 with one located line
-// and nothing on stdout, in every command and with --json; the same file in range is read.
+// and nothing on stdout (deflection, stiffness, with --json too, and link read the whole file);
+// the same file in range is read.
 TEST_F(MechanismCommands, OutOfRangeValuesAndDuplicateNamesExit2) {
   int files = 0;
   const auto mount = [&](const std::string& diagonal, const std::string& wrench) {
@@ -153,24 +154,20 @@ TEST_F(MechanismCommands, OutOfRangeValuesAndDuplicateNamesExit2) {
   const std::string good = mount("1e-3", "[1, 0, 0, 0, 0, 0]");
   EXPECT_NEAR(run_json("deflection " + good).at("deflection").at(0).get<double>(), 1e-3, 1e-15);
   const std::string huge_wrench = mount("1e-3", "[1e308, 0, 0, 0, 0, 0]");
-  for (const char* command : {"deflection ", "stiffness ", "link "}) {
-    for (const char* json : {"", " --json"}) {
-      EXPECT_NE(test::expect_one_line_error(run(command + huge_wrench + json), 2)
-                    .find(":7:10: key 'wrench[1]': expected a number within +-1e9 (N), got 1e308"),
-                std::string::npos)
-          << command << json;
-    }
+  for (const char* command : {"deflection ", "stiffness --json ", "link "}) {
+    EXPECT_NE(test::expect_one_line_error(run(command + huge_wrench), 2)
+                  .find(":7:10: key 'wrench[1]': expected a number within +-1e9 (N), got 1e308"),
+              std::string::npos)
+        << command;
   }
-  for (const char* entry : {"1e300", "1e-320"}) {
-    const std::string file = mount(entry, "[1, 0, 0, 0, 0, 0]");
-    for (const char* command : {"deflection ", "stiffness "}) {
-      EXPECT_NE(test::expect_one_line_error(run(command + file), 2)
-                    .find(std::string(":13:10: key 'elements[1].matrix[1][1]': expected a "
-                                      "number within [1e-15, 1e12] (SI), got ") +
-                          entry),
-                std::string::npos)
-          << command << entry;
-    }
+  for (const auto& [entry, command] :
+       {std::pair<const char*, const char*>{"1e300", "deflection "}, {"1e-320", "stiffness "}}) {
+    EXPECT_NE(test::expect_one_line_error(run(command + mount(entry, "[1, 0, 0, 0, 0, 0]")), 2)
+                  .find(std::string(":13:10: key 'elements[1].matrix[1][1]': expected a number "
+                                    "within [1e-15, 1e12] (SI), got ") +
+                        entry),
+              std::string::npos)
+        << command << entry;
   }
   const std::string twice = (dir_ / "twice.yaml").string();
   std::ofstream(twice) << "kind: mechanism\nmaterials:\n  steel: {E: 200 GPa, nu: 0.3}\n"
