@@ -27,12 +27,19 @@ namespace msa::cli {
 
 namespace {
 
+// The finest mesh `fea` accepts, a bound of CalculiX's time and memory: 200 elements along and
+// 4 across each side make about 19,000 C3D20R elements for the wrist design, 200 s and 2.9 GB
+// of ccx on this project's 2-core machine (docs/reliability.md, "Bounds"); 1000 x 8 would take
+// hours and tens of GB.
+constexpr int kMaxElementsAlong = 200;
+constexpr int kMaxElementsAcross = 4;
+
 struct FeaOptions {
   CommonOptions common;
   PoseOptions pose;
   std::string planar_pose;  // --pose, planar designs
   std::string out = "fea-out";
-  int elements_along = 0;
+  int elements_along = 0;  // 0: the default
   int elements_across = 2;
   std::string wrench;
   std::string point = "centre";
@@ -379,11 +386,11 @@ void add_fea_command(CLI::App& app, Runner& runner) {
           "--elements-along", options->elements_along,
           "elements along each link (default: one per 3 deg of arc for curved links, about "
           "one per largest section side for straight ones; at least 8)")
-      ->check(CLI::Range(4, 1000));
+      ->check(CLI::Range(4, kMaxElementsAlong));
   command
       ->add_option("--elements-across", options->elements_across,
                    "elements across each side of the section (default 2)")
-      ->check(CLI::Range(1, 8));
+      ->check(CLI::Range(1, kMaxElementsAcross));
   add_point_option(*command, options->point,
                    "with --nonlinear: where the force acts and whose displacement is compared");
   add_nonlinear_options(*command, options->nonlinear, true,

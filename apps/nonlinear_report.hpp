@@ -11,10 +11,9 @@
 
 namespace msa::cli {
 
-/// The most arcs per curved link (`--link-segments`): the cost of a Newton iteration grows with
-/// them (about 1.3 ms at 32 for the spherical robot), and with engine::kMaxLoadSteps and the
-/// solver's budget (M45) they bound the command's time (docs/commands.md, deflection).
-constexpr int kMaxLinkSegments = 32;
+/// The most arcs per curved link (`--link-segments`): with engine::kMaxLoadSteps and the solver's
+/// budget (M45) they bound the command's time (docs/commands.md, deflection).
+using engine::kMaxLinkSegments;
 
 struct NonlinearRequest {
   bool enabled = false;              ///< --nonlinear (deflection), --loaded (stiffness)

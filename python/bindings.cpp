@@ -348,8 +348,9 @@ void bind_spherical_poses(py::module_& m) {
       [](const spm::Design& d, const py::object& orientation_arg, const py::object& w,
          const py::object& mode, const py::object& point, const py::object& steps_arg,
          const py::object& segments_arg) {
-        const int steps = static_cast<int>(whole_arg("steps", steps_arg, 1, 10000));
-        const int link_segments = static_cast<int>(whole_arg("link_segments", segments_arg, 1, 64));
+        const int steps = static_cast<int>(whole_arg("steps", steps_arg, 1, engine::kMaxLoadSteps));
+        const int link_segments =
+            static_cast<int>(whole_arg("link_segments", segments_arg, 1, engine::kMaxLinkSegments));
         const std::array<double, 3> zyx = zyx_of(orientation_arg);
         const Vector6d wrench = wrench_of(w);
         const Matrix3d Q = orientation(zyx);

@@ -59,6 +59,7 @@ add_executable(msa_tests
   study/planar_study_test.cpp
   apps/study_commands_test.cpp
   apps/study_reliability_test.cpp
+  apps/budget_test.cpp
   apps/mechanism_commands_test.cpp
   apps/planar_commands_test.cpp
 )

@@ -506,35 +506,59 @@ def map_title(meta):
     return "\n".join(lines)
 
 
-def read_map(meta, csv_path):
+# The most cells a map's picture reads per axis: a larger grid (up to 4000 x 4000 cells, 1.6e7
+# rows) is drawn from every k-th value of each axis, above the picture's pixels anyway, so that
+# the picture's time and memory stay bounded (docs/reliability.md, "Bounds").
+MAX_DRAWN_PER_AXIS = 1000
+
+
+def _grid_cell(k, shape):
+    """Row k of a grid in row-major order (the first axis slowest) as a cell (cheaper than
+    np.unravel_index, called once a row)."""
+    cell = []
+    for n in reversed(shape):
+        k, c = divmod(k, n)
+        cell.append(c)
+    return tuple(reversed(cell))
+
+
+def read_map(meta, csv_path, max_per_axis=None):
     """(axes, values {index: SI array}, status array, units {index: SI unit}) from the map's CSV,
     whose header is `z (deg),y (deg),x (deg),status,NAME (UNIT),...` and rows run over the grid
-    with the first axis slowest; numbers are empty unless the status is ok."""
+    with the first axis slowest; numbers are empty unless the status is ok. With `max_per_axis`,
+    an axis longer than that keeps every k-th value (the first kept), k the smallest that fits."""
     # The values the command wrote (its one grid expansion); older maps give only the ends.
-    axes = [(g["axis"], np.asarray(g["values"], dtype=float) if "values" in g else
+    full = [(g["axis"], np.asarray(g["values"], dtype=float) if "values" in g else
              np.linspace(g["from"], g["to"], g["count"]), g.get("unit", "deg"))
             for g in meta["grid"]]
+    full_shape = tuple(len(axis[1]) for axis in full)
+    strides = tuple(max(1, -(-n // max_per_axis)) if max_per_axis else 1 for n in full_shape)
+    axes = [(name, values[::k], unit) for (name, values, unit), k in zip(full, strides)]
     shape = tuple(len(axis[1]) for axis in axes)
     indices = meta["indices"]
     values = {name: np.full(shape, np.nan) for name in indices}
     status = np.full(shape, "unreachable", dtype=object)
     units = dict(meta.get("units") or {})
+    thinned = any(k > 1 for k in strides)
     with open(_checks.path("csv_path", csv_path), encoding="utf-8", newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
+        header = next(csv.reader([f.readline()]))
         columns = {}
         for name in indices:
             k, column = next((k, c) for k, c in enumerate(header) if c.startswith(name + " ("))
             columns[name] = k
             units[name] = column[len(name) + 2:-1]
         status_column = header.index("status") if "status" in header else None
-        for k, row in enumerate(reader):
-            cell = np.unravel_index(k, shape)
+        for k, line in enumerate(f):
+            full_cell = _grid_cell(k, full_shape)
+            if thinned and any(c % s for c, s in zip(full_cell, strides)):
+                continue  # a row the picture does not draw: not even parsed
+            cell = tuple(c // s for c, s in zip(full_cell, strides))
+            row = next(csv.reader([line]))
             for name in indices:
                 text = row[columns[name]]
                 values[name][cell] = float(text) if text else np.nan
             if status_column is not None:
-                status[cell] = row[status_column]
+                status[cell] = sys.intern(row[status_column])
             else:
                 status[cell] = "ok" if all(row[columns[n]] for n in indices) else "masked"
     return axes, values, status.astype(str), units
@@ -551,8 +575,14 @@ def main(argv):
     csv_path, out = (argv[2], argv[3]) if len(argv) == 4 else (prefix + ".csv", prefix + ".png")
     with open(meta_path, encoding="utf-8") as f:
         meta = json.load(f)
-    axes, values, status, units = read_map(meta, csv_path)
-    plot_map(axes, values, status, map_title(meta), out, units=units, preset=meta.get("preset"),
+    axes, values, status, units = read_map(meta, csv_path, MAX_DRAWN_PER_AXIS)
+    title = map_title(meta)
+    kept = [len(axis[1]) for axis in axes]
+    counts = [g.get("count", len(g.get("values", ()))) for g in meta["grid"]]
+    if kept != counts:
+        title += "\n(drawn from " + " x ".join(map(str, kept)) + " of the " + \
+            " x ".join(map(str, counts)) + " cells: every k-th value of each axis)"
+    plot_map(axes, values, status, title, out, units=units, preset=meta.get("preset"),
              options=meta.get("plot"), cut=meta.get("cut"), mode=meta.get("mode"))
     return 0
 

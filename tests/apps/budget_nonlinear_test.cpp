@@ -5,9 +5,6 @@
 // (wall clock) and its peak resident memory read from wait4 (the child's own, with the children it
 // waited for, e.g. the map's picture), so other tests' children do not enter it.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -21,47 +18,11 @@
 namespace msa {
 namespace budget_nonlinear_test {
 
-struct Measured {
-  int status = -1;
-  double seconds = 0.0;
-  double peak_mib = 0.0;
-};
+using test::Measured;
+using test::sanitized;
 
-// Runs the program with `arguments` (no shell), its output to /dev/null.
 Measured run_measured(const std::vector<std::string>& arguments) {
-  std::vector<char*> argv;
-  std::string program = test::kCli;
-  argv.push_back(program.data());
-  std::vector<std::string> copies = arguments;
-  for (std::string& a : copies) {
-    argv.push_back(a.data());
-  }
-  argv.push_back(nullptr);
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
-        std::freopen("/dev/null", "w", stderr) == nullptr) {
-      _exit(127);
-    }
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Measured m;
-  int status = 0;
-  rusage usage{};
-  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid) {
-    return m;
-  }
-  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  m.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
-  return m;
-}
-
-bool sanitized() {
-  const char* value = std::getenv("MSA_SANITIZED");
-  return value != nullptr && std::string(value) == "1";
+  return test::run_measured(arguments);
 }
 
 // The documented bounds (docs/commands.md, deflection) with a margin of three for CI machines:

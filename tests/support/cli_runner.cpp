@@ -1,8 +1,11 @@
 #include "support/cli_runner.hpp"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -91,6 +94,46 @@ Matrix6d matrix6_of(const nlohmann::json& rows) {
     }
   }
   return M;
+}
+
+Measured run_measured(const std::vector<std::string>& arguments,
+                      const std::vector<std::string>& environment) {
+  std::vector<std::string> copies{kCli};
+  copies.insert(copies.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& a : copies) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  std::fflush(nullptr);  // or the child's freopen would write the parent's buffers again
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
+        std::freopen("/dev/null", "w", stderr) == nullptr) {
+      _exit(127);
+    }
+    for (const std::string& entry : environment) {
+      ::putenv(const_cast<char*>(entry.c_str()));  // the child's own copy of the strings
+    }
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Measured m;
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid) {
+    return m;
+  }
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+  return m;
+}
+
+bool sanitized() {
+  const char* value = std::getenv("MSA_SANITIZED");
+  return value != nullptr && std::string(value) == "1";
 }
 
 void CommandTest::SetUp() {

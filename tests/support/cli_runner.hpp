@@ -37,6 +37,23 @@ RunResult run_program(const std::string& program, const std::string& arguments,
 /// A failed run: `status`, nothing on stdout, exactly one line on stderr, which is returned.
 std::string expect_one_line_error(const RunResult& r, int status);
 
+/// A run's exit status (-1 when it did not exit normally), wall time and peak resident memory.
+struct Measured {
+  int status = -1;
+  double seconds = 0.0;
+  double peak_mib = 0.0;
+};
+
+/// Runs the program with `arguments` (no shell), its output to /dev/null, and measures it: the
+/// peak memory from wait4 (the child's own, with the children it waited for, e.g. a picture's
+/// Python), so other tests' children do not enter it. `environment`: NAME=VALUE entries added.
+Measured run_measured(const std::vector<std::string>& arguments,
+                      const std::vector<std::string>& environment = {});
+
+/// Whether the program under test is the sanitized build (make sanitize sets MSA_SANITIZED=1):
+/// about ten times slower, with other memory figures.
+bool sanitized();
+
 /// A fresh scratch directory named after the running test.
 std::filesystem::path scratch_directory();
 

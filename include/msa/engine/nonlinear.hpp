@@ -26,6 +26,10 @@ namespace msa::engine {
 /// The most load steps a solution may ask for (`--steps`): with the budget below, the work of one
 /// solution stays bounded (docs/commands.md, deflection; docs/reliability.md).
 constexpr int kMaxLoadSteps = 100;
+/// The most straight or arc segments a curved link is cut into for a large-displacement model of
+/// a robot (`--link-segments`, Python's link_segments): the cost of a Newton iteration grows with
+/// them (about 1.3 ms at 32 for the spherical robot).
+constexpr int kMaxLinkSegments = 32;
 
 struct NonlinearOptions {
   /// The largest load step is the wrench over load_steps; steps are halved where Newton fails
