@@ -27,6 +27,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace msa::cli {
 
@@ -186,13 +187,20 @@ CLI::Validator finite_range(double low, double high) {
 
 void check_output_prefix(const std::string& prefix, const std::string& flag) {
   std::string kind = io::special_file_kind(prefix);
-  // /dev/stdout is a regular file when standard output is redirected to one: a name under /dev
-  // or /proc is a device or a stream either way, never a place for new files.
+  // /dev/stdout is a regular file when standard output is redirected to one: the files would be
+  // /dev/stdout.csv, ... The directory the files go to is what counts: /dev itself and /proc are
+  // devices and streams, never a place for new files (a file system mounted below /dev, such as
+  // the tmpfs /dev/shm, is one).
   std::error_code ignored;
-  const std::string resolved = std::filesystem::weakly_canonical(prefix, ignored).string();
-  for (const char* root : {"/dev/", "/proc/"}) {
-    if (kind.empty() && (prefix.rfind(root, 0) == 0 || resolved.rfind(root, 0) == 0)) {
-      kind = std::string("a name under ") + root + " (devices and streams)";
+  const std::filesystem::path written = std::filesystem::path(prefix).parent_path();
+  const std::filesystem::path folder =
+      std::filesystem::weakly_canonical(written.empty() ? "." : written, ignored);
+  for (const std::filesystem::path& candidate : {written, folder}) {
+    const std::string text = candidate.lexically_normal().string();
+    const bool devices = text == "/dev" || text == "/dev/" || text == "/dev/fd" ||
+                         text == "/dev/pts" || text == "/proc" || text.rfind("/proc/", 0) == 0;
+    if (kind.empty() && devices) {
+      kind = "a name in " + text + " (devices and streams)";
     }
   }
   if (!kind.empty()) {
@@ -274,6 +282,21 @@ std::string& nested_invocation_text() {
 
 void set_nested_invocation(const std::string& text) {
   nested_invocation_text() = text;
+}
+
+namespace {
+std::pair<std::string, std::string>& path_alias() {
+  static std::pair<std::string, std::string> alias;
+  return alias;
+}
+}  // namespace
+
+void set_path_alias(const std::string& read, const std::string& shown) {
+  path_alias() = {read, shown};
+}
+
+const std::string& shown_path(const std::string& path) {
+  return !path.empty() && path == path_alias().first ? path_alias().second : path;
 }
 
 void set_invocation(int argc, char** argv) {

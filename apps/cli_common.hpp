@@ -123,6 +123,11 @@ std::string quoted_command_line(int argc, char** argv);
 /// The invocation() the next set_invocation() records instead of its arguments: a command run by
 /// another one on temporary files (optimize's map) records the command line it stands for.
 void set_nested_invocation(const std::string& text);
+/// While a command runs another one on a temporary file (optimize's map on best.yaml), the file
+/// the reports name instead (`shown` for `read`; an empty `read` ends it).
+void set_path_alias(const std::string& read, const std::string& shown);
+/// `path`, or the name it stands for (set_path_alias).
+const std::string& shown_path(const std::string& path);
 /// The subcommand of this run (argv[1], "" when none), for messages; set by set_invocation.
 const std::string& command_name();
 /// Restores a saved invocation() (after a command ran another one, e.g. optimize's map).

@@ -190,7 +190,7 @@ int run_map(const MapOptions& options) {
   nlohmann::json meta;
   meta["design"] = space.design_name;
   meta["robot"] = space.robot;
-  meta["design_file"] = options.common.design_path;
+  meta["design_file"] = shown_path(options.common.design_path);
   meta["mode"] = space.mode;
   // The pose's coordinates and the fixed values (their units); at_deg when all are angles.
   nlohmann::json coordinates = nlohmann::json::array();

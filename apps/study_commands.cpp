@@ -2,15 +2,19 @@
 // Design studies (docs/design-studies.md): DIR/designs.csv, DIR/sweep.json and a picture for a
 // sweep; DIR/best.yaml, DIR/report.json, DIR/evaluations.csv, DIR/pareto.csv (several
 // objectives), pictures and the optimum's map for an optimisation.
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -147,40 +151,59 @@ void print_summary(const study::Study& s, const std::vector<study::DesignRecord>
   }
 }
 
-// The --out directory, created (with its missing parents) if need be. A run that fails before
-// committing its files removes what it created (nothing is left of a failed run); keep() once the
-// directory holds the run's files.
+// The --out directory, created (with its missing parents) if need be, and locked for this run
+// (sys::DirectoryLock: one run at a time). A run that fails before committing its files removes
+// the directories its own mkdir made (only once it holds the lock: a run that loses the lock
+// removes nothing, the winner may be writing there); keep() once they hold the run's files.
 class OutputDirectory {
  public:
   explicit OutputDirectory(const std::string& out) : path_(out) {
+    std::vector<std::filesystem::path> missing;  // the deepest first
     std::error_code error;
-    for (std::filesystem::path p = out; !p.empty() && !std::filesystem::exists(p, error);
+    for (std::filesystem::path p = std::filesystem::path(out).lexically_normal();
+         !p.empty() && p != p.parent_path() && !std::filesystem::exists(p, error);
          p = p.parent_path()) {
-      created_.push_back(p);
-      if (p == p.parent_path()) {
-        break;
+      missing.push_back(p);
+    }
+    for (auto p = missing.rbegin(); p != missing.rend(); ++p) {
+      if (::mkdir(p->c_str(), 0777) == 0) {
+        created_.insert(created_.begin(), *p);
+      } else if (errno != EEXIST) {
+        const int reason = errno;
+        remove_created();
+        throw EnvironmentFailure("--out: cannot create the directory " + sys::quoted(out) + " (" +
+                                 std::strerror(reason) + ")");
       }
     }
-    std::filesystem::create_directories(out, error);
-    if (error || !std::filesystem::is_directory(out)) {
-      throw EnvironmentFailure("--out: cannot create the directory " + sys::quoted(out) + " (" +
-                               (error ? error.message() : "not a directory") + ")");
+    if (!std::filesystem::is_directory(out, error)) {
+      remove_created();
+      throw EnvironmentFailure("--out: cannot create the directory " + sys::quoted(out) +
+                               " (a file of that name exists)");
+    }
+    try {
+      lock_.emplace(out, "--out");
+    } catch (...) {
+      created_.clear();  // another run holds it: its directory now
+      throw;
     }
   }
-  ~OutputDirectory() {
-    for (const std::filesystem::path& p : created_) {  // the deepest first; only empty ones go
-      std::error_code ignored;
-      std::filesystem::remove(p, ignored);
-    }
-  }
+  ~OutputDirectory() { remove_created(); }
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
   const std::string& path() const { return path_; }
   void keep() { created_.clear(); }
 
  private:
+  void remove_created() {
+    for (const std::filesystem::path& p : created_) {  // the deepest first; only empty ones go
+      std::error_code ignored;
+      std::filesystem::remove(p, ignored);
+    }
+    created_.clear();
+  }
   std::string path_;
-  std::vector<std::filesystem::path> created_;
+  std::vector<std::filesystem::path> created_;  // by this run's mkdir, the deepest first
+  std::optional<sys::DirectoryLock> lock_;
 };
 
 std::function<void(std::size_t)> progress_bar(bool enabled, std::size_t total, const char* what) {
@@ -196,7 +219,6 @@ int run_sweep(const StudyOptions& options) {
   const study::Study s = load_study_file(options.study_path);
   OutputDirectory directory(options.out);
   const std::string& dir = directory.path();
-  const sys::DirectoryLock lock(dir, "--out");
   sys::OutputFiles outputs;
   outputs.add_input(options.study_path, "STUDY");
   const std::string csv = dir + "/designs.csv", json = dir + "/sweep.json",
@@ -371,7 +393,9 @@ int run_optimum_map(const study::Study& s, const study::OptimizeResult& result,
   std::vector<char*> argv = pointers(arguments);
   const std::string saved = invocation();
   set_nested_invocation(shown);
+  set_path_alias(design, dir + "/best.yaml");
   const int status = run_command_line(static_cast<int>(argv.size()), argv.data());
+  set_path_alias("", "");
   set_invocation_text(saved);
   return status;
 }
@@ -397,7 +421,6 @@ int run_optimize(const StudyOptions& options) {
   }
   OutputDirectory directory(options.out);
   const std::string& dir = directory.path();
-  const sys::DirectoryLock lock(dir, "--out");
   const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
   const auto start = std::chrono::steady_clock::now();
   const study::OptimizeResult result = study::optimize(

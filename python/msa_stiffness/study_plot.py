@@ -96,28 +96,26 @@ def read_json(path):
 class Table:
     """A CSV written by the program: a header, then rows; empty cells are undefined values.
 
-    With `max_rows`, a longer file is thinned to every `stride`-th row (the first kept), so that
-    what a picture reads stays bounded (a sweep may have 1e6 designs: docs/reliability.md);
-    `total` is the file's row count either way."""
+    With `keep` (a function of the row's number and its cells), only the rows it accepts are
+    kept, so that what a picture reads stays bounded (a sweep may have 1e6 designs:
+    docs/reliability.md); `total` is the file's row count either way."""
 
-    def __init__(self, path, max_rows=None):
+    def __init__(self, path, keep=None):
         self.path = _checks.path("path", path)
-        self.total = 0
-        self.stride = 1
-        if max_rows is not None:
-            with open(self.path, encoding="utf-8", newline="") as f:
-                self.total = max(0, sum(1 for row in csv.reader(f) if row) - 1)
-            self.stride = max(1, -(-self.total // max_rows))
         with open(self.path, encoding="utf-8", newline="") as f:
             reader = csv.reader(f)
             header = next(reader, None)
             if header is None:
                 raise ValueError(f"{self.path}: empty file, expected a header line")
-            self.rows = [row for k, row in enumerate(r for r in reader if r)
-                         if k % self.stride == 0]
-        self.total = self.total if max_rows is not None else len(self.rows)
-        self.header = header
-        self.columns = {name: k for k, name in enumerate(header)}
+            self.header = header
+            self.columns = {name: k for k, name in enumerate(header)}
+            self.rows, self.total = [], 0
+            for row in reader:
+                if row:
+                    if keep is None or keep(self.total, row):
+                        self.rows.append(row)
+                    self.total += 1
+        self.thinned = len(self.rows) < self.total
 
     def __len__(self):
         return len(self.rows)
@@ -426,14 +424,70 @@ def study_where(meta, mode=True):
 # sweep
 
 
-# The most designs a sweep's picture reads (and draws): every k-th of a larger sweep.
+# The most designs a sweep's picture reads (and draws): a larger sweep is thinned.
 MAX_DRAWN_DESIGNS = 100_000
+
+
+def _thinning(meta, designs_csv):
+    """The rows a sweep's picture keeps when the sweep has more than MAX_DRAWN_DESIGNS designs
+    (None: all). A grid keeps every k-th value of each variable (its heat maps stay whole grids),
+    another sweep every k-th design and the best feasible design of the first objective (a first
+    pass finds it), so that the picture's star is sweep.json's best (a grid's star is the best
+    of the values drawn, one grid step at most from it)."""
+    total = int(meta.get("designs", 0))
+    if total <= MAX_DRAWN_DESIGNS:
+        return None
+    variables = meta.get("variables") or []
+    points = int(meta.get("points", 0)) if meta.get("method") == "grid" else 0
+    if points > 1 and variables:
+        per = points ** len(variables)
+        combinations = max(1, total // per)
+        stride = 1
+        while combinations * (-(-points // stride)) ** len(variables) > MAX_DRAWN_DESIGNS:
+            stride += 1
+
+        def on_thinned_grid(k, row):
+            k %= per
+            for _ in variables:
+                k, digit = divmod(k, points)
+                if digit % stride:
+                    return False
+            return True
+        return on_thinned_grid  # whole grids: a design off them would break the heat maps
+    stride = -(-total // MAX_DRAWN_DESIGNS)
+    best = _best_row(meta, designs_csv)
+    return lambda k, row: k == best or k % stride == 0
+
+
+def _best_row(meta, designs_csv):
+    """The number of the best feasible row of the first objective (None without one)."""
+    objectives = meta.get("objectives_spec") or []
+    if not objectives:
+        return None
+    maximize = objectives[0].get("sense") != "minimize"
+    best, best_value = None, None
+    with open(_checks.path("designs_csv", designs_csv), encoding="utf-8", newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, [])
+        columns = {name: k for k, name in enumerate(header)}
+        value_at, feasible_at = columns.get(objectives[0]["name"]), columns.get("feasible")
+        if value_at is None or feasible_at is None:
+            return None
+        for k, row in enumerate(r for r in reader if r):
+            try:
+                value = float(row[value_at])
+            except (ValueError, IndexError):
+                continue
+            if row[feasible_at] == "1" and math.isfinite(value) and (
+                    best_value is None or (value > best_value if maximize else value < best_value)):
+                best, best_value = k, value
+    return best
 
 
 def sweep_figure(designs_csv, sweep_json):
     """The sweep's picture (see the module's description); returns the Figure."""
     meta = read_json(sweep_json) if not isinstance(sweep_json, dict) else sweep_json
-    table = Table(designs_csv, max_rows=MAX_DRAWN_DESIGNS)
+    table = Table(designs_csv, keep=_thinning(meta, designs_csv))
     designs = Designs(table, meta.get("choices") or [])
     variables = meta.get("variables") or []
     objectives = meta.get("objectives_spec") or []
@@ -472,11 +526,11 @@ def sweep_figure(designs_csv, sweep_json):
     if several and designs.count > 0:
         _objective_plane(panels[-1], designs, objectives)
     feasible = int(designs.feasible.sum())
-    if table.stride > 1:  # the counts of the whole sweep, from its JSON
+    if table.thinned:  # the counts of the whole sweep, from its JSON
         feasible = int(meta.get("feasible", feasible))
     title = [f"sweep '{meta.get('study', '')}' of {meta.get('design', 'the design')}: "
              f"{table.total} designs ({_method(meta)}), {feasible} feasible"
-             + (f"; one design in {table.stride} drawn" if table.stride > 1 else "")]
+             + (f"; {len(table)} drawn" if table.thinned else "")]
     where = study_where(meta)
     if where:
         title.append(where)

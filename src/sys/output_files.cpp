@@ -306,12 +306,40 @@ std::string OutputFiles::reserve_group(const std::string& prefix,
       throw InvalidInput(flag, "a file (written by another command), not a device",
                          sys::quoted(target));
     }
+    // The group's temporaries share one name beside `prefix`: a link would be replaced across
+    // directories (or file systems), not in one rename beside its target.
+    if (::lstat(target.c_str(), &info) == 0 && S_ISLNK(info.st_mode)) {
+      throw InvalidInput(flag,
+                         "a file, not a symbolic link (the files of a group are written "
+                         "beside each other)",
+                         sys::quoted(target));
+    }
     prepare(target, flag, temporary + extension).external = true;
   }
   return temporary;
 }
 
 void OutputFiles::remove_on_commit(const std::string& path, const std::string& flag) {
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0) {
+    return;  // nothing to remove
+  }
+  // Checked now, before anything is renamed: a removal that cannot succeed must not come after
+  // the new files are in place. One of the command's inputs is never removed.
+  if (S_ISDIR(info.st_mode)) {
+    throw InvalidInput(flag,
+                       "no directory named " + sys::quoted(path) +
+                           " (this run removes an earlier run's file of that name)",
+                       "a directory");
+  }
+  struct stat target {};
+  if (::stat(path.c_str(), &target) == 0) {
+    for (const Input& input : inputs_) {
+      if (input.device == target.st_dev && input.inode == target.st_ino) {
+        return;
+      }
+    }
+  }
   stale_.emplace_back(path, flag);
 }
 

@@ -29,9 +29,18 @@ Measured run_measured(const std::vector<std::string>& arguments) {
 // measured on the 2-core development machine, release build, at --steps 100 --link-segments 32:
 // 0.6 s and 47 MiB carried, 0.35 s uncarried (worst case, the whole budget of 1,400 Newton
 // iterations: 2 s). Sanitized builds (ASan + UBSan at -O1, about ten times slower) run the same
-// paths at 4 arcs per link instead of 32, within the same bound.
+// paths at 4 arcs per link instead of 32 (expect_within below).
 constexpr double kSecondsBound = 3.0 * 2.0;
 constexpr double kPeakMibBound = 3.0 * 50.0;
+
+// Sanitized, each run is about ten times slower and ASan's shadow memory dwarfs the program's: the
+// time bound is ten times wider there and the memory is not compared.
+void expect_within(const Measured& m, double seconds, double mib) {
+  EXPECT_LT(m.seconds, (sanitized() ? 10.0 : 1.0) * seconds);
+  if (!sanitized()) {
+    EXPECT_LT(m.peak_mib, mib);
+  }
+}
 
 std::vector<std::string> deflection_at_maxima(const std::string& wrench) {
   return {"deflection",
@@ -51,16 +60,14 @@ TEST(BudgetNonlinear, TheLargestStepsAndSegmentsFinishWithinTheBoundForACarriedL
   // 10 N sideways and 1.2 N m (the handle's load at O): carried, 100 load steps.
   const Measured m = run_measured(deflection_at_maxima("10,0,0,0,1.2,0"));
   EXPECT_EQ(m.status, 0);
-  EXPECT_LT(m.seconds, kSecondsBound);
-  EXPECT_LT(m.peak_mib, kPeakMibBound);
+  expect_within(m, kSecondsBound, kPeakMibBound);
 }
 
 TEST(BudgetNonlinear, TheLargestStepsAndSegmentsFinishWithinTheBoundForALoadNotCarried) {
   // 50 N m about z: a limit point at about a quarter of it, exit 3 naming the load factor.
   const Measured m = run_measured(deflection_at_maxima("0,0,0,0,0,50"));
   EXPECT_EQ(m.status, 3);
-  EXPECT_LT(m.seconds, kSecondsBound);
-  EXPECT_LT(m.peak_mib, kPeakMibBound);
+  expect_within(m, kSecondsBound, kPeakMibBound);
 }
 
 TEST(BudgetNonlinear, AMapWhereNoPoseCarriesTheLoadFinishesWithinItsBound) {
@@ -73,8 +80,8 @@ TEST(BudgetNonlinear, AMapWhereNoPoseCarriesTheLoadFinishesWithinItsBound) {
                                    "--index", "linear-error", "--wrench", "0,0,0,0,0,50", "--out",
                                    out, "--quiet", "--threads", "1"});
   EXPECT_EQ(m.status, 0);
-  EXPECT_LT(m.seconds, 3.0 * 2.0);     // 9 poses x 0.1 s at worst, and the picture
-  EXPECT_LT(m.peak_mib, 3.0 * 150.0);  // the picture's Python dominates
+  // 9 poses x 0.1 s at worst, and the picture; the picture's Python dominates the memory.
+  expect_within(m, 3.0 * 2.0, 3.0 * 150.0);
 }
 
 }  // namespace budget_nonlinear_test

@@ -224,5 +224,64 @@ TEST_F(StudyReliability, OneRunAtATimeWritesADirectory) {
   EXPECT_EQ(run(optimize(study)).status, 0);
 }
 
+// What the earlier run left that cannot be replaced or removed in one rename (a link among the
+// map's files, a directory where a stale file would be removed) is refused before any file
+// changes; one of the run's inputs is never removed as stale.
+TEST_F(StudyReliability, WhatCannotBeReplacedTogetherIsRefusedFirst) {
+  const auto study = write_study_file(dir_ / "s.yaml",
+                                      patch_study(kOneObjective, "optimize: {evaluations: 20}\n"));
+  ASSERT_EQ(run(optimize(study)).status, 0);
+  std::filesystem::create_directory(dir_ / "elsewhere");
+  std::filesystem::rename(dir_ / "out/best-map.csv", dir_ / "elsewhere/map.csv");
+  std::filesystem::create_symlink(dir_ / "elsewhere/map.csv", dir_ / "out/best-map.csv");
+  std::filesystem::create_directory(dir_ / "out/pareto.csv");
+  auto before = directory_contents(dir_ / "out");
+  std::string line = error(optimize(study), 2);
+  EXPECT_NE(line.find("not a symbolic link"), std::string::npos) << line;
+  EXPECT_EQ(directory_contents(dir_ / "out"), before);
+  std::filesystem::remove(dir_ / "out/best-map.csv");
+  before = directory_contents(dir_ / "out");
+  line = error(optimize(study), 2);
+  EXPECT_NE(line.find("--out: expected no directory named"), std::string::npos) << line;
+  EXPECT_EQ(directory_contents(dir_ / "out"), before);
+  // The study file as DIR/best.yaml: an infeasible run keeps it.
+  std::filesystem::remove(dir_ / "out/pareto.csv");
+  const auto inside = write_study_file(dir_ / "out/best.yaml",
+                                       patch_study(kOneObjective,
+                                                   "constraints:\n  - {index: mass, max: 0.001 "
+                                                   "kg}\noptimize: {evaluations: 20}\n"));
+  error(optimize(inside), 3);
+  EXPECT_TRUE(std::filesystem::exists(inside));
+}
+
+// The optimum's map records the files it stands for, not the temporaries it read and wrote.
+TEST_F(StudyReliability, TheOptimumsMapNamesTheFinalFiles) {
+  const auto study = write_study_file(dir_ / "s.yaml",
+                                      patch_study(kOneObjective, "optimize: {evaluations: 20}\n"));
+  ASSERT_EQ(run(optimize(study)).status, 0);
+  const nlohmann::json map = nlohmann::json::parse(test::read_text(dir_ / "out/best-map.json"));
+  EXPECT_EQ(map["design_file"], (dir_ / "out").string() + "/best.yaml");
+  const std::string command_line = map["command_line"];
+  EXPECT_NE(command_line.find("--out " + (dir_ / "out").string() + "/best-map"), std::string::npos)
+      << command_line;
+  EXPECT_EQ(command_line.find(".tmp-"), std::string::npos) << command_line;
+}
+
+// A directory on a file system mounted below /dev (the tmpfs /dev/shm) is a place for files.
+TEST_F(StudyReliability, OutputsMayGoToDevShm) {
+  if (!std::filesystem::is_directory("/dev/shm")) {
+    GTEST_SKIP() << "no /dev/shm";
+  }
+  const auto study = write_study_file(dir_ / "s.yaml",
+                                      patch_study(kOneObjective, "optimize: {evaluations: 20}\n"));
+  const std::filesystem::path shm = "/dev/shm/msa-test-" + std::to_string(::getpid());
+  const test::RunResult r =
+      run("optimize " + study.string() + " --out " + shm.string() + " --quiet");
+  const bool written = std::filesystem::exists(shm / "best-map.png");
+  std::filesystem::remove_all(shm);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(written);
+}
+
 }  // namespace
 }  // namespace msa

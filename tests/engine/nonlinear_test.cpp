@@ -270,6 +270,16 @@ TEST(Nonlinear, AColumnBucklesAtEulersLoadAndIsReported) {
   EXPECT_NE(solution.message.find("positive definite"), std::string::npos);
 }
 
+// The angle phi of an arm on a rotational spring under a force across it at rest: the spring's
+// moment k phi balances F a cos(phi), so phi = ratio cos(phi) with ratio = F a / k (Newton).
+double hinged_arm_angle(double ratio) {
+  double phi = 0.5;
+  for (int it = 0; it < 50; ++it) {
+    phi -= (phi - ratio * std::cos(phi)) / (1.0 + ratio * std::sin(phi));
+  }
+  return phi;
+}
+
 // A rigid arm of length a on an elastic hinge (spring k about z) under a fixed force F normal to
 // the arm at rest: k phi = F a cos(phi). No flexible element at all: the joint's large-rotation
 // law (M47) and the rigid body's offset (the hinge node is not the body's reference) alone.
@@ -289,10 +299,7 @@ TEST(Nonlinear, ASpringHingeTurnsAsItsClosedForm) {
     W(1) = ratio * k / a;
     const NonlinearSolution solution = solve_nonlinear(s, W);
     ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
-    double phi = 0.5;  // phi = ratio cos(phi) by Newton
-    for (int it = 0; it < 50; ++it) {
-      phi -= (phi - ratio * std::cos(phi)) / (1.0 + ratio * std::sin(phi));
-    }
+    const double phi = hinged_arm_angle(ratio);
     // Newton's tolerance, 1e-10 of the load.
     EXPECT_NEAR(solution.output_deflection(5), phi, 1e-9) << ratio;
     EXPECT_NEAR(solution.nodes[2].position.x(), 0.1 + a * std::cos(phi), 1e-9);
@@ -338,10 +345,7 @@ TEST(Nonlinear, AZeroLengthMountTurnsAsItsClosedFormAndIsLinearAtSmallLoads) {
     W(1) = ratio * k / a;
     const NonlinearSolution solution = solve_nonlinear(s, W);
     ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
-    double phi = 0.5;  // phi = ratio cos(phi) by Newton
-    for (int it = 0; it < 50; ++it) {
-      phi -= (phi - ratio * std::cos(phi)) / (1.0 + ratio * std::sin(phi));
-    }
+    const double phi = hinged_arm_angle(ratio);
     // The moment about the root is F a cos(phi) whatever the root's shift, so phi is the closed
     // form's to Newton's tolerance (1e-10 of the load); the root moves by the mount's isotropic
     // translational compliance times F (the same in every frame), the tip a from it.
