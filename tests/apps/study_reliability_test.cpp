@@ -153,6 +153,12 @@ TEST_F(StudyReliability, StudyGridsAreCappedAsWorkspaces) {
                       "1004000 cells"),
             std::string::npos)
       << line;
+  // compare's workspace: the same cap.
+  const std::string compare_line =
+      error("compare " + kExamples + "wrist-rehab.yaml --workspace y:-20:20:4000,x:-20:20:251", 2);
+  EXPECT_NE(compare_line.find("--workspace: expected at most 1000000 poses, got 1004000 cells"),
+            std::string::npos)
+      << compare_line;
 }
 
 // A FIFO as the study's design would block the reader forever.
