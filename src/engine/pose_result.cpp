@@ -28,6 +28,20 @@ std::string to_string(PoseStatus status) {
   return "unknown";
 }
 
+std::string to_string(WrenchFrame frame) {
+  return frame == WrenchFrame::platform ? "platform" : "base";
+}
+
+Vector6d wrench_in_base(const BatchRequest& request, const Matrix3d& platform_rotation) {
+  if (request.wrench_frame == WrenchFrame::base) {
+    return request.wrench;
+  }
+  Vector6d wrench;
+  wrench << platform_rotation * request.wrench.head<3>(),
+      platform_rotation * request.wrench.tail<3>();
+  return wrench;
+}
+
 void fill_pose_indices(const BatchRequest& request, const Matrix3d& platform_rotation,
                        PoseResult& result) {
   // At a point p of the platform, K is transported there (M3): its block eigenvalues and worst
@@ -55,7 +69,7 @@ void fill_pose_indices(const BatchRequest& request, const Matrix3d& platform_rot
     result.worst_moment_deflection = cm.eigenvalues()(2);
   }
   if (request.deflection) {
-    const Vector6d dt = llt.solve(request.wrench);
+    const Vector6d dt = llt.solve(wrench_in_base(request, platform_rotation));
     result.deflection_magnitude = dt.head<3>().norm();
     result.rotation_magnitude = dt.tail<3>().norm();
   }

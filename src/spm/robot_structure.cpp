@@ -104,6 +104,7 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   if (!(request.wrench.stableNorm() > 0.0)) {
     throw InvalidInput("wrench", "a nonzero wrench for the large-displacement indices", "zero");
   }
+  const Vector6d wrench = engine::wrench_in_base(request, Q);
   RobotStructureOptions options;
   options.link_segments = request.link_segments;
   options.output_point = request.point;
@@ -115,8 +116,8 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
   thread_local engine::NonlinearData work;
   engine::NonlinearSolution solution;
   try {
-    solution = engine::solve_nonlinear(robot_structure(design, Q, theta, options), request.wrench,
-                                       path, work);
+    solution =
+        engine::solve_nonlinear(robot_structure(design, Q, theta, options), wrench, path, work);
   } catch (const SingularConfiguration&) {
     result.status = engine::PoseStatus::singular;
     return;
@@ -133,7 +134,7 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
     return d;
   };
   const Vector6d linear =
-      platform_deflection(transport_stiffness(result.K, Q * request.point), request.wrench);
+      platform_deflection(transport_stiffness(result.K, Q * request.point), wrench);
   const Vector6d loaded = scaled(solution.output_deflection);
   // stableNorm: a tiny wrench's deflection does not underflow to 0 in the squares.
   result.loaded_deflection = solution.output_deflection.head<3>().stableNorm();

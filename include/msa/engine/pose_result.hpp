@@ -32,6 +32,12 @@ struct SingularityMeasures {
   double parallel = 0.0;
 };
 
+/// The axes a request's wrench is given in: the base's (as before) or the platform's, which turn
+/// with the pose (a handle load the user thinks of in the hand's frame).
+enum class WrenchFrame { base, platform };
+/// "base", "platform" (the outputs' wrench_frame).
+std::string to_string(WrenchFrame frame);
+
 /// What to compute beyond K_C.
 struct BatchRequest {
   bool theta = true;     ///< the actuated angles
@@ -40,6 +46,8 @@ struct BatchRequest {
   /// The conditioning index (with `indices`): an SVD per pose, so only when asked.
   bool conditioning = false;
   Vector6d wrench = Vector6d::Zero();  ///< for `deflection`, N and N m at the point below
+  /// The axes of `wrench`; every use reads it through wrench_in_base.
+  WrenchFrame wrench_frame = WrenchFrame::base;
   /// The point the indices and the deflection refer to, in the platform frame (m): the robot's
   /// output point by default. K is transported there (docs/model.md, M3); the PoseResult's K
   /// stays K_C at the output point.
@@ -79,6 +87,12 @@ struct PoseResult {
   /// for every reachable pose, singular ones included.
   double conditioning = 0.0;
 };
+
+/// request.wrench in base axes at a pose whose platform orientation in the base is
+/// `platform_rotation`: as given for WrenchFrame::base, (R F; R M) for WrenchFrame::platform
+/// (a wrench's force and moment are vectors, so a change of axes rotates both; the point it
+/// acts at is request.point either way).
+Vector6d wrench_in_base(const BatchRequest& request, const Matrix3d& platform_rotation);
 
 /// The stiffness indices and the deflection of `result.K` (K_C at the output point, base axes)
 /// at request.point, given in the platform frame whose orientation in the base is
