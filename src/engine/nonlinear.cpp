@@ -707,7 +707,7 @@ class NewtonSolver {
       // limit found after a step (each midpoint whose Newton iterates stay stable and converge
       // raises the lower bound).
       solution.status = NonlinearStatus::limit_point;
-      solution.critical_load_factor = locate_limit(state, factor, factor + step_size);
+      solution.critical_load_factor = locate_limit(state, factor, factor + step_size, solution);
       solution.message = limit_message(*solution.critical_load_factor, factor,
                                        "a limit point: the structure snaps through or buckles");
       return;
@@ -728,15 +728,19 @@ class NewtonSolver {
     double factor = 0.0;
     const double full_step = 1.0 / options_.load_steps;
     const double smallest_step = std::ldexp(full_step, -options_.max_halvings);
+    const double final_factor = options_.final_load_factor;
     double step_size = full_step;
     int halvings = 0;
     FailedAttempt failed;
-    while (load_norm_ > 0.0 && factor < 1.0) {
-      // Snapped to the full load when within rounding of it (ten steps of 0.1 sum to
-      // 0.9999999999999999, which would leave a step of 1e-16).
-      double target = std::min(1.0, factor + step_size);
-      if (target > 1.0 - 1e-9 * full_step) {
-        target = 1.0;
+    while (load_norm_ > 0.0 && factor < final_factor) {
+      // The wrench itself is always a step's end; past it (final_load_factor > 1) the path goes
+      // on to the final load with steps up to final_load_factor / load_steps. Snapped to the
+      // step's end when within rounding of it (ten steps of 0.1 sum to 0.9999999999999999,
+      // which would leave a step of 1e-16).
+      const double end = factor < 1.0 ? 1.0 : final_factor;
+      double target = std::min(end, factor + step_size);
+      if (target > end - 1e-9 * full_step) {
+        target = end;
       }
       // Path control (M45): Newton's correction of the Euler prediction is second order in the
       // step; when it grows past a quarter of the prediction, the path bends within the step (or
@@ -759,17 +763,19 @@ class NewtonSolver {
       } else if (attempt(state, trial, factor, target, step, controlled)) {
         failed.valid = false;
         if (!stable_after_newton()) {
-          solution.critical_load_factor = locate_limit(state, factor, target);
+          solution.critical_load_factor = locate_limit(state, factor, target, solution);
           solution.status = NonlinearStatus::limit_point;
           solution.message =
               limit_message(*solution.critical_load_factor, factor, "buckling or a limit point");
           break;
         }
+        step.output_deflection = output_deflection_of(trial);
+        watch_equilibrium(state, factor, target, step.output_deflection, solution);
         state = std::move(trial);
         factor = target;
         solution.steps.push_back(step);
         halvings = 0;
-        step_size = std::min(full_step, 2.0 * step_size);
+        step_size = std::min(factor < 1.0 ? full_step : full_step * final_factor, 2.0 * step_size);
         continue;
       } else {
         failed = {true, target, controlled, crossed_, path_rejected_, last_failure_};
@@ -814,17 +820,66 @@ class NewtonSolver {
       const Vector3d offset = s_.position(n) - model_.rest[b];
       solution.nodes.push_back({body.position + body.rotation * offset, body.rotation});
     }
-    const NodeState& out = solution.nodes[s_.output_nodes().front()];
-    solution.output_deflection << out.position - s_.position(s_.output_nodes().front()),
-        rotation_vector(out.rotation);
+    solution.output_deflection = output_deflection_of(state);
     return solution;
   }
 
  private:
+  // The output node's (dp; phi) in `state`.
+  Vector6d output_deflection_of(const LargeMotionState& state) const {
+    const int node = s_.output_nodes().front();
+    const int b = s_.body_of(node);
+    const NodeState& body = state.bodies[b];
+    const Vector3d offset = s_.position(node) - model_.rest[b];
+    Vector6d d;
+    d << body.position + body.rotation * offset - s_.position(node), rotation_vector(body.rotation);
+    return d;
+  }
+
+  // NonlinearOptions::watch at a newly accepted equilibrium at `high` whose output moved by
+  // `deflection`, the previous accepted one being `below` at `low`: the first crossing is
+  // located between them (M51).
+  void watch_equilibrium(const LargeMotionState& below, double low, double high,
+                         const Vector6d& deflection, NonlinearSolution& solution) {
+    if (!options_.watch || solution.watch_crossing || !(options_.watch(high, deflection) > 0.0)) {
+      return;
+    }
+    solution.watch_crossing = locate_crossing(below, low, high);
+  }
+
+  // Bisection of the watched quantity's first crossing between `low` (not positive, the state
+  // `below`) and `high` (positive), each midpoint solved by Newton from the last one below. The
+  // path's own state, predictor and loaded tangent are left as they are (record_equilibrium is
+  // not called). A midpoint Newton cannot solve counts as past the crossing, so the load found
+  // errs low; when the budget runs out, the bracket reached is kept.
+  double locate_crossing(const LargeMotionState& below, double low, double high) {
+    LargeMotionState base = below;
+    while (high - low > options_.watch_tolerance * high && !budget_exhausted()) {
+      const double middle = 0.5 * (low + high);
+      if (!(middle > low && middle < high)) {
+        break;
+      }
+      LargeMotionState trial = base;
+      LoadStep step;
+      const bool solved = equilibrate(trial, middle, step);
+      if (!solved && budget_exhausted()) {
+        break;
+      }
+      if (solved && !(options_.watch(middle, output_deflection_of(trial)) > 0.0)) {
+        base = std::move(trial);
+        low = middle;
+      } else {
+        high = middle;
+      }
+    }
+    return low;
+  }
+
   // Bisection between a stable equilibrium at `low` (in `state` and `factor`, both updated to
   // the last stable midpoint) and an unstable one at `high`, each midpoint solved from the last
   // stable state.
-  double locate_limit(LargeMotionState& state, double& low, double high) {
+  double locate_limit(LargeMotionState& state, double& low, double high,
+                      NonlinearSolution& solution) {
     // Within the solution's budget: when it runs out, the bracket reached is reported.
     while (high - low > options_.critical_tolerance && !budget_exhausted()) {
       const double middle = 0.5 * (low + high);
@@ -834,6 +889,7 @@ class NewtonSolver {
       LargeMotionState trial = state;
       LoadStep step;
       if (equilibrate(trial, middle, step) && stable_after_newton()) {
+        watch_equilibrium(state, low, middle, output_deflection_of(trial), solution);
         state = std::move(trial);
         low = middle;
       } else if (!budget_exhausted()) {
@@ -893,12 +949,15 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
   if (options.load_steps < 1 || options.load_steps > kMaxLoadSteps || options.max_iterations < 1 ||
       options.max_halvings < 0 || options.max_total_iterations < 0 ||
       !(options.tolerance >= 1e-15) || !(options.critical_tolerance >= 1e-12) ||
-      !(options.largest_correction > 0.0)) {
+      !(options.largest_correction > 0.0) ||
+      !(options.final_load_factor >= 1.0 && options.final_load_factor <= 1e6) ||
+      !(options.watch_tolerance >= 1e-12 && options.watch_tolerance < 1.0)) {
     throw InvalidInput("nonlinear options",
                        "1 to " + std::to_string(kMaxLoadSteps) +
                            " load steps, at least one iteration, a budget not negative, "
                            "tolerances of at least 1e-15 "
-                           "(Newton) and 1e-12 (limit load), a positive largest correction",
+                           "(Newton) and 1e-12 (limit load), a positive largest correction, a "
+                           "final load factor in [1, 1e6], a watch tolerance in [1e-12, 1)",
                        "steps " + std::to_string(options.load_steps));
   }
   if (options.check_mobility) {

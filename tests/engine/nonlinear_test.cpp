@@ -568,6 +568,12 @@ TEST(Nonlinear, BadRequestsAreRefused) {
   options = NonlinearOptions{};
   options.largest_correction = 0.0;  // every step would be rejected down to the smallest
   EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
+  options = NonlinearOptions{};
+  options.final_load_factor = 0.5;  // short of the wrench, whose equilibrium the path must give
+  EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
+  options = NonlinearOptions{};
+  options.watch_tolerance = 0.0;  // a bisection that would never end
+  EXPECT_THROW(solve_nonlinear(c, Vector6d::Zero(), options), InvalidInput);
   // Two outputs: the condensed stiffness would be 12 x 12.
   StructureBuilder b;
   b.add_node(Vector3d(0, 0, 0));
@@ -624,6 +630,89 @@ TEST(Nonlinear, TheBatheBolourchiBendReachesItsPublishedTipPosition) {
        {Vector3d(47.2, 15.9, 53.4), Vector3d(47.23, 15.79, 53.37), Vector3d(47.06, 15.57, 53.58)}) {
     EXPECT_LT((tip - published).cwiseAbs().maxCoeff(), 0.5) << tip.transpose();
   }
+}
+
+// The path followed on past the wrench (final_load_factor, M50): a column loaded to a quarter of
+// Euler's load and followed to 100 times it meets its limit at Euler's load (the closed form
+// pi^2 EI / (4 L^2), to the 1e-3 of the discretisation and of the bisection's tolerance), and the
+// wrench itself is a step's end whose state is that of the path stopped there.
+TEST(Nonlinear, ThePathGoesOnPastTheWrenchToItsLimit) {
+  const double L = 1.0;
+  const Structure c = cantilever(16, Vector3d(0, 0, 0), Vector3d(L, 0, 0), Vector3d::UnitY());
+  const double EI_weak =
+      kSteel.youngs_modulus * std::min(kSection.inertia_radial, kSection.inertia_normal);
+  const double P_cr = kPi * kPi * EI_weak / (4.0 * L * L);
+  Vector6d W = Vector6d::Zero();
+  W(0) = -0.25 * P_cr;
+  NonlinearOptions options;
+  options.load_steps = 1;
+  options.largest_correction = 0.5;
+  options.max_halvings = 12;
+  const NonlinearSolution to_the_wrench = solve_nonlinear(c, W, options);
+  ASSERT_EQ(to_the_wrench.status, NonlinearStatus::converged) << to_the_wrench.message;
+  options.final_load_factor = 100.0;
+  options.critical_tolerance = 1e-3;
+  const NonlinearSolution past = solve_nonlinear(c, W, options);
+  ASSERT_EQ(past.status, NonlinearStatus::limit_point) << past.message;
+  EXPECT_NEAR(*past.critical_load_factor * 0.25, 1.0, 1e-3);
+  // Steps of up to 100 times the wrench, doubling: a few dozen Newton iterations, not hundreds.
+  EXPECT_LT(past.newton_iterations, 150);
+  int at_the_wrench = 0;
+  for (const LoadStep& step : past.steps) {
+    if (step.load_factor == 1.0) {
+      ++at_the_wrench;
+      EXPECT_TRUE(
+          test::near_max_relative(step.output_deflection, to_the_wrench.output_deflection, 1e-12));
+    }
+  }
+  EXPECT_EQ(at_the_wrench, 1);
+  // Without a limit below the final load: converged there, as a solve under that load.
+  W(0) = -0.002 * P_cr;
+  options.final_load_factor = 50.0;
+  const NonlinearSolution whole = solve_nonlinear(c, W, options);
+  ASSERT_EQ(whole.status, NonlinearStatus::converged) << whole.message;
+  EXPECT_EQ(whole.load_factor, 50.0);
+  options.final_load_factor = 1.0;
+  const NonlinearSolution direct = solve_nonlinear(c, 50.0 * W, options);
+  // Two paths of different steps to one equilibrium, each to Newton's tolerance (1e-10).
+  EXPECT_TRUE(test::near_max_relative(whole.output_deflection, direct.output_deflection, 1e-8));
+}
+
+// A watched quantity (M51): the hinged arm of ASpringHingeTurnsAsItsClosedForm turns by phi with
+// k phi = F a cos(phi); watching phi - 0.5 rad along the path, the crossing is where
+// F a / k = 0.5 / cos(0.5), located to the watch tolerance below it, and every step's recorded
+// output rotation is the closed form's at its load factor.
+TEST(Nonlinear, AWatchedQuantityCrossesWhereItsClosedFormSays) {
+  const double a = 0.3;
+  const double k = 50.0;
+  StructureBuilder b;
+  b.add_node(Vector3d(0.1, 0.2, 0.0), "base");
+  b.add_node(Vector3d(0.1, 0.2, 0.0), "arm root");
+  b.add_node(Vector3d(0.1 + a, 0.2, 0.0), "arm tip");
+  b.add_joint(0, 1, revolute_joint(Vector3d::UnitZ(), k), "hinge");
+  b.add_rigid_link(1, 2, "arm");
+  b.ground(0).add_output(2);
+  const Structure s = b.build();
+  const double ratio = 0.2;  // F a / k of the wrench
+  Vector6d W = Vector6d::Zero();
+  W(1) = ratio * k / a;
+  NonlinearOptions options;
+  options.load_steps = 1;
+  options.final_load_factor = 10.0;
+  options.watch = [](double, const Vector6d& d) { return d(5) - 0.5; };
+  const NonlinearSolution solution = solve_nonlinear(s, W, options);
+  ASSERT_EQ(solution.status, NonlinearStatus::converged) << solution.message;
+  ASSERT_TRUE(solution.watch_crossing.has_value());
+  const double crossing = 0.5 / std::cos(0.5) / ratio;
+  EXPECT_LE(*solution.watch_crossing, crossing * (1.0 + 1e-9));
+  EXPECT_GE(*solution.watch_crossing, crossing * (1.0 - options.watch_tolerance));
+  ASSERT_GE(solution.steps.size(), 2u);
+  for (const LoadStep& step : solution.steps) {
+    EXPECT_NEAR(step.output_deflection(5), hinged_arm_angle(ratio * step.load_factor), 1e-9);
+  }
+  // Never crossed: no crossing reported.
+  options.watch = [](double, const Vector6d& d) { return d(5) - 2.0; };
+  EXPECT_FALSE(solve_nonlinear(s, W, options).watch_crossing.has_value());
 }
 
 }  // namespace nonlinear_test

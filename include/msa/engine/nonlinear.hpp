@@ -12,6 +12,7 @@
 /// watched, and where it stops being positive definite (buckling, a limit point) the solver stops
 /// and reports the critical load factor instead of iterating through it.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -59,12 +60,29 @@ struct NonlinearOptions {
   /// linear stiffness has just been computed and found regular (the map's indices, M49): a
   /// singular unloaded tangent is then still refused, and named when the linear test agrees.
   bool check_mobility = true;
+  /// Follow the wrench on past itself, to this multiple of it (>= 1; the critical-load and
+  /// linear-valid-load indices, M50, M51): the load factor 1 is always a step's end (its
+  /// equilibrium is one of `steps`, reached exactly as without the extension), and beyond it the
+  /// largest step grows to final_load_factor / load_steps (doubling after each success, halved
+  /// by the path control where the path bends). The budget, the halvings and the smallest step
+  /// stay those of the wrench.
+  double final_load_factor = 1.0;
+  /// A quantity watched along the path (empty: none), a function of an equilibrium's load
+  /// factor and of its output's (dp; phi): the first load factor where it turns positive is
+  /// located by bisection between the last accepted equilibrium where it is not and the first
+  /// where it is, each midpoint solved from the last one below (Newton, no path control), until
+  /// the bracket is within watch_tolerance of its upper end (NonlinearSolution::watch_crossing).
+  /// The path itself goes on from the accepted equilibrium, unchanged (M51).
+  std::function<double(double load_factor, const Vector6d& output_deflection)> watch;
+  double watch_tolerance = 1e-3;
 };
 
 struct LoadStep {
   double load_factor = 0.0;  ///< fraction of the wrench applied
   int iterations = 0;        ///< Newton iterations to converge
   double residual = 0.0;     ///< final relative residual
+  /// The output node's displacement and rotation vector (dp; phi) at the step's equilibrium.
+  Vector6d output_deflection = Vector6d::Zero();
 };
 
 enum class NonlinearStatus {
@@ -90,6 +108,10 @@ struct NonlinearSolution {
   std::vector<LoadStep> steps;
   /// Where the tangent stopped being positive definite, as a fraction of the wrench.
   std::optional<double> critical_load_factor;
+  /// With NonlinearOptions::watch: the largest load factor found where the watched quantity is
+  /// not positive, below the first where it is (within watch_tolerance of it); empty when it
+  /// stays not positive along the whole path followed.
+  std::optional<double> watch_crossing;
   std::string message;  ///< what happened, for a report
   /// Newton iterations made (assemblies and factorisations), at most the budget.
   int newton_iterations = 0;
