@@ -11,6 +11,8 @@
 #include "cli_common.hpp"
 #include "mechanism_commands.hpp"
 #include "msa/constants.hpp"
+#include "msa/engine/stiffness_matrix.hpp"
+#include "msa/engine/structure.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/mechanism_yaml.hpp"
 #include "msa/io/quantity.hpp"
@@ -71,6 +73,41 @@ bool all_finite(const std::vector<Vector6d>& values) {
                      [](const Vector6d& value) { return value.allFinite(); });
 }
 
+// The free motions of the single output's singular K, each a screw (M32) with its axis point
+// nearest to the output, as the structure model names an internal mobility.
+std::vector<engine::Screw> free_motions(const io::Mechanism& mechanism, const Matrix6d& K) {
+  const Vector3d at = mechanism.structure.position(mechanism.structure.output_nodes().front());
+  const Matrix6Xd twists = engine::stiffness_free_motions(K);
+  std::vector<engine::Screw> screws;
+  for (Eigen::Index k = 0; k < twists.cols(); ++k) {
+    screws.push_back(
+        engine::twist_screw(twists.col(k), at, at, engine::structure_length(mechanism.structure)));
+  }
+  return screws;
+}
+
+nlohmann::json screw_json(const engine::Screw& screw, double length) {
+  nlohmann::json out;
+  out["motion"] = screw.translation ? "translation" : "rotation";
+  out["axis"] = std::vector<double>(screw.axis.data(), screw.axis.data() + 3);
+  if (!screw.translation) {
+    out["point"] = std::vector<double>(screw.point.data(), screw.point.data() + 3);
+    out["pitch"] = screw.pitch;
+  }
+  out["description"] = engine::describe_screw(screw, length);
+  return out;
+}
+
+// "a rotation about ... ; a translation along ..." for messages.
+std::string free_motion_text(const io::Mechanism& mechanism, const Matrix6d& K) {
+  std::string text;
+  for (const engine::Screw& screw : free_motions(mechanism, K)) {
+    text += (text.empty() ? "" : "; ") +
+            engine::describe_screw(screw, engine::structure_length(mechanism.structure));
+  }
+  return text;
+}
+
 }  // namespace
 
 bool is_mechanism_file(const std::string& path) {
@@ -118,6 +155,14 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
     if (single) {
       out["rank"] = spm::stiffness_rank(K);
     }
+    if (single && !definite) {
+      // The free motions at the output: K's null space as screws (global axes, m, m/rad).
+      out["free_motions"] = nlohmann::json::array();
+      for (const engine::Screw& screw : free_motions(mechanism, K)) {
+        out["free_motions"].push_back(
+            screw_json(screw, engine::structure_length(mechanism.structure)));
+      }
+    }
     if (definite) {
       out["indices"] = indices_json(K);
     }
@@ -138,7 +183,7 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
         << io::engineering(1.0 / indices->worst_force_deflection, 4) << " N/m\n";
   } else if (single) {
     out << "K is singular at '" << outputs.front() << "': rank " << spm::stiffness_rank(K)
-        << " (the output has a free motion)\n";
+        << ", the output's free motion: " << free_motion_text(mechanism, K) << "\n";
   }
   for (std::size_t a = 0; a < outputs.size(); ++a) {
     for (std::size_t b = 0; b < outputs.size(); ++b) {
@@ -242,7 +287,8 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
   const Matrix6d K = engine::output_stiffness(mechanism.structure, data);
   if (engine::is_singular_stiffness(K)) {
     throw PoseError("the output has a free motion (K is singular, rank " +
-                    std::to_string(spm::stiffness_rank(K)) + "): no static deflection exists");
+                    std::to_string(spm::stiffness_rank(K)) +
+                    "): " + free_motion_text(mechanism, K) + "; no static deflection exists");
   }
   const Vector6d deflection = K.llt().solve(wrench);
   const engine::StructureState state =

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "msa/engine/stiffness.hpp"
@@ -32,6 +33,16 @@ ScaledSvd scaled_svd(const Matrix6d& K) {
   return result;
 }
 
+// The `count` twists of the smallest singular values of S K S, mapped back to twists:
+// (S K S) y = 0  <=>  K (S y) = 0.
+Matrix6Xd weakest_twists(const ScaledSvd& s, int count) {
+  Matrix6Xd basis(6, count);
+  for (int k = 0; k < count; ++k) {
+    basis.col(k) = (s.scale.asDiagonal() * s.svd.matrixV().col(6 - count + k)).normalized();
+  }
+  return basis;
+}
+
 Eigen::LLT<Matrix6d> positive_definite_factor(const Matrix6d& K) {
   Eigen::LLT<Matrix6d> llt(K);
   if (llt.info() != Eigen::Success) {
@@ -49,12 +60,12 @@ int stiffness_rank(const Matrix6d& K) {
 
 Matrix6Xd stiffness_null_space(const Matrix6d& K) {
   const ScaledSvd s = scaled_svd(K);
-  Matrix6Xd basis(6, 6 - s.rank);
-  for (int k = 0; k < 6 - s.rank; ++k) {
-    // (S K S) y = 0  <=>  K (S y) = 0.
-    basis.col(k) = (s.scale.asDiagonal() * s.svd.matrixV().col(s.rank + k)).normalized();
-  }
-  return basis;
+  return weakest_twists(s, 6 - s.rank);
+}
+
+Matrix6Xd stiffness_free_motions(const Matrix6d& K) {
+  const ScaledSvd s = scaled_svd(K);
+  return weakest_twists(s, std::max(6 - s.rank, is_singular_stiffness(K) ? 1 : 0));
 }
 
 StiffnessIndices stiffness_indices(const Matrix6d& K) {

@@ -567,8 +567,6 @@ void number_unknowns(const Structure& s, StructureData::Impl& d) {
   }
 }
 
-// A 6-vector twist as a screw: "rotation about the axis (...) through (...)" or "translation
-// along (...)".
 // A vector for messages, 3 significant digits, rounding residue below 1e-9 of `scale` shown as 0.
 std::string vector_text(const Vector3d& v, double scale) {
   std::ostringstream out;
@@ -579,31 +577,6 @@ std::string vector_text(const Vector3d& v, double scale) {
   }
   out << ')';
   return out.str();
-}
-
-// A twist given at node `at` as a screw: "a rotation about the axis (...) through (...) m" (the
-// axis point nearest to `near`) or "a translation along (...)".
-std::string describe_twist(const Vector6d& twist, const Vector3d& at, const Vector3d& near,
-                           double length) {
-  const Vector3d v = twist.head<3>();
-  const Vector3d w = twist.tail<3>();
-  if (!(w.norm() * length > 1e-3 * v.norm())) {
-    return "a translation along " + vector_text(v.normalized(), 1.0);
-  }
-  // The axis: points x with v + w x (x - at) parallel to w, x = at + w x v / |w|^2 + s w; the
-  // one nearest to `near` takes s = w . (near - x0) / |w|^2.
-  const Vector3d x0 = at + w.cross(v) / w.squaredNorm();
-  const Vector3d through = x0 + w.dot(near - x0) / w.squaredNorm() * w;
-  const double pitch = w.dot(v) / w.squaredNorm();
-  std::string text = "a rotation about the axis " + vector_text(w.normalized(), 1.0) + " through " +
-                     vector_text(through, length) + " m";
-  if (std::abs(pitch) > 1e-6 * length) {
-    std::ostringstream out;
-    out.precision(3);
-    out << pitch;
-    text += " with pitch " + out.str() + " m/rad";
-  }
-  return text;
 }
 
 std::vector<Vector3d> node_positions(const Structure& s) {
@@ -629,7 +602,7 @@ std::string quoted_list(const std::vector<std::string>& names, std::size_t shown
 // allow it: the nodes that move and the joints whose two sides move apart (M32).
 [[noreturn]] void report_mobility(const Structure& s, const StructureData::Impl& d,
                                   const VectorXd& mode) {
-  const double length = std::max(1e-3, structure_size(node_positions(s)));
+  const double length = structure_length(s);
   std::vector<Vector6d> twists(s.node_count(), Vector6d::Zero());
   const auto size_of = [&](const Vector6d& t) {
     return t.head<3>().norm() + length * t.tail<3>().norm();
@@ -692,8 +665,9 @@ std::string quoted_list(const std::vector<std::string>& names, std::size_t shown
   std::string message =
       "the structure has an internal mobility (a motion with the outputs held that nothing "
       "resists): " +
-      describe_twist(twists[moving_node], s.position(moving_node), near, length) + " of " +
-      quoted(s.node_label(moving_node));
+      describe_screw(twist_screw(twists[moving_node], s.position(moving_node), near, length),
+                     length) +
+      " of " + quoted(s.node_label(moving_node));
   message += nodes.size() > 1 ? ", moving " + quoted_list(nodes, 6) : "";
   message += joints.empty() ? "" : "; joints involved: " + quoted_list(joints, 8);
   throw StructureSingular(message, joint_indices, node_indices);
@@ -909,6 +883,43 @@ StructureState structure_state(const Structure& structure, const StructureData& 
     state.element_wrenches.push_back(wrench);
   }
   return state;
+}
+
+Screw twist_screw(const Vector6d& twist, const Vector3d& at, const Vector3d& near, double length) {
+  const Vector3d v = twist.head<3>();
+  const Vector3d w = twist.tail<3>();
+  Screw screw;
+  if (!(w.norm() * length > 1e-3 * v.norm())) {
+    screw.translation = true;
+    screw.axis = v.normalized();
+    return screw;
+  }
+  // The axis: points x with v + w x (x - at) parallel to w, x = at + w x v / |w|^2 + s w; the
+  // one nearest to `near` takes s = w . (near - x0) / |w|^2.
+  const Vector3d x0 = at + w.cross(v) / w.squaredNorm();
+  screw.axis = w.normalized();
+  screw.point = x0 + w.dot(near - x0) / w.squaredNorm() * w;
+  screw.pitch = w.dot(v) / w.squaredNorm();
+  return screw;
+}
+
+std::string describe_screw(const Screw& screw, double length) {
+  if (screw.translation) {
+    return "a translation along " + vector_text(screw.axis, 1.0);
+  }
+  std::string text = "a rotation about the axis " + vector_text(screw.axis, 1.0) + " through " +
+                     vector_text(screw.point, length) + " m";
+  if (std::abs(screw.pitch) > 1e-6 * length) {
+    std::ostringstream out;
+    out.precision(3);
+    out << screw.pitch;
+    text += " with pitch " + out.str() + " m/rad";
+  }
+  return text;
+}
+
+double structure_length(const Structure& structure) {
+  return std::max(1e-3, structure_size(node_positions(structure)));
 }
 
 }  // namespace msa::engine

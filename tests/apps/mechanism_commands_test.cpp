@@ -108,6 +108,61 @@ TEST_F(MechanismCommands, LinkListsAndShowsElements) {
   EXPECT_NE(error.find("without a compliance"), std::string::npos) << error;
 }
 
+// A singular K names the output's free motion as a screw (M32), in the text, the JSON and the
+// deflection's exit-3 message: a beam hinged at g about z turns about the hinge's axis, a beam on
+// a slider along x translates. Independent check: the named twist, carried to the output
+// (dp = dphi x (b - point) + pitch dphi), is in the null space of the printed K.
+TEST_F(MechanismCommands, SingularStiffnessNamesTheFreeMotion) {
+  const auto file = [&](const std::string& name, const std::string& joint) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << "kind: mechanism\nnodes:\n  g: [0.1, 0.2, 0]\n  a: [0.1, 0.2, 0]\n"
+                           "  b: [0.4, 0.2, 0]\nground: g\noutput: b\nelements:\n"
+                           "  - {type: joint, from: g, to: a, "
+                        << joint
+                        << "}\n  - {type: beam, from: a, to: b, section: {shape: circle, diameter: "
+                           "10 mm}, material: {E: 200 GPa, nu: 0.3}}\n";
+    return test::quoted(path);
+  };
+  const std::string hinge = file("hinge.yaml", "joint: revolute, axis: [0, 0, 2]");
+  const nlohmann::json json = run_json("stiffness --json " + hinge);
+  EXPECT_EQ(json.at("rank").get<int>(), 5);
+  ASSERT_EQ(json.at("free_motions").size(), 1u);
+  const nlohmann::json& screw = json.at("free_motions").at(0);
+  EXPECT_EQ(screw.at("motion"), "rotation");
+  const Vector3d axis(screw.at("axis").at(0).get<double>(), screw.at("axis").at(1).get<double>(),
+                      screw.at("axis").at(2).get<double>());
+  const Vector3d point(screw.at("point").at(0).get<double>(), screw.at("point").at(1).get<double>(),
+                       screw.at("point").at(2).get<double>());
+  // The axis is z (either sense) through the hinge; 1e-9: rounding of a 6x6 SVD of a K whose
+  // entries span 1e2..5e7 N/m, N m/rad after unit-diagonal scaling.
+  EXPECT_NEAR(std::abs(axis.z()), 1.0, 1e-9);
+  EXPECT_LT((point - Vector3d(0.1, 0.2, 0.0)).norm(), 1e-9);
+  EXPECT_NEAR(screw.at("pitch").get<double>(), 0.0, 1e-9);
+  Vector6d twist;
+  twist << axis.cross(Vector3d(0.4, 0.2, 0.0) - point), axis;
+  const Matrix6d K = test::matrix6_of(json.at("K"));
+  // K twist is rounding beside K's size times the twist's (|twist| ~ 1): 1e-9 relative.
+  EXPECT_LT((K * twist).norm(), 1e-9 * K.norm() * twist.norm());
+  const test::RunResult text = run("stiffness " + hinge);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("K is singular at 'b': rank 5, the output's free motion: a rotation "
+                          "about the axis (0, 0, "),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find(") through (0.1, 0.2, 0) m\n"), std::string::npos) << text.out;
+  EXPECT_NE(test::expect_one_line_error(run("deflection " + hinge + " --wrench 0,1,0,0,0,0"), 3)
+                .find("rank 5): a rotation about the axis (0, 0, "),
+            std::string::npos);
+  const std::string slider = file("slider.yaml", "joint: prismatic, axis: [3, 0, 0]");
+  const nlohmann::json sliding = run_json("stiffness --json " + slider).at("free_motions").at(0);
+  EXPECT_EQ(sliding.at("motion"), "translation");
+  EXPECT_NEAR(std::abs(sliding.at("axis").at(0).get<double>()), 1.0, 1e-9);
+  EXPECT_FALSE(sliding.contains("point"));
+  // A definite K has no free motions.
+  EXPECT_FALSE(run_json("stiffness --json " + test::quoted(kExamples + "mechanisms/delta.yaml"))
+                   .contains("free_motions"));
+}
+
 TEST_F(MechanismCommands, BadUsesExit2WithOneLine) {
   const std::string delta = test::quoted(kExamples + "mechanisms/delta.yaml");
   EXPECT_NE(test::expect_one_line_error(run("stiffness " + delta + " --orientation 0,0,0"), 2)

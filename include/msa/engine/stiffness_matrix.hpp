@@ -32,6 +32,11 @@ int stiffness_rank(const Matrix6d& K);
 /// (the null space, unlike eigenvectors, does not depend on the units).
 Matrix6Xd stiffness_null_space(const Matrix6d& K);
 
+/// The free motions of a singular K (unit twist columns, translation first): the null space, or,
+/// when K is singular by its pivots (is_singular_stiffness, M27) but of full numerical rank, its
+/// weakest twist (the smallest singular value's, same scaling). None for a definite K.
+Matrix6Xd stiffness_free_motions(const Matrix6d& K);
+
 /// The output's deflection under wrench W (F; M) at the output: dt = K^-1 W (m, rad). Throws
 /// SingularConfiguration if K is not positive definite.
 Vector6d output_deflection(const Matrix6d& K, const Vector6d& wrench);

@@ -183,4 +183,25 @@ struct StructureState {
 StructureState structure_state(const Structure& structure, const StructureData& data,
                                const VectorXd& dt_out);
 
+/// A twist as a screw (M32): a rotation about an axis with a pitch, or a pure translation.
+struct Screw {
+  bool translation = false;           ///< a pure translation (no rotation beside it, see below)
+  Vector3d axis = Vector3d::Zero();   ///< unit: the rotation's axis, or the translation's direction
+  Vector3d point = Vector3d::Zero();  ///< the axis point nearest to `near` (m); zero if translation
+  double pitch = 0.0;                 ///< translation along the axis per radian (m/rad)
+};
+
+/// The screw of `twist` (dp at the point `at`, m; dphi, rad): a translation when the rotation
+/// moves points `length` away by less than 1e-3 of the translation, else the rotation's axis
+/// (the points x with dp + dphi x (x - at) parallel to dphi) through its point nearest to `near`.
+Screw twist_screw(const Vector6d& twist, const Vector3d& at, const Vector3d& near, double length);
+
+/// "a rotation about the axis (a, b, c) through (x, y, z) m[ with pitch p m/rad]" or "a
+/// translation along (a, b, c)": 3 significant digits, residue below 1e-9 of `length` shown as 0.
+std::string describe_screw(const Screw& screw, double length);
+
+/// The structure's size for such judgements: the largest distance of a node from the first
+/// (m), at least 1 mm.
+double structure_length(const Structure& structure);
+
 }  // namespace msa::engine
