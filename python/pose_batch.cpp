@@ -70,10 +70,16 @@ py::dict evaluate_pose_batch(
     }
   }
   request.conditioning = request.indices && wanted("conditioning");
-  // The large-displacement indices cost a Newton path per pose: only when `fields` names them.
-  request.large_displacement = fields && (wanted("loaded-deflection") || wanted("linear-error"));
-  if (request.large_displacement && request.wrench.isZero()) {
-    throw InvalidInput("wrench", "a nonzero wrench for loaded-deflection and linear-error", "none");
+  // The large-displacement indices cost a Newton path per pose (the load limits a path to 100
+  // times the wrench): only when `fields` names them.
+  for (const std::string& name : fields ? *fields : std::vector<std::string>{}) {
+    const engine::PoseIndex* index = engine::find_pose_index(name);
+    if (index != nullptr && engine::needs_large_displacement(*index)) {
+      engine::request_index(request, *index);
+      if (request.wrench.isZero()) {
+        throw InvalidInput("wrench", "a nonzero wrench for " + name, "none");
+      }
+    }
   }
   request.deflection = request.deflection || request.large_displacement;
   const py::ssize_t k_rows = wanted("K") ? n : 0, theta_rows = wanted("theta") ? n : 0;
@@ -132,7 +138,9 @@ py::dict evaluate_pose_batch(
           }
           for (std::size_t c = 0; c < table.size(); ++c) {
             if (column_data[c] != nullptr) {
-              column_data[c][k] = ok && computed[c] ? table[c].value(r) : nan;
+              column_data[c][k] = computed[c] && engine::index_defined(table[c], r.status)
+                                      ? table[c].value(r)
+                                      : nan;
             }
           }
         }

@@ -48,6 +48,22 @@ const std::vector<PoseIndex>& pose_indices() {
        "how far the linear deflection under --wrench is from the large-displacement one: "
        "|d_lin - d| / |d|, d = (dp; R dphi), R the distal link radius (M49)",
        "linear model's error under the load", "relative error"},
+      // The load path's limits (M50, M51): in N, or N m for a pure moment (index_unit).
+      {"critical-load", "N", false, [](const R& r) { return r.critical_load; },
+       "the magnitude of --wrench (its force, N; its moment, N m, for a pure moment) at the "
+       "first limit point (buckling, snap-through) of the large-displacement path along its "
+       "direction, searched up to 100 x the wrench; where none is met below that (or the path "
+       "stops), the load reached, flagged by critical-load-bounded (M50)",
+       "critical load (first limit point along the load)", "critical load"},
+      {"critical-load-bounded", "-", false, [](const R& r) { return r.critical_load_bounded; },
+       "1 where critical-load is only a lower bound (no limit point met below 100 x the wrench, "
+       "or the path stopped short of one), 0 where it is the located limit point (M50)",
+       "critical load only a lower bound (1) or located (0)", "flag"},
+      {"linear-valid-load", "N", false, [](const R& r) { return r.linear_valid_load; },
+       "the largest multiple of --wrench (its magnitude, N or N m as critical-load) up to which "
+       "linear-error stays within --linear-tolerance (default 0.05), never beyond the limit "
+       "point nor 100 x the wrench (M51)",
+       "largest load the linear model is valid for", "load"},
       {"worst-force-deflection", "m/N", true, [](const R& r) { return r.worst_force_deflection; },
        "largest |dp| of the point per unit force applied there (no moment)",
        "worst displacement per unit force", "displacement per force"},
@@ -79,13 +95,45 @@ const PoseIndex* find_pose_index(const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+// The indices of the load path's limits (M50, M51): given at limit-point and diverged poses too.
+bool is_load_limit_index(const std::string& name) {
+  return name == "critical-load" || name == "critical-load-bounded" || name == "linear-valid-load";
+}
+
+}  // namespace
+
 void request_index(BatchRequest& request, const PoseIndex& index) {
   const std::string name = index.name;
   request.indices = request.indices || index.needs_indices;
-  const bool large = name == "loaded-deflection" || name == "linear-error";
+  const bool limits = is_load_limit_index(name);
+  const bool large = name == "loaded-deflection" || name == "linear-error" || limits;
   request.deflection = request.deflection || name == "deflection" || large;
   request.large_displacement = request.large_displacement || large;
+  request.load_limits = request.load_limits || limits;
+  request.linear_valid_load = request.linear_valid_load || name == "linear-valid-load";
   request.conditioning = request.conditioning || name == "conditioning";
+}
+
+bool needs_large_displacement(const PoseIndex& index) {
+  BatchRequest probe;
+  request_index(probe, index);
+  return probe.large_displacement;
+}
+
+bool index_defined(const PoseIndex& index, PoseStatus status) {
+  return status == PoseStatus::ok || (load_not_carried(status) && is_load_limit_index(index.name));
+}
+
+std::string index_unit(const PoseIndex& index, const BatchRequest& request) {
+  const std::string name = index.name;
+  if ((name == "critical-load" || name == "linear-valid-load") &&
+      !(request.wrench.head<3>().stableNorm() > 0.0) &&
+      request.wrench.tail<3>().stableNorm() > 0.0) {
+    return "N m";
+  }
+  return index.unit;
 }
 
 bool computes_index(const BatchRequest& request, const PoseIndex& index) {
@@ -98,6 +146,12 @@ bool computes_index(const BatchRequest& request, const PoseIndex& index) {
   }
   if (name == "loaded-deflection" || name == "linear-error") {
     return request.large_displacement;
+  }
+  if (name == "linear-valid-load") {
+    return request.large_displacement && request.linear_valid_load;
+  }
+  if (is_load_limit_index(name)) {
+    return request.large_displacement && request.load_limits;
   }
   return !index.needs_indices || request.indices;
 }

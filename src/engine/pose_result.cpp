@@ -24,22 +24,61 @@ std::string to_string(PoseStatus status) {
       return "unreachable";
     case PoseStatus::singular:
       return "singular";
+    case PoseStatus::limit_point:
+      return "limit-point";
+    case PoseStatus::diverged:
+      return "diverged";
   }
   return "unknown";
+}
+
+const std::vector<PoseStatus>& pose_statuses() {
+  static const std::vector<PoseStatus> statuses{PoseStatus::ok, PoseStatus::unreachable,
+                                                PoseStatus::singular, PoseStatus::limit_point,
+                                                PoseStatus::diverged};
+  return statuses;
+}
+
+std::vector<std::string> status_code_names() {
+  std::vector<std::string> names;
+  const auto name_code = [&](int code, const std::string& name) {
+    if (names.size() <= static_cast<std::size_t>(code)) {
+      names.resize(static_cast<std::size_t>(code) + 1);
+    }
+    names[static_cast<std::size_t>(code)] = name;
+  };
+  for (const PoseStatus status : pose_statuses()) {
+    name_code(static_cast<int>(status), to_string(status));
+  }
+  name_code(kBelowCutCode, "below-cut");
+  return names;
+}
+
+bool load_not_carried(PoseStatus status) {
+  return status == PoseStatus::limit_point || status == PoseStatus::diverged;
+}
+
+double load_magnitude(const Vector6d& wrench) {
+  const double force = wrench.head<3>().stableNorm();
+  return force > 0.0 ? force : wrench.tail<3>().stableNorm();
 }
 
 std::string to_string(WrenchFrame frame) {
   return frame == WrenchFrame::platform ? "platform" : "base";
 }
 
-Vector6d wrench_in_base(const BatchRequest& request, const Matrix3d& platform_rotation) {
-  if (request.wrench_frame == WrenchFrame::base) {
-    return request.wrench;
+Vector6d wrench_in_base(const Vector6d& wrench, WrenchFrame frame,
+                        const Matrix3d& platform_rotation) {
+  if (frame == WrenchFrame::base) {
+    return wrench;
   }
-  Vector6d wrench;
-  wrench << platform_rotation * request.wrench.head<3>(),
-      platform_rotation * request.wrench.tail<3>();
-  return wrench;
+  Vector6d rotated;
+  rotated << platform_rotation * wrench.head<3>(), platform_rotation * wrench.tail<3>();
+  return rotated;
+}
+
+Vector6d wrench_in_base(const BatchRequest& request, const Matrix3d& platform_rotation) {
+  return wrench_in_base(request.wrench, request.wrench_frame, platform_rotation);
 }
 
 void fill_pose_indices(const BatchRequest& request, const Matrix3d& platform_rotation,

@@ -47,7 +47,8 @@ void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mo
     throw InvalidInput("index",
                        "an index of the linear model (planar-3rrr has no large-"
                        "displacement model yet)",
-                       "loaded-deflection or linear-error");
+                       "an index of the large-displacement model (loaded-deflection, "
+                       "linear-error, critical-load, critical-load-bounded, linear-valid-load)");
   }
   result = engine::PoseResult{};
   const InverseKinematics ik = inverse_kinematics(design, pose, mode);

@@ -1,5 +1,7 @@
 #include "msa/spm/robot_structure.hpp"
 
+#include <algorithm>
+
 #include "msa/elements/straight_beam.hpp"
 #include "msa/engine/nonlinear.hpp"
 #include "msa/errors.hpp"
@@ -75,8 +77,9 @@ engine::Structure robot_structure(const Design& design, const Matrix3d& Q,
 engine::NonlinearOptions large_displacement_path(int load_steps) {
   engine::NonlinearOptions path;
   path.load_steps = load_steps;
-  // A pose past a limit point is singular: where the limit lies is not needed, so it is not
-  // located (the bisection would solve some twenty more equilibria).
+  // A pose past a limit point is limit-point: where the limit lies is not needed, so it is not
+  // located (the bisection would solve some twenty more equilibria), unless the load limits are
+  // asked (load_path_options: to kLoadLimitTolerance of the wrench).
   path.critical_tolerance = 1.0;
   // The whole load as the largest step: as many halvings as make the smallest step 1/4096 of the
   // load, finer than deflection --nonlinear's default (ten steps over 2^8).
@@ -98,17 +101,78 @@ engine::NonlinearOptions large_displacement_path(int load_steps) {
   return path;
 }
 
+namespace {
+
+// M49: translations and rotations on one scale, a rotation counted as the displacement it makes
+// at the links' radius.
+Vector6d on_one_scale(Vector6d d, double size) {
+  d.tail<3>() *= size;
+  return d;
+}
+
+// The linear model's relative error at a load factor s of the wrench along the path (M49, M51):
+// |s d_lin - d(s)| / |d(s)|, both on one scale (0 where the path has not moved).
+double linear_error_at(double s, const Vector6d& linear, const Vector6d& loaded) {
+  const double size = loaded.stableNorm();
+  return size > 0.0 ? (s * linear - loaded).stableNorm() / size : 0.0;
+}
+
+// The path's options for `request`: the map's path (large_displacement_path), followed on to
+// kLoadFactorCap times the wrench with its limit located to kLoadLimitTolerance of the wrench
+// for the load limits (M50), and with linear-valid-load the linear error watched (M51).
+engine::NonlinearOptions load_path_options(const engine::BatchRequest& request,
+                                           const Vector6d& scaled_linear, double size) {
+  engine::NonlinearOptions path = large_displacement_path(request.load_steps);
+  if (!request.load_limits) {
+    return path;
+  }
+  path.final_load_factor = engine::kLoadFactorCap;
+  path.critical_tolerance = engine::kLoadLimitTolerance;
+  if (request.linear_valid_load) {
+    const double tolerance = request.linear_tolerance;
+    path.watch = [scaled_linear, size, tolerance](double s, const Vector6d& d) {
+      return linear_error_at(s, scaled_linear, on_one_scale(d, size)) - tolerance;
+    };
+    path.watch_tolerance = engine::kLoadLimitTolerance;
+  }
+  return path;
+}
+
+// The load limits of a path followed to the cap (M50, M51), in the wrench's magnitude.
+void fill_load_limits(const engine::NonlinearSolution& solution, double magnitude,
+                      engine::PoseResult& result) {
+  const bool limit = solution.status == engine::NonlinearStatus::limit_point &&
+                     solution.critical_load_factor.has_value();
+  // The limit's bisection midpoint, else where the path stopped: the cap, or a divergence.
+  const double critical = limit ? *solution.critical_load_factor : solution.load_factor;
+  result.critical_load = critical * magnitude;
+  result.critical_load_bounded = limit ? 0.0 : 1.0;
+  // Without a crossing the linear error stays within the tolerance as far as the path goes.
+  result.linear_valid_load =
+      std::min(solution.watch_crossing.value_or(critical), critical) * magnitude;
+}
+
+}  // namespace
+
 void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
                                      const engine::BatchRequest& request,
                                      engine::PoseResult& result) {
   if (!(request.wrench.stableNorm() > 0.0)) {
     throw InvalidInput("wrench", "a nonzero wrench for the large-displacement indices", "zero");
   }
+  if (request.linear_valid_load &&
+      !(request.linear_tolerance > 0.0 && request.linear_tolerance <= 1.0)) {
+    throw InvalidInput("linear tolerance", "a fraction in (0, 1]",
+                       std::to_string(request.linear_tolerance));
+  }
   const Vector6d wrench = engine::wrench_in_base(request, Q);
   RobotStructureOptions options;
   options.link_segments = request.link_segments;
   options.output_point = request.point;
-  const engine::NonlinearOptions path = large_displacement_path(request.load_steps);
+  const double size = design.distal.radius;
+  const Vector6d linear = on_one_scale(
+      platform_deflection(transport_stiffness(result.K, Q * request.point), wrench), size);
+  const engine::NonlinearOptions path = load_path_options(request, linear, size);
   const std::vector<double> theta(result.theta.begin(), result.theta.begin() + design.legs);
   // One work buffer per thread (fill_large_displacement_indices has no work argument, like
   // the elastic platform's in batch_unpack.cpp): every pose of a design has the same topology,
@@ -119,28 +183,29 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
     solution =
         engine::solve_nonlinear(robot_structure(design, Q, theta, options), wrench, path, work);
   } catch (const SingularConfiguration&) {
+    // The unloaded structure is a mechanism: a singularity the linear K did not show.
     result.status = engine::PoseStatus::singular;
     return;
   }
-  if (solution.status != engine::NonlinearStatus::converged) {
-    result.status = engine::PoseStatus::singular;  // the tangent's limit point (M46)
+  if (request.load_limits) {
+    fill_load_limits(solution, engine::load_magnitude(request.wrench), result);
+  }
+  // The wrench itself is always a step's end of the path (NonlinearOptions::final_load_factor).
+  const auto at_wrench =
+      std::find_if(solution.steps.begin(), solution.steps.end(),
+                   [](const engine::LoadStep& step) { return step.load_factor == 1.0; });
+  if (at_wrench == solution.steps.end()) {
+    // Not carried: a limit point before the whole wrench (M46), or a path Newton could not
+    // follow (diverged: no limit seen, so neither a proven limit nor a singularity).
+    result.status = solution.status == engine::NonlinearStatus::limit_point
+                        ? engine::PoseStatus::limit_point
+                        : engine::PoseStatus::diverged;
     return;
   }
-  // M49: translations and rotations on one scale, a rotation counted as the displacement it
-  // makes at the links' radius.
-  const double size = design.distal.radius;
-  const auto scaled = [&](Vector6d d) {
-    d.tail<3>() *= size;
-    return d;
-  };
-  const Vector6d linear =
-      platform_deflection(transport_stiffness(result.K, Q * request.point), wrench);
-  const Vector6d loaded = scaled(solution.output_deflection);
   // stableNorm: a tiny wrench's deflection does not underflow to 0 in the squares.
-  result.loaded_deflection = solution.output_deflection.head<3>().stableNorm();
-  const double size_of_loaded = loaded.stableNorm();
+  result.loaded_deflection = at_wrench->output_deflection.head<3>().stableNorm();
   result.linear_error =
-      size_of_loaded > 0.0 ? (scaled(linear) - loaded).stableNorm() / size_of_loaded : 0.0;
+      linear_error_at(1.0, linear, on_one_scale(at_wrench->output_deflection, size));
 }
 
 }  // namespace msa::spm

@@ -5,12 +5,15 @@
 #include <cstdlib>
 #include <vector>
 
+#include "msa/constants.hpp"
 #include "msa/engine/nonlinear.hpp"
+#include "msa/engine/pose_indices.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "support/cli_runner.hpp"
 #include "support/examples.hpp"
 #include "support/matchers.hpp"
 
@@ -227,13 +230,129 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
     }
   }
   // 20 N sideways 0.12 m above O (the wrench at O) is past the limit point (about 15 N at home,
-  // tests/apps/nonlinear_commands_test.cpp): that pose becomes singular.
+  // tests/apps/nonlinear_commands_test.cpp): that pose is limit-point, not singular (it is no
+  // kinematic singularity), and no index but the load limits is given there.
   request.point = Vector3d::Zero();
   request.wrench << 20.0, 0.0, 0.0, 0.0, 2.4, 0.0;
   request.link_segments = 1;
   std::vector<PoseResult> past;
   evaluate_batch(plan, {Vector3d::Zero()}, default_mode(design), request, 1, past);
-  EXPECT_EQ(past[0].status, PoseStatus::singular);
+  EXPECT_EQ(past[0].status, PoseStatus::limit_point);
+  EXPECT_EQ(to_string(past[0].status), "limit-point");
+  EXPECT_FALSE(
+      engine::index_defined(*engine::find_pose_index("loaded-deflection"), past[0].status));
+  EXPECT_TRUE(engine::index_defined(*engine::find_pose_index("critical-load"), past[0].status));
+}
+
+// The linear error of the robot's path at a multiple s of `wrench` solved directly (the default
+// path: ten steps, the path control at a quarter; a different path from the map's), and the
+// solution.
+struct DirectSolve {
+  engine::NonlinearSolution solution;
+  double linear_error = 0.0;
+};
+DirectSolve solve_directly(const Design& design, const Vector3d& zyx, const Vector3d& point,
+                           const Vector6d& wrench, double s, int link_segments) {
+  const Matrix3d Q = orientation_from_zyx(zyx(0), zyx(1), zyx(2));
+  const RobotStiffness linear =
+      robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-6);
+  RobotStructureOptions options;
+  options.link_segments = link_segments;
+  options.output_point = point;
+  DirectSolve direct;
+  direct.solution =
+      engine::solve_nonlinear(robot_structure(design, Q, linear.theta, options), s * wrench);
+  Vector6d lin = platform_deflection(transport_stiffness(linear.K, Q * point), s * wrench);
+  Vector6d d = direct.solution.output_deflection;
+  lin.tail<3>() *= design.distal.radius;
+  d.tail<3>() *= design.distal.radius;
+  direct.linear_error = (lin - d).norm() / d.norm();
+  return direct;
+}
+
+// critical-load and linear-valid-load (M50, M51) against direct solves at multiples of the
+// wrench bracketing them (the default path, ten steps: another path through the model): 20 N
+// down at the default design's handle, whose structure buckles below it at 20 deg of extension. The
+// direct solves' own limit (located to 1e-6 of their load) agrees with the map path's (to
+// kLoadLimitTolerance of the wrench, 0.02 N) within 0.05 N; the linear error is below the
+// tolerance 1 % under linear-valid-load and above it 1 % over (the bisection's 1e-3, with the
+// error's growth of about 1 in 1 per unit of load: margin 10).
+TEST(RobotNonlinear, CriticalAndLinearValidLoadsAgreeWithDirectSolves) {
+  const Design design = io::load_design(test::kExamples + "wrist-rehab.yaml");
+  const int segments = test::sanitized() ? 1 : 4;
+  BatchRequest request;
+  request.point = design.tool_point;
+  request.link_segments = segments;
+  for (const char* name : {"critical-load", "linear-valid-load"}) {
+    engine::request_index(request, *engine::find_pose_index(name));
+  }
+  request.wrench << 0.0, 0.0, -20.0, 0.0, 0.0, 0.0;
+  // Y = -20 deg (extension): the map's limit there is about 15 N, its linear validity 1.8 N.
+  const Vector3d home(0.0, -20.0 * kDegree, 0.0);
+  std::vector<PoseResult> results;
+  evaluate_batch(make_batch_plan(design), {home}, default_mode(design), request, 1, results);
+  const PoseResult& r = results[0];
+  ASSERT_EQ(r.status, PoseStatus::limit_point);
+  EXPECT_EQ(r.critical_load_bounded, 0.0);
+  ASSERT_GT(r.critical_load, 1.0);
+  ASSERT_LT(r.critical_load, 20.0);
+  const DirectSolve full =
+      solve_directly(design, home, design.tool_point, request.wrench, 1.0, segments);
+  ASSERT_EQ(full.solution.status, engine::NonlinearStatus::limit_point);
+  EXPECT_NEAR(r.critical_load, 20.0 * *full.solution.critical_load_factor, 0.05);
+  const double s_critical = r.critical_load / 20.0;
+  EXPECT_EQ(
+      solve_directly(design, home, design.tool_point, request.wrench, 0.99 * s_critical, segments)
+          .solution.status,
+      engine::NonlinearStatus::converged);
+  EXPECT_EQ(
+      solve_directly(design, home, design.tool_point, request.wrench, 1.01 * s_critical, segments)
+          .solution.status,
+      engine::NonlinearStatus::limit_point);
+  // The linear model's validity, within the critical load.
+  ASSERT_GT(r.linear_valid_load, 0.0);
+  ASSERT_LT(r.linear_valid_load, r.critical_load);
+  const double s_valid = r.linear_valid_load / 20.0;
+  const DirectSolve below =
+      solve_directly(design, home, design.tool_point, request.wrench, 0.99 * s_valid, segments);
+  const DirectSolve above =
+      solve_directly(design, home, design.tool_point, request.wrench, 1.01 * s_valid, segments);
+  ASSERT_EQ(above.solution.status, engine::NonlinearStatus::converged);
+  EXPECT_LT(below.linear_error, request.linear_tolerance);
+  EXPECT_GT(above.linear_error, request.linear_tolerance);
+  // A tolerance twice as wide lets the linear model go further.
+  request.linear_tolerance = 0.1;
+  std::vector<PoseResult> wider;
+  evaluate_batch(make_batch_plan(design), {home}, default_mode(design), request, 1, wider);
+  EXPECT_GT(wider[0].linear_valid_load, r.linear_valid_load);
+  EXPECT_EQ(wider[0].critical_load, r.critical_load);
+}
+
+// A load far below any limit (0.02 N at the handle): no limit point below the cap, so
+// critical-load is the cap, 100 x 0.02 N, flagged as a lower bound; the pose is ok, with the
+// same loaded-deflection as without the load limits (the wrench is a step's end of both paths).
+TEST(RobotNonlinear, CriticalLoadIsTheCapWhenNoLimitIsMet) {
+  const Design design = io::load_design(test::kExamples + "wrist-rehab.yaml");
+  BatchRequest request;
+  request.point = design.tool_point;
+  request.link_segments = test::sanitized() ? 1 : 4;
+  engine::request_index(request, *engine::find_pose_index("loaded-deflection"));
+  request.wrench << 0.0, 0.0, -0.02, 0.0, 0.0, 0.0;
+  const BatchPlan plan = make_batch_plan(design);
+  std::vector<PoseResult> plain, limits;
+  const std::vector<Vector3d> zyx{Vector3d(0.2, -0.1, 0.15)};
+  evaluate_batch(plan, zyx, default_mode(design), request, 1, plain);
+  engine::request_index(request, *engine::find_pose_index("critical-load"));
+  evaluate_batch(plan, zyx, default_mode(design), request, 1, limits);
+  ASSERT_EQ(limits[0].status, PoseStatus::ok);
+  EXPECT_EQ(limits[0].critical_load_bounded, 1.0);
+  EXPECT_DOUBLE_EQ(limits[0].critical_load, engine::kLoadFactorCap * 0.02);
+  EXPECT_EQ(limits[0].loaded_deflection, plain[0].loaded_deflection);
+  EXPECT_EQ(limits[0].linear_error, plain[0].linear_error);
+  // A pure moment: the load is the moment's magnitude, in N m.
+  request.wrench << 0.0, 0.0, 0.0, 0.0, 0.0, 0.01;
+  EXPECT_EQ(engine::index_unit(*engine::find_pose_index("critical-load"), request), "N m");
+  EXPECT_DOUBLE_EQ(engine::load_magnitude(request.wrench), 0.01);
 }
 
 }  // namespace robot_nonlinear_test

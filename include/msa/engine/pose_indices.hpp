@@ -11,8 +11,9 @@
 
 namespace msa::engine {
 
-struct PoseResult;    // msa/engine/pose_result.hpp
-struct BatchRequest;  // msa/engine/pose_result.hpp
+struct PoseResult;      // msa/engine/pose_result.hpp
+struct BatchRequest;    // msa/engine/pose_result.hpp
+enum class PoseStatus;  // msa/engine/pose_result.hpp
 
 /// A stiffness index of a pose, as `map --index`, `batch --fields` and Python name it (public
 /// names), with its unit and how to read it from a PoseResult (docs/model.md, M22).
@@ -35,6 +36,16 @@ std::string pose_index_names();
 void request_index(BatchRequest& request, const PoseIndex& index);
 /// Whether `request` computes `index` (the converse of request_index).
 bool computes_index(const BatchRequest& request, const PoseIndex& index);
+/// Whether `index` needs the large-displacement model (request_index sets large_displacement):
+/// loaded-deflection, linear-error, critical-load, critical-load-bounded, linear-valid-load.
+bool needs_large_displacement(const PoseIndex& index);
+/// Whether `index` is given at a pose of `status`: every index at an ok pose; at a limit-point
+/// or diverged one (the wrench not carried) only the load path's limits, critical-load,
+/// critical-load-bounded and linear-valid-load (M50, M51); none elsewhere.
+bool index_defined(const PoseIndex& index, PoseStatus status);
+/// The index's unit for `request`: the table's, except critical-load and linear-valid-load,
+/// "N m" under a pure moment (they are the wrench's magnitude).
+std::string index_unit(const PoseIndex& index, const BatchRequest& request);
 /// Whether a larger value of the index is better (a stiffness, a distance to a singularity) or
 /// worse (a deflection).
 bool larger_is_better(const PoseIndex& index);

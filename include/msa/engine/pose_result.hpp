@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "msa/engine/stiffness.hpp"
 #include "msa/types.hpp"
@@ -20,9 +21,31 @@ namespace msa::engine {
 /// The most actuated joints a PoseResult holds (fixed-size: no heap allocation per pose).
 constexpr int kMaxActuatedJoints = 8;
 
-enum class PoseStatus { ok, unreachable, singular };
-/// "ok", "unreachable", "singular" (the batch and map outputs' status column).
+/// A pose's status; its value is the status code of the binary outputs (batch's .npy, map's .npz,
+/// Python's status_code), which only ever gain codes: 3 is map's below-cut (kBelowCutCode).
+/// limit_point and diverged are reachable, regular poses whose structure does not carry the
+/// whole wrench along the large-displacement path (M49): it meets a limit point (buckling,
+/// snap-through) before it, or Newton cannot follow the path even with its smallest steps (no
+/// limit seen: neither a kinematic singularity nor a proven limit point). Only the load path's
+/// indices (critical-load, linear-valid-load) are given there (index_defined).
+enum class PoseStatus { ok = 0, unreachable = 1, singular = 2, limit_point = 4, diverged = 5 };
+/// map's status code for an ok cell masked by --cut.
+constexpr int kBelowCutCode = 3;
+/// "ok", "unreachable", "singular", "limit-point", "diverged" (the outputs' status column).
 std::string to_string(PoseStatus status);
+/// Every status in code order.
+const std::vector<PoseStatus>& pose_statuses();
+/// The status names by code, "" where no status has the code: ok, unreachable, singular,
+/// below-cut, limit-point, diverged (Python's STATUS_NAMES, the Categorical's categories).
+std::vector<std::string> status_code_names();
+/// limit_point or diverged: reachable and regular, but the wrench is not carried.
+bool load_not_carried(PoseStatus status);
+
+/// The load path's limits (M50, M51): the path followed on to this multiple of the wrench at
+/// most, and the limit point and the linear model's validity located to this fraction of the
+/// wrench.
+constexpr double kLoadFactorCap = 100.0;
+constexpr double kLoadLimitTolerance = 1e-3;
 
 /// Distances to singularity in [0, 1], both 0 at a singularity and larger away from it: serial
 /// (a leg's own Jacobian loses rank) and parallel (the platform gains a free motion). Each robot
@@ -62,6 +85,12 @@ struct BatchRequest {
   bool large_displacement = false;
   int link_segments = 4;
   int load_steps = 1;
+  /// With large_displacement: the path followed on past the wrench to kLoadFactorCap times it,
+  /// its first limit point located (critical-load, M50); with linear_valid_load also the largest
+  /// multiple of the wrench whose linear-error stays within linear_tolerance (M51).
+  bool load_limits = false;
+  bool linear_valid_load = false;
+  double linear_tolerance = 0.05;
 };
 
 struct PoseResult {
@@ -81,6 +110,13 @@ struct PoseResult {
   /// |d_lin - d| / |d| with d = (dp; R dphi), R the structure's size (M49).
   double loaded_deflection = 0.0;
   double linear_error = 0.0;
+  /// With load_limits (M50, M51), in the wrench's magnitude (load_magnitude: N, or N m for a pure
+  /// moment): the load at the first limit point along the path, or where the path stopped short
+  /// of one (the cap, or a divergence) with critical_load_bounded 1 (then only a lower bound);
+  /// the largest load whose linear-error stays within the tolerance, never beyond the limit.
+  double critical_load = 0.0;
+  double critical_load_bounded = 0.0;
+  double linear_valid_load = 0.0;
   /// Kinematic conditioning sigma_min(J) / sigma_max(J) of the Jacobian between the actuated
   /// rates and the platform's velocity (docs/model.md, M28; each robot defines J), dimensionless
   /// in [0, 1], 0 at a serial or parallel singularity. Filled with `indices` and `conditioning`
@@ -93,6 +129,13 @@ struct PoseResult {
 /// (a wrench's force and moment are vectors, so a change of axes rotates both; the point it
 /// acts at is request.point either way).
 Vector6d wrench_in_base(const BatchRequest& request, const Matrix3d& platform_rotation);
+/// The same for one wrench given in `frame` (the pose commands' --wrench-frame).
+Vector6d wrench_in_base(const Vector6d& wrench, WrenchFrame frame,
+                        const Matrix3d& platform_rotation);
+
+/// The size of a load along `wrench`'s direction (critical-load, linear-valid-load): its force's
+/// magnitude (N), or its moment's (N m) for a pure moment.
+double load_magnitude(const Vector6d& wrench);
 
 /// The stiffness indices and the deflection of `result.K` (K_C at the output point, base axes)
 /// at request.point, given in the platform frame whose orientation in the base is

@@ -52,6 +52,10 @@ BatchPlan make_batch_plan(const Design& design);
 // The pose results every robot shares (msa/engine/pose_result.hpp), under the spherical robot's
 // names.
 using engine::BatchRequest;
+using engine::kBelowCutCode;
+using engine::kLoadFactorCap;
+using engine::kLoadLimitTolerance;
+using engine::pose_statuses;
 using engine::PoseResult;
 using engine::PoseStatus;
 using engine::to_string;

@@ -9,6 +9,8 @@ namespace msa::spm {
 
 using engine::computes_index;
 using engine::find_pose_index;
+using engine::index_defined;
+using engine::index_unit;
 using engine::larger_is_better;
 using engine::pose_index_names;
 using engine::pose_indices;
