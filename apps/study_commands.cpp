@@ -476,13 +476,7 @@ int run_optimize(const StudyOptions& options) {
   j["seconds"] = seconds;
   j["seed"] = s.optimize.seed;
   j["threads"] = options.threads;
-  nlohmann::json history = nlohmann::json::array();
-  for (const study::ConvergencePoint& p : result.history) {
-    history.push_back({p.evaluations, p.best});
-  }
-  j["history"] = history;
-  j["history_meaning"] = several ? "[evaluations, designs on the Pareto front]"
-                                 : "[evaluations, best feasible objective]";
+  j.update(study::history_json(s, result));  // history, history_meaning, hypervolume_reference
   if (several) {
     j["pareto"] = result.pareto.size();
     j["population"] = result.population;

@@ -581,11 +581,7 @@ void bind_studies(py::module_& m) {
         report["evaluations"] = result.evaluations;
         report["method"] = result.method;
         report["seed"] = s.optimize.seed;
-        nlohmann::json history = nlohmann::json::array();
-        for (const study::ConvergencePoint& p : result.history) {
-          history.push_back({p.evaluations, p.best});
-        }
-        report["history"] = history;
+        report.update(study::history_json(s, result));
         py::dict out;
         out["report"] = report.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
         out["best_design"] = result.feasible ? py::cast(result.best_design) : py::none();

@@ -11,6 +11,7 @@
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <pagmo/utils/hypervolume.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -22,6 +23,7 @@
 #include <thread>
 
 #include "msa/errors.hpp"
+#include "msa/study/report.hpp"
 #include "msa/study/study.hpp"
 
 namespace msa::study {
@@ -53,6 +55,13 @@ std::vector<Subproblem> subproblems(const Study& study, bool split_modes) {
 
 double scaled_objective(const Study& study, const DesignRecord& r, std::size_t k, double scale);
 
+ConvergencePoint convergence_point(std::size_t evaluations, double best) {
+  ConvergencePoint point;
+  point.evaluations = evaluations;
+  point.best = best;
+  return point;
+}
+
 // Every evaluation of a run, the best so far and, with several objectives, the feasible
 // non-dominated designs (kept as each design arrives: a design dominated once stays dominated,
 // and what a newcomer dominates leaves, so the set equals the non-dominated subset of all the
@@ -69,7 +78,7 @@ class Archive {
       has_best_ = true;
     }
     if (study_.objectives.size() == 1 && best_.evaluation.feasible) {
-      history_.push_back({records_.size(), best_.evaluation.objectives[0]});
+      history_.push_back(convergence_point(records_.size(), best_.evaluation.objectives[0]));
     }
     if (study_.objectives.size() > 1 && record.evaluation.feasible) {
       add_to_front(records_.size() - 1);
@@ -82,6 +91,8 @@ class Archive {
   std::vector<ConvergencePoint>& history() { return history_; }
   /// The front's records in the order they arrived.
   const std::vector<std::size_t>& front() const { return front_; }
+  /// The front's objectives to minimise (signed, as scaled_objective with scale 1), m a member.
+  const std::vector<double>& front_values() const { return front_values_; }
 
  private:
   void add_to_front(std::size_t k) {
@@ -507,6 +518,66 @@ std::size_t compromise(const Study& study, const std::vector<DesignRecord>& fron
   return best;
 }
 
+// The history's hypervolume and best objectives (docs/design-studies.md, "Outputs"): each
+// recorded front (`fronts`, minimised objectives, m a member) normalised by the final front's
+// ideal (0) and nadir (1), against the reference point kHypervolumeReference in each objective;
+// members beyond it add no volume and are left out. Every earlier front member is weakly
+// dominated by a final one, so its normalised objectives are >= 0; and since the archive's front
+// only improves (a design dominated once stays dominated), the hypervolume never falls, unlike
+// the front's size. Exact and O(n log n) for two and three objectives (pagmo's hv2d, hv3d);
+// not computed for more (its cost grows exponentially with them).
+void add_hypervolumes(const Study& study, const std::vector<std::vector<double>>& fronts,
+                      OptimizeResult& result) {
+  const std::size_t m = study.objectives.size();
+  if (fronts.empty() || fronts.back().empty()) {
+    return;
+  }
+  const std::vector<double>& last = fronts.back();
+  std::vector<double> ideal(m, std::numeric_limits<double>::infinity()), nadir(m, -ideal[0]);
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    ideal[i % m] = std::min(ideal[i % m], last[i]);
+    nadir[i % m] = std::max(nadir[i % m], last[i]);
+  }
+  result.hypervolume_ideal = ideal;
+  result.hypervolume_nadir = nadir;
+  std::vector<double> range(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    // A front flat in an objective: its own magnitude as the unit (1 if zero).
+    range[j] =
+        nadir[j] > ideal[j] ? nadir[j] - ideal[j] : (ideal[j] != 0.0 ? std::abs(ideal[j]) : 1.0);
+  }
+  for (std::size_t p = 0; p < fronts.size() && p < result.history.size(); ++p) {
+    const std::vector<double>& values = fronts[p];
+    if (values.empty()) {
+      continue;
+    }
+    ConvergencePoint& point = result.history[p];
+    point.best_objectives.assign(m, std::numeric_limits<double>::infinity());
+    std::vector<pagmo::vector_double> inside;
+    for (std::size_t i = 0; i < values.size(); i += m) {
+      pagmo::vector_double u(m);
+      bool counts = true;
+      for (std::size_t j = 0; j < m; ++j) {
+        point.best_objectives[j] = std::min(point.best_objectives[j], values[i + j]);
+        u[j] = (values[i + j] - ideal[j]) / range[j];
+        counts = counts && u[j] < kHypervolumeReference;
+      }
+      if (counts) {
+        inside.push_back(u);
+      }
+    }
+    for (std::size_t j = 0; j < m; ++j) {  // back to the objective's own sign
+      point.best_objectives[j] *= study.objectives[j].maximize ? -1.0 : 1.0;
+    }
+    if (m <= 3) {
+      point.hypervolume = inside.empty()
+                              ? 0.0
+                              : pagmo::hypervolume(inside, false)
+                                    .compute(pagmo::vector_double(m, kHypervolumeReference));
+    }
+  }
+}
+
 // NSGA-II's population: the study's, or the largest multiple of 4 (at least 8) that 80 % of a
 // smaller budget can evaluate once.
 std::size_t nsga2_population(const Study& study) {
@@ -538,13 +609,18 @@ OptimizeResult optimize_many(const Study& study, int threads,
   OptimizeResult result;
   pagmo::population pop(problem, evaluator, population, static_cast<unsigned>(study.optimize.seed));
   result.population = population;
+  std::vector<std::vector<double>> fronts;  // at each history point, for add_hypervolumes
+  const auto record = [&](const Archive& archive) {
+    result.history.push_back(
+        convergence_point(archive.size(), static_cast<double>(archive.front().size())));
+    fronts.push_back(archive.front_values());
+  };
   for (unsigned g = 0; g < generations; ++g) {
     pagmo::nsga2 algorithm(1, 0.95, 10.0, mutation, 50.0,
                            static_cast<unsigned>(study.optimize.seed + g));
     algorithm.set_bfe(evaluator);
     pop = algorithm.evolve(pop);
-    const Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
-    result.history.push_back({archive.size(), static_cast<double>(archive.front().size())});
+    record(*pop.get_problem().extract<ParetoProblem>()->archive);
   }
   Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
   // The front's ends: an evolutionary front is thin near its extremes, so each objective alone
@@ -580,7 +656,8 @@ OptimizeResult optimize_many(const Study& study, int threads,
       polish(context, u, budget);
     }
   }
-  result.history.push_back({archive.size(), static_cast<double>(archive.front().size())});
+  record(archive);
+  add_hypervolumes(study, fronts, result);
   result.method = "NSGA-II (pagmo2) + COBYLA at the front's ends (NLopt)";
   result.evaluations = archive.size();
   result.all = archive.records();
@@ -636,6 +713,51 @@ OptimizeResult optimize(const Study& study, int threads,
         result.best_design);
   }
   return result;
+}
+
+nlohmann::json history_json(const Study& study, const OptimizeResult& result) {
+  const std::size_t m = study.objectives.size();
+  const bool several = m > 1;
+  nlohmann::json history = nlohmann::json::array();
+  for (const ConvergencePoint& p : result.history) {
+    nlohmann::json entry = nlohmann::json::array({p.evaluations, p.best});
+    if (several) {
+      entry.push_back(number_or_null(p.hypervolume));
+      for (std::size_t k = 0; k < m; ++k) {
+        entry.push_back(k < p.best_objectives.size() ? number_or_null(p.best_objectives[k])
+                                                     : nlohmann::json());
+      }
+    }
+    history.push_back(entry);
+  }
+  nlohmann::json out;
+  out["history"] = history;
+  if (!several) {
+    out["history_meaning"] = "[evaluations, best feasible objective]";
+    return out;
+  }
+  std::string meaning = "[evaluations, designs on the Pareto front, hypervolume";
+  for (const Objective& o : study.objectives) {
+    meaning += ", best " + o.measure.name();
+  }
+  out["history_meaning"] = meaning + "]";
+  if (!result.hypervolume_ideal.empty()) {
+    nlohmann::json ideal = nlohmann::json::array(), nadir = nlohmann::json::array();
+    for (std::size_t k = 0; k < m; ++k) {
+      const double sign = study.objectives[k].maximize ? -1.0 : 1.0;
+      ideal.push_back(number_or_null(sign * result.hypervolume_ideal[k]));
+      nadir.push_back(number_or_null(sign * result.hypervolume_nadir[k]));
+    }
+    out["hypervolume_reference"] = {
+        {"ideal", ideal},
+        {"nadir", nadir},
+        {"reference", kHypervolumeReference},
+        {"meaning",
+         "each objective normalised to 0 at the final front's best value (ideal) and 1 at its "
+         "worst (nadir); the reference point is 1.1 in each; the volume the front dominates "
+         "up to it (its largest value is 1.1^m)"}};
+  }
+  return out;
 }
 
 }  // namespace msa::study

@@ -15,6 +15,7 @@
 #include "msa/spm/batch.hpp"
 #include "msa/spm/clearance.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/study/report.hpp"
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
 #include "support/examples.hpp"
@@ -470,6 +471,67 @@ TEST(Optimize, SameSeedSameResultWhateverTheThreads) {
   other.optimize.seed = 4;
   const OptimizeResult c = optimize(other, 2);
   EXPECT_NE(record_cells(s, c.all.back()), record_cells(s, a.all.back()));
+}
+
+// The NSGA-II history's hypervolume (docs/design-studies.md, "Outputs"): never falls (the
+// archive's front only improves; its size does fall and jump), and its last value is the final
+// front's hypervolume computed here independently, by the 2-D rectangle sum over the front sorted
+// along the first objective, with the normalisation and reference point report.json states.
+TEST(Optimize, HypervolumeHistoryNeverFallsAndMatchesTheFinalFront) {
+  std::string text = kSmall;
+  text = with(text, "  - {maximize: effective-rot-stiffness, over: min}",
+              "  - {maximize: effective-rot-stiffness, over: min}\n  - {minimize: mass}");
+  text = with(text, "optimize: {evaluations: 400}",
+              "optimize: {evaluations: 200, population: 20, seed: 3}");
+  const Study s = study_from(text);
+  const OptimizeResult result = optimize(s, 2);
+  ASSERT_GE(result.history.size(), 3u);
+  ASSERT_FALSE(result.pareto.empty());
+  double previous = 0.0;
+  for (const ConvergencePoint& point : result.history) {
+    if (std::isnan(point.hypervolume)) {  // no feasible design yet
+      EXPECT_TRUE(point.best_objectives.empty());
+      continue;
+    }
+    EXPECT_GE(point.hypervolume, previous * (1 - 1e-12)) << point.evaluations;
+    previous = point.hypervolume;
+    ASSERT_EQ(point.best_objectives.size(), 2u);
+  }
+  // The final front, minimised: (-stiffness, mass), normalised by its own ideal and nadir.
+  std::vector<std::pair<double, double>> g;
+  for (const DesignRecord& r : result.pareto) {
+    g.emplace_back(-r.evaluation.objectives[0], r.evaluation.objectives[1]);
+  }
+  std::sort(g.begin(), g.end());
+  const double lo0 = g.front().first, hi0 = g.back().first;
+  double lo1 = g.front().second, hi1 = lo1;
+  for (const auto& [a, b] : g) {
+    lo1 = std::min(lo1, b);
+    hi1 = std::max(hi1, b);
+  }
+  ASSERT_GT(hi0, lo0);
+  ASSERT_GT(hi1, lo1);
+  const double r = kHypervolumeReference;
+  double volume = 0.0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double x = (g[k].first - lo0) / (hi0 - lo0);
+    const double next = k + 1 < g.size() ? (g[k + 1].first - lo0) / (hi0 - lo0) : r;
+    volume += (next - x) * (r - (g[k].second - lo1) / (hi1 - lo1));
+  }
+  const ConvergencePoint& last = result.history.back();
+  // 1e-12: the two sums differ only by rounding of a few dozen products of numbers near 1.
+  EXPECT_NEAR(last.hypervolume, volume, 1e-12);
+  EXPECT_DOUBLE_EQ(last.best_objectives[0], -lo0);  // the stiffest design of the front
+  EXPECT_DOUBLE_EQ(last.best_objectives[1], lo1);   // the lightest
+  // report.json's form: [evaluations, front size, hypervolume, best of each objective].
+  const nlohmann::json json = history_json(s, result);
+  EXPECT_EQ(json.at("history_meaning"),
+            "[evaluations, designs on the Pareto front, hypervolume, best "
+            "effective-rot-stiffness:min, best mass]");
+  EXPECT_EQ(json.at("history").back().size(), 5u);
+  EXPECT_DOUBLE_EQ(json.at("history").back().at(2).get<double>(), last.hypervolume);
+  EXPECT_DOUBLE_EQ(json.at("hypervolume_reference").at("ideal").at(0).get<double>(), -lo0);
+  EXPECT_DOUBLE_EQ(json.at("hypervolume_reference").at("nadir").at(1).get<double>(), hi1);
 }
 
 }  // namespace

@@ -22,6 +22,12 @@ nlohmann::json record_json(const Study& study, const DesignRecord& record);
 /// constraints_spec, point, command_line, version.
 nlohmann::json study_json(const Study& study, const std::string& command_line);
 
+/// The optimizer's history as report.json keys (docs/design-studies.md, "Outputs"): `history`
+/// ([evaluations, best] per point; with several objectives [evaluations, designs on the front,
+/// hypervolume, best of each objective]), `history_meaning` and, with several objectives,
+/// `hypervolume_reference` (how the hypervolume is normalised).
+nlohmann::json history_json(const Study& study, const OptimizeResult& result);
+
 /// One CSV line (with its newline): fields quoted when they hold a comma, a quote or a line
 /// break (RFC 4180).
 std::string csv_line(const std::vector<std::string>& cells);

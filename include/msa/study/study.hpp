@@ -209,7 +209,19 @@ std::vector<DesignRecord> sweep(const Study& study, std::size_t first, std::size
 struct ConvergencePoint {
   std::size_t evaluations = 0;
   double best = 0.0;  ///< the best feasible objective so far (one objective), or the front size
+  /// Several objectives: the front's hypervolume in the normalised objectives of
+  /// OptimizeResult::hypervolume_ideal/nadir (reference point kHypervolumeReference in each);
+  /// NaN before the first feasible design or with more than three objectives.
+  double hypervolume = std::numeric_limits<double>::quiet_NaN();
+  /// Several objectives: the best feasible value of each objective so far (file units, SI);
+  /// empty for one objective or before the first feasible design.
+  std::vector<double> best_objectives;
 };
+
+/// The hypervolume's reference point, the same in each normalised objective (0 at the final
+/// front's best value, 1 at its worst): 10 % beyond the final front's nadir, so that its ends
+/// count (a reference at the nadir itself gives them no volume).
+constexpr double kHypervolumeReference = 1.1;
 
 struct OptimizeResult {
   bool feasible = false;
@@ -218,6 +230,9 @@ struct OptimizeResult {
   std::vector<DesignRecord> pareto;  ///< several objectives: the feasible non-dominated designs
   std::vector<DesignRecord> all;     ///< every design evaluated, in order
   std::vector<ConvergencePoint> history;
+  /// Several objectives: the final front's best and worst of each objective (minimised, signed:
+  /// -value for a maximised one), which normalise the history's hypervolume.
+  std::vector<double> hypervolume_ideal, hypervolume_nadir;
   std::size_t evaluations = 0;  ///< designs evaluated: `all.size()`, never above the budget
   std::size_t population = 0;   ///< several objectives: NSGA-II's population
   std::string method;           ///< e.g. "DIRECT-L + COBYLA (NLopt)"
