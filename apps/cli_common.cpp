@@ -247,6 +247,18 @@ void add_point_option(CLI::App& command, std::string& point, const std::string& 
       ->check(CLI::IsMember({"centre", "center", "tool"}));
 }
 
+void add_wrench_frame_option(CLI::App& command, std::string& frame) {
+  command
+      .add_option("--wrench-frame", frame,
+                  "the axes of --wrench: base (default, fixed) or platform (they turn with the "
+                  "platform: a load in the hand's frame)")
+      ->check(CLI::IsMember({"base", "platform"}));
+}
+
+engine::WrenchFrame parse_wrench_frame(const std::string& frame) {
+  return frame == "platform" ? engine::WrenchFrame::platform : engine::WrenchFrame::base;
+}
+
 Vector3d point_in_platform(const spm::Design& design, const std::string& point) {
   return point == "tool" ? design.tool_point : Vector3d::Zero();
 }
@@ -389,11 +401,12 @@ std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, boo
 }
 
 void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,
-                     const std::string& wrench) {
+                     const std::string& wrench, const std::string& wrench_frame) {
   // A given --wrench is always checked, whether or not an index uses it.
   if (!wrench.empty()) {
     request.wrench = parse_wrench(wrench);
   }
+  request.wrench_frame = parse_wrench_frame(wrench_frame);
   for (const spm::PoseIndex* index : indices) {
     spm::request_index(request, *index);
     if (request.deflection && wrench.empty()) {
@@ -420,26 +433,28 @@ nlohmann::json orientation_json(const Matrix3d& Q) {
   return degrees_json({zyx(0), zyx(1), zyx(2)});
 }
 
-void run_python_module(const std::string& module, const std::vector<std::string>& arguments) {
-  // The log goes to a private temporary file, removed whatever happens: nothing is left behind.
+ScratchFile::ScratchFile(const std::string& what) {
   const char* tmpdir = std::getenv("TMPDIR");
-  std::string log_template =
+  path_ =
       std::string(tmpdir != nullptr && *tmpdir ? tmpdir : "/tmp") + "/msa-stiffness-python-XXXXXX";
-  const int fd = ::mkstemp(log_template.data());
+  const int fd = ::mkstemp(path_.data());
   if (fd < 0) {
-    throw EnvironmentFailure(std::string("cannot create a temporary file for Python's log (") +
+    throw EnvironmentFailure("cannot create a temporary file for " + what + " (" +
                              std::strerror(errno) + ")");
   }
   ::close(fd);
-  const int slot = sys::register_temporary(log_template);
-  struct RemoveLog {
-    std::string path;
-    int slot;
-    ~RemoveLog() {
-      ::unlink(path.c_str());
-      sys::unregister_temporary(slot);
-    }
-  } remove_log{log_template, slot};
+  slot_ = sys::register_temporary(path_);
+}
+
+ScratchFile::~ScratchFile() {
+  ::unlink(path_.c_str());
+  sys::unregister_temporary(slot_);
+}
+
+void run_python_module(const std::string& module, const std::vector<std::string>& arguments) {
+  // The log goes to a private temporary file, removed whatever happens: nothing is left behind.
+  const ScratchFile log("Python's log");
+  const std::string& log_template = log.path();
   sys::ProcessRequest request;
   // Debian's Python by default (the one with python3-matplotlib); MSA_STIFFNESS_PYTHON names
   // another interpreter (a virtual environment's).

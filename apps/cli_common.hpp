@@ -112,6 +112,10 @@ void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm = f
 
 /// --point centre|tool (default centre): where loads act and deflections and indices refer to.
 void add_point_option(CLI::App& command, std::string& point, const std::string& what);
+/// --wrench-frame base|platform (default base): the axes --wrench is given in.
+void add_wrench_frame_option(CLI::App& command, std::string& frame);
+/// engine::WrenchFrame of --wrench-frame's text (checked by the option).
+engine::WrenchFrame parse_wrench_frame(const std::string& frame);
 /// The chosen point in the platform frame (m): O for centre, the design's tool.point for tool.
 Vector3d point_in_platform(const spm::Design& design, const std::string& point);
 /// The command line of this run, as typed (arguments shell-quoted where needed), for reports
@@ -143,9 +147,9 @@ engine::Solver parse_solver(const std::string& text);
 /// the empty text, as map's does).
 std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, bool echo_when_empty);
 /// Asks `request` for what `indices` need, with the wrench of --wrench (`wrench` parsed whenever
-/// given; UsageError when the index deflection has none).
+/// given; UsageError when the index deflection has none) in the axes of --wrench-frame.
 void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,
-                     const std::string& wrench);
+                     const std::string& wrench, const std::string& wrench_frame = "base");
 
 /// K_C by the chosen solver: the MSA engine's dense or fast solver, or the VJM model.
 spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& design,
@@ -156,6 +160,22 @@ spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& d
 nlohmann::json degrees_json(const std::vector<double>& radians);
 /// Z, Y, X Euler angles of Q in degrees.
 nlohmann::json orientation_json(const Matrix3d& Q);
+
+/// A private temporary file (mkstemp in $TMPDIR or /tmp), removed when it goes out of scope or
+/// on a signal (sys::register_temporary): a scratch file another program reads or writes.
+/// EnvironmentFailure naming `what` when it cannot be created.
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& what);
+  ~ScratchFile();
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int slot_ = -1;
+};
 
 /// Runs Debian's `/usr/bin/python3 -m module arguments...` (no shell) with this build's Python
 /// package on PYTHONPATH. Throws EnvironmentFailure when Python or a module it imports (numpy,

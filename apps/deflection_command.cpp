@@ -17,6 +17,26 @@
 
 namespace msa::cli {
 
+namespace {
+
+// The picture's title: the design, the pose, the load and its axes, where it acts.
+std::string curve_title(const spm::Design& design, const Matrix3d& Q, const spm::WorkingMode& mode,
+                        const RobotRequest& options) {
+  const Vector6d w = parse_wrench(options.wrench);
+  const auto triple = [](const Vector3d& v) {
+    return io::engineering(v(0), 4) + ", " + io::engineering(v(1), 4) + ", " +
+           io::engineering(v(2), 4);
+  };
+  const nlohmann::json zyx = orientation_json(Q);
+  return design.name + ": working mode " + spm::to_string(mode) + ", Z, Y, X = " +
+         triple(Vector3d(zyx[0].get<double>(), zyx[1].get<double>(), zyx[2].get<double>())) +
+         " deg\nload F = (" + triple(w.head<3>()) + ") N, M = (" + triple(w.tail<3>()) + ") N m, " +
+         options.wrench_frame + " frame, at " +
+         (options.point == "tool" ? "the tool point" : "the centre O");
+}
+
+}  // namespace
+
 int spherical_deflection(const RobotRequest& options) {
   refuse_planar_pose(options);
   require_orientation(options.pose);
@@ -26,8 +46,11 @@ int spherical_deflection(const RobotRequest& options) {
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
-  const Vector6d wrench = parse_wrench(options.wrench);
-  const std::vector<double> values(wrench.data(), wrench.data() + 6);
+  const Vector6d given = parse_wrench(options.wrench);
+  const std::vector<double> values(given.data(), given.data() + 6);
+  // In the platform's axes the wrench turns with the pose: (Q F; Q M) in the base's.
+  const Vector6d wrench =
+      engine::wrench_in_base(given, parse_wrench_frame(options.wrench_frame), Q);
   const spm::RobotStiffness result =
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   // The wrench acts at the chosen point and that point's displacement is reported: K
@@ -46,8 +69,20 @@ int spherical_deflection(const RobotRequest& options) {
     spm::RobotStructureOptions structure_options;
     structure_options.link_segments = options.nonlinear.link_segments;
     structure_options.output_point = point_in_platform(design, options.point);
-    nonlinear = solve_or_explain(spm::robot_structure(design, Q, result.theta, structure_options),
-                                 wrench, options.nonlinear);
+    const engine::Structure structure =
+        spm::robot_structure(design, Q, result.theta, structure_options);
+    if (options.curve.empty()) {
+      nonlinear = solve_or_explain(structure, wrench, options.nonlinear);
+    } else {
+      // The path is written whether or not the whole wrench is carried: up to a limit point it
+      // is the answer (the exit status stays 3 then, nothing on stdout).
+      nonlinear = solve_path(structure, wrench, options.nonlinear);
+      write_load_curve(options.curve, *nonlinear, wrench, linear, options.common.design_path,
+                       curve_title(design, Q, mode, options));
+      if (nonlinear->status != engine::NonlinearStatus::converged) {
+        throw_uncarried(*nonlinear, wrench, "the path up to there is in " + options.curve);
+      }
+    }
   }
   const Vector6d deflection = nonlinear ? nonlinear->output_deflection : linear;
   if (!deflection.allFinite()) {
@@ -56,6 +91,11 @@ int spherical_deflection(const RobotRequest& options) {
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, result.theta, mode);
     out["wrench"] = std::vector<double>(values.begin(), values.end());
+    out["wrench_frame"] = options.wrench_frame;
+    out["wrench_base"] = to_json(wrench);
+    if (!options.curve.empty()) {
+      out["curve"] = options.curve;
+    }
     out["deflection"] = std::vector<double>(deflection.data(), deflection.data() + 6);
     if (nonlinear) {
       add_nonlinear_json(out, *nonlinear, linear, options.nonlinear, true);
@@ -63,17 +103,23 @@ int spherical_deflection(const RobotRequest& options) {
     out["point"] = options.point == "tool" ? "tool" : "centre";
     out["point_base_m"] = to_json(point);
     out["units"] =
-        "deflection (dp_x, dp_y, dp_z) m of the point, (dphi_x, dphi_y, dphi_z) rad; wrench N, "
-        "N m at the point; point_base_m m (base frame)";
+        "deflection (dp_x, dp_y, dp_z) m of the point, (dphi_x, dphi_y, dphi_z) rad, base frame; "
+        "wrench N, N m at the point, in the axes of wrench_frame (wrench_base: in the base's); "
+        "point_base_m m (base frame)";
     print_json(out);
     return 0;
   }
   std::cout << "Deflection of '" << design.name << "' at "
             << (options.point == "tool" ? "the tool point" : "O") << " (base frame), mode "
-            << spm::to_string(mode) << ", wrench applied there\n";
+            << spm::to_string(mode) << ", wrench applied there"
+            << (options.wrench_frame == "platform" ? " (given in the platform frame)" : "") << "\n";
   print_deflection(std::cout, deflection);
   if (nonlinear) {
     print_nonlinear_summary(std::cout, *nonlinear, linear);
+  }
+  if (!options.curve.empty()) {
+    std::cout << "load-deflection path (" << nonlinear->steps.size() + 1
+              << " points): " << options.curve << "\n";
   }
   return 0;
 }
@@ -81,7 +127,16 @@ int spherical_deflection(const RobotRequest& options) {
 namespace {
 
 int run_deflection(const RobotRequest& options) {
+  if (!options.curve.empty()) {
+    if (!options.nonlinear.enabled) {
+      throw UsageError("--curve applies only with --nonlinear (the load-deflection path)");
+    }
+    check_curve_path(options.curve);
+  }
   if (is_mechanism_file(options.common.design_path)) {
+    refuse_flag(options.curve, "--curve", "mechanism file", "it applies to robot designs");
+    refuse_flag(options.wrench_frame == "base" ? "" : options.wrench_frame, "--wrench-frame",
+                "mechanism file", "its wrench is in global axes");
     refuse_pose_flags(options.pose);
     refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
     return run_mechanism_deflection(options.common.design_path, options.wrench, options.common.json,
@@ -103,8 +158,12 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
   add_pose_options(*command, options->pose, true, false);
   add_planar_pose_option(*command, options->planar_pose);
   command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz applied at the point, base frame (N, N m); a mechanism "
-                      "file may give it as 'wrench:'");
+                      "Fx,Fy,Fz,Mx,My,Mz applied at the point (N, N m), in the axes of "
+                      "--wrench-frame; a mechanism file may give it as 'wrench:'");
+  add_wrench_frame_option(*command, options->wrench_frame);
+  command->add_option("--curve", options->curve,
+                      "with --nonlinear: write the load-deflection path to FILE.csv (numbers, SI) "
+                      "or FILE.png, .svg, .pdf (its picture), up to a limit point if there is one");
   add_solver_option(*command, options->solver, true);
   add_point_option(*command, options->point,
                    "where the wrench acts and whose displacement is "
@@ -116,6 +175,10 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
     runner = [options, command] {
       check_nonlinear_options(*command, options->nonlinear,
                               !is_mechanism_file(options->common.design_path));
+      // A curve's points are the path's steps: more of them by default (bounded by --steps').
+      if (!options->curve.empty() && command->get_option("--steps")->count() == 0) {
+        options->nonlinear.load_steps = kCurveLoadSteps;
+      }
       return run_deflection(*options);
     };
   });

@@ -42,6 +42,7 @@ struct FeaOptions {
   int elements_along = 0;  // 0: the default
   int elements_across = 2;
   std::string wrench;
+  std::string wrench_frame = "base";  // --wrench-frame: the axes of --wrench
   std::string point = "centre";
   NonlinearRequest nonlinear;
   std::string load_factors = "0.25,0.5,0.75,1";
@@ -133,11 +134,14 @@ fea::MeshOptions mesh_of(const FeaOptions& options) {
   return mesh;
 }
 
-std::optional<Vector6d> shape_wrench_of(const FeaOptions& options) {
+// --wrench in base axes at a pose whose platform has the orientation `platform_rotation`.
+std::optional<Vector6d> shape_wrench_of(const FeaOptions& options,
+                                        const Matrix3d& platform_rotation) {
   if (options.wrench.empty()) {
     return std::nullopt;
   }
-  return parse_wrench(options.wrench);
+  return engine::wrench_in_base(parse_wrench(options.wrench),
+                                parse_wrench_frame(options.wrench_frame), platform_rotation);
 }
 
 int run_planar_fea(const FeaOptions& options) {
@@ -153,8 +157,9 @@ int run_planar_fea(const FeaOptions& options) {
   const planar::WorkingMode mode = parse_planar_mode(options.pose.mode, design);
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
-  const fea::Deck deck =
-      fea::calculix_deck(design, pose, mode, mesh_of(options), shape_wrench_of(options));
+  const fea::Deck deck = fea::calculix_deck(
+      design, pose, mode, mesh_of(options),
+      shape_wrench_of(options, Eigen::AngleAxisd(pose.z(), Vector3d::UnitZ()).matrix()));
   const planar::RobotStiffness msa = planar::robot_stiffness(
       design, pose, mode, engine::Solver::dense, options.pose.singularity_threshold);
   FeaComparison c;
@@ -196,14 +201,6 @@ std::vector<double> parse_load_factors(const std::string& text) {
   return factors;
 }
 
-// |a - b| / |b|; none when b is zero (no rotation, say) and a is not.
-std::optional<double> relative_difference(const Vector3d& a, const Vector3d& b) {
-  if (b.norm() > 0.0) {
-    return (a - b).norm() / b.norm();
-  }
-  return a == b ? std::optional<double>(0.0) : std::nullopt;
-}
-
 // fea --nonlinear (M48): CalculiX with NLGEOM beside the large-displacement MSA model and the
 // linear one, at each load factor of a force at the point.
 int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, const Matrix3d& Q,
@@ -211,7 +208,7 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
   if (options.wrench.empty()) {
     throw UsageError("--nonlinear needs --wrench (the load followed from zero)");
   }
-  const Vector6d wrench = parse_wrench(options.wrench);
+  const Vector6d wrench = *shape_wrench_of(options, Q);
   if (wrench.tail<3>().norm() != 0.0 || wrench.head<3>().norm() == 0.0) {
     throw UsageError(
         "--wrench: with --nonlinear a nonzero force and no moment (Fx,Fy,Fz,0,0,0): CalculiX "
@@ -253,33 +250,22 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
   if (!fea.complete) {
     throw PoseError("CalculiX stops short of the whole wrench: " + fea.message);
   }
-  const auto difference = [](const Vector6d& model, const Vector6d& reference) {
-    return std::array<std::optional<double>, 2>{
-        relative_difference(model.head<3>(), reference.head<3>()),
-        relative_difference(model.tail<3>(), reference.tail<3>())};
-  };
-  const auto json_of = [](const std::optional<double>& x) {
-    return x ? nlohmann::json(*x) : nlohmann::json();
-  };
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, msa.theta, mode);
     out["model"] = "nonlinear";
-    out["wrench"] = to_json(wrench);
+    out["wrench"] = to_json(parse_wrench(options.wrench));
+    out["wrench_frame"] = options.wrench_frame;
+    out["wrench_base"] = to_json(wrench);
     out["point"] = options.point == "tool" ? "tool" : "centre";
     out["point_base_m"] = to_json(point);
     nlohmann::json levels = nlohmann::json::array();
     for (const Row& row : rows) {
-      const auto nonlinear = difference(row.nonlinear, row.fea);
-      const auto linear = difference(row.linear, row.fea);
-      levels.push_back(
-          {{"load_factor", row.factor},
-           {"fea", to_json(row.fea)},
-           {"msa_nonlinear", to_json(row.nonlinear)},
-           {"msa_linear", to_json(row.linear)},
-           {"nonlinear_difference",
-            {{"translation", json_of(nonlinear[0])}, {"rotation", json_of(nonlinear[1])}}},
-           {"linear_difference",
-            {{"translation", json_of(linear[0])}, {"rotation", json_of(linear[1])}}}});
+      levels.push_back({{"load_factor", row.factor},
+                        {"fea", to_json(row.fea)},
+                        {"msa_nonlinear", to_json(row.nonlinear)},
+                        {"msa_linear", to_json(row.linear)},
+                        {"nonlinear_difference", difference_json(row.nonlinear, row.fea)},
+                        {"linear_difference", difference_json(row.linear, row.fea)}});
     }
     out["levels"] = levels;
     out["link_segments"] = options.nonlinear.link_segments;
@@ -289,7 +275,8 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
     out["ccx_seconds"] = fea.seconds;
     out["units"] =
         "deflections (dp_x, dp_y, dp_z) m of the point, (phi_x, phi_y, phi_z) rad (rotation "
-        "vector), base frame; differences |model - fea| / |fea|";
+        "vector), base frame; differences |model - fea| / |fea| (direction and size) and "
+        "||model| - |fea|| / |fea| (size)";
     require_finite(out);
     directory.commit();  // only a complete, reportable run replaces the previous one
     print_json(out);
@@ -299,31 +286,30 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
   std::cout << "CalculiX large-deflection model (NLGEOM) of '" << design.name
             << "': " << fea.elements << " elements, " << fea.nodes << " nodes, ccx "
             << std::setprecision(3) << fea.seconds << " s\ndeck: " << fea.deck.string()
-            << "\nforce (N) " << wrench.head<3>().transpose() << " at "
+            << "\nforce (N, base frame) " << wrench.head<3>().transpose() << " at "
             << (options.point == "tool" ? "the tool point" : "O")
-            << "; |dp| (mm) of the point and |phi| (deg) of the platform, differences from "
-               "CalculiX\n\n";
-  std::cout << "  load  CalculiX |dp|  |phi|  MSA nonlinear |dp|  |phi|  diff dp    phi  "
-               "MSA linear |dp|  |phi|  diff dp    phi\n";
+            << "; |dp| (mm) of the point and |phi| (deg) of the platform; differences from "
+               "CalculiX, each 'direction and size / size': |model - fea| / |fea| of the "
+               "vectors / ||model| - |fea|| / |fea| of their magnitudes\n\n";
+  std::cout << "  load  CalculiX |dp|  |phi|  MSA nonlinear |dp|  |phi|    diff dp         phi  "
+               "   MSA linear |dp|  |phi|    diff dp         phi\n";
   for (const Row& row : rows) {
-    const auto nonlinear = difference(row.nonlinear, row.fea);
-    const auto linear = difference(row.linear, row.fea);
     const auto mm = [](const Vector6d& d) { return 1e3 * d.head<3>().norm(); };
     const auto deg = [](const Vector6d& d) { return d.tail<3>().norm() / kDegree; };
-    const auto percent = [](const std::optional<double>& x) {
-      if (!x) {
-        return std::string("-");
-      }
-      std::ostringstream text;
-      text << std::fixed << std::setprecision(2) << 100.0 * *x << " %";
-      return text.str();
+    // "1.05/0.31 %": direction and size, then size.
+    const auto pair = [](const Vector3d& model, const Vector3d& reference) {
+      const RelativeDifference d = relative_difference(model, reference);
+      std::string text = percent_text(d.direction_and_size, 2);
+      return text.substr(0, text.size() - 2) + "/" + percent_text(d.size, 2);
     };
     std::cout << std::fixed << std::setprecision(2) << std::setw(6) << row.factor << std::setw(15)
               << mm(row.fea) << std::setw(7) << deg(row.fea) << std::setw(20) << mm(row.nonlinear)
-              << std::setw(7) << deg(row.nonlinear) << std::setw(9) << percent(nonlinear[0])
-              << std::setw(9) << percent(nonlinear[1]) << std::setw(17) << mm(row.linear)
-              << std::setw(7) << deg(row.linear) << std::setw(9) << percent(linear[0])
-              << std::setw(9) << percent(linear[1]) << "\n"
+              << std::setw(7) << deg(row.nonlinear) << std::setw(13)
+              << pair(row.nonlinear.head<3>(), row.fea.head<3>()) << std::setw(13)
+              << pair(row.nonlinear.tail<3>(), row.fea.tail<3>()) << std::setw(19) << mm(row.linear)
+              << std::setw(7) << deg(row.linear) << std::setw(13)
+              << pair(row.linear.head<3>(), row.fea.head<3>()) << std::setw(13)
+              << pair(row.linear.tail<3>(), row.fea.tail<3>()) << "\n"
               << std::defaultfloat;
   }
   return 0;
@@ -345,7 +331,7 @@ int run_fea(const FeaOptions& options) {
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
   const fea::Deck deck =
-      fea::calculix_deck(design, Q, mode, mesh_of(options), shape_wrench_of(options));
+      fea::calculix_deck(design, Q, mode, mesh_of(options), shape_wrench_of(options, Q));
   const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
                                                        options.pose.singularity_threshold);
   FeaComparison c;

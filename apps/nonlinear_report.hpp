@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -35,11 +36,48 @@ void add_nonlinear_options(CLI::App& command, NonlinearRequest& request, bool se
 void check_nonlinear_options(const CLI::App& command, const NonlinearRequest& request,
                              bool segments_apply);
 
-/// Solves; a limit point or a divergence is a PoseError (exit status 3) naming the load factor.
+/// What a robot's uncarried wrench points to: the path (--curve) and the index over poses.
+constexpr const char* kUncarriedHint =
+    "deflection --nonlinear --curve FILE.csv (or .png) gives the path up to there, and map "
+    "--index critical-load the critical load over the poses";
+
+/// Follows `wrench` from zero with request's steps; the solution as it ends, carried or not.
+engine::NonlinearSolution solve_path(const engine::Structure& structure, const Vector6d& wrench,
+                                     const NonlinearRequest& request);
+
+/// The PoseError (exit status 3, nothing on stdout) of a solution that does not carry the whole
+/// `wrench`: at a limit point the critical load (the load factor and the wrench's size there, N,
+/// or N m for a pure moment), else the load factor reached; the last stable equilibrium's
+/// displacement (mm) and rotation (deg) of the point; then `hint` (none when empty).
+[[noreturn]] void throw_uncarried(const engine::NonlinearSolution& solution, const Vector6d& wrench,
+                                  const std::string& hint);
+
+/// solve_path; a limit point or a divergence is throw_uncarried's PoseError.
 engine::NonlinearSolution solve_or_explain(const engine::Structure& structure,
-                                           const Vector6d& wrench, const NonlinearRequest& request);
+                                           const Vector6d& wrench, const NonlinearRequest& request,
+                                           const std::string& hint = kUncarriedHint);
+
+/// How far a model's vector is from a reference one, relative to the reference's size:
+/// |a - b| / |b|, which counts a difference of direction as well as of size, and
+/// ||a| - |b|| / |b|, of size only (a linear deflection can be as long as the large-displacement
+/// one and still point elsewhere). Both empty when |b| is zero and a is not (0 when a = b).
+struct RelativeDifference {
+  std::optional<double> direction_and_size;
+  std::optional<double> size;
+};
+RelativeDifference relative_difference(const Vector3d& a, const Vector3d& b);
+
+/// The differences of `model` from `reference` (6-vectors, translation then rotation) as JSON:
+/// `translation` and `rotation` (direction and size, the keys fea has always written),
+/// `translation_direction_and_size`, `rotation_direction_and_size` (the same values, named),
+/// `translation_size` and `rotation_size`; null where the reference's part is zero.
+nlohmann::json difference_json(const Vector6d& model, const Vector6d& reference);
+
+/// "12.3 %" with `digits` decimals, "-" when empty.
+std::string percent_text(const std::optional<double>& fraction, int digits);
 
 /// JSON keys of the large-displacement part: `model` ("nonlinear"), `linear_deflection`,
+/// `linear_difference` (difference_json of the linear deflection from the large-displacement one),
 /// `load_steps`, `link_segments` (when given), `steps` (each load step's `load_factor`,
 /// `iterations`, `residual`), `newton_iterations` (the solution's total), `tangent_stiffness` (6x6
 /// at the point in the loaded state, absent when a joint holds the point rigidly) and
@@ -47,6 +85,27 @@ engine::NonlinearSolution solve_or_explain(const engine::Structure& structure,
 void add_nonlinear_json(nlohmann::json& out, const engine::NonlinearSolution& solution,
                         const Vector6d& linear_deflection, const NonlinearRequest& request,
                         bool with_segments);
+
+/// `--curve FILE`: the load-deflection path as CSV (FILE.csv) or a picture (FILE.png, .svg, .pdf).
+/// UsageError naming --curve for any other name, before anything is solved.
+void check_curve_path(const std::string& path);
+
+/// The load steps of a solution drawn as a curve when --steps is not given: the path's converged
+/// steps are the curve's points (the path control adds points where it bends, M45).
+constexpr int kCurveLoadSteps = 40;
+
+/// The load-deflection path of `solution` (its converged steps, from the unloaded state) under
+/// `wrench` (N, N m, the axes the solution was given) with the linear model's deflection under
+/// the whole wrench beside it (the linear model scales with the load), written to `path` as
+/// check_curve_path says, with sys::OutputFiles' rules (complete or not at all, `design` refused
+/// as the output). CSV columns, SI, the unit in each header: load_factor (-), force (N) and
+/// moment (N m) (the wrench's sizes at that factor), dp (m) and dp_x..dp_z (m) of the point,
+/// dphi (rad) and dphi_x..dphi_z (rad) (the platform's rotation vector), the same eight with
+/// linear_ for the linear model, limit_point (-) (1 on the last stable equilibrium before a limit
+/// point, else 0). The picture (msa_stiffness.load_curve) is titled `title`.
+void write_load_curve(const std::string& path, const engine::NonlinearSolution& solution,
+                      const Vector6d& wrench, const Vector6d& linear_deflection,
+                      const std::string& design, const std::string& title);
 
 /// The table's lines after the deflection: the linear model's answer and how far it is.
 void print_nonlinear_summary(std::ostream& out, const engine::NonlinearSolution& solution,

@@ -191,7 +191,11 @@ int planar_deflection(const RobotRequest& request) {
     throw UsageError("--wrench is required");
   }
   const Loaded loaded = load(request);
-  const Vector6d wrench = parse_wrench(request.wrench);
+  const Vector6d given = parse_wrench(request.wrench);
+  // The platform turns by phi about z: a wrench in its axes is (Rz F; Rz M) in the base's.
+  const Vector6d wrench =
+      engine::wrench_in_base(given, parse_wrench_frame(request.wrench_frame),
+                             Eigen::AngleAxisd(loaded.pose.z(), Vector3d::UnitZ()).matrix());
   const planar::RobotStiffness result = stiffness_of(request, loaded);
   const Vector6d deflection = spm::platform_deflection(result.K, wrench);
   if (!deflection.allFinite()) {
@@ -200,7 +204,9 @@ int planar_deflection(const RobotRequest& request) {
   if (request.common.json) {
     nlohmann::json out =
         planar_header_json(loaded.design, loaded.pose, loaded.mode, result.actuated);
-    out["wrench"] = std::vector<double>(wrench.data(), wrench.data() + 6);
+    out["wrench"] = std::vector<double>(given.data(), given.data() + 6);
+    out["wrench_frame"] = request.wrench_frame;
+    out["wrench_base"] = to_json(wrench);
     out["deflection"] = std::vector<double>(deflection.data(), deflection.data() + 6);
     out["point"] = "centre";
     out["point_base_m"] = to_json(Vector3d(loaded.pose.x(), loaded.pose.y(), 0.0));
@@ -212,7 +218,8 @@ int planar_deflection(const RobotRequest& request) {
   }
   std::cout << "Deflection of '" << loaded.design.name << "' (planar-3rrr) at P (base frame), pose "
             << planar::describe_pose(loaded.pose) << ", mode " << planar::to_string(loaded.mode)
-            << ", wrench applied there\n";
+            << ", wrench applied there"
+            << (request.wrench_frame == "platform" ? " (given in the platform frame)" : "") << "\n";
   print_deflection(std::cout, deflection);
   return 0;
 }

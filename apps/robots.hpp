@@ -32,6 +32,8 @@ struct RobotRequest {
   std::string planar_pose;  ///< --pose X,Y,PHI (m, m, deg)
   std::string solver = "fast";
   std::string wrench;
+  std::string wrench_frame = "base";  ///< --wrench-frame: the axes of --wrench
+  std::string curve;                  ///< deflection --curve FILE (with --nonlinear)
   std::string point = "centre";
   std::string theta;      ///< fk's --theta
   std::string out = "-";  ///< mechanism's --out

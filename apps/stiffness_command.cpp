@@ -50,9 +50,12 @@ int spherical_stiffness(const RobotRequest& options) {
   const Vector3d tool = Q * design.tool_point;
   const Matrix6d K_tool = transport_stiffness(result.K, tool);
   const spm::StiffnessIndices tool_indices = spm::stiffness_indices(K_tool);
-  // --loaded: the tangent stiffness at O of the robot deflected by the wrench there (M46).
+  // --loaded: the tangent stiffness at the point (O, or the tool point with --point tool) of the
+  // robot deflected by the wrench there (M46), the wrench in the axes of --wrench-frame.
   std::optional<engine::NonlinearSolution> loaded;
-  Vector6d wrench = Vector6d::Zero();
+  Vector6d given = Vector6d::Zero(), wrench = Vector6d::Zero(), linear = Vector6d::Zero();
+  const Vector3d point = point_in_platform(design, options.point);
+  const bool at_tool = options.point == "tool";
   if (options.nonlinear.enabled) {
     if (options.wrench.empty()) {
       throw UsageError("--loaded needs --wrench (the load the robot is under)");
@@ -62,13 +65,16 @@ int spherical_stiffness(const RobotRequest& options) {
           "--solver vjm does not apply with --loaded: the large-displacement model is the MSA "
           "structure");
     }
-    wrench = parse_wrench(options.wrench);
+    given = parse_wrench(options.wrench);
+    wrench = engine::wrench_in_base(given, parse_wrench_frame(options.wrench_frame), Q);
+    linear = transport_stiffness(result.K, Q * point).ldlt().solve(wrench);
     spm::RobotStructureOptions structure_options;
     structure_options.link_segments = options.nonlinear.link_segments;
+    structure_options.output_point = point;
     loaded = solve_or_explain(spm::robot_structure(design, Q, result.theta, structure_options),
                               wrench, options.nonlinear);
     if (!loaded->tangent_stiffness) {
-      throw PoseError("the loaded robot's stiffness at O is infinite in some direction");
+      throw PoseError("the loaded robot's stiffness at the point is infinite in some direction");
     }
   } else if (!options.wrench.empty()) {
     throw UsageError("--wrench applies to stiffness only with --loaded");
@@ -100,11 +106,15 @@ int spherical_stiffness(const RobotRequest& options) {
     out["indices_tool"] = indices_json(K_tool);
     if (loaded) {
       nlohmann::json part;
-      part["wrench"] = std::vector<double>(wrench.data(), wrench.data() + 6);
+      part["wrench"] = std::vector<double>(given.data(), given.data() + 6);
+      part["wrench_frame"] = options.wrench_frame;
+      part["wrench_base"] = to_json(wrench);
+      part["point"] = at_tool ? "tool" : "centre";
+      part["point_base_m"] = to_json(Vector3d(Q * point));
       part["K"] = to_json(*loaded->tangent_stiffness);
       part["deflection"] = std::vector<double>(loaded->output_deflection.data(),
                                                loaded->output_deflection.data() + 6);
-      add_nonlinear_json(part, *loaded, result.K.ldlt().solve(wrench), options.nonlinear, true);
+      add_nonlinear_json(part, *loaded, linear, options.nonlinear, true);
       part.erase("tangent_stiffness");  // it is K
       out["loaded"] = part;
     }
@@ -177,11 +187,14 @@ int spherical_stiffness(const RobotRequest& options) {
   }
   out << "\n";
   if (loaded) {
-    out << "\nLoaded by the wrench at O: deflection\n";
+    const char* where = at_tool ? "the tool point" : "O";
+    out << "\nLoaded by the wrench at " << where
+        << (options.wrench_frame == "platform" ? " (given in the platform frame)" : "")
+        << ": deflection\n";
     print_deflection(out, loaded->output_deflection);
-    print_nonlinear_summary(out, *loaded, result.K.ldlt().solve(wrench));
-    out << "tangent stiffness of the loaded robot at O (N/m, N/rad, N m/rad; material and "
-           "geometric parts):\n";
+    print_nonlinear_summary(out, *loaded, linear);
+    out << "tangent stiffness of the loaded robot at " << where
+        << " (N/m, N/rad, N m/rad; material and geometric parts):\n";
     print_matrix(out, *loaded->tangent_stiffness,
                  {"dp_x", "dp_y", "dp_z", "dphi_x", "dphi_y", "dphi_z"},
                  {"F_x", "F_y", "F_z", "M_x", "M_y", "M_z"});
@@ -192,6 +205,12 @@ int spherical_stiffness(const RobotRequest& options) {
 namespace {
 
 int run_stiffness(const RobotRequest& options) {
+  // Whatever the design: the flags of the loaded robot, not silently ignored without it.
+  if (!options.nonlinear.enabled && (options.point == "tool" || options.wrench_frame != "base")) {
+    throw UsageError(std::string(options.point == "tool" ? "--point" : "--wrench-frame") +
+                     " applies to stiffness only with --loaded (K at the tool point, K_tool, is "
+                     "always reported)");
+  }
   if (is_mechanism_file(options.common.design_path)) {
     refuse_pose_flags(options.pose);
     refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
@@ -221,7 +240,11 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
   add_planar_pose_option(*command, options->planar_pose);
   add_solver_option(*command, options->solver, true);
   command->add_option("--wrench", options->wrench,
-                      "with --loaded: Fx,Fy,Fz,Mx,My,Mz at O, base frame (N, N m)");
+                      "with --loaded: Fx,Fy,Fz,Mx,My,Mz at the point (N, N m), in the axes of "
+                      "--wrench-frame");
+  add_wrench_frame_option(*command, options->wrench_frame);
+  add_point_option(*command, options->point,
+                   "with --loaded: where the wrench acts and the loaded stiffness is given");
   options->nonlinear.flag = "--loaded";
   add_nonlinear_options(*command, options->nonlinear, true,
                         "also the tangent stiffness of the robot deflected by --wrench (large "

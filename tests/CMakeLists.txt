@@ -48,6 +48,7 @@ add_executable(msa_tests
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
   apps/nonlinear_commands_test.cpp
+  apps/load_curve_test.cpp
   apps/budget_nonlinear_test.cpp
   apps/batch_command_test.cpp
   apps/map_command_test.cpp
