@@ -5,7 +5,10 @@ helpers the drawings and comparisons of msa_stiffness.draw share with them.
 
 draws OUT (by default PREFIX.png; the format follows OUT's extension: .png, .svg or .pdf, any
 other is PNG): one panel per index, a heat map over two grid axes or a curve over one, masked
-cells hatched by kind (unreachable, singular, below the cut), the home pose marked.
+cells hatched by kind (unreachable, singular, limit-point, diverged, below the cut), the home pose
+marked. The load limits (critical-load, linear-valid-load) are given at limit-point and diverged
+cells too: there the hatch is drawn over the colour; their values at the search's cap (the JSON's
+load_limits, 100 x the wrench) are lower bounds, hatched apart and left out of the colour scale.
 
 Units (one rule for every picture of this package). The files stay in SI; a picture shows what
 a designer measures and compares, so that ticks read as plain numbers without exponents:
@@ -61,9 +64,18 @@ WRIST_PRESETS = tuple(name for name, _ in _core.WRIST_PRESETS)
 MASKS = {
     "unreachable": dict(face="0.82", hatch="//", label="unreachable in this working mode"),
     "singular": dict(face="0.55", hatch="xx", label="singular"),
+    "limit-point": dict(face="0.7", hatch="\\\\", label="limit point before the load"),
+    "diverged": dict(face="0.65", hatch="--", label="path not followed to the load (diverged)"),
     "below-cut": dict(face="0.97", hatch="..", label="below the cut"),
     "masked": dict(face="0.82", hatch="//", label="unreachable or singular"),
 }
+# The statuses of reachable poses whose structure does not carry the wrench: a cell there keeps
+# the load limits' values, drawn under the hatch (no face).
+LOAD_NOT_CARRIED = ("limit-point", "diverged")
+# Cells whose load limit is the search's cap (a lower bound: no limit point below it).
+AT_CAP = dict(face="white", hatch="++", label="no limit point up to {cap} x the load")
+# The indices of the load path's limits, in N or N m (M50, M51).
+LOAD_LIMITS = ("critical-load", "linear-valid-load")
 HATCH_COLOUR = "0.3"
 MICRO = "\u00b5"
 FLAT = 1e-6      # a relative spread below this is a constant drawn as a flat line ...
@@ -182,9 +194,10 @@ def _runs(flags):
     return zip(changes[::2], changes[1::2])
 
 
-def mask_legend(status, cut=None, counts=True):
+def mask_legend(status, cut=None, counts=True, valued=()):
     """Legend handles (hatched grey patches) for each kind of masked cell present in `status`,
-    with how many cells of the grid it covers when `counts`."""
+    with how many cells of the grid it covers when `counts`; a kind in `valued` (drawn over the
+    colour of a load limit) has no face."""
     kinds = [kind for kind in MASKS if np.any(np.asarray(status) == kind)]
     handles = []
     for kind in kinds:
@@ -193,7 +206,8 @@ def mask_legend(status, cut=None, counts=True):
         if counts:
             label += f" ({int(np.sum(np.asarray(status) == kind))} of {np.asarray(status).size}" \
                      " cells)"
-        handles.append(Patch(facecolor=style["face"], edgecolor=HATCH_COLOUR, hatch=style["hatch"],
+        face = "none" if kind in valued else style["face"]
+        handles.append(Patch(facecolor=face, edgecolor=HATCH_COLOUR, hatch=style["hatch"],
                              lw=0, label=label))
     return handles
 
@@ -207,26 +221,36 @@ def cut_label(cut):
     return f"below {number(cut['min'] * factor)} {unit} {what}".replace("  ", " ")
 
 
-def draw_masks(panel, status, x_edges, y_edges=None):
+def draw_masks(panel, status, x_edges, y_edges=None, shown=None, at_cap=None):
     """Hatched grey rectangles over the masked cells, one per run of equal kind along a row (so a
     4000 x 4000 grid stays a few thousand polygons). Without y_edges (a curve) they span the
-    panel's height."""
+    panel's height. `shown`: the cells whose value is drawn (a load limit at a limit-point or
+    diverged cell): there the hatch is drawn over the colour, without a face. `at_cap`: the cells
+    whose load limit is the search's cap (AT_CAP)."""
     status = np.asarray(status)
-    rows = status[None, :] if y_edges is None else status
+    shown = np.zeros(status.shape, bool) if shown is None else np.asarray(shown, bool)
+    layers = []
     for kind, style in MASKS.items():
+        layers.append(((status == kind) & ~shown, style["face"], style["hatch"], 0.5))
+        if kind in LOAD_NOT_CARRIED:
+            layers.append(((status == kind) & shown, "none", style["hatch"], 1.5))
+    if at_cap is not None:
+        layers.append((np.asarray(at_cap, bool), AT_CAP["face"], AT_CAP["hatch"], 1.5))
+    for cells, face, hatch, order in layers:
+        rows = cells[None, :] if y_edges is None else cells
         boxes = []
         for r, row in enumerate(rows):
             if y_edges is None:
                 y0, y1 = 0.0, 1.0
             else:
                 y0, y1 = y_edges[r], y_edges[r + 1]
-            for a, b in _runs(row == kind):
+            for a, b in _runs(row):
                 x0, x1 = x_edges[a], x_edges[b]
                 boxes.append([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
         if boxes:
             panel.add_collection(PolyCollection(
-                boxes, facecolors=style["face"], edgecolors=HATCH_COLOUR, hatch=style["hatch"],
-                linewidths=0, zorder=0.5,
+                boxes, facecolors=face, edgecolors=HATCH_COLOUR, hatch=hatch,
+                linewidths=0, zorder=order,
                 transform=panel.get_xaxis_transform() if y_edges is None else panel.transData))
 
 
@@ -257,10 +281,11 @@ def mark_home(panel, x_range, y_range=None, unit="deg"):
 
 
 def heat_map(panel, axes, data, status, norm, cmap="viridis", contours=0, preset=None, mode=None,
-             axis_units=("deg", "deg")):
+             axis_units=("deg", "deg"), at_cap=None):
     """One index over two grid axes on `panel` (data in display units, first axis vertical):
-    masked cells hatched by kind, optional labelled contour lines. Returns the image, or None
-    when no cell is usable."""
+    masked cells hatched by kind (over the colour where a limit-point or diverged cell has a
+    value), optional labelled contour lines; `at_cap` cells hatched as lower bounds. Returns the
+    image, or None when no cell is usable."""
     (a0, g0), (a1, g1) = axes
     x_edges, y_edges = cell_edges(g1), cell_edges(g0)
     data = np.asarray(data, dtype=float)
@@ -276,7 +301,7 @@ def heat_map(panel, axes, data, status, norm, cmap="viridis", contours=0, preset
             _contours(panel, g1, g0, np.ma.masked_where(~usable, data), norm, contours)
     else:
         no_cell_text(panel, status, mode)
-    draw_masks(panel, status, x_edges, y_edges)
+    draw_masks(panel, status, x_edges, y_edges, shown=usable, at_cap=at_cap)
     panel.set_xlim(x_edges[0], x_edges[-1])
     panel.set_ylim(y_edges[0], y_edges[-1])
     panel.set_xlabel(axis_label(a1, preset, axis_units[1]))
@@ -305,7 +330,7 @@ def _contours(panel, x, y, data, norm, count):
 
 
 def curve(panel, axis, grid, data, status, limits, log=False, preset=None, mode=None, cut=None,
-          unit="", axis_unit="deg"):
+          unit="", axis_unit="deg", at_cap=None):
     """One index over one grid axis (data in display units): masked cells hatched by kind, the
     y axis without offset notation, a constant shown as a flat line within +-5 %."""
     data = np.asarray(data, dtype=float)
@@ -329,7 +354,7 @@ def curve(panel, axis, grid, data, status, limits, log=False, preset=None, mode=
     panel.set_ylim(*limits)
     if cut is not None and limits[0] < cut < limits[1]:
         panel.axhline(cut, color="0.3", ls="--", lw=1, zorder=1.5)
-    draw_masks(panel, status, edges)
+    draw_masks(panel, status, edges, shown=usable, at_cap=at_cap)
     panel.set_xlim(edges[0], edges[-1])
     panel.set_xlabel(axis_label(axis, preset, axis_unit))
     panel.grid(alpha=0.3)
@@ -360,14 +385,30 @@ def save(figure, path, dpi=110):
 
 
 def figure_legend(figure, handles):
-    """The legend under the panels (up to three entries on one line, else two columns); returns
-    the fraction of the figure's height it takes, for tight_layout's rect."""
+    """The legend under the panels, inside the figure whatever its width: as many columns (up to
+    three) as fit in the figure's width, measured once drawn, and in one column labels wrapped
+    to fit; returns the fraction of the figure's height it takes, for tight_layout's rect."""
     if not handles:
         return 0.0
-    columns = len(handles) if len(handles) <= 3 else 2
-    figure.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8, frameon=False,
-                  bbox_to_anchor=(0.5, 0.005))
-    return (0.12 + 0.2 * math.ceil(len(handles) / columns)) / figure.get_figheight()
+    renderer = figure.canvas.get_renderer()
+    room = 0.96 * figure.bbox.width
+    for columns in range(min(3, len(handles)), 0, -1):
+        legend = figure.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8,
+                               frameon=False, bbox_to_anchor=(0.5, 0.005))
+        box = legend.get_window_extent(renderer)
+        if box.width <= room:
+            break
+        legend.remove()
+        if columns == 1:
+            # One entry wider than the figure: its label wrapped to the room left.
+            for handle in handles:
+                label = handle.get_label()
+                width = max(20, int(len(label) * room / box.width) - 4)
+                handle.set_label("\n".join(textwrap.wrap(label, width)))
+            legend = figure.legend(handles=handles, loc="lower center", ncol=1, fontsize=8,
+                                   frameon=False, bbox_to_anchor=(0.5, 0.005))
+            box = legend.get_window_extent(renderer)
+    return (box.height + 0.1 * figure.dpi) / figure.bbox.height
 
 
 def wrapped(text, width):
@@ -395,17 +436,40 @@ def apply_cut(values, status, cut):
     return values, status
 
 
+def load_cap_cells(name, values, load_limits):
+    """The cells whose load limit (critical-load, linear-valid-load) is the search's cap, cap x
+    the wrench's magnitude: lower bounds (`load_limits`: the map JSON's, with the wrench's
+    magnitude added as "load"; None: none)."""
+    values = np.asarray(values, dtype=float)
+    if name not in LOAD_LIMITS or not load_limits or not load_limits.get("load"):
+        return np.zeros(values.shape, bool)
+    cap = load_limits["cap"] * load_limits["load"]
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(values) & (values >= cap * (1 - 1e-9))
+
+
+def wrench_load(wrench):
+    """The load's magnitude along the wrench (engine::load_magnitude): its force's, or its
+    moment's for a pure moment."""
+    wrench = np.asarray(wrench, dtype=float)
+    force = float(np.linalg.norm(wrench[:3]))
+    return force if force > 0 else float(np.linalg.norm(wrench[3:]))
+
+
 def plot_map(axes, values, status, title, out, units=None, preset=None, options=None, cut=None,
-             mode=None):
+             mode=None, load_limits=None):
     """Draws a map into `out` (format by extension).
 
     axes: [(name, 1-D values in deg)] or [(name, values, unit)] (unit "deg" or "m", shown in
     mm), one or two; values: {index: SI array shaped like the grid};
     status: an array of ok / unreachable / singular / below-cut like the grid (None: NaN cells
-    are 'unreachable or singular'); title: one or more lines; units: {index: SI unit} (default:
+    are 'unreachable or singular'; limit-point and diverged cells keep the load limits'
+    values); title: one or more lines; units: {index: SI unit} (default:
     INDICES); preset: a wrist preset (anatomical axis labels); options: the JSON's "plot"
     (ranges in SI, log, contours, cmap); cut: the JSON's "cut"; mode: the working mode (named
-    when no cell is reachable). Returns the (closed) figure, for inspection."""
+    when no cell is reachable); load_limits: the JSON's "load_limits" with "load", the wrench's
+    magnitude (wrench_load): the load limits at the cap are hatched as lower bounds. Returns the
+    (closed) figure, for inspection."""
     options = options or {}
     # Each axis in display units: angles in deg, lengths (m in the files) in mm.
     axis_units = []
@@ -434,25 +498,32 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
     height = 4.6 + 0.2 * title_lines
     figure, panels = plt.subplots(1, len(names), figsize=(width, height), squeeze=False)
     handles = []
+    caps = np.zeros(status.shape, bool)
+    masked_kinds = set()  # kinds drawn with their face in some panel
     for panel, name in zip(panels[0], names):
         label, short, si_default = INDICES.get(name, (name, name, ""))
         si_unit = (units or {}).get(name, si_default)
-        unit, factor = display_unit(si_unit, values[name])
-        data = np.asarray(values[name], dtype=float) * factor
+        raw = np.asarray(values[name], dtype=float)
+        at_cap = load_cap_cells(name, raw, load_limits)
+        caps |= at_cap
+        raw = np.where(at_cap, np.nan, raw)  # lower bounds: out of the colour scale
+        masked_kinds |= set(np.unique(status[~np.isfinite(raw) & ~at_cap]))
+        unit, factor = display_unit(si_unit, raw)
+        data = raw * factor
         requested = [None if v is None else v * factor for v in ranges.get(name, [None, None])]
         index_log = log and bool(np.any(data[np.isfinite(data)] > 0))
         limits = value_range(data, index_log, requested, margin=0.0 if two_d else CURVE_MARGIN)
         cut_value = cut["min"] * factor if cut and cut.get("index") == name else None
         if two_d:
             image = heat_map(panel, axes, data, status, make_norm(*limits, index_log), cmap,
-                             contours, preset, mode, axis_units)
+                             contours, preset, mode, axis_units, at_cap)
             if image is not None:
                 colour_bar(figure, image, panel, with_unit(short, unit), index_log)
             home = mark_home(panel, axes[1][1], axes[0][1], home_unit)
         else:
             (axis, grid), = axes
             curve(panel, axis, grid, data, status, limits, index_log, preset, mode, cut_value,
-                  unit, axis_units[0])
+                  unit, axis_units[0], at_cap)
             panel.set_ylabel(with_unit(short, unit))
             home = mark_home(panel, grid, unit=home_unit)
         panel.set_title(wrapped(label + (" (log scale)" if index_log else ""), 42), fontsize=10)
@@ -460,7 +531,12 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
         handles.append(home)
     if cut and not two_d and cut.get("index") in names:
         handles.append(Line2D([], [], color="0.3", ls="--", lw=1, label="cut: " + cut_label(cut)))
-    handles += mask_legend(status, cut)
+    handles += mask_legend(status, cut, valued=set(LOAD_NOT_CARRIED) - masked_kinds)
+    if caps.any():
+        handles.append(Patch(facecolor=AT_CAP["face"], edgecolor=HATCH_COLOUR,
+                             hatch=AT_CAP["hatch"], lw=0,
+                             label=AT_CAP["label"].format(cap=number(load_limits["cap"])) +
+                             f" ({int(caps.sum())} of {caps.size} cells)"))
     figure.suptitle(title, fontsize=10)
     bottom = figure_legend(figure, handles)
     figure.tight_layout(rect=(0, bottom, 1, 1))
@@ -496,7 +572,9 @@ def map_title(meta):
         where = "at the tool point (" + ", ".join(number(1e3 * c) for c in tool) + \
                 ") mm, platform frame"
     wrench = meta.get("wrench")
-    loaded = ("deflection", "loaded-deflection", "linear-error")  # the indices under the load
+    # the indices under the load
+    loaded = ("deflection", "loaded-deflection", "linear-error", "critical-load-bounded") + \
+        LOAD_LIMITS
     if wrench is not None and any(name in meta["indices"] for name in loaded):
         force = ", ".join(number(v) for v in wrench[:3])
         moment = ", ".join(number(v) for v in wrench[3:])
@@ -582,8 +660,12 @@ def main(argv):
     if kept != counts:
         title += "\n(drawn from " + " x ".join(map(str, kept)) + " of the " + \
             " x ".join(map(str, counts)) + " cells: every k-th value of each axis)"
+    load_limits = meta.get("load_limits")
+    if load_limits and meta.get("wrench") is not None:
+        load_limits = dict(load_limits, load=wrench_load(meta["wrench"]))
     plot_map(axes, values, status, title, out, units=units, preset=meta.get("preset"),
-             options=meta.get("plot"), cut=meta.get("cut"), mode=meta.get("mode"))
+             options=meta.get("plot"), cut=meta.get("cut"), mode=meta.get("mode"),
+             load_limits=load_limits)
     return 0
 
 

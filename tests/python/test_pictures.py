@@ -38,7 +38,8 @@ def write_map(directory, grid, indices, cell, **meta):
         for (axis, _), values in zip(axes, mesh):
             zyx[axis] = float(values.ravel()[k])
         status, values = cell(zyx["z"], zyx["y"], zyx["x"])
-        numbers = [repr(values[name]) if status == "ok" else "" for name in indices]
+        # the values given: every index at ok cells, the load limits at limit-point ones too
+        numbers = [repr(values[name]) if name in values else "" for name in indices]
         lines.append(",".join([repr(zyx["z"]), repr(zyx["y"]), repr(zyx["x"]), status] + numbers))
     prefix = os.path.join(str(directory), "map")
     with open(prefix + ".csv", "w", encoding="utf-8") as f:
@@ -358,3 +359,76 @@ def test_a_linear_error_map_says_its_load(tmp_path):
     for expected in ("load F = (3, 0, 0) N, M = (0, 0, 0) N m", "linear model's error under the load",
                      "relative error"):
         assert expected in text, expected
+
+
+def legend_boxes(figure):
+    """The window extents of the figure's legends and its own box (pixels), after drawing."""
+    renderer = figure.canvas.get_renderer()
+    return [legend.get_window_extent(renderer) for legend in figure.legends], figure.bbox
+
+
+@pytest.mark.parametrize("indices", [["min-rot-stiffness"],
+                                     ["min-rot-stiffness", "worst-force-deflection",
+                                      "effective-rot-stiffness"]])
+@pytest.mark.parametrize("grid", [WRIST, [("z", -80, 80, 9)]])
+def test_no_legend_text_is_cut_in_one_panel_or_many(tmp_path, indices, grid):
+    """Every legend entry inside the figure (issue 27: a one-panel best-map.png read
+    "singular (28 of 7701 c"): the legend's extent, as drawn, within the figure's box, and below
+    the panels' axes labels, for one and three panels, heat maps and curves, with every kind of
+    mask and long labels (a cut, counts of thousands of cells)."""
+    kinds = ["ok", "unreachable", "singular", "limit-point", "diverged", "below-cut"]
+    counter = itertools.count()
+
+    def cell(z, y, x):
+        kind = kinds[next(counter) % len(kinds)]
+        return (kind, wrist_cell(0, 0, 0)[1]) if kind == "ok" else (kind, {})
+
+    meta = write_map(tmp_path, grid, indices, cell, preset="wrist", cut=CUT)
+    axes, values, status, units = plot.read_map(read_json(meta), meta[:-5] + ".csv")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        figure = plot.plot_map(axes, values, status, "legend", str(tmp_path / "m.png"),
+                               units=units, preset="wrist", cut=CUT)
+    boxes, frame = legend_boxes(figure)
+    assert boxes
+    renderer = figure.canvas.get_renderer()
+    lowest_axis = min(panel.get_tightbbox(renderer).y0 for panel in figure.axes)
+    texts = [t.get_text() for legend in figure.legends for t in legend.get_texts()]
+    assert any("limit point before the load" in t for t in texts)
+    for box in boxes:
+        assert box.x0 >= frame.x0 - 0.5 and box.x1 <= frame.x1 + 0.5, (box, frame)
+        assert box.y0 >= frame.y0 - 0.5 and box.y1 <= lowest_axis + 0.5, (box, lowest_axis)
+
+
+def test_limit_point_cells_keep_their_load_limits_under_the_hatch(tmp_path):
+    """critical-load (M50) at limit-point cells is drawn in colour under the limit point's hatch
+    (no face); the cells at the search's cap (100 x the 20 N load: 2000 N) are lower bounds,
+    hatched apart and out of the colour scale; the legend counts both."""
+    def cell(z, y, x):
+        if abs(y) > 50:
+            return "unreachable", {}
+        if y > 40:
+            return "ok", {"critical-load": 2000.0}
+        load = 15.0 + 0.2 * y
+        return ("limit-point" if load < 20 else "ok"), {"critical-load": load}
+
+    meta = write_map(tmp_path, WRIST, ["critical-load"], cell, wrench=[0, 0, -20, 0, 0, 0],
+                     load_limits={"cap": 100.0, "tolerance": 1e-3, "linear_tolerance": 0.05})
+    png = plot_quietly(meta, tmp_path / "critical.png")
+    assert matplotlib.image.imread(png).shape[0] > 300
+    content = read_json(meta)
+    axes, values, status, units = plot.read_map(content, meta[:-5] + ".csv")
+    figure = plot.plot_map(axes, values, status, "critical", str(tmp_path / "c.png"), units=units,
+                           load_limits=dict(content["load_limits"], load=20.0))
+    panel = figure.axes[0]
+    shown = panel.images[0].get_array()
+    limit = status == "limit-point"
+    assert limit.any() and not np.ma.getmaskarray(shown)[limit].any()  # coloured there
+    assert np.ma.getmaskarray(shown)[np.asarray(values["critical-load"]) >= 2000].all()
+    low, high = panel.images[0].norm.vmin, panel.images[0].norm.vmax
+    assert 4.0 < low and high < 30.0  # the cap's 2000 N left out of the scale
+    hatches = {collection.get_hatch() for collection in panel.collections}
+    assert "++" in hatches and "\\\\" in hatches
+    texts = [t.get_text() for legend in figure.legends for t in legend.get_texts()]
+    assert any(t.startswith("no limit point up to 100 x the load (") for t in texts)
+    assert any(t.startswith("limit point before the load (") for t in texts)
