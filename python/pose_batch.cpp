@@ -91,8 +91,11 @@ py::dict evaluate_pose_batch(
   std::vector<char> computed;  // the index is computed by this request (else NaN)
   for (const engine::PoseIndex& index : table) {
     computed.push_back(engine::computes_index(request, index));
-    columns.emplace_back(wanted(index.name) ? n : 0);
-    column_data.push_back(wanted(index.name) ? columns.back().mutable_data() : nullptr);
+    // Without `fields`, the indices this request computes: no all-NaN column (deflection
+    // without a wrench, the large-displacement ones).
+    const bool column = fields ? wanted(index.name) : bool(computed.back());
+    columns.emplace_back(column ? n : 0);
+    column_data.push_back(column ? columns.back().mutable_data() : nullptr);
   }
   double* k_data = k_rows > 0 ? K.mutable_data() : nullptr;
   double* theta_data = theta_rows > 0 ? theta.mutable_data() : nullptr;

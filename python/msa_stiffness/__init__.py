@@ -63,10 +63,11 @@ def nonlinear_deflection(design, orientation, wrench, mode="", point="centre", s
 
 
 def status_categorical(codes):
-    """The status codes of `batch` (int8: 0 ok, 1 unreachable, 2 singular) as a pandas
+    """The status codes of `batch` and of map's .npz (int8: 0 ok, 1 unreachable, 2 singular,
+    3 below-cut, 4 limit-point, 5 diverged: STATUS_NAMES, from the library) as a pandas
     Categorical: compares with strings (status == "ok") at the cost of one byte per pose."""
     import pandas as pd
-    expected = "a 1-D array of status codes 0, 1, 2"
+    expected = "a 1-D array of status codes 0 to %d" % (len(STATUS_NAMES) - 1)
     try:
         array = _np.asarray(codes)
     except (TypeError, ValueError):  # ragged nested lists
@@ -79,19 +80,53 @@ def status_categorical(codes):
 
 
 def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench=None,
-          singularity_threshold=1e-6, point="centre", fields=None):
-    """K_C and indices for many poses: `poses` an (N, 3) array of Z, Y, X (deg). Runs in C++ on
-    all threads (`threads`=0) without the GIL. Returns a dict of numpy arrays: 'status' (a pandas
-    Categorical of ok, unreachable, singular), 'status_code' (int8, 0 1 2), 'K' (N, 6, 6), 'theta'
-    (N, legs, deg) and every index of `map` (N,), NaN where the pose is not ok; indices at the
-    tool point with point='tool'. `fields` (e.g. ("effective-rot-stiffness",), or "K", "theta")
-    returns only those (and the status): less memory for big batches. The large-displacement
-    indices, loaded-deflection and linear-error (a Newton path per pose under `wrench`), are
-    computed only when `fields` names them."""
+          singularity_threshold=1e-6, point="centre", fields=None, linear_tolerance=0.05):
+    """K_C and indices for many poses: `poses` an (N, 3) array of Z, Y, X (deg), or x, y (m)
+    and phi (deg) for a PlanarDesign. Runs in C++ on all threads (`threads`=0) without the GIL.
+
+    Returns `(frame, arrays)`:
+
+    - `frame`, a pandas DataFrame, one row per pose, in order: the pose (columns z, y, x; or x,
+      y, phi), `status` (a Categorical of STATUS_NAMES: ok, unreachable, singular, ...;
+      `frame.status.cat.codes` are the int8 codes of `batch --out FILE.npy`), theta1..thetaN
+      (the actuated angles, deg) and the indices of `map` (pose_indices()), NaN where the pose
+      is not ok; indices at the tool point with point='tool';
+    - `arrays`, a dict of numpy arrays aligned with the frame's rows by position: 'K' (N, 6, 6),
+      K_C at O, and 'theta' (N, legs, deg), the frame's theta columns as one array.
+
+    Only what is asked is returned: by default K, theta and every index the request computes
+    (`deflection` only with a `wrench`; none of the indices with indices=False); `fields`
+    (e.g. ("effective-rot-stiffness",), or "K", "theta") names exactly the columns and arrays
+    wanted (the status is always there): less memory for big batches. The large-displacement
+    indices (loaded-deflection, linear-error, critical-load, linear-valid-load: a Newton path
+    per pose under `wrench`) are computed only when `fields` names them; linear-valid-load
+    within `linear_tolerance` (map's --linear-tolerance). At limit-point and diverged poses (the
+    wrench not carried) only the load limits critical-load, critical-load-bounded and
+    linear-valid-load are given.
+
+    K stays out of the frame (36 columns of a 6x6 matrix are no table) and out of
+    `frame.attrs` (which pandas copies with the frame's every operation). Filter both with one
+    mask: `ok = (frame.status == "ok").to_numpy(); arrays["K"][ok]`."""
+    import pandas as pd
+    # linear_tolerance: the spherical robot's (the planar one has no large-displacement model).
+    extra = {} if isinstance(design, PlanarDesign) else {"linear_tolerance": linear_tolerance}
     result = _core.batch(design, poses, mode, solver, threads, indices, wrench,
-                         singularity_threshold, point, fields)
-    result["status"] = status_categorical(result["status_code"])
-    return result
+                         singularity_threshold, point, fields, **extra)
+    # The poses as _core read them (validated there: an (N, 3) array of finite numbers).
+    pose_array = _np.asarray(poses, dtype=float).reshape(-1, 3)
+    names = ("x", "y", "phi") if isinstance(design, PlanarDesign) else ("z", "y", "x")
+    columns = {name: pose_array[:, k] for k, name in enumerate(names)}
+    columns["status"] = status_categorical(result.pop("status_code"))
+    arrays = {}
+    if "K" in result:
+        arrays["K"] = result.pop("K")
+    if "theta" in result:
+        arrays["theta"] = result.pop("theta")
+        for leg in range(arrays["theta"].shape[1]):
+            columns["theta%d" % (leg + 1)] = arrays["theta"][:, leg]
+    columns.update(result)  # the indices, in the order of the library's table
+    return pd.DataFrame(columns), arrays
+
 
 __all__ = ["Study", "sweep", "optimize", "Design", "PlanarDesign", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
            "batch", "deflection", "nonlinear_deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
@@ -161,11 +196,12 @@ def parse_grid(spec, design=None):
 
 
 def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wrench=None,
-        mode="", threads=0, solver="fast", point="centre"):
+        mode="", threads=0, solver="fast", point="centre", linear_tolerance=0.05):
     """Indices over a grid of poses: of orientations (Z, Y, X in deg), or for a PlanarDesign of
     x, y (m) and phi (deg). Returns a dict: 'axes' [(name, values)], 'cells' (cells, 3) (also
     'zyx' for the spherical robot), 'status' (cells,), and each index as an array shaped like the
-    grid (first axis along the first grid axis), NaN where unreachable or singular."""
+    grid (first axis along the first grid axis), NaN where not given (every index at ok cells,
+    the load limits also at limit-point and diverged ones); linear_tolerance: as batch's."""
     _checks.instance("design", design, (Design, PlanarDesign), "a Design or a PlanarDesign")
     planar = isinstance(design, PlanarDesign)
     axes, cells = _core.grid(grid, at, planar, "grid")
@@ -178,12 +214,12 @@ def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wr
             raise _checks.value_error("index", "index names among " + ", ".join(known), name)
     if "deflection" in index and wrench is None:
         raise _checks.value_error("wrench", "a wrench for the index 'deflection'", wrench)
-    result = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
-                   wrench=wrench, point=point, fields=index)
+    frame, _ = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
+                     wrench=wrench, point=point, fields=index, linear_tolerance=linear_tolerance)
     out = {"axes": axes, "cells": cells,
-           "status": _np.asarray(result["status"]).reshape(shape)}
+           "status": frame["status"].to_numpy(dtype=object).reshape(shape)}
     if not planar:
         out["zyx"] = cells
     for name in index:
-        out[name] = result[name].reshape(shape)
+        out[name] = frame[name].to_numpy().reshape(shape)
     return out

@@ -19,8 +19,6 @@ import math
 import sys
 
 import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.gridspec import GridSpec  # noqa: E402
@@ -264,6 +262,7 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
 
 def main(argv):
     """The command line of `msa-stiffness draw` (module docstring)."""
+    matplotlib.use("Agg")  # the program's drawing: files, no display (never at import)
     parser = argparse.ArgumentParser(prog="python3 -m msa_stiffness.draw")
     parser.add_argument("design")
     parser.add_argument("orientation", help="Z,Y,X in deg")

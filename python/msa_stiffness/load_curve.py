@@ -13,8 +13,6 @@ import math
 import sys
 
 import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -69,6 +67,7 @@ def plot_curve(curve, title, out):
 
 
 def main(argv):
+    matplotlib.use("Agg")  # the program's drawing: files, no display (never at import)
     if len(argv) != 4:
         print("usage: python3 -m msa_stiffness.load_curve CURVE.csv OUT TITLE", file=sys.stderr)
         return 2

@@ -36,8 +36,6 @@ import sys
 import textwrap
 
 import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib import colors as mcolors  # noqa: E402
@@ -645,6 +643,7 @@ def read_map(meta, csv_path, max_per_axis=None):
 def main(argv):
     """python3 -m msa_stiffness.plot PREFIX.json [CSV OUT]: the map's files (by default
     PREFIX.csv and PREFIX.png beside the JSON; `msa-stiffness map` passes its temporary files)."""
+    matplotlib.use("Agg")  # the program's drawing: files, no display (never at import)
     if len(argv) not in (2, 4):
         print("usage: python3 -m msa_stiffness.plot PREFIX.json [CSV OUT]", file=sys.stderr)
         return 2

@@ -35,8 +35,6 @@ import math
 import sys
 
 import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib import colors as mcolors  # noqa: E402
@@ -1369,6 +1367,7 @@ def usage():
 def main(argv):
     """python3 -m msa_stiffness.study_plot KIND INPUTS... OUT; 0 on success, 1 when a picture
     cannot be drawn (one line on stderr), 2 for a wrong command line."""
+    matplotlib.use("Agg")  # the program's drawing: files, no display (never at import)
     if len(argv) < 2 or argv[1] not in KINDS:
         print(usage(), file=sys.stderr)
         return 2

@@ -198,8 +198,9 @@ def test_replace_names_a_key_below_a_value():
 def test_fields_given_as_one_string_is_a_type_error_naming_it():
     with pytest.raises(TypeError, match=r"^fields: expected a sequence .*got 'theta' \(str\)$"):
         msa.batch(SPHERE, [(0, 0, 0)], fields="theta")
-    assert set(msa.batch(SPHERE, [(0, 0, 0)], fields=("theta",))) == {"status", "status_code",
-                                                                      "theta"}
+    frame, arrays = msa.batch(SPHERE, [(0, 0, 0)], fields=("theta",))
+    assert list(frame.columns) == ["z", "y", "x", "status", "theta1", "theta2", "theta3"]
+    assert set(arrays) == {"theta"}
 
 
 @pytest.mark.parametrize("keyword,value,error,pattern", [

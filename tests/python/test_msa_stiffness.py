@@ -92,17 +92,23 @@ def test_forward_kinematics_contains_the_pose():
 def test_batch_rows_equal_single_poses():
     design = example("wrist-rehab")
     poses = np.array([[0, 0, 0], [10, 5, -5], [0, 80, 0], [-15, 20, 10]], dtype=float)
-    result = msa.batch(design, poses, threads=2)
+    result, arrays = msa.batch(design, poses, threads=2)
     assert list(result["status"]) == ["ok", "ok", "unreachable", "ok"]
-    # Status as codes (int8, named by STATUS_NAMES) and a Categorical comparing with strings.
-    assert result["status_code"].dtype == np.int8
-    assert list(result["status_code"]) == [0, 0, 1, 0]
+    # Status a Categorical comparing with strings, whose codes are the int8 codes of
+    # STATUS_NAMES (those of batch --out FILE.npy).
+    assert result["status"].cat.codes.dtype == np.int8
+    assert list(result["status"].cat.codes) == [0, 0, 1, 0]
     assert list(result["status"] == "ok") == [True, True, False, True]
-    assert msa.STATUS_NAMES == ("ok", "unreachable", "singular")
-    assert np.isnan(result["K"][2]).all()
+    assert list(result["status"].cat.categories) == list(msa.STATUS_NAMES)
+    assert msa.STATUS_NAMES[:3] == ("ok", "unreachable", "singular")
+    # The poses are the frame's first columns; K and theta arrays beside it.
+    assert np.array_equal(result[["z", "y", "x"]].to_numpy(), poses)
+    assert np.isnan(arrays["K"][2]).all()
+    assert np.array_equal(arrays["theta"], result[["theta1", "theta2", "theta3"]].to_numpy(),
+                          equal_nan=True)
     for k in (0, 1, 3):
         K = msa.stiffness(design, tuple(poses[k]))
-        assert abs(result["K"][k] - K).max() <= 1e-10 * abs(K).max()
+        assert abs(arrays["K"][k] - K).max() <= 1e-10 * abs(K).max()
         assert np.isclose(result["min-rot-stiffness"][k],
                           np.linalg.eigvalsh(K[3:, 3:]).min(), rtol=1e-10)
         # The effective rotational stiffness: under a pure moment, the inverse of the largest
@@ -136,7 +142,7 @@ def test_tool_point_in_python_matches_transport_by_hand():
     w = np.array([1.0, -2.0, 0.5, 0.1, 0.0, -0.2])
     assert np.allclose(msa.deflection(design, zyx, w, point="tool"), np.linalg.solve(K_tool, w),
                        rtol=1e-9, atol=1e-15)
-    batch = msa.batch(design, np.array([zyx], dtype=float), point="tool")
+    batch, _ = msa.batch(design, np.array([zyx], dtype=float), point="tool")
     C = np.linalg.inv(K_tool)
     assert np.isclose(batch["effective-trans-stiffness"][0],
                       1 / np.linalg.eigvalsh(C[:3, :3]).max(), rtol=1e-9)
@@ -234,15 +240,16 @@ def test_solver_names_are_checked():
             call()
     # Both batch solvers give the same statuses and the same K.
     poses = np.array([[0.0, 0.0, 0.0], [10.0, 5.0, -5.0], [0.0, 80.0, 0.0]])
-    fast = msa.batch(design, poses, solver="fast")
-    dense = msa.batch(design, poses, solver="dense")
+    fast, fast_arrays = msa.batch(design, poses, solver="fast")
+    dense, dense_arrays = msa.batch(design, poses, solver="dense")
     assert list(fast["status"]) == list(dense["status"]) == ["ok", "ok", "unreachable"]
-    assert np.allclose(fast["K"][:2], dense["K"][:2], rtol=0, atol=1e-9 * abs(dense["K"][0]).max())
+    assert np.allclose(fast_arrays["K"][:2], dense_arrays["K"][:2], rtol=0,
+                       atol=1e-9 * abs(dense_arrays["K"][0]).max())
 
 
 def test_statuses_agree_with_the_command_line_at_a_singular_home():
     design = example("middle-actuated")
-    result = msa.batch(design, np.zeros((1, 3)))
+    result, _ = msa.batch(design, np.zeros((1, 3)))
     assert list(result["status"]) == ["singular"]
     with pytest.raises(RuntimeError):
         msa.stiffness(design, (0, 0, 0))
@@ -325,12 +332,27 @@ def test_map_npz_is_read_by_numpy_alone_and_matches_the_csv(tmp_path):
 def test_batch_fields_return_only_those_with_the_same_values():
     design = example("wrist-rehab")
     poses = np.array([[0, 0, 0], [10, 5, -5], [0, 80, 0]], dtype=float)
-    full = msa.batch(design, poses)
-    one = msa.batch(design, poses, fields=("effective-rot-stiffness",))
-    assert set(one) == {"effective-rot-stiffness", "status", "status_code"}
+    full, full_arrays = msa.batch(design, poses)
+    one, one_arrays = msa.batch(design, poses, fields=("effective-rot-stiffness",))
+    assert list(one.columns) == ["z", "y", "x", "status", "effective-rot-stiffness"]
+    assert one_arrays == {}
     assert np.array_equal(one["effective-rot-stiffness"], full["effective-rot-stiffness"],
                           equal_nan=True)
     assert list(one["status"]) == list(full["status"])
+    # By default: K, theta and the indices computed, no all-NaN column for what was not asked
+    # (issue 27, item 14): no deflection without a wrench, none of the large-displacement
+    # indices unless named.
+    assert set(full_arrays) == {"K", "theta"}
+    assert "deflection" not in full.columns and "linear-error" not in full.columns
+    for name in full.columns[7:]:
+        assert np.isfinite(full[name][0]), name  # the home pose is ok: every column has a value
+    loaded, _ = msa.batch(design, poses, wrench=(0, 0, -20, 0, 0, 0))
+    assert "deflection" in loaded.columns and "loaded-deflection" not in loaded.columns
+    bare, bare_arrays = msa.batch(design, poses, indices=False)
+    # indices=False: the stiffness indices are not computed, the singularity measures still are.
+    assert list(bare.columns) == ["z", "y", "x", "status", "theta1", "theta2", "theta3",
+                                  "serial-singularity", "parallel-singularity"]
+    assert set(bare_arrays) == {"K", "theta"}
     with pytest.raises(ValueError, match="fields"):
         msa.batch(design, poses, fields=("stiffnes",))
 
@@ -354,3 +376,52 @@ def test_linear_error_index_is_the_nonlinear_deflections_difference():
         assert out["loaded-deflection"][k] == pytest.approx(np.linalg.norm(d[:3]), rel=1e-12)
     with pytest.raises(Exception, match="nonzero"):
         msa.batch(design, [[0, 0, 0]], wrench=[0] * 6, fields=["linear-error"])
+
+
+def test_a_pose_past_its_limit_point_is_limit_point_with_its_load_limits():
+    """20 N down at the default design's handle (issue 27): at 20 deg of extension the structure
+    buckles before the load, a limit-point pose (code 4 of STATUS_NAMES, from the library), not
+    singular; critical-load and linear-valid-load (docs/model.md, M50, M51) are given there and
+    at home, and nonlinear_deflection (ten load steps: another path) carries 1 % below the
+    critical load and meets the limit 1 % above it (the map path's bisection: 1e-3 of the
+    wrench, 0.02 N)."""
+    design = example("wrist-rehab")
+    assert msa.STATUS_NAMES[4] == "limit-point" and msa.STATUS_NAMES[5] == "diverged"
+    wrench = np.array([0, 0, -20.0, 0, 0, 0])
+    poses = [[0, -20, 0], [0, 0, 0]]
+    frame, _ = msa.batch(design, poses, wrench=wrench, point="tool",
+                         fields=["critical-load", "linear-valid-load", "loaded-deflection"])
+    assert list(frame.status) == ["limit-point", "ok"]
+    assert frame.status.cat.codes.tolist() == [4, 0]
+    assert np.isnan(frame["loaded-deflection"][0]) and frame["loaded-deflection"][1] > 0
+    for k, zyx in enumerate(poses):
+        critical = frame["critical-load"][k]
+        assert 0 < frame["linear-valid-load"][k] < critical
+        s = critical / 20.0
+        below = msa.nonlinear_deflection(design, zyx, 0.99 * s * wrench, point="tool")
+        above = msa.nonlinear_deflection(design, zyx, 1.01 * s * wrench, point="tool")
+        assert below["critical_load_factor"] is None
+        assert above["critical_load_factor"] is not None
+    # A wider tolerance trusts the linear model further; a tolerance out of range is refused.
+    wider, _ = msa.batch(design, poses[:1], wrench=wrench, point="tool",
+                         fields=["linear-valid-load"], linear_tolerance=0.1)
+    assert wider["linear-valid-load"][0] > frame["linear-valid-load"][0]
+    with pytest.raises(ValueError, match="linear_tolerance"):
+        msa.batch(design, poses[:1], wrench=wrench, fields=["linear-valid-load"],
+                  linear_tolerance=0.0)
+
+
+def test_importing_the_package_and_its_pictures_leaves_matplotlibs_backend_alone():
+    """Issue 27, item 14: no matplotlib.use("Agg") at import (a user's notebook or GUI keeps its
+    backend); the program's drawing entry points (main) choose Agg themselves."""
+    package_parent = os.path.dirname(os.path.dirname(os.path.abspath(msa.__file__)))
+    code = ("import matplotlib, msa_stiffness, msa_stiffness.plot, msa_stiffness.draw, "
+            "msa_stiffness.study_plot, msa_stiffness.load_curve\n"
+            "print(matplotlib.get_backend())\n"
+            "msa_stiffness.study_plot.main(['study_plot'])\n"
+            "print(matplotlib.get_backend())\n")
+    # svg: a backend that needs no display and is not the Agg a module would force.
+    environment = dict(os.environ, PYTHONPATH=package_parent, MPLBACKEND="svg")
+    result = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True,
+                            env=environment, timeout=120, check=True)
+    assert result.stdout.split() == ["svg", "agg"]

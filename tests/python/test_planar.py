@@ -111,15 +111,16 @@ def test_elastic_platform_design_equals_the_command_line():
 def test_batch_equals_stiffness_pose_by_pose_and_the_command_line(tmp_path):
     design = planar()
     poses = np.array([[0.01, -0.005, 5.0], [0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [-0.03, 0.02, -12.0]])
-    result = msa.batch(design, poses, wrench=(5.0, -3.0, 2.0, 0.1, -0.2, 0.3))
+    result, arrays = msa.batch(design, poses, wrench=(5.0, -3.0, 2.0, 0.1, -0.2, 0.3))
     assert list(result["status"]) == ["ok", "ok", "unreachable", "ok"]
+    assert np.array_equal(result[["x", "y", "phi"]].to_numpy(), poses)
     for k in (0, 1, 3):
         # The same library path: equal to the last bit.
-        assert np.array_equal(result["K"][k], msa.stiffness(design, tuple(poses[k])))
+        assert np.array_equal(arrays["K"][k], msa.stiffness(design, tuple(poses[k])))
         dt = msa.deflection(design, tuple(poses[k]), (5.0, -3.0, 2.0, 0.1, -0.2, 0.3))
         assert result["deflection"][k] == pytest.approx(np.linalg.norm(dt[:3]), rel=1e-12)
-    assert np.isnan(result["K"][2]).all() and np.isnan(result["theta"][2]).all()
-    assert result["theta"].shape == (4, 3)
+    assert np.isnan(arrays["K"][2]).all() and np.isnan(arrays["theta"][2]).all()
+    assert arrays["theta"].shape == (4, 3)
     # The command line's batch over the same poses.
     path = tmp_path / "poses.csv"
     path.write_text("x,y,phi\n" + "\n".join(",".join(repr(v) for v in row) for row in poses) + "\n")
@@ -129,10 +130,10 @@ def test_batch_equals_stiffness_pose_by_pose_and_the_command_line(tmp_path):
     rows = [line.split(",") for line in out.read_text().splitlines()[1:]]
     for k in (0, 1, 3):
         K = np.array([float(v) for v in rows[k][7:43]]).reshape(6, 6)
-        assert np.array_equal(K, result["K"][k])
+        assert np.array_equal(K, arrays["K"][k])
     # Threads change nothing.
-    one = msa.batch(design, poses, threads=1)
-    assert np.array_equal(one["K"], result["K"], equal_nan=True)
+    _, one = msa.batch(design, poses, threads=1)
+    assert np.array_equal(one["K"], arrays["K"], equal_nan=True)
     with pytest.raises(ValueError, match="point"):
         msa.batch(design, poses, point="tool")
     with pytest.raises(ValueError, match="X, Y in m and PHI in deg"):
@@ -148,7 +149,7 @@ def test_map_over_the_plane_is_batch_over_the_grid():
     assert "zyx" not in data
     # Cell (1, 2): y = -0.025, x = 0.04, phi = 5 (the first axis slowest).
     assert tuple(data["cells"][1 * 3 + 2]) == (0.04, -0.025, 5.0)
-    single = msa.batch(design, np.array([[0.04, -0.025, 5.0]]))
+    single, _ = msa.batch(design, np.array([[0.04, -0.025, 5.0]]))
     assert data["effective-trans-stiffness"][1, 2] == single["effective-trans-stiffness"][0]
     assert 0 < data["conditioning"].min() <= data["conditioning"].max() <= 1
     # The planar axes only; the spherical robot keeps its Euler angles and presets.
