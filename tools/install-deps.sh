@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   calculix-ccx libnlopt-cxx-dev libpagmo-dev libsuitesparse-dev
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-matplotlib python3-pandas python3-pytest python3-distributed
+  python3-pip python3-setuptools python3-wheel python3-venv
 )
 if [ $# -gt 0 ]; then
   packages=("$@")
