@@ -217,16 +217,12 @@ Matrix3d parse_orientation(const std::string& text) {
   return spm::orientation_from_zyx(zyx[0] * kDegree, zyx[1] * kDegree, zyx[2] * kDegree);
 }
 
-spm::WorkingMode parse_mode(const std::string& text, int legs) {
-  if (text.empty()) {
-    return spm::WorkingMode(legs, +1);
+spm::WorkingMode parse_mode(const std::string& text, const spm::Design& design) {
+  try {
+    return spm::working_mode_for(design, text);
+  } catch (const InvalidInput& error) {
+    throw UsageError("--mode: expected " + error.expected() + ", got " + error.got());
   }
-  const std::optional<spm::WorkingMode> mode = spm::parse_working_mode(text);
-  if (!mode || static_cast<int>(mode->size()) != legs) {
-    throw UsageError("--mode: expected one + or - per leg (" + std::to_string(legs) +
-                     " characters, e.g. " + std::string(legs, '+') + "), got " + sys::quoted(text));
-  }
-  return *mode;
 }
 
 void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm) {

@@ -105,8 +105,9 @@ CLI::Validator finite_range(double low, double high);
 void check_output_prefix(const std::string& prefix, const std::string& flag);
 /// Q from "Z,Y,X" in degrees (UsageError naming --orientation otherwise).
 Matrix3d parse_orientation(const std::string& text);
-/// The working mode from "+-+" (one sign per leg; empty text gives all '+').
-spm::WorkingMode parse_mode(const std::string& text, int legs);
+/// The working mode from --mode "+-+" (one sign per leg; empty text gives the design's own,
+/// its file's `mode`, else all '+').
+spm::WorkingMode parse_mode(const std::string& text, const spm::Design& design);
 /// --solver fast|dense (and vjm where `with_vjm`).
 void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm = false);
 

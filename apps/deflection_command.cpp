@@ -45,7 +45,7 @@ int spherical_deflection(const RobotRequest& options) {
   }
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   const Vector6d given = parse_wrench(options.wrench);
   const std::vector<double> values(given.data(), given.data() + 6);
   // In the platform's axes the wrench turns with the pose: (Q F; Q M) in the base's.

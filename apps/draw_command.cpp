@@ -39,7 +39,7 @@ int run_draw(const DrawOptions& options) {
   // Validate here, with the command line's messages and exit statuses, before drawing.
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   check_scale(options.force_scale_given, options.force_scale, "--force-scale", "m/N");
   check_scale(options.moment_scale_given, options.moment_scale, "--moment-scale", "deg/(N m)");
   spm::robot_stiffness(design, Q, mode, engine::Solver::fast, options.pose.singularity_threshold);

@@ -324,7 +324,7 @@ int run_fea(const FeaOptions& options) {
   require_orientation(options.pose);
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   if (options.nonlinear.enabled) {
     return run_nonlinear_fea(options, design, Q, mode);
   }

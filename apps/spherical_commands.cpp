@@ -23,7 +23,7 @@ PoseSpace spherical_space(spm::Design design, const std::string& mode_text,
     design.actuation.assign(static_cast<std::size_t>(design.legs),
                             actuation == "middle" ? spm::Actuation::middle : spm::Actuation::base);
   }
-  const spm::WorkingMode mode = parse_mode(mode_text, design.legs);
+  const spm::WorkingMode mode = parse_mode(mode_text, design);
   PoseSpace space;
   space.robot = kDefaultRobot;
   space.design_name = design.name;
@@ -89,7 +89,7 @@ SphericalPose load_spherical_pose(const RobotRequest& request) {
   SphericalPose pose;
   pose.design = load_design_file(request.common.design_path);
   pose.Q = parse_orientation(request.pose.orientation);
-  pose.mode = parse_mode(request.pose.mode, pose.design.legs);
+  pose.mode = parse_mode(request.pose.mode, pose.design);
   pose.ik = spm::checked_inverse_kinematics(pose.design, pose.Q, pose.mode,
                                             request.pose.singularity_threshold, false);
   return pose;

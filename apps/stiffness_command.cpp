@@ -41,7 +41,7 @@ int spherical_stiffness(const RobotRequest& options) {
   require_orientation(options.pose);
   const spm::Design design = load_design_file(options.common.design_path);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
-  const spm::WorkingMode mode = parse_mode(options.pose.mode, design.legs);
+  const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   const spm::RobotStiffness result =
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   const spm::StiffnessIndices indices = spm::stiffness_indices(result.K);

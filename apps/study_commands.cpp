@@ -151,6 +151,21 @@ void print_summary(const study::Study& s, const std::vector<study::DesignRecord>
   }
 }
 
+// "feasible", or "infeasible: 'reachable' 0.65595 (min 0.7)" (every constraint it misses), or
+// why it has no values: the base design's state beside the optimum (issue 27, item 8).
+std::string baseline_state(const study::Study& s, const study::Evaluation& e) {
+  if (!e.valid) {
+    return "invalid: " + e.error;
+  }
+  if (e.feasible) {
+    return "feasible";
+  }
+  const std::string missed = study::violations_text(s, e);
+  return "infeasible" + (missed.empty()
+                             ? std::string(" (an objective is undefined: no usable pose)")
+                             : ": " + missed);
+}
+
 // The --out directory, created (with its missing parents) if need be, and locked for this run
 // (sys::DirectoryLock: one run at a time). A run that fails before committing its files removes
 // the directories its own mkdir made (only once it holds the lock: a run that loses the lock
@@ -302,8 +317,8 @@ int run_sweep(const StudyOptions& options) {
       if (!records.empty() && !s.constraints.empty() && feasible == 0) {
         const study::DesignRecord& r = records[order.front()];
         if (r.evaluation.valid && r.evaluation.violated >= 0) {
-          std::cout << "no design meets " << s.constraints[r.evaluation.violated].measure.name()
-                    << "\n";
+          std::cout << "no design meets every constraint; the least violating misses "
+                    << study::violations_text(s, r.evaluation) << "\n";
         }
       }
     }
@@ -483,29 +498,19 @@ int run_optimize(const StudyOptions& options) {
   }
   std::string unmet;
   if (!result.feasible) {
-    // The constraint the least infeasible design missed, and the best value any design reached.
+  j["violations"] = best["violations"];
+    // Every constraint the least violating design misses, with its value and limit (the values
+    // of one design: a best value over all designs may come from one failing another constraint).
     const study::Evaluation& e = result.best.evaluation;
     if (e.valid && e.violated >= 0) {
-      const study::Constraint& c = s.constraints[e.violated];
-      double reached = std::numeric_limits<double>::quiet_NaN();
-      for (const study::DesignRecord& r : result.all) {
-        if (!r.evaluation.valid) {
-          continue;
-        }
-        const double v = r.evaluation.constraints[e.violated];
-        if (std::isfinite(v) && (std::isnan(reached) || (c.min ? v > reached : v < reached))) {
-          reached = v;
-        }
-      }
-      std::ostringstream message;
-      message << "no feasible design in " << result.evaluations << " evaluations: constraint '"
-              << c.measure.name() << "' (" << (c.min ? "min " + io::engineering(*c.min) : "")
-              << (c.min && c.max ? ", " : "") << (c.max ? "max " + io::engineering(*c.max) : "")
-              << " " << c.measure.unit() << ") could not be met; the best value reached is "
-              << (std::isfinite(reached) ? io::engineering(reached) : std::string("undefined"));
-      unmet = message.str();
-      j["unmet_constraint"] = c.measure.name();
-      j["best_value_reached"] = study::number_or_null(reached);
+      const std::vector<study::Violation> missed = study::violations(s, e);
+      unmet = "no feasible design in " + std::to_string(result.evaluations) +
+              " evaluations: the least violating design misses " +
+              (missed.size() == 1 ? std::string("constraint ")
+                                  : std::to_string(missed.size()) + " constraints: ") +
+              study::violations_text(s, e);
+      j["unmet_constraint"] = s.constraints[e.violated].measure.name();
+      j["best_value_reached"] = study::number_or_null(e.constraints[e.violated]);
     } else {
       unmet = "no feasible design in " + std::to_string(result.evaluations) + " evaluations: " +
               (e.error.empty() ? std::string("no pose of the workspace is reachable") : e.error);
@@ -582,6 +587,7 @@ int run_optimize(const StudyOptions& options) {
     }
   }
   if (!options.quiet) {
+    std::cout << "the base design is " << baseline_state(s, baseline.evaluation) << "\n";
     std::string list;
     for (const std::string& f : files) {
       list += (list.empty() ? "" : ", ") + sys::escaped(f, 200);

@@ -86,19 +86,7 @@ Vector3d point_of(const spm::Design& design, py::handle value) {
 }
 
 spm::WorkingMode mode_of(const spm::Design& design, py::handle value) {
-  const std::string text = text_arg("mode", value, "one + or - per leg");
-  if (text.empty()) {
-    return spm::default_mode(design);
-  }
-  const std::optional<spm::WorkingMode> mode = spm::parse_working_mode(text);
-  if (!mode) {
-    throw InvalidInput("mode", "one + or - per leg", sys::quoted(text));
-  }
-  if (static_cast<int>(mode->size()) != design.legs) {
-    throw InvalidInput("mode", "one + or - per leg (" + std::to_string(design.legs) + ")",
-                       sys::quoted(text));
-  }
-  return *mode;
+  return spm::working_mode_for(design, text_arg("mode", value, "one + or - per leg"));
 }
 
 std::vector<double> degrees(const std::vector<double>& radians) {
@@ -173,6 +161,9 @@ void bind_spherical_design(py::module_& m) {
           "Parses design text (YAML or JSON); `source` names it in error messages.")
       .def_property_readonly("name", [](const spm::Design& d) { return d.name; })
       .def_property_readonly("legs", [](const spm::Design& d) { return d.legs; })
+      .def_property_readonly(
+          "mode", [](const spm::Design& d) { return spm::to_string(spm::default_mode(d)); },
+          "The design's working mode (design key `mode`, else all '+'): the default `mode`.")
       .def_property_readonly("angles_deg",
                              [](const spm::Design& d) {
                                return std::map<std::string, double>{{"alpha1", d.alpha1 / kDegree},

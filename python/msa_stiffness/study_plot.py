@@ -185,9 +185,11 @@ class Designs:
         mask = np.ones(self.count, dtype=bool) if mask is None else mask
         bad = mask & ~self.feasible
         count = int(bad.sum())
+        # `violated` lists every unmet constraint, separated by ';': each counts on its own.
         reasons = collections.Counter(
-            "invalid" if self.invalid[k] else (self.violated[k] or "?")
-            for k in np.flatnonzero(bad))
+            name for k in np.flatnonzero(bad)
+            for name in (["invalid"] if self.invalid[k] else
+                         [n for n in str(self.violated[k] or "").split(";") if n] or ["?"]))
         shown = ", ".join(f"{name} {n}" for name, n in reasons.most_common(3))
         if len(reasons) > 3:
             shown += ", ..."
@@ -954,8 +956,8 @@ def convergence_figure(report_json):
         base = report.get("baseline") or {}
         shown_base = baseline * quantity.factor
         panel.axhline(shown_base, color="0.3", ls="--", lw=1.2, zorder=2)
-        state = "" if base.get("feasible", True) else \
-            f" (infeasible: {base.get('violated') or 'a constraint'})"
+        state = _baseline_state(report)
+        state = f" ({state})" if state else ""
         handles.append(Line2D([], [], color="0.3", ls="--", lw=1.2,
                               label=f"base design: {plot.number(shown_base)} {quantity.unit}"
                                     f"{state}".replace("  ", " ")))
@@ -1001,6 +1003,22 @@ def convergence_figure(report_json):
                     fontsize=10)
     figure.tight_layout()
     return figure
+
+
+def _baseline_state(report):
+    """'' for a feasible base design, else 'infeasible: reachable 0.656 (min 0.7)' from its
+    `violations` (every unmet constraint, value and limit), or its first `violated`."""
+    base = report.get("baseline") or {}
+    if base.get("feasible", True):
+        return ""
+    shown = []
+    for v in base.get("violations") or []:
+        unit = "" if v.get("unit") in (None, "", "-") else f" {v['unit']}"
+        value = v.get("value")
+        value = "undefined" if value is None else f"{plot.number(float(value))}{unit}"
+        shown.append(f"{v.get('constraint')} {value} ({v.get('bound', 'limit')} "
+                     f"{plot.number(float(v.get('limit')))}{unit})")
+    return "infeasible: " + (", ".join(shown) or base.get("violated") or "a constraint")
 
 
 def _baseline_value(report, k):
@@ -1094,8 +1112,8 @@ def pareto_figure(report_json, evaluations_csv, pareto_csv):
                               mec="black", label="chosen compromise" +
                               ("" if chosen_row is not None else " (not found in the front file)")))
     if has_base:
-        state = "" if (report.get("baseline") or {}).get("feasible", True) else \
-            f", infeasible: {(report.get('baseline') or {}).get('violated') or 'a constraint'}"
+        state = _baseline_state(report)
+        state = f", {state}" if state else ""
         handles.append(Line2D([], [], ls="none", marker="D", ms=7, color="black", mfc="white",
                               mew=1.5, label=f"base design ({qx.format(base[0])}, "
                                              f"{qy.format(base[1])}{state})"))
@@ -1227,6 +1245,20 @@ def quantile_key(meta, summary):
     return next((k for k in summary if k.startswith("q") and k[1:2].isdigit()), None)
 
 
+def no_value_text(row, poses):
+    """Why a compare row has no bar: 'no pose reachable', 'no usable pose (N reachable, all
+    singular)' (singular for the row's actuation), or the load not carried."""
+    if row.get("limit_point") or row.get("diverged"):
+        return "no usable pose (the load not carried)"
+    unreachable = row.get("unreachable")
+    if unreachable is None or poses is None:  # a file of an earlier version
+        return "no usable pose"
+    reachable = round((1.0 - float(unreachable)) * int(poses))
+    if reachable < 1:
+        return "no pose reachable"
+    return f"no usable pose ({reachable} reachable, all singular)"
+
+
 def compare_figure(compare_json):
     """One panel per index, a bar per row from min to max with the mean and the quantile;
     returns the Figure."""
@@ -1260,7 +1292,8 @@ def compare_figure(compare_json):
         for position, summary, row in zip(positions, summaries, rows):
             colour = COLOURS[designs.index(row.get("design", "")) % len(COLOURS)]
             if summary is None or summary.get("min") is None or summary.get("max") is None:
-                panel.text(0.02, position, "no pose reachable", va="center", ha="left",
+                panel.text(0.02, position, no_value_text(row, meta.get("poses")), va="center",
+                           ha="left",
                            transform=panel.get_yaxis_transform(), fontsize=8, color="0.35",
                            style="italic")
                 continue

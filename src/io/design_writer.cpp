@@ -95,6 +95,10 @@ Tree design_tree(const spm::Design& d) {
     }
     t["actuation"] = list;
   }
+  // Written when the design has one (a study's optimum: its mode), as the planar writer does.
+  if (!d.working_mode.empty()) {
+    t["mode"] = spm::to_string(d.working_mode);
+  }
   t["beam_theory"] = to_string(d.beam_theory);
   if (!d.tool_point.isZero()) {
     t["tool"] = Tree{{"point", {d.tool_point(0), d.tool_point(1), d.tool_point(2)}}};

@@ -15,6 +15,7 @@
 
 #include "msa/errors.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/spm/kinematics.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::io {
@@ -128,7 +129,7 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
   }
   reader.mapping(root, "",
                  {"name", "legs", "angles", "proximal", "distal", "actuator", "actuation",
-                  "beam_theory", "tool", "robot", "platform"});
+                  "beam_theory", "tool", "robot", "platform", "mode"});
   spm::Design design;
   // The name reaches JSON, CSV, pictures and terminals: printable UTF-8, one line, bounded.
   if (root["name"]) {
@@ -191,6 +192,10 @@ spm::Design read_design(const Reader& reader, const YAML::Node& root, const std:
     } else {
       design.actuation.assign(design.legs, read_actuation(reader, actuation, "actuation"));
     }
+  }
+  if (const YAML::Node mode = root["mode"]) {
+    design.working_mode = detail::read_working_mode(
+        reader, mode, [&](const std::string& text) { return spm::working_mode_for(design, text); });
   }
   if (const YAML::Node theory = root["beam_theory"]) {
     design.beam_theory = detail::read_beam_theory(reader, theory, "beam_theory");

@@ -161,9 +161,8 @@ planar::Design detail::read_planar_design_document(const Reader& reader, const Y
     }
   }
   if (const YAML::Node mode = root["mode"]) {
-    const std::string text = reader.text(mode, "mode", "a working mode such as +-+");
-    design.working_mode =
-        reader.located(mode, "mode", [&] { return planar::parse_working_mode(text); });
+    design.working_mode = detail::read_working_mode(
+        reader, mode, [](const std::string& text) { return planar::parse_working_mode(text); });
   }
   if (const YAML::Node theory = root["beam_theory"]) {
     design.beam_theory = detail::read_beam_theory(reader, theory, "beam_theory");

@@ -52,6 +52,15 @@ Value read_choice(const Reader& reader, const YAML::Node& node, const std::strin
   reader.fail(node.Mark(), key, "expected " + expected + ", got " + sys::quoted(value));
 }
 
+/// `mode: +-+`, a design's working mode (the default of the commands' --mode; every robot's design
+/// file): `parse` turns the text into the robot's mode and throws InvalidInput("mode", ...) when it
+/// is not one, reported at the key.
+template <class Parse>
+auto read_working_mode(const Reader& reader, const YAML::Node& node, Parse&& parse) {
+  const std::string text = reader.text(node, "mode", "a working mode such as +-+");
+  return reader.located(node, "mode", [&] { return parse(text); });
+}
+
 /// `beam_theory: euler-bernoulli | timoshenko`.
 BeamTheory read_beam_theory(const Reader& reader, const YAML::Node& node, const std::string& key);
 

@@ -59,18 +59,19 @@ void fast_kernel(const BatchPlan& plan, const std::array<T, 9>& Q, const Working
     const V3<T> u = constant<T>(axes.u);
     const V3<T> w = middle_axis(plan, axes, cos_theta, sin_theta);
     // Arc normals (unit: |u x w| = sin alpha1, |w x v| = sin alpha2): the tip frames' e3, and
-    // the singularity measures, det[u, w, v] = sin alpha1 (n_proximal . v), rows n_distal.
+    // the serial measure, det[u, w, v] = sin alpha1 (n_proximal . v).
     const V3<T> proximal_e3 = scaled(T(plan.inverse_sin_alpha1), cross(u, w));
     const V3<T> distal_e3 = scaled(T(plan.inverse_sin_alpha2), cross(w, v));
     out.serial = lane_min(out.serial, lane_abs(plan.sin_alpha1 * dot(proximal_e3, v)));
-    if (i < 3) {
-      normals[i] = distal_e3;
-    }
-    // m spans the moments the two passive joints let through: their axes' cross product.
+    // m spans the moments the two passive joints let through: their axes' cross product, the
+    // unit row n_i of A (M19), which the parallel measure takes for each leg's actuation.
     V3<T> m = plan.base_actuated[i] ? distal_e3 : cross(u, v);
     const T m_norm2 = dot(m, m);
     out.singular = either(out.singular, negate(greater(m_norm2, T(1e-24))));
     m = scaled(T(1.0 / lane_sqrt(m_norm2)), m);
+    if (i < 3) {
+      normals[i] = plan.base_actuated[i] ? distal_e3 : m;
+    }
     std::array<T, 6> C_ff;
     C_ff.fill(T(0.0));
     V3<T> c_fm{T(0.0), T(0.0), T(0.0)};

@@ -30,7 +30,7 @@ double conditioning_of_axes(const BatchPlan& plan, const std::array<Vector3d, kM
   for (int i = 0; i < plan.legs; ++i) {
     const Vector3d& u = plan.axes[i].u;
     const bool base = plan.base_actuated[i];
-    const Vector3d n = base ? w[i].cross(v[i]) : u.cross(v[i]);
+    const Vector3d n = actuation_normal(base ? Actuation::base : Actuation::middle, u, w[i], v[i]);
     const double along = (base ? u : w[i]).dot(n);  // +-det[u_i, w_i, v_i]
     if (!(along != 0.0)) {
       return 0.0;

@@ -168,6 +168,16 @@ void validate_design(const Design& design) {
     throw InvalidInput("actuation", "one entry per leg (" + std::to_string(design.legs) + ")",
                        std::to_string(design.actuation.size()) + " entries");
   }
+  if (!design.working_mode.empty()) {
+    bool signs = static_cast<int>(design.working_mode.size()) == design.legs;
+    for (const int sigma : design.working_mode) {
+      signs = signs && (sigma == 1 || sigma == -1);
+    }
+    if (!signs) {
+      throw InvalidInput("mode", "one sign +1 or -1 per leg (" + std::to_string(design.legs) + ")",
+                         std::to_string(design.working_mode.size()) + " entries");
+    }
+  }
   proximal_beam(design);
   distal_beam(design);
   if (has_elastic_platform(design)) {

@@ -314,7 +314,7 @@ SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q
     const Vector3d w = intermediate_axis(design, i, theta[i]);
     const Vector3d v = Q * axes.v_platform;
     m.serial = std::min(m.serial, std::abs(axes.u.cross(w).dot(v)));
-    const Vector3d n = w.cross(v);
+    const Vector3d n = actuation_normal(leg_actuation(design, i), axes.u, w, v);
     const Vector3d unit = n.norm() > 0.0 ? Vector3d(n.normalized()) : Vector3d(Vector3d::Zero());
     rows.row(i) = unit.transpose();
   }

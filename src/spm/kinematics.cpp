@@ -7,6 +7,7 @@
 
 #include "msa/errors.hpp"
 #include "msa/spatial.hpp"
+#include "msa/sys/text.hpp"
 
 namespace msa::spm {
 
@@ -69,6 +70,9 @@ LegGeometry leg_geometry(const Design& design, int leg, const Matrix3d& Q, doubl
 }
 
 WorkingMode default_mode(const Design& design) {
+  if (static_cast<int>(design.working_mode.size()) == design.legs) {
+    return design.working_mode;
+  }
   return WorkingMode(design.legs, +1);
 }
 
@@ -89,6 +93,20 @@ std::optional<WorkingMode> parse_working_mode(const std::string& text) {
     mode.push_back(c == '+' ? +1 : -1);
   }
   return mode;
+}
+
+WorkingMode working_mode_for(const Design& design, const std::string& text) {
+  if (text.empty()) {
+    return default_mode(design);
+  }
+  const std::optional<WorkingMode> mode = parse_working_mode(text);
+  if (!mode || static_cast<int>(mode->size()) != design.legs) {
+    throw InvalidInput("mode",
+                       "one + or - per leg (" + std::to_string(design.legs) + " characters, e.g. " +
+                           std::string(design.legs, '+') + ")",
+                       sys::quoted(text));
+  }
+  return *mode;
 }
 
 std::optional<double> leg_inverse_kinematics(const Design& design, int leg, const Matrix3d& Q,

@@ -179,7 +179,10 @@ MatrixXd velocity_jacobian(const Design& design, const Matrix3d& Q,
     if (std::abs(det) < 1e-12) {
       throw SingularConfiguration("leg " + std::to_string(i + 1) + " is at a serial singularity");
     }
-    J.row(i) = w.cross(v).transpose() / det;
+    // Row i of B^-1 A (M19): n_i^T / (a_i . n_i), a_i . n_i = det (base) or -det (middle).
+    const Actuation actuation = leg_actuation(design, i);
+    const Vector3d n = actuation_normal(actuation, axes.u, w, v);
+    J.row(i) = n.transpose() / (actuation == Actuation::base ? det : -det);
   }
   return J;
 }

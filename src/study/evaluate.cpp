@@ -234,6 +234,21 @@ bool better(const Study& study, const Evaluation& a, const Evaluation& b) {
     return a.valid;
   }
   if (a.feasible != b.feasible) {
+std::vector<Violation> violations(const Study& study, const Evaluation& e) {
+  std::vector<Violation> found;
+  for (std::size_t k = 0; e.valid && k < study.constraints.size() && k < e.margins.size(); ++k) {
+    if (e.margins[k] >= 0.0) {  // met (a NaN margin is an undefined value: not met)
+      continue;
+    }
+    const Constraint& c = study.constraints[k];
+    const double value = e.constraints[k];
+    // The limit missed: the min when the value is below it (or undefined and there is a min).
+    const bool minimum = c.min.has_value() && !(c.max && value > *c.max);
+    found.push_back({k, value, minimum ? *c.min : *c.max, minimum});
+  }
+  return found;
+}
+
     return a.feasible;
   }
   if (a.violation != b.violation) {

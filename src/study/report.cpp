@@ -13,6 +13,34 @@ nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+std::string violation_text(const Study& s, const Violation& v) {
+  const Measure& m = s.constraints[v.constraint].measure;
+  const std::string unit = m.unit() == "-" ? "" : " " + m.unit();
+  return "'" + m.name() + "' " +
+         (std::isfinite(v.value) ? io::engineering(v.value) + unit : std::string("undefined")) +
+         " (" + (v.minimum ? "min " : "max ") + io::engineering(v.limit) + unit + ")";
+}
+
+std::string violations_text(const Study& s, const Evaluation& e) {
+  std::string text;
+  for (const Violation& v : violations(s, e)) {
+    text += (text.empty() ? "" : ", ") + violation_text(s, v);
+  }
+  return text;
+}
+
+nlohmann::json violations_json(const Study& s, const Evaluation& e) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Violation& v : violations(s, e)) {
+    list.push_back({{"constraint", s.constraints[v.constraint].measure.name()},
+                    {"value", number_or_null(v.value)},
+                    {"limit", v.limit},
+                    {"bound", v.minimum ? "min" : "max"},
+                    {"unit", s.constraints[v.constraint].measure.unit()}});
+  }
+  return list;
+}
+
 // One design as a JSON object with the columns of designs.csv (numbers as numbers).
 nlohmann::json record_json(const Study& s, const DesignRecord& r) {
   nlohmann::json row;
@@ -65,6 +93,7 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
   row["violated"] = e.valid && e.violated >= 0
                         ? nlohmann::json(s.constraints[e.violated].measure.name())
                         : nlohmann::json(nullptr);
+  row["violations"] = violations_json(s, e);  // every one; `violated` is the first
   row["reachable"] = e.reachable;
   // The worst pose in the robot's coordinates as files write them; the spherical robot's also
   // under its original name, worst_pose_zyx_deg (kept for the JSON's readers, docs/commands.md).

@@ -1,6 +1,10 @@
 // The registration of the robots a study can vary (include/msa/study/robot.hpp): one StudyRobot
 // per alternative of RobotDesign, in the same order.
 #include "msa/study/robot.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
 #include "msa/constants.hpp"
 
 namespace msa::study {
@@ -11,12 +15,22 @@ bool is_angle_coordinate(const engine::PoseCoordinates& coordinates, int j) {
   return std::string(coordinates.units[j]) == "deg";
 }
 
+// An angle back in degrees, rounded to 12 significant digits: a workspace's 15 deg is
+// 15 * kDegree inside, and the division gives 14.999999999999998 (one ulp off), which designs.csv
+// and report.json would print. 12 digits resolve 1e-7 deg at the largest accepted angle (1e5
+// deg), far below any pose a file or a grid gives, and read back as the value written.
+double degrees_as_written(double radians) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", radians / kDegree);
+  return std::strtod(text, nullptr);
+}
+
 }  // namespace
 
 Vector3d pose_as_written(const engine::PoseCoordinates& coordinates, const Vector3d& si) {
   Vector3d written = si;
   for (int j = 0; j < 3; ++j) {
-    written(j) = is_angle_coordinate(coordinates, j) ? si(j) / kDegree : si(j);
+    written(j) = is_angle_coordinate(coordinates, j) ? degrees_as_written(si(j)) : si(j);
   }
   return written;
 }

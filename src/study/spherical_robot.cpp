@@ -5,6 +5,7 @@
 
 #include "../io/yaml_reader.hpp"
 #include "link_keys.hpp"
+#include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/spm/batch.hpp"
@@ -81,14 +82,18 @@ StudyRobot spherical_study_robot() {
     spm::validate_design(spherical(d));
   };
   robot.default_mode = [](const RobotDesign& d) { return spm::default_mode(spherical(d)); };
+  robot.set_mode = [](RobotDesign& d, const WorkingMode& mode) {
+    std::get<spm::Design>(d).working_mode = mode;
+  };
   robot.working_modes = [](const RobotDesign& d) { return all_working_modes(spherical(d).legs); };
   robot.parse_mode = [](const RobotDesign& d,
                         const std::string& text) -> std::optional<WorkingMode> {
-    const std::optional<spm::WorkingMode> mode = spm::parse_working_mode(text);
-    if (!mode || static_cast<int>(mode->size()) != spherical(d).legs) {
+    try {
+      return text.empty() ? std::nullopt
+                          : std::optional<WorkingMode>(spm::working_mode_for(spherical(d), text));
+    } catch (const InvalidInput&) {
       return std::nullopt;
     }
-    return *mode;
   };
   robot.link_mass = [](const RobotDesign& d, bool proximal) {
     const spm::Design& design = spherical(d);

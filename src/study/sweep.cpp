@@ -309,7 +309,12 @@ std::vector<std::string> record_cells(const Study& study, const DesignRecord& re
     cells.push_back(e.valid ? number(e.margins[i]) : "");
   }
   cells.push_back(e.feasible ? "1" : "0");
-  cells.push_back(e.valid && e.violated >= 0 ? study.constraints[e.violated].measure.name() : "");
+  // Every constraint not met, separated by ';' (a name holds no ';': INDEX or INDEX:OVER).
+  std::string violated;
+  for (const Violation& v : violations(study, e)) {
+    violated += (violated.empty() ? "" : ";") + study.constraints[v.constraint].measure.name();
+  }
+  cells.push_back(violated);
   const Vector3d worst = pose_as_written(*study.robot().coordinates, e.worst_pose);
   for (int k = 0; k < 3; ++k) {
     cells.push_back(e.valid ? number(worst(k)) : "");

@@ -165,18 +165,144 @@ TEST(OptimizeCommand, TheOptimumAtItsWeakestPoseAgreesWithCalculix) {
   }
 }
 
+// Issue 27, item 7: best.yaml keeps the optimum's working mode (here the study's "---"), so that
+// `stiffness best.yaml` without --mode gives the optimum's objective at its weakest pose (the CLI's
+// one-pose solve against the study's batch kernel), and --mode still overrides it.
+TEST(OptimizeCommand, BestYamlKeepsTheOptimumsWorkingMode) {
+  const auto dir = test::scratch_directory();
+  const auto study =
+      write(dir / "s.yaml", "design: " + kExamples + "wrist-rehab.yaml\n" +
+                                "workspace: {grid: \"y:-30:30:5,x:-20:20:3\"}\n"
+                                "mode: \"---\"\n"
+                                "variables:\n  angles.alpha1: [40, 80]\n"
+                                "objectives:\n"
+                                "  - {maximize: effective-rot-stiffness, over: min}\n"
+                                "optimize: {evaluations: 30}\n");
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --quiet", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  ASSERT_EQ(report["mode"], "---");
+  const std::string best = (dir / "out" / "best.yaml").string();
+  EXPECT_NE(test::read_text(best).find("mode: \"---\""), std::string::npos);
+  const auto& worst = report["worst_pose"];
+  char pose[128];
+  std::snprintf(pose, sizeof pose, " --orientation %.17g,%.17g,%.17g --json",
+                worst[0].get<double>(), worst[1].get<double>(), worst[2].get<double>());
+  const test::RunResult own = test::run_program(kCli, "stiffness " + best + pose, dir);
+  ASSERT_EQ(own.status, 0) << own.err;
+  const nlohmann::json k = nlohmann::json::parse(own.out);
+  EXPECT_EQ(k["mode"], "---");
+  const double objective = report["objectives"][0]["value"].get<double>();
+  // The pose goes through 17 digits and deg -> rad; the fast solver and the batch kernel agree to
+  // ~1e-12.
+  EXPECT_NEAR(k["indices"]["effective-rot-stiffness"].get<double>(), objective, 1e-9 * objective);
+  const test::RunResult other =
+      test::run_program(kCli, "stiffness " + best + pose + " --mode +++", dir);
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_EQ(nlohmann::json::parse(other.out)["mode"], "+++");
+}
+
 TEST(OptimizeCommand, NoFeasibleDesignExitsThreeNamingTheConstraint) {
   const auto dir = test::scratch_directory();
   const auto study = write(dir / "s.yaml", small_study("  - {index: mass, max: 0.01 kg}\n"));
   const test::RunResult r = test::run_program(
       kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --quiet", dir);
   const std::string line = test::expect_one_line_error(r, 3);
-  EXPECT_NE(line.find("'mass'"), std::string::npos) << line;
-  EXPECT_NE(line.find("best value reached is 0.111"), std::string::npos) << line;  // 40 deg, 6 mm
+  EXPECT_NE(line.find("misses constraint 'mass' 0.111"), std::string::npos)
+      << line;  // 40 deg, 6 mm
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "best.yaml"));
   const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
   EXPECT_FALSE(report["feasible"].get<bool>());
   EXPECT_EQ(report["unmet_constraint"], "mass");
+}
+
+// Issue 27, item 9: the least violating design's every unmet constraint, with its value and its
+// limit, in the message, report.json (`violations`) and evaluations.csv (`violated`, joined by
+// ';'); checked against the margins the CSV writes (an independent column: value - limit).
+TEST(OptimizeCommand, NoFeasibleDesignNamesEveryConstraintTheLeastViolatingMisses) {
+  const auto dir = test::scratch_directory();
+  const auto study =
+      write(dir / "s.yaml", test::with(small_study("  - {index: mass, max: 0.01 kg}\n"
+                                                   "  - {index: parallel-singularity, over: "
+                                                   "min, min: 0.99}\n"
+                                                   "  - {index: reachable, min: 0.5}\n",
+                                                   ""),
+                                       "evaluations: 300", "evaluations: 60"));
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --quiet", dir);
+  const std::string line = test::expect_one_line_error(r, 3);
+  EXPECT_NE(line.find("misses 2 constraints: 'mass' 0.11"), std::string::npos) << line;
+  EXPECT_NE(line.find(" kg (max 0.01 kg), 'parallel-singularity:min' 0.8"), std::string::npos)
+      << line;
+  EXPECT_EQ(line.find("'reachable'"), std::string::npos) << line;  // met
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  ASSERT_EQ(report["violations"].size(), 2u) << report["violations"].dump();
+  for (const auto& v : report["violations"]) {
+    // Each listed value is the design's value of that constraint and misses its limit.
+    bool found = false;
+    for (const auto& c : report["constraints"]) {
+      if (c["name"] == v["constraint"]) {
+        found = true;
+        EXPECT_EQ(c["value"], v["value"]);
+        EXPECT_FALSE(c["ok"].get<bool>());
+        EXPECT_EQ(c[v["bound"].get<std::string>()], v["limit"]);
+      }
+    }
+    EXPECT_TRUE(found) << v.dump();
+  }
+  EXPECT_FALSE(report.contains("violated"));  // only records carry the first one
+  EXPECT_EQ(report["unmet_constraint"], "mass");
+  const auto lines = test::lines_of(test::read_text(dir / "out" / "evaluations.csv"));
+  const std::vector<std::string> header = test::csv_cells(lines.at(0));
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::vector<std::string> cells = test::csv_cells(lines[k]);
+    if (!cells[at("error")].empty()) {
+      continue;
+    }
+    std::string expected;
+    for (const char* name : {"mass", "parallel-singularity:min", "reachable"}) {
+      const std::string margin = cells[at(std::string("margin:") + name)];
+      if (margin.empty() || std::stod(margin) < 0.0) {
+        expected += (expected.empty() ? "" : ";") + std::string(name);
+      }
+    }
+    EXPECT_EQ(cells[at("violated")], expected) << lines[k];
+  }
+}
+
+// Issue 27, item 8: the base design's state beside the optimum, on stdout and in report.json's
+// `baseline` (here 0.136 kg against a 0.12 kg limit; lighter designs are feasible).
+TEST(OptimizeCommand, SaysWhetherTheBaseDesignIsFeasible) {
+  const auto dir = test::scratch_directory();
+  const auto study =
+      write(dir / "s.yaml", test::with(small_study("  - {index: mass, max: 0.12 kg}\n"),
+                                       "evaluations: 300", "evaluations: 40"));
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --quiet", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  const nlohmann::json& base = report["baseline"];
+  EXPECT_FALSE(base["feasible"].get<bool>());
+  EXPECT_EQ(base["violated"], "mass");
+  ASSERT_EQ(base["violations"].size(), 1u);
+  EXPECT_EQ(base["violations"][0]["limit"], 0.12);
+  EXPECT_EQ(base["violations"][0]["value"], base["constraints"][0]["value"]);
+  EXPECT_GT(base["violations"][0]["value"].get<double>(), 0.12);
+  EXPECT_NE(r.out.find("the base design is infeasible: 'mass' 0.136"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" kg (max 0.12 kg)\n"), std::string::npos) << r.out;
+  EXPECT_TRUE(report["violations"].empty());  // the optimum meets every constraint
+  // A study the base design passes says so.
+  const auto loose =
+      write(dir / "loose.yaml", test::with(small_study("  - {index: mass, max: 0.2 kg}\n"),
+                                           "evaluations: 300", "evaluations: 40"));
+  const test::RunResult ok = test::run_program(
+      kCli, "optimize " + loose.string() + " --out " + (dir / "loose").string() + " --quiet", dir);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("the base design is feasible\n"), std::string::npos) << ok.out;
 }
 
 TEST(StudyCommands, BadStudiesAndOutputsAreRefused) {

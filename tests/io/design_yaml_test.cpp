@@ -17,6 +17,7 @@
 #include "msa/io/quantity.hpp"
 #include "msa/material.hpp"
 #include "msa/section.hpp"
+#include "msa/spm/kinematics.hpp"
 
 namespace design_yaml_test {
 namespace {
@@ -605,6 +606,28 @@ TEST(DesignYamlErrorTest, ActuationList) {
       "[base", "actuation", "a list of 4 of them");
 }
 
+// `mode:` (issue 27, item 7): the design's working mode, the default of --mode; one sign per leg.
+TEST(DesignYamlTest, ModeIsTheDesignsWorkingMode) {
+  EXPECT_TRUE(parse(kValid).working_mode.empty());
+  EXPECT_EQ(msa::spm::default_mode(parse(kValid)), (msa::spm::WorkingMode{1, 1, 1}));
+  const msa::spm::Design d = parse(std::string(kValid) + "mode: \"+--\"\n");
+  EXPECT_EQ(d.working_mode, (msa::spm::WorkingMode{1, -1, -1}));
+  EXPECT_EQ(msa::spm::default_mode(d), d.working_mode);
+  EXPECT_NE(msa::io::design_to_yaml(d).find("mode: \"+--\""), std::string::npos);
+  const msa::spm::Design four = parse(with(valid_with("legs: 3", "legs: 4"), "actuation: base",
+                                           "actuation: [base, base, base, middle]") +
+                                      "mode: \"-++-\"\n");
+  EXPECT_EQ(four.working_mode, (msa::spm::WorkingMode{-1, 1, 1, -1}));
+}
+
+TEST(DesignYamlErrorTest, ModeIsOneSignPerLeg) {
+  expect_error_at(std::string(kValid) + "mode: \"+-\"\n", "\"+-\"", "mode",
+                  "expected one + or - per leg (3 characters, e.g. +++), got '+-'");
+  expect_error_at(std::string(kValid) + "mode: +0+\n", "+0+", "mode", "got '+0+'");
+  expect_error_at(std::string(kValid) + "mode: [1, 1, 1]\n", "[1", "mode",
+                  "expected a working mode such as +-+");
+}
+
 TEST(DesignYamlErrorTest, LegsMustBeAnIntegerInRange) {
   expect_error_at(valid_with("legs: 3", "legs: 2.5"), "2.5", "legs",
                   "expected an integer in [1, 64], got '2.5'");
@@ -818,6 +841,7 @@ void expect_same_design(const msa::spm::Design& a, const msa::spm::Design& b) {
   EXPECT_EQ(a.actuation, b.actuation);
   EXPECT_EQ(a.beam_theory, b.beam_theory);
   EXPECT_EQ(a.tool_point, b.tool_point);
+  EXPECT_EQ(a.working_mode, b.working_mode);
 }
 
 TEST(DesignWriterTest, EveryExampleReadsBackExactly) {
@@ -862,7 +886,10 @@ TEST(DesignWriterTest, RandomDesignsReadBackExactly) {
         "normal: 0.02}\n  material: steel\nactuator: {stiffness: " +
         number(10, 1000) + " N m/deg}\nactuation: [base, middle, base]\nbeam_theory: " +
         (trial % 2 ? "timoshenko" : "euler-bernoulli") + "\ntool: {point: [" + number(-0.1, 0.1) +
-        ", 0, " + number(0, 100) + " mm]}\n";
+        ", 0, " + number(0, 100) + " mm]}\n" +
+        (trial % 3 == 0   ? ""
+         : trial % 3 == 1 ? "mode: \"---\"\n"
+                          : "mode: +-+\n");
     const msa::spm::Design design = parse(text);
     const std::string yaml = msa::io::design_to_yaml(design);
     SCOPED_TRACE(text + "\n---\n" + yaml);

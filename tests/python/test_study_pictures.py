@@ -397,6 +397,32 @@ def test_the_pareto_front_is_joined_with_the_compromise_starred_and_the_base_mar
     out = tmp_path / "pareto-temporary"
     assert run_main("pareto", report, evaluations_csv, pareto_csv, out) == 0
     read_png(out)
+def test_the_base_design_legend_names_every_constraint_it_misses(tmp_path):
+    # Issue 27, item 8: report.json's baseline.violations (value and limit of each unmet
+    # constraint) reach the legend, in the measures' units.
+    baseline = {"objectives": [dict(STIFFNESS, value=2.7501)], "feasible": False,
+                "violated": "reachable",
+                "violations": [{"constraint": "reachable", "value": 0.6556, "limit": 0.7,
+                                "bound": "min", "unit": "-"},
+                               {"constraint": "mass", "value": 0.65, "limit": 0.6,
+                                "bound": "max", "unit": "kg"}]}
+    report = write_report(tmp_path, [[10, 1.0], [20, 1.3]], [STIFFNESS], None, baseline,
+                          "[evaluations, best feasible objective]")
+    figure = quietly(study_plot.convergence_figure, report)
+    assert ("base design: 2.75 N m/rad (infeasible: reachable 0.656 (min 0.7), "
+            "mass 0.65 kg (max 0.6 kg))") in legend_labels(figure)
+
+
+def test_designs_violating_several_constraints_count_for_each(tmp_path):
+    # Issue 27, item 9: `violated` lists every unmet constraint, separated by ';'.
+    path = tmp_path / "designs.csv"
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("angles.alpha1,feasible,violated,error\n50,0,mass;reachable,\n"
+                "60,0,mass,\n70,1,,\n")
+    designs = study_plot.Designs(study_plot.Table(str(path)))
+    assert designs.infeasible_label() == "infeasible (2), violated: mass 2, reachable 1"
+
+
     figure = quietly(study_plot.pareto_figure, report, evaluations_csv, pareto_csv)
     overview = figure.axes[0]
     assert overview.get_xscale() == "log"  # the stiffness spans decades

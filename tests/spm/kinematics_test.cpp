@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <random>
 
+#include "msa/io/design_yaml.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "support/examples.hpp"
 #include "support/matchers.hpp"
 #include "support/random.hpp"
 
@@ -163,6 +167,172 @@ TEST(SpmKinematics, JacobianMatchesFiniteDifferencesOfInverseKinematics) {
     }
   }
   EXPECT_GT(checked, 20);
+}
+
+// --- Actuation singularities (issue 27, item 10; docs/model.md, M19) ---------------------------
+
+// A design of the middle-actuated example's angles (60, 80, 30, 45) with the given actuation.
+Design actuated(std::vector<Actuation> actuation) {
+  Design d = angles_only(60, 80, 30, 45);
+  d.actuation = std::move(actuation);
+  return d;
+}
+
+// The actuated joint coordinates at Q: theta_i for a base-actuated leg, and for a middle-actuated
+// one the angle of joint 3-4, phi_i about w_i from the proximal link's plane (u_i, w_i) to the
+// distal link's (w_i, v_i): it grows as the distal link turns about w_i relative to the proximal.
+std::vector<double> actuated_coordinates(const Design& d, const Matrix3d& Q,
+                                         const WorkingMode& mode) {
+  const InverseKinematics ik = inverse_kinematics(d, Q, mode);
+  std::vector<double> q(3);
+  for (int i = 0; i < 3; ++i) {
+    if (d.actuation[i] == Actuation::base) {
+      q[i] = ik.theta[i];
+      continue;
+    }
+    const Vector3d u = leg_axes(d, i).u;
+    const Vector3d w = intermediate_axis(d, i, ik.theta[i]);
+    const Vector3d v = Q * leg_axes(d, i).v_platform;
+    const Vector3d a = u - u.dot(w) * w, b = v - v.dot(w) * w;
+    q[i] = std::atan2(w.dot(a.cross(b)), a.dot(b));
+  }
+  return q;
+}
+
+// Forward kinematics for any actuation: the orientation near Q0 whose actuated coordinates are
+// `target`, by Newton's method on actuated_coordinates. Its step uses velocity_jacobian, but the
+// Q it converges to meets the coordinates to ~1e-15 whatever steps brought it there, so finite
+// differences of it test the Jacobian independently (a wrong J would not converge to 1e-14).
+Matrix3d forward_near(const Design& d, const Matrix3d& Q0, const WorkingMode& mode,
+                      const std::vector<double>& target) {
+  Matrix3d Q = Q0;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const std::vector<double> q = actuated_coordinates(d, Q, mode);
+    Vector3d residual;
+    for (int i = 0; i < 3; ++i) {
+      residual(i) = wrap_angle(target[i] - q[i]);
+    }
+    if (residual.cwiseAbs().maxCoeff() < 1e-14) {
+      return Q;
+    }
+    const Matrix3d J = velocity_jacobian(d, Q, inverse_kinematics(d, Q, mode).theta);
+    const Vector3d step = J.fullPivLu().solve(residual);  // omega (rad) giving that change
+    Q = rotation_about(step.normalized(), step.norm()) * Q;
+  }
+  ADD_FAILURE() << "forward kinematics did not converge";
+  return Q;
+}
+
+TEST(SpmKinematics, ActuationJacobianMatchesFiniteDifferencesOfForwardKinematics) {
+  // omega = A^-1 B q_dot: central differences of the forward kinematics of each actuation (step
+  // 1e-6 rad: truncation ~1e-12, the coordinates met to 1e-14 give ~1e-8), tolerance 1e-6.
+  // Base actuation also through the library's forward_kinematics (M20), an independent solver.
+  std::mt19937 rng(27);
+  std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
+  const std::vector<std::vector<Actuation>> actuations{
+      {Actuation::base, Actuation::base, Actuation::base},
+      {Actuation::middle, Actuation::middle, Actuation::middle},
+      {Actuation::base, Actuation::middle, Actuation::base}};
+  int checked = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Design d = actuated(actuations[trial % 3]);
+    const Matrix3d Q0 = test::random_orientation(angle, rng);
+    const WorkingMode mode = default_mode(d);
+    const InverseKinematics ik = inverse_kinematics(d, Q0, mode);
+    if (!ik.all_reachable() || singularity_measures(d, Q0, ik.theta).parallel < 0.05 ||
+        singularity_measures(d, Q0, ik.theta).serial < 0.05) {
+      continue;
+    }
+    ++checked;
+    const Matrix3d forward = velocity_jacobian(d, Q0, ik.theta).inverse();  // A^-1 B
+    const std::vector<double> q0 = actuated_coordinates(d, Q0, mode);
+    const double h = 1e-6;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> plus = q0, minus = q0;
+      plus[k] += h;
+      minus[k] -= h;
+      const Eigen::AngleAxisd turn(forward_near(d, Q0, mode, plus) *
+                                   forward_near(d, Q0, mode, minus).transpose());
+      const Vector3d omega = turn.angle() * turn.axis() / (2.0 * h);
+      EXPECT_LT((omega - forward.col(k)).norm(), 1e-6 * std::max(1.0, forward.col(k).norm()))
+          << "trial " << trial << " input " << k << ": " << omega.transpose() << " against "
+          << forward.col(k).transpose();
+      if (d.actuation != actuations[0]) {
+        // The test tells the actuations apart: base actuation's rows do not fit these legs.
+        Design as_base = d;
+        as_base.actuation = actuations[0];
+        const Matrix3d base_forward = velocity_jacobian(as_base, Q0, ik.theta).inverse();
+        EXPECT_GT((omega - base_forward.col(k)).norm() + (forward - base_forward).norm(), 1e-3);
+      } else {
+        std::vector<double> theta_plus = ik.theta, theta_minus = ik.theta;
+        theta_plus[k] += h;
+        theta_minus[k] -= h;
+        const auto nearest = [&](const std::vector<double>& theta) {
+          Matrix3d best = Q0;
+          double distance = 1e300;
+          for (const AssemblyMode& s : forward_kinematics(d, theta)) {
+            if ((s.Q - Q0).norm() < distance) {
+              distance = (s.Q - Q0).norm();
+              best = s.Q;
+            }
+          }
+          return best;
+        };
+        const Eigen::AngleAxisd library(nearest(theta_plus) * nearest(theta_minus).transpose());
+        EXPECT_LT((library.angle() * library.axis() / (2.0 * h) - forward.col(k)).norm(),
+                  1e-6 * std::max(1.0, forward.col(k).norm()));
+      }
+    }
+  }
+  EXPECT_GE(checked, 12);
+}
+
+TEST(SpmKinematics, ParallelMeasureFollowsTheActuation) {
+  // The middle-actuated example's angles at home: u_i and v_i lie in leg i's vertical plane, so
+  // the rows u_i x v_i of A for middle actuation are horizontal (rank 2): singular, while the
+  // base-actuation rows w_i x v_i are not. Mixed actuation takes each leg's own row.
+  const Design base = actuated({Actuation::base, Actuation::base, Actuation::base});
+  const Design middle = actuated({Actuation::middle, Actuation::middle, Actuation::middle});
+  const Design mixed = actuated({Actuation::middle, Actuation::base, Actuation::base});
+  const Matrix3d home = Matrix3d::Identity();
+  const std::vector<double> theta = inverse_kinematics(base, home, default_mode(base)).theta;
+  EXPECT_GT(singularity_measures(base, home, theta).parallel, 0.5);
+  EXPECT_LT(singularity_measures(middle, home, theta).parallel, 1e-12);
+  // Mixed, by hand: |det| of the unit rows (u_1 x v_1, w_2 x v_2, w_3 x v_3).
+  Matrix3d rows;
+  for (int i = 0; i < 3; ++i) {
+    const Vector3d u = leg_axes(base, i).u, v = home * leg_axes(base, i).v_platform;
+    const Vector3d w = intermediate_axis(base, i, theta[i]);
+    rows.row(i) = (i == 0 ? u.cross(v) : w.cross(v)).normalized().transpose();
+  }
+  EXPECT_NEAR(singularity_measures(mixed, home, theta).parallel, std::abs(rows.determinant()),
+              1e-14);
+}
+
+TEST(SpmKinematics, StiffnessVanishesWhereTheActuationsParallelMeasureDoes) {
+  // Towards the middle-actuated example's singular home along a turn about z (t = 2, 1, 0.5 deg):
+  // the parallel measure falls linearly (halves, to 1 %) and K_C's smallest eigenvalue, the
+  // uncontrolled rotation's stiffness, quadratically (quarters, to 2 %): the measure and K_C
+  // see the same singularity. The base-actuation measure stays above 0.5 there.
+  const Design d = io::load_design(test::kExamples + "middle-actuated.yaml");
+  ASSERT_EQ(d.actuation, std::vector<Actuation>(3, Actuation::middle));
+  Design example = d;
+  example.actuation.assign(3, Actuation::base);
+  double previous_measure = 0.0, previous_eigenvalue = 0.0;
+  for (const double t : {2.0, 1.0, 0.5}) {
+    const Matrix3d Q = orientation_from_zyx(t * kDegree, 0.0, 0.0);
+    const RobotStiffness k = robot_stiffness(d, Q, default_mode(d), engine::Solver::dense);
+    const double measure = singularity_measures(d, Q, k.theta).parallel;
+    const double eigenvalue = Eigen::SelfAdjointEigenSolver<Matrix6d>(k.K).eigenvalues()(0);
+    EXPECT_GT(singularity_measures(example, Q, k.theta).parallel, 0.5);
+    if (previous_measure > 0.0) {
+      EXPECT_NEAR(measure / previous_measure, 0.5, 0.005) << t;
+      EXPECT_NEAR(eigenvalue / previous_eigenvalue, 0.25, 0.005) << t;
+    }
+    previous_measure = measure;
+    previous_eigenvalue = eigenvalue;
+  }
+  EXPECT_LT(previous_measure, 0.01);
 }
 
 TEST(SpmKinematics, UnreachablePosesAreReportedPerLeg) {

@@ -140,8 +140,11 @@ TEST(SpmStiffness, DenseAndFastAgreeOnRandomPoses) {
 TEST(SpmStiffness, RigidLinkLimitIsTheActuatorStiffness) {
   // E (and so G) scaled by 1e6: the rotational block tends to J^T diag(K_act) J, the stiffness the
   // actuators give a mechanism of rigid links, with a relative error of order 1e-6 (the link
-  // compliance left); the translational block grows with E.
-  for (Design design : {agile_eye(), make_design(50, 75, 40, 30)}) {
+  // compliance left); the translational block grows with E. J follows the actuation (M19): the
+  // mixed non-symmetric design and an all-middle one check its middle-actuated rows against MSA.
+  Design middle = make_design(60, 80, 30, 45);
+  middle.actuation.assign(3, Actuation::middle);
+  for (Design design : {agile_eye(), make_design(50, 75, 40, 30), non_symmetric(), middle}) {
     const Matrix3d Q = orientation_from_zyx(5 * kDegree, -10 * kDegree, 12 * kDegree);
     const RobotStiffness flexible =
         robot_stiffness(design, Q, default_mode(design), engine::Solver::dense);

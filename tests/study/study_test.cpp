@@ -58,6 +58,23 @@ TEST(StudyFile, ReadsTheWristExample) {
   EXPECT_EQ(s.variables[0].lower, 30.0);          // deg, as written
 }
 
+// Worst poses are written as the workspace gave them (issue 27, item 15): 15 deg, not
+// 14.999999999999998, the one-ulp residue of 15 * kDegree / kDegree; lengths pass unchanged.
+TEST(StudyFile, WorstPosesAreWrittenAsTheWorkspaceGaveThem) {
+  const Study s = study_from(kSmall);
+  const engine::PoseCoordinates& coordinates = *s.robot().coordinates;
+  const Vector3d si(15 * kDegree, -70 * kDegree, 61 * kDegree);
+  ASSERT_NE(si(0) / kDegree, 15.0);  // the residue this guards against
+  const Vector3d written = pose_as_written(coordinates, si);
+  EXPECT_EQ(written, Vector3d(15.0, -70.0, 61.0));
+  EXPECT_EQ(pose_as_written(coordinates, Vector3d(0.1234567 * kDegree, 0, 0))(0), 0.1234567);
+  // Every grid value of the wrist preset round-trips (one degree apart, -70 .. 80).
+  for (int k = -70; k <= 80; ++k) {
+    EXPECT_EQ(pose_as_written(coordinates, Vector3d(0, k * kDegree, 0))(1), k) << k;
+  }
+  EXPECT_NEAR(pose_in_si(coordinates, written)(0), si(0), 1e-15);
+}
+
 TEST(StudyFile, ErrorsAreOneLocatedLine) {
   const std::vector<test_support::TextEdit> cases{
       {"mode: \"+++\"", "mode: \"++\"", "study.yaml:3:7: key 'mode'"},

@@ -55,6 +55,9 @@ struct Design {
   /// loads the platform (design key tool.point; O by default).
   Vector3d tool_point = Vector3d::Zero();
   PlatformDesign platform;  ///< rigid by default
+  /// The design's working mode (design key `mode`), one sign per leg: the default of the
+  /// commands' --mode, which overrides it; empty: every leg '+' (spm-convention.md).
+  std::vector<int> working_mode;
 };
 
 /// True for a design with an elastic platform (PlatformDesign::Type::elastic).

@@ -55,7 +55,7 @@ LegGeometry leg_geometry(const Design& design, int leg, const Matrix3d& Q, doubl
 
 /// Working mode: one sign per leg, +1 or -1 (spm-convention.md).
 using WorkingMode = std::vector<int>;
-/// All '+' for the design's number of legs.
+/// The design's own working mode (Design::working_mode), else all '+' for its number of legs.
 WorkingMode default_mode(const Design& design);
 /// "+-+" from a mode.
 std::string to_string(const WorkingMode& mode);
@@ -63,6 +63,10 @@ std::string to_string(const WorkingMode& mode);
 /// character is not + or -. Empty text gives an empty mode: each caller chooses the default
 /// (default_mode) and checks the number of legs with a message of its own.
 std::optional<WorkingMode> parse_working_mode(const std::string& text);
+/// The mode written `text` for `design` (empty: default_mode): the design file's `mode`, the
+/// commands' --mode and Python's `mode`. Throws InvalidInput("mode", ...) unless it is one + or -
+/// per leg.
+WorkingMode working_mode_for(const Design& design, const std::string& text);
 
 /// Below this, rho = |(A, B)| of the inverse kinematics (M18) is taken as zero: the platform axis
 /// v_i lies on the base axis u_i and theta_i is undefined; the pose is out of reach for that leg.
@@ -111,9 +115,25 @@ std::vector<AssemblyMode> forward_kinematics(const Design& design,
 /// Working mode of each leg at (Q, theta): sign((u_i x w_i) . v_i) (+1 when 0).
 WorkingMode working_mode(const Design& design, const Matrix3d& Q, const std::vector<double>& theta);
 
-/// Distances to singularity in [0, 1] (msa/engine/pose_result.hpp): serial = min_i |det[u_i,
-/// w_i, v_i]|; parallel = |det of the normalised w_i x v_i| (3 legs; for other leg counts the
-/// smallest singular value of the stacked normalised rows). Both 0 at a singularity.
+/// Row i of A in A omega = B theta_dot (docs/model.md, M19): n_i = p_i x q_i, the cross product
+/// of leg i's two passive joint axes, which eliminates their rates from omega = sum of the joint
+/// rates times their axes: w_i x v_i when joint 1-2 (u_i) is actuated, u_i x v_i when joint 3-4
+/// (w_i) is. B_ii = a_i . n_i = +-det[u_i, w_i, v_i] with a_i the actuated axis.
+inline Vector3d actuation_normal(Actuation actuation, const Vector3d& u, const Vector3d& w,
+                                 const Vector3d& v) {
+  return actuation == Actuation::base ? Vector3d(w.cross(v)) : Vector3d(u.cross(v));
+}
+
+/// Leg `leg`'s actuation: Design::actuation, base when the design has no such entry (a design of
+/// angles only, not validated).
+inline Actuation leg_actuation(const Design& design, int leg) {
+  return leg < static_cast<int>(design.actuation.size()) ? design.actuation[leg] : Actuation::base;
+}
+
+/// Distances to singularity in [0, 1] (msa/engine/pose_result.hpp; docs/model.md, M19): serial =
+/// min_i |det[u_i, w_i, v_i]|; parallel = |det of the normalised rows n_i of A|
+/// (actuation_normal: they follow each leg's actuation; 3 legs; for other leg counts the smallest
+/// singular value of the stacked normalised rows). Both 0 at a singularity.
 using engine::SingularityMeasures;
 SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
                                          const std::vector<double>& theta);

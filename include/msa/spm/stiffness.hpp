@@ -107,8 +107,12 @@ inline Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench) {
   return engine::output_deflection(K, wrench);
 }
 
-/// Velocity Jacobian: theta_dot = J omega, row i = (w_i x v_i)^T / det[u_i, w_i, v_i] (1/1).
-/// Throws SingularConfiguration at a serial singularity (|det| < 1e-12).
+/// Velocity Jacobian of the actuated joints: theta_dot = J omega (1/1; docs/model.md, M19), row i
+/// = n_i^T / (a_i . n_i) for leg i's actuation (actuation_normal): (w_i x v_i)^T / det[u_i, w_i,
+/// v_i] for base actuation, (u_i x v_i)^T / (w_i . (u_i x v_i)) for middle actuation, whose rate
+/// is the distal link's relative to the proximal one about w_i. `theta` are the base joints'
+/// angles of inverse_kinematics() (they place w_i). Throws SingularConfiguration at a serial
+/// singularity (|det| < 1e-12).
 MatrixXd velocity_jacobian(const Design& design, const Matrix3d& Q,
                            const std::vector<double>& theta);
 

@@ -14,9 +14,18 @@ namespace msa::study {
 nlohmann::json number_or_null(double value);
 
 /// One design: variables (key -> value in file units), choices, mode, objectives and
-/// constraints (name, value, limits, margin, ok), feasible, violated, reachable,
-/// worst_pose_zyx_deg, error.
+/// constraints (name, value, limits, margin, ok), feasible, violated (the first constraint not
+/// met), violations (violations_json), reachable, worst_pose_zyx_deg, error.
 nlohmann::json record_json(const Study& study, const DesignRecord& record);
+
+/// Every constraint `e` does not meet, as [{constraint, value, limit, bound: min|max, unit}]
+/// (value null when undefined); empty when it meets them all.
+nlohmann::json violations_json(const Study& study, const Evaluation& e);
+/// One unmet constraint for messages: "'reachable' 0.65595 (min 0.7)", "'mass' 0.111 kg (max
+/// 0.01 kg)", "'clearance:min' undefined (min 0 m)".
+std::string violation_text(const Study& study, const Violation& violation);
+/// Every one of them, separated by ", " (empty when none).
+std::string violations_text(const Study& study, const Evaluation& e);
 
 /// What a study asks: its file, design, workspace, mode, variables, choices, objectives_spec,
 /// constraints_spec, point, command_line, version.

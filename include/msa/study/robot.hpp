@@ -92,8 +92,7 @@ struct StudyRobot {
   /// ranges.
   std::function<void(const RobotDesign&)> check;
   std::function<WorkingMode(const RobotDesign&)> default_mode;
-  /// Stores a working mode in the design, for a robot whose design file names its mode (the
-  /// planar robot's `mode:`; empty for the spherical robot, whose mode is the command's): the
+  /// Stores a working mode in the design (its design file's `mode:`, the default of --mode): the
   /// optimum's best.yaml then gives the optimum's K_C.
   std::function<void(RobotDesign&, const WorkingMode&)> set_mode;
   /// Every working mode of the design, the design's order ("+++" first).

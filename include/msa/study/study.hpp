@@ -161,6 +161,18 @@ struct Evaluation {
 struct EvaluationBuffers {
   std::vector<Vector3d> chunk;              ///< the poses of one chunk of the workspace
   std::vector<engine::PoseResult> results;  ///< their results
+/// A constraint a design does not meet (issue 27, item 9): its index in Study::constraints, its
+/// value in the measure's unit (NaN: undefined, e.g. no usable pose) and the limit it misses.
+struct Violation {
+  std::size_t constraint = 0;
+  double value = 0.0;
+  double limit = 0.0;
+  bool minimum = true;  ///< the limit is the constraint's min (else its max)
+};
+/// Every constraint `e` does not meet, in the study's order: empty for a feasible design and for
+/// an invalid one (which has no values).
+std::vector<Violation> violations(const Study& study, const Evaluation& e);
+
 };
 
 /// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping
