@@ -46,6 +46,10 @@ from matplotlib.patches import Patch  # noqa: E402
 from . import _checks, plot  # noqa: E402
 
 LOG_SPAN = 30.0  # a positive stiffness or compliance spanning more than this is drawn in log
+# A stiffness (compliance) more than CLIP_RATIO times below (above) the best value drawn sets no
+# scale: near-singular designs (1e-9 N m/rad beside 10 N m/rad) would squash the usable ones
+# into a corner of a log axis. They are left off the scale and counted in the legend.
+CLIP_RATIO = 1e4
 DPI = 110
 MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<", ">", "h")
 COLOURS = plt.get_cmap("tab10").colors
@@ -289,6 +293,27 @@ def style_log(axis, low, high):
     axis.set_minor_locator(ticker.LogLocator(subs=np.arange(2, 10) * 0.1 * 10, numticks=30)
                            if decades <= 8 else ticker.NullLocator())
     axis.set_minor_formatter(ticker.NullFormatter())
+
+
+def usable(values, larger_is_better, ratio=CLIP_RATIO):
+    """The mask of the values within `ratio` of the best finite positive one: at least
+    best / ratio when larger is better (a stiffness), at most best x ratio when smaller is (a
+    compliance); every finite value when `larger_is_better` is None or nothing is positive."""
+    values = np.asarray(values, dtype=float)
+    finite = np.isfinite(values)
+    positive = values[finite & (values > 0)]
+    if larger_is_better is None or not positive.size:
+        return finite
+    if larger_is_better:
+        return finite & (values >= positive.max() / ratio)
+    return finite & (values > 0) & (values <= positive.min() * ratio)
+
+
+def off_scale_label(count, what, total=None):
+    """The legend's line for what usable() left out."""
+    of = f" of {total}" if total is not None else ""
+    return (f"{count}{of} {what} more than {CLIP_RATIO:g} x worse than the best: off the "
+            "scale (near-singular)")
 
 
 def limits(values, log=False, margin=0.06):
@@ -917,9 +942,15 @@ def history_meaning(report):
 
 
 def convergence_figure(report_json):
-    """The optimizer's history as a step plot; returns the Figure."""
+    """The optimizer's history as a step plot; returns the Figure. With several objectives and
+    a history that has them (report.json since issue 27: [evaluations, front size,
+    hypervolume, best of each objective]), the hypervolume and each objective's best instead of
+    the front's size (see _front_convergence_figure)."""
     report = read_json(report_json) if not isinstance(report_json, dict) else report_json
     history = report.get("history") or []
+    objectives = report.get("objectives_spec") or []
+    if len(objectives) >= 2 and history and all(len(e) >= 3 + len(objectives) for e in history):
+        return _front_convergence_figure(report, history, objectives)
     points = np.array([[math.nan if v is None else float(v) for v in entry[:2]]
                        for entry in history], dtype=float).reshape(-1, 2)
     evaluations, values = points[:, 0], points[:, 1]
@@ -1005,6 +1036,101 @@ def convergence_figure(report_json):
     return figure
 
 
+def _step(panel, evaluations, values, colour="tab:blue"):
+    """A step plot of the finite values with the last one marked; whether anything was drawn."""
+    found = np.isfinite(values)
+    if not found.any():
+        return False
+    panel.step(evaluations[found], values[found], where="post", color=colour, lw=1.8, zorder=3)
+    last = np.flatnonzero(found)[-1]
+    panel.plot(evaluations[last], values[last], "o", color=colour, ms=6, zorder=4)
+    return True
+
+
+def _front_convergence_figure(report, history, objectives):
+    """Several objectives: the Pareto front's hypervolume against the evaluations (it never
+    falls: the archive's front only improves, whereas its size falls and jumps), then one panel
+    per objective with its best feasible value so far and the base design's. The hypervolume
+    is that of report.json's hypervolume_reference: each objective normalised to 0 at the final
+    front's best and 1 at its worst, the reference point 1.1 in each."""
+    m = len(objectives)
+    table = np.array([[math.nan if v is None else float(v) for v in entry[:3 + m]]
+                      for entry in history], dtype=float)
+    evaluations, volume = table[:, 0], table[:, 2]
+    figure, panels = plt.subplots(1 + m, 1, figsize=(8.0, 2.6 + 2.15 * m), sharex=True,
+                                  squeeze=False)
+    panels = list(panels[:, 0])
+    reference = report.get("hypervolume_reference") or {}
+    ref = reference.get("reference", 1.1)
+    first = np.flatnonzero(np.isfinite(volume) & (volume > 0))
+    if _step(panels[0], evaluations, volume):
+        last = np.flatnonzero(np.isfinite(volume))[-1]
+        panels[0].annotate(f"{plot.number(volume[last])} (at most {plot.number(ref ** m)})",
+                           (evaluations[last], volume[last]), xytext=(-8, 3),
+                           textcoords="offset points", ha="right", va="bottom", fontsize=9,
+                           color="tab:blue", zorder=6)
+        top = max(float(np.nanmax(volume)), 1e-12)
+        panels[0].set_ylim(0, top * 1.3)
+    elif report.get("feasible", True) and m > 3:
+        message(panels[0], f"hypervolume not computed for {m} objectives")
+    else:
+        message(panels[0], "no feasible design was found")
+    panels[0].set_ylabel("hypervolume", fontsize=9)
+    panels[0].set_title(plot.wrapped(
+        "hypervolume of the Pareto front (each objective normalised to 0 at the final front's "
+        f"best, 1 at its worst; reference point {ref:g} in each)", 90), fontsize=9)
+    panels[0].yaxis.set_major_formatter(plot.plain_formatter())
+    handles = [Line2D([], [], color="tab:blue", lw=1.8, label="the front's hypervolume, and "
+                      "each objective's best feasible value so far")]
+    for k, spec in enumerate(objectives):
+        panel = panels[1 + k]
+        raw = table[:, 3 + k]
+        base = _baseline_value(report, k)
+        quantity = Quantity.measure(spec, np.concatenate([raw, [base] if base is not None
+                                                          else []]))
+        shown = quantity(raw)
+        _step(panel, evaluations, shown)
+        scale = list(shown[np.isfinite(shown)])
+        if base is not None:
+            panel.axhline(quantity(base), color="0.3", ls="--", lw=1.2, zorder=2)
+            scale.append(float(quantity(base)))
+        log = set_axis(panel, "y", quantity, scale, margin=0.08) if scale else False
+        # The panel's title names the objective: the axis says only what and in which unit.
+        panel.set_ylabel(plot.with_unit("best so far", quantity.unit) +
+                         ("\n(log scale)" if log else ""), fontsize=9)
+        panel.set_title(_objective_title(quantity, spec.get("sense")), fontsize=9)
+    base_state = _baseline_state(report)
+    if any(_baseline_value(report, k) is not None for k in range(m)):
+        handles.append(Line2D([], [], color="0.3", ls="--", lw=1.2, label="base design" + (
+            f" ({base_state})" if base_state else "")))
+    for panel in panels:
+        panel.grid(alpha=0.3)
+        if len(first) and first[0] > 0:
+            panel.axvspan(min(0.0, evaluations[0]), evaluations[first[0]], color="0.88", lw=0,
+                          zorder=0)
+    if len(first) and first[0] > 0:
+        handles.append(Patch(color="0.88", label="no feasible design yet"))
+    if len(evaluations):
+        panels[-1].set_xlim(0, max(1.0, np.nanmax(evaluations)) * 1.03)
+    panels[-1].set_xlabel("evaluations")
+    panels[-1].xaxis.set_major_formatter(plot.plain_formatter())
+    columns = 1
+    figure.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8.5, frameon=False,
+                  bbox_to_anchor=(0.5, 0.005))
+    legend_height = (0.2 + 0.21 * len(handles)) / figure.get_figheight()
+    title = [f"optimize '{report.get('study', '')}' of {report.get('design', 'the design')}: "
+             f"{report.get('method', '')}, seed {report.get('seed')}",
+             _outcome(report, objectives)]
+    where = study_where(report, mode=False)
+    if where:
+        title.append(where)
+    title_chars = title_width(figure)
+    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title if line),
+                    fontsize=10)
+    figure.tight_layout(rect=(0, legend_height, 1, 1))
+    return figure
+
+
 def _baseline_state(report):
     """'' for a feasible base design, else 'infeasible: reachable 0.656 (min 0.7)' from its
     `violations` (every unmet constraint, value and limit), or its first `violated`."""
@@ -1084,11 +1210,28 @@ def pareto_figure(report_json, evaluations_csv, pareto_csv):
     x, y = qx(all_x), qy(all_y)
     fx, fy = qx(front_x), qy(front_y)
     defined = np.isfinite(x) & np.isfinite(y)
-    scale_x = np.concatenate([x[defined], fx, [qx(base[0])] if has_base else []])
-    scale_y = np.concatenate([y[defined], fy, [qy(base[1])] if has_base else []])
+    # Near-singular designs set no scale (CLIP_RATIO of the best feasible value or the front's).
+    larger = [None if not is_logable(q.name) else q.sense == "maximize" for q in (qx, qy)]
+    chosen_rows = defined & evaluations.feasible if (defined & evaluations.feasible).any() \
+        else defined
+    best_x = np.concatenate([x[chosen_rows], fx])
+    best_y = np.concatenate([y[chosen_rows], fy])
+    on_scale = defined.copy()
+    front_on = np.ones(len(fx), dtype=bool)
+    for values, best, front_values, sense in ((x, best_x, fx, larger[0]),
+                                              (y, best_y, fy, larger[1])):
+        if sense is None or not len(best):
+            continue
+        kept = usable(np.concatenate([best, values, front_values]), sense)
+        on_scale &= kept[len(best):len(best) + len(values)]
+        front_on &= kept[len(best) + len(values):]
+    off = int((defined & ~on_scale).sum())
+    scale_x = np.concatenate([x[on_scale], fx[front_on], [qx(base[0])] if has_base else []])
+    scale_y = np.concatenate([y[on_scale], fy[front_on], [qy(base[1])] if has_base else []])
     log_x = is_logable(qx.name) and spans(scale_x)
     log_y = is_logable(qy.name) and spans(scale_y)
-    zoom = len(fx) >= 2 and _front_is_small(fx, fy, scale_x, scale_y, log_x, log_y)
+    zoom = front_on.sum() >= 2 and _front_is_small(fx[front_on], fy[front_on], scale_x, scale_y,
+                                                   log_x, log_y)
     figure, panels = plt.subplots(1, 2 if zoom else 1, figsize=(14.0 if zoom else 8.2, 6.6),
                                   squeeze=False)
     panels = list(panels[0])
@@ -1117,6 +1260,11 @@ def pareto_figure(report_json, evaluations_csv, pareto_csv):
         handles.append(Line2D([], [], ls="none", marker="D", ms=7, color="black", mfc="white",
                               mew=1.5, label=f"base design ({qx.format(base[0])}, "
                                              f"{qy.format(base[1])}{state})"))
+    if off:
+        on_front = int((~front_on).sum())
+        handles.append(Line2D([], [], ls="none", label=off_scale_label(
+            off, "evaluations" + (f" ({on_front} on the front)" if on_front else ""),
+            total=int(defined.sum()))))
     if len(scale_x):
         set_axis(panel, "x", qx, scale_x, log=log_x, sense=True)
         set_axis(panel, "y", qy, scale_y, log=log_y, sense=True)
@@ -1126,7 +1274,8 @@ def pareto_figure(report_json, evaluations_csv, pareto_csv):
     panel.grid(alpha=0.3, which="major")
     panel.set_title("all evaluations", fontsize=10)
     if zoom:
-        _zoom(panels[1], panel, x, y, good, fx, fy, qx, qy, chosen, base if has_base else None)
+        _zoom(panels[1], panel, x, y, good, fx[front_on], fy[front_on], qx, qy, chosen,
+              base if has_base else None)
     target = panels[-1]
     if chosen is not None:
         _annotate_compromise(target, qx, qy, chosen, report)
@@ -1279,6 +1428,7 @@ def compare_figure(compare_json):
     positions = np.arange(len(rows))[::-1]
     quantile = meta.get("quantile")
     q_text = f"{float(quantile):g} % quantile" if quantile is not None else "quantile"
+    off_scale = []  # a legend line per index whose scale left rows out
     for panel, index in zip(panels, indices):
         name = index["name"]
         summaries = [row.get(name) if isinstance(row.get(name), dict) else None for row in rows]
@@ -1287,8 +1437,12 @@ def compare_figure(compare_json):
         unit, factor = plot.display_unit(si_unit, np.asarray(every, dtype=float))
         quantity = Quantity(measure_text(name), unit, factor, name)
         values = np.asarray(every, dtype=float) * factor
-        log = spans(values)
-        low, high = _bar_limits(values, log)
+        # Near-singular rows (a minimum 1e-9 N m/rad) set no scale: CLIP_RATIO of the best.
+        better = index.get("larger_is_better") if is_logable(name) else None
+        kept = usable(values, better)
+        log = spans(values[kept])
+        low, high = _bar_limits(values[kept], log)
+        clipped = 0
         for position, summary, row in zip(positions, summaries, rows):
             colour = COLOURS[designs.index(row.get("design", "")) % len(COLOURS)]
             if summary is None or summary.get("min") is None or summary.get("max") is None:
@@ -1298,9 +1452,16 @@ def compare_figure(compare_json):
                            style="italic")
                 continue
             start, end = summary["min"] * factor, summary["max"] * factor
-            start = max(start, low) if log else start
+            # A bar beyond the scale ends at the axis with an arrow head pointing on.
+            beyond = [(low, "<")] if start < low else []
+            beyond += [(high, ">")] if end > high else []
+            clipped += 1 if beyond and better is not None else 0
+            start, end = max(start, low), min(end, high)
             panel.barh(position, max(end - start, 0.0), left=start, height=0.62, color=colour,
                        alpha=0.55, edgecolor=colour, linewidth=0.8, zorder=2)
+            for edge, marker in beyond:
+                panel.plot(edge, position, marker=marker, ms=7, color=colour, mec="black",
+                           mew=0.6, ls="none", zorder=4, clip_on=False)
             if summary.get("mean") is not None:
                 panel.plot(summary["mean"] * factor, position, "o", ms=5.5, mfc="white",
                            mec="black", mew=1.0, zorder=4)
@@ -1316,6 +1477,10 @@ def compare_figure(compare_json):
             panel.xaxis.set_major_formatter(plot.plain_formatter())
             panel.xaxis.set_major_locator(ticker.MaxNLocator(6))
         panel.set_xlabel(quantity.label(50) + (" (log scale)" if log else ""))
+        if clipped:
+            off_scale.append(Line2D([], [], ls="none", marker="<", ms=7, color="0.6",
+                                    mec="black", mew=0.6, label=off_scale_label(
+                                        clipped, f"rows ({quantity.text})", len(rows))))
         better = index.get("larger_is_better")
         verdict = "" if better is None else (" (larger is better)" if better else
                                              " (smaller is better)")
@@ -1334,9 +1499,14 @@ def compare_figure(compare_json):
     handles += [Patch(facecolor=COLOURS[n % len(COLOURS)], alpha=0.55, label=design)
                 for n, design in enumerate(designs) if len(designs) > 1]
     columns = min(len(handles), 3 + (len(designs) if len(designs) > 1 else 0), 6)
+    legend_height = 0.0
+    if off_scale:  # long lines, one a line, under the other legend
+        figure.legend(handles=off_scale, loc="lower center", ncol=1, fontsize=8.5,
+                      frameon=False, bbox_to_anchor=(0.5, 0.003))
+        legend_height = (0.1 + 0.22 * len(off_scale)) / figure.get_figheight()
     figure.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8.5, frameon=False,
-                  bbox_to_anchor=(0.5, 0.003))
-    legend_height = (0.25 + 0.22 * math.ceil(len(handles) / columns)) / figure.get_figheight()
+                  bbox_to_anchor=(0.5, 0.003 + legend_height))
+    legend_height += (0.25 + 0.22 * math.ceil(len(handles) / columns)) / figure.get_figheight()
     title = [f"compare: {len(rows)} rows (design, working mode, actuator placement; "
              "reach = share of the workspace's poses)"]
     where = []

@@ -350,6 +350,41 @@ def test_the_convergence_of_two_objectives_counts_the_pareto_front(tmp_path):
     assert "Pareto front of 9 designs" in figure._suptitle.get_text()
 
 
+def test_two_objectives_converge_by_the_hypervolume_and_each_objectives_best(tmp_path):
+    # Issue 27, item 12: report.json's history [evaluations, front size, hypervolume, best of
+    # each objective] is drawn as the hypervolume (which never falls) and a panel per objective,
+    # not the front's size (which falls from 9 to 7 here).
+    history = [[80, 0, None, None, None], [120, 9, 0.08, 0.077, 0.087],
+               [160, 7, 0.086, 0.094, 0.086], [280, 9, 0.10, 0.134, 0.084],
+               [400, 12, 0.418, 3.37, 0.064]]
+    baseline = {"objectives": [dict(STIFFNESS, value=2.75), dict(MASS, value=0.136)],
+                "feasible": False, "violated": "reachable"}
+    report = write_report(tmp_path, history, [STIFFNESS, MASS], None, baseline,
+                          "[evaluations, designs on the Pareto front, hypervolume, best "
+                          "effective-rot-stiffness:min, best mass]", pareto=12)
+    assert run_main("convergence", report, tmp_path / "convergence.png") == 0
+    read_png(tmp_path / "convergence.png")
+    figure = quietly(study_plot.convergence_figure, report)
+    volume, stiffness, mass = figure.axes
+    steps = [line for line in volume.get_lines() if line.get_drawstyle() == "steps-post"]
+    assert len(steps) == 1
+    assert list(steps[0].get_ydata()) == [0.08, 0.086, 0.10, 0.418]  # no value before 120
+    assert volume.get_ylim()[0] == 0 and volume.get_ylim()[1] >= 0.418
+    assert "hypervolume" in volume.get_title() and "reference point 1.1" in volume.get_title()
+    assert "front" not in volume.get_ylabel()  # not the front's size
+    best = [line for line in stiffness.get_lines() if line.get_drawstyle() == "steps-post"][0]
+    assert best.get_ydata()[-1] == pytest.approx(3.37)
+    assert stiffness.get_yscale() == "log"  # 0.077 .. 3.37 N m/rad
+    low, high = stiffness.get_ylim()
+    assert low <= 0.077 and high >= 3.37
+    dashed = [line for line in mass.get_lines() if line.get_linestyle() == "--"]
+    assert len(dashed) == 1 and dashed[0].get_ydata()[0] == pytest.approx(0.136)
+    assert mass.get_ylim()[1] >= 0.136  # the base design's line is inside
+    assert "best so far (kg)" in mass.get_ylabel()
+    assert "no feasible design yet" in legend_labels(figure)
+    assert "base design (infeasible: reachable)" in legend_labels(figure)
+
+
 def test_a_convergence_without_feasible_design_says_so(tmp_path):
     report = write_report(tmp_path, [[10, None], [20, None]], [STIFFNESS], None,
                           {"objectives": [dict(STIFFNESS, value=2.0)], "feasible": False,
@@ -360,6 +395,32 @@ def test_a_convergence_without_feasible_design_says_so(tmp_path):
     text = texts(figure)
     assert "no feasible design was found" in text and "no feasible design found" in text
     assert "base design: 2 N m/rad (infeasible: mass)" in legend_labels(figure)
+
+
+def test_the_base_design_legend_names_every_constraint_it_misses(tmp_path):
+    # Issue 27, item 8: report.json's baseline.violations (value and limit of each unmet
+    # constraint) reach the legend, in the measures' units.
+    baseline = {"objectives": [dict(STIFFNESS, value=2.7501)], "feasible": False,
+                "violated": "reachable",
+                "violations": [{"constraint": "reachable", "value": 0.6556, "limit": 0.7,
+                                "bound": "min", "unit": "-"},
+                               {"constraint": "mass", "value": 0.65, "limit": 0.6,
+                                "bound": "max", "unit": "kg"}]}
+    report = write_report(tmp_path, [[10, 1.0], [20, 1.3]], [STIFFNESS], None, baseline,
+                          "[evaluations, best feasible objective]")
+    figure = quietly(study_plot.convergence_figure, report)
+    assert ("base design: 2.75 N m/rad (infeasible: reachable 0.656 (min 0.7), "
+            "mass 0.65 kg (max 0.6 kg))") in legend_labels(figure)
+
+
+def test_designs_violating_several_constraints_count_for_each(tmp_path):
+    # Issue 27, item 9: `violated` lists every unmet constraint, separated by ';'.
+    path = tmp_path / "designs.csv"
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("angles.alpha1,feasible,violated,error\n50,0,mass;reachable,\n"
+                "60,0,mass,\n70,1,,\n")
+    designs = study_plot.Designs(study_plot.Table(str(path)))
+    assert designs.infeasible_label() == "infeasible (2), violated: mass 2, reachable 1"
 
 
 # ------------------------------------------------------------------------------------------------
@@ -397,32 +458,6 @@ def test_the_pareto_front_is_joined_with_the_compromise_starred_and_the_base_mar
     out = tmp_path / "pareto-temporary"
     assert run_main("pareto", report, evaluations_csv, pareto_csv, out) == 0
     read_png(out)
-def test_the_base_design_legend_names_every_constraint_it_misses(tmp_path):
-    # Issue 27, item 8: report.json's baseline.violations (value and limit of each unmet
-    # constraint) reach the legend, in the measures' units.
-    baseline = {"objectives": [dict(STIFFNESS, value=2.7501)], "feasible": False,
-                "violated": "reachable",
-                "violations": [{"constraint": "reachable", "value": 0.6556, "limit": 0.7,
-                                "bound": "min", "unit": "-"},
-                               {"constraint": "mass", "value": 0.65, "limit": 0.6,
-                                "bound": "max", "unit": "kg"}]}
-    report = write_report(tmp_path, [[10, 1.0], [20, 1.3]], [STIFFNESS], None, baseline,
-                          "[evaluations, best feasible objective]")
-    figure = quietly(study_plot.convergence_figure, report)
-    assert ("base design: 2.75 N m/rad (infeasible: reachable 0.656 (min 0.7), "
-            "mass 0.65 kg (max 0.6 kg))") in legend_labels(figure)
-
-
-def test_designs_violating_several_constraints_count_for_each(tmp_path):
-    # Issue 27, item 9: `violated` lists every unmet constraint, separated by ';'.
-    path = tmp_path / "designs.csv"
-    with open(path, "w", encoding="utf-8") as f:
-        f.write("angles.alpha1,feasible,violated,error\n50,0,mass;reachable,\n"
-                "60,0,mass,\n70,1,,\n")
-    designs = study_plot.Designs(study_plot.Table(str(path)))
-    assert designs.infeasible_label() == "infeasible (2), violated: mass 2, reachable 1"
-
-
     figure = quietly(study_plot.pareto_figure, report, evaluations_csv, pareto_csv)
     overview = figure.axes[0]
     assert overview.get_xscale() == "log"  # the stiffness spans decades
@@ -443,6 +478,36 @@ def test_designs_violating_several_constraints_count_for_each(tmp_path):
     assert any(label.startswith("base design (") for label in labels)
     assert "chosen compromise" in texts(figure) and "actuation base" in texts(figure) or \
         "actuation middle" in texts(figure)
+
+
+def test_near_singular_evaluations_set_no_scale_and_are_counted(tmp_path):
+    # Issue 27, item 12: designs more than CLIP_RATIO (1e4) times less stiff than the best
+    # feasible one (here 1e-9 N m/rad beside about 8) are left off the log axis and counted.
+    report, evaluations_csv, pareto_csv, front, _ = write_optimization(tmp_path)
+    with open(evaluations_csv, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    header = lines[0].split(",")
+    column = header.index("effective-rot-stiffness:min")
+    singular = []
+    for k in (1, 2, 3):  # three evaluations made near-singular
+        cells = lines[k].split(",")
+        cells[column] = "1e-09"
+        singular.append(",".join(cells))
+    with open(evaluations_csv, "w", encoding="utf-8") as f:
+        f.write("\n".join([lines[0]] + singular + lines[4:]) + "\n")
+    figure = quietly(study_plot.pareto_figure, report, evaluations_csv, pareto_csv)
+    overview = figure.axes[0]
+    best = max(p[0] for p in front)
+    low, high = overview.get_xlim()
+    # The axis keeps the usable designs (down to best / 1e4, less a log margin) only.
+    assert low >= best / study_plot.CLIP_RATIO / 2 and high >= best
+    table = study_plot.Designs(study_plot.Table(evaluations_csv), [{"key": "actuation"}])
+    stiffness = table.values("effective-rot-stiffness:min")
+    defined = np.isfinite(stiffness) & np.isfinite(table.values("mass"))
+    off = int((defined & (stiffness < best / study_plot.CLIP_RATIO)).sum())
+    assert off >= 3
+    assert f"{off} of {int(defined.sum())} evaluations more than 10000 x worse than the best: " \
+        "off the scale (near-singular)" in legend_labels(figure)
 
 
 def test_a_pareto_picture_without_feasible_design_says_so(tmp_path):
@@ -526,6 +591,31 @@ def test_compare_takes_a_linear_scale_for_a_narrow_range(tmp_path):
     assert [panel.get_xscale() for panel in figure.axes] == ["linear", "linear"]
     assert figure.axes[0].get_xlim()[0] == 0.0  # bars from zero on a linear scale
     assert all("e" not in t.get_text() for t in figure.axes[1].get_xticklabels())
+
+
+def test_compare_clips_a_near_singular_row_and_says_so(tmp_path):
+    # Issue 27, item 12: a row whose minimum is 1e-9 N m/rad no longer stretches the log axis
+    # over nine decades; its bar ends at the axis with an arrow head, and the legend counts it.
+    path, rows = compare_json(tmp_path, modes=("+++", "---"))
+    with open(path, encoding="utf-8") as f:
+        meta = json.load(f)
+    row = next(r for r in meta["rows"] if r["effective-rot-stiffness"] is not None)
+    row["effective-rot-stiffness"].update({"min": 1e-9, "q5": 2e-9})
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(meta, f)
+    figure = quietly(study_plot.compare_figure, path)
+    rotation, translation = figure.axes
+    best = max(r["effective-rot-stiffness"]["max"] for r in meta["rows"]
+               if r["effective-rot-stiffness"] is not None)
+    low, _ = rotation.get_xlim()
+    assert low >= best / study_plot.CLIP_RATIO / 1.6  # _bar_limits' margin on a log axis
+    arrows = [line for line in rotation.get_lines() if line.get_marker() == "<"]
+    assert len(arrows) == 1 and arrows[0].get_xdata()[0] == pytest.approx(low)
+    assert "1 of 8 rows (effective rotational stiffness) more than 10000 x worse than the " \
+        "best: off the scale (near-singular)" in legend_labels(figure)
+    # The other index keeps its full range.
+    assert not [line for line in translation.get_lines() if line.get_marker() == "<"]
+    assert translation.get_xlim()[0] <= 0.1
 
 
 # ------------------------------------------------------------------------------------------------
