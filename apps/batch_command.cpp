@@ -43,6 +43,7 @@ struct BatchOptions {
   std::string solver = "fast";
   std::string fields = "theta,K";
   std::string wrench;
+  std::string wrench_frame = "base";
   int threads = 0;
   double singularity_threshold = 1e-6;
   bool quiet = false;
@@ -395,6 +396,7 @@ void report_batch(const BatchOptions& options, const PoseSpace& space,
     summary["seconds"] = tally.seconds;
     summary["compute_seconds"] = tally.compute_seconds;
     summary["point"] = options.point == "tool" ? "tool" : "centre";
+    summary["wrench_frame"] = options.wrench_frame;
     nlohmann::json units;
     for (const auto& [name, unit] : output_columns) {
       units[name] = unit;
@@ -429,7 +431,7 @@ int run_batch(const BatchOptions& options) {
   }
   // A given --wrench is always checked, whether or not a field uses it; the fields that need
   // one are named (request_indices).
-  request_indices(request, indices, options.wrench);
+  request_indices(request, indices, options.wrench, options.wrench_frame);
   if (options.common.json) {
     struct stat out_info {
     }, stdout_info{};
@@ -584,7 +586,9 @@ void add_batch_command(CLI::App& app, Runner& runner) {
   command->add_option("--fields", options->fields,
                       "theta (deg), K, or indices: " + index_help() + "; default theta,K");
   command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m) for deflection");
+                      "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m) for deflection, in the axes of "
+                      "--wrench-frame");
+  add_wrench_frame_option(*command, options->wrench_frame);
   add_point_option(*command, options->point,
                    "the point of the wrench, deflection and indices (K stays at O)");
   command->add_flag("--header-units", options->header_units,

@@ -31,6 +31,7 @@ struct CompareOptions {
   std::vector<std::string> designs;
   std::string workspace, at = "0,0,0", index = "effective-rot-stiffness", mode, point = "centre",
                          wrench, out;
+  std::string wrench_frame = "base";
   bool modes = false, actuations = false, json = false;
   double quantile = 5.0;
   int threads = 0;
@@ -154,7 +155,7 @@ int run_compare(const CompareOptions& options) {
   spm::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
-  request_indices(request, indices, options.wrench);
+  request_indices(request, indices, options.wrench, options.wrench_frame);
   // Every design, working mode and actuation scheme through its robot's PoseSpace; the designs
   // must share a robot (one workspace, one set of coordinates).
   // Each design is read once; its modes and actuations are variants of the loaded design.
@@ -236,6 +237,7 @@ int run_compare(const CompareOptions& options) {
                           {"robot", first.robot},
                           {"coordinates", nlohmann::json::array()},
                           {"point", options.point},
+                          {"wrench_frame", options.wrench_frame},
                           {"output_point", first.output_point},
                           {"quantile", options.quantile},
                           {"indices", nlohmann::json::array()},
@@ -380,7 +382,10 @@ void add_compare_command(CLI::App& app, Runner& runner) {
       ->add_option("--quantile", options->quantile,
                    "the percentile reported beside min, mean, max (default 5)")
       ->check(finite_range(0.0, 100.0));
-  command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz for the index deflection");
+  command->add_option(
+      "--wrench", options->wrench,
+      "Fx,Fy,Fz,Mx,My,Mz for the loaded indices (N, N m), in the axes of --wrench-frame");
+  add_wrench_frame_option(*command, options->wrench_frame);
   add_point_option(*command, options->point, "the point of the indices");
   command->add_option("--out", options->out, "output prefix: PREFIX.csv, PREFIX.json, PREFIX.png");
   command->add_flag("--json", options->json, "the rows as JSON on stdout");

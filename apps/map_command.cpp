@@ -31,6 +31,7 @@ namespace {
 struct MapOptions {
   CommonOptions common;
   std::string mode, grid, at = "0,0,0", index, wrench, out, solver = "fast";
+  std::string wrench_frame = "base";
   int threads = 0;
   double singularity_threshold = 1e-6;
   std::string point = "centre";
@@ -106,7 +107,7 @@ int run_map(const MapOptions& options) {
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
-  request_indices(request, indices, options.wrench);
+  request_indices(request, indices, options.wrench, options.wrench_frame);
   // All three outputs appear together or not at all, and the previous ones stay if anything
   // fails (sys::OutputFiles; the picture is drawn into a temporary file beside PREFIX.png).
   sys::OutputFiles outputs;
@@ -259,6 +260,7 @@ int run_map(const MapOptions& options) {
   meta["version"] = "msa-stiffness 0.1.0";
   if (request.deflection) {
     meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
+    meta["wrench_frame"] = engine::to_string(request.wrench_frame);
   }
   if (options.npz) {
     meta["npz"] = npz;
@@ -331,7 +333,9 @@ void add_map_command(CLI::App& app, Runner& runner) {
                       "the fixed Euler angles Z,Y,X (deg, default 0,0,0); for a planar-3rrr "
                       "design the fixed X,Y,PHI (m, m, deg)");
   command->add_option("--index", options->index, "one or more of " + index_help())->required();
-  command->add_option("--wrench", options->wrench, "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m)");
+  command->add_option("--wrench", options->wrench,
+                      "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m), in the axes of --wrench-frame");
+  add_wrench_frame_option(*command, options->wrench_frame);
   add_point_option(*command, options->point, "the point of the wrench, deflection and indices");
   command->add_option("--cut", options->cut,
                       "NAME:MIN: mask cells whose index NAME is below MIN (its unit), e.g. "

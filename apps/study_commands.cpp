@@ -390,6 +390,8 @@ int run_optimum_map(const study::Study& s, const study::OptimizeResult& result,
     if (!wrench.empty()) {
       arguments.push_back("--wrench");
       arguments.push_back(wrench);
+      arguments.push_back("--wrench-frame");
+      arguments.push_back(engine::to_string(s.wrench_frame));
     }
     return arguments;
   };

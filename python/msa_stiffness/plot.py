@@ -568,7 +568,7 @@ def map_title(meta):
     tool = meta.get("tool_point")
     if meta.get("point") == "tool" and tool is not None:
         where = "at the tool point (" + ", ".join(number(1e3 * c) for c in tool) + \
-                ") mm, platform frame"
+                ") mm of the platform"
     wrench = meta.get("wrench")
     # the indices under the load
     loaded = ("deflection", "loaded-deflection", "linear-error", "critical-load-bounded") + \
@@ -576,7 +576,10 @@ def map_title(meta):
     if wrench is not None and any(name in meta["indices"] for name in loaded):
         force = ", ".join(number(v) for v in wrench[:3])
         moment = ", ".join(number(v) for v in wrench[3:])
-        lines.append(f"load F = ({force}) N, M = ({moment}) N m {where}")
+        # The wrench's axes as the map's JSON says (wrench_frame; maps before it: base).
+        frame = meta.get("wrench_frame", "base")
+        lines.append(f"load F = ({force}) N, M = ({moment}) N m in {frame} axes")
+        lines.append(where)
     elif meta.get("point") == "tool":
         lines.append("indices " + where)
     return "\n".join(lines)

@@ -281,6 +281,8 @@ Evaluation evaluate_design(const Study& study, const RobotDesign& design,
   request.point = study.at_tool_point ? robot.tool_point(design) : Vector3d::Zero();
   request.singularity_threshold = study.singularity_threshold;
   request.wrench = study.wrench;
+  request.wrench_frame = study.wrench_frame;
+  request.linear_tolerance = study.linear_tolerance;
   bool with_clearance = false;
   const auto need = [&](const Measure& m) {
     if (m.index == "clearance") {

@@ -174,6 +174,7 @@ nlohmann::json study_json(const Study& s, const std::string& command_line) {
   }
   j["constraints_spec"] = constraints;
   j["point"] = s.at_tool_point ? "tool" : "centre";
+  j["wrench_frame"] = engine::to_string(s.wrench_frame);
   j["command_line"] = command_line;
   j["version"] = "msa-stiffness 0.1.0";
   return j;

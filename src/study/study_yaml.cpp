@@ -365,7 +365,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     reader.mapping(
         root, "",
         {"name", "design", "workspace", "mode", "variables", "choices", "objectives", "constraints",
-         "wrench", "point", "singularity_threshold", "sweep", "optimize"});
+         "wrench", "wrench_frame", "point", "singularity_threshold", "sweep", "optimize"});
     Study study;
     study.source = source;
     study.name = root["name"] ? reader.text(root["name"], "name", "a name")
@@ -639,6 +639,15 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         }
         study.wrench(j) = value;
       }
+    }
+    if (const YAML::Node frame = root["wrench_frame"]) {
+      const std::string written = reader.text(frame, "wrench_frame", "base or platform");
+      if (written != "base" && written != "platform") {
+        reader.fail(frame.Mark(), "wrench_frame",
+                    "expected base or platform (the axes of wrench), got " + sys::quoted(written));
+      }
+      study.wrench_frame =
+          written == "platform" ? engine::WrenchFrame::platform : engine::WrenchFrame::base;
     }
     const auto uses = [&](const char* name) {
       for (const Objective& o : study.objectives) {

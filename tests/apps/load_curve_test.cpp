@@ -18,6 +18,8 @@
 #include "msa/spm/kinematics.hpp"
 #include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
+#include "msa/study/study.hpp"
+#include "msa/study/study_yaml.hpp"
 #include "support/cli_runner.hpp"
 #include "support/examples.hpp"
 
@@ -251,6 +253,67 @@ TEST_F(LoadCurve, TheLinearModelsDifferenceIsNamedBothWays) {
                 "in translation by direction and size %.1f %%, size %.1f %%", 100 * vector,
                 100 * size);
   EXPECT_NE(table.out.find(expected), std::string::npos) << table.out;
+}
+
+// map --wrench-frame platform: each cell's deflection is the deflection command's at that pose
+// (the batch's fill_pose_indices against the command's own solve), the JSON and the picture's
+// title say the frame.
+TEST_F(LoadCurve, AMapOfAPlatformFrameWrenchIsTheDeflectionCommandsAtEachPose) {
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  const std::string prefix = (dir_ / "m").string();
+  const std::string wrench = "3,-1,2,0.1,0.2,-0.05";
+  ASSERT_EQ(run("map " + design + " --grid y:-20:20:3 --at 30,0,10 --index deflection --point " +
+                "tool --wrench-frame platform --wrench " + wrench + " --quiet --out " +
+                test::quoted(prefix))
+                .status,
+            0);
+  const nlohmann::json meta = nlohmann::json::parse(test::read_text(prefix + ".json"));
+  EXPECT_EQ(meta.at("wrench_frame"), "platform");
+  const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
+  ASSERT_EQ(lines.size(), 4u);
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<std::string> row = test::csv_cells(lines[k + 1]);
+    const nlohmann::json one =
+        run_json("deflection " + design + " --orientation 30," + std::to_string(-20 + 20 * k) +
+                 ",10 --point tool " + "--wrench-frame platform --wrench " + wrench);
+    const double expected = six_of(one.at("deflection")).head<3>().norm();
+    // One LDL^T solve against another of the same K at the same point: rounding, 1e-12.
+    EXPECT_NEAR(std::stod(row.back()), expected, 1e-12 * expected) << lines[k + 1];
+  }
+}
+
+// The study key wrench_frame: a platform-frame wrench at the workspace's one pose is the
+// base-frame wrench (Q F; Q M) there (the study's evaluation against the same study in base
+// axes, the rotation computed here); a bad value is a located error naming the key.
+TEST(LoadCurveStudy, AStudysPlatformFrameWrenchIsTheBaseFrameWrenchRotated) {
+  const Matrix3d Q = spm::orientation_from_zyx(20 * kDegree, -15 * kDegree, 10 * kDegree);
+  const Vector3d F(3, -1, 2), M(0.1, 0.2, -0.05);
+  const auto study_text = [](const Vector3d& f, const Vector3d& m, const std::string& frame) {
+    return "design: wrist-rehab.yaml\nworkspace: {poses: [[20, -15, 10]]}\nmode: \"+++\"\n"
+           "point: tool\nwrench: [" +
+           wrench_text((Vector6d() << f, m).finished()) + "]\n" + frame +
+           "variables:\n  angles.alpha1: [80, 100]\nobjectives:\n"
+           "  - {minimize: deflection, over: max}\n";
+  };
+  const study::Study platform =
+      study::parse_study(study_text(F, M, "wrench_frame: platform\n"), "study.yaml", kExamples);
+  const study::Study base =
+      study::parse_study(study_text(Q * F, Q * M, ""), "study.yaml", kExamples);
+  EXPECT_EQ(platform.wrench_frame, engine::WrenchFrame::platform);
+  EXPECT_EQ(base.wrench_frame, engine::WrenchFrame::base);
+  study::EvaluationBuffers buffers;
+  const double p =
+      study::evaluate_design(platform, platform.bases.front(), 1, buffers).objectives[0];
+  const double b = study::evaluate_design(base, base.bases.front(), 1, buffers).objectives[0];
+  // One LDL^T solve of wrenches equal to rounding: 1e-12.
+  EXPECT_NEAR(p, b, 1e-12 * b);
+  try {
+    study::parse_study(study_text(F, M, "wrench_frame: hand\n"), "study.yaml", kExamples);
+    ADD_FAILURE() << "wrench_frame: hand accepted";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("study.yaml:6:15: key 'wrench_frame'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("wrench_frame"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace load_curve_test

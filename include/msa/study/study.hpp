@@ -123,8 +123,12 @@ struct Study {
   std::vector<Objective> objectives;
   std::vector<Constraint> constraints;
   Vector6d wrench = Vector6d::Zero();  ///< for the `deflection` index: N, N m at the point
-  bool at_tool_point = false;          ///< indices, wrench and deflection at the tool point
+  /// The axes of `wrench` (the study key wrench_frame: base, the default, or platform).
+  engine::WrenchFrame wrench_frame = engine::WrenchFrame::base;
+  bool at_tool_point = false;  ///< indices, wrench and deflection at the tool point
   double singularity_threshold = 1e-6;
+  /// linear-valid-load's limit on linear-error (M51), the study key linear_tolerance.
+  double linear_tolerance = 0.05;
   SweepSettings sweep;
   OptimizeSettings optimize;
   /// The study as one self-contained study file (io: study_to_yaml).
