@@ -366,7 +366,9 @@ void add_fea_command(CLI::App& app, Runner& runner) {
                       "directory for the deck and ccx's files (default fea-out)");
   command->add_option("--wrench", options->wrench,
                       "Fx,Fy,Fz,Mx,My,Mz at O (at P for a planar design; N, N m): the load of the "
-                      "deformed shape written to the .frd (default: a unit F_x)");
+                      "deformed shape written to the .frd (default: a unit F_x); with "
+                      "--nonlinear the force followed; in the axes of --wrench-frame");
+  add_wrench_frame_option(*command, options->wrench_frame);
   command
       ->add_option(
           "--elements-along", options->elements_along,
