@@ -498,9 +498,9 @@ int run_optimize(const StudyOptions& options) {
     j["pareto"] = result.pareto.size();
     j["population"] = result.population;
   }
+  j["violations"] = best["violations"];
   std::string unmet;
   if (!result.feasible) {
-  j["violations"] = best["violations"];
     // Every constraint the least violating design misses, with its value and limit (the values
     // of one design: a best value over all designs may come from one failing another constraint).
     const study::Evaluation& e = result.best.evaluation;
@@ -587,9 +587,9 @@ int run_optimize(const StudyOptions& options) {
                 << shown(result.best.evaluation.objectives[k]) << " "
                 << s.objectives[k].measure.unit() << " (the base design: " << shown(base) << ")\n";
     }
+    std::cout << "the base design is " << baseline_state(s, baseline.evaluation) << "\n";
   }
   if (!options.quiet) {
-    std::cout << "the base design is " << baseline_state(s, baseline.evaluation) << "\n";
     std::string list;
     for (const std::string& f : files) {
       list += (list.empty() ? "" : ", ") + sys::escaped(f, 200);

@@ -229,11 +229,6 @@ std::string Measure::unit() const {
   return "-";
 }
 
-bool better(const Study& study, const Evaluation& a, const Evaluation& b) {
-  if (a.valid != b.valid) {
-    return a.valid;
-  }
-  if (a.feasible != b.feasible) {
 std::vector<Violation> violations(const Study& study, const Evaluation& e) {
   std::vector<Violation> found;
   for (std::size_t k = 0; e.valid && k < study.constraints.size() && k < e.margins.size(); ++k) {
@@ -249,6 +244,11 @@ std::vector<Violation> violations(const Study& study, const Evaluation& e) {
   return found;
 }
 
+bool better(const Study& study, const Evaluation& a, const Evaluation& b) {
+  if (a.valid != b.valid) {
+    return a.valid;
+  }
+  if (a.feasible != b.feasible) {
     return a.feasible;
   }
   if (a.violation != b.violation) {

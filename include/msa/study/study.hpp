@@ -161,10 +161,6 @@ struct Evaluation {
   Vector3d worst_pose = Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-/// Work buffers of evaluate_design, one per thread.
-struct EvaluationBuffers {
-  std::vector<Vector3d> chunk;              ///< the poses of one chunk of the workspace
-  std::vector<engine::PoseResult> results;  ///< their results
 /// A constraint a design does not meet (issue 27, item 9): its index in Study::constraints, its
 /// value in the measure's unit (NaN: undefined, e.g. no usable pose) and the limit it misses.
 struct Violation {
@@ -177,6 +173,10 @@ struct Violation {
 /// an invalid one (which has no values).
 std::vector<Violation> violations(const Study& study, const Evaluation& e);
 
+/// Work buffers of evaluate_design, one per thread.
+struct EvaluationBuffers {
+  std::vector<Vector3d> chunk;              ///< the poses of one chunk of the workspace
+  std::vector<engine::PoseResult> results;  ///< their results
 };
 
 /// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping
