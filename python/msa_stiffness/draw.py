@@ -21,6 +21,7 @@ import sys
 import matplotlib
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 from matplotlib.gridspec import GridSpec  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
@@ -156,8 +157,13 @@ def draw(design, orientation, out, mode="", force_scale=None, moment_scale=None)
     inset.set_box_aspect((1, 1, 1))
     inset.set_title("rotational compliance ellipsoid", fontsize=9)
     inset.tick_params(labelsize=7)
+    # The inset's coordinates are the drawing's mm of a rotation compliance: its ticks read in
+    # deg/(N m), the drawing's mm times the moment scale (not mm, which no rotation has).
+    in_compliance = ticker.FuncFormatter(lambda v, _: number(v * radii["moment_scale"]))
+    for axis in (inset.xaxis, inset.yaxis, inset.zaxis):
+        axis.set_major_formatter(in_compliance)
     for set_label, name in zip((inset.set_xlabel, inset.set_ylabel, inset.set_zlabel), "xyz"):
-        set_label(f"{name}_B (mm)", fontsize=7, labelpad=2)
+        set_label(f"{name}_B (deg/(N m))", fontsize=7, labelpad=2)
     panel.set_xlabel("x_B (mm)")
     panel.set_ylabel("y_B (mm)")
     panel.set_zlabel("z_B (mm)")

@@ -432,3 +432,26 @@ def test_limit_point_cells_keep_their_load_limits_under_the_hatch(tmp_path):
     texts = [t.get_text() for legend in figure.legends for t in legend.get_texts()]
     assert any(t.startswith("no limit point up to 100 x the load (") for t in texts)
     assert any(t.startswith("limit point before the load (") for t in texts)
+
+
+def test_the_rotational_ellipsoid_is_labelled_in_deg_per_n_m(tmp_path, monkeypatch):
+    """Issue 27, item 15: the rotational compliance ellipsoid's axes were labelled mm; they read
+    in deg/(N m), each tick the drawing's coordinate times the moment scale."""
+    figures = []
+    monkeypatch.setattr(draw, "save", lambda figure, out: figures.append(figure))
+    design = msa.Design.from_yaml(os.path.join(EXAMPLES, "wrist-rehab.yaml"))
+    radii = draw.draw(design, (0, 20, 10), str(tmp_path / "robot.png"), moment_scale=0.5)
+    assert radii["moment_scale"] == 0.5
+    figure = figures[0]
+    figure.canvas.draw()
+    inset = next(a for a in figure.axes if a.get_title() == "rotational compliance ellipsoid")
+    assert inset.get_xlabel() == "x_B (deg/(N m))" and inset.get_zlabel() == "z_B (deg/(N m))"
+    ticks = inset.get_xticks()
+    labels = [t.get_text() for t in inset.get_xticklabels()]
+    assert len(ticks) >= 2
+    for tick, label in zip(ticks, labels):
+        assert float(label.replace("\u2212", "-")) == pytest.approx(0.5 * tick, rel=1e-2,
+                                                                    abs=1e-9)
+    main = next(a for a in figure.axes if a.get_xlabel() == "x_B (mm)")  # the robot stays in mm
+    assert main is not inset
+    matplotlib.pyplot.close(figure)
