@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -46,6 +47,7 @@ struct BatchOptions {
   std::string wrench_frame = "base";
   int threads = 0;
   double singularity_threshold = 1e-6;
+  double linear_tolerance = 0.05;
   bool quiet = false;
   bool header_units = false;
   std::string point = "centre";
@@ -88,7 +90,8 @@ void append_number(std::string& out, double value) {
 // The output's columns, names (public: interface.md) and units, in order; then the input's
 // other columns, passed through.
 std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
-                                                         const std::vector<Field>& fields) {
+                                                         const std::vector<Field>& fields,
+                                                         const spm::BatchRequest& request) {
   std::vector<std::pair<std::string, std::string>> out;
   for (int k = 0; k < 3; ++k) {
     out.emplace_back(space.columns.names[k], space.columns.units[k]);
@@ -111,7 +114,7 @@ std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
         }
       }
     } else {
-      out.emplace_back(field.index->name, field.index->unit);
+      out.emplace_back(field.index->name, spm::index_unit(*field.index, request));
     }
   }
   return out;
@@ -155,8 +158,9 @@ void append_double(std::string& out, double value) {
 }
 
 // One record of the .npy output: the CSV row's values, status as its code (0 ok, 1 unreachable,
-// 2 singular), NaN where the CSV is empty; passed-through columns as numbers, NaN when empty.
-// Returns the index of a passed-through column that is not a number, or -1.
+// 2 singular, 4 limit-point, 5 diverged: PoseStatus), NaN where the CSV is empty; passed-through
+// columns as numbers, NaN when empty. Returns the index of a passed-through column that is not a
+// number, or -1.
 int format_record(std::string& out, const Vector3d& pose, const spm::PoseResult& r,
                   const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < 3; ++k) {
@@ -177,7 +181,7 @@ int format_record(std::string& out, const Vector3d& pose, const spm::PoseResult&
         }
       }
     } else {
-      append_double(out, ok ? field.index->value(r) : nan);
+      append_double(out, spm::index_defined(*field.index, r.status) ? field.index->value(r) : nan);
     }
   }
   if (extra != nullptr) {
@@ -219,25 +223,25 @@ void format_row(std::string& out, const Vector3d& pose, const spm::PoseResult& r
   }
   out += spm::to_string(r.status);
   const bool ok = r.status == spm::PoseStatus::ok;
-  const auto value = [&](double x) {
+  const auto value = [&](double x, bool defined) {
     out += ',';
-    if (ok) {
+    if (defined) {
       append_number(out, x);
     }
   };
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 0; i < legs; ++i) {
-        value(spm::wrap_angle(r.theta[i]) / kDegree + 0.0);
+        value(spm::wrap_angle(r.theta[i]) / kDegree + 0.0, ok);
       }
     } else if (field.kind == Field::Kind::K) {
       for (int row = 0; row < 6; ++row) {
         for (int col = 0; col < 6; ++col) {
-          value(r.K(row, col));
+          value(r.K(row, col), ok);
         }
       }
     } else {
-      value(field.index->value(r));
+      value(field.index->value(r), spm::index_defined(*field.index, r.status));
     }
   }
   if (extra != nullptr) {
@@ -247,18 +251,20 @@ void format_row(std::string& out, const Vector3d& pose, const spm::PoseResult& r
   out += '\n';
 }
 
-// The values of one row, as they are written; a non-finite number in an `ok` row is a defect
-// (the pose would have been classified singular), never printed.
+// The values of one row, as they are written; a non-finite number written (in an `ok` row, or
+// a load limit of a limit-point or diverged one) is a defect (the pose would have been
+// classified singular), never printed.
 void check_row_finite(const spm::PoseResult& r, const std::vector<Field>& fields, int legs) {
   bool finite = true;
+  const bool ok = r.status == spm::PoseStatus::ok;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
-      for (int i = 0; i < legs; ++i) {
+      for (int i = 0; i < legs && ok; ++i) {
         finite = finite && std::isfinite(r.theta[i]);
       }
     } else if (field.kind == Field::Kind::K) {
-      finite = finite && r.K.allFinite();
-    } else {
+      finite = finite && (!ok || r.K.allFinite());
+    } else if (spm::index_defined(*field.index, r.status)) {
       finite = finite && std::isfinite(field.index->value(r));
     }
   }
@@ -323,9 +329,7 @@ void format_chunk(const ChunkFormat& format, const std::vector<Vector3d>& poses,
     const std::size_t begin = std::min(poses.size(), t * per);
     const std::size_t end = std::min(poses.size(), begin + per);
     for (std::size_t k = begin; k < end; ++k) {
-      if (results[k].status == spm::PoseStatus::ok) {
-        check_row_finite(results[k], format.fields, format.legs);
-      }
+      check_row_finite(results[k], format.fields, format.legs);
       const std::string* extra = pass_through ? &extras[k] : nullptr;
       if (!format.npy) {
         format_row(blocks[t], poses[k], results[k], format.fields, format.legs, extra);
@@ -371,10 +375,26 @@ void format_chunk(const ChunkFormat& format, const std::vector<Vector3d>& poses,
 // What a run did, for its summary.
 struct BatchTally {
   std::size_t poses;
-  std::size_t counts[3];  // ok, unreachable, singular
+  std::map<std::string, std::size_t> counts;  // by status name
   unsigned threads;
   double compute_seconds, seconds;
 };
+
+std::size_t count_of(const BatchTally& tally, spm::PoseStatus status) {
+  const auto found = tally.counts.find(spm::to_string(status));
+  return found == tally.counts.end() ? 0 : found->second;
+}
+
+// ", N limit-point, M diverged" for the summary line when there are any (the load not carried).
+std::string load_counts(const BatchTally& tally) {
+  std::string text;
+  for (const spm::PoseStatus status : {spm::PoseStatus::limit_point, spm::PoseStatus::diverged}) {
+    if (count_of(tally, status) > 0) {
+      text += ", " + std::to_string(count_of(tally, status)) + " " + spm::to_string(status);
+    }
+  }
+  return text;
+}
 
 // The summary: JSON on stdout with --json, one line on stderr unless --quiet.
 void report_batch(const BatchOptions& options, const PoseSpace& space,
@@ -390,9 +410,9 @@ void report_batch(const BatchOptions& options, const PoseSpace& space,
     summary["solver"] = options.solver;
     summary["threads"] = tally.threads;
     summary["poses"] = tally.poses;
-    summary["ok"] = tally.counts[0];
-    summary["unreachable"] = tally.counts[1];
-    summary["singular"] = tally.counts[2];
+    for (const spm::PoseStatus status : spm::pose_statuses()) {  // ok, unreachable, singular, ...
+      summary[spm::to_string(status)] = count_of(tally, status);
+    }
     summary["seconds"] = tally.seconds;
     summary["compute_seconds"] = tally.compute_seconds;
     summary["point"] = options.point == "tool" ? "tool" : "centre";
@@ -407,10 +427,12 @@ void report_batch(const BatchOptions& options, const PoseSpace& space,
   }
   if (!options.quiet) {
     std::fprintf(stderr,
-                 "batch: %zu poses (%zu ok, %zu unreachable, %zu singular) in %.3f s (%.3f s "
+                 "batch: %zu poses (%zu ok, %zu unreachable, %zu singular%s) in %.3f s (%.3f s "
                  "computing), %.0f poses/s, solver %s, %u threads\n",
-                 tally.poses, tally.counts[0], tally.counts[1], tally.counts[2], tally.seconds,
-                 tally.compute_seconds,
+                 tally.poses, count_of(tally, spm::PoseStatus::ok),
+                 count_of(tally, spm::PoseStatus::unreachable),
+                 count_of(tally, spm::PoseStatus::singular), load_counts(tally).c_str(),
+                 tally.seconds, tally.compute_seconds,
                  tally.seconds > 0 ? static_cast<double>(tally.poses) / tally.seconds : 0.0,
                  options.solver.c_str(), tally.threads);
   }
@@ -423,6 +445,7 @@ int run_batch(const BatchOptions& options) {
   const std::vector<Field> fields = parse_fields(options.fields);
   request.solver = parse_solver(options.solver);
   request.singularity_threshold = options.singularity_threshold;
+  request.linear_tolerance = options.linear_tolerance;
   std::vector<const spm::PoseIndex*> indices;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::index) {
@@ -488,10 +511,10 @@ int run_batch(const BatchOptions& options) {
   std::vector<Vector3d> poses;
   std::vector<std::string> extras;
   const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
-  const auto output_columns = columns(space, fields);
+  const auto output_columns = columns(space, fields, request);
   const ChunkFormat format{fields, space.legs, npy, source, reader.extra_columns()};
   std::vector<std::string> blocks(workers);
-  std::size_t counts[3] = {0, 0, 0};
+  std::map<std::string, std::size_t> counts;
   std::size_t total = 0;
   double compute_seconds = 0.0;
   const auto start = std::chrono::steady_clock::now();
@@ -516,7 +539,7 @@ int run_batch(const BatchOptions& options) {
       out.write(block.data(), static_cast<std::streamsize>(block.size()));
     }
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      ++counts[static_cast<int>(results[k].status)];
+      ++counts[spm::to_string(results[k].status)];
     }
     total += poses.size();
     if (terminal && !options.quiet) {
@@ -547,10 +570,7 @@ int run_batch(const BatchOptions& options) {
   } else {
     outputs.commit();
   }
-  BatchTally tally{total,
-                   {counts[0], counts[1], counts[2]},
-                   workers,
-                   compute_seconds,
+  BatchTally tally{total, counts, workers, compute_seconds,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
   report_batch(options, space, output_columns, reader.extra_columns(), tally);
   return 0;
@@ -564,7 +584,7 @@ void add_batch_command(CLI::App& app, Runner& runner) {
       "batch",
       "K_C for every pose of a CSV (header z,y,x: Z-Y-X Euler angles in deg; x,y,phi in m, m, "
       "deg for a planar-3rrr design; other columns are passed through): one output row per "
-      "input row, the pose's columns, status (ok, unreachable, singular) "
+      "input row, the pose's columns, status (ok, unreachable, singular, limit-point, diverged) "
       "then the fields (default theta,K: theta1..thetaN in deg, K11..K66 row-major in N/m, "
       "N/rad, N m/rad), then the input's other columns; a summary on stderr");
   add_common_options(*command, options->common);
@@ -577,7 +597,7 @@ void add_batch_command(CLI::App& app, Runner& runner) {
       ->add_option("--out", options->out,
                    "output CSV (- for stdout), or FILE.npy: a NumPy structured array with the "
                    "CSV's columns as fields (float64; status int8: 0 ok, 1 unreachable, 2 "
-                   "singular; NaN where the CSV is empty)")
+                   "singular, 4 limit-point, 5 diverged; NaN where the CSV is empty)")
       ->required();
   command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
   add_solver_option(*command, options->solver);
@@ -597,6 +617,7 @@ void add_batch_command(CLI::App& app, Runner& runner) {
   add_singularity_threshold_option(*command, options->singularity_threshold,
                                    "rows whose singularity measure (0..1) is below this are "
                                    "'singular'");
+  add_linear_tolerance_option(*command, options->linear_tolerance);
   command->add_flag("--quiet", options->quiet, "no progress and no summary on stderr");
   command->callback([options, &runner] { runner = [options] { return run_batch(*options); }; });
 }

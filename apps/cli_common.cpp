@@ -165,6 +165,14 @@ void add_singularity_threshold_option(CLI::App& command, double& threshold,
       ->check(finite_range(0.0, 1.0));
 }
 
+void add_linear_tolerance_option(CLI::App& command, double& tolerance) {
+  command
+      .add_option("--linear-tolerance", tolerance,
+                  "linear-valid-load's limit on linear-error, a fraction (default " +
+                      format_value(tolerance) + ": 5 %)")
+      ->check(finite_range(1e-6, 1.0));
+}
+
 CLI::Validator finite_range(double low, double high) {
   const std::string range = "[" + format_value(low) + ", " + format_value(high) + "]";
   return CLI::Validator(

@@ -99,6 +99,9 @@ void add_singularity_threshold_option(CLI::App& command, double& threshold,
 /// refused (CLI::Range lets NaN through, every comparison with it being false), so a bad value
 /// is exit 2 naming the flag: "--quantile: expected a number in [0, 100], got 'nan'".
 CLI::Validator finite_range(double low, double high);
+/// --linear-tolerance: linear-valid-load's limit on linear-error (docs/model.md, M51), a fraction
+/// in [1e-6, 1].
+void add_linear_tolerance_option(CLI::App& command, double& tolerance);
 /// --out PREFIX (PREFIX.csv, PREFIX.json, ...): UsageError naming `flag` when PREFIX itself is an
 /// existing directory, FIFO, device or socket, or a name under /dev or /proc (/dev/stdout would
 /// give /dev/stdout.csv, also when standard output is a regular file).

@@ -36,6 +36,7 @@ struct CompareOptions {
   double quantile = 5.0;
   int threads = 0;
   double singularity_threshold = 1e-6;
+  double linear_tolerance = 0.05;
 };
 
 // The workspace in the robot's pose coordinates, as written (PoseSpace::columns): a poses file or
@@ -91,15 +92,36 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
 }
 
 struct IndexSummary {
+  std::size_t count = 0;  ///< the poses it is given at (index_defined); 0: none
   double min = 0, mean = 0, quantile = 0, max = 0;
   Vector3d worst = Vector3d::Zero();  ///< the worst pose, in the robot's coordinates
 };
 
 struct Row {
   std::string design, mode, actuation;
-  double reachable = 0;
+  double reachable = 0;  ///< the fraction of usable (ok) poses
+  /// The fractions of reachable, regular poses whose structure does not carry the wrench
+  /// (limit-point, diverged): not usable, but their load limits are summarised (M50, M51).
+  double limit_point = 0, diverged = 0;
+  /// The fractions of poses singular for the row's actuation (M19) and out of reach.
+  double singular = 0, unreachable = 0;
   std::vector<IndexSummary> indices;  // empty when no pose is reachable
 };
+
+// Why a row has no value: "no pose reachable", "no usable pose (N reachable, all singular)" (for
+// its actuation, M19), or the load not carried (limit-point, diverged; M50, M51).
+std::string no_usable_pose(const Row& row, std::size_t poses) {
+  if (row.limit_point + row.diverged > 0.0) {
+    return "no usable pose (the load not carried at " +
+           io::engineering(100.0 * (row.limit_point + row.diverged), 4) +
+           " %: limit-point or diverged)";
+  }
+  const double reachable = std::round((1.0 - row.unreachable) * static_cast<double>(poses));
+  if (reachable < 1.0) {
+    return "no pose reachable";
+  }
+  return "no usable pose (" + format_value(reachable) + " reachable, all singular)";
+}
 
 struct WorkspaceBuffers {
   std::vector<Vector3d> chunk;
@@ -114,7 +136,7 @@ Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
   for (const spm::PoseIndex* index : indices) {
     reductions.emplace_back(spm::larger_is_better(*index), true);
   }
-  std::size_t ok = 0;
+  std::size_t ok = 0, limit_point = 0, diverged = 0, singular = 0, unreachable = 0;
   engine::evaluate_workspace_in_chunks(
       poses, buffers.chunk, buffers.results,
       [&](const std::vector<Vector3d>& chunk, std::vector<spm::PoseResult>& results) {
@@ -123,20 +145,42 @@ Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
       [&](std::size_t first, const std::vector<Vector3d>& chunk,
           const std::vector<spm::PoseResult>& results) {
         for (std::size_t k = 0; k < chunk.size(); ++k) {
-          if (results[k].status != spm::PoseStatus::ok) {
-            continue;
-          }
-          ++ok;
+          const spm::PoseStatus status = results[k].status;
+          ok += status == spm::PoseStatus::ok ? 1 : 0;
+          limit_point += status == spm::PoseStatus::limit_point ? 1 : 0;
+          diverged += status == spm::PoseStatus::diverged ? 1 : 0;
+          singular += status == spm::PoseStatus::singular ? 1 : 0;
+          unreachable += status == spm::PoseStatus::unreachable ? 1 : 0;
+          // Each index over the poses it is given at: every index at the usable poses, the load
+          // limits also where the wrench is not carried (M50, M51).
           for (std::size_t i = 0; i < indices.size(); ++i) {
-            reductions[i].add(indices[i]->value(results[k]), first + k);
+            if (spm::index_defined(*indices[i], status)) {
+              reductions[i].add(indices[i]->value(results[k]), first + k);
+            }
           }
         }
       });
-  Row row{space.design_name, space.mode, space.actuation, 0.0, {}};
-  row.reachable = poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
-  for (std::size_t i = 0; i < indices.size() && ok > 0; ++i) {
+  Row row{space.design_name, space.mode, space.actuation, 0.0, 0.0, 0.0, 0.0, 0.0, {}};
+  const auto fraction = [&](std::size_t count) {
+    return poses.empty() ? 0.0 : static_cast<double>(count) / static_cast<double>(poses.size());
+  };
+  row.reachable = fraction(ok);
+  row.limit_point = fraction(limit_point);
+  row.diverged = fraction(diverged);
+  row.singular = fraction(singular);
+  row.unreachable = fraction(unreachable);
+  std::size_t given = 0;
+  for (const engine::WorkspaceReduction& r : reductions) {
+    given += r.count();
+  }
+  for (std::size_t i = 0; i < indices.size() && given > 0; ++i) {
     engine::WorkspaceReduction& r = reductions[i];
     IndexSummary summary;
+    summary.count = r.count();
+    if (summary.count == 0) {
+      row.indices.push_back(summary);
+      continue;
+    }
     summary.min = r.min();
     summary.max = r.max();
     summary.mean = r.mean();
@@ -155,6 +199,7 @@ int run_compare(const CompareOptions& options) {
   spm::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
+  request.linear_tolerance = options.linear_tolerance;
   request_indices(request, indices, options.wrench, options.wrench_frame);
   // Every design, working mode and actuation scheme through its robot's PoseSpace; the designs
   // must share a robot (one workspace, one set of coordinates).
@@ -211,19 +256,22 @@ int run_compare(const CompareOptions& options) {
   const std::string q = "q" + format_value(options.quantile);
   nlohmann::json json_rows = nlohmann::json::array();
   for (const Row& row : rows) {
-    nlohmann::json j{{"design", row.design},
-                     {"mode", row.mode},
-                     {"actuation", row.actuation},
-                     {"reachable", row.reachable}};
+    nlohmann::json j{{"design", row.design},           {"mode", row.mode},
+                     {"actuation", row.actuation},     {"reachable", row.reachable},
+                     {"limit_point", row.limit_point}, {"diverged", row.diverged},
+                     {"singular", row.singular},       {"unreachable", row.unreachable}};
     for (std::size_t i = 0; i < indices.size(); ++i) {
-      if (row.indices.empty()) {
+      if (row.indices.empty() || row.indices[i].count == 0) {
         j[indices[i]->name] = nullptr;
         continue;
       }
       const IndexSummary& s = row.indices[i];
-      j[indices[i]->name] = {
-          {"min", s.min}, {"mean", s.mean},           {q, s.quantile},
-          {"max", s.max}, {"unit", indices[i]->unit}, {"worst_pose", to_json(s.worst)}};
+      j[indices[i]->name] = {{"min", s.min},
+                             {"mean", s.mean},
+                             {q, s.quantile},
+                             {"max", s.max},
+                             {"unit", spm::index_unit(*indices[i], request)},
+                             {"worst_pose", to_json(s.worst)}};
       if (euler) {
         j[indices[i]->name]["worst_pose_zyx_deg"] = to_json(s.worst);
       }
@@ -249,7 +297,7 @@ int run_compare(const CompareOptions& options) {
   }
   for (const spm::PoseIndex* index : indices) {
     document["indices"].push_back({{"name", index->name},
-                                   {"unit", index->unit},
+                                   {"unit", spm::index_unit(*index, request)},
                                    {"larger_is_better", spm::larger_is_better(*index)}});
   }
   require_finite(document);
@@ -268,7 +316,8 @@ int run_compare(const CompareOptions& options) {
     for (const spm::PoseIndex* index : indices) {
       for (const std::string& what :
            {std::string("min"), std::string("mean"), q, std::string("max")}) {
-        csv_file << "," << index->name << ":" << what << " (" << index->unit << ")";
+        csv_file << "," << index->name << ":" << what << " (" << spm::index_unit(*index, request)
+                 << ")";
       }
       for (int k = 0; k < 3; ++k) {
         csv_file << "," << index->name << ":worst_" << coordinates.names[k] << " ("
@@ -283,7 +332,7 @@ int run_compare(const CompareOptions& options) {
       csv_file << field(row.design) << "," << row.mode << "," << field(row.actuation) << ","
                << format_value(row.reachable);
       for (std::size_t i = 0; i < indices.size(); ++i) {
-        if (row.indices.empty()) {
+        if (row.indices.empty() || row.indices[i].count == 0) {
           csv_file << ",,,,,,,";
           continue;
         }
@@ -312,16 +361,17 @@ int run_compare(const CompareOptions& options) {
             << " poses), indices at the " << options.point << " point\n";
   std::vector<std::string> header{"design", "mode", "actuation", "reach"};
   for (const spm::PoseIndex* index : indices) {
-    header.push_back(std::string(index->name) + " (" + index->unit + ") min / mean / " + q +
-                     " / max @ worst " + upper_names);
+    header.push_back(std::string(index->name) + " (" + spm::index_unit(*index, request) +
+                     ") min / mean / " + q + " / max @ worst " + upper_names);
   }
   std::vector<std::vector<std::string>> table{header};
   for (const Row& row : rows) {
     std::vector<std::string> line{sys::escaped(row.design, 60), row.mode, row.actuation,
                                   io::engineering(100.0 * row.reachable, 4) + " %"};
     for (std::size_t i = 0; i < indices.size(); ++i) {
-      if (row.indices.empty()) {
-        line.push_back("no usable pose");  // every pose unreachable or singular
+      if (row.indices.empty() || row.indices[i].count == 0) {
+        // every pose unreachable or singular, or the wrench carried at none (limit-point)
+        line.push_back(no_usable_pose(row, poses.size()));
         continue;
       }
       const IndexSummary& s = row.indices[i];
@@ -393,6 +443,7 @@ void add_compare_command(CLI::App& app, Runner& runner) {
       ->check(CLI::Range(1, 1024));
   add_singularity_threshold_option(*command, options->singularity_threshold,
                                    "poses whose singularity measure is below this are excluded");
+  add_linear_tolerance_option(*command, options->linear_tolerance);
   command->callback([options, &runner] { runner = [options] { return run_compare(*options); }; });
 }
 

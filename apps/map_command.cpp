@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -23,6 +24,7 @@
 #include "msa/spm/map.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
+#include "progress.hpp"
 #include "robots.hpp"
 
 namespace msa::cli {
@@ -34,6 +36,7 @@ struct MapOptions {
   std::string wrench_frame = "base";
   int threads = 0;
   double singularity_threshold = 1e-6;
+  double linear_tolerance = 0.05;
   std::string point = "centre";
   std::string cut;  ///< NAME:MIN
   std::optional<double> vmin, vmax;
@@ -42,6 +45,7 @@ struct MapOptions {
   std::string cmap = "viridis";
   std::string format = "png";
   bool quiet = false;
+  bool progress = false;  ///< --progress: also when stderr is not a terminal
   bool npz = false;
 };
 
@@ -107,6 +111,7 @@ int run_map(const MapOptions& options) {
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
   request.solver = parse_solver(options.solver);
+  request.linear_tolerance = options.linear_tolerance;
   request_indices(request, indices, options.wrench, options.wrench_frame);
   // All three outputs appear together or not at all, and the previous ones stay if anything
   // fails (sys::OutputFiles; the picture is drawn into a temporary file beside PREFIX.png).
@@ -128,7 +133,7 @@ int run_map(const MapOptions& options) {
   }
   csv_file << "status";
   for (const spm::PoseIndex* index : indices) {
-    csv_file << "," << index->name << " (" << index->unit << ")";
+    csv_file << "," << index->name << " (" << spm::index_unit(*index, request) << ")";
   }
   csv_file << "\n";
   // Cells in row-major order over the grid axes (the first axis slowest), evaluated and written
@@ -138,11 +143,16 @@ int run_map(const MapOptions& options) {
   const std::size_t total = engine::grid_cells(grid);
   const Vector3d at_values(at[0], at[1], at[2]);
   const auto cell = [&](std::size_t k) { return engine::grid_cell(grid, at_values, k); };
-  const bool terminal = ::isatty(STDERR_FILENO) == 1 && total >= 100000 && !options.quiet;
+  // Progress for grids of at least 100,000 cells, or any with --progress (apps/progress.hpp).
+  ProgressPrinter bar(total >= 100000 || options.progress
+                          ? progress_mode(options.quiet, options.progress)
+                          : ProgressMode::off,
+                      "map", total, "cells");
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<Vector3d> cells;
   std::vector<spm::PoseResult> results;
   std::size_t ok = 0, below_cut = 0;
+  std::map<std::string, std::size_t> status_counts;  // of the status column (below-cut too)
   std::string text;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t first = 0; first < total; first += kChunk) {
@@ -151,41 +161,41 @@ int run_map(const MapOptions& options) {
     for (std::size_t k = first; k < last; ++k) {
       cells.push_back(cell(k));
     }
-    space.evaluate(cells, request, options.threads, results, {});
+    space.evaluate(cells, request, options.threads, results, bar.callback(first));
     text.clear();
     for (std::size_t k = 0; k < cells.size(); ++k) {
       const spm::PoseResult& r = results[k];
-      bool cell_ok = r.status == spm::PoseStatus::ok;
-      const bool cell_cut = cell_ok && cut.index != nullptr && !(cut.index->value(r) >= cut.min);
-      cell_ok = cell_ok && !cell_cut;
+      const bool cell_cut = r.status == spm::PoseStatus::ok && cut.index != nullptr &&
+                            !(cut.index->value(r) >= cut.min);
+      const bool cell_ok = r.status == spm::PoseStatus::ok && !cell_cut;
+      const std::string status = cell_cut ? std::string("below-cut") : spm::to_string(r.status);
       text += format_value(cells[k](0)) + "," + format_value(cells[k](1)) + "," +
-              format_value(cells[k](2)) + "," +
-              (cell_cut ? std::string("below-cut") : spm::to_string(r.status));
+              format_value(cells[k](2)) + "," + status;
       ok += cell_ok ? 1 : 0;
       below_cut += cell_cut ? 1 : 0;
+      ++status_counts[status];
       for (std::size_t i = 0; i < indices.size(); ++i) {
+        // An ok cell has every index; a limit-point or diverged one the load limits (M50, M51).
+        const bool defined = !cell_cut && spm::index_defined(*indices[i], r.status);
         const double value = indices[i]->value(r);
-        if (cell_ok && !std::isfinite(value)) {
+        if (defined && !std::isfinite(value)) {
           throw std::logic_error("a result of an ok cell is not finite");
         }
-        text += "," + (cell_ok ? format_value(value) : std::string());
+        text += "," + (defined ? format_value(value) : std::string());
         if (options.npz) {
-          grid_values[i].push_back(cell_ok ? value : std::nan(""));
+          grid_values[i].push_back(defined ? value : std::nan(""));
         }
       }
       if (options.npz) {
-        grid_status.push_back(static_cast<signed char>(cell_cut ? 3 : static_cast<int>(r.status)));
+        grid_status.push_back(
+            static_cast<signed char>(cell_cut ? spm::kBelowCutCode : static_cast<int>(r.status)));
       }
       text += "\n";
     }
     csv_file << text;
-    if (terminal) {
-      std::fprintf(stderr, "\r%zu / %zu cells", last, total);
-    }
+    bar.update(last);
   }
-  if (terminal) {
-    std::fprintf(stderr, "\r%40s\r", "");
-  }
+  bar.finish(total);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json meta;
@@ -249,11 +259,24 @@ int run_map(const MapOptions& options) {
   meta["indices"] = names;
   nlohmann::json units;
   for (const spm::PoseIndex& field : spm::pose_indices()) {
-    units[field.name] = field.unit;
+    units[field.name] = spm::index_unit(field, request);
   }
   meta["units"] = units;
   meta["cells"] = total;
   meta["ok_cells"] = ok;
+  // Every status of the CSV's column, 0 for those absent (below-cut: with --cut only).
+  nlohmann::json counts;
+  for (const spm::PoseStatus status : spm::pose_statuses()) {
+    counts[spm::to_string(status)] = status_counts[spm::to_string(status)];
+  }
+  counts["below-cut"] = below_cut;
+  meta["status_counts"] = counts;
+  if (request.load_limits) {
+    // The load path's limits (M50, M51): searched up to the cap, located to the tolerance.
+    meta["load_limits"] = {{"cap", spm::kLoadFactorCap},
+                           {"tolerance", spm::kLoadLimitTolerance},
+                           {"linear_tolerance", request.linear_tolerance}};
+  }
   meta["solver"] = options.solver;
   meta["seconds"] = seconds;
   meta["command_line"] = invocation();
@@ -320,7 +343,7 @@ void add_map_command(CLI::App& app, Runner& runner) {
       "deg; for a planar-3rrr design one or two of x, y (m) and phi (deg)), written as PREFIX.csv "
       "(one row per cell, units in the header), PREFIX.json "
       "(metadata) and PREFIX.png (or .svg, .pdf: --format; heat map or curve, unreachable, "
-      "singular and below-cut cells masked, home marked)");
+      "singular, limit-point, diverged and below-cut cells masked, home marked)");
   add_common_options(*command, options->common);
   command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
   command
@@ -350,9 +373,12 @@ void add_map_command(CLI::App& app, Runner& runner) {
   command->add_option("--format", options->format, "picture format: png (default), svg, pdf")
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   command->add_flag("--quiet", options->quiet, "no progress and no summary on stderr");
+  command->add_flag("--progress", options->progress,
+                    "progress on stderr also when it is not a terminal (a line about every 10 s)");
   command->add_flag("--npz", options->npz,
                     "also PREFIX.npz (NumPy): the axes' angles (deg), at_deg, status (int8: 0 ok, "
-                    "1 unreachable, 2 singular, 3 below-cut) and each index shaped like the grid");
+                    "1 unreachable, 2 singular, 3 below-cut, 4 limit-point, 5 diverged) and each "
+                    "index shaped like the grid");
   command->add_option("--out", options->out, "output prefix")->required();
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")
@@ -360,6 +386,7 @@ void add_map_command(CLI::App& app, Runner& runner) {
   add_singularity_threshold_option(*command, options->singularity_threshold,
                                    "cells whose singularity measure (0..1) is below this are "
                                    "masked");
+  add_linear_tolerance_option(*command, options->linear_tolerance);
   command->callback([options, &runner, command] {
     (void)command;
     runner = [options] { return run_map(*options); };

@@ -401,9 +401,15 @@ void bind_spherical_batch(py::module_& m) {
       [](const spm::Design& d, const py::object& poses, const py::object& mode,
          const py::object& solver, const py::object& threads_arg_, const py::object& indices,
          const py::object& wrench, const py::object& threshold, const py::object& point,
-         const py::object& fields) {
+         const py::object& fields, const py::object& linear_tolerance) {
         spm::BatchRequest request;
         request.solver = batch_solver(solver);
+        // linear-valid-load's limit on linear-error (M51), as --linear-tolerance.
+        const char* const fraction = "a fraction in [1e-6, 1]";
+        request.linear_tolerance = number_arg("linear_tolerance", linear_tolerance, fraction);
+        if (!(request.linear_tolerance >= 1e-6 && request.linear_tolerance <= 1.0)) {
+          throw InvalidInput("linear_tolerance", fraction, format_value(request.linear_tolerance));
+        }
         request.indices = flag_arg("indices", indices);
         request.singularity_threshold = threshold_of(threshold);
         request.point = point_of(d, point);
@@ -429,14 +435,25 @@ void bind_spherical_batch(py::module_& m) {
       py::arg("design"), py::arg("poses"), py::arg("mode") = "", py::arg("solver") = "fast",
       py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),
       py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
-      py::arg("fields") = py::none(),
+      py::arg("fields") = py::none(), py::arg("linear_tolerance") = 0.05,
       "K_C and indices for many poses (an (N, 3) array of Z, Y, X in deg), computed without the "
-      "GIL on all threads: a dict of numpy arrays, 'status_code' (int8: 0 ok, 1 unreachable, 2 "
-      "singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and the index columns of `map` (N,), "
-      "NaN where not ok. SI units; indices at the tool point with point='tool'. "
-      "loaded-deflection and linear-error (large displacements under `wrench`, a Newton path "
-      "per pose) only when `fields` names them.");
-  m.attr("STATUS_NAMES") = py::make_tuple("ok", "unreachable", "singular");
+      "GIL on all threads: a dict of numpy arrays, 'status_code' (int8: the codes of "
+      "STATUS_NAMES, 0 ok, 1 unreachable, 2 singular, 4 limit-point, 5 diverged), 'K' (N, 6, 6), "
+      "'theta' (N, legs, deg) and the index columns of `map` (N,), NaN where not given (every "
+      "index at ok poses, the load limits also at limit-point and diverged ones). SI units; "
+      "indices at the tool point with point='tool'. The large-displacement indices "
+      "(loaded-deflection, linear-error, critical-load, critical-load-bounded, "
+      "linear-valid-load: a Newton path per pose under `wrench`; linear-valid-load within "
+      "`linear_tolerance`) only when `fields` names them.");
+  // The status names by code (engine::status_code_names): the Categorical's categories, "" for a
+  // code no status has.
+  {
+    py::list names;
+    for (const std::string& name : engine::status_code_names()) {
+      names.append(name);
+    }
+    m.attr("STATUS_NAMES") = py::tuple(names);
+  }
   m.def(
       "pose_indices",
       [] {

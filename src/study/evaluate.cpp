@@ -109,18 +109,23 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
           const std::vector<engine::PoseResult>& results) {
         for (std::size_t k = 0; k < chunk.size(); ++k) {
           const engine::PoseResult& r = results[k];
-          if (r.status != engine::PoseStatus::ok) {
+          const bool usable = r.status == engine::PoseStatus::ok;
+          if (!usable && !engine::load_not_carried(r.status)) {
             continue;
           }
-          ++ok;
-          const double clearance_value = clearance ? clearance(chunk[k], r) : kNaN;
+          ok += usable ? 1 : 0;
+          const double clearance_value = usable && clearance ? clearance(chunk[k], r) : kNaN;
+          // Each measure over the poses it is given at: every one at the usable poses, the load
+          // limits also at those whose structure does not carry the wrench (M50, M51).
           for (MeasureReduction& m : reductions) {
-            m.reduction.add(pose_value(m.ref, r, clearance_value), first + k);
+            if (m.ref.index == nullptr ? usable : engine::index_defined(*m.ref.index, r.status)) {
+              m.reduction.add(pose_value(m.ref, r, clearance_value), first + k);
+            }
           }
         }
       });
   e.reachable = poses.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(poses.size());
-  if (!reductions.empty() && ok > 0) {
+  if (!reductions.empty() && reductions.front().reduction.count() > 0) {
     // Where the first pose measure (of the objectives, else of the constraints) is worst.
     e.worst_pose = poses[reductions.front().reduction.worst_pose()];
   }
@@ -130,7 +135,7 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
       return property_value(design, m.index, e.reachable);
     }
     MeasureReduction& reduction = reductions[next_reduction++];
-    return ok == 0 ? kNaN : reduction.value();
+    return reduction.reduction.count() == 0 ? kNaN : reduction.value();
   };
 
   for (const Objective& objective : study.objectives) {

@@ -16,6 +16,8 @@
 
 #include "../io/schema_parts.hpp"
 #include "../io/yaml_reader.hpp"
+#include "msa/engine/pose_indices.hpp"
+#include "msa/engine/pose_result.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/input_file.hpp"
@@ -25,6 +27,12 @@
 namespace msa::study {
 
 namespace {
+
+// An index of the large-displacement model (loaded-deflection, linear-error, the load limits).
+bool large_displacement_index(const std::string& name) {
+  const engine::PoseIndex* index = engine::find_pose_index(name);
+  return index != nullptr && engine::needs_large_displacement(*index);
+}
 
 using engine::kMaxWorkspacePoses;
 using io::DesignFileError;
@@ -99,8 +107,7 @@ Measure read_measure(const Reader& reader, const YAML::Node& entry, const std::s
     reader.fail(name_node.Mark(), key + "." + name_key,
                 "not for a " + robot.name + " design: " + robot.no_clearance);
   }
-  if ((m.index == "loaded-deflection" || m.index == "linear-error") &&
-      !robot.has_large_displacement) {
+  if (large_displacement_index(m.index) && !robot.has_large_displacement) {
     reader.fail(name_node.Mark(), key + "." + name_key,
                 "not for a " + robot.name + " design: " + robot.no_large_displacement);
   }
@@ -362,10 +369,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     if (!root || root.IsNull()) {
       reader.fail(YAML::Mark(), "", "the study file is empty; expected a mapping of study keys");
     }
-    reader.mapping(
-        root, "",
-        {"name", "design", "workspace", "mode", "variables", "choices", "objectives", "constraints",
-         "wrench", "wrench_frame", "point", "singularity_threshold", "sweep", "optimize"});
+    reader.mapping(root, "",
+                   {"name", "design", "workspace", "mode", "variables", "choices", "objectives",
+                    "constraints", "wrench", "wrench_frame", "point", "singularity_threshold",
+                    "linear_tolerance", "sweep", "optimize"});
     Study study;
     study.source = source;
     study.name = root["name"] ? reader.text(root["name"], "name", "a name")
@@ -662,7 +669,11 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
       return false;
     };
-    for (const char* loaded : {"deflection", "loaded-deflection", "linear-error"}) {
+    for (const engine::PoseIndex& index : engine::pose_indices()) {
+      const char* loaded = index.name;
+      if (loaded != std::string("deflection") && !large_displacement_index(loaded)) {
+        continue;  // the indices under the load: deflection and the large-displacement ones
+      }
       if (uses(loaded) && !root["wrench"]) {
         reader.fail(root.Mark(), "wrench",
                     std::string("the index '") + loaded +
@@ -689,6 +700,13 @@ Study parse_study(const std::string& text, const std::string& source, const std:
           reader.number(threshold, "singularity_threshold", "- in [0, 1]");
       if (!(study.singularity_threshold >= 0.0 && study.singularity_threshold <= 1.0)) {
         reader.fail(threshold.Mark(), "singularity_threshold", "expected a value in [0, 1]");
+      }
+    }
+    // linear-valid-load's limit on linear-error (M51), as map's --linear-tolerance.
+    if (const YAML::Node tolerance = root["linear_tolerance"]) {
+      study.linear_tolerance = reader.number(tolerance, "linear_tolerance", "- in [1e-6, 1]");
+      if (!(study.linear_tolerance >= 1e-6 && study.linear_tolerance <= 1.0)) {
+        reader.fail(tolerance.Mark(), "linear_tolerance", "expected a fraction in [1e-6, 1]");
       }
     }
     if (const YAML::Node sweep = root["sweep"]) {

@@ -11,6 +11,7 @@
 
 #include "msa/constants.hpp"
 #include "msa/engine/nonlinear.hpp"
+#include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/spm/robot_structure.hpp"
 #include "msa/spm/stiffness.hpp"
@@ -240,6 +241,70 @@ TEST_F(NonlinearCommands, MapLinearErrorIsTheDeflectionCommandsDifference) {
             2)
           .find("large-displacement"),
       std::string::npos);
+}
+
+// The status limit-point and the load limits (docs/model.md, M49-M51) through map, batch and
+// compare: 20 N down at the default design's handle buckles its structure at 20 deg of
+// extension (limit-point, not singular) and not at home (ok); critical-load is given at both,
+// and deflection --nonlinear (ten load steps: another path) carries 1 % below it and stops 1 %
+// above it (exit 3). The three commands agree on the values, statuses and counts.
+TEST_F(NonlinearCommands, LimitPointPosesAndTheLoadLimitsThroughMapBatchAndCompare) {
+  const std::string design = test::quoted(kExamples + "wrist-rehab.yaml");
+  const std::string prefix = (dir_ / "push").string();
+  const std::string load = " --wrench 0,0,-20,0,0,0 --point tool";
+  EXPECT_NE(error("map " + design + " --grid y:-20:0:2 --index linear-valid-load" + load +
+                      " --linear-tolerance 0 --out " + test::quoted(prefix),
+                  2)
+                .find("--linear-tolerance"),
+            std::string::npos);
+  if (test::sanitized()) {
+    return;  // each Newton path of 4 arcs per link takes seconds there (see above)
+  }
+  const test::RunResult map =
+      run("map " + design + " --grid y:-20:0:2 --index critical-load,linear-valid-load" + load +
+          " --out " + test::quoted(prefix));
+  ASSERT_EQ(map.status, 0) << map.err;
+  const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "z (deg),y (deg),x (deg),status,critical-load (N),linear-valid-load (N)");
+  const std::vector<std::string> past = test::csv_cells(lines[1]), home = test::csv_cells(lines[2]);
+  ASSERT_EQ(past[3], "limit-point");
+  ASSERT_EQ(home[3], "ok");
+  const nlohmann::json meta = nlohmann::json::parse(test::read_text(prefix + ".json"));
+  EXPECT_EQ(meta.at("status_counts").at("limit-point"), 1);
+  EXPECT_EQ(meta.at("status_counts").at("ok"), 1);
+  EXPECT_EQ(meta.at("status_counts").at("singular"), 0);
+  EXPECT_EQ(meta.at("load_limits").at("cap"), 100.0);
+  ASSERT_LT(std::stod(home[5]), std::stod(home[4]));
+  ASSERT_LT(std::stod(past[5]), std::stod(past[4]));
+  const auto push = [&](double factor) {
+    return " --orientation 0,-20,0 --wrench 0,0," + format_value(-factor * std::stod(past[4])) +
+           ",0,0,0 --point tool --nonlinear";
+  };
+  EXPECT_EQ(run("deflection " + design + push(0.99)).status, 0);
+  EXPECT_EQ(run("deflection " + design + push(1.01)).status, 3);
+  // batch: the same values (one code path, two outputs), loaded-deflection empty where the
+  // load is not carried, the counts in the summary.
+  const std::string poses = (dir_ / "poses.csv").string();
+  std::ofstream(poses) << "z,y,x\n0,-20,0\n0,0,0\n";
+  const nlohmann::json summary =
+      run_json("batch " + design + " --poses " + test::quoted(poses) + load +
+               " --fields critical-load,loaded-deflection --quiet --out " +
+               test::quoted((dir_ / "k.csv").string()));
+  EXPECT_EQ(summary.at("limit-point"), 1);
+  EXPECT_EQ(summary.at("ok"), 1);
+  const std::vector<std::string> rows = test::lines_of(test::read_text((dir_ / "k.csv").string()));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1], "0,-20,0,limit-point," + past[4] + ",");
+  EXPECT_EQ(test::csv_cells(rows[2])[4], home[4]);
+  // compare: half the workspace does not carry the load; the weakest critical load is the
+  // limit-point pose's, not left out with it.
+  const nlohmann::json rows_json = run_json(
+      "compare " + design + " --workspace y:-20:0:2 --index critical-load" + load + " --json");
+  const nlohmann::json& row = rows_json.at("rows").at(0);
+  EXPECT_EQ(row.at("reachable"), 0.5);
+  EXPECT_EQ(row.at("limit_point"), 0.5);
+  EXPECT_EQ(format_value(row.at("critical-load").at("min").get<double>()), past[4]);
 }
 
 // `fea --nonlinear`'s flags, refused before any ccx run.

@@ -251,6 +251,9 @@ const std::vector<FlagCase> kNumericFlags{
     {"fea " + kFlagDesign + " --orientation 0,0,0 --out f", "--singularity-threshold", "{}"},
     {kFlagCompareCommand, "--quantile", "{}"},
     {kFlagCompareCommand, "--singularity-threshold", "{}"},
+    {"batch " + kFlagDesign + " --poses p.csv --out k.csv", "--linear-tolerance", "{}"},
+    {kFlagMapCommand, "--linear-tolerance", "{}"},
+    {kFlagCompareCommand, "--linear-tolerance", "{}"},
     // Flags taking lists of numbers (TEXT in --help), parsed by parse_number_list.
     {"stiffness " + kFlagDesign, "--orientation", "0,{},0"},
     {"deflection " + kFlagDesign + " --orientation 0,0,0", "--wrench", "1,0,{},0,0,0"},
