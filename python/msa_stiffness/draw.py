@@ -236,6 +236,8 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
     spec = GridSpec(1, len(maps) + (1 if two_d else 0), figure=figure,
                     width_ratios=[1] * len(maps) + ([0.04] if two_d else []))
     image, status_all = None, []
+    grid_axes = {name for name, _ in axes}
+    fixed = [value for name, value in zip("zyx", at) if name not in grid_axes]
     for k, (m, name) in enumerate(zip(maps, labels)):
         panel = figure.add_subplot(spec[0, k])
         data = m[index] * factor
@@ -243,11 +245,11 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
         status_all.append(status.ravel())
         if two_d:
             image = heat_map(panel, axes, data, status, norm, cmap, contours, preset) or image
-            home = mark_home(panel, axes[1][1], axes[0][1])
+            home = mark_home(panel, axes[1][1], axes[0][1], fixed=fixed)
         else:
             curve(panel, axes[0][0], axes[0][1], data, status, limits, log, preset, unit=unit)
             panel.set_ylabel(with_unit(short, unit))
-            home = mark_home(panel, axes[0][1])
+            home = mark_home(panel, axes[0][1], fixed=fixed)
         panel.set_title(wrapped(name, 40), fontsize=10)
     if image is not None:
         bar = figure.colorbar(image, cax=figure.add_subplot(spec[0, -1]))

@@ -264,12 +264,14 @@ def no_cell_text(panel, status, mode=None):
                zorder=10, bbox=dict(facecolor="white", edgecolor="0.3", boxstyle="round"))
 
 
-def mark_home(panel, x_range, y_range=None, unit="deg"):
+def mark_home(panel, x_range, y_range=None, unit="deg", fixed=()):
     """The home pose (all coordinates 0) as a red cross, when inside the grid; returns its
-    handle. `unit`: of the grid's axis (a curve's label) or "" when not all angles."""
+    handle. `unit`: of the grid's axis (a curve's label) or "" when not all angles. `fixed`: the
+    values of the coordinates the grid holds fixed (a map's `at`): unless all are 0, the grid's
+    origin is not home (x = y = 0 at phi = 10 deg) and nothing is marked."""
     inside = min(x_range) <= 0 <= max(x_range) and (y_range is None or
                                                       min(y_range) <= 0 <= max(y_range))
-    if not inside:
+    if not inside or any(value != 0 for value in fixed):
         return None
     if y_range is None:
         return panel.axvline(0, color="red", lw=1, ls=":", zorder=3, label=f"home (0 {unit})")
@@ -455,7 +457,7 @@ def wrench_load(wrench):
 
 
 def plot_map(axes, values, status, title, out, units=None, preset=None, options=None, cut=None,
-             mode=None, load_limits=None):
+             mode=None, load_limits=None, fixed=()):
     """Draws a map into `out` (format by extension).
 
     axes: [(name, 1-D values in deg)] or [(name, values, unit)] (unit "deg" or "m", shown in
@@ -466,8 +468,9 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
     INDICES); preset: a wrist preset (anatomical axis labels); options: the JSON's "plot"
     (ranges in SI, log, contours, cmap); cut: the JSON's "cut"; mode: the working mode (named
     when no cell is reachable); load_limits: the JSON's "load_limits" with "load", the wrench's
-    magnitude (wrench_load): the load limits at the cap are hatched as lower bounds. Returns the
-    (closed) figure, for inspection."""
+    magnitude (wrench_load): the load limits at the cap are hatched as lower bounds; fixed: the
+    values of the coordinates the grid does not vary (fixed_coordinates: the home pose is marked
+    only when they are all 0). Returns the (closed) figure, for inspection."""
     options = options or {}
     # Each axis in display units: angles in deg, lengths (m in the files) in mm.
     axis_units = []
@@ -517,13 +520,13 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
                              contours, preset, mode, axis_units, at_cap)
             if image is not None:
                 colour_bar(figure, image, panel, with_unit(short, unit), index_log)
-            home = mark_home(panel, axes[1][1], axes[0][1], home_unit)
+            home = mark_home(panel, axes[1][1], axes[0][1], home_unit, fixed)
         else:
             (axis, grid), = axes
             curve(panel, axis, grid, data, status, limits, index_log, preset, mode, cut_value,
                   unit, axis_units[0], at_cap)
             panel.set_ylabel(with_unit(short, unit))
-            home = mark_home(panel, grid, unit=home_unit)
+            home = mark_home(panel, grid, unit=home_unit, fixed=fixed)
         panel.set_title(wrapped(label + (" (log scale)" if index_log else ""), 42), fontsize=10)
     if home is not None:
         handles.append(home)
@@ -540,6 +543,16 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
     figure.tight_layout(rect=(0, bottom, 1, 1))
     save(figure, out)
     return figure
+
+
+def fixed_coordinates(meta):
+    """The values of the coordinates a map's grid does not vary (the JSON's `at`, in its files'
+    units; at_deg for maps before `at`), in the robot's coordinate order."""
+    grid_axes = {g["axis"] for g in meta["grid"]}
+    coordinates = meta.get("coordinates")
+    names = [c["name"] for c in coordinates] if coordinates else ["z", "y", "x"]
+    at = meta.get("at", meta.get("at_deg", (0, 0, 0)))
+    return tuple(float(value) for name, value in zip(names, at) if name not in grid_axes)
 
 
 def map_title(meta):
@@ -667,7 +680,7 @@ def main(argv):
         load_limits = dict(load_limits, load=wrench_load(meta["wrench"]))
     plot_map(axes, values, status, title, out, units=units, preset=meta.get("preset"),
              options=meta.get("plot"), cut=meta.get("cut"), mode=meta.get("mode"),
-             load_limits=load_limits)
+             load_limits=load_limits, fixed=fixed_coordinates(meta))
     return 0
 
 

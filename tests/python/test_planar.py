@@ -168,8 +168,9 @@ def test_the_map_picture_of_the_plane_has_its_units(tmp_path):
                     "--quiet"], check=True)
     with open(prefix + ".svg", encoding="utf-8") as f:
         svg = f.read()
-    for expected in ("x (mm)", "y (mm)", "phi = 10 deg", "home (all coordinates 0)",
-                     "translational stiffness (N/mm)"):
+    # At phi = 10 deg the grid's origin is not home: no marker (issue 27, item 15).
+    assert "home (all coordinates 0)" not in svg
+    for expected in ("x (mm)", "y (mm)", "phi = 10 deg", "translational stiffness (N/mm)"):
         assert expected in svg, expected
     meta = json.load(open(prefix + ".json", encoding="utf-8"))
     axes, values, status, _ = plot.read_map(meta, prefix + ".csv")
@@ -194,3 +195,30 @@ def test_a_design_file_read_by_the_other_robots_reader_names_the_robot():
         msa.Design.from_yaml(PLANAR)
     with pytest.raises(msa.DesignError, match="key 'robot': missing required key"):
         msa.PlanarDesign.from_yaml(os.path.join(EXAMPLES, "wrist-rehab.yaml"))
+
+
+def test_the_home_marker_is_drawn_only_where_the_grid_holds_home(tmp_path, monkeypatch):
+    """Issue 27, item 15: a planar map over x, y at phi = 10 deg marked its origin 'home (all
+    coordinates 0)', a pose that is not home; the marker needs the fixed coordinates at 0."""
+    figures = []
+    monkeypatch.setattr(plot, "save", lambda figure, out: figures.append(figure))
+
+    def home_labels(at):
+        prefix = str(tmp_path / ("map-" + at.replace(",", "_")))
+        subprocess.run([CLI, "map", PLANAR, "--grid", "x:-0.02:0.02:5,y:-0.02:0.02:5", "--at",
+                        at, "--index", "effective-trans-stiffness", "--out", prefix],
+                       check=True, capture_output=True)
+        with open(prefix + ".json", encoding="utf-8") as f:
+            assert plot.fixed_coordinates(json.load(f)) == (float(at.split(",")[2]),)
+        assert plot.main(["plot", prefix + ".json"]) == 0
+        figure = figures.pop()
+        labels = [t.get_text() for legend in figure.legends for t in legend.get_texts()]
+        crosses = [line for panel in figure.axes for line in panel.get_lines()
+                   if line.get_marker() == "+"]
+        return [label for label in labels if label.startswith("home")], crosses
+
+    labels, crosses = home_labels("0,0,10")
+    assert labels == [] and crosses == []
+    labels, crosses = home_labels("0,0,0")
+    assert labels == ["home (all coordinates 0)"] and len(crosses) == 1
+    assert list(crosses[0].get_xdata()) == [0] and list(crosses[0].get_ydata()) == [0]
