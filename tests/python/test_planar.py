@@ -186,7 +186,8 @@ def test_the_map_picture_of_the_plane_has_its_units(tmp_path):
                    check=True)
     with open(curve + ".svg", encoding="utf-8") as f:
         svg = f.read()
-    for expected in ("phi (deg)", "x = 20 mm, y = 0 mm", "home (0 deg)"):
+    assert "home (0 deg)" not in svg  # phi = 0 at x = 20 mm is not home
+    for expected in ("phi (deg)", "x = 20 mm, y = 0 mm"):
         assert expected in svg, expected
 
 
