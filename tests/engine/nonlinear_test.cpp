@@ -589,17 +589,22 @@ TEST(Nonlinear, BadRequestsAreRefused) {
 
 // The textbook check of a curved element at large deflection (Bathe and Bolourchi 1979, and
 // Simo and Vu-Quoc 1986, Cardona and Geradin 1988 after them): a 45 deg arc of radius 100 in
-// the x-y plane, clamped at the origin, a 1 x 1 section (A = 1, I = 1/12, J = 1/6), E = 1e7,
-// G = 5e6 (shear factor 1.2), 8 elements (here exact arcs, M9, each co-rotational), loaded at
+// the x-y plane, clamped at the origin, a 1 x 1 section (A = 1, I = 1/12), E = 1e7, G = 5e6
+// (shear factor 1.2), 8 elements (here exact arcs, M9, each co-rotational), loaded at
 // its tip by 600 out of the plane. The published tip positions are (47.2, 15.9, 53.4) (Bathe
 // and Bolourchi), (47.23, 15.79, 53.37) (Simo and Vu-Quoc) and, converged with shear,
 // (47.06, 15.57, 53.58): within 0.5 of each, about 0.8 % of the tip's 63 units of travel. The
-// linear solution (z = 98, no inward motion) is far outside.
+// linear solution (z = 98, no inward motion) is far outside. The torsion constant is the
+// square's Saint-Venant constant (M6: 0.1406, GJ = 7.03e5), as the references' GJ = 705,000
+// (Simo and Vu-Quoc: 0.141 G), not the polar moment 1/6 (GJ = 8.33e5, 18 % stiffer in torsion)
+// an earlier version of this test used.
 TEST(Nonlinear, TheBatheBolourchiBendReachesItsPublishedTipPosition) {
   const double radius = 100.0;
-  const CurvedBeam whole = make_curved_beam(
-      radius, kPi / 4.0, custom_section(1.0, 1.0 / 12.0, 1.0 / 12.0, 1.0 / 6.0, 1.2),
-      make_material(1e7, 0.0), BeamTheory::timoshenko);
+  const double J = rectangle_torsion_constant(1.0, 1.0);
+  ASSERT_NEAR(J, 0.1406, 1e-4);  // M6 for a square
+  const CurvedBeam whole =
+      make_curved_beam(radius, kPi / 4.0, custom_section(1.0, 1.0 / 12.0, 1.0 / 12.0, J, 1.2),
+                       make_material(1e7, 0.0), BeamTheory::timoshenko);
   constexpr int kElements = 8;
   CurvedBeam piece = whole;
   piece.arc_angle = whole.arc_angle / kElements;
