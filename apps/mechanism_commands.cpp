@@ -238,7 +238,10 @@ void print_nodes(std::ostream& out, const engine::Structure& s, const std::vecto
 int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string& output,
                                const Vector6d& wrench, const Vector6d& linear,
                                const NonlinearRequest& request, bool json) {
-  const engine::NonlinearSolution solution = solve_or_explain(mechanism.structure, wrench, request);
+  // No hint: the robots' (--curve, map --index critical-load) does not apply to a mechanism file,
+  // and the message already names the critical load and the last stable state.
+  const engine::NonlinearSolution solution =
+      solve_or_explain(mechanism.structure, wrench, request, "");
   const engine::Structure& s = mechanism.structure;
   std::vector<Vector6d> nodes;
   for (int k = 0; k < s.node_count(); ++k) {

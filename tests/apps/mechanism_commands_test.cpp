@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -161,6 +162,37 @@ TEST_F(MechanismCommands, SingularStiffnessNamesTheFreeMotion) {
   // A definite K has no free motions.
   EXPECT_FALSE(run_json("stiffness --json " + test::quoted(kExamples + "mechanisms/delta.yaml"))
                    .contains("free_motions"));
+}
+
+// A mechanism that buckles before the wrench: exit 3 naming the critical load, and no pointer to
+// the robots' --curve or critical-load index (refused for mechanism files). A steel column of 10
+// mm diameter, 0.3 m long in 6 beams, fixed at n0 and pushed along its axis at n6: Euler's
+// fixed-free load pi^2 E I / (4 L^2) = 2.69 kN, so 5 kN is not carried. 2 %: the 6 co-rotational
+// beams' discretisation error (measured 0.5 %; one beam gives 3 E I / L^2, 22 % high), the
+// path's bisection locates the limit to 1e-3 of the load (M46).
+TEST_F(MechanismCommands, AnUncarriedWrenchPointsToNothingAMechanismLacks) {
+  const std::string column = (dir_ / "column.yaml").string();
+  {
+    std::ofstream file(column);
+    file << "kind: mechanism\nground: n0\noutput: n6\nnodes:\n";
+    for (int k = 0; k <= 6; ++k) {
+      file << "  n" << k << ": [" << 0.05 * k << ", 0, 0]\n";
+    }
+    file << "elements:\n";
+    for (int k = 0; k < 6; ++k) {
+      file << "  - {type: beam, from: n" << k << ", to: n" << k + 1
+           << ", section: {shape: circle, diameter: 10 mm}, material: {E: 200 GPa, nu: 0.3}}\n";
+    }
+  }
+  const std::string message =
+      error("deflection " + test::quoted(column) + " --wrench -5000,0,0,0,0,0 --nonlinear", 3);
+  const std::string critical = "a critical load of ";
+  const std::size_t at = message.find(critical);
+  ASSERT_NE(at, std::string::npos) << message;
+  const double euler = kPi * kPi * 200e9 * (kPi * std::pow(0.01, 4) / 64.0) / (4.0 * 0.3 * 0.3);
+  EXPECT_NEAR(std::stod(message.substr(at + critical.size())), euler, 0.02 * euler) << message;
+  EXPECT_EQ(message.find("--curve"), std::string::npos) << message;
+  EXPECT_EQ(message.find("critical-load"), std::string::npos) << message;
 }
 
 TEST_F(MechanismCommands, BadUsesExit2WithOneLine) {
