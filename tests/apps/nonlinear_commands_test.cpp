@@ -3,8 +3,10 @@
 // refused where they do not apply.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -305,6 +307,59 @@ TEST_F(NonlinearCommands, LimitPointPosesAndTheLoadLimitsThroughMapBatchAndCompa
   EXPECT_EQ(row.at("reachable"), 0.5);
   EXPECT_EQ(row.at("limit_point"), 0.5);
   EXPECT_EQ(format_value(row.at("critical-load").at("min").get<double>()), past[4]);
+}
+
+// A study's load limits (docs/design-studies.md): critical-load over min is taken over the
+// limit-point poses too (the weakest ones), so a sweep's value for the base design is the least
+// critical load of map's CSV over the same grid (limit-point and ok cells), and the key
+// linear_tolerance is checked with its file:line:column.
+TEST_F(NonlinearCommands, AStudysCriticalLoadIsTheMapsWeakestPose) {
+  const std::filesystem::path study = dir_ / "push.yaml";
+  const auto write_study = [&](const std::string& tolerance) {
+    std::ofstream(study) << "design: " << kExamples << "wrist-rehab.yaml\n"
+                         << "workspace: {grid: \"y:-40:0:2,x:0:0:1\"}\n"
+                         << "mode: \"+++\"\npoint: tool\nwrench: [0, 0, -20, 0, 0, 0]\n"
+                         << "linear_tolerance: " << tolerance << "\n"
+                         << "variables: {proximal.section.radial: [10 mm, 12 mm]}\n"
+                         << "objectives:\n  - {maximize: critical-load, over: min}\n"
+                         << "sweep: {method: grid, points: 2}\n";
+  };
+  write_study("2");
+  const std::string line = error(
+      "sweep " + test::quoted(study.string()) + " --out " + test::quoted((dir_ / "s").string()), 2);
+  EXPECT_NE(line.find("push.yaml:6:19:"), std::string::npos) << line;
+  EXPECT_NE(line.find("linear_tolerance"), std::string::npos) << line;
+  if (test::sanitized()) {
+    return;  // Newton paths of 4 arcs per link take seconds there
+  }
+  write_study("0.05");
+  const test::RunResult sweep = run("sweep " + test::quoted(study.string()) + " --out " +
+                                    test::quoted((dir_ / "s").string()));
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const std::vector<std::string> designs =
+      test::lines_of(test::read_text((dir_ / "s" / "designs.csv").string()));
+  ASSERT_GE(designs.size(), 2u);
+  const std::vector<std::string> header = test::csv_cells(designs[0]);
+  const std::size_t column =
+      std::find(header.begin(), header.end(), "critical-load:min") - header.begin();
+  ASSERT_LT(column, header.size());
+  const std::string prefix = (dir_ / "m").string();
+  const test::RunResult map = run("map " + test::quoted(kExamples + "wrist-rehab.yaml") +
+                                  " --grid y:-40:0:2 --index critical-load --wrench 0,0,-20,0,0,0"
+                                  " --point tool --quiet --out " +
+                                  test::quoted(prefix));
+  ASSERT_EQ(map.status, 0) << map.err;
+  double least = 1e300;
+  std::size_t limit_points = 0;
+  for (const std::string& row : test::lines_of(test::read_text(prefix + ".csv"))) {
+    const std::vector<std::string> cells = test::csv_cells(row);
+    if (cells[3] == "ok" || cells[3] == "limit-point") {
+      least = std::min(least, std::stod(cells[4]));
+      limit_points += cells[3] == "limit-point" ? 1 : 0;
+    }
+  }
+  ASSERT_GT(limit_points, 0u);  // y = -40 or 0: the weakest must be one that buckles
+  EXPECT_EQ(std::stod(test::csv_cells(designs[1])[column]), least);
 }
 
 // `fea --nonlinear`'s flags, refused before any ccx run.
