@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 add_library(msa_cli STATIC
   command_line.cpp
   cli_common.cpp
+  progress.cpp
   stiffness_command.cpp
   deflection_command.cpp
   ik_command.cpp

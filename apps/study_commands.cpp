@@ -16,6 +16,7 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "commands.hpp"
 #include "msa/errors.hpp"
@@ -27,6 +28,7 @@
 #include "msa/sys/directory_lock.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
+#include "progress.hpp"
 
 namespace msa::cli {
 
@@ -35,7 +37,7 @@ namespace {
 struct StudyOptions {
   std::string study_path, out;
   int threads = 0;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, progress = false, force = false;
   int top = 5;
   std::optional<std::string> seed, evaluations;  // checked by parse_count
 };
@@ -221,13 +223,37 @@ class OutputDirectory {
   std::optional<sys::DirectoryLock> lock_;
 };
 
-std::function<void(std::size_t)> progress_bar(bool enabled, std::size_t total, const char* what) {
-  if (!enabled) {
-    return {};
+// The longest run a study command starts without --force, s (docs/design-studies.md,
+// "Estimates"); MSA_ESTIMATE_LIMIT_SECONDS overrides it (tests).
+double estimate_limit() {
+  const char* text = std::getenv("MSA_ESTIMATE_LIMIT_SECONDS");
+  return text != nullptr ? std::strtod(text, nullptr) : 3600.0;
+}
+
+// Before a long run: "sweep: 390,625 designs x 7,701 poses: about 40 min on 2 threads" from the
+// seconds `pilot` took for `done` of `total` designs, on stderr unless --quiet; above
+// estimate_limit() a UsageError naming --force (exit 2) unless it is given.
+void check_estimate(const StudyOptions& options, const study::Study& s, const char* what,
+                    const char* unit, std::size_t total, std::size_t done, double pilot) {
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const double estimate =
+      pilot / static_cast<double>(std::max<std::size_t>(done, 1)) * static_cast<double>(total);
+  const std::string size = with_thousands(total) + " " + unit + " x " +
+                           with_thousands(s.workspace.poses.size()) + " poses";
+  const std::string text = "about " + about_duration(estimate) + " on " + std::to_string(threads) +
+                           (threads == 1 ? " thread" : " threads");
+  if (!options.quiet) {
+    std::fprintf(stderr, "%s: %s: %s\n", what, size.c_str(), text.c_str());
   }
-  return [total, what](std::size_t done) {
-    std::fprintf(stderr, "\r%s: %zu / %zu designs", what, done, total);
-  };
+  const double limit = estimate_limit();
+  if (estimate > limit && !options.force) {
+    throw UsageError("--force: the " + std::string(what) + " of " + size + " would take " + text +
+                     " (from " + with_thousands(done) + " timed), above the " +
+                     about_duration(limit) +
+                     " a run takes without --force; give --force to run it, or fewer " + unit);
+  }
 }
 
 int run_sweep(const StudyOptions& options) {
@@ -242,22 +268,23 @@ int run_sweep(const StudyOptions& options) {
   std::ostream& json_file = outputs.open(json, "--out");
   const std::string png_temporary = outputs.reserve(png, "--out");
   const std::size_t total = study::sweep_size(s);
-  const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
   const auto start = std::chrono::steady_clock::now();
   // Designs in blocks: each block's rows go to designs.csv, only the best `top` (and the best of
-  // all, feasible or not) stay in memory (docs/reliability.md, "Bounds").
+  // all, feasible or not) stay in memory (docs/reliability.md, "Bounds"). The first block is a
+  // pilot of one design per thread, timed for the estimate (check_estimate), and kept.
   const std::vector<double> hypercube = study::sweep_hypercube(s);
-  const std::function<void(std::size_t)> bar = progress_bar(terminal, total, "sweep");
+  const std::size_t pilot = std::min<std::size_t>(
+      total, options.threads > 0 ? static_cast<std::size_t>(options.threads)
+                                 : std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<study::DesignRecord> first_block =
+      study::sweep(s, 0, pilot, options.threads, {}, hypercube);
+  check_estimate(options, s, "sweep", "designs", total, pilot,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  ProgressPrinter bar(progress_mode(options.quiet, options.progress), "sweep", total, "designs");
   std::vector<study::DesignRecord> records;  // the best so far, in order of merit
   std::size_t feasible = 0;
   write_records(csv_file, s, {});
-  for (std::size_t first = 0; first < total; first += kSweepBlock) {
-    const std::size_t last = std::min(total, first + kSweepBlock);
-    const std::function<void(std::size_t)> block_progress =
-        bar ? std::function<void(std::size_t)>([&](std::size_t done) { bar(first + done); })
-            : std::function<void(std::size_t)>();
-    std::vector<study::DesignRecord> block =
-        study::sweep(s, first, last, options.threads, block_progress, hypercube);
+  const auto absorb = [&](std::vector<study::DesignRecord>& block) {
     write_records(csv_file, s, block, false);
     for (study::DesignRecord& r : block) {
       feasible += r.evaluation.feasible ? 1 : 0;
@@ -265,14 +292,19 @@ int run_sweep(const StudyOptions& options) {
     }
     // Stable: of equal designs the earlier stays first, as in one sort of every design.
     std::stable_sort(records.begin(), records.end(),
-                     [&](const study::DesignRecord& a, const study::DesignRecord& b) {
-                       return study::better(s, a.evaluation, b.evaluation);
+                     [&](const study::DesignRecord& x, const study::DesignRecord& y) {
+                       return study::better(s, x.evaluation, y.evaluation);
                      });
     records.resize(std::min<std::size_t>(records.size(), static_cast<std::size_t>(options.top)));
+  };
+  absorb(first_block);
+  for (std::size_t first = pilot; first < total; first += kSweepBlock) {
+    const std::size_t last = std::min(total, first + kSweepBlock);
+    std::vector<study::DesignRecord> block =
+        study::sweep(s, first, last, options.threads, bar.callback(first), hypercube);
+    absorb(block);
   }
-  if (terminal) {
-    std::fprintf(stderr, "\r%60s\r", "");
-  }
+  bar.finish(total);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<std::size_t> order(records.size());
@@ -438,16 +470,9 @@ int run_optimize(const StudyOptions& options) {
   }
   OutputDirectory directory(options.out);
   const std::string& dir = directory.path();
-  const bool terminal = ::isatty(STDERR_FILENO) == 1 && !options.quiet;
-  const auto start = std::chrono::steady_clock::now();
-  const study::OptimizeResult result = study::optimize(
-      s, options.threads, progress_bar(terminal, s.optimize.evaluations, "optimize"));
-  if (terminal) {
-    std::fprintf(stderr, "\r%60s\r", "");
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // The base design as written, for comparison ("how much better than the default").
+  // The base design as written, for comparison ("how much better than the default"), first: its
+  // evaluation, one design's, times the estimate (check_estimate).
+  const auto pilot_start = std::chrono::steady_clock::now();
   study::EvaluationBuffers buffers;
   study::DesignRecord baseline;
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
@@ -455,6 +480,16 @@ int run_optimize(const StudyOptions& options) {
         study::to_file_units(*s.variables[i].key, s.variables[i].key->get(s.bases.front())));
   }
   baseline.evaluation = study::evaluate_design(s, s.bases.front(), options.threads, buffers);
+  check_estimate(
+      options, s, "optimize", "evaluations", s.optimize.evaluations, 1,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - pilot_start).count());
+  const auto start = std::chrono::steady_clock::now();
+  ProgressPrinter bar(progress_mode(options.quiet, options.progress), "optimize",
+                      s.optimize.evaluations, "evaluations");
+  const study::OptimizeResult result = study::optimize(s, options.threads, bar.callback());
+  bar.finish(result.evaluations);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   sys::OutputFiles outputs;
   outputs.add_input(options.study_path, "STUDY");
@@ -610,7 +645,12 @@ void add_study_options(CLI::App& command, StudyOptions& options) {
   command.add_option("--threads", options.threads, "threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   command.add_flag("--json", options.json, "machine-readable summary on stdout");
-  command.add_flag("--quiet", options.quiet, "no progress and no file list on stderr");
+  command.add_flag("--quiet", options.quiet,
+                   "no estimate, progress or file list on stderr (a refusal still is)");
+  command.add_flag("--progress", options.progress,
+                   "progress on stderr also when it is not a terminal (a line about every 10 s)");
+  command.add_flag("--force", options.force,
+                   "run even when the estimate is above 1 h (docs/design-studies.md)");
 }
 
 }  // namespace

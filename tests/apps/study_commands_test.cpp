@@ -305,6 +305,60 @@ TEST(OptimizeCommand, SaysWhetherTheBaseDesignIsFeasible) {
   EXPECT_NE(ok.out.find("the base design is feasible\n"), std::string::npos) << ok.out;
 }
 
+// Issue 27, item 11: before a sweep or an optimisation, an estimate from a timed pilot (one
+// design per thread, or the base design), a refusal naming --force above the limit (lowered here
+// by MSA_ESTIMATE_LIMIT_SECONDS: no design takes a nanosecond), and --progress in a log.
+TEST(StudyCommands, LongRunsAreEstimatedAndRefusedWithoutForce) {
+  const auto dir = test::scratch_directory();
+  const auto study = write(
+      dir / "s.yaml", test::with(small_study(kConstraints), "evaluations: 300", "evaluations: 30"));
+  // Pictures by a stand-in interpreter writing a PNG signature to its last argument (as in
+  // cli_property_test.cpp): their own tests cover them; this keeps the six runs near a second.
+  const std::filesystem::path stub = dir / "python-stub";
+  std::ofstream(stub)
+      << "#!/bin/sh\nfor a; do last=$a; done\nprintf '\\211PNG\\r\\n' > \"$last\"\n";
+  std::filesystem::permissions(stub, std::filesystem::perms::owner_all);
+  const std::string cli =
+      "MSA_STIFFNESS_PYTHON=" + test::quoted(stub.string()) + " " + test::quoted(kCli);
+  const std::string limited = "MSA_ESTIMATE_LIMIT_SECONDS=1e-9 " + cli;
+  for (const char* command : {"sweep", "optimize"}) {
+    SCOPED_TRACE(command);
+    const std::string out = (dir / command).string();
+    const std::string args = std::string(command) + " " + study.string() + " --out " + out;
+    const test::RunResult refused =
+        test::run_program("env", limited + " " + args + " --quiet", dir);
+    const std::string line = test::expect_one_line_error(refused, 2);
+    EXPECT_NE(line.find("--force: the " + std::string(command) + " of "), std::string::npos)
+        << line;
+    EXPECT_NE(line.find(" x 15 poses would take about "), std::string::npos) << line;  // 5 x 3
+    EXPECT_FALSE(std::filesystem::exists(out));  // nothing started, the directory it made gone
+    const test::RunResult forced =
+        test::run_program("env", limited + " " + args + " --force --progress", dir);
+    ASSERT_EQ(forced.status, 0) << forced.err;
+    const std::string count = std::string(command) == "sweep" ? "16 designs" : "30 evaluations";
+    EXPECT_NE(forced.err.find(std::string(command) + ": " + count + " x 15 poses: about "),
+              std::string::npos)
+        << forced.err;
+    EXPECT_NE(forced.err.find(" threads\n"), std::string::npos) << forced.err;
+    // --progress in a log (stderr is a file here): the last line says the count done.
+    const std::string last = std::string(command) == "sweep" ? ": 16 / 16 designs (100.0 %)"
+                                                             : ": 30 / 30 evaluations (100.0 %)";
+    EXPECT_NE(forced.err.find(std::string(command) + last), std::string::npos) << forced.err;
+    // Without --progress a log gets no progress line, and below the limit no --force is needed.
+    const test::RunResult plain = test::run_program("env", cli + " " + args, dir);
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(plain.err.find("(100.0 %)"), std::string::npos) << plain.err;
+  }
+  // map shares the printer: --progress in a log gives its last line.
+  const test::RunResult map = test::run_program(
+      "env",
+      cli + " map " + kExamples + "wrist-rehab.yaml --grid y:-30:30:5,x:-20:20:3 --index " +
+          "effective-rot-stiffness --out " + (dir / "map").string() + " --progress",
+      dir);
+  ASSERT_EQ(map.status, 0) << map.err;
+  EXPECT_NE(map.err.find("map: 15 / 15 cells (100.0 %)"), std::string::npos) << map.err;
+}
+
 TEST(StudyCommands, BadStudiesAndOutputsAreRefused) {
   const auto dir = test::scratch_directory();
   const auto bad = write(dir / "bad.yaml", small_study(kConstraints, "colour: blue\n"));
