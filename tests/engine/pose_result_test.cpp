@@ -108,6 +108,26 @@ TEST(PoseIndices, ASingularStiffnessMakesThePoseSingular) {
   EXPECT_EQ(to_string(PoseStatus::ok), "ok");
 }
 
+// The status codes of the binary outputs (batch's .npy, map's .npz, Python's STATUS_NAMES) are
+// only ever added to: the first three as before, map's below-cut 3, then limit-point and
+// diverged; every status has a code and a distinct name.
+TEST(PoseResult, StatusCodesAreAppendedNeverRenumbered) {
+  EXPECT_EQ(static_cast<int>(PoseStatus::ok), 0);
+  EXPECT_EQ(static_cast<int>(PoseStatus::unreachable), 1);
+  EXPECT_EQ(static_cast<int>(PoseStatus::singular), 2);
+  EXPECT_EQ(kBelowCutCode, 3);
+  EXPECT_EQ(static_cast<int>(PoseStatus::limit_point), 4);
+  EXPECT_EQ(static_cast<int>(PoseStatus::diverged), 5);
+  const std::vector<std::string> names = status_code_names();
+  EXPECT_EQ(names, (std::vector<std::string>{"ok", "unreachable", "singular", "below-cut",
+                                             "limit-point", "diverged"}));
+  for (const PoseStatus status : pose_statuses()) {
+    EXPECT_EQ(names.at(static_cast<std::size_t>(status)), to_string(status));
+    EXPECT_EQ(load_not_carried(status),
+              status == PoseStatus::limit_point || status == PoseStatus::diverged);
+  }
+}
+
 // Every item is evaluated exactly once, in calls of at most `step` items starting at multiples of
 // `step` within each block, whatever the thread count; progress ends at the count.
 TEST(EvaluateInBlocks, CoversEveryItemOnceForAnyThreadCountAndStep) {
