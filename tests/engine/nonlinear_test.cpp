@@ -282,19 +282,25 @@ double hinged_arm_angle(double ratio) {
 
 // A rigid arm of length a on an elastic hinge (spring k about z) under a fixed force F normal to
 // the arm at rest: k phi = F a cos(phi). No flexible element at all: the joint's large-rotation
-// law (M47) and the rigid body's offset (the hinge node is not the body's reference) alone.
+// law (M47) and the rigid body's offset (the hinge node is not the body's reference) alone; the
+// tip (node 2) is the output.
+Structure spring_hinged_arm(double a, double k) {
+  StructureBuilder b;
+  b.add_node(Vector3d(0.1, 0.2, 0.0), "base");
+  b.add_node(Vector3d(0.1, 0.2, 0.0), "arm root");
+  b.add_node(Vector3d(0.1 + a, 0.2, 0.0), "arm tip");
+  b.add_joint(0, 1, revolute_joint(Vector3d::UnitZ(), k), "hinge");
+  b.add_rigid_link(1, 2, "arm");
+  b.ground(0).add_output(2);
+  return b.build();
+}
+
+// The arm of spring_hinged_arm under the force across it.
 TEST(Nonlinear, ASpringHingeTurnsAsItsClosedForm) {
   const double a = 0.3;
   const double k = 50.0;                        // N m/rad
   for (const double ratio : {0.2, 1.0, 3.0}) {  // F a / k
-    StructureBuilder b;
-    b.add_node(Vector3d(0.1, 0.2, 0.0), "base");
-    b.add_node(Vector3d(0.1, 0.2, 0.0), "arm root");
-    b.add_node(Vector3d(0.1 + a, 0.2, 0.0), "arm tip");
-    b.add_joint(0, 1, revolute_joint(Vector3d::UnitZ(), k), "hinge");
-    b.add_rigid_link(1, 2, "arm");
-    b.ground(0).add_output(2);
-    const Structure s = b.build();
+    const Structure s = spring_hinged_arm(a, k);
     Vector6d W = Vector6d::Zero();
     W(1) = ratio * k / a;
     const NonlinearSolution solution = solve_nonlinear(s, W);
@@ -690,14 +696,7 @@ TEST(Nonlinear, ThePathGoesOnPastTheWrenchToItsLimit) {
 TEST(Nonlinear, AWatchedQuantityCrossesWhereItsClosedFormSays) {
   const double a = 0.3;
   const double k = 50.0;
-  StructureBuilder b;
-  b.add_node(Vector3d(0.1, 0.2, 0.0), "base");
-  b.add_node(Vector3d(0.1, 0.2, 0.0), "arm root");
-  b.add_node(Vector3d(0.1 + a, 0.2, 0.0), "arm tip");
-  b.add_joint(0, 1, revolute_joint(Vector3d::UnitZ(), k), "hinge");
-  b.add_rigid_link(1, 2, "arm");
-  b.ground(0).add_output(2);
-  const Structure s = b.build();
+  const Structure s = spring_hinged_arm(a, k);
   const double ratio = 0.2;  // F a / k of the wrench
   Vector6d W = Vector6d::Zero();
   W(1) = ratio * k / a;
