@@ -260,7 +260,8 @@ void add_wrench_frame_option(CLI::App& command, std::string& frame) {
 }
 
 engine::WrenchFrame parse_wrench_frame(const std::string& frame) {
-  return frame == "platform" ? engine::WrenchFrame::platform : engine::WrenchFrame::base;
+  // The option's check admits only the two names.
+  return engine::wrench_frame_named(frame).value_or(engine::WrenchFrame::base);
 }
 
 Vector3d point_in_platform(const spm::Design& design, const std::string& point) {

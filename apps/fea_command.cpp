@@ -157,9 +157,9 @@ int run_planar_fea(const FeaOptions& options) {
   const planar::WorkingMode mode = parse_planar_mode(options.pose.mode, design);
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
-  const fea::Deck deck = fea::calculix_deck(
-      design, pose, mode, mesh_of(options),
-      shape_wrench_of(options, Eigen::AngleAxisd(pose.z(), Vector3d::UnitZ()).matrix()));
+  const fea::Deck deck =
+      fea::calculix_deck(design, pose, mode, mesh_of(options),
+                         shape_wrench_of(options, planar::platform_rotation(pose)));
   const planar::RobotStiffness msa = planar::robot_stiffness(
       design, pose, mode, engine::Solver::dense, options.pose.singularity_threshold);
   FeaComparison c;

@@ -193,9 +193,8 @@ int planar_deflection(const RobotRequest& request) {
   const Loaded loaded = load(request);
   const Vector6d given = parse_wrench(request.wrench);
   // The platform turns by phi about z: a wrench in its axes is (Rz F; Rz M) in the base's.
-  const Vector6d wrench =
-      engine::wrench_in_base(given, parse_wrench_frame(request.wrench_frame),
-                             Eigen::AngleAxisd(loaded.pose.z(), Vector3d::UnitZ()).matrix());
+  const Vector6d wrench = engine::wrench_in_base(given, parse_wrench_frame(request.wrench_frame),
+                                                 planar::platform_rotation(loaded.pose));
   const planar::RobotStiffness result = stiffness_of(request, loaded);
   const Vector6d deflection = spm::platform_deflection(result.K, wrench);
   if (!deflection.allFinite()) {

@@ -322,29 +322,31 @@ void bind_spherical_poses(py::module_& m) {
   m.def(
       "deflection",
       [](const spm::Design& d, const py::object& orientation_arg, const py::object& w,
-         const py::object& mode, const py::object& point) {
+         const py::object& mode, const py::object& point, const py::object& frame) {
         const std::array<double, 3> zyx = zyx_of(orientation_arg);
-        const Vector6d wrench = wrench_of(w);
+        const Matrix3d Q = orientation(zyx);
+        const Vector6d wrench = engine::wrench_in_base(wrench_of(w), wrench_frame_of(frame), Q);
         const Matrix6d K = robot(d, zyx, mode).K;
-        const Vector6d dt = spm::platform_deflection(
-            transport_stiffness(K, orientation(zyx) * point_of(d, point)), wrench);
+        const Vector6d dt =
+            spm::platform_deflection(transport_stiffness(K, Q * point_of(d, point)), wrench);
         return std::vector<double>(dt.data(), dt.data() + 6);
       },
       py::arg("design"), py::arg("orientation"), py::arg("wrench"), py::arg("mode") = "",
-      py::arg("point") = "centre",
-      "Deflection (dp in m of the point, dphi in rad) under the wrench (F in N, M in N m) applied "
-      "at O, or at the tool point with point='tool'.");
+      py::arg("point") = "centre", py::arg("wrench_frame") = "base",
+      "Deflection (dp in m of the point, dphi in rad, base axes) under the wrench (F in N, M in "
+      "N m) applied at O, or at the tool point with point='tool'; the wrench in base axes, or "
+      "in the platform's (turning with the pose) with wrench_frame='platform'.");
   m.def(
       "nonlinear_deflection",
       [](const spm::Design& d, const py::object& orientation_arg, const py::object& w,
          const py::object& mode, const py::object& point, const py::object& steps_arg,
-         const py::object& segments_arg) {
+         const py::object& segments_arg, const py::object& frame) {
         const int steps = static_cast<int>(whole_arg("steps", steps_arg, 1, engine::kMaxLoadSteps));
         const int link_segments =
             static_cast<int>(whole_arg("link_segments", segments_arg, 1, engine::kMaxLinkSegments));
         const std::array<double, 3> zyx = zyx_of(orientation_arg);
-        const Vector6d wrench = wrench_of(w);
         const Matrix3d Q = orientation(zyx);
+        const Vector6d wrench = engine::wrench_in_base(wrench_of(w), wrench_frame_of(frame), Q);
         const spm::RobotStiffness linear = robot(d, zyx, mode);
         spm::RobotStructureOptions options;
         options.link_segments = link_segments;
@@ -364,6 +366,7 @@ void bind_spherical_poses(py::module_& m) {
         out["deflection"] = six(s.output_deflection);
         out["linear_deflection"] = six(spm::platform_deflection(
             transport_stiffness(linear.K, Q * point_of(d, point)), wrench));
+        out["wrench_base"] = six(wrench);
         out["tangent_stiffness"] =
             s.tangent_stiffness ? py::object(matrix(*s.tangent_stiffness)) : py::object(py::none());
         out["tangent_compliance"] = matrix(s.tangent_compliance);
@@ -383,15 +386,18 @@ void bind_spherical_poses(py::module_& m) {
       },
       py::arg("design"), py::arg("orientation"), py::arg("wrench"), py::arg("mode") = "",
       py::arg("point") = "centre", py::arg("steps") = 10, py::arg("link_segments") = 4,
+      py::arg("wrench_frame") = "base",
       "Large displacements (docs/model.md, section 8): the wrench (N, N m, a dead load at O or at "
-      "the tool point with point='tool') followed from zero in load steps of at most 1/`steps` of "
+      "the tool point with point='tool'; in base axes, or in the platform's at the pose with "
+      "wrench_frame='platform', then fixed in space as the path goes) followed from zero in load "
+      "steps of at most 1/`steps` of "
       "it (halved where the path bends), each curved "
       "link in `link_segments` arcs. A dict: status ('converged', 'limit_point' where the "
       "tangent stops being positive definite, or 'diverged'), message, load_factor (of the last "
       "equilibrium), deflection (the point's displacement in m and the rotation vector in rad "
       "there), linear_deflection (as deflection()), tangent_stiffness (6x6 at the point in the "
       "loaded state, None if infinite), tangent_compliance, critical_load_factor (or None), steps "
-      "(load_factor, iterations, residual each).");
+      "(load_factor, iterations, residual each), wrench_base (the wrench in base axes).");
 }
 
 // Many poses (batch) and the table of indices.
@@ -401,7 +407,7 @@ void bind_spherical_batch(py::module_& m) {
       [](const spm::Design& d, const py::object& poses, const py::object& mode,
          const py::object& solver, const py::object& threads_arg_, const py::object& indices,
          const py::object& wrench, const py::object& threshold, const py::object& point,
-         const py::object& fields, const py::object& linear_tolerance) {
+         const py::object& fields, const py::object& linear_tolerance, const py::object& frame) {
         spm::BatchRequest request;
         request.solver = batch_solver(solver);
         // linear-valid-load's limit on linear-error (M51), as --linear-tolerance.
@@ -417,6 +423,7 @@ void bind_spherical_batch(py::module_& m) {
           request.deflection = true;
           request.wrench = wrench_of(wrench);
         }
+        request.wrench_frame = wrench_frame_of(frame);
         const int threads = threads_arg(threads_arg_);
         const spm::BatchPlan plan = spm::make_batch_plan(d);
         const spm::WorkingMode working_mode = mode_of(d, mode);
@@ -436,6 +443,7 @@ void bind_spherical_batch(py::module_& m) {
       py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),
       py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
       py::arg("fields") = py::none(), py::arg("linear_tolerance") = 0.05,
+      py::arg("wrench_frame") = "base",
       "K_C and indices for many poses (an (N, 3) array of Z, Y, X in deg), computed without the "
       "GIL on all threads: a dict of numpy arrays, 'status_code' (int8: the codes of "
       "STATUS_NAMES, 0 ok, 1 unreachable, 2 singular, 4 limit-point, 5 diverged), 'K' (N, 6, 6), "
@@ -444,7 +452,8 @@ void bind_spherical_batch(py::module_& m) {
       "indices at the tool point with point='tool'. The large-displacement indices "
       "(loaded-deflection, linear-error, critical-load, critical-load-bounded, "
       "linear-valid-load: a Newton path per pose under `wrench`; linear-valid-load within "
-      "`linear_tolerance`) only when `fields` names them.");
+      "`linear_tolerance`) only when `fields` names them. `wrench` in base axes, or in each "
+      "pose's platform axes with wrench_frame='platform'.");
   // The status names by code (engine::status_code_names): the Categorical's categories, "" for a
   // code no status has.
   {

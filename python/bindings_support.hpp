@@ -13,10 +13,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "msa/engine/pose_result.hpp"
 #include "msa/errors.hpp"
+#include "msa/sys/text.hpp"
 #include "msa/types.hpp"
 
 namespace msa::python {
@@ -87,6 +90,17 @@ inline Vector6d wrench_of(py::handle value) {
   const std::vector<double> w = numbers_arg("wrench", value, 6, what);
   require_finite_within("wrench", w.data(), 6, 1e9, what);
   return Eigen::Map<const Vector6d>(w.data());
+}
+
+/// "wrench_frame": the axes the wrench is given in, "base" (fixed) or "platform" (turning with
+/// the pose), as --wrench-frame.
+inline engine::WrenchFrame wrench_frame_of(py::handle value) {
+  const char* const what = "base or platform";
+  const std::string name = text_arg("wrench_frame", value, what);
+  if (const std::optional<engine::WrenchFrame> frame = engine::wrench_frame_named(name)) {
+    return *frame;
+  }
+  throw InvalidInput("wrench_frame", what, sys::quoted(name));
 }
 
 inline double threshold_of(py::handle value) {

@@ -177,25 +177,27 @@ void bind_planar(py::module_& m) {
   m.def(
       "deflection",
       [](const planar::Design& d, const py::object& pose, const py::object& w,
-         const py::object& mode, const py::object& point) {
+         const py::object& mode, const py::object& point, const py::object& frame) {
         require_centre(point);
-        const Vector6d wrench = wrench_of(w);
-        const Matrix6d K = planar::robot_stiffness(d, planar_pose_of(pose), planar_mode_of(d, mode),
-                                                   engine::Solver::fast, 1e-6)
-                               .K;
+        const planar::Pose at = planar_pose_of(pose);
+        // The platform turns by phi about z: a platform-frame wrench is (Rz F; Rz M) in base axes.
+        const Vector6d wrench = engine::wrench_in_base(wrench_of(w), wrench_frame_of(frame),
+                                                       planar::platform_rotation(at));
+        const Matrix6d K =
+            planar::robot_stiffness(d, at, planar_mode_of(d, mode), engine::Solver::fast, 1e-6).K;
         const Vector6d dt = engine::output_deflection(K, wrench);
         return std::vector<double>(dt.data(), dt.data() + 6);
       },
       py::arg("design"), py::arg("pose"), py::arg("wrench"), py::arg("mode") = "",
-      py::arg("point") = "centre",
+      py::arg("point") = "centre", py::arg("wrench_frame") = "base",
       "Planar: the deflection of P (dp in m, dphi in rad, base frame) under the wrench (F in N, "
-      "M in N m) at P.");
+      "M in N m) at P, in base axes or, with wrench_frame='platform', the platform's.");
   m.def(
       "batch",
       [](const planar::Design& d, const py::object& poses, const py::object& mode,
          const py::object& solver, const py::object& threads_arg_, const py::object& indices,
          const py::object& wrench, const py::object& threshold, const py::object& point,
-         const py::object& fields) {
+         const py::object& fields, const py::object& frame) {
         require_centre(point);
         engine::BatchRequest request;
         request.solver = planar_solver_of(solver);
@@ -205,6 +207,7 @@ void bind_planar(py::module_& m) {
           request.deflection = true;
           request.wrench = wrench_of(wrench);
         }
+        request.wrench_frame = wrench_frame_of(frame);
         const int threads = threads_arg(threads_arg_);
         const planar::WorkingMode working_mode = planar_mode_of(d, mode);
         return evaluate_pose_batch(
@@ -222,7 +225,7 @@ void bind_planar(py::module_& m) {
       py::arg("design"), py::arg("poses"), py::arg("mode") = "", py::arg("solver") = "fast",
       py::arg("threads") = 0, py::arg("indices") = true, py::arg("wrench") = py::none(),
       py::arg("singularity_threshold") = 1e-6, py::arg("point") = "centre",
-      py::arg("fields") = py::none(),
+      py::arg("fields") = py::none(), py::arg("wrench_frame") = "base",
       "Planar: K_C at P and indices for many poses (an (N, 3) array of x m, y m, phi deg), "
       "computed without the GIL on all threads: the dict of the spherical robot's batch.");
 }

@@ -37,26 +37,34 @@ def ik(design, orientation, mode=""):
     return _np.array(_core.ik(design, orientation, mode))
 
 
-def deflection(design, orientation, wrench, mode="", point="centre"):
+def deflection(design, orientation, wrench, mode="", point="centre", wrench_frame="base"):
     """Deflection (numpy array: dp in m of the point, dphi in rad, base frame) under the wrench
-    (F in N, M in N m) applied at O, or at the design's tool point with point='tool'. For a
-    PlanarDesign, `orientation` is the pose (x m, y m, phi deg) and the wrench acts at P."""
-    return _np.array(_core.deflection(design, orientation, wrench, mode, point))
+    (F in N, M in N m) applied at O, or at the design's tool point with point='tool'. The wrench
+    is in base axes (wrench_frame='base'), or in the platform's axes at the pose
+    (wrench_frame='platform': a push along the forearm whatever the orientation; applied as
+    (Q F; Q M) in base axes, as --wrench-frame). For a PlanarDesign, `orientation` is the pose
+    (x m, y m, phi deg), the wrench acts at P and the platform's axes turn by phi about z."""
+    return _np.array(_core.deflection(design, orientation, wrench, mode, point, wrench_frame))
 
 
 def nonlinear_deflection(design, orientation, wrench, mode="", point="centre", steps=10,
-                         link_segments=4):
+                         link_segments=4, wrench_frame="base"):
     """Large displacements (docs/model.md, section 8; the command line's deflection
     --nonlinear): the wrench (F in N, M in N m, a dead load at O, or at the tool point with
     point='tool') followed from zero in load steps of at most 1/`steps` of it (halved where the
-    path bends, docs/model.md M45), each curved link in `link_segments` arcs. Returns a dict: 'status' ('converged'; 'limit_point' where the tangent stops being
+    path bends, docs/model.md M45), each curved link in `link_segments` arcs. The wrench is in
+    base axes, or in the platform's at the (unloaded) pose with wrench_frame='platform' (as
+    deflection(); a dead load, fixed in space while the platform turns under it). Returns a
+    dict: 'status' ('converged'; 'limit_point' where the tangent stops being
     positive definite; 'diverged'), 'message', 'load_factor' (of the last equilibrium),
     'deflection' (numpy array: the point's displacement in m and the rotation vector in rad,
     base frame), 'linear_deflection' (as deflection()), 'tangent_stiffness' (6x6 in the loaded
     state at the point, None if infinite), 'tangent_compliance', 'critical_load_factor' (or
-    None) and 'steps' (load_factor, iterations, residual each)."""
+    None), 'steps' (load_factor, iterations, residual each) and 'wrench_base' (numpy array:
+    the wrench applied, in base axes)."""
     result = _core.nonlinear_deflection(design, orientation, wrench, mode, point, steps,
-                                        link_segments)
+                                        link_segments, wrench_frame)
+    result["wrench_base"] = _np.array(result["wrench_base"])
     result["deflection"] = _np.array(result["deflection"])
     result["linear_deflection"] = _np.array(result["linear_deflection"])
     return result
@@ -80,7 +88,8 @@ def status_categorical(codes):
 
 
 def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench=None,
-          singularity_threshold=1e-6, point="centre", fields=None, linear_tolerance=0.05):
+          singularity_threshold=1e-6, point="centre", fields=None, linear_tolerance=0.05,
+          wrench_frame="base"):
     """K_C and indices for many poses: `poses` an (N, 3) array of Z, Y, X (deg), or x, y (m)
     and phi (deg) for a PlanarDesign. Runs in C++ on all threads (`threads`=0) without the GIL.
 
@@ -100,7 +109,8 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     wanted (the status is always there): less memory for big batches. The large-displacement
     indices (loaded-deflection, linear-error, critical-load, linear-valid-load: a Newton path
     per pose under `wrench`) are computed only when `fields` names them; linear-valid-load
-    within `linear_tolerance` (map's --linear-tolerance). At limit-point and diverged poses (the
+    within `linear_tolerance` (map's --linear-tolerance). `wrench` is in base axes, or in each
+    pose's platform axes with wrench_frame='platform' (as deflection()). At limit-point and diverged poses (the
     wrench not carried) only the load limits critical-load, critical-load-bounded and
     linear-valid-load are given.
 
@@ -111,7 +121,7 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     # linear_tolerance: the spherical robot's (the planar one has no large-displacement model).
     extra = {} if isinstance(design, PlanarDesign) else {"linear_tolerance": linear_tolerance}
     result = _core.batch(design, poses, mode, solver, threads, indices, wrench,
-                         singularity_threshold, point, fields, **extra)
+                         singularity_threshold, point, fields, wrench_frame=wrench_frame, **extra)
     # The poses as _core read them (validated there: an (N, 3) array of finite numbers).
     pose_array = _np.asarray(poses, dtype=float).reshape(-1, 3)
     names = ("x", "y", "phi") if isinstance(design, PlanarDesign) else ("z", "y", "x")
@@ -196,12 +206,14 @@ def parse_grid(spec, design=None):
 
 
 def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wrench=None,
-        mode="", threads=0, solver="fast", point="centre", linear_tolerance=0.05):
+        mode="", threads=0, solver="fast", point="centre", linear_tolerance=0.05,
+        wrench_frame="base"):
     """Indices over a grid of poses: of orientations (Z, Y, X in deg), or for a PlanarDesign of
     x, y (m) and phi (deg). Returns a dict: 'axes' [(name, values)], 'cells' (cells, 3) (also
     'zyx' for the spherical robot), 'status' (cells,), and each index as an array shaped like the
     grid (first axis along the first grid axis), NaN where not given (every index at ok cells,
-    the load limits also at limit-point and diverged ones); linear_tolerance: as batch's."""
+    the load limits also at limit-point and diverged ones); linear_tolerance and wrench_frame
+    (the wrench's axes: 'base', or 'platform' at each cell): as batch's."""
     _checks.instance("design", design, (Design, PlanarDesign), "a Design or a PlanarDesign")
     planar = isinstance(design, PlanarDesign)
     axes, cells = _core.grid(grid, at, planar, "grid")
@@ -215,7 +227,8 @@ def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wr
     if "deflection" in index and wrench is None:
         raise _checks.value_error("wrench", "a wrench for the index 'deflection'", wrench)
     frame, _ = batch(design, cells, mode=mode, solver=solver, threads=threads, indices=True,
-                     wrench=wrench, point=point, fields=index, linear_tolerance=linear_tolerance)
+                     wrench=wrench, point=point, fields=index, linear_tolerance=linear_tolerance,
+                     wrench_frame=wrench_frame)
     out = {"axes": axes, "cells": cells,
            "status": frame["status"].to_numpy(dtype=object).reshape(shape)}
     if not planar:

@@ -201,11 +201,12 @@ def _ellipsoid_label(kind, load, radii):
 
 
 def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=None,
-            wrench=None, cmap="viridis", contours=0):
+            wrench=None, cmap="viridis", contours=0, wrench_frame="base"):
     """One index of several designs over the same grid, side by side on one scale (a colour bar
     for heat maps, a y range for curves) in one display unit, masked cells hatched by kind.
     log None: a logarithmic scale when the finite values span more than LOG_RATIO (the designs
-    differ by orders of magnitude, which a linear scale would show as one flat colour)."""
+    differ by orders of magnitude, which a linear scale would show as one flat colour).
+    wrench_frame: the axes of `wrench`, as map()'s."""
     designs = _checks.instances("designs", designs, msa.Design, "a non-empty sequence of Designs")
     labels = _checks.texts("labels", labels, "one label (str) per design")
     if len(labels) != len(designs):
@@ -216,7 +217,8 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
     if _checks.text("cmap", cmap, "a matplotlib colour map name") not in matplotlib.colormaps:
         raise _checks.value_error("cmap", "a matplotlib colour map name", cmap)
     _checks.whole("contours", contours, 0, 100)
-    maps = [msa.map(d, grid, at=at, index=(index,), wrench=wrench, mode=mode) for d in designs]
+    maps = [msa.map(d, grid, at=at, index=(index,), wrench=wrench, mode=mode,
+                    wrench_frame=wrench_frame) for d in designs]
     label, short, si_unit = INDICES.get(index, (index, index, ""))
     pooled = np.concatenate([m[index].ravel() for m in maps])
     unit, factor = display_unit(si_unit, pooled)

@@ -67,6 +67,15 @@ std::string to_string(WrenchFrame frame) {
   return frame == WrenchFrame::platform ? "platform" : "base";
 }
 
+std::optional<WrenchFrame> wrench_frame_named(const std::string& name) {
+  for (const WrenchFrame frame : {WrenchFrame::base, WrenchFrame::platform}) {
+    if (name == to_string(frame)) {
+      return frame;
+    }
+  }
+  return std::nullopt;
+}
+
 Vector6d wrench_in_base(const Vector6d& wrench, WrenchFrame frame,
                         const Matrix3d& platform_rotation) {
   if (frame == WrenchFrame::base) {

@@ -73,10 +73,7 @@ void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    const double c = std::cos(pose.z()), s = std::sin(pose.z());
-    Matrix3d R;
-    R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-    engine::fill_pose_indices(request, R, result);
+    engine::fill_pose_indices(request, platform_rotation(pose), result);
   }
 }
 

@@ -30,6 +30,10 @@ Vector3d platform_point_local(const Design& design, int leg) {
   return design.platform_radius * planar_direction(design.platform_angles[leg]);
 }
 
+Matrix3d platform_rotation(const Pose& pose) {
+  return Eigen::AngleAxisd(pose.z(), Vector3d::UnitZ()).matrix();
+}
+
 Vector3d platform_point(const Design& design, int leg, const Pose& pose) {
   return Vector3d(pose.x(), pose.y(), 0.0) +
          design.platform_radius * planar_direction(pose.z() + design.platform_angles[leg]);

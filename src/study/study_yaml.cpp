@@ -649,12 +649,12 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     }
     if (const YAML::Node frame = root["wrench_frame"]) {
       const std::string written = reader.text(frame, "wrench_frame", "base or platform");
-      if (written != "base" && written != "platform") {
+      const std::optional<engine::WrenchFrame> named = engine::wrench_frame_named(written);
+      if (!named) {
         reader.fail(frame.Mark(), "wrench_frame",
                     "expected base or platform (the axes of wrench), got " + sys::quoted(written));
       }
-      study.wrench_frame =
-          written == "platform" ? engine::WrenchFrame::platform : engine::WrenchFrame::base;
+      study.wrench_frame = *named;
     }
     const auto uses = [&](const char* name) {
       for (const Objective& o : study.objectives) {

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ struct SingularityMeasures {
 enum class WrenchFrame { base, platform };
 /// "base", "platform" (the outputs' wrench_frame).
 std::string to_string(WrenchFrame frame);
+/// The frame to_string names `name`; none for another name (each reader words its own error: a
+/// flag, a study key, a Python argument).
+std::optional<WrenchFrame> wrench_frame_named(const std::string& name);
 
 /// What to compute beyond K_C.
 struct BatchRequest {

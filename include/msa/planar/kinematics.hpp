@@ -30,6 +30,9 @@ Vector3d planar_direction(double angle);
 Vector3d base_point(const Design& design, int leg);
 /// C_i in the platform frame, m.
 Vector3d platform_point_local(const Design& design, int leg);
+/// R(phi): the platform frame's orientation in the base, a rotation by phi about z (the axes a
+/// platform-frame wrench turns with, engine::wrench_in_base).
+Matrix3d platform_rotation(const Pose& pose);
 /// C_i = P + R(phi) c_i in the base frame, m.
 Vector3d platform_point(const Design& design, int leg, const Pose& pose);
 
