@@ -470,9 +470,22 @@ int run_optimize(const StudyOptions& options) {
   }
   OutputDirectory directory(options.out);
   const std::string& dir = directory.path();
-  // The base design as written, for comparison ("how much better than the default"), first: its
-  // evaluation, one design's, times the estimate (check_estimate).
+  // The estimate (check_estimate) from a pilot of the study's first sweep designs, one per
+  // thread: designs drawn over the variables' box, as the optimiser's are (the base design alone
+  // is not typical: all its poses reachable, evaluated cold). A sweep design with `mode: any` is
+  // evaluated in every mode, an optimiser's evaluation in one (a subproblem or gene per mode):
+  // each pilot design counts as that many evaluations. Then the base design as written, for
+  // comparison ("how much better than the default").
+  const std::size_t pilot = std::min<std::size_t>(
+      study::sweep_size(s), options.threads > 0
+                                ? static_cast<std::size_t>(options.threads)
+                                : std::max(1u, std::thread::hardware_concurrency()));
   const auto pilot_start = std::chrono::steady_clock::now();
+  study::sweep(s, 0, pilot, options.threads);
+  const std::size_t modes = s.mode ? 1 : s.robot().working_modes(s.bases.front()).size();
+  check_estimate(
+      options, s, "optimize", "evaluations", s.optimize.evaluations, pilot * modes,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - pilot_start).count());
   study::EvaluationBuffers buffers;
   study::DesignRecord baseline;
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
@@ -480,9 +493,6 @@ int run_optimize(const StudyOptions& options) {
         study::to_file_units(*s.variables[i].key, s.variables[i].key->get(s.bases.front())));
   }
   baseline.evaluation = study::evaluate_design(s, s.bases.front(), options.threads, buffers);
-  check_estimate(
-      options, s, "optimize", "evaluations", s.optimize.evaluations, 1,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - pilot_start).count());
   const auto start = std::chrono::steady_clock::now();
   ProgressPrinter bar(progress_mode(options.quiet, options.progress), "optimize",
                       s.optimize.evaluations, "evaluations");

@@ -465,6 +465,43 @@ TEST(PlanarStudyCommands, SweepAndOptimizeTheMachiningRobot) {
   }
 }
 
+// Issue 27, item 10: the default design with middle actuation (coaxial motors: every u_i the
+// same axis, so the rows u_i x v_i of A are dependent wherever the platform is) has no usable
+// pose; compare says so and counts the reachable poses, which `map` of that design counts
+// independently (its status column).
+TEST(CompareCommand, SaysWhenEveryReachablePoseIsSingularForItsActuation) {
+  const auto dir = test::scratch_directory();
+  const std::string grid = "y:-30:30:5,x:-20:20:3";
+  const auto middle =
+      write(dir / "middle.yaml", test::with(test::read_text(kExamples + "wrist-rehab.yaml"),
+                                            "actuation: base ", "actuation: middle "));
+  const test::RunResult map = test::run_program(
+      kCli,
+      "map " + middle.string() + " --grid " + grid + " --index parallel-singularity --out " +
+          (dir / "map").string() + " --format svg --quiet",
+      dir);
+  ASSERT_EQ(map.status, 0) << map.err;
+  std::size_t reachable = 0;
+  const auto lines = test::lines_of(test::read_text(dir / "map.csv"));
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::string status = test::csv_cells(lines[k])[3];
+    EXPECT_NE(status, "ok") << lines[k];
+    reachable += status != "unreachable" ? 1 : 0;
+  }
+  ASSERT_GT(reachable, 0u);
+  const test::RunResult r =
+      test::run_program(kCli,
+                        "compare " + kExamples + "wrist-rehab.yaml --workspace " + grid +
+                            " --actuations --index effective-rot-stiffness",
+                        dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("middle     0 %    no usable pose (" + std::to_string(reachable) +
+                       " reachable, all singular)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("no pose reachable"), std::string::npos) << r.out;
+}
+
 TEST(CompareCommand, OneRowPerDesignModeAndActuation) {
   const auto dir = test::scratch_directory();
   const test::RunResult r =
