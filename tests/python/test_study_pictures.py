@@ -543,6 +543,9 @@ def compare_json(directory, designs=("wrist-rehab", "middle-actuated"),
                         "min": low, "q5": 2 * low, "mean": 5 * scale * (1 + d),
                         "max": 8 * scale * (1 + d), "unit": unit,
                         "worst_pose_zyx_deg": [0.0, 30.0, 25.0]}
+                if row["reachable"] == 0:  # issue 27, item 10: out of reach, or all singular
+                    row.update(unreachable=1.0 if m % 2 == 0 else 0.6,
+                               singular=0.0 if m % 2 == 0 else 0.4)
                 rows.append(row)
     meta = {"rows": rows, "quantile": 5.0, "point": "tool", "poses": 341,
             "workspace": "y:-70:80:31,x:-20:30:11",
@@ -571,7 +574,10 @@ def test_compare_draws_a_bar_per_row_and_stays_readable_with_32_rows(tmp_path):
     assert "(N m/rad)" in rotation.get_xlabel() and "(N/mm)" in translation.get_xlabel()
     assert "larger is better" in rotation.get_title()
     null_rows = sum(1 for row in rows if row["effective-rot-stiffness"] is None)
-    assert [t.get_text() for t in rotation.texts].count("no pose reachable") == null_rows == 8
+    shown = [t.get_text() for t in rotation.texts]
+    assert null_rows == 8 and shown.count("no pose reachable") == 4
+    # 0.4 of 341 poses reachable, every one singular (round(136.4)).
+    assert shown.count("no usable pose (136 reachable, all singular)") == 4
     assert len(rotation.patches) == 32 - null_rows  # a bar per reachable row
     legend = legend_labels(figure)
     assert "mean" in legend and "5 % quantile" in legend
