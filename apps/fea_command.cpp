@@ -56,6 +56,7 @@ struct FeaComparison {
   std::string centre;  // "O" or "P"
   std::string beam_theory;
   nlohmann::json header;
+  std::optional<Vector6d> shape_wrench;  // --wrench in base axes: the deformed shape's load
   fea::FeaResult fea;
   Matrix6d K_msa;
   std::array<std::string, 2> block_names;      // for the table
@@ -95,6 +96,11 @@ int report_fea(const FeaOptions& options, const FeaComparison& c, fea::RunDirect
                           {c.block_json_keys[1] + "_msa", to_json(eig[1][1])}};
     out["deck"] = fea.deck.string();
     out["deformed_shape"] = shape;
+    if (c.shape_wrench) {
+      out["wrench"] = to_json(parse_wrench(options.wrench));
+      out["wrench_frame"] = options.wrench_frame;
+      out["wrench_base"] = to_json(*c.shape_wrench);
+    }
     out["mesh"] = {{"nodes", fea.nodes}, {"elements", fea.elements}, {"type", "C3D20R"}};
     out["ccx_seconds"] = fea.seconds;
     out["msa_beam_theory"] = c.beam_theory;
@@ -157,9 +163,9 @@ int run_planar_fea(const FeaOptions& options) {
   const planar::WorkingMode mode = parse_planar_mode(options.pose.mode, design);
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
-  const fea::Deck deck =
-      fea::calculix_deck(design, pose, mode, mesh_of(options),
-                         shape_wrench_of(options, planar::platform_rotation(pose)));
+  const std::optional<Vector6d> shape_wrench =
+      shape_wrench_of(options, planar::platform_rotation(pose));
+  const fea::Deck deck = fea::calculix_deck(design, pose, mode, mesh_of(options), shape_wrench);
   const planar::RobotStiffness msa = planar::robot_stiffness(
       design, pose, mode, engine::Solver::dense, options.pose.singularity_threshold);
   FeaComparison c;
@@ -167,6 +173,7 @@ int run_planar_fea(const FeaOptions& options) {
   c.centre = "P";
   c.beam_theory = to_string(design.beam_theory);
   c.header = planar_header_json(design, pose, mode, msa.actuated);
+  c.shape_wrench = shape_wrench;
   fea::RunDirectory directory(options.out);
   c.fea = fea::run_calculix(deck, directory, "planar");
   c.K_msa = msa.K;
@@ -330,8 +337,8 @@ int run_fea(const FeaOptions& options) {
   }
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
   // before the pose's verdict (exit 3).
-  const fea::Deck deck =
-      fea::calculix_deck(design, Q, mode, mesh_of(options), shape_wrench_of(options, Q));
+  const std::optional<Vector6d> shape_wrench = shape_wrench_of(options, Q);
+  const fea::Deck deck = fea::calculix_deck(design, Q, mode, mesh_of(options), shape_wrench);
   const spm::RobotStiffness msa = spm::robot_stiffness(design, Q, mode, engine::Solver::dense,
                                                        options.pose.singularity_threshold);
   FeaComparison c;
@@ -339,6 +346,7 @@ int run_fea(const FeaOptions& options) {
   c.centre = "O";
   c.beam_theory = to_string(design.beam_theory);
   c.header = pose_json(design, Q, msa.theta, mode);
+  c.shape_wrench = shape_wrench;
   fea::RunDirectory directory(options.out);
   c.fea = fea::run_calculix(deck, directory);
   c.K_msa = msa.K;

@@ -10,7 +10,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <map>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "msa/engine/nonlinear.hpp"
 #include "msa/io/design_yaml.hpp"
@@ -220,6 +224,87 @@ TEST(Calculix, CommandLine) {
           dir),
       2);
   EXPECT_NE(line.find("rectangle"), std::string::npos) << line;
+}
+
+// The last step's displacements of a .frd (CalculiX's ASCII results: "-1" records of a node
+// number, I10, and three E12.5 values after the DISP header), by node.
+std::map<int, Vector3d> last_displacements(const std::filesystem::path& frd) {
+  std::istringstream in(test::read_text(frd));
+  std::map<int, Vector3d> out;
+  bool disp = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(" -4  DISP", 0) == 0) {
+      disp = true;
+      out.clear();
+    } else if (line.rfind(" -4", 0) == 0 || line.rfind(" -3", 0) == 0) {
+      disp = false;
+    } else if (disp && line.rfind(" -1", 0) == 0 && line.size() >= 49) {
+      out[std::stoi(line.substr(3, 10))] =
+          Vector3d(std::stod(line.substr(13, 12)), std::stod(line.substr(25, 12)),
+                   std::stod(line.substr(37, 12)));
+    }
+  }
+  return out;
+}
+
+// fea --wrench-frame platform at a turned pose: the deformed shape under the wrench in platform
+// axes is CalculiX's shape under the base-frame wrench (Q F; Q M) computed here, and the JSON
+// says both. A coarse mesh (4 elements along, 1 across: 0.6 s of ccx a run).
+TEST(Calculix, APlatformFrameWrenchIsTheBaseFrameWrenchRotated) {
+  const auto dir = test::scratch_directory();
+  const Matrix3d Q = spm::orientation_from_zyx(20 * kDegree, -15 * kDegree, 10 * kDegree);
+  const Vector3d F(1.0, -2.0, -10.0), M(0.3, 0.5, -0.2);
+  Vector6d platform, base;
+  platform << F, M;
+  base << Q * F, Q * M;
+  const auto text = [](const Vector6d& w) {
+    std::ostringstream out;
+    out << std::setprecision(17);
+    for (int k = 0; k < 6; ++k) {
+      out << (k > 0 ? "," : "") << w(k);
+    }
+    return out.str();
+  };
+  const auto command = [&](const std::string& name, const std::string& load) {
+    return test::run_program(
+        MSA_CLI_PATH,
+        "fea " + test::quoted(std::string(MSA_SOURCE_DIR) + "/examples/wrist-rehab.yaml") +
+            " --orientation 20,-15,10 --elements-along 4 --elements-across 1 --json --out " +
+            test::quoted((dir / name).string()) + " " + load,
+        dir);
+  };
+  const test::RunResult first =
+      command("platform", "--wrench-frame platform --wrench " + text(platform));
+  if (first.status == 4 && first.err.find("ccx") != std::string::npos) {
+    GTEST_SKIP() << "CalculiX (ccx) is not installed: " << first.err;
+  }
+  ASSERT_EQ(first.status, 0) << first.err;
+  const test::RunResult second = command("base", "--wrench " + text(base));
+  ASSERT_EQ(second.status, 0) << second.err;
+  const nlohmann::json p = nlohmann::json::parse(first.out), b = nlohmann::json::parse(second.out);
+  EXPECT_EQ(p.at("wrench_frame"), "platform");
+  EXPECT_EQ(b.at("wrench_frame"), "base");
+  Vector6d applied;
+  for (int k = 0; k < 6; ++k) {
+    applied(k) = p.at("wrench_base").at(k).get<double>();
+  }
+  EXPECT_LT((applied - base).norm(), 1e-14 * base.norm());
+  const std::map<int, Vector3d> up = last_displacements(dir / "platform" / "spm.frd");
+  const std::map<int, Vector3d> ub = last_displacements(dir / "base" / "spm.frd");
+  ASSERT_EQ(up.size(), ub.size());
+  ASSERT_GT(up.size(), 100u);
+  double largest = 0.0, difference = 0.0;
+  for (const auto& [node, u] : ub) {
+    largest = std::max(largest, u.cwiseAbs().maxCoeff());
+    difference = std::max(difference, (up.at(node) - u).cwiseAbs().maxCoeff());
+  }
+  // The .frd prints 6 significant digits (half a unit of the 6th: 5e-6 of the largest value);
+  // the two decks' loads agree to their 12 printed digits, the direct solves to rounding.
+  EXPECT_GT(largest, 1e-3);  // a shape, not zeros (its largest component is 21 mm here)
+  EXPECT_LE(difference, 1e-5 * largest) << difference << " m of " << largest << " m";
+  // The frame matters: the unrotated numbers in base axes are another load (38 % of it away).
+  EXPECT_GT((platform - base).norm(), 0.3 * base.norm());
+  std::filesystem::remove_all(dir);
 }
 
 // The output directory as one transaction: the staging directory is inside it, removed with its
