@@ -115,14 +115,6 @@ engine::NonlinearSolution solve_or_explain(const engine::Structure& structure,
   return solution;
 }
 
-RelativeDifference relative_difference(const Vector3d& a, const Vector3d& b) {
-  const double reference = b.norm();
-  if (reference > 0.0) {
-    return {(a - b).norm() / reference, std::abs(a.norm() - reference) / reference};
-  }
-  return a == b ? RelativeDifference{0.0, 0.0} : RelativeDifference{};
-}
-
 nlohmann::json difference_json(const Vector6d& model, const Vector6d& reference) {
   const auto json_of = [](const std::optional<double>& x) {
     return x ? nlohmann::json(*x) : nlohmann::json();

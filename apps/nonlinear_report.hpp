@@ -57,15 +57,9 @@ engine::NonlinearSolution solve_or_explain(const engine::Structure& structure,
                                            const Vector6d& wrench, const NonlinearRequest& request,
                                            const std::string& hint = kUncarriedHint);
 
-/// How far a model's vector is from a reference one, relative to the reference's size:
-/// |a - b| / |b|, which counts a difference of direction as well as of size, and
-/// ||a| - |b|| / |b|, of size only (a linear deflection can be as long as the large-displacement
-/// one and still point elsewhere). Both empty when |b| is zero and a is not (0 when a = b).
-struct RelativeDifference {
-  std::optional<double> direction_and_size;
-  std::optional<double> size;
-};
-RelativeDifference relative_difference(const Vector3d& a, const Vector3d& b);
+/// The two named differences of a model's vector from a reference (msa/engine/nonlinear.hpp).
+using engine::relative_difference;
+using engine::RelativeDifference;
 
 /// The differences of `model` from `reference` (6-vectors, translation then rotation) as JSON:
 /// `translation` and `rotation` (direction and size, the keys fea has always written),

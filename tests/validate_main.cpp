@@ -1,7 +1,8 @@
 // The validation report (docs/validation.md): for the example designs at several poses, the MSA
 // model against the VJM model, the whole-mechanism frame model and CalculiX, with a mesh
 // convergence study. `make validate` regenerates docs/validation.md; `--quick` (run by ctest) does
-// one design and one pose on a coarse mesh.
+// one design and one pose on a coarse mesh; `--large-deflection-only` prints only the section of
+// large deflections (its ccx runs are most of the report's time), to splice into the report.
 #include <unistd.h>
 #include <Eigen/Eigenvalues>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "msa/constants.hpp"
@@ -123,23 +125,38 @@ void large_deflection_rows(const std::string& examples, const fea::MeshOptions& 
       check(nonlinear.status == engine::NonlinearStatus::converged,
             "the large-displacement model short of the load, " + where + ": " + nonlinear.message);
       const Vector6d linear = spm::platform_deflection(K_point, wrench);
-      const auto relative = [&](const Vector6d& model, int at) {
-        return 100.0 * (model.segment<3>(at) - level.deflection.segment<3>(at)).norm() /
-               level.deflection.segment<3>(at).norm();
+      // Both named differences (engine::relative_difference), in %: d of the vectors (direction
+      // and size), s of their magnitudes (size), for the translation (at 0) and the rotation (3).
+      // CalculiX's deflection is never zero here (a nonzero force), so both are given; NaN if not.
+      const auto relative = [&](const Vector6d& model, int at, bool size) {
+        const engine::RelativeDifference r =
+            engine::relative_difference(model.segment<3>(at), level.deflection.segment<3>(at));
+        const std::optional<double>& value = size ? r.size : r.direction_and_size;
+        return value ? 100.0 * *value : std::numeric_limits<double>::quiet_NaN();
       };
-      const double d[4] = {relative(nonlinear.output_deflection, 0),
-                           relative(nonlinear.output_deflection, 3), relative(linear, 0),
-                           relative(linear, 3)};
+      const Vector6d* models[2] = {&nonlinear.output_deflection, &linear};
+      double d[4], s[4];  // nonlinear dp, phi, linear dp, phi
+      for (int k = 0; k < 4; ++k) {
+        d[k] = relative(*models[k / 2], 3 * (k % 2), false);
+        s[k] = relative(*models[k / 2], 3 * (k % 2), true);
+      }
       std::printf(
-          "| %s | %g, %g, %g | %s, %.3g N | %.0f %% | %.2f, %.2f | %.2f, %.2f | %.2f, "
-          "%.2f |\n",
+          "| %s | %g, %g, %g | %s, %.3g N | %.0f %% | %.2f, %.2f | %.2f / %.2f | %.2f / %.2f | "
+          "%.2f / %.2f | %.2f / %.2f |\n",
           c.design.c_str(), c.zyx(0), c.zyx(1), c.zyx(2), c.label.c_str(),
           level.load_factor * force, 100.0 * level.load_factor * 0.2,
           1e3 * level.deflection.head<3>().norm(), level.deflection.tail<3>().norm() / kDegree,
-          d[0], d[1], d[2], d[3]);
+          d[0], s[0], d[1], s[1], d[2], s[2], d[3], s[3]);
       if (csv != nullptr) {
-        std::fprintf(csv, "%s (%s),%.6g,%.6g,%.6g,%.6g,%.6g\n", c.design.c_str(), c.label.c_str(),
-                     100.0 * level.load_factor * 0.2, d[0], d[1], d[2], d[3]);
+        std::fprintf(csv, "%s (%s),%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                     c.design.c_str(), c.label.c_str(), 100.0 * level.load_factor * 0.2, d[0], d[1],
+                     d[2], d[3], s[0], s[1], s[2], s[3]);
+      }
+      // The size's difference never exceeds the vectors' (||a| - |b|| <= |a - b|): both given and
+      // named in that order.
+      for (int k = 0; k < 4; ++k) {
+        check(std::isfinite(d[k] + s[k]) && s[k] <= d[k] * (1.0 + 1e-12),
+              "the size difference beyond the direction-and-size one, " + where);
       }
       // Within the linear validation's bound for CalculiX (+6 %) at every level.
       check(std::isfinite(d[0] + d[1]) && d[0] <= 6.0 && d[1] <= 6.0,
@@ -152,18 +169,70 @@ void large_deflection_rows(const std::string& examples, const fea::MeshOptions& 
   }
 }
 
+// The section of large deflections: its heading, the columns' meaning and the rows.
+void large_deflection_section(const std::string& examples, const fea::MeshOptions& mesh,
+                              const std::filesystem::path& scratch, std::FILE* csv) {
+  std::printf(
+      "\n## Large deflections (CalculiX NLGEOM)\n\n"
+      "`fea --nonlinear` (M48): the same solid model, geometrically nonlinear, its joints kept "
+      "exact at large rotations, a force ramped from zero at a point of the platform (the "
+      "handle, or O). The full force deflects that point by 20 %% of the link radius in the "
+      "linear model; rows at 1 to 20 %%. Columns: CalculiX's displacement |dp| of the point and "
+      "rotation |phi| of the platform; then, for the large-displacement MSA model (4 "
+      "co-rotational arcs per link, M40-M47) and for the linear one, how far the translation dp "
+      "and the rotation vector phi are from CalculiX's, named both ways as `fea --nonlinear` "
+      "prints them: direction and size, |model - CalculiX| / |CalculiX| of the vectors, then "
+      "size, ||model| - |CalculiX|| / |CalculiX| of their magnitudes (a vector as long as "
+      "CalculiX's but pointing elsewhere differs in direction and size only). ![differences "
+      "against load](images/large-deflection.png)\n\n"
+      "| design | pose Z,Y,X (deg) | force | load (of R) | CalculiX \\|dp\\| (mm), \\|phi\\| "
+      "(deg) | nonlinear MSA dp: direction and size / size (%%) | nonlinear MSA phi (%%) | "
+      "linear MSA dp: direction and size / size (%%) | linear MSA phi (%%) |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
+  large_deflection_rows(examples, mesh, scratch, csv);
+}
+
+// The end of a run: the scratch directory removed, the table closed; 1 if a bound was broken.
+int finish(const std::filesystem::path& scratch, std::FILE* csv) {
+  std::filesystem::remove_all(scratch);
+  if (csv != nullptr && std::fclose(csv) != 0) {
+    std::fprintf(stderr, "msa_validate: cannot write the large-deflection table\n");
+    return 4;
+  }
+  return failures == 0 ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false, large_deflection_only = false;
+  const char* csv_path = nullptr;
+  for (int k = 1; k < argc; ++k) {
+    if (std::strcmp(argv[k], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[k], "--large-deflection-only") == 0) {
+      large_deflection_only = true;
+    } else if (std::strcmp(argv[k], "--large-deflection-csv") == 0 && k + 1 < argc) {
+      csv_path = argv[++k];
+    } else {
+      std::fprintf(stderr,
+                   "msa_validate: unknown argument '%s' (expected --quick, "
+                   "--large-deflection-csv FILE, --large-deflection-only)\n",
+                   argv[k]);
+      return 2;
+    }
+  }
   std::FILE* csv = nullptr;
-  if (argc > 2 && std::strcmp(argv[1], "--large-deflection-csv") == 0) {
-    csv = std::fopen(argv[2], "w");
+  if (csv_path != nullptr) {
+    csv = std::fopen(csv_path, "w");
     if (csv == nullptr) {
-      std::fprintf(stderr, "msa_validate: cannot write %s\n", argv[2]);
+      std::fprintf(stderr, "msa_validate: cannot write %s\n", csv_path);
       return 4;
     }
+    // The direction-and-size differences (%) under their first names (the plot reads them),
+    // then the size ones.
     std::fprintf(csv,
                  "case,load_percent_of_radius,nonlinear_translation,nonlinear_rotation,"
-                 "linear_translation,linear_rotation\n");
+                 "linear_translation,linear_rotation,nonlinear_translation_size,"
+                 "nonlinear_rotation_size,linear_translation_size,linear_rotation_size\n");
   }
   const std::string examples = std::string(MSA_SOURCE_DIR) + "/examples/";
   const std::vector<std::string> designs =
@@ -178,6 +247,10 @@ int main(int argc, char** argv) {
   if (quick) {
     mesh.elements_along = 8;
     mesh.elements_radial = mesh.elements_normal = 1;
+  }
+  if (large_deflection_only) {
+    large_deflection_section(examples, mesh, scratch, csv);
+    return finish(scratch, csv);
   }
   std::printf(
       "# Validation report\n\n"
@@ -310,20 +383,7 @@ int main(int argc, char** argv) {
                      fea.seconds);
       }
     }
-    std::printf(
-        "\n## Large deflections (CalculiX NLGEOM)\n\n"
-        "`fea --nonlinear` (M48): the same solid model, geometrically nonlinear, its joints kept "
-        "exact at large rotations, a force ramped from zero at a point of the platform (the "
-        "handle, or O). The full force deflects that point by 20 %% of the link radius in the "
-        "linear model; rows at 1 to 20 %%. Columns: CalculiX's displacement |dp| of the point and "
-        "rotation |phi| of the platform; then |model - CalculiX| / |CalculiX| of the translation "
-        "and of the rotation vector for the large-displacement MSA model (4 co-rotational arcs "
-        "per link, M40-M47) and for the linear one. ![differences against "
-        "load](images/large-deflection.png)\n\n"
-        "| design | pose Z,Y,X (deg) | force | load (of R) | CalculiX \\|dp\\| (mm), \\|phi\\| "
-        "(deg) | "
-        "nonlinear MSA (%%) | linear MSA (%%) |\n|---|---|---|---|---|---|---|\n");
-    large_deflection_rows(examples, mesh, scratch, csv);
+    large_deflection_section(examples, mesh, scratch, csv);
     std::printf(
         "\n## Why they differ\n\n"
         "- VJM and MSA are the same beam model solved by different algebra (bordered system of "
@@ -348,17 +408,14 @@ int main(int argc, char** argv) {
         "- Under large deflections the large-displacement model keeps the linear validation's "
         "difference (the solid model's stiffer joint faces) at every load, while the linear "
         "model drifts: it misses the rotation of the links and of the platform under load, "
-        "so its error grows about in proportion to the deflection. The joints and springs of "
+        "so its error grows about in proportion to the deflection. Most of that error is of "
+        "direction: along the platform axis at 20 %%, the linear dp is 28.53 %% off as a vector "
+        "but 11.98 %% in length, its rotation 56.50 %% and 25.15 %%. The joints and springs of "
         "the NLGEOM model are exact up to the lever springs of the actuators (moment k sin phi "
         "cos phi, 0.2 %% low at 3 deg). The elastic platform is not in the table: CalculiX's "
         "Newton iterations on it stall at 95 %% of the 20 %% load (the rotation node of one "
         "spoke's outer face keeps being corrected by 1e-4 rad), where the MSA model converges "
         "with a positive definite tangent; unexplained so far.\n");
   }
-  std::filesystem::remove_all(scratch);
-  if (csv != nullptr && std::fclose(csv) != 0) {
-    std::fprintf(stderr, "msa_validate: cannot write the large-deflection table\n");
-    return 4;
-  }
-  return failures == 0 ? 0 : 1;
+  return finish(scratch, csv);
 }

@@ -48,7 +48,9 @@ def plot(cases, out):
             panel.plot(load, case["linear_" + part], "--s", color=colour, markersize=4)
         panel.set_title(title)
         panel.set_xlabel("load: linear deflection of the point (% of the link radius)")
-        panel.set_ylabel("|MSA - CalculiX| / |CalculiX| (%)")
+        # The difference of the vectors (direction and size), the table's first number; the
+        # table's second, of the magnitudes only, is smaller (docs/validation.md).
+        panel.set_ylabel("direction and size:\n|MSA - CalculiX| / |CalculiX| (%)")
         panel.set_xlim(0, None)
         panel.set_ylim(0, None)
         panel.grid(True, alpha=0.3)

@@ -966,4 +966,12 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
   return NewtonSolver(structure, wrench, options, work.impl()).run();
 }
 
+RelativeDifference relative_difference(const Vector3d& a, const Vector3d& b) {
+  const double reference = b.norm();
+  if (reference > 0.0) {
+    return {(a - b).norm() / reference, std::abs(a.norm() - reference) / reference};
+  }
+  return a == b ? RelativeDifference{0.0, 0.0} : RelativeDifference{};
+}
+
 }  // namespace msa::engine

@@ -332,6 +332,7 @@ def test_large_deflection_plot_reads_back(tmp_path):
     assert rotation.get_ylim()[0] == 0 and rotation.get_ylim()[1] >= 56.5
     assert translation.get_xlim()[0] == 0 and translation.get_xlim()[1] >= 20
     assert "% of the link radius" in translation.get_xlabel()
+    assert translation.get_ylabel().startswith("direction and size:")  # named, as in the table
     matplotlib.pyplot.close(figure)
     bad = tmp_path / "bad.csv"
     bad.write_text("case,load_percent_of_radius\na,not-a-number\n")

@@ -150,4 +150,15 @@ NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wr
 NonlinearSolution solve_nonlinear(const Structure& structure, const Vector6d& wrench,
                                   const NonlinearOptions& options, NonlinearData& work);
 
+/// How far a model's vector is from a reference one, relative to the reference's size:
+/// |a - b| / |b|, which counts a difference of direction as well as of size, and
+/// ||a| - |b|| / |b|, of size only (a linear deflection can be as long as the large-displacement
+/// one and still point elsewhere). Both empty when |b| is zero and a is not (0 when a = b).
+/// The commands and the validation report print both, named.
+struct RelativeDifference {
+  std::optional<double> direction_and_size;
+  std::optional<double> size;
+};
+RelativeDifference relative_difference(const Vector3d& a, const Vector3d& b);
+
 }  // namespace msa::engine
