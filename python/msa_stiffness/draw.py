@@ -30,8 +30,8 @@ import msa_stiffness as msa  # noqa: E402
 
 from . import _checks  # noqa: E402
 from .plot import (CURVE_MARGIN, INDICES, WRIST_PRESETS, curve, display_unit,  # noqa: E402
-                   figure_legend, heat_map, make_norm, mark_home, mask_legend, number, save,
-                   style_axis, value_range, with_unit, wrapped)
+                   figure_legend, heat_map, load_text, make_norm, mark_home, mask_legend, number,
+                   save, style_axis, value_range, with_unit, wrapped)
 
 COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
 # Joint axes through O: base u, middle w, platform v.
@@ -263,8 +263,10 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
     where = f"the {grid} preset" if preset else grid
     fixed = ", ".join(f"{axis.upper()} = {number(value)}" for axis, value in zip("zyx", at)
                       if axis not in {name for name, _ in axes})
+    # The load (when given) in the axes it was given in, as the map picture's title says it.
+    load = "\n" + load_text(wrench, wrench_frame) if wrench is not None else ""
     figure.suptitle(f"{label}{scale}\nover {where}, working mode {mode or 'default (+ per leg)'}"
-                    + (f", {fixed} deg" if fixed else ""), fontsize=11)
+                    + (f", {fixed} deg" if fixed else "") + load, fontsize=11)
     figure.tight_layout(rect=(0, figure_legend(figure, handles), 1, 1))
     save(figure, out)
     return {"log": log, "limits": limits, "unit": unit}

@@ -448,6 +448,14 @@ def load_cap_cells(name, values, load_limits):
         return np.isfinite(values) & (values >= cap * (1 - 1e-9))
 
 
+def load_text(wrench, frame):
+    """'load F = (..) N, M = (..) N m in FRAME axes': a title's line for a wrench given in the
+    axes of `frame` (base or platform: the outputs' wrench_frame)."""
+    force = ", ".join(number(v) for v in wrench[:3])
+    moment = ", ".join(number(v) for v in wrench[3:])
+    return f"load F = ({force}) N, M = ({moment}) N m in {frame} axes"
+
+
 def wrench_load(wrench):
     """The load's magnitude along the wrench (engine::load_magnitude): its force's, or its
     moment's for a pure moment."""
@@ -587,11 +595,8 @@ def map_title(meta):
     loaded = ("deflection", "loaded-deflection", "linear-error", "critical-load-bounded") + \
         LOAD_LIMITS
     if wrench is not None and any(name in meta["indices"] for name in loaded):
-        force = ", ".join(number(v) for v in wrench[:3])
-        moment = ", ".join(number(v) for v in wrench[3:])
         # The wrench's axes as the map's JSON says (wrench_frame; maps before it: base).
-        frame = meta.get("wrench_frame", "base")
-        lines.append(f"load F = ({force}) N, M = ({moment}) N m in {frame} axes")
+        lines.append(load_text(wrench, meta.get("wrench_frame", "base")))
         lines.append(where)
     elif meta.get("point") == "tool":
         lines.append("indices " + where)

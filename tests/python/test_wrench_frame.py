@@ -115,17 +115,26 @@ def test_planar_deflection_and_batch_turn_the_wrench_by_phi():
     np.testing.assert_allclose(frame["deflection"], expected, rtol=RTOL)
 
 
-def test_draw_compare_passes_the_frame_to_map(tmp_path, monkeypatch):
-    seen = []
-    original = msa.map
+def test_draw_compare_passes_the_frame_to_map_and_says_it(tmp_path, monkeypatch):
+    seen, titles = [], []
+    original_map, original_save = msa.map, draw.save
 
     def spy(*args, **kwargs):
         seen.append(kwargs.get("wrench_frame"))
-        return original(*args, **kwargs)
+        return original_map(*args, **kwargs)
+
+    def saved(figure, out):
+        titles.append(figure._suptitle.get_text())
+        return original_save(figure, out)
     monkeypatch.setattr(msa, "map", spy)
+    monkeypatch.setattr(draw, "save", saved)
     draw.compare([WRIST], ["a"], "y:-10:10:2", "deflection", str(tmp_path / "c.png"),
-                 wrench=tuple(WRENCH), wrench_frame="platform")
+                 wrench=(0, 0, -10, 0, 0.5, 0), wrench_frame="platform")
     assert seen == ["platform"]
+    # The title names the load and its axes, as the map picture's does (plot.load_text).
+    assert titles[0].endswith("\nload F = (0, 0, -10) N, M = (0, 0.5, 0) N m in platform axes")
+    draw.compare([WRIST], ["a"], "y:-10:10:2", "effective-rot-stiffness", str(tmp_path / "s.png"))
+    assert "load" not in titles[1]
 
 
 @pytest.mark.parametrize("value", ["tool", "Platform", ""])
