@@ -230,16 +230,50 @@ double estimate_limit() {
   return text != nullptr ? std::strtod(text, nullptr) : 3600.0;
 }
 
-// Before a long run: "sweep: 390,625 designs x 7,701 poses: about 40 min on 2 threads" from the
-// seconds `pilot` took for `done` of `total` designs, on stderr unless --quiet; above
+int thread_count(const StudyOptions& options) {
+  return options.threads > 0 ? options.threads
+                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// The timed start of a study for its estimate: `rate` designs a second, from the last block.
+struct Pilot {
+  std::size_t done = 0;  ///< designs [0, done) evaluated
+  double rate = 0.0;     ///< designs a second in the last block
+  double seconds = 0.0;  ///< the pilot's own time, part of the run's
+};
+
+// Runs `run(first, last)` over blocks of one design per thread, then twice as many each time,
+// until a block takes kPilotSeconds or `total` is done. The rate is the last block's: the first
+// calls carry one-off costs (threads started, buffers and a robot's plan made) that made an
+// estimate from one design per thread 5000 times too long for a one-pose sweep (11 h for 8 s).
+template <class Run>
+Pilot run_pilot(const StudyOptions& options, std::size_t total, Run&& run) {
+  constexpr double kPilotSeconds = 0.25;
+  Pilot pilot;
+  std::size_t size = static_cast<std::size_t>(thread_count(options));
+  while (pilot.done < total) {
+    const std::size_t count = std::min({size, total - pilot.done, kSweepBlock});
+    const auto start = std::chrono::steady_clock::now();
+    run(pilot.done, pilot.done + count);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    pilot.done += count;
+    pilot.seconds += seconds;
+    pilot.rate = static_cast<double>(count) / std::max(seconds, 1e-9);
+    if (seconds >= kPilotSeconds) {
+      break;
+    }
+    size *= 2;
+  }
+  return pilot;
+}
+
+// Before a long run: "sweep: 390,625 designs x 7,701 poses: about 40 min on 2 threads" for
+// `total` designs (or evaluations) taking `estimate` seconds, on stderr unless --quiet; above
 // estimate_limit() a UsageError naming --force (exit 2) unless it is given.
 void check_estimate(const StudyOptions& options, const study::Study& s, const char* what,
-                    const char* unit, std::size_t total, std::size_t done, double pilot) {
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const double estimate =
-      pilot / static_cast<double>(std::max<std::size_t>(done, 1)) * static_cast<double>(total);
+                    const char* unit, std::size_t total, double estimate) {
+  const int threads = thread_count(options);
   const std::string size = with_thousands(total) + " " + unit + " x " +
                            with_thousands(s.workspace.poses.size()) + " poses";
   const std::string text = "about " + about_duration(estimate) + " on " + std::to_string(threads) +
@@ -250,8 +284,7 @@ void check_estimate(const StudyOptions& options, const study::Study& s, const ch
   const double limit = estimate_limit();
   if (estimate > limit && !options.force) {
     throw UsageError("--force: the " + std::string(what) + " of " + size + " would take " + text +
-                     " (from " + with_thousands(done) + " timed), above the " +
-                     about_duration(limit) +
+                     ", above the " + about_duration(limit) +
                      " a run takes without --force; give --force to run it, or fewer " + unit);
   }
 }
@@ -271,16 +304,8 @@ int run_sweep(const StudyOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // Designs in blocks: each block's rows go to designs.csv, only the best `top` (and the best of
   // all, feasible or not) stay in memory (docs/reliability.md, "Bounds"). The first block is a
-  // pilot of one design per thread, timed for the estimate (check_estimate), and kept.
+  // pilot (run_pilot), timed for the estimate (check_estimate), and kept.
   const std::vector<double> hypercube = study::sweep_hypercube(s);
-  const std::size_t pilot = std::min<std::size_t>(
-      total, options.threads > 0 ? static_cast<std::size_t>(options.threads)
-                                 : std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<study::DesignRecord> first_block =
-      study::sweep(s, 0, pilot, options.threads, {}, hypercube);
-  check_estimate(options, s, "sweep", "designs", total, pilot,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  ProgressPrinter bar(progress_mode(options.quiet, options.progress), "sweep", total, "designs");
   std::vector<study::DesignRecord> records;  // the best so far, in order of merit
   std::size_t feasible = 0;
   write_records(csv_file, s, {});
@@ -297,8 +322,15 @@ int run_sweep(const StudyOptions& options) {
                      });
     records.resize(std::min<std::size_t>(records.size(), static_cast<std::size_t>(options.top)));
   };
-  absorb(first_block);
-  for (std::size_t first = pilot; first < total; first += kSweepBlock) {
+  const Pilot pilot = run_pilot(options, total, [&](std::size_t first, std::size_t last) {
+    std::vector<study::DesignRecord> block =
+        study::sweep(s, first, last, options.threads, {}, hypercube);
+    absorb(block);
+  });
+  check_estimate(options, s, "sweep", "designs", total,
+                 pilot.seconds + static_cast<double>(total - pilot.done) / pilot.rate);
+  ProgressPrinter bar(progress_mode(options.quiet, options.progress), "sweep", total, "designs");
+  for (std::size_t first = pilot.done; first < total; first += kSweepBlock) {
     const std::size_t last = std::min(total, first + kSweepBlock);
     std::vector<study::DesignRecord> block =
         study::sweep(s, first, last, options.threads, bar.callback(first), hypercube);
@@ -470,22 +502,21 @@ int run_optimize(const StudyOptions& options) {
   }
   OutputDirectory directory(options.out);
   const std::string& dir = directory.path();
-  // The estimate (check_estimate) from a pilot of the study's first sweep designs, one per
-  // thread: designs drawn over the variables' box, as the optimiser's are (the base design alone
+  // The estimate (check_estimate) from a pilot of the study's first sweep designs (run_pilot):
+  // designs drawn over the variables' box, as the optimiser's are (the base design alone
   // is not typical: all its poses reachable, evaluated cold). A sweep design with `mode: any` is
   // evaluated in every mode, an optimiser's evaluation in one (a subproblem or gene per mode):
   // each pilot design counts as that many evaluations. Then the base design as written, for
   // comparison ("how much better than the default").
-  const std::size_t pilot = std::min<std::size_t>(
-      study::sweep_size(s), options.threads > 0
-                                ? static_cast<std::size_t>(options.threads)
-                                : std::max(1u, std::thread::hardware_concurrency()));
-  const auto pilot_start = std::chrono::steady_clock::now();
-  study::sweep(s, 0, pilot, options.threads);
   const std::size_t modes = s.mode ? 1 : s.robot().working_modes(s.bases.front()).size();
-  check_estimate(
-      options, s, "optimize", "evaluations", s.optimize.evaluations, pilot * modes,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - pilot_start).count());
+  const Pilot pilot =
+      run_pilot(options, std::min<std::size_t>(study::sweep_size(s), s.optimize.evaluations),
+                [&](std::size_t first, std::size_t last) {
+                  static_cast<void>(study::sweep(s, first, last, options.threads));
+                });
+  check_estimate(options, s, "optimize", "evaluations", s.optimize.evaluations,
+                 pilot.seconds + static_cast<double>(s.optimize.evaluations) /
+                                     (pilot.rate * static_cast<double>(modes)));
   study::EvaluationBuffers buffers;
   study::DesignRecord baseline;
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
