@@ -1023,15 +1023,7 @@ def convergence_figure(report_json):
         line = [Line2D([], [], color="tab:blue", lw=1.8, label=y_meaning)] if found.any() else []
         panel.legend(handles=line + handles, loc="best",
                      fontsize=8.5, framealpha=0.9)
-    title = [f"optimize '{report.get('study', '')}' of {report.get('design', 'the design')}: "
-             f"{report.get('method', '')}, seed {report.get('seed')}"]
-    title.append(_outcome(report, objectives))
-    where = study_where(report, mode=False)
-    if where:
-        title.append(where)
-    title_chars = title_width(figure)
-    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title if line),
-                    fontsize=10)
+    _optimize_title(figure, report, objectives)
     figure.tight_layout()
     return figure
 
@@ -1118,15 +1110,7 @@ def _front_convergence_figure(report, history, objectives):
     figure.legend(handles=handles, loc="lower center", ncol=columns, fontsize=8.5, frameon=False,
                   bbox_to_anchor=(0.5, 0.005))
     legend_height = (0.2 + 0.21 * len(handles)) / figure.get_figheight()
-    title = [f"optimize '{report.get('study', '')}' of {report.get('design', 'the design')}: "
-             f"{report.get('method', '')}, seed {report.get('seed')}",
-             _outcome(report, objectives)]
-    where = study_where(report, mode=False)
-    if where:
-        title.append(where)
-    title_chars = title_width(figure)
-    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title if line),
-                    fontsize=10)
+    _optimize_title(figure, report, objectives)
     figure.tight_layout(rect=(0, legend_height, 1, 1))
     return figure
 
@@ -1145,6 +1129,19 @@ def _baseline_state(report):
         shown.append(f"{v.get('constraint')} {value} ({v.get('bound', 'limit')} "
                      f"{plot.number(float(v.get('limit')))}{unit})")
     return "infeasible: " + (", ".join(shown) or base.get("violated") or "a constraint")
+
+
+def _optimize_title(figure, report, objectives):
+    """The optimisation pictures' title: the study, its method and seed, the outcome, where."""
+    title = [f"optimize '{report.get('study', '')}' of {report.get('design', 'the design')}: "
+             f"{report.get('method', '')}, seed {report.get('seed')}",
+             _outcome(report, objectives)]
+    where = study_where(report, mode=False)
+    if where:
+        title.append(where)
+    title_chars = title_width(figure)
+    figure.suptitle("\n".join(plot.wrapped(line, title_chars) for line in title if line),
+                    fontsize=10)
 
 
 def _baseline_value(report, k):

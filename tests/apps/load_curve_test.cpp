@@ -311,7 +311,9 @@ TEST(LoadCurveStudy, AStudysPlatformFrameWrenchIsTheBaseFrameWrenchRotated) {
     study::parse_study(study_text(F, M, "wrench_frame: hand\n"), "study.yaml", kExamples);
     ADD_FAILURE() << "wrench_frame: hand accepted";
   } catch (const std::exception& error) {
-    EXPECT_NE(std::string(error.what()).find("study.yaml:6:15: key 'wrench_frame'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("study.yaml:6:15: key 'wrench_frame'"),
+              std::string::npos)
+        << error.what();
     EXPECT_NE(std::string(error.what()).find("wrench_frame"), std::string::npos) << error.what();
   }
 }
