@@ -402,7 +402,7 @@ std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, boo
     throw UsageError("--index: expected at least one index name" +
                      (echo_when_empty ? ", got " + sys::quoted(text) : std::string()));
   }
-  return indices;
+  return engine::with_companions(indices);
 }
 
 void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,

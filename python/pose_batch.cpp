@@ -58,8 +58,19 @@ py::dict evaluate_pose_batch(
   const py::ssize_t n = poses.shape(0);
   // The outputs are numpy arrays filled without the GIL. `fields` limits them: less memory.
   const std::vector<engine::PoseIndex>& table = engine::pose_indices();
+  const auto named = [&](const std::string& name) {
+    return std::find(fields->begin(), fields->end(), name) != fields->end();
+  };
+  // A critical load comes with its flag (engine::companion_index), asked or not.
   const auto wanted = [&](const std::string& name) {
-    return !fields || std::find(fields->begin(), fields->end(), name) != fields->end();
+    if (!fields || named(name)) {
+      return true;
+    }
+    const engine::PoseIndex* index = engine::find_pose_index(name);
+    return index != nullptr && std::any_of(fields->begin(), fields->end(), [&](const auto& f) {
+             const engine::PoseIndex* asked = engine::find_pose_index(f);
+             return asked != nullptr && engine::companion_index(*asked) == index;
+           });
   };
   if (fields) {
     for (const std::string& name : *fields) {

@@ -71,7 +71,8 @@ MASKS = {
 # the load limits' values, drawn under the hatch (no face).
 LOAD_NOT_CARRIED = ("limit-point", "diverged")
 # Cells whose load limit is the search's cap (a lower bound: no limit point below it).
-AT_CAP = dict(face="white", hatch="++", label="no limit point up to {cap} x the load")
+AT_CAP = dict(face="white", hatch="++",
+              label="a lower bound: no limit point up to {cap} x the load (or the path stopped)")
 # The indices of the load path's limits, in N or N m (M50, M51).
 LOAD_LIMITS = ("critical-load", "linear-valid-load")
 HATCH_COLOUR = "0.3"
@@ -492,7 +493,10 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
         axis_units.append(unit)
     axes = shown
     home_unit = axis_units[0] if all(u == "deg" for u in axis_units) or len(axes) == 1 else ""
-    names = list(values)
+    # critical-load-bounded (written with critical-load, M50) is drawn as critical-load's hatch
+    # over the bounded cells, not as a panel of its own beside it.
+    bounded = values.get("critical-load-bounded")
+    names = [n for n in values if not (n == "critical-load-bounded" and "critical-load" in values)]
     status = derived_status(values, status)
     values, status = apply_cut(values, status, cut)
     cmap = options.get("cmap") or "viridis"
@@ -514,6 +518,8 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
         si_unit = (units or {}).get(name, si_default)
         raw = np.asarray(values[name], dtype=float)
         at_cap = load_cap_cells(name, raw, load_limits)
+        if name == "critical-load" and bounded is not None:
+            at_cap = np.isfinite(raw) & (np.asarray(bounded, dtype=float) == 1)
         caps |= at_cap
         raw = np.where(at_cap, np.nan, raw)  # lower bounds: out of the colour scale
         masked_kinds |= set(np.unique(status[~np.isfinite(raw) & ~at_cap]))

@@ -1,5 +1,6 @@
 #include "msa/engine/pose_indices.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,24 @@ bool is_load_limit_index(const std::string& name) {
 }
 
 }  // namespace
+
+const PoseIndex* companion_index(const PoseIndex& index) {
+  return std::string(index.name) == "critical-load" ? find_pose_index("critical-load-bounded")
+                                                    : nullptr;
+}
+
+std::vector<const PoseIndex*> with_companions(const std::vector<const PoseIndex*>& indices) {
+  std::vector<const PoseIndex*> out;
+  for (const PoseIndex* index : indices) {
+    out.push_back(index);
+    const PoseIndex* companion = companion_index(*index);
+    if (companion != nullptr &&
+        std::find(indices.begin(), indices.end(), companion) == indices.end()) {
+      out.push_back(companion);
+    }
+  }
+  return out;
+}
 
 void request_index(BatchRequest& request, const PoseIndex& index) {
   const std::string name = index.name;

@@ -268,7 +268,11 @@ TEST_F(NonlinearCommands, LimitPointPosesAndTheLoadLimitsThroughMapBatchAndCompa
   ASSERT_EQ(map.status, 0) << map.err;
   const std::vector<std::string> lines = test::lines_of(test::read_text(prefix + ".csv"));
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(lines[0], "z (deg),y (deg),x (deg),status,critical-load (N),linear-valid-load (N)");
+  // critical-load always comes with its flag (a lower bound at the cap must not pass for a
+  // strength): written beside it though not asked.
+  EXPECT_EQ(lines[0],
+            "z (deg),y (deg),x (deg),status,critical-load (N),critical-load-bounded (-),"
+            "linear-valid-load (N)");
   const std::vector<std::string> past = test::csv_cells(lines[1]), home = test::csv_cells(lines[2]);
   ASSERT_EQ(past[3], "limit-point");
   ASSERT_EQ(home[3], "ok");
@@ -277,8 +281,10 @@ TEST_F(NonlinearCommands, LimitPointPosesAndTheLoadLimitsThroughMapBatchAndCompa
   EXPECT_EQ(meta.at("status_counts").at("ok"), 1);
   EXPECT_EQ(meta.at("status_counts").at("singular"), 0);
   EXPECT_EQ(meta.at("load_limits").at("cap"), 100.0);
-  ASSERT_LT(std::stod(home[5]), std::stod(home[4]));
-  ASSERT_LT(std::stod(past[5]), std::stod(past[4]));
+  EXPECT_EQ(home[5], "0");  // both limits located below the cap
+  EXPECT_EQ(past[5], "0");
+  ASSERT_LT(std::stod(home[6]), std::stod(home[4]));
+  ASSERT_LT(std::stod(past[6]), std::stod(past[4]));
   const auto push = [&](double factor) {
     return " --orientation 0,-20,0 --wrench 0,0," + format_value(-factor * std::stod(past[4])) +
            ",0,0,0 --point tool --nonlinear";
@@ -297,7 +303,7 @@ TEST_F(NonlinearCommands, LimitPointPosesAndTheLoadLimitsThroughMapBatchAndCompa
   EXPECT_EQ(summary.at("ok"), 1);
   const std::vector<std::string> rows = test::lines_of(test::read_text((dir_ / "k.csv").string()));
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[1], "0,-20,0,limit-point," + past[4] + ",");
+  EXPECT_EQ(rows[1], "0,-20,0,limit-point," + past[4] + ",0,");
   EXPECT_EQ(test::csv_cells(rows[2])[4], home[4]);
   // compare: half the workspace does not carry the load; the weakest critical load is the
   // limit-point pose's, not left out with it.

@@ -394,6 +394,8 @@ def test_a_pose_past_its_limit_point_is_limit_point_with_its_load_limits():
     assert list(frame.status) == ["limit-point", "ok"]
     assert frame.status.cat.codes.tolist() == [4, 0]
     assert np.isnan(frame["loaded-deflection"][0]) and frame["loaded-deflection"][1] > 0
+    # The flag comes with critical-load though not asked: both limits located, not bounds.
+    assert frame["critical-load-bounded"].tolist() == [0, 0]
     for k, zyx in enumerate(poses):
         critical = frame["critical-load"][k]
         assert 0 < frame["linear-valid-load"][k] < critical

@@ -431,7 +431,7 @@ def test_limit_point_cells_keep_their_load_limits_under_the_hatch(tmp_path):
     hatches = {collection.get_hatch() for collection in panel.collections}
     assert "++" in hatches and "\\\\" in hatches
     texts = [t.get_text() for legend in figure.legends for t in legend.get_texts()]
-    assert any(t.startswith("no limit point up to 100 x the load (") for t in texts)
+    assert any(t.startswith("a lower bound: no limit point up to 100 x the load") for t in texts)
     assert any(t.startswith("limit point before the load (") for t in texts)
 
 

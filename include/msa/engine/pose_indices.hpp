@@ -46,6 +46,12 @@ bool index_defined(const PoseIndex& index, PoseStatus status);
 /// The index's unit for `request`: the table's, except critical-load and linear-valid-load,
 /// "N m" under a pure moment (they are the wrench's magnitude).
 std::string index_unit(const PoseIndex& index, const BatchRequest& request);
+/// The index always written beside `index`, or nullptr: critical-load-bounded beside
+/// critical-load, since a critical load at the search's cap (or where the path stopped) is only a
+/// lower bound and must not be read as the structure's strength without its flag (M50).
+const PoseIndex* companion_index(const PoseIndex& index);
+/// `indices` with each one's companion (companion_index) after it where the list lacks it.
+std::vector<const PoseIndex*> with_companions(const std::vector<const PoseIndex*>& indices);
 /// Whether a larger value of the index is better (a stiffness, a distance to a singularity) or
 /// worse (a deflection).
 bool larger_is_better(const PoseIndex& index);
