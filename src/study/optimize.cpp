@@ -615,12 +615,19 @@ OptimizeResult optimize_many(const Study& study, int threads,
         convergence_point(archive.size(), static_cast<double>(archive.front().size())));
     fronts.push_back(archive.front_values());
   };
+  // At most kMaxHistoryGenerations generations recorded, evenly spaced (and the last): each
+  // keeps its front for the hypervolume, and 1e5 evaluations make 1,250 generations whose fronts
+  // took 440 MiB and 5 s (Budget.OptimizeWithTheLargestBudget).
+  constexpr unsigned kMaxHistoryGenerations = 100;
+  const unsigned stride = (generations + kMaxHistoryGenerations - 1) / kMaxHistoryGenerations;
   for (unsigned g = 0; g < generations; ++g) {
     pagmo::nsga2 algorithm(1, 0.95, 10.0, mutation, 50.0,
                            static_cast<unsigned>(study.optimize.seed + g));
     algorithm.set_bfe(evaluator);
     pop = algorithm.evolve(pop);
-    record(*pop.get_problem().extract<ParetoProblem>()->archive);
+    if ((g + 1) % stride == 0 || g + 1 == generations) {
+      record(*pop.get_problem().extract<ParetoProblem>()->archive);
+    }
   }
   Archive& archive = *pop.get_problem().extract<ParetoProblem>()->archive;
   // The front's ends: an evolutionary front is thin near its extremes, so each objective alone
