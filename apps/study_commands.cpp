@@ -664,6 +664,14 @@ int run_optimize(const StudyOptions& options) {
                 << s.objectives[k].measure.unit() << " (the base design: " << shown(base) << ")\n";
     }
     std::cout << "the base design is " << baseline_state(s, baseline.evaluation) << "\n";
+    // The base design is not among the evaluations (the optimisers start from their own
+    // samples): a small budget can end worse than it, which must not pass for an optimum.
+    if (!several && baseline.evaluation.feasible &&
+        study::better(s, baseline.evaluation, result.best.evaluation)) {
+      std::cout << "the base design is better than the best found: best.yaml is not an "
+                   "improvement; raise --evaluations (now "
+                << s.optimize.evaluations << ")\n";
+    }
   }
   if (!options.quiet) {
     std::string list;

@@ -21,7 +21,7 @@ wrong command line).
   compromise starred and the base design marked; a zoom on the front when it is small beside the
   cloud of evaluations.
 - compare: one panel per index, a bar per design x mode x actuation from the index's min to its
-  max over the reachable poses, with the mean and the quantile marked.
+  max over the usable poses (reachable and not singular), with the mean and the quantile marked.
 
 Units follow msa_stiffness.plot (files in SI; pictures in mm, deg, N/mm, N m/rad, kg); a
 stiffness or compliance spanning more than 30 x is drawn on a logarithmic axis.
@@ -1116,11 +1116,14 @@ def _front_convergence_figure(report, history, objectives):
 
 
 def _baseline_state(report):
-    """'' for a feasible base design, else 'infeasible: reachable 0.656 (min 0.7)' from its
-    `violations` (every unmet constraint, value and limit), or its first `violated`."""
+    """'feasible' for a feasible base design, else 'infeasible: reachable 0.656 (min 0.7)' from
+    its `violations` (every unmet constraint, value and limit), or its first `violated`; '' for
+    a report without the base design's state."""
     base = report.get("baseline") or {}
-    if base.get("feasible", True):
+    if "feasible" not in base:
         return ""
+    if base["feasible"]:
+        return "feasible"
     shown = []
     for v in base.get("violations") or []:
         unit = "" if v.get("unit") in (None, "", "-") else f" {v['unit']}"
@@ -1490,7 +1493,7 @@ def compare_figure(compare_json):
     first.set_yticks(positions)
     first.set_yticklabels(labels, fontsize=8.5, family="monospace")
     first.set_ylim(-0.7, count - 0.3)
-    handles = [Patch(facecolor="0.6", alpha=0.6, label="min .. max over the reachable poses"),
+    handles = [Patch(facecolor="0.6", alpha=0.6, label="min .. max over the usable poses"),
                Line2D([], [], ls="none", marker="o", mfc="white", mec="black", label="mean"),
                Line2D([], [], ls="none", marker="|", ms=11, mew=2.2, color="black", label=q_text)]
     handles += [Patch(facecolor=COLOURS[n % len(COLOURS)], alpha=0.55, label=design)

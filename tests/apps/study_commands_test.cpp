@@ -305,6 +305,33 @@ TEST(OptimizeCommand, SaysWhetherTheBaseDesignIsFeasible) {
   EXPECT_NE(ok.out.find("the base design is feasible\n"), std::string::npos) << ok.out;
 }
 
+// A budget too small to beat the base design (60 evaluations over two angles, a review's
+// case): the run says so rather than pass best.yaml off as an improvement; the numbers it
+// compares are the ones it prints (the optimum's value below the base design's).
+TEST(OptimizeCommand, SaysWhenTheBaseDesignIsBetterThanTheBestFound) {
+  const auto dir = test::scratch_directory();
+  const auto study =
+      write(dir / "s.yaml", "design: " + kExamples + "wrist-rehab.yaml\n" +
+                                "workspace: {grid: \"y:-40:40:9,x:-20:30:6\"}\n"
+                                "mode: any\npoint: tool\nsingularity_threshold: 0.05\n"
+                                "variables:\n  angles.alpha1: [30, 90]\n"
+                                "  angles.beta2: [60, 110]\n"
+                                "constraints:\n  - {index: reachable, min: 0.95}\n"
+                                "objectives:\n  - {maximize: effective-rot-stiffness, over: min}\n"
+                                "optimize: {seed: 1, evaluations: 60}\n");
+  const test::RunResult r = test::run_program(
+      kCli, "optimize " + study.string() + " --out " + (dir / "out").string() + " --quiet", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(dir / "out" / "report.json"));
+  ASSERT_TRUE(report["baseline"]["feasible"].get<bool>());
+  ASSERT_LT(report["objectives"][0]["value"].get<double>(),
+            report["baseline"]["objectives"][0]["value"].get<double>());
+  EXPECT_NE(r.out.find("the base design is better than the best found: best.yaml is not an "
+                       "improvement; raise --evaluations (now 60)\n"),
+            std::string::npos)
+      << r.out;
+}
+
 // Issue 27, item 11: before a sweep or an optimisation, an estimate from a timed pilot (one
 // design per thread, or the base design), a refusal naming --force above the limit (lowered here
 // by MSA_ESTIMATE_LIMIT_SECONDS: no design takes a nanosecond), and --progress in a log.
