@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/spm/design.hpp"
 #include "msa/spm/map.hpp"
 
 namespace {
@@ -61,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const msa::cli::UsageError&) {
     }
     try {
-      msa::cli::parse_mode(argument, 3);
+      msa::cli::parse_mode(argument, msa::spm::Design{});  // three legs, no file mode
     } catch (const msa::cli::UsageError&) {
     }
     try {
