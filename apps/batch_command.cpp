@@ -70,8 +70,8 @@ std::vector<Field> parse_fields(const std::string& text) {
       fields.push_back({Field::Kind::K});
     } else if (const spm::PoseIndex* index = spm::find_pose_index(item)) {
       fields.push_back({Field::Kind::index, index});
-      // A critical load is written with its flag (engine::companion_index) unless asked apart.
-      const spm::PoseIndex* companion = engine::companion_index(*index);
+      // A critical load is written with its flag (robot::companion_index) unless asked apart.
+      const spm::PoseIndex* companion = robot::companion_index(*index);
       if (companion != nullptr && text.find(companion->name) == std::string::npos) {
         fields.push_back({Field::Kind::index, companion});
       }

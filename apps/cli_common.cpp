@@ -259,9 +259,9 @@ void add_wrench_frame_option(CLI::App& command, std::string& frame) {
       ->check(CLI::IsMember({"base", "platform"}));
 }
 
-engine::WrenchFrame parse_wrench_frame(const std::string& frame) {
+robot::WrenchFrame parse_wrench_frame(const std::string& frame) {
   // The option's check admits only the two names.
-  return engine::wrench_frame_named(frame).value_or(engine::WrenchFrame::base);
+  return robot::wrench_frame_named(frame).value_or(robot::WrenchFrame::base);
 }
 
 Vector3d point_in_platform(const spm::Design& design, const std::string& point) {
@@ -402,7 +402,7 @@ std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, boo
     throw UsageError("--index: expected at least one index name" +
                      (echo_when_empty ? ", got " + sys::quoted(text) : std::string()));
   }
-  return engine::with_companions(indices);
+  return robot::with_companions(indices);
 }
 
 void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,

@@ -118,8 +118,8 @@ void add_solver_option(CLI::App& command, std::string& solver, bool with_vjm = f
 void add_point_option(CLI::App& command, std::string& point, const std::string& what);
 /// --wrench-frame base|platform (default base): the axes --wrench is given in.
 void add_wrench_frame_option(CLI::App& command, std::string& frame);
-/// engine::WrenchFrame of --wrench-frame's text (checked by the option).
-engine::WrenchFrame parse_wrench_frame(const std::string& frame);
+/// robot::WrenchFrame of --wrench-frame's text (checked by the option).
+robot::WrenchFrame parse_wrench_frame(const std::string& frame);
 /// The chosen point in the platform frame (m): O for centre, the design's tool.point for tool.
 Vector3d point_in_platform(const spm::Design& design, const std::string& point);
 /// The command line of this run, as typed (arguments shell-quoted where needed), for reports

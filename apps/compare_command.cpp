@@ -12,11 +12,11 @@
 
 #include "commands.hpp"
 #include "msa/constants.hpp"
-#include "msa/engine/workspace_reduction.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/robot/workspace_reduction.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
 #include "msa/study/study.hpp"
@@ -63,30 +63,30 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
     io::PoseCsvReader reader(in, options.workspace, space.columns);
     std::vector<std::string> extras;
     while (reader.read(4096, poses, &extras) > 0) {
-      if (poses.size() > engine::kMaxWorkspacePoses) {
+      if (poses.size() > robot::kMaxWorkspacePoses) {
         throw UsageError("--workspace: expected at most " +
-                         std::to_string(engine::kMaxWorkspacePoses) + " poses");
+                         std::to_string(robot::kMaxWorkspacePoses) + " poses");
       }
     }
     return poses;
   }
   kind = "grid";
-  std::vector<engine::GridAxis> grid;
+  std::vector<robot::GridAxis> grid;
   try {
-    grid = engine::parse_grid(options.workspace, space.columns, space.grid_presets);
+    grid = robot::parse_grid(options.workspace, space.columns, space.grid_presets);
   } catch (const InvalidInput& error) {
     throw UsageError(std::string("--workspace: expected a poses file (.csv) or ") +
                      error.expected() + ", got " + error.got());
   }
   const Vector3d at_values(at[0], at[1], at[2]);
   // One cap for every workspace evaluated as a whole (map streams larger grids).
-  if (engine::grid_cells(grid) > engine::kMaxWorkspacePoses) {
-    throw UsageError("--workspace: expected at most " + std::to_string(engine::kMaxWorkspacePoses) +
-                     " poses, got " + std::to_string(engine::grid_cells(grid)) +
+  if (robot::grid_cells(grid) > robot::kMaxWorkspacePoses) {
+    throw UsageError("--workspace: expected at most " + std::to_string(robot::kMaxWorkspacePoses) +
+                     " poses, got " + std::to_string(robot::grid_cells(grid)) +
                      " cells (map streams larger grids)");
   }
-  for (std::size_t k = 0; k < engine::grid_cells(grid); ++k) {
-    poses.push_back(engine::grid_cell(grid, at_values, k));
+  for (std::size_t k = 0; k < robot::grid_cells(grid); ++k) {
+    poses.push_back(robot::grid_cell(grid, at_values, k));
   }
   return poses;
 }
@@ -132,12 +132,12 @@ struct WorkspaceBuffers {
 Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
                 const std::vector<const spm::PoseIndex*>& indices, const spm::BatchRequest& request,
                 const CompareOptions& options, WorkspaceBuffers& buffers) {
-  std::vector<engine::WorkspaceReduction> reductions;
+  std::vector<robot::WorkspaceReduction> reductions;
   for (const spm::PoseIndex* index : indices) {
     reductions.emplace_back(spm::larger_is_better(*index), true);
   }
   std::size_t ok = 0, limit_point = 0, diverged = 0, singular = 0, unreachable = 0;
-  engine::evaluate_workspace_in_chunks(
+  robot::evaluate_workspace_in_chunks(
       poses, buffers.chunk, buffers.results,
       [&](const std::vector<Vector3d>& chunk, std::vector<spm::PoseResult>& results) {
         space.evaluate(chunk, request, options.threads, results, {});
@@ -170,11 +170,11 @@ Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
   row.singular = fraction(singular);
   row.unreachable = fraction(unreachable);
   std::size_t given = 0;
-  for (const engine::WorkspaceReduction& r : reductions) {
+  for (const robot::WorkspaceReduction& r : reductions) {
     given += r.count();
   }
   for (std::size_t i = 0; i < indices.size() && given > 0; ++i) {
-    engine::WorkspaceReduction& r = reductions[i];
+    robot::WorkspaceReduction& r = reductions[i];
     IndexSummary summary;
     summary.count = r.count();
     if (summary.count == 0) {
@@ -244,7 +244,7 @@ int run_compare(const CompareOptions& options) {
     }
   }
   // The coordinates of the worst poses: names and units (upper case in the table, "Z,Y,X").
-  const engine::PoseCoordinates& coordinates = first.columns;
+  const robot::PoseCoordinates& coordinates = first.columns;
   const bool euler = std::string(coordinates.names[0]) == "z";
   std::string upper_names;
   for (int k = 0; k < 3; ++k) {

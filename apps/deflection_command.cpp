@@ -49,8 +49,7 @@ int spherical_deflection(const RobotRequest& options) {
   const Vector6d given = parse_wrench(options.wrench);
   const std::vector<double> values(given.data(), given.data() + 6);
   // In the platform's axes the wrench turns with the pose: (Q F; Q M) in the base's.
-  const Vector6d wrench =
-      engine::wrench_in_base(given, parse_wrench_frame(options.wrench_frame), Q);
+  const Vector6d wrench = robot::wrench_in_base(given, parse_wrench_frame(options.wrench_frame), Q);
   const spm::RobotStiffness result =
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
   // The wrench acts at the chosen point and that point's displacement is reported: K

@@ -146,8 +146,8 @@ std::optional<Vector6d> shape_wrench_of(const FeaOptions& options,
   if (options.wrench.empty()) {
     return std::nullopt;
   }
-  return engine::wrench_in_base(parse_wrench(options.wrench),
-                                parse_wrench_frame(options.wrench_frame), platform_rotation);
+  return robot::wrench_in_base(parse_wrench(options.wrench),
+                               parse_wrench_frame(options.wrench_frame), platform_rotation);
 }
 
 int run_planar_fea(const FeaOptions& options) {

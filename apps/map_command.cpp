@@ -85,9 +85,9 @@ int run_map(const MapOptions& options) {
   spm::BatchRequest request;
   const PoseSpace space =
       load_pose_space(options.common, options.mode, options.point, request.point);
-  std::vector<engine::GridAxis> grid;
+  std::vector<robot::GridAxis> grid;
   try {
-    grid = engine::parse_grid(options.grid, space.columns, space.grid_presets);
+    grid = robot::parse_grid(options.grid, space.columns, space.grid_presets);
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
   }
@@ -140,9 +140,9 @@ int run_map(const MapOptions& options) {
   // in chunks: memory stays bounded whatever the grid's size.
   const std::size_t n0 = static_cast<std::size_t>(grid[0].count);
   const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
-  const std::size_t total = engine::grid_cells(grid);
+  const std::size_t total = robot::grid_cells(grid);
   const Vector3d at_values(at[0], at[1], at[2]);
-  const auto cell = [&](std::size_t k) { return engine::grid_cell(grid, at_values, k); };
+  const auto cell = [&](std::size_t k) { return robot::grid_cell(grid, at_values, k); };
   // Progress for grids of at least 100,000 cells, or any with --progress (apps/progress.hpp).
   ProgressPrinter bar(total >= 100000 || options.progress
                           ? progress_mode(options.quiet, options.progress)
@@ -216,15 +216,15 @@ int run_map(const MapOptions& options) {
     meta["at_deg"] = at;
   }
   nlohmann::json axes = nlohmann::json::array();
-  for (const engine::GridAxis& g : grid) {
-    // The values written out (the one grid expansion, engine::grid_values): readers need not
+  for (const robot::GridAxis& g : grid) {
+    // The values written out (the one grid expansion, robot::grid_values): readers need not
     // recompute them.
     axes.push_back({{"axis", g.name},
                     {"from", g.from},
                     {"to", g.to},
                     {"count", g.count},
                     {"unit", space.columns.units[g.coordinate]},
-                    {"values", engine::grid_values(g)}});
+                    {"values", robot::grid_values(g)}});
   }
   meta["grid"] = axes;
   meta["grid_spec"] = options.grid;
@@ -283,7 +283,7 @@ int run_map(const MapOptions& options) {
   meta["version"] = "msa-stiffness 0.1.0";
   if (request.deflection) {
     meta["wrench"] = std::vector<double>(request.wrench.data(), request.wrench.data() + 6);
-    meta["wrench_frame"] = engine::to_string(request.wrench_frame);
+    meta["wrench_frame"] = robot::to_string(request.wrench_frame);
   }
   if (options.npz) {
     meta["npz"] = npz;
@@ -298,8 +298,8 @@ int run_map(const MapOptions& options) {
       shape.push_back(n1);
     }
     std::vector<std::pair<std::string, std::string>> members;
-    for (const engine::GridAxis& g : grid) {
-      const std::vector<double> values = engine::grid_values(g);
+    for (const robot::GridAxis& g : grid) {
+      const std::vector<double> values = robot::grid_values(g);
       members.emplace_back(g.name, io::npy_doubles(values, {values.size()}));
     }
     members.emplace_back(all_degrees ? "at_deg" : "at", io::npy_doubles(at, {3}));

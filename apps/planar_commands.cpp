@@ -193,8 +193,8 @@ int planar_deflection(const RobotRequest& request) {
   const Loaded loaded = load(request);
   const Vector6d given = parse_wrench(request.wrench);
   // The platform turns by phi about z: a wrench in its axes is (Rz F; Rz M) in the base's.
-  const Vector6d wrench = engine::wrench_in_base(given, parse_wrench_frame(request.wrench_frame),
-                                                 planar::platform_rotation(loaded.pose));
+  const Vector6d wrench = robot::wrench_in_base(given, parse_wrench_frame(request.wrench_frame),
+                                                planar::platform_rotation(loaded.pose));
   const planar::RobotStiffness result = stiffness_of(request, loaded);
   const Vector6d deflection = spm::platform_deflection(result.K, wrench);
   if (!deflection.allFinite()) {
@@ -401,8 +401,8 @@ PoseSpace planar_space(planar::Design design, const std::string& mode_text,
   }
   space.actuation = actuation_text(design.actuation);
   space.evaluate = [design, mode](const std::vector<Vector3d>& poses,
-                                  const engine::BatchRequest& batch, int threads,
-                                  std::vector<engine::PoseResult>& results,
+                                  const robot::BatchRequest& batch, int threads,
+                                  std::vector<robot::PoseResult>& results,
                                   const std::function<void(std::size_t)>& progress) {
     std::vector<planar::Pose> si(poses.size());
     for (std::size_t k = 0; k < si.size(); ++k) {

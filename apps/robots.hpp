@@ -15,8 +15,8 @@
 
 #include "cli_common.hpp"
 #include "mechanism_commands.hpp"
-#include "msa/engine/pose_grid.hpp"
-#include "msa/engine/pose_result.hpp"
+#include "msa/robot/pose_grid.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "nonlinear_report.hpp"
 
 namespace msa::cli {
@@ -47,13 +47,13 @@ using CommandHandler = int (*)(const RobotRequest&);
 
 /// A design's poses as the batch and map commands see them, whatever the robot: the three
 /// coordinates of a pose as a CSV names them (with their units) and the evaluation of many poses
-/// given in those units into the engine's PoseResults (msa/engine/pose_result.hpp).
+/// given in those units into the engine's PoseResults (msa/robot/pose_result.hpp).
 struct PoseSpace {
-  std::string robot;                  ///< the design file's `robot:`
-  std::string design_name;            ///< the design's `name:`
-  int legs = 3;                       ///< actuated joints (theta1..thetaN)
-  engine::PoseCoordinates columns{};  ///< the coordinates' names and units (CSV, --grid)
-  const char* at_description = "";    ///< map's --at: "three angles Z,Y,X in degrees"
+  std::string robot;                 ///< the design file's `robot:`
+  std::string design_name;           ///< the design's `name:`
+  int legs = 3;                      ///< actuated joints (theta1..thetaN)
+  robot::PoseCoordinates columns{};  ///< the coordinates' names and units (CSV, --grid)
+  const char* at_description = "";   ///< map's --at: "three angles Z,Y,X in degrees"
   /// Named grids for --grid (name, spec): the spherical robot's wrist presets.
   std::vector<std::pair<std::string, std::string>> grid_presets;
   std::string mode;                        ///< the working mode, as written (+++)
@@ -62,9 +62,9 @@ struct PoseSpace {
   Vector3d tool_point = Vector3d::Zero();     ///< in the platform frame (m), zero when none
   const char* output_point = "the centre O";  ///< where K_C is given, for titles
   /// Evaluates `poses` (coordinates as in `columns`, in `units`) with `request` on `threads`
-  /// threads (<= 0: all); `progress` as engine::evaluate_in_blocks.
-  std::function<void(const std::vector<Vector3d>& poses, const engine::BatchRequest& request,
-                     int threads, std::vector<engine::PoseResult>& results,
+  /// threads (<= 0: all); `progress` as robot::evaluate_in_blocks.
+  std::function<void(const std::vector<Vector3d>& poses, const robot::BatchRequest& request,
+                     int threads, std::vector<robot::PoseResult>& results,
                      const std::function<void(std::size_t)>& progress)>
       evaluate;
   /// The same design in working mode `mode` ("": the design's) with every leg actuated at
@@ -108,6 +108,7 @@ struct RobotFamily {
 /// The handlers of each family, in apps/<robot>_commands.cpp.
 RobotCommands spherical_commands();
 RobotCommands planar_commands();
+RobotCommands parallel_commands();
 
 /// Every robot the command line knows, the default (spherical-3rrr) first.
 const std::vector<RobotFamily>& robot_families();

@@ -42,8 +42,8 @@ PoseSpace spherical_space(spm::Design design, const std::string& mode_text,
   // The plan is made once and shared by every call (a copy of the PoseSpace shares it too).
   const auto plan = std::make_shared<const spm::BatchPlan>(spm::make_batch_plan(design));
   space.evaluate = [plan, mode](const std::vector<Vector3d>& zyx_degrees,
-                                const engine::BatchRequest& batch, int threads,
-                                std::vector<engine::PoseResult>& results,
+                                const robot::BatchRequest& batch, int threads,
+                                std::vector<robot::PoseResult>& results,
                                 const std::function<void(std::size_t)>& progress) {
     std::vector<Vector3d> radians(zyx_degrees.size());
     for (std::size_t k = 0; k < radians.size(); ++k) {

@@ -66,7 +66,7 @@ int spherical_stiffness(const RobotRequest& options) {
           "structure");
     }
     given = parse_wrench(options.wrench);
-    wrench = engine::wrench_in_base(given, parse_wrench_frame(options.wrench_frame), Q);
+    wrench = robot::wrench_in_base(given, parse_wrench_frame(options.wrench_frame), Q);
     linear = transport_stiffness(result.K, Q * point).ldlt().solve(wrench);
     spm::RobotStructureOptions structure_options;
     structure_options.link_segments = options.nonlinear.link_segments;

@@ -399,7 +399,7 @@ int run_sweep(const StudyOptions& options) {
 std::string map_indices(const study::Study& s) {
   std::vector<std::string> names;
   const auto add = [&](const study::Measure& m) {
-    if (engine::find_pose_index(m.index) != nullptr &&
+    if (robot::find_pose_index(m.index) != nullptr &&
         std::find(names.begin(), names.end(), m.index) == names.end()) {
       names.push_back(m.index);
     }
@@ -455,7 +455,7 @@ int run_optimum_map(const study::Study& s, const study::OptimizeResult& result,
       arguments.push_back("--wrench");
       arguments.push_back(wrench);
       arguments.push_back("--wrench-frame");
-      arguments.push_back(engine::to_string(s.wrench_frame));
+      arguments.push_back(robot::to_string(s.wrench_frame));
     }
     return arguments;
   };

@@ -386,9 +386,9 @@ void BM_PlanarBatch(benchmark::State& state) {
     poses.emplace_back(0.1 * std::sin(2 * kPi * 7 * t), 0.1 * std::cos(2 * kPi * 5 * t),
                        0.5 * std::sin(2 * kPi * 3 * t));
   }
-  std::vector<engine::PoseResult> results;
+  std::vector<robot::PoseResult> results;
   for (auto _ : state) {
-    planar::evaluate_batch(design, poses, design.working_mode, engine::BatchRequest{}, 1, results);
+    planar::evaluate_batch(design, poses, design.working_mode, robot::BatchRequest{}, 1, results);
     benchmark::DoNotOptimize(results.data());
   }
   state.counters["us_per_pose"] =

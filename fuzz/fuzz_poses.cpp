@@ -14,7 +14,7 @@
 
 namespace {
 
-void read_all(const std::string& text, const msa::engine::PoseCoordinates& coordinates) {
+void read_all(const std::string& text, const msa::robot::PoseCoordinates& coordinates) {
   std::istringstream in(text);
   try {
     msa::io::PoseCsvReader reader(in, "<fuzz>", coordinates);

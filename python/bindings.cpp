@@ -44,12 +44,12 @@ constexpr auto kMaxEvaluations = static_cast<std::int64_t>(study::kMaxEvaluation
 // A grid argument: the library's parse_grid of the spherical robot's Euler angles (with the wrist
 // presets) or of the planar robot's x, y, phi, its errors under the argument's name (the
 // library names the flag --grid).
-std::vector<engine::GridAxis> grid_of(const std::string& name, py::handle spec_arg,
-                                      bool planar_robot) {
+std::vector<robot::GridAxis> grid_of(const std::string& name, py::handle spec_arg,
+                                     bool planar_robot) {
   const std::string spec =
       text_arg(name.c_str(), spec_arg, "a grid AXIS:FROM:TO:COUNT[,...] or a preset name");
   try {
-    return planar_robot ? engine::parse_grid(spec, planar::pose_coordinates(), {})
+    return planar_robot ? robot::parse_grid(spec, planar::pose_coordinates(), {})
                         : spm::parse_grid(spec);
   } catch (const InvalidInput& error) {
     throw InvalidInput(name, error.expected(), error.got());
@@ -207,27 +207,27 @@ void bind_grids(py::module_& m) {
       "grid",
       [](const py::object& spec_arg, const py::object& at_arg, const py::object& planar_arg,
          const py::object& name_arg) {
-        // The one grid expansion (engine::grid_cell), as map and compare run it: the spherical
+        // The one grid expansion (robot::grid_cell), as map and compare run it: the spherical
         // robot's Euler angles with the wrist presets, or the planar robot's x, y, phi.
         const std::string name = text_arg("name", name_arg);
         const char* const what = "three finite numbers, each within +-1e5";
         const std::array<double, 3> at = three_numbers("at", at_arg, what);
         require_finite_within("at", at.data(), 3, io::kMaxAngleDegrees, what);
-        const std::vector<engine::GridAxis> grid =
+        const std::vector<robot::GridAxis> grid =
             grid_of(name, spec_arg, flag_arg("planar", planar_arg));
         py::list axes;
-        for (const engine::GridAxis& g : grid) {
-          const std::vector<double> values = engine::grid_values(g);
+        for (const robot::GridAxis& g : grid) {
+          const std::vector<double> values = robot::grid_values(g);
           py::array_t<double> array(static_cast<py::ssize_t>(values.size()));
           std::copy(values.begin(), values.end(), array.mutable_data());
           axes.append(py::make_tuple(g.name, array));
         }
-        const std::size_t count = engine::grid_cells(grid);
+        const std::size_t count = robot::grid_cells(grid);
         py::array_t<double> cells({static_cast<py::ssize_t>(count), py::ssize_t(3)});
         double* out = cells.mutable_data();
         const Vector3d fixed(at[0], at[1], at[2]);
         for (std::size_t k = 0; k < count; ++k) {
-          const Vector3d cell = engine::grid_cell(grid, fixed, k);
+          const Vector3d cell = robot::grid_cell(grid, fixed, k);
           for (int c = 0; c < 3; ++c) {
             out[3 * k + static_cast<std::size_t>(c)] = cell(c);
           }
@@ -325,7 +325,7 @@ void bind_spherical_poses(py::module_& m) {
          const py::object& mode, const py::object& point, const py::object& frame) {
         const std::array<double, 3> zyx = zyx_of(orientation_arg);
         const Matrix3d Q = orientation(zyx);
-        const Vector6d wrench = engine::wrench_in_base(wrench_of(w), wrench_frame_of(frame), Q);
+        const Vector6d wrench = robot::wrench_in_base(wrench_of(w), wrench_frame_of(frame), Q);
         const Matrix6d K = robot(d, zyx, mode).K;
         const Vector6d dt =
             spm::platform_deflection(transport_stiffness(K, Q * point_of(d, point)), wrench);
@@ -346,7 +346,7 @@ void bind_spherical_poses(py::module_& m) {
             static_cast<int>(whole_arg("link_segments", segments_arg, 1, engine::kMaxLinkSegments));
         const std::array<double, 3> zyx = zyx_of(orientation_arg);
         const Matrix3d Q = orientation(zyx);
-        const Vector6d wrench = engine::wrench_in_base(wrench_of(w), wrench_frame_of(frame), Q);
+        const Vector6d wrench = robot::wrench_in_base(wrench_of(w), wrench_frame_of(frame), Q);
         const spm::RobotStiffness linear = robot(d, zyx, mode);
         spm::RobotStructureOptions options;
         options.link_segments = link_segments;
@@ -454,11 +454,11 @@ void bind_spherical_batch(py::module_& m) {
       "linear-valid-load: a Newton path per pose under `wrench`; linear-valid-load within "
       "`linear_tolerance`) only when `fields` names them. `wrench` in base axes, or in each "
       "pose's platform axes with wrench_frame='platform'.");
-  // The status names by code (engine::status_code_names): the Categorical's categories, "" for a
+  // The status names by code (robot::status_code_names): the Categorical's categories, "" for a
   // code no status has.
   {
     py::list names;
-    for (const std::string& name : engine::status_code_names()) {
+    for (const std::string& name : robot::status_code_names()) {
       names.append(name);
     }
     m.attr("STATUS_NAMES") = py::tuple(names);

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_result.hpp"
 #include "msa/errors.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/sys/text.hpp"
 #include "msa/types.hpp"
 
@@ -94,10 +94,10 @@ inline Vector6d wrench_of(py::handle value) {
 
 /// "wrench_frame": the axes the wrench is given in, "base" (fixed) or "platform" (turning with
 /// the pose), as --wrench-frame.
-inline engine::WrenchFrame wrench_frame_of(py::handle value) {
+inline robot::WrenchFrame wrench_frame_of(py::handle value) {
   const char* const what = "base or platform";
   const std::string name = text_arg("wrench_frame", value, what);
-  if (const std::optional<engine::WrenchFrame> frame = engine::wrench_frame_named(name)) {
+  if (const std::optional<robot::WrenchFrame> frame = robot::wrench_frame_named(name)) {
     return *frame;
   }
   throw InvalidInput("wrench_frame", what, sys::quoted(name));

@@ -181,8 +181,8 @@ void bind_planar(py::module_& m) {
         require_centre(point);
         const planar::Pose at = planar_pose_of(pose);
         // The platform turns by phi about z: a platform-frame wrench is (Rz F; Rz M) in base axes.
-        const Vector6d wrench = engine::wrench_in_base(wrench_of(w), wrench_frame_of(frame),
-                                                       planar::platform_rotation(at));
+        const Vector6d wrench = robot::wrench_in_base(wrench_of(w), wrench_frame_of(frame),
+                                                      planar::platform_rotation(at));
         const Matrix6d K =
             planar::robot_stiffness(d, at, planar_mode_of(d, mode), engine::Solver::fast, 1e-6).K;
         const Vector6d dt = engine::output_deflection(K, wrench);
@@ -199,7 +199,7 @@ void bind_planar(py::module_& m) {
          const py::object& wrench, const py::object& threshold, const py::object& point,
          const py::object& fields, const py::object& frame) {
         require_centre(point);
-        engine::BatchRequest request;
+        robot::BatchRequest request;
         request.solver = planar_solver_of(solver);
         request.indices = flag_arg("indices", indices);
         request.singularity_threshold = threshold_of(threshold);
@@ -213,8 +213,8 @@ void bind_planar(py::module_& m) {
         return evaluate_pose_batch(
             poses, "X, Y in m and PHI in deg", "three finite numbers X, Y in m and PHI in deg",
             planar::kLegs, request, threads, fields,
-            [&](const std::vector<Vector3d>& written, const engine::BatchRequest& r,
-                std::vector<engine::PoseResult>& results) {
+            [&](const std::vector<Vector3d>& written, const robot::BatchRequest& r,
+                std::vector<robot::PoseResult>& results) {
               std::vector<planar::Pose> si(written.size());
               for (std::size_t k = 0; k < si.size(); ++k) {
                 si[k] = planar::Pose(written[k](0), written[k](1), written[k](2) * kDegree);

@@ -8,9 +8,9 @@
 
 #include "bindings_support.hpp"
 #include "msa/constants.hpp"
-#include "msa/engine/pose_indices.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/robot/pose_indices.hpp"
 #include "msa/spatial.hpp"
 #include "msa/sys/text.hpp"
 
@@ -43,10 +43,9 @@ PoseArray pose_array(py::handle value, const char* description) {
 
 py::dict evaluate_pose_batch(
     py::handle poses_arg, const char* description, const char* values, int legs,
-    engine::BatchRequest request, int threads, py::handle fields_arg,
-    const std::function<void(const std::vector<Vector3d>& poses,
-                             const engine::BatchRequest& request,
-                             std::vector<engine::PoseResult>& results)>& evaluate) {
+    robot::BatchRequest request, int threads, py::handle fields_arg,
+    const std::function<void(const std::vector<Vector3d>& poses, const robot::BatchRequest& request,
+                             std::vector<robot::PoseResult>& results)>& evaluate) {
   const PoseArray poses = pose_array(poses_arg, description);
   const std::optional<std::vector<std::string>> fields =
       fields_arg.is_none() ? std::nullopt
@@ -57,25 +56,25 @@ py::dict evaluate_pose_batch(
                   : static_cast<py::ssize_t>(std::max(1u, std::thread::hardware_concurrency()));
   const py::ssize_t n = poses.shape(0);
   // The outputs are numpy arrays filled without the GIL. `fields` limits them: less memory.
-  const std::vector<engine::PoseIndex>& table = engine::pose_indices();
+  const std::vector<robot::PoseIndex>& table = robot::pose_indices();
   const auto named = [&](const std::string& name) {
     return std::find(fields->begin(), fields->end(), name) != fields->end();
   };
-  // A critical load comes with its flag (engine::companion_index), asked or not.
+  // A critical load comes with its flag (robot::companion_index), asked or not.
   const auto wanted = [&](const std::string& name) {
     if (!fields || named(name)) {
       return true;
     }
-    const engine::PoseIndex* index = engine::find_pose_index(name);
+    const robot::PoseIndex* index = robot::find_pose_index(name);
     return index != nullptr && std::any_of(fields->begin(), fields->end(), [&](const auto& f) {
-             const engine::PoseIndex* asked = engine::find_pose_index(f);
-             return asked != nullptr && engine::companion_index(*asked) == index;
+             const robot::PoseIndex* asked = robot::find_pose_index(f);
+             return asked != nullptr && robot::companion_index(*asked) == index;
            });
   };
   if (fields) {
     for (const std::string& name : *fields) {
-      if (name != "K" && name != "theta" && engine::find_pose_index(name) == nullptr) {
-        throw InvalidInput("fields", "some of K, theta, " + engine::pose_index_names(),
+      if (name != "K" && name != "theta" && robot::find_pose_index(name) == nullptr) {
+        throw InvalidInput("fields", "some of K, theta, " + robot::pose_index_names(),
                            sys::quoted(name));
       }
     }
@@ -84,9 +83,9 @@ py::dict evaluate_pose_batch(
   // The large-displacement indices cost a Newton path per pose (the load limits a path to 100
   // times the wrench): only when `fields` names them.
   for (const std::string& name : fields ? *fields : std::vector<std::string>{}) {
-    const engine::PoseIndex* index = engine::find_pose_index(name);
-    if (index != nullptr && engine::needs_large_displacement(*index)) {
-      engine::request_index(request, *index);
+    const robot::PoseIndex* index = robot::find_pose_index(name);
+    if (index != nullptr && robot::needs_large_displacement(*index)) {
+      robot::request_index(request, *index);
       if (request.wrench.isZero()) {
         throw InvalidInput("wrench", "a nonzero wrench for " + name, "none");
       }
@@ -100,8 +99,8 @@ py::dict evaluate_pose_batch(
   std::vector<py::array_t<double>> columns;
   std::vector<double*> column_data;
   std::vector<char> computed;  // the index is computed by this request (else NaN)
-  for (const engine::PoseIndex& index : table) {
-    computed.push_back(engine::computes_index(request, index));
+  for (const robot::PoseIndex& index : table) {
+    computed.push_back(robot::computes_index(request, index));
     // Without `fields`, the indices this request computes: no all-NaN column (deflection
     // without a wrench, the large-displacement ones).
     const bool column = fields ? wanted(index.name) : bool(computed.back());
@@ -117,7 +116,7 @@ py::dict evaluate_pose_batch(
     // Chunks bound the memory of the PoseResults whatever n is.
     constexpr py::ssize_t kChunk = 1 << 16;
     std::vector<Vector3d> chunk;
-    std::vector<engine::PoseResult> results;
+    std::vector<robot::PoseResult> results;
     const double nan = std::nan("");
     for (py::ssize_t first = 0; first < n; first += kChunk) {
       const py::ssize_t last = std::min(n, first + kChunk);
@@ -137,8 +136,8 @@ py::dict evaluate_pose_batch(
       // long as a fifth of the spherical kernel on one thread).
       const auto fill = [&](py::ssize_t begin, py::ssize_t end) {
         for (py::ssize_t k = begin; k < end; ++k) {
-          const engine::PoseResult& r = results[static_cast<std::size_t>(k - first)];
-          const bool ok = r.status == engine::PoseStatus::ok;
+          const robot::PoseResult& r = results[static_cast<std::size_t>(k - first)];
+          const bool ok = r.status == robot::PoseStatus::ok;
           status_data[k] = static_cast<std::int8_t>(r.status);
           if (k_data != nullptr) {
             for (int e = 0; e < 36; ++e) {
@@ -152,9 +151,8 @@ py::dict evaluate_pose_batch(
           }
           for (std::size_t c = 0; c < table.size(); ++c) {
             if (column_data[c] != nullptr) {
-              column_data[c][k] = computed[c] && engine::index_defined(table[c], r.status)
-                                      ? table[c].value(r)
-                                      : nan;
+              column_data[c][k] =
+                  computed[c] && robot::index_defined(table[c], r.status) ? table[c].value(r) : nan;
             }
           }
         }

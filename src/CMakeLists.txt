@@ -22,10 +22,6 @@ add_library(msa_engine
   engine/nonlinear.cpp
   engine/klu_factorization.cpp
   engine/stiffness_matrix.cpp
-  engine/pose_result.cpp
-  engine/pose_indices.cpp
-  engine/workspace_reduction.cpp
-  engine/pose_grid.cpp
 )
 target_include_directories(msa_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -40,6 +36,15 @@ target_link_libraries(msa_engine PUBLIC Eigen3::Eigen Threads::Threads
                       PRIVATE ${KLU_LIBRARY} ${AMD_LIBRARY} $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_engine PROPERTIES EXPORT_NAME engine POSITION_INDEPENDENT_CODE ON)
 add_library(msa::engine ALIAS msa_engine)
+
+# The robot layer (msa::robot), between the engine and the robot families: the vocabulary every
+# parallel manipulator shares (a pose of 1..6 coordinates, a pose's result and the request, the
+# index table, pose grids, the workspace reduction, Unreachable). The engine knows none of it.
+add_library(msa_robot robot/pose_result.cpp robot/pose_indices.cpp robot/pose_grid.cpp
+                      robot/workspace_reduction.cpp)
+target_link_libraries(msa_robot PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_robot PROPERTIES EXPORT_NAME robot POSITION_INDEPENDENT_CODE ON)
+add_library(msa::robot ALIAS msa_robot)
 
 # The operating-system boundary: output files that appear atomically, child processes without a
 # shell, cleanup on signals, escaping of echoed input (docs/reliability.md). No mechanics.
@@ -75,7 +80,7 @@ add_library(msa_spm
   io/npy.cpp
 )
 find_package(ZLIB REQUIRED)
-target_link_libraries(msa_spm PUBLIC msa_engine msa_sys Threads::Threads PRIVATE yaml-cpp
+target_link_libraries(msa_spm PUBLIC msa_engine msa_robot msa_sys Threads::Threads PRIVATE yaml-cpp
                                       nlohmann_json::nlohmann_json ZLIB::ZLIB
                                                                     $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
@@ -84,7 +89,7 @@ add_library(msa::spm ALIAS msa_spm)
 # Layer 2: the planar 3-RRR manipulator (docs/planar-3rrr.md), built only on the engine.
 add_library(msa_planar planar/design.cpp planar/kinematics.cpp planar/forward_kinematics.cpp
                        planar/stiffness.cpp planar/batch.cpp)
-target_link_libraries(msa_planar PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+target_link_libraries(msa_planar PUBLIC msa_engine msa_robot PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_planar PROPERTIES EXPORT_NAME planar POSITION_INDEPENDENT_CODE ON)
 add_library(msa::planar ALIAS msa_planar)
 # Its design-file reader: the shared YAML reader's helpers (io/quantity, io/input_file) live in
@@ -115,7 +120,7 @@ add_library(msa::study ALIAS msa_study)
 
 # The whole library.
 add_library(msa INTERFACE)
-target_link_libraries(msa INTERFACE msa_engine msa_sys msa_spm msa_fea msa_study msa_planar
+target_link_libraries(msa INTERFACE msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_planar
                                     msa_planar_io)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
 add_library(msa::msa ALIAS msa)

@@ -27,7 +27,7 @@ add_executable(msa_tests
   engine/nonlinear_test.cpp
   engine/klu_factorization_test.cpp
   engine/stiffness_matrix_test.cpp
-  engine/pose_result_test.cpp
+  robot/pose_result_test.cpp
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp
@@ -75,7 +75,7 @@ target_precompile_headers(msa_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohm
 # the commands that run it, the engine's split of poses over threads and the planar batch.
 add_executable(msa_threaded_tests spm/batch_test.cpp study/study_test.cpp apps/batch_command_test.cpp
                                   apps/map_command_test.cpp planar/batch_test.cpp
-                                  engine/pose_result_test.cpp)
+                                  robot/pose_result_test.cpp)
 target_link_libraries(msa_threaded_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
                                                  nlohmann_json::nlohmann_json)
 target_compile_definitions(msa_threaded_tests PRIVATE

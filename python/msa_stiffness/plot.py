@@ -458,7 +458,7 @@ def load_text(wrench, frame):
 
 
 def wrench_load(wrench):
-    """The load's magnitude along the wrench (engine::load_magnitude): its force's, or its
+    """The load's magnitude along the wrench (robot::load_magnitude): its force's, or its
     moment's for a pure moment."""
     wrench = np.asarray(wrench, dtype=float)
     force = float(np.linalg.norm(wrench[:3]))

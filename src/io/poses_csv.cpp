@@ -76,7 +76,7 @@ bool parse_angle(const char* p, const char* end, double& value) {
          std::abs(value) <= kMaxAngleDegrees;
 }
 
-std::string names_of(const engine::PoseCoordinates& columns) {
+std::string names_of(const robot::PoseCoordinates& columns) {
   return std::string(columns.names[0]) + "," + columns.names[1] + "," + columns.names[2];
 }
 
@@ -117,12 +117,12 @@ bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
   return true;
 }
 
-const engine::PoseCoordinates& euler_pose_columns() {
-  static const engine::PoseCoordinates columns{{"z", "y", "x"},
-                                               {"deg", "deg", "deg"},
-                                               "Euler angles in degrees",
-                                               "in degrees",
-                                               "angles in deg"};
+const robot::PoseCoordinates& euler_pose_columns() {
+  static const robot::PoseCoordinates columns{{"z", "y", "x"},
+                                              {"deg", "deg", "deg"},
+                                              "Euler angles in degrees",
+                                              "in degrees",
+                                              "angles in deg"};
   return columns;
 }
 
@@ -135,7 +135,7 @@ std::string PoseCsvReader::values() const {
 }
 
 PoseCsvReader::PoseCsvReader(std::istream& in, std::string source,
-                             const engine::PoseCoordinates& columns)
+                             const robot::PoseCoordinates& columns)
     : in_(in), pose_columns_(columns), source_(std::move(source)) {
   const auto& n = pose_columns_.names;
   const std::string names = names_of(pose_columns_);

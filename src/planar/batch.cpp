@@ -9,8 +9,8 @@
 
 namespace msa::planar {
 
-const engine::PoseCoordinates& pose_coordinates() {
-  static const engine::PoseCoordinates coordinates{
+const robot::PoseCoordinates& pose_coordinates() {
+  static const robot::PoseCoordinates coordinates{
       {"x", "y", "phi"},
       {"m", "m", "deg"},
       "the platform centre in m and its rotation in degrees",
@@ -38,7 +38,7 @@ double conditioning(const Design& design, const Pose& pose, const InverseKinemat
 }
 
 void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mode,
-                   const engine::BatchRequest& request, engine::PoseResult& result) {
+                   const robot::BatchRequest& request, robot::PoseResult& result) {
   if (!request.point.isZero()) {
     throw InvalidInput("point", "the platform centre P (a planar-3rrr design has no tool point)",
                        "a point off P");
@@ -50,10 +50,10 @@ void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mo
                        "an index of the large-displacement model (loaded-deflection, "
                        "linear-error, critical-load, critical-load-bounded, linear-valid-load)");
   }
-  result = engine::PoseResult{};
+  result = robot::PoseResult{};
   const InverseKinematics ik = inverse_kinematics(design, pose, mode);
   if (!ik.all_reachable()) {
-    result.status = engine::PoseStatus::unreachable;
+    result.status = robot::PoseStatus::unreachable;
     return;
   }
   if (request.indices && request.conditioning) {
@@ -69,20 +69,20 @@ void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mo
                                LegDetail::none)
                    .K;
   } catch (const SingularConfiguration&) {
-    result.status = engine::PoseStatus::singular;
+    result.status = robot::PoseStatus::singular;
     return;
   }
   if (request.indices || request.deflection) {
-    engine::fill_pose_indices(request, platform_rotation(pose), result);
+    robot::fill_pose_indices(request, platform_rotation(pose), result);
   }
 }
 
 void evaluate_batch(const Design& design, const std::vector<Pose>& poses, const WorkingMode& mode,
-                    const engine::BatchRequest& request, int threads,
-                    std::vector<engine::PoseResult>& results,
+                    const robot::BatchRequest& request, int threads,
+                    std::vector<robot::PoseResult>& results,
                     const std::function<void(std::size_t)>& progress) {
   results.resize(poses.size());
-  engine::evaluate_in_blocks(
+  robot::evaluate_in_blocks(
       poses.size(), threads, 1,
       [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {

@@ -1,4 +1,4 @@
-// Many poses over threads (evaluate_batch) by the engine's split (engine::evaluate_in_blocks):
+// Many poses over threads (evaluate_batch) by the engine's split (robot::evaluate_in_blocks):
 // contiguous blocks aligned to the lane count, so the results do not depend on the thread count.
 #include <algorithm>
 #include <string>
@@ -26,7 +26,7 @@ void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
   // pose on the structure model (evaluate_pose), slower but exact. Blocks start at multiples of
   // the lane count, so each pose is computed in the same lane whatever the thread count.
   const bool fast = request.solver == engine::Solver::fast && !has_elastic_platform(plan.design);
-  engine::evaluate_in_blocks(
+  robot::evaluate_in_blocks(
       zyx.size(), threads, kLanes,
       [&](std::size_t begin, std::size_t end) {
         if (fast) {

@@ -63,7 +63,7 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    engine::fill_pose_indices(request, Q, result);
+    robot::fill_pose_indices(request, Q, result);
   }
   if (request.large_displacement && result.status == PoseStatus::ok) {
     fill_large_displacement_indices(plan.design, Q, request, result);
@@ -134,7 +134,7 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     return;
   }
   if (request.indices || request.deflection) {
-    engine::fill_pose_indices(request, Q, result);
+    robot::fill_pose_indices(request, Q, result);
   }
   if (request.large_displacement && result.status == PoseStatus::ok) {
     fill_large_displacement_indices(plan.design, Q, request, result);

@@ -15,7 +15,7 @@ const std::vector<std::pair<std::string, std::string>>& wrist_presets() {
 }
 
 std::vector<GridAxis> parse_grid(const std::string& spec) {
-  return engine::parse_grid(spec, io::euler_pose_columns(), wrist_presets());
+  return robot::parse_grid(spec, io::euler_pose_columns(), wrist_presets());
 }
 
 }  // namespace msa::spm

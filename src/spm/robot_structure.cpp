@@ -120,27 +120,27 @@ double linear_error_at(double s, const Vector6d& linear, const Vector6d& loaded)
 // The path's options for `request`: the map's path (large_displacement_path), followed on to
 // kLoadFactorCap times the wrench with its limit located to kLoadLimitTolerance of the wrench
 // for the load limits (M50), and with linear-valid-load the linear error watched (M51).
-engine::NonlinearOptions load_path_options(const engine::BatchRequest& request,
+engine::NonlinearOptions load_path_options(const robot::BatchRequest& request,
                                            const Vector6d& scaled_linear, double size) {
   engine::NonlinearOptions path = large_displacement_path(request.load_steps);
   if (!request.load_limits) {
     return path;
   }
-  path.final_load_factor = engine::kLoadFactorCap;
-  path.critical_tolerance = engine::kLoadLimitTolerance;
+  path.final_load_factor = robot::kLoadFactorCap;
+  path.critical_tolerance = robot::kLoadLimitTolerance;
   if (request.linear_valid_load) {
     const double tolerance = request.linear_tolerance;
     path.watch = [scaled_linear, size, tolerance](double s, const Vector6d& d) {
       return linear_error_at(s, scaled_linear, on_one_scale(d, size)) - tolerance;
     };
-    path.watch_tolerance = engine::kLoadLimitTolerance;
+    path.watch_tolerance = robot::kLoadLimitTolerance;
   }
   return path;
 }
 
 // The load limits of a path followed to the cap (M50, M51), in the wrench's magnitude.
 void fill_load_limits(const engine::NonlinearSolution& solution, double magnitude,
-                      engine::PoseResult& result) {
+                      robot::PoseResult& result) {
   const bool limit = solution.status == engine::NonlinearStatus::limit_point &&
                      solution.critical_load_factor.has_value();
   // The limit's bisection midpoint, else where the path stopped: the cap, or a divergence.
@@ -155,8 +155,8 @@ void fill_load_limits(const engine::NonlinearSolution& solution, double magnitud
 }  // namespace
 
 void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
-                                     const engine::BatchRequest& request,
-                                     engine::PoseResult& result) {
+                                     const robot::BatchRequest& request,
+                                     robot::PoseResult& result) {
   if (!(request.wrench.stableNorm() > 0.0)) {
     throw InvalidInput("wrench", "a nonzero wrench for the large-displacement indices", "zero");
   }
@@ -165,7 +165,7 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
     throw InvalidInput("linear tolerance", "a fraction in (0, 1]",
                        std::to_string(request.linear_tolerance));
   }
-  const Vector6d wrench = engine::wrench_in_base(request, Q);
+  const Vector6d wrench = robot::wrench_in_base(request, Q);
   RobotStructureOptions options;
   options.link_segments = request.link_segments;
   options.output_point = request.point;
@@ -184,11 +184,11 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
         engine::solve_nonlinear(robot_structure(design, Q, theta, options), wrench, path, work);
   } catch (const SingularConfiguration&) {
     // The unloaded structure is a mechanism: a singularity the linear K did not show.
-    result.status = engine::PoseStatus::singular;
+    result.status = robot::PoseStatus::singular;
     return;
   }
   if (request.load_limits) {
-    fill_load_limits(solution, engine::load_magnitude(request.wrench), result);
+    fill_load_limits(solution, robot::load_magnitude(request.wrench), result);
   }
   // The wrench itself is always a step's end of the path (NonlinearOptions::final_load_factor).
   const auto at_wrench =
@@ -198,8 +198,8 @@ void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
     // Not carried: a limit point before the whole wrench (M46), or a path Newton could not
     // follow (diverged: no limit seen, so neither a proven limit nor a singularity).
     result.status = solution.status == engine::NonlinearStatus::limit_point
-                        ? engine::PoseStatus::limit_point
-                        : engine::PoseStatus::diverged;
+                        ? robot::PoseStatus::limit_point
+                        : robot::PoseStatus::diverged;
     return;
   }
   // stableNorm: a tiny wrench's deflection does not underflow to 0 in the squares.

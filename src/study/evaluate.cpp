@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "msa/constants.hpp"
-#include "msa/engine/workspace_reduction.hpp"
 #include "msa/errors.hpp"
+#include "msa/robot/workspace_reduction.hpp"
 #include "msa/study/study.hpp"
 
 namespace msa::study {
@@ -38,22 +38,22 @@ double property_value(const RobotDesign& design, const std::string& name, double
 
 // The index of a pose measure and whether its worst value is its smallest.
 struct PoseMeasureRef {
-  const engine::PoseIndex* index = nullptr;  // nullptr: clearance
+  const robot::PoseIndex* index = nullptr;  // nullptr: clearance
 };
 
-double pose_value(const PoseMeasureRef& ref, const engine::PoseResult& result, double clearance) {
+double pose_value(const PoseMeasureRef& ref, const robot::PoseResult& result, double clearance) {
   return ref.index == nullptr ? clearance : ref.index->value(result);
 }
 
 PoseMeasureRef pose_measure(const std::string& name) {
-  return {name == "clearance" ? nullptr : engine::find_pose_index(name)};
+  return {name == "clearance" ? nullptr : robot::find_pose_index(name)};
 }
 
 // A pose measure, the sense of its worst value, and its reduction over the usable poses.
 struct MeasureReduction {
   const Measure* measure = nullptr;
   PoseMeasureRef ref;
-  engine::WorkspaceReduction reduction;
+  robot::WorkspaceReduction reduction;
 
   double value() {
     switch (measure->over) {
@@ -79,7 +79,7 @@ std::vector<MeasureReduction> pose_reductions(const Study& study) {
     if (is_pose_measure(m.index)) {
       reductions.push_back(
           {&m, pose_measure(m.index),
-           engine::WorkspaceReduction(worst_is_smallest, m.over == Aggregate::quantile)});
+           robot::WorkspaceReduction(worst_is_smallest, m.over == Aggregate::quantile)});
     }
   };
   for (const Objective& o : study.objectives) {
@@ -100,17 +100,17 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
   const std::vector<Vector3d>& poses = study.workspace.poses;
   std::vector<MeasureReduction> reductions = pose_reductions(study);
   std::size_t ok = 0;
-  engine::evaluate_workspace_in_chunks(
+  robot::evaluate_workspace_in_chunks(
       poses, buffers.chunk, buffers.results,
-      [&](const std::vector<Vector3d>& chunk, std::vector<engine::PoseResult>& results) {
+      [&](const std::vector<Vector3d>& chunk, std::vector<robot::PoseResult>& results) {
         evaluate(mode, chunk, results);
       },
       [&](std::size_t first, const std::vector<Vector3d>& chunk,
-          const std::vector<engine::PoseResult>& results) {
+          const std::vector<robot::PoseResult>& results) {
         for (std::size_t k = 0; k < chunk.size(); ++k) {
-          const engine::PoseResult& r = results[k];
-          const bool usable = r.status == engine::PoseStatus::ok;
-          if (!usable && !engine::load_not_carried(r.status)) {
+          const robot::PoseResult& r = results[k];
+          const bool usable = r.status == robot::PoseStatus::ok;
+          if (!usable && !robot::load_not_carried(r.status)) {
             continue;
           }
           ok += usable ? 1 : 0;
@@ -118,7 +118,7 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
           // Each measure over the poses it is given at: every one at the usable poses, the load
           // limits also at those whose structure does not carry the wrench (M50, M51).
           for (MeasureReduction& m : reductions) {
-            if (m.ref.index == nullptr ? usable : engine::index_defined(*m.ref.index, r.status)) {
+            if (m.ref.index == nullptr ? usable : robot::index_defined(*m.ref.index, r.status)) {
               m.reduction.add(pose_value(m.ref, r, clearance_value), first + k);
             }
           }
@@ -181,7 +181,7 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
 
 std::vector<std::string> measure_names() {
   std::vector<std::string> names;
-  for (const engine::PoseIndex& index : engine::pose_indices()) {
+  for (const robot::PoseIndex& index : robot::pose_indices()) {
     names.push_back(index.name);
   }
   names.push_back("clearance");
@@ -192,7 +192,7 @@ std::vector<std::string> measure_names() {
 }
 
 bool is_pose_measure(const std::string& index) {
-  return index == "clearance" || engine::find_pose_index(index) != nullptr;
+  return index == "clearance" || robot::find_pose_index(index) != nullptr;
 }
 
 bool is_known_measure(const std::string& index) {
@@ -223,7 +223,7 @@ std::string Measure::unit() const {
   if (index == "clearance") {
     return "m";
   }
-  if (const engine::PoseIndex* pose = engine::find_pose_index(index)) {
+  if (const robot::PoseIndex* pose = robot::find_pose_index(index)) {
     return pose->unit;
   }
   for (const auto& [name, unit] : design_properties()) {
@@ -281,7 +281,7 @@ Evaluation evaluate_design(const Study& study, const RobotDesign& design,
                            const std::optional<WorkingMode>& mode, int threads,
                            EvaluationBuffers& buffers) {
   const StudyRobot& robot = study_robot(design);
-  engine::BatchRequest request;
+  robot::BatchRequest request;
   request.theta = true;
   request.point = study.at_tool_point ? robot.tool_point(design) : Vector3d::Zero();
   request.singularity_threshold = study.singularity_threshold;
@@ -292,8 +292,8 @@ Evaluation evaluate_design(const Study& study, const RobotDesign& design,
   const auto need = [&](const Measure& m) {
     if (m.index == "clearance") {
       with_clearance = true;
-    } else if (const engine::PoseIndex* index = engine::find_pose_index(m.index)) {
-      engine::request_index(request, *index);
+    } else if (const robot::PoseIndex* index = robot::find_pose_index(m.index)) {
+      robot::request_index(request, *index);
     }
   };
   for (const Objective& o : study.objectives) {

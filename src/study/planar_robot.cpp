@@ -93,11 +93,11 @@ StudyRobot planar_study_robot() {
     return planar::kLegs * link.material.density * link.section.area * link.length;
   };
   robot.tool_point = [](const RobotDesign&) { return Vector3d::Zero().eval(); };
-  robot.prepare = [](const RobotDesign& d, const engine::BatchRequest& request,
+  robot.prepare = [](const RobotDesign& d, const robot::BatchRequest& request,
                      int threads) -> PoseEvaluator {
     auto design = std::make_shared<const planar::Design>(planar_design(d));
     return [design, request, threads](const WorkingMode& mode, const std::vector<Vector3d>& poses,
-                                      std::vector<engine::PoseResult>& results) {
+                                      std::vector<robot::PoseResult>& results) {
       planar::evaluate_batch(*design, poses, planar_mode(mode), request, threads, results);
     };
   };

@@ -97,7 +97,7 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
   row["reachable"] = e.reachable;
   // The worst pose in the robot's coordinates as files write them; the spherical robot's also
   // under its original name, worst_pose_zyx_deg (kept for the JSON's readers, docs/commands.md).
-  const engine::PoseCoordinates& coordinates = *s.robot().coordinates;
+  const robot::PoseCoordinates& coordinates = *s.robot().coordinates;
   const Vector3d written = pose_as_written(coordinates, e.worst_pose);
   nlohmann::json worst = nlohmann::json::array();
   for (int k = 0; k < 3; ++k) {
@@ -174,7 +174,7 @@ nlohmann::json study_json(const Study& s, const std::string& command_line) {
   }
   j["constraints_spec"] = constraints;
   j["point"] = s.at_tool_point ? "tool" : "centre";
-  j["wrench_frame"] = engine::to_string(s.wrench_frame);
+  j["wrench_frame"] = robot::to_string(s.wrench_frame);
   j["command_line"] = command_line;
   j["version"] = "msa-stiffness 0.1.0";
   return j;

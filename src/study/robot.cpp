@@ -11,7 +11,7 @@ namespace msa::study {
 
 namespace {
 
-bool is_angle_coordinate(const engine::PoseCoordinates& coordinates, int j) {
+bool is_angle_coordinate(const robot::PoseCoordinates& coordinates, int j) {
   return std::string(coordinates.units[j]) == "deg";
 }
 
@@ -27,7 +27,7 @@ double degrees_as_written(double radians) {
 
 }  // namespace
 
-Vector3d pose_as_written(const engine::PoseCoordinates& coordinates, const Vector3d& si) {
+Vector3d pose_as_written(const robot::PoseCoordinates& coordinates, const Vector3d& si) {
   Vector3d written = si;
   for (int j = 0; j < 3; ++j) {
     written(j) = is_angle_coordinate(coordinates, j) ? degrees_as_written(si(j)) : si(j);
@@ -35,7 +35,7 @@ Vector3d pose_as_written(const engine::PoseCoordinates& coordinates, const Vecto
   return written;
 }
 
-Vector3d pose_in_si(const engine::PoseCoordinates& coordinates, const Vector3d& written) {
+Vector3d pose_in_si(const robot::PoseCoordinates& coordinates, const Vector3d& written) {
   Vector3d si = written;
   for (int j = 0; j < 3; ++j) {
     si(j) = is_angle_coordinate(coordinates, j) ? written(j) * kDegree : written(j);

@@ -101,18 +101,18 @@ StudyRobot spherical_study_robot() {
                                    : arc_mass(design.distal, design.alpha2));
   };
   robot.tool_point = [](const RobotDesign& d) { return spherical(d).tool_point; };
-  robot.prepare = [](const RobotDesign& d, const engine::BatchRequest& request,
+  robot.prepare = [](const RobotDesign& d, const robot::BatchRequest& request,
                      int threads) -> PoseEvaluator {
     // The batch plan (the design's pose-independent data) once per design, for every mode.
     auto plan = std::make_shared<const spm::BatchPlan>(spm::make_batch_plan(spherical(d)));
     return [plan, request, threads](const WorkingMode& mode, const std::vector<Vector3d>& poses,
-                                    std::vector<engine::PoseResult>& results) {
+                                    std::vector<robot::PoseResult>& results) {
       spm::evaluate_batch(*plan, poses, mode, request, threads, results);
     };
   };
   robot.clearance = [](const RobotDesign& d) -> ClearanceFunction {
     auto plan = std::make_shared<const spm::ClearancePlan>(spm::make_clearance_plan(spherical(d)));
-    return [plan](const Vector3d& zyx, const engine::PoseResult& result) {
+    return [plan](const Vector3d& zyx, const robot::PoseResult& result) {
       const Matrix3d Q = spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
       return spm::link_clearance(*plan, Q, result.theta).distance;
     };

@@ -16,12 +16,12 @@
 
 #include "../io/schema_parts.hpp"
 #include "../io/yaml_reader.hpp"
-#include "msa/engine/pose_indices.hpp"
-#include "msa/engine/pose_result.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/poses_csv.hpp"
+#include "msa/robot/pose_indices.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::study {
@@ -30,14 +30,14 @@ namespace {
 
 // An index of the large-displacement model (loaded-deflection, linear-error, the load limits).
 bool large_displacement_index(const std::string& name) {
-  const engine::PoseIndex* index = engine::find_pose_index(name);
-  return index != nullptr && engine::needs_large_displacement(*index);
+  const robot::PoseIndex* index = robot::find_pose_index(name);
+  return index != nullptr && robot::needs_large_displacement(*index);
 }
 
-using engine::kMaxWorkspacePoses;
 using io::DesignFileError;
 using io::QuantityKind;
 using io::detail::Reader;
+using robot::kMaxWorkspacePoses;
 
 // A key of `variables` or `choices` given twice, or inside another one of them (a design key and
 // one of its parts): the designs' rows would name values the evaluated design does not have.
@@ -162,7 +162,7 @@ double read_limit(const Reader& reader, const YAML::Node& node, const std::strin
 
 std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& node,
                                      const std::string& path,
-                                     const engine::PoseCoordinates& coordinates) {
+                                     const robot::PoseCoordinates& coordinates) {
   // A regular file only: a device or a FIFO could block the reader forever.
   std::error_code status_error;
   if (!std::filesystem::is_regular_file(path, status_error)) {
@@ -190,12 +190,12 @@ std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& nod
   return written;
 }
 
-bool is_angle(const engine::PoseCoordinates& coordinates, int j) {
+bool is_angle(const robot::PoseCoordinates& coordinates, int j) {
   return std::string(coordinates.units[j]) == "deg";
 }
 
 // "[Z, Y, X] in degrees", "[X, Y, PHI] (m, m, deg)": a pose as a study file writes it.
-std::string pose_form(const engine::PoseCoordinates& coordinates) {
+std::string pose_form(const robot::PoseCoordinates& coordinates) {
   std::string names, units;
   bool all_angles = true;
   for (int j = 0; j < 3; ++j) {
@@ -213,7 +213,7 @@ std::string pose_form(const engine::PoseCoordinates& coordinates) {
 Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std::string& folder,
                          const StudyRobot& robot) {
   reader.mapping(node, "workspace", {"preset", "grid", "poses", "at"});
-  const engine::PoseCoordinates& coordinates = *robot.coordinates;
+  const robot::PoseCoordinates& coordinates = *robot.coordinates;
   Workspace w;
   int given = 0;
   for (const char* kind : {"preset", "grid", "poses"}) {
@@ -286,7 +286,7 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
     }
   }
   try {
-    w.grid = engine::parse_grid(w.spec, coordinates, robot.grid_presets, key);
+    w.grid = robot::parse_grid(w.spec, coordinates, robot.grid_presets, key);
   } catch (const InvalidInput& error) {
     reader.fail(value.Mark(), key, "expected " + error.expected() + ", got " + error.got());
   }
@@ -307,14 +307,14 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
       }
     }
   }
-  const std::size_t cells = engine::grid_cells(w.grid);
+  const std::size_t cells = robot::grid_cells(w.grid);
   if (cells > kMaxWorkspacePoses) {
     reader.fail(value.Mark(), key,
                 "expected at most " + std::to_string(kMaxWorkspacePoses) + " poses, got " +
                     std::to_string(cells) + " cells (map streams larger grids)");
   }
   for (std::size_t k = 0; k < cells; ++k) {
-    w.poses.push_back(pose_in_si(coordinates, engine::grid_cell(w.grid, w.at, k)));
+    w.poses.push_back(pose_in_si(coordinates, robot::grid_cell(w.grid, w.at, k)));
   }
   return w;
 }
@@ -649,7 +649,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     }
     if (const YAML::Node frame = root["wrench_frame"]) {
       const std::string written = reader.text(frame, "wrench_frame", "base or platform");
-      const std::optional<engine::WrenchFrame> named = engine::wrench_frame_named(written);
+      const std::optional<robot::WrenchFrame> named = robot::wrench_frame_named(written);
       if (!named) {
         reader.fail(frame.Mark(), "wrench_frame",
                     "expected base or platform (the axes of wrench), got " + sys::quoted(written));
@@ -669,7 +669,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
       return false;
     };
-    for (const engine::PoseIndex& index : engine::pose_indices()) {
+    for (const robot::PoseIndex& index : robot::pose_indices()) {
       const char* loaded = index.name;
       if (loaded != std::string("deflection") && !large_displacement_index(loaded)) {
         continue;  // the indices under the load: deflection and the large-displacement ones

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
+#include "msa/robot/pose_grid.hpp"
 #include "msa/study/study.hpp"
 #include "support/cli_runner.hpp"
 #include "support/examples.hpp"
@@ -85,10 +85,10 @@ TEST_F(Budget, OptimizeWithTheLargestBudget) {
                 175.0);
 }
 
-// compare over the largest workspace evaluated as a whole (engine::kMaxWorkspacePoses), in
+// compare over the largest workspace evaluated as a whole (robot::kMaxWorkspacePoses), in
 // chunks. Measured 1.6 s, 120 MiB.
 TEST_F(Budget, CompareOverTheLargestWorkspace) {
-  static_assert(engine::kMaxWorkspacePoses == 1000u * 1000u);
+  static_assert(robot::kMaxWorkspacePoses == 1000u * 1000u);
   expect_within(
       {"compare", kExamples + "wrist-rehab.yaml", "--workspace", "y:-30:30:1000,x:-20:20:1000",
        "--index", "effective-rot-stiffness,deflection", "--wrench", "1,0,0,0,0,0"},
@@ -98,7 +98,7 @@ TEST_F(Budget, CompareOverTheLargestWorkspace) {
 // map over the largest grid (kMaxGridCount squared, 1.6e7 poses): streamed, the picture drawn
 // from one value in four of each axis. Measured 34 s, 225 MiB.
 TEST_F(Budget, MapOfTheLargestGrid) {
-  const std::string count = std::to_string(engine::kMaxGridCount);
+  const std::string count = std::to_string(robot::kMaxGridCount);
   expect_within(
       {"map", kExamples + "wrist-rehab.yaml", "--grid", "y:-60:60:" + count + ",x:-60:60:" + count,
        "--index", "effective-rot-stiffness", "--out", (dir_ / "map").string(), "--quiet"},

@@ -299,8 +299,8 @@ TEST(LoadCurveStudy, AStudysPlatformFrameWrenchIsTheBaseFrameWrenchRotated) {
       study::parse_study(study_text(F, M, "wrench_frame: platform\n"), "study.yaml", kExamples);
   const study::Study base =
       study::parse_study(study_text(Q * F, Q * M, ""), "study.yaml", kExamples);
-  EXPECT_EQ(platform.wrench_frame, engine::WrenchFrame::platform);
-  EXPECT_EQ(base.wrench_frame, engine::WrenchFrame::base);
+  EXPECT_EQ(platform.wrench_frame, robot::WrenchFrame::platform);
+  EXPECT_EQ(base.wrench_frame, robot::WrenchFrame::base);
   study::EvaluationBuffers buffers;
   const double p =
       study::evaluate_design(platform, platform.bases.front(), 1, buffers).objectives[0];

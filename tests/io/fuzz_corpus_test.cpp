@@ -69,7 +69,7 @@ TEST(FuzzCorpus, PoseInputsEndInADocumentedOutcome) {
   for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "poses")) {
     ++inputs;
     // With each robot's pose coordinates, as fuzz/fuzz_poses.cpp reads them.
-    for (const engine::PoseCoordinates* coordinates :
+    for (const robot::PoseCoordinates* coordinates :
          {&euler_pose_columns(), &planar::pose_coordinates()}) {
       std::istringstream in(read(entry.path()));
       try {

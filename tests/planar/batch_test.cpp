@@ -35,12 +35,12 @@ std::vector<Pose> batch_poses(int count, unsigned seed) {
 // status is what robot_stiffness's exceptions say.
 TEST(PlanarBatch, EveryPoseIsRobotStiffnessPoseByPose) {
   const std::vector<Pose> poses = batch_poses(60, 11);
-  engine::BatchRequest request;
+  robot::BatchRequest request;
   request.singularity_threshold = 0.05;  // some random poses are near a singularity
   int counts[3] = {0, 0, 0};
   for (const Design& design : actuation_schemes()) {
     for (const WorkingMode& mode : {WorkingMode{1, 1, 1}, WorkingMode{1, -1, 1}}) {
-      std::vector<engine::PoseResult> results;
+      std::vector<robot::PoseResult> results;
       evaluate_batch(design, poses, mode, request, 1, results);
       ASSERT_EQ(results.size(), poses.size());
       for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -48,7 +48,7 @@ TEST(PlanarBatch, EveryPoseIsRobotStiffnessPoseByPose) {
         try {
           const RobotStiffness expected =
               robot_stiffness(design, poses[k], mode, engine::Solver::fast, 0.05);
-          ASSERT_EQ(results[k].status, engine::PoseStatus::ok) << k;
+          ASSERT_EQ(results[k].status, robot::PoseStatus::ok) << k;
           EXPECT_EQ(results[k].K, expected.K) << k;
           for (int i = 0; i < kLegs; ++i) {
             EXPECT_EQ(results[k].theta[i], expected.actuated(i));
@@ -56,9 +56,9 @@ TEST(PlanarBatch, EveryPoseIsRobotStiffnessPoseByPose) {
           EXPECT_EQ(results[k].singularity.serial, expected.measures.serial);
           EXPECT_EQ(results[k].singularity.parallel, expected.measures.parallel);
         } catch (const Unreachable&) {
-          EXPECT_EQ(results[k].status, engine::PoseStatus::unreachable) << k;
+          EXPECT_EQ(results[k].status, robot::PoseStatus::unreachable) << k;
         } catch (const SingularConfiguration&) {
-          EXPECT_EQ(results[k].status, engine::PoseStatus::singular) << k;
+          EXPECT_EQ(results[k].status, robot::PoseStatus::singular) << k;
         }
       }
     }
@@ -103,12 +103,12 @@ TEST(PlanarBatch, RobotStiffnessIsTheEnginesParallelSum) {
 TEST(PlanarBatch, ResultsDoNotDependOnTheThreadCount) {
   const std::vector<Pose> poses = batch_poses(200, 12);
   const Design design = default_design();
-  engine::BatchRequest request;
+  robot::BatchRequest request;
   request.indices = true;
   request.conditioning = true;
   request.deflection = true;
   request.wrench << 100.0, -50.0, 10.0, 1.0, -2.0, 3.0;
-  std::vector<engine::PoseResult> one, many;
+  std::vector<robot::PoseResult> one, many;
   evaluate_batch(design, poses, design.working_mode, request, 1, one);
   for (const int threads : {2, 3}) {
     evaluate_batch(design, poses, design.working_mode, request, threads, many);
@@ -126,12 +126,12 @@ TEST(PlanarBatch, ResultsDoNotDependOnTheThreadCount) {
 // The deflection index solves K dt = W at P.
 TEST(PlanarBatch, DeflectionSolvesKAtP) {
   const Design design = default_design();
-  engine::BatchRequest request;
+  robot::BatchRequest request;
   request.deflection = true;
   request.wrench << 100.0, -50.0, 10.0, 1.0, -2.0, 3.0;
-  engine::PoseResult r;
+  robot::PoseResult r;
   evaluate_pose(design, Pose(0.02, -0.01, 0.1), design.working_mode, request, r);
-  ASSERT_EQ(r.status, engine::PoseStatus::ok);
+  ASSERT_EQ(r.status, robot::PoseStatus::ok);
   const Vector6d dt = r.K.ldlt().solve(request.wrench);
   EXPECT_NEAR(r.deflection_magnitude, dt.head<3>().norm(), 1e-12 * dt.head<3>().norm());
   EXPECT_NEAR(r.rotation_magnitude, dt.tail<3>().norm(), 1e-12 * dt.tail<3>().norm());
@@ -191,13 +191,13 @@ TEST(PlanarBatch, ConditioningIsThatOfTheFiniteDifferenceJacobian) {
 // the serial measure.
 TEST(PlanarBatch, SingularPosesKeepTheirConditioning) {
   const Design design = default_design();
-  engine::BatchRequest request;
+  robot::BatchRequest request;
   request.indices = true;
   request.conditioning = true;
   request.singularity_threshold = 1.5;
-  engine::PoseResult r;
+  robot::PoseResult r;
   evaluate_pose(design, Pose(0.01, 0.02, 0.1), design.working_mode, request, r);
-  EXPECT_EQ(r.status, engine::PoseStatus::singular);
+  EXPECT_EQ(r.status, robot::PoseStatus::singular);
   EXPECT_GT(r.conditioning, 0.1);
   // Leg 1 nearly stretched (C_1 at 1 - 1e-8 of l1 + l2 from A_1, toward the base centre): the
   // serial measure |sin q_1| ~ sqrt(2e-8) = 1.4e-4, and J S's largest singular value grows as its

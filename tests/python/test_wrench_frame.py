@@ -146,7 +146,7 @@ def test_another_frame_is_a_value_error_naming_the_argument(value):
 
 def test_the_study_key_reads_the_same_names():
     # The study file's wrench_frame and the Python argument share one reader of the names
-    # (engine::wrench_frame_named); the study's error is located at the value.
+    # (robot::wrench_frame_named); the study's error is located at the value.
     text = ("design: wrist-rehab.yaml\nworkspace: {grid: \"y:-10:10:3\"}\n"
             "variables: {angles.alpha1: [40, 80]}\n"
             "objectives: [{maximize: effective-rot-stiffness, over: min}]\n"

@@ -7,8 +7,8 @@
 
 #include "msa/constants.hpp"
 #include "msa/engine/nonlinear.hpp"
-#include "msa/engine/pose_indices.hpp"
 #include "msa/io/design_yaml.hpp"
+#include "msa/robot/pose_indices.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/robot_structure.hpp"
@@ -239,9 +239,8 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
   evaluate_batch(plan, {Vector3d::Zero()}, default_mode(design), request, 1, past);
   EXPECT_EQ(past[0].status, PoseStatus::limit_point);
   EXPECT_EQ(to_string(past[0].status), "limit-point");
-  EXPECT_FALSE(
-      engine::index_defined(*engine::find_pose_index("loaded-deflection"), past[0].status));
-  EXPECT_TRUE(engine::index_defined(*engine::find_pose_index("critical-load"), past[0].status));
+  EXPECT_FALSE(robot::index_defined(*robot::find_pose_index("loaded-deflection"), past[0].status));
+  EXPECT_TRUE(robot::index_defined(*robot::find_pose_index("critical-load"), past[0].status));
 }
 
 // The linear error of the robot's path at a multiple s of `wrench` solved directly (the default
@@ -284,7 +283,7 @@ TEST(RobotNonlinear, CriticalAndLinearValidLoadsAgreeWithDirectSolves) {
   request.point = design.tool_point;
   request.link_segments = segments;
   for (const char* name : {"critical-load", "linear-valid-load"}) {
-    engine::request_index(request, *engine::find_pose_index(name));
+    robot::request_index(request, *robot::find_pose_index(name));
   }
   request.wrench << 0.0, 0.0, -20.0, 0.0, 0.0, 0.0;
   // Y = -20 deg (extension): the map's limit there is about 15 N, its linear validity 1.8 N.
@@ -336,23 +335,23 @@ TEST(RobotNonlinear, CriticalLoadIsTheCapWhenNoLimitIsMet) {
   BatchRequest request;
   request.point = design.tool_point;
   request.link_segments = test::sanitized() ? 1 : 4;
-  engine::request_index(request, *engine::find_pose_index("loaded-deflection"));
+  robot::request_index(request, *robot::find_pose_index("loaded-deflection"));
   request.wrench << 0.0, 0.0, -0.02, 0.0, 0.0, 0.0;
   const BatchPlan plan = make_batch_plan(design);
   std::vector<PoseResult> plain, limits;
   const std::vector<Vector3d> zyx{Vector3d(0.2, -0.1, 0.15)};
   evaluate_batch(plan, zyx, default_mode(design), request, 1, plain);
-  engine::request_index(request, *engine::find_pose_index("critical-load"));
+  robot::request_index(request, *robot::find_pose_index("critical-load"));
   evaluate_batch(plan, zyx, default_mode(design), request, 1, limits);
   ASSERT_EQ(limits[0].status, PoseStatus::ok);
   EXPECT_EQ(limits[0].critical_load_bounded, 1.0);
-  EXPECT_DOUBLE_EQ(limits[0].critical_load, engine::kLoadFactorCap * 0.02);
+  EXPECT_DOUBLE_EQ(limits[0].critical_load, robot::kLoadFactorCap * 0.02);
   EXPECT_EQ(limits[0].loaded_deflection, plain[0].loaded_deflection);
   EXPECT_EQ(limits[0].linear_error, plain[0].linear_error);
   // A pure moment: the load is the moment's magnitude, in N m.
   request.wrench << 0.0, 0.0, 0.0, 0.0, 0.0, 0.01;
-  EXPECT_EQ(engine::index_unit(*engine::find_pose_index("critical-load"), request), "N m");
-  EXPECT_DOUBLE_EQ(engine::load_magnitude(request.wrench), 0.01);
+  EXPECT_EQ(robot::index_unit(*robot::find_pose_index("critical-load"), request), "N m");
+  EXPECT_DOUBLE_EQ(robot::load_magnitude(request.wrench), 0.01);
 }
 
 }  // namespace robot_nonlinear_test

@@ -62,7 +62,7 @@ TEST(StudyFile, ReadsTheWristExample) {
 // 14.999999999999998, the one-ulp residue of 15 * kDegree / kDegree; lengths pass unchanged.
 TEST(StudyFile, WorstPosesAreWrittenAsTheWorkspaceGaveThem) {
   const Study s = study_from(kSmall);
-  const engine::PoseCoordinates& coordinates = *s.robot().coordinates;
+  const robot::PoseCoordinates& coordinates = *s.robot().coordinates;
   const Vector3d si(15 * kDegree, -70 * kDegree, 61 * kDegree);
   ASSERT_NE(si(0) / kDegree, 15.0);  // the residue this guards against
   const Vector3d written = pose_as_written(coordinates, si);
@@ -193,7 +193,7 @@ TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
               1e-9 * values.front());
 }
 
-// A workspace larger than one chunk (engine::kWorkspaceChunk) is reduced chunk after chunk: the
+// A workspace larger than one chunk (robot::kWorkspaceChunk) is reduced chunk after chunk: the
 // same minimum, mean, quantile and worst pose as the reduction of one evaluation of every pose.
 TEST(Evaluation, ChunkedWorkspaceEqualsOneBatchOfEveryPose) {
   const Study s = study_from(
@@ -201,23 +201,23 @@ TEST(Evaluation, ChunkedWorkspaceEqualsOneBatchOfEveryPose) {
       "objectives:\n  - {maximize: effective-rot-stiffness, over: min}\n"
       "  - {maximize: effective-rot-stiffness, over: mean}\n"
       "  - {maximize: effective-rot-stiffness, over: q10}\n");
-  ASSERT_GT(s.workspace.poses.size(), engine::kWorkspaceChunk);
+  ASSERT_GT(s.workspace.poses.size(), robot::kWorkspaceChunk);
   const spm::Design& d = std::get<spm::Design>(s.bases.front());
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 2, buffers);
   // The independent path: every pose in one call of the batch kernel, reduced here.
-  const engine::PoseIndex& index = *engine::find_pose_index("effective-rot-stiffness");
-  engine::BatchRequest request;  // as evaluate_design asks
+  const robot::PoseIndex& index = *robot::find_pose_index("effective-rot-stiffness");
+  robot::BatchRequest request;  // as evaluate_design asks
   request.theta = true;
   request.singularity_threshold = s.singularity_threshold;
-  engine::request_index(request, index);
-  std::vector<engine::PoseResult> results;
+  robot::request_index(request, index);
+  std::vector<robot::PoseResult> results;
   spm::evaluate_batch(spm::make_batch_plan(d), s.workspace.poses, *s.mode, request, 1, results);
   std::vector<double> values;
   double sum = 0.0;
   std::size_t worst = 0;
   for (std::size_t k = 0; k < results.size(); ++k) {
-    if (results[k].status == engine::PoseStatus::ok) {
+    if (results[k].status == robot::PoseStatus::ok) {
       const double v = index.value(results[k]);
       if (values.empty() || v < index.value(results[worst])) {
         worst = k;
@@ -226,7 +226,7 @@ TEST(Evaluation, ChunkedWorkspaceEqualsOneBatchOfEveryPose) {
       sum += v;
     }
   }
-  ASSERT_GT(values.size(), engine::kWorkspaceChunk);
+  ASSERT_GT(values.size(), robot::kWorkspaceChunk);
   std::sort(values.begin(), values.end());
   const double position = 0.1 * static_cast<double>(values.size() - 1);
   const std::size_t below = static_cast<std::size_t>(position);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Streaming reader of pose files: CSV with a header naming the robot's three pose coordinates
-/// (engine::PoseCoordinates: z,y,x, intrinsic Z-Y-X Euler angles in degrees, for the spherical
+/// (robot::PoseCoordinates: z,y,x, intrinsic Z-Y-X Euler angles in degrees, for the spherical
 /// robot; x,y,phi in m, m and degrees for the planar one; case, spaces and a UTF-8 byte-order mark
 /// are accepted) and one pose per row; other columns (an id, a time stamp), in any order around
 /// them, are kept as written and passed through (a field in double quotes may hold commas, "" a
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
 #include "msa/io/input_file.hpp"
+#include "msa/robot/pose_grid.hpp"
 #include "msa/types.hpp"
 
 namespace msa::io {
@@ -26,13 +26,13 @@ constexpr std::size_t kMaxPoseLineBytes = 4096;
 constexpr double kMaxAngleDegrees = 1e5;
 
 /// z,y,x (deg): "Euler angles in degrees", the spherical robot's pose coordinates (the default).
-const engine::PoseCoordinates& euler_pose_columns();
+const robot::PoseCoordinates& euler_pose_columns();
 
 class PoseCsvReader {
  public:
   /// Reads and checks the header. `source` names the input in messages.
   PoseCsvReader(std::istream& in, std::string source,
-                const engine::PoseCoordinates& columns = euler_pose_columns());
+                const robot::PoseCoordinates& columns = euler_pose_columns());
 
   /// Appends up to `count` poses (the three coordinates in the order of the coordinates' names, as
   /// written) to `degrees`, and, when the
@@ -60,7 +60,7 @@ class PoseCsvReader {
   std::string values() const;
 
   std::istream& in_;
-  engine::PoseCoordinates pose_columns_;
+  robot::PoseCoordinates pose_columns_;
   std::vector<std::string> extra_columns_;
   std::size_t columns_ = 3;
   int slot_[3] = {0, 1, 2};  ///< the column of each pose coordinate

@@ -2,24 +2,24 @@
 /// @file
 /// Many poses of one planar 3-RRR design (docs/planar-3rrr.md, section 9, "Many poses"): each pose
 /// through robot_stiffness (inverse kinematics, singularity measures, one chain per leg), its
-/// results in the engine's PoseResult (msa/engine/pose_result.hpp), so that the index table,
+/// results in the engine's PoseResult (msa/robot/pose_result.hpp), so that the index table,
 /// `batch`, `map` and Python read them as they read the spherical robot's. Poses are split over
-/// threads by engine::evaluate_in_blocks: the results do not depend on the thread count (bit for
+/// threads by robot::evaluate_in_blocks: the results do not depend on the thread count (bit for
 /// bit).
 
 #include <cstddef>
 #include <functional>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
-#include "msa/engine/pose_result.hpp"
 #include "msa/planar/stiffness.hpp"
+#include "msa/robot/pose_grid.hpp"
+#include "msa/robot/pose_result.hpp"
 
 namespace msa::planar {
 
 /// A pose's coordinates as files and flags write them: x, y (m) and phi (deg), the batch CSV's
 /// header and the grid axes of map and compare.
-const engine::PoseCoordinates& pose_coordinates();
+const robot::PoseCoordinates& pose_coordinates();
 
 /// The kinematic conditioning of a reachable pose (docs/planar-3rrr.md, section 9, "Many poses"):
 /// sigma_min / sigma_max of J S, J = B^-1 A (velocity_jacobian) and S = diag(1, 1, 1 / r_p): the
@@ -33,16 +33,16 @@ double conditioning(const Design& design, const Pose& pose, const InverseKinemat
 /// reach it, singular when a singularity measure is below request.singularity_threshold or K_C
 /// is singular (engine::is_singular_stiffness), else ok with the actuated angles (theta_i or q_i
 /// by the legs' actuation), K_C at P (base axes, SI), the singularity measures and what `request`
-/// asks for (engine::fill_pose_indices; request.point must be zero: the loads act at P). The
+/// asks for (robot::fill_pose_indices; request.point must be zero: the loads act at P). The
 /// conditioning, when asked for, is filled for every reachable pose, singular ones included.
 void evaluate_pose(const Design& design, const Pose& pose, const WorkingMode& mode,
-                   const engine::BatchRequest& request, engine::PoseResult& result);
+                   const robot::BatchRequest& request, robot::PoseResult& result);
 
 /// evaluate_pose for every pose, on `threads` threads (<= 0: all hardware threads); `progress`,
 /// if set, is called from the calling thread with the number of poses done.
 void evaluate_batch(const Design& design, const std::vector<Pose>& poses, const WorkingMode& mode,
-                    const engine::BatchRequest& request, int threads,
-                    std::vector<engine::PoseResult>& results,
+                    const robot::BatchRequest& request, int threads,
+                    std::vector<robot::PoseResult>& results,
                     const std::function<void(std::size_t)>& progress = {});
 
 }  // namespace msa::planar

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_result.hpp"
 #include "msa/planar/design.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/spatial.hpp"
 #include "msa/types.hpp"
 
@@ -31,7 +31,7 @@ Vector3d base_point(const Design& design, int leg);
 /// C_i in the platform frame, m.
 Vector3d platform_point_local(const Design& design, int leg);
 /// R(phi): the platform frame's orientation in the base, a rotation by phi about z (the axes a
-/// platform-frame wrench turns with, engine::wrench_in_base).
+/// platform-frame wrench turns with, robot::wrench_in_base).
 Matrix3d platform_rotation(const Pose& pose);
 /// C_i = P + R(phi) c_i in the base frame, m.
 Vector3d platform_point(const Design& design, int leg, const Pose& pose);
@@ -136,8 +136,8 @@ Matrix3d velocity_jacobian(const Design& design, const Pose& pose, const Inverse
 ///  - parallel = |det[l_x, l_y, m_i / r_p]| / (3 sqrt(3) / 2), m_i = ((C_i - P) x l_i) . z: 0 when
 ///    the three transmission lines are concurrent or parallel (A singular); 3 sqrt(3) / 2 is the
 ///    largest value, lines tangent to the platform circle at 120 deg.
-/// (The engine's pair, msa/engine/pose_result.hpp, which every robot's pose results share.)
-using engine::SingularityMeasures;
+/// (The engine's pair, msa/robot/pose_result.hpp, which every robot's pose results share.)
+using robot::SingularityMeasures;
 SingularityMeasures singularity_measures(const Design& design, const Pose& pose,
                                          const InverseKinematics& ik);
 

@@ -16,14 +16,14 @@
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_result.hpp"
 #include "msa/engine/stiffness.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/spm/indices.hpp"  // the index table of PoseResults (PoseIndex, pose_indices())
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::spm {
 
-constexpr int kMaxBatchLegs = engine::kMaxActuatedJoints;
+constexpr int kMaxBatchLegs = robot::kMaxActuatedJoints;
 
 /// Pose-independent data of a design, built once.
 struct BatchPlan {
@@ -49,16 +49,17 @@ struct BatchPlan {
 /// Throws InvalidInput for more than kMaxBatchLegs legs.
 BatchPlan make_batch_plan(const Design& design);
 
-// The pose results every robot shares (msa/engine/pose_result.hpp), under the spherical robot's
+// The pose results every robot shares (msa/robot/pose_result.hpp), under the spherical robot's
 // names.
-using engine::BatchRequest;
-using engine::kBelowCutCode;
-using engine::kLoadFactorCap;
-using engine::kLoadLimitTolerance;
-using engine::pose_statuses;
-using engine::PoseResult;
-using engine::PoseStatus;
 using engine::to_string;
+using robot::BatchRequest;
+using robot::kBelowCutCode;
+using robot::kLoadFactorCap;
+using robot::kLoadLimitTolerance;
+using robot::pose_statuses;
+using robot::PoseResult;
+using robot::PoseStatus;
+using robot::to_string;
 
 /// One pose: orientation Q, working mode (one sign per leg). No heap allocation for Solver::fast.
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "msa/elements/curved_beam.hpp"
-#include "msa/engine/pose_result.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/spatial.hpp"
 #include "msa/spm/design.hpp"
 #include "msa/types.hpp"
@@ -130,11 +130,11 @@ inline Actuation leg_actuation(const Design& design, int leg) {
   return leg < static_cast<int>(design.actuation.size()) ? design.actuation[leg] : Actuation::base;
 }
 
-/// Distances to singularity in [0, 1] (msa/engine/pose_result.hpp; docs/model.md, M19): serial =
+/// Distances to singularity in [0, 1] (msa/robot/pose_result.hpp; docs/model.md, M19): serial =
 /// min_i |det[u_i, w_i, v_i]|; parallel = |det of the normalised rows n_i of A|
 /// (actuation_normal: they follow each leg's actuation; 3 legs; for other leg counts the smallest
 /// singular value of the stacked normalised rows). Both 0 at a singularity.
-using engine::SingularityMeasures;
+using robot::SingularityMeasures;
 SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
                                          const std::vector<double>& theta);
 

@@ -7,15 +7,15 @@
 #include <utility>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
+#include "msa/robot/pose_grid.hpp"
 #include "msa/types.hpp"
 
 namespace msa::spm {
 
-/// The grids of the engine (msa/engine/pose_grid.hpp) over the Euler angles z, y, x (deg).
-using engine::grid_cell;
-using engine::grid_cells;
-using engine::GridAxis;
+/// The grids of the engine (msa/robot/pose_grid.hpp) over the Euler angles z, y, x (deg).
+using robot::grid_cell;
+using robot::grid_cells;
+using robot::GridAxis;
 
 /// Named grids over the platform's Euler angles for the wrist, assuming the forearm along the
 /// platform's z axis: pronation/supination about z, flexion/extension about y, radial/ulnar
@@ -24,7 +24,7 @@ using engine::GridAxis;
 /// pronation 80 / supination 80 deg.
 const std::vector<std::pair<std::string, std::string>>& wrist_presets();
 
-/// engine::parse_grid over the Euler angles z, y, x (deg, io::euler_pose_columns) with the wrist
+/// robot::parse_grid over the Euler angles z, y, x (deg, io::euler_pose_columns) with the wrist
 /// presets: "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" or a preset name. Throws InvalidInput naming
 /// --grid.
 std::vector<GridAxis> parse_grid(const std::string& spec);

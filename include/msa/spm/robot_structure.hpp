@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "msa/engine/nonlinear.hpp"
-#include "msa/engine/pose_result.hpp"
 #include "msa/engine/structure.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/spm/kinematics.hpp"
 
 namespace msa::spm {
@@ -44,7 +44,6 @@ engine::NonlinearOptions large_displacement_path(int load_steps);
 /// loaded_deflection and linear_error; a pose whose structure does not carry the whole wrench
 /// (a limit point, a divergence) becomes singular.
 void fill_large_displacement_indices(const Design& design, const Matrix3d& Q,
-                                     const engine::BatchRequest& request,
-                                     engine::PoseResult& result);
+                                     const robot::BatchRequest& request, robot::PoseResult& result);
 
 }  // namespace msa::spm

@@ -15,10 +15,10 @@
 #include <variant>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
-#include "msa/engine/pose_result.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/planar/design.hpp"
+#include "msa/robot/pose_grid.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/spm/design.hpp"
 
 namespace YAML {
@@ -51,21 +51,21 @@ struct DesignKey {
 };
 
 /// The evaluation of one design at some of the study's poses (SI coordinates; a chunk of the
-/// workspace at a time) in a working mode: fills one PoseResult per pose (engine::PoseStatus, the
+/// workspace at a time) in a working mode: fills one PoseResult per pose (robot::PoseStatus, the
 /// indices asked for).
 using PoseEvaluator =
     std::function<void(const WorkingMode& mode, const std::vector<Vector3d>& poses,
-                       std::vector<engine::PoseResult>& results)>;
+                       std::vector<robot::PoseResult>& results)>;
 
 /// The clearance (m) of a usable pose (its SI coordinates and its result, for the joint angles).
 using ClearanceFunction =
-    std::function<double(const Vector3d& pose, const engine::PoseResult& result)>;
+    std::function<double(const Vector3d& pose, const robot::PoseResult& result)>;
 
 /// What a study needs of one robot.
 struct StudyRobot {
   std::string name;  ///< the design file's `robot:` value
   /// The pose coordinates of the workspace (grid axes, poses files, worst-pose columns).
-  const engine::PoseCoordinates* coordinates = nullptr;
+  const robot::PoseCoordinates* coordinates = nullptr;
   /// Named workspaces for `workspace: {preset: NAME}` (name, grid spec); may be empty.
   std::vector<std::pair<std::string, std::string>> grid_presets;
   /// Every numeric design-file key a study may vary, in the documented order.
@@ -105,7 +105,7 @@ struct StudyRobot {
   std::function<Vector3d(const RobotDesign&)> tool_point;
   /// Prepares the evaluation of poses with `request` on `threads` threads (what can be computed
   /// once per design, e.g. the spherical robot's batch plan).
-  std::function<PoseEvaluator(const RobotDesign&, const engine::BatchRequest& request, int threads)>
+  std::function<PoseEvaluator(const RobotDesign&, const robot::BatchRequest& request, int threads)>
       prepare;
   /// The clearance of usable poses (has_clearance only).
   std::function<ClearanceFunction(const RobotDesign&)> clearance;
@@ -122,8 +122,8 @@ const DesignKey* find_design_key(const StudyRobot& robot, const std::string& key
 
 /// A pose as files write it (deg for the angle coordinates, m for lengths) from SI (rad, m), and
 /// back.
-Vector3d pose_as_written(const engine::PoseCoordinates& coordinates, const Vector3d& si);
-Vector3d pose_in_si(const engine::PoseCoordinates& coordinates, const Vector3d& written);
+Vector3d pose_as_written(const robot::PoseCoordinates& coordinates, const Vector3d& si);
+Vector3d pose_in_si(const robot::PoseCoordinates& coordinates, const Vector3d& written);
 
 /// The design's `name:`.
 std::string design_name(const RobotDesign& design);

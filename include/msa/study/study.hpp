@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
-#include "msa/engine/pose_indices.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/robot/pose_grid.hpp"
+#include "msa/robot/pose_indices.hpp"
 #include "msa/spm/kinematics.hpp"
 #include "msa/study/robot.hpp"
 
@@ -26,7 +26,7 @@ namespace msa::study {
 /// How a pose index is reduced over the workspace's reachable, non-singular poses.
 enum class Aggregate { none, min, mean, max, quantile };
 
-/// A quantity of a design: a pose index (engine::pose_indices(), or `clearance`) reduced over the
+/// A quantity of a design: a pose index (robot::pose_indices(), or `clearance`) reduced over the
 /// workspace, or a design property (`mass`, `proximal-mass`, `distal-mass`: kg; `reachable`: the
 /// fraction of the workspace's poses that are reachable and not singular), which has no
 /// aggregate.
@@ -75,9 +75,9 @@ struct Choice {
 /// The poses over which designs are measured, in the coordinates of the study's robot
 /// (StudyRobot::coordinates: the spherical robot's Z, Y, X; the planar robot's x, y, phi).
 struct Workspace {
-  std::string kind;                    ///< "preset", "grid" or "poses"
-  std::string spec;                    ///< the preset name, grid spec or poses file as written
-  std::vector<engine::GridAxis> grid;  ///< preset and grid
+  std::string kind;                   ///< "preset", "grid" or "poses"
+  std::string spec;                   ///< the preset name, grid spec or poses file as written
+  std::vector<robot::GridAxis> grid;  ///< preset and grid
   /// The fixed coordinates of a grid, as written (deg for angles, m for lengths).
   Vector3d at = Vector3d::Zero();
   std::vector<Vector3d> poses;    ///< every pose, SI (rad, m; a grid in row-major order)
@@ -124,7 +124,7 @@ struct Study {
   std::vector<Constraint> constraints;
   Vector6d wrench = Vector6d::Zero();  ///< for the `deflection` index: N, N m at the point
   /// The axes of `wrench` (the study key wrench_frame: base, the default, or platform).
-  engine::WrenchFrame wrench_frame = engine::WrenchFrame::base;
+  robot::WrenchFrame wrench_frame = robot::WrenchFrame::base;
   bool at_tool_point = false;  ///< indices, wrench and deflection at the tool point
   double singularity_threshold = 1e-6;
   /// linear-valid-load's limit on linear-error (M51), the study key linear_tolerance.
@@ -175,8 +175,8 @@ std::vector<Violation> violations(const Study& study, const Evaluation& e);
 
 /// Work buffers of evaluate_design, one per thread.
 struct EvaluationBuffers {
-  std::vector<Vector3d> chunk;              ///< the poses of one chunk of the workspace
-  std::vector<engine::PoseResult> results;  ///< their results
+  std::vector<Vector3d> chunk;             ///< the poses of one chunk of the workspace
+  std::vector<robot::PoseResult> results;  ///< their results
 };
 
 /// Measures `design` over the study's workspace in the study's mode (or in every mode, keeping

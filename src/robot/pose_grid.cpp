@@ -1,4 +1,4 @@
-#include "msa/engine/pose_grid.hpp"
+#include "msa/robot/pose_grid.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -7,7 +7,7 @@
 #include "msa/errors.hpp"
 #include "msa/sys/text.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates& coordinates,
                                  const std::vector<std::pair<std::string, std::string>>& presets,
@@ -99,4 +99,4 @@ std::vector<double> grid_values(const GridAxis& axis) {
   return values;
 }
 
-}  // namespace msa::engine
+}  // namespace msa::robot

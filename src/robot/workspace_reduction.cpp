@@ -1,11 +1,11 @@
-#include "msa/engine/workspace_reduction.hpp"
+#include "msa/robot/workspace_reduction.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "msa/engine/pose_grid.hpp"
+#include "msa/robot/pose_grid.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 void WorkspaceReduction::add(double value, std::size_t pose) {
   if (count_ == 0 || (worst_is_smallest_ ? value < min_ : value > max_)) {
@@ -48,4 +48,4 @@ void evaluate_workspace_in_chunks(
   }
 }
 
-}  // namespace msa::engine
+}  // namespace msa::robot

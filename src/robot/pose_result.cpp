@@ -1,6 +1,6 @@
 // What every robot's evaluation of a pose gives beyond K_C (docs/model.md, M22): the stiffness
 // indices and the deflection at the requested point; and the split of many poses over threads.
-#include "msa/engine/pose_result.hpp"
+#include "msa/robot/pose_result.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -14,7 +14,7 @@
 
 #include "msa/spatial.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 std::string to_string(PoseStatus status) {
   switch (status) {
@@ -207,4 +207,4 @@ void evaluate_in_blocks(std::size_t count, int threads, std::size_t step,
   }
 }
 
-}  // namespace msa::engine
+}  // namespace msa::robot

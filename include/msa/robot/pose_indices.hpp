@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-namespace msa::engine {
+namespace msa::robot {
 
-struct PoseResult;      // msa/engine/pose_result.hpp
-struct BatchRequest;    // msa/engine/pose_result.hpp
-enum class PoseStatus;  // msa/engine/pose_result.hpp
+struct PoseResult;      // msa/robot/pose_result.hpp
+struct BatchRequest;    // msa/robot/pose_result.hpp
+enum class PoseStatus;  // msa/robot/pose_result.hpp
 
 /// A stiffness index of a pose, as `map --index`, `batch --fields` and Python name it (public
 /// names), with its unit and how to read it from a PoseResult (docs/model.md, M22).
@@ -56,4 +56,4 @@ std::vector<const PoseIndex*> with_companions(const std::vector<const PoseIndex*
 /// worse (a deflection).
 bool larger_is_better(const PoseIndex& index);
 
-}  // namespace msa::engine
+}  // namespace msa::robot

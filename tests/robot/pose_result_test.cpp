@@ -1,6 +1,6 @@
-// The robot-independent pose tools (msa/engine/pose_result.hpp, pose_grid.hpp): the indices of a
+// The robot-independent pose tools (msa/robot/pose_result.hpp, pose_grid.hpp): the indices of a
 // K_C against closed forms, the split of many poses over threads, and the grid expansion.
-#include "msa/engine/pose_result.hpp"
+#include "msa/robot/pose_result.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,12 +14,12 @@
 #include <thread>
 #include <vector>
 
-#include "msa/engine/pose_grid.hpp"
-#include "msa/engine/pose_indices.hpp"
 #include "msa/errors.hpp"
+#include "msa/robot/pose_grid.hpp"
+#include "msa/robot/pose_indices.hpp"
 #include "msa/spatial.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 namespace {
 
 // A diagonal K: every index is a closed form of its entries.
@@ -228,4 +228,4 @@ TEST(PoseGrid, RefusesMalformedSpecsNamingTheFlagAndTheAxes) {
 }
 
 }  // namespace
-}  // namespace msa::engine
+}  // namespace msa::robot

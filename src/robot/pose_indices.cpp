@@ -1,12 +1,12 @@
-#include "msa/engine/pose_indices.hpp"
+#include "msa/robot/pose_indices.hpp"
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
-#include "msa/engine/pose_result.hpp"
+#include "msa/robot/pose_result.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 const std::vector<PoseIndex>& pose_indices() {
   using R = PoseResult;
@@ -188,4 +188,4 @@ std::string pose_index_names() {
   return names;
 }
 
-}  // namespace msa::engine
+}  // namespace msa::robot

@@ -13,7 +13,7 @@
 
 #include "msa/types.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 /// The three coordinates of a robot's pose as written in files and flags (public names).
 struct PoseCoordinates {
@@ -62,4 +62,4 @@ std::size_t grid_cells(const std::vector<GridAxis>& grid);
 /// The values of one axis, in order (what grid_cell uses).
 std::vector<double> grid_values(const GridAxis& axis);
 
-}  // namespace msa::engine
+}  // namespace msa::robot

@@ -4,7 +4,7 @@
 /// (docs/model.md, M22, M23): the status of a pose, its actuated angles, K_C, the distances to
 /// singularity and the stiffness indices read from K_C; the request saying what to compute; and
 /// the one split of many poses over threads. The robots (spm, planar) fill PoseResults their own
-/// way; the index table (msa/engine/pose_indices.hpp), the batch and map commands, the studies and
+/// way; the index table (msa/robot/pose_indices.hpp), the batch and map commands, the studies and
 /// Python read them without knowing which robot filled them.
 
 #include <array>
@@ -17,7 +17,7 @@
 #include "msa/engine/stiffness.hpp"
 #include "msa/types.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 /// The most actuated joints a PoseResult holds (fixed-size: no heap allocation per pose).
 constexpr int kMaxActuatedJoints = 8;
@@ -80,7 +80,7 @@ struct BatchRequest {
   /// stays K_C at the output point.
   Vector3d point = Vector3d::Zero();
   double singularity_threshold = 1e-6;
-  Solver solver = Solver::fast;
+  engine::Solver solver = engine::Solver::fast;
   /// The large-displacement solution under `wrench` at `point` (the indices loaded-deflection and
   /// linear-error, M49): one Newton path per pose, its largest load step the wrench over
   /// load_steps (1: the whole wrench at once where the path is nearly straight, halved by the
@@ -161,4 +161,4 @@ void evaluate_in_blocks(std::size_t count, int threads, std::size_t step,
                         const std::function<void(std::size_t begin, std::size_t end)>& evaluate,
                         const std::function<void(std::size_t)>& progress = {});
 
-}  // namespace msa::engine
+}  // namespace msa::robot

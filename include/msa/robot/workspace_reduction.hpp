@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A workspace evaluated as a whole (a design study's, `compare --workspace`): its poses in chunks
-/// of kWorkspaceChunk (msa/engine/pose_grid.hpp), so that at most one chunk's results are held,
+/// of kWorkspaceChunk (msa/robot/pose_grid.hpp), so that at most one chunk's results are held,
 /// and each index reduced over the usable poses as they arrive: minimum, maximum, mean, a
 /// quantile (numpy's linear interpolation between order statistics, so that a user can recompute
 /// it) and the worst pose. The one streaming path of both.
@@ -10,10 +10,10 @@
 #include <functional>
 #include <vector>
 
-#include "msa/engine/pose_result.hpp"
+#include "msa/robot/pose_result.hpp"
 #include "msa/types.hpp"
 
-namespace msa::engine {
+namespace msa::robot {
 
 /// One index reduced over usable poses, added in pose order.
 class WorkspaceReduction {
@@ -58,4 +58,4 @@ void evaluate_workspace_in_chunks(
     const std::function<void(std::size_t, const std::vector<Vector3d>&,
                              const std::vector<PoseResult>&)>& consume);
 
-}  // namespace msa::engine
+}  // namespace msa::robot
