@@ -110,6 +110,17 @@ std::string free_motion_text(const io::Mechanism& mechanism, const Matrix6d& K) 
 
 }  // namespace
 
+nlohmann::json StructureReport::json_header(const io::Mechanism& mechanism) const {
+  nlohmann::json out = json;
+  out["kind"] = kind;
+  out["name"] = mechanism.name;
+  return out;
+}
+
+std::string StructureReport::title(const io::Mechanism& mechanism) const {
+  return (what.empty() ? "mechanism" : what) + " '" + mechanism.name + "'";
+}
+
 bool is_mechanism_file(const std::string& path) {
   try {
     // Any `kind:` (design files have none): the mechanism reader then says what it expects.
@@ -131,7 +142,11 @@ void refuse_pose_flags(const PoseOptions& pose) {
 }
 
 int run_mechanism_stiffness(const std::string& path, bool json) {
-  const io::Mechanism mechanism = io::load_mechanism(path);
+  return report_structure_stiffness(io::load_mechanism(path), json, StructureReport{});
+}
+
+int report_structure_stiffness(const io::Mechanism& mechanism, bool json,
+                               const StructureReport& report) {
   engine::StructureData data;
   const MatrixXd K = engine::condensed_stiffness(mechanism.structure, data);
   const std::vector<std::string> outputs = output_names(mechanism);
@@ -145,9 +160,7 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
                         (!indices || (std::isfinite(1.0 / indices->worst_moment_deflection) &&
                                       std::isfinite(1.0 / indices->worst_force_deflection))));
   if (json) {
-    nlohmann::json out;
-    out["kind"] = "mechanism";
-    out["name"] = mechanism.name;
+    nlohmann::json out = report.json_header(mechanism);
     out["outputs"] = outputs;
     out["K"] = matrix_json(K);
     out["nodes"] = mechanism.structure.node_count();
@@ -173,8 +186,9 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
     return 0;
   }
   std::ostringstream out;  // written out whole, once complete
-  out << "Stiffness of mechanism '" << mechanism.name << "' (" << mechanism.structure.node_count()
-      << " nodes, " << mechanism.structure.element_count() << " elements), global axes\n";
+  out << "Stiffness of " << report.title(mechanism) << " (" << mechanism.structure.node_count()
+      << " nodes, " << mechanism.structure.element_count() << " elements), global axes\n"
+      << report.lines;
   if (indices) {
     out << "Felt at '" << outputs.front() << "' (weakest direction):\n"
         << "  effective rotational stiffness    " << std::setw(10)
@@ -201,12 +215,10 @@ int run_mechanism_stiffness(const std::string& path, bool json) {
 namespace {
 
 // The JSON common to the linear and the nonlinear deflection of a mechanism.
-nlohmann::json deflection_json(const io::Mechanism& mechanism, const std::string& output,
-                               const Vector6d& wrench, const Vector6d& deflection,
-                               const std::vector<Vector6d>& nodes) {
-  nlohmann::json out;
-  out["kind"] = "mechanism";
-  out["name"] = mechanism.name;
+nlohmann::json deflection_json(const io::Mechanism& mechanism, const StructureReport& report,
+                               const std::string& output, const Vector6d& wrench,
+                               const Vector6d& deflection, const std::vector<Vector6d>& nodes) {
+  nlohmann::json out = report.json_header(mechanism);
   out["output"] = output;
   out["wrench"] = six_json(wrench);
   out["deflection"] = six_json(deflection);
@@ -235,9 +247,9 @@ void print_nodes(std::ostream& out, const engine::Structure& s, const std::vecto
 
 // --nonlinear on a mechanism file: the deflected state of every node (displacement and rotation
 // vector) instead of the linear one; element wrenches are not reported.
-int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string& output,
-                               const Vector6d& wrench, const Vector6d& linear,
-                               const NonlinearRequest& request, bool json) {
+int report_nonlinear_mechanism(const io::Mechanism& mechanism, const StructureReport& report,
+                               const std::string& output, const Vector6d& wrench,
+                               const Vector6d& linear, const NonlinearRequest& request, bool json) {
   // No hint: the robots' (--curve, map --index critical-load) does not apply to a mechanism file,
   // and the message already names the critical load and the last stable state.
   const engine::NonlinearSolution solution =
@@ -254,7 +266,7 @@ int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string
                         (!solution.tangent_stiffness || solution.tangent_stiffness->allFinite()));
   if (json) {
     nlohmann::json out =
-        deflection_json(mechanism, output, wrench, solution.output_deflection, nodes);
+        deflection_json(mechanism, report, output, wrench, solution.output_deflection, nodes);
     add_nonlinear_json(out, solution, linear, request, false);
     out["units"] =
         "deflection and nodes: (dp_x, dp_y, dp_z) m, rotation vector (phi_x, phi_y, phi_z) rad, "
@@ -263,8 +275,9 @@ int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string
     return 0;
   }
   std::ostringstream out;  // written out whole, once complete
-  out << "Deflection of mechanism '" << mechanism.name << "' at '" << output
-      << "' under the wrench there (global axes), large displacements\n";
+  out << "Deflection of " << report.title(mechanism) << " at '" << output
+      << "' under the wrench there (global axes), large displacements\n"
+      << report.lines;
   print_deflection(out, solution.output_deflection);
   print_nonlinear_summary(out, solution, linear);
   print_nodes(out, s, nodes, "phi");
@@ -276,7 +289,13 @@ int report_nonlinear_mechanism(const io::Mechanism& mechanism, const std::string
 
 int run_mechanism_deflection(const std::string& path, const std::string& wrench_text, bool json,
                              const NonlinearRequest& nonlinear) {
-  const io::Mechanism mechanism = io::load_mechanism(path);
+  return report_structure_deflection(io::load_mechanism(path), wrench_text, json, nonlinear,
+                                     StructureReport{});
+}
+
+int report_structure_deflection(const io::Mechanism& mechanism, const std::string& wrench_text,
+                                bool json, const NonlinearRequest& nonlinear,
+                                const StructureReport& report) {
   if (mechanism.structure.output_nodes().size() != 1) {
     throw UsageError("deflection: the mechanism has " +
                      std::to_string(mechanism.structure.output_nodes().size()) +
@@ -301,11 +320,12 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
                         all_finite(state.element_wrenches));
   const std::string output = output_names(mechanism).front();
   if (nonlinear.enabled) {
-    return report_nonlinear_mechanism(mechanism, output, wrench, deflection, nonlinear, json);
+    return report_nonlinear_mechanism(mechanism, report, output, wrench, deflection, nonlinear,
+                                      json);
   }
   if (json) {
     nlohmann::json out =
-        deflection_json(mechanism, output, wrench, deflection, state.node_deflections);
+        deflection_json(mechanism, report, output, wrench, deflection, state.node_deflections);
     nlohmann::json elements = nlohmann::json::object();
     for (int e = 0; e < mechanism.structure.element_count(); ++e) {
       elements[mechanism.structure.element(e).label] = six_json(state.element_wrenches[e]);
@@ -319,8 +339,9 @@ int run_mechanism_deflection(const std::string& path, const std::string& wrench_
     return 0;
   }
   std::ostringstream out;  // written out whole, once complete
-  out << "Deflection of mechanism '" << mechanism.name << "' at '" << output
-      << "' under the wrench there (global axes)\n";
+  out << "Deflection of " << report.title(mechanism) << " at '" << output
+      << "' under the wrench there (global axes)\n"
+      << report.lines;
   print_deflection(out, deflection);
   print_nodes(out, mechanism.structure, state.node_deflections, "dphi");
   std::cout << out.str();

@@ -77,6 +77,7 @@ add_library(msa_spm
   io/poses_csv.cpp
   io/quantity.cpp
   io/design_writer.cpp
+  io/structure_writer.cpp
   io/npy.cpp
 )
 find_package(ZLIB REQUIRED)

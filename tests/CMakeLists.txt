@@ -44,6 +44,7 @@ add_executable(msa_tests
   fea/calculix_test.cpp
   io/design_yaml_test.cpp
   io/mechanism_yaml_test.cpp
+  io/structure_writer_test.cpp
   io/fuzz_corpus_test.cpp
   apps/cli_test.cpp
   apps/robot_commands_test.cpp
