@@ -101,6 +101,15 @@ target_link_libraries(msa_planar_io PUBLIC msa_planar msa_spm PRIVATE yaml-cpp
 set_target_properties(msa_planar_io PROPERTIES EXPORT_NAME planar_io POSITION_INDEPENDENT_CODE ON)
 add_library(msa::planar_io ALIAS msa_planar_io)
 
+# Layer 2: the generic parallel robot (robot: parallel, docs/parallel-robot.md): its kinematic
+# model, inverse and forward kinematics and the robot's structure at a pose, on the engine only.
+add_library(msa_parallel parallel/design.cpp parallel/kinematic_model.cpp
+                         parallel/kinematic_equations.cpp parallel/kinematics.cpp
+                         parallel/structure_at.cpp)
+target_link_libraries(msa_parallel PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_parallel PROPERTIES EXPORT_NAME parallel POSITION_INDEPENDENT_CODE ON)
+add_library(msa::parallel ALIAS msa_parallel)
+
 # Layer 3: validation models (CalculiX decks), built on the robot layer.
 add_library(msa_fea fea/calculix.cpp fea/deck_writer.cpp fea/planar_calculix.cpp)
 target_link_libraries(msa_fea PUBLIC msa_spm msa_planar msa_sys PRIVATE $<BUILD_INTERFACE:msa_warnings>)

@@ -64,8 +64,9 @@ add_executable(msa_tests
   apps/budget_test.cpp
   apps/mechanism_commands_test.cpp
   apps/planar_commands_test.cpp
+  parallel/kinematics_test.cpp
 )
-target_link_libraries(msa_tests PRIVATE msa_test_support GTest::gtest_main msa_warnings
+target_link_libraries(msa_tests PRIVATE msa_test_support msa_parallel GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)
 # The private closed-form kinematics of src/elements, which the tests differentiate twice as the
 # oracle of the analytic derivatives.
