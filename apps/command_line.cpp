@@ -14,8 +14,7 @@
 #include "commands.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
-#include "msa/planar/stiffness.hpp"
-#include "msa/spm/stiffness.hpp"
+#include "msa/robot/pose.hpp"
 #include "msa/sys/text.hpp"
 
 namespace {
@@ -196,9 +195,7 @@ int msa::cli::run_command_line(int argc, char** argv, bool execute) {
     return report(error.what(), 2);
   } catch (const msa::cli::PoseError& error) {
     return report(error.what(), 3);
-  } catch (const msa::spm::Unreachable& error) {
-    return report(error.what(), 3);
-  } catch (const msa::planar::Unreachable& error) {
+  } catch (const msa::robot::Unreachable& error) {  // every robot family's
     return report(error.what(), 3);
   } catch (const msa::SingularConfiguration& error) {
     return report(error.what(), 3);

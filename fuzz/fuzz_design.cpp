@@ -69,7 +69,7 @@ void planar_design_file(const std::string& text) {
     if (!result.K.allFinite()) {
       std::abort();
     }
-  } catch (const msa::planar::Unreachable&) {
+  } catch (const msa::robot::Unreachable&) {
   } catch (const msa::SingularConfiguration&) {
   }
 }

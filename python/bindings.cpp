@@ -617,7 +617,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "MSA stiffness models of the 3-RRR spherical parallel manipulator (C++ core).";
   py::register_exception<io::DesignFileError>(m, "DesignError", PyExc_ValueError);
   py::register_exception<InvalidInput>(m, "InvalidInputError", PyExc_ValueError);
-  py::register_exception<spm::Unreachable>(m, "UnreachableError", PyExc_RuntimeError);
+  py::register_exception<robot::Unreachable>(m, "UnreachableError", PyExc_RuntimeError);
   py::register_exception<SingularConfiguration>(m, "SingularError", PyExc_RuntimeError);
 
   bind_spherical_design(m);

@@ -23,11 +23,6 @@
 namespace msa::python {
 namespace {
 
-// The Python class planar::Unreachable becomes: the module's UnreachableError, the spherical
-// robot's, so one `except msa.UnreachableError` serves both robots.
-// (A module attribute: it lives as long as the module, which outlives every call.)
-PyObject* unreachable_error = nullptr;
-
 planar::Pose planar_pose_of(py::handle value) {
   const std::array<double, 3> pose =
       three_numbers("pose", value, "three numbers X, Y in m and PHI in deg");
@@ -74,17 +69,7 @@ double wrapped_degrees(double radians) {
 }  // namespace
 
 void bind_planar(py::module_& m) {
-  unreachable_error = m.attr("UnreachableError").ptr();
-  py::register_exception_translator([](std::exception_ptr pending) {
-    try {
-      if (pending) {
-        std::rethrow_exception(pending);
-      }
-    } catch (const planar::Unreachable& error) {
-      PyErr_SetString(unreachable_error, error.what());
-    }
-  });
-
+  // planar::Unreachable is robot::Unreachable: bindings.cpp's UnreachableError already.
   py::class_<planar::Design>(m, "PlanarDesign",
                              "A validated planar 3-RRR design (robot: planar-3rrr; SI inside).")
       .def_static(

@@ -28,6 +28,7 @@ add_executable(msa_tests
   engine/klu_factorization_test.cpp
   engine/stiffness_matrix_test.cpp
   robot/pose_result_test.cpp
+  robot/pose_test.cpp
   spm/stiffness_test.cpp
   spm/kinematics_test.cpp
   spm/batch_test.cpp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "msa/planar/design.hpp"
+#include "msa/robot/pose.hpp"
 #include "msa/robot/pose_result.hpp"
 #include "msa/spatial.hpp"
 #include "msa/types.hpp"
@@ -64,11 +65,9 @@ struct InverseKinematics {
 InverseKinematics inverse_kinematics(const Design& design, const Pose& pose,
                                      const WorkingMode& mode);
 
-/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI).
-class Unreachable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI):
+/// the robot layer's one exception for it.
+using Unreachable = robot::Unreachable;
 
 /// "(x, y, phi) = (X mm, Y mm, PHI deg)", six significant digits: the pose in messages.
 std::string describe_pose(const Pose& pose);

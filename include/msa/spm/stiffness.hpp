@@ -16,6 +16,7 @@
 
 #include "msa/engine/stiffness.hpp"
 #include "msa/engine/stiffness_matrix.hpp"
+#include "msa/robot/pose.hpp"
 #include "msa/spm/kinematics.hpp"
 
 namespace msa::engine {
@@ -54,11 +55,9 @@ struct RobotStiffness {
   std::vector<LegStiffness> legs;
 };
 
-/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI).
-class Unreachable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI):
+/// the robot layer's one exception for it.
+using Unreachable = robot::Unreachable;
 
 /// Inverse kinematics that refuses what it cannot evaluate: throws Unreachable naming the legs
 /// that cannot reach Q, and SingularConfiguration when a singularity measure
