@@ -74,6 +74,7 @@ add_library(msa_spm
   io/design_yaml.cpp
   io/schema_parts.cpp
   io/mechanism_yaml.cpp
+  io/structure_parts.cpp
   io/poses_csv.cpp
   io/quantity.cpp
   io/design_writer.cpp
@@ -109,6 +110,14 @@ add_library(msa_parallel parallel/design.cpp parallel/kinematic_model.cpp
 target_link_libraries(msa_parallel PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_parallel PROPERTIES EXPORT_NAME parallel POSITION_INDEPENDENT_CODE ON)
 add_library(msa::parallel ALIAS msa_parallel)
+# Its design-file reader (robot: parallel files): the shared YAML reader's helpers and the element
+# builders of mechanism files live in msa_spm, hence that link.
+add_library(msa_parallel_io io/parallel_design_yaml.cpp)
+target_link_libraries(msa_parallel_io PUBLIC msa_parallel msa_spm PRIVATE yaml-cpp
+                                      $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_parallel_io PROPERTIES EXPORT_NAME parallel_io
+                                                 POSITION_INDEPENDENT_CODE ON)
+add_library(msa::parallel_io ALIAS msa_parallel_io)
 
 # Layer 3: validation models (CalculiX decks), built on the robot layer.
 add_library(msa_fea fea/calculix.cpp fea/deck_writer.cpp fea/planar_calculix.cpp)

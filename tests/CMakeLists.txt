@@ -45,6 +45,7 @@ add_executable(msa_tests
   fea/calculix_test.cpp
   io/design_yaml_test.cpp
   io/mechanism_yaml_test.cpp
+  io/parallel_design_yaml_test.cpp
   io/structure_writer_test.cpp
   io/fuzz_corpus_test.cpp
   apps/cli_test.cpp
@@ -67,7 +68,7 @@ add_executable(msa_tests
   apps/planar_commands_test.cpp
   parallel/kinematics_test.cpp
 )
-target_link_libraries(msa_tests PRIVATE msa_test_support msa_parallel GTest::gtest_main msa_warnings
+target_link_libraries(msa_tests PRIVATE msa_test_support msa_parallel msa_parallel_io GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)
 # The private closed-form kinematics of src/elements, which the tests differentiate twice as the
 # oracle of the analytic derivatives.

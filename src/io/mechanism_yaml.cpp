@@ -18,6 +18,7 @@
 #include "msa/spatial.hpp"
 #include "msa/sys/text.hpp"
 #include "schema_parts.hpp"
+#include "structure_parts.hpp"
 #include "yaml_reader.hpp"
 
 namespace msa::io {
@@ -29,19 +30,6 @@ using detail::Reader;
 const std::vector<std::string> kTopKeys = {"kind",     "name",  "beam_theory", "materials",
                                            "sections", "nodes", "ground",      "output",
                                            "elements", "wrench"};
-
-// A range's bound as the documentation writes it: "1e9", "1e-6" (format_value gives "1e+09").
-std::string bound_text(double bound) {
-  std::string text = format_value(bound);
-  for (const auto& [from, to] :
-       {std::pair<const char*, const char*>{"e+0", "e"}, {"e+", "e"}, {"e-0", "e-"}}) {
-    const std::size_t at = text.find(from);
-    if (at != std::string::npos) {
-      text.replace(at, std::string(from).size(), to);
-    }
-  }
-  return text;
-}
 
 // Lists in keys count from 1, as in design and study files (the default names too: "beam 1").
 std::string element_key(std::size_t index) {
@@ -77,8 +65,7 @@ class MechanismReader {
                               : sys::quoted(mechanism.name)));
       }
     }
-    read_theory();
-    read_tables();
+    tables_.read(reader_, root_);
     read_nodes();
     read_elements(mechanism);
     for (const auto& [name, node] : sequence_or_one("ground")) {
@@ -92,7 +79,7 @@ class MechanismReader {
       });
     }
     if (const YAML::Node wrench = root_["wrench"]) {
-      mechanism.wrench = read_six(wrench, "wrench");
+      mechanism.wrench = detail::read_wrench(reader_, wrench, "wrench");
     }
     try {
       mechanism.structure = builder_.build();
@@ -126,110 +113,22 @@ class MechanismReader {
   }
 
  private:
-  void read_theory() {
-    if (const YAML::Node theory = root_["beam_theory"]) {
-      theory_ = detail::read_beam_theory(reader_, theory, "beam_theory");
-    }
-  }
-
-  // A mapping of names (nodes, materials, sections): the reader's check of its keys, with every
-  // name allowed, refuses a name given twice (YAML itself would keep one silently).
-  void require_unique_names(const YAML::Node& table, const std::string& key) const {
-    std::vector<std::string> names;
-    for (const auto& entry : table) {
-      names.push_back(entry.first.Scalar());
-    }
-    reader_.mapping(table, key, names);
-  }
-
-  void read_tables() {
-    if (const YAML::Node materials = root_["materials"]) {
-      if (!materials.IsMap()) {
-        reader_.fail(materials.Mark(), "materials", "expected a mapping of names to materials");
-      }
-      require_unique_names(materials, "materials");
-      for (const auto& entry : materials) {
-        const std::string name = entry.first.Scalar();
-        materials_.emplace(name, detail::read_material(reader_, entry.second, "materials." + name));
-      }
-    }
-    if (const YAML::Node sections = root_["sections"]) {
-      if (!sections.IsMap()) {
-        reader_.fail(sections.Mark(), "sections", "expected a mapping of names to sections");
-      }
-      require_unique_names(sections, "sections");
-      for (const auto& entry : sections) {
-        const std::string name = entry.first.Scalar();
-        sections_.emplace(name, detail::read_section(reader_, entry.second, "sections." + name));
-      }
-    }
-  }
-
   void read_nodes() {
     const YAML::Node nodes = reader_.required(root_, "", "nodes");
     if (!nodes.IsMap() || nodes.size() == 0) {
       reader_.fail(reader_.where(nodes), "nodes",
                    "expected a mapping of node names to points [x, y, z]");
     }
-    require_unique_names(nodes, "nodes");
+    detail::require_unique_names(reader_, nodes, "nodes");
     for (const auto& entry : nodes) {
       const std::string name = entry.first.Scalar();
       if (!sys::is_printable_text(name) || name.empty() || name.size() > 100) {
         reader_.fail(entry.first.Mark(), "nodes", "expected a printable node name of 1..100 bytes");
       }
-      const Vector3d point = read_point(entry.second, "nodes." + name);
+      const Vector3d point = detail::read_point(reader_, entry.second, "nodes." + name);
       nodes_.emplace(name, builder_.add_node(point, name));
       points_.push_back(point);
     }
-  }
-
-  Vector3d read_point(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 3) {
-      reader_.fail(reader_.where(node), key, "expected a point [x, y, z] (m, or with units)");
-    }
-    Vector3d point;
-    for (std::size_t k = 0; k < 3; ++k) {
-      point(static_cast<Eigen::Index>(k)) =
-          reader_.quantity(node[k], key + "[" + std::to_string(k + 1) + "]", QuantityKind::length);
-      if (std::abs(point(static_cast<Eigen::Index>(k))) > 1e3) {
-        reader_.fail(node[k].Mark(), key, "expected coordinates within 1000 m of the origin");
-      }
-    }
-    return point;
-  }
-
-  Vector3d read_direction(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 3) {
-      reader_.fail(reader_.where(node), key, "expected a direction [x, y, z]");
-    }
-    Vector3d direction;
-    for (std::size_t k = 0; k < 3; ++k) {
-      direction(static_cast<Eigen::Index>(k)) =
-          reader_.number(node[k], key + "[" + std::to_string(k + 1) + "]", "-");
-    }
-    if (!(direction.norm() > 1e-12) || !(direction.norm() < 1e12)) {
-      reader_.fail(node.Mark(), key, "expected a non-zero direction");
-    }
-    return direction.normalized();
-  }
-
-  Vector6d read_six(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 6) {
-      reader_.fail(reader_.where(node), key,
-                   "expected six numbers [F_x, F_y, F_z, M_x, M_y, M_z] (N, N m)");
-    }
-    Vector6d six;
-    for (std::size_t k = 0; k < 6; ++k) {
-      const std::string entry = key + "[" + std::to_string(k + 1) + "]";
-      const char* unit = k < 3 ? "N" : "N m";
-      six(static_cast<Eigen::Index>(k)) = reader_.number(node[k], entry, unit);
-      if (std::abs(six(static_cast<Eigen::Index>(k))) > kMaxMechanismWrench) {
-        reader_.fail(node[k].Mark(), entry,
-                     "expected a number within +-" + bound_text(kMaxMechanismWrench) + " (" + unit +
-                         "), got " + Reader::as_written(node[k], ""));
-      }
-    }
-    return six;
   }
 
   // Entries within +-max_entry, each at its place; a compliance's diagonal entries (its
@@ -252,10 +151,11 @@ class MechanismReader {
             key + "[" + std::to_string(r + 1) + "][" + std::to_string(c + 1) + "]";
         const double value = reader_.number(node[r][c], entry, "SI");
         if (std::abs(value) > max_entry || (r == c && value < min_diagonal)) {
-          const std::string low =
-              r == c && min_diagonal > 0.0 ? bound_text(min_diagonal) : "-" + bound_text(max_entry);
+          const std::string low = r == c && min_diagonal > 0.0
+                                      ? detail::bound_text(min_diagonal)
+                                      : "-" + detail::bound_text(max_entry);
           reader_.fail(node[r][c].Mark(), entry,
-                       "expected a number within [" + low + ", " + bound_text(max_entry) +
+                       "expected a number within [" + low + ", " + detail::bound_text(max_entry) +
                            "] (SI), got " + Reader::as_written(node[r][c], ""));
         }
         M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = value;
@@ -296,30 +196,6 @@ class MechanismReader {
     return found->second;
   }
 
-  Section section_of(const YAML::Node& element, const std::string& key) const {
-    const YAML::Node node = reader_.required(element, key, "section");
-    if (node.IsScalar()) {
-      const auto found = sections_.find(node.Scalar());
-      if (found == sections_.end()) {
-        reader_.fail(node.Mark(), key + ".section",
-                     "no section named " + sys::quoted(node.Scalar()) + " in 'sections'");
-      }
-      return found->second;
-    }
-    return detail::read_section(reader_, node, key + ".section");
-  }
-
-  Material material_of(const YAML::Node& element, const std::string& key) const {
-    const YAML::Node node = reader_.required(element, key, "material");
-    if (node.IsScalar()) {
-      const auto found = materials_.find(node.Scalar());
-      if (found != materials_.end()) {
-        return found->second;
-      }
-    }
-    return detail::read_material(reader_, node, key + ".material");  // a preset or a mapping
-  }
-
   void read_elements(Mechanism& mechanism) {
     const YAML::Node elements = reader_.required(root_, "", "elements");
     if (!elements.IsSequence() || elements.size() == 0) {
@@ -353,9 +229,14 @@ class MechanismReader {
           "expected a name no other element has, got " + sys::quoted(result.name) + " again");
     }
     if (type == "beam") {
-      read_beam(element, key, result);
+      read_curve(element, key, result,
+                 {"type", "name", "from", "to", "section", "material", "y", "beam_theory"},
+                 detail::add_beam);
     } else if (type == "arc") {
-      read_arc(element, key, result);
+      read_curve(
+          element, key, result,
+          {"type", "name", "from", "to", "centre", "normal", "section", "material", "beam_theory"},
+          detail::add_arc);
     } else if (type == "rigid") {
       reader_.mapping(element, key, {"type", "name", "from", "to"});
       const std::pair<int, int> nodes = ends(element, key);
@@ -391,178 +272,32 @@ class MechanismReader {
     return {i, j};
   }
 
-  void read_beam(const YAML::Node& element, const std::string& key, MechanismElement& result) {
-    reader_.mapping(element, key,
-                    {"type", "name", "from", "to", "section", "material", "y", "beam_theory"});
+  // A straight beam or an arc (structure_parts.hpp), between the element's two nodes.
+  template <class Add>
+  void read_curve(const YAML::Node& element, const std::string& key, MechanismElement& result,
+                  const std::vector<std::string>& keys, Add&& add) {
+    reader_.mapping(element, key, keys);
     const std::pair<int, int> nodes = ends(element, key);
-    const int i = nodes.first;
-    const int j = nodes.second;
-    const Section section = section_of(element, key);
-    const Material material = material_of(element, key);
-    const Vector3d p = points_[static_cast<std::size_t>(i)];
-    const Vector3d q = points_[static_cast<std::size_t>(j)];
-    const Vector3d axis = q - p;
-    if (!(axis.norm() >= kMinElementLength)) {
-      reader_.fail(element.Mark(), key,
-                   "expected a beam of at least " + bound_text(kMinElementLength) +
-                       " m from 'from' to 'to', got " + format_value(axis.norm()) + " m");
-    }
-    // The section's radial axis: `y` when given, else the global axis least aligned with the
-    // beam (any is right for a symmetric section).
-    Vector3d y_hint;
-    if (element["y"]) {
-      y_hint = read_direction(element["y"], key + ".y");
-    } else {
-      Eigen::Index least = 0;
-      axis.cwiseAbs().minCoeff(&least);
-      y_hint = Vector3d::Unit(least);
-    }
-    const BeamTheory theory = element_theory(element, key);
-    const Matrix3d frame =
-        reader_.located(element, key, [&] { return straight_beam_frame(p, q, y_hint); });
-    const StraightBeam beam = reader_.located(
-        element, key, [&] { return make_straight_beam(axis.norm(), section, material, theory); });
-    result.compliance = rotate_6x6(straight_beam_tip_compliance(beam), frame);
-    result.frame = frame;
-    std::ostringstream description;
-    description.precision(6);
-    description << "straight beam, " << axis.norm() << " m";
-    result.description = description.str();
-    reader_.located(element, key, [&] {
-      builder_.add_element_stiffness(i, j, straight_beam_global_stiffness(beam, frame),
-                                     result.name);
-      return 0;
-    });
-  }
-
-  void read_arc(const YAML::Node& element, const std::string& key, MechanismElement& result) {
-    reader_.mapping(
-        element, key,
-        {"type", "name", "from", "to", "centre", "normal", "section", "material", "beam_theory"});
-    const std::pair<int, int> nodes = ends(element, key);
-    const int i = nodes.first;
-    const int j = nodes.second;
-    const Vector3d centre = read_point(reader_.required(element, key, "centre"), key + ".centre");
-    const Vector3d start = points_[static_cast<std::size_t>(i)] - centre;
-    const Vector3d tip = points_[static_cast<std::size_t>(j)] - centre;
-    const double radius = start.norm();
-    if (!(radius >= kMinElementLength)) {
-      reader_.fail(element["centre"].Mark(), key + ".centre",
-                   "expected an arc of radius at least " + bound_text(kMinElementLength) +
-                       " m (the distance from 'centre' to 'from'), got " + format_value(radius) +
-                       " m");
-    }
-    if (std::abs(tip.norm() - radius) > 1e-9 * radius) {
-      reader_.fail(element["centre"].Mark(), key + ".centre",
-                   "expected a point equidistant from 'from' and 'to' (the arc's centre), got "
-                   "distances " +
-                       format_value(radius) + " m and " + format_value(tip.norm()) + " m");
-    }
-    // The arc runs from `from` to `to` by a right-handed turn about its normal: `normal` when
-    // given (arcs beyond 180 deg), else the shorter arc.
-    Vector3d normal = start.cross(tip);
-    if (element["normal"]) {
-      const Vector3d given = read_direction(element["normal"], key + ".normal");
-      if (std::abs(given.dot(start)) > 1e-9 * radius || std::abs(given.dot(tip)) > 1e-9 * radius) {
-        reader_.fail(element["normal"].Mark(), key + ".normal",
-                     "expected the normal of the arc's plane (perpendicular to centre->from and "
-                     "centre->to)");
-      }
-      normal = given;
-    } else if (!(normal.norm() > 1e-9 * radius * radius)) {
-      reader_.fail(element["centre"].Mark(), key,
-                   "'from', 'to' and 'centre' are aligned: give the arc plane's 'normal'");
-    }
-    normal.normalize();
-    double angle = std::atan2(start.cross(tip).dot(normal), start.dot(tip));
-    if (angle <= 0.0) {
-      angle += 2.0 * kPi;
-    }
-    const Section section = section_of(element, key);
-    const Material material = material_of(element, key);
-    const BeamTheory theory = element_theory(element, key);
-    const CurvedBeam beam = reader_.located(
-        element, key, [&] { return make_curved_beam(radius, angle, section, material, theory); });
-    const ArcPlacement placement{centre, start / radius, normal};
-    result.compliance = curved_beam_global_tip_compliance(beam, placement);
-    result.frame = arc_tip_frame(beam, placement);
-    std::ostringstream description;
-    description.precision(6);
-    description << "circular arc, radius " << radius << " m, " << angle / kDegree << " deg";
-    result.description = description.str();
-    reader_.located(element, key, [&] {
-      builder_.add_flexible_link(i, j, *result.compliance, result.name);
-      return 0;
-    });
+    detail::ElementPlacement placement;
+    placement.i = nodes.first;
+    placement.j = nodes.second;
+    placement.from = points_[static_cast<std::size_t>(nodes.first)];
+    placement.to = points_[static_cast<std::size_t>(nodes.second)];
+    const detail::BuiltElement built =
+        add(reader_, tables_, element, key, placement, result.name, builder_);
+    result.description = built.description;
+    result.compliance = built.compliance;
+    result.frame = built.frame;
   }
 
   void read_joint(const YAML::Node& element, const std::string& key, MechanismElement& result) {
     reader_.mapping(element, key,
                     {"type", "name", "from", "to", "joint", "axis", "axes", "stiffness"});
     const std::pair<int, int> nodes = ends(element, key);
-    const int i = nodes.first;
-    const int j = nodes.second;
-    const YAML::Node kind_node = reader_.required(element, key, "joint");
-    const std::string kind = reader_.text(kind_node, key + ".joint",
-                                          "revolute, prismatic, universal, spherical or weld");
-    Joint joint;
-    const auto no_key = [&](const char* name) {
-      if (element[name]) {
-        reader_.fail(element[name].Mark(), key + "." + name,
-                     "a " + kind + " joint has no '" + name + "'");
-      }
-    };
-    if (kind == "revolute" || kind == "prismatic") {
-      no_key("axes");
-      const Vector3d axis = read_direction(reader_.required(element, key, "axis"), key + ".axis");
-      double stiffness = 0.0;
-      if (const YAML::Node k = element["stiffness"]) {
-        stiffness = kind == "revolute"
-                        ? reader_.quantity(k, key + ".stiffness", QuantityKind::torsional_stiffness)
-                        : reader_.number(k, key + ".stiffness", "N/m");
-        if (stiffness != 0.0 &&
-            !(stiffness >= kMinSpringStiffness && stiffness <= kMaxSpringStiffness)) {
-          reader_.fail(k.Mark(), key + ".stiffness",
-                       "expected 0 (passive) or a stiffness in [" +
-                           bound_text(kMinSpringStiffness) + ", " +
-                           bound_text(kMaxSpringStiffness) + "], got " +
-                           Reader::as_written(k, format_value(stiffness)));
-        }
-      }
-      joint =
-          kind == "revolute" ? revolute_joint(axis, stiffness) : prismatic_joint(axis, stiffness);
-      result.description = kind + " joint, " +
-                           (stiffness > 0.0 ? "elastic " + format_value(stiffness) +
-                                                  (kind == "revolute" ? " N m/rad" : " N/m")
-                                            : std::string("passive"));
-    } else if (kind == "universal") {
-      no_key("axis");
-      no_key("stiffness");
-      const YAML::Node axes = reader_.required(element, key, "axes");
-      if (!axes.IsSequence() || axes.size() != 2) {
-        reader_.fail(reader_.where(axes), key + ".axes",
-                     "expected two directions [[x, y, z], [x, y, z]]");
-      }
-      const Vector3d a = read_direction(axes[0], key + ".axes[0]");
-      const Vector3d b = read_direction(axes[1], key + ".axes[1]");
-      if (a.cross(b).norm() < 1e-6) {
-        reader_.fail(axes.Mark(), key + ".axes", "expected two axes that are not parallel");
-      }
-      joint = universal_joint(a, b);
-      result.description = "universal joint, passive";
-    } else if (kind == "spherical" || kind == "weld") {
-      no_key("axis");
-      no_key("axes");
-      no_key("stiffness");
-      joint = kind == "spherical" ? spherical_joint() : rigid_joint();
-      result.description = kind + " joint" + (kind == "spherical" ? ", passive" : "");
-    } else {
-      reader_.fail(
-          kind_node.Mark(), key + ".joint",
-          "expected revolute, prismatic, universal, spherical or weld, got " + sys::quoted(kind));
-    }
+    const detail::JointSpec spec = detail::read_joint_spec(reader_, element, key);
+    result.description = spec.description;
     reader_.located(element, key, [&] {
-      builder_.add_joint(i, j, joint, result.name);
+      builder_.add_joint(nodes.first, nodes.second, spec.joint, result.name);
       return 0;
     });
   }
@@ -589,9 +324,10 @@ class MechanismReader {
     if (!(smallest * kMaxSpringStiffness >= 1.0)) {
       reader_.fail(matrix.Mark(), key + ".matrix",
                    "expected a compliance whose stiffness C^-1 is at most " +
-                       bound_text(kMaxSpringStiffness) + " (SI; its smallest eigenvalue at least " +
-                       bound_text(1.0 / kMaxSpringStiffness) + "), got a smallest eigenvalue of " +
-                       format_value(smallest));
+                       detail::bound_text(kMaxSpringStiffness) +
+                       " (SI; its smallest eigenvalue at least " +
+                       detail::bound_text(1.0 / kMaxSpringStiffness) +
+                       "), got a smallest eigenvalue of " + format_value(smallest));
     }
   }
 
@@ -607,7 +343,7 @@ class MechanismReader {
     if (!(K.cwiseAbs().maxCoeff() >= kMinSpringStiffness)) {
       reader_.fail(matrix.Mark(), key + ".matrix",
                    "expected a stiffness whose largest entry is at least " +
-                       bound_text(kMinSpringStiffness) + " (SI), got " +
+                       detail::bound_text(kMinSpringStiffness) + " (SI), got " +
                        format_value(K.cwiseAbs().maxCoeff()));
     }
     result.description = "flexible element given by its 12x12 stiffness";
@@ -617,16 +353,9 @@ class MechanismReader {
     });
   }
 
-  BeamTheory element_theory(const YAML::Node& element, const std::string& key) const {
-    const YAML::Node theory = element["beam_theory"];
-    return theory ? detail::read_beam_theory(reader_, theory, key + ".beam_theory") : theory_;
-  }
-
   const Reader& reader_;
   YAML::Node root_;
-  BeamTheory theory_ = BeamTheory::timoshenko;
-  std::map<std::string, Material> materials_;
-  std::map<std::string, Section> sections_;
+  detail::ElementTables tables_;
   std::map<std::string, int> nodes_;
   std::vector<Vector3d> points_;
   std::vector<YAML::Node> element_nodes_;
