@@ -195,7 +195,8 @@ int platform_rows(const PoseSpecification& pose) {
 
 void evaluate(const Design& design, const KinematicModel& model,
               const std::vector<BodyMotion>& bodies, const std::vector<int>& column,
-              const EquationSet& set, VectorXd& residual, MatrixXd& jacobian) {
+              const EquationSet& set, VectorXd& residual, MatrixXd& jacobian,
+              std::vector<RowBlock>* blocks) {
   const int rows = set.joint_rows + (set.platform_goal ? platform_rows(design.pose) : 0) +
                    (set.actuator_goal ? static_cast<int>(set.actuator_goal->size()) : 0);
   residual.resize(rows);
@@ -206,16 +207,48 @@ void evaluate(const Design& design, const KinematicModel& model,
     const KinematicJoint& j = model.joints[k];
     if (j.rows > 0) {
       joint_rows(w, row, j, bodies);
+      if (blocks != nullptr) {
+        blocks->push_back({row, j.rows, j.body_a, j.body_b});
+      }
       row += j.rows;
     }
   }
   if (set.platform_goal != nullptr) {
+    const int first = row;
     row = platform_coordinate_rows(w, row, design, model, bodies, *set.platform_goal);
+    if (blocks != nullptr && row > first) {
+      blocks->push_back({first, row - first, model.platform, model.platform});
+    }
   }
   if (set.actuator_goal != nullptr) {
     for (Eigen::Index a = 0; a < set.actuator_goal->size(); ++a) {
-      actuator_row(w, row++, model.joints[model.actuator_joint[a]], bodies,
-                   (*set.actuator_goal)(a));
+      const KinematicJoint& j = model.joints[model.actuator_joint[a]];
+      if (blocks != nullptr) {
+        blocks->push_back({row, 1, j.body_a, j.body_b});
+      }
+      actuator_row(w, row++, j, bodies, (*set.actuator_goal)(a));
+    }
+  }
+}
+
+void normal_matrix(const MatrixXd& jacobian, const std::vector<RowBlock>& blocks,
+                   const std::vector<int>& column, MatrixXd& normal) {
+  normal.setZero(jacobian.cols(), jacobian.cols());
+  for (const RowBlock& b : blocks) {
+    const int ca = column[b.body_a];
+    const int cb = b.body_b == b.body_a ? -1 : column[b.body_b];
+    if (ca >= 0) {
+      const auto Ja = jacobian.block(b.row, ca, b.rows, 6);
+      normal.block<6, 6>(ca, ca).noalias() += Ja.transpose() * Ja;
+    }
+    if (cb >= 0) {
+      const auto Jb = jacobian.block(b.row, cb, b.rows, 6);
+      normal.block<6, 6>(cb, cb).noalias() += Jb.transpose() * Jb;
+      if (ca >= 0) {
+        const Matrix6d cross = jacobian.block(b.row, ca, b.rows, 6).transpose() * Jb;
+        normal.block<6, 6>(ca, cb) += cross;
+        normal.block<6, 6>(cb, ca) += cross.transpose();
+      }
     }
   }
 }

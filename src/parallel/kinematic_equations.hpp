@@ -28,10 +28,16 @@ struct EquationSet {
 int platform_rows(const PoseSpecification& pose);
 
 /// Residuals (lengths / size, angles in rad) and Jacobian (columns (v / size, w) per unknown body
-/// at column[body], -1 for a body held fixed). Sizes `residual` and `jacobian` itself.
+/// at column[body], -1 for a body held fixed). Sizes `residual` and `jacobian` itself; lists the
+/// row blocks in `blocks` when given.
 void evaluate(const Design& design, const KinematicModel& model,
               const std::vector<BodyMotion>& bodies, const std::vector<int>& column,
-              const EquationSet& set, VectorXd& residual, MatrixXd& jacobian);
+              const EquationSet& set, VectorXd& residual, MatrixXd& jacobian,
+              std::vector<RowBlock>* blocks = nullptr);
+
+/// J^T J from the row blocks (6x6 products of the two bodies each block touches).
+void normal_matrix(const MatrixXd& jacobian, const std::vector<RowBlock>& blocks,
+                   const std::vector<int>& column, MatrixXd& normal);
 
 /// The joint's motion from the reference (revolute: the angle of b relative to a about the axis,
 /// rad in (-pi, pi]; prismatic: b's slide along the axis relative to a, m).

@@ -4,6 +4,7 @@
 #include <numeric>
 #include <variant>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include "kinematic_equations.hpp"
@@ -170,29 +171,43 @@ void model_groups(const Design& design, KinematicModel& m) {
   }
 }
 
+KinematicUnknowns model_unknowns(const KinematicModel& m, const std::vector<int>& bodies) {
+  KinematicUnknowns u;
+  u.bodies = bodies;
+  u.column.assign(m.body_count, -1);
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    u.column[bodies[k]] = 6 * static_cast<int>(k);
+  }
+  u.columns = 6 * static_cast<int>(bodies.size());
+  return u;
+}
+
 /// Each group's working-mode reference (kinematics.hpp, Group::left/right): the leading
 /// singular vectors of its Jacobian at the reference assembly.
 void model_sign_references(const Design& design, KinematicModel& m) {
   const std::vector<BodyMotion> identity(m.body_count);
-  std::vector<int> column(m.body_count, -1);
   VectorXd residual;
   MatrixXd jacobian;
   for (KinematicModel::Group& g : m.groups) {
-    for (std::size_t k = 0; k < g.bodies.size(); ++k) {
-      column[g.bodies[k]] = 6 * static_cast<int>(k);
-    }
-    detail::EquationSet set{&g.joints, g.rows, 6 * static_cast<int>(g.bodies.size())};
-    detail::evaluate(design, m, identity, column, set, residual, jacobian);
+    const detail::EquationSet set{&g.joints, g.rows, g.unknowns.columns};
+    detail::evaluate(design, m, identity, g.unknowns.column, set, residual, jacobian);
     Eigen::JacobiSVD<MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const VectorXd& sigma = svd.singularValues();
     Eigen::Index rank = 0;
     while (rank < sigma.size() && sigma(rank) > detail::kRankTolerance * sigma(0)) {
       ++rank;
     }
-    g.left = svd.matrixU().leftCols(rank);
-    g.right = svd.matrixV().leftCols(rank);
-    for (const int b : g.bodies) {
-      column[b] = -1;
+    g.rank = static_cast<int>(rank);
+    g.reference_sign = 1;
+    if (rank == jacobian.rows()) {
+      g.reference_sign *= svd.matrixU().determinant() > 0.0 ? 1 : -1;
+    } else {
+      g.left = svd.matrixU().leftCols(rank);
+    }
+    if (rank == jacobian.cols()) {
+      g.reference_sign *= svd.matrixV().determinant() > 0.0 ? 1 : -1;
+    } else {
+      g.right = svd.matrixV().leftCols(rank);
     }
   }
 }
@@ -231,6 +246,22 @@ KinematicModel kinematic_model(const Design& design) {
     m.actuator_joint.push_back(m.joint_of_element[a.element]);
   }
   model_groups(design, m);
+  for (KinematicModel::Group& g : m.groups) {
+    g.unknowns = model_unknowns(m, g.bodies);
+  }
+  std::vector<int> moving;
+  for (int b = 0; b < m.body_count; ++b) {
+    if (b != m.ground) {
+      moving.push_back(b);
+    }
+  }
+  m.moving = model_unknowns(m, moving);
+  for (int k = 0; k < static_cast<int>(m.joints.size()); ++k) {
+    if (m.joints[k].rows > 0) {
+      m.all_joints.push_back(k);
+      m.all_rows += m.joints[k].rows;
+    }
+  }
   model_sign_references(design, m);
   return m;
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include <Eigen/LU>
@@ -20,9 +21,10 @@ namespace {
 /// Converged when every scaled residual is below this: 1e-12 of the robot's size for lengths,
 /// 1e-12 rad for angles (the equations' rounding is some 1e-15).
 constexpr double kConverged = 1e-12;
-/// The intermediate steps of the continuation only need to stay on the branch: 1e-8 (Newton
-/// from there to the next step's solution is as quadratic as from an exact one).
-constexpr double kOnTheWay = 1e-8;
+/// The intermediate steps of the continuation only need to stay on the branch: 1e-4 of the
+/// robot's size (0.05 mm on a Delta) is a thousandth of a step, and Newton from there to the
+/// next step's solution converges as from an exact one (a step or two fewer per step).
+constexpr double kOnTheWay = 1e-4;
 constexpr int kMaxIterations = 30;
 /// Continuation steps: at most 10 % of the robot's size and 10 deg per step, halved at most
 /// kMaxHalvings times when a step fails before the pose is declared out of reach.
@@ -30,24 +32,8 @@ constexpr double kStepLength = 0.1;
 constexpr double kStepAngle = 10.0 * kDegree;
 constexpr int kMaxHalvings = 3;
 
-/// The unknowns of one solve: the bodies and their columns.
-struct Unknowns {
-  std::vector<int> bodies;
-  std::vector<int> column;  ///< per body of the model, -1 when held
-};
-
-Unknowns solve_unknowns(const KinematicModel& model, const std::vector<int>& bodies) {
-  Unknowns u;
-  u.bodies = bodies;
-  u.column.assign(model.body_count, -1);
-  for (std::size_t k = 0; k < bodies.size(); ++k) {
-    u.column[bodies[k]] = 6 * static_cast<int>(k);
-  }
-  return u;
-}
-
 /// Applies the scaled step (v / size, w per body) as a left perturbation.
-void apply_step(const Unknowns& u, const VectorXd& step, double size,
+void apply_step(const KinematicUnknowns& u, const VectorXd& step, double size,
                 std::vector<BodyMotion>& bodies) {
   for (const int b : u.bodies) {
     const int c = u.column[b];
@@ -61,18 +47,33 @@ void apply_step(const Unknowns& u, const VectorXd& step, double size,
   }
 }
 
+/// The minimum-norm least-squares step -J^+ r, from the normal equations damped by 1e-12 of
+/// their largest entry: a direction J does not see (an idle motion) gets no step, as with the
+/// pseudo-inverse, and the damping changes the others by (1e-12 / sigma^2) relative, nothing
+/// for the scaled equations' singular values (sigma^2 >= 1e-6 away from a singularity).
+void least_squares_step(const KinematicUnknowns& u, KinematicsWork& work) {
+  detail::normal_matrix(work.jacobian, work.blocks, u.column, work.normal);
+  const double damping = 1e-12 * std::max(1e-300, work.normal.diagonal().maxCoeff());
+  work.normal.diagonal().array() += damping;
+  work.step.noalias() = work.jacobian.transpose() * work.residual;
+  work.solver.compute(work.normal);
+  work.step = -work.solver.solve(work.step);
+}
+
 /// Gauss-Newton from `bodies` (updated in place): true when every residual is below
 /// `tolerance`, then (when `polish`) one more step, the quadratic convergence's last digits. It
 /// fails when the residual stalls (no 10 % decrease over four iterations) or grows tenfold: no
 /// assembly near.
-bool newton(const Design& design, const KinematicModel& model, const Unknowns& u,
+bool newton(const Design& design, const KinematicModel& model, const KinematicUnknowns& u,
             const detail::EquationSet& set, std::vector<BodyMotion>& bodies, KinematicsWork& work,
             double tolerance, bool polish) {
   double best = std::numeric_limits<double>::infinity();
   double first = -1.0;
   int stalled = 0;
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
-    detail::evaluate(design, model, bodies, u.column, set, work.residual, work.jacobian);
+    work.blocks.clear();
+    detail::evaluate(design, model, bodies, u.column, set, work.residual, work.jacobian,
+                     &work.blocks);
     const double norm = work.residual.size() ? work.residual.cwiseAbs().maxCoeff() : 0.0;
     if (!std::isfinite(norm)) {
       return false;
@@ -93,9 +94,7 @@ bool newton(const Design& design, const KinematicModel& model, const Unknowns& u
     } else if (++stalled >= 4) {
       return false;
     }
-    work.solver.setThreshold(detail::kRankTolerance);
-    work.solver.compute(work.jacobian);
-    work.step = -work.solver.solve(work.residual);
+    least_squares_step(u, work);
     apply_step(u, work.step, model.size, bodies);
     if (converged) {
       return true;
@@ -104,15 +103,31 @@ bool newton(const Design& design, const KinematicModel& model, const Unknowns& u
   return false;
 }
 
-/// det(U^T J V) of a group's Jacobian at the current assembly: its sign (the working mode).
+/// sign det(U^T J V) of a group's Jacobian `work.jacobian` (its rows and columns): the
+/// working mode (kinematics.hpp, Group).
+int jacobian_sign(const KinematicModel::Group& g, KinematicsWork& work) {
+  if (g.rank == 0) {
+    return 1;
+  }
+  const MatrixXd& J = work.jacobian;
+  if (g.left.size() == 0 && g.right.size() == 0) {
+    work.reduced = J;
+  } else if (g.left.size() == 0) {
+    work.reduced.noalias() = J * g.right;
+  } else if (g.right.size() == 0) {
+    work.reduced.noalias() = g.left.transpose() * J;
+  } else {
+    work.reduced.noalias() = g.left.transpose() * J * g.right;
+  }
+  return work.reduced.partialPivLu().determinant() * g.reference_sign > 0.0 ? 1 : -1;
+}
+
+/// The group's sign at the current assembly (its Jacobian evaluated afresh).
 int group_sign(const Design& design, const KinematicModel& model, const KinematicModel::Group& g,
                const std::vector<BodyMotion>& bodies, KinematicsWork& work) {
-  const Unknowns u = solve_unknowns(model, g.bodies);
-  const detail::EquationSet set{&g.joints, g.rows, 6 * static_cast<int>(g.bodies.size())};
-  detail::evaluate(design, model, bodies, u.column, set, work.residual, work.jacobian);
-  const MatrixXd reduced = g.left.transpose() * work.jacobian * g.right;
-  const double det = reduced.size() ? reduced.partialPivLu().determinant() : 1.0;
-  return det > 0.0 ? 1 : -1;
+  const detail::EquationSet set{&g.joints, g.rows, g.unknowns.columns};
+  detail::evaluate(design, model, bodies, g.unknowns.column, set, work.residual, work.jacobian);
+  return jacobian_sign(g, work);
 }
 
 std::string group_name(const Design& design, const KinematicModel& model, std::size_t g) {
@@ -127,9 +142,16 @@ struct StepGoal {
   bool by_actuators = false;
 };
 
+/// A step's outcome: solved, no solution near (the pose is beyond reach or the step too long),
+/// or solved on another branch of `group` (it crossed a serial singularity).
+struct StepOutcome {
+  enum Kind { solved, no_solution, crossed } kind = solved;
+  std::size_t group = 0;
+};
+
 /// Solves one step: per leg group with the platform placed when it is fully determined (no
-/// free coordinate, inverse kinematics), else all bodies at once. Returns "" or why it failed.
-std::string solve_step(const Design& design, const KinematicModel& model, const StepGoal& goal,
+/// free coordinate, inverse kinematics), else all bodies at once; then checks every leg's sign.
+StepOutcome solve_step(const Design& design, const KinematicModel& model, const StepGoal& goal,
                        bool last, std::vector<BodyMotion>& bodies, KinematicsWork& work) {
   const double tolerance = last ? kConverged : kOnTheWay;
   const bool decoupled = !goal.by_actuators && detail::platform_rows(design.pose) == 6;
@@ -137,37 +159,32 @@ std::string solve_step(const Design& design, const KinematicModel& model, const 
     bodies[model.platform] = detail::platform_motion(design, model, goal.pose);
     for (std::size_t g = 0; g < model.groups.size(); ++g) {
       const KinematicModel::Group& group = model.groups[g];
-      const Unknowns u = solve_unknowns(model, group.bodies);
-      const detail::EquationSet set{&group.joints, group.rows,
-                                    6 * static_cast<int>(u.bodies.size())};
-      if (!newton(design, model, u, set, bodies, work, tolerance, last)) {
-        return "the equations of " + group_name(design, model, g) + " have no solution near";
+      const detail::EquationSet set{&group.joints, group.rows, group.unknowns.columns};
+      if (!newton(design, model, group.unknowns, set, bodies, work, tolerance, last)) {
+        return {StepOutcome::no_solution, g};
+      }
+      // The last Jacobian is the group's at the solution (or a polishing step before it).
+      if (jacobian_sign(group, work) < 0) {
+        return {StepOutcome::crossed, g};
       }
     }
-    return "";
+    return {};
   }
-  std::vector<int> moving;
-  for (int b = 0; b < model.body_count; ++b) {
-    if (b != model.ground) {
-      moving.push_back(b);
-    }
-  }
-  std::vector<int> all(model.joints.size());
-  std::iota(all.begin(), all.end(), 0);
-  int rows = 0;
-  for (const KinematicJoint& j : model.joints) {
-    rows += j.rows;
-  }
-  const Unknowns u = solve_unknowns(model, moving);
-  detail::EquationSet set{&all, rows, 6 * static_cast<int>(moving.size())};
+  detail::EquationSet set{&model.all_joints, model.all_rows, model.moving.columns};
   if (goal.by_actuators) {
     set.actuator_goal = &goal.actuators;
   } else {
     set.platform_goal = &goal.pose;
   }
-  return newton(design, model, u, set, bodies, work, tolerance, last)
-             ? ""
-             : "the loop equations have no solution near";
+  if (!newton(design, model, model.moving, set, bodies, work, tolerance, last)) {
+    return {StepOutcome::no_solution, 0};
+  }
+  for (std::size_t g = 0; g < model.groups.size(); ++g) {
+    if (group_sign(design, model, model.groups[g], bodies, work) < 0) {
+      return {StepOutcome::crossed, g};
+    }
+  }
+  return {};
 }
 
 /// Checks the joints that no leg group holds (between the base and the platform directly).
@@ -224,35 +241,38 @@ StepGoal interpolate(const StepGoal& start, const StepGoal& goal, double f) {
 }
 
 /// The continuation (kinematics.hpp's file comment): from the reference assembly to `goal` in
-/// steps, each from the previous solution, halving a failed step; after each step every leg
-/// keeps its reference sign (else it crossed a serial singularity). Returns the bodies' motions
-/// or throws Unreachable with `pose_text` and why.
+/// steps, each from the previous solution, halving a failed step; every leg keeps its
+/// reference sign (else it crossed a serial singularity). Returns the bodies' motions or throws
+/// Unreachable with `pose_text()` and why.
 std::vector<BodyMotion> continuation(const Design& design, const KinematicModel& model,
                                      const StepGoal& start, const StepGoal& goal,
-                                     const std::string& pose_text, KinematicsWork& work) {
+                                     const std::function<std::string()>& pose_text,
+                                     KinematicsWork& work) {
   std::vector<BodyMotion> bodies(model.body_count);
-  const double base_step = 1.0 / step_count(model, start, goal, design);
   double done = 0.0;
-  double step = base_step;
+  double step = 1.0 / step_count(model, start, goal, design);
   int halvings = 0;
   while (done < 1.0) {
     const double next = std::min(1.0, done + step);
     work.trial = bodies;
-    const std::string failure =
+    const StepOutcome outcome =
         solve_step(design, model, interpolate(start, goal, next), next >= 1.0, work.trial, work);
-    if (!failure.empty()) {
-      if (++halvings > kMaxHalvings) {
-        throw Unreachable("the pose " + pose_text + " is out of reach: " + failure);
+    if (outcome.kind != StepOutcome::solved) {
+      if (++halvings <= kMaxHalvings) {
+        step *= 0.5;
+        continue;
       }
-      step *= 0.5;
-      continue;
-    }
-    for (std::size_t g = 0; g < model.groups.size(); ++g) {
-      if (group_sign(design, model, model.groups[g], work.trial, work) < 0) {
-        throw Unreachable("the pose " + pose_text +
-                          " is out of reach in the working mode: " + group_name(design, model, g) +
+      if (outcome.kind == StepOutcome::crossed) {
+        throw Unreachable("the pose " + pose_text() + " is out of reach in the working mode: " +
+                          group_name(design, model, outcome.group) +
                           " crosses a serial singularity on the way from the reference assembly");
       }
+      throw Unreachable(
+          "the pose " + pose_text() + " is out of reach: " +
+          (model.groups.size() > 0 && detail::platform_rows(design.pose) == 6 && !goal.by_actuators
+               ? "the equations of " + group_name(design, model, outcome.group) +
+                     " have no solution near"
+               : std::string("the loop equations have no solution near")));
     }
     bodies.swap(work.trial);
     done = next;
@@ -260,7 +280,7 @@ std::vector<BodyMotion> continuation(const Design& design, const KinematicModel&
   if (!goal.by_actuators) {
     const std::string failure = check_direct_joints(design, model, bodies, work);
     if (!failure.empty()) {
-      throw Unreachable("the pose " + pose_text + " is out of reach: " + failure);
+      throw Unreachable("the pose " + pose_text() + " is out of reach: " + failure);
     }
   }
   return bodies;
@@ -286,22 +306,9 @@ Assembly make_assembly(const Design& design, const KinematicModel& model,
 void loop_equations(const Design& design, const KinematicModel& model,
                     const std::vector<BodyMotion>& bodies, const FullPose& target,
                     VectorXd& residual, MatrixXd& jacobian) {
-  std::vector<int> moving;
-  for (int b = 0; b < model.body_count; ++b) {
-    if (b != model.ground) {
-      moving.push_back(b);
-    }
-  }
-  std::vector<int> all(model.joints.size());
-  std::iota(all.begin(), all.end(), 0);
-  int rows = 0;
-  for (const KinematicJoint& j : model.joints) {
-    rows += j.rows;
-  }
-  const Unknowns u = solve_unknowns(model, moving);
-  detail::EquationSet set{&all, rows, 6 * static_cast<int>(moving.size())};
+  detail::EquationSet set{&model.all_joints, model.all_rows, model.moving.columns};
   set.platform_goal = &target;
-  detail::evaluate(design, model, bodies, u.column, set, residual, jacobian);
+  detail::evaluate(design, model, bodies, model.moving.column, set, residual, jacobian);
 }
 
 Assembly inverse_kinematics(const Design& design, const KinematicModel& model, const Pose& pose,
@@ -316,7 +323,8 @@ Assembly inverse_kinematics(const Design& design, const KinematicModel& model, c
   }
   return make_assembly(
       design, model,
-      continuation(design, model, start, goal, describe_pose(design.pose, pose), work));
+      continuation(
+          design, model, start, goal, [&] { return describe_pose(design.pose, pose); }, work));
 }
 
 Assembly forward_kinematics(const Design& design, const KinematicModel& model,
@@ -330,18 +338,22 @@ Assembly forward_kinematics(const Design& design, const KinematicModel& model,
   start.pose = design.pose.reference;
   start.actuators = VectorXd::Zero(actuators.size());
   StepGoal goal = start;
-  std::string text = "(";
   for (Eigen::Index k = 0; k < actuators.size(); ++k) {
     const Actuator& a = design.actuators[static_cast<std::size_t>(k)];
     const double motion = actuators(k) - a.reference_value;
     goal.actuators(k) = a.prismatic ? motion : wrap_angle(motion);
-    text += (k > 0 ? ", " : "") +
-            format_value(a.prismatic ? actuators(k) * 1e3 : actuators(k) / kDegree) +
-            (a.prismatic ? " mm" : " deg");
   }
-  return make_assembly(
-      design, model,
-      continuation(design, model, start, goal, "with actuators " + text + ")", work));
+  const auto text = [&] {
+    std::string t = "with actuators (";
+    for (Eigen::Index k = 0; k < actuators.size(); ++k) {
+      const bool prismatic = design.actuators[static_cast<std::size_t>(k)].prismatic;
+      t += (k > 0 ? ", " : "") +
+           format_value(prismatic ? actuators(k) * 1e3 : actuators(k) / kDegree) +
+           (prismatic ? " mm" : " deg");
+    }
+    return t + ")";
+  };
+  return make_assembly(design, model, continuation(design, model, start, goal, text, work));
 }
 
 }  // namespace msa::parallel

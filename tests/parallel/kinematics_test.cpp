@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
@@ -170,6 +170,32 @@ TEST(ParallelKinematics, PoseOutOfTheWorkspaceIsUnreachable) {
   }
 }
 
+/// A hexapod leg whose direction passes through its universal joint's first axis u1 (fixed to
+/// the base) crosses a serial singularity (the joint's gimbal lock, where its two angles jump
+/// to the joint's other solution): a platform translation t with a_1 + t = b_1 + s u1 halfway.
+TEST(ParallelKinematics, CrossingALegsSingularityIsUnreachableInTheWorkingMode) {
+  const Design d = test::hexapod(1e7);
+  const KinematicModel m = kinematic_model(d);
+  KinematicsWork work;
+  const test::HexapodGeometry g = test::hexapod_geometry();
+  const Vector3d u = (g.platform[0] - g.base[0]).normalized();
+  const Vector3d u1 = u.cross(Vector3d::UnitZ()).normalized();
+  const Vector3d t = g.base[0] + 0.4 * u1 - g.platform[0];
+  FullPose pose = d.pose.reference;
+  pose.head<3>() += 2.0 * t;
+  try {
+    inverse_kinematics(d, m, chosen_of(d, pose), work);
+    FAIL() << "the leg's singularity was crossed unnoticed";
+  } catch (const Unreachable& e) {
+    EXPECT_NE(std::string(e.what()).find("leg 'leg 1' crosses a serial singularity"),
+              std::string::npos)
+        << e.what();
+  }
+  // Short of the singularity, the same path is reachable.
+  pose.head<3>() = d.pose.reference.head<3>() + 0.8 * t;
+  EXPECT_NO_THROW(inverse_kinematics(d, m, chosen_of(d, pose), work));
+}
+
 /// Rigid legs and elastic actuators: K = J^T diag(k) J to 1e-10 (the condensation's rounding
 /// on a system of some 100 unknowns is ~1e-13 relative).
 TEST(ParallelHexapod, StiffnessIsGosselinsClosedForm) {
@@ -316,7 +342,7 @@ TEST(ParallelSpeed, DISABLED_CostOfOnePose) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const int n = 2000;
-    double ik = 0.0, total = 0.0, sum = 0.0;
+    double ik = 0.0, build = 0.0, total = 0.0, sum = 0.0;
     for (int k = 0; k < n; ++k) {
       FullPose full = hexapod ? random_hexapod_pose(rng) : FullPose::Zero();
       if (!hexapod) {
@@ -326,13 +352,16 @@ TEST(ParallelSpeed, DISABLED_CostOfOnePose) {
       const auto t0 = std::chrono::steady_clock::now();
       const Assembly a = inverse_kinematics(d, m, pose, work);
       const auto t1 = std::chrono::steady_clock::now();
-      sum += stiffness_at(d, m, a, data)(2, 2);
+      const engine::Structure s = structure_at(d, m, a);
+      const auto t15 = std::chrono::steady_clock::now();
+      sum += engine::output_stiffness(s, data)(2, 2);
       const auto t2 = std::chrono::steady_clock::now();
+      build += std::chrono::duration<double>(t15 - t1).count();
       ik += std::chrono::duration<double>(t1 - t0).count();
       total += std::chrono::duration<double>(t2 - t0).count();
     }
-    std::printf("%s: IK %.1f us, IK + structure + K %.1f us per pose (%g)\n",
-                hexapod ? "hexapod" : "Delta", 1e6 * ik / n, 1e6 * total / n, sum);
+    std::printf("%s: IK %.1f us, structure %.1f us, IK + structure + K %.1f us per pose (%g)\n",
+                hexapod ? "hexapod" : "Delta", 1e6 * ik / n, 1e6 * build / n, 1e6 * total / n, sum);
   }
 }
 

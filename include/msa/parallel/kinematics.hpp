@@ -18,8 +18,8 @@
 /// there), and the platform gives one equation per chosen or kept coordinate (P's position, the
 /// ZYX Euler angles of Q = R_platform Q_ref). Gauss-Newton with the analytic Jacobian (left
 /// perturbation: a body twist (v, w) at the origin moves a current point y by v + w x y) and
-/// minimum-norm least-squares steps (complete orthogonal decomposition: idle motions such as an
-/// SPS leg's spin stay still, consistent redundant loops such as a parallelogram converge), from
+/// minimum-norm least-squares steps (idle motions such as an SPS leg's spin stay still,
+/// consistent redundant loops such as a parallelogram converge), from
 /// the reference assembly along the straight path in the pose coordinates (branch continuation,
 /// deterministic: never from another pose's solution).
 
@@ -27,21 +27,30 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/QR>
+#include <Eigen/Cholesky>
 
 #include "msa/elements/joint.hpp"
 #include "msa/engine/structure.hpp"
 #include "msa/parallel/design.hpp"
+#include "msa/robot/pose.hpp"
 
 namespace msa::parallel {
 
-/// The pose is out of reach of the robot in its working mode (the legs cannot be assembled
-/// there, or reaching it from the reference assembly crosses a leg's serial singularity). The
-/// command line reports it with exit status 3, as the other robots' Unreachable.
-class Unreachable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
+namespace detail {
+/// Rows of the kinematic Jacobian that touch at most two bodies (a joint's, the platform's, an
+/// actuator's): the block sparsity of the normal equations (src/parallel).
+struct RowBlock {
+  int row = 0;
+  int rows = 0;
+  int body_a = -1;
+  int body_b = -1;
 };
+}  // namespace detail
+
+/// The pose is out of reach of the robot in its working mode (the legs cannot be assembled
+/// there, or reaching it from the reference assembly crosses a leg's serial singularity): the
+/// robot layer's one Unreachable (exit status 3 at the command line), as every family's.
+using Unreachable = robot::Unreachable;
 
 /// A body's rigid motion from the reference assembly: x -> R x + t.
 struct BodyMotion {
@@ -66,6 +75,14 @@ struct KinematicJoint {
   int rows = 0;  ///< its number of equations
 };
 
+/// The unknowns of one solve: the bodies moved, and per body of the model its first column
+/// (6 per body: v / size, w), -1 for a body held.
+struct KinematicUnknowns {
+  std::vector<int> bodies;
+  std::vector<int> column;
+  int columns = 0;
+};
+
 /// The kinematic model of a design: built once (immutable), shared by threads.
 struct KinematicModel {
   int body_count = 0;
@@ -86,14 +103,23 @@ struct KinematicModel {
     std::vector<int> joints;
     int rows = 0;
     int leg = -1;
-    /// The leg's sign reference (working mode): the leading left and right singular vectors of
-    /// its Jacobian (platform held) at the reference assembly; sign det(U^T J V) > 0 there.
+    KinematicUnknowns unknowns;  ///< its bodies, the base and the platform held
+    /// The leg's sign reference (working mode): the rank and the leading left and right
+    /// singular vectors U, V of its Jacobian J (platform held) at the reference assembly, where
+    /// det(U^T J V) > 0. U (V) is left empty when it is square (rank = rows, columns): then
+    /// det(U^T J V) = det U det(J V) and `reference_sign` holds the sign of det U (det V).
+    int rank = 0;
     MatrixXd left;
     MatrixXd right;
+    int reference_sign = 1;
   };
   std::vector<Group> groups;
   /// Per actuator (Design::actuators), its joint's index in `joints`.
   std::vector<int> actuator_joint;
+  /// Every joint with equations and their rows; every body but the ground as unknowns.
+  std::vector<int> all_joints;
+  int all_rows = 0;
+  KinematicUnknowns moving;
 };
 
 /// Builds the kinematic model; throws InvalidInput for a design it cannot handle (naming the
@@ -113,7 +139,10 @@ struct KinematicsWork {
   MatrixXd jacobian;
   VectorXd residual;
   VectorXd step;
-  Eigen::CompleteOrthogonalDecomposition<MatrixXd> solver;
+  MatrixXd normal;
+  Eigen::LLT<MatrixXd> solver;
+  std::vector<detail::RowBlock> blocks;
+  MatrixXd reduced;
   std::vector<BodyMotion> trial;
 };
 
