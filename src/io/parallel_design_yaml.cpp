@@ -17,6 +17,7 @@
 #include "msa/errors.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/mechanism_yaml.hpp"
+#include "msa/parallel/kinematics.hpp"
 #include "msa/sys/text.hpp"
 #include "schema_parts.hpp"
 #include "structure_parts.hpp"
@@ -193,9 +194,12 @@ class ParallelReader {
       const double v =
           reader_.quantity(value, key, angle ? QuantityKind::angle : QuantityKind::length);
       const auto index = static_cast<Eigen::Index>(k);
-      if (angle && !(std::abs(v) <= kPi)) {
+      // Euler angles (ZYX) are defined away from pitch = +-90 deg (gimbal lock).
+      const bool pitch = kParallelCoordinateNames[k] == "pitch";
+      if (angle && !(pitch ? std::abs(v) < 0.5 * kPi : std::abs(v) <= kPi)) {
         reader_.fail(value.Mark(), key,
-                     "expected an angle in [-180, 180] deg, got " + Reader::as_written(value, ""));
+                     std::string("expected an angle in ") + (pitch ? "(-90, 90)" : "[-180, 180]") +
+                         " deg, got " + Reader::as_written(value, ""));
       }
       // P's position is platform.point: a reference position elsewhere is a contradiction.
       if (!angle && std::abs(v - point_(index)) > 1e-9 * (1.0 + point_.norm())) {
@@ -528,6 +532,25 @@ class ParallelReader {
       const auto& [item, key] = element_items_[static_cast<std::size_t>(error.elements().front())];
       reader_.fail(item.Mark(), key, error.what());
     }
+    // The kinematics' own checks (parallel::validate, the kinematic model's: e.g. a prismatic
+    // joint followed directly by another joint), at the key or the element they name.
+    detail::located_document_check(reader_, root_, [&] {
+      parallel::validate(design_);
+      try {
+        parallel::kinematic_model(design_);
+      } catch (const InvalidInput& error) {
+        for (std::size_t k = 0; k < design_.elements.size(); ++k) {
+          const std::string& name = design_.elements[k].name;
+          if (error.quantity() == name || error.quantity() == name + " axis") {
+            const auto& [item, key] = element_items_[k];
+            reader_.fail(
+                item.Mark(), key,
+                sys::quoted(name) + ": expected " + error.expected() + ", got " + error.got());
+          }
+        }
+        throw;
+      }
+    });
   }
 
   const Reader& reader_;

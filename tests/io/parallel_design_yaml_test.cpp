@@ -72,8 +72,8 @@ TEST(ParallelDesignFile, ExamplesLoadWithTheirLegsActuatorsAndP) {
   using C = parallel::Coordinate;
   // Per leg: the Delta's base, motor, arm end and parallelogram (its end and 4 nodes a side),
   // 13 elements (motor, arm, 5 a side of the parallelogram, the link to P); the hexapod's U, P,
-  // S with a rigid cylinder and a piston beam (6 nodes, 6 elements); the 3-PRS's P, R, rod, S;
-  // the two 3-RRR's three joints and two links; plus P.
+  // S with a rigid cylinder and a piston beam (6 nodes, 6 elements); the 3-PRS's P, carriage, R,
+  // rod, S; the two 3-RRR's three joints and two links; plus P.
   const std::vector<ExampleCounts> examples = {
       {"delta.yaml", 37, 39, 3, 3, Vector3d(0, 0, -0.4651074752429988), {C::x, C::y, C::z}},
       {"hexapod.yaml",
@@ -83,7 +83,7 @@ TEST(ParallelDesignFile, ExamplesLoadWithTheirLegsActuatorsAndP) {
        6,
        Vector3d(0, 0, 0.5),
        {C::x, C::y, C::z, C::roll, C::pitch, C::yaw}},
-      {"3prs.yaml", 16, 15, 3, 3, Vector3d(0, 0, -0.2), {C::z, C::roll, C::pitch}},
+      {"3prs.yaml", 19, 18, 3, 3, Vector3d(0, 0, -0.2), {C::z, C::roll, C::pitch}},
       {"spherical-3rrr.yaml", 19, 18, 3, 3, Vector3d::Zero(), {C::yaw, C::pitch, C::roll}},
       {"planar-3rrr.yaml", 19, 18, 3, 3, Vector3d::Zero(), {C::x, C::y, C::yaw}}};
   for (const ExampleCounts& example : examples) {
@@ -351,6 +351,13 @@ TEST(ParallelDesignFile, BadFilesAreLocatedOneLineErrors) {
       {with(kArm, "coordinates: [yaw]", "coordinates: [yaw]\n  reference: {yaw: 20 deg, q: 1}"),
        "p.yaml:7:28: key 'pose.reference.q': unknown key (did you mean 'x'?); expected one of x, "
        "y, z, roll, pitch, yaw"},
+      {with(kArm, "coordinates: [yaw]", "coordinates: [yaw]\n  reference: {pitch: 90 deg}"),
+       "p.yaml:7:22: key 'pose.reference.pitch': expected an angle in (-90, 90) deg, got 90 deg"},
+      {with(kArm, "{joint: revolute, axis: [0, 0, 1], actuated: true, stiffness: 10}",
+            "{joint: prismatic, name: slide, axis: [0, 0, 1], actuated: true, stiffness: 10}\n"
+            "      - {joint: revolute, axis: [0, 1, 0], stiffness: 10}"),
+       "p.yaml:12:9: key 'legs[1].chain[1]': 'slide': expected a prismatic joint whose second "
+       "node is joined to links only, got its node 'slide end' also in arm revolute 1"},
       {with(kArm, "{link: beam,", "{link: beam, name: arm platform,"),
        "p.yaml:9:11: key 'legs[1].name': expected a name no other element has, got 'arm platform' "
        "again"},
