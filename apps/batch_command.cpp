@@ -98,8 +98,9 @@ std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
                                                          const std::vector<Field>& fields,
                                                          const spm::BatchRequest& request) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (int k = 0; k < 3; ++k) {
-    out.emplace_back(space.columns.names[k], space.columns.units[k]);
+  for (int k = 0; k < space.columns.count; ++k) {
+    const auto c = static_cast<std::size_t>(k);
+    out.emplace_back(space.columns.names[c], space.columns.units[c]);
   }
   out.emplace_back("status", "-");
   const int legs = space.legs;
@@ -166,9 +167,9 @@ void append_double(std::string& out, double value) {
 // 2 singular, 4 limit-point, 5 diverged: PoseStatus), NaN where the CSV is empty; passed-through
 // columns as numbers, NaN when empty. Returns the index of a passed-through column that is not a
 // number, or -1.
-int format_record(std::string& out, const Vector3d& pose, const spm::PoseResult& r,
+int format_record(std::string& out, const robot::Pose& pose, const spm::PoseResult& r,
                   const std::vector<Field>& fields, int legs, const std::string* extra) {
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < pose.size(); ++k) {
     append_double(out, pose(k));
   }
   out += static_cast<char>(static_cast<int>(r.status));
@@ -220,9 +221,9 @@ int format_record(std::string& out, const Vector3d& pose, const spm::PoseResult&
   return -1;
 }
 
-void format_row(std::string& out, const Vector3d& pose, const spm::PoseResult& r,
+void format_row(std::string& out, const robot::Pose& pose, const spm::PoseResult& r,
                 const std::vector<Field>& fields, int legs, const std::string* extra) {
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < pose.size(); ++k) {
     append_number(out, pose(k));
     out += ',';
   }
@@ -315,7 +316,7 @@ struct ChunkFormat {
   const std::vector<std::string>& extra_columns;
 };
 
-void format_chunk(const ChunkFormat& format, const std::vector<Vector3d>& poses,
+void format_chunk(const ChunkFormat& format, const std::vector<robot::Pose>& poses,
                   const std::vector<spm::PoseResult>& results,
                   const std::vector<std::string>& extras, std::size_t first_line,
                   std::vector<std::string>& blocks) {
@@ -513,7 +514,7 @@ int run_batch(const BatchOptions& options) {
                                                : std::max(1u, std::thread::hardware_concurrency());
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<spm::PoseResult> results;
-  std::vector<Vector3d> poses;
+  std::vector<robot::Pose> poses;
   std::vector<std::string> extras;
   const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
   const auto output_columns = columns(space, fields, request);

@@ -97,6 +97,22 @@ nlohmann::json to_json(const Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
 
+nlohmann::json pose_json(const robot::Pose& pose) {
+  return std::vector<double>(pose.data(), pose.data() + pose.size());
+}
+
+robot::Pose parse_fixed_coordinates(const std::string& text,
+                                    const robot::PoseCoordinates& coordinates,
+                                    const robot::Pose& defaults, const std::string& what) {
+  if (text.empty()) {
+    return defaults.size() == coordinates.count ? defaults
+                                                : robot::Pose(robot::Pose::Zero(coordinates.count));
+  }
+  const std::vector<double> values = parse_number_list(
+      text, static_cast<std::size_t>(coordinates.count), "--at", what, io::kMaxAngleDegrees);
+  return Eigen::Map<const robot::Pose>(values.data(), coordinates.count);
+}
+
 void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::string>& row_labels,
                   const std::vector<std::string>& column_labels) {
   if (!M.allFinite()) {

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "msa/robot/pose.hpp"
+#include "msa/robot/pose_grid.hpp"
 #include "msa/spm/design.hpp"
 #include "msa/types.hpp"
 
@@ -42,6 +44,13 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t count
                                       const std::string& flag, const std::string& what,
                                       double limit = 1e300);
 
+/// --at: the pose coordinates off a grid, as written: `text`'s coordinates.count numbers (each
+/// within io::kMaxAngleDegrees; UsageError naming --at and `what` otherwise), or `defaults`
+/// (zeros when it has no coordinates) when `text` is empty.
+robot::Pose parse_fixed_coordinates(const std::string& text,
+                                    const robot::PoseCoordinates& coordinates,
+                                    const robot::Pose& defaults, const std::string& what);
+
 /// The design file, its warnings (suspicious values) printed on stderr, one line each.
 spm::Design load_design_file(const std::string& path);
 
@@ -58,6 +67,9 @@ void require_finite(const nlohmann::json& document);
 nlohmann::json to_json(const Matrix6d& M);
 nlohmann::json to_json(const Vector3d& v);
 nlohmann::json to_json(const Vector6d& v);
+/// A pose's coordinates as an array (a named function: an Eigen expression converts to a Pose as
+/// well as to a Vector3d).
+nlohmann::json pose_json(const robot::Pose& pose);
 
 /// Prints a 6x6 matrix with row and column labels, `unit_note` underneath.
 void print_matrix(std::ostream& out, const Matrix6d& M, const std::vector<std::string>& row_labels,

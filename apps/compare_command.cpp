@@ -29,8 +29,7 @@ namespace msa::cli {
 namespace {
 struct CompareOptions {
   std::vector<std::string> designs;
-  std::string workspace, at = "0,0,0", index = "effective-rot-stiffness", mode, point = "centre",
-                         wrench, out;
+  std::string workspace, at, index = "effective-rot-stiffness", mode, point = "centre", wrench, out;
   std::string wrench_frame = "base";
   bool modes = false, actuations = false, json = false;
   double quantile = 5.0;
@@ -41,11 +40,11 @@ struct CompareOptions {
 
 // The workspace in the robot's pose coordinates, as written (PoseSpace::columns): a poses file or
 // a grid (with the robot's presets), the coordinates off the grid from --at.
-std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseSpace& space,
-                                      std::string& kind) {
-  std::vector<Vector3d> poses;
-  const std::vector<double> at =
-      parse_number_list(options.at, 3, "--at", space.at_description, io::kMaxAngleDegrees);
+std::vector<robot::Pose> workspace_poses(const CompareOptions& options, const PoseSpace& space,
+                                         std::string& kind) {
+  std::vector<robot::Pose> poses;
+  const robot::Pose at_values =
+      parse_fixed_coordinates(options.at, space.columns, space.at_default, space.at_description);
   if (options.workspace.size() > 4 &&
       options.workspace.compare(options.workspace.size() - 4, 4, ".csv") == 0) {
     kind = "poses";
@@ -78,7 +77,6 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
     throw UsageError(std::string("--workspace: expected a poses file (.csv) or ") +
                      error.expected() + ", got " + error.got());
   }
-  const Vector3d at_values(at[0], at[1], at[2]);
   // One cap for every workspace evaluated as a whole (map streams larger grids).
   if (robot::grid_cells(grid) > robot::kMaxWorkspacePoses) {
     throw UsageError("--workspace: expected at most " + std::to_string(robot::kMaxWorkspacePoses) +
@@ -94,7 +92,7 @@ std::vector<Vector3d> workspace_poses(const CompareOptions& options, const PoseS
 struct IndexSummary {
   std::size_t count = 0;  ///< the poses it is given at (index_defined); 0: none
   double min = 0, mean = 0, quantile = 0, max = 0;
-  Vector3d worst = Vector3d::Zero();  ///< the worst pose, in the robot's coordinates
+  robot::Pose worst;  ///< the worst pose, in the robot's coordinates
 };
 
 struct Row {
@@ -123,13 +121,22 @@ std::string no_usable_pose(const Row& row, std::size_t poses) {
   return "no usable pose (" + format_value(reachable) + " reachable, all singular)";
 }
 
+// "a,b,c": a worst pose in the table, four significant digits per coordinate.
+std::string worst_text(const robot::Pose& pose) {
+  std::string text;
+  for (int k = 0; k < pose.size(); ++k) {
+    text += (k ? "," : "") + io::engineering(pose(k), 4);
+  }
+  return text;
+}
+
 struct WorkspaceBuffers {
-  std::vector<Vector3d> chunk;
+  std::vector<robot::Pose> chunk;
   std::vector<spm::PoseResult> results;
 };
 
 // One row: a design in a mode and actuation over the workspace, in chunks (the study's path).
-Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
+Row compare_row(const PoseSpace& space, const std::vector<robot::Pose>& poses,
                 const std::vector<const spm::PoseIndex*>& indices, const spm::BatchRequest& request,
                 const CompareOptions& options, WorkspaceBuffers& buffers) {
   std::vector<robot::WorkspaceReduction> reductions;
@@ -139,10 +146,10 @@ Row compare_row(const PoseSpace& space, const std::vector<Vector3d>& poses,
   std::size_t ok = 0, limit_point = 0, diverged = 0, singular = 0, unreachable = 0;
   robot::evaluate_workspace_in_chunks(
       poses, buffers.chunk, buffers.results,
-      [&](const std::vector<Vector3d>& chunk, std::vector<spm::PoseResult>& results) {
+      [&](const std::vector<robot::Pose>& chunk, std::vector<spm::PoseResult>& results) {
         space.evaluate(chunk, request, options.threads, results, {});
       },
-      [&](std::size_t first, const std::vector<Vector3d>& chunk,
+      [&](std::size_t first, const std::vector<robot::Pose>& chunk,
           const std::vector<spm::PoseResult>& results) {
         for (std::size_t k = 0; k < chunk.size(); ++k) {
           const spm::PoseStatus status = results[k].status;
@@ -214,7 +221,7 @@ int run_compare(const CompareOptions& options) {
   }
   const PoseSpace& first = bases.front();
   std::string kind;
-  const std::vector<Vector3d> poses = workspace_poses(options, first, kind);
+  const std::vector<robot::Pose> poses = workspace_poses(options, first, kind);
   std::vector<Row> rows;
   WorkspaceBuffers buffers;
   for (std::size_t d = 0; d < bases.size(); ++d) {
@@ -247,8 +254,8 @@ int run_compare(const CompareOptions& options) {
   const robot::PoseCoordinates& coordinates = first.columns;
   const bool euler = std::string(coordinates.names[0]) == "z";
   std::string upper_names;
-  for (int k = 0; k < 3; ++k) {
-    std::string name = coordinates.names[k];
+  for (int k = 0; k < coordinates.count; ++k) {
+    std::string name = coordinates.names[static_cast<std::size_t>(k)];
     std::transform(name.begin(), name.end(), name.begin(),
                    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
     upper_names += (k ? "," : "") + name;
@@ -271,9 +278,9 @@ int run_compare(const CompareOptions& options) {
                              {q, s.quantile},
                              {"max", s.max},
                              {"unit", spm::index_unit(*indices[i], request)},
-                             {"worst_pose", to_json(s.worst)}};
+                             {"worst_pose", pose_json(s.worst)}};
       if (euler) {
-        j[indices[i]->name]["worst_pose_zyx_deg"] = to_json(s.worst);
+        j[indices[i]->name]["worst_pose_zyx_deg"] = pose_json(s.worst);
       }
     }
     json_rows.push_back(j);
@@ -291,9 +298,10 @@ int run_compare(const CompareOptions& options) {
                           {"indices", nlohmann::json::array()},
                           {"command_line", invocation()},
                           {"version", "msa-stiffness 0.1.0"}};
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < coordinates.count; ++k) {
+    const auto c = static_cast<std::size_t>(k);
     document["coordinates"].push_back(
-        {{"name", coordinates.names[k]}, {"unit", coordinates.units[k]}});
+        {{"name", coordinates.names[c]}, {"unit", coordinates.units[c]}});
   }
   for (const spm::PoseIndex* index : indices) {
     document["indices"].push_back({{"name", index->name},
@@ -319,9 +327,10 @@ int run_compare(const CompareOptions& options) {
         csv_file << "," << index->name << ":" << what << " (" << spm::index_unit(*index, request)
                  << ")";
       }
-      for (int k = 0; k < 3; ++k) {
-        csv_file << "," << index->name << ":worst_" << coordinates.names[k] << " ("
-                 << coordinates.units[k] << ")";
+      for (int k = 0; k < coordinates.count; ++k) {
+        const auto c = static_cast<std::size_t>(k);
+        csv_file << "," << index->name << ":worst_" << coordinates.names[c] << " ("
+                 << coordinates.units[c] << ")";
       }
     }
     csv_file << "\n";
@@ -333,13 +342,15 @@ int run_compare(const CompareOptions& options) {
                << format_value(row.reachable);
       for (std::size_t i = 0; i < indices.size(); ++i) {
         if (row.indices.empty() || row.indices[i].count == 0) {
-          csv_file << ",,,,,,,";
+          csv_file << ",,,," << std::string(static_cast<std::size_t>(coordinates.count), ',');
           continue;
         }
         const IndexSummary& s = row.indices[i];
-        for (const double v :
-             {s.min, s.mean, s.quantile, s.max, s.worst(0), s.worst(1), s.worst(2)}) {
+        for (const double v : {s.min, s.mean, s.quantile, s.max}) {
           csv_file << "," << format_value(v);
+        }
+        for (int k = 0; k < s.worst.size(); ++k) {
+          csv_file << "," << format_value(s.worst(k));
         }
       }
       csv_file << "\n";
@@ -377,8 +388,7 @@ int run_compare(const CompareOptions& options) {
       const IndexSummary& s = row.indices[i];
       line.push_back(io::engineering(s.min, 4) + " / " + io::engineering(s.mean, 4) + " / " +
                      io::engineering(s.quantile, 4) + " / " + io::engineering(s.max, 4) + " @ " +
-                     io::engineering(s.worst(0), 4) + "," + io::engineering(s.worst(1), 4) + "," +
-                     io::engineering(s.worst(2), 4));
+                     worst_text(s.worst));
     }
     table.push_back(line);
   }

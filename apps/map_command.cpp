@@ -32,7 +32,7 @@ namespace msa::cli {
 namespace {
 struct MapOptions {
   CommonOptions common;
-  std::string mode, grid, at = "0,0,0", index, wrench, out, solver = "fast";
+  std::string mode, grid, at, index, wrench, out, solver = "fast";
   std::string wrench_frame = "base";
   int threads = 0;
   double singularity_threshold = 1e-6;
@@ -91,8 +91,10 @@ int run_map(const MapOptions& options) {
   } catch (const InvalidInput& error) {
     throw UsageError(error.what());
   }
-  const std::vector<double> at =
-      parse_number_list(options.at, 3, "--at", space.at_description, io::kMaxAngleDegrees);
+  // The coordinates off the grid, as written (--at, else the robot's defaults).
+  const robot::Pose at_values =
+      parse_fixed_coordinates(options.at, space.columns, space.at_default, space.at_description);
+  const std::vector<double> at(at_values.data(), at_values.data() + at_values.size());
   const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, true);
   const Cut cut = parse_cut(options.cut);
   for (const auto& [flag, value] : {std::pair{"--vmin", options.vmin}, {"--vmax", options.vmax}}) {
@@ -128,8 +130,9 @@ int run_map(const MapOptions& options) {
   std::vector<std::vector<double>> grid_values(options.npz ? indices.size() : 0);
   std::vector<signed char> grid_status;
 
-  for (int k = 0; k < 3; ++k) {
-    csv_file << space.columns.names[k] << " (" << space.columns.units[k] << "),";
+  for (int k = 0; k < space.columns.count; ++k) {
+    const auto c = static_cast<std::size_t>(k);
+    csv_file << space.columns.names[c] << " (" << space.columns.units[c] << "),";
   }
   csv_file << "status";
   for (const spm::PoseIndex* index : indices) {
@@ -141,7 +144,6 @@ int run_map(const MapOptions& options) {
   const std::size_t n0 = static_cast<std::size_t>(grid[0].count);
   const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
   const std::size_t total = robot::grid_cells(grid);
-  const Vector3d at_values(at[0], at[1], at[2]);
   const auto cell = [&](std::size_t k) { return robot::grid_cell(grid, at_values, k); };
   // Progress for grids of at least 100,000 cells, or any with --progress (apps/progress.hpp).
   ProgressPrinter bar(total >= 100000 || options.progress
@@ -149,7 +151,7 @@ int run_map(const MapOptions& options) {
                           : ProgressMode::off,
                       "map", total, "cells");
   constexpr std::size_t kChunk = 1 << 16;
-  std::vector<Vector3d> cells;
+  std::vector<robot::Pose> cells;
   std::vector<spm::PoseResult> results;
   std::size_t ok = 0, below_cut = 0;
   std::map<std::string, std::size_t> status_counts;  // of the status column (below-cut too)
@@ -206,9 +208,10 @@ int run_map(const MapOptions& options) {
   // The pose's coordinates and the fixed values (their units); at_deg when all are angles.
   nlohmann::json coordinates = nlohmann::json::array();
   bool all_degrees = true;
-  for (int k = 0; k < 3; ++k) {
-    coordinates.push_back({{"name", space.columns.names[k]}, {"unit", space.columns.units[k]}});
-    all_degrees = all_degrees && std::string(space.columns.units[k]) == "deg";
+  for (int k = 0; k < space.columns.count; ++k) {
+    const auto c = static_cast<std::size_t>(k);
+    coordinates.push_back({{"name", space.columns.names[c]}, {"unit", space.columns.units[c]}});
+    all_degrees = all_degrees && std::string(space.columns.units[c]) == "deg";
   }
   meta["coordinates"] = coordinates;
   meta["at"] = at;
@@ -302,7 +305,7 @@ int run_map(const MapOptions& options) {
       const std::vector<double> values = robot::grid_values(g);
       members.emplace_back(g.name, io::npy_doubles(values, {values.size()}));
     }
-    members.emplace_back(all_degrees ? "at_deg" : "at", io::npy_doubles(at, {3}));
+    members.emplace_back(all_degrees ? "at_deg" : "at", io::npy_doubles(at, {at.size()}));
     members.emplace_back("status", io::npy_int8(grid_status, shape));
     for (std::size_t i = 0; i < indices.size(); ++i) {
       members.emplace_back(indices[i]->name, io::npy_doubles(grid_values[i], shape));

@@ -400,7 +400,7 @@ PoseSpace planar_space(planar::Design design, const std::string& mode_text,
     space.working_modes.push_back(planar::to_string(m));
   }
   space.actuation = actuation_text(design.actuation);
-  space.evaluate = [design, mode](const std::vector<Vector3d>& poses,
+  space.evaluate = [design, mode](const std::vector<robot::Pose>& poses,
                                   const robot::BatchRequest& batch, int threads,
                                   std::vector<robot::PoseResult>& results,
                                   const std::function<void(std::size_t)>& progress) {

@@ -45,15 +45,17 @@ struct RobotRequest {
 /// A command's handler for one robot; returns the exit status.
 using CommandHandler = int (*)(const RobotRequest&);
 
-/// A design's poses as the batch and map commands see them, whatever the robot: the three
-/// coordinates of a pose as a CSV names them (with their units) and the evaluation of many poses
-/// given in those units into the engine's PoseResults (msa/robot/pose_result.hpp).
+/// A design's poses as the batch and map commands see them, whatever the robot: the coordinates
+/// of a pose (1 to 6, columns.count) as a CSV names them (with their units) and the evaluation of
+/// many poses given in those units into PoseResults (msa/robot/pose_result.hpp).
 struct PoseSpace {
   std::string robot;                 ///< the design file's `robot:`
   std::string design_name;           ///< the design's `name:`
   int legs = 3;                      ///< actuated joints (theta1..thetaN)
   robot::PoseCoordinates columns{};  ///< the coordinates' names and units (CSV, --grid)
   const char* at_description = "";   ///< map's --at: "three angles Z,Y,X in degrees"
+  /// The coordinates off a grid without --at, as written (columns.count of them; empty: zeros).
+  robot::Pose at_default;
   /// Named grids for --grid (name, spec): the spherical robot's wrist presets.
   std::vector<std::pair<std::string, std::string>> grid_presets;
   std::string mode;                        ///< the working mode, as written (+++)
@@ -63,7 +65,7 @@ struct PoseSpace {
   const char* output_point = "the centre O";  ///< where K_C is given, for titles
   /// Evaluates `poses` (coordinates as in `columns`, in `units`) with `request` on `threads`
   /// threads (<= 0: all); `progress` as robot::evaluate_in_blocks.
-  std::function<void(const std::vector<Vector3d>& poses, const robot::BatchRequest& request,
+  std::function<void(const std::vector<robot::Pose>& poses, const robot::BatchRequest& request,
                      int threads, std::vector<robot::PoseResult>& results,
                      const std::function<void(std::size_t)>& progress)>
       evaluate;

@@ -41,7 +41,7 @@ PoseSpace spherical_space(spm::Design design, const std::string& mode_text,
   space.tool_point = design.tool_point;
   // The plan is made once and shared by every call (a copy of the PoseSpace shares it too).
   const auto plan = std::make_shared<const spm::BatchPlan>(spm::make_batch_plan(design));
-  space.evaluate = [plan, mode](const std::vector<Vector3d>& zyx_degrees,
+  space.evaluate = [plan, mode](const std::vector<robot::Pose>& zyx_degrees,
                                 const robot::BatchRequest& batch, int threads,
                                 std::vector<robot::PoseResult>& results,
                                 const std::function<void(std::size_t)>& progress) {

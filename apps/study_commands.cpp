@@ -425,8 +425,10 @@ int run_optimum_map(const study::Study& s, const study::OptimizeResult& result,
   const std::string design = outputs.written_path(2);  // best.yaml, opened third
   const std::string prefix =
       outputs.reserve_group(dir + "/best-map", {".csv", ".json", ".png"}, "--out");
-  const std::string at = format_value(s.workspace.at(0)) + "," + format_value(s.workspace.at(1)) +
-                         "," + format_value(s.workspace.at(2));
+  std::string at;
+  for (int k = 0; k < s.workspace.at.size(); ++k) {
+    at += (k ? "," : "") + format_value(s.workspace.at(k));
+  }
   std::string wrench;
   for (int k = 0; k < 6 && s.wrench != Vector6d::Zero(); ++k) {
     wrench += (k ? "," : "") + format_value(s.wrench(k));

@@ -18,12 +18,12 @@ void read_all(const std::string& text, const msa::robot::PoseCoordinates& coordi
   std::istringstream in(text);
   try {
     msa::io::PoseCsvReader reader(in, "<fuzz>", coordinates);
-    std::vector<msa::Vector3d> poses;
+    std::vector<msa::robot::Pose> poses;
     std::vector<std::string> extras;
     const bool pass_through = !reader.extra_columns().empty();
     while (reader.read(7, poses, pass_through ? &extras : nullptr) > 0) {
     }
-    for (const msa::Vector3d& pose : poses) {
+    for (const msa::robot::Pose& pose : poses) {
       if (!pose.allFinite() || pose.cwiseAbs().maxCoeff() > msa::io::kMaxAngleDegrees) {
         std::abort();
       }

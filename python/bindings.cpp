@@ -215,6 +215,7 @@ void bind_grids(py::module_& m) {
         require_finite_within("at", at.data(), 3, io::kMaxAngleDegrees, what);
         const std::vector<robot::GridAxis> grid =
             grid_of(name, spec_arg, flag_arg("planar", planar_arg));
+        const robot::Pose fixed = Eigen::Map<const Vector3d>(at.data());
         py::list axes;
         for (const robot::GridAxis& g : grid) {
           const std::vector<double> values = robot::grid_values(g);
@@ -223,14 +224,12 @@ void bind_grids(py::module_& m) {
           axes.append(py::make_tuple(g.name, array));
         }
         const std::size_t count = robot::grid_cells(grid);
-        py::array_t<double> cells({static_cast<py::ssize_t>(count), py::ssize_t(3)});
+        const auto columns = static_cast<std::size_t>(fixed.size());
+        py::array_t<double> cells({static_cast<py::ssize_t>(count), fixed.size()});
         double* out = cells.mutable_data();
-        const Vector3d fixed(at[0], at[1], at[2]);
         for (std::size_t k = 0; k < count; ++k) {
-          const Vector3d cell = robot::grid_cell(grid, fixed, k);
-          for (int c = 0; c < 3; ++c) {
-            out[3 * k + static_cast<std::size_t>(c)] = cell(c);
-          }
+          const robot::Pose cell = robot::grid_cell(grid, fixed, k);
+          std::copy(cell.data(), cell.data() + cell.size(), out + columns * k);
         }
         return py::make_tuple(axes, cells);
       },
@@ -428,9 +427,9 @@ void bind_spherical_batch(py::module_& m) {
         const spm::BatchPlan plan = spm::make_batch_plan(d);
         const spm::WorkingMode working_mode = mode_of(d, mode);
         return evaluate_pose_batch(
-            poses, "Z, Y, X in deg", "three finite angles Z, Y, X in deg", d.legs, request, threads,
-            fields,
-            [&](const std::vector<Vector3d>& zyx_degrees, const spm::BatchRequest& r,
+            poses, 3, "Z, Y, X in deg", "three finite angles Z, Y, X in deg", d.legs, request,
+            threads, fields,
+            [&](const std::vector<robot::Pose>& zyx_degrees, const spm::BatchRequest& r,
                 std::vector<spm::PoseResult>& results) {
               std::vector<Vector3d> zyx(zyx_degrees.size());
               for (std::size_t k = 0; k < zyx.size(); ++k) {

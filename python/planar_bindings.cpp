@@ -196,9 +196,9 @@ void bind_planar(py::module_& m) {
         const int threads = threads_arg(threads_arg_);
         const planar::WorkingMode working_mode = planar_mode_of(d, mode);
         return evaluate_pose_batch(
-            poses, "X, Y in m and PHI in deg", "three finite numbers X, Y in m and PHI in deg",
+            poses, 3, "X, Y in m and PHI in deg", "three finite numbers X, Y in m and PHI in deg",
             planar::kLegs, request, threads, fields,
-            [&](const std::vector<Vector3d>& written, const robot::BatchRequest& r,
+            [&](const std::vector<robot::Pose>& written, const robot::BatchRequest& r,
                 std::vector<robot::PoseResult>& results) {
               std::vector<planar::Pose> si(written.size());
               for (std::size_t k = 0; k < si.size(); ++k) {

@@ -20,15 +20,16 @@ namespace {
 
 using PoseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// The poses argument as an (N, 3) array of doubles: anything numpy converts (lists, arrays of
-// any number type), TypeError for what it cannot, ValueError for another shape.
-PoseArray pose_array(py::handle value, const char* description) {
-  const std::string expected = std::string("an (N, 3) array of ") + description;
+// The poses argument as an (N, coordinates) array of doubles: anything numpy converts (lists,
+// arrays of any number type), TypeError for what it cannot, ValueError for another shape.
+PoseArray pose_array(py::handle value, int coordinates, const char* description) {
+  const std::string expected =
+      "an (N, " + std::to_string(coordinates) + ") array of " + std::string(description);
   PoseArray poses = PoseArray::ensure(value);  // a null array, the Python error cleared
   if (!poses) {
     throw_type_error("poses", expected, value);
   }
-  if (poses.ndim() != 2 || poses.shape(1) != 3) {
+  if (poses.ndim() != 2 || poses.shape(1) != coordinates) {
     std::string shape;
     for (py::ssize_t a = 0; a < poses.ndim(); ++a) {
       shape += (a > 0 ? ", " : "") + std::to_string(poses.shape(a));
@@ -42,11 +43,12 @@ PoseArray pose_array(py::handle value, const char* description) {
 }  // namespace
 
 py::dict evaluate_pose_batch(
-    py::handle poses_arg, const char* description, const char* values, int legs,
+    py::handle poses_arg, int coordinates, const char* description, const char* values, int legs,
     robot::BatchRequest request, int threads, py::handle fields_arg,
-    const std::function<void(const std::vector<Vector3d>& poses, const robot::BatchRequest& request,
+    const std::function<void(const std::vector<robot::Pose>& poses,
+                             const robot::BatchRequest& request,
                              std::vector<robot::PoseResult>& results)>& evaluate) {
-  const PoseArray poses = pose_array(poses_arg, description);
+  const PoseArray poses = pose_array(poses_arg, coordinates, description);
   const std::optional<std::vector<std::string>> fields =
       fields_arg.is_none() ? std::nullopt
                            : std::optional(texts_arg("fields", fields_arg,
@@ -115,21 +117,21 @@ py::dict evaluate_pose_batch(
     py::gil_scoped_release release;
     // Chunks bound the memory of the PoseResults whatever n is.
     constexpr py::ssize_t kChunk = 1 << 16;
-    std::vector<Vector3d> chunk;
+    std::vector<robot::Pose> chunk;
     std::vector<robot::PoseResult> results;
     const double nan = std::nan("");
     for (py::ssize_t first = 0; first < n; first += kChunk) {
       const py::ssize_t last = std::min(n, first + kChunk);
       chunk.clear();
       for (py::ssize_t k = first; k < last; ++k) {
-        const double* row = in + 3 * k;
-        for (int a = 0; a < 3; ++a) {
+        const double* row = in + coordinates * k;
+        for (int a = 0; a < coordinates; ++a) {
           if (!std::isfinite(row[a]) || std::abs(row[a]) > io::kMaxAngleDegrees) {
             throw InvalidInput("poses[" + std::to_string(k) + "]",
                                std::string(values) + ", each within +-1e5", format_value(row[a]));
           }
         }
-        chunk.emplace_back(row[0], row[1], row[2]);
+        chunk.emplace_back(Eigen::Map<const robot::Pose>(row, coordinates));
       }
       evaluate(chunk, request, results);
       // The chunk's results into the numpy arrays, on all threads too (memory-bound copying, as

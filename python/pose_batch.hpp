@@ -11,29 +11,31 @@
 #include <string>
 #include <vector>
 
+#include "msa/robot/pose.hpp"
 #include "msa/robot/pose_result.hpp"
 
 namespace msa::python {
 
 namespace py = pybind11;
 
-/// Evaluates poses given as written (three coordinates per row, checked finite within +-1e5)
-/// into SI arrays.
-using PoseEvaluator = std::function<void(const std::vector<Vector3d>& poses,
+/// Evaluates poses given as written (the robot's coordinates per row, checked finite within
+/// +-1e5) into SI arrays.
+using PoseEvaluator = std::function<void(const std::vector<robot::Pose>& poses,
                                          std::vector<robot::PoseResult>& results)>;
 
-/// The batch binding's body: `poses` anything numpy makes an (N, 3) array of (TypeError or
-/// ValueError "an (N, 3) array of DESCRIPTION" otherwise, e.g. "Z, Y, X in deg"; a value not finite
-/// or beyond +-1e5: "expected VALUES, each within +-1e5", e.g. "three finite angles Z, Y, X in
-/// deg"); returns the dict of numpy arrays 'status_code' (int8: 0 ok, 1 unreachable, 2 singular),
-/// 'K' (N, 6, 6), 'theta' (N, legs, deg) and one column (N,) per index of robot::pose_indices(),
-/// NaN where not ok or not computed by `request`; `fields`, None or a sequence of names (K, theta,
-/// index names; not a str), limits the outputs to those. `threads` is checked by the caller
-/// (threads_arg). `request.conditioning` is set when asked for.
+/// The batch binding's body: `poses` anything numpy makes an (N, C) array of, C = `coordinates`
+/// (1 to 6) (TypeError or ValueError "an (N, C) array of DESCRIPTION" otherwise, e.g. "Z, Y, X in
+/// deg"; a value not finite or beyond +-1e5: "expected VALUES, each within +-1e5", e.g. "three
+/// finite angles Z, Y, X in deg"); returns the dict of numpy arrays 'status_code' (int8: 0 ok, 1
+/// unreachable, 2 singular), 'K' (N, 6, 6), 'theta' (N, legs, deg) and one column (N,) per index of
+/// robot::pose_indices(), NaN where not ok or not computed by `request`; `fields`, None or a
+/// sequence of names (K, theta, index names; not a str), limits the outputs to those. `threads` is
+/// checked by the caller (threads_arg). `request.conditioning` is set when asked for.
 py::dict evaluate_pose_batch(
-    py::handle poses, const char* description, const char* values, int legs,
+    py::handle poses, int coordinates, const char* description, const char* values, int legs,
     robot::BatchRequest request, int threads, py::handle fields,
-    const std::function<void(const std::vector<Vector3d>& poses, const robot::BatchRequest& request,
+    const std::function<void(const std::vector<robot::Pose>& poses,
+                             const robot::BatchRequest& request,
                              std::vector<robot::PoseResult>& results)>& evaluate);
 
 }  // namespace msa::python

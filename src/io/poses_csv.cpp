@@ -76,14 +76,24 @@ bool parse_angle(const char* p, const char* end, double& value) {
          std::abs(value) <= kMaxAngleDegrees;
 }
 
+// "three finite numbers ", "one finite number ": a row's count of values in messages.
+std::string numbers_text(int count, const char* adjective) {
+  return std::string(robot::count_word(count)) + " " + adjective +
+         (count == 1 ? "number " : "numbers ");
+}
+
 std::string names_of(const robot::PoseCoordinates& columns) {
-  return std::string(columns.names[0]) + "," + columns.names[1] + "," + columns.names[2];
+  return columns.joined(",");
 }
 
 }  // namespace
 
 bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
-  for (int k = 0; k < 3; ++k) {
+  return parse_numbers(p, end, 3, degrees.data());
+}
+
+bool parse_numbers(const char* p, const char* end, int count, double* values) {
+  for (int k = 0; k < count; ++k) {
     // Blanks around a value are allowed, never inside one ("10 5" is not 105).
     while (p != end && is_blank(*p)) {
       ++p;
@@ -104,7 +114,7 @@ bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
     while (next != end && is_blank(*next)) {
       ++next;
     }
-    if (k < 2) {
+    if (k + 1 < count) {
       if (next == end || *next != ',') {
         return false;
       }
@@ -112,17 +122,15 @@ bool parse_three_angles(const char* p, const char* end, Vector3d& degrees) {
     } else if (next != end) {
       return false;
     }
-    degrees(k) = value;
+    values[k] = value;
   }
   return true;
 }
 
 const robot::PoseCoordinates& euler_pose_columns() {
-  static const robot::PoseCoordinates columns{{"z", "y", "x"},
-                                              {"deg", "deg", "deg"},
-                                              "Euler angles in degrees",
-                                              "in degrees",
-                                              "angles in deg"};
+  static const robot::PoseCoordinates columns{{"z", "y", "x"},           {"deg", "deg", "deg"},
+                                              "Euler angles in degrees", "in degrees",
+                                              "angles in deg",           3};
   return columns;
 }
 
@@ -137,7 +145,7 @@ std::string PoseCsvReader::values() const {
 PoseCsvReader::PoseCsvReader(std::istream& in, std::string source,
                              const robot::PoseCoordinates& columns)
     : in_(in), pose_columns_(columns), source_(std::move(source)) {
-  const auto& n = pose_columns_.names;
+  const int count = pose_columns_.count;
   const std::string names = names_of(pose_columns_);
   std::string line;
   if (!next_line(line)) {
@@ -149,14 +157,14 @@ PoseCsvReader::PoseCsvReader(std::istream& in, std::string source,
   }
   std::vector<std::pair<std::size_t, std::size_t>> fields;
   const bool split = split_fields(line, fields);
-  int found[3] = {-1, -1, -1};
+  int found[robot::kMaxPoseCoordinates] = {-1, -1, -1, -1, -1, -1};
   for (std::size_t k = 0; split && k < fields.size(); ++k) {
     const std::string name =
         trimmed(line.substr(fields[k].first, fields[k].second - fields[k].first));
     std::string lower = name;
     std::transform(lower.begin(), lower.end(), lower.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const int axis = lower == n[0] ? 0 : lower == n[1] ? 1 : lower == n[2] ? 2 : -1;
+    const int axis = pose_columns_.find(lower);
     if (axis >= 0 && found[axis] < 0) {
       found[axis] = static_cast<int>(k);
     } else if (axis >= 0 || name.empty()) {
@@ -166,19 +174,22 @@ PoseCsvReader::PoseCsvReader(std::istream& in, std::string source,
       extra_columns_.push_back(name);
     }
   }
-  if (!split || found[0] < 0 || found[1] < 0 || found[2] < 0) {
+  if (!split || std::any_of(found, found + count, [](int slot) { return slot < 0; })) {
     fail("expected the header '" + names + "' (" + pose_columns_.meaning +
          ", other columns passed through), got " + sys::quoted(line));
   }
   columns_ = fields.size();
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < count; ++axis) {
     slot_[axis] = found[axis];
   }
 }
 
-bool PoseCsvReader::parse_row(const std::string& line, Vector3d& pose, std::string* extra) {
-  if (extra_columns_.empty() && slot_[0] == 0 && slot_[1] == 1) {
-    return parse_three_angles(line.data(), line.data() + line.size(), pose);  // the fast path
+bool PoseCsvReader::parse_row(const std::string& line, robot::Pose& pose, std::string* extra) {
+  const int count = pose_columns_.count;
+  pose.resize(count);
+  // The fast path: the pose's columns alone, in order.
+  if (extra_columns_.empty() && std::is_sorted(slot_, slot_ + count)) {
+    return parse_numbers(line.data(), line.data() + line.size(), count, pose.data());
   }
   thread_local std::vector<std::pair<std::size_t, std::size_t>> fields;
   if (!split_fields(line, fields) || fields.size() != columns_) {
@@ -186,7 +197,7 @@ bool PoseCsvReader::parse_row(const std::string& line, Vector3d& pose, std::stri
          (fields.empty() ? std::string("an unterminated quote") : std::to_string(fields.size())) +
          " in " + sys::quoted(line));
   }
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = 0; axis < count; ++axis) {
     const auto [a, b] = fields[static_cast<std::size_t>(slot_[axis])];
     if (!parse_angle(line.data() + a, line.data() + b, pose(axis))) {
       return false;
@@ -194,8 +205,7 @@ bool PoseCsvReader::parse_row(const std::string& line, Vector3d& pose, std::stri
   }
   extra->clear();
   for (std::size_t k = 0; k < fields.size(); ++k) {
-    if (static_cast<int>(k) != slot_[0] && static_cast<int>(k) != slot_[1] &&
-        static_cast<int>(k) != slot_[2]) {
+    if (std::find(slot_, slot_ + count, static_cast<int>(k)) == slot_ + count) {
       if (!extra->empty()) {
         *extra += ',';
       }
@@ -256,7 +266,7 @@ bool PoseCsvReader::next_line(std::string& line) {
   return true;
 }
 
-std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degrees,
+std::size_t PoseCsvReader::read(std::size_t count, std::vector<robot::Pose>& degrees,
                                 std::vector<std::string>* extras) {
   if (!extra_columns_.empty() && extras == nullptr) {
     line_number_ = 1;
@@ -272,12 +282,14 @@ std::size_t PoseCsvReader::read(std::size_t count, std::vector<Vector3d>& degree
            values());
     }
     if (compact(line).empty()) {
-      fail("blank line; expected three numbers " + values() + " (one row per pose)");
+      fail("blank line; expected " + numbers_text(pose_columns_.count, "") + values() +
+           " (one row per pose)");
     }
-    Vector3d pose;
+    robot::Pose pose;
     if (!parse_row(line, pose, &extra)) {
-      fail("expected three finite numbers " + values() + " (each within +-" +
-           std::to_string(static_cast<long>(kMaxAngleDegrees)) + "), got " + sys::quoted(line));
+      fail("expected " + numbers_text(pose_columns_.count, "finite ") + values() +
+           " (each within +-" + std::to_string(static_cast<long>(kMaxAngleDegrees)) + "), got " +
+           sys::quoted(line));
     }
     degrees.push_back(pose);
     if (!extra_columns_.empty()) {

@@ -15,7 +15,8 @@ const robot::PoseCoordinates& pose_coordinates() {
       {"m", "m", "deg"},
       "the platform centre in m and its rotation in degrees",
       "in m, m and degrees",
-      "x and y in m, phi in deg"};
+      "x and y in m, phi in deg",
+      3};
   return coordinates;
 }
 

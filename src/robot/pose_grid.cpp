@@ -9,6 +9,28 @@
 
 namespace msa::robot {
 
+int PoseCoordinates::find(const std::string& name) const {
+  for (int k = 0; k < count; ++k) {
+    if (name == names[static_cast<std::size_t>(k)]) {
+      return k;
+    }
+  }
+  return -1;
+}
+
+std::string PoseCoordinates::joined(const char* separator) const {
+  std::string text;
+  for (int k = 0; k < count; ++k) {
+    text += (k ? separator : "") + std::string(names[static_cast<std::size_t>(k)]);
+  }
+  return text;
+}
+
+const char* count_word(int count) {
+  static const char* const words[] = {"no", "one", "two", "three", "four", "five", "six"};
+  return count >= 0 && count <= kMaxPoseCoordinates ? words[count] : "too many";
+}
+
 std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates& coordinates,
                                  const std::vector<std::pair<std::string, std::string>>& presets,
                                  const std::string& flag) {
@@ -20,11 +42,16 @@ std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates&
       text = grid;
     }
   }
-  const auto& n = coordinates.names;
-  const std::string expected =
-      "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT] with AXIS " + std::string(n[0]) + ", " + n[1] +
-      " or " + n[2] + ", " + coordinates.axis_units + " and COUNT in [1, " +
-      std::to_string(kMaxGridCount) + "]" + (names.empty() ? "" : ", or a preset (" + names + ")");
+  // "z, y or x": the names, the last after "or".
+  std::string axes_text = coordinates.names[0];
+  for (int k = 1; k < coordinates.count; ++k) {
+    axes_text += (k + 1 < coordinates.count ? ", " : " or ") +
+                 std::string(coordinates.names[static_cast<std::size_t>(k)]);
+  }
+  const std::string expected = "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT] with AXIS " + axes_text +
+                               ", " + coordinates.axis_units + " and COUNT in [1, " +
+                               std::to_string(kMaxGridCount) + "]" +
+                               (names.empty() ? "" : ", or a preset (" + names + ")");
   std::vector<GridAxis> axes;
   std::stringstream parts(text);
   std::string part;
@@ -36,7 +63,7 @@ std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates&
       throw InvalidInput(flag, expected, sys::quoted(spec));
     }
     GridAxis g;
-    g.coordinate = axis == n[0] ? 0 : axis == n[1] ? 1 : axis == n[2] ? 2 : -1;
+    g.coordinate = coordinates.find(axis);
     if (g.coordinate < 0) {
       throw InvalidInput(flag, expected, sys::quoted(spec));
     }
@@ -72,9 +99,9 @@ std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates&
   return axes;
 }
 
-Vector3d grid_cell(const std::vector<GridAxis>& grid, const Vector3d& at, std::size_t k) {
+Pose grid_cell(const std::vector<GridAxis>& grid, const Pose& at, std::size_t k) {
   const std::size_t n1 = grid.size() > 1 ? static_cast<std::size_t>(grid[1].count) : 1;
-  Vector3d cell = at;
+  Pose cell = at;
   cell(grid[0].coordinate) = grid[0].value(static_cast<int>(k / n1));
   if (grid.size() > 1) {
     cell(grid[1].coordinate) = grid[1].value(static_cast<int>(k % n1));

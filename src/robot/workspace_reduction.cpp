@@ -34,10 +34,9 @@ double linear_quantile(std::vector<double>& values, double q) {
 }
 
 void evaluate_workspace_in_chunks(
-    const std::vector<Vector3d>& poses, std::vector<Vector3d>& chunk,
-    std::vector<PoseResult>& results,
-    const std::function<void(const std::vector<Vector3d>&, std::vector<PoseResult>&)>& evaluate,
-    const std::function<void(std::size_t, const std::vector<Vector3d>&,
+    const std::vector<Pose>& poses, std::vector<Pose>& chunk, std::vector<PoseResult>& results,
+    const std::function<void(const std::vector<Pose>&, std::vector<PoseResult>&)>& evaluate,
+    const std::function<void(std::size_t, const std::vector<Pose>&,
                              const std::vector<PoseResult>&)>& consume) {
   for (std::size_t first = 0; first < poses.size(); first += kWorkspaceChunk) {
     const std::size_t count = std::min(kWorkspaceChunk, poses.size() - first);

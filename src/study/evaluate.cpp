@@ -97,15 +97,15 @@ Evaluation evaluate_in_mode(const Study& study, const RobotDesign& design,
   Evaluation e;
   e.valid = true;
   e.mode = mode;
-  const std::vector<Vector3d>& poses = study.workspace.poses;
+  const std::vector<robot::Pose>& poses = study.workspace.poses;
   std::vector<MeasureReduction> reductions = pose_reductions(study);
   std::size_t ok = 0;
   robot::evaluate_workspace_in_chunks(
       poses, buffers.chunk, buffers.results,
-      [&](const std::vector<Vector3d>& chunk, std::vector<robot::PoseResult>& results) {
+      [&](const std::vector<robot::Pose>& chunk, std::vector<robot::PoseResult>& results) {
         evaluate(mode, chunk, results);
       },
-      [&](std::size_t first, const std::vector<Vector3d>& chunk,
+      [&](std::size_t first, const std::vector<robot::Pose>& chunk,
           const std::vector<robot::PoseResult>& results) {
         for (std::size_t k = 0; k < chunk.size(); ++k) {
           const robot::PoseResult& r = results[k];
@@ -232,6 +232,14 @@ std::string Measure::unit() const {
     }
   }
   return "-";
+}
+
+robot::Pose worst_pose_as_written(const Study& study, const Evaluation& e) {
+  const robot::PoseCoordinates& coordinates = *study.robot().coordinates;
+  if (e.worst_pose.size() != coordinates.count) {
+    return robot::Pose::Constant(coordinates.count, kNaN);
+  }
+  return pose_as_written(coordinates, e.worst_pose);
 }
 
 std::vector<Violation> violations(const Study& study, const Evaluation& e) {

@@ -96,10 +96,12 @@ StudyRobot planar_study_robot() {
   robot.prepare = [](const RobotDesign& d, const robot::BatchRequest& request,
                      int threads) -> PoseEvaluator {
     auto design = std::make_shared<const planar::Design>(planar_design(d));
-    return [design, request, threads](const WorkingMode& mode, const std::vector<Vector3d>& poses,
-                                      std::vector<robot::PoseResult>& results) {
-      planar::evaluate_batch(*design, poses, planar_mode(mode), request, threads, results);
-    };
+    return
+        [design, request, threads](const WorkingMode& mode, const std::vector<robot::Pose>& poses,
+                                   std::vector<robot::PoseResult>& results) {
+          planar::evaluate_batch(*design, robot::three_coordinates(poses), planar_mode(mode),
+                                 request, threads, results);
+        };
   };
   return robot;
 }

@@ -98,12 +98,12 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
   // The worst pose in the robot's coordinates as files write them; the spherical robot's also
   // under its original name, worst_pose_zyx_deg (kept for the JSON's readers, docs/commands.md).
   const robot::PoseCoordinates& coordinates = *s.robot().coordinates;
-  const Vector3d written = pose_as_written(coordinates, e.worst_pose);
+  const robot::Pose written = worst_pose_as_written(s, e);
   nlohmann::json worst = nlohmann::json::array();
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < coordinates.count; ++k) {
     worst.push_back(number_or_null(written(k)));
   }
-  const bool has_worst = e.valid && std::isfinite(e.worst_pose(0));
+  const bool has_worst = e.valid && e.worst_pose.size() > 0 && std::isfinite(e.worst_pose(0));
   row["worst_pose"] = has_worst ? worst : nullptr;
   if (s.bases.front().index() == 0) {
     row["worst_pose_zyx_deg"] = has_worst ? worst : nullptr;
@@ -125,12 +125,14 @@ nlohmann::json study_json(const Study& s, const std::string& command_line) {
   j["output_point"] = robot.output_point;
   nlohmann::json coordinates = nlohmann::json::array();
   bool all_degrees = true;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < robot.coordinates->count; ++k) {
+    const auto c = static_cast<std::size_t>(k);
     coordinates.push_back(
-        {{"name", robot.coordinates->names[k]}, {"unit", robot.coordinates->units[k]}});
-    all_degrees = all_degrees && std::string(robot.coordinates->units[k]) == "deg";
+        {{"name", robot.coordinates->names[c]}, {"unit", robot.coordinates->units[c]}});
+    all_degrees = all_degrees && std::string(robot.coordinates->units[c]) == "deg";
   }
-  const std::vector<double> at{s.workspace.at(0), s.workspace.at(1), s.workspace.at(2)};
+  const std::vector<double> at(s.workspace.at.data(),
+                               s.workspace.at.data() + s.workspace.at.size());
   j["workspace"] = {{"kind", s.workspace.kind},
                     {"spec", s.workspace.spec},
                     {"poses", s.workspace.poses.size()},

@@ -12,7 +12,7 @@ namespace msa::study {
 namespace {
 
 bool is_angle_coordinate(const robot::PoseCoordinates& coordinates, int j) {
-  return std::string(coordinates.units[j]) == "deg";
+  return std::string(coordinates.units[static_cast<std::size_t>(j)]) == "deg";
 }
 
 // An angle back in degrees, rounded to 12 significant digits: a workspace's 15 deg is
@@ -27,17 +27,17 @@ double degrees_as_written(double radians) {
 
 }  // namespace
 
-Vector3d pose_as_written(const robot::PoseCoordinates& coordinates, const Vector3d& si) {
-  Vector3d written = si;
-  for (int j = 0; j < 3; ++j) {
+robot::Pose pose_as_written(const robot::PoseCoordinates& coordinates, const robot::Pose& si) {
+  robot::Pose written = si;
+  for (int j = 0; j < si.size(); ++j) {
     written(j) = is_angle_coordinate(coordinates, j) ? degrees_as_written(si(j)) : si(j);
   }
   return written;
 }
 
-Vector3d pose_in_si(const robot::PoseCoordinates& coordinates, const Vector3d& written) {
-  Vector3d si = written;
-  for (int j = 0; j < 3; ++j) {
+robot::Pose pose_in_si(const robot::PoseCoordinates& coordinates, const robot::Pose& written) {
+  robot::Pose si = written;
+  for (int j = 0; j < written.size(); ++j) {
     si(j) = is_angle_coordinate(coordinates, j) ? written(j) * kDegree : written(j);
   }
   return si;

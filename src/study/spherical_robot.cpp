@@ -105,14 +105,14 @@ StudyRobot spherical_study_robot() {
                      int threads) -> PoseEvaluator {
     // The batch plan (the design's pose-independent data) once per design, for every mode.
     auto plan = std::make_shared<const spm::BatchPlan>(spm::make_batch_plan(spherical(d)));
-    return [plan, request, threads](const WorkingMode& mode, const std::vector<Vector3d>& poses,
+    return [plan, request, threads](const WorkingMode& mode, const std::vector<robot::Pose>& poses,
                                     std::vector<robot::PoseResult>& results) {
-      spm::evaluate_batch(*plan, poses, mode, request, threads, results);
+      spm::evaluate_batch(*plan, robot::three_coordinates(poses), mode, request, threads, results);
     };
   };
   robot.clearance = [](const RobotDesign& d) -> ClearanceFunction {
     auto plan = std::make_shared<const spm::ClearancePlan>(spm::make_clearance_plan(spherical(d)));
-    return [plan](const Vector3d& zyx, const robot::PoseResult& result) {
+    return [plan](const robot::Pose& zyx, const robot::PoseResult& result) {
       const Matrix3d Q = spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
       return spm::link_clearance(*plan, Q, result.theta).distance;
     };

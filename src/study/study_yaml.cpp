@@ -160,9 +160,9 @@ double read_limit(const Reader& reader, const YAML::Node& node, const std::strin
   return reader.number(node, key, unit);
 }
 
-std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& node,
-                                     const std::string& path,
-                                     const robot::PoseCoordinates& coordinates) {
+std::vector<robot::Pose> read_pose_file(const Reader& reader, const YAML::Node& node,
+                                        const std::string& path,
+                                        const robot::PoseCoordinates& coordinates) {
   // A regular file only: a device or a FIFO could block the reader forever.
   std::error_code status_error;
   if (!std::filesystem::is_regular_file(path, status_error)) {
@@ -174,7 +174,7 @@ std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& nod
     reader.fail(node.Mark(), "workspace.poses",
                 "cannot open the poses file " + sys::quoted(path) + ": " + std::strerror(errno));
   }
-  std::vector<Vector3d> written;
+  std::vector<robot::Pose> written;
   std::vector<std::string> extras;
   try {
     io::PoseCsvReader poses(in, path, coordinates);
@@ -191,20 +191,21 @@ std::vector<Vector3d> read_pose_file(const Reader& reader, const YAML::Node& nod
 }
 
 bool is_angle(const robot::PoseCoordinates& coordinates, int j) {
-  return std::string(coordinates.units[j]) == "deg";
+  return std::string(coordinates.units[static_cast<std::size_t>(j)]) == "deg";
 }
 
 // "[Z, Y, X] in degrees", "[X, Y, PHI] (m, m, deg)": a pose as a study file writes it.
 std::string pose_form(const robot::PoseCoordinates& coordinates) {
   std::string names, units;
   bool all_angles = true;
-  for (int j = 0; j < 3; ++j) {
-    std::string name = coordinates.names[j];
+  for (int j = 0; j < coordinates.count; ++j) {
+    const auto slot = static_cast<std::size_t>(j);
+    std::string name = coordinates.names[slot];
     for (char& c : name) {
       c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     }
     names += (j == 0 ? "" : ", ") + name;
-    units += (j == 0 ? "" : ", ") + std::string(coordinates.units[j]);
+    units += (j == 0 ? "" : ", ") + std::string(coordinates.units[slot]);
     all_angles = all_angles && is_angle(coordinates, j);
   }
   return "[" + names + "]" + (all_angles ? std::string(" in degrees") : " (" + units + ")");
@@ -215,6 +216,7 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
   reader.mapping(node, "workspace", {"preset", "grid", "poses", "at"});
   const robot::PoseCoordinates& coordinates = *robot.coordinates;
   Workspace w;
+  w.at = robot::Pose::Zero(coordinates.count);
   int given = 0;
   for (const char* kind : {"preset", "grid", "poses"}) {
     if (node[kind]) {
@@ -238,15 +240,16 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
       for (std::size_t k = 0; k < value.size(); ++k) {
         const YAML::Node row = value[k];
         const std::string row_key = key + "[" + std::to_string(k + 1) + "]";
-        if (!row.IsSequence() || row.size() != 3) {
+        if (!row.IsSequence() || row.size() != static_cast<std::size_t>(coordinates.count)) {
           reader.fail(reader.where(row), row_key, "expected " + pose_form(coordinates));
         }
-        Vector3d pose;
-        for (int j = 0; j < 3; ++j) {
-          pose(j) = reader.number(row[j], row_key, coordinates.units[j]);
+        robot::Pose pose(coordinates.count);
+        for (int j = 0; j < coordinates.count; ++j) {
+          const char* unit = coordinates.units[static_cast<std::size_t>(j)];
+          pose(j) = reader.number(row[j], row_key, unit);
           if (std::abs(pose(j)) > io::kMaxAngleDegrees) {
             reader.fail(row[j].Mark(), row_key,
-                        std::string("expected a value within +-1e5 ") + coordinates.units[j]);
+                        std::string("expected a value within +-1e5 ") + unit);
           }
         }
         w.written.push_back(pose);
@@ -256,15 +259,13 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
                     "expected 1 to " + std::to_string(kMaxWorkspacePoses) + " poses");
       }
     } else {
-      w.spec = reader.text(value, key,
-                           std::string("a poses file (CSV with ") + coordinates.names[0] + "," +
-                               coordinates.names[1] + "," + coordinates.names[2] + ")");
+      w.spec = reader.text(value, key, "a poses file (CSV with " + coordinates.joined(",") + ")");
       const std::filesystem::path path = std::filesystem::path(w.spec).is_absolute()
                                              ? std::filesystem::path(w.spec)
                                              : std::filesystem::path(folder) / w.spec;
       w.written = read_pose_file(reader, value, path.string(), coordinates);
     }
-    for (const Vector3d& pose : w.written) {
+    for (const robot::Pose& pose : w.written) {
       w.poses.push_back(pose_in_si(coordinates, pose));
     }
     return w;
@@ -291,10 +292,10 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
     reader.fail(value.Mark(), key, "expected " + error.expected() + ", got " + error.got());
   }
   if (const YAML::Node at = node["at"]) {
-    if (!at.IsSequence() || at.size() != 3) {
+    if (!at.IsSequence() || at.size() != static_cast<std::size_t>(coordinates.count)) {
       reader.fail(reader.where(at), "workspace.at", "expected " + pose_form(coordinates));
     }
-    for (int j = 0; j < 3; ++j) {
+    for (int j = 0; j < coordinates.count; ++j) {
       w.at(j) = reader.quantity_as_written(
           at[j], "workspace.at",
           is_angle(coordinates, j) ? QuantityKind::angle : QuantityKind::length);
@@ -302,8 +303,9 @@ Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std
       // infinite (1e308 km).
       if (!(std::abs(w.at(j)) <= io::kMaxAngleDegrees)) {
         reader.fail(at[j].Mark(), "workspace.at",
-                    std::string("expected a value within +-1e5 ") + coordinates.units[j] +
-                        ", got " + sys::quoted(at[j].Scalar()));
+                    std::string("expected a value within +-1e5 ") +
+                        coordinates.units[static_cast<std::size_t>(j)] + ", got " +
+                        sys::quoted(at[j].Scalar()));
       }
     }
   }
@@ -793,10 +795,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     document["design"] = YAML::Clone(base.root);
     if (study.workspace.kind == "poses") {
       YAML::Node poses(YAML::NodeType::Sequence);
-      for (const Vector3d& d : study.workspace.written) {
+      for (const robot::Pose& d : study.workspace.written) {
         YAML::Node row(YAML::NodeType::Sequence);
         row.SetStyle(YAML::EmitterStyle::Flow);
-        for (int j = 0; j < 3; ++j) {
+        for (int j = 0; j < d.size(); ++j) {
           char buffer[32];
           const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), d(j));
           row.push_back(std::string(buffer, error == std::errc() ? end : buffer));

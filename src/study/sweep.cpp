@@ -274,8 +274,9 @@ std::vector<std::string> record_columns(const Study& study) {
   }
   columns.push_back("feasible");
   columns.push_back("violated");
-  for (const char* coordinate : study.robot().coordinates->names) {
-    columns.push_back(std::string("worst_") + coordinate);
+  const robot::PoseCoordinates& coordinates = *study.robot().coordinates;
+  for (int k = 0; k < coordinates.count; ++k) {
+    columns.push_back(std::string("worst_") + coordinates.names[static_cast<std::size_t>(k)]);
   }
   columns.push_back("error");
   return columns;
@@ -315,8 +316,8 @@ std::vector<std::string> record_cells(const Study& study, const DesignRecord& re
     violated += (violated.empty() ? "" : ";") + study.constraints[v.constraint].measure.name();
   }
   cells.push_back(violated);
-  const Vector3d worst = pose_as_written(*study.robot().coordinates, e.worst_pose);
-  for (int k = 0; k < 3; ++k) {
+  const robot::Pose worst = worst_pose_as_written(study, e);
+  for (int k = 0; k < worst.size(); ++k) {
     cells.push_back(e.valid ? number(worst(k)) : "");
   }
   cells.push_back(e.error);

@@ -74,7 +74,7 @@ TEST(FuzzCorpus, PoseInputsEndInADocumentedOutcome) {
       std::istringstream in(read(entry.path()));
       try {
         PoseCsvReader reader(in, "<corpus>", *coordinates);
-        std::vector<Vector3d> poses;
+        std::vector<robot::Pose> poses;
         std::vector<std::string> extras;
         const bool pass_through = !reader.extra_columns().empty();
         while (reader.read(100, poses, pass_through ? &extras : nullptr) > 0) {

@@ -112,7 +112,7 @@ TEST(PlanarEvaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 2, buffers);
   std::vector<double> values;
-  for (const Vector3d& pose : s.workspace.poses) {
+  for (const robot::Pose& pose : s.workspace.poses) {
     double v = 0.0;
     if (dense_effective_trans_stiffness(d, pose, *s.mode, s.singularity_threshold, &v)) {
       values.push_back(v);

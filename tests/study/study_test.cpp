@@ -160,7 +160,7 @@ TEST(Evaluation, AggregatesAgreeWithTheDenseSolverPoseByPose) {
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 1, buffers);
   std::vector<double> values;
-  for (const Vector3d& zyx : s.workspace.poses) {
+  for (const robot::Pose& zyx : s.workspace.poses) {
     bool ok = false;
     const double v = dense_effective_rot_stiffness(d, zyx, *s.mode, &ok);
     if (ok) {
@@ -212,7 +212,8 @@ TEST(Evaluation, ChunkedWorkspaceEqualsOneBatchOfEveryPose) {
   request.singularity_threshold = s.singularity_threshold;
   robot::request_index(request, index);
   std::vector<robot::PoseResult> results;
-  spm::evaluate_batch(spm::make_batch_plan(d), s.workspace.poses, *s.mode, request, 1, results);
+  spm::evaluate_batch(spm::make_batch_plan(d), robot::three_coordinates(s.workspace.poses), *s.mode,
+                      request, 1, results);
   std::vector<double> values;
   double sum = 0.0;
   std::size_t worst = 0;
@@ -279,7 +280,7 @@ TEST(Evaluation, ClearanceIsTheWorkspaceMinimumOfTheLinkClearance) {
   EvaluationBuffers buffers;
   const Evaluation e = evaluate_design(s, d, 1, buffers);
   double smallest = std::numeric_limits<double>::infinity();
-  for (const Vector3d& zyx : s.workspace.poses) {
+  for (const robot::Pose& zyx : s.workspace.poses) {
     const Matrix3d Q = spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2));
     const spm::InverseKinematics ik = spm::inverse_kinematics(d, Q, *s.mode);
     if (!ik.all_reachable()) {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Streaming reader of pose files: CSV with a header naming the robot's three pose coordinates
+/// Streaming reader of pose files: CSV with a header naming the robot's pose coordinates, 1 to 6
 /// (robot::PoseCoordinates: z,y,x, intrinsic Z-Y-X Euler angles in degrees, for the spherical
 /// robot; x,y,phi in m, m and degrees for the planar one; case, spaces and a UTF-8 byte-order mark
 /// are accepted) and one pose per row; other columns (an id, a time stamp), in any order around
@@ -34,12 +34,12 @@ class PoseCsvReader {
   PoseCsvReader(std::istream& in, std::string source,
                 const robot::PoseCoordinates& columns = euler_pose_columns());
 
-  /// Appends up to `count` poses (the three coordinates in the order of the coordinates' names, as
+  /// Appends up to `count` poses (the coordinates in the order of the coordinates' names, as
   /// written) to `degrees`, and, when the
   /// header has other columns, each row's other fields as written, joined by commas, to
   /// `extras`; returns how many were read, 0 at the end of the input (InputFileError if the file
   /// held no pose at all, or if it has other columns and `extras` is null).
-  std::size_t read(std::size_t count, std::vector<Vector3d>& degrees,
+  std::size_t read(std::size_t count, std::vector<robot::Pose>& degrees,
                    std::vector<std::string>* extras = nullptr);
 
   /// The header's columns other than the pose's, in order, as written (trimmed).
@@ -52,7 +52,7 @@ class PoseCsvReader {
   bool next_line(std::string& line);
   [[noreturn]] void fail(const std::string& what) const;
 
-  bool parse_row(const std::string& line, Vector3d& pose, std::string* extra);
+  bool parse_row(const std::string& line, robot::Pose& pose, std::string* extra);
 
   // "z,y,x (Euler angles in degrees)": the pose columns in the header's messages.
   std::string expected() const;
@@ -63,7 +63,7 @@ class PoseCsvReader {
   robot::PoseCoordinates pose_columns_;
   std::vector<std::string> extra_columns_;
   std::size_t columns_ = 3;
-  int slot_[3] = {0, 1, 2};  ///< the column of each pose coordinate
+  int slot_[robot::kMaxPoseCoordinates] = {0, 1, 2, 3, 4, 5};  ///< each pose coordinate's column
   std::string source_;
   std::size_t line_number_ = 0;
   std::size_t rows_ = 0;
@@ -75,5 +75,7 @@ class PoseCsvReader {
 /// Parses one angle list "a,b,c" of exactly three finite numbers within kMaxAngleDegrees; returns
 /// false otherwise (no exception: the callers name the flag or the row).
 bool parse_three_angles(const char* begin, const char* end, Vector3d& degrees);
+/// The same for a list of exactly `count` numbers (1 to 6) into values[0 .. count).
+bool parse_numbers(const char* begin, const char* end, int count, double* values);
 
 }  // namespace msa::io

@@ -5,8 +5,9 @@
 /// x, y, z, roll, pitch, yaw), and the one exception of a pose out of a robot's reach.
 
 #include <stdexcept>
+#include <vector>
 
-#include <Eigen/Core>
+#include "msa/types.hpp"
 
 namespace msa::robot {
 
@@ -17,6 +18,17 @@ constexpr int kMaxPoseCoordinates = 6;
 /// as written (deg, m) or in SI, as each use says. At most six, stored inline (no heap
 /// allocation: a pose is made per cell of a map, per row of a poses file).
 using Pose = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxPoseCoordinates, 1>;
+
+/// Poses of three coordinates (the spherical and the planar robots) as the 3-vectors their
+/// libraries take.
+inline std::vector<Vector3d> three_coordinates(const std::vector<Pose>& poses) {
+  std::vector<Vector3d> out;
+  out.reserve(poses.size());
+  for (const Pose& pose : poses) {
+    out.emplace_back(pose(0), pose(1), pose(2));
+  }
+  return out;
+}
 
 /// The pose is out of reach of at least one leg in the working mode (exit status 3 at the CLI,
 /// Python's UnreachableError): every robot family throws this one type, with its own message.

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
-/// A robot's three pose coordinates as files and flags name them, and grids over one or two of
+/// A robot's pose coordinates (1 to 6) as files and flags name them, and grids over one or two of
 /// them (docs/model.md, M26): the one grid expansion that `map`, `compare`, the design studies
 /// and Python share, whatever the robot (the spherical robot's Z-Y-X Euler angles, the planar
-/// robot's x, y, phi).
+/// robot's x, y, phi, a hexapod's x, y, z, roll, pitch, yaw).
 
 #include <array>
 #include <cstddef>
@@ -11,20 +11,30 @@
 #include <utility>
 #include <vector>
 
+#include "msa/robot/pose.hpp"
 #include "msa/types.hpp"
 
 namespace msa::robot {
 
-/// The three coordinates of a robot's pose as written in files and flags (public names).
+/// The coordinates of a robot's pose as written in files and flags (public names): the first
+/// `count` (1 to kMaxPoseCoordinates) of names and units.
 struct PoseCoordinates {
-  std::array<const char*, 3> names;  ///< lower case, in the order of the pose vector
-  std::array<const char*, 3> units;  ///< of each, as written ("deg", "m")
-  const char* meaning;               ///< for messages, e.g. "Euler angles in degrees"
+  std::array<const char*, kMaxPoseCoordinates> names;  ///< lower case, in the pose's order
+  std::array<const char*, kMaxPoseCoordinates> units;  ///< of each, as written ("deg", "m")
+  const char* meaning;     ///< for messages, e.g. "Euler angles in degrees"
   const char* in_units;    ///< after the names in a row's message: "in degrees" (z,y,x in degrees)
   const char* axis_units;  ///< in a grid's message: "angles in deg"
+  int count = 3;           ///< how many coordinates a pose has
+  /// The coordinate named `name` (lower case), -1 when none.
+  int find(const std::string& name) const;
+  /// "z,y,x": the names joined by `separator`.
+  std::string joined(const char* separator = ",") const;
 };
 
-/// One axis of a grid: coordinate `coordinate` (0, 1 or 2, named `name`), `count` values from
+/// "one" .. "six": a pose's count of numbers in messages ("expected three numbers").
+const char* count_word(int count);
+
+/// One axis of a grid: coordinate `coordinate` (0 .. count - 1, named `name`), `count` values from
 /// `from` to `to` (the coordinate's unit as written).
 struct GridAxis {
   int coordinate = 0;
@@ -52,9 +62,9 @@ std::vector<GridAxis> parse_grid(const std::string& spec, const PoseCoordinates&
                                  const std::vector<std::pair<std::string, std::string>>& presets,
                                  const std::string& flag = "--grid");
 
-/// Cell k of a grid in row-major order (the first axis slowest): the three coordinates, those not
-/// on the grid from `at`.
-Vector3d grid_cell(const std::vector<GridAxis>& grid, const Vector3d& at, std::size_t k);
+/// Cell k of a grid in row-major order (the first axis slowest): the pose's coordinates (as many
+/// as `at` has), those not on the grid from `at`.
+Pose grid_cell(const std::vector<GridAxis>& grid, const Pose& at, std::size_t k);
 
 /// The number of cells of a grid.
 std::size_t grid_cells(const std::vector<GridAxis>& grid);

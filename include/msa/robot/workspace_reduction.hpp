@@ -10,6 +10,7 @@
 #include <functional>
 #include <vector>
 
+#include "msa/robot/pose.hpp"
 #include "msa/robot/pose_result.hpp"
 #include "msa/types.hpp"
 
@@ -52,10 +53,9 @@ double linear_quantile(std::vector<double>& values, double q);
 /// the chunk, then `consume(first, chunk, results)` sees them (`first`: the index in `poses` of
 /// the chunk's first pose). `chunk` and `results` are the caller's buffers.
 void evaluate_workspace_in_chunks(
-    const std::vector<Vector3d>& poses, std::vector<Vector3d>& chunk,
-    std::vector<PoseResult>& results,
-    const std::function<void(const std::vector<Vector3d>&, std::vector<PoseResult>&)>& evaluate,
-    const std::function<void(std::size_t, const std::vector<Vector3d>&,
+    const std::vector<Pose>& poses, std::vector<Pose>& chunk, std::vector<PoseResult>& results,
+    const std::function<void(const std::vector<Pose>&, std::vector<PoseResult>&)>& evaluate,
+    const std::function<void(std::size_t, const std::vector<Pose>&,
                              const std::vector<PoseResult>&)>& consume);
 
 }  // namespace msa::robot

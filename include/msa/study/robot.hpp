@@ -54,12 +54,12 @@ struct DesignKey {
 /// workspace at a time) in a working mode: fills one PoseResult per pose (robot::PoseStatus, the
 /// indices asked for).
 using PoseEvaluator =
-    std::function<void(const WorkingMode& mode, const std::vector<Vector3d>& poses,
+    std::function<void(const WorkingMode& mode, const std::vector<robot::Pose>& poses,
                        std::vector<robot::PoseResult>& results)>;
 
 /// The clearance (m) of a usable pose (its SI coordinates and its result, for the joint angles).
 using ClearanceFunction =
-    std::function<double(const Vector3d& pose, const robot::PoseResult& result)>;
+    std::function<double(const robot::Pose& pose, const robot::PoseResult& result)>;
 
 /// What a study needs of one robot.
 struct StudyRobot {
@@ -122,8 +122,8 @@ const DesignKey* find_design_key(const StudyRobot& robot, const std::string& key
 
 /// A pose as files write it (deg for the angle coordinates, m for lengths) from SI (rad, m), and
 /// back.
-Vector3d pose_as_written(const robot::PoseCoordinates& coordinates, const Vector3d& si);
-Vector3d pose_in_si(const robot::PoseCoordinates& coordinates, const Vector3d& written);
+robot::Pose pose_as_written(const robot::PoseCoordinates& coordinates, const robot::Pose& si);
+robot::Pose pose_in_si(const robot::PoseCoordinates& coordinates, const robot::Pose& written);
 
 /// The design's `name:`.
 std::string design_name(const RobotDesign& design);

@@ -79,9 +79,9 @@ struct Workspace {
   std::string spec;                   ///< the preset name, grid spec or poses file as written
   std::vector<robot::GridAxis> grid;  ///< preset and grid
   /// The fixed coordinates of a grid, as written (deg for angles, m for lengths).
-  Vector3d at = Vector3d::Zero();
-  std::vector<Vector3d> poses;    ///< every pose, SI (rad, m; a grid in row-major order)
-  std::vector<Vector3d> written;  ///< `poses`: as read (deg for angles, m for lengths)
+  robot::Pose at = robot::Pose::Zero(3);
+  std::vector<robot::Pose> poses;    ///< every pose, SI (rad, m; a grid in row-major order)
+  std::vector<robot::Pose> written;  ///< `poses`: as read (deg for angles, m for lengths)
 };
 
 struct SweepSettings {
@@ -156,9 +156,9 @@ struct Evaluation {
   int violated = -1;       ///< the first constraint not met, -1 none
   double violation = 0.0;  ///< sum of the relative violations (ranks infeasible designs)
   double reachable = 0.0;  ///< fraction of the poses reachable and not singular
-  /// The pose (the robot's coordinates, SI) where the first objective's index is worst (NaN
-  /// without one).
-  Vector3d worst_pose = Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The pose (the robot's coordinates, SI) where the first objective's index is worst (no
+  /// coordinates without one: worst_pose_as_written gives NaNs then).
+  robot::Pose worst_pose;
 };
 
 /// A constraint a design does not meet (issue 27, item 9): its index in Study::constraints, its
@@ -169,13 +169,17 @@ struct Violation {
   double limit = 0.0;
   bool minimum = true;  ///< the limit is the constraint's min (else its max)
 };
+/// e.worst_pose as files write it (pose_as_written), one value per coordinate of the study's
+/// robot; NaN ones without a worst pose (an invalid design, no usable pose).
+robot::Pose worst_pose_as_written(const Study& study, const Evaluation& e);
+
 /// Every constraint `e` does not meet, in the study's order: empty for a feasible design and for
 /// an invalid one (which has no values).
 std::vector<Violation> violations(const Study& study, const Evaluation& e);
 
 /// Work buffers of evaluate_design, one per thread.
 struct EvaluationBuffers {
-  std::vector<Vector3d> chunk;             ///< the poses of one chunk of the workspace
+  std::vector<robot::Pose> chunk;          ///< the poses of one chunk of the workspace
   std::vector<robot::PoseResult> results;  ///< their results
 };
 
