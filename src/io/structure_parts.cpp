@@ -86,30 +86,40 @@ Vector6d read_wrench(const Reader& reader, const YAML::Node& node, const std::st
   return six;
 }
 
+namespace {
+
+// A mapping of names to values (`materials`, `sections`), each read by `read`.
+template <class Value, class Read>
+void read_named_table(const Reader& reader, const YAML::Node& root, const std::string& key,
+                      const std::string& what, std::map<std::string, Value>& table, Read&& read) {
+  const YAML::Node node = root[key];
+  if (!node) {
+    return;
+  }
+  if (!node.IsMap()) {
+    reader.fail(node.Mark(), key, "expected a mapping of names to " + what);
+  }
+  require_unique_names(reader, node, key);
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    table.emplace(name, read(reader, entry.second, key + "." + name));
+  }
+}
+
+}  // namespace
+
 void ElementTables::read(const Reader& reader, const YAML::Node& root) {
   if (const YAML::Node theory = root["beam_theory"]) {
     theory_ = read_beam_theory(reader, theory, "beam_theory");
   }
-  if (const YAML::Node materials = root["materials"]) {
-    if (!materials.IsMap()) {
-      reader.fail(materials.Mark(), "materials", "expected a mapping of names to materials");
-    }
-    require_unique_names(reader, materials, "materials");
-    for (const auto& entry : materials) {
-      const std::string name = entry.first.Scalar();
-      materials_.emplace(name, read_material(reader, entry.second, "materials." + name));
-    }
-  }
-  if (const YAML::Node sections = root["sections"]) {
-    if (!sections.IsMap()) {
-      reader.fail(sections.Mark(), "sections", "expected a mapping of names to sections");
-    }
-    require_unique_names(reader, sections, "sections");
-    for (const auto& entry : sections) {
-      const std::string name = entry.first.Scalar();
-      sections_.emplace(name, read_section(reader, entry.second, "sections." + name));
-    }
-  }
+  read_named_table(reader, root, "materials", "materials", materials_,
+                   [](const Reader& r, const YAML::Node& n, const std::string& k) {
+                     return read_material(r, n, k);
+                   });
+  read_named_table(reader, root, "sections", "sections", sections_,
+                   [](const Reader& r, const YAML::Node& n, const std::string& k) {
+                     return read_section(r, n, k);
+                   });
 }
 
 Section ElementTables::section_of(const Reader& reader, const YAML::Node& element,
