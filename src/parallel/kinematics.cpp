@@ -305,9 +305,10 @@ Assembly make_assembly(const Design& design, const KinematicModel& model,
 
 void loop_equations(const Design& design, const KinematicModel& model,
                     const std::vector<BodyMotion>& bodies, const FullPose& target,
-                    VectorXd& residual, MatrixXd& jacobian) {
+                    VectorXd& residual, MatrixXd& jacobian, const VectorXd* actuators) {
   detail::EquationSet set{&model.all_joints, model.all_rows, model.moving.columns};
   set.platform_goal = &target;
+  set.actuator_goal = actuators;
   detail::evaluate(design, model, bodies, model.moving.column, set, residual, jacobian);
 }
 

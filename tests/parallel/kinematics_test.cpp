@@ -90,8 +90,9 @@ TEST(ParallelPose, ValidationNamesTheKey) {
   EXPECT_THROW(validate(kept), InvalidInput);
 }
 
-/// The analytic Jacobian of every equation (joints and platform coordinates) against central
-/// differences of the residuals, at an assembly off the solution (every body moved at random).
+/// The analytic Jacobian of every equation (joints, platform coordinates, actuators) against
+/// central differences of the residuals, at an assembly off the solution (every body moved at
+/// random).
 TEST(ParallelKinematics, JacobianMatchesCentralDifferences) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
@@ -106,9 +107,11 @@ TEST(ParallelKinematics, JacobianMatchesCentralDifferences) {
       }
     }
     const FullPose target = d.pose.reference + FullPose::Constant(0.01);
+    const VectorXd actuators =
+        VectorXd::Constant(static_cast<Eigen::Index>(d.actuators.size()), 0.01);
     VectorXd r;
     MatrixXd J;
-    loop_equations(d, m, bodies, target, r, J);
+    loop_equations(d, m, bodies, target, r, J, &actuators);
     // h = 1e-6: truncation h^2 ~ 1e-12 and rounding 1e-16 / h ~ 1e-10 on O(1) entries.
     const double h = 1e-6;
     MatrixXd fd(J.rows(), J.cols());
@@ -129,7 +132,7 @@ TEST(ParallelKinematics, JacobianMatchesCentralDifferences) {
             moved[b].rotation = turn * moved[b].rotation;
             moved[b].translation = turn * moved[b].translation;
           }
-          loop_equations(d, m, moved, target, s > 0 ? rp : rm, unused);
+          loop_equations(d, m, moved, target, s > 0 ? rp : rm, unused, &actuators);
         }
         fd.col(column) = (rp - rm) / (2 * h);
       }
@@ -210,6 +213,10 @@ TEST(ParallelHexapod, StiffnessIsGosselinsClosedForm) {
     const FullPose pose = random_hexapod_pose(rng);
     const Assembly a = inverse_kinematics(d, m, chosen_of(d, pose), work);
     EXPECT_LT((a.pose - pose).cwiseAbs().maxCoeff(), 1e-11);
+    if (n < 3) {  // the forward kinematics of the leg lengths: the same pose (its branch)
+      EXPECT_LT((forward_kinematics(d, m, a.actuators, work).pose - pose).cwiseAbs().maxCoeff(),
+                1e-11);
+    }
     const test::HexapodGeometry g = test::hexapod_geometry();
     const Matrix3d Q = orientation(pose(3), pose(4), pose(5));
     for (int i = 0; i < 6; ++i) {
@@ -276,6 +283,10 @@ TEST(ParallelDelta, MotorAnglesAreTheClosedForm) {
       ++checked;
     }
     EXPECT_LT((a.pose.tail<3>()).cwiseAbs().maxCoeff(), 1e-12);  // the orientation is kept
+    // The forward kinematics of these motor angles (all bodies unknown, the parallelograms
+    // keeping the orientation) gives the pose back.
+    const Assembly back = forward_kinematics(d, m, a.actuators, work);
+    EXPECT_LT((back.pose - a.pose).cwiseAbs().maxCoeff(), 1e-11);
   }
   EXPECT_GT(checked, 0);
 }

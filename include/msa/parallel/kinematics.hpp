@@ -162,12 +162,13 @@ std::string describe_pose(const PoseSpecification& specification, const Pose& ch
 void validate(const Design& design);
 
 /// The residuals of every equation with all non-ground bodies unknown (the platform's equations
-/// for the coordinates chosen or kept, at `target`), scaled: lengths by 1/size, and their
-/// Jacobian with respect to the bodies' twists in KinematicModel body order without the ground,
-/// (v/size, w) per body (for tests; the solver assembles the same rows).
+/// for the coordinates chosen or kept, at `target`; then, when `actuators` is given, one per
+/// actuator: its joint's motion from the reference minus the value), scaled: lengths by 1/size,
+/// and their Jacobian with respect to the bodies' twists in KinematicModel body order without
+/// the ground, (v/size, w) per body (for tests; the solvers assemble the same rows).
 void loop_equations(const Design& design, const KinematicModel& model,
                     const std::vector<BodyMotion>& bodies, const FullPose& target,
-                    VectorXd& residual, MatrixXd& jacobian);
+                    VectorXd& residual, MatrixXd& jacobian, const VectorXd* actuators = nullptr);
 
 /// The inverse kinematics (file comment); throws Unreachable naming the pose and why.
 Assembly inverse_kinematics(const Design& design, const KinematicModel& model, const Pose& pose,
