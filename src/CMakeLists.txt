@@ -19,7 +19,9 @@ add_library(msa_engine
   engine/chain_solver.cpp
   engine/stiffness.cpp
   engine/structure.cpp
-  engine/nonlinear.cpp
+  engine/nonlinear_model.cpp
+  engine/nonlinear_newton.cpp
+  engine/nonlinear_stability.cpp
   engine/klu_factorization.cpp
   engine/stiffness_matrix.cpp
 )
