@@ -56,7 +56,7 @@ struct BatchOptions {
 // An output column group: the actuated angles, K, or one stiffness index.
 struct Field {
   enum class Kind { theta, K, index } kind;
-  const spm::PoseIndex* index = nullptr;
+  const robot::PoseIndex* index = nullptr;
 };
 
 std::vector<Field> parse_fields(const std::string& text) {
@@ -68,16 +68,16 @@ std::vector<Field> parse_fields(const std::string& text) {
       fields.push_back({Field::Kind::theta});
     } else if (item == "K") {
       fields.push_back({Field::Kind::K});
-    } else if (const spm::PoseIndex* index = spm::find_pose_index(item)) {
+    } else if (const robot::PoseIndex* index = robot::find_pose_index(item)) {
       fields.push_back({Field::Kind::index, index});
       // A critical load is written with its flag (robot::companion_index) unless asked apart.
-      const spm::PoseIndex* companion = robot::companion_index(*index);
+      const robot::PoseIndex* companion = robot::companion_index(*index);
       if (companion != nullptr && text.find(companion->name) == std::string::npos) {
         fields.push_back({Field::Kind::index, companion});
       }
     } else {
       throw UsageError("--fields: unknown field " + sys::quoted(item) +
-                       ", expected some of theta, K, " + spm::pose_index_names());
+                       ", expected some of theta, K, " + robot::pose_index_names());
     }
   }
   if (fields.empty()) {
@@ -96,7 +96,7 @@ void append_number(std::string& out, double value) {
 // other columns, passed through.
 std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
                                                          const std::vector<Field>& fields,
-                                                         const spm::BatchRequest& request) {
+                                                         const robot::BatchRequest& request) {
   std::vector<std::pair<std::string, std::string>> out;
   for (int k = 0; k < space.columns.count; ++k) {
     const auto c = static_cast<std::size_t>(k);
@@ -120,7 +120,7 @@ std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
         }
       }
     } else {
-      out.emplace_back(field.index->name, spm::index_unit(*field.index, request));
+      out.emplace_back(field.index->name, robot::index_unit(*field.index, request));
     }
   }
   return out;
@@ -167,13 +167,13 @@ void append_double(std::string& out, double value) {
 // 2 singular, 4 limit-point, 5 diverged: PoseStatus), NaN where the CSV is empty; passed-through
 // columns as numbers, NaN when empty. Returns the index of a passed-through column that is not a
 // number, or -1.
-int format_record(std::string& out, const robot::Pose& pose, const spm::PoseResult& r,
+int format_record(std::string& out, const robot::Pose& pose, const robot::PoseResult& r,
                   const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < pose.size(); ++k) {
     append_double(out, pose(k));
   }
   out += static_cast<char>(static_cast<int>(r.status));
-  const bool ok = r.status == spm::PoseStatus::ok;
+  const bool ok = r.status == robot::PoseStatus::ok;
   const double nan = std::nan("");
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
@@ -187,7 +187,8 @@ int format_record(std::string& out, const robot::Pose& pose, const spm::PoseResu
         }
       }
     } else {
-      append_double(out, spm::index_defined(*field.index, r.status) ? field.index->value(r) : nan);
+      append_double(out,
+                    robot::index_defined(*field.index, r.status) ? field.index->value(r) : nan);
     }
   }
   if (extra != nullptr) {
@@ -221,14 +222,14 @@ int format_record(std::string& out, const robot::Pose& pose, const spm::PoseResu
   return -1;
 }
 
-void format_row(std::string& out, const robot::Pose& pose, const spm::PoseResult& r,
+void format_row(std::string& out, const robot::Pose& pose, const robot::PoseResult& r,
                 const std::vector<Field>& fields, int legs, const std::string* extra) {
   for (int k = 0; k < pose.size(); ++k) {
     append_number(out, pose(k));
     out += ',';
   }
-  out += spm::to_string(r.status);
-  const bool ok = r.status == spm::PoseStatus::ok;
+  out += robot::to_string(r.status);
+  const bool ok = r.status == robot::PoseStatus::ok;
   const auto value = [&](double x, bool defined) {
     out += ',';
     if (defined) {
@@ -247,7 +248,7 @@ void format_row(std::string& out, const robot::Pose& pose, const spm::PoseResult
         }
       }
     } else {
-      value(field.index->value(r), spm::index_defined(*field.index, r.status));
+      value(field.index->value(r), robot::index_defined(*field.index, r.status));
     }
   }
   if (extra != nullptr) {
@@ -260,9 +261,9 @@ void format_row(std::string& out, const robot::Pose& pose, const spm::PoseResult
 // The values of one row, as they are written; a non-finite number written (in an `ok` row, or
 // a load limit of a limit-point or diverged one) is a defect (the pose would have been
 // classified singular), never printed.
-void check_row_finite(const spm::PoseResult& r, const std::vector<Field>& fields, int legs) {
+void check_row_finite(const robot::PoseResult& r, const std::vector<Field>& fields, int legs) {
   bool finite = true;
-  const bool ok = r.status == spm::PoseStatus::ok;
+  const bool ok = r.status == robot::PoseStatus::ok;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 0; i < legs && ok; ++i) {
@@ -270,7 +271,7 @@ void check_row_finite(const spm::PoseResult& r, const std::vector<Field>& fields
       }
     } else if (field.kind == Field::Kind::K) {
       finite = finite && (!ok || r.K.allFinite());
-    } else if (spm::index_defined(*field.index, r.status)) {
+    } else if (robot::index_defined(*field.index, r.status)) {
       finite = finite && std::isfinite(field.index->value(r));
     }
   }
@@ -317,7 +318,7 @@ struct ChunkFormat {
 };
 
 void format_chunk(const ChunkFormat& format, const std::vector<robot::Pose>& poses,
-                  const std::vector<spm::PoseResult>& results,
+                  const std::vector<robot::PoseResult>& results,
                   const std::vector<std::string>& extras, std::size_t first_line,
                   std::vector<std::string>& blocks) {
   const unsigned workers = static_cast<unsigned>(blocks.size());
@@ -386,17 +387,18 @@ struct BatchTally {
   double compute_seconds, seconds;
 };
 
-std::size_t count_of(const BatchTally& tally, spm::PoseStatus status) {
-  const auto found = tally.counts.find(spm::to_string(status));
+std::size_t count_of(const BatchTally& tally, robot::PoseStatus status) {
+  const auto found = tally.counts.find(robot::to_string(status));
   return found == tally.counts.end() ? 0 : found->second;
 }
 
 // ", N limit-point, M diverged" for the summary line when there are any (the load not carried).
 std::string load_counts(const BatchTally& tally) {
   std::string text;
-  for (const spm::PoseStatus status : {spm::PoseStatus::limit_point, spm::PoseStatus::diverged}) {
+  for (const robot::PoseStatus status :
+       {robot::PoseStatus::limit_point, robot::PoseStatus::diverged}) {
     if (count_of(tally, status) > 0) {
-      text += ", " + std::to_string(count_of(tally, status)) + " " + spm::to_string(status);
+      text += ", " + std::to_string(count_of(tally, status)) + " " + robot::to_string(status);
     }
   }
   return text;
@@ -416,8 +418,9 @@ void report_batch(const BatchOptions& options, const PoseSpace& space,
     summary["solver"] = options.solver;
     summary["threads"] = tally.threads;
     summary["poses"] = tally.poses;
-    for (const spm::PoseStatus status : spm::pose_statuses()) {  // ok, unreachable, singular, ...
-      summary[spm::to_string(status)] = count_of(tally, status);
+    for (const robot::PoseStatus status :
+         robot::pose_statuses()) {  // ok, unreachable, singular, ...
+      summary[robot::to_string(status)] = count_of(tally, status);
     }
     summary["seconds"] = tally.seconds;
     summary["compute_seconds"] = tally.compute_seconds;
@@ -435,9 +438,9 @@ void report_batch(const BatchOptions& options, const PoseSpace& space,
     std::fprintf(stderr,
                  "batch: %zu poses (%zu ok, %zu unreachable, %zu singular%s) in %.3f s (%.3f s "
                  "computing), %.0f poses/s, solver %s, %u threads\n",
-                 tally.poses, count_of(tally, spm::PoseStatus::ok),
-                 count_of(tally, spm::PoseStatus::unreachable),
-                 count_of(tally, spm::PoseStatus::singular), load_counts(tally).c_str(),
+                 tally.poses, count_of(tally, robot::PoseStatus::ok),
+                 count_of(tally, robot::PoseStatus::unreachable),
+                 count_of(tally, robot::PoseStatus::singular), load_counts(tally).c_str(),
                  tally.seconds, tally.compute_seconds,
                  tally.seconds > 0 ? static_cast<double>(tally.poses) / tally.seconds : 0.0,
                  options.solver.c_str(), tally.threads);
@@ -445,14 +448,14 @@ void report_batch(const BatchOptions& options, const PoseSpace& space,
 }
 
 int run_batch(const BatchOptions& options) {
-  spm::BatchRequest request;
+  robot::BatchRequest request;
   const PoseSpace space =
       load_pose_space(options.common, options.mode, options.point, request.point);
   const std::vector<Field> fields = parse_fields(options.fields);
   request.solver = parse_solver(options.solver);
   request.singularity_threshold = options.singularity_threshold;
   request.linear_tolerance = options.linear_tolerance;
-  std::vector<const spm::PoseIndex*> indices;
+  std::vector<const robot::PoseIndex*> indices;
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::index) {
       indices.push_back(field.index);
@@ -513,7 +516,7 @@ int run_batch(const BatchOptions& options) {
   const unsigned workers = options.threads > 0 ? static_cast<unsigned>(options.threads)
                                                : std::max(1u, std::thread::hardware_concurrency());
   constexpr std::size_t kChunk = 1 << 16;
-  std::vector<spm::PoseResult> results;
+  std::vector<robot::PoseResult> results;
   std::vector<robot::Pose> poses;
   std::vector<std::string> extras;
   const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
@@ -545,7 +548,7 @@ int run_batch(const BatchOptions& options) {
       out.write(block.data(), static_cast<std::streamsize>(block.size()));
     }
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      ++counts[spm::to_string(results[k].status)];
+      ++counts[robot::to_string(results[k].status)];
     }
     total += poses.size();
     if (terminal && !options.quiet) {

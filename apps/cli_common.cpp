@@ -365,21 +365,21 @@ void set_invocation_text(const std::string& text) {
 
 std::string index_help() {
   std::string help;
-  for (const spm::PoseIndex& index : spm::pose_indices()) {
+  for (const robot::PoseIndex& index : robot::pose_indices()) {
     help += (help.empty() ? "" : ", ") + std::string(index.name) + " (" + index.unit + ")";
   }
   return help;
 }
 
 nlohmann::json indices_json(const Matrix6d& K) {
-  const spm::StiffnessIndices indices = spm::stiffness_indices(K);
-  spm::PoseResult pose;
+  const engine::StiffnessIndices indices = engine::stiffness_indices(K);
+  robot::PoseResult pose;
   pose.translational_eigenvalues = indices.translational_eigenvalues;
   pose.rotational_eigenvalues = indices.rotational_eigenvalues;
   pose.worst_force_deflection = indices.worst_force_deflection;
   pose.worst_moment_deflection = indices.worst_moment_deflection;
   nlohmann::json out;
-  for (const spm::PoseIndex& index : spm::pose_indices()) {
+  for (const robot::PoseIndex& index : robot::pose_indices()) {
     // The stiffness indices of K; the conditioning is of the kinematics, not of K.
     if (index.needs_indices && std::string(index.name) != "conditioning") {
       out[index.name] = index.value(pose);
@@ -402,15 +402,16 @@ engine::Solver parse_solver(const std::string& text) {
   return spm::parse_solver(text).value_or(engine::Solver::dense);
 }
 
-std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, bool echo_when_empty) {
-  std::vector<const spm::PoseIndex*> indices;
+std::vector<const robot::PoseIndex*> parse_index_list(const std::string& text,
+                                                      bool echo_when_empty) {
+  std::vector<const robot::PoseIndex*> indices;
   std::stringstream stream(text);
   std::string item;
   while (std::getline(stream, item, ',')) {
-    const spm::PoseIndex* index = spm::find_pose_index(item);
+    const robot::PoseIndex* index = robot::find_pose_index(item);
     if (index == nullptr) {
       throw UsageError("--index: unknown index " + sys::quoted(item) + ", expected some of " +
-                       spm::pose_index_names());
+                       robot::pose_index_names());
     }
     indices.push_back(index);
   }
@@ -421,15 +422,16 @@ std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, boo
   return robot::with_companions(indices);
 }
 
-void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,
-                     const std::string& wrench, const std::string& wrench_frame) {
+void request_indices(robot::BatchRequest& request,
+                     const std::vector<const robot::PoseIndex*>& indices, const std::string& wrench,
+                     const std::string& wrench_frame) {
   // A given --wrench is always checked, whether or not an index uses it.
   if (!wrench.empty()) {
     request.wrench = parse_wrench(wrench);
   }
   request.wrench_frame = parse_wrench_frame(wrench_frame);
-  for (const spm::PoseIndex* index : indices) {
-    spm::request_index(request, *index);
+  for (const robot::PoseIndex* index : indices) {
+    robot::request_index(request, *index);
     if (request.deflection && wrench.empty()) {
       throw UsageError("--wrench: '" + std::string(index->name) +
                        "' needs --wrench Fx,Fy,Fz,Mx,My,Mz");

@@ -158,14 +158,16 @@ std::string index_help();
 /// The stiffness indices of `K` (at whatever point it is), by their public index names.
 nlohmann::json indices_json(const Matrix6d& K);
 engine::Solver parse_solver(const std::string& text);
-/// --index NAME[,NAME...]: the indices of spm::pose_indices() by name, in the order given;
+/// --index NAME[,NAME...]: the indices of robot::pose_indices() by name, in the order given;
 /// UsageError naming --index for an unknown name or none (`echo_when_empty`: the message quotes
 /// the empty text, as map's does).
-std::vector<const spm::PoseIndex*> parse_index_list(const std::string& text, bool echo_when_empty);
+std::vector<const robot::PoseIndex*> parse_index_list(const std::string& text,
+                                                      bool echo_when_empty);
 /// Asks `request` for what `indices` need, with the wrench of --wrench (`wrench` parsed whenever
 /// given; UsageError when the index deflection has none) in the axes of --wrench-frame.
-void request_indices(spm::BatchRequest& request, const std::vector<const spm::PoseIndex*>& indices,
-                     const std::string& wrench, const std::string& wrench_frame = "base");
+void request_indices(robot::BatchRequest& request,
+                     const std::vector<const robot::PoseIndex*>& indices, const std::string& wrench,
+                     const std::string& wrench_frame = "base");
 
 /// K_C by the chosen solver: the MSA engine's dense or fast solver, or the VJM model.
 spm::RobotStiffness stiffness_by(const std::string& solver, const spm::Design& design,

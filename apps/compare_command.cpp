@@ -132,36 +132,37 @@ std::string worst_text(const robot::Pose& pose) {
 
 struct WorkspaceBuffers {
   std::vector<robot::Pose> chunk;
-  std::vector<spm::PoseResult> results;
+  std::vector<robot::PoseResult> results;
 };
 
 // One row: a design in a mode and actuation over the workspace, in chunks (the study's path).
 Row compare_row(const PoseSpace& space, const std::vector<robot::Pose>& poses,
-                const std::vector<const spm::PoseIndex*>& indices, const spm::BatchRequest& request,
-                const CompareOptions& options, WorkspaceBuffers& buffers) {
+                const std::vector<const robot::PoseIndex*>& indices,
+                const robot::BatchRequest& request, const CompareOptions& options,
+                WorkspaceBuffers& buffers) {
   std::vector<robot::WorkspaceReduction> reductions;
-  for (const spm::PoseIndex* index : indices) {
-    reductions.emplace_back(spm::larger_is_better(*index), true);
+  for (const robot::PoseIndex* index : indices) {
+    reductions.emplace_back(robot::larger_is_better(*index), true);
   }
   std::size_t ok = 0, limit_point = 0, diverged = 0, singular = 0, unreachable = 0;
   robot::evaluate_workspace_in_chunks(
       poses, buffers.chunk, buffers.results,
-      [&](const std::vector<robot::Pose>& chunk, std::vector<spm::PoseResult>& results) {
+      [&](const std::vector<robot::Pose>& chunk, std::vector<robot::PoseResult>& results) {
         space.evaluate(chunk, request, options.threads, results, {});
       },
       [&](std::size_t first, const std::vector<robot::Pose>& chunk,
-          const std::vector<spm::PoseResult>& results) {
+          const std::vector<robot::PoseResult>& results) {
         for (std::size_t k = 0; k < chunk.size(); ++k) {
-          const spm::PoseStatus status = results[k].status;
-          ok += status == spm::PoseStatus::ok ? 1 : 0;
-          limit_point += status == spm::PoseStatus::limit_point ? 1 : 0;
-          diverged += status == spm::PoseStatus::diverged ? 1 : 0;
-          singular += status == spm::PoseStatus::singular ? 1 : 0;
-          unreachable += status == spm::PoseStatus::unreachable ? 1 : 0;
+          const robot::PoseStatus status = results[k].status;
+          ok += status == robot::PoseStatus::ok ? 1 : 0;
+          limit_point += status == robot::PoseStatus::limit_point ? 1 : 0;
+          diverged += status == robot::PoseStatus::diverged ? 1 : 0;
+          singular += status == robot::PoseStatus::singular ? 1 : 0;
+          unreachable += status == robot::PoseStatus::unreachable ? 1 : 0;
           // Each index over the poses it is given at: every index at the usable poses, the load
           // limits also where the wrench is not carried (M50, M51).
           for (std::size_t i = 0; i < indices.size(); ++i) {
-            if (spm::index_defined(*indices[i], status)) {
+            if (robot::index_defined(*indices[i], status)) {
               reductions[i].add(indices[i]->value(results[k]), first + k);
             }
           }
@@ -202,8 +203,8 @@ int run_compare(const CompareOptions& options) {
   if (!options.out.empty()) {
     check_output_prefix(options.out, "--out");
   }
-  const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, false);
-  spm::BatchRequest request;
+  const std::vector<const robot::PoseIndex*> indices = parse_index_list(options.index, false);
+  robot::BatchRequest request;
   request.indices = true;
   request.singularity_threshold = options.singularity_threshold;
   request.linear_tolerance = options.linear_tolerance;
@@ -277,7 +278,7 @@ int run_compare(const CompareOptions& options) {
                              {"mean", s.mean},
                              {q, s.quantile},
                              {"max", s.max},
-                             {"unit", spm::index_unit(*indices[i], request)},
+                             {"unit", robot::index_unit(*indices[i], request)},
                              {"worst_pose", pose_json(s.worst)}};
       if (euler) {
         j[indices[i]->name]["worst_pose_zyx_deg"] = pose_json(s.worst);
@@ -303,10 +304,10 @@ int run_compare(const CompareOptions& options) {
     document["coordinates"].push_back(
         {{"name", coordinates.names[c]}, {"unit", coordinates.units[c]}});
   }
-  for (const spm::PoseIndex* index : indices) {
+  for (const robot::PoseIndex* index : indices) {
     document["indices"].push_back({{"name", index->name},
-                                   {"unit", spm::index_unit(*index, request)},
-                                   {"larger_is_better", spm::larger_is_better(*index)}});
+                                   {"unit", robot::index_unit(*index, request)},
+                                   {"larger_is_better", robot::larger_is_better(*index)}});
   }
   require_finite(document);
   std::vector<std::string> files;
@@ -321,10 +322,10 @@ int run_compare(const CompareOptions& options) {
     std::ostream& json_file = outputs.open(json, "--out");
     const std::string png_temporary = outputs.reserve(png, "--out");
     csv_file << "design,mode,actuation,reachable";
-    for (const spm::PoseIndex* index : indices) {
+    for (const robot::PoseIndex* index : indices) {
       for (const std::string& what :
            {std::string("min"), std::string("mean"), q, std::string("max")}) {
-        csv_file << "," << index->name << ":" << what << " (" << spm::index_unit(*index, request)
+        csv_file << "," << index->name << ":" << what << " (" << robot::index_unit(*index, request)
                  << ")";
       }
       for (int k = 0; k < coordinates.count; ++k) {
@@ -371,8 +372,8 @@ int run_compare(const CompareOptions& options) {
   std::cout << "workspace " << sys::escaped(options.workspace, 200) << " (" << poses.size()
             << " poses), indices at the " << options.point << " point\n";
   std::vector<std::string> header{"design", "mode", "actuation", "reach"};
-  for (const spm::PoseIndex* index : indices) {
-    header.push_back(std::string(index->name) + " (" + spm::index_unit(*index, request) +
+  for (const robot::PoseIndex* index : indices) {
+    header.push_back(std::string(index->name) + " (" + robot::index_unit(*index, request) +
                      ") min / mean / " + q + " / max @ worst " + upper_names);
   }
   std::vector<std::vector<std::string>> table{header};

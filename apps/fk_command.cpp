@@ -32,7 +32,7 @@ int spherical_fk(const RobotRequest& options) {
   if (options.common.json) {
     nlohmann::json list = nlohmann::json::array();
     for (const spm::AssemblyMode& s : solutions) {
-      const spm::SingularityMeasures m = spm::singularity_measures(design, s.Q, theta);
+      const robot::SingularityMeasures m = spm::singularity_measures(design, s.Q, theta);
       list.push_back({{"orientation_zyx_deg", orientation_json(s.Q)},
                       {"mode", spm::to_string(s.mode)},
                       {"singularity", {{"serial", m.serial}, {"parallel", m.parallel}}}});
@@ -49,7 +49,7 @@ int spherical_fk(const RobotRequest& options) {
             << "      Z (deg)      Y (deg)      X (deg)   mode   serial  parallel\n";
   for (const spm::AssemblyMode& s : solutions) {
     const nlohmann::json zyx = orientation_json(s.Q);
-    const spm::SingularityMeasures m = spm::singularity_measures(design, s.Q, theta);
+    const robot::SingularityMeasures m = spm::singularity_measures(design, s.Q, theta);
     std::cout << std::fixed << std::setprecision(6);
     for (int k = 0; k < 3; ++k) {
       std::cout << std::setw(13) << zyx[k].get<double>();

@@ -17,7 +17,7 @@ int spherical_ik(const RobotRequest& options) {
   const Matrix3d& Q = pose.Q;
   const spm::WorkingMode& mode = pose.mode;
   const spm::InverseKinematics& ik = pose.ik;
-  const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, ik.theta);
+  const robot::SingularityMeasures measures = spm::singularity_measures(design, Q, ik.theta);
   const nlohmann::json theta = degrees_json(ik.theta);
   if (options.common.json) {
     nlohmann::json out = pose_json(design, Q, ik.theta, mode);

@@ -56,7 +56,7 @@ const std::vector<std::string> kColourMaps{"viridis", "plasma",   "inferno",  "m
                                            "RdYlBu",  "Spectral", "Greys",    "Blues"};
 
 struct Cut {
-  const spm::PoseIndex* index = nullptr;
+  const robot::PoseIndex* index = nullptr;
   double min = 0.0;
 };
 
@@ -68,13 +68,13 @@ Cut parse_cut(const std::string& text) {
   }
   const std::size_t colon = text.rfind(':');
   const std::string name = text.substr(0, colon == std::string::npos ? text.size() : colon);
-  cut.index = spm::find_pose_index(name);
+  cut.index = robot::find_pose_index(name);
   const std::string value = colon == std::string::npos ? "" : text.substr(colon + 1);
   const char* end = value.data() + value.size();
   const auto [stop, error] = std::from_chars(value.data(), end, cut.min);
   if (cut.index == nullptr || value.empty() || error != std::errc() || stop != end ||
       !std::isfinite(cut.min)) {
-    throw UsageError("--cut: expected NAME:MIN with NAME one of " + spm::pose_index_names() +
+    throw UsageError("--cut: expected NAME:MIN with NAME one of " + robot::pose_index_names() +
                      " and MIN a finite number in its unit, got " + sys::quoted(text));
   }
   return cut;
@@ -82,7 +82,7 @@ Cut parse_cut(const std::string& text) {
 
 int run_map(const MapOptions& options) {
   check_output_prefix(options.out, "--out");
-  spm::BatchRequest request;
+  robot::BatchRequest request;
   const PoseSpace space =
       load_pose_space(options.common, options.mode, options.point, request.point);
   std::vector<robot::GridAxis> grid;
@@ -95,7 +95,7 @@ int run_map(const MapOptions& options) {
   const robot::Pose at_values =
       parse_fixed_coordinates(options.at, space.columns, space.at_default, space.at_description);
   const std::vector<double> at(at_values.data(), at_values.data() + at_values.size());
-  const std::vector<const spm::PoseIndex*> indices = parse_index_list(options.index, true);
+  const std::vector<const robot::PoseIndex*> indices = parse_index_list(options.index, true);
   const Cut cut = parse_cut(options.cut);
   for (const auto& [flag, value] : {std::pair{"--vmin", options.vmin}, {"--vmax", options.vmax}}) {
     if (value && !std::isfinite(*value)) {
@@ -135,8 +135,8 @@ int run_map(const MapOptions& options) {
     csv_file << space.columns.names[c] << " (" << space.columns.units[c] << "),";
   }
   csv_file << "status";
-  for (const spm::PoseIndex* index : indices) {
-    csv_file << "," << index->name << " (" << spm::index_unit(*index, request) << ")";
+  for (const robot::PoseIndex* index : indices) {
+    csv_file << "," << index->name << " (" << robot::index_unit(*index, request) << ")";
   }
   csv_file << "\n";
   // Cells in row-major order over the grid axes (the first axis slowest), evaluated and written
@@ -152,7 +152,7 @@ int run_map(const MapOptions& options) {
                       "map", total, "cells");
   constexpr std::size_t kChunk = 1 << 16;
   std::vector<robot::Pose> cells;
-  std::vector<spm::PoseResult> results;
+  std::vector<robot::PoseResult> results;
   std::size_t ok = 0, below_cut = 0;
   std::map<std::string, std::size_t> status_counts;  // of the status column (below-cut too)
   std::string text;
@@ -166,19 +166,21 @@ int run_map(const MapOptions& options) {
     space.evaluate(cells, request, options.threads, results, bar.callback(first));
     text.clear();
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      const spm::PoseResult& r = results[k];
-      const bool cell_cut = r.status == spm::PoseStatus::ok && cut.index != nullptr &&
+      const robot::PoseResult& r = results[k];
+      const bool cell_cut = r.status == robot::PoseStatus::ok && cut.index != nullptr &&
                             !(cut.index->value(r) >= cut.min);
-      const bool cell_ok = r.status == spm::PoseStatus::ok && !cell_cut;
-      const std::string status = cell_cut ? std::string("below-cut") : spm::to_string(r.status);
-      text += format_value(cells[k](0)) + "," + format_value(cells[k](1)) + "," +
-              format_value(cells[k](2)) + "," + status;
+      const bool cell_ok = r.status == robot::PoseStatus::ok && !cell_cut;
+      const std::string status = cell_cut ? std::string("below-cut") : robot::to_string(r.status);
+      for (Eigen::Index c = 0; c < cells[k].size(); ++c) {
+        text += format_value(cells[k](c)) + ",";  // every coordinate, as the header names them
+      }
+      text += status;
       ok += cell_ok ? 1 : 0;
       below_cut += cell_cut ? 1 : 0;
       ++status_counts[status];
       for (std::size_t i = 0; i < indices.size(); ++i) {
         // An ok cell has every index; a limit-point or diverged one the load limits (M50, M51).
-        const bool defined = !cell_cut && spm::index_defined(*indices[i], r.status);
+        const bool defined = !cell_cut && robot::index_defined(*indices[i], r.status);
         const double value = indices[i]->value(r);
         if (defined && !std::isfinite(value)) {
           throw std::logic_error("a result of an ok cell is not finite");
@@ -190,7 +192,7 @@ int run_map(const MapOptions& options) {
       }
       if (options.npz) {
         grid_status.push_back(
-            static_cast<signed char>(cell_cut ? spm::kBelowCutCode : static_cast<int>(r.status)));
+            static_cast<signed char>(cell_cut ? robot::kBelowCutCode : static_cast<int>(r.status)));
       }
       text += "\n";
     }
@@ -246,7 +248,7 @@ int run_map(const MapOptions& options) {
   }
   meta["below_cut_cells"] = below_cut;
   nlohmann::json ranges;
-  for (const spm::PoseIndex* index : indices) {
+  for (const robot::PoseIndex* index : indices) {
     ranges[index->name] = {options.vmin ? nlohmann::json(*options.vmin) : nlohmann::json(),
                            options.vmax ? nlohmann::json(*options.vmax) : nlohmann::json()};
   }
@@ -256,28 +258,28 @@ int run_map(const MapOptions& options) {
                   {"cmap", options.cmap}};
   meta["singularity_threshold"] = options.singularity_threshold;
   nlohmann::json names = nlohmann::json::array();
-  for (const spm::PoseIndex* index : indices) {
+  for (const robot::PoseIndex* index : indices) {
     names.push_back(index->name);
   }
   meta["indices"] = names;
   nlohmann::json units;
-  for (const spm::PoseIndex& field : spm::pose_indices()) {
-    units[field.name] = spm::index_unit(field, request);
+  for (const robot::PoseIndex& field : robot::pose_indices()) {
+    units[field.name] = robot::index_unit(field, request);
   }
   meta["units"] = units;
   meta["cells"] = total;
   meta["ok_cells"] = ok;
   // Every status of the CSV's column, 0 for those absent (below-cut: with --cut only).
   nlohmann::json counts;
-  for (const spm::PoseStatus status : spm::pose_statuses()) {
-    counts[spm::to_string(status)] = status_counts[spm::to_string(status)];
+  for (const robot::PoseStatus status : robot::pose_statuses()) {
+    counts[robot::to_string(status)] = status_counts[robot::to_string(status)];
   }
   counts["below-cut"] = below_cut;
   meta["status_counts"] = counts;
   if (request.load_limits) {
     // The load path's limits (M50, M51): searched up to the cap, located to the tolerance.
-    meta["load_limits"] = {{"cap", spm::kLoadFactorCap},
-                           {"tolerance", spm::kLoadLimitTolerance},
+    meta["load_limits"] = {{"cap", robot::kLoadFactorCap},
+                           {"tolerance", robot::kLoadLimitTolerance},
                            {"linear_tolerance", request.linear_tolerance}};
   }
   meta["solver"] = options.solver;

@@ -152,9 +152,9 @@ int report_structure_stiffness(const io::Mechanism& mechanism, bool json,
   const std::vector<std::string> outputs = output_names(mechanism);
   const bool single = outputs.size() == 1;
   const bool definite = single && !engine::is_singular_stiffness(K);
-  std::optional<spm::StiffnessIndices> indices;
+  std::optional<engine::StiffnessIndices> indices;
   if (definite) {
-    indices = spm::stiffness_indices(K);
+    indices = engine::stiffness_indices(K);
   }
   require_finite_result(K.allFinite() &&
                         (!indices || (std::isfinite(1.0 / indices->worst_moment_deflection) &&
@@ -166,7 +166,7 @@ int report_structure_stiffness(const io::Mechanism& mechanism, bool json,
     out["nodes"] = mechanism.structure.node_count();
     out["elements"] = mechanism.structure.element_count();
     if (single) {
-      out["rank"] = spm::stiffness_rank(K);
+      out["rank"] = engine::stiffness_rank(K);
     }
     if (single && !definite) {
       // The free motions at the output: K's null space as screws (global axes, m, m/rad).
@@ -196,7 +196,7 @@ int report_structure_stiffness(const io::Mechanism& mechanism, bool json,
         << "  effective translational stiffness " << std::setw(10)
         << io::engineering(1.0 / indices->worst_force_deflection, 4) << " N/m\n";
   } else if (single) {
-    out << "K is singular at '" << outputs.front() << "': rank " << spm::stiffness_rank(K)
+    out << "K is singular at '" << outputs.front() << "': rank " << engine::stiffness_rank(K)
         << ", the output's free motion: " << free_motion_text(mechanism, K) << "\n";
   }
   for (std::size_t a = 0; a < outputs.size(); ++a) {
@@ -302,14 +302,16 @@ int report_structure_deflection(const io::Mechanism& mechanism, const std::strin
                      " output nodes; --wrench acts on a single one");
   }
   if (wrench_text.empty() && !mechanism.wrench) {
-    throw UsageError("--wrench is required (the mechanism file has no 'wrench')");
+    throw UsageError("--wrench is required (the " +
+                     std::string(report.what.empty() ? "mechanism" : "design") +
+                     " file has no 'wrench')");
   }
   const Vector6d wrench = wrench_text.empty() ? *mechanism.wrench : parse_wrench(wrench_text);
   engine::StructureData data;
   const Matrix6d K = engine::output_stiffness(mechanism.structure, data);
   if (engine::is_singular_stiffness(K)) {
     throw PoseError("the output has a free motion (K is singular, rank " +
-                    std::to_string(spm::stiffness_rank(K)) +
+                    std::to_string(engine::stiffness_rank(K)) +
                     "): " + free_motion_text(mechanism, K) + "; no static deflection exists");
   }
   const Vector6d deflection = K.llt().solve(wrench);

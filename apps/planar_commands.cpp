@@ -114,7 +114,7 @@ int planar_stiffness(const RobotRequest& request) {
   }
   const Loaded loaded = load(request);
   const planar::RobotStiffness result = stiffness_of(request, loaded);
-  const spm::StiffnessIndices indices = spm::stiffness_indices(result.K);
+  const engine::StiffnessIndices indices = engine::stiffness_indices(result.K);
   const Matrix3d in_plane = planar::in_plane_block(result.K);
   const Matrix3d out_of_plane = planar::out_of_plane_block(result.K);
   if (request.common.json) {
@@ -227,7 +227,7 @@ int planar_ik(const RobotRequest& request) {
   const Loaded loaded = load(request);
   const planar::InverseKinematics ik =
       planar::checked_inverse_kinematics(loaded.design, loaded.pose, loaded.mode);
-  const planar::SingularityMeasures measures =
+  const robot::SingularityMeasures measures =
       planar::singularity_measures(loaded.design, loaded.pose, ik);
   // As for the spherical robot: defined at a parallel singularity, not at a serial one (a
   // stretched or folded leg, where the working mode is undetermined).
@@ -289,7 +289,7 @@ int planar_fk(const RobotRequest& request) {
   if (request.common.json) {
     nlohmann::json list = nlohmann::json::array();
     for (const planar::AssemblyMode& s : solutions) {
-      const planar::SingularityMeasures m = planar::singularity_measures(design, s.pose, s.ik);
+      const robot::SingularityMeasures m = planar::singularity_measures(design, s.pose, s.ik);
       list.push_back({{"pose", pose_json(s.pose)},
                       {"mode", planar::to_string(s.mode)},
                       {"parallel_sign", s.parallel_sign},
@@ -308,7 +308,7 @@ int planar_fk(const RobotRequest& request) {
             << " assembly mode(s)\n"
             << "       x (mm)       y (mm)    phi (deg)   mode   serial  parallel\n";
   for (const planar::AssemblyMode& s : solutions) {
-    const planar::SingularityMeasures m = planar::singularity_measures(design, s.pose, s.ik);
+    const robot::SingularityMeasures m = planar::singularity_measures(design, s.pose, s.ik);
     std::cout << std::fixed << std::setprecision(6) << std::setw(13) << s.pose.x() * 1e3
               << std::setw(13) << s.pose.y() * 1e3 << std::setw(13)
               << degrees(s.pose.z()).get<double>() << "    " << planar::to_string(s.mode)

@@ -44,12 +44,12 @@ int spherical_stiffness(const RobotRequest& options) {
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   const spm::RobotStiffness result =
       stiffness_by(options.solver, design, Q, mode, options.pose.singularity_threshold);
-  const spm::StiffnessIndices indices = spm::stiffness_indices(result.K);
-  const spm::SingularityMeasures measures = spm::singularity_measures(design, Q, result.theta);
+  const engine::StiffnessIndices indices = engine::stiffness_indices(result.K);
+  const robot::SingularityMeasures measures = spm::singularity_measures(design, Q, result.theta);
   // The tool point in the base frame, and K transported there (M3).
   const Vector3d tool = Q * design.tool_point;
   const Matrix6d K_tool = transport_stiffness(result.K, tool);
-  const spm::StiffnessIndices tool_indices = spm::stiffness_indices(K_tool);
+  const engine::StiffnessIndices tool_indices = engine::stiffness_indices(K_tool);
   // --loaded: the tangent stiffness at the point (O, or the tool point with --point tool) of the
   // robot deflected by the wrench there (M46), the wrench in the axes of --wrench-frame.
   std::optional<engine::NonlinearSolution> loaded;
@@ -141,7 +141,7 @@ int spherical_stiffness(const RobotRequest& options) {
       << measures.serial << ", parallel " << measures.parallel << "\n\n";
   // The headline: what a user feels under a pure moment or a pure force (M22); the block
   // eigenvalues below hold the other motions fixed and are only upper bounds of these.
-  const auto felt = [&](const char* where, const spm::StiffnessIndices& at) {
+  const auto felt = [&](const char* where, const engine::StiffnessIndices& at) {
     out << "Felt at " << where << " (weakest direction):\n"
         << "  effective rotational stiffness    " << std::setw(10)
         << io::engineering(1.0 / at.worst_moment_deflection, 4) << " N m/rad  (under a pure "

@@ -62,10 +62,10 @@ const std::vector<Vector3d>& poses_for(const std::string& name) {
   std::vector<Vector3d> poses;
   while (poses.size() < 4096) {
     const Vector3d zyx(angle(rng), angle(rng), angle(rng));
-    spm::PoseResult result;
+    robot::PoseResult result;
     spm::evaluate_pose(plan, spm::orientation_from_zyx(zyx(0), zyx(1), zyx(2)), {1, 1, 1},
-                       spm::BatchRequest{}, result);
-    if (result.status == spm::PoseStatus::ok) {
+                       robot::BatchRequest{}, result);
+    if (result.status == robot::PoseStatus::ok) {
       poses.push_back(zyx);
     }
   }
@@ -95,9 +95,9 @@ void BM_Dense(benchmark::State& state, const std::string& name) {
   const spm::Design& design = design_named(name);
   const spm::BatchPlan plan = spm::make_batch_plan(design);
   const auto& poses = poses_for(name);
-  spm::BatchRequest request;
+  robot::BatchRequest request;
   request.solver = engine::Solver::dense;
-  spm::PoseResult result;
+  robot::PoseResult result;
   std::size_t k = 0;
   for (auto _ : state) {
     spm::evaluate_pose(plan, orientation(poses[k++ % poses.size()]), {1, 1, 1}, request, result);
@@ -304,7 +304,7 @@ void BM_EngineFast(benchmark::State& state, const std::string& name) {
   const spm::Design& design = design_named(name);
   const spm::BatchPlan plan = spm::make_batch_plan(design);
   const auto& poses = poses_for(name);
-  spm::BatchRequest request;
+  robot::BatchRequest request;
   request.solver = engine::Solver::fast;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -323,8 +323,8 @@ void BM_EngineFast(benchmark::State& state, const std::string& name) {
 void BM_Kernel(benchmark::State& state, const std::string& name) {
   const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
   const auto& poses = poses_for(name);
-  spm::PoseResult result;
-  const spm::BatchRequest request;
+  robot::PoseResult result;
+  const robot::BatchRequest request;
   std::size_t k = 0;
   for (auto _ : state) {
     spm::evaluate_pose(plan, orientation(poses[k++ % poses.size()]), {1, 1, 1}, request, result);
@@ -342,10 +342,10 @@ void BM_Batch(benchmark::State& state, const std::string& name) {
   for (std::size_t k = 0; k < (1u << 16); ++k) {
     poses.push_back(base[k % base.size()]);
   }
-  std::vector<spm::PoseResult> results(poses.size());
+  std::vector<robot::PoseResult> results(poses.size());
   const int threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    spm::evaluate_batch(plan, poses, {1, 1, 1}, spm::BatchRequest{}, threads, results);
+    spm::evaluate_batch(plan, poses, {1, 1, 1}, robot::BatchRequest{}, threads, results);
     benchmark::DoNotOptimize(results.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(poses.size()));
@@ -366,9 +366,9 @@ void BM_BatchElasticPlatform(benchmark::State& state) {
   for (std::size_t k = 0; k < 512; ++k) {
     poses.push_back(base[k % base.size()]);
   }
-  std::vector<spm::PoseResult> results(poses.size());
+  std::vector<robot::PoseResult> results(poses.size());
   for (auto _ : state) {
-    spm::evaluate_batch(plan, poses, {1, 1, 1}, spm::BatchRequest{}, 1, results);
+    spm::evaluate_batch(plan, poses, {1, 1, 1}, robot::BatchRequest{}, 1, results);
     benchmark::DoNotOptimize(results.data());
   }
   state.counters["us_per_pose"] =
@@ -517,12 +517,12 @@ void BM_BareLU78(benchmark::State& state) {
 // poses (reported, and required below 1e-10).
 double agreement(const std::string& name) {
   const spm::BatchPlan plan = spm::make_batch_plan(design_named(name));
-  spm::BatchRequest dense;
+  robot::BatchRequest dense;
   dense.solver = engine::Solver::dense;
   double worst = 0.0;
   for (const Vector3d& zyx : poses_for(name)) {
-    spm::PoseResult a, b;
-    spm::evaluate_pose(plan, orientation(zyx), {1, 1, 1}, spm::BatchRequest{}, a);
+    robot::PoseResult a, b;
+    spm::evaluate_pose(plan, orientation(zyx), {1, 1, 1}, robot::BatchRequest{}, a);
     spm::evaluate_pose(plan, orientation(zyx), {1, 1, 1}, dense, b);
     worst = std::max(worst, (a.K - b.K).cwiseAbs().maxCoeff() / b.K.cwiseAbs().maxCoeff());
   }
@@ -577,9 +577,9 @@ void BM_EndToEndKernel(benchmark::State& state) {
   for (const Vector3d& d : end_to_end_degrees()) {
     radians.push_back(d * (3.14159265358979323846 / 180.0));
   }
-  spm::BatchRequest request;
+  robot::BatchRequest request;
   request.indices = true;
-  std::vector<spm::PoseResult> results;
+  std::vector<robot::PoseResult> results;
   for (auto _ : state) {
     // In chunks as the program evaluates them (its memory stays bounded).
     const std::size_t chunk = 1 << 16;

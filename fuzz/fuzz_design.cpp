@@ -94,14 +94,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const msa::spm::BatchPlan plan = msa::spm::make_batch_plan(design);
   const msa::Matrix3d Q = msa::spm::orientation_from_zyx(0.1, -0.2, 0.3);
   for (const msa::engine::Solver solver : {msa::engine::Solver::fast, msa::engine::Solver::dense}) {
-    msa::spm::BatchRequest request;
+    msa::robot::BatchRequest request;
     request.solver = solver;
     request.indices = true;
     request.deflection = true;
     request.wrench << 1, 2, 3, 0.1, 0.2, 0.3;
-    msa::spm::PoseResult result;
+    msa::robot::PoseResult result;
     msa::spm::evaluate_pose(plan, Q, msa::spm::default_mode(design), request, result);
-    if (result.status == msa::spm::PoseStatus::ok &&
+    if (result.status == msa::robot::PoseStatus::ok &&
         (!result.K.allFinite() || !std::isfinite(result.worst_force_deflection) ||
          !std::isfinite(result.deflection_magnitude))) {
       std::abort();  // a non-finite number reported as a result

@@ -195,7 +195,7 @@ void bind_grids(py::module_& m) {
       "parse_grid",
       [](const py::object& spec) {
         py::list out;
-        for (const spm::GridAxis& g : grid_of("spec", spec, false)) {
+        for (const robot::GridAxis& g : grid_of("spec", spec, false)) {
           out.append(py::make_tuple(g.name, g.from, g.to, g.count));
         }
         return out;
@@ -407,7 +407,7 @@ void bind_spherical_batch(py::module_& m) {
          const py::object& solver, const py::object& threads_arg_, const py::object& indices,
          const py::object& wrench, const py::object& threshold, const py::object& point,
          const py::object& fields, const py::object& linear_tolerance, const py::object& frame) {
-        spm::BatchRequest request;
+        robot::BatchRequest request;
         request.solver = batch_solver(solver);
         // linear-valid-load's limit on linear-error (M51), as --linear-tolerance.
         const char* const fraction = "a fraction in [1e-6, 1]";
@@ -429,8 +429,8 @@ void bind_spherical_batch(py::module_& m) {
         return evaluate_pose_batch(
             poses, 3, "Z, Y, X in deg", "three finite angles Z, Y, X in deg", d.legs, request,
             threads, fields,
-            [&](const std::vector<robot::Pose>& zyx_degrees, const spm::BatchRequest& r,
-                std::vector<spm::PoseResult>& results) {
+            [&](const std::vector<robot::Pose>& zyx_degrees, const robot::BatchRequest& r,
+                std::vector<robot::PoseResult>& results) {
               std::vector<Vector3d> zyx(zyx_degrees.size());
               for (std::size_t k = 0; k < zyx.size(); ++k) {
                 zyx[k] = zyx_degrees[k] * kDegree;
@@ -466,7 +466,7 @@ void bind_spherical_batch(py::module_& m) {
       "pose_indices",
       [] {
         py::list out;
-        for (const spm::PoseIndex& index : spm::pose_indices()) {
+        for (const robot::PoseIndex& index : robot::pose_indices()) {
           out.append(py::make_tuple(index.name, index.unit, index.meaning));
         }
         return out;
@@ -476,20 +476,20 @@ void bind_spherical_batch(py::module_& m) {
       "pose_index_table",
       [] {
         py::list out;
-        for (const spm::PoseIndex& index : spm::pose_indices()) {
+        for (const robot::PoseIndex& index : robot::pose_indices()) {
           py::dict row;
           row["name"] = index.name;
           row["unit"] = index.unit;
           row["meaning"] = index.meaning;
           row["title"] = index.title;
           row["quantity"] = index.quantity;
-          row["larger_is_better"] = spm::larger_is_better(index);
+          row["larger_is_better"] = robot::larger_is_better(index);
           out.append(row);
         }
         return out;
       },
       "Every index of map, batch and studies as a dict: name, unit (SI), meaning, title and "
-      "quantity (the pictures' labels), larger_is_better (msa/spm/indices.hpp).");
+      "quantity (the pictures' labels), larger_is_better (msa/robot/pose_indices.hpp).");
 }
 
 // Design studies: Study, sweep_csv, optimize.

@@ -149,7 +149,7 @@ JacobianMatrices jacobian_matrices(const Design& design, const Pose& pose,
 }
 
 Matrix3d velocity_jacobian(const Design& design, const Pose& pose, const InverseKinematics& ik) {
-  const SingularityMeasures measures = singularity_measures(design, pose, ik);
+  const robot::SingularityMeasures measures = singularity_measures(design, pose, ik);
   if (!(measures.serial >= 1e-12)) {
     throw SingularConfiguration(
         "the pose is serial-singular (min |sin q_i| = " + format_value(measures.serial) + ")");
@@ -158,10 +158,10 @@ Matrix3d velocity_jacobian(const Design& design, const Pose& pose, const Inverse
   return m.B.diagonal().cwiseInverse().asDiagonal() * m.A;
 }
 
-SingularityMeasures singularity_measures(const Design& design, const Pose& pose,
-                                         const InverseKinematics& ik) {
+robot::SingularityMeasures singularity_measures(const Design& design, const Pose& pose,
+                                                const InverseKinematics& ik) {
   const JacobianMatrices m = jacobian_matrices(design, pose, ik);
-  SingularityMeasures measures;
+  robot::SingularityMeasures measures;
   measures.serial = 1.0;
   for (const LegConfiguration& leg : ik.legs) {
     measures.serial = std::min(measures.serial, std::abs(std::sin(leg.middle_angle)));

@@ -77,7 +77,8 @@ RobotStiffness robot_stiffness(const Design& design, const Pose& pose, const Wor
     result.legs[i].K = engine::cartesian_stiffness(chain, data, solver);
     result.K += result.legs[i].K;
     // The rank is a 6x6 SVD, about as costly as the leg's stiffness: only when asked.
-    result.legs[i].rank = detail == LegDetail::ranks ? stiffness_rank(result.legs[i].K) : -1;
+    result.legs[i].rank =
+        detail == LegDetail::ranks ? engine::stiffness_rank(result.legs[i].K) : -1;
   }
   engine::require_nonsingular_stiffness(result.K, "no leg resists");
   return result;

@@ -94,7 +94,7 @@ double engine_conditioning(const BatchPlan& plan, const Matrix3d& Q,
 // batch_unpack.cpp
 /// Poses [first, first + count) of `zyx` (count <= kLanes) through the vectorised kernel.
 void evaluate_lanes(const BatchPlan& plan, const std::vector<Vector3d>& zyx, std::size_t first,
-                    std::size_t count, const WorkingMode& mode, const BatchRequest& request,
-                    std::vector<PoseResult>& results);
+                    std::size_t count, const WorkingMode& mode, const robot::BatchRequest& request,
+                    std::vector<robot::PoseResult>& results);
 
 }  // namespace msa::spm::batch_detail

@@ -14,8 +14,8 @@ using batch_detail::evaluate_lanes;
 using batch_detail::kLanes;
 
 void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
-                    const WorkingMode& mode, const BatchRequest& request, int threads,
-                    std::vector<PoseResult>& results,
+                    const WorkingMode& mode, const robot::BatchRequest& request, int threads,
+                    std::vector<robot::PoseResult>& results,
                     const std::function<void(std::size_t)>& progress) {
   if (static_cast<int>(mode.size()) != plan.legs) {
     throw InvalidInput("mode", "one sign per leg (" + std::to_string(plan.legs) + ")",

@@ -20,11 +20,11 @@ namespace {
 // Unpacks one lane (or the scalar) of the kernel's output into a PoseResult.
 template <class Get>
 void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
-                 const BatchRequest& request, bool unreachable, bool singular, Get&& get,
-                 PoseResult& result) {
-  result.status = PoseStatus::ok;
+                 const robot::BatchRequest& request, bool unreachable, bool singular, Get&& get,
+                 robot::PoseResult& result) {
+  result.status = robot::PoseStatus::ok;
   if (unreachable) {
-    result.status = PoseStatus::unreachable;
+    result.status = robot::PoseStatus::unreachable;
     return;
   }
   for (int i = 0; i < plan.legs; ++i) {
@@ -49,7 +49,7 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
                result.singularity.parallel == 0.0;
   }
   if (singular) {
-    result.status = PoseStatus::singular;
+    result.status = robot::PoseStatus::singular;
     return;
   }
   for (int r = 0; r < 6; ++r) {
@@ -59,13 +59,13 @@ void finish_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
   }
   // The verdict every solver and every choice of fields share (M27).
   if (engine::is_singular_stiffness(result.K)) {
-    result.status = PoseStatus::singular;
+    result.status = robot::PoseStatus::singular;
     return;
   }
   if (request.indices || request.deflection) {
     robot::fill_pose_indices(request, Q, result);
   }
-  if (request.large_displacement && result.status == PoseStatus::ok) {
+  if (request.large_displacement && result.status == robot::PoseStatus::ok) {
     fill_large_displacement_indices(plan.design, Q, request, result);
   }
 }
@@ -92,8 +92,8 @@ struct LaneView {
 // The reference path: IK and the engine's solver per leg, or the whole structure for an elastic
 // platform (allocates).
 void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
-                 const BatchRequest& request, PoseResult& result) {
-  result = PoseResult{};
+                 const robot::BatchRequest& request, robot::PoseResult& result) {
+  result = robot::PoseResult{};
   if (request.indices && request.conditioning) {
     // Before the checks below, which stop at a singular pose: filled for those too, as on the
     // fast path (an unreachable pose throws Unreachable below).
@@ -123,20 +123,20 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
     }
     result.singularity = singularity_measures(plan.design, Q, ik.theta);
     if (engine::is_singular_stiffness(result.K)) {
-      result.status = PoseStatus::singular;
+      result.status = robot::PoseStatus::singular;
       return;
     }
   } catch (const Unreachable&) {
-    result.status = PoseStatus::unreachable;
+    result.status = robot::PoseStatus::unreachable;
     return;
   } catch (const SingularConfiguration&) {
-    result.status = PoseStatus::singular;
+    result.status = robot::PoseStatus::singular;
     return;
   }
   if (request.indices || request.deflection) {
     robot::fill_pose_indices(request, Q, result);
   }
-  if (request.large_displacement && result.status == PoseStatus::ok) {
+  if (request.large_displacement && result.status == robot::PoseStatus::ok) {
     fill_large_displacement_indices(plan.design, Q, request, result);
   }
 }
@@ -146,8 +146,8 @@ void engine_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mo
 // kLanes consecutive poses through the vectorised kernel (the last block padded by repeating its
 // last pose), so that every pose takes the same path whatever the split between threads.
 void evaluate_lanes(const BatchPlan& plan, const std::vector<Vector3d>& zyx, std::size_t first,
-                    std::size_t count, const WorkingMode& mode, const BatchRequest& request,
-                    std::vector<PoseResult>& results) {
+                    std::size_t count, const WorkingMode& mode, const robot::BatchRequest& request,
+                    std::vector<robot::PoseResult>& results) {
   std::array<Lane, 9> Q;
   std::array<Matrix3d, kLanes> orientations;
   for (int l = 0; l < kLanes; ++l) {
@@ -161,8 +161,8 @@ void evaluate_lanes(const BatchPlan& plan, const std::vector<Vector3d>& zyx, std
   KernelOutput<Lane> out;
   fast_kernel<Lane>(plan, Q, mode, request.singularity_threshold, out);
   for (std::size_t l = 0; l < count; ++l) {
-    PoseResult& result = results[first + l];
-    result = PoseResult{};
+    robot::PoseResult& result = results[first + l];
+    result = robot::PoseResult{};
     finish_pose(plan, orientations[l], mode, request, out.unreachable(static_cast<int>(l)),
                 out.singular(static_cast<int>(l)), LaneView{out, static_cast<int>(l)}, result);
   }
@@ -173,13 +173,13 @@ void evaluate_lanes(const BatchPlan& plan, const std::vector<Vector3d>& zyx, std
 using namespace batch_detail;
 
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
-                   const BatchRequest& request, PoseResult& result) {
+                   const robot::BatchRequest& request, robot::PoseResult& result) {
   // The fast kernel sums rigid-platform legs (eq. 10): an elastic platform takes the engine's.
   if (request.solver != engine::Solver::fast || has_elastic_platform(plan.design)) {
     engine_pose(plan, Q, mode, request, result);
     return;
   }
-  result = PoseResult{};
+  result = robot::PoseResult{};
   KernelOutput<double> out;
   fast_kernel<double>(plan, row_major(Q), mode, request.singularity_threshold, out);
   finish_pose(plan, Q, mode, request, out.unreachable, out.singular, ScalarView{out}, result);

@@ -304,9 +304,9 @@ std::vector<AssemblyMode> forward_kinematics(const Design& design,
   return solutions;
 }
 
-SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
-                                         const std::vector<double>& theta) {
-  SingularityMeasures m;
+robot::SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
+                                                const std::vector<double>& theta) {
+  robot::SingularityMeasures m;
   m.serial = 1.0;
   MatrixXd rows(design.legs, 3);
   for (int i = 0; i < design.legs; ++i) {

@@ -14,7 +14,7 @@ const std::vector<std::pair<std::string, std::string>>& wrist_presets() {
   return presets;
 }
 
-std::vector<GridAxis> parse_grid(const std::string& spec) {
+std::vector<robot::GridAxis> parse_grid(const std::string& spec) {
   return robot::parse_grid(spec, io::euler_pose_columns(), wrist_presets());
 }
 

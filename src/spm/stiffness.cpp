@@ -89,7 +89,7 @@ InverseKinematics checked_inverse_kinematics(const Design& design, const Matrix3
     throw Unreachable("the orientation is out of reach of leg " + legs + " in working mode " +
                       to_string(mode));
   }
-  const SingularityMeasures measures = singularity_measures(design, Q, ik.theta);
+  const robot::SingularityMeasures measures = singularity_measures(design, Q, ik.theta);
   if (!(measures.serial >= singularity_threshold) || measures.serial == 0.0) {
     throw SingularConfiguration(
         "the pose is serial-singular (min |det[u_i, w_i, v_i]| = " + format_value(measures.serial) +
@@ -116,8 +116,8 @@ RobotStiffness robot_stiffness_from_legs(
   for (int i = 0; i < design.legs; ++i) {
     LegStiffness leg;
     leg.K = leg_stiffness(i, ik.theta[i]);
-    leg.rank = stiffness_rank(leg.K);
-    leg.null_space = stiffness_null_space(leg.K);
+    leg.rank = engine::stiffness_rank(leg.K);
+    leg.null_space = engine::stiffness_null_space(leg.K);
     result.K += leg.K;  // eq. (10)
     result.legs.push_back(leg);
   }
@@ -147,8 +147,8 @@ RobotStiffness robot_stiffness(const Design& design, const Matrix3d& Q, const Wo
   for (int i = 0; i < design.legs; ++i) {
     LegStiffness leg;
     leg.K = leg_stiffness(i, ik.theta[i]);
-    leg.rank = stiffness_rank(leg.K);
-    leg.null_space = stiffness_null_space(leg.K);
+    leg.rank = engine::stiffness_rank(leg.K);
+    leg.null_space = engine::stiffness_null_space(leg.K);
     result.legs.push_back(leg);
   }
   result.K = elastic_platform_stiffness(design, Q, ik.theta);

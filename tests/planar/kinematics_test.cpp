@@ -49,7 +49,7 @@ bool well_conditioned(const Design& design, const Pose& pose, const WorkingMode&
   if (!ik.all_reachable()) {
     return false;
   }
-  const SingularityMeasures m = singularity_measures(design, pose, ik);
+  const robot::SingularityMeasures m = singularity_measures(design, pose, ik);
   return m.serial > margin && m.parallel > margin;
 }
 
@@ -283,7 +283,7 @@ TEST(PlanarKinematics, MeasuresAtHomeAndInvariance) {
   // elbows are at 120 deg (equilateral triangles A B C), serial = sin 120 deg.
   Design design = default_design();
   const InverseKinematics ik = inverse_kinematics(design, Pose::Zero(), {1, 1, 1});
-  const SingularityMeasures m = singularity_measures(design, Pose::Zero(), ik);
+  const robot::SingularityMeasures m = singularity_measures(design, Pose::Zero(), ik);
   EXPECT_NEAR(m.serial, std::sqrt(3.0) / 2.0, 1e-12);
   EXPECT_NEAR(m.parallel, std::sqrt(3.0) / 2.0, 1e-12);
   // With middle actuation the lines A_i C_i all pass through the centre at home: parallel
@@ -340,7 +340,7 @@ TEST(PlanarKinematics, ParallelSingularityFoundByBisection) {
   }
   const Pose singular(0.02, 0.01, 0.5 * (low + high));
   const InverseKinematics ik = inverse_kinematics(design, singular, mode);
-  const SingularityMeasures m = singularity_measures(design, singular, ik);
+  const robot::SingularityMeasures m = singularity_measures(design, singular, ik);
   EXPECT_LT(m.parallel, 1e-12);
   EXPECT_GT(m.serial, 1e-3);
   EXPECT_THROW(robot_stiffness(design, singular, mode, engine::Solver::fast, 1e-6),

@@ -58,7 +58,7 @@ std::vector<Case> cases(int per_scheme, unsigned seed) {
       if (!ik.all_reachable()) {
         continue;
       }
-      const SingularityMeasures m = singularity_measures(design, pose, ik);
+      const robot::SingularityMeasures m = singularity_measures(design, pose, ik);
       if (m.serial > 0.05 && m.parallel > 0.05) {
         result.push_back({design, pose, mode});
         ++found;
@@ -83,7 +83,7 @@ TEST(PlanarStiffness, SymmetricPositiveDefiniteWithRankFourLegs) {
     const Matrix6d& K = r.K;
     EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-12 * K.cwiseAbs().maxCoeff());
     EXPECT_EQ(Eigen::LLT<Matrix6d>(K).info(), Eigen::Success);
-    EXPECT_EQ(stiffness_rank(K), 6);
+    EXPECT_EQ(engine::stiffness_rank(K), 6);
     for (int i = 0; i < kLegs; ++i) {
       const LegConfiguration& leg = r.ik.legs[i];
       EXPECT_EQ(r.legs[i].rank, 4) << "leg " << i + 1;

@@ -25,19 +25,19 @@ TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
   std::uniform_real_distribution<double> angle(-30 * kDegree, 30 * kDegree);
   for (const Design& design : example_designs()) {
     const BatchPlan plan = make_batch_plan(design);
-    BatchRequest request;
+    robot::BatchRequest request;
     request.indices = true;
     int checked = 0;
     for (int trial = 0; trial < 60; ++trial) {
       const Matrix3d Q = test::random_orientation(angle, rng);
       for (const WorkingMode& mode : {WorkingMode{1, 1, 1}, WorkingMode{1, -1, 1}}) {
-        PoseResult fast;
+        robot::PoseResult fast;
         evaluate_pose(plan, Q, mode, request, fast);
         if (!inverse_kinematics(design, Q, mode).all_reachable()) {
-          EXPECT_EQ(fast.status, PoseStatus::unreachable);
+          EXPECT_EQ(fast.status, robot::PoseStatus::unreachable);
           continue;
         }
-        if (fast.status != PoseStatus::ok) {
+        if (fast.status != robot::PoseStatus::ok) {
           continue;  // a singular pose: covered below
         }
         ++checked;
@@ -50,7 +50,7 @@ TEST(Batch, FastKernelAgreesWithTheDenseEngineOnRandomPoses) {
         // The indices of the batch path against stiffness_indices() of the same K: the
         // compliance-based ones amplify a 1e-11 difference of K by its condition number, so they
         // are compared on one K, to rounding.
-        const StiffnessIndices indices = stiffness_indices(fast.K);
+        const engine::StiffnessIndices indices = engine::stiffness_indices(fast.K);
         EXPECT_NEAR(fast.worst_force_deflection / indices.worst_force_deflection, 1.0, 1e-12);
         EXPECT_NEAR(fast.worst_moment_deflection / indices.worst_moment_deflection, 1.0, 1e-12);
         EXPECT_TRUE(test::near_max_relative(fast.rotational_eigenvalues,
@@ -67,14 +67,14 @@ TEST(Batch, StatusesForUnreachableAndSingularPoses) {
   Design flat = example_designs()[0];
   flat.alpha1 = 90 * kDegree;  // 90/90/0/90: parallel-singular at home
   const BatchPlan plan = make_batch_plan(flat);
-  PoseResult result;
-  evaluate_pose(plan, Matrix3d::Identity(), {1, 1, 1}, BatchRequest{}, result);
-  EXPECT_EQ(result.status, PoseStatus::singular);
+  robot::PoseResult result;
+  evaluate_pose(plan, Matrix3d::Identity(), {1, 1, 1}, robot::BatchRequest{}, result);
+  EXPECT_EQ(result.status, robot::PoseStatus::singular);
   Design short_arcs = example_designs()[1];
   short_arcs.alpha1 = short_arcs.alpha2 = 30 * kDegree;
   evaluate_pose(make_batch_plan(short_arcs), orientation_from_zyx(0, 80 * kDegree, 0), {1, 1, 1},
-                BatchRequest{}, result);
-  EXPECT_EQ(result.status, PoseStatus::unreachable);
+                robot::BatchRequest{}, result);
+  EXPECT_EQ(result.status, robot::PoseStatus::unreachable);
 }
 
 TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
@@ -85,10 +85,10 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   for (int k = 0; k < 5000; ++k) {
     poses.push_back(test::draw_three(angle, rng));
   }
-  BatchRequest request;
+  robot::BatchRequest request;
   request.indices = true;
   request.conditioning = true;
-  std::vector<PoseResult> one, two, five;
+  std::vector<robot::PoseResult> one, two, five;
   evaluate_batch(plan, poses, {1, 1, 1}, request, 1, one);
   evaluate_batch(plan, poses, {1, 1, 1}, request, 2, two);
   evaluate_batch(plan, poses, {1, 1, 1}, request, 5, five);
@@ -99,11 +99,11 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
   for (std::size_t k = 0; k < poses.size(); ++k) {
     // The vectorised lanes of the batch against the scalar kernel of evaluate_pose(): the same
     // formulas, so equal to rounding (1e-13 relative; fused multiply-adds may differ).
-    PoseResult single;
+    robot::PoseResult single;
     evaluate_pose(plan, orientation_from_zyx(poses[k](0), poses[k](1), poses[k](2)), {1, 1, 1},
                   request, single);
     ASSERT_EQ(single.status, one[k].status) << k;
-    if (single.status == PoseStatus::ok) {
+    if (single.status == robot::PoseStatus::ok) {
       EXPECT_TRUE(test::near_max_relative(one[k].K, single.K, 1e-13));
       EXPECT_NEAR(single.theta[1], one[k].theta[1], 1e-13);
     }
@@ -116,7 +116,7 @@ TEST(Batch, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(std::memcmp(&one[k].conditioning, &five[k].conditioning, sizeof(double)), 0) << k;
     EXPECT_EQ(one[k].status, two[k].status);
     EXPECT_EQ(one[k].status, five[k].status);
-    ok += one[k].status == PoseStatus::ok ? 1 : 0;
+    ok += one[k].status == robot::PoseStatus::ok ? 1 : 0;
   }
   EXPECT_GT(ok, 1000);
 }
@@ -155,8 +155,8 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
     const int first_mode = sanitized ? sanitized_modes[design_number++ % 4] : 0;
     for (int bits = first_mode; bits < (sanitized ? first_mode + 1 : 8); ++bits) {
       const WorkingMode mode{bits & 1 ? -1 : 1, bits & 2 ? -1 : 1, bits & 4 ? -1 : 1};
-      std::vector<PoseResult> reference;
-      BatchRequest request;
+      std::vector<robot::PoseResult> reference;
+      robot::BatchRequest request;
       request.solver = engine::Solver::dense;
       request.indices = true;
       evaluate_batch(plan, poses, mode, request, 2, reference);
@@ -169,10 +169,10 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
           continue;
         }
         {
-          BatchRequest other;
+          robot::BatchRequest other;
           other.solver = solver;
           other.indices = indices;
-          std::vector<PoseResult> results;
+          std::vector<robot::PoseResult> results;
           evaluate_batch(plan, poses, mode, other, 2, results);
           ASSERT_EQ(results.size(), poses.size());
           for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -184,10 +184,10 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
           }
         }
       }
-      for (const PoseResult& r : reference) {
-        singular += r.status == PoseStatus::singular ? 1 : 0;
-        unreachable += r.status == PoseStatus::unreachable ? 1 : 0;
-        ok += r.status == PoseStatus::ok ? 1 : 0;
+      for (const robot::PoseResult& r : reference) {
+        singular += r.status == robot::PoseStatus::singular ? 1 : 0;
+        unreachable += r.status == robot::PoseStatus::unreachable ? 1 : 0;
+        ok += r.status == robot::PoseStatus::ok ? 1 : 0;
       }
     }
   }
@@ -204,10 +204,10 @@ TEST(Batch, StatusDoesNotDependOnSolverOrFieldsOnSpecialAngles) {
 TEST(Batch, RobotStiffnessAgreesWithBatchStatus) {
   const Design middle = example_designs()[2];
   const BatchPlan plan = make_batch_plan(middle);
-  PoseResult result;
-  BatchRequest request;
+  robot::PoseResult result;
+  robot::BatchRequest request;
   evaluate_pose(plan, Matrix3d::Identity(), default_mode(middle), request, result);
-  EXPECT_EQ(result.status, PoseStatus::singular);
+  EXPECT_EQ(result.status, robot::PoseStatus::singular);
   for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
     EXPECT_THROW(robot_stiffness(middle, Matrix3d::Identity(), default_mode(middle), solver),
                  SingularConfiguration);
@@ -232,13 +232,13 @@ TEST(Batch, WorkerExceptionsReachTheCaller) {
   }
   const BatchPlan plan = make_batch_plan(design);
   std::vector<Vector3d> poses(5000, Vector3d(0.1, 0.05, -0.02));
-  BatchRequest request;
+  robot::BatchRequest request;
   request.solver = engine::Solver::dense;
-  PoseResult one;
+  robot::PoseResult one;
   ASSERT_THROW(evaluate_pose(plan, orientation_from_zyx(0.1, 0.05, -0.02), default_mode(design),
                              request, one),
                InvalidInput);  // the premise: one pose throws
-  std::vector<PoseResult> results;
+  std::vector<robot::PoseResult> results;
   for (const int threads : {1, 2, 7}) {
     bool thrown = false;
     try {
@@ -264,16 +264,16 @@ TEST(Batch, IndicesAtAToolPointAgreeWithRigidBodyMotionUnderForcesThere) {
     for (int trial = 0; trial < 20; ++trial) {
       const Matrix3d Q = test::random_orientation(angle, rng);
       const Vector3d point = test::draw_three(coordinate, rng);
-      BatchRequest at_o, at_point;
+      robot::BatchRequest at_o, at_point;
       at_o.indices = at_point.indices = true;
       at_point.point = point;
-      PoseResult o, tool;
+      robot::PoseResult o, tool;
       evaluate_pose(plan, Q, default_mode(design), at_o, o);
       evaluate_pose(plan, Q, default_mode(design), at_point, tool);
-      if (o.status != PoseStatus::ok) {
+      if (o.status != robot::PoseStatus::ok) {
         continue;
       }
-      ASSERT_EQ(tool.status, PoseStatus::ok);
+      ASSERT_EQ(tool.status, robot::PoseStatus::ok);
       EXPECT_EQ(tool.K, o.K);  // K itself stays at O
       const Matrix6d C = o.K.inverse();
       const Vector3d p = Q * point;
@@ -292,10 +292,10 @@ TEST(Batch, IndicesAtAToolPointAgreeWithRigidBodyMotionUnderForcesThere) {
                   1e-9 * o.worst_moment_deflection);
       // The effective stiffnesses are bounded by the block eigenvalues (Schur complement:
       // C_rr^-1 = K_rr - K_rt K_tt^-1 K_tr <= K_rr), at O and at the point.
-      for (const PoseResult* r : {&o, &tool}) {
-        EXPECT_LE(find_pose_index("effective-rot-stiffness")->value(*r),
+      for (const robot::PoseResult* r : {&o, &tool}) {
+        EXPECT_LE(robot::find_pose_index("effective-rot-stiffness")->value(*r),
                   r->rotational_eigenvalues(0) * (1 + 1e-12));
-        EXPECT_LE(find_pose_index("effective-trans-stiffness")->value(*r),
+        EXPECT_LE(robot::find_pose_index("effective-trans-stiffness")->value(*r),
                   r->translational_eigenvalues(0) * (1 + 1e-12));
       }
       ++checked;
@@ -306,18 +306,18 @@ TEST(Batch, IndicesAtAToolPointAgreeWithRigidBodyMotionUnderForcesThere) {
 
 TEST(Batch, EveryPoseIndexHasAUnitAMeaningAndAUniqueName) {
   std::set<std::string> names;
-  for (const PoseIndex& index : pose_indices()) {
+  for (const robot::PoseIndex& index : robot::pose_indices()) {
     EXPECT_TRUE(names.insert(index.name).second) << index.name;
     EXPECT_GT(std::strlen(index.unit), 0u);
     EXPECT_GT(std::strlen(index.meaning), 10u);
-    EXPECT_EQ(find_pose_index(index.name), &index);
+    EXPECT_EQ(robot::find_pose_index(index.name), &index);
   }
-  EXPECT_EQ(find_pose_index("min-rot-stiffnes"), nullptr);
-  PoseResult r;
+  EXPECT_EQ(robot::find_pose_index("min-rot-stiffnes"), nullptr);
+  robot::PoseResult r;
   r.worst_moment_deflection = 0.25;
   r.worst_force_deflection = 0.002;
-  EXPECT_EQ(find_pose_index("effective-rot-stiffness")->value(r), 4.0);
-  EXPECT_EQ(find_pose_index("effective-trans-stiffness")->value(r), 500.0);
+  EXPECT_EQ(robot::find_pose_index("effective-rot-stiffness")->value(r), 4.0);
+  EXPECT_EQ(robot::find_pose_index("effective-trans-stiffness")->value(r), 500.0);
 }
 
 }  // namespace

@@ -94,7 +94,7 @@ TEST(Conditioning, AgreesWithFiniteDifferencesOfTheInverseKinematics) {
   int total = 0;
   for (const Design& design : designs_to_check()) {
     const BatchPlan plan = make_batch_plan(design);
-    BatchRequest request;
+    robot::BatchRequest request;
     request.indices = true;
     request.conditioning = true;
     int checked = 0;
@@ -102,9 +102,9 @@ TEST(Conditioning, AgreesWithFiniteDifferencesOfTheInverseKinematics) {
       const Matrix3d Q = test::random_orientation(angle, rng);
       WorkingMode mode = default_mode(design);
       mode[1] = trial % 2 == 0 ? 1 : -1;
-      PoseResult result;
+      robot::PoseResult result;
       evaluate_pose(plan, Q, mode, request, result);
-      if (result.status != PoseStatus::ok) {
+      if (result.status != robot::PoseStatus::ok) {
         continue;
       }
       const double expected =
@@ -131,14 +131,14 @@ TEST(Conditioning, IsInTheUnitIntervalAndTheSameForBothSolvers) {
     for (int trial = 0; trial < 80; ++trial) {
       const Matrix3d Q = test::random_orientation(angle, rng);
       const WorkingMode mode = default_mode(design);
-      BatchRequest fast, dense;
+      robot::BatchRequest fast, dense;
       fast.indices = dense.indices = true;
       dense.solver = engine::Solver::dense;
-      PoseResult f, d;
+      robot::PoseResult f, d;
       evaluate_pose(plan, Q, mode, fast, f);
       evaluate_pose(plan, Q, mode, dense, d);
       ASSERT_EQ(f.status, d.status) << design.name << " trial " << trial;
-      if (f.status == PoseStatus::unreachable) {
+      if (f.status == robot::PoseStatus::unreachable) {
         EXPECT_EQ(f.conditioning, 0.0);
         EXPECT_EQ(d.conditioning, 0.0);
         continue;
@@ -151,8 +151,8 @@ TEST(Conditioning, IsInTheUnitIntervalAndTheSameForBothSolvers) {
       max_difference = std::max(max_difference, std::abs(f.conditioning - d.conditioning));
       ++compared;
       // Not computed unless asked for.
-      PoseResult plain;
-      evaluate_pose(plan, Q, mode, BatchRequest{}, plain);
+      robot::PoseResult plain;
+      evaluate_pose(plan, Q, mode, robot::BatchRequest{}, plain);
       EXPECT_EQ(plain.conditioning, 0.0);
     }
     EXPECT_GT(compared, 10) << design.name;
@@ -171,23 +171,23 @@ TEST(Conditioning, IsZeroAtParallelSingularities) {
   for (const Design& design : {flat, middle}) {
     const BatchPlan plan = make_batch_plan(design);
     for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
-      BatchRequest request;
+      robot::BatchRequest request;
       request.indices = true;
       request.conditioning = true;
       request.solver = solver;
-      PoseResult result;
+      robot::PoseResult result;
       evaluate_pose(plan, Matrix3d::Identity(), default_mode(design), request, result);
-      EXPECT_EQ(result.status, PoseStatus::singular) << design.name;
+      EXPECT_EQ(result.status, robot::PoseStatus::singular) << design.name;
       EXPECT_LT(result.conditioning, 1e-9) << design.name << " " << engine::to_string(solver);
     }
     // Just off the singular pose the index is small but not zero (it is computed, not a default).
     // (A turn about y alone would not do for the middle-actuated design: it keeps the design's
     // mirror symmetry about the xz plane, and the pose stays singular.)
-    BatchRequest request;
+    robot::BatchRequest request;
     request.indices = true;
     request.conditioning = true;
     request.singularity_threshold = 0.0;
-    PoseResult near;
+    robot::PoseResult near;
     evaluate_pose(plan, orientation_from_zyx(1e-3, 2e-3, -1e-3), default_mode(design), request,
                   near);
     EXPECT_GT(near.conditioning, 1e-6) << design.name;
@@ -235,24 +235,24 @@ TEST(Conditioning, IsZeroAtASerialSingularity) {
   ASSERT_TRUE(inverse_kinematics(design, Q, mode).all_reachable());
   const BatchPlan plan = make_batch_plan(design);
   for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
-    BatchRequest request;
+    robot::BatchRequest request;
     request.indices = true;
     request.conditioning = true;
     request.solver = solver;
-    PoseResult result;
+    robot::PoseResult result;
     evaluate_pose(plan, Q, mode, request, result);
-    EXPECT_EQ(result.status, PoseStatus::singular);
+    EXPECT_EQ(result.status, robot::PoseStatus::singular);
     EXPECT_LT(result.conditioning, 1e-9) << engine::to_string(solver);
   }
-  BatchRequest request;
+  robot::BatchRequest request;
   request.indices = true;
   request.conditioning = true;
-  PoseResult fast;
+  robot::PoseResult fast;
   evaluate_pose(plan, Q, mode, request, fast);
   EXPECT_LT(fast.singularity.serial, 1e-9);  // the premise: a serial singularity
   // Inside the reach the index grows from 0 with det[u_i, w_i, v_i] (~ sqrt of the distance to
   // the edge): computed, not a default.
-  PoseResult inside;
+  robot::PoseResult inside;
   evaluate_pose(plan, orientation_from_zyx(0.0, lo - 1e-6, 0.0), mode, request, inside);
   EXPECT_GT(inside.conditioning, 1e-5);
   EXPECT_LT(inside.conditioning, 1e-2);
@@ -277,13 +277,13 @@ TEST(Conditioning, SymmetricDesignsAtHome) {
     const double in_plane = std::sqrt(1.5) * std::hypot(r.x(), r.y());
     const double axial = std::sqrt(3.0) * std::abs(r.z());
     const double expected = std::min(in_plane, axial) / std::max(in_plane, axial);
-    BatchRequest request;
+    robot::BatchRequest request;
     request.indices = true;
     request.conditioning = true;
-    PoseResult result;
+    robot::PoseResult result;
     evaluate_pose(make_batch_plan(design), Matrix3d::Identity(), default_mode(design), request,
                   result);
-    ASSERT_EQ(result.status, PoseStatus::ok) << design.name;
+    ASSERT_EQ(result.status, robot::PoseStatus::ok) << design.name;
     EXPECT_NEAR(result.conditioning, expected, 1e-12) << design.name;
     EXPECT_LT(result.conditioning, 0.99) << design.name;
     RecordProperty("home_" + design.name, std::to_string(result.conditioning));
@@ -308,13 +308,13 @@ TEST(Conditioning, IsOneAtTheAgileEyesIsotropicPose) {
   const BatchPlan plan = make_batch_plan(agile);
   for (const WorkingMode& mode : {WorkingMode{1, 1, 1}, WorkingMode{-1, 1, -1}}) {
     for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
-      BatchRequest request;
+      robot::BatchRequest request;
       request.indices = true;
       request.conditioning = true;
       request.solver = solver;
-      PoseResult result;
+      robot::PoseResult result;
       evaluate_pose(plan, Q, mode, request, result);
-      ASSERT_NE(result.status, PoseStatus::unreachable);
+      ASSERT_NE(result.status, robot::PoseStatus::unreachable);
       EXPECT_NEAR(result.conditioning, 1.0, 1e-12) << to_string(mode);
     }
   }
@@ -332,15 +332,15 @@ TEST(Conditioning, BatchEqualsSinglePoseBitForBit) {
   poses.emplace_back(0.0, 0.0, 0.0);  // singular for middle-actuated
   for (const Design& design : designs_to_check()) {
     const BatchPlan plan = make_batch_plan(design);
-    BatchRequest request;
+    robot::BatchRequest request;
     request.indices = true;
     request.conditioning = true;
-    std::vector<PoseResult> one, three;
+    std::vector<robot::PoseResult> one, three;
     evaluate_batch(plan, poses, default_mode(design), request, 1, one);
     evaluate_batch(plan, poses, default_mode(design), request, 3, three);
     int filled = 0;
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      PoseResult single;
+      robot::PoseResult single;
       evaluate_pose(plan, orientation_from_zyx(poses[k](0), poses[k](1), poses[k](2)),
                     default_mode(design), request, single);
       ASSERT_EQ(single.status, one[k].status) << design.name << " " << k;
@@ -355,14 +355,14 @@ TEST(Conditioning, BatchEqualsSinglePoseBitForBit) {
 }
 
 TEST(Conditioning, IsInTheIndexTableAfterTheSingularityMeasures) {
-  const std::vector<PoseIndex>& table = pose_indices();
-  const PoseIndex* index = find_pose_index("conditioning");
+  const std::vector<robot::PoseIndex>& table = robot::pose_indices();
+  const robot::PoseIndex* index = robot::find_pose_index("conditioning");
   ASSERT_NE(index, nullptr);
   ASSERT_GT(index - table.data(), 0);
   EXPECT_STREQ((index - 1)->name, "parallel-singularity");
   EXPECT_STREQ(index->unit, "-");
   EXPECT_TRUE(index->needs_indices);
-  PoseResult r;
+  robot::PoseResult r;
   r.conditioning = 0.25;
   EXPECT_EQ(index->value(r), 0.25);
 }

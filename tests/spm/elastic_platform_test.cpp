@@ -123,14 +123,14 @@ TEST(ElasticPlatform, BatchUsesTheStructureModel) {
   const std::vector<Vector3d> zyx{Vector3d(0, 0, 0), Vector3d(0.2, 0.1, -0.1),
                                   Vector3d(-0.3, 0.2, 0.25)};
   for (const engine::Solver solver : {engine::Solver::fast, engine::Solver::dense}) {
-    BatchRequest request;
+    robot::BatchRequest request;
     request.solver = solver;
     request.indices = true;
-    std::vector<PoseResult> results;
+    std::vector<robot::PoseResult> results;
     evaluate_batch(plan, zyx, default_mode(design), request, 2, results);
     ASSERT_EQ(results.size(), zyx.size());
     for (std::size_t k = 0; k < zyx.size(); ++k) {
-      ASSERT_EQ(results[k].status, PoseStatus::ok) << k;
+      ASSERT_EQ(results[k].status, robot::PoseStatus::ok) << k;
       const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
       EXPECT_LT(relative_difference(results[k].K, stiffness(design, Q)), 1e-12) << k;
       EXPECT_GT(results[k].rotational_eigenvalues(0), 0.0);
@@ -147,17 +147,17 @@ TEST(ElasticPlatform, BatchResultsDoNotDependOnReuseOrThreads) {
   for (int k = 0; k < 24; ++k) {
     zyx.emplace_back(0.3 * std::sin(1.3 * k), 0.25 * std::cos(0.7 * k), 0.2 * std::sin(2.1 * k));
   }
-  BatchRequest request;
-  std::vector<PoseResult> one, two;
+  robot::BatchRequest request;
+  std::vector<robot::PoseResult> one, two;
   evaluate_batch(plan, zyx, default_mode(design), request, 1, one);
   evaluate_batch(plan, zyx, default_mode(design), request, 2, two);
   std::vector<Vector3d> reversed(zyx.rbegin(), zyx.rend());
-  std::vector<PoseResult> backwards;
+  std::vector<robot::PoseResult> backwards;
   evaluate_batch(plan, reversed, default_mode(design), request, 1, backwards);
   int ok = 0;
   for (std::size_t k = 0; k < zyx.size(); ++k) {
     ASSERT_EQ(one[k].status, two[k].status) << k;
-    if (one[k].status != PoseStatus::ok) {
+    if (one[k].status != robot::PoseStatus::ok) {
       continue;
     }
     ++ok;
@@ -182,19 +182,19 @@ TEST(ElasticPlatform, BatchReuseAcrossDesignsIsExact) {
   Design c = elastic_design();
   c.actuation.assign(c.legs, Actuation::middle);
   const std::vector<Vector3d> zyx{Vector3d(0.1, 0.05, -0.02), Vector3d(-0.2, 0.1, 0.15)};
-  BatchRequest request;
+  robot::BatchRequest request;
   request.solver = engine::Solver::dense;
   const auto run = [&](const Design& design) {
-    std::vector<PoseResult> results;
+    std::vector<robot::PoseResult> results;
     evaluate_batch(make_batch_plan(design), zyx, default_mode(design), request, 1, results);
     return results;
   };
   for (const Design* design : std::vector<const Design*>{&a, &b, &c, &a, &c, &b}) {
-    const std::vector<PoseResult> results = run(*design);
+    const std::vector<robot::PoseResult> results = run(*design);
     for (std::size_t k = 0; k < zyx.size(); ++k) {
       const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
       const InverseKinematics ik = inverse_kinematics(*design, Q, default_mode(*design));
-      if (results[k].status != PoseStatus::ok) {
+      if (results[k].status != robot::PoseStatus::ok) {
         continue;  // (middle actuation may be singular here; the others are checked)
       }
       EXPECT_TRUE(results[k].K == elastic_platform_stiffness(*design, Q, ik.theta)) << k;

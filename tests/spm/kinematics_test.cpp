@@ -355,7 +355,8 @@ TEST(SpmKinematics, SingularityMeasures) {
   // its copies at 120 deg have det = (3 sqrt(3) / 2) c^2 s = sqrt(2) / 2.
   const Design agile = angles_only(90, 90, 54.7356103, 54.7356103);
   const auto ik = inverse_kinematics(agile, Matrix3d::Identity(), default_mode(agile));
-  const SingularityMeasures home = singularity_measures(agile, Matrix3d::Identity(), ik.theta);
+  const robot::SingularityMeasures home =
+      singularity_measures(agile, Matrix3d::Identity(), ik.theta);
   EXPECT_NEAR(home.serial, 2.0 * std::sqrt(2.0) / 3.0, 1e-9);
   EXPECT_NEAR(home.parallel, std::sqrt(2.0) / 2.0, 1e-9);
   // alpha1 = alpha2 = beta2 = 90, beta1 = 0 is parallel-singular at home (issue 3).

@@ -164,7 +164,7 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
   if (!sanitized) {
     zyx.push_back(Vector3d::Zero());
   }
-  BatchRequest request;
+  robot::BatchRequest request;
   request.point = design.tool_point;
   request.large_displacement = true;
   request.link_segments = sanitized ? 1 : 4;
@@ -173,13 +173,13 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
   const auto run = [&](double force) {
     request.wrench = Vector6d::Zero();
     request.wrench(0) = force;
-    std::vector<PoseResult> results;
+    std::vector<robot::PoseResult> results;
     evaluate_batch(plan, zyx, default_mode(design), request, 2, results);
     return results;
   };
-  const std::vector<PoseResult> results = run(3.0);
+  const std::vector<robot::PoseResult> results = run(3.0);
   for (std::size_t k = 0; k < zyx.size(); ++k) {
-    ASSERT_EQ(results[k].status, PoseStatus::ok);
+    ASSERT_EQ(results[k].status, robot::PoseStatus::ok);
     const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
     const RobotStiffness linear =
         robot_stiffness(design, Q, default_mode(design), engine::Solver::dense, 1e-6);
@@ -199,7 +199,7 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
     EXPECT_GT(results[k].linear_error, 0.02);  // 3 N at the handle: a few percent
   }
   if (!sanitized) {
-    const std::vector<PoseResult> half = run(1.5);
+    const std::vector<robot::PoseResult> half = run(1.5);
     for (std::size_t k = 0; k < zyx.size(); ++k) {
       EXPECT_NEAR(results[k].linear_error / half[k].linear_error, 2.0, 0.1);
     }
@@ -213,9 +213,9 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
       const Matrix3d Q = orientation_from_zyx(zyx[k](0), zyx[k](1), zyx[k](2));
       request.wrench = Vector6d::Zero();
       request.wrench.head<3>() = 20.0 * Q.col(2);
-      std::vector<PoseResult> axial;
+      std::vector<robot::PoseResult> axial;
       evaluate_batch(plan, {zyx[k]}, default_mode(design), request, 1, axial);
-      ASSERT_EQ(axial[0].status, PoseStatus::ok);
+      ASSERT_EQ(axial[0].status, robot::PoseStatus::ok);
       RobotStructureOptions options;
       options.link_segments = request.link_segments;
       options.output_point = design.tool_point;
@@ -235,9 +235,9 @@ TEST(RobotNonlinear, LargeDisplacementIndicesThroughTheBatch) {
   request.point = Vector3d::Zero();
   request.wrench << 20.0, 0.0, 0.0, 0.0, 2.4, 0.0;
   request.link_segments = 1;
-  std::vector<PoseResult> past;
+  std::vector<robot::PoseResult> past;
   evaluate_batch(plan, {Vector3d::Zero()}, default_mode(design), request, 1, past);
-  EXPECT_EQ(past[0].status, PoseStatus::limit_point);
+  EXPECT_EQ(past[0].status, robot::PoseStatus::limit_point);
   EXPECT_EQ(to_string(past[0].status), "limit-point");
   EXPECT_FALSE(robot::index_defined(*robot::find_pose_index("loaded-deflection"), past[0].status));
   EXPECT_TRUE(robot::index_defined(*robot::find_pose_index("critical-load"), past[0].status));
@@ -279,7 +279,7 @@ DirectSolve solve_directly(const Design& design, const Vector3d& zyx, const Vect
 TEST(RobotNonlinear, CriticalAndLinearValidLoadsAgreeWithDirectSolves) {
   const Design design = io::load_design(test::kExamples + "wrist-rehab.yaml");
   const int segments = test::sanitized() ? 1 : 4;
-  BatchRequest request;
+  robot::BatchRequest request;
   request.point = design.tool_point;
   request.link_segments = segments;
   for (const char* name : {"critical-load", "linear-valid-load"}) {
@@ -288,10 +288,10 @@ TEST(RobotNonlinear, CriticalAndLinearValidLoadsAgreeWithDirectSolves) {
   request.wrench << 0.0, 0.0, -20.0, 0.0, 0.0, 0.0;
   // Y = -20 deg (extension): the map's limit there is about 15 N, its linear validity 1.8 N.
   const Vector3d home(0.0, -20.0 * kDegree, 0.0);
-  std::vector<PoseResult> results;
+  std::vector<robot::PoseResult> results;
   evaluate_batch(make_batch_plan(design), {home}, default_mode(design), request, 1, results);
-  const PoseResult& r = results[0];
-  ASSERT_EQ(r.status, PoseStatus::limit_point);
+  const robot::PoseResult& r = results[0];
+  ASSERT_EQ(r.status, robot::PoseStatus::limit_point);
   EXPECT_EQ(r.critical_load_bounded, 0.0);
   ASSERT_GT(r.critical_load, 1.0);
   ASSERT_LT(r.critical_load, 20.0);
@@ -321,7 +321,7 @@ TEST(RobotNonlinear, CriticalAndLinearValidLoadsAgreeWithDirectSolves) {
   EXPECT_GT(above.linear_error, request.linear_tolerance);
   // A tolerance twice as wide lets the linear model go further.
   request.linear_tolerance = 0.1;
-  std::vector<PoseResult> wider;
+  std::vector<robot::PoseResult> wider;
   evaluate_batch(make_batch_plan(design), {home}, default_mode(design), request, 1, wider);
   EXPECT_GT(wider[0].linear_valid_load, r.linear_valid_load);
   EXPECT_EQ(wider[0].critical_load, r.critical_load);
@@ -332,18 +332,18 @@ TEST(RobotNonlinear, CriticalAndLinearValidLoadsAgreeWithDirectSolves) {
 // same loaded-deflection as without the load limits (the wrench is a step's end of both paths).
 TEST(RobotNonlinear, CriticalLoadIsTheCapWhenNoLimitIsMet) {
   const Design design = io::load_design(test::kExamples + "wrist-rehab.yaml");
-  BatchRequest request;
+  robot::BatchRequest request;
   request.point = design.tool_point;
   request.link_segments = test::sanitized() ? 1 : 4;
   robot::request_index(request, *robot::find_pose_index("loaded-deflection"));
   request.wrench << 0.0, 0.0, -0.02, 0.0, 0.0, 0.0;
   const BatchPlan plan = make_batch_plan(design);
-  std::vector<PoseResult> plain, limits;
+  std::vector<robot::PoseResult> plain, limits;
   const std::vector<Vector3d> zyx{Vector3d(0.2, -0.1, 0.15)};
   evaluate_batch(plan, zyx, default_mode(design), request, 1, plain);
   robot::request_index(request, *robot::find_pose_index("critical-load"));
   evaluate_batch(plan, zyx, default_mode(design), request, 1, limits);
-  ASSERT_EQ(limits[0].status, PoseStatus::ok);
+  ASSERT_EQ(limits[0].status, robot::PoseStatus::ok);
   EXPECT_EQ(limits[0].critical_load_bounded, 1.0);
   EXPECT_DOUBLE_EQ(limits[0].critical_load, robot::kLoadFactorCap * 0.02);
   EXPECT_EQ(limits[0].loaded_deflection, plain[0].loaded_deflection);

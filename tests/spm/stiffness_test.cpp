@@ -77,7 +77,7 @@ TEST(SpmStiffness, LegsHaveRankFourWithPassiveNullSpace) {
         EXPECT_LT((projected - twist).norm(), 1e-8);
       }
     }
-    EXPECT_EQ(stiffness_rank(result.K), 6);
+    EXPECT_EQ(engine::stiffness_rank(result.K), 6);
     EXPECT_LT((result.K - result.K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * result.K.norm());
     Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(result.K);
     EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
@@ -169,7 +169,7 @@ TEST(SpmStiffness, IndicesMatchTheirDefinitions) {
   const Matrix6d K = robot_stiffness(design, orientation_from_zyx(0.1, 0.2, -0.1),
                                      default_mode(design), engine::Solver::fast)
                          .K;
-  const StiffnessIndices indices = stiffness_indices(K);
+  const engine::StiffnessIndices indices = engine::stiffness_indices(K);
   const Matrix6d C = K.inverse();
   double worst_force = 0.0, worst_moment = 0.0;
   std::mt19937 rng(1);
@@ -189,7 +189,7 @@ TEST(SpmStiffness, IndicesMatchTheirDefinitions) {
     EXPECT_NEAR(d.dot(K.topLeftCorner<3, 3>() * d), indices.translational_eigenvalues(k),
                 1e-9 * indices.translational_eigenvalues(2));
   }
-  EXPECT_THROW(stiffness_indices(Matrix6d::Zero()), SingularConfiguration);
+  EXPECT_THROW(engine::stiffness_indices(Matrix6d::Zero()), SingularConfiguration);
 }
 
 TEST(SpmStiffness, ThreeFoldSymmetry) {

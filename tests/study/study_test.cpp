@@ -286,7 +286,7 @@ TEST(Evaluation, ClearanceIsTheWorkspaceMinimumOfTheLinkClearance) {
     if (!ik.all_reachable()) {
       continue;
     }
-    const spm::SingularityMeasures m = spm::singularity_measures(d, Q, ik.theta);
+    const robot::SingularityMeasures m = spm::singularity_measures(d, Q, ik.theta);
     if (m.serial < 1e-6 || m.parallel < 1e-6) {
       continue;
     }

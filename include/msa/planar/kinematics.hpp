@@ -136,8 +136,7 @@ Matrix3d velocity_jacobian(const Design& design, const Pose& pose, const Inverse
 ///    the three transmission lines are concurrent or parallel (A singular); 3 sqrt(3) / 2 is the
 ///    largest value, lines tangent to the platform circle at 120 deg.
 /// (The engine's pair, msa/robot/pose_result.hpp, which every robot's pose results share.)
-using robot::SingularityMeasures;
-SingularityMeasures singularity_measures(const Design& design, const Pose& pose,
-                                         const InverseKinematics& ik);
+robot::SingularityMeasures singularity_measures(const Design& design, const Pose& pose,
+                                                const InverseKinematics& ik);
 
 }  // namespace msa::planar

@@ -42,7 +42,7 @@ enum class LegDetail { ranks, none };
 struct RobotStiffness {
   InverseKinematics ik;
   Vector3d actuated = Vector3d::Zero();  ///< actuated angles, rad
-  SingularityMeasures measures;
+  robot::SingularityMeasures measures;
   Matrix6d K = Matrix6d::Zero();  ///< K_C = sum of the legs' K at P, base axes, SI
   std::array<LegStiffness, kLegs> legs;
 };
@@ -67,8 +67,5 @@ Matrix3d out_of_plane_block(const Matrix6d& K);
 /// as E -> infinity (docs/planar-3rrr.md, section 6).
 Matrix3d actuator_only_stiffness(const Design& design, const Pose& pose,
                                  const InverseKinematics& ik);
-
-/// Numerical rank of a stiffness matrix (the engine's, msa/engine/stiffness_matrix.hpp).
-using engine::stiffness_rank;
 
 }  // namespace msa::planar

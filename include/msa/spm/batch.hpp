@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "msa/engine/stiffness.hpp"
+#include "msa/robot/pose_indices.hpp"  // the index table of PoseResults (PoseIndex, pose_indices())
 #include "msa/robot/pose_result.hpp"
-#include "msa/spm/indices.hpp"  // the index table of PoseResults (PoseIndex, pose_indices())
 #include "msa/spm/stiffness.hpp"
 
 namespace msa::spm {
@@ -49,27 +49,15 @@ struct BatchPlan {
 /// Throws InvalidInput for more than kMaxBatchLegs legs.
 BatchPlan make_batch_plan(const Design& design);
 
-// The pose results every robot shares (msa/robot/pose_result.hpp), under the spherical robot's
-// names.
-using engine::to_string;
-using robot::BatchRequest;
-using robot::kBelowCutCode;
-using robot::kLoadFactorCap;
-using robot::kLoadLimitTolerance;
-using robot::pose_statuses;
-using robot::PoseResult;
-using robot::PoseStatus;
-using robot::to_string;
-
 /// One pose: orientation Q, working mode (one sign per leg). No heap allocation for Solver::fast.
 void evaluate_pose(const BatchPlan& plan, const Matrix3d& Q, const WorkingMode& mode,
-                   const BatchRequest& request, PoseResult& result);
+                   const robot::BatchRequest& request, robot::PoseResult& result);
 
 /// Many poses given as Z-Y-X Euler angles (rad). `threads` <= 0 means all hardware threads.
 /// `progress`, if set, is called from the calling thread with the number of poses done.
 void evaluate_batch(const BatchPlan& plan, const std::vector<Vector3d>& zyx,
-                    const WorkingMode& mode, const BatchRequest& request, int threads,
-                    std::vector<PoseResult>& results,
+                    const WorkingMode& mode, const robot::BatchRequest& request, int threads,
+                    std::vector<robot::PoseResult>& results,
                     const std::function<void(std::size_t)>& progress = {});
 
 }  // namespace msa::spm

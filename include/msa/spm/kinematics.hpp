@@ -134,8 +134,7 @@ inline Actuation leg_actuation(const Design& design, int leg) {
 /// min_i |det[u_i, w_i, v_i]|; parallel = |det of the normalised rows n_i of A|
 /// (actuation_normal: they follow each leg's actuation; 3 legs; for other leg counts the smallest
 /// singular value of the stacked normalised rows). Both 0 at a singularity.
-using robot::SingularityMeasures;
-SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
-                                         const std::vector<double>& theta);
+robot::SingularityMeasures singularity_measures(const Design& design, const Matrix3d& Q,
+                                                const std::vector<double>& theta);
 
 }  // namespace msa::spm

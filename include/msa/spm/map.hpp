@@ -12,11 +12,6 @@
 
 namespace msa::spm {
 
-/// The grids of the engine (msa/robot/pose_grid.hpp) over the Euler angles z, y, x (deg).
-using robot::grid_cell;
-using robot::grid_cells;
-using robot::GridAxis;
-
 /// Named grids over the platform's Euler angles for the wrist, assuming the forearm along the
 /// platform's z axis: pronation/supination about z, flexion/extension about y, radial/ulnar
 /// deviation about x. Ranges: normal active ranges of motion, AAOS (Greene and Heckman, The
@@ -27,6 +22,6 @@ const std::vector<std::pair<std::string, std::string>>& wrist_presets();
 /// robot::parse_grid over the Euler angles z, y, x (deg, io::euler_pose_columns) with the wrist
 /// presets: "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]" or a preset name. Throws InvalidInput naming
 /// --grid.
-std::vector<GridAxis> parse_grid(const std::string& spec);
+std::vector<robot::GridAxis> parse_grid(const std::string& spec);
 
 }  // namespace msa::spm

@@ -93,13 +93,6 @@ RobotStiffness robot_stiffness_from_legs(
     const Design& design, const Matrix3d& Q, const WorkingMode& mode, double singularity_threshold,
     const std::function<Matrix6d(int leg, double theta)>& leg_stiffness);
 
-/// The robot-independent readings of K_C (indices, rank, null space, deflection): the engine's
-/// (msa/engine/stiffness_matrix.hpp), under the names this robot's callers use.
-using engine::stiffness_indices;
-using engine::stiffness_null_space;
-using engine::stiffness_rank;
-using engine::StiffnessIndices;
-
 /// Platform deflection at O under wrench W (F; M) at O: dt = K_C^-1 W (m, rad) (the engine's
 /// output_deflection). Throws SingularConfiguration if K_C is not positive definite.
 inline Vector6d platform_deflection(const Matrix6d& K, const Vector6d& wrench) {
