@@ -473,6 +473,11 @@ void bind_spherical_batch(py::module_& m) {
       },
       "[(name, unit, meaning)] of every index of map, batch and studies.");
   m.def(
+      "pose_coordinates",
+      [](const spm::Design&) { return coordinates_list(io::euler_pose_columns()); },
+      py::arg("design"),
+      "[(name, unit)] of the design's pose coordinates, the order of batch's pose columns.");
+  m.def(
       "pose_index_table",
       [] {
         py::list out;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "msa/errors.hpp"
+#include "msa/robot/pose_grid.hpp"
 #include "msa/robot/pose_result.hpp"
 #include "msa/sys/text.hpp"
 #include "msa/types.hpp"
@@ -110,6 +111,17 @@ inline double threshold_of(py::handle value) {
     throw InvalidInput("singularity_threshold", what, format_value(threshold));
   }
   return threshold;
+}
+
+/// [(name, unit)] of a robot's pose coordinates, in the order of its poses' columns (what
+/// `_core.pose_coordinates(design)` gives for each robot's design class).
+inline py::list coordinates_list(const robot::PoseCoordinates& coordinates) {
+  py::list out;
+  for (int k = 0; k < coordinates.count; ++k) {
+    const auto c = static_cast<std::size_t>(k);
+    out.append(py::make_tuple(coordinates.names[c], coordinates.units[c]));
+  }
+  return out;
 }
 
 inline py::array_t<double> matrix(const Matrix6d& K) {

@@ -101,6 +101,10 @@ void bind_planar(py::module_& m) {
       });
 
   m.def(
+      "pose_coordinates",
+      [](const planar::Design&) { return coordinates_list(planar::pose_coordinates()); },
+      py::arg("design"));
+  m.def(
       "ik",
       [](const planar::Design& d, const py::object& pose, const py::object& mode) {
         const planar::InverseKinematics ik =

@@ -122,9 +122,10 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     extra = {} if isinstance(design, PlanarDesign) else {"linear_tolerance": linear_tolerance}
     result = _core.batch(design, poses, mode, solver, threads, indices, wrench,
                          singularity_threshold, point, fields, wrench_frame=wrench_frame, **extra)
-    # The poses as _core read them (validated there: an (N, 3) array of finite numbers).
-    pose_array = _np.asarray(poses, dtype=float).reshape(-1, 3)
-    names = ("x", "y", "phi") if isinstance(design, PlanarDesign) else ("z", "y", "x")
+    # The poses as _core read them (validated there: an (N, C) array of finite numbers, C the
+    # design's pose coordinates: z, y, x; x, y, phi).
+    names = tuple(name for name, _ in _core.pose_coordinates(design))
+    pose_array = _np.asarray(poses, dtype=float).reshape(-1, len(names))
     columns = {name: pose_array[:, k] for k, name in enumerate(names)}
     columns["status"] = status_categorical(result.pop("status_code"))
     arrays = {}

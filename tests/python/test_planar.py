@@ -223,3 +223,17 @@ def test_the_home_marker_is_drawn_only_where_the_grid_holds_home(tmp_path, monke
     labels, crosses = home_labels("0,0,0")
     assert labels == ["home (all coordinates 0)"] and len(crosses) == 1
     assert list(crosses[0].get_xdata()) == [0] and list(crosses[0].get_ydata()) == [0]
+
+
+def test_pose_coordinates_name_each_robots_batch_columns():
+    # One binding per design class (the robot's PoseCoordinates): batch's pose columns follow it.
+    design = planar()
+    spherical = msa.Design.from_yaml(os.path.join(EXAMPLES, "wrist-rehab.yaml"))
+    assert msa._core.pose_coordinates(spherical) == [("z", "deg"), ("y", "deg"), ("x", "deg")]
+    assert msa._core.pose_coordinates(design) == [("x", "m"), ("y", "m"), ("phi", "deg")]
+    frame, _ = msa.batch(design, [[0.0, 0.0, 0.0], [0.01, -0.02, 5.0]], fields=["theta"])
+    assert list(frame.columns[:4]) == ["x", "y", "phi", "status"]
+    assert frame["phi"].tolist() == [0.0, 5.0]
+    frame, _ = msa.batch(spherical, [[0.0, 10.0, -5.0]], fields=["theta"])
+    assert list(frame.columns[:4]) == ["z", "y", "x", "status"]
+    assert frame["x"].tolist() == [-5.0]
