@@ -432,8 +432,9 @@ void add_compare_command(CLI::App& app, Runner& runner) {
                    "header x,y,phi")
       ->required();
   command->add_option("--at", options->at,
-                      "the fixed Euler angles Z,Y,X of a grid (deg); X,Y,PHI (m, m, deg) for "
-                      "planar-3rrr designs");
+                      "the fixed Euler angles Z,Y,X of a grid (deg, default 0,0,0); X,Y,PHI (m, m, "
+                      "deg) for planar-3rrr designs; another robot's pose coordinates, in its "
+                      "order");
   command->add_option("--index", options->index, "one or more of " + index_help());
   command->add_option("--mode", options->mode, "working mode (default all +)");
   command->add_flag("--modes", options->modes, "every working mode");

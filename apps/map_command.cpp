@@ -359,7 +359,8 @@ void add_map_command(CLI::App& app, Runner& runner) {
       ->required();
   command->add_option("--at", options->at,
                       "the fixed Euler angles Z,Y,X (deg, default 0,0,0); for a planar-3rrr "
-                      "design the fixed X,Y,PHI (m, m, deg)");
+                      "design the fixed X,Y,PHI (m, m, deg); for another robot all its pose "
+                      "coordinates, in its order");
   command->add_option("--index", options->index, "one or more of " + index_help())->required();
   command->add_option("--wrench", options->wrench,
                       "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m), in the axes of --wrench-frame");
