@@ -69,7 +69,7 @@ endif()
 # Install and export so that find_package(msa) works for consumers.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/msa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_planar msa_planar_io msa EXPORT msaTargets
+install(TARGETS msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_planar msa_planar_io msa_parallel msa_parallel_io msa EXPORT msaTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -21,6 +21,7 @@ add_library(msa_cli STATIC
   robots.cpp
   spherical_commands.cpp
   planar_commands.cpp
+  parallel_commands.cpp
 )
 target_include_directories(msa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msa_cli PUBLIC msa::msa CLI11::CLI11 nlohmann_json::nlohmann_json

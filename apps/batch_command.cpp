@@ -107,7 +107,7 @@ std::vector<std::pair<std::string, std::string>> columns(const PoseSpace& space,
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 1; i <= legs; ++i) {
-        out.emplace_back("theta" + std::to_string(i), "deg");
+        out.emplace_back("theta" + std::to_string(i), actuator_unit(space.actuator_units, i - 1));
       }
     } else if (field.kind == Field::Kind::K) {
       for (int r = 1; r <= 6; ++r) {
@@ -168,7 +168,8 @@ void append_double(std::string& out, double value) {
 // columns as numbers, NaN when empty. Returns the index of a passed-through column that is not a
 // number, or -1.
 int format_record(std::string& out, const robot::Pose& pose, const robot::PoseResult& r,
-                  const std::vector<Field>& fields, int legs, const std::string* extra) {
+                  const std::vector<Field>& fields, int legs, const std::string* extra,
+                  const std::vector<std::string>& units) {
   for (int k = 0; k < pose.size(); ++k) {
     append_double(out, pose(k));
   }
@@ -178,7 +179,7 @@ int format_record(std::string& out, const robot::Pose& pose, const robot::PoseRe
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 0; i < legs; ++i) {
-        append_double(out, ok ? spm::wrap_angle(r.theta[i]) / kDegree + 0.0 : nan);
+        append_double(out, ok ? actuator_as_written(units, i, r.theta[i]) : nan);
       }
     } else if (field.kind == Field::Kind::K) {
       for (int row = 0; row < 6; ++row) {
@@ -223,7 +224,8 @@ int format_record(std::string& out, const robot::Pose& pose, const robot::PoseRe
 }
 
 void format_row(std::string& out, const robot::Pose& pose, const robot::PoseResult& r,
-                const std::vector<Field>& fields, int legs, const std::string* extra) {
+                const std::vector<Field>& fields, int legs, const std::string* extra,
+                const std::vector<std::string>& units) {
   for (int k = 0; k < pose.size(); ++k) {
     append_number(out, pose(k));
     out += ',';
@@ -239,7 +241,7 @@ void format_row(std::string& out, const robot::Pose& pose, const robot::PoseResu
   for (const Field& field : fields) {
     if (field.kind == Field::Kind::theta) {
       for (int i = 0; i < legs; ++i) {
-        value(spm::wrap_angle(r.theta[i]) / kDegree + 0.0, ok);
+        value(actuator_as_written(units, i, r.theta[i]), ok);
       }
     } else if (field.kind == Field::Kind::K) {
       for (int row = 0; row < 6; ++row) {
@@ -312,6 +314,7 @@ void refuse_npy_stream(const std::string& out) {
 struct ChunkFormat {
   const std::vector<Field>& fields;
   int legs;
+  const std::vector<std::string>& actuator_units;  ///< PoseSpace::actuator_units
   bool npy;
   const std::string& source;
   const std::vector<std::string>& extra_columns;
@@ -339,9 +342,10 @@ void format_chunk(const ChunkFormat& format, const std::vector<robot::Pose>& pos
       check_row_finite(results[k], format.fields, format.legs);
       const std::string* extra = pass_through ? &extras[k] : nullptr;
       if (!format.npy) {
-        format_row(blocks[t], poses[k], results[k], format.fields, format.legs, extra);
+        format_row(blocks[t], poses[k], results[k], format.fields, format.legs, extra,
+                   format.actuator_units);
       } else if (const int bad = format_record(blocks[t], poses[k], results[k], format.fields,
-                                               format.legs, extra);
+                                               format.legs, extra, format.actuator_units);
                  bad >= 0) {
         std::string value = *extra;
         for (int c = 0; c < bad; ++c) {
@@ -521,7 +525,8 @@ int run_batch(const BatchOptions& options) {
   std::vector<std::string> extras;
   const std::string source = options.poses == "-" ? "<stdin>" : options.poses;
   const auto output_columns = columns(space, fields, request);
-  const ChunkFormat format{fields, space.legs, npy, source, reader.extra_columns()};
+  const ChunkFormat format{fields, space.legs, space.actuator_units,
+                           npy,    source,     reader.extra_columns()};
   std::vector<std::string> blocks(workers);
   std::map<std::string, std::size_t> counts;
   std::size_t total = 0;

@@ -1,9 +1,11 @@
 // The robot families and the dispatch of the pose commands (apps/robots.hpp).
 #include "robots.hpp"
 
+#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/input_file.hpp"
 #include "msa/io/mechanism_yaml.hpp"
+#include "msa/spm/kinematics.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::cli {
@@ -13,6 +15,7 @@ const std::vector<RobotFamily>& robot_families() {
   static const std::vector<RobotFamily> families = {
       {kDefaultRobot, spherical_commands()},
       {"planar-3rrr", planar_commands()},
+      {"parallel", parallel_commands()},
   };
   return families;
 }
@@ -107,10 +110,23 @@ void require_spherical_design(const std::string& path) {
   }
 }
 
+const char* actuator_unit(const std::vector<std::string>& units, int joint) {
+  const auto k = static_cast<std::size_t>(joint);
+  return k < units.size() && units[k] == "m" ? "m" : "deg";
+}
+
+double actuator_as_written(const std::vector<std::string>& units, int joint, double si) {
+  // + 0.0: no "-0".
+  return std::string(actuator_unit(units, joint)) == "m" ? si + 0.0
+                                                         : spm::wrap_angle(si) / kDegree + 0.0;
+}
+
 void add_planar_pose_option(CLI::App& command, std::string& pose) {
   command.add_option("--pose", pose,
-                     "platform pose X,Y,PHI of a planar robot: the centre P in m and the rotation "
-                     "about z in deg (not for a spherical design, which takes --orientation)");
+                     "platform pose: X,Y,PHI of a planar robot (the centre P in m, the rotation "
+                     "about z in deg); a parallel robot's coordinates as its file lists them (m, "
+                     "deg; default its reference assembly); not for a spherical design, which "
+                     "takes --orientation");
 }
 
 void refuse_flag(const std::string& value, const std::string& flag, const std::string& robot,

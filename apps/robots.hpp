@@ -61,6 +61,9 @@ struct PoseSpace {
   std::string mode;                        ///< the working mode, as written (+++)
   std::vector<std::string> working_modes;  ///< every working mode of the design, as written
   std::string actuation;  ///< "base", "middle", or one per leg ("base,middle,base")
+  /// Each actuated joint's unit as written (theta1..thetaN): "deg" (an angle) or "m" (a
+  /// prismatic actuator's length); empty: every one "deg".
+  std::vector<std::string> actuator_units;
   Vector3d tool_point = Vector3d::Zero();     ///< in the platform frame (m), zero when none
   const char* output_point = "the centre O";  ///< where K_C is given, for titles
   /// Evaluates `poses` (coordinates as in `columns`, in `units`) with `request` on `threads`
@@ -74,6 +77,11 @@ struct PoseSpace {
   /// (compare --modes --actuations).
   std::function<PoseSpace(const std::string& mode, const std::string& actuation)> variant;
 };
+
+/// The unit of actuated joint `joint` (0-based) as PoseSpace::actuator_units gives it ("deg" when
+/// empty), and its value `si` (rad or m) as written: deg wrapped to (-180, 180], or m.
+const char* actuator_unit(const std::vector<std::string>& units, int joint);
+double actuator_as_written(const std::vector<std::string>& units, int joint, double si);
 
 /// A design's actuation as PoseSpace::actuation writes it: "base" or "middle" when every leg has
 /// it, else one per leg ("base,middle,base"); to_string of the robot's Actuation, found by ADL.

@@ -108,8 +108,8 @@ add_library(msa::planar_io ALIAS msa_planar_io)
 # model, inverse and forward kinematics and the robot's structure at a pose, on the engine only.
 add_library(msa_parallel parallel/design.cpp parallel/kinematic_model.cpp
                          parallel/kinematic_equations.cpp parallel/kinematics.cpp
-                         parallel/structure_at.cpp)
-target_link_libraries(msa_parallel PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
+                         parallel/structure_at.cpp parallel/batch.cpp)
+target_link_libraries(msa_parallel PUBLIC msa_engine msa_robot PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_parallel PROPERTIES EXPORT_NAME parallel POSITION_INDEPENDENT_CODE ON)
 add_library(msa::parallel ALIAS msa_parallel)
 # Its design-file reader (robot: parallel files): the shared YAML reader's helpers and the element
@@ -142,6 +142,7 @@ add_library(msa::study ALIAS msa_study)
 # The whole library.
 add_library(msa INTERFACE)
 target_link_libraries(msa INTERFACE msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_planar
-                                    msa_planar_io)
+                                    msa_planar_io
+                                    msa_parallel msa_parallel_io)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
 add_library(msa::msa ALIAS msa)

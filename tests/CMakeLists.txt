@@ -67,6 +67,8 @@ add_executable(msa_tests
   apps/mechanism_commands_test.cpp
   apps/planar_commands_test.cpp
   parallel/kinematics_test.cpp
+  parallel/families_test.cpp
+  parallel/batch_test.cpp
 )
 target_link_libraries(msa_tests PRIVATE msa_test_support msa_parallel msa_parallel_io GTest::gtest_main msa_warnings
                                         nlohmann_json::nlohmann_json)
