@@ -286,6 +286,31 @@ int add_chain(StructureBuilder& builder, const Model& chain, const std::string& 
   return first + chain.output_node();
 }
 
+Structure moved_structure(const Structure& structure, std::vector<Vector3d> positions,
+                          std::vector<StructureElementKind> kinds) {
+  if (positions.size() != structure.positions_.size() ||
+      kinds.size() != structure.elements_.size()) {
+    throw InvalidInput("moved structure",
+                       std::to_string(structure.node_count()) + " positions and " +
+                           std::to_string(structure.element_count()) + " elements",
+                       std::to_string(positions.size()) + " and " + std::to_string(kinds.size()));
+  }
+  Structure s = structure;
+  s.positions_ = std::move(positions);
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    StructureElement& e = s.elements_[k];
+    const auto* joint = std::get_if<JointElement>(&e.kind);
+    const auto* moved = std::get_if<JointElement>(&kinds[k]);
+    if (kinds[k].index() != e.kind.index() ||
+        (joint != nullptr && moved->free_count() != joint->free_count())) {
+      throw InvalidInput(e.label, "the same kind of element as in the structure moved",
+                         "another kind");
+    }
+    e.kind = std::move(kinds[k]);
+  }
+  return s;
+}
+
 Structure chain_structure(const Model& chain) {
   StructureBuilder builder;
   builder.add_output(add_chain(builder, chain));

@@ -1,6 +1,7 @@
 // The generic parallel robot at a pose: the reference structure carried rigidly by its bodies'
 // motions (msa/parallel/kinematics.hpp).
 
+#include <utility>
 #include <variant>
 
 #include "msa/parallel/kinematics.hpp"
@@ -55,15 +56,13 @@ engine::Structure structure_at(const Design& design, const KinematicModel& model
       position[e.second_node] = position[e.first_node];
     }
   }
-  engine::StructureBuilder builder;
-  for (int n = 0; n < s.node_count(); ++n) {
-    builder.add_node(position[n], s.node_label(n));
-  }
+  std::vector<engine::StructureElementKind> kinds;
+  kinds.reserve(static_cast<std::size_t>(s.element_count()));
   for (int k = 0; k < s.element_count(); ++k) {
     const engine::StructureElement& e = s.element(k);
     const Matrix3d& R = g[model.body_of_node[e.first_node]].rotation;
     if (std::holds_alternative<engine::RigidLink>(e.kind)) {
-      builder.add_rigid_link(e.first_node, e.second_node, e.label);
+      kinds.emplace_back(engine::RigidLink{});
     } else if (const auto* flexible = std::get_if<engine::FlexibleLink>(&e.kind)) {
       // The compliance at the second node turns with the body (C' = diag(R,R) C diag(R,R)^T)
       // and moves with the node when it is offset (eq. M3); a moved first node is a rigid
@@ -73,33 +72,27 @@ engine::Structure structure_at(const Design& design, const KinematicModel& model
       if (offset.squaredNorm() > 0.0) {
         C = transport_compliance(C, offset);
       }
-      builder.add_flexible_link(e.first_node, e.second_node, C, e.label);
+      kinds.emplace_back(engine::FlexibleLink{C});
     } else if (const auto* stiffness = std::get_if<engine::ElementStiffness>(&e.kind)) {
       Matrix12d K = rotate_12x12(stiffness->stiffness, R);
       // Offset ends: the element's twists at its carried ends are D(carried - placed) times
       // those at the placed nodes (eq. M2).
-      Matrix12d T = Matrix12d::Identity();
-      T.block<6, 6>(0, 0) = rigid_transfer(carried[e.first_node] - position[e.first_node]);
-      T.block<6, 6>(6, 6) = rigid_transfer(carried[e.second_node] - position[e.second_node]);
-      K = T.transpose() * K * T;
-      builder.add_element_stiffness(e.first_node, e.second_node, 0.5 * (K + K.transpose()),
-                                    e.label);
+      const Vector3d di = carried[e.first_node] - position[e.first_node];
+      const Vector3d dj = carried[e.second_node] - position[e.second_node];
+      if (di.squaredNorm() > 0.0 || dj.squaredNorm() > 0.0) {
+        Matrix12d T = Matrix12d::Identity();
+        T.block<6, 6>(0, 0) = rigid_transfer(di);
+        T.block<6, 6>(6, 6) = rigid_transfer(dj);
+        K = T.transpose() * K * T;
+      }
+      kinds.emplace_back(engine::ElementStiffness{K});
     } else {
       const auto& joint = std::get<engine::JointElement>(e.kind);
-      builder.add_joint(e.first_node, e.second_node,
-                        turned_joint(joint, R, g[model.body_of_node[e.second_node]].rotation),
-                        e.label);
+      kinds.emplace_back(turned_joint(joint, R, g[model.body_of_node[e.second_node]].rotation));
     }
   }
-  for (int n = 0; n < s.node_count(); ++n) {
-    if (s.is_grounded(n)) {
-      builder.ground(n);
-    }
-  }
-  for (const int o : s.output_nodes()) {
-    builder.add_output(o);
-  }
-  return builder.build();
+  // Every node and element carried rigidly keeps what the builder checked of the reference.
+  return engine::moved_structure(s, std::move(position), std::move(kinds));
 }
 
 Matrix6d stiffness_at(const Design& design, const KinematicModel& model, const Assembly& assembly,

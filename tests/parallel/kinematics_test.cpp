@@ -142,17 +142,32 @@ TEST(ParallelKinematics, JacobianMatchesCentralDifferences) {
 }
 
 TEST(ParallelKinematics, ReferencePoseGivesTheReferenceStructureExactly) {
-  const Design d = test::hexapod(1e7);
-  const KinematicModel m = kinematic_model(d);
-  KinematicsWork work;
-  const Assembly a = inverse_kinematics(d, m, chosen_of(d, d.pose.reference), work);
-  engine::StructureData data;
-  const Matrix6d K = stiffness_at(d, m, a, data);
-  engine::StructureData reference_data;
-  EXPECT_EQ(K, engine::output_stiffness(d.reference, reference_data));
-  for (std::size_t k = 0; k < d.actuators.size(); ++k) {
-    EXPECT_EQ(a.actuators(static_cast<Eigen::Index>(k)), d.actuators[k].reference_value);
+  for (const Design& d : {test::hexapod(1e7, true), test::delta(10 * kDegree), test::three_prs()}) {
+    const KinematicModel m = kinematic_model(d);
+    KinematicsWork work;
+    const Assembly a = inverse_kinematics(d, m, chosen_of(d, d.pose.reference), work);
+    engine::StructureData data;
+    const Matrix6d K = stiffness_at(d, m, a, data);
+    engine::StructureData reference_data;
+    EXPECT_EQ(K, engine::output_stiffness(d.reference, reference_data));
+    for (std::size_t k = 0; k < d.actuators.size(); ++k) {
+      EXPECT_EQ(a.actuators(static_cast<Eigen::Index>(k)), d.actuators[k].reference_value);
+    }
   }
+}
+
+TEST(ParallelKinematics, MovedStructureRefusesAnotherTopology) {
+  const Design d = test::delta(10 * kDegree);
+  std::vector<Vector3d> positions(static_cast<std::size_t>(d.reference.node_count()));
+  std::vector<engine::StructureElementKind> kinds;
+  for (int k = 0; k < d.reference.element_count(); ++k) {
+    kinds.push_back(d.reference.element(k).kind);
+  }
+  EXPECT_NO_THROW(engine::moved_structure(d.reference, positions, kinds));
+  std::swap(kinds.front(), kinds.back());  // a joint where a rigid link was
+  EXPECT_THROW(engine::moved_structure(d.reference, positions, kinds), InvalidInput);
+  positions.pop_back();
+  EXPECT_THROW(engine::moved_structure(d.reference, positions, kinds), InvalidInput);
 }
 
 TEST(ParallelKinematics, PoseOutOfTheWorkspaceIsUnreachable) {

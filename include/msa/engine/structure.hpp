@@ -92,6 +92,8 @@ class Structure {
 
  private:
   friend class StructureBuilder;
+  friend Structure moved_structure(const Structure& structure, std::vector<Vector3d> positions,
+                                   std::vector<StructureElementKind> kinds);
   std::vector<Vector3d> positions_;
   std::vector<std::string> node_labels_;
   std::vector<bool> grounded_;
@@ -135,6 +137,16 @@ class StructureBuilder {
   void check_ends(int i, int j, const std::string& label) const;
   Structure structure_;
 };
+
+/// The same structure (topology, labels, grounded and output nodes, rigid bodies) with its nodes
+/// at `positions` and its elements' kinds replaced by `kinds` (each the same alternative as
+/// before, a joint with as many free twists): a robot's structure carried to another pose by
+/// rigid motions of its parts (msa/parallel/kinematics.hpp, structure_at), without the builder's
+/// checks of each element, which such motions keep true (a joint's two nodes at one point, a
+/// stiffness's rigid motions in its null space: the caller's to keep), some 10 times faster for
+/// a Delta robot. Throws InvalidInput on a count or kind that differs.
+Structure moved_structure(const Structure& structure, std::vector<Vector3d> positions,
+                          std::vector<StructureElementKind> kinds);
 
 /// A chain (engine/model.hpp) as a structure: the same nodes and elements, node 0 grounded, the
 /// output node the output. Its condensed stiffness is the chain's Cartesian stiffness.
