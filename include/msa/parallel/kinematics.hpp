@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// Kinematics of the generic parallel robot (docs/parallel-robot.md; /design: every flexible
-/// element treated as rigid). The kinematic bodies are the parts of the reference structure
-/// joined by anything but a joint; the ground body holds every grounded node and the platform
-/// body the output point P. Each body b moves rigidly from the reference assembly by
-/// g_b = (R_b, t_b): a reference point x goes to R_b x + t_b.
+/// Kinematics of the generic parallel robot (docs/parallel-robot.md, "How the kinematics
+/// works"): every flexible element is treated as rigid. The kinematic bodies are the parts of the
+/// reference structure joined by anything but a joint; the ground body holds every grounded node
+/// and the platform body the output point P. Each body b moves rigidly from the reference assembly
+/// by g_b = (R_b, t_b): a reference point x goes to R_b x + t_b.
 ///
 /// Inverse kinematics in maximal coordinates: the unknowns are the motions of the non-ground
 /// bodies; each joint between its first node's body a and its second node's body b, at its
@@ -19,9 +19,9 @@
 /// ZYX Euler angles of Q = R_platform Q_ref). Gauss-Newton with the analytic Jacobian (left
 /// perturbation: a body twist (v, w) at the origin moves a current point y by v + w x y) and
 /// minimum-norm least-squares steps (idle motions such as an SPS leg's spin stay still,
-/// consistent redundant loops such as a parallelogram converge), from
-/// the reference assembly along the straight path in the pose coordinates (branch continuation,
-/// deterministic: never from another pose's solution).
+/// consistent redundant loops such as a parallelogram converge), from the reference assembly
+/// along the straight path in the pose coordinates (branch continuation, deterministic: never
+/// from another pose's solution).
 
 #include <stdexcept>
 #include <string>
