@@ -74,6 +74,8 @@ install(TARGETS msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_plana
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT msaTargets NAMESPACE msa:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msa)
+# find_package(msa COMPONENTS ...): what each component needs found (MSA_PACKAGE_COMPONENT_TABLE).
+include(cmake/msaPackageComponents.cmake)
 configure_package_config_file(cmake/msaConfig.cmake.in ${PROJECT_BINARY_DIR}/msaConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/msa)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/msaConfigVersion.cmake
