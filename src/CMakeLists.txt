@@ -114,7 +114,7 @@ set_target_properties(msa_parallel PROPERTIES EXPORT_NAME parallel POSITION_INDE
 add_library(msa::parallel ALIAS msa_parallel)
 # Its design-file reader (robot: parallel files): the shared YAML reader's helpers and the element
 # builders of mechanism files live in msa_spm, hence that link.
-add_library(msa_parallel_io io/parallel_design_yaml.cpp)
+add_library(msa_parallel_io io/parallel_design_yaml.cpp io/expression.cpp)
 target_link_libraries(msa_parallel_io PUBLIC msa_parallel msa_spm PRIVATE yaml-cpp
                                       $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_parallel_io PROPERTIES EXPORT_NAME parallel_io

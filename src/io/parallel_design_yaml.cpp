@@ -13,6 +13,7 @@
 #include <map>
 #include <set>
 
+#include "expression.hpp"
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/input_file.hpp"
@@ -30,7 +31,12 @@ namespace {
 using detail::Reader;
 
 const std::vector<std::string> kParallelTopKeys = {
-    "robot", "name", "beam_theory", "materials", "sections", "pose", "platform", "legs", "wrench"};
+    "robot",    "name", "parameters", "beam_theory", "materials",
+    "sections", "pose", "platform",   "legs",        "wrench"};
+// Keys whose values are text, never expressions (names, kinds, coordinate lists, flags); a
+// material's or section's name too, when `material:` or `section:` is a name.
+const std::vector<std::string> kParallelTextKeys = {
+    "robot", "name", "beam_theory", "shape", "joint", "link", "coordinates", "kept", "actuated"};
 const std::vector<std::string> kParallelPoseKeys = {"coordinates", "kept", "reference"};
 const std::vector<std::string> kParallelCoordinateNames = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kParallelPlatformKeys = {"point"};
@@ -102,6 +108,8 @@ class ParallelReader {
                          sys::quoted(design_.name));
       }
     }
+    read_parameters();
+    substitute_expressions(root_, "");
     tables_.read(reader_, root_);
     read_platform();
     read_pose();
@@ -114,6 +122,106 @@ class ParallelReader {
   }
 
  private:
+  // `parameters:` in the file's order, each an expression of the earlier ones (SI values).
+  void read_parameters() {
+    const YAML::Node table = root_["parameters"];
+    if (!table) {
+      return;
+    }
+    if (!table.IsMap()) {
+      reader_.fail(reader_.where(table), "parameters",
+                   "expected a mapping of names to values (0.25 m, 30 deg, 2 * arm)");
+    }
+    detail::require_unique_names(reader_, table, "parameters");
+    for (const auto& entry : table) {
+      const std::string name = entry.first.Scalar();
+      const std::string key = "parameters." + name;
+      if (!detail::is_parameter_name(name)) {
+        reader_.fail(entry.first.Mark(), key,
+                     "expected a name of letters, digits and '_' starting with a letter (not "
+                     "a function's: sin, cos, tan, asin, acos, atan, atan2, sqrt), got " +
+                         sys::quoted(name));
+      }
+      parameters_[name] = evaluate(entry.second, key);
+    }
+  }
+
+  // A value's number: a plain YAML number, or an expression (a quantity "0.25 m" is one).
+  detail::ExpressionValue evaluate(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) {
+      reader_.fail(reader_.where(node), key,
+                   "expected a number, a quantity (0.25 m) or an expression (2 * arm)");
+    }
+    if (plain_number(node)) {
+      return {node.as<double>(), {}};
+    }
+    try {
+      return detail::evaluate_expression(node.Scalar(), parameters_);
+    } catch (const detail::ExpressionError& error) {
+      reader_.fail(node.Mark(), key, error.what());
+    }
+  }
+
+  static bool plain_number(const YAML::Node& node) {
+    double value = 0.0;
+    const std::string& text = node.Scalar();
+    return text != "true" && text != "false" && YAML::convert<double>::decode(node, value);
+  }
+
+  // Replaces every numeric value given as an expression (2 * arm, cos(tilt)) by its value, so
+  // that the readers below see numbers: SI with the kind's SI unit ("0.5 m", "0.52 rad"), or a bare
+  // number when dimensionless or of no kind a file writes with a unit (a force, N/m). Numbers and
+  // quantities ("250 mm") are left as written, for the readers' own messages.
+  void substitute_expressions(YAML::Node node, const std::string& key) {
+    if (node.IsMap()) {
+      for (auto entry : node) {
+        const std::string name = entry.first.Scalar();
+        const bool text = std::find(kParallelTextKeys.begin(), kParallelTextKeys.end(), name) !=
+                          kParallelTextKeys.end();
+        const bool named = entry.second.IsScalar() &&
+                           (name == "material" || name == "section" || key == "materials");
+        if ((key.empty() && name == "parameters") || text || named) {
+          continue;
+        }
+        substitute_expressions(entry.second, key.empty() ? name : key + "." + name);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t k = 0; k < node.size(); ++k) {
+        substitute_expressions(node[k], key + "[" + std::to_string(k + 1) + "]");
+      }
+    } else if (node.IsScalar() && !as_written(node)) {
+      const detail::ExpressionValue value = evaluate(node, key);
+      const std::optional<QuantityKind> kind = detail::kind_of(value.dimension);
+      const bool unit =
+          kind && *kind != QuantityKind::dimensionless && *kind != QuantityKind::force;
+      char buffer[64];
+      std::snprintf(buffer, sizeof(buffer), "%.17g", value.value);
+      std::string written = buffer;
+      if (unit) {
+        written += std::string(" ") + (*kind == QuantityKind::angle ? "rad" : bare_unit(*kind));
+      }
+      node = written;
+      node.SetTag("?");
+    }
+  }
+
+  // Whether the readers take a scalar as written: a number (quoted numbers are refused there, as
+  // before), or "NUMBER UNIT" with a known unit or an unknown one-word unit that names no
+  // parameter ("3 furlongs": the readers' message lists the key's units).
+  bool as_written(const YAML::Node& node) const {
+    if (plain_number(node)) {
+      return true;
+    }
+    double number = 0.0;
+    std::string unit;
+    if (!split_quantity(node.Scalar(), number, unit) || unit.empty()) {
+      return false;
+    }
+    const bool word = std::all_of(unit.begin(), unit.end(),
+                                  [](unsigned char c) { return std::isalpha(c) || c >= 0x80; });
+    return (word && parameters_.count(unit) == 0) || detail::is_known_unit(unit);
+  }
+
   void read_platform() {
     const YAML::Node platform =
         reader_.mapping(reader_.required(root_, "", "platform"), "platform", kParallelPlatformKeys);
@@ -555,6 +663,7 @@ class ParallelReader {
 
   const Reader& reader_;
   YAML::Node root_;
+  std::map<std::string, detail::ExpressionValue> parameters_;
   detail::ElementTables tables_;
   engine::StructureBuilder builder_;
   parallel::Design design_;

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/expression.hpp"
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/mechanism_yaml.hpp"
@@ -75,7 +76,7 @@ TEST(ParallelDesignFile, ExamplesLoadWithTheirLegsActuatorsAndP) {
   // S with a rigid cylinder and a piston beam (6 nodes, 6 elements); the 3-PRS's P, carriage, R,
   // rod, S; the two 3-RRR's three joints and two links; plus P.
   const std::vector<ExampleCounts> examples = {
-      {"delta.yaml", 37, 39, 3, 3, Vector3d(0, 0, -0.4651074752429988), {C::x, C::y, C::z}},
+      {"delta.yaml", 37, 39, 3, 3, Vector3d(0, 0, -0.46510747524299889), {C::x, C::y, C::z}},
       {"hexapod.yaml",
        37,
        36,
@@ -287,7 +288,7 @@ TEST(ParallelDesignFile, BadFilesAreLocatedOneLineErrors) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {with(kArm, "platform:", "platfrom:"),
        "p.yaml:7:1: key 'platfrom': unknown key (did you mean 'platform'?); expected one of robot, "
-       "name, beam_theory, materials, sections, pose, platform, legs, wrench"},
+       "name, parameters, beam_theory, materials, sections, pose, platform, legs, wrench"},
       {with(kArm, "{link: beam, to: [1, 0, 0]", "{link: beam"),
        "p.yaml:13:9: key 'legs[1].chain[2].to': missing required key"},
       {with(kArm, "[yaw]", "[yaw, rol]"),
@@ -342,7 +343,7 @@ TEST(ParallelDesignFile, BadFilesAreLocatedOneLineErrors) {
        "KIND, to: [x, y, z], ...}"},
       {with(kArm, "legs:\n", "pose2: 1\nlegs:\n"),
        "p.yaml:8:1: key 'pose2': unknown key (did you mean 'pose'?); expected one of robot, name, "
-       "beam_theory, materials, sections, pose, platform, legs, wrench"},
+       "parameters, beam_theory, materials, sections, pose, platform, legs, wrench"},
       {with(kArm, "robot: parallel", "robot: planar-3rrr"),
        "p.yaml:1:8: key 'robot': expected parallel, got 'planar-3rrr'"},
       {with(kArm, "coordinates: [yaw]", "coordinates: [yaw]\n  reference: {x: 2 m}"),
@@ -362,8 +363,8 @@ TEST(ParallelDesignFile, BadFilesAreLocatedOneLineErrors) {
        "p.yaml:9:11: key 'legs[1].name': expected a name no other element has, got 'arm platform' "
        "again"},
       {with(kArm, "legs:\n", "legs: []\nx:\n"),
-       "p.yaml:9:1: key 'x': unknown key; expected one of robot, name, beam_theory, materials, "
-       "sections, pose, platform, legs, wrench"},
+       "p.yaml:9:1: key 'x': unknown key; expected one of robot, name, parameters, beam_theory, "
+       "materials, sections, pose, platform, legs, wrench"},
   };
   for (const auto& [text, expected] : cases) {
     EXPECT_EQ(error_of(text), expected) << text;
@@ -393,8 +394,192 @@ TEST(ParallelDesignFile, ParallelogramsAreTwoRodsWithTheirJoints) {
   }();
   EXPECT_EQ(error_of(with(delta_text, "axis: [-1, 0, 0], section: rod",
                           "axis: [0, -0.36650635094610966, -0.3401074752429988], section: rod")),
-            "p.yaml:33:16: key 'legs[1].chain[3].axis': expected an axis across the rods (not "
+            "p.yaml:46:16: key 'legs[1].chain[3].axis': expected an axis across the rods (not "
             "along the current point -> 'to')");
+}
+
+// The expression evaluator (src/io/expression.cpp) against hand values: precedence, units,
+// functions, dimensions and errors. Exact where the operations are (EXPECT_EQ on the same double
+// expression), else to 1e-15 relative.
+TEST(ParallelExpression, PrecedenceUnitsAndFunctions) {
+  using detail::evaluate_expression;
+  const std::map<std::string, detail::ExpressionValue> p = {
+      {"arm", {0.25, {1, 0, 0, 0}}}, {"tilt", {30.0 * kDegree, {0, 0, 0, 1}}}, {"n", {3.0, {}}}};
+  const auto value = [&](const std::string& text) { return evaluate_expression(text, p).value; };
+  EXPECT_EQ(value("1 + 2 * 3"), 7.0);
+  EXPECT_EQ(value("(1 + 2) * 3"), 9.0);
+  EXPECT_EQ(value("2 ^ 3 ^ 2"), 512.0);  // right-associative
+  EXPECT_EQ(value("-2 ^ 2"), -4.0);      // unary minus binds looser than ^
+  EXPECT_EQ(value("2 ^ -1"), 0.5);
+  EXPECT_EQ(value("10 - 4 - 3"), 3.0);  // left-associative
+  EXPECT_EQ(value("12 / 4 / 3"), 1.0);
+  EXPECT_EQ(value("--n"), 3.0);
+  EXPECT_EQ(value("250 mm"), 250 * 1e-3);
+  EXPECT_EQ(value("250mm + 0.05 m"), 250 * 1e-3 + 0.05);
+  EXPECT_EQ(value("2e4 N m/rad"), 2e4);
+  EXPECT_EQ(value("70 GPa"), 70e9);
+  EXPECT_EQ(value("2 m*arm"), 2 * 0.25);  // the unit ends where '*' starts a name
+  EXPECT_EQ(value("30 deg"), 30 * (kPi / 180.0));
+  EXPECT_EQ(value("arm * cos(tilt)"), 0.25 * std::cos(30.0 * kDegree));
+  EXPECT_EQ(value("sqrt(arm^2 - (0.2 m)^2)"), std::sqrt(std::pow(0.25, 2.0) - std::pow(0.2, 2.0)));
+  EXPECT_NEAR(value("atan2(1 m, 1 m)"), kPi / 4, 1e-15);
+  EXPECT_NEAR(value("asin(0.5) + acos(0.5) + atan(1)"), kPi / 2 + kPi / 4, 1e-15);
+  EXPECT_NEAR(value("tan(45 deg)") + value("sin(0)"), 1.0, 1e-15);
+  // Dimensions: a length times a cosine is a length; an atan2 an angle; N m/rad its own.
+  EXPECT_EQ(evaluate_expression("arm * cos(tilt)", p).dimension, (detail::Dimension{1, 0, 0, 0}));
+  EXPECT_EQ(evaluate_expression("atan2(1, 2)", p).dimension, (detail::Dimension{0, 0, 0, 1}));
+  EXPECT_EQ(detail::kind_of(evaluate_expression("arm^2", p).dimension), QuantityKind::area);
+  EXPECT_EQ(detail::kind_of(evaluate_expression("2 N m/rad * n", p).dimension),
+            QuantityKind::torsional_stiffness);
+  EXPECT_EQ(detail::dimension_text({-1, 1, -2, 0}), "m^-1 kg s^-2");
+}
+
+TEST(ParallelExpression, ErrorsAreOneLineMessages) {
+  const std::map<std::string, detail::ExpressionValue> p = {{"arm", {0.25, {1, 0, 0, 0}}},
+                                                            {"zero", {0.0, {}}}};
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"2 * arn", "unknown parameter 'arn' (did you mean 'arm'?)"},
+      {"1 / zero", "division by zero"},
+      {"10 ^ 400", "the result is not finite (inf)"},
+      {"arm + 5 deg",
+       "'+' of quantities of different units (m and rad): give every number its unit"},
+      {"arm + 1", "'+' of quantities of different units (m and -): give every number its unit"},
+      {"sqrt(-1)", "sqrt of a negative number (-1)"},
+      {"sqrt(arm)", "sqrt of a quantity in m (no unit of its root)"},
+      {"asin(2)", "asin of 2: expected a number in [-1, 1]"},
+      {"cos(arm)", "cos of a quantity in m: expected an angle or a bare number (rad)"},
+      {"atan2(1)", "atan2 takes 2 arguments, got 1"},
+      {"(1 + 2", "expected ')' at character 7"},
+      {"1 +", "the expression ends too early"},
+      {"", "an empty expression"},
+      {"2 furlongs", "unknown unit 'furlongs' after 2 (or a missing operator)"},
+      {"2 $", "unexpected '$' at character 3"},
+      {"arm ^ 0.5",
+       "a quantity with a unit (m) raised to a power other than an integer up to 12: "
+       "0.5"},
+  };
+  for (const auto& [text, expected] : cases) {
+    try {
+      detail::evaluate_expression(text, p);
+      ADD_FAILURE() << text << ": no error";
+    } catch (const detail::ExpressionError& error) {
+      EXPECT_EQ(std::string(error.what()), expected) << text;
+    }
+  }
+}
+
+// examples/parallel/delta.yaml written with parameters is the same robot as the explicit file
+// it replaced (kExplicitDelta, its numbers as decimals): the expressions evaluate to the doubles
+// the decimals were printed from, within an ulp (sin(30 deg) is 0.49999999999999994), so the
+// reference structures' K agree to 1e-15.
+const char* const kExplicitDelta =
+    R"(# A Delta robot (three RUS legs with parallelograms), the robot of examples/mechanisms/delta.yaml
+# written as a parallel robot: base radius 0.2 m, platform radius 0.05 m, arms 0.25 m at 30 deg
+# below the base plane, rods 0.5 m, parallelogram width 0.06 m; motors of 2e4 N m/rad (a
+# servomotor with a harmonic drive under position control), aluminium tube arms, carbon tube rods.
+# Sizes of a mid-size pick-and-place Delta (the class of ABB's IRB 360 or Codian's D2, whose arms
+# and rods are of this order); the reference assembly is that file's pose. Every key is explained
+# in docs/parallel-robot.md.
+robot: parallel
+name: Delta robot (parallelograms)
+beam_theory: timoshenko
+materials:
+  aluminium: {E: 70 GPa, nu: 0.33, density: 2700}
+  carbon: {E: 120 GPa, nu: 0.3, density: 1550}
+sections:
+  arm: {shape: tube, outer_diameter: 30 mm, wall: 2 mm}
+  rod: {shape: tube, outer_diameter: 10 mm, wall: 1 mm}
+pose:
+  coordinates: [x, y, z]          # --pose x,y,z (m)
+  kept: [roll, pitch, yaw]        # the parallelograms keep the platform's orientation
+platform:
+  point: [0, 0, -0.4651074752429988]   # P, the platform's centre, 0.465 m below the base plane
+legs:
+  - from: [0, 0.2, 0]             # leg 1's motor on the base circle; legs 2 and 3 at 120, 240 deg
+    copies: {count: 3, axis: [0, 0, 1]}
+    chain:
+      # The motor: its arm turns down about -x (its angle below the base plane, 30 deg here).
+      - {joint: revolute, name: motor, axis: [-1, 0, 0], actuated: true, stiffness: 2e4 N m/rad,
+         reference: 30 deg}
+      - {link: beam, name: arm, to: [0, 0.41650635094610966, -0.125], section: arm,
+         material: aluminium, y: [-1, 0, 0]}
+      # Two carbon rods, 0.06 m apart along the motor axis, from the elbow to the platform.
+      - {link: parallelogram, name: rods, to: [0, 0.05, -0.4651074752429988], width: 0.06 m,
+         axis: [-1, 0, 0], section: rod, material: carbon}
+# A 10 N push sideways and 20 N down at P (deflection's default load).
+wrench: [10, 0, -20, 0, 0, 0]
+)";
+
+TEST(ParallelDesignFile, ParametersGiveTheSameDeltaAsTheExplicitFile) {
+  const parallel::Design parametric = load_parallel_design(kExamples + "parallel/delta.yaml");
+  const parallel::Design explicit_delta = parse_parallel_design(kExplicitDelta, "delta-old.yaml");
+  // The same geometry to 1e-15 m; K to 2e-14: a one-ulp change of the elbow's and P's heights
+  // (0.49999999999999994 for sin(30 deg) against the file's 0.125 m) is amplified by K's spread
+  // (1983 N m/rad against 1e5..1e7 N/m).
+  ASSERT_EQ(parametric.reference.node_count(), explicit_delta.reference.node_count());
+  for (int node = 0; node < parametric.reference.node_count(); ++node) {
+    EXPECT_LT(
+        (parametric.reference.position(node) - explicit_delta.reference.position(node)).norm(),
+        1e-15);
+  }
+  EXPECT_LT(
+      relative_difference(reference_stiffness(parametric), reference_stiffness(explicit_delta)),
+      2e-14);
+  // Bit for bit with the explicit file written with the expressions' values (17 digits): the
+  // expressions add nothing to the arithmetic they spell.
+  const std::string exact =
+      with(with(with(kExplicitDelta, "-0.4651074752429988]   #", "-0.46510747524299889]   #"),
+                "-0.4651074752429988], width", "-0.46510747524299889], width"),
+           "0.41650635094610966, -0.125]", "0.41650635094610966, -0.12499999999999999]");
+  EXPECT_EQ(reference_stiffness(parametric),
+            reference_stiffness(parse_parallel_design(exact, "delta-exact.yaml")));
+  EXPECT_EQ(parametric.actuators[0].reference_value, 30.0 * kDegree);
+}
+
+// Parameters: every numeric value may be an expression of them; errors at the value.
+TEST(ParallelDesignFile, ParametersAndExpressionsAreReadAndLocated) {
+  const std::string arm =
+      with(kArm, "sections:", "parameters: {length: 1 m, k: 2 * 5, d: 10 mm}\nsections:");
+  const parallel::Design read = parse_parallel_design(
+      with(
+          with(with(arm, "to: [1, 0, 0],", "to: [length, 0, 0],"), "stiffness: 10", "stiffness: k"),
+          "diameter: 10 mm", "diameter: d"),
+      "p.yaml");
+  const parallel::Design plain = parse_parallel_design(kArm, "p.yaml");
+  EXPECT_EQ(reference_stiffness(read), reference_stiffness(plain));
+  // An angle parameter into an angle key (rad written back), a bare expression in degrees.
+  const std::string angles = with(arm, "stiffness: 10}", "stiffness: 10, reference: tilt}");
+  EXPECT_DOUBLE_EQ(
+      parse_parallel_design(with(angles, "d: 10 mm}", "d: 10 mm, tilt: 30 deg}"), "p.yaml")
+          .actuators[0]
+          .reference_value,
+      30.0 * kDegree);
+  EXPECT_DOUBLE_EQ(parse_parallel_design(with(with(angles, "reference: tilt", "reference: 2 * 15"),
+                                              "d: 10 mm}", "d: 10 mm}"),
+                                         "p.yaml")
+                       .actuators[0]
+                       .reference_value,
+                   30.0 * kDegree);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {with(arm, "to: [1, 0, 0],", "to: [lenght, 0, 0],"),
+       "p.yaml:14:27: key 'legs[1].chain[2].to[1]': unknown parameter 'lenght' (did you mean "
+       "'length'?)"},
+      {with(arm, "to: [1, 0, 0],", "to: [length / (k - 10), 0, 0],"),
+       "p.yaml:14:27: key 'legs[1].chain[2].to[1]': division by zero"},
+      {with(arm, "k: 2 * 5", "k: 2 * length2"),
+       "p.yaml:3:30: key 'parameters.k': unknown parameter 'length2' (did you mean 'length'?)"},
+      {with(arm, "{length: 1 m,", "{cos: 1 m,"),
+       "p.yaml:3:14: key 'parameters.cos': expected a name of letters, digits and '_' starting "
+       "with a letter (not a function's: sin, cos, tan, asin, acos, atan, atan2, sqrt), got 'cos'"},
+      {with(arm, "to: [1, 0, 0],", "to: [length * k^4, 0, 0],"),
+       "p.yaml:14:27: key 'legs[1].chain[2].to': expected coordinates within 1000 m of the origin"},
+      {with(arm, "diameter: 10 mm", "diameter: d * d"),
+       "p.yaml:4:43: key 'sections.bar.diameter': unknown unit 'm^2', expected one of m, cm, mm, "
+       "um, µm, in"},
+  };
+  for (const auto& [text, expected] : cases) {
+    EXPECT_EQ(error_of(text), expected) << text;
+  }
 }
 
 // The corpus of the reader's fuzzer (fuzz/corpus/parallel): every input a design or one
