@@ -86,13 +86,15 @@ TEST_F(Budget, OptimizeWithTheLargestBudget) {
 }
 
 // compare over the largest workspace evaluated as a whole (robot::kMaxWorkspacePoses), in
-// chunks. Measured 1.6 s, 120 MiB.
+// chunks. Measured 1.6 s, 120 MiB with 3-vector poses; 160 MiB since a pose is a robot::Pose (up
+// to six coordinates inline, 56 bytes: the million poses hold 32 MB more), 3.0 s on a loaded
+// machine (load 3 on 2 cores).
 TEST_F(Budget, CompareOverTheLargestWorkspace) {
   static_assert(robot::kMaxWorkspacePoses == 1000u * 1000u);
   expect_within(
       {"compare", kExamples + "wrist-rehab.yaml", "--workspace", "y:-30:30:1000,x:-20:20:1000",
        "--index", "effective-rot-stiffness,deflection", "--wrench", "1,0,0,0,0,0"},
-      1.6, 120.0);
+      1.6, 160.0);
 }
 
 // map over the largest grid (kMaxGridCount squared, 1.6e7 poses): streamed, the picture drawn
