@@ -191,7 +191,7 @@ TEST_F(PlanarCommands, Errors) {
   std::ofstream(unknown) << "name: x\nrobot: delta\n";
   const std::string message = error("stiffness " + test::quoted(unknown) + kPose, 2);
   EXPECT_NE(message.find("unknown.yaml:2:8: key 'robot': expected one of spherical-3rrr, "
-                         "planar-3rrr, got 'delta'"),
+                         "planar-3rrr, parallel, got 'delta'"),
             std::string::npos)
       << message;
   const std::string explicit_spherical = (dir_ / "spherical.yaml").string();
