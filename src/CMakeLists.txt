@@ -43,7 +43,7 @@ add_library(msa::engine ALIAS msa_engine)
 # parallel manipulator shares (a pose of 1..6 coordinates, a pose's result and the request, the
 # index table, pose grids, the workspace reduction, Unreachable). The engine knows none of it.
 add_library(msa_robot robot/pose_result.cpp robot/pose_indices.cpp robot/pose_grid.cpp
-                      robot/workspace_reduction.cpp)
+                      robot/workspace_reduction.cpp robot/large_displacement.cpp)
 target_link_libraries(msa_robot PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_robot PROPERTIES EXPORT_NAME robot POSITION_INDEPENDENT_CODE ON)
 add_library(msa::robot ALIAS msa_robot)

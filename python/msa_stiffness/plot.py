@@ -253,11 +253,16 @@ def draw_masks(panel, status, x_edges, y_edges=None, shown=None, at_cap=None):
                 transform=panel.get_xaxis_transform() if y_edges is None else panel.transData))
 
 
-def no_cell_text(panel, status, mode=None):
-    """The message in a panel without a single usable cell, above the masks and markers."""
+def no_cell_text(panel, status, mode=None, at_cap=None):
+    """The message in a panel without a single usable cell, above the masks and markers; a load
+    limit's panel whose every value is a lower bound (at_cap, hatched) says so instead."""
     kinds, counts = np.unique(np.asarray(status), return_counts=True)
     where = f" in working mode {mode}" if mode else ""
-    if list(kinds) == ["unreachable"]:
+    bounds = int(np.count_nonzero(at_cap)) if at_cap is not None else 0
+    if bounds:
+        text = (f"every value a lower bound{where}:\n{bounds} cells without a limit point "
+                "within the search")
+    elif list(kinds) == ["unreachable"]:
         text = "no cell is reachable" + where
     else:
         text = f"no usable cell{where}:\n" + ", ".join(f"{n} {k}" for k, n in zip(kinds, counts))
@@ -301,7 +306,7 @@ def heat_map(panel, axes, data, status, norm, cmap="viridis", contours=0, preset
         if contours > 0 and data.shape[0] > 1 and data.shape[1] > 1:
             _contours(panel, g1, g0, np.ma.masked_where(~usable, data), norm, contours)
     else:
-        no_cell_text(panel, status, mode)
+        no_cell_text(panel, status, mode, at_cap)
     draw_masks(panel, status, x_edges, y_edges, shown=usable, at_cap=at_cap)
     panel.set_xlim(x_edges[0], x_edges[-1])
     panel.set_ylim(y_edges[0], y_edges[-1])

@@ -5,6 +5,7 @@
 
 #include "kinematic_equations.hpp"
 #include "msa/errors.hpp"
+#include "msa/robot/large_displacement.hpp"
 
 namespace msa::parallel {
 
@@ -150,12 +151,9 @@ MatrixXd locked_platform_constraints(const BatchPlan& plan, const Assembly& asse
 
 void evaluate_pose(const BatchPlan& plan, const robot::Pose& pose,
                    const robot::BatchRequest& request, PoseWork& work, robot::PoseResult& result) {
-  if (request.large_displacement) {
-    throw InvalidInput("index",
-                       "an index of the linear model (a parallel design has no large-"
-                       "displacement indices over many poses yet; deflection --nonlinear works)",
-                       "an index of the large-displacement model (loaded-deflection, "
-                       "linear-error, critical-load, critical-load-bounded, linear-valid-load)");
+  if (request.large_displacement && !request.point.isZero()) {
+    throw InvalidInput("point", "the platform point P (a parallel design has no tool point)",
+                       "a point off P");
   }
   if (request.indices && request.conditioning) {
     throw InvalidInput("index", "an index a parallel design computes (not conditioning yet)",
@@ -182,15 +180,21 @@ void evaluate_pose(const BatchPlan& plan, const robot::Pose& pose,
     result.status = robot::PoseStatus::singular;
     return;
   }
+  const engine::Structure structure = structure_at(plan.design, plan.model, assembly);
   try {
-    result.K = stiffness_at(plan.design, plan.model, assembly, work.structure);
+    result.K = engine::output_stiffness(structure, work.structure);
   } catch (const SingularConfiguration&) {
     result.status = robot::PoseStatus::singular;
     return;
   }
+  const FullPose& p = assembly.pose;
+  const Matrix3d Q = orientation(p(3), p(4), p(5));
   if (request.indices || request.deflection) {
-    const FullPose& p = assembly.pose;
-    robot::fill_pose_indices(request, orientation(p(3), p(4), p(5)), result);
+    robot::fill_pose_indices(request, Q, result);
+  }
+  if (request.large_displacement && result.status == robot::PoseStatus::ok) {
+    // The robot's size scales its rotations in linear-error (M49).
+    robot::fill_large_displacement_indices(structure, Q, plan.model.size, request, result);
   }
 }
 

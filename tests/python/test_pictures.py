@@ -435,6 +435,19 @@ def test_limit_point_cells_keep_their_load_limits_under_the_hatch(tmp_path):
     assert any(t.startswith("limit point before the load (") for t in texts)
 
 
+def test_a_panel_whose_every_load_limit_is_a_lower_bound_says_so(tmp_path):
+    """A stiff robot (the Delta under 2 kN) meets no limit point up to the search's cap at any
+    cell: every critical-load is a lower bound, hatched and out of the colour scale. The panel
+    said "no usable cell ... 121 ok"; it says what the hatch means."""
+    meta = write_map(tmp_path, WRIST, ["critical-load", "critical-load-bounded"],
+                     lambda z, y, x: ("ok", {"critical-load": 2000.0,
+                                             "critical-load-bounded": 1.0}),
+                     wrench=[0, 0, -20, 0, 0, 0],
+                     load_limits={"cap": 100.0, "tolerance": 1e-3, "linear_tolerance": 0.05})
+    text = svg_text(plot_quietly(meta, tmp_path / "bounds.svg"))
+    assert "every value a lower bound" in text and "no usable cell" not in text
+
+
 def test_the_rotational_ellipsoid_is_labelled_in_deg_per_n_m(tmp_path, monkeypatch):
     """Issue 27, item 15: the rotational compliance ellipsoid's axes were labelled mm; they read
     in deg/(N m), each tick the drawing's coordinate times the moment scale."""

@@ -57,8 +57,9 @@ struct PoseWork {
 /// One pose (the chosen coordinates, SI): status unreachable when the inverse kinematics finds
 /// no assembly, singular when the structure has a free motion at P or K_C is not positive
 /// definite, else K_C at P (base axes), the actuators' values (theta, SI), the measures and what
-/// `request` asks (indices, deflection, conditioning as 1 - ...: not computed, 0). The
-/// large-displacement indices are not available for this robot yet (InvalidInput).
+/// `request` asks (indices, deflection; the large-displacement indices from the structure at the
+/// pose, robot::fill_large_displacement_indices, at P only; conditioning is not computed for this
+/// robot: InvalidInput).
 void evaluate_pose(const BatchPlan& plan, const robot::Pose& pose,
                    const robot::BatchRequest& request, PoseWork& work, robot::PoseResult& result);
 
