@@ -65,7 +65,7 @@ int numerical_rank(const VectorXd& sigma) {
 // One leg: A (its bodies' columns) and B (the platform's) of its equations. Serial: A's joint
 // rows. Locked: with the actuators' rows, the combinations y of rows with y^T A = 0 (A's left
 // null space beyond `locked_rank`) leave y^T B t = 0 on the platform's twist t: the leg's
-// constraint (and actuation) directions (M52).
+// constraint (and actuation) directions (M53).
 LegMeasure leg_measure(const BatchPlan& plan, const std::vector<BodyMotion>& bodies, std::size_t g,
                        const VectorXd& locked, int serial_rank, int locked_rank) {
   const KinematicModel::Group& group = plan.model.groups[g];

@@ -33,7 +33,7 @@ struct BatchPlan {
 /// Builds the plan (validates the design: InvalidInput naming the key).
 BatchPlan make_batch_plan(Design design);
 
-/// The distances to singularity of an assembly, each in [0, 1] and 0 at a singularity (M52):
+/// The distances to singularity of an assembly, each in [0, 1] and 0 at a singularity (M53):
 /// serial, the smallest over the legs of sigma_r / sigma_1 of a leg's equations with the
 /// platform held (r its rank at the reference assembly: a leg that gains a motion of its own);
 /// parallel, sigma_r / sigma_1 of the platform's twists allowed by every leg with the actuators
