@@ -68,7 +68,7 @@ validate:
 	@/usr/bin/python3 tools/plot_large_deflection.py $(BUILD_DIR)/large-deflection.csv docs/images/large-deflection.png
 	@cat docs/validation.md
 
-FUZZERS = design poses command_line study mechanism
+FUZZERS = design poses command_line study mechanism parallel
 
 # One clang build tree instrumented with AddressSanitizer + UBSan and libFuzzer's coverage
 # (build-fuzz, -O1 -g1) serves both the sanitized test suite and the fuzzers: one build instead

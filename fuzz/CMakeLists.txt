@@ -1,6 +1,6 @@
 # libFuzzer harnesses (clang; `make fuzz`). The whole build gets -fsanitize=fuzzer-no-link with
 # AddressSanitizer and UBSan (top-level CMakeLists.txt); the harnesses link libFuzzer's main.
-foreach(name design poses command_line study mechanism)
+foreach(name design poses command_line study mechanism parallel)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE msa::msa msa_warnings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
