@@ -4,6 +4,7 @@
 // summary table with the ratios to dense follows Google Benchmark's own output.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
+#include "parallel_bench.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
@@ -730,6 +731,7 @@ int main(int argc, char** argv) {
       ->Iterations(1)
       ->Unit(benchmark::kSecond)
       ->UseManualTime();
+  msa::bench::register_parallel_benchmarks(cores);
   benchmark::Initialize(&argc, argv);
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -799,6 +801,7 @@ int main(int argc, char** argv) {
                 kernel * static_cast<double>(end_to_end_poses()));
   }
   std::filesystem::remove_all(end_to_end_directory());
+  msa::bench::print_parallel_summary(reporter.seconds_per_pose, cores);
   const double bare = reporter.seconds_per_pose["bare-lu-78x78-x3"];
   std::printf("%-28s %14.4f   (dense wrist-rehab / bare = %.2f)\n", "bare-lu-78x78-x3", bare * 1e6,
               reporter.seconds_per_pose["dense/wrist-rehab"] / bare);
