@@ -16,7 +16,13 @@ option(MSA_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MSA_BUILD_PYTHON "Build the Python package (pybind11)" ON)
 option(MSA_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 set(MSA_PYTHON_DIR "${PROJECT_BINARY_DIR}/python" CACHE PATH
-    "The Python package the program runs for pictures (make sanitize: the ordinary build's)")
+    "The Python package the build tree's program runs for pictures (make sanitize: the ordinary \
+build's)")
+# Where `cmake --install` puts the Python package msa_stiffness (relative to the prefix): Debian's
+# python3 reads /usr/lib/python3/dist-packages, so a /usr install imports it without PYTHONPATH.
+# The installed program finds it relative to itself (apps/python_package.cpp), not in the build.
+set(MSA_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "The installed Python package's folder, relative to the prefix (or absolute)")
 set(MSA_SANITIZE "" CACHE STRING
     "Sanitizers for the whole build, e.g. address,undefined or thread (make sanitize)")
 
@@ -69,7 +75,7 @@ endif()
 # Install and export so that find_package(msa) works for consumers.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/msa DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_planar msa_planar_io msa_parallel msa_parallel_io msa EXPORT msaTargets
+install(TARGETS msa_engine msa_robot msa_sys msa_io msa_spm msa_fea msa_study msa_planar msa_planar_io msa_parallel msa_parallel_io msa EXPORT msaTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include "python_package.hpp"
 #include "robots.hpp"
 
 #include <fcntl.h>
@@ -485,7 +486,7 @@ void run_python_module(const std::string& module, const std::vector<std::string>
   request.arguments = {python != nullptr && *python ? python : "/usr/bin/python3", "-m", module};
   request.arguments.insert(request.arguments.end(), arguments.begin(), arguments.end());
   request.log_path = log_template;
-  request.environment = {{"PYTHONPATH", MSA_PYTHON_DIR}, {"MPLBACKEND", "Agg"}};
+  request.environment = {{"PYTHONPATH", python_package_dir()}, {"MPLBACKEND", "Agg"}};
   request.timeout_seconds = 600.0;
   const sys::ProcessResult result =
       sys::run_process(request, "install Debian's python3, python3-numpy and python3-matplotlib");

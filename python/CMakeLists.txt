@@ -11,3 +11,8 @@ set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MSA_PYTHON_DIR
 foreach(file __init__.py _checks.py plot.py draw.py study.py study_plot.py load_curve.py)
   configure_file(msa_stiffness/${file} ${MSA_PYTHON_DIR}/${file} COPYONLY)
 endforeach()
+# `cmake --install`: the package where the installed program looks for it (MSA_PYTHON_INSTALL_DIR,
+# apps/python_package.cpp): the module and the Python files laid out above.
+install(TARGETS _core LIBRARY DESTINATION ${MSA_PYTHON_INSTALL_DIR}/msa_stiffness)
+install(DIRECTORY ${MSA_PYTHON_DIR}/ DESTINATION ${MSA_PYTHON_INSTALL_DIR}/msa_stiffness
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

@@ -1,9 +1,7 @@
 // Writing a Design back as a design file (docs/design-file.md): the inverse of parse_design.
-#include <charconv>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "msa/constants.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/mechanism_yaml.hpp"
 #include "msa/spm/design.hpp"
@@ -15,54 +13,15 @@ namespace msa::io {
 namespace {
 using Tree = nlohmann::ordered_json;
 
-// An angle (rad) in degrees when the reader's conversion (deg * pi/180) gives it back exactly,
-// otherwise as "X rad" (exact: the rad factor is 1).
+// The writers' shared pieces (yaml_writer.hpp), under the names this file has always used.
 Tree angle(double radians) {
-  const double degrees = radians / kDegree;
-  if (degrees * kDegree == radians) {
-    return degrees;
-  }
-  char buffer[64];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), radians);
-  return std::string(buffer, error == std::errc() ? end : buffer) + " rad";
+  return detail::angle_yaml(radians);
 }
-
-Tree section_tree(const Section& s, const detail::SectionKeys& keys = {}) {
-  Tree t;
-  t["shape"] = to_string(s.shape);
-  switch (s.shape) {
-    case SectionShape::rectangle:
-      t[keys.radial] = s.dimensions[0];
-      t[keys.normal] = s.dimensions[1];
-      break;
-    case SectionShape::circle:
-      t["diameter"] = s.dimensions[0];
-      break;
-    case SectionShape::tube:
-      t["outer_diameter"] = s.dimensions[0];
-      t["wall"] = s.dimensions[1];
-      break;
-    case SectionShape::custom:
-      t["A"] = s.area;
-      t[keys.inertia_radial] = s.inertia_radial;
-      t[keys.inertia_normal] = s.inertia_normal;
-      t["J"] = s.torsion_constant;
-      break;
-  }
-  if (s.shear_factor_given) {
-    t["shear_factor"] = s.shear_factor;
-  }
-  return t;
+Tree section_tree(const Section& s) {
+  return detail::section_yaml_tree(s);
 }
-
 Tree material_tree(const Material& m) {
-  Tree material;
-  material["E"] = m.youngs_modulus;
-  material["nu"] = m.poisson_ratio;
-  if (m.density != 0.0) {
-    material["density"] = m.density;
-  }
-  return material;
+  return detail::material_yaml_tree(m);
 }
 
 Tree link_tree(const spm::LinkDesign& link) {
@@ -117,97 +76,11 @@ Tree design_tree(const spm::Design& d) {
   return t;
 }
 
-// A scalar or a list of scalars as YAML: floating-point numbers as their shortest exact decimal
-// ("2e+09", not JSON's "2000000000.0").
-std::string scalar(const Tree& value) {
-  if (value.is_number_float()) {
-    char buffer[64];
-    const double x = value.get<double>();
-    const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), x);
-    return std::string(buffer, error == std::errc() ? end : buffer);
-  }
-  if (value.is_array()) {
-    std::string list = "[";
-    for (const Tree& item : value) {
-      list += (list.size() > 1 ? ", " : "") + scalar(item);
-    }
-    return list + "]";
-  }
-  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-// YAML from the tree: mappings in block style, a mapping of scalars (a section, a material) and
-// lists in flow style; numbers as JSON writes them (shortest exact), strings double-quoted
-// (JSON's escapes are YAML's).
-void emit(const Tree& node, int indent, std::string& out) {
-  for (const auto& [key, value] : node.items()) {
-    out.append(static_cast<std::size_t>(indent), ' ');
-    out += key + ":";
-    bool flat = value.is_object();
-    if (value.is_object()) {
-      for (const auto& [k, v] : value.items()) {
-        flat = flat && !v.is_structured();
-        (void)k;
-      }
-    }
-    if (value.is_object() && !flat) {
-      out += "\n";
-      emit(value, indent + 2, out);
-      continue;
-    }
-    const auto flow_mapping = [](const Tree& mapping) {
-      std::string text = "{";
-      bool first = true;
-      for (const auto& [k, v] : mapping.items()) {
-        text += (first ? "" : ", ") + k + ": " + scalar(v);
-        first = false;
-      }
-      return text + "}";
-    };
-    if (flat) {
-      out += " " + flow_mapping(value) + "\n";
-      continue;
-    }
-    if (value.is_array() && !value.empty() && value.front().is_object()) {
-      // A list of mappings (a mechanism's elements): one flow mapping per line.
-      out += "\n";
-      for (const Tree& item : value) {
-        out.append(static_cast<std::size_t>(indent) + 2, ' ');
-        out += "- " + flow_mapping(item) + "\n";
-      }
-      continue;
-    }
-    out += " " + scalar(value) + "\n";
-  }
-}
-
 }  // namespace
-
-namespace detail {
-
-Tree section_yaml_tree(const Section& section, const SectionKeys& keys) {
-  return section_tree(section, keys);
-}
-
-Tree angle_yaml(double radians) {
-  return angle(radians);
-}
-
-Tree material_yaml_tree(const Material& material) {
-  spm::LinkDesign link;
-  link.material = material;
-  return link_tree(link)["material"];
-}
-
-void emit_yaml(const Tree& tree, std::string& out) {
-  emit(tree, 0, out);
-}
-
-}  // namespace detail
 
 std::string design_to_yaml(const spm::Design& design) {
   std::string out = "# written by msa-stiffness (SI units; angles in deg unless marked rad)\n";
-  emit(design_tree(design), 0, out);
+  detail::emit_yaml(design_tree(design), out);
   return out;
 }
 
@@ -331,7 +204,7 @@ std::string mechanism_to_yaml(const spm::Design& design, const Matrix3d& Q,
   t["elements"] = elements;
   std::string out =
       "# written by msa-stiffness: the robot at one pose as a mechanism file (SI units)\n";
-  emit(t, 0, out);
+  detail::emit_yaml(t, out);
   return out;
 }
 

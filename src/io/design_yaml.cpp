@@ -1,5 +1,6 @@
 #include "msa/io/design_yaml.hpp"
 
+#include "design_documents.hpp"
 #include "schema_parts.hpp"
 #include "yaml_reader.hpp"
 

@@ -4,6 +4,7 @@
 // plane, height out of it).
 #include "msa/io/planar_design_yaml.hpp"
 
+#include "design_documents.hpp"
 #include "schema_parts.hpp"
 #include "yaml_reader.hpp"
 

@@ -16,9 +16,8 @@
 
 #include "msa/constants.hpp"
 #include "msa/errors.hpp"
-#include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
 #include "msa/io/quantity.hpp"
-#include "msa/planar/design.hpp"
 #include "msa/sys/text.hpp"
 
 namespace msa::io::detail {
@@ -250,14 +249,5 @@ class Reader {
   std::string source_;
   mutable std::vector<std::pair<YAML::Node, YAML::Mark>> empty_values_;
 };
-
-/// A design document (the root mapping of a design file, or a study's inline design) read and
-/// validated as load_design does (design_yaml.cpp).
-spm::Design read_design_document(const Reader& reader, const YAML::Node& root,
-                                 const std::string& source, std::vector<std::string>* warnings);
-
-/// The same for a planar 3-RRR design document, as load_planar_design (planar_design_yaml.cpp).
-planar::Design read_planar_design_document(const Reader& reader, const YAML::Node& root,
-                                           const std::string& source);
 
 }  // namespace msa::io::detail

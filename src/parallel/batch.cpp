@@ -1,6 +1,8 @@
 // The generic parallel robot over many poses (msa/parallel/batch.hpp).
 #include "msa/parallel/batch.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "kinematic_equations.hpp"
@@ -62,23 +64,40 @@ int numerical_rank(const VectorXd& sigma) {
   return rank;
 }
 
+// The singular values of M, largest first: at the reference assembly (`accurate`, once per
+// design, for the ranks) by an SVD; at a pose from the eigenvalues of M^T M, several times
+// cheaper for these small matrices and accurate to about sqrt(eps) ~ 1e-8 of the largest:
+// enough for measures compared with a threshold of 1e-6, not for ranks, which come from the
+// reference.
+VectorXd singular_values(const MatrixXd& M, bool accurate) {
+  if (accurate) {
+    return Eigen::JacobiSVD<MatrixXd>(M).singularValues();
+  }
+  const MatrixXd gram = M.transpose() * M;
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eigen(gram, Eigen::EigenvaluesOnly);
+  return eigen.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
+}
+
 // One leg: A (its bodies' columns) and B (the platform's) of its equations. Serial: A's joint
 // rows. Locked: with the actuators' rows, the combinations y of rows with y^T A = 0 (A's left
-// null space beyond `locked_rank`) leave y^T B t = 0 on the platform's twist t: the leg's
-// constraint (and actuation) directions (M53).
+// null space beyond `locked_rank`: the last columns of Q of A's pivoted QR) leave y^T B t = 0 on
+// the platform's twist t: the leg's constraint (and actuation) directions (M53).
 LegMeasure leg_measure(const BatchPlan& plan, const std::vector<BodyMotion>& bodies, std::size_t g,
                        const VectorXd& locked, int serial_rank, int locked_rank) {
   const KinematicModel::Group& group = plan.model.groups[g];
   const MatrixXd J = leg_jacobian(plan, bodies, group, &locked);
   const Eigen::Index n = 6 * static_cast<Eigen::Index>(group.bodies.size());
   LegMeasure measure;
-  const Eigen::JacobiSVD<MatrixXd> serial(J.topLeftCorner(group.rows, n));
-  measure.serial_rank = serial_rank < 0 ? numerical_rank(serial.singularValues()) : serial_rank;
-  measure.serial = rank_ratio(serial.singularValues(), measure.serial_rank);
-  const Eigen::JacobiSVD<MatrixXd> full(J.leftCols(n), Eigen::ComputeFullU);
-  measure.locked_rank = locked_rank < 0 ? numerical_rank(full.singularValues()) : locked_rank;
-  const MatrixXd null_rows = full.matrixU().rightCols(J.rows() - measure.locked_rank);
-  measure.constraint = null_rows.transpose() * J.rightCols(6);
+  // Negative ranks: the reference assembly, where they are found (accurately).
+  const bool reference = serial_rank < 0;
+  const VectorXd sigma = singular_values(J.topLeftCorner(group.rows, n), reference);
+  measure.serial_rank = reference ? numerical_rank(sigma) : serial_rank;
+  measure.serial = rank_ratio(sigma, measure.serial_rank);
+  const Eigen::ColPivHouseholderQR<MatrixXd> qr(J.leftCols(n));
+  measure.locked_rank =
+      reference ? numerical_rank(singular_values(J.leftCols(n), true)) : locked_rank;
+  const MatrixXd Q = qr.householderQ();
+  measure.constraint = Q.rightCols(J.rows() - measure.locked_rank).transpose() * J.rightCols(6);
   return measure;
 }
 
@@ -108,7 +127,7 @@ robot::SingularityMeasures measures_with_ranks(const BatchPlan& plan,
     W.middleRows(row, c.rows()) = c;
     row += c.rows();
   }
-  const VectorXd sigma = Eigen::JacobiSVD<MatrixXd>(W).singularValues();
+  const VectorXd sigma = singular_values(W, platform_rank < 0);
   if (stacked != nullptr) {
     *stacked = W;
   }

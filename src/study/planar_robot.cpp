@@ -3,7 +3,7 @@
 // workspace (x, y in m, phi), and its links' mass.
 #include <memory>
 
-#include "../io/yaml_reader.hpp"
+#include "design_documents.hpp"  // msa_io's internal headers (src/io)
 #include "link_keys.hpp"
 #include "msa/io/planar_design_yaml.hpp"
 #include "msa/planar/batch.hpp"

@@ -3,7 +3,7 @@
 // (M29) and mass.
 #include <memory>
 
-#include "../io/yaml_reader.hpp"
+#include "design_documents.hpp"  // msa_io's internal headers (src/io)
 #include "link_keys.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"

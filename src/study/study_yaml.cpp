@@ -14,8 +14,6 @@
 #include <sstream>
 #include <variant>
 
-#include "../io/schema_parts.hpp"
-#include "../io/yaml_reader.hpp"
 #include "msa/errors.hpp"
 #include "msa/io/design_yaml.hpp"
 #include "msa/io/input_file.hpp"
@@ -23,6 +21,8 @@
 #include "msa/robot/pose_indices.hpp"
 #include "msa/robot/pose_result.hpp"
 #include "msa/sys/text.hpp"
+#include "schema_parts.hpp"  // msa_io's internal headers (src/io)
+#include "yaml_reader.hpp"
 
 namespace msa::study {
 

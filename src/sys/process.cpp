@@ -198,4 +198,10 @@ std::string last_line_of(const std::string& path) {
   return escaped(newline == std::string::npos ? text : text.substr(newline + 1), 200);
 }
 
+std::string executable_directory() {
+  std::error_code error;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string() : program.parent_path().string();
+}
+
 }  // namespace msa::sys

@@ -13,11 +13,6 @@
 
 namespace msa::io {
 
-class DesignFileError : public InputFileError {
- public:
-  using InputFileError::InputFileError;
-};
-
 /// Reads and validates a design file (at most kMaxTextFileBytes). Angles in the file are degrees;
 /// the Design is SI (rad). Plausible but suspicious values (spm::design_warnings) are appended to
 /// `warnings` as located one-line messages "FILE:LINE:COLUMN: warning: key 'a.b': ...".

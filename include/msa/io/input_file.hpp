@@ -16,6 +16,13 @@ class InputFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// An invalid design, mechanism or study file: "FILE:LINE:COLUMN: key 'a.b': expected ..., got
+/// ..." (every reader's, hence here, below the robot families; io/design_yaml.hpp includes it).
+class DesignFileError : public InputFileError {
+ public:
+  using InputFileError::InputFileError;
+};
+
 /// Design and study files are small: more than this is refused.
 constexpr std::size_t kMaxTextFileBytes = std::size_t{1} << 20;
 

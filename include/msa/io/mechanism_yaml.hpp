@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "msa/engine/structure.hpp"
-#include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
 
 namespace msa::io {
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
 #include "msa/planar/design.hpp"
 #include "msa/planar/kinematics.hpp"
 

@@ -34,4 +34,9 @@ ProcessResult run_process(const ProcessRequest& request, const std::string& hint
 /// message; empty when there is none.
 std::string last_line_of(const std::string& path);
 
+/// The folder of the running program (/proc/self/exe, symlinks resolved), so that an installed
+/// program finds what was installed beside it (its Python package) wherever the prefix is; empty
+/// when the system cannot tell.
+std::string executable_directory();
+
 }  // namespace msa::sys
