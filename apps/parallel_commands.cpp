@@ -105,7 +105,7 @@ struct Loaded {
 };
 
 Loaded load(const RobotRequest& request) {
-  Loaded loaded{io::load_parallel_design(request.common.design_path), {}, {}};
+  Loaded loaded{io::parse_parallel_design(request.common.design_text(), request.common.design_path), {}, {}};
   refuse_other_flags(request, loaded.design);
   loaded.model = parallel::kinematic_model(loaded.design);
   loaded.pose = parse_parallel_pose(request.planar_pose, loaded.design.pose);
@@ -250,7 +250,7 @@ int parallel_ik(const RobotRequest& request) {
 }
 
 int parallel_fk(const RobotRequest& request) {
-  Loaded loaded{io::load_parallel_design(request.common.design_path), {}, {}};
+  Loaded loaded{io::parse_parallel_design(request.common.design_text(), request.common.design_path), {}, {}};
   refuse_other_flags(request, loaded.design);
   refuse_flag(request.planar_pose, "--pose", kParallel, "fk finds the pose from --theta");
   loaded.model = parallel::kinematic_model(loaded.design);
@@ -310,24 +310,6 @@ int parallel_mechanism(const RobotRequest& request) {
   return 0;
 }
 
-// The pose coordinates as PoseSpace and the poses files name them: the file's chosen ones, in
-// its order, m and deg.
-robot::PoseCoordinates pose_coordinates(const parallel::PoseSpecification& spec) {
-  static const std::array<const char*, parallel::kCoordinateCount> kNames = {
-      "x", "y", "z", "roll", "pitch", "yaw"};
-  robot::PoseCoordinates coordinates{};
-  coordinates.meaning = "the platform's pose coordinates (m and deg)";
-  coordinates.in_units = "in m and deg";
-  coordinates.axis_units = "lengths in m, angles in deg";
-  coordinates.count = static_cast<int>(spec.chosen.size());
-  for (std::size_t k = 0; k < spec.chosen.size(); ++k) {
-    const auto c = static_cast<std::size_t>(spec.chosen[k]);
-    coordinates.names[k] = kNames[c];
-    coordinates.units[k] = parallel::is_angle(spec.chosen[k]) ? "deg" : "m";
-  }
-  return coordinates;
-}
-
 // The PoseSpace of a loaded design: poses as the file's coordinates (m, deg), evaluated by
 // parallel::evaluate_batch with one plan (the kinematic model) for every call.
 PoseSpace parallel_space(const std::shared_ptr<const parallel::BatchPlan>& plan) {
@@ -335,7 +317,7 @@ PoseSpace parallel_space(const std::shared_ptr<const parallel::BatchPlan>& plan)
   space.robot = kParallel;
   space.design_name = plan->design.name;
   space.legs = static_cast<int>(plan->design.actuators.size());
-  space.columns = pose_coordinates(plan->design.pose);
+  space.columns = parallel::pose_coordinates(plan->design.pose);
   // Off a grid's axes the pose stays at the reference assembly's (a hexapod's map over x, y keeps
   // its reference height), as written.
   const parallel::PoseSpecification& spec = plan->design.pose;
@@ -384,7 +366,7 @@ PoseSpace parallel_space(const std::shared_ptr<const parallel::BatchPlan>& plan)
 }
 
 PoseSpace parallel_poses(const RobotRequest& request, Vector3d& request_point) {
-  parallel::Design design = io::load_parallel_design(request.common.design_path);
+  parallel::Design design = io::parse_parallel_design(request.common.design_text(), request.common.design_path);
   refuse_other_flags(request, design);
   request_point = Vector3d::Zero();
   return parallel_space(

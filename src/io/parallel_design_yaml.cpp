@@ -78,9 +78,75 @@ struct ChainState {
   int moving_joints = 0;
 };
 
+// A value as a file writes it: SI with its kind's unit ("0.31 m", "0.52 rad"), bare when
+// dimensionless; 17 digits, so that it reads back to the same double.
+std::string written_value(double value, QuantityKind kind) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  std::string text = buffer;
+  if (kind == QuantityKind::angle) {
+    text += " rad";
+  } else if (kind != QuantityKind::dimensionless) {
+    text += std::string(" ") + bare_unit(kind);
+  }
+  return text;
+}
+
+// The node at a study key ("parameters.arm", "legs[1].chain[2].stiffness"), null when the
+// document has none.
+YAML::Node node_at(const YAML::Node& root, const std::string& key) {
+  YAML::Node node;
+  node.reset(root);
+  std::size_t at = 0;
+  while (at <= key.size() && node) {
+    const std::size_t dot = key.find('.', at);
+    std::string segment = key.substr(at, dot == std::string::npos ? std::string::npos : dot - at);
+    const std::size_t bracket = segment.find('[');
+    const std::string name = segment.substr(0, bracket);
+    if (!node.IsMap() || !node[name]) {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    node.reset(
+        node[name]);  // (assignment would change the node itself: yaml-cpp's reference semantics)
+    if (bracket != std::string::npos) {
+      const std::size_t index = std::strtoul(segment.c_str() + bracket + 1, nullptr, 10);
+      if (!node.IsSequence() || index < 1 || index > node.size()) {
+        return YAML::Node(YAML::NodeType::Undefined);
+      }
+      node.reset(node[index - 1]);
+    }
+    if (dot == std::string::npos) {
+      break;
+    }
+    at = dot + 1;
+  }
+  return node;
+}
+
+// The kinds of the sections' and materials' numeric fields (design-file.md's tables).
+QuantityKind field_kind(const std::string& field) {
+  static const std::map<std::string, QuantityKind> kinds = {
+      {"diameter", QuantityKind::length},
+      {"outer_diameter", QuantityKind::length},
+      {"wall", QuantityKind::length},
+      {"radial", QuantityKind::length},
+      {"normal", QuantityKind::length},
+      {"A", QuantityKind::area},
+      {"I_radial", QuantityKind::second_moment},
+      {"I_normal", QuantityKind::second_moment},
+      {"J", QuantityKind::second_moment},
+      {"E", QuantityKind::modulus},
+      {"density", QuantityKind::density}};
+  const auto found = kinds.find(field);
+  return found == kinds.end() ? QuantityKind::dimensionless : found->second;
+}
+
 class ParallelReader {
  public:
-  ParallelReader(const Reader& reader, const YAML::Node& root) : reader_(reader), root_(root) {}
+  ParallelReader(const Reader& reader, const YAML::Node& root,
+                 const ParallelDesignValues* values = nullptr,
+                 std::vector<ParallelDesignValue>* keys = nullptr)
+      : reader_(reader), root_(root), values_(values), keys_(keys) {}
 
   parallel::Design read(const std::string& source) {
     if (!root_ || root_.IsNull()) {
@@ -108,6 +174,7 @@ class ParallelReader {
                          sys::quoted(design_.name));
       }
     }
+    apply_values();
     read_parameters();
     substitute_expressions(root_, "");
     tables_.read(reader_, root_);
@@ -118,10 +185,77 @@ class ParallelReader {
       design_.wrench = detail::read_wrench(reader_, wrench, "wrench");
     }
     build();
+    if (keys_ != nullptr) {
+      collect_keys();
+    }
     return std::move(design_);
   }
 
  private:
+  // A study's values, written into the document (a copy) in place of the file's.
+  void apply_values() {
+    if (values_ == nullptr) {
+      return;
+    }
+    for (const ParallelDesignValue& value : *values_) {
+      YAML::Node node = node_at(root_, value.key);
+      if (!node || !node.IsScalar()) {
+        reader_.fail(YAML::Mark(), value.key, "no such value in the design to vary");
+      }
+      node = written_value(value.value, value.kind);
+      node.SetTag("?");
+    }
+  }
+
+  // Every value a study may vary, with its value in this design (SI).
+  void collect_keys() {
+    for (const auto& [name, value] : parameters_) {
+      // A parameter of no kind a file writes (N/m) is not a study key: its value could not be
+      // written back with its unit.
+      if (const std::optional<QuantityKind> kind = detail::kind_of(value.dimension)) {
+        keys_->push_back({"parameters." + name, *kind, value.value});
+      }
+    }
+    for (const char* table : {"sections", "materials"}) {
+      const YAML::Node node = root_[table];
+      if (!node || !node.IsMap()) {
+        continue;
+      }
+      for (const auto& entry : node) {
+        if (!entry.second.IsMap()) {
+          continue;
+        }
+        for (const auto& field : entry.second) {
+          const std::string name = field.first.Scalar();
+          if (name == "shape") {
+            continue;
+          }
+          const std::string key = std::string(table) + "." + entry.first.Scalar() + "." + name;
+          const QuantityKind kind = field_kind(name);
+          keys_->push_back({key, kind, reader_.quantity(field.second, key, kind)});
+        }
+      }
+    }
+    const YAML::Node legs = root_["legs"];
+    for (std::size_t n = 0; n < legs.size(); ++n) {
+      const YAML::Node chain = legs[n]["chain"];
+      for (std::size_t m = 0; m < chain.size(); ++m) {
+        const YAML::Node item = chain[m];
+        if (!item["joint"] || !item["stiffness"] || !item["actuated"] ||
+            !item["actuated"].as<bool>(false)) {
+          continue;
+        }
+        const std::string key = item_key(item_key("legs", n) + ".chain", m) + ".stiffness";
+        const bool revolute = item["joint"].Scalar() == "revolute";
+        const QuantityKind kind =
+            revolute ? QuantityKind::torsional_stiffness : QuantityKind::dimensionless;
+        keys_->push_back({key, kind,
+                          revolute ? reader_.quantity(item["stiffness"], key, kind)
+                                   : reader_.number(item["stiffness"], key, "N/m")});
+      }
+    }
+  }
+
   // `parameters:` in the file's order, each an expression of the earlier ones (SI values).
   void read_parameters() {
     const YAML::Node table = root_["parameters"];
@@ -550,6 +684,7 @@ class ParallelReader {
       add_element(item, key, {name, kind, ""}, state.leg,
                   [&] { built = builder(reader_, tables_, item, key, placement, name, builder_); });
       design_.elements.back().description = built.description;
+      design_.elements.back().mass = built.mass;
     }
     state.node = next;
     state.point = to;
@@ -604,6 +739,7 @@ class ParallelReader {
                                  name + " rod " + side, builder_);
       });
       design_.elements.back().description = built.description;
+      design_.elements.back().mass = built.mass;
       add(name + " ball " + side, "joint", "spherical joint, passive",
           [&] { builder_.add_joint(rod_bottom, foot, spherical_joint(), name + " ball " + side); });
       add(name + " end bar " + side, "rigid", "rigid link",
@@ -663,6 +799,8 @@ class ParallelReader {
 
   const Reader& reader_;
   YAML::Node root_;
+  const ParallelDesignValues* values_ = nullptr;
+  std::vector<ParallelDesignValue>* keys_ = nullptr;
   std::map<std::string, detail::ExpressionValue> parameters_;
   detail::ElementTables tables_;
   engine::StructureBuilder builder_;
@@ -697,6 +835,32 @@ parallel::Design parse_parallel_design(const std::string& text, const std::strin
                                                  [&](const Reader& reader, const YAML::Node& root) {
                                                    return ParallelReader(reader, root).read(source);
                                                  });
+}
+
+parallel::Design read_parallel_design_document(const YAML::Node& root, const std::string& source,
+                                               const ParallelDesignValues& values,
+                                               std::vector<ParallelDesignValue>* keys) {
+  const Reader reader(source);
+  try {
+    return ParallelReader(reader, YAML::Clone(root), &values, keys).read(source);
+  } catch (const YAML::Exception& error) {
+    reader.fail(error.mark, "", "malformed design: " + error.msg);
+  }
+}
+
+std::string parallel_design_to_yaml(const YAML::Node& root, const ParallelDesignValues& values) {
+  YAML::Node copy = YAML::Clone(root);
+  for (const ParallelDesignValue& value : values) {
+    YAML::Node node = node_at(copy, value.key);
+    if (!node || !node.IsScalar()) {
+      throw InvalidInput(value.key, "a value of the design", "none");
+    }
+    node = written_value(value.value, value.kind);
+    node.SetTag("?");
+  }
+  YAML::Emitter out;
+  out << copy;
+  return std::string(out.c_str()) + "\n";
 }
 
 parallel::Design load_parallel_design(const std::string& path) {

@@ -185,6 +185,7 @@ BuiltElement add_beam(const Reader& reader, const ElementTables& tables, const Y
   BuiltElement result;
   result.compliance = rotate_6x6(straight_beam_tip_compliance(beam), frame);
   result.frame = frame;
+  result.mass = material.density * section.area * axis.norm();
   std::ostringstream description;
   description.precision(6);
   description << "straight beam, " << axis.norm() << " m";
@@ -247,6 +248,7 @@ BuiltElement add_arc(const Reader& reader, const ElementTables& tables, const YA
   BuiltElement result;
   result.compliance = curved_beam_global_tip_compliance(beam, arc);
   result.frame = arc_tip_frame(beam, arc);
+  result.mass = material.density * section.area * radius * angle;
   std::ostringstream description;
   description.precision(6);
   description << "circular arc, radius " << radius << " m, " << angle / kDegree << " deg";

@@ -56,6 +56,7 @@ class ElementTables {
 /// local frame at the second node.
 struct BuiltElement {
   std::string description;
+  double mass = 0.0;  ///< density x area x length, kg (0 without a density)
   std::optional<Matrix6d> compliance;
   std::optional<Matrix3d> frame;
 };

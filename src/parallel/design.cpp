@@ -3,6 +3,7 @@
 #include "msa/parallel/design.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <variant>
@@ -21,6 +22,22 @@ std::string to_string(Coordinate coordinate) {
 
 bool is_angle(Coordinate coordinate) {
   return static_cast<int>(coordinate) >= 3;
+}
+
+robot::PoseCoordinates pose_coordinates(const PoseSpecification& specification) {
+  static const std::array<const char*, kCoordinateCount> kNames = {"x",    "y",     "z",
+                                                                   "roll", "pitch", "yaw"};
+  robot::PoseCoordinates coordinates{};
+  coordinates.meaning = "the platform's pose coordinates (m and deg)";
+  coordinates.in_units = "in m and deg";
+  coordinates.axis_units = "lengths in m, angles in deg";
+  coordinates.count = static_cast<int>(specification.chosen.size());
+  for (std::size_t k = 0; k < specification.chosen.size(); ++k) {
+    const auto c = static_cast<std::size_t>(specification.chosen[k]);
+    coordinates.names[k] = kNames[c];
+    coordinates.units[k] = is_angle(specification.chosen[k]) ? "deg" : "m";
+  }
+  return coordinates;
 }
 
 Matrix3d orientation(double roll, double pitch, double yaw) {

@@ -83,13 +83,24 @@ std::vector<std::pair<std::string, std::string>> section_field_names(
 
 }  // namespace detail
 
-const DesignKey* find_design_key(const StudyRobot& robot, const std::string& key) {
-  for (const DesignKey& candidate : robot.keys) {
+const DesignKey* find_design_key(const StudyRobot& robot, const std::string& key,
+                                 const RobotDesign* design) {
+  const std::vector<DesignKey>& keys =
+      design != nullptr && robot.design_keys ? robot.design_keys(*design) : robot.keys;
+  for (const DesignKey& candidate : keys) {
     if (candidate.key == key) {
       return &candidate;
     }
   }
   return nullptr;
+}
+
+const std::vector<DesignKey>& keys_of(const StudyRobot& robot, const RobotDesign& design) {
+  return robot.design_keys ? robot.design_keys(design) : robot.keys;
+}
+
+const robot::PoseCoordinates& pose_coordinates(const StudyRobot& robot, const RobotDesign& design) {
+  return robot.coordinates != nullptr ? *robot.coordinates : robot.design_coordinates(design);
 }
 
 double to_file_units(const DesignKey& key, double si) {

@@ -235,7 +235,7 @@ std::string Measure::unit() const {
 }
 
 robot::Pose worst_pose_as_written(const Study& study, const Evaluation& e) {
-  const robot::PoseCoordinates& coordinates = *study.robot().coordinates;
+  const robot::PoseCoordinates& coordinates = pose_coordinates(study.robot(), study.bases.front());
   if (e.worst_pose.size() != coordinates.count) {
     return robot::Pose::Constant(coordinates.count, kNaN);
   }

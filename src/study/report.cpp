@@ -97,7 +97,7 @@ nlohmann::json record_json(const Study& s, const DesignRecord& r) {
   row["reachable"] = e.reachable;
   // The worst pose in the robot's coordinates as files write them; the spherical robot's also
   // under its original name, worst_pose_zyx_deg (kept for the JSON's readers, docs/commands.md).
-  const robot::PoseCoordinates& coordinates = *s.robot().coordinates;
+  const robot::PoseCoordinates& coordinates = pose_coordinates(s.robot(), s.bases.front());
   const robot::Pose written = worst_pose_as_written(s, e);
   nlohmann::json worst = nlohmann::json::array();
   for (int k = 0; k < coordinates.count; ++k) {
@@ -125,11 +125,11 @@ nlohmann::json study_json(const Study& s, const std::string& command_line) {
   j["output_point"] = robot.output_point;
   nlohmann::json coordinates = nlohmann::json::array();
   bool all_degrees = true;
-  for (int k = 0; k < robot.coordinates->count; ++k) {
+  const robot::PoseCoordinates& pose = pose_coordinates(robot, s.bases.front());
+  for (int k = 0; k < pose.count; ++k) {
     const auto c = static_cast<std::size_t>(k);
-    coordinates.push_back(
-        {{"name", robot.coordinates->names[c]}, {"unit", robot.coordinates->units[c]}});
-    all_degrees = all_degrees && std::string(robot.coordinates->units[c]) == "deg";
+    coordinates.push_back({{"name", pose.names[c]}, {"unit", pose.units[c]}});
+    all_degrees = all_degrees && std::string(pose.units[c]) == "deg";
   }
   const std::vector<double> at(s.workspace.at.data(),
                                s.workspace.at.data() + s.workspace.at.size());

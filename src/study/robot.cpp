@@ -52,8 +52,9 @@ std::string to_string(const WorkingMode& mode) {
 }
 
 const std::vector<StudyRobot>& study_robots() {
-  static const std::vector<StudyRobot> robots{spherical_study_robot(), planar_study_robot()};
-  static_assert(std::variant_size_v<RobotDesign> == 2, "one StudyRobot per robot design");
+  static const std::vector<StudyRobot> robots{spherical_study_robot(), planar_study_robot(),
+                                              parallel_study_robot()};
+  static_assert(std::variant_size_v<RobotDesign> == 3, "one StudyRobot per robot design");
   return robots;
 }
 

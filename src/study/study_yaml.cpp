@@ -212,9 +212,9 @@ std::string pose_form(const robot::PoseCoordinates& coordinates) {
 }
 
 Workspace read_workspace(const Reader& reader, const YAML::Node& node, const std::string& folder,
-                         const StudyRobot& robot) {
+                         const StudyRobot& robot, const RobotDesign& base) {
   reader.mapping(node, "workspace", {"preset", "grid", "poses", "at"});
-  const robot::PoseCoordinates& coordinates = *robot.coordinates;
+  const robot::PoseCoordinates& coordinates = pose_coordinates(robot, base);
   Workspace w;
   w.at = robot::Pose::Zero(coordinates.count);
   int given = 0;
@@ -463,7 +463,8 @@ Study parse_study(const std::string& text, const std::string& source, const std:
       }
     }
 
-    study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder, robot);
+    study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder, robot,
+                                     study.bases.front());
 
     if (const YAML::Node mode = root["mode"]) {
       const std::string written = reader.text(mode, "mode", "a working mode or any");
@@ -500,10 +501,10 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         const std::string name = entry.first.Scalar();
         const std::string key = "variables." + name;
         Variable v;
-        v.key = find_design_key(robot, name);
+        v.key = find_design_key(robot, name, &study.bases.front());
         if (v.key == nullptr) {
           std::string names;
-          for (const DesignKey& k : robot.keys) {
+          for (const DesignKey& k : keys_of(robot, study.bases.front())) {
             names += (names.empty() ? "" : ", ") + k.key;
           }
           reader.fail(entry.first.Mark(), key,
@@ -535,11 +536,20 @@ Study parse_study(const std::string& text, const std::string& source, const std:
         }
         for (std::size_t c = 0; c < study.bases.size(); ++c) {
           if (std::isnan(v.key->get(study.bases[c]))) {
+            if (std::holds_alternative<ParallelStudyDesign>(study.bases[c])) {
+              reader.fail(entry.first.Mark(), key,
+                          "the design (with its choices) has no such value");
+            }
             const bool proximal = name.rfind("proximal", 0) == 0;
             const std::string shape = std::visit(
-                [&](const auto& design) {
-                  return to_string(proximal ? design.proximal.section.shape
-                                            : design.distal.section.shape);
+                [&](const auto& design) -> std::string {
+                  if constexpr (std::is_same_v<std::decay_t<decltype(design)>,
+                                               ParallelStudyDesign>) {
+                    return "";
+                  } else {
+                    return to_string(proximal ? design.proximal.section.shape
+                                              : design.distal.section.shape);
+                  }
                 },
                 study.bases[c]);
             reader.fail(entry.first.Mark(), key,
@@ -615,9 +625,23 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     }
     if (uses_mass) {
       for (const RobotDesign& each : study.bases) {
+        if (const auto* parallel_design = std::get_if<ParallelStudyDesign>(&each)) {
+          for (const parallel::ElementInfo& element : parallel_design->design->elements) {
+            if ((element.type == "beam" || element.type == "arc") && !(element.mass > 0.0)) {
+              reader.fail(root.Mark(), "materials",
+                          "a mass needs every beam's and arc's density: give the material of " +
+                              sys::quoted(element.name) + " a density (kg/m^3)");
+            }
+          }
+          continue;
+        }
         const auto [proximal, distal] = std::visit(
             [](const auto& design) {
-              return std::pair{design.proximal.material.density, design.distal.material.density};
+              if constexpr (std::is_same_v<std::decay_t<decltype(design)>, ParallelStudyDesign>) {
+                return std::pair{0.0, 0.0};
+              } else {
+                return std::pair{design.proximal.material.density, design.distal.material.density};
+              }
             },
             each);
         for (const auto& [link, density] :

@@ -274,7 +274,7 @@ std::vector<std::string> record_columns(const Study& study) {
   }
   columns.push_back("feasible");
   columns.push_back("violated");
-  const robot::PoseCoordinates& coordinates = *study.robot().coordinates;
+  const robot::PoseCoordinates& coordinates = pose_coordinates(study.robot(), study.bases.front());
   for (int k = 0; k < coordinates.count; ++k) {
     columns.push_back(std::string("worst_") + coordinates.names[static_cast<std::size_t>(k)]);
   }

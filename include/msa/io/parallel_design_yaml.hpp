@@ -13,7 +13,12 @@
 #include <vector>
 
 #include "msa/io/design_yaml.hpp"
+#include "msa/io/quantity.hpp"
 #include "msa/parallel/design.hpp"
+
+namespace YAML {
+class Node;
+}
 
 namespace msa::io {
 
@@ -27,6 +32,30 @@ parallel::Design load_parallel_design(const std::string& path);
 
 /// Same, from text; `source` names it in messages (a file path or e.g. "<string>").
 parallel::Design parse_parallel_design(const std::string& text, const std::string& source);
+
+/// A numeric value of a parallel design file that a design study may vary
+/// (docs/parallel-robot.md, "Design studies"): `parameters.NAME`, `sections.NAME.FIELD`,
+/// `materials.NAME.FIELD` (tables' mappings only) and `legs[N].chain[M].stiffness` (actuated
+/// joints), with its kind and its value in the design as read (SI).
+struct ParallelDesignValue {
+  std::string key;
+  QuantityKind kind = QuantityKind::dimensionless;
+  double value = 0.0;
+};
+
+/// Values given to some of those keys (SI, with the keys' kinds), in place of the file's.
+using ParallelDesignValues = std::vector<ParallelDesignValue>;
+
+/// The design of a parallel design document (the root mapping of a file or of a study's inline
+/// design; not changed) with `values` in place of the file's; `keys`, when given, receives every
+/// key a study may vary with its value in this design.
+parallel::Design read_parallel_design_document(const YAML::Node& root, const std::string& source,
+                                               const ParallelDesignValues& values,
+                                               std::vector<ParallelDesignValue>* keys = nullptr);
+
+/// The document with `values` written in, as YAML that reads back to the same design (the file's
+/// comments are not kept; a value is written in SI with its unit, "0.31 m").
+std::string parallel_design_to_yaml(const YAML::Node& root, const ParallelDesignValues& values);
 
 /// Every key the reader accepts, by the mapping that holds it: "" (the top level), "pose",
 /// "pose.reference", "platform", "legs[]", "copies", "joint" (a chain's joint item), and "rigid",

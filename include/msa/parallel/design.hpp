@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "msa/engine/structure.hpp"
+#include "msa/robot/pose_grid.hpp"
 #include "msa/types.hpp"
 
 namespace msa::parallel {
@@ -43,6 +44,11 @@ enum class CoordinateRole {
   free     ///< found by the inverse kinematics with the legs' joints (a 3-PRS's x, y and yaw)
 };
 
+struct PoseSpecification;
+/// The chosen coordinates as poses files, grids and tables name them: in the file's order, m and
+/// deg (batch, map, compare and the studies).
+robot::PoseCoordinates pose_coordinates(const PoseSpecification& specification);
+
 /// All six coordinates of a pose (SI; indexed by Coordinate).
 using FullPose = Eigen::Matrix<double, kCoordinateCount, 1>;
 /// A pose as the user gives it: the chosen coordinates, in PoseSpecification::chosen's order (SI).
@@ -61,9 +67,9 @@ struct PoseSpecification {
 /// An actuated joint: a revolute or prismatic joint of a leg whose value the inverse kinematics
 /// reports (theta1..thetaN, in legs' order) and whose stiffness is the actuator's.
 struct Actuator {
-  std::string name;    ///< the joint's name
-  int element = -1;    ///< its index among Design::reference's elements
-  int leg = -1;        ///< its index in Design::legs
+  std::string name;        ///< the joint's name
+  int element = -1;        ///< its index among Design::reference's elements
+  int leg = -1;            ///< its index in Design::legs
   bool prismatic = false;  ///< its value is a length (m), else an angle (rad)
   /// Its value in the reference assembly (SI): the reported value is this plus the joint's
   /// motion from the reference assembly.
@@ -82,6 +88,9 @@ struct ElementInfo {
   std::string name;         ///< unique in the design
   std::string type;         ///< beam, arc, rigid, joint or parallelogram's parts as those
   std::string description;  ///< e.g. "revolute joint, elastic 2e4 N m/rad", "beam 0.5 m"
+  /// A beam's or arc's (a parallelogram's rods too) density x area x length, kg; 0 for joints,
+  /// rigid links and elements of a material without a density.
+  double mass = 0.0;
 };
 
 struct Design {

@@ -9,13 +9,16 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
+#include "msa/io/parallel_design_yaml.hpp"
 #include "msa/io/quantity.hpp"
+#include "msa/parallel/design.hpp"
 #include "msa/planar/design.hpp"
 #include "msa/robot/pose_grid.hpp"
 #include "msa/robot/pose_result.hpp"
@@ -27,9 +30,28 @@ class Node;
 
 namespace msa::study {
 
+struct DesignKey;
+
+/// A `robot: parallel` design in a study (docs/parallel-robot.md, "Design studies"): the design
+/// document is kept (shared, never changed), so that a change of a key re-reads the design from
+/// it with the values the study gave, without reading the file again.
+struct ParallelStudyDesign {
+  std::string name;  ///< the design's `name:`
+  std::shared_ptr<const YAML::Node> document;
+  std::string source;  ///< the file it was read from, for messages
+  /// The values the study gave (SI), in place of the document's.
+  io::ParallelDesignValues changed;
+  /// Every key a study may vary, with its value in this design (SI).
+  std::vector<io::ParallelDesignValue> values;
+  std::shared_ptr<const parallel::Design> design;  ///< read with `changed`
+  /// The study keys of this design (its parameters'), shared by its copies.
+  std::shared_ptr<const std::vector<DesignKey>> keys;
+  robot::PoseCoordinates coordinates{};  ///< the file's pose coordinates
+};
+
 /// A design of any robot a study can vary; the index of the alternative is the index of its
 /// StudyRobot in study_robots().
-using RobotDesign = std::variant<spm::Design, planar::Design>;
+using RobotDesign = std::variant<spm::Design, planar::Design, ParallelStudyDesign>;
 
 /// A working mode of any robot: one sign (+1 or -1) per leg, written "+-+".
 using WorkingMode = std::vector<int>;
@@ -64,12 +86,16 @@ using ClearanceFunction =
 /// What a study needs of one robot.
 struct StudyRobot {
   std::string name;  ///< the design file's `robot:` value
-  /// The pose coordinates of the workspace (grid axes, poses files, worst-pose columns).
+  /// The pose coordinates of the workspace (grid axes, poses files, worst-pose columns); nullptr
+  /// when they are the design's (design_coordinates; read them with pose_coordinates()).
   const robot::PoseCoordinates* coordinates = nullptr;
+  std::function<const robot::PoseCoordinates&(const RobotDesign&)> design_coordinates;
   /// Named workspaces for `workspace: {preset: NAME}` (name, grid spec); may be empty.
   std::vector<std::pair<std::string, std::string>> grid_presets;
-  /// Every numeric design-file key a study may vary, in the documented order.
+  /// Every numeric design-file key a study may vary, in the documented order; empty when they are
+  /// the design's (design_keys: a parallel robot's parameters; read them with keys_of()).
   std::vector<DesignKey> keys;
+  std::function<const std::vector<DesignKey>&(const RobotDesign&)> design_keys;
   /// Whether `point: tool` applies (the design has a tool point) and the `clearance` measure.
   /// Where the indices are given without `point: tool`, for titles ("the centre O").
   std::string output_point = "the centre O";
@@ -117,8 +143,13 @@ const std::vector<StudyRobot>& study_robots();
 const StudyRobot& study_robot(const RobotDesign& design);
 /// The robot named `name` (a design file's `robot:`), nullptr when none.
 const StudyRobot* find_study_robot(const std::string& name);
-/// A key of `robot`, nullptr when unknown.
-const DesignKey* find_design_key(const StudyRobot& robot, const std::string& key);
+/// A key of `robot` (of `design` when its keys are the design's), nullptr when unknown.
+const DesignKey* find_design_key(const StudyRobot& robot, const std::string& key,
+                                 const RobotDesign* design = nullptr);
+/// The keys of a design of `robot`.
+const std::vector<DesignKey>& keys_of(const StudyRobot& robot, const RobotDesign& design);
+/// The pose coordinates of a design of `robot`.
+const robot::PoseCoordinates& pose_coordinates(const StudyRobot& robot, const RobotDesign& design);
 
 /// A pose as files write it (deg for the angle coordinates, m for lengths) from SI (rad, m), and
 /// back.
@@ -131,5 +162,7 @@ std::string design_name(const RobotDesign& design);
 /// The StudyRobots of each robot (src/study/spherical_robot.cpp, src/study/planar_robot.cpp).
 StudyRobot spherical_study_robot();
 StudyRobot planar_study_robot();
+/// src/study/parallel_robot.cpp.
+StudyRobot parallel_study_robot();
 
 }  // namespace msa::study
