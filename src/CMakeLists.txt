@@ -57,6 +57,24 @@ target_link_libraries(msa_sys PUBLIC msa_engine PRIVATE $<BUILD_INTERFACE:msa_wa
 set_target_properties(msa_sys PROPERTIES EXPORT_NAME sys POSITION_INDEPENDENT_CODE ON)
 add_library(msa::sys ALIAS msa_sys)
 
+# Input and output files that are no one robot's (msa::io), below the robot families: bounded
+# reading and located errors (input_file), quantities with units, .npy and pose CSV files, the
+# validating YAML reader's schema parts, mechanism files and structures written as them, the
+# YAML writer every robot's writer uses, the expressions of design files. Each robot's design-file
+# reader and writer is in its own library (msa_spm, msa_planar_io, msa_parallel_io), on this one.
+# Its internal headers (yaml_reader.hpp, schema_parts.hpp, ..., src/io) are visible to the
+# project's own libraries (study/ reads study files with them) but neither installed nor exported.
+add_library(msa_io io/input_file.cpp io/quantity.cpp io/npy.cpp io/poses_csv.cpp
+                   io/schema_parts.cpp io/structure_parts.cpp io/mechanism_yaml.cpp
+                   io/structure_writer.cpp io/yaml_writer.cpp io/expression.cpp)
+find_package(ZLIB REQUIRED)
+target_include_directories(msa_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>)
+target_link_libraries(msa_io PUBLIC msa_engine msa_robot
+                             PRIVATE yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB
+                                     $<BUILD_INTERFACE:msa_warnings>)
+set_target_properties(msa_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+add_library(msa::io ALIAS msa_io)
+
 # Layer 2: the 3-RRR spherical manipulator, built only on the engine, and design-file input.
 add_library(msa_spm
   spm/design.cpp
@@ -72,21 +90,12 @@ add_library(msa_spm
   spm/map.cpp
   spm/clearance.cpp
   spm/robot_structure.cpp
-  io/input_file.cpp
   io/design_yaml.cpp
-  io/schema_parts.cpp
-  io/mechanism_yaml.cpp
-  io/structure_parts.cpp
-  io/poses_csv.cpp
-  io/quantity.cpp
   io/design_writer.cpp
-  io/structure_writer.cpp
-  io/npy.cpp
 )
-find_package(ZLIB REQUIRED)
-target_link_libraries(msa_spm PUBLIC msa_engine msa_robot msa_sys Threads::Threads PRIVATE yaml-cpp
-                                      nlohmann_json::nlohmann_json ZLIB::ZLIB
-                                                                    $<BUILD_INTERFACE:msa_warnings>)
+target_link_libraries(msa_spm PUBLIC msa_engine msa_robot msa_sys msa_io Threads::Threads
+                              PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+                                      $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_spm PROPERTIES EXPORT_NAME spm POSITION_INDEPENDENT_CODE ON)
 add_library(msa::spm ALIAS msa_spm)
 
@@ -96,11 +105,11 @@ add_library(msa_planar planar/design.cpp planar/kinematics.cpp planar/forward_ki
 target_link_libraries(msa_planar PUBLIC msa_engine msa_robot PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_planar PROPERTIES EXPORT_NAME planar POSITION_INDEPENDENT_CODE ON)
 add_library(msa::planar ALIAS msa_planar)
-# Its design-file reader: the shared YAML reader's helpers (io/quantity, io/input_file) live in
-# msa_spm, hence that link (the planar model itself does not use the spherical robot).
+# Its design-file reader and writer, on the shared io library (not on the spherical robot).
 add_library(msa_planar_io io/planar_design_yaml.cpp io/planar_design_writer.cpp)
-target_link_libraries(msa_planar_io PUBLIC msa_planar msa_spm PRIVATE yaml-cpp
-                                    $<BUILD_INTERFACE:msa_warnings>)
+target_link_libraries(msa_planar_io PUBLIC msa_planar msa_io
+                                    PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+                                            $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_planar_io PROPERTIES EXPORT_NAME planar_io POSITION_INDEPENDENT_CODE ON)
 add_library(msa::planar_io ALIAS msa_planar_io)
 
@@ -112,10 +121,10 @@ add_library(msa_parallel parallel/design.cpp parallel/kinematic_model.cpp
 target_link_libraries(msa_parallel PUBLIC msa_engine msa_robot PRIVATE $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_parallel PROPERTIES EXPORT_NAME parallel POSITION_INDEPENDENT_CODE ON)
 add_library(msa::parallel ALIAS msa_parallel)
-# Its design-file reader (robot: parallel files): the shared YAML reader's helpers and the element
-# builders of mechanism files live in msa_spm, hence that link.
-add_library(msa_parallel_io io/parallel_design_yaml.cpp io/expression.cpp)
-target_link_libraries(msa_parallel_io PUBLIC msa_parallel msa_spm PRIVATE yaml-cpp
+# Its design-file reader (robot: parallel files), on the shared io library (the YAML reader, the
+# element builders of mechanism files, the expressions).
+add_library(msa_parallel_io io/parallel_design_yaml.cpp)
+target_link_libraries(msa_parallel_io PUBLIC msa_parallel msa_io PRIVATE yaml-cpp
                                       $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_parallel_io PROPERTIES EXPORT_NAME parallel_io
                                                  POSITION_INDEPENDENT_CODE ON)
@@ -142,7 +151,7 @@ add_library(msa::study ALIAS msa_study)
 
 # The whole library.
 add_library(msa INTERFACE)
-target_link_libraries(msa INTERFACE msa_engine msa_robot msa_sys msa_spm msa_fea msa_study msa_planar
+target_link_libraries(msa INTERFACE msa_engine msa_robot msa_sys msa_io msa_spm msa_fea msa_study msa_planar
                                     msa_planar_io
                                     msa_parallel msa_parallel_io)
 set_target_properties(msa PROPERTIES EXPORT_NAME msa)
