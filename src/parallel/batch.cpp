@@ -42,6 +42,7 @@ struct LegMeasure {
   MatrixXd constraint;  ///< the platform twists the leg allows with its actuators locked: W t = 0
   int serial_rank = 0;
   int locked_rank = 0;
+  int constraint_rank = 0;
 };
 
 double rank_ratio(const VectorXd& sigma, int rank) {
@@ -83,7 +84,8 @@ VectorXd singular_values(const MatrixXd& M, bool accurate) {
 // null space beyond `locked_rank`: the last columns of Q of A's pivoted QR) leave y^T B t = 0 on
 // the platform's twist t: the leg's constraint (and actuation) directions (M53).
 LegMeasure leg_measure(const BatchPlan& plan, const std::vector<BodyMotion>& bodies, std::size_t g,
-                       const VectorXd& locked, int serial_rank, int locked_rank) {
+                       const VectorXd& locked, int serial_rank, int locked_rank,
+                       int constraint_rank) {
   const KinematicModel::Group& group = plan.model.groups[g];
   const MatrixXd J = leg_jacobian(plan, bodies, group, &locked);
   const Eigen::Index n = 6 * static_cast<Eigen::Index>(group.bodies.size());
@@ -97,7 +99,16 @@ LegMeasure leg_measure(const BatchPlan& plan, const std::vector<BodyMotion>& bod
   measure.locked_rank =
       reference ? numerical_rank(singular_values(J.leftCols(n), true)) : locked_rank;
   const MatrixXd Q = qr.householderQ();
-  measure.constraint = Q.rightCols(J.rows() - measure.locked_rank).transpose() * J.rightCols(6);
+  const MatrixXd constraint =
+      Q.rightCols(J.rows() - measure.locked_rank).transpose() * J.rightCols(6);
+  // An orthonormal basis of the directions the leg constrains (the row space of `constraint`,
+  // of its reference rank): every leg counts alike in the parallel measure, whatever the scale
+  // of its equations.
+  measure.constraint_rank =
+      reference ? numerical_rank(singular_values(constraint, true)) : constraint_rank;
+  const Eigen::ColPivHouseholderQR<MatrixXd> rows(constraint.transpose());
+  const MatrixXd basis = rows.householderQ();
+  measure.constraint = basis.leftCols(measure.constraint_rank).transpose();
   return measure;
 }
 
@@ -106,17 +117,20 @@ LegMeasure leg_measure(const BatchPlan& plan, const std::vector<BodyMotion>& bod
 robot::SingularityMeasures measures_with_ranks(const BatchPlan& plan,
                                                const std::vector<BodyMotion>& bodies,
                                                std::vector<int>& serial_ranks,
-                                               std::vector<int>& locked_ranks, int& platform_rank,
-                                               MatrixXd* stacked = nullptr) {
+                                               std::vector<int>& locked_ranks,
+                                               std::vector<int>& constraint_ranks,
+                                               int& platform_rank, MatrixXd* stacked = nullptr) {
   const VectorXd locked = VectorXd::Zero(static_cast<Eigen::Index>(plan.design.actuators.size()));
   robot::SingularityMeasures measures;
   measures.serial = 1.0;
   std::vector<MatrixXd> constraints;
   Eigen::Index rows = 0;
   for (std::size_t g = 0; g < plan.model.groups.size(); ++g) {
-    const LegMeasure leg = leg_measure(plan, bodies, g, locked, serial_ranks[g], locked_ranks[g]);
+    const LegMeasure leg =
+        leg_measure(plan, bodies, g, locked, serial_ranks[g], locked_ranks[g], constraint_ranks[g]);
     serial_ranks[g] = leg.serial_rank;
     locked_ranks[g] = leg.locked_rank;
+    constraint_ranks[g] = leg.constraint_rank;
     measures.serial = std::min(measures.serial, leg.serial);
     rows += leg.constraint.rows();
     constraints.push_back(leg.constraint);
@@ -142,29 +156,33 @@ robot::SingularityMeasures measures_with_ranks(const BatchPlan& plan,
 
 BatchPlan make_batch_plan(Design design) {
   validate(design);
-  BatchPlan plan{std::move(design), {}, {}, {}, -1};
+  BatchPlan plan{std::move(design), {}, {}, {}, {}, -1};
   plan.model = kinematic_model(plan.design);
   const std::size_t legs = plan.model.groups.size();
   plan.leg_ranks.assign(legs, -1);
   plan.locked_ranks.assign(legs, -1);
+  plan.constraint_ranks.assign(legs, -1);
   const std::vector<BodyMotion> reference(static_cast<std::size_t>(plan.model.body_count));
-  measures_with_ranks(plan, reference, plan.leg_ranks, plan.locked_ranks, plan.platform_rank);
+  measures_with_ranks(plan, reference, plan.leg_ranks, plan.locked_ranks, plan.constraint_ranks,
+                      plan.platform_rank);
   return plan;
 }
 
 robot::SingularityMeasures singularity_measures(const BatchPlan& plan, const Assembly& assembly) {
   std::vector<int> serial = plan.leg_ranks;
   std::vector<int> locked = plan.locked_ranks;
+  std::vector<int> constraint = plan.constraint_ranks;
   int platform = plan.platform_rank;
-  return measures_with_ranks(plan, assembly.bodies, serial, locked, platform);
+  return measures_with_ranks(plan, assembly.bodies, serial, locked, constraint, platform);
 }
 
 MatrixXd locked_platform_constraints(const BatchPlan& plan, const Assembly& assembly) {
   std::vector<int> serial = plan.leg_ranks;
   std::vector<int> locked = plan.locked_ranks;
+  std::vector<int> constraint = plan.constraint_ranks;
   int platform = plan.platform_rank;
   MatrixXd W;
-  measures_with_ranks(plan, assembly.bodies, serial, locked, platform, &W);
+  measures_with_ranks(plan, assembly.bodies, serial, locked, constraint, platform, &W);
   return W;
 }
 

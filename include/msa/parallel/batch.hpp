@@ -27,6 +27,7 @@ struct BatchPlan {
   /// constraints (6 for a robot the actuators hold).
   std::vector<int> leg_ranks;
   std::vector<int> locked_ranks;
+  std::vector<int> constraint_ranks;  ///< per leg: how many platform directions it constrains
   int platform_rank = 0;
 };
 
@@ -36,16 +37,17 @@ BatchPlan make_batch_plan(Design design);
 /// The distances to singularity of an assembly, each in [0, 1] and 0 at a singularity (M53):
 /// serial, the smallest over the legs of sigma_r / sigma_1 of a leg's equations with the
 /// platform held (r its rank at the reference assembly: a leg that gains a motion of its own);
-/// parallel, sigma_r / sigma_1 of the platform's twists allowed by every leg with the actuators
-/// locked (each leg's equations projected on the left null space of its own bodies' columns,
-/// stacked: 6 columns; the platform gains a motion). The equations are those of the inverse
+/// parallel, sigma_r / sigma_1 of the directions every leg constrains the platform's twist in
+/// with the actuators locked (each leg's equations projected on the left null space of its own
+/// bodies' columns, an orthonormal basis of their row space per leg, stacked: 6 columns; 0 when
+/// the platform gains a motion). The equations are those of the inverse
 /// kinematics, lengths scaled by the robot's size.
 robot::SingularityMeasures singularity_measures(const BatchPlan& plan, const Assembly& assembly);
 
 /// The rows W of the parallel measure: per leg, the platform twists (v / size, w; v the velocity
 /// of the base origin carried by the platform) its equations allow with its actuators locked are
-/// those with W_leg t = 0 (a UPS leg: one row along (size u, A x u), u its direction, A its
-/// platform joint).
+/// those with W_leg t = 0, W_leg's rows orthonormal (a UPS leg: one unit row along
+/// (size u, A x u), u its direction, A its platform joint).
 MatrixXd locked_platform_constraints(const BatchPlan& plan, const Assembly& assembly);
 
 /// A thread's buffers.
