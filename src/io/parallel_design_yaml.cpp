@@ -209,7 +209,9 @@ class ParallelReader {
 
   // Every value a study may vary, with its value in this design (SI).
   void collect_keys() {
-    for (const auto& [name, value] : parameters_) {
+    for (const auto& entry : root_["parameters"] ? root_["parameters"] : YAML::Node()) {
+      const std::string name = entry.first.Scalar();
+      const detail::ExpressionValue& value = parameters_.at(name);
       // A parameter of no kind a file writes (N/m) is not a study key: its value could not be
       // written back with its unit.
       if (const std::optional<QuantityKind> kind = detail::kind_of(value.dimension)) {
