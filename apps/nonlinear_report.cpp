@@ -266,6 +266,19 @@ std::string named_difference(const Vector3d& a, const Vector3d& b) {
          percent_text(d.size, 1);
 }
 
+// Rotations below this (rad) are not resolved by the solution: it converges when no node moves
+// by more than 1e-10 of the structure's size (NonlinearOptions::tolerance), so a rotation of
+// 1e-9 rad is at its noise. A platform that does not turn (a pure force on a symmetric Delta or
+// hexapod) shows rotations of 1e-17 rad, whose relative difference (100 %) means nothing.
+constexpr double kUnresolvedRotation = 1e-9;
+
+std::string rotation_difference(const Vector3d& linear, const Vector3d& large) {
+  if (linear.norm() < kUnresolvedRotation && large.norm() < kUnresolvedRotation) {
+    return "nothing (neither turns by 1e-9 rad)";
+  }
+  return named_difference(linear, large);
+}
+
 }  // namespace
 
 void print_nonlinear_summary(std::ostream& out, const engine::NonlinearSolution& solution,
@@ -276,7 +289,7 @@ void print_nonlinear_summary(std::ostream& out, const engine::NonlinearSolution&
       << " mm, rotation " << io::engineering(linear_deflection.tail<3>().norm() / kDegree)
       << " deg; it differs in translation by "
       << named_difference(linear_deflection.head<3>(), d.head<3>()) << ", in rotation by "
-      << named_difference(linear_deflection.tail<3>(), d.tail<3>()) << "\n";
+      << rotation_difference(linear_deflection.tail<3>(), d.tail<3>()) << "\n";
 }
 
 }  // namespace msa::cli

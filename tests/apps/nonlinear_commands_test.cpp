@@ -100,6 +100,25 @@ TEST_F(NonlinearCommands, MechanismFileAtSmallLoadIsLinear) {
   EXPECT_FALSE(out.contains("link_segments"));  // a mechanism file's elements are as given
 }
 
+// A pure force down the Delta's axis of symmetry turns its platform by 1e-17 rad in both models:
+// the summary said they differ "in rotation by direction and size 100.0 %", a difference of
+// rounding errors. Rotations the solution does not resolve (below 1e-9 rad) are named so.
+TEST_F(NonlinearCommands, UnresolvedRotationsAreNotComparedAsPercentages) {
+  const std::string path = kExamples + "parallel/delta.yaml";
+  const test::RunResult result =
+      run("deflection " + test::quoted(path) + " --wrench 0,0,-50,0,0,0 --nonlinear");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("in rotation by nothing (neither turns by 1e-9 rad)"),
+            std::string::npos)
+      << result.out;
+  EXPECT_EQ(result.out.find("100.0 %"), std::string::npos) << result.out;
+  // A load that turns the platform is still compared (the spherical robot, 20 % apart).
+  const test::RunResult turning = run("deflection " + test::quoted(kExamples + "wrist-rehab.yaml") +
+                                      " --orientation 0,0,0 --wrench 0,0,-50,0,0,0 --nonlinear");
+  ASSERT_EQ(turning.status, 0) << turning.err;
+  EXPECT_NE(turning.out.find("in rotation by direction and size"), std::string::npos);
+}
+
 // A compliant mount of no length (docs/mechanism-file.md, `compliance`) under an arm: refused
 // by --nonlinear before (no chord to follow), now a point spring (M41a). A small load is the
 // linear answer; a large one turns the arm by tens of degrees, about the soft axis, as
