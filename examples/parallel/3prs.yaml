@@ -23,7 +23,8 @@ legs:
     copies: {count: 3, axis: [0, 0, 1]}
     chain:
       - {joint: prismatic, name: slider, axis: [0, 0, 1], actuated: true, stiffness: 1e8,
-         reference: 0 m}          # N/m; the slider's height from its reference position
+         reference: 0 m, range: [-0.1 m, 0.1 m]}   # N/m; the slider's height from its
+                                  # reference position, within a 200 mm stroke
       - {link: rigid, name: carriage, to: [0, 0.25, 0]}
       - {joint: revolute, name: hinge, axis: [1, 0, 0]}   # the circle's tangent
       - {link: beam, name: rod, to: [0, 0.1, -0.2], section: rod, material: steel}

@@ -29,7 +29,8 @@ legs:
       - {joint: universal, name: base joint a, axes: [[-0.258819, 0.965926, 0], [-0.914458, -0.245028, -0.322067]]}
       - {link: rigid, name: cylinder a, to: [0.197922, 0.091856, 0.25]}     # half-way up the leg
       - {joint: prismatic, name: actuator a, axis: [-0.183712, 0.02842, 0.5], actuated: true,
-         stiffness: 5e7, reference: 0.5334395892169984 m}                # N/m; the leg's length
+         stiffness: 5e7, reference: 0.5334395892169984 m,                # N/m; the leg's length
+         range: [0.45 m, 0.65 m]}                                        # a 200 mm stroke
       - {link: beam, name: piston a, to: [0.106066, 0.106066, 0.5], section: piston, material: steel}
       - {joint: spherical, name: platform joint a}
   - name: leg b
@@ -39,7 +40,7 @@ legs:
       - {joint: universal, name: base joint b, axes: [[0.258819, 0.965926, 0], [-0.914458, 0.245028, -0.322067]]}
       - {link: rigid, name: cylinder b, to: [0.197922, -0.091856, 0.25]}
       - {joint: prismatic, name: actuator b, axis: [-0.183712, -0.02842, 0.5], actuated: true,
-         stiffness: 5e7, reference: 0.5334395892169984 m}
+         stiffness: 5e7, reference: 0.5334395892169984 m, range: [0.45 m, 0.65 m]}
       - {link: beam, name: piston b, to: [0.106066, -0.106066, 0.5], section: piston, material: steel}
       - {joint: spherical, name: platform joint b}
 # 100 N down and a 10 N m twist at P (deflection's default load).

@@ -557,7 +557,10 @@ def plot_map(axes, values, status, title, out, units=None, preset=None, options=
                              hatch=AT_CAP["hatch"], lw=0,
                              label=AT_CAP["label"].format(cap=number(load_limits["cap"])) +
                              f" ({int(caps.sum())} of {caps.size} cells)"))
-    figure.suptitle(title, fontsize=10)
+    # Each line wrapped to the figure's width (about 12 characters an inch at 10 pt): a one-panel
+    # map of a six-coordinate robot names five fixed coordinates, wider than its panel.
+    width = max(40, int(12 * figure.get_figwidth()))
+    figure.suptitle("\n".join(wrapped(line, width) for line in title.split("\n")), fontsize=10)
     bottom = figure_legend(figure, handles)
     figure.tight_layout(rect=(0, bottom, 1, 1))
     save(figure, out)

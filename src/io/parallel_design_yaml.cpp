@@ -42,8 +42,8 @@ const std::vector<std::string> kParallelCoordinateNames = {"x", "y", "z", "roll"
 const std::vector<std::string> kParallelPlatformKeys = {"point"};
 const std::vector<std::string> kParallelLegKeys = {"name", "from", "copies", "chain"};
 const std::vector<std::string> kParallelCopiesKeys = {"count", "axis"};
-const std::vector<std::string> kParallelJointKeys = {"joint",     "name",     "axis",     "axes",
-                                                     "stiffness", "actuated", "reference"};
+const std::vector<std::string> kParallelJointKeys = {"joint",     "name",     "axis",      "axes",
+                                                     "stiffness", "actuated", "reference", "range"};
 // A chain's link items, by kind.
 const std::vector<std::pair<std::string, std::vector<std::string>>> kParallelLinkKeys = {
     {"rigid", {"link", "name", "to"}},
@@ -609,6 +609,32 @@ class ParallelReader {
     element_items_.emplace_back(item, key);
   }
 
+  // `range: [min, max]`: the actuator's stroke (lengths) or angle range, containing its value in
+  // the reference assembly.
+  void read_range(const YAML::Node& item, const std::string& key,
+                  parallel::Actuator& actuator) const {
+    const YAML::Node range = item["range"];
+    if (!range) {
+      return;
+    }
+    const std::string where = key + ".range";
+    const QuantityKind kind = actuator.prismatic ? QuantityKind::length : QuantityKind::angle;
+    if (!range.IsSequence() || range.size() != 2) {
+      reader_.fail(range.Mark(), where, "expected [min, max]");
+    }
+    actuator.lower = reader_.quantity(range[0], where + "[0]", kind);
+    actuator.upper = reader_.quantity(range[1], where + "[1]", kind);
+    if (!(actuator.lower < actuator.upper)) {
+      reader_.fail(range.Mark(), where, "expected min < max");
+    }
+    if (!(actuator.reference_value >= actuator.lower &&
+          actuator.reference_value <= actuator.upper)) {
+      reader_.fail(range.Mark(), where,
+                   "expected a range containing the actuator's value in the reference assembly "
+                   "(its 'reference', default 0)");
+    }
+  }
+
   void read_joint(const YAML::Node& item, const std::string& key, ChainState& state) {
     reader_.mapping(item, key, kParallelJointKeys);
     const detail::JointSpec spec = detail::read_joint_spec(reader_, item, key, state.copy->turn);
@@ -648,8 +674,13 @@ class ParallelReader {
     }
     const int next = add_node(state.point, name + " end", item, key);
     if (actuated) {
-      design_.actuators.push_back(parallel::Actuator{
-          name, static_cast<int>(design_.elements.size()), state.leg, lengthwise, reference});
+      parallel::Actuator actuator{name, static_cast<int>(design_.elements.size()), state.leg,
+                                  lengthwise, reference};
+      read_range(item, key, actuator);
+      design_.actuators.push_back(actuator);
+    } else if (const YAML::Node range = item["range"]) {
+      reader_.fail(range.Mark(), key + ".range",
+                   "only an actuated joint has a 'range' (its stroke or angle range)");
     }
     state.moving_joints += spec.kind == "weld" ? 0 : 1;
     add_element(item, key, {name, "joint", spec.description}, state.leg,

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <numeric>
+#include <sstream>
 
 #include <Eigen/LU>
 
@@ -312,6 +314,32 @@ void loop_equations(const Design& design, const KinematicModel& model,
   detail::evaluate(design, model, bodies, model.moving.column, set, residual, jacobian);
 }
 
+namespace {
+
+// "0.812 m" or "35.2 deg": an actuator's value as written, for messages.
+std::string actuator_value_text(const Actuator& actuator, double value) {
+  std::ostringstream text;
+  text << std::setprecision(4) << (actuator.prismatic ? value : value / kDegree)
+       << (actuator.prismatic ? " m" : " deg");
+  return text.str();
+}
+
+// Unreachable unless every actuator's value lies within its range (Actuator::lower, upper).
+void require_within_ranges(const Design& design, const Assembly& assembly, const Pose& pose) {
+  for (std::size_t k = 0; k < design.actuators.size(); ++k) {
+    const Actuator& a = design.actuators[k];
+    const double value = assembly.actuators(static_cast<Eigen::Index>(k));
+    if (value < a.lower || value > a.upper) {
+      throw Unreachable("the pose " + describe_pose(design.pose, pose) +
+                        " is out of reach: actuator '" + a.name + "' would be at " +
+                        actuator_value_text(a, value) + ", outside its range " +
+                        actuator_value_text(a, a.lower) + " .. " + actuator_value_text(a, a.upper));
+    }
+  }
+}
+
+}  // namespace
+
 Assembly inverse_kinematics(const Design& design, const KinematicModel& model, const Pose& pose,
                             KinematicsWork& work) {
   StepGoal start;
@@ -322,10 +350,12 @@ Assembly inverse_kinematics(const Design& design, const KinematicModel& model, c
   for (int k = 3; k < kCoordinateCount; ++k) {
     goal.pose(k) = start.pose(k) + wrap_angle(goal.pose(k) - start.pose(k));
   }
-  return make_assembly(
+  Assembly assembly = make_assembly(
       design, model,
       continuation(
           design, model, start, goal, [&] { return describe_pose(design.pose, pose); }, work));
+  require_within_ranges(design, assembly, pose);
+  return assembly;
 }
 
 Assembly forward_kinematics(const Design& design, const KinematicModel& model,

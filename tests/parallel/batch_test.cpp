@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "msa/constants.hpp"
+#include "msa/errors.hpp"
 #include "msa/io/parallel_design_yaml.hpp"
 #include "support/examples.hpp"
 
@@ -128,6 +132,78 @@ TEST(ParallelBatch, TheHexapodsLockedLegsConstrainAlongTheirLines) {
     EXPECT_GT(measures.serial, 0.0);
     EXPECT_LE(measures.serial, 1.0);
   }
+}
+
+}  // namespace
+}  // namespace msa::parallel
+
+namespace msa::parallel {
+namespace {
+
+std::string hexapod_text() {
+  std::ifstream file(kExamples + "parallel/hexapod.yaml");
+  return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// The hexapod's 200 mm stroke (range: [0.45 m, 0.65 m]): the platform 0.7 m up needs 0.724 m
+// legs (sqrt of the joint circles' offset squared plus 0.7^2, by the file's geometry), out of
+// it; 0.6 m up needs 0.629 m, within it.
+TEST(ParallelRanges, ALegBeyondItsStrokeIsUnreachable) {
+  const BatchPlan plan = plan_of("hexapod.yaml");
+  robot::Pose high(6), within(6);
+  high << 0, 0, 0.7, 0, 0, 0;
+  within << 0, 0, 0.6, 0, 0, 0;
+  KinematicsWork work;
+  try {
+    inverse_kinematics(plan.design, plan.model, high, work);
+    ADD_FAILURE() << "no Unreachable";
+  } catch (const Unreachable& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("actuator 'actuator a 1' would be at 0.7243 m, "
+                        "outside its range 0.45 m .. 0.65 m"),
+              std::string::npos)
+        << error.what();
+  }
+  const Assembly assembly = inverse_kinematics(plan.design, plan.model, within, work);
+  const double offset = (Vector3d(0.289778, 0.077646, 0) - Vector3d(0.106066, 0.106066, 0)).norm();
+  EXPECT_NEAR(assembly.actuators(0), std::hypot(offset, 0.6), 1e-5);  // the file's 6 digits
+  std::vector<robot::PoseResult> results;
+  evaluate_batch(plan, {high, within}, robot::BatchRequest{}, 1, results);
+  EXPECT_EQ(results[0].status, robot::PoseStatus::unreachable);
+  EXPECT_EQ(results[1].status, robot::PoseStatus::ok);
+}
+
+TEST(ParallelRanges, ARangeIsReadAndCheckedWhereItIsWritten) {
+  const std::string text = hexapod_text();
+  const Design design = io::parse_parallel_design(text, "h.yaml");
+  EXPECT_EQ(design.actuators.front().lower, 0.45);
+  EXPECT_EQ(design.actuators.front().upper, 0.65);
+  const auto error_of = [](const std::string& bad) {
+    try {
+      io::parse_parallel_design(bad, "h.yaml");
+    } catch (const io::DesignFileError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string range = "range: [0.45 m, 0.65 m]}";
+  EXPECT_NE(error_of(replaced(text, range, "range: [0.65 m, 0.45 m]}")).find("expected min < max"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced(text, range, "range: [0.55 m, 0.65 m]}"))
+                .find("expected a range containing the actuator's value in the reference"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced(text, range, "range: [0.45 m]}")).find("expected [min, max]"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced(text, "{joint: spherical, name: platform joint a}",
+                              "{joint: spherical, name: platform joint a, range: [0, 1]}"))
+                .find("only an actuated joint has a 'range'"),
+            std::string::npos);
 }
 
 }  // namespace

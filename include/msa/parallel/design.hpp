@@ -16,6 +16,7 @@
 /// displacement solution are the engine's (engine/structure.hpp, engine/nonlinear.hpp).
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,6 +75,10 @@ struct Actuator {
   /// Its value in the reference assembly (SI): the reported value is this plus the joint's
   /// motion from the reference assembly.
   double reference_value = 0.0;
+  /// Its range (SI; the file's `range: [min, max]`, a stroke or an angle range): a pose that
+  /// needs a value outside it is unreachable. Unbounded by default.
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
 };
 
 struct Leg {
