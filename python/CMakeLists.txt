@@ -5,7 +5,12 @@ if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(pybind11 REQUIRED)
 set(MSA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/msa_stiffness)
-pybind11_add_module(_core bindings.cpp bindings_support.cpp planar_bindings.cpp pose_batch.cpp)
+# The module is defined in module.cpp; the bindings by area in expose_*.cpp and by robot family in
+# <robot>_bindings.cpp (expose.hpp).
+pybind11_add_module(
+  _core module.cpp expose_design.cpp expose_kinematics.cpp expose_stiffness.cpp expose_batch.cpp
+  expose_studies.cpp spherical_arguments.cpp planar_bindings.cpp parallel_bindings.cpp
+  bindings_support.cpp pose_batch.cpp)
 target_link_libraries(_core PRIVATE msa::msa)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MSA_PYTHON_DIR})
 foreach(file __init__.py _checks.py plot.py draw.py study.py study_plot.py load_curve.py)

@@ -1,5 +1,5 @@
 #pragma once
-// The checks and conversions every binding shares (bindings.cpp, planar_bindings.cpp,
+// The checks and conversions every binding shares (expose_*.cpp, <robot>_bindings.cpp,
 // pose_batch.cpp): arguments arrive as Python objects and are converted here, so that a wrong one
 // is a one-line TypeError (wrong type) or ValueError (a value out of range) naming the argument,
 // what was expected and what was given, "NAME: expected WHAT, got VALUE" as on the command line;

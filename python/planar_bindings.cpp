@@ -69,7 +69,7 @@ double wrapped_degrees(double radians) {
 }  // namespace
 
 void bind_planar(py::module_& m) {
-  // planar::Unreachable is robot::Unreachable: bindings.cpp's UnreachableError already.
+  // planar::Unreachable is robot::Unreachable: module.cpp's UnreachableError already.
   py::class_<planar::Design>(m, "PlanarDesign",
                              "A validated planar 3-RRR design (robot: planar-3rrr; SI inside).")
       .def_static(
@@ -188,15 +188,8 @@ void bind_planar(py::module_& m) {
          const py::object& wrench, const py::object& threshold, const py::object& point,
          const py::object& fields, const py::object& frame) {
         require_centre(point);
-        robot::BatchRequest request;
-        request.solver = planar_solver_of(solver);
-        request.indices = flag_arg("indices", indices);
-        request.singularity_threshold = threshold_of(threshold);
-        if (!wrench.is_none()) {
-          request.deflection = true;
-          request.wrench = wrench_of(wrench);
-        }
-        request.wrench_frame = wrench_frame_of(frame);
+        const robot::BatchRequest request =
+            batch_request(planar_solver_of(solver), indices, wrench, threshold, frame);
         const int threads = threads_arg(threads_arg_);
         const planar::WorkingMode working_mode = planar_mode_of(d, mode);
         return evaluate_pose_batch(

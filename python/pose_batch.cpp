@@ -42,12 +42,36 @@ PoseArray pose_array(py::handle value, int coordinates, const char* description)
 
 }  // namespace
 
+robot::BatchRequest batch_request(engine::Solver solver, py::handle indices, py::handle wrench,
+                                  py::handle threshold, py::handle frame,
+                                  py::handle linear_tolerance) {
+  robot::BatchRequest request;
+  request.solver = solver;
+  if (linear_tolerance) {
+    // linear-valid-load's limit on linear-error (M51), as --linear-tolerance.
+    const char* const fraction = "a fraction in [1e-6, 1]";
+    request.linear_tolerance = number_arg("linear_tolerance", linear_tolerance, fraction);
+    if (!(request.linear_tolerance >= 1e-6 && request.linear_tolerance <= 1.0)) {
+      throw InvalidInput("linear_tolerance", fraction, format_value(request.linear_tolerance));
+    }
+  }
+  request.indices = flag_arg("indices", indices);
+  request.singularity_threshold = threshold_of(threshold);
+  if (!wrench.is_none()) {
+    request.deflection = true;
+    request.wrench = wrench_of(wrench);
+  }
+  request.wrench_frame = wrench_frame_of(frame);
+  return request;
+}
+
 py::dict evaluate_pose_batch(
     py::handle poses_arg, int coordinates, const char* description, const char* values, int legs,
     robot::BatchRequest request, int threads, py::handle fields_arg,
     const std::function<void(const std::vector<robot::Pose>& poses,
                              const robot::BatchRequest& request,
-                             std::vector<robot::PoseResult>& results)>& evaluate) {
+                             std::vector<robot::PoseResult>& results)>& evaluate,
+    const BatchColumns& robot_columns) {
   const PoseArray poses = pose_array(poses_arg, coordinates, description);
   const std::optional<std::vector<std::string>> fields =
       fields_arg.is_none() ? std::nullopt
@@ -81,7 +105,12 @@ py::dict evaluate_pose_batch(
       }
     }
   }
-  request.conditioning = request.indices && wanted("conditioning");
+  // Without `fields`, the indices the robot does not compute are left out.
+  const auto not_computed = [&](const std::string& name) {
+    const std::vector<std::string>& names = robot_columns.not_computed;
+    return !fields && std::find(names.begin(), names.end(), name) != names.end();
+  };
+  request.conditioning = request.indices && wanted("conditioning") && !not_computed("conditioning");
   // The large-displacement indices cost a Newton path per pose (the load limits a path to 100
   // times the wrench): only when `fields` names them.
   for (const std::string& name : fields ? *fields : std::vector<std::string>{}) {
@@ -111,6 +140,11 @@ py::dict evaluate_pose_batch(
   }
   double* k_data = k_rows > 0 ? K.mutable_data() : nullptr;
   double* theta_data = theta_rows > 0 ? theta.mutable_data() : nullptr;
+  std::vector<char> in_metres(static_cast<std::size_t>(legs), 0);
+  const std::vector<std::string>& units = robot_columns.actuator_units;
+  for (std::size_t leg = 0; leg < units.size() && leg < in_metres.size(); ++leg) {
+    in_metres[leg] = units[leg] == "m";
+  }
   std::int8_t* status_data = status.mutable_data();
   const double* in = poses.data();
   {
@@ -148,7 +182,11 @@ py::dict evaluate_pose_batch(
           }
           if (theta_data != nullptr) {
             for (int leg = 0; leg < legs; ++leg) {
-              theta_data[legs * k + leg] = ok ? wrap_angle(r.theta[leg]) / kDegree + 0.0 : nan;
+              const double value = r.theta[static_cast<std::size_t>(leg)];
+              theta_data[legs * k + leg] = !ok ? nan
+                                           : in_metres[static_cast<std::size_t>(leg)]
+                                               ? value + 0.0
+                                               : wrap_angle(value) / kDegree + 0.0;
             }
           }
           for (std::size_t c = 0; c < table.size(); ++c) {

@@ -17,6 +17,14 @@ and deflection take it with a pose (x, y, phi) in m, m, deg, and K_C is at the p
 
     p = msa.PlanarDesign.from_yaml("examples/planar-3rrr.yaml")
     K = msa.stiffness(p, (0.0, 0.0, 0.0))
+
+A generic parallel robot (robot: parallel, docs/parallel-robot.md: a Delta, a hexapod, ...) is a
+ParallelDesign; its poses are the file's coordinates (pose.coordinates, m and deg), None the
+reference assembly; ik gives the assembly (a dict), K is at the platform point P:
+
+    h = msa.load_design("examples/parallel/hexapod.yaml")   # any robot's file, by its robot:
+    K = msa.stiffness(h, (0.01, 0.0, 0.5, 0.0, 5.0, 0.0))
+    frame, arrays = msa.batch(h, poses)                      # (N, 6) poses: x, y, z, roll, ...
 """
 import json as _json
 
@@ -24,26 +32,34 @@ import numpy as _np
 
 from . import _checks, _core
 from .study import Study, optimize, sweep
-from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, PlanarDesign,
-                    SingularError, UnreachableError, fk, leg_geometry, leg_stiffness, pose_indices,
-                    stiffness)
+from ._core import (STATUS_NAMES, Design, DesignError, InvalidInputError, ParallelDesign,
+                    PlanarDesign, SingularError, UnreachableError, fk, leg_geometry, leg_stiffness,
+                    load_design, load_parallel_design, mechanism, pose_indices, stiffness)
 
 
-def ik(design, orientation, mode=""):
+def ik(design, orientation=None, mode=""):
     """Actuated angles (numpy array, deg, wrapped to (-180, 180]) placing the platform at the
     orientation Z, Y, X (deg) in the working mode ('+' per leg by default). Raises
     UnreachableError (or SingularError at a serial singularity). For a PlanarDesign,
-    `orientation` is the pose (x m, y m, phi deg) and the mode defaults to the design's."""
-    return _np.array(_core.ik(design, orientation, mode))
+    `orientation` is the pose (x m, y m, phi deg) and the mode defaults to the design's. For a
+    ParallelDesign, it is the pose in the file's coordinates (m and deg; None: the reference
+    assembly) and the result is the assembly, a dict: 'pose' (all six coordinates x_m ..
+    yaw_deg, the free ones found), 'mode', 'actuators' (name, leg, value, unit each) and 'theta'
+    (numpy array of their values: deg, or m for prismatic actuators)."""
+    result = _core.ik(design, orientation, mode)
+    return result if isinstance(result, dict) else _np.array(result)
 
 
-def deflection(design, orientation, wrench, mode="", point="centre", wrench_frame="base"):
+def deflection(design, orientation=None, wrench=None, mode="", point="centre",
+               wrench_frame="base"):
     """Deflection (numpy array: dp in m of the point, dphi in rad, base frame) under the wrench
     (F in N, M in N m) applied at O, or at the design's tool point with point='tool'. The wrench
     is in base axes (wrench_frame='base'), or in the platform's axes at the pose
     (wrench_frame='platform': a push along the forearm whatever the orientation; applied as
     (Q F; Q M) in base axes, as --wrench-frame). For a PlanarDesign, `orientation` is the pose
-    (x m, y m, phi deg), the wrench acts at P and the platform's axes turn by phi about z."""
+    (x m, y m, phi deg), the wrench acts at P and the platform's axes turn by phi about z. For a
+    ParallelDesign, `orientation` is the pose in the file's coordinates (None: the reference
+    assembly), the wrench acts at P (None: the file's `wrench`)."""
     return _np.array(_core.deflection(design, orientation, wrench, mode, point, wrench_frame))
 
 
@@ -91,7 +107,8 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
           singularity_threshold=1e-6, point="centre", fields=None, linear_tolerance=0.05,
           wrench_frame="base"):
     """K_C and indices for many poses: `poses` an (N, 3) array of Z, Y, X (deg), or x, y (m)
-    and phi (deg) for a PlanarDesign. Runs in C++ on all threads (`threads`=0) without the GIL.
+    and phi (deg) for a PlanarDesign, or (N, C) of a ParallelDesign's C coordinates (m and deg;
+    `design.coordinates`; K at P, theta in m for prismatic actuators). Runs in C++ on all threads (`threads`=0) without the GIL.
 
     Returns `(frame, arrays)`:
 
@@ -139,9 +156,9 @@ def batch(design, poses, mode="", solver="fast", threads=0, indices=True, wrench
     return pd.DataFrame(columns), arrays
 
 
-__all__ = ["Study", "sweep", "optimize", "Design", "PlanarDesign", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
-           "batch", "deflection", "nonlinear_deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "map", "parse_grid",
-           "stiffness", "WRIST_PRESETS"]
+__all__ = ["Study", "sweep", "optimize", "Design", "PlanarDesign", "ParallelDesign", "DesignError", "InvalidInputError", "SingularError", "UnreachableError",
+           "batch", "deflection", "nonlinear_deflection", "pose_indices", "status_categorical", "STATUS_NAMES", "design", "fk", "ik", "leg_geometry", "leg_stiffness", "load_design",
+           "load_parallel_design", "map", "mechanism", "parse_grid", "stiffness", "WRIST_PRESETS"]
 
 
 def design(**keys):
@@ -197,27 +214,40 @@ Design.replace = _replace
 WRIST_PRESETS = dict(_core.WRIST_PRESETS)  # name -> grid (docs/model.md, M26)
 
 
+def _grid_robot(design):
+    """_core.grid's robot argument and the default `at`: the spherical robot's (False), the
+    planar robot's (True) or the ParallelDesign itself (its reference pose)."""
+    if isinstance(design, ParallelDesign):
+        return design, tuple(design.reference_pose)
+    return isinstance(design, PlanarDesign), (0.0, 0.0, 0.0)
+
+
 def parse_grid(spec, design=None):
     """[(axis, values), ...] from 'AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT]' or a preset: the
-    Euler angles z, y, x (deg), or for a PlanarDesign x, y (m) and phi (deg)."""
-    _checks.instance("design", design, (type(None), Design, PlanarDesign),
-                     "None, a Design or a PlanarDesign")
-    axes, _ = _core.grid(spec, (0.0, 0.0, 0.0), isinstance(design, PlanarDesign))
+    Euler angles z, y, x (deg), for a PlanarDesign x, y (m) and phi (deg), for a ParallelDesign
+    its file's coordinates (m and deg)."""
+    _checks.instance("design", design, (type(None), Design, PlanarDesign, ParallelDesign),
+                     "None, a Design, a PlanarDesign or a ParallelDesign")
+    robot, at = _grid_robot(design)
+    axes, _ = _core.grid(spec, at, robot)
     return [(axis, _np.asarray(values)) for axis, values in axes]
 
 
-def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wrench=None,
+def map(design, grid, at=None, index=("effective-rot-stiffness",), wrench=None,
         mode="", threads=0, solver="fast", point="centre", linear_tolerance=0.05,
         wrench_frame="base"):
-    """Indices over a grid of poses: of orientations (Z, Y, X in deg), or for a PlanarDesign of
-    x, y (m) and phi (deg). Returns a dict: 'axes' [(name, values)], 'cells' (cells, 3) (also
+    """Indices over a grid of poses: of orientations (Z, Y, X in deg), for a PlanarDesign of
+    x, y (m) and phi (deg), for a ParallelDesign of its file's coordinates (m and deg). `at`
+    gives the coordinates off the grid (default zero, a ParallelDesign's reference pose).
+    Returns a dict: 'axes' [(name, values)], 'cells' (cells, C) (also
     'zyx' for the spherical robot), 'status' (cells,), and each index as an array shaped like the
     grid (first axis along the first grid axis), NaN where not given (every index at ok cells,
     the load limits also at limit-point and diverged ones); linear_tolerance and wrench_frame
     (the wrench's axes: 'base', or 'platform' at each cell): as batch's."""
-    _checks.instance("design", design, (Design, PlanarDesign), "a Design or a PlanarDesign")
-    planar = isinstance(design, PlanarDesign)
-    axes, cells = _core.grid(grid, at, planar, "grid")
+    _checks.instance("design", design, (Design, PlanarDesign, ParallelDesign),
+                     "a Design, a PlanarDesign or a ParallelDesign")
+    robot, default_at = _grid_robot(design)
+    axes, cells = _core.grid(grid, default_at if at is None else at, robot, "grid")
     axes = [(axis, _np.asarray(values)) for axis, values in axes]
     shape = tuple(len(values) for _, values in axes)
     known = [name for name, _, _ in pose_indices()]
@@ -232,7 +262,7 @@ def map(design, grid, at=(0.0, 0.0, 0.0), index=("effective-rot-stiffness",), wr
                      wrench_frame=wrench_frame)
     out = {"axes": axes, "cells": cells,
            "status": frame["status"].to_numpy(dtype=object).reshape(shape)}
-    if not planar:
+    if isinstance(design, Design):
         out["zyx"] = cells
     for name in index:
         out[name] = frame[name].to_numpy().reshape(shape)

@@ -217,6 +217,7 @@ def compare(designs, labels, grid, index, out, at=(0.0, 0.0, 0.0), mode="", log=
     if _checks.text("cmap", cmap, "a matplotlib colour map name") not in matplotlib.colormaps:
         raise _checks.value_error("cmap", "a matplotlib colour map name", cmap)
     _checks.whole("contours", contours, 0, 100)
+    at = (0.0, 0.0, 0.0) if at is None else at  # as map()'s default
     maps = [msa.map(d, grid, at=at, index=(index,), wrench=wrench, mode=mode,
                     wrench_frame=wrench_frame) for d in designs]
     label, short, si_unit = INDICES.get(index, (index, index, ""))

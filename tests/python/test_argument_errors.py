@@ -22,6 +22,9 @@ PLANAR = os.path.join(EXAMPLES, "planar-3rrr.yaml")
 SPHERE = msa.Design.from_yaml(WRIST)
 PLANE = msa.PlanarDesign.from_yaml(PLANAR)
 POSE = (0.01, -0.005, 5.0)  # the planar robot's, reachable (tests/python/test_planar.py)
+DELTA = os.path.join(EXAMPLES, "parallel", "delta.yaml")
+PARALLEL = msa.load_design(DELTA)
+DELTA_POSE = (0.05, -0.03, -0.5)  # reachable (tests/python/test_parallel.py)
 WRENCH = (1.0, 0.0, 2.0, 0.0, 0.1, 0.0)
 # The smallest studies that run: 2 designs of 3 poses; 10 evaluations (the least --evaluations).
 STUDY = msa.Study.from_text("""design: wrist-rehab.yaml
@@ -107,6 +110,34 @@ CASES = [
     Case("map planar", msa.map, dict(design=PLANE, grid="x:-0.01:0.01:2", at=POSE,
                                      index=("deflection",), wrench=WRENCH, threads=1,
                                      wrench_frame="platform")),
+    # The generic parallel robot (tests/python/test_parallel.py); msa.ik's and msa.deflection's
+    # `orientation` is its pose.
+    Case("ParallelDesign.from_yaml", msa.ParallelDesign.from_yaml, dict(path=DELTA),
+         located=("path",)),
+    Case("ParallelDesign.from_text", msa.ParallelDesign.from_text,
+         dict(text=open(DELTA).read(), source="delta.yaml"), located=("text",)),
+    Case("load_design", msa.load_design, dict(path=DELTA), located=("path",)),
+    Case("load_parallel_design", msa.load_parallel_design, dict(path=DELTA), located=("path",)),
+    Case("ik parallel", msa.ik, dict(design=PARALLEL, orientation=DELTA_POSE, mode=""),
+         aliases={"orientation": "pose"}),
+    Case("fk parallel", msa.fk,
+         dict(design=PARALLEL, theta=list(msa.ik(PARALLEL, DELTA_POSE)["theta"]))),
+    Case("stiffness parallel", msa.stiffness, dict(design=PARALLEL, pose=DELTA_POSE, mode="",
+                                                   solver="fast", point="centre")),
+    Case("deflection parallel", msa.deflection,
+         dict(design=PARALLEL, orientation=DELTA_POSE, wrench=WRENCH, mode="", point="centre",
+              wrench_frame="platform"), aliases={"orientation": "pose"}),
+    Case("mechanism", msa.mechanism, dict(design=PARALLEL, pose=DELTA_POSE)),
+    Case("batch parallel", msa.batch,
+         dict(design=PARALLEL, poses=[DELTA_POSE], mode="", solver="fast", threads=1,
+              indices=True, wrench=WRENCH, singularity_threshold=1e-6, point="centre",
+              fields=("K", "theta", "deflection"), linear_tolerance=0.05,
+              wrench_frame="platform")),
+    Case("map parallel", msa.map, dict(design=PARALLEL, grid="x:-0.01:0.01:2", at=DELTA_POSE,
+                                       index=("deflection",), wrench=WRENCH, threads=1,
+                                       wrench_frame="platform")),
+    Case("_core.grid parallel", _core.grid,
+         dict(spec="x:-0.01:0.01:2", at=DELTA_POSE, planar=PARALLEL)),
     Case("status_categorical", msa.status_categorical, dict(codes=[0, 1, 2])),
     Case("Study.from_yaml", msa.Study.from_yaml,
          dict(path=os.path.join(EXAMPLES, "planar-study.yaml")), located=("path",)),

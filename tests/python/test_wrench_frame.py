@@ -71,7 +71,7 @@ def test_nonlinear_deflection_in_platform_axes_is_the_rotated_base_wrench():
 
 
 def test_batch_and_map_in_platform_axes_match_each_poses_deflection():
-    # Reference: the one-pose deflection (bindings.cpp's own solve, not the batch kernel) of the
+    # Reference: the one-pose deflection (expose_stiffness.cpp's own solve, not the batch kernel) of the
     # wrench rotated by hand with each pose's Q.
     expected = [np.linalg.norm(msa.deflection(WRIST, pose, in_base(WRENCH, rotation(*pose)),
                                               point="tool")[:3]) for pose in POSES]
