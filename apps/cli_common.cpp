@@ -512,10 +512,49 @@ void run_python_module(const std::string& module, const std::vector<std::string>
   throw std::runtime_error(what);
 }
 
-spm::Design load_design_file(const std::string& path) {
-  require_spherical_design(path);
+const DesignFile::Read& DesignFile::read(const std::string& path) const {
+  if (read_ && read_->path == path) {
+    return *read_;
+  }
+  auto read = std::make_unique<Read>();
+  read->path = path;
+  try {
+    read->text = io::read_text_file(path, "the design file", io::kMaxTextFileBytes, streams_);
+    read->readable = true;
+    read->robot = io::document_scalar(read->text, "robot");
+    // Any `kind:` (design files have none): the mechanism reader then says what it expects.
+    read->mechanism = !io::document_kind(read->text).empty();
+  } catch (const io::InputFileError& error) {
+    read->error = error.what();  // the reader that needs the text reports it
+  }
+  read_ = std::move(read);
+  return *read_;
+}
+
+const std::string& DesignFile::text(const std::string& path) const {
+  const Read& file = read(path);
+  if (!file.readable) {
+    throw io::DesignFileError(file.error);
+  }
+  return file.text;
+}
+
+bool DesignFile::readable(const std::string& path) const {
+  return read(path).readable;
+}
+
+const io::DocumentScalar& DesignFile::robot(const std::string& path) const {
+  return read(path).robot;
+}
+
+bool DesignFile::is_mechanism(const std::string& path) const {
+  return read(path).mechanism;
+}
+
+spm::Design load_design_file(const CommonOptions& common) {
+  require_spherical_design(common);
   std::vector<std::string> warnings;
-  spm::Design design = io::load_design(path, &warnings);
+  spm::Design design = io::parse_design(common.design_text(), common.design_path, &warnings);
   for (const std::string& warning : warnings) {
     std::cerr << warning << '\n';
   }

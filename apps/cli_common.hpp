@@ -4,10 +4,12 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "msa/io/mechanism_yaml.hpp"
 #include "msa/robot/pose.hpp"
 #include "msa/robot/pose_grid.hpp"
 #include "msa/spm/design.hpp"
@@ -30,10 +32,44 @@ class PoseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A command's design file, read once (io::read_text_file, its size limit) at the first use:
+/// the dispatch on its `kind:` (a mechanism file) and `robot:` (the family) and the family's
+/// reader (io::parse_design, parse_planar_design, parse_parallel_design, parse_mechanism) all
+/// take this text, so a FIFO (`<(...)`) works as a design file. An unreadable file is reported
+/// by the reader that needs its text (the error as io::load_design gives it), so the flags are
+/// checked first as before.
+class DesignFile {
+ public:
+  /// The text of the file at `path`; io::DesignFileError when it could not be read.
+  const std::string& text(const std::string& path) const;
+  /// Whether the file at `path` could be read (false: text() throws).
+  bool readable(const std::string& path) const;
+  /// Its top-level `robot:` (absent when unreadable or not YAML) and whether it has a `kind:`.
+  const io::DocumentScalar& robot(const std::string& path) const;
+  bool is_mechanism(const std::string& path) const;
+  /// Refuses a FIFO, for a command that hands the path to another reader (draw's Python).
+  void refuse_streams() { streams_ = io::Streams::refused; }
+
+ private:
+  struct Read {
+    std::string path, text, error;
+    bool readable = false;
+    io::DocumentScalar robot;
+    bool mechanism = false;
+  };
+  const Read& read(const std::string& path) const;
+  mutable std::unique_ptr<Read> read_;
+  io::Streams streams_ = io::Streams::allowed;
+};
+
 /// Options every subcommand shares.
 struct CommonOptions {
   std::string design_path;
   bool json = false;
+  /// design_path's text, read once; copies of the options share it.
+  std::shared_ptr<DesignFile> file = std::make_shared<DesignFile>();
+  /// The text of design_path (io::DesignFileError when unreadable).
+  const std::string& design_text() const { return file->text(design_path); }
 };
 /// Adds the positional DESIGN and --json to a subcommand.
 void add_common_options(CLI::App& command, CommonOptions& options);
@@ -51,8 +87,9 @@ robot::Pose parse_fixed_coordinates(const std::string& text,
                                     const robot::PoseCoordinates& coordinates,
                                     const robot::Pose& defaults, const std::string& what);
 
-/// The design file, its warnings (suspicious values) printed on stderr, one line each.
-spm::Design load_design_file(const std::string& path);
+/// The design file (a spherical-3rrr one: require_spherical_design), its warnings (suspicious
+/// values) printed on stderr, one line each.
+spm::Design load_design_file(const CommonOptions& common);
 
 /// --wrench Fx,Fy,Fz,Mx,My,Mz (N, N m), each within +-kMaxWrench.
 Vector6d parse_wrench(const std::string& text);

@@ -43,7 +43,7 @@ int spherical_deflection(const RobotRequest& options) {
   if (options.wrench.empty()) {
     throw UsageError("--wrench is required");
   }
-  const spm::Design design = load_design_file(options.common.design_path);
+  const spm::Design design = load_design_file(options.common);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   const Vector6d given = parse_wrench(options.wrench);
@@ -132,14 +132,13 @@ int run_deflection(const RobotRequest& options) {
     }
     check_curve_path(options.curve);
   }
-  if (is_mechanism_file(options.common.design_path)) {
+  if (is_mechanism_file(options.common)) {
     refuse_flag(options.curve, "--curve", "mechanism file", "it applies to robot designs");
     refuse_flag(options.wrench_frame == "base" ? "" : options.wrench_frame, "--wrench-frame",
                 "mechanism file", "its wrench is in global axes");
     refuse_pose_flags(options.pose);
     refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
-    return run_mechanism_deflection(options.common.design_path, options.wrench, options.common.json,
-                                    options.nonlinear);
+    return run_mechanism_deflection(options.common, options.wrench, options.nonlinear);
   }
   return run_robot_command(RobotCommand::deflection, options);
 }
@@ -172,8 +171,7 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
                         "and report the deflected state (docs/model.md, section 8)");
   command->callback([options, command, &runner] {
     runner = [options, command] {
-      check_nonlinear_options(*command, options->nonlinear,
-                              !is_mechanism_file(options->common.design_path));
+      check_nonlinear_options(*command, options->nonlinear, !is_mechanism_file(options->common));
       // A curve's points are the path's steps: more of them by default (bounded by --steps').
       if (!options->curve.empty() && command->get_option("--steps")->count() == 0) {
         options->nonlinear.load_steps = kCurveLoadSteps;

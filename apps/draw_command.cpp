@@ -36,8 +36,10 @@ void check_scale(bool given, double value, const std::string& flag, const std::s
 }
 
 int run_draw(const DrawOptions& options) {
-  // Validate here, with the command line's messages and exit statuses, before drawing.
-  const spm::Design design = load_design_file(options.common.design_path);
+  // Validate here, with the command line's messages and exit statuses, before drawing. The
+  // drawing script reads the design file again: a FIFO would block it.
+  options.common.file->refuse_streams();
+  const spm::Design design = load_design_file(options.common);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   check_scale(options.force_scale_given, options.force_scale, "--force-scale", "m/N");

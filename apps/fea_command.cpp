@@ -158,7 +158,7 @@ int run_planar_fea(const FeaOptions& options) {
   }
   refuse_flag(options.pose.orientation, "--orientation", "planar-3rrr",
               "give the platform pose with --pose X,Y,PHI (m, m, deg)");
-  const planar::Design design = io::load_planar_design(options.common.design_path);
+  const planar::Design design = planar_design_of(options.common);
   const planar::Pose pose = parse_planar_pose(options.planar_pose);
   const planar::WorkingMode mode = parse_planar_mode(options.pose.mode, design);
   // The deck first: what CalculiX cannot model (a section shape) is bad input (exit 2), reported
@@ -323,13 +323,13 @@ int run_nonlinear_fea(const FeaOptions& options, const spm::Design& design, cons
 }
 
 int run_fea(const FeaOptions& options) {
-  if (robot_family(options.common.design_path).name == "planar-3rrr") {
+  if (robot_family(options.common).name == "planar-3rrr") {
     return run_planar_fea(options);
   }
   refuse_flag(options.planar_pose, "--pose", kDefaultRobot,
               "give the platform orientation with --orientation Z,Y,X (deg)");
   require_orientation(options.pose);
-  const spm::Design design = load_design_file(options.common.design_path);
+  const spm::Design design = load_design_file(options.common);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   if (options.nonlinear.enabled) {

@@ -13,7 +13,7 @@
 namespace msa::cli {
 
 int spherical_fk(const RobotRequest& options) {
-  const spm::Design design = load_design_file(options.common.design_path);
+  const spm::Design design = load_design_file(options.common);
   if (design.legs != 3) {
     throw UsageError("fk: forward kinematics needs a 3-leg design, '" + design.name + "' has " +
                      std::to_string(design.legs));

@@ -20,15 +20,15 @@ struct LinkOptions {
 };
 
 int run_link(const LinkOptions& options) {
-  if (is_mechanism_file(options.common.design_path)) {
-    return run_mechanism_link(options.common.design_path, options.link, options.common.json);
+  if (is_mechanism_file(options.common)) {
+    return run_mechanism_link(options.common, options.link);
   }
   if (options.link != "proximal" && options.link != "distal") {
     throw UsageError(options.link.empty()
                          ? std::string("--link is required")
                          : "--link: " + options.link + " not in {proximal,distal}");
   }
-  const spm::Design design = load_design_file(options.common.design_path);
+  const spm::Design design = load_design_file(options.common);
   const bool proximal = options.link == "proximal";
   // Leg 1 at the home orientation, working mode '+', places the link (spm-convention.md).
   const std::optional<double> theta =

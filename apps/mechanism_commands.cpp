@@ -121,14 +121,16 @@ std::string StructureReport::title(const io::Mechanism& mechanism) const {
   return (what.empty() ? "mechanism" : what) + " '" + mechanism.name + "'";
 }
 
-bool is_mechanism_file(const std::string& path) {
-  try {
-    // Any `kind:` (design files have none): the mechanism reader then says what it expects.
-    return !io::document_kind(io::read_text_file(path, "the design file")).empty();
-  } catch (const io::InputFileError&) {
-    return false;  // the design reader reports the file
-  }
+bool is_mechanism_file(const CommonOptions& common) {
+  return common.file->is_mechanism(common.design_path);
 }
+
+namespace {
+// The mechanism of the command's design file, from the text read once.
+io::Mechanism mechanism_of(const CommonOptions& common) {
+  return io::parse_mechanism(common.design_text(), common.design_path);
+}
+}  // namespace
 
 void refuse_pose_flags(const PoseOptions& pose) {
   for (const auto& [flag, value] :
@@ -141,8 +143,8 @@ void refuse_pose_flags(const PoseOptions& pose) {
   }
 }
 
-int run_mechanism_stiffness(const std::string& path, bool json) {
-  return report_structure_stiffness(io::load_mechanism(path), json, StructureReport{});
+int run_mechanism_stiffness(const CommonOptions& common) {
+  return report_structure_stiffness(mechanism_of(common), common.json, StructureReport{});
 }
 
 int report_structure_stiffness(const io::Mechanism& mechanism, bool json,
@@ -287,9 +289,9 @@ int report_nonlinear_mechanism(const io::Mechanism& mechanism, const StructureRe
 
 }  // namespace
 
-int run_mechanism_deflection(const std::string& path, const std::string& wrench_text, bool json,
+int run_mechanism_deflection(const CommonOptions& common, const std::string& wrench_text,
                              const NonlinearRequest& nonlinear) {
-  return report_structure_deflection(io::load_mechanism(path), wrench_text, json, nonlinear,
+  return report_structure_deflection(mechanism_of(common), wrench_text, common.json, nonlinear,
                                      StructureReport{});
 }
 
@@ -350,8 +352,9 @@ int report_structure_deflection(const io::Mechanism& mechanism, const std::strin
   return 0;
 }
 
-int run_mechanism_link(const std::string& path, const std::string& element_name, bool json) {
-  const io::Mechanism mechanism = io::load_mechanism(path);
+int run_mechanism_link(const CommonOptions& common, const std::string& element_name) {
+  const io::Mechanism mechanism = mechanism_of(common);
+  const bool json = common.json;
   if (element_name.empty()) {
     // No element named: the list, so that the user can pick one.
     if (json) {

@@ -10,19 +10,19 @@
 
 namespace msa::cli {
 
-/// Whether the file at `path` is a mechanism file (it has a top-level `kind:`); false
+/// Whether the command's design file is a mechanism file (it has a top-level `kind:`); false
 /// for anything unreadable, which the design reader then reports.
-bool is_mechanism_file(const std::string& path);
+bool is_mechanism_file(const CommonOptions& common);
 
 /// UsageError when --orientation or --mode was given for a mechanism file (they would be
 /// silently ignored).
 void refuse_pose_flags(const PoseOptions& pose);
 
 /// K at the output node(s); with one output, its indices and rank.
-int run_mechanism_stiffness(const std::string& path, bool json);
+int run_mechanism_stiffness(const CommonOptions& common);
 /// The output's deflection under the wrench (--wrench, else the file's `wrench:`), and every
 /// node's deflection and every element's wrench.
-int run_mechanism_deflection(const std::string& path, const std::string& wrench, bool json,
+int run_mechanism_deflection(const CommonOptions& common, const std::string& wrench,
                              const NonlinearRequest& nonlinear = {});
 /// What a robot at a pose adds to the reports of its structure (a robot family without its own
 /// reports: the generic parallel robot): the JSON's `kind` and the keys before the structure's,
@@ -43,6 +43,6 @@ int report_structure_deflection(const io::Mechanism& mechanism, const std::strin
 
 /// One flexible element's compliance (in its frame and in global axes); with no name, the list
 /// of elements.
-int run_mechanism_link(const std::string& path, const std::string& element, bool json);
+int run_mechanism_link(const CommonOptions& common, const std::string& element);
 
 }  // namespace msa::cli

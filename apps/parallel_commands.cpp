@@ -105,7 +105,8 @@ struct Loaded {
 };
 
 Loaded load(const RobotRequest& request) {
-  Loaded loaded{io::load_parallel_design(request.common.design_path), {}, {}};
+  Loaded loaded{
+      io::parse_parallel_design(request.common.design_text(), request.common.design_path), {}, {}};
   refuse_other_flags(request, loaded.design);
   loaded.model = parallel::kinematic_model(loaded.design);
   loaded.pose = parse_parallel_pose(request.planar_pose, loaded.design.pose);
@@ -250,7 +251,8 @@ int parallel_ik(const RobotRequest& request) {
 }
 
 int parallel_fk(const RobotRequest& request) {
-  Loaded loaded{io::load_parallel_design(request.common.design_path), {}, {}};
+  Loaded loaded{
+      io::parse_parallel_design(request.common.design_text(), request.common.design_path), {}, {}};
   refuse_other_flags(request, loaded.design);
   refuse_flag(request.planar_pose, "--pose", kParallel, "fk finds the pose from --theta");
   loaded.model = parallel::kinematic_model(loaded.design);
@@ -366,7 +368,8 @@ PoseSpace parallel_space(const std::shared_ptr<const parallel::BatchPlan>& plan)
 }
 
 PoseSpace parallel_poses(const RobotRequest& request, Vector3d& request_point) {
-  parallel::Design design = io::load_parallel_design(request.common.design_path);
+  parallel::Design design =
+      io::parse_parallel_design(request.common.design_text(), request.common.design_path);
   refuse_other_flags(request, design);
   request_point = Vector3d::Zero();
   return parallel_space(

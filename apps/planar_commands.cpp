@@ -70,7 +70,7 @@ struct Loaded {
 Loaded load(const RobotRequest& request) {
   refuse_spherical_flags(request);
   Loaded loaded;
-  loaded.design = io::load_planar_design(request.common.design_path);
+  loaded.design = planar_design_of(request.common);
   loaded.pose = parse_planar_pose(request.planar_pose);
   loaded.mode = parse_planar_mode(request.pose.mode, loaded.design);
   return loaded;
@@ -278,7 +278,7 @@ int planar_ik(const RobotRequest& request) {
 
 int planar_fk(const RobotRequest& request) {
   refuse_spherical_flags(request);
-  const planar::Design design = io::load_planar_design(request.common.design_path);
+  const planar::Design design = planar_design_of(request.common);
   const std::vector<double> values = parse_number_list(
       request.theta, 3, "--theta", "three actuated angles T1,T2,T3 in degrees", 1e5);
   const Vector3d actuated(values[0] * kDegree, values[1] * kDegree, values[2] * kDegree);
@@ -337,6 +337,10 @@ int planar_mechanism(const RobotRequest& request) {
 }
 
 }  // namespace
+
+planar::Design planar_design_of(const CommonOptions& common) {
+  return io::parse_planar_design(common.design_text(), common.design_path);
+}
 
 planar::Pose parse_planar_pose(const std::string& text) {
   if (text.empty()) {
@@ -420,8 +424,7 @@ PoseSpace planar_poses(const RobotRequest& request, Vector3d& request_point) {
   refuse_spherical_flags(request);
   refuse_tool_point(request);
   request_point = Vector3d::Zero();
-  return planar_space(io::load_planar_design(request.common.design_path), request.pose.mode,
-                      request.actuation);
+  return planar_space(planar_design_of(request.common), request.pose.mode, request.actuation);
 }
 
 }  // namespace

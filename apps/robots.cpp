@@ -20,14 +20,10 @@ const std::vector<RobotFamily>& robot_families() {
   return families;
 }
 
-const RobotFamily& robot_family(const std::string& path) {
+const RobotFamily& robot_family(const CommonOptions& common) {
   const std::vector<RobotFamily>& families = robot_families();
-  io::DocumentScalar robot;
-  try {
-    robot = io::document_scalar(io::read_text_file(path, "the design file"), "robot");
-  } catch (const io::InputFileError&) {
-    return families.front();  // the design reader reports the file
-  }
+  // An unreadable file: the default's reader reports it.
+  const io::DocumentScalar& robot = common.file->robot(common.design_path);
   if (!robot.present) {
     return families.front();
   }
@@ -38,9 +34,10 @@ const RobotFamily& robot_family(const std::string& path) {
     }
     names += (names.empty() ? "" : ", ") + family.name;
   }
-  throw io::DesignFileError(sys::escaped(path, 200) + ":" + std::to_string(robot.line) + ":" +
-                            std::to_string(robot.column) + ": key 'robot': expected one of " +
-                            names + ", got " + sys::quoted(robot.value));
+  throw io::DesignFileError(sys::escaped(common.design_path, 200) + ":" +
+                            std::to_string(robot.line) + ":" + std::to_string(robot.column) +
+                            ": key 'robot': expected one of " + names + ", got " +
+                            sys::quoted(robot.value));
 }
 
 std::string to_string(RobotCommand command) {
@@ -60,7 +57,7 @@ std::string to_string(RobotCommand command) {
 }
 
 int run_robot_command(RobotCommand command, const RobotRequest& request) {
-  const RobotFamily& family = robot_family(request.common.design_path);
+  const RobotFamily& family = robot_family(request.common);
   const RobotCommands& c = family.commands;
   CommandHandler handler = nullptr;
   switch (command) {
@@ -87,7 +84,7 @@ int run_robot_command(RobotCommand command, const RobotRequest& request) {
 }
 
 PoseSpace load_pose_space(const RobotRequest& request, Vector3d& request_point) {
-  const RobotFamily& family = robot_family(request.common.design_path);
+  const RobotFamily& family = robot_family(request.common);
   if (family.commands.poses == nullptr) {
     throw UsageError(command_name() + ": not available for robot " + family.name + " yet");
   }
@@ -103,8 +100,8 @@ PoseSpace load_pose_space(const CommonOptions& common, const std::string& mode,
   return load_pose_space(request, request_point);
 }
 
-void require_spherical_design(const std::string& path) {
-  const RobotFamily& family = robot_family(path);
+void require_spherical_design(const CommonOptions& common) {
+  const RobotFamily& family = robot_family(common);
   if (family.name != kDefaultRobot) {
     throw UsageError(command_name() + ": not available for robot " + family.name + " yet");
   }

@@ -123,11 +123,11 @@ RobotCommands parallel_commands();
 /// Every robot the command line knows, the default (spherical-3rrr) first.
 const std::vector<RobotFamily>& robot_families();
 
-/// The robot of the design file at `path`: its top-level `robot:` (kDefaultRobot when absent, or
-/// when the file is unreadable or not YAML: the design reader then says what is wrong). Throws
-/// io::DesignFileError "FILE:LINE:COLUMN: key 'robot': expected one of ..., got ..." (exit 2)
-/// for a value no family has.
-const RobotFamily& robot_family(const std::string& path);
+/// The robot of the command's design file (read once, CommonOptions::file): its top-level
+/// `robot:` (kDefaultRobot when absent, or when the file is unreadable or not YAML: the design
+/// reader then says what is wrong). Throws io::DesignFileError "FILE:LINE:COLUMN: key 'robot':
+/// expected one of ..., got ..." (exit 2) for a value no family has.
+const RobotFamily& robot_family(const CommonOptions& common);
 
 /// The pose commands of the table.
 enum class RobotCommand { stiffness, deflection, ik, fk, mechanism };
@@ -144,10 +144,10 @@ PoseSpace load_pose_space(const RobotRequest& request, Vector3d& request_point);
 PoseSpace load_pose_space(const CommonOptions& common, const std::string& mode,
                           const std::string& point, Vector3d& request_point);
 
-/// UsageError "COMMAND: not available for robot NAME yet" unless the design file at `path` is a
-/// spherical-3rrr one: what the commands without a table entry (compare, fea, draw, link, the
-/// studies) call through load_design_file.
-void require_spherical_design(const std::string& path);
+/// UsageError "COMMAND: not available for robot NAME yet" unless the command's design file is a
+/// spherical-3rrr one: what the commands without a table entry (fea, draw, link) call through
+/// load_design_file.
+void require_spherical_design(const CommonOptions& common);
 
 /// --pose X,Y,PHI (m, m, deg), the planar robots' pose.
 void add_planar_pose_option(CLI::App& command, std::string& pose);

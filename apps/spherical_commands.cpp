@@ -60,7 +60,7 @@ PoseSpace spherical_space(spm::Design design, const std::string& mode_text,
 // Poses as Z-Y-X Euler angles in degrees, evaluated by the batch kernel (msa/spm/batch.hpp).
 PoseSpace spherical_poses(const RobotRequest& request, Vector3d& request_point) {
   refuse_planar_pose(request);
-  const spm::Design design = load_design_file(request.common.design_path);
+  const spm::Design design = load_design_file(request.common);
   request_point = point_in_platform(design, request.point);
   return spherical_space(design, request.pose.mode, request.actuation);
 }
@@ -87,7 +87,7 @@ SphericalPose load_spherical_pose(const RobotRequest& request) {
   refuse_planar_pose(request);
   require_orientation(request.pose);
   SphericalPose pose;
-  pose.design = load_design_file(request.common.design_path);
+  pose.design = load_design_file(request.common);
   pose.Q = parse_orientation(request.pose.orientation);
   pose.mode = parse_mode(request.pose.mode, pose.design);
   pose.ik = spm::checked_inverse_kinematics(pose.design, pose.Q, pose.mode,

@@ -39,7 +39,7 @@ std::string direction_text(const Vector3d& d) {
 int spherical_stiffness(const RobotRequest& options) {
   refuse_planar_pose(options);
   require_orientation(options.pose);
-  const spm::Design design = load_design_file(options.common.design_path);
+  const spm::Design design = load_design_file(options.common);
   const Matrix3d Q = parse_orientation(options.pose.orientation);
   const spm::WorkingMode mode = parse_mode(options.pose.mode, design);
   const spm::RobotStiffness result =
@@ -211,7 +211,7 @@ int run_stiffness(const RobotRequest& options) {
                      " applies to stiffness only with --loaded (K at the tool point, K_tool, is "
                      "always reported)");
   }
-  if (is_mechanism_file(options.common.design_path)) {
+  if (is_mechanism_file(options.common)) {
     refuse_pose_flags(options.pose);
     refuse_flag(options.planar_pose, "--pose", "mechanism file", "it describes one configuration");
     if (options.nonlinear.enabled || !options.wrench.empty()) {
@@ -219,7 +219,7 @@ int run_stiffness(const RobotRequest& options) {
           "--loaded and --wrench do not apply to stiffness of a mechanism file yet: use "
           "deflection --nonlinear, whose JSON has the loaded tangent_stiffness");
     }
-    return run_mechanism_stiffness(options.common.design_path, options.common.json);
+    return run_mechanism_stiffness(options.common);
   }
   return run_robot_command(RobotCommand::stiffness, options);
 }
@@ -251,8 +251,7 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
                         "displacements, docs/model.md, section 8)");
   command->callback([options, command, &runner] {
     runner = [options, command] {
-      check_nonlinear_options(*command, options->nonlinear,
-                              !is_mechanism_file(options->common.design_path));
+      check_nonlinear_options(*command, options->nonlinear, !is_mechanism_file(options->common));
       return run_stiffness(*options);
     };
   });

@@ -12,8 +12,8 @@
 
 namespace msa::io {
 
-std::string read_text_file(const std::string& path, const std::string& what,
-                           std::size_t max_bytes) {
+std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes,
+                           Streams streams) {
   // A directory opens on Linux and fails only when read, which would look like a failing disk
   // (exit 4): it is the user's path that is wrong (exit 2, and located when a file names it).
   const std::string kind = special_file_kind(path);
@@ -21,10 +21,11 @@ std::string read_text_file(const std::string& path, const std::string& what,
     throw InputFileError(sys::escaped(path, 200) + ": cannot open " + what +
                          " (it is a directory; expected a file)");
   }
-  // A FIFO (a pipe, <(...)) blocks in open() until a writer comes, and can be read only once,
-  // while a design file is read more than once (its kind and robot, then its keys): refused
-  // rather than a run that hangs. A character device is bounded by max_bytes (/dev/zero).
-  if (kind == "a FIFO" || kind == "a socket") {
+  // A FIFO (a pipe, <(...)) blocks in open() until a writer comes, and can be read only once: a
+  // file read more than once (a study's design: by the study reader, then by each run) would
+  // hang at the second open, so it is refused unless the caller reads it once. A character
+  // device is bounded by max_bytes (/dev/zero).
+  if ((kind == "a FIFO" && streams == Streams::refused) || kind == "a socket") {
     throw InputFileError(sys::escaped(path, 200) + ": cannot open " + what + " (it is " + kind +
                          "; expected a regular file)");
   }

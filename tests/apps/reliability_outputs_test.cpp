@@ -368,11 +368,11 @@ TEST_F(ReliabilityOutputs, WorkspaceFileMustBeRegularButPosesMayStream) {
   EXPECT_NE(test::expect_one_line_error(run("compare " + wrist_ + " --workspace d.csv"), 2)
                 .find("not a directory"),
             std::string::npos);
-  // Design files are read more than once (their kind, their robot, their keys): a FIFO would
-  // block at the second open, so it is refused.
+  // draw's script reads the design file again: a FIFO would block it at the second open, so it
+  // is refused (the other commands read it once: DesignFileIsReadOnce).
   fifo("design.yaml");
   EXPECT_NE(test::expect_one_line_error(
-                run("stiffness design.yaml --orientation 0,0,0", "/usr/bin/timeout 20"), 2)
+                run("draw design.yaml --orientation 0,0,0 --out d.png", "/usr/bin/timeout 20"), 2)
                 .find("design.yaml: cannot open the design file (it is a FIFO; expected a "
                       "regular file)"),
             std::string::npos);
@@ -381,6 +381,51 @@ TEST_F(ReliabilityOutputs, WorkspaceFileMustBeRegularButPosesMayStream) {
       shell("printf 'z,y,x\\n0,0,0\\n0,10,5\\n' > p.csv & /usr/bin/timeout 20 " +
             test::quoted(kCli) + " batch " + test::quoted(wrist_) +
             " --poses p.csv --out - --quiet --fields effective-rot-stiffness");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(test::lines_of(r.out).size(), 3u) << r.out;
+}
+
+// Issue 28: a command reads its design file once (apps/cli_common.hpp, DesignFile), then
+// dispatches on its `kind:` and `robot:` and hands the text to the family's reader. Proof: the
+// design file is a FIFO that a writer fills once; a second open would block (no writer comes
+// again) until the timeout kills the run (status 124, not 0). Before, a stiffness call opened the
+// file five times (is_mechanism_file twice, robot_family twice, the reader).
+TEST_F(ReliabilityOutputs, DesignFileIsReadOnce) {
+  const std::string planar = kExamples + "planar-3rrr.yaml";
+  const std::string delta = kExamples + "parallel/delta.yaml";
+  const std::string mechanism = kExamples + "mechanisms/delta.yaml";
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {wrist_, "stiffness design.yaml --orientation 0,10,5 --json"},
+      {wrist_, "stiffness design.yaml --orientation 0,10,5 --loaded --wrench 1,0,0,0,0,0 --json"},
+      {wrist_, "deflection design.yaml --orientation 0,10,5 --wrench 1,0,0,0,0,0 --json"},
+      {wrist_, "ik design.yaml --orientation 0,10,5 --json"},
+      {wrist_, "fk design.yaml --theta -98.5,-81.2,-89 --json"},
+      {wrist_, "link design.yaml --link proximal --json"},
+      {wrist_, "mechanism design.yaml --orientation 0,10,5 --out m.yaml"},
+      {wrist_, "compare design.yaml --workspace y:-10:10:2 --json"},
+      {planar, "stiffness design.yaml --pose 0,0,0 --json"},
+      {planar, "deflection design.yaml --pose 0,0,0 --wrench 1,0,0,0,0,0 --json"},
+      {delta, "stiffness design.yaml --json"},
+      {delta, "deflection design.yaml --wrench 1,0,0,0,0,0 --json"},
+      {mechanism, "stiffness design.yaml --json"},
+      {mechanism, "deflection design.yaml --wrench 1,0,0,0,0,0 --json"},
+      {mechanism, "link design.yaml --json"},
+  };
+  fifo("design.yaml");
+  for (const auto& [file, arguments] : runs) {
+    // The writer is bounded too: a run that fails before reading leaves no blocked process.
+    const test::RunResult r = shell("/usr/bin/timeout 20 cat " + test::quoted(file) +
+                                    " > design.yaml & /usr/bin/timeout 20 " + test::quoted(kCli) +
+                                    " " + arguments + " > out.txt; s=$?; wait; exit $s");
+    EXPECT_EQ(r.status, 0) << arguments << " on " << file << ": " << r.err;
+  }
+  // batch's poses from a FIFO as well: two streams, each read once.
+  fifo("p.csv");
+  const test::RunResult r =
+      shell("/usr/bin/timeout 20 cat " + test::quoted(wrist_) +
+            " > design.yaml & printf 'z,y,x\\n0,0,0\\n0,10,5\\n' > p.csv & /usr/bin/timeout 20 " +
+            test::quoted(kCli) +
+            " batch design.yaml --poses p.csv --out - --quiet --fields effective-rot-stiffness");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(test::lines_of(r.out).size(), 3u) << r.out;
 }

@@ -26,10 +26,16 @@ class DesignFileError : public InputFileError {
 /// Design and study files are small: more than this is refused.
 constexpr std::size_t kMaxTextFileBytes = std::size_t{1} << 20;
 
+/// Whether read_text_file takes a FIFO: a stream can be read only once, so only a caller that
+/// reads the file once and keeps its text (the command line's design file) allows it.
+enum class Streams { refused, allowed };
+
 /// The whole file (at most `max_bytes`; InputFileError beyond, or when it cannot be opened or
-/// read, naming `what`, e.g. "the design file").
+/// read, naming `what`, e.g. "the design file"). A socket is always refused, a FIFO unless
+/// `streams` allows it (it then blocks in open() until a writer comes, as `<(...)` has).
 std::string read_text_file(const std::string& path, const std::string& what,
-                           std::size_t max_bytes = kMaxTextFileBytes);
+                           std::size_t max_bytes = kMaxTextFileBytes,
+                           Streams streams = Streams::refused);
 
 /// What `path` names (symlinks followed) when it exists and is not a regular file: "a
 /// directory", "a FIFO", "a character device", "a block device" or "a socket"; empty for a
