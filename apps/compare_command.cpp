@@ -16,10 +16,10 @@
 #include "msa/io/input_file.hpp"
 #include "msa/io/poses_csv.hpp"
 #include "msa/io/quantity.hpp"
-#include "msa/robot/workspace_reduction.hpp"
 #include "msa/spm/batch.hpp"
 #include "msa/spm/map.hpp"
 #include "msa/study/study.hpp"
+#include "msa/study/workspace_summary.hpp"
 #include "msa/sys/output_files.hpp"
 #include "msa/sys/text.hpp"
 #include "robots.hpp"
@@ -89,11 +89,7 @@ std::vector<robot::Pose> workspace_poses(const CompareOptions& options, const Po
   return poses;
 }
 
-struct IndexSummary {
-  std::size_t count = 0;  ///< the poses it is given at (index_defined); 0: none
-  double min = 0, mean = 0, quantile = 0, max = 0;
-  robot::Pose worst;  ///< the worst pose, in the robot's coordinates
-};
+using study::IndexSummary;
 
 struct Row {
   std::string design, mode, actuation;
@@ -130,73 +126,20 @@ std::string worst_text(const robot::Pose& pose) {
   return text;
 }
 
-struct WorkspaceBuffers {
-  std::vector<robot::Pose> chunk;
-  std::vector<robot::PoseResult> results;
-};
-
 // One row: a design in a mode and actuation over the workspace, in chunks (the study's path).
 Row compare_row(const PoseSpace& space, const std::vector<robot::Pose>& poses,
                 const std::vector<const robot::PoseIndex*>& indices,
                 const robot::BatchRequest& request, const CompareOptions& options,
-                WorkspaceBuffers& buffers) {
-  std::vector<robot::WorkspaceReduction> reductions;
-  for (const robot::PoseIndex* index : indices) {
-    reductions.emplace_back(robot::larger_is_better(*index), true);
-  }
-  std::size_t ok = 0, limit_point = 0, diverged = 0, singular = 0, unreachable = 0;
-  robot::evaluate_workspace_in_chunks(
-      poses, buffers.chunk, buffers.results,
+                study::WorkspaceBuffers& buffers) {
+  study::WorkspaceSummary summary = study::summarize_workspace(
+      poses, indices, options.quantile / 100.0,
       [&](const std::vector<robot::Pose>& chunk, std::vector<robot::PoseResult>& results) {
         space.evaluate(chunk, request, options.threads, results, {});
       },
-      [&](std::size_t first, const std::vector<robot::Pose>& chunk,
-          const std::vector<robot::PoseResult>& results) {
-        for (std::size_t k = 0; k < chunk.size(); ++k) {
-          const robot::PoseStatus status = results[k].status;
-          ok += status == robot::PoseStatus::ok ? 1 : 0;
-          limit_point += status == robot::PoseStatus::limit_point ? 1 : 0;
-          diverged += status == robot::PoseStatus::diverged ? 1 : 0;
-          singular += status == robot::PoseStatus::singular ? 1 : 0;
-          unreachable += status == robot::PoseStatus::unreachable ? 1 : 0;
-          // Each index over the poses it is given at: every index at the usable poses, the load
-          // limits also where the wrench is not carried (M50, M51).
-          for (std::size_t i = 0; i < indices.size(); ++i) {
-            if (robot::index_defined(*indices[i], status)) {
-              reductions[i].add(indices[i]->value(results[k]), first + k);
-            }
-          }
-        }
-      });
-  Row row{space.design_name, space.mode, space.actuation, 0.0, 0.0, 0.0, 0.0, 0.0, {}};
-  const auto fraction = [&](std::size_t count) {
-    return poses.empty() ? 0.0 : static_cast<double>(count) / static_cast<double>(poses.size());
-  };
-  row.reachable = fraction(ok);
-  row.limit_point = fraction(limit_point);
-  row.diverged = fraction(diverged);
-  row.singular = fraction(singular);
-  row.unreachable = fraction(unreachable);
-  std::size_t given = 0;
-  for (const robot::WorkspaceReduction& r : reductions) {
-    given += r.count();
-  }
-  for (std::size_t i = 0; i < indices.size() && given > 0; ++i) {
-    robot::WorkspaceReduction& r = reductions[i];
-    IndexSummary summary;
-    summary.count = r.count();
-    if (summary.count == 0) {
-      row.indices.push_back(summary);
-      continue;
-    }
-    summary.min = r.min();
-    summary.max = r.max();
-    summary.mean = r.mean();
-    summary.quantile = r.quantile(options.quantile / 100.0);
-    summary.worst = poses[r.worst_pose()];
-    row.indices.push_back(summary);
-  }
-  return row;
+      buffers);
+  return Row{space.design_name, space.mode,          space.actuation,
+             summary.usable,    summary.limit_point, summary.diverged,
+             summary.singular,  summary.unreachable, std::move(summary.indices)};
 }
 
 int run_compare(const CompareOptions& options) {
@@ -224,7 +167,7 @@ int run_compare(const CompareOptions& options) {
   std::string kind;
   const std::vector<robot::Pose> poses = workspace_poses(options, first, kind);
   std::vector<Row> rows;
-  WorkspaceBuffers buffers;
+  study::WorkspaceBuffers buffers;
   for (std::size_t d = 0; d < bases.size(); ++d) {
     const PoseSpace& base = bases[d];
     const std::string& path = options.designs[d];

@@ -143,7 +143,7 @@ find_package(pagmo REQUIRED)
 add_library(msa_study study/design_keys.cpp study/evaluate.cpp study/sweep.cpp study/report.cpp
                       study/optimize.cpp study/study_yaml.cpp study/robot.cpp
                       study/spherical_robot.cpp study/planar_robot.cpp
-                      study/parallel_robot.cpp)
+                      study/parallel_robot.cpp study/workspace_summary.cpp)
 target_link_libraries(msa_study PUBLIC msa_spm msa_planar msa_planar_io msa_parallel_io nlohmann_json::nlohmann_json PRIVATE yaml-cpp NLopt::nlopt Pagmo::pagmo
                                                        $<BUILD_INTERFACE:msa_warnings>)
 set_target_properties(msa_study PROPERTIES EXPORT_NAME study POSITION_INDEPENDENT_CODE ON)

@@ -62,6 +62,7 @@ add_executable(msa_tests
   study/study_test.cpp
   study/planar_study_test.cpp
   study/parallel_study_test.cpp
+  study/workspace_summary_test.cpp
   apps/study_commands_test.cpp
   apps/study_reliability_test.cpp
   apps/budget_test.cpp
