@@ -362,483 +362,572 @@ const StudyRobot& robot_of(const Reader& base_reader, const YAML::Node& root) {
                    "expected one of " + names + ", got " + sys::quoted(name));
 }
 
+// The study's name: `name:`, else the file's stem; printable, on one line.
+std::string read_study_name(const Reader& reader, const YAML::Node& root,
+                            const std::string& source) {
+  const std::string name = root["name"] ? reader.text(root["name"], "name", "a name")
+                                        : std::filesystem::path(source).stem().string();
+  if (!sys::is_printable_text(name) || name.size() > 200) {
+    reader.fail(root["name"] ? root["name"].Mark() : YAML::Mark(), "name",
+                "expected printable UTF-8 text of at most 200 bytes on one line");
+  }
+  return name;
+}
+
+// The `choices:` lists, each key's alternatives as written (study.choices gets the keys and the
+// alternatives' labels).
+struct ChoiceLists {
+  std::vector<std::vector<YAML::Node>> alternatives;
+  std::vector<YAML::Node> keys;  // the keys' nodes, where an invalid combination is reported
+};
+
+ChoiceLists read_choice_lists(const Reader& reader, const YAML::Node& root, Study& study) {
+  ChoiceLists lists;
+  const YAML::Node choices = root["choices"];
+  if (!choices) {
+    return lists;
+  }
+  if (!choices.IsMap()) {
+    reader.fail(reader.where(choices), "choices",
+                "expected a mapping of design keys to lists of alternatives");
+  }
+  std::vector<std::string> seen;
+  for (const auto& entry : choices) {
+    refuse_repeated_key(reader, seen, entry.first, "choices");
+    const std::string key = entry.first.Scalar();
+    if (key == "robot") {
+      reader.fail(entry.first.Mark(), "choices.robot",
+                  "the robot is the base design's: a study varies one robot");
+    }
+    if (key == "mode") {
+      // A planar design file names a mode; the study's modes are its own `mode` key, so that
+      // every combination is evaluated in the mode its rows say.
+      reader.fail(entry.first.Mark(), "choices.mode",
+                  "the working mode is the study's key 'mode' (a mode or any), not a choice");
+    }
+    const YAML::Node list = entry.second;
+    if (!list.IsSequence() || list.size() == 0) {
+      reader.fail(reader.where(list), "choices." + key,
+                  "expected a non-empty list of alternatives");
+    }
+    Choice choice;
+    choice.key = key;
+    std::vector<YAML::Node> values;
+    for (const auto& value : list) {
+      choice.labels.push_back(flow_text(value));
+      values.push_back(value);
+    }
+    study.choices.push_back(choice);
+    lists.alternatives.push_back(values);
+    lists.keys.push_back(entry.first);
+  }
+  return lists;
+}
+
+// Every combination of the choices' alternatives is a base design, read and validated now.
+void read_base_designs(const Reader& reader, const YAML::Node& root, const BaseDocument& base,
+                       const StudyRobot& robot, const ChoiceLists& lists, Study& study,
+                       std::vector<std::string>* warnings) {
+  std::vector<int> odometer(study.choices.size(), 0);
+  std::size_t combinations = 1;
+  for (const auto& values : lists.alternatives) {
+    combinations *= values.size();
+    if (combinations > 4096) {
+      reader.fail(root["choices"].Mark(), "choices", "expected at most 4096 combinations");
+    }
+  }
+  for (std::size_t c = 0; c < combinations; ++c) {
+    YAML::Node document = YAML::Clone(base.root);
+    for (std::size_t i = 0; i < study.choices.size(); ++i) {
+      set_path(document, study.choices[i].key, lists.alternatives[i][odometer[i]]);
+    }
+    try {
+      study.bases.push_back(robot.read(document, base.source, c == 0 ? warnings : nullptr));
+    } catch (const DesignFileError& error) {
+      if (study.choices.empty()) {
+        throw;
+      }
+      std::string which;
+      for (std::size_t i = 0; i < study.choices.size(); ++i) {
+        which += (which.empty() ? "" : ", ") + study.choices[i].key + ": " +
+                 study.choices[i].labels[odometer[i]];
+      }
+      reader.fail(lists.keys.front().Mark(), "choices",
+                  "the design with " + which + " is invalid: " + error.what());
+    }
+    study.combinations.push_back(odometer);
+    for (std::size_t i = study.choices.size(); i-- > 0;) {
+      if (++odometer[i] < static_cast<int>(lists.alternatives[i].size())) {
+        break;
+      }
+      odometer[i] = 0;
+    }
+  }
+}
+
+// `mode:`: one working mode valid for every base design, or any (every mode); none: the first
+// base design's default.
+void read_study_mode(const Reader& reader, const YAML::Node& root, const StudyRobot& robot,
+                     Study& study) {
+  const YAML::Node mode = root["mode"];
+  if (!mode) {
+    study.mode = robot.default_mode(study.bases.front());
+    return;
+  }
+  const std::string written = reader.text(mode, "mode", "a working mode or any");
+  for (const RobotDesign& design : study.bases) {
+    if (written == "any") {
+      if (robot.default_mode(design).size() > 8) {
+        reader.fail(mode.Mark(), "mode", "'any' tries every mode: at most 8 legs");
+      }
+      continue;
+    }
+    const std::optional<WorkingMode> parsed = robot.parse_mode(design, written);
+    if (!parsed) {
+      const std::size_t legs = robot.default_mode(design).size();
+      reader.fail(mode.Mark(), "mode",
+                  "expected any or one + or - per leg (" + std::to_string(legs) + "), got " +
+                      sys::quoted(written));
+    }
+    study.mode = *parsed;
+  }
+}
+
+// A variable's bounds hold a value for every base design, and each bound makes a valid design.
+void check_variable_bounds(const Reader& reader, const YAML::Node& name_node,
+                           const YAML::Node& bounds, const std::string& key,
+                           const StudyRobot& robot, const Variable& v, const Study& study) {
+  const std::string name = name_node.Scalar();
+  for (std::size_t c = 0; c < study.bases.size(); ++c) {
+    if (std::isnan(v.key->get(study.bases[c]))) {
+      if (std::holds_alternative<ParallelStudyDesign>(study.bases[c])) {
+        reader.fail(name_node.Mark(), key, "the design (with its choices) has no such value");
+      }
+      const bool proximal = name.rfind("proximal", 0) == 0;
+      const std::string shape = std::visit(
+          [&](const auto& design) -> std::string {
+            if constexpr (std::is_same_v<std::decay_t<decltype(design)>, ParallelStudyDesign>) {
+              return "";
+            } else {
+              return to_string(proximal ? design.proximal.section.shape
+                                        : design.distal.section.shape);
+            }
+          },
+          study.bases[c]);
+      reader.fail(name_node.Mark(), key,
+                  "the design's section has no such dimension (its shape is " + shape + ")");
+    }
+    for (const double bound : {v.lower, v.upper}) {
+      RobotDesign design = study.bases[c];
+      try {
+        v.key->set(design, from_file_units(*v.key, bound));
+        robot.check(design);
+      } catch (const InvalidInput& error) {
+        reader.fail(
+            bounds.Mark(), key,
+            "the bound " + io::engineering(bound) + " makes an invalid design: " + error.what());
+      }
+    }
+  }
+}
+
+// One entry KEY: [lower, upper] of `variables:`.
+template <class Entry>
+Variable read_variable(const Reader& reader, const Entry& entry, const StudyRobot& robot,
+                       const Study& study) {
+  const std::string name = entry.first.Scalar();
+  const std::string key = "variables." + name;
+  Variable v;
+  v.key = find_design_key(robot, name, &study.bases.front());
+  if (v.key == nullptr) {
+    std::string names;
+    for (const DesignKey& k : keys_of(robot, study.bases.front())) {
+      names += (names.empty() ? "" : ", ") + k.key;
+    }
+    reader.fail(entry.first.Mark(), key,
+                "expected a numeric design key of a " + robot.name + " design (" + names +
+                    "), got " + sys::quoted(name));
+  }
+  for (const Choice& choice : study.choices) {
+    if (name == choice.key || name.rfind(choice.key + ".", 0) == 0) {
+      reader.fail(entry.first.Mark(), key, "also a choice: a key is a variable or a choice");
+    }
+  }
+  const YAML::Node bounds = entry.second;
+  if (!bounds.IsSequence() || bounds.size() != 2) {
+    reader.fail(reader.where(bounds), key, "expected [lower, upper]");
+  }
+  // Bare numbers are kept as written (the file's units); a value with a unit is converted.
+  const auto bound_of = [&](const YAML::Node& node, const std::string& bound_key) {
+    double bare = 0.0;
+    if (node.IsScalar() && node.Tag() != "!" && YAML::convert<double>::decode(node, bare) &&
+        std::isfinite(bare)) {
+      return bare;
+    }
+    return to_file_units(*v.key, reader.quantity(node, bound_key, v.key->kind));
+  };
+  v.lower = bound_of(bounds[0], key + "[1]");
+  v.upper = bound_of(bounds[1], key + "[2]");
+  if (!(v.lower < v.upper)) {
+    reader.fail(bounds.Mark(), key, "expected lower < upper");
+  }
+  check_variable_bounds(reader, entry.first, bounds, key, robot, v, study);
+  return v;
+}
+
+void read_variables(const Reader& reader, const YAML::Node& root, const StudyRobot& robot,
+                    Study& study) {
+  const YAML::Node variables = root["variables"];
+  if (!variables) {
+    return;
+  }
+  if (!variables.IsMap()) {
+    reader.fail(reader.where(variables), "variables",
+                "expected a mapping of design keys to [lower, upper]");
+  }
+  std::vector<std::string> seen;
+  for (const auto& entry : variables) {
+    refuse_repeated_key(reader, seen, entry.first, "variables");
+    study.variables.push_back(read_variable(reader, entry, robot, study));
+  }
+}
+
+void read_objectives(const Reader& reader, const YAML::Node& root, const StudyRobot& robot,
+                     Study& study) {
+  const YAML::Node objectives = root["objectives"];
+  if (!objectives) {
+    return;
+  }
+  if (!objectives.IsSequence()) {
+    reader.fail(reader.where(objectives), "objectives",
+                "expected a list of {maximize: INDEX, over: ...} or {minimize: ...}");
+  }
+  for (std::size_t k = 0; k < objectives.size(); ++k) {
+    const std::string key = "objectives[" + std::to_string(k + 1) + "]";
+    const YAML::Node entry = reader.mapping(objectives[k], key, {"maximize", "minimize", "over"});
+    if (static_cast<bool>(entry["maximize"]) == static_cast<bool>(entry["minimize"])) {
+      reader.fail(entry.Mark(), key, "expected exactly one of maximize, minimize");
+    }
+    Objective o;
+    o.maximize = static_cast<bool>(entry["maximize"]);
+    const char* sense = o.maximize ? "maximize" : "minimize";
+    o.measure = read_measure(reader, entry, key, sense, entry[sense], robot);
+    study.objectives.push_back(o);
+  }
+}
+
+void read_constraints(const Reader& reader, const YAML::Node& root, const StudyRobot& robot,
+                      Study& study) {
+  const YAML::Node constraints = root["constraints"];
+  if (!constraints) {
+    return;
+  }
+  if (!constraints.IsSequence()) {
+    reader.fail(reader.where(constraints), "constraints",
+                "expected a list of {index: NAME, over: ..., min: X, max: Y}");
+  }
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    const std::string key = "constraints[" + std::to_string(k + 1) + "]";
+    const YAML::Node entry = reader.mapping(constraints[k], key, {"index", "over", "min", "max"});
+    Constraint c;
+    c.measure =
+        read_measure(reader, entry, key, "index", reader.required(entry, key, "index"), robot);
+    if (!entry["min"] && !entry["max"]) {
+      reader.fail(entry.Mark(), key, "expected min, max or both");
+    }
+    if (entry["min"]) {
+      c.min = read_limit(reader, entry["min"], key + ".min", c.measure);
+    }
+    if (entry["max"]) {
+      c.max = read_limit(reader, entry["max"], key + ".max", c.measure);
+    }
+    if (c.min && c.max && !(*c.min <= *c.max)) {
+      reader.fail(entry.Mark(), key, "expected min <= max");
+    }
+    study.constraints.push_back(c);
+  }
+}
+
+// Whether an objective or a constraint is on the index `name` (any part of it, for "mass").
+bool study_uses_index(const Study& study, const std::string& name, bool part) {
+  const auto matches = [&](const Measure& m) {
+    return part ? m.index.find(name) != std::string::npos : m.index == name;
+  };
+  for (const Objective& o : study.objectives) {
+    if (matches(o.measure)) {
+      return true;
+    }
+  }
+  for (const Constraint& c : study.constraints) {
+    if (matches(c.measure)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A mass needs every base design's densities (and a density variable positive bounds).
+void check_mass_inputs(const Reader& reader, const YAML::Node& root, const Study& study) {
+  if (!study_uses_index(study, "mass", true)) {
+    return;
+  }
+  for (const RobotDesign& each : study.bases) {
+    if (const auto* parallel_design = std::get_if<ParallelStudyDesign>(&each)) {
+      for (const parallel::ElementInfo& element : parallel_design->design->elements) {
+        if ((element.type == "beam" || element.type == "arc") && !(element.mass > 0.0)) {
+          reader.fail(root.Mark(), "materials",
+                      "a mass needs every beam's and arc's density: give the material of " +
+                          sys::quoted(element.name) + " a density (kg/m^3)");
+        }
+      }
+      continue;
+    }
+    const auto [proximal, distal] = std::visit(
+        [](const auto& design) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(design)>, ParallelStudyDesign>) {
+            return std::pair{0.0, 0.0};
+          } else {
+            return std::pair{design.proximal.material.density, design.distal.material.density};
+          }
+        },
+        each);
+    for (const auto& [link, density] :
+         {std::pair{"proximal", proximal}, std::pair{"distal", distal}}) {
+      if (!(density > 0.0)) {
+        reader.fail(root.Mark(), std::string(link) + ".material.density",
+                    "a mass needs the links' density: give material.density (kg/m^3) or "
+                    "use a preset");
+      }
+    }
+  }
+  for (const Variable& v : study.variables) {
+    if (v.key->key.find("density") != std::string::npos && !(v.lower > 0.0)) {
+      reader.fail(root["variables"].Mark(), "variables." + v.key->key,
+                  "expected a positive density");
+    }
+  }
+}
+
+// `wrench:` and `wrench_frame:`, and the load that the loaded indices need.
+void read_study_load(const Reader& reader, const YAML::Node& root, Study& study) {
+  if (const YAML::Node wrench = root["wrench"]) {
+    if (!wrench.IsSequence() || wrench.size() != 6) {
+      reader.fail(reader.where(wrench), "wrench", "expected [Fx, Fy, Fz, Mx, My, Mz] (N, N m)");
+    }
+    for (int j = 0; j < 6; ++j) {
+      const double value = reader.number(wrench[j], "wrench", j < 3 ? "N" : "N m");
+      if (std::abs(value) > 1e9) {
+        reader.fail(wrench[j].Mark(), "wrench", "expected a value within +-1e9");
+      }
+      study.wrench(j) = value;
+    }
+  }
+  if (const YAML::Node frame = root["wrench_frame"]) {
+    const std::string written = reader.text(frame, "wrench_frame", "base or platform");
+    const std::optional<robot::WrenchFrame> named = robot::wrench_frame_named(written);
+    if (!named) {
+      reader.fail(frame.Mark(), "wrench_frame",
+                  "expected base or platform (the axes of wrench), got " + sys::quoted(written));
+    }
+    study.wrench_frame = *named;
+  }
+  for (const robot::PoseIndex& index : robot::pose_indices()) {
+    const char* loaded = index.name;
+    if (loaded != std::string("deflection") && !large_displacement_index(loaded)) {
+      continue;  // the indices under the load: deflection and the large-displacement ones
+    }
+    const bool used = study_uses_index(study, loaded, false);
+    if (used && !root["wrench"]) {
+      reader.fail(
+          root.Mark(), "wrench",
+          std::string("the index '") + loaded + "' needs a load: wrench: [Fx, Fy, Fz, Mx, My, Mz]");
+    }
+    if (used && loaded != std::string("deflection") && study.wrench.isZero()) {
+      reader.fail(root["wrench"].Mark(), "wrench",
+                  std::string("the index '") + loaded + "' needs a nonzero load");
+    }
+  }
+}
+
+// `point:`, `singularity_threshold:` and `linear_tolerance:`.
+void read_study_settings(const Reader& reader, const YAML::Node& root, const StudyRobot& robot,
+                         Study& study) {
+  if (const YAML::Node point = root["point"]) {
+    const std::string written = reader.text(point, "point", "centre or tool");
+    if (written != "centre" && written != "tool") {
+      reader.fail(point.Mark(), "point", "expected centre or tool, got " + sys::quoted(written));
+    }
+    study.at_tool_point = written == "tool";
+    if (study.at_tool_point && !robot.has_tool_point) {
+      reader.fail(point.Mark(), "point",
+                  "a " + robot.name + " design has no tool point: " + robot.no_tool_point);
+    }
+  }
+  if (const YAML::Node threshold = root["singularity_threshold"]) {
+    study.singularity_threshold = reader.number(threshold, "singularity_threshold", "- in [0, 1]");
+    if (!(study.singularity_threshold >= 0.0 && study.singularity_threshold <= 1.0)) {
+      reader.fail(threshold.Mark(), "singularity_threshold", "expected a value in [0, 1]");
+    }
+  }
+  // linear-valid-load's limit on linear-error (M51), as map's --linear-tolerance.
+  if (const YAML::Node tolerance = root["linear_tolerance"]) {
+    study.linear_tolerance = reader.number(tolerance, "linear_tolerance", "- in [1e-6, 1]");
+    if (!(study.linear_tolerance >= 1e-6 && study.linear_tolerance <= 1.0)) {
+      reader.fail(tolerance.Mark(), "linear_tolerance", "expected a fraction in [1e-6, 1]");
+    }
+  }
+}
+
+// An integer setting SECTION.NAME in [low, high] (sweep's and optimize's counts and seeds).
+double read_study_integer(const Reader& reader, const YAML::Node& section,
+                          const std::string& section_key, const char* name, double low,
+                          double high) {
+  const YAML::Node n = section[name];
+  const std::string key = section_key + "." + name;
+  const double value = reader.number(n, key, "-");
+  if (value != std::floor(value) || value < low || value > high) {
+    reader.fail(
+        n.Mark(), key,
+        "expected an integer in [" + io::engineering(low) + ", " + io::engineering(high) + "]");
+  }
+  return value;
+}
+
+// `sweep:` (method grid or lhs and their keys), and the sweep's size within kMaxSweepDesigns.
+void read_study_sweep(const Reader& reader, const YAML::Node& root, Study& study) {
+  if (const YAML::Node sweep = root["sweep"]) {
+    reader.mapping(sweep, "sweep", {"method", "points", "samples", "seed"});
+    const std::string method =
+        sweep["method"] ? reader.text(sweep["method"], "sweep.method", "grid or lhs") : "grid";
+    if (method != "grid" && method != "lhs") {
+      reader.fail(sweep["method"].Mark(), "sweep.method",
+                  "expected grid or lhs, got " + sys::quoted(method));
+    }
+    study.sweep.method =
+        method == "grid" ? SweepSettings::Method::grid : SweepSettings::Method::lhs;
+    if (sweep["points"]) {
+      if (method != "grid") {
+        reader.fail(sweep["points"].Mark(), "sweep.points", "a grid's key; lhs takes samples");
+      }
+      study.sweep.points =
+          static_cast<int>(read_study_integer(reader, sweep, "sweep", "points", 1, 1000));
+    }
+    if (sweep["samples"] || sweep["seed"]) {
+      if (method != "lhs") {
+        reader.fail((sweep["samples"] ? sweep["samples"] : sweep["seed"]).Mark(),
+                    sweep["samples"] ? "sweep.samples" : "sweep.seed",
+                    "a Latin hypercube's key (method: lhs); a grid takes points");
+      }
+    }
+    if (sweep["samples"]) {
+      study.sweep.samples = static_cast<std::size_t>(read_study_integer(
+          reader, sweep, "sweep", "samples", 1, static_cast<double>(kMaxSweepDesigns)));
+    }
+    if (sweep["seed"]) {
+      study.sweep.seed = static_cast<std::uint64_t>(
+          read_study_integer(reader, sweep, "sweep", "seed", 0, static_cast<double>(kMaxSeed)));
+    }
+  }
+  if (sweep_size(study) > kMaxSweepDesigns ||
+      (study.sweep.method == SweepSettings::Method::grid &&
+       std::pow(static_cast<double>(study.sweep.points),
+                static_cast<double>(study.variables.size())) *
+               static_cast<double>(study.bases.size()) >
+           static_cast<double>(kMaxSweepDesigns))) {
+    reader.fail(root["sweep"] ? root["sweep"].Mark() : root.Mark(), "sweep",
+                "expected at most " + std::to_string(kMaxSweepDesigns) + " designs");
+  }
+}
+
+// `optimize:` (seed, evaluations, NSGA-II's population).
+void read_study_optimize(const Reader& reader, const YAML::Node& root, Study& study) {
+  const YAML::Node optimize = root["optimize"];
+  if (!optimize) {
+    return;
+  }
+  reader.mapping(optimize, "optimize", {"seed", "evaluations", "population"});
+  if (optimize["seed"]) {
+    study.optimize.seed = static_cast<std::uint64_t>(
+        read_study_integer(reader, optimize, "optimize", "seed", 0, static_cast<double>(kMaxSeed)));
+  }
+  if (optimize["evaluations"]) {
+    study.optimize.evaluations = static_cast<std::size_t>(
+        read_study_integer(reader, optimize, "optimize", "evaluations", kMinEvaluations,
+                           static_cast<double>(kMaxEvaluations)));
+  }
+  if (optimize["population"]) {
+    study.optimize.population =
+        static_cast<int>(read_study_integer(reader, optimize, "optimize", "population", 8, 10000));
+    if (study.optimize.population % 4 != 0) {
+      reader.fail(optimize["population"].Mark(), "optimize.population",
+                  "expected a multiple of 4 (NSGA-II)");
+    }
+  }
+}
+
+// The self-contained text: the base design and the poses inline, the rest as written.
+std::string self_contained_study(const YAML::Node& root, const BaseDocument& base,
+                                 const Study& study) {
+  YAML::Node document = YAML::Clone(root);
+  document["design"] = YAML::Clone(base.root);
+  if (study.workspace.kind == "poses") {
+    YAML::Node poses(YAML::NodeType::Sequence);
+    for (const robot::Pose& d : study.workspace.written) {
+      YAML::Node row(YAML::NodeType::Sequence);
+      row.SetStyle(YAML::EmitterStyle::Flow);
+      for (int j = 0; j < d.size(); ++j) {
+        char buffer[32];
+        const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), d(j));
+        row.push_back(std::string(buffer, error == std::errc() ? end : buffer));
+      }
+      poses.push_back(row);
+    }
+    document["workspace"]["poses"] = poses;
+  }
+  if (!root["name"]) {
+    document["name"] = study.name;
+  }
+  YAML::Emitter out;
+  out << document;
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace
 
 Study parse_study(const std::string& text, const std::string& source, const std::string& folder,
                   std::vector<std::string>* warnings) {
-  return io::detail::read_document<
-      Study>(text, source, "study", [&](const Reader& reader, const YAML::Node& root) {
-    if (!root || root.IsNull()) {
-      reader.fail(YAML::Mark(), "", "the study file is empty; expected a mapping of study keys");
-    }
-    reader.mapping(root, "",
-                   {"name", "design", "workspace", "mode", "variables", "choices", "objectives",
-                    "constraints", "wrench", "wrench_frame", "point", "singularity_threshold",
-                    "linear_tolerance", "sweep", "optimize"});
-    Study study;
-    study.source = source;
-    study.name = root["name"] ? reader.text(root["name"], "name", "a name")
-                              : std::filesystem::path(source).stem().string();
-    if (!sys::is_printable_text(study.name) || study.name.size() > 200) {
-      reader.fail(root["name"] ? root["name"].Mark() : YAML::Mark(), "name",
-                  "expected printable UTF-8 text of at most 200 bytes on one line");
-    }
-    const BaseDocument base =
-        read_base(reader, reader.required(root, "", "design"), source, folder);
-    const Reader base_reader(base.source);
-    const StudyRobot& robot = robot_of(base_reader, base.root);
-
-    // Choices: every combination of alternatives is a base design, read and validated now.
-    std::vector<std::vector<YAML::Node>> alternatives;
-    std::vector<YAML::Node> choice_nodes;
-    if (const YAML::Node choices = root["choices"]) {
-      if (!choices.IsMap()) {
-        reader.fail(reader.where(choices), "choices",
-                    "expected a mapping of design keys to lists of alternatives");
-      }
-      std::vector<std::string> seen;
-      for (const auto& entry : choices) {
-        refuse_repeated_key(reader, seen, entry.first, "choices");
-        const std::string key = entry.first.Scalar();
-        if (key == "robot") {
-          reader.fail(entry.first.Mark(), "choices.robot",
-                      "the robot is the base design's: a study varies one robot");
+  return io::detail::read_document<Study>(
+      text, source, "study", [&](const Reader& reader, const YAML::Node& root) {
+        if (!root || root.IsNull()) {
+          reader.fail(YAML::Mark(), "",
+                      "the study file is empty; expected a mapping of study keys");
         }
-        if (key == "mode") {
-          // A planar design file names a mode; the study's modes are its own `mode` key, so
-          // that every combination is evaluated in the mode its rows say.
-          reader.fail(entry.first.Mark(), "choices.mode",
-                      "the working mode is the study's key 'mode' (a mode or any), not a choice");
-        }
-        const YAML::Node list = entry.second;
-        if (!list.IsSequence() || list.size() == 0) {
-          reader.fail(reader.where(list), "choices." + key,
-                      "expected a non-empty list of alternatives");
-        }
-        Choice choice;
-        choice.key = key;
-        std::vector<YAML::Node> values;
-        for (const auto& value : list) {
-          choice.labels.push_back(flow_text(value));
-          values.push_back(value);
-        }
-        study.choices.push_back(choice);
-        alternatives.push_back(values);
-        choice_nodes.push_back(entry.first);
-      }
-    }
-    std::vector<int> odometer(study.choices.size(), 0);
-    std::size_t combinations = 1;
-    for (const auto& values : alternatives) {
-      combinations *= values.size();
-      if (combinations > 4096) {
-        reader.fail(root["choices"].Mark(), "choices", "expected at most 4096 combinations");
-      }
-    }
-    for (std::size_t c = 0; c < combinations; ++c) {
-      YAML::Node document = YAML::Clone(base.root);
-      for (std::size_t i = 0; i < study.choices.size(); ++i) {
-        set_path(document, study.choices[i].key, alternatives[i][odometer[i]]);
-      }
-      try {
-        study.bases.push_back(robot.read(document, base.source, c == 0 ? warnings : nullptr));
-      } catch (const DesignFileError& error) {
-        if (study.choices.empty()) {
-          throw;
-        }
-        std::string which;
-        for (std::size_t i = 0; i < study.choices.size(); ++i) {
-          which += (which.empty() ? "" : ", ") + study.choices[i].key + ": " +
-                   study.choices[i].labels[odometer[i]];
-        }
-        reader.fail(choice_nodes.front().Mark(), "choices",
-                    "the design with " + which + " is invalid: " + error.what());
-      }
-      study.combinations.push_back(odometer);
-      for (std::size_t i = study.choices.size(); i-- > 0;) {
-        if (++odometer[i] < static_cast<int>(alternatives[i].size())) {
-          break;
-        }
-        odometer[i] = 0;
-      }
-    }
-
-    study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder, robot,
-                                     study.bases.front());
-
-    if (const YAML::Node mode = root["mode"]) {
-      const std::string written = reader.text(mode, "mode", "a working mode or any");
-      if (written != "any") {
-        for (const RobotDesign& design : study.bases) {
-          const std::optional<WorkingMode> parsed = robot.parse_mode(design, written);
-          if (!parsed) {
-            const std::size_t legs = robot.default_mode(design).size();
-            reader.fail(mode.Mark(), "mode",
-                        "expected any or one + or - per leg (" + std::to_string(legs) + "), got " +
-                            sys::quoted(written));
-          }
-          study.mode = *parsed;
-        }
-      } else {
-        for (const RobotDesign& design : study.bases) {
-          if (robot.default_mode(design).size() > 8) {
-            reader.fail(mode.Mark(), "mode", "'any' tries every mode: at most 8 legs");
-          }
-        }
-      }
-    } else {
-      study.mode = robot.default_mode(study.bases.front());
-    }
-
-    if (const YAML::Node variables = root["variables"]) {
-      if (!variables.IsMap()) {
-        reader.fail(reader.where(variables), "variables",
-                    "expected a mapping of design keys to [lower, upper]");
-      }
-      std::vector<std::string> seen;
-      for (const auto& entry : variables) {
-        refuse_repeated_key(reader, seen, entry.first, "variables");
-        const std::string name = entry.first.Scalar();
-        const std::string key = "variables." + name;
-        Variable v;
-        v.key = find_design_key(robot, name, &study.bases.front());
-        if (v.key == nullptr) {
-          std::string names;
-          for (const DesignKey& k : keys_of(robot, study.bases.front())) {
-            names += (names.empty() ? "" : ", ") + k.key;
-          }
-          reader.fail(entry.first.Mark(), key,
-                      "expected a numeric design key of a " + robot.name + " design (" + names +
-                          "), got " + sys::quoted(name));
-        }
-        for (const Choice& choice : study.choices) {
-          if (name == choice.key || name.rfind(choice.key + ".", 0) == 0) {
-            reader.fail(entry.first.Mark(), key, "also a choice: a key is a variable or a choice");
-          }
-        }
-        const YAML::Node bounds = entry.second;
-        if (!bounds.IsSequence() || bounds.size() != 2) {
-          reader.fail(reader.where(bounds), key, "expected [lower, upper]");
-        }
-        // Bare numbers are kept as written (the file's units); a value with a unit is converted.
-        const auto bound_of = [&](const YAML::Node& node, const std::string& bound_key) {
-          double bare = 0.0;
-          if (node.IsScalar() && node.Tag() != "!" && YAML::convert<double>::decode(node, bare) &&
-              std::isfinite(bare)) {
-            return bare;
-          }
-          return to_file_units(*v.key, reader.quantity(node, bound_key, v.key->kind));
-        };
-        v.lower = bound_of(bounds[0], key + "[1]");
-        v.upper = bound_of(bounds[1], key + "[2]");
-        if (!(v.lower < v.upper)) {
-          reader.fail(bounds.Mark(), key, "expected lower < upper");
-        }
-        for (std::size_t c = 0; c < study.bases.size(); ++c) {
-          if (std::isnan(v.key->get(study.bases[c]))) {
-            if (std::holds_alternative<ParallelStudyDesign>(study.bases[c])) {
-              reader.fail(entry.first.Mark(), key,
-                          "the design (with its choices) has no such value");
-            }
-            const bool proximal = name.rfind("proximal", 0) == 0;
-            const std::string shape = std::visit(
-                [&](const auto& design) -> std::string {
-                  if constexpr (std::is_same_v<std::decay_t<decltype(design)>,
-                                               ParallelStudyDesign>) {
-                    return "";
-                  } else {
-                    return to_string(proximal ? design.proximal.section.shape
-                                              : design.distal.section.shape);
-                  }
-                },
-                study.bases[c]);
-            reader.fail(entry.first.Mark(), key,
-                        "the design's section has no such dimension (its shape is " + shape + ")");
-          }
-          for (const double bound : {v.lower, v.upper}) {
-            RobotDesign design = study.bases[c];
-            try {
-              v.key->set(design, from_file_units(*v.key, bound));
-              robot.check(design);
-            } catch (const InvalidInput& error) {
-              reader.fail(bounds.Mark(), key,
-                          "the bound " + io::engineering(bound) +
-                              " makes an invalid design: " + error.what());
-            }
-          }
-        }
-        study.variables.push_back(v);
-      }
-    }
-
-    bool uses_mass = false;
-    const auto check_measure = [&](const Measure& m) {
-      uses_mass = uses_mass || m.index.find("mass") != std::string::npos;
-    };
-    if (const YAML::Node objectives = root["objectives"]) {
-      if (!objectives.IsSequence()) {
-        reader.fail(reader.where(objectives), "objectives",
-                    "expected a list of {maximize: INDEX, over: ...} or {minimize: ...}");
-      }
-      for (std::size_t k = 0; k < objectives.size(); ++k) {
-        const std::string key = "objectives[" + std::to_string(k + 1) + "]";
-        const YAML::Node entry =
-            reader.mapping(objectives[k], key, {"maximize", "minimize", "over"});
-        if (static_cast<bool>(entry["maximize"]) == static_cast<bool>(entry["minimize"])) {
-          reader.fail(entry.Mark(), key, "expected exactly one of maximize, minimize");
-        }
-        Objective o;
-        o.maximize = static_cast<bool>(entry["maximize"]);
-        const char* sense = o.maximize ? "maximize" : "minimize";
-        o.measure = read_measure(reader, entry, key, sense, entry[sense], robot);
-        check_measure(o.measure);
-        study.objectives.push_back(o);
-      }
-    }
-    if (const YAML::Node constraints = root["constraints"]) {
-      if (!constraints.IsSequence()) {
-        reader.fail(reader.where(constraints), "constraints",
-                    "expected a list of {index: NAME, over: ..., min: X, max: Y}");
-      }
-      for (std::size_t k = 0; k < constraints.size(); ++k) {
-        const std::string key = "constraints[" + std::to_string(k + 1) + "]";
-        const YAML::Node entry =
-            reader.mapping(constraints[k], key, {"index", "over", "min", "max"});
-        Constraint c;
-        c.measure =
-            read_measure(reader, entry, key, "index", reader.required(entry, key, "index"), robot);
-        if (!entry["min"] && !entry["max"]) {
-          reader.fail(entry.Mark(), key, "expected min, max or both");
-        }
-        if (entry["min"]) {
-          c.min = read_limit(reader, entry["min"], key + ".min", c.measure);
-        }
-        if (entry["max"]) {
-          c.max = read_limit(reader, entry["max"], key + ".max", c.measure);
-        }
-        if (c.min && c.max && !(*c.min <= *c.max)) {
-          reader.fail(entry.Mark(), key, "expected min <= max");
-        }
-        check_measure(c.measure);
-        study.constraints.push_back(c);
-      }
-    }
-    if (uses_mass) {
-      for (const RobotDesign& each : study.bases) {
-        if (const auto* parallel_design = std::get_if<ParallelStudyDesign>(&each)) {
-          for (const parallel::ElementInfo& element : parallel_design->design->elements) {
-            if ((element.type == "beam" || element.type == "arc") && !(element.mass > 0.0)) {
-              reader.fail(root.Mark(), "materials",
-                          "a mass needs every beam's and arc's density: give the material of " +
-                              sys::quoted(element.name) + " a density (kg/m^3)");
-            }
-          }
-          continue;
-        }
-        const auto [proximal, distal] = std::visit(
-            [](const auto& design) {
-              if constexpr (std::is_same_v<std::decay_t<decltype(design)>, ParallelStudyDesign>) {
-                return std::pair{0.0, 0.0};
-              } else {
-                return std::pair{design.proximal.material.density, design.distal.material.density};
-              }
-            },
-            each);
-        for (const auto& [link, density] :
-             {std::pair{"proximal", proximal}, std::pair{"distal", distal}}) {
-          if (!(density > 0.0)) {
-            reader.fail(root.Mark(), std::string(link) + ".material.density",
-                        "a mass needs the links' density: give material.density (kg/m^3) or "
-                        "use a preset");
-          }
-        }
-      }
-      for (const Variable& v : study.variables) {
-        if (v.key->key.find("density") != std::string::npos && !(v.lower > 0.0)) {
-          reader.fail(root["variables"].Mark(), "variables." + v.key->key,
-                      "expected a positive density");
-        }
-      }
-    }
-
-    if (const YAML::Node wrench = root["wrench"]) {
-      if (!wrench.IsSequence() || wrench.size() != 6) {
-        reader.fail(reader.where(wrench), "wrench", "expected [Fx, Fy, Fz, Mx, My, Mz] (N, N m)");
-      }
-      for (int j = 0; j < 6; ++j) {
-        const double value = reader.number(wrench[j], "wrench", j < 3 ? "N" : "N m");
-        if (std::abs(value) > 1e9) {
-          reader.fail(wrench[j].Mark(), "wrench", "expected a value within +-1e9");
-        }
-        study.wrench(j) = value;
-      }
-    }
-    if (const YAML::Node frame = root["wrench_frame"]) {
-      const std::string written = reader.text(frame, "wrench_frame", "base or platform");
-      const std::optional<robot::WrenchFrame> named = robot::wrench_frame_named(written);
-      if (!named) {
-        reader.fail(frame.Mark(), "wrench_frame",
-                    "expected base or platform (the axes of wrench), got " + sys::quoted(written));
-      }
-      study.wrench_frame = *named;
-    }
-    const auto uses = [&](const char* name) {
-      for (const Objective& o : study.objectives) {
-        if (o.measure.index == name) {
-          return true;
-        }
-      }
-      for (const Constraint& c : study.constraints) {
-        if (c.measure.index == name) {
-          return true;
-        }
-      }
-      return false;
-    };
-    for (const robot::PoseIndex& index : robot::pose_indices()) {
-      const char* loaded = index.name;
-      if (loaded != std::string("deflection") && !large_displacement_index(loaded)) {
-        continue;  // the indices under the load: deflection and the large-displacement ones
-      }
-      if (uses(loaded) && !root["wrench"]) {
-        reader.fail(root.Mark(), "wrench",
-                    std::string("the index '") + loaded +
-                        "' needs a load: wrench: [Fx, Fy, Fz, Mx, My, Mz]");
-      }
-      if (uses(loaded) && loaded != std::string("deflection") && study.wrench.isZero()) {
-        reader.fail(root["wrench"].Mark(), "wrench",
-                    std::string("the index '") + loaded + "' needs a nonzero load");
-      }
-    }
-    if (const YAML::Node point = root["point"]) {
-      const std::string written = reader.text(point, "point", "centre or tool");
-      if (written != "centre" && written != "tool") {
-        reader.fail(point.Mark(), "point", "expected centre or tool, got " + sys::quoted(written));
-      }
-      study.at_tool_point = written == "tool";
-      if (study.at_tool_point && !robot.has_tool_point) {
-        reader.fail(point.Mark(), "point",
-                    "a " + robot.name + " design has no tool point: " + robot.no_tool_point);
-      }
-    }
-    if (const YAML::Node threshold = root["singularity_threshold"]) {
-      study.singularity_threshold =
-          reader.number(threshold, "singularity_threshold", "- in [0, 1]");
-      if (!(study.singularity_threshold >= 0.0 && study.singularity_threshold <= 1.0)) {
-        reader.fail(threshold.Mark(), "singularity_threshold", "expected a value in [0, 1]");
-      }
-    }
-    // linear-valid-load's limit on linear-error (M51), as map's --linear-tolerance.
-    if (const YAML::Node tolerance = root["linear_tolerance"]) {
-      study.linear_tolerance = reader.number(tolerance, "linear_tolerance", "- in [1e-6, 1]");
-      if (!(study.linear_tolerance >= 1e-6 && study.linear_tolerance <= 1.0)) {
-        reader.fail(tolerance.Mark(), "linear_tolerance", "expected a fraction in [1e-6, 1]");
-      }
-    }
-    if (const YAML::Node sweep = root["sweep"]) {
-      reader.mapping(sweep, "sweep", {"method", "points", "samples", "seed"});
-      const std::string method =
-          sweep["method"] ? reader.text(sweep["method"], "sweep.method", "grid or lhs") : "grid";
-      if (method != "grid" && method != "lhs") {
-        reader.fail(sweep["method"].Mark(), "sweep.method",
-                    "expected grid or lhs, got " + sys::quoted(method));
-      }
-      study.sweep.method =
-          method == "grid" ? SweepSettings::Method::grid : SweepSettings::Method::lhs;
-      const auto integer = [&](const char* name, double low, double high) {
-        const YAML::Node n = sweep[name];
-        const double value = reader.number(n, std::string("sweep.") + name, "-");
-        if (value != std::floor(value) || value < low || value > high) {
-          reader.fail(n.Mark(), std::string("sweep.") + name,
-                      "expected an integer in [" + io::engineering(low) + ", " +
-                          io::engineering(high) + "]");
-        }
-        return value;
-      };
-      if (sweep["points"]) {
-        if (method != "grid") {
-          reader.fail(sweep["points"].Mark(), "sweep.points", "a grid's key; lhs takes samples");
-        }
-        study.sweep.points = static_cast<int>(integer("points", 1, 1000));
-      }
-      if (sweep["samples"] || sweep["seed"]) {
-        if (method != "lhs") {
-          reader.fail((sweep["samples"] ? sweep["samples"] : sweep["seed"]).Mark(),
-                      sweep["samples"] ? "sweep.samples" : "sweep.seed",
-                      "a Latin hypercube's key (method: lhs); a grid takes points");
-        }
-      }
-      if (sweep["samples"]) {
-        study.sweep.samples =
-            static_cast<std::size_t>(integer("samples", 1, static_cast<double>(kMaxSweepDesigns)));
-      }
-      if (sweep["seed"]) {
-        study.sweep.seed =
-            static_cast<std::uint64_t>(integer("seed", 0, static_cast<double>(kMaxSeed)));
-      }
-    }
-    if (sweep_size(study) > kMaxSweepDesigns ||
-        (study.sweep.method == SweepSettings::Method::grid &&
-         std::pow(static_cast<double>(study.sweep.points),
-                  static_cast<double>(study.variables.size())) *
-                 static_cast<double>(study.bases.size()) >
-             static_cast<double>(kMaxSweepDesigns))) {
-      reader.fail(root["sweep"] ? root["sweep"].Mark() : root.Mark(), "sweep",
-                  "expected at most " + std::to_string(kMaxSweepDesigns) + " designs");
-    }
-    if (const YAML::Node optimize = root["optimize"]) {
-      reader.mapping(optimize, "optimize", {"seed", "evaluations", "population"});
-      const auto integer = [&](const char* name, double low, double high) {
-        const YAML::Node n = optimize[name];
-        const double value = reader.number(n, std::string("optimize.") + name, "-");
-        if (value != std::floor(value) || value < low || value > high) {
-          reader.fail(n.Mark(), std::string("optimize.") + name,
-                      "expected an integer in [" + io::engineering(low) + ", " +
-                          io::engineering(high) + "]");
-        }
-        return value;
-      };
-      if (optimize["seed"]) {
-        study.optimize.seed =
-            static_cast<std::uint64_t>(integer("seed", 0, static_cast<double>(kMaxSeed)));
-      }
-      if (optimize["evaluations"]) {
-        study.optimize.evaluations = static_cast<std::size_t>(
-            integer("evaluations", kMinEvaluations, static_cast<double>(kMaxEvaluations)));
-      }
-      if (optimize["population"]) {
-        study.optimize.population = static_cast<int>(integer("population", 8, 10000));
-        if (study.optimize.population % 4 != 0) {
-          reader.fail(optimize["population"].Mark(), "optimize.population",
-                      "expected a multiple of 4 (NSGA-II)");
-        }
-      }
-    }
-    // The self-contained text: the base design and the poses inline, the rest as written.
-    YAML::Node document = YAML::Clone(root);
-    document["design"] = YAML::Clone(base.root);
-    if (study.workspace.kind == "poses") {
-      YAML::Node poses(YAML::NodeType::Sequence);
-      for (const robot::Pose& d : study.workspace.written) {
-        YAML::Node row(YAML::NodeType::Sequence);
-        row.SetStyle(YAML::EmitterStyle::Flow);
-        for (int j = 0; j < d.size(); ++j) {
-          char buffer[32];
-          const auto [end, error] = std::to_chars(buffer, buffer + sizeof(buffer), d(j));
-          row.push_back(std::string(buffer, error == std::errc() ? end : buffer));
-        }
-        poses.push_back(row);
-      }
-      document["workspace"]["poses"] = poses;
-    }
-    if (!root["name"]) {
-      document["name"] = study.name;
-    }
-    YAML::Emitter out;
-    out << document;
-    study.document = std::string(out.c_str()) + "\n";
-    return study;
-  });
+        reader.mapping(root, "",
+                       {"name", "design", "workspace", "mode", "variables", "choices", "objectives",
+                        "constraints", "wrench", "wrench_frame", "point", "singularity_threshold",
+                        "linear_tolerance", "sweep", "optimize"});
+        Study study;
+        study.source = source;
+        study.name = read_study_name(reader, root, source);
+        const BaseDocument base =
+            read_base(reader, reader.required(root, "", "design"), source, folder);
+        const StudyRobot& robot = robot_of(Reader(base.source), base.root);
+        const ChoiceLists choices = read_choice_lists(reader, root, study);
+        read_base_designs(reader, root, base, robot, choices, study, warnings);
+        study.workspace = read_workspace(reader, reader.required(root, "", "workspace"), folder,
+                                         robot, study.bases.front());
+        read_study_mode(reader, root, robot, study);
+        read_variables(reader, root, robot, study);
+        read_objectives(reader, root, robot, study);
+        read_constraints(reader, root, robot, study);
+        check_mass_inputs(reader, root, study);
+        read_study_load(reader, root, study);
+        read_study_settings(reader, root, robot, study);
+        read_study_sweep(reader, root, study);
+        read_study_optimize(reader, root, study);
+        study.document = self_contained_study(root, base, study);
+        return study;
+      });
 }
 
 Study load_study(const std::string& path, std::vector<std::string>* warnings) {

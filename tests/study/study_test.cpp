@@ -107,6 +107,48 @@ TEST(StudyFile, ErrorsAreOneLocatedLine) {
   test_support::expect_located_errors(kSmall, cases, study_from);
 }
 
+// parse_study reads the file section by section (src/study/study_yaml.cpp, one reader each);
+// every section's messages are those of the one function it replaced, located at the value,
+// the sweep's and optimize's integers through the one reader they now share.
+TEST(StudyFile, EachSectionsReaderKeepsItsMessages) {
+  const std::string mode = "mode: \"+++\"";
+  const std::vector<test_support::TextEdit> cases{
+      {"points: 5}", "points: 0}",
+       "study.yaml:11:31: key 'sweep.points': expected an integer in "
+       "[1, 1000]"},
+      {"sweep: {method: grid, points: 5}", "sweep: {method: lhs, samples: 2.5}",
+       "study.yaml:11:31: key 'sweep.samples': expected an integer in [1, "},
+      {"{evaluations: 400}", "{evaluations: 400, seed: -1}",
+       "study.yaml:12:36: key 'optimize.seed': expected an integer in [0, "},
+      {"{evaluations: 400}", "{evaluations: 5}",
+       "study.yaml:12:25: key 'optimize.evaluations': expected an integer in [10, "},
+      {"{evaluations: 400}", "{population: 4}",
+       "study.yaml:12:24: key 'optimize.population': expected an integer in [8, 10000]"},
+      {mode, mode + "\nwrench: [1, 2]",
+       "study.yaml:4:9: key 'wrench': expected [Fx, Fy, Fz, Mx, My, Mz] (N, N m)"},
+      {mode, mode + "\nwrench_frame: top",
+       "study.yaml:4:15: key 'wrench_frame': expected base or platform (the axes of wrench), got "
+       "'top'"},
+      {mode, mode + "\npoint: middle",
+       "study.yaml:4:8: key 'point': expected centre or tool, got "
+       "'middle'"},
+      {mode, mode + "\nsingularity_threshold: 2",
+       "study.yaml:4:24: key 'singularity_threshold': expected a value in [0, 1]"},
+      {mode, mode + "\nlinear_tolerance: 0",
+       "study.yaml:4:19: key 'linear_tolerance': expected a fraction in [1e-6, 1]"},
+      {mode, "mode: any\nchoices: {robot: [planar-3rrr]}",
+       "study.yaml:4:11: key 'choices.robot': the robot is the base design's"},
+      {mode, "mode: any\nchoices: {angles.alpha1: []}",
+       "study.yaml:4:26: key 'choices.angles.alpha1': expected a non-empty list of alternatives"},
+      {"{index: mass, max: 0.16 kg}", "{index: mass}",
+       "study.yaml:10:5: key 'constraints[1]': expected min, max or both"},
+      {"{maximize: effective-rot-stiffness, over: min}",
+       "{maximize: effective-rot-stiffness, minimize: mass, over: min}",
+       "study.yaml:8:5: key 'objectives[1]': expected exactly one of maximize, minimize"},
+  };
+  test_support::expect_located_errors(kSmall, cases, study_from);
+}
+
 TEST(StudyFile, SelfContainedTextReadsBackToTheSameStudy) {
   const Study s = load_study(kExamples + "wrist-study.yaml");
   const Study again = parse_study(study_to_yaml(s), "<inline>", "/nonexistent");
