@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,9 @@
 #include "bindings_support.hpp"
 #include "expose.hpp"
 #include "msa/errors.hpp"
+#include "msa/parallel/design.hpp"
+#include "msa/planar/design.hpp"
+#include "msa/spm/design.hpp"
 #include "msa/study/report.hpp"
 #include "msa/study/study.hpp"
 #include "msa/study/study_yaml.hpp"
@@ -23,6 +27,18 @@ namespace {
 constexpr auto kMaxSeed = static_cast<std::int64_t>(study::kMaxSeed);
 constexpr auto kMinEvaluations = static_cast<std::int64_t>(study::kMinEvaluations);
 constexpr auto kMaxEvaluations = static_cast<std::int64_t>(study::kMaxEvaluations);
+
+// A study's design as Python sees it: a Design, a PlanarDesign, or for a `robot: parallel` one
+// the ParallelDesign it reads as (the study's values in).
+py::object design_object(const study::RobotDesign& design) {
+  if (const auto* parallel_design = std::get_if<study::ParallelStudyDesign>(&design)) {
+    return py::cast(*parallel_design->design);
+  }
+  if (const auto* planar_design = std::get_if<planar::Design>(&design)) {
+    return py::cast(*planar_design);
+  }
+  return py::cast(std::get<spm::Design>(design));
+}
 
 }  // namespace
 
@@ -71,7 +87,14 @@ void expose_studies(py::module_& m) {
             return out;
           })
       .def_property_readonly(
-          "bases", [](const study::Study& s) { return s.bases; },
+          "bases",
+          [](const study::Study& s) {
+            py::list out;
+            for (const study::RobotDesign& base : s.bases) {
+              out.append(design_object(base));
+            }
+            return out;
+          },
           "The base design of each combination of the choices.")
       .def(py::pickle([](const study::Study& s) { return study::study_to_yaml(s); },
                       [](const std::string& text) {
@@ -134,7 +157,7 @@ void expose_studies(py::module_& m) {
         report.update(study::history_json(s, result));
         py::dict out;
         out["report"] = report.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        out["best_design"] = result.feasible ? py::cast(result.best_design) : py::none();
+        out["best_design"] = result.feasible ? design_object(result.best_design) : py::none();
         out["evaluations"] = study::records_csv(s, result.all, true);
         out["pareto"] = study::records_csv(s, result.pareto, true);
         return out;

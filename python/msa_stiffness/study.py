@@ -74,8 +74,8 @@ def optimize(study, threads=0, seed=None, evaluations=None):
     """The constrained optimum of the study's objective (NLopt DIRECT-L then COBYLA) or the
     Pareto front of several (pagmo2 NSGA-II). Returns a dict with report.json's keys
     (variables, choices, mode, objectives, constraints, feasible, evaluations, seed, ...) plus
-    'best_design' (a Design, None when nothing is feasible), 'evaluations_table' (every design
-    evaluated, a DataFrame) and 'pareto' (the front, a DataFrame; empty for one objective).
+    'best_design' (a Design, PlanarDesign or ParallelDesign, None when nothing is feasible),
+    'evaluations_table' (every design evaluated, a DataFrame) and 'pareto' (the front, a DataFrame; empty for one objective).
     Deterministic for a seed, whatever the threads."""
     out = _core.optimize(study, threads, seed, evaluations)
     result = _json.loads(out["report"])

@@ -207,3 +207,15 @@ def test_other_designs_are_refused_by_the_parallel_functions():
     with pytest.raises(TypeError, match=r"^design: expected a Design, a PlanarDesign or a "
                                         r"ParallelDesign, got 'x' \(str\)$"):
         msa.stiffness("x", (0.0, 0.0, 0.0))
+
+
+def test_a_parallel_study_gives_its_designs_as_parallel_designs():
+    # Before: "TypeError: Unregistered type : msa::study::ParallelStudyDesign" from optimize and
+    # Study.bases.
+    study = msa.Study.from_yaml(os.path.join(EXAMPLES, "parallel", "delta-study.yaml"))
+    [base] = study.bases
+    assert isinstance(base, msa.ParallelDesign) and base.name == msa.load_design(DELTA).name
+    result = msa.optimize(study, threads=2, evaluations=10)
+    best = result["best_design"]
+    assert isinstance(best, msa.ParallelDesign) and best.coordinates == base.coordinates
+    assert np.all(np.linalg.eigvalsh(msa.stiffness(best)) > 0)
