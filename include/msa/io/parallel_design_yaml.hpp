@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "msa/io/design_yaml.hpp"
+#include "msa/io/input_file.hpp"
 #include "msa/io/quantity.hpp"
 #include "msa/parallel/design.hpp"
 
