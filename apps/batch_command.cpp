@@ -599,13 +599,15 @@ void add_batch_command(CLI::App& app, Runner& runner) {
       "K_C for every pose of a CSV (header z,y,x: Z-Y-X Euler angles in deg; x,y,phi in m, m, "
       "deg for a planar-3rrr design; other columns are passed through): one output row per "
       "input row, the pose's columns, status (ok, unreachable, singular, limit-point, diverged) "
-      "then the fields (default theta,K: theta1..thetaN in deg, K11..K66 row-major in N/m, "
+      "then the fields (default theta,K: theta1..thetaN in deg, or m for a prismatic actuator, "
+      "K11..K66 row-major in N/m, "
       "N/rad, N m/rad), then the input's other columns; a summary on stderr");
   add_common_options(*command, options->common);
   command
       ->add_option("--poses", options->poses,
-                   "input CSV with header z,y,x (deg), or x,y,phi (m, m, deg) for a planar-3rrr "
-                   "design; - for stdin")
+                   "input CSV with header z,y,x (deg), x,y,phi (m, m, deg) for a planar-3rrr "
+                   "design, or a parallel robot's coordinates as its pose.coordinates names "
+                   "them (m, deg); - for stdin")
       ->required();
   command
       ->add_option("--out", options->out,
@@ -613,16 +615,15 @@ void add_batch_command(CLI::App& app, Runner& runner) {
                    "CSV's columns as fields (float64; status int8: 0 ok, 1 unreachable, 2 "
                    "singular, 4 limit-point, 5 diverged; NaN where the CSV is empty)")
       ->required();
-  command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
+  add_mode_option(*command, options->mode);
   add_solver_option(*command, options->solver);
   command->add_option("--threads", options->threads, "threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   command->add_option("--fields", options->fields,
-                      "theta (deg), K, or indices: " + index_help() + "; default theta,K");
-  command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m) for deflection, in the axes of "
-                      "--wrench-frame");
-  add_wrench_frame_option(*command, options->wrench_frame);
+                      "theta (deg, or m for a prismatic actuator), K, or indices: " + index_help() +
+                          "; default theta,K");
+  add_load_options(*command, options->wrench, options->wrench_frame,
+                   "at the point, for deflection and the loaded indices");
   add_point_option(*command, options->point,
                    "the point of the wrench, deflection and indices (K stays at O)");
   command->add_flag("--header-units", options->header_units,

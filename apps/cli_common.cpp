@@ -161,11 +161,30 @@ void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orienta
     if (orientation_required) {
       orientation->required();
     }
-    command.add_option("--mode", options.mode, "working mode, one + or - per leg (default all +)");
+    add_mode_option(command, options.mode);
   }
   add_singularity_threshold_option(
       command, options.singularity_threshold,
       "refuse poses whose serial or parallel singularity measure (0..1) is below this");
+}
+
+void add_robot_pose_options(CLI::App& command, PoseOptions& options, std::string& pose) {
+  add_pose_options(command, options, true, false);
+  add_planar_pose_option(command, pose);
+}
+
+void add_mode_option(CLI::App& command, std::string& mode) {
+  command.add_option("--mode", mode,
+                     "working mode, one + or - per leg (default the design file's mode, else all "
+                     "+; a parallel robot has only its reference assembly's)");
+}
+
+void add_load_options(CLI::App& command, std::string& wrench, std::string& frame,
+                      const std::string& use, const std::string& note) {
+  command.add_option("--wrench", wrench,
+                     "Fx,Fy,Fz,Mx,My,Mz (N, N m) " + use + ", in the axes of --wrench-frame" +
+                         (note.empty() ? "" : "; " + note));
+  add_wrench_frame_option(command, frame);
 }
 
 void require_orientation(const PoseOptions& options) {

@@ -141,6 +141,16 @@ void add_pose_options(CLI::App& command, PoseOptions& options, bool with_orienta
                       bool orientation_required = true);
 /// UsageError "--orientation is required" (CLI11's wording) when it was not given.
 void require_orientation(const PoseOptions& options);
+/// The pose flags of the commands at one pose of any robot: add_pose_options (orientation not
+/// required) and --pose (add_planar_pose_option, apps/robots.hpp).
+void add_robot_pose_options(CLI::App& command, PoseOptions& options, std::string& pose);
+/// --mode: one + or - per leg; the one declaration of every command that takes it.
+void add_mode_option(CLI::App& command, std::string& mode);
+/// The load flags: --wrench Fx,Fy,Fz,Mx,My,Mz (N, N m) and --wrench-frame, one declaration for
+/// every command that takes a load. `use` says what the wrench is and where it acts ("at the
+/// point, for deflection"), `note` (optional) what else applies.
+void add_load_options(CLI::App& command, std::string& wrench, std::string& frame,
+                      const std::string& use, const std::string& note = "");
 /// --singularity-threshold: a finite number in [0, 1] (NaN refused), `what` for --help.
 void add_singularity_threshold_option(CLI::App& command, double& threshold,
                                       const std::string& what);

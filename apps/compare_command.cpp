@@ -372,14 +372,14 @@ void add_compare_command(CLI::App& app, Runner& runner) {
       ->add_option("--workspace", options->workspace,
                    "a wrist preset, a grid AXIS:FROM:TO:COUNT[,...] (deg) or a poses file (.csv, "
                    "header z,y,x); for planar-3rrr designs AXIS x, y (m) or phi (deg) and the "
-                   "header x,y,phi")
+                   "header x,y,phi; for a parallel robot its pose coordinates (m, deg)")
       ->required();
   command->add_option("--at", options->at,
                       "the fixed Euler angles Z,Y,X of a grid (deg, default 0,0,0); X,Y,PHI (m, m, "
                       "deg) for planar-3rrr designs; another robot's pose coordinates, in its "
                       "order");
   command->add_option("--index", options->index, "one or more of " + index_help());
-  command->add_option("--mode", options->mode, "working mode (default all +)");
+  add_mode_option(*command, options->mode);
   command->add_flag("--modes", options->modes, "every working mode");
   command->add_flag("--actuations", options->actuations,
                     "both actuation schemes (all legs base, all legs middle)");
@@ -387,10 +387,8 @@ void add_compare_command(CLI::App& app, Runner& runner) {
       ->add_option("--quantile", options->quantile,
                    "the percentile reported beside min, mean, max (default 5)")
       ->check(finite_range(0.0, 100.0));
-  command->add_option(
-      "--wrench", options->wrench,
-      "Fx,Fy,Fz,Mx,My,Mz for the loaded indices (N, N m), in the axes of --wrench-frame");
-  add_wrench_frame_option(*command, options->wrench_frame);
+  add_load_options(*command, options->wrench, options->wrench_frame,
+                   "at the point, for the loaded indices");
   add_point_option(*command, options->point, "the point of the indices");
   command->add_option("--out", options->out, "output prefix: PREFIX.csv, PREFIX.json, PREFIX.png");
   command->add_flag("--json", options->json, "the rows as JSON on stdout");

@@ -153,12 +153,9 @@ void add_deflection_command(CLI::App& app, Runner& runner) {
       "the point's translation (dp_x, dp_y, dp_z) and the platform's rotation (dphi_x, dphi_y, "
       "dphi_z), base frame; the table prints mm and deg, --json m and rad");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true, false);
-  add_planar_pose_option(*command, options->planar_pose);
-  command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz applied at the point (N, N m), in the axes of "
-                      "--wrench-frame; a mechanism file may give it as 'wrench:'");
-  add_wrench_frame_option(*command, options->wrench_frame);
+  add_robot_pose_options(*command, options->pose, options->planar_pose);
+  add_load_options(*command, options->wrench, options->wrench_frame, "applied at the point",
+                   "a mechanism file may give it as 'wrench:'");
   command->add_option("--curve", options->curve,
                       "with --nonlinear: write the load-deflection path to FILE.csv (numbers, SI) "
                       "or FILE.png, .svg, .pdf (its picture), up to a limit point if there is one");

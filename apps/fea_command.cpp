@@ -368,15 +368,12 @@ void add_fea_command(CLI::App& app, Runner& runner) {
       "actuators), run with ccx; K_fea at O (at P for a planar design, --pose) beside K_msa "
       "(N/m, N/rad, N m/rad) and their differences");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true, false);
-  add_planar_pose_option(*command, options->planar_pose);
+  add_robot_pose_options(*command, options->pose, options->planar_pose);
   command->add_option("--out", options->out,
                       "directory for the deck and ccx's files (default fea-out)");
-  command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz at O (at P for a planar design; N, N m): the load of the "
-                      "deformed shape written to the .frd (default: a unit F_x); with "
-                      "--nonlinear the force followed; in the axes of --wrench-frame");
-  add_wrench_frame_option(*command, options->wrench_frame);
+  add_load_options(*command, options->wrench, options->wrench_frame,
+                   "at O (at P for a planar design): the load of the deformed shape written to "
+                   "the .frd (default: a unit F_x); with --nonlinear the force followed");
   command
       ->add_option(
           "--elements-along", options->elements_along,

@@ -43,8 +43,7 @@ void add_ik_command(CLI::App& app, Runner& runner) {
       "inverse kinematics: the actuated angles theta_i (deg, wrapped to (-180, 180]) that "
       "place the platform at the orientation in the working mode");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true, false);
-  add_planar_pose_option(*command, options->planar_pose);
+  add_robot_pose_options(*command, options->pose, options->planar_pose);
   command->callback([options, &runner] {
     runner = [options] { return run_robot_command(RobotCommand::ik, *options); };
   });

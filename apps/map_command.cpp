@@ -350,21 +350,21 @@ void add_map_command(CLI::App& app, Runner& runner) {
       "(metadata) and PREFIX.png (or .svg, .pdf: --format; heat map or curve, unreachable, "
       "singular, limit-point, diverged and below-cut cells masked, home marked)");
   add_common_options(*command, options->common);
-  command->add_option("--mode", options->mode, "working mode, one + or - per leg (default all +)");
+  add_mode_option(*command, options->mode);
   command
       ->add_option("--grid", options->grid,
                    "AXIS:FROM:TO:COUNT[,AXIS:FROM:TO:COUNT] (AXIS z, y or x; deg) or a wrist "
                    "preset: flexion-extension (y), radial-ulnar (x), pronation-supination (z), "
-                   "wrist (y and x); for a planar-3rrr design AXIS x, y (m) or phi (deg)")
+                   "wrist (y and x); for a planar-3rrr design AXIS x, y (m) or phi (deg); for a "
+                   "parallel robot one of its pose coordinates (m, deg)")
       ->required();
   command->add_option("--at", options->at,
                       "the fixed Euler angles Z,Y,X (deg, default 0,0,0); for a planar-3rrr "
                       "design the fixed X,Y,PHI (m, m, deg); for another robot all its pose "
                       "coordinates, in its order");
   command->add_option("--index", options->index, "one or more of " + index_help())->required();
-  command->add_option("--wrench", options->wrench,
-                      "Fx,Fy,Fz,Mx,My,Mz at the point (N, N m), in the axes of --wrench-frame");
-  add_wrench_frame_option(*command, options->wrench_frame);
+  add_load_options(*command, options->wrench, options->wrench_frame,
+                   "at the point, for deflection and the loaded indices");
   add_point_option(*command, options->point, "the point of the wrench, deflection and indices");
   command->add_option("--cut", options->cut,
                       "NAME:MIN: mask cells whose index NAME is below MIN (its unit), e.g. "

@@ -36,8 +36,7 @@ void add_mechanism_command(CLI::App& app, Runner& runner) {
       "joints, arcs and rigid links, the platform, ground and output O; stiffness, deflection "
       "and link read it, and it can be edited (an elastic platform, added parts)");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true, false);
-  add_planar_pose_option(*command, options->planar_pose);
+  add_robot_pose_options(*command, options->pose, options->planar_pose);
   command->add_option("--out", options->out, "the mechanism file to write (default -: stdout)");
   add_point_option(*command, options->point,
                    "the output node: O, or a node `tool` at the design's tool point (rigid to the "

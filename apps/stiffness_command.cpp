@@ -236,13 +236,10 @@ void add_stiffness_command(CLI::App& app, Runner& runner) {
       "stiffnesses felt under a pure moment and a pure force, then the block eigenvalues (the "
       "other motions blocked) and the legs' ranks");
   add_common_options(*command, options->common);
-  add_pose_options(*command, options->pose, true, false);
-  add_planar_pose_option(*command, options->planar_pose);
+  add_robot_pose_options(*command, options->pose, options->planar_pose);
   add_solver_option(*command, options->solver, true);
-  command->add_option("--wrench", options->wrench,
-                      "with --loaded: Fx,Fy,Fz,Mx,My,Mz at the point (N, N m), in the axes of "
-                      "--wrench-frame");
-  add_wrench_frame_option(*command, options->wrench_frame);
+  add_load_options(*command, options->wrench, options->wrench_frame,
+                   "with --loaded: the load at the point");
   add_point_option(*command, options->point,
                    "with --loaded: where the wrench acts and the loaded stiffness is given");
   options->nonlinear.flag = "--loaded";

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -185,6 +186,46 @@ TEST_F(RobotCommands, EverySubcommandHasHelpWithUnits) {
     EXPECT_TRUE(r.out.find("deg") != std::string::npos || r.out.find("N/m") != std::string::npos)
         << command << "\n"
         << r.out;
+  }
+}
+
+// Issue 28: the option groups are declared once (apps/cli_common.hpp: add_mode_option,
+// add_load_options, add_robot_pose_options), so every command's --mode, --wrench-frame and --pose
+// help line is the same text, and every --wrench says its units and axes the same way.
+TEST_F(RobotCommands, SharedOptionGroupsHaveOneHelpText) {
+  std::map<std::string, std::string> helps;  // each command's --help, run once
+  const auto help_line = [&](const std::string& command, const std::string& flag) {
+    if (helps.count(command) == 0) {
+      const test::RunResult r = run(command + " --help");
+      EXPECT_EQ(r.status, 0) << command;
+      helps[command] = r.out;
+    }
+    for (const std::string& line : test::lines_of(helps[command])) {
+      if (line.rfind("  " + flag + " ", 0) == 0) {
+        return line;
+      }
+    }
+    ADD_FAILURE() << command << " has no " << flag;
+    return std::string();
+  };
+  const std::vector<std::string> with_mode = {"stiffness", "deflection", "ik",      "mechanism",
+                                              "batch",     "map",        "compare", "fea"};
+  const std::string mode = help_line("stiffness", "--mode");
+  EXPECT_NE(mode.find("default the design file's mode"), std::string::npos) << mode;
+  for (const std::string& command : with_mode) {
+    EXPECT_EQ(help_line(command, "--mode"), mode) << command;
+  }
+  const std::string pose = help_line("stiffness", "--pose");
+  EXPECT_NE(pose.find("a parallel robot's coordinates"), std::string::npos) << pose;
+  for (const char* command : {"deflection", "ik", "mechanism", "fea"}) {
+    EXPECT_EQ(help_line(command, "--pose"), pose) << command;
+  }
+  const std::string frame = help_line("stiffness", "--wrench-frame");
+  for (const char* command : {"stiffness", "deflection", "batch", "map", "compare", "fea"}) {
+    EXPECT_EQ(help_line(command, "--wrench-frame"), frame) << command;
+    const std::string wrench = help_line(command, "--wrench");
+    EXPECT_NE(wrench.find("Fx,Fy,Fz,Mx,My,Mz (N, N m) "), std::string::npos) << wrench;
+    EXPECT_NE(wrench.find(", in the axes of --wrench-frame"), std::string::npos) << wrench;
   }
 }
 
