@@ -102,24 +102,45 @@ struct Loaded {
   parallel::Design design;
   parallel::KinematicModel model;
   parallel::Pose pose;
+  double singularity_threshold = 0.0;  ///< --singularity-threshold
+  /// The assembled pose's distances to singularity (M53), set by assemble.
+  mutable robot::SingularityMeasures measures;
 };
 
 Loaded load(const RobotRequest& request) {
-  Loaded loaded{
-      io::parse_parallel_design(request.common.design_text(), request.common.design_path), {}, {}};
+  Loaded loaded{io::parse_parallel_design(request.common.design_text(), request.common.design_path),
+                {},
+                {},
+                0.0,
+                {}};
   refuse_other_flags(request, loaded.design);
   loaded.model = parallel::kinematic_model(loaded.design);
   loaded.pose = parse_parallel_pose(request.planar_pose, loaded.design.pose);
+  loaded.singularity_threshold = request.pose.singularity_threshold;
   return loaded;
 }
 
+// The inverse kinematics at the pose and its distances to singularity (M53): a pose nearer a
+// singularity than --singularity-threshold is refused (exit status 3), as for the other robots.
 parallel::Assembly assemble(const Loaded& loaded) {
   parallel::KinematicsWork work;
+  parallel::Assembly assembly;
   try {
-    return parallel::inverse_kinematics(loaded.design, loaded.model, loaded.pose, work);
+    assembly = parallel::inverse_kinematics(loaded.design, loaded.model, loaded.pose, work);
   } catch (const parallel::Unreachable& error) {
     throw PoseError(error.what());
   }
+  loaded.measures =
+      parallel::singularity_measures(parallel::make_batch_plan(loaded.design), assembly);
+  const double threshold = loaded.singularity_threshold;
+  if (loaded.measures.serial < threshold || loaded.measures.parallel < threshold) {
+    throw PoseError("the pose " + parallel::describe_pose(loaded.design.pose, loaded.pose) +
+                    " is singular: singularity measures serial " +
+                    io::engineering(loaded.measures.serial) + ", parallel " +
+                    io::engineering(loaded.measures.parallel) + " (below --singularity-threshold " +
+                    io::engineering(threshold) + ")");
+  }
+  return assembly;
 }
 
 nlohmann::json full_pose_json(const parallel::FullPose& pose) {
@@ -177,8 +198,11 @@ StructureReport robot_report(const Loaded& loaded, const parallel::Assembly& ass
     lines << (k ? "," : "") << " " << design.actuators[k].name << " "
           << io::engineering(angle ? value / kDegree : value * 1e3, 6) << (angle ? " deg" : " mm");
   }
-  lines << "\n";
+  lines << "\nsingularity measures (1 best, 0 singular): serial " << std::setprecision(3)
+        << loaded.measures.serial << ", parallel " << loaded.measures.parallel << "\n";
   report.lines = lines.str();
+  report.json["singularity"] = {{"serial", loaded.measures.serial},
+                                {"parallel", loaded.measures.parallel}};
   return report;
 }
 
@@ -212,6 +236,11 @@ int parallel_stiffness(const RobotRequest& request) {
 }
 
 int parallel_deflection(const RobotRequest& request) {
+  if (!request.curve.empty()) {
+    throw UsageError(
+        "--curve is not available for a parallel design yet; it applies to "
+        "spherical designs");
+  }
   const Loaded loaded = load(request);
   const parallel::Assembly assembly = assemble(loaded);
   std::string wrench = request.wrench;
@@ -251,8 +280,11 @@ int parallel_ik(const RobotRequest& request) {
 }
 
 int parallel_fk(const RobotRequest& request) {
-  Loaded loaded{
-      io::parse_parallel_design(request.common.design_text(), request.common.design_path), {}, {}};
+  Loaded loaded{io::parse_parallel_design(request.common.design_text(), request.common.design_path),
+                {},
+                {},
+                0.0,
+                {}};
   refuse_other_flags(request, loaded.design);
   refuse_flag(request.planar_pose, "--pose", kParallel, "fk finds the pose from --theta");
   loaded.model = parallel::kinematic_model(loaded.design);
@@ -278,6 +310,8 @@ int parallel_fk(const RobotRequest& request) {
     loaded.pose(static_cast<Eigen::Index>(k)) =
         assembly.pose(static_cast<int>(loaded.design.pose.chosen[k]));
   }
+  loaded.measures =
+      parallel::singularity_measures(parallel::make_batch_plan(loaded.design), assembly);
   const StructureReport report = robot_report(loaded, assembly);
   if (request.common.json) {
     print_json(report.json);

@@ -68,6 +68,7 @@ add_executable(msa_tests
   apps/budget_test.cpp
   apps/mechanism_commands_test.cpp
   apps/planar_commands_test.cpp
+  apps/parallel_commands_test.cpp
   parallel/kinematics_test.cpp
   parallel/families_test.cpp
   parallel/batch_test.cpp

@@ -622,8 +622,9 @@ class ParallelReader {
     if (!range.IsSequence() || range.size() != 2) {
       reader_.fail(range.Mark(), where, "expected [min, max]");
     }
-    actuator.lower = reader_.quantity(range[0], where + "[0]", kind);
-    actuator.upper = reader_.quantity(range[1], where + "[1]", kind);
+    // List elements are counted from 1 in keys, as every list of the file.
+    actuator.lower = reader_.quantity(range[0], where + "[1]", kind);
+    actuator.upper = reader_.quantity(range[1], where + "[2]", kind);
     if (!(actuator.lower < actuator.upper)) {
       reader_.fail(range.Mark(), where, "expected min < max");
     }

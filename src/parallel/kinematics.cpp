@@ -273,8 +273,10 @@ std::vector<BodyMotion> continuation(const Design& design, const KinematicModel&
           "the pose " + pose_text() + " is out of reach: " +
           (model.groups.size() > 0 && detail::platform_rows(design.pose) == 6 && !goal.by_actuators
                ? "the equations of " + group_name(design, model, outcome.group) +
-                     " have no solution near"
-               : std::string("the loop equations have no solution near")));
+                     " have no solution on the way from the reference assembly (the leg cannot "
+                     "reach its platform joint there)"
+               : std::string("the loop equations have no solution on the way from the reference "
+                             "assembly (no assembly of the legs reaches it)")));
     }
     bodies.swap(work.trial);
     done = next;
@@ -363,6 +365,15 @@ Assembly forward_kinematics(const Design& design, const KinematicModel& model,
   if (actuators.size() != static_cast<Eigen::Index>(design.actuators.size())) {
     throw InvalidInput("actuators", std::to_string(design.actuators.size()) + " values",
                        std::to_string(actuators.size()));
+  }
+  for (Eigen::Index k = 0; k < actuators.size(); ++k) {
+    // As the inverse kinematics: a value outside an actuator's range is no assembly of the robot.
+    const Actuator& a = design.actuators[static_cast<std::size_t>(k)];
+    if (actuators(k) < a.lower || actuators(k) > a.upper) {
+      throw Unreachable("actuator '" + a.name + "' at " + actuator_value_text(a, actuators(k)) +
+                        " is outside its range " + actuator_value_text(a, a.lower) + " .. " +
+                        actuator_value_text(a, a.upper));
+    }
   }
   StepGoal start;
   start.by_actuators = true;
