@@ -164,6 +164,18 @@ int run_compare(const CompareOptions& options) {
     bases.push_back(load_pose_space(common, options.mode, options.point, points.back()));
   }
   const PoseSpace& first = bases.front();
+  for (std::size_t d = 1; d < bases.size(); ++d) {
+    // One workspace for all: two parallel files may name different coordinates (a Delta's
+    // x, y, z, a wrist's yaw, pitch, roll), which a pose's numbers would mix up.
+    const std::string a = first.columns.joined(), b = bases[d].columns.joined();
+    if (bases[d].robot == first.robot && a != b) {
+      throw UsageError(
+          "DESIGN: expected designs with the same pose coordinates (one "
+          "workspace), got " +
+          sys::quoted(options.designs.front(), 200) + " (" + a + ") and " +
+          sys::quoted(options.designs[d], 200) + " (" + b + ")");
+    }
+  }
   std::string kind;
   const std::vector<robot::Pose> poses = workspace_poses(options, first, kind);
   std::vector<Row> rows;

@@ -64,3 +64,25 @@ TEST_F(ParallelCommands, AnUnreachablePoseSaysWhy) {
 
 }  // namespace parallel_commands_test
 }  // namespace msa
+
+namespace msa {
+namespace parallel_commands_test {
+
+// compare fed the Delta's x, y, z to the wrist written as a parallel file as its yaw, pitch and
+// roll (exit 0, numbers of other poses), and a hexapod's six as "pose: expected 3 coordinates".
+TEST_F(ParallelCommands, CompareRefusesDesignsWithOtherPoseCoordinates) {
+  for (const char* other : {"spherical-3rrr.yaml", "hexapod.yaml"}) {
+    const std::string message =
+        error("compare " + example("delta.yaml") + " " + example(other) +
+                  " --workspace x:-0.1:0.1:3 --index effective-rot-stiffness --out " +
+                  test::quoted((dir_ / "c").string()),
+              2);
+    EXPECT_NE(message.find("expected designs with the same pose coordinates (one workspace)"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("(x,y,z) and"), std::string::npos) << message;
+  }
+}
+
+}  // namespace parallel_commands_test
+}  // namespace msa
