@@ -71,6 +71,11 @@ int numerical_rank(const VectorXd& sigma) {
 // enough for measures compared with a threshold of 1e-6, not for ranks, which come from the
 // reference.
 VectorXd singular_values(const MatrixXd& M, bool accurate) {
+  if (M.size() == 0) {
+    // No equations (a robot whose only joints join the base to the platform has no leg bodies,
+    // so no leg constrains the platform through them): no singular value, nothing to lose.
+    return VectorXd();
+  }
   if (accurate) {
     return Eigen::JacobiSVD<MatrixXd>(M).singularValues();
   }
@@ -106,6 +111,10 @@ LegMeasure leg_measure(const BatchPlan& plan, const std::vector<BodyMotion>& bod
   // of its equations.
   measure.constraint_rank =
       reference ? numerical_rank(singular_values(constraint, true)) : constraint_rank;
+  if (measure.constraint_rank == 0 || constraint.rows() == 0) {
+    measure.constraint.resize(0, 6);  // a leg that constrains nothing (a passive 6-dof leg)
+    return measure;
+  }
   const Eigen::ColPivHouseholderQR<MatrixXd> rows(constraint.transpose());
   const MatrixXd basis = rows.householderQ();
   measure.constraint = basis.leftCols(measure.constraint_rank).transpose();
