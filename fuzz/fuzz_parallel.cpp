@@ -63,8 +63,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const msa::parallel::BatchPlan plan = msa::parallel::make_batch_plan(design);
-  check_pose(plan, pose_off_reference(design.pose, 0.0));
-  check_pose(plan, pose_off_reference(design.pose, 0.01));
+  // Over many poses a result holds at most kMaxActuatedJoints actuators (a documented limit,
+  // refused with InvalidInput), as fuzz_design skips designs of more legs than the batch takes.
+  if (design.actuators.size() <= static_cast<std::size_t>(msa::robot::kMaxActuatedJoints)) {
+    check_pose(plan, pose_off_reference(design.pose, 0.0));
+    check_pose(plan, pose_off_reference(design.pose, 0.01));
+  }
   // The reference assembly as a mechanism file reads back (mechanism's output at a pose).
   std::vector<std::string> names;
   for (const msa::parallel::ElementInfo& element : design.elements) {
